@@ -1,0 +1,101 @@
+cmake_minimum_required(VERSION 3.20)
+project(gmlrun VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GMLRUN_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(GMLRUN_ASSERTIONS "Build with libstdc++ assertions" OFF)
+if(GMLRUN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(GMLRUN_ASSERTIONS)
+  add_compile_definitions(_GLIBCXX_ASSERTIONS)
+endif()
+
+find_package(embree 3 REQUIRED)
+find_package(OpenMesh REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(doctest REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(READLINE REQUIRED IMPORTED_TARGET readline)
+find_package(Threads REQUIRED)
+
+set(GML_WARNINGS -Wall -Wextra)
+
+# Geometry kernels: plain C++ over concrete types, testable without the interpreter.
+file(GLOB KERNEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/ops/kernel/*.cpp)
+add_library(gmlkernel STATIC ${KERNEL_SOURCES})
+target_include_directories(gmlkernel PUBLIC ${PROJECT_SOURCE_DIR}/ops/kernel)
+target_link_libraries(gmlkernel PUBLIC embree OpenMeshCore TinyGLTF::TinyGLTF Threads::Threads)
+target_compile_options(gmlkernel PRIVATE ${GML_WARNINGS})
+target_compile_definitions(gmlkernel PUBLIC _USE_MATH_DEFINES)
+
+# The machine and the operator families.
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/interpreter/*.cpp ${PROJECT_SOURCE_DIR}/ops/*.cpp)
+list(REMOVE_ITEM CORE_SOURCES ${PROJECT_SOURCE_DIR}/interpreter/main.cpp)
+add_library(gmlcore STATIC ${CORE_SOURCES})
+target_include_directories(gmlcore PUBLIC ${PROJECT_SOURCE_DIR}/interpreter ${PROJECT_SOURCE_DIR}/ops)
+target_link_libraries(gmlcore PUBLIC gmlkernel PkgConfig::READLINE)
+target_compile_options(gmlcore PRIVATE ${GML_WARNINGS})
+target_compile_definitions(gmlcore PUBLIC GMLRUN_VERSION="${PROJECT_VERSION}")
+
+add_executable(gmlrun interpreter/main.cpp)
+target_link_libraries(gmlrun PRIVATE gmlcore)
+target_compile_options(gmlrun PRIVATE ${GML_WARNINGS})
+
+# ---------------------------------------------------------------- tests
+enable_testing()
+include(doctest)
+file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/unit/*.cpp)
+add_executable(unit_tests ${UNIT_SOURCES})
+target_link_libraries(unit_tests PRIVATE gmlcore doctest::doctest)
+target_compile_options(unit_tests PRIVATE ${GML_WARNINGS})
+target_compile_definitions(unit_tests PRIVATE GML_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+doctest_discover_tests(unit_tests TEST_PREFIX "unit/")
+
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+# Golden scripts: one ctest case per file, checked by tests/run_golden.py.
+file(GLOB_RECURSE GOLDEN_SCRIPTS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/tests/scripts
+     ${PROJECT_SOURCE_DIR}/tests/scripts/*.gml)
+foreach(script ${GOLDEN_SCRIPTS})
+  string(REGEX REPLACE "\\.gml$" "" case ${script})
+  add_test(NAME golden/${case}
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/run_golden.py
+                   $<TARGET_FILE:gmlrun> ${PROJECT_SOURCE_DIR}/tests/scripts/${script})
+endforeach()
+
+# Differential tests against Ghostscript: one case per program.
+find_program(GHOSTSCRIPT gs)
+file(GLOB DIFF_PROGRAMS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/tests/diff ${PROJECT_SOURCE_DIR}/tests/diff/*.gml)
+foreach(prog ${DIFF_PROGRAMS})
+  string(REGEX REPLACE "\\.gml$" "" case ${prog})
+  add_test(NAME diff/${case}
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/run_diff.py
+                   $<TARGET_FILE:gmlrun> ${PROJECT_SOURCE_DIR}/tests/diff/${prog})
+endforeach()
+
+# Other whole-program tests (CLI, REPL, docs, scripts/), each a file tests/cli/*.py.
+file(GLOB CLI_TESTS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/tests/cli ${PROJECT_SOURCE_DIR}/tests/cli/test_*.py)
+foreach(t ${CLI_TESTS})
+  string(REGEX REPLACE "\\.py$" "" case ${t})
+  add_test(NAME cli/${case}
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/${t} $<TARGET_FILE:gmlrun>
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli/${case} PROPERTIES SKIP_RETURN_CODE 77)
+endforeach()
+
+# Benchmarks: each bench/*.cpp is a program linked against the core.
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+foreach(src ${BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(bench_${name} ${src})
+  target_link_libraries(bench_${name} PRIVATE gmlcore)
+endforeach()

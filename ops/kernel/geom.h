@@ -1,0 +1,62 @@
+// geom.h: plain geometry value types shared by the kernels and the operators.
+// Units are millimetres; everything is double precision unless a library needs float.
+#pragma once
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace gk {
+
+struct V3 {
+  double x = 0, y = 0, z = 0;
+  V3() = default;
+  constexpr V3(double x_, double y_, double z_) : x(x_), y(y_), z(z_) {}
+  double& operator[](int i) { return i == 0 ? x : (i == 1 ? y : z); }
+  double operator[](int i) const { return i == 0 ? x : (i == 1 ? y : z); }
+};
+inline V3 operator+(V3 a, V3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline V3 operator-(V3 a) { return {-a.x, -a.y, -a.z}; }
+inline V3 operator*(V3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }
+inline V3 operator*(double s, V3 a) { return a * s; }
+inline V3 operator/(V3 a, double s) { return {a.x / s, a.y / s, a.z / s}; }
+inline double dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline V3 cross(V3 a, V3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+inline double norm(V3 a) { return std::sqrt(dot(a, a)); }
+inline V3 normalized(V3 a) { double n = norm(a); return n > 0 ? a / n : a; }
+inline V3 vmin(V3 a, V3 b) { return {std::fmin(a.x, b.x), std::fmin(a.y, b.y), std::fmin(a.z, b.z)}; }
+inline V3 vmax(V3 a, V3 b) { return {std::fmax(a.x, b.x), std::fmax(a.y, b.y), std::fmax(a.z, b.z)}; }
+
+// Axis-aligned box; empty when min > max.
+struct Box {
+  V3 min{INFINITY, INFINITY, INFINITY}, max{-INFINITY, -INFINITY, -INFINITY};
+  bool empty() const { return !(min.x <= max.x && min.y <= max.y && min.z <= max.z); }
+  void add(V3 p) { min = vmin(min, p); max = vmax(max, p); }
+  V3 size() const { return max - min; }
+};
+
+// A triangle mesh. F holds vertex indices, counter-clockwise seen from outside.
+struct Mesh {
+  std::vector<V3> V;
+  std::vector<std::array<uint32_t, 3>> F;
+  size_t triangles() const { return F.size(); }
+  Box bbox() const { Box b; for (auto& p : V) b.add(p); return b; }
+};
+
+// A half-line.
+struct Ray { V3 origin, dir; };
+
+// A plane through point with normal n (not necessarily unit).
+struct Plane { V3 point, normal; };
+
+// One segment of a `lines` set, with a radius at each end (0 = unset).
+struct Seg { V3 a, b; double ra = 0, rb = 0; };
+using Lines = std::vector<Seg>;
+
+// Error raised by kernels for bad input (bad file, bad parameter). The message is for users.
+struct GeomError : std::runtime_error { using std::runtime_error::runtime_error; };
+
+}  // namespace gk
