@@ -1,0 +1,51 @@
+// dict.h: PostScript dictionaries, open-addressed hash tables keyed by values. Names hash by id,
+// so a lookup on the hot path is a multiply, a mask and one or two compares.
+#pragma once
+#include "value.h"
+
+namespace gml {
+
+struct DictObj : Obj {
+  struct Slot {
+    Value key;  // type Null = empty (aux 1 = deleted)
+    Value val;
+  };
+  std::vector<Slot> slots;  // size is a power of two
+  uint32_t count = 0;       // live entries
+  uint32_t used = 0;        // live + deleted
+  uint32_t capacity = 0;    // the capacity asked for at creation, reported by maxlength
+
+  explicit DictObj(uint32_t cap = 8);
+  Value* find(const Value& key);        // key must be normalised (normKey)
+  inline Value* findName(uint32_t id);  // fast path for name keys
+  void put(const Value& key, const Value& val);
+  bool remove(const Value& key);
+
+  void trace(std::vector<Obj*>& work) override;
+  size_t bytes() const override { return sizeof(*this) + slots.capacity() * sizeof(Slot); }
+
+ private:
+  void grow();
+};
+
+// Strings become names and integral reals become integers, as PostScript does for keys.
+Value normKey(const Value& k);
+uint64_t hashKey(const Value& k);
+
+inline uint64_t hashName(uint32_t id) { return uint64_t(id) * 0x9E3779B97F4A7C15ull; }
+
+inline Value* DictObj::findName(uint32_t id) {
+  size_t mask = slots.size() - 1;
+  size_t h = size_t(hashName(id) >> 32) & mask;
+  for (;;) {
+    Slot& s = slots[h];
+    if (s.key.type == T::Name) {
+      if (s.key.name == id) return &s.val;
+    } else if (s.key.type == T::Null && s.key.aux == 0) {
+      return nullptr;
+    }
+    h = (h + 1) & mask;
+  }
+}
+
+}  // namespace gml

@@ -1,0 +1,574 @@
+// interp.cpp: the execution loop, name lookup, operator dispatch, error handling and unwinding.
+// Everything a script does passes through Interp::loop; it never calls itself.
+#include "interp.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "names.h"
+
+namespace gml {
+
+void Out::flush() {
+  if (!buf.empty()) {
+    std::fwrite(buf.data(), 1, buf.size(), stdout);
+    buf.clear();
+  }
+  std::fflush(stdout);
+}
+
+Interp::Interp() {
+  intern("");  // name id 0: anonymous
+  // A little slack past the limit lets error handling push `true` even on a full stack.
+  ostore_ = std::make_unique<Value[]>(limits.ostack + 16);
+  obase_ = osp_ = ostore_.get();
+  olimit_ = obase_ + limits.ostack;
+  // Frames are referenced while new ones are pushed: reserving keeps those references valid.
+  estack.reserve(limits.estack + 4);
+  files_.push_back("?");
+
+  systemdict = make<DictObj>(1024);
+  userdict = make<DictObj>(256);
+  errordict = make<DictObj>(16);
+  params = make<DictObj>(16);
+  registerOps();
+  systemdict->put(Value::Name(intern("systemdict")), Value::Ref(T::Dict, systemdict));
+  systemdict->put(Value::Name(intern("userdict")), Value::Ref(T::Dict, userdict));
+  systemdict->put(Value::Name(intern("$error")), Value::Ref(T::Dict, errordict));
+  systemdict->put(Value::Name(intern("true")), Value::Bool(true));
+  systemdict->put(Value::Name(intern("false")), Value::Bool(false));
+  systemdict->put(Value::Name(intern("null")), Value::Null());
+  errordict->put(Value::Name(intern("newerror")), Value::Bool(false));
+  dstack = {systemdict, userdict};
+}
+
+Interp::~Interp() = default;
+
+void Interp::registerOps() {
+  for (const OpTable& t : allOpTables())
+    for (size_t k = 0; k < t.count; k++) systemdict->put(Value::Name(intern(t.ops[k].name)), Value::Op(&t.ops[k]));
+}
+
+// ---------------------------------------------------------------- allocation
+
+static constexpr size_t kMaxElements = size_t(1) << 28;  // 268 M elements / bytes per object
+
+static void checkSize(size_t n, const char* what) {
+  if (n > kMaxElements)
+    raise(Err::limitcheck, std::string(what) + " of " + std::to_string(n) + " elements is over the limit of " +
+                               std::to_string(kMaxElements));
+}
+
+Value Interp::newString(size_t len, char fill) {
+  checkSize(len, "a string");
+  StringObj* s = make<StringObj>();
+  s->s.assign(len, fill);
+  heap.account(len);
+  return Value::Ref(T::String, s, 0, uint32_t(len));
+}
+
+Value Interp::newString(std::string_view sv) {
+  checkSize(sv.size(), "a string");
+  StringObj* s = make<StringObj>();
+  s->s.assign(sv);
+  heap.account(sv.size());
+  return Value::Ref(T::String, s, 0, uint32_t(sv.size()));
+}
+
+Value Interp::newArray(size_t n, bool exec) {
+  checkSize(n, "an array");
+  ArrayObj* a = make<ArrayObj>();
+  a->v.assign(n, Value());
+  heap.account(n * sizeof(Value));
+  return Value::Ref(T::Array, a, 0, uint32_t(n), exec);
+}
+
+Value Interp::newDict(uint32_t cap) {
+  checkSize(cap, "a dictionary");
+  DictObj* d = make<DictObj>(cap);
+  heap.account(d->slots.size() * sizeof(DictObj::Slot));
+  return Value::Ref(T::Dict, d);
+}
+
+void Interp::collectGarbage() {
+  for (Value* p = obase_; p < osp_; p++) heap.mark(*p);
+  for (const Frame& f : estack) {
+    heap.mark(f.owner);
+    heap.mark(f.body);
+  }
+  for (DictObj* d : dstack) heap.mark(d);
+  heap.mark(systemdict);
+  heap.mark(userdict);
+  heap.mark(errordict);
+  heap.mark(params);
+  for (auto& r : regs_) heap.mark(r.second);
+  for (auto& r : roots) heap.mark(r);
+  heap.mark(curArr_);
+  heap.finishMarkAndSweep();
+  if (limits.maxMemory && heap.liveBytes() > limits.maxMemory)
+    raise(Err::VMerror, "memory in use (" + std::to_string(heap.liveBytes() >> 20) + " MB) is over --max-memory");
+}
+
+// ---------------------------------------------------------------- lookup and dispatch
+
+Value* Interp::lookup(uint32_t name) {
+  for (size_t i = dstack.size(); i-- > 0;)
+    if (Value* v = dstack[i]->findName(name)) return v;
+  return nullptr;
+}
+
+void Interp::callOp(const OpDef* op) {
+  curOp_ = op;
+  size_t n = size_t(op->nargs);
+  if (depth() < n)
+    raise(Err::stackunderflow, "needs " + std::to_string(n) + " operand" + (n == 1 ? "" : "s") + ", the stack has " +
+                                   std::to_string(depth()));
+  for (size_t k = 0; k < n; k++) {
+    const Value& x = top(n - 1 - k);
+    if (!(typeBit(x) & op->types[k]))
+      raise(Err::typecheck, "operand " + std::to_string(k + 1) + " must be " + maskPhrase(op->types[k]) + ", got " +
+                                typeWord(x));
+  }
+#ifdef GML_CHECK_EFFECTS
+  size_t before = depth();
+  op->fn(*this);
+  if (op->nres >= 0 && !quitting_ && depth() != before - n + size_t(op->nres)) {
+    std::fprintf(stderr, "internal error: operator '%s' left %zu values, declared %d\n", op->name,
+                 depth() - (before - n), int(op->nres));
+    std::abort();
+  }
+#else
+  op->fn(*this);
+#endif
+}
+
+void Interp::execName(uint32_t name) {
+  Value* v = lookup(name);
+  if (!v) {
+    curOp_ = nullptr;
+    raise(Err::undefined, "'" + std::string(nameStr(name)) + "' is not defined");
+  }
+  switch (v->type) {
+    case T::Op: callOp(v->op); return;
+    case T::Array:
+      if (v->flags & F_EXEC) {
+        curOp_ = nullptr;
+        pushProc(*v, name);
+        return;
+      }
+      push(*v);
+      return;
+    default:
+      if (v->flags & F_EXEC) { Value c = *v; execValue(c); return; }
+      push(*v);
+  }
+}
+
+static void execPath(Interp& I, const Value& p) {
+  const PathObj* po = static_cast<const PathObj*>(p.ref.obj);
+  I.need(1);
+  Value cur = I.top();
+  for (uint32_t k : po->keys) {
+    if (cur.type != T::Dict) raise(Err::typecheck, "path ." + std::string(nameStr(k)) + " needs a dictionary, got " + typeWord(cur));
+    Value* v = cur.dict()->findName(k);
+    if (!v) raise(Err::undefined, "key '" + std::string(nameStr(k)) + "' is not in the dictionary");
+    cur = *v;
+  }
+  I.top() = cur;
+}
+
+void Interp::execToken(const Value& v) {
+  switch (v.type) {
+    case T::Name:
+      if (v.flags & F_EXEC) { execName(v.name); return; }
+      push(v);
+      return;
+    case T::Op: callOp(v.op); return;
+    case T::RegLoad: {
+      Value* r = reg(v.name);
+      if (!r) { curOp_ = nullptr; raise(Err::undefined, "register ':" + std::string(nameStr(v.name)) + "' is not set"); }
+      if (r->isProc()) pushProc(*r, v.name);
+      else push(*r);
+      return;
+    }
+    case T::RegStore:
+      if (depth() < 1) { curOp_ = nullptr; raise(Err::stackunderflow, "'!" + std::string(nameStr(v.name)) + "' needs a value on the stack"); }
+      setReg(v.name, top());
+      pop();
+      return;
+    case T::Path: curOp_ = nullptr; execPath(*this, v); return;
+    default: push(v);
+  }
+}
+
+void Interp::execValue(const Value& v) {
+  if (!(v.flags & F_EXEC)) { push(v); return; }
+  switch (v.type) {
+    case T::Array: pushProc(v); return;
+    case T::String: {
+      SourceObj* s = make<SourceObj>();
+      s->text.assign(v.sv());
+      s->file = fileId("(string)");
+      Frame f{FK::Source};
+      f.owner = s;
+      pushFrame(f);
+      return;
+    }
+    default: execToken(v);
+  }
+}
+
+// ---------------------------------------------------------------- registers
+
+void Interp::openRegisters() {
+  Frame r{FK::RegPop};
+  r.a.i = int64_t(regs_.size());
+  r.b.i = int64_t(regBase_);
+  if (!estack.empty() && (estack.back().kind == FK::Proc || estack.back().kind == FK::Source)) {
+    pushFrame(estack.back());
+    estack[estack.size() - 2] = r;
+  } else {
+    pushFrame(r);
+  }
+  regBase_ = regs_.size();
+}
+
+Value* Interp::reg(uint32_t name) {
+  for (size_t i = regs_.size(); i-- > regBase_;)
+    if (regs_[i].first == name) return &regs_[i].second;
+  return nullptr;
+}
+
+void Interp::setReg(uint32_t name, const Value& v) {
+  if (Value* r = reg(name)) *r = v;
+  else regs_.emplace_back(name, v);
+}
+
+// ---------------------------------------------------------------- unwinding
+
+void Interp::unwindTo(size_t level) {
+  while (estack.size() > level) {
+    Frame& f = estack.back();
+    if (f.kind == FK::RegPop) {
+      regs_.resize(size_t(f.a.i));
+      regBase_ = size_t(f.b.i);
+    }
+    estack.pop_back();
+  }
+}
+
+static bool isLoop(FK k) {
+  return k == FK::ForI || k == FK::ForR || k == FK::Repeat || k == FK::Loop || k == FK::ForallA ||
+         k == FK::ForallD || k == FK::ForallS;
+}
+
+void Interp::exitLoop() {
+  for (size_t i = estack.size(); i-- > 0;) {
+    FK k = estack[i].kind;
+    if (isLoop(k)) { unwindTo(i); return; }
+    if (k == FK::Stopped || k == FK::Barrier || k == FK::Source) break;
+  }
+  raise(Err::invalidexit, "'exit' is not inside a loop");
+}
+
+void Interp::stop() {
+  for (size_t i = estack.size(); i-- > 0;) {
+    FK k = estack[i].kind;
+    if (k == FK::Stopped) {
+      unwindTo(i);
+      push(Value::Bool(true));
+      return;
+    }
+    if (k == FK::Barrier) break;
+  }
+  raise(Err::invalidexit, "'stop' is not inside 'stopped'");
+}
+
+// ---------------------------------------------------------------- the loop
+
+void Interp::loop(size_t base) {
+  for (;;) {
+    if (heap.pending) collectGarbage();
+    if (estack.size() <= base || quitting_) return;
+    Frame& f = estack.back();
+    switch (f.kind) {
+      case FK::Proc: {
+        const Value* ip = f.ip;
+        if (ip == f.end) { estack.pop_back(); break; }
+        curArr_ = static_cast<ArrayObj*>(f.owner);
+        curIp_ = ip;
+        curFromSource_ = false;
+        // The last element runs after its frame is gone: tail calls take no stack.
+        if (++f.ip == f.end) estack.pop_back();
+        if (limits.maxSteps && ++steps > limits.maxSteps) {
+          curOp_ = nullptr;
+          raise(Err::limitcheck, "the script ran more than --max-steps=" + std::to_string(limits.maxSteps) + " steps");
+        }
+        const Value& v = *ip;
+        switch (v.type) {
+          case T::Name:
+            if (v.flags & F_EXEC) execName(v.name);
+            else push(v);
+            break;
+          case T::Op: callOp(v.op); break;
+          case T::RegLoad:
+          case T::RegStore:
+          case T::Path: execToken(v); break;
+          default: push(v);
+        }
+        break;
+      }
+      case FK::Source: {
+        SourceObj* s = static_cast<SourceObj*>(f.owner);
+        Value v;
+        SrcPos p;
+        if (!readObject(*s, v, p)) { estack.pop_back(); break; }
+        curFromSource_ = true;
+        curTokPos_ = p;
+        curArr_ = nullptr;
+        if (limits.maxSteps && ++steps > limits.maxSteps) {
+          curOp_ = nullptr;
+          raise(Err::limitcheck, "the script ran more than --max-steps=" + std::to_string(limits.maxSteps) + " steps");
+        }
+        execToken(v);
+        break;
+      }
+      case FK::ForI: {
+        if (f.b.i >= 0 ? f.a.i > f.c.i : f.a.i < f.c.i) { estack.pop_back(); break; }
+        push(Value::Int(f.a.i));
+        if (__builtin_add_overflow(f.a.i, f.b.i, &f.a.i)) {  // the counter cannot pass the limit: last round
+          Value body = f.body;
+          estack.pop_back();
+          pushProc(body);
+          break;
+        }
+        pushProc(f.body);
+        break;
+      }
+      case FK::ForR: {
+        if (f.b.r >= 0 ? f.a.r > f.c.r : f.a.r < f.c.r) { estack.pop_back(); break; }
+        push(Value::Real(f.a.r));
+        f.a.r += f.b.r;
+        pushProc(f.body);
+        break;
+      }
+      case FK::Repeat: {
+        if (f.a.i <= 0) { estack.pop_back(); break; }
+        f.a.i--;
+        pushProc(f.body);
+        break;
+      }
+      case FK::Loop:
+        pushProc(f.body);
+        break;
+      case FK::ForallA: {
+        if (f.ip == f.end) { estack.pop_back(); break; }
+        push(*f.ip++);
+        pushProc(f.body);
+        break;
+      }
+      case FK::ForallD: {
+        DictObj* d = static_cast<DictObj*>(f.owner);
+        size_t k = size_t(f.a.i);
+        while (k < d->slots.size() && d->slots[k].key.type == T::Null) k++;
+        if (k >= d->slots.size()) { estack.pop_back(); break; }
+        f.a.i = int64_t(k + 1);
+        Value key = d->slots[k].key, val = d->slots[k].val;
+        push(key);
+        push(val);
+        pushProc(f.body);
+        break;
+      }
+      case FK::ForallS: {
+        if (f.a.i >= f.b.i) { estack.pop_back(); break; }
+        StringObj* s = static_cast<StringObj*>(f.owner);
+        push(Value::Int(uint8_t(s->s[size_t(f.a.i++)])));
+        pushProc(f.body);
+        break;
+      }
+      case FK::Stopped:
+        estack.pop_back();
+        push(Value::Bool(false));
+        break;
+      case FK::RegPop:
+        regs_.resize(size_t(f.a.i));
+        regBase_ = size_t(f.b.i);
+        estack.pop_back();
+        break;
+      case FK::Barrier: return;
+    }
+  }
+}
+
+void Interp::setError(const Error& e) {
+  errordict->put(Value::Name(intern("newerror")), Value::Bool(true));
+  errordict->put(Value::Name(intern("errorname")), Value::Name(intern(errName(e.code))));
+  errordict->put(Value::Name(intern("command")), curOp_ ? Value::Name(intern(curOp_->name)) : Value::Null());
+  errordict->put(Value::Name(intern("message")), newString(e.msg));
+  errordict->put(Value::Name(intern("position")), newString(posString(currentPos())));
+}
+
+bool Interp::handleError(const Error& e, size_t base, RunResult& res) {
+  setError(e);
+  for (size_t i = estack.size(); i-- > base;) {
+    if (estack[i].kind == FK::Barrier) break;
+    if (estack[i].kind == FK::Stopped) {
+      unwindTo(i);
+      *osp_++ = Value::Bool(true);  // the slack past the limit guarantees room
+      return true;
+    }
+  }
+  std::string m = posString(currentPos()) + ": " + errName(e.code);
+  if (curOp_) m += std::string(" in '") + curOp_->name + "'";
+  if (!e.msg.empty()) m += ": " + e.msg;
+  m += "\n" + traceback();
+  res.ok = false;
+  res.err = e.code;
+  res.message = m;
+  unwindTo(base);
+  return false;
+}
+
+RunResult Interp::run(size_t base) {
+  RunResult res;
+  for (;;) {
+    try {
+      loop(base);
+      break;
+    } catch (const Error& e) {
+      if (!handleError(e, base, res)) break;
+    } catch (const std::bad_alloc&) {
+      if (!handleError(Error{Err::VMerror, "out of memory"}, base, res)) break;
+    } catch (const std::length_error&) {
+      if (!handleError(Error{Err::VMerror, "out of memory"}, base, res)) break;
+    }
+  }
+  if (quitting_) {
+    res.quit = true;
+    unwindTo(base);
+  }
+  return res;
+}
+
+RunResult Interp::runSource(std::string text, const std::string& fileName) {
+  SourceObj* s = make<SourceObj>();
+  s->text = std::move(text);
+  s->file = fileId(fileName);
+  size_t base = estack.size();
+  Frame b{FK::Barrier};
+  pushFrame(b);
+  Frame f{FK::Source};
+  f.owner = s;
+  pushFrame(f);
+  RunResult r = run(base + 1);
+  unwindTo(base);
+  return r;
+}
+
+RunResult Interp::runFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    RunResult r;
+    r.ok = false;
+    r.err = Err::ioerror;
+    r.message = "cannot read '" + path + "'";
+    return r;
+  }
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return runSource(ss.str(), path);
+}
+
+RunResult Interp::runValue(const Value& v) {
+  size_t base = estack.size();
+  Frame b{FK::Barrier};
+  pushFrame(b);
+  RunResult r;
+  try {
+    execValue(v);
+  } catch (const Error& e) {
+    if (!handleError(e, base + 1, r)) { unwindTo(base); return r; }
+  }
+  r = run(base + 1);
+  unwindTo(base);
+  return r;
+}
+
+// ---------------------------------------------------------------- positions and tracebacks
+
+uint32_t Interp::fileId(const std::string& name) {
+  for (size_t i = 0; i < files_.size(); i++)
+    if (files_[i] == name) return uint32_t(i);
+  files_.push_back(name);
+  return uint32_t(files_.size() - 1);
+}
+
+SrcPos Interp::currentPos() const {
+  if (!curFromSource_ && curArr_ && !curArr_->pos.empty()) {
+    size_t k = size_t(curIp_ - curArr_->v.data());
+    if (k < curArr_->pos.size()) return curArr_->pos[k];
+  }
+  return curTokPos_;
+}
+
+std::string Interp::posString(const SrcPos& p) const {
+  if (p.line == 0) return files_[p.file < files_.size() ? p.file : 0];
+  return files_[p.file] + ":" + std::to_string(p.line) + ":" + std::to_string(p.col);
+}
+
+std::string Interp::currentFileDir() const {
+  for (size_t i = estack.size(); i-- > 0;) {
+    if (estack[i].kind == FK::Source) {
+      const SourceObj* s = static_cast<const SourceObj*>(estack[i].owner);
+      std::filesystem::path p(files_[s->file]);
+      if (p.has_parent_path()) return p.parent_path().string();
+      return ".";
+    }
+  }
+  return ".";
+}
+
+std::string Interp::traceback(size_t maxLines) const {
+  std::vector<std::string> lines;
+  for (size_t i = estack.size(); i-- > 0;) {
+    const Frame& f = estack[i];
+    if (f.kind == FK::Proc) {
+      const ArrayObj* a = static_cast<const ArrayObj*>(f.owner);
+      std::string where;
+      size_t k = size_t(f.ip - a->v.data());
+      if (k > 0 && k - 1 < a->pos.size()) where = " at " + posString(a->pos[k - 1]);
+      std::string line = "  in ";
+      if (f.name) line.append("'").append(nameStr(f.name)).append("'");
+      else line.append("procedure");
+      lines.push_back(line + where);
+    } else if (f.kind == FK::Source) {
+      const SourceObj* s = static_cast<const SourceObj*>(f.owner);
+      lines.push_back("  from " + files_[s->file] + ":" + std::to_string(s->line));
+    } else if (isLoop(f.kind)) {
+      static const char* names[] = {"", "", "for", "for", "repeat", "loop", "forall", "forall", "forall"};
+      lines.push_back(std::string("  in '") + names[int(f.kind)] + "' loop");
+    } else if (f.kind == FK::Barrier) {
+      break;
+    }
+  }
+  // Collapse runs of the same line (deep recursion), then cap the length.
+  std::string out;
+  size_t shown = 0;
+  for (size_t i = 0; i < lines.size();) {
+    size_t j = i;
+    while (j < lines.size() && lines[j] == lines[i]) j++;
+    if (shown < maxLines) {
+      out += lines[i];
+      if (j - i > 1) out += " (" + std::to_string(j - i) + " times)";
+      out += "\n";
+    }
+    shown++;
+    i = j;
+  }
+  if (shown > maxLines) out += "  ... " + std::to_string(shown - maxLines) + " more\n";
+  return out;
+}
+
+}  // namespace gml

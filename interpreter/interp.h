@@ -1,0 +1,219 @@
+// interp.h: the machine: operand, execution and dictionary stacks, register frames, the heap,
+// and the execution loop. The loop never recurses in C++: procedures, loops and `stopped` are
+// frames on the execution stack, so script recursion depth is bounded by a counted limit.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dict.h"
+#include "errors.h"
+#include "heap.h"
+#include "registry.h"
+#include "value.h"
+
+namespace gml {
+
+enum class FK : uint8_t {
+  Proc,      // running a procedure: ip..end
+  Source,    // reading tokens from a source text (a file, -e code, a REPL line)
+  ForI,      // integer for: a=counter b=increment c=limit
+  ForR,      // real for
+  Repeat,    // a=remaining
+  Loop,
+  ForallA,   // array: ip..end
+  ForallD,   // dict: a=slot index
+  ForallS,   // string: a=index, b=end
+  Stopped,   // catches stop and errors
+  RegPop,    // closes a usereg frame: a=register start
+  Barrier,   // bottom of a nested run (Interp::run)
+};
+
+struct SourceObj;
+
+struct Frame {
+  explicit Frame(FK k) : kind(k) {}
+  FK kind;
+  uint8_t flag = 0;
+  uint32_t name = 0;           // the name that invoked a procedure (0: anonymous)
+  const Value* ip = nullptr;   // Proc, ForallA
+  const Value* end = nullptr;
+  Obj* owner = nullptr;        // keeps the array, dict, string or source alive
+  Value body;                  // loop body
+  union { int64_t i; double r; } a{0}, b{0}, c{0};
+};
+
+// A text being read token by token.
+struct SourceObj : Obj {
+  std::string text;
+  size_t pos = 0;
+  uint32_t file = 0, line = 1, col = 1;
+  size_t bytes() const override { return sizeof(*this) + text.capacity(); }
+};
+
+// Buffered standard output; flushed before input is read, before errors are printed, at exit.
+struct Out {
+  std::string buf;
+  void put(std::string_view s) {
+    buf.append(s);
+    if (buf.size() > (1 << 16)) flush();
+  }
+  void put(char c) { buf.push_back(c); }
+  void flush();
+};
+
+// What a run ended with.
+struct RunResult {
+  bool ok = true;
+  bool quit = false;
+  Err err = Err::unregistered;
+  std::string message;  // the whole report of an uncaught error, several lines
+};
+
+class Interp {
+ public:
+  struct Limits {
+    size_t ostack = 500000;
+    size_t estack = 100000;
+    size_t dstack = 1000;
+    uint64_t maxSteps = 0;   // 0: none
+    size_t maxMemory = 0;    // bytes, 0: none
+  } limits;
+
+  Interp();
+  ~Interp();
+  Interp(const Interp&) = delete;
+  Interp& operator=(const Interp&) = delete;
+
+  // ---- running code
+  // Runs source text (a file's contents, -e code, a REPL line) to completion.
+  RunResult runSource(std::string text, const std::string& fileName);
+  RunResult runFile(const std::string& path);
+  // Executes one value as `exec` would and runs until it is done.
+  RunResult runValue(const Value& v);
+
+  // ---- operand stack (ops use these; top(0) is the top)
+  Value& top(size_t i = 0) { return osp_[-1 - ptrdiff_t(i)]; }
+  size_t depth() const { return size_t(osp_ - obase_); }
+  void push(const Value& v) {
+    if (osp_ == olimit_) raise(Err::stackoverflow, "operand stack is full (" + std::to_string(limits.ostack) + " entries)");
+    *osp_++ = v;
+  }
+  void pop(size_t n = 1) { osp_ -= n; }
+  Value popv() { return *--osp_; }
+  Value* stackBase() { return obase_; }
+  void truncate(size_t d) { osp_ = obase_ + d; }
+  void need(size_t n) {
+    if (depth() < n) raise(Err::stackunderflow);
+  }
+
+  // ---- allocation
+  Value newString(size_t len, char fill = 0);
+  Value newString(std::string_view s);
+  Value newArray(size_t n, bool exec = false);
+  Value newDict(uint32_t cap);
+  template <class O, class... A>
+  O* make(A&&... args) { return heap.make<O>(std::forward<A>(args)...); }
+
+  // ---- dictionaries
+  Value* lookup(uint32_t name);  // through the dictionary stack, top first
+  DictObj* currentDict() { return dstack.back(); }
+  std::vector<DictObj*> dstack;
+  DictObj* systemdict = nullptr;
+  DictObj* userdict = nullptr;
+  DictObj* errordict = nullptr;  // $error
+
+  // ---- execution stack helpers for control operators
+  void pushFrame(const Frame& f) {
+    if (estack.size() >= limits.estack)
+      raise(Err::execstackoverflow, "execution stack is full (" + std::to_string(limits.estack) + " frames): runaway recursion?");
+    estack.push_back(f);
+  }
+  void pushProc(const Value& proc, uint32_t name = 0) {
+    Frame f{FK::Proc};
+    f.name = name;
+    f.ip = proc.elems();
+    f.end = f.ip + proc.len;
+    f.owner = proc.ref.obj;
+    pushFrame(f);
+  }
+  // Executes v as `exec` does: procedures run, names are looked up, others are pushed.
+  void execValue(const Value& v);
+  void execName(uint32_t name);
+  void callOp(const OpDef* op);
+  void stop();       // unwind to the nearest `stopped`
+  void exitLoop();   // unwind to the nearest loop
+  void quit() { quitting_ = true; }
+  void openRegisters();  // usereg
+  Value* reg(uint32_t name);  // nullptr when not set in the current frame
+  void setReg(uint32_t name, const Value& v);
+
+  // ---- current source position and the chain of running procedures, for messages
+  SrcPos currentPos() const;
+  std::string posString(const SrcPos& p) const;
+  std::string traceback(size_t maxLines = 12) const;
+  const OpDef* currentOp() const { return curOp_; }
+  std::string currentFileDir() const;  // directory of the file being run, for `run`
+  uint32_t fileId(const std::string& name);
+  const std::string& fileName(uint32_t id) const { return files_[id]; }
+
+  // ---- reading
+  // Reads one token or whole procedure from a source; false at end. Throws syntaxerror.
+  bool readObject(SourceObj& src, Value& out, SrcPos& pos);
+
+  Heap heap;
+  Out out;
+  std::vector<Frame> estack;
+  uint64_t steps = 0;
+  uint64_t randState = 1;
+  // Parameters set with -D, for `default`, and the names the script declared with `default`.
+  DictObj* params = nullptr;
+  std::vector<uint32_t> declaredParams;
+  // Called before any operator writes a file (e.g. to refuse unknown -D parameters).
+  std::function<void()> beforeWrite;
+  // Embedders' extra GC roots.
+  std::vector<Value> roots;
+
+  void collectGarbage();
+
+ private:
+  void loop(size_t base);
+  RunResult run(size_t base);  // runs frames above base, handles errors
+  bool handleError(const Error& e, size_t base, RunResult& res);
+  void unwindTo(size_t level);  // pops frames, closing register frames on the way
+  void execToken(const Value& v);
+  void setError(const Error& e);
+  void registerOps();
+
+  Value* obase_ = nullptr;
+  Value* osp_ = nullptr;
+  Value* olimit_ = nullptr;
+  std::unique_ptr<Value[]> ostore_;
+
+  // Registers: one flat list of (name, value); each usereg frame starts at an index.
+  std::vector<std::pair<uint32_t, Value>> regs_;
+  size_t regBase_ = 0;
+
+  const OpDef* curOp_ = nullptr;
+  const Value* curIp_ = nullptr;   // the procedure element being executed
+  ArrayObj* curArr_ = nullptr;     // its array (positions live there)
+  SrcPos curTokPos_;               // position of the token being executed from a source
+  bool curFromSource_ = false;
+  bool quitting_ = false;
+  std::vector<std::string> files_;
+  std::vector<SrcPos> pendingPos_;
+};
+
+// Reading (reader.cpp): a whole token as a number, by the reader's rules.
+bool parseNumber(std::string_view token, Value& out);
+
+// Printing (print.cpp): `==` form and `=`/cvs text form.
+void writeRepr(std::string& out, const Value& v, int depth = 0);
+void writeText(std::string& out, const Value& v);
+std::string repr(const Value& v);
+std::string text(const Value& v);
+void formatReal(std::string& out, double r);
+
+}  // namespace gml

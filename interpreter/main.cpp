@@ -1,0 +1,176 @@
+// main.cpp: the gmlrun command line. It parses options, sets up artefact/outdir/args and -D
+// parameters, runs -e code and the script, and maps outcomes to exit status 0, 1 or 2.
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli.h"
+#include "interp.h"
+#include "names.h"
+
+using namespace gml;
+
+namespace {
+
+const char* kUsage =
+    "usage: gmlrun                                  start the REPL\n"
+    "       gmlrun SCRIPT [ARTEFACT] [options]      run a script\n"
+    "\n"
+    "options:\n"
+    "  -D name=value   set a parameter before the script runs (number, (x,y,z), \"string\", true/false;\n"
+    "                  any other word is a string)\n"
+    "  -o DIR          output directory (default: the current directory)\n"
+    "  -i              drop into the REPL after the script, with its stack and definitions\n"
+    "  -e CODE         run CODE before SCRIPT (repeatable)\n"
+    "  --max-steps N   stop with limitcheck after N steps\n"
+    "  --max-memory MB stop with VMerror when the heap holds more than MB megabytes\n"
+    "  --help          this text\n"
+    "  --version       the version\n"
+    "  --ops           list the operators with their stack effects and docs\n"
+    "\n"
+    "exit status: 0 done, 1 script error, 2 usage or file error\n";
+
+[[noreturn]] void usageError(const std::string& msg) {
+  std::fprintf(stderr, "gmlrun: %s\n(gmlrun --help lists the options)\n", msg.c_str());
+  std::exit(2);
+}
+
+struct Options {
+  std::vector<std::pair<std::string, std::string>> defines;
+  std::vector<std::string> code;
+  std::vector<std::string> positional;
+  std::string outdir = ".";
+  bool interactive = false;
+  uint64_t maxSteps = 0;
+  size_t maxMemory = 0;
+};
+
+uint64_t parseCount(const std::string& opt, const std::string& s) {
+  char* end = nullptr;
+  errno = 0;
+  unsigned long long v = std::strtoull(s.c_str(), &end, 10);
+  if (s.empty() || *end || errno || s[0] == '-') usageError(opt + " needs a whole number, got '" + s + "'");
+  return v;
+}
+
+Options parseArgs(int argc, char** argv) {
+  Options o;
+  bool noMore = false;
+  for (int i = 1; i < argc; i++) {
+    std::string a = argv[i];
+    auto value = [&](const std::string& opt) -> std::string {
+      if (i + 1 >= argc) usageError(opt + " needs a value");
+      return argv[++i];
+    };
+    if (noMore || a.empty() || a[0] != '-' || a == "-") {
+      o.positional.push_back(a);
+    } else if (a == "--") {
+      noMore = true;
+    } else if (a == "--help" || a == "-h") {
+      std::fputs(kUsage, stdout);
+      std::exit(0);
+    } else if (a == "--version") {
+      std::printf("gmlrun %s\n", GMLRUN_VERSION);
+      std::exit(0);
+    } else if (a == "--ops") {
+      std::fputs(opsText().c_str(), stdout);
+      std::exit(0);
+    } else if (a == "--ops-markdown") {
+      std::fputs(opsMarkdown().c_str(), stdout);
+      std::exit(0);
+    } else if (a.rfind("-D", 0) == 0) {
+      std::string d = a.size() > 2 ? a.substr(2) : value("-D");
+      size_t eq = d.find('=');
+      if (eq == std::string::npos || eq == 0) usageError("-D needs name=value, got '" + d + "'");
+      o.defines.emplace_back(d.substr(0, eq), d.substr(eq + 1));
+    } else if (a == "-o") {
+      o.outdir = value("-o");
+    } else if (a == "-i") {
+      o.interactive = true;
+    } else if (a == "-e") {
+      o.code.push_back(value("-e"));
+    } else if (a == "--max-steps") {
+      o.maxSteps = parseCount(a, value(a));
+    } else if (a == "--max-memory") {
+      o.maxMemory = size_t(parseCount(a, value(a))) << 20;
+    } else {
+      usageError("unknown option '" + a + "'");
+    }
+  }
+  return o;
+}
+
+int reportFailure(Interp& I, const RunResult& r) {
+  I.out.flush();
+  std::fputs(r.message.c_str(), stderr);
+  if (!r.message.empty() && r.message.back() != '\n') std::fputc('\n', stderr);
+  return (r.err == Err::ioerror || r.err == Err::invalidfileaccess) ? 2 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o = parseArgs(argc, argv);
+  Interp I;
+  I.limits.maxSteps = o.maxSteps;
+  I.limits.maxMemory = o.maxMemory;
+
+  std::string script = o.positional.empty() ? "" : o.positional[0];
+  if (!script.empty()) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(script, ec)) usageError("cannot read script '" + script + "': " + (std::filesystem::exists(script, ec) ? "not a regular file" : "no such file"));
+    if (access(script.c_str(), R_OK) != 0) usageError("cannot read script '" + script + "': " + std::strerror(errno));
+  }
+  std::string artefact = o.positional.size() > 1 ? o.positional[1] : "";
+  if (!artefact.empty()) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(artefact, ec) || access(artefact.c_str(), R_OK) != 0)
+      usageError("cannot read artefact '" + artefact + "': " + (std::filesystem::exists(artefact, ec) ? "not a readable file" : "no such file"));
+  }
+  {
+    std::error_code ec;
+    std::filesystem::create_directories(o.outdir, ec);
+    if (!std::filesystem::is_directory(o.outdir, ec)) usageError("cannot use output directory '" + o.outdir + "'");
+  }
+
+  // The script's view of the command line.
+  auto def = [&](const char* name, const Value& v) { I.userdict->put(Value::Name(intern(name)), v); };
+  def("artefact", artefact.empty() ? Value::Null() : I.newString(artefact));
+  def("outdir", I.newString(o.outdir));
+  Value args = I.newArray(o.positional.size() > 1 ? o.positional.size() - 1 : 0);
+  for (size_t k = 1; k < o.positional.size(); k++) args.elems()[k - 1] = I.newString(o.positional[k]);
+  def("args", args);
+  for (auto& [name, text] : o.defines) {
+    Value v;
+    std::string err;
+    if (!parseParamValue(I, text, v, err)) usageError("-D " + name + "=" + text + ": " + err);
+    I.params->put(Value::Name(intern(name)), v);
+  }
+  I.beforeWrite = [&] { checkParams(I, o.defines, true); };
+
+  for (auto& c : o.code) {
+    RunResult r = I.runSource(c, "-e");
+    if (!r.ok) return reportFailure(I, r);
+    if (r.quit) { I.out.flush(); return 0; }
+  }
+  if (!script.empty()) {
+    RunResult r = I.runFile(script);
+    if (!r.ok) {
+      int status = reportFailure(I, r);
+      if (!o.interactive) return status;
+    } else if (r.quit) {
+      I.out.flush();
+      return 0;
+    }
+    int pstatus = checkParams(I, o.defines, false);
+    if (pstatus) return pstatus;
+  }
+  I.out.flush();
+  if (o.interactive || (script.empty() && o.code.empty())) return runRepl(I);
+  return 0;
+}

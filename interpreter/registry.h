@@ -1,0 +1,75 @@
+// registry.h: the operator registry, the single source of truth for every built-in. Each entry
+// has a name, a stack effect, operand types, a one-line doc and the C++ body; the dispatcher
+// checks arity and types from it, and --ops, `help` and the README reference are printed from it.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "value.h"
+
+namespace gml {
+
+class Interp;
+using OpFn = void (*)(Interp&);
+
+// Type masks: one bit per T, plus a bit for executable arrays (procedures).
+constexpr uint32_t bit(T t) { return 1u << unsigned(t); }
+constexpr uint32_t PROC_BIT = 1u << 31;
+namespace tm {
+constexpr uint32_t ANY = 0xffffffffu;
+constexpr uint32_t INT = bit(T::Int);
+constexpr uint32_t NUM = bit(T::Int) | bit(T::Real);
+constexpr uint32_t BOOL = bit(T::Bool);
+constexpr uint32_t NAME = bit(T::Name);
+constexpr uint32_t STR = bit(T::String);
+constexpr uint32_t ARR = bit(T::Array) | PROC_BIT;
+constexpr uint32_t PROC = PROC_BIT;
+constexpr uint32_t DICT = bit(T::Dict);
+constexpr uint32_t VEC = bit(T::Vec2) | bit(T::Vec3);
+constexpr uint32_t VEC3 = bit(T::Vec3);
+constexpr uint32_t NUMVEC = NUM | VEC;
+constexpr uint32_t BOOLINT = BOOL | INT;
+constexpr uint32_t STRNAME = STR | NAME;
+constexpr uint32_t ARRSTR = ARR | STR;
+constexpr uint32_t MESH = bit(T::Mesh);
+constexpr uint32_t LINES = bit(T::Lines);
+constexpr uint32_t RAY = bit(T::Ray);
+constexpr uint32_t PLANE = bit(T::Plane);
+}  // namespace tm
+
+inline uint32_t typeBit(const Value& v) {
+  return (v.type == T::Array && (v.flags & F_EXEC)) ? PROC_BIT : bit(v.type);
+}
+
+struct OpDef {
+  const char* name;
+  const char* effect;  // e.g. "num1 num2 → sum"
+  const char* doc;     // one line
+  OpFn fn;
+  int8_t nargs;        // operands the dispatcher checks (top nargs of the stack)
+  int8_t nres;         // results it leaves in their place; -1 when it varies
+  uint32_t types[4];   // masks for operands 1..nargs, in reading order (1 is deepest)
+  const char* family = "";  // set at registration
+};
+
+struct OpTable {
+  const char* family;  // "stack", "math", ...
+  const OpDef* ops;
+  size_t count;
+};
+
+// All operator tables, in the order they are documented.
+const std::vector<OpTable>& allOpTables();
+const OpDef* findOp(std::string_view name);
+
+// Human words for messages: "a number", "vec3".
+std::string maskPhrase(uint32_t mask);
+const char* typeWord(const Value& v);
+const char* typeWord(T t);
+
+// The generated reference: plain text for --ops, Markdown for the README.
+std::string opsText();
+std::string opsMarkdown();
+
+}  // namespace gml
