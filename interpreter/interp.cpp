@@ -19,14 +19,20 @@ void Out::flush() {
   std::fflush(stdout);
 }
 
-Interp::Interp() {
+FrameStack::FrameStack(size_t cap) {
+  buf_ = top_ = static_cast<Frame*>(std::calloc(cap, sizeof(Frame)));
+  if (!buf_) throw std::bad_alloc();
+}
+FrameStack::~FrameStack() { std::free(buf_); }
+
+// Frames are referenced while new ones are pushed; the fixed block keeps those references valid.
+Interp::Interp() : estack(Limits{}.estack + 4) {
   intern("");  // name id 0: anonymous
   // A little slack past the limit lets error handling push `true` even on a full stack.
-  ostore_ = std::make_unique<Value[]>(limits.ostack + 16);
-  obase_ = osp_ = ostore_.get();
+  ostore_ = static_cast<Value*>(std::calloc(limits.ostack + 16, sizeof(Value)));
+  if (!ostore_) throw std::bad_alloc();
+  obase_ = osp_ = ostore_;
   olimit_ = obase_ + limits.ostack;
-  // Frames are referenced while new ones are pushed: reserving keeps those references valid.
-  estack.reserve(limits.estack + 4);
   files_.push_back("?");
 
   systemdict = make<DictObj>(1024);
@@ -44,7 +50,11 @@ Interp::Interp() {
   dstack = {systemdict, userdict};
 }
 
-Interp::~Interp() = default;
+Interp::~Interp() { std::free(ostore_); }
+
+void Interp::execOverflow() {
+  raise(Err::execstackoverflow, "execution stack is full (" + std::to_string(limits.estack) + " frames): runaway recursion?");
+}
 
 void Interp::registerOps() {
   for (const OpTable& t : allOpTables())
@@ -92,11 +102,16 @@ Value Interp::newDict(uint32_t cap) {
   return Value::Ref(T::Dict, d);
 }
 
+static bool isLoop(FK k) {
+  return k == FK::ForI || k == FK::ForR || k == FK::Repeat || k == FK::Loop || k == FK::ForallA ||
+         k == FK::ForallD || k == FK::ForallS;
+}
+
 void Interp::collectGarbage() {
   for (Value* p = obase_; p < osp_; p++) heap.mark(*p);
   for (const Frame& f : estack) {
     heap.mark(f.owner);
-    heap.mark(f.body);
+    if (isLoop(f.kind)) heap.mark(f.body);  // other kinds leave body unset
   }
   for (DictObj* d : dstack) heap.mark(d);
   heap.mark(systemdict);
@@ -119,8 +134,7 @@ Value* Interp::lookup(uint32_t name) {
   return nullptr;
 }
 
-void Interp::callOp(const OpDef* op) {
-  curOp_ = op;
+void Interp::opCheckFailed(const OpDef* op) {
   size_t n = size_t(op->nargs);
   if (depth() < n)
     raise(Err::stackunderflow, "needs " + std::to_string(n) + " operand" + (n == 1 ? "" : "s") + ", the stack has " +
@@ -131,17 +145,18 @@ void Interp::callOp(const OpDef* op) {
       raise(Err::typecheck, "operand " + std::to_string(k + 1) + " must be " + maskPhrase(op->types[k]) + ", got " +
                                 typeWord(x));
   }
-#ifdef GML_CHECK_EFFECTS
-  size_t before = depth();
+  raise(Err::unregistered, "operand check");
+}
+
+// The sanitizer build checks that each body left the number of results its entry declares.
+void Interp::checkedCall(const OpDef* op) {
+  size_t before = depth() - size_t(op->nargs);
   op->fn(*this);
-  if (op->nres >= 0 && !quitting_ && depth() != before - n + size_t(op->nres)) {
-    std::fprintf(stderr, "internal error: operator '%s' left %zu values, declared %d\n", op->name,
-                 depth() - (before - n), int(op->nres));
+  if (op->nres >= 0 && !quitting_ && depth() != before + size_t(op->nres)) {
+    std::fprintf(stderr, "internal error: operator '%s' left %zu values, declared %d\n", op->name, depth() - before,
+                 int(op->nres));
     std::abort();
   }
-#else
-  op->fn(*this);
-#endif
 }
 
 void Interp::execName(uint32_t name) {
@@ -257,11 +272,6 @@ void Interp::unwindTo(size_t level) {
     }
     estack.pop_back();
   }
-}
-
-static bool isLoop(FK k) {
-  return k == FK::ForI || k == FK::ForR || k == FK::Repeat || k == FK::Loop || k == FK::ForallA ||
-         k == FK::ForallD || k == FK::ForallS;
 }
 
 void Interp::exitLoop() {

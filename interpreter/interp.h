@@ -45,6 +45,33 @@ struct Frame {
   union { int64_t i; double r; } a{0}, b{0}, c{0};
 };
 
+// The execution stack: a fixed block allocated once at the limit, so frames never move and
+// pushing a procedure frame is a few stores (fib(32) spends a third of its time here).
+class FrameStack {
+ public:
+  explicit FrameStack(size_t cap);
+  ~FrameStack();
+  FrameStack(const FrameStack&) = delete;
+  FrameStack& operator=(const FrameStack&) = delete;
+  size_t size() const { return size_t(top_ - buf_); }
+  bool empty() const { return top_ == buf_; }
+  Frame& back() { return top_[-1]; }
+  const Frame& back() const { return top_[-1]; }
+  void pop_back() { --top_; }
+  void push_back(const Frame& f) { *top_++ = f; }
+  Frame& grow() { return *top_++; }  // a slot whose fields the caller sets
+  Frame& operator[](size_t i) { return buf_[i]; }
+  const Frame& operator[](size_t i) const { return buf_[i]; }
+  Frame* begin() { return buf_; }
+  Frame* end() { return top_; }
+  const Frame* begin() const { return buf_; }
+  const Frame* end() const { return top_; }
+
+ private:
+  Frame* buf_;
+  Frame* top_;
+};
+
 // A text being read token by token.
 struct SourceObj : Obj {
   std::string text;
@@ -127,22 +154,37 @@ class Interp {
 
   // ---- execution stack helpers for control operators
   void pushFrame(const Frame& f) {
-    if (estack.size() >= limits.estack)
-      raise(Err::execstackoverflow, "execution stack is full (" + std::to_string(limits.estack) + " frames): runaway recursion?");
+    if (estack.size() >= limits.estack) execOverflow();
     estack.push_back(f);
   }
   void pushProc(const Value& proc, uint32_t name = 0) {
-    Frame f{FK::Proc};
+    if (estack.size() >= limits.estack) execOverflow();
+    Frame& f = estack.grow();
+    f.kind = FK::Proc;
     f.name = name;
     f.ip = proc.elems();
     f.end = f.ip + proc.len;
     f.owner = proc.ref.obj;
-    pushFrame(f);
   }
+  [[noreturn]] void execOverflow();
   // Executes v as `exec` does: procedures run, names are looked up, others are pushed.
   void execValue(const Value& v);
   void execName(uint32_t name);
-  void callOp(const OpDef* op);
+  // Checks the operand count and types declared in the registry, then runs the body.
+  void callOp(const OpDef* op) {
+    curOp_ = op;
+    size_t n = size_t(op->nargs);
+    if (depth() < n) opCheckFailed(op);
+    for (size_t k = 0; k < n; k++)
+      if (!(typeBit(top(n - 1 - k)) & op->types[k])) opCheckFailed(op);
+#ifdef GML_CHECK_EFFECTS
+    checkedCall(op);
+#else
+    op->fn(*this);
+#endif
+  }
+  [[noreturn]] void opCheckFailed(const OpDef* op);
+  void checkedCall(const OpDef* op);
   void stop();       // unwind to the nearest `stopped`
   void exitLoop();   // unwind to the nearest loop
   void quit() { quitting_ = true; }
@@ -165,7 +207,7 @@ class Interp {
 
   Heap heap;
   Out out;
-  std::vector<Frame> estack;
+  FrameStack estack;
   uint64_t steps = 0;
   uint64_t randState = 1;
   // Parameters set with -D, for `default`, and the names the script declared with `default`.
@@ -190,7 +232,7 @@ class Interp {
   Value* obase_ = nullptr;
   Value* osp_ = nullptr;
   Value* olimit_ = nullptr;
-  std::unique_ptr<Value[]> ostore_;
+  Value* ostore_ = nullptr;  // calloc'ed: zero bytes are null values, untouched pages cost nothing
 
   // Registers: one flat list of (name, value); each usereg frame starts at an index.
   std::vector<std::pair<uint32_t, Value>> regs_;

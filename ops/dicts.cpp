@@ -11,7 +11,7 @@ Value keyOf(const Value& k) {
 }
 
 std::string keyText(const Value& k) {
-  if (k.type == T::Name) return "'" + std::string(nameStr(k.name)) + "'";
+  if (k.type == T::Name) return std::string("'").append(nameStr(k.name)).append("'");
   return repr(k);
 }
 

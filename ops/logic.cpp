@@ -51,7 +51,9 @@ int order(const Value& a, const Value& b) {
 
 template <bool (*P)(int)>
 void compare(Interp& I) {
-  bool r = P(order(I.top(1), I.top()));
+  const Value &a = I.top(1), &b = I.top();
+  int c = (a.type == T::Int && b.type == T::Int) ? (a.i < b.i ? -1 : a.i > b.i) : order(a, b);
+  bool r = P(c);
   I.pop();
   I.top() = Value::Bool(r);
 }
