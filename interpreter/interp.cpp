@@ -302,6 +302,10 @@ void Interp::loop(size_t base) {
   for (;;) {
     if (heap.pending) collectGarbage();
     if (estack.size() <= base || quitting_) return;
+    if (limits.maxSteps && ++steps > limits.maxSteps) {
+      curOp_ = nullptr;
+      raise(Err::limitcheck, "the script ran more than --max-steps=" + std::to_string(limits.maxSteps) + " steps");
+    }
     Frame& f = estack.back();
     switch (f.kind) {
       case FK::Proc: {
@@ -309,13 +313,10 @@ void Interp::loop(size_t base) {
         if (ip == f.end) { estack.pop_back(); break; }
         curArr_ = static_cast<ArrayObj*>(f.owner);
         curIp_ = ip;
+        curName_ = f.name;
         curFromSource_ = false;
         // The last element runs after its frame is gone: tail calls take no stack.
         if (++f.ip == f.end) estack.pop_back();
-        if (limits.maxSteps && ++steps > limits.maxSteps) {
-          curOp_ = nullptr;
-          raise(Err::limitcheck, "the script ran more than --max-steps=" + std::to_string(limits.maxSteps) + " steps");
-        }
         const Value& v = *ip;
         switch (v.type) {
           case T::Name:
@@ -338,10 +339,6 @@ void Interp::loop(size_t base) {
         curFromSource_ = true;
         curTokPos_ = p;
         curArr_ = nullptr;
-        if (limits.maxSteps && ++steps > limits.maxSteps) {
-          curOp_ = nullptr;
-          raise(Err::limitcheck, "the script ran more than --max-steps=" + std::to_string(limits.maxSteps) + " steps");
-        }
         execToken(v);
         break;
       }
@@ -542,6 +539,19 @@ std::string Interp::currentFileDir() const {
 
 std::string Interp::traceback(size_t maxLines) const {
   std::vector<std::string> lines;
+  // The procedure whose last element failed has already left the stack (a tail call): name it.
+  if (!curFromSource_ && curArr_) {
+    bool onStack = false;
+    for (size_t i = estack.size(); i-- > 0 && !onStack;)
+      if (estack[i].kind == FK::Proc) onStack = estack[i].owner == curArr_ && estack[i].ip == curIp_ + 1;
+    if (!onStack) {
+      std::string line = "  in ";
+      if (curName_) line.append("'").append(nameStr(curName_)).append("'");
+      else line.append("procedure");
+      if (!curArr_->pos.empty()) line += " at " + posString(currentPos());
+      lines.push_back(line);
+    }
+  }
   for (size_t i = estack.size(); i-- > 0;) {
     const Frame& f = estack[i];
     if (f.kind == FK::Proc) {

@@ -241,6 +241,7 @@ class Interp {
   const OpDef* curOp_ = nullptr;
   const Value* curIp_ = nullptr;   // the procedure element being executed
   ArrayObj* curArr_ = nullptr;     // its array (positions live there)
+  uint32_t curName_ = 0;           // the name that invoked that procedure
   SrcPos curTokPos_;               // position of the token being executed from a source
   bool curFromSource_ = false;
   bool quitting_ = false;

@@ -165,7 +165,7 @@ int runRepl(Interp& I) {
     if (entry.empty()) continue;
     if (tty) {
       add_history(entry.c_str());
-      if (!hist.empty()) append_history(1, hist.c_str());
+      if (!hist.empty() && append_history(1, hist.c_str()) != 0) write_history(hist.c_str());  // first time: create
     }
     std::string code;
     code.swap(entry);
