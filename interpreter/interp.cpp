@@ -526,15 +526,12 @@ std::string Interp::posString(const SrcPos& p) const {
 }
 
 std::string Interp::currentFileDir() const {
-  for (size_t i = estack.size(); i-- > 0;) {
-    if (estack[i].kind == FK::Source) {
-      const SourceObj* s = static_cast<const SourceObj*>(estack[i].owner);
-      std::filesystem::path p(files_[s->file]);
-      if (p.has_parent_path()) return p.parent_path().string();
-      return ".";
-    }
-  }
-  return ".";
+  // The file the running token was read from, so `run` inside a library finds its neighbours.
+  SrcPos p = currentPos();
+  const std::string& f = files_[p.file < files_.size() ? p.file : 0];
+  if (p.line == 0 || f == "-e" || f == "<stdin>" || f == "(string)") return ".";
+  std::filesystem::path path(f);
+  return path.has_parent_path() ? path.parent_path().string() : ".";
 }
 
 std::string Interp::traceback(size_t maxLines) const {

@@ -64,7 +64,8 @@ GML_TABLE(gmlOps, "GML",
   {"help", "/name →", "Prints an operator's stack effect and doc, or what a name is defined as.", op_help, 1, 0, {tm::STRNAME}},
 );
 
-// Later families (geometry) add their tables here.
-const OpTable* extraOpTables[] = {nullptr};
+// The geometry families, in the order the reference lists them.
+extern const OpTable meshOps, latticeOps, reportOps;
+const OpTable* extraOpTables[] = {&meshOps, &latticeOps, &reportOps, nullptr};
 
 }  // namespace gml

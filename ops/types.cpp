@@ -1,5 +1,5 @@
 // types.cpp: type and attribute operators: type cvlit cvx xcheck cvn cvs length null.
-#include "opkit.h"
+#include "geomvalues.h"
 
 namespace gml {
 namespace {
@@ -56,6 +56,8 @@ void op_length(Interp& I) {
   switch (v.type) {
     case T::Dict: n = v.dict()->count; break;
     case T::Name: n = int64_t(nameStr(v.name).size()); break;
+    case T::Lines: n = int64_t(linesOf(v)->lines.size()); break;
+    case T::Mesh: n = int64_t(meshOf(v)->mesh.F.size()); break;
     default: n = v.len;
   }
   v = Value::Int(n);
@@ -72,7 +74,7 @@ GML_TABLE(typeOps, "types",
   {"xcheck", "any → bool", "Whether a value is executable.", op_xcheck, 1, 1, {tm::ANY}},
   {"cvn", "string → name", "Converts a string to a name.", op_cvn, 1, 1, {tm::STR}},
   {"cvs", "any string → substring", "Writes the text form of any into string; returns the part used.", op_cvs, 2, 1, {tm::ANY, tm::STR}},
-  {"length", "array|string|dict|name → int", "Number of elements, characters or entries.", op_length, 1, 1, {tm::ARR | tm::STR | tm::DICT | tm::NAME}},
+  {"length", "array|string|dict|name|lines|mesh → int", "Number of elements, characters, entries, segments or triangles.", op_length, 1, 1, {tm::ARR | tm::STR | tm::DICT | tm::NAME | tm::LINES | tm::MESH}},
   {"null", "→ null", "Pushes the null object.", op_null, 0, 1, {}},
 );
 

@@ -1,0 +1,161 @@
+// lattice.cpp: the mission's operators on rays and lines: ray plane lines segments clip carve
+// erode split prism cast unionvolume. Each works on the whole set at once in C++.
+#include "geomvalues.h"
+#include "lattice.h"
+
+namespace gml {
+namespace {
+
+void op_ray(Interp& I) {
+  gk::V3 o = toV3(I.top(1)), d = toV3(I.top());
+  if (gk::norm(d) == 0) raise(Err::rangecheck, "a ray needs a non-zero direction");
+  RayObj* r = I.make<RayObj>();
+  r->ray = {o, d};
+  I.pop();
+  I.top() = Value::Ref(T::Ray, r);
+}
+
+void op_plane(Interp& I) {
+  gk::V3 p = toV3(I.top(1)), n = toV3(I.top());
+  if (gk::norm(n) == 0) raise(Err::rangecheck, "a plane needs a non-zero normal");
+  PlaneObj* o = I.make<PlaneObj>();
+  o->plane = {p, n};
+  I.pop();
+  I.top() = Value::Ref(T::Plane, o);
+}
+
+// [[p q] ...] lines: segments from point pairs.
+void op_lines(Interp& I) {
+  const Value& a = I.top();
+  gk::Lines l;
+  l.reserve(a.len);
+  for (uint32_t k = 0; k < a.len; k++) {
+    const Value& p = a.elems()[k];
+    if (p.type != T::Array || p.len != 2 || p.elems()[0].type != T::Vec3 || p.elems()[1].type != T::Vec3)
+      raise(Err::typecheck, "element " + std::to_string(k) + " must be a pair [(x,y,z) (x,y,z)]");
+    l.push_back({toV3(p.elems()[0]), toV3(p.elems()[1]), 0, 0});
+  }
+  I.top() = newLines(I, std::move(l));
+}
+
+void op_segments(Interp& I) {
+  const gk::Lines& l = linesOf(I.top())->lines;
+  Value out = I.newArray(l.size());
+  for (size_t k = 0; k < l.size(); k++) {
+    Value pair = I.newArray(2);
+    pair.elems()[0] = fromV3(l[k].a);
+    pair.elems()[1] = fromV3(l[k].b);
+    out.elems()[k] = pair;
+  }
+  I.top() = out;
+}
+
+void op_joinlines(Interp& I) {
+  gk::Lines l = linesOf(I.top(1))->lines;
+  const gk::Lines& b = linesOf(I.top())->lines;
+  l.insert(l.end(), b.begin(), b.end());
+  I.pop();
+  I.top() = newLines(I, std::move(l));
+}
+
+void op_clip(Interp& I) {
+  const Value& src = I.top(2);
+  gk::V3 lo = toV3(I.top(1)), hi = toV3(I.top());
+  gk::Lines out;
+  if (src.type == T::Lines) {
+    out = gk::clip(linesOf(src)->lines, lo, hi);
+  } else {
+    std::vector<gk::Ray> rays;
+    rays.reserve(src.len);
+    for (uint32_t k = 0; k < src.len; k++) {
+      const Value& r = src.elems()[k];
+      if (r.type != T::Ray) raise(Err::typecheck, "element " + std::to_string(k) + " of the array must be a ray, got " + typeWord(r));
+      rays.push_back(static_cast<RayObj*>(r.ref.obj)->ray);
+    }
+    out = gk::clip(rays, lo, hi);
+  }
+  I.pop(2);
+  I.top() = newLines(I, std::move(out));
+}
+
+void op_carve(Interp& I) {
+  const gk::Scene& sc = kernel(Err::rangecheck, [&]() -> const gk::Scene& { return meshOf(I.top())->getScene(); });
+  gk::Lines out = gk::carve(linesOf(I.top(1))->lines, sc);
+  I.pop();
+  I.top() = newLines(I, std::move(out));
+}
+
+void op_erode(Interp& I) {
+  double d = I.top().num();
+  if (!(d >= 0) || !std::isfinite(d)) raise(Err::rangecheck, "the erosion distance must be 0 or more");
+  const gk::Scene& sc = meshOf(I.top(1))->getScene();
+  gk::Lines out = gk::erode(linesOf(I.top(2))->lines, sc, d);
+  I.pop(2);
+  I.top() = newLines(I, std::move(out));
+}
+
+void op_split(Interp& I) {
+  auto halves = kernel(Err::rangecheck, [&] { return gk::split(linesOf(I.top(1))->lines, static_cast<PlaneObj*>(I.top().ref.obj)->plane); });
+  I.top(1) = newLines(I, std::move(halves.first));
+  I.top() = newLines(I, std::move(halves.second));
+}
+
+void checkStrut(double r, int64_t sides) {
+  if (!(r > 0) || !std::isfinite(r)) raise(Err::rangecheck, "the strut radius must be positive");
+  if (sides < 3 || sides > 64) raise(Err::rangecheck, "sides must be 3 to 64, got " + std::to_string(sides));
+}
+
+void op_prism(Interp& I) {
+  double r = I.top(1).num();
+  int64_t sides = I.top().i;
+  checkStrut(r, sides);
+  gk::Mesh m = kernel(Err::rangecheck, [&] { return gk::prism(linesOf(I.top(2))->lines, r, int(sides)); });
+  I.pop(2);
+  I.top() = newMesh(I, std::move(m));
+}
+
+void op_cast(Interp& I) {
+  const gk::Ray& r = static_cast<RayObj*>(I.top().ref.obj)->ray;
+  std::vector<double> h = meshOf(I.top(1))->getScene().hits(r.origin, r.dir, 0, INFINITY);
+  Value out = I.newArray(h.size());
+  for (size_t k = 0; k < h.size(); k++) out.elems()[k] = Value::Real(h[k]);
+  I.pop();
+  I.top() = out;
+}
+
+// lines radius sides unionvolume → dict: volume (of the union of the prisms), sum, overlap,
+// spacing, error: how the report's volume of overlapping prisms is estimated.
+void op_unionvolume(Interp& I) {
+  double r = I.top(1).num();
+  int64_t sides = I.top().i;
+  checkStrut(r, sides);
+  gk::UnionVolumeInfo info = kernel(Err::rangecheck, [&] { return gk::unionVolume(linesOf(I.top(2))->lines, r, int(sides)); });
+  Value d = I.newDict(8);
+  auto put = [&](const char* k, double v) { d.dict()->put(Value::Name(intern(k)), Value::Real(v)); };
+  put("volume", info.volume);
+  put("sum", info.sumVolume);
+  put("overlap", info.overlap);
+  put("spacing", info.spacing);
+  put("error", info.errorEstimate);
+  I.pop(2);
+  I.top() = d;
+}
+
+}  // namespace
+
+GML_TABLE(latticeOps, "lattice",
+  {"ray", "origin dir → ray", "A half-line from origin along dir.", op_ray, 2, 1, {tm::VEC3, tm::VEC3}},
+  {"plane", "point normal → plane", "The plane through point with that normal.", op_plane, 2, 1, {tm::VEC3, tm::VEC3}},
+  {"lines", "[[p q] ...] → lines", "Packs point pairs into a lines set.", op_lines, 1, 1, {tm::ARR}},
+  {"segments", "lines → [[p q] ...]", "Unpacks a lines set into point pairs.", op_segments, 1, 1, {tm::LINES}},
+  {"joinlines", "lines1 lines2 → lines", "Both sets of segments as one.", op_joinlines, 2, 1, {tm::LINES, tm::LINES}},
+  {"clip", "rays|lines min max → lines", "Keeps the parts inside the box [min,max]; a ray becomes a segment.", op_clip, 3, 1, {tm::ARR | tm::LINES, tm::VEC3, tm::VEC3}},
+  {"carve", "lines mesh → lines", "Removes the part of each line between its first and last hit on the mesh (Embree).", op_carve, 2, 1, {tm::LINES, tm::MESH}},
+  {"erode", "lines mesh d → lines", "Trims lines so that no point is closer than d to the mesh surface.", op_erode, 3, 1, {tm::LINES, tm::MESH, tm::NUM}},
+  {"split", "lines plane → below above", "Cuts at the plane; crossing segments end exactly on it. below is opposite the normal.", op_split, 2, 2, {tm::LINES, tm::PLANE}},
+  {"prism", "lines radius sides → mesh", "One closed n-sided prism per segment (3 to 64 sides), overlapping as in the paper.", op_prism, 3, 1, {tm::LINES, tm::NUM, tm::INT}},
+  {"cast", "mesh ray → [t ...]", "Every hit distance along the ray, sorted, hits at shared edges merged.", op_cast, 2, 1, {tm::MESH, tm::RAY}},
+  {"unionvolume", "lines radius sides → dict", "Estimates the volume of the union of the prisms (volume, sum, overlap, spacing, error).", op_unionvolume, 3, 1, {tm::LINES, tm::NUM, tm::INT}},
+);
+
+}  // namespace gml
