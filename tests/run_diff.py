@@ -239,13 +239,17 @@ def same(a, b):
     return a[1] == b[1]
 
 
+GS_ERROR_RE = re.compile(r'Error: /\S+ in .*\nOperand stack:')
+
+
 def strip_gs_error(out):
-    """gs writes an uncaught error's report to stdout: cut it off."""
-    lines = out.split('\n')
-    for k, l in enumerate(lines):
-        if l.startswith('Error: /'):
-            return '\n'.join(lines[:k])
-    return out
+    """gs writes an uncaught error's report to stdout ("Error: /typecheck in --add--", then
+    the stacks), right after whatever was printed before, even without a newline: cut it
+    off."""
+    m = None
+    for m in GS_ERROR_RE.finditer(out):
+        pass
+    return out[:m.start()] if m else out
 
 
 def show(title, text, mark_line):
@@ -265,6 +269,8 @@ def run(cmd, cwd):
                            stdin=subprocess.DEVNULL, timeout=TIMEOUT)
     except subprocess.TimeoutExpired as e:
         return None, (e.stdout or b'').decode('latin-1'), (e.stderr or b'').decode('latin-1')
+    except OSError as e:
+        return -1, '', 'cannot run %s: %s' % (cmd[0], e)
     return p.returncode, p.stdout.decode('latin-1'), p.stderr.decode('latin-1')
 
 
