@@ -243,6 +243,31 @@ TEST_CASE("mesh io: unwelded STL welds to a closed mesh") {
   CHECK(s.manifold());
   CHECK(s.oriented);
   CHECK(s.components == 1);
+  // The streaming binary-STL path gives what the general path (soup, then weld) gives.
+  const Mesh general = weld(soup);
+  CHECK(general.V.size() == m.V.size());
+  CHECK(general.F.size() == m.F.size());
+  CHECK(signedVolume(general) == doctest::Approx(signedVolume(m)).epsilon(1e-12));
+}
+
+TEST_CASE("mesh io: binary STL with degenerate and -0 corners") {
+  TempDir tmp("mesh_degen");
+  Mesh m = unitCube();
+  m.V.emplace_back(-0.0, 0.0, -0.0);  // the same point as vertex 0
+  m.F.push_back({0, 8, 1});           // collapses once welded
+  m.F.push_back({2, 2, 3});           // repeated corner
+  m.F[0][0] = 8;                      // use the -0 copy in a real triangle
+  const std::string path = tmp / "degen.stl";
+  writeBytes(path, binaryStl(m, "binary"));
+  std::string w;
+  const Mesh back = loadMesh(path, &w);
+  CHECK(back.F.size() == 12);
+  CHECK(back.V.size() == 8);
+  CHECK(analyze(back).closed());
+  CHECK(w.find("dropped 2 degenerate triangles") != std::string::npos);
+  const Mesh general = weld(loadMeshSoup(path));
+  CHECK(general.F.size() == 12);
+  CHECK(general.V.size() == 8);
 }
 
 TEST_CASE("mesh io: binary STL with trailing bytes loads with a warning") {
@@ -579,6 +604,10 @@ TEST_CASE("mesh io: malformed input throws GeomError naming the file") {
       {"empty.stl", "", "empty"},
       {"truncated.stl", binaryStl(unitCube(), "binary", 1000), "header says 1000 triangles, file holds 12"},
       {"garbage.stl", garbage, "binary STL"},
+      {"nan_binary.stl", [] { Mesh c = unitCube(); c.V[3].y = NAN; return binaryStl(c, "binary"); }(), "non-finite"},
+      {"huge_binary.stl", [] { Mesh c = unitCube(); c.V[3].y = 3e20; return binaryStl(c, "binary"); }(), "too large"},
+      {"degenerate.stl", [] { Mesh c = unitCube(); for (auto& f : c.F) f[1] = f[0]; return binaryStl(c, "binary"); }(), "all 12 triangles are degenerate"},
+      {"zero.stl", binaryStl(Mesh{}, "binary"), "no triangles"},
       {"tiny.stl", std::string("\x01\x02\x03", 3), "STL"},
       {"text.stl", "hello, this is not a mesh\n", "solid"},
       {"cut.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n", "truncated"},
@@ -635,8 +664,8 @@ TEST_CASE("mesh io: malformed input throws GeomError naming the file") {
   fs::create_directories(tmp / "folder.obj");
   CHECK(geomErrorOf([&] { loadMesh(tmp / "folder.obj"); }).find("directory") != std::string::npos);
   if (fs::exists("/dev/zero")) {
-    fs::create_symlink("/dev/zero", tmp / "zero.stl");
-    CHECK(geomErrorOf([&] { loadMesh(tmp / "zero.stl"); }).find("regular file") != std::string::npos);
+    fs::create_symlink("/dev/zero", tmp / "device.stl");
+    CHECK(geomErrorOf([&] { loadMesh(tmp / "device.stl"); }).find("regular file") != std::string::npos);
   }
 }
 
