@@ -83,12 +83,17 @@ foreach(prog ${DIFF_PROGRAMS})
                    $<TARGET_FILE:gmlrun> ${PROJECT_SOURCE_DIR}/tests/diff/${prog})
 endforeach()
 
-# Other whole-program tests (CLI, REPL, docs, scripts/), each a file tests/cli/*.py.
+# Other whole-program tests (CLI, REPL, docs, scripts/), each a file tests/cli/*.py. They run
+# under Debian's own python3 when there is one, since python3-open3d is installed for it.
+find_program(SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT SYSTEM_PYTHON3)
+  set(SYSTEM_PYTHON3 ${Python3_EXECUTABLE})
+endif()
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/tests/cli ${PROJECT_SOURCE_DIR}/tests/cli/test_*.py)
 foreach(t ${CLI_TESTS})
   string(REGEX REPLACE "\\.py$" "" case ${t})
   add_test(NAME cli/${case}
-           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/${t} $<TARGET_FILE:gmlrun>
+           COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/cli/${t} $<TARGET_FILE:gmlrun>
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli/${case} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()

@@ -343,7 +343,9 @@ void Interp::loop(size_t base) {
         break;
       }
       case FK::ForI: {
-        if (f.b.i >= 0 ? f.a.i > f.c.i : f.a.i < f.c.i) { estack.pop_back(); break; }
+        bool done = f.flag ? (f.b.i >= 0 ? double(f.a.i) > f.c.r : double(f.a.i) < f.c.r)
+                           : (f.b.i >= 0 ? f.a.i > f.c.i : f.a.i < f.c.i);
+        if (done) { estack.pop_back(); break; }
         push(Value::Int(f.a.i));
         if (__builtin_add_overflow(f.a.i, f.b.i, &f.a.i)) {  // the counter cannot pass the limit: last round
           Value body = f.body;

@@ -106,6 +106,7 @@ void writeRepr(std::string& out, const Value& v, int depth) {
 }
 
 void writeText(std::string& out, const Value& v) {
+  if (v.type == T::Null) { out += "--nostringval--"; return; }  // as Ghostscript's = and cvs
   if (writeSimple(out, v)) return;
   switch (v.type) {
     case T::String: out += v.sv(); return;

@@ -32,10 +32,15 @@ void op_for(Interp& I) {
   Value init = I.top(3), inc = I.top(2), lim = I.top(1), body = I.top();
   Frame f{FK::ForI};
   f.body = body;
-  if (init.type == T::Int && inc.type == T::Int && lim.type == T::Int) {
+  if (init.type == T::Int && inc.type == T::Int) {  // an integer counter, as Ghostscript, even for a real limit
     f.a.i = init.i;
     f.b.i = inc.i;
-    f.c.i = lim.i;
+    if (lim.type == T::Int) {
+      f.c.i = lim.i;
+    } else {
+      f.flag = 1;
+      f.c.r = lim.r;
+    }
   } else {
     f.kind = FK::ForR;
     f.a.r = init.num();

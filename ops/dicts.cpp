@@ -102,7 +102,10 @@ void op_dictend(Interp& I) {
   Value* base = I.stackBase() + I.depth() - n;
   for (size_t k = 0; k < n; k += 2) keyOf(base[k]);
   Value d = I.newDict(uint32_t(n / 2));
-  for (size_t k = 0; k < n; k += 2) d.dict()->put(normKey(base[k]), base[k + 1]);
+  for (size_t k = 0; k < n; k += 2) {  // a repeated key keeps its first value, as in Ghostscript
+    Value key = normKey(base[k]);
+    if (!d.dict()->find(key)) d.dict()->put(key, base[k + 1]);
+  }
   I.pop(n + 1);
   I.push(d);
 }

@@ -93,7 +93,8 @@ void op_not(Interp& I) {
 void op_bitshift(Interp& I) {
   int64_t x = I.top(1).i, s = I.top().i;
   uint64_t u = uint64_t(x);
-  int64_t r = s >= 64 || s <= -64 ? 0 : s >= 0 ? int64_t(u << s) : int64_t(u >> -s);
+  // Left shifts are logical; right shifts keep the sign, as Ghostscript's.
+  int64_t r = s >= 64 ? 0 : s >= 0 ? int64_t(u << s) : s <= -64 ? (x < 0 ? -1 : 0) : (x >> -s);
   I.pop();
   I.top() = Value::Int(r);
 }

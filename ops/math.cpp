@@ -202,7 +202,7 @@ bool parseNum(std::string_view s, Value& out) {
 void op_cvi(Interp& I) {
   Value v = I.top();
   if (v.type == T::String) {
-    if (!parseNum(v.sv(), v)) raise(Err::syntaxerror, "\"" + std::string(I.top().sv()) + "\" is not a number");
+    if (!parseNum(v.sv(), v)) raise(Err::typecheck, "\"" + std::string(I.top().sv()) + "\" is not a number");
   }
   if (v.type == T::Int) { I.top() = v; return; }
   double t = std::trunc(v.r);
@@ -213,7 +213,7 @@ void op_cvi(Interp& I) {
 void op_cvr(Interp& I) {
   Value v = I.top();
   if (v.type == T::String) {
-    if (!parseNum(v.sv(), v)) raise(Err::syntaxerror, "\"" + std::string(I.top().sv()) + "\" is not a number");
+    if (!parseNum(v.sv(), v)) raise(Err::typecheck, "\"" + std::string(I.top().sv()) + "\" is not a number");
   }
   I.top() = Value::Real(v.num());
 }

@@ -51,13 +51,15 @@ void op_copy(Interp& I) {
 
 void op_index(Interp& I) {
   int64_t n = I.top().i;
-  if (n < 0 || size_t(n) >= I.depth() - 1) raise(Err::rangecheck, "index " + std::to_string(n) + " is outside the stack of " + std::to_string(I.depth() - 1));
+  if (n < 0) raise(Err::rangecheck, "index " + std::to_string(n) + " is negative");
+  if (size_t(n) >= I.depth() - 1) raise(Err::stackunderflow, "index " + std::to_string(n) + " is below the stack of " + std::to_string(I.depth() - 1));
   I.top() = I.top(size_t(n) + 1);
 }
 
 void op_roll(Interp& I) {
   int64_t n = I.top(1).i, j = I.top().i;
-  if (n < 0 || size_t(n) > I.depth() - 2) raise(Err::rangecheck, "cannot roll " + std::to_string(n) + " values, the stack has " + std::to_string(I.depth() - 2));
+  if (n < 0) raise(Err::rangecheck, "roll count " + std::to_string(n) + " is negative");
+  if (size_t(n) > I.depth() - 2) raise(Err::stackunderflow, "cannot roll " + std::to_string(n) + " values, the stack has " + std::to_string(I.depth() - 2));
   I.pop(2);
   if (n == 0) return;
   j %= n;

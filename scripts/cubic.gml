@@ -1,0 +1,26 @@
+% cubic.gml: a simple cubic lattice frame: nodes at the cell corners, struts along the three
+% axes. The same parameters and outputs as octet_truss.gml.
+%   gmlrun scripts/cubic.gml ARTEFACT [-D name=value ...] [-o DIR]
+
+/cell 10 default          % cell size, mm
+/cells 0 default          % cells along the longest axis; when > 0 it sets cell
+/radius 0.75 default      % strut radius, mm
+/sides 8 default          % sides of each strut prism
+/clearance 1 default      % gap between struts and artefact, mm
+/margin 5 default         % lattice around the artefact's bounding box, mm
+/split_axis "z" default   % x, y or z: the normal of the parting plane
+/split_at 0.5 default     % where the plane cuts, as a fraction of the artefact's extent
+/units "mm" default       % units of the artefact file: mm, cm, m or in
+/density 1.3 default      % g/cm3 of the printed material (the paper's)
+/price 0.166 default      % cost per gram (the paper's)
+
+/frame_parameters << /cell cell /cells cells /radius radius /sides sides /clearance clearance
+  /margin margin /split_axis split_axis /split_at split_at /units units /density density /price price >> def
+
+% The lattice: every grid point is a node, one cell apart; struts along x, y and z.
+/lattice_step 1 def
+/lattice_node { pop pop pop true } def
+/lattice_dirs [ (1,0,0) (0,1,0) (0,0,1) ] def
+
+"lib/frame.gml" run
+frame_run

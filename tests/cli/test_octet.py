@@ -1,0 +1,100 @@
+# test_octet.py: the main job end to end. scripts/octet_truss.gml frames the built-in amphora
+# and, when ../shared/artefacts is present, every scan there. Each run must write both halves,
+# the GLB scene and the report; every STL must load in PrusaSlicer; and the clearance between
+# strut surfaces and the artefact is measured independently with Open3D.
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+from common import ROOT, run, check, finish
+
+# Units that make each shared scan a plausible size (the files store none).
+SHARED_UNITS = {
+    "nefertiti_lowres.obj": "mm", "demosthenes_lowres.obj": "m", "laurana50k.ply": "mm",
+    "greek_helmet.obj": "in", "mug.obj": "cm", "teapot.obj": "in", "stanford_bunny.obj": "m",
+    "pig.stl": "mm", "many_small_holes.ply": "m", "non_manif_hole.ply": "m", "bad-stl-wing.stl": "mm",
+}
+FACTOR = {"mm": 1.0, "cm": 10.0, "m": 1000.0, "in": 25.4}
+CLEARANCE = 1.0
+
+try:
+    import numpy as np
+    import open3d as o3d
+except Exception:  # Debian's python3-open3d is for /usr/bin/python3
+    o3d = None
+
+
+def prusa_info(path):
+    if not shutil.which("prusa-slicer"):
+        return None
+    p = subprocess.run(["prusa-slicer", "--info", path], capture_output=True, text=True, timeout=300)
+    return p.stdout
+
+
+def clearance(stl, artefact_path, factor, out):
+    art = o3d.io.read_triangle_mesh(artefact_path)
+    if len(art.triangles) == 0:
+        # Open3D cannot read this file (e.g. an OBJ with polygons): let gmlrun convert it to STL.
+        conv = os.path.join(out, "artefact_for_open3d.stl")
+        run(["-e", '"%s" loadmesh "%s" savemesh' % (artefact_path, conv)])
+        art = o3d.io.read_triangle_mesh(conv)
+    art.scale(factor, center=(0, 0, 0))
+    part = o3d.io.read_triangle_mesh(stl)
+    scene = o3d.t.geometry.RaycastingScene()
+    scene.add_triangles(o3d.t.geometry.TriangleMesh.from_legacy(art))
+    v = np.asarray(part.vertices)
+    f = np.asarray(part.triangles)
+    pts = np.concatenate([v, v[f].mean(axis=1)]).astype(np.float32)
+    d = scene.compute_distance(o3d.core.Tensor(pts)).numpy()
+    return float(d.min())
+
+
+def job(name, artefact, units, extra):
+    with tempfile.TemporaryDirectory() as out:
+        args = ["scripts/octet_truss.gml"] + ([artefact] if artefact else []) + ["-o", out, "-D", "units=" + units,
+                                                                                  "-D", "clearance=%g" % CLEARANCE] + extra
+        rc, stdout, stderr = run(args, cwd=ROOT, timeout=600)
+        stem = os.path.splitext(os.path.basename(artefact))[0] if artefact else "amphora"
+        files = [os.path.join(out, stem + s) for s in ("_base.stl", "_summit.stl", "_frame.glb", "_report.json")]
+        ok = rc == 0 and all(os.path.exists(f) for f in files)
+        check(ok, "%s: the job runs and writes both halves, the scene and the report" % name, stdout + stderr)
+        if not ok:
+            return
+        rep = json.load(open(files[3]))
+        check(all(k in rep for k in ("artefact", "parameters", "parts", "struts", "min_clearance_mm", "seconds", "split")),
+              "%s: the report has the required keys" % name, str(rep.keys()))
+        parts = rep["parts"]
+        check([p["name"] for p in parts] == ["base", "summit"] and all(p["struts"] > 0 and p["triangles"] > 0 for p in parts),
+              "%s: both halves are non-empty" % name, str(parts))
+        check(all(0 < p["fill_fraction"] < 1 and p["volume_mm3"] > 0 and abs(p["mass_g"] - p["volume_mm3"] * 1.3e-3) < 1e-6 * p["mass_g"] + 1e-9
+                  for p in parts), "%s: volume, fill and mass are consistent" % name, str(parts))
+        for f in files[:2]:
+            info = prusa_info(f)
+            if info is not None:
+                check("size_x" in info and "volume" in info, "%s: PrusaSlicer loads %s" % (name, os.path.basename(f)), info)
+        check(rep["min_clearance_mm"] >= CLEARANCE - 0.05, "%s: reported clearance %.3f >= %.2f" % (name, rep["min_clearance_mm"], CLEARANCE - 0.05))
+        if o3d is not None:
+            src = artefact
+            if not src:  # the built-in amphora, written by its own script
+                run(["scripts/examples/amphora.gml", "-o", out], cwd=ROOT)
+                src = os.path.join(out, "amphora.stl")
+            for f in files[:2]:
+                c = clearance(f, src, FACTOR[units], out)
+                check(c >= CLEARANCE - 0.05, "%s: Open3D measures %.3f mm from %s to the artefact" % (name, c, os.path.basename(f)))
+        else:
+            print("skip independent clearance: python3-open3d is not importable by %s" % sys.executable)
+
+
+job("amphora", None, "mm", [])
+shared = os.path.join(os.path.dirname(ROOT), "shared", "artefacts")
+if os.path.isdir(shared):
+    for fname, units in sorted(SHARED_UNITS.items()):
+        path = os.path.join(shared, fname)
+        if os.path.exists(path):
+            job(fname, path, units, ["-D", "cells=12"])
+else:
+    print("skip the shared scans: %s is absent" % shared)
+finish()
