@@ -1,0 +1,3 @@
+% ] with no mark on the stack
+1 2 ]
+% expect error: unmatchedmark in ']'

@@ -1,0 +1,3 @@
+% a negative index is a rangecheck
+[1 2] -1 get
+% expect error: rangecheck in 'get'

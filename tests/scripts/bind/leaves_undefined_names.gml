@@ -1,0 +1,3 @@
+% names that are not defined are left alone
+{nosuch 1} bind ==
+% expect: {nosuch 1}

@@ -1,0 +1,3 @@
+% bind takes a procedure
+5 bind
+% expect error: typecheck in 'bind'

@@ -1,0 +1,3 @@
+% exec with nothing to execute
+exec
+% expect error: stackunderflow in 'exec'

@@ -1,0 +1,3 @@
+% exec runs a procedure
+{1 2 add} exec =
+% expect: 3

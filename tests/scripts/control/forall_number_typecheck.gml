@@ -1,0 +1,3 @@
+% forall needs an array, string or dictionary
+5 {} forall
+% expect error: typecheck in 'forall'

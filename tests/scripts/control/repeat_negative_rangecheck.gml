@@ -1,0 +1,3 @@
+% a negative repeat count is a rangecheck
+-1 {} repeat
+% expect error: rangecheck in 'repeat'

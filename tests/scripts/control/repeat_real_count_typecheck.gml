@@ -1,0 +1,3 @@
+% the repeat count must be an integer
+2.0 {} repeat
+% expect error: typecheck in 'repeat'

@@ -1,0 +1,4 @@
+% stopped of a literal just pushes it and false
+5 stopped = =
+% expect: false
+% expect: 5

@@ -1,0 +1,3 @@
+% begin needs a dictionary
+5 begin
+% expect error: typecheck in 'begin'

@@ -1,0 +1,4 @@
+% dictionaries print as -dict- with == and --nostringval-- with =
+<< /a 1 >> == << >> =
+% expect: -dict-
+% expect: --nostringval--

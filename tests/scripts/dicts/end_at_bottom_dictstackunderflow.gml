@@ -1,0 +1,3 @@
+% end with only the permanent dictionaries left
+end
+% expect error: dictstackunderflow in 'end'

@@ -1,0 +1,3 @@
+% and needs two booleans or two integers
+true 1 and
+% expect error: typecheck in 'and'

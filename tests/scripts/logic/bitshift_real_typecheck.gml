@@ -1,0 +1,3 @@
+% bitshift takes integers only
+1.0 2 bitshift
+% expect error: typecheck in 'bitshift'

@@ -1,0 +1,3 @@
+% 0 0 atan has no angle
+0 0 atan
+% expect error: undefinedresult in 'atan'

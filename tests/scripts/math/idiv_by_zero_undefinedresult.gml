@@ -1,0 +1,3 @@
+% integer division by zero
+5 0 idiv
+% expect error: undefinedresult in 'idiv'

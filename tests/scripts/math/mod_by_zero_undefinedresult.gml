@@ -1,0 +1,3 @@
+% mod by zero
+5 0 mod
+% expect error: undefinedresult in 'mod'

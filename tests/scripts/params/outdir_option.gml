@@ -1,0 +1,4 @@
+% -o sets outdir
+% args: -o /tmp
+outdir =
+% expect: /tmp

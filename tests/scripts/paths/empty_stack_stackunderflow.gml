@@ -1,0 +1,3 @@
+% a path with nothing on the stack
+.a
+% expect error: stackunderflow

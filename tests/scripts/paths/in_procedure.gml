@@ -1,0 +1,3 @@
+% paths work inside procedures
+/getx {.pos.x} def << /pos << /x 3 >> >> getx =
+% expect: 3

@@ -1,0 +1,3 @@
+% = with nothing to print
+=
+% expect error: stackunderflow in '='

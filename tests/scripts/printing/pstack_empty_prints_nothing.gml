@@ -1,0 +1,3 @@
+% pstack of an empty stack prints nothing
+pstack "end" =
+% expect: end

@@ -1,0 +1,3 @@
+% !x pops into register x, :x pushes it
+{usereg 5 !x :x :x mul} exec =
+% expect: 25

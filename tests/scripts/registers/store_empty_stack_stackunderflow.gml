@@ -1,0 +1,3 @@
+% !x needs a value
+{usereg !x} exec
+% expect error: stackunderflow

@@ -1,0 +1,3 @@
+% clear removes everything, marks included
+1 mark "x" clear count =
+% expect: 0

@@ -1,0 +1,3 @@
+% a negative index is a rangecheck
+1 2 -1 index
+% expect error: rangecheck in 'index'

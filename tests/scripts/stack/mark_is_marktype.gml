@@ -1,0 +1,4 @@
+% mark pushes a mark object
+mark dup type = ==
+% expect: marktype
+% expect: -mark-

@@ -1,0 +1,3 @@
+% a negative count is a rangecheck
+1 2 3 -1 1 roll
+% expect error: rangecheck in 'roll'

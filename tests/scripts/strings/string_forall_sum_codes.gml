@@ -1,0 +1,3 @@
+% summing character codes with forall
+0 "AB" {add} forall =
+% expect: 131

@@ -1,0 +1,3 @@
+% a string element must be an integer
+"abc" 0 "x" put
+% expect error: typecheck in 'put'

@@ -1,0 +1,3 @@
+% the source must fit
+"abc" 2 "xy" putinterval
+% expect error: rangecheck in 'putinterval'

@@ -1,0 +1,3 @@
+% a single < is not GML (no hex strings): syntaxerror
+<41>
+% expect error: syntaxerror

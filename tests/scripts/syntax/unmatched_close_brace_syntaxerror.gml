@@ -1,0 +1,4 @@
+% a } with no {
+1 2 }
+% expect error: syntaxerror
+% expect stderr: unmatched '}'

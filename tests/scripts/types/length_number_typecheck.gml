@@ -1,0 +1,3 @@
+% length of a number is a typecheck
+42 length
+% expect error: typecheck in 'length'

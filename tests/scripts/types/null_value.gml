@@ -1,0 +1,6 @@
+% null pushes the null object; it prints as null with ==
+null dup == type = null null eq = [null] ==
+% expect: null
+% expect: nulltype
+% expect: true
+% expect: [null]

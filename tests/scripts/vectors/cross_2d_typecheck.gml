@@ -1,0 +1,3 @@
+% cross needs 3D vectors
+(1,2) (3,4) cross
+% expect error: typecheck in 'cross'
