@@ -25,19 +25,20 @@ Seg piece(const Seg& s, double f0, double f1) {
   return {at(f0), at(f1), rad(f0), rad(f1)};
 }
 
-// Number of worker threads for n independent items, each costing about `perItem` ray casts.
-unsigned workers(size_t n) {
-  unsigned hw = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
-  return n >= 256 ? hw : 1;
+std::atomic<unsigned> gThreads{0};
+
+unsigned maxThreads() {
+  unsigned t = gThreads.load();
+  return t > 0 ? t : std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
 }
 
-// Runs fn(seg, out) over segs on workers(n) threads, each writing its own output, and
-// concatenates them in input order (so the result does not depend on the thread count).
-// Only used for carve and erode, where bench_lattice showed it pays (see there).
+// Runs fn(seg, out) over segs, on several threads when there are at least minParallel
+// segments, each thread writing its own output; the outputs are concatenated in input order
+// (so the result does not depend on the thread count).
 template <class Fn>
-Lines parallelMap(const Lines& segs, Fn fn) {
+Lines parallelMap(const Lines& segs, size_t minParallel, Fn fn) {
   const size_t n = segs.size();
-  const unsigned T = workers(n);
+  const unsigned T = n >= minParallel ? maxThreads() : 1;
   if (T == 1) {
     Lines out;
     out.reserve(n + n / 4);
@@ -225,7 +226,9 @@ Lines clip(const Lines& segs, V3 lo, V3 hi) {
 
 Lines carve(const Lines& segs, const Scene& scene, CarveMode mode, double minLength) {
   const double minLen = minLength > 0 ? minLength : 1e-6 * scene.scale();
-  return parallelMap(segs, [&](const Seg& s, Lines& out) {
+  // Threads: one ray per segment (~0.3-1 us) only pays for large sets. bench_lattice, 2
+  // cores: 4k segments 1.9 ms on one thread vs 2.7 ms on two; 16k segments 15 vs 8.7 ms.
+  return parallelMap(segs, 8192, [&](const Seg& s, Lines& out) {
     if (!finite(s.a) || !finite(s.b)) return;
     const double L = norm(s.b - s.a);
     if (!(L >= minLen)) return;
@@ -265,14 +268,16 @@ Lines erode(const Lines& segs, const Scene& scene, double d, double resolution) 
       if (finite(s.a) && finite(s.b) && norm(s.b - s.a) > 0) out.push_back(s);
     return out;
   }
-  const double h = resolution > 0 ? resolution : std::max(1e-3 * d, 1e-9 * scene.scale());
+  const double h = resolution > 0 ? resolution : std::max(5e-3 * d, 1e-9 * scene.scale());
   // Points outside the artefact's box grown by `grow` are farther than d from it.
   const double grow = d * (1 + 1e-9) + 1e-9 * scene.scale();
   const Box& sb = scene.bounds();
   const V3 glo = sb.min - V3{grow, grow, grow}, ghi = sb.max + V3{grow, grow, grow};
   constexpr long kMaxSteps = 2000000;  // per segment; past it the rest of the trace is dropped
 
-  return parallelMap(segs, [&](const Seg& s, Lines& out) {
+  // Threads: ~12 distance queries per segment near the artefact, so even small sets gain;
+  // bench_lattice, 2 cores: 1k segments 46 ms on one thread vs 21 ms on two.
+  return parallelMap(segs, 64, [&](const Seg& s, Lines& out) {
     if (!finite(s.a) || !finite(s.b)) return;
     const double L = norm(s.b - s.a);
     if (!(L >= h)) return;
@@ -289,29 +294,57 @@ Lines erode(const Lines& segs, const Scene& scene, double d, double resolution) 
       else kept.emplace_back(a, b);
     };
     if (lo > 0) keep(0, lo);
-    // Sphere trace [lo, hi]. F = distance - d. F >= h: [t-F, t+F] is certified clear; step F.
-    // F <= -h: nothing in [t, t-F) can be clear; step -F. Otherwise step h (the uncertain
-    // band of width < 2h around the boundary is given up: that is the resolution).
-    double t = lo;
-    bool atEnd = false;
+    // Sphere trace [lo, hi] with F(t) = distance - d, 1-Lipschitz. A sample's ball
+    // [t - |F|, t + |F|] is certified: clear when F >= h (kept), blocked when F <= -h
+    // (dropped). |F| < h is the uncertain band around the boundary: [covered, t + h] is
+    // dropped (every point there has F < 2h: that is the resolution). `covered` is how far
+    // the line is classified. Two accelerations, neither of which weakens the certificate:
+    // - over-relaxation: the next sample goes to t + w|F| with w > 1 chosen from the slope
+    //   of F between the last two samples, and is accepted only if its ball reaches back
+    //   to `covered`; otherwise it is redone at `covered` (plain sphere tracing);
+    // - capped queries: Embree's point query is cheap when nothing lies within the cap and
+    //   costly when the nearest surface is far, so each query asks only for the ball it
+    //   can use next (a few times the last radius); a capped answer is a lower bound of the
+    //   distance, hence still a valid certificate.
+    double covered = lo, t = lo;
+    double tPrev = 0, FPrev = 0;
+    bool havePrev = false;
+    double w = 1;
     for (long step = 0; step < kMaxSteps; ++step) {
-      const V3 p = s.a + u * t;
-      const double D = scene.distance(p, d + (hi - t) + 2 * h);
-      const double F = D - d;
-      double adv;
+      const double need = std::max(hi - t, t - covered) + 2 * h;
+      const double want = std::min(need, havePrev ? std::max(4 * h, 3 * std::fabs(FPrev) * w) : std::max(4 * h, 8 * d));
+      const double F = scene.distance(s.a + u * t, d + want) - d;
+      const double r = std::fabs(F);
+      if (t > covered && t - r > covered) {  // the relaxed sample left a gap: redo it plainly
+        t = covered;
+        w = 1;
+        havePrev = false;
+        continue;
+      }
+      double next;
       if (F >= h) {
         keep(std::max(lo, t - F), std::min(hi, t + F));
-        if (t + F >= hi) break;
-        adv = F;
+        covered = std::max(covered, t + F);
+      } else if (F <= -h) {
+        covered = std::max(covered, t + r);
       } else {
-        adv = F <= -h ? -F : h;
+        covered = std::max(covered, t + h);
       }
-      if (atEnd) break;
-      t += adv;
-      if (t >= hi) {
-        t = hi;
-        atEnd = true;
+      if (covered >= hi) break;
+      // Over-relaxation factor from the local slope s of F (linear model): the next ball
+      // just reaches back when w = 2/(1-s) on the clear side and w = 2/(1+s) on the blocked
+      // side; take 90% of that, within [1, 4]. (Near a boundary the surface is close to
+      // planar at the scale of d, so misses, which cost one extra query, are rare.)
+      w = 1;
+      if (havePrev && t != tPrev && r >= h) {
+        const double sl = std::clamp((F - FPrev) / (t - tPrev), -0.95, 0.95);
+        w = std::clamp(0.9 * 2 / (F > 0 ? 1 - sl : 1 + sl), 1.0, 4.0);
       }
+      next = r >= h ? std::max(covered, t + w * r) : covered;
+      tPrev = t;
+      FPrev = F;
+      havePrev = true;
+      t = std::min(next, hi);
     }
     if (hi < L) keep(hi, L);
     for (auto [a, b] : kept)
@@ -404,35 +437,21 @@ double prismVolume(const Seg& s, double radius, int sides) {
 
 namespace {
 
-struct P2 {
-  double x, y;
+// One prism in the ray frame, where the rays run along z. A face n.p <= c bounds z by
+// (c - nx x - ny y) / nz: from below for an entry face (nz < 0), from above for an exit face
+// (nz > 0). A face parallel to the rays bounds the (x, y) of the rays that can meet the
+// prism instead. Which columns of a row to try comes from a cheap conservative footprint:
+// the vertices' bounding box intersected with the band of half-width R (the larger end
+// radius) around the projected axis; rays outside the true outline just get empty intervals.
+struct VPlane {  // entry/exit faces: z bound = c + a x + b y; parallel faces: a x + b y <= c
+  double a, b, c;
 };
-
-// Convex hull (Andrew's monotone chain), counter-clockwise, no repeated end point.
-void hull2(std::vector<P2>& pts, std::vector<P2>& out) {
-  std::sort(pts.begin(), pts.end(), [](P2 a, P2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  out.assign(2 * pts.size() + 1, {});
-  auto crossz = [](P2 o, P2 a, P2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); };
-  size_t k = 0;
-  for (size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && crossz(out[k - 2], out[k - 1], pts[i]) <= 0) --k;
-    out[k++] = pts[i];
-  }
-  for (size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && crossz(out[k - 2], out[k - 1], pts[i]) <= 0) --k;
-    out[k++] = pts[i];
-  }
-  out.resize(k > 1 ? k - 1 : k);
-}
-
-// One prism in the ray frame: face planes n.p <= c and its projected outline.
 struct VPrism {
-  uint32_t plane0, nplanes;  // into the shared plane array
-  uint32_t hull0, nhull;     // into the shared outline array
-  int row0, row1;            // grid rows its outline spans
-};
-struct VPlane {
-  double nx, ny, nz, c;
+  uint32_t plane0, nenter, nexit, nside;  // into the plane array: entry, exit, parallel faces
+  double xmin, xmax, ymin, ymax;          // bounding box of the projected vertices
+  double px, py, slope, half;             // band: |x - (px + (y - py) slope)| <= half
+  bool band;                              // false when the projected axis is nearly horizontal
+  int row0, row1;                         // grid rows of the bounding box
 };
 
 }  // namespace
@@ -449,49 +468,72 @@ UnionVolumeInfo unionVolume(const Lines& segs, double radius, int sides, double 
 
   std::vector<VPrism> prisms;
   std::vector<VPlane> planes;
-  std::vector<P2> outline;
   prisms.reserve(segs.size());
   planes.reserve(segs.size() * (n + 2));
   std::vector<V3> w(2 * n), q(2 * n);
-  std::vector<P2> pts(2 * n), hull;
-  double area = 0;
+  std::vector<VPlane> faces, sideFaces;
+  double area = 0;  // sum of the footprints, for the automatic spacing
   double minY = kInf, maxY = -kInf, minX = kInf, maxX = -kInf;
   for (const Seg& s : segs) {
     if (!prismVertices(s, radius, ring, w.data())) continue;
     info.sumVolume += prismVolume(s, radius, sides);
+    VPrism p{};
+    p.plane0 = uint32_t(planes.size());
+    p.xmin = p.ymin = kInf;
+    p.xmax = p.ymax = -kInf;
     for (int k = 0; k < 2 * n; ++k) {
       q[k] = {dot(w[k], X), dot(w[k], Y), dot(w[k], Z)};
-      pts[k] = {q[k].x, q[k].y};
+      p.xmin = std::min(p.xmin, q[k].x);
+      p.xmax = std::max(p.xmax, q[k].x);
+      p.ymin = std::min(p.ymin, q[k].y);
+      p.ymax = std::max(p.ymax, q[k].y);
     }
-    VPrism p{uint32_t(planes.size()), uint32_t(n + 2), uint32_t(outline.size()), 0, 0, 0};
-    auto addPlane = [&](V3 a, V3 b, V3 c) {
+    faces.clear();
+    sideFaces.clear();
+    auto addFace = [&](V3 a, V3 b, V3 c) {  // outward normal by the winding, as in prism()
       V3 nr = cross(b - a, c - a);
-      planes.push_back({nr.x, nr.y, nr.z, dot(nr, a)});
+      if (std::fabs(nr.z) <= 1e-9 * norm(nr)) {
+        sideFaces.push_back({nr.x, nr.y, dot(nr, a)});
+        return;
+      }
+      faces.push_back({-nr.x / nr.z, -nr.y / nr.z, dot(nr, a) / nr.z});
+      if (nr.z < 0) std::swap(faces.back(), faces[p.nenter++]);  // keep entry faces first
     };
-    for (int k = 0; k < n; ++k) addPlane(q[k], q[(k + 1) % n], q[n + (k + 1) % n]);  // outward, as in prism()
-    addPlane(q[n], q[n + 1], q[n + 2]);                                                // cap at b
-    addPlane(q[0], q[2], q[1]);                                                        // cap at a
-    hull2(pts, hull);
-    double a2 = 0;
-    for (size_t i = 0; i < hull.size(); ++i) {
-      const P2 &h0 = hull[i], &h1 = hull[(i + 1) % hull.size()];
-      a2 += h0.x * h1.y - h1.x * h0.y;
-      minX = std::min(minX, h0.x);
-      maxX = std::max(maxX, h0.x);
-      minY = std::min(minY, h0.y);
-      maxY = std::max(maxY, h0.y);
+    for (int k = 0; k < n; ++k) addFace(q[k], q[(k + 1) % n], q[n + (k + 1) % n]);
+    addFace(q[n], q[n + 1], q[n + 2]);  // cap at b
+    addFace(q[0], q[2], q[1]);          // cap at a
+    p.nexit = uint32_t(faces.size()) - p.nenter;
+    p.nside = uint32_t(sideFaces.size());
+    planes.insert(planes.end(), faces.begin(), faces.end());
+    planes.insert(planes.end(), sideFaces.begin(), sideFaces.end());
+    double ra, rb;
+    endRadii(s, radius, ra, rb);
+    const double R = std::max(ra, rb);
+    const V3 pa{dot(s.a, X), dot(s.a, Y), 0}, pb{dot(s.b, X), dot(s.b, Y), 0};
+    const double dx = pb.x - pa.x, dy = pb.y - pa.y, len2 = std::hypot(dx, dy);
+    p.band = std::fabs(dy) > 1e-9 * len2 && len2 > 0;
+    if (p.band) {
+      p.px = pa.x;
+      p.py = pa.y;
+      p.slope = dx / dy;
+      p.half = R * len2 / std::fabs(dy) * (1 + 1e-12);
     }
-    area += 0.5 * std::fabs(a2);
-    p.nhull = uint32_t(hull.size());
-    outline.insert(outline.end(), hull.begin(), hull.end());
+    area += 2 * R * len2 + std::numbers::pi * R * R;
+    minX = std::min(minX, p.xmin);
+    maxX = std::max(maxX, p.xmax);
+    minY = std::min(minY, p.ymin);
+    maxY = std::max(maxY, p.ymax);
     prisms.push_back(p);
   }
   info.prisms = prisms.size();
   if (prisms.empty()) return info;
 
   // Spacing: radius/8 by default, coarsened to keep the number of ray-prism intervals
-  // (about outline area / h^2) under the budget.
-  constexpr double kBudget = 4e7;
+  // (about footprint area / h^2) under the budget: 1e7 takes ~0.3 s on one core. Coarser
+  // rays lose little on a whole lattice, whose many nodes average the sampling error out:
+  // bench_lattice's 24-cell octet frame (19k prisms) gives the same volume within 1e-5 at
+  // spacing radius/8 and radius (the single-node Steinmetz test needs radius/8 for 1%).
+  constexpr double kBudget = 1e7;
   double h = spacing;
   if (!(h > 0)) {
     double rmin = kInf;
@@ -514,13 +556,8 @@ UnionVolumeInfo unionVolume(const Lines& segs, double radius, int sides, double 
   const int nbands = (NY + kBand - 1) / kBand;
   std::vector<uint32_t> bandCount(nbands + 1, 0);
   for (auto& p : prisms) {
-    double ylo = kInf, yhi = -kInf;
-    for (uint32_t i = 0; i < p.nhull; ++i) {
-      ylo = std::min(ylo, outline[p.hull0 + i].y);
-      yhi = std::max(yhi, outline[p.hull0 + i].y);
-    }
-    p.row0 = std::max(0, int(std::ceil((ylo - y0) / h - 0.5)));
-    p.row1 = std::min(NY - 1, int(std::floor((yhi - y0) / h - 0.5)));
+    p.row0 = std::max(0, int(std::ceil((p.ymin - y0) / h - 0.5)));
+    p.row1 = std::min(NY - 1, int(std::floor((p.ymax - y0) / h - 0.5)));
     if (p.row0 > p.row1) continue;
     for (int b = p.row0 / kBand; b <= p.row1 / kBand; ++b) ++bandCount[b + 1];
   }
@@ -540,100 +577,129 @@ UnionVolumeInfo unionVolume(const Lines& segs, double radius, int sides, double 
     size_t rays = 0;
   };
   std::vector<BandResult> results(nbands);
-  struct Iv {
-    uint32_t col;
+
+  // Per-thread scratch. A row is swept column by column: the prisms whose outline covers
+  // the column are "active"; each gives one interval on the column's ray. The active list
+  // is kept in the order of the previous column's sorted intervals, so the insertion sort
+  // per column is nearly linear (neighbouring rays meet the prisms in the same order).
+  struct Span {
+    int c0, c1;
+    uint32_t prism, base;  // base: offset of its per-row face constants in `bases`
+  };
+  struct Cur {
     double t0, t1;
+    uint32_t span;
+  };
+  struct Scratch {
+    std::vector<Span> spans;
+    std::vector<double> bases;
+    std::vector<uint32_t> active, idle;
+    std::vector<Cur> cur;
   };
 
-  auto doBand = [&](int band, std::vector<Iv>& ivs, std::vector<Iv>& sorted, std::vector<uint32_t>& count) {
+  auto doBand = [&](int band, Scratch& S) {
     BandResult res;
     const int r0 = band * kBand, r1 = std::min(NY - 1, r0 + kBand - 1);
     for (int row = r0; row <= r1; ++row) {
       const double y = y0 + (row + 0.5) * h;
-      ivs.clear();
+      S.spans.clear();
+      S.bases.clear();
       for (uint32_t li = bandCount[band]; li < bandCount[band + 1]; ++li) {
         const VPrism& p = prisms[bandList[li]];
         if (row < p.row0 || row > p.row1) continue;
-        // The outline's extent along this row.
-        double xlo = kInf, xhi = -kInf;
-        const P2* o = &outline[p.hull0];
-        for (uint32_t i = 0; i < p.nhull; ++i) {
-          P2 a = o[i], b = o[(i + 1) % p.nhull];
-          if (!((a.y <= y && y <= b.y) || (b.y <= y && y <= a.y))) continue;
-          if (a.y == b.y) {  // an edge along the row
-            xlo = std::min({xlo, a.x, b.x});
-            xhi = std::max({xhi, a.x, b.x});
-          } else {
-            const double x = a.x + (b.x - a.x) * ((y - a.y) / (b.y - a.y));
-            xlo = std::min(xlo, x);
-            xhi = std::max(xhi, x);
-          }
+        // The columns worth trying on this row.
+        double xlo = p.xmin, xhi = p.xmax;
+        if (p.band) {
+          const double xc = p.px + (y - p.py) * p.slope;
+          xlo = std::max(xlo, xc - p.half);
+          xhi = std::min(xhi, xc + p.half);
+        }
+        const VPlane* pl = &planes[p.plane0];
+        for (uint32_t k = p.nenter + p.nexit; k < p.nenter + p.nexit + p.nside; ++k) {
+          const VPlane& f = pl[k];  // f.a x + f.b y <= f.c
+          const double rhs = f.c - f.b * y;
+          if (f.a > 0) xhi = std::min(xhi, rhs / f.a);
+          else if (f.a < 0) xlo = std::max(xlo, rhs / f.a);
+          else if (rhs < 0) xhi = -kInf;
         }
         if (!(xlo <= xhi)) continue;
         const int c0 = std::max(0, int(std::ceil((xlo - x0) / h - 0.5)));
         const int c1 = std::min(NX - 1, int(std::floor((xhi - x0) / h - 0.5)));
-        const VPlane* pl = &planes[p.plane0];
-        for (int c = c0; c <= c1; ++c) {
-          const double x = x0 + (c + 0.5) * h;
+        if (c0 > c1) continue;
+        // Per row, each face's z bound is linear in x: base + a x.
+        S.spans.push_back({c0, c1, bandList[li], uint32_t(S.bases.size())});
+        for (uint32_t k = 0; k < p.nenter + p.nexit; ++k) {
+          S.bases.push_back(pl[k].c + pl[k].b * y);
+          S.bases.push_back(pl[k].a);
+        }
+      }
+      if (S.spans.empty()) continue;
+      std::sort(S.spans.begin(), S.spans.end(), [](const Span& a, const Span& b) { return a.c0 < b.c0; });
+      S.active.clear();
+      size_t nextSpan = 0;
+      int c = S.spans[0].c0;
+      for (;;) {
+        if (S.active.empty()) {
+          if (nextSpan == S.spans.size()) break;
+          c = std::max(c, S.spans[nextSpan].c0);
+        }
+        while (nextSpan < S.spans.size() && S.spans[nextSpan].c0 <= c) S.active.push_back(uint32_t(nextSpan++));
+        const double x = x0 + (c + 0.5) * h;
+        S.cur.clear();
+        S.idle.clear();
+        for (uint32_t si : S.active) {
+          const Span& sp = S.spans[si];
+          if (sp.c1 < c) continue;  // finished: leaves the active list
+          const VPrism& p = prisms[sp.prism];
+          const double* bs = &S.bases[sp.base];  // (base, a) per face
           double t0 = -kInf, t1 = kInf;
-          for (uint32_t k = 0; k < p.nplanes; ++k) {
-            const VPlane& P = pl[k];
-            const double rhs = P.c - P.nx * x - P.ny * y;
-            if (P.nz > 0) t1 = std::min(t1, rhs / P.nz);
-            else if (P.nz < 0) t0 = std::max(t0, rhs / P.nz);
-            else if (rhs < 0) t1 = -kInf;
-          }
-          if (t1 > t0) ivs.push_back({uint32_t(c), t0, t1});
+          for (uint32_t k = 0; k < p.nenter; ++k) t0 = std::max(t0, bs[2 * k] + bs[2 * k + 1] * x);
+          for (uint32_t k = p.nenter; k < p.nenter + p.nexit; ++k) t1 = std::min(t1, bs[2 * k] + bs[2 * k + 1] * x);
+          if (t1 > t0) S.cur.push_back({t0, t1, si});
+          else S.idle.push_back(si);
         }
-      }
-      if (ivs.empty()) continue;
-      // Counting sort by column, then by entry within each column.
-      uint32_t cmin = ivs[0].col, cmax = ivs[0].col;
-      for (const Iv& v : ivs) {
-        cmin = std::min(cmin, v.col);
-        cmax = std::max(cmax, v.col);
-      }
-      const uint32_t span = cmax - cmin + 1;
-      count.assign(span + 1, 0);
-      for (const Iv& v : ivs) ++count[v.col - cmin + 1];
-      for (uint32_t c = 0; c < span; ++c) count[c + 1] += count[c];
-      sorted.resize(ivs.size());
-      for (const Iv& v : ivs) sorted[count[v.col - cmin]++] = v;
-      for (size_t i = 0; i < sorted.size();) {
-        size_t j = i + 1;
-        while (j < sorted.size() && sorted[j].col == sorted[i].col) ++j;
-        ++res.rays;
-        if (j - i >= 2) {
-          std::sort(sorted.begin() + i, sorted.begin() + j, [](const Iv& a, const Iv& b) { return a.t0 < b.t0; });
-          double sum = 0, uni = 0, cs = sorted[i].t0, ce = sorted[i].t1;
-          for (size_t k = i; k < j; ++k) {
-            sum += sorted[k].t1 - sorted[k].t0;
-            if (sorted[k].t0 > ce) {
-              uni += ce - cs;
-              cs = sorted[k].t0;
-              ce = sorted[k].t1;
-            } else {
-              ce = std::max(ce, sorted[k].t1);
+        // Insertion sort by entry (nearly sorted already).
+        for (size_t i = 1; i < S.cur.size(); ++i) {
+          Cur v = S.cur[i];
+          size_t j = i;
+          for (; j > 0 && S.cur[j - 1].t0 > v.t0; --j) S.cur[j] = S.cur[j - 1];
+          S.cur[j] = v;
+        }
+        S.active.clear();
+        for (const Cur& v : S.cur) S.active.push_back(v.span);
+        S.active.insert(S.active.end(), S.idle.begin(), S.idle.end());
+        if (!S.cur.empty()) {
+          ++res.rays;
+          if (S.cur.size() >= 2) {
+            double sum = 0, uni = 0, cs = S.cur[0].t0, ce = S.cur[0].t1;
+            for (const Cur& v : S.cur) {
+              sum += v.t1 - v.t0;
+              if (v.t0 > ce) {
+                uni += ce - cs;
+                cs = v.t0;
+                ce = v.t1;
+              } else {
+                ce = std::max(ce, v.t1);
+              }
             }
+            uni += ce - cs;
+            const double ex = std::max(0.0, sum - uni);
+            res.fine += ex;
+            if (row % 2 == 0 && c % 2 == 0) res.coarse += ex;
           }
-          uni += ce - cs;
-          const double ex = std::max(0.0, sum - uni);
-          res.fine += ex;
-          if (row % 2 == 0 && sorted[i].col % 2 == 0) res.coarse += ex;
         }
-        i = j;
+        ++c;
       }
     }
     results[band] = res;
   };
 
   // Bands are independent; two threads halve the time on the 2-core machine.
-  const unsigned T = std::max(1u, std::min<unsigned>(std::min(8u, std::thread::hardware_concurrency()), unsigned(nbands)));
+  const unsigned T = std::max(1u, std::min<unsigned>(maxThreads(), unsigned(nbands)));
   std::atomic<int> next{0};
   auto worker = [&] {
-    std::vector<Iv> ivs, sorted;
-    std::vector<uint32_t> count;
-    for (int b; (b = next.fetch_add(1)) < nbands;) doBand(b, ivs, sorted, count);
+    Scratch S;
+    for (int b; (b = next.fetch_add(1)) < nbands;) doBand(b, S);
   };
   if (T == 1) {
     worker();
@@ -656,6 +722,8 @@ UnionVolumeInfo unionVolume(const Lines& segs, double radius, int sides, double 
 }
 
 // ---------------------------------------------------------------------------- helpers
+
+void setLatticeThreads(unsigned n) { gThreads = n; }
 
 Box bounds(const Lines& segs) {
   Box b;

@@ -28,7 +28,9 @@ enum class CarveMode {
   // The paper's rule: cast along the segment's whole supporting line (both directions, so the
   // result does not depend on where the segment starts) and remove everything between the
   // first and the last hit; keep start..first and last..end. Works by construction on open,
-  // holed and multi-part scans (for several parts, the gaps between them go too).
+  // holed and multi-part scans (for several parts, the gaps between them go too). A line
+  // that meets the surface only once (through a hole of an open scan) keeps everything;
+  // erode() still clears it from the surface.
   Outer,
   // Remove the parts with an odd number of crossings before them along the line, keeping
   // the gaps between the parts of a multi-part scan. When the line meets an odd number of
@@ -48,7 +50,7 @@ Lines carve(const Lines& segs, const Scene& scene, CarveMode mode = CarveMode::O
 // the union of those certified intervals. Consequently:
 //   every kept point has distance >= d (to double rounding), and
 //   every point with distance >= d + 2*resolution is kept.
-// resolution <= 0 means 1e-3 x d (and at least 1e-9 x the scene diagonal); pieces shorter
+// resolution <= 0 means 5e-3 x d (and at least 1e-9 x the scene diagonal); pieces shorter
 // than resolution are dropped. d <= 0 returns the input (minus degenerate segments).
 Lines erode(const Lines& segs, const Scene& scene, double d, double resolution = 0);
 
@@ -87,9 +89,14 @@ struct UnionVolumeInfo {
   size_t rays = 0;           // rays with at least one prism interval
   size_t prisms = 0;         // non-degenerate prisms counted
 };
-// spacing <= 0 means auto: radius/8, coarsened if needed so that the ray-prism work stays
-// under ~4e7 interval computations (the chosen value is reported). Throws like prism().
+// spacing <= 0 means auto: the smallest end radius / 8, coarsened if needed so that the
+// ray-prism work stays under ~1e7 interval computations, ~0.3 s on one core (the value used
+// is reported). Multi-threaded (see setLatticeThreads). Throws like prism().
 UnionVolumeInfo unionVolume(const Lines& segs, double radius, int sides, double spacing = 0);
+
+// --- threads: carve, erode and unionVolume use up to this many threads (0, the default,
+// means std::thread::hardware_concurrency(), at most 8). Results do not depend on it.
+void setLatticeThreads(unsigned n);
 
 // --- helpers
 Box bounds(const Lines& segs);             // of the end points (radii not included)

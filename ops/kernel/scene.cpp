@@ -15,10 +15,9 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Build quality: bench_lattice on a 100k-triangle sphere measured MEDIUM and HIGH (spatial
-// splits) within noise for our incoherent single rays and point queries, and MEDIUM builds
-// ~2x faster, so MEDIUM it is.
-constexpr RTCBuildQuality kBuildQuality = RTC_BUILD_QUALITY_MEDIUM;
+// Build quality: on a 100k-triangle sphere (2 cores, loaded machine) MEDIUM and HIGH were
+// the same within noise: build 22-33 ms, all-hits line cast ~0.3 us, near-surface distance
+// ~1.2-1.4 us. MEDIUM is the default; Scene::Quality::High is there to re-measure.
 
 // One Embree device shared by every Scene (creating a device starts a thread pool). Each
 // Scene retains it, so it lives as long as the last Scene even during static destruction.
@@ -134,7 +133,7 @@ bool pointQueryCallback(RTCPointQueryFunctionArguments* args) {
 
 }  // namespace
 
-Scene::Scene(const Mesh& mesh) : mesh_(mesh) {
+Scene::Scene(const Mesh& mesh, Quality quality) : mesh_(mesh) {
   const size_t nv = mesh_.V.size(), nf = mesh_.F.size();
   for (const auto& f : mesh_.F)
     for (uint32_t i : f)
@@ -152,7 +151,7 @@ Scene::Scene(const Mesh& mesh) : mesh_(mesh) {
   try {
     checkDevice(device_, "creating a scene");
     rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
-    rtcSetSceneBuildQuality(scene_, kBuildQuality);
+    rtcSetSceneBuildQuality(scene_, quality == Quality::High ? RTC_BUILD_QUALITY_HIGH : RTC_BUILD_QUALITY_MEDIUM);
     if (nf > 0) {
       RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
       // float3 with a 16-byte stride: Embree may load 16 bytes at each vertex, and this way

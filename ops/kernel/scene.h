@@ -25,10 +25,12 @@ namespace gk {
 // are merged into one, so a ray through a shared edge or vertex reports one crossing.
 class Scene {
  public:
+  // Embree BVH build quality. Medium is the default: see scene.cpp for the measurement.
+  enum class Quality { Medium, High };
   // Builds the BVH. Throws GeomError on an out-of-range vertex index. Triangles with
   // non-finite or coincident vertices are accepted and simply never hit. An empty mesh gives
   // a scene that nothing hits.
-  explicit Scene(const Mesh& mesh);
+  explicit Scene(const Mesh& mesh, Quality quality = Quality::Medium);
   ~Scene();
   Scene(const Scene&) = delete;
   Scene& operator=(const Scene&) = delete;

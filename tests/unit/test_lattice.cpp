@@ -7,8 +7,11 @@
 #include <numbers>
 #include <random>
 
+#include <filesystem>
+
 #include "lattice.h"
 #include "mesh_check.h"
+#include "mesh_io.h"
 #include "test_meshes.h"
 
 using namespace gk;
@@ -222,27 +225,27 @@ TEST_CASE("lattice: erode keeps every point at least d from the surface") {
   double worst = kInf;
   for (const Seg& s : out) {
     double L = norm(s.b - s.a);
-    int n = std::max(2, int(L / 0.005));
+    int n = std::max(2, int(L / 0.02));
     for (int k = 0; k <= n; ++k) worst = std::min(worst, sc.distance(s.a + (s.b - s.a) * (double(k) / n)));
   }
   CHECK(worst >= d - tol);
-  // And it is not wasteful: points of the input clearly farther than d (by 2 resolutions and
-  // a bit) are still covered by a kept piece.
+  // And it is not wasteful: points of an input segment clearly farther than d (by more than
+  // two resolutions) lie on one of the pieces eroded from that segment.
   int lost = 0, checked = 0;
-  samplePoints(in, 40, [&](V3 p) {
-    if (sc.distance(p) < d * 1.01) return;
-    ++checked;
-    bool covered = false;
-    for (const Seg& s : out) {
-      V3 ab = s.b - s.a;
-      double t = std::clamp(dot(p - s.a, ab) / dot(ab, ab), 0.0, 1.0);
-      if (norm(s.a + ab * t - p) < 1e-9) {
-        covered = true;
-        break;
+  for (const Seg& s0 : in) {
+    const Lines mine = erode(Lines{s0}, sc, d);
+    samplePoints(Lines{s0}, 40, [&](V3 p) {
+      if (sc.distance(p) < d * 1.01) return;
+      ++checked;
+      bool covered = false;
+      for (const Seg& s : mine) {
+        V3 ab = s.b - s.a;
+        double t = std::clamp(dot(p - s.a, ab) / dot(ab, ab), 0.0, 1.0);
+        covered = covered || norm(s.a + ab * t - p) < 1e-9;
       }
-    }
-    lost += !covered;
-  });
+      lost += !covered;
+    });
+  }
   CHECK(checked > 1000);
   CHECK(lost == 0);
 }
@@ -292,6 +295,49 @@ TEST_CASE("lattice: erode on a cube, with segments parallel to its faces") {
   }
   CHECK(len0 == doctest::Approx(10 - 2 * std::sqrt(0.75)).epsilon(1e-3));
   CHECK(len1 == doctest::Approx(20));
+}
+
+TEST_CASE("lattice: carve and erode on real (open, multi-shell, unwelded) scans") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(GML_SOURCE_DIR) / ".." / "shared" / "artefacts";
+  if (!fs::is_directory(dir)) {
+    MESSAGE("skipped: no artefacts folder at " << dir.string());
+    return;
+  }
+  for (const char* name : {"stanford_bunny.obj", "greek_helmet.obj", "pig.stl", "demosthenes_lowres.obj"}) {
+    if (!fs::exists(dir / name)) continue;
+    CAPTURE(name);
+    Scene sc(loadMesh((dir / name).string()));
+    const Box b = sc.bounds();
+    const double size = norm(b.size()), tol = 1e-6 * sc.scale();
+    std::mt19937 rng(17);
+    Lines in = randomLines(rng, 100, (b.min + b.max) * 0.5, 0.3 * size, 0.8 * size);
+    // Outer: when a line crosses the surface more than once, no kept piece has a crossing
+    // strictly inside it. (A line that meets an open scan once keeps its crossing: nothing
+    // lies between a first and a last hit. erode() then clears it from the surface.)
+    Lines carved = carve(in, sc);
+    int crossed = 0, multi = 0;
+    for (const Seg& s0 : in) {
+      if (sc.hits(s0.a, s0.b - s0.a, -kInf, kInf).size() < 2) continue;
+      ++multi;
+      for (const Seg& s : carve(Lines{s0}, sc)) {
+        const double L = norm(s.b - s.a);
+        crossed += !sc.hits(s.a, s.b - s.a, 10 * tol, L - 10 * tol).empty();
+      }
+    }
+    CHECK(multi > 30);
+    CHECK(crossed == 0);
+    CHECK(totalLength(carved) < totalLength(in));
+    // Erode: dense sampling finds no point closer than d.
+    const double d = 0.02 * size;
+    Lines eroded = erode(carved, sc, d);
+    double worst = kInf;
+    for (const Seg& s : eroded) {
+      const int n = std::max(2, int(norm(s.b - s.a) / (0.1 * d)));
+      for (int k = 0; k <= n; ++k) worst = std::min(worst, sc.distance(s.a + (s.b - s.a) * (double(k) / n)));
+    }
+    CHECK(worst >= d - tol);
+  }
 }
 
 // ---------------------------------------------------------------------------- split

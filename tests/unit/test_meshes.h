@@ -3,10 +3,13 @@
 #pragma once
 #include "geom.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <numbers>
 #include <utility>
+#include <vector>
 
 namespace testmesh {
 
