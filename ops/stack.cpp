@@ -13,7 +13,8 @@ void op_copy(Interp& I) {
   Value& t = I.top();
   if (t.type == T::Int) {
     int64_t n = t.i;
-    if (n < 0 || size_t(n) > I.depth() - 1) raise(Err::rangecheck, "cannot copy " + std::to_string(n) + " values, the stack has " + std::to_string(I.depth() - 1));
+    if (n < 0) raise(Err::rangecheck, "copy count " + std::to_string(n) + " is negative");
+    if (size_t(n) > I.depth() - 1) raise(Err::stackunderflow, "cannot copy " + std::to_string(n) + " values, the stack has " + std::to_string(I.depth() - 1));
     if (I.depth() - 1 + size_t(n) > I.limits.ostack) raise(Err::stackoverflow);
     I.pop();
     Value* base = I.stackBase() + I.depth() - size_t(n);
