@@ -111,7 +111,11 @@ TEST_CASE("interp: dictionaries grow and keep every key") {
   Interp I;
   Value d = I.newDict(1);
   for (int k = 0; k < 5000; k++) d.dict()->put(Value::Int(k), Value::Int(k * 2));
-  for (int k = 0; k < 5000; k += 7) d.dict()->put(Value::Name(intern("n" + std::to_string(k))), Value::Int(k));
+  for (int k = 0; k < 5000; k += 7) {
+    std::string key = std::to_string(k);
+    key.insert(0, 1, 'n');
+    d.dict()->put(Value::Name(intern(key)), Value::Int(k));
+  }
   CHECK(d.dict()->count == 5000 + 715);
   for (int k = 0; k < 5000; k++) {
     Value* v = d.dict()->find(Value::Int(k));
