@@ -37,7 +37,8 @@ const char* errName(Err e);
 
 struct Error {
   Err code;
-  std::string msg;  // what was expected and what was found; may be empty
+  std::string msg;     // what was expected and what was found; may be empty
+  bool usage = false;  // a refused parameter or input: the command line exits with status 2
 };
 
 [[noreturn]] inline void raise(Err code, std::string msg = {}) { throw Error{code, std::move(msg)}; }

@@ -435,6 +435,7 @@ bool Interp::handleError(const Error& e, size_t base, RunResult& res) {
   m += "\n" + traceback();
   res.ok = false;
   res.err = e.code;
+  res.usage = e.usage;
   res.message = m;
   unwindTo(base);
   return false;

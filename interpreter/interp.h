@@ -97,6 +97,7 @@ struct RunResult {
   bool quit = false;
   Err err = Err::unregistered;
   std::string message;  // the whole report of an uncaught error, several lines
+  bool usage = false;   // the script refused its parameters or input (exit status 2)
 };
 
 class Interp {

@@ -109,7 +109,7 @@ int reportFailure(Interp& I, const RunResult& r) {
   I.out.flush();
   std::fputs(r.message.c_str(), stderr);
   if (!r.message.empty() && r.message.back() != '\n') std::fputc('\n', stderr);
-  return (r.err == Err::ioerror || r.err == Err::invalidfileaccess) ? 2 : 1;
+  return (r.usage || r.err == Err::ioerror || r.err == Err::invalidfileaccess) ? 2 : 1;
 }
 
 }  // namespace

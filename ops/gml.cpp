@@ -55,12 +55,19 @@ void op_help(Interp& I) {
   I.pop();
 }
 
+// message refuse: ends the run as a usage error (exit status 2), for bad parameters and input.
+void op_refuse(Interp& I) {
+  std::string m(I.top().sv());
+  throw Error{Err::rangecheck, m, true};
+}
+
 }  // namespace
 
 GML_TABLE(gmlOps, "GML",
   {"usereg", "→", "Opens a frame of registers for the running procedure: !x stores into x, :x pushes (or runs) it.", op_usereg, 0, 0, {}},
   {"default", "/name value →", "Defines name as value unless -D name=... set it on the command line.", op_default, 2, 0, {tm::NAME, tm::ANY}},
   {"run", "path →", "Runs another script; a relative path is taken from the running script's folder.", op_run, 1, 0, {tm::STR}},
+  {"refuse", "message →", "Stops with rangecheck and that message; uncaught, gmlrun exits with status 2 (a bad parameter or input).", op_refuse, 1, -1, {tm::STR}},
   {"help", "/name →", "Prints an operator's stack effect and doc, or what a name is defined as.", op_help, 1, 0, {tm::STRNAME}},
 );
 

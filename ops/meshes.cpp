@@ -196,6 +196,9 @@ void op_mindistance(Interp& I) {
   I.top() = Value::Real(best);
 }
 
+// Builds the mesh's Embree scene now rather than at its first query, so it can be timed.
+void op_meshscene(Interp& I) { meshOf(I.top())->getScene(); }
+
 }  // namespace
 
 GML_TABLE(meshOps, "meshes",
@@ -210,6 +213,7 @@ GML_TABLE(meshOps, "meshes",
   {"scaleunits", "mesh unit → mesh", "Scales a mesh given in mm, cm, m or in to millimetres.", op_units, 2, 1, {tm::MESH, tm::STRNAME}},
   {"volume", "mesh → real", "Signed enclosed volume (exact for a closed, outward mesh).", op_volume, 1, 1, {tm::MESH}},
  {"mindistance", "part artefact → real", "Smallest distance from part's surface (vertices, edge midpoints, face centres) to the artefact.", op_mindistance, 2, 1, {tm::MESH, tm::MESH}},
+  {"meshscene", "mesh → mesh", "Builds the mesh's ray-casting scene (Embree BVH) now; carve, erode and cast reuse it.", op_meshscene, 1, 1, {tm::MESH}},
   {"meshinfo", "mesh → dict", "Counts and invariants: triangles, boundary_edges, components, closed, volume...", op_meshinfo, 1, 1, {tm::MESH}},
 );
 

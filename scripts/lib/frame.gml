@@ -10,18 +10,25 @@
 "shapes.gml" run
 
 % The first node of every lattice line along d: the nodes whose predecessor (node - d) lies
-% outside the grid, i.e. those on the box faces that d enters through.
-% lo h N d -> rays appended to the array under construction (called inside [ ])
+% outside the grid. They lie on the box faces that d enters through, so only those faces are
+% visited (a node on two such faces is taken once, on the first).
+% lo h N d frame_line_starts -> rays, left on the stack (called inside [ ])
 /frame_line_starts {
   usereg !d !N !h !lo
-  [ 0 1 2 { !a :d [:d getX :d getY :d getZ] :a get 0 ne } for ] !moves
-  0 1 :N getX cvi { !i 0 1 :N getY cvi { !j 0 1 :N getZ cvi { !k
-    % first on its line: stepping back leaves the grid
-    :i :d getX cvi sub dup 0 lt exch :N getX gt or
-    :j :d getY cvi sub dup 0 lt exch :N getY gt or or
-    :k :d getZ cvi sub dup 0 lt exch :N getZ gt or or
-    { :i :j :k lattice_node { :lo :i :j :k vector3 :h mul add  :d :h mul ray } if } if
-  } for } for } for
+  [ :d getX cvi :d getY cvi :d getZ cvi ] !dv
+  [ :N getX cvi :N getY cvi :N getZ cvi ] !Nv
+  % the entry face's index along each axis, or -1 where d does not move along it
+  [ 0 1 2 { !a :dv :a get dup 0 gt { pop 0 } { 0 lt { :Nv :a get } { -1 } ifelse } ifelse } for ] !face
+  0 1 2 { !a
+    :face :a get 0 ge {
+      :a 1 add 3 mod !b  :a 2 add 3 mod !c
+      0 1 :Nv :b get { !ib 0 1 :Nv :c get { !ic
+        [ 0 0 0 ] dup :a :face :a get put dup :b :ib put dup :c :ic put !n
+        true 0 1 :a 1 sub { !e :face :e get 0 ge { :n :e get :face :e get ne and } if } for
+        { :n aload pop lattice_node { :lo :n aload pop vector3 :h mul add  :d :h mul ray } if } if
+      } for } for
+    } if
+  } for
 } def
 
 % The octet script's whole job, driven by the parameters in the current dictionary.
@@ -35,20 +42,29 @@
     artefact loadmesh artefact pathstem artefact
   } ifelse !path !stem
   units scaleunits !mesh
+  realtime !t_load
+  :mesh meshscene pop realtime !t_bvh
   :mesh bbox !amax !amin
   :amax :amin sub !asize
   :asize getX :asize getY max :asize getZ max !across
   :across 5 lt :across 3000 gt or {
     "the artefact is " :across 1 fixed concat " mm across, which looks like the wrong units; set -D units=mm, cm, m or in" concat warn
   } if
-  % --- parameters that must make sense
-  radius 0 le { "radius must be positive" warn stop } if
-  clearance 0 lt { "clearance must be 0 or more" warn stop } if
+  % --- parameters that must make sense (refused with exit status 2)
+  radius 0 gt "radius must be positive (-D radius=...)" frame_need
+  sides 3 ge sides 64 le and "sides must be 3 to 64 (-D sides=...)" frame_need
+  clearance 0 ge "clearance must be 0 or more (-D clearance=...)" frame_need
+  margin 0 ge "margin must be 0 or more (-D margin=...)" frame_need
+  cells 0 ge "cells must be 0 (use cell) or more (-D cells=...)" frame_need
+  split_at 0 ge split_at 1 le and "split_at must be a fraction from 0 to 1 (-D split_at=...)" frame_need
+  [ "x" "y" "z" ] false exch { split_axis eq or } forall "split_axis must be x, y or z (-D split_axis=...)" frame_need
+  density 0 gt "density must be positive (-D density=...)" frame_need
+  price 0 ge "price must be 0 or more (-D price=...)" frame_need
   % --- the box: artefact plus margin, grown to whole cells
   :amin margin sub !lo0  :amax margin add !hi0
   :hi0 :lo0 sub !bsize
   cells 0 gt { :bsize getX :bsize getY max :bsize getZ max cells div } { cell } ifelse !c
-  :c 0 le { "cell must be positive" warn stop } if
+  :c 0 gt "cell must be positive (-D cell=...)" frame_need
   :bsize getX :c div 1e-9 sub ceiling cvi
   :bsize getY :c div 1e-9 sub ceiling cvi
   :bsize getZ :c div 1e-9 sub ceiling cvi vector3 !ncell
@@ -59,26 +75,27 @@
   :ncell lattice_step div !N
   % --- 1 rays from the box faces, 2 clipped to the box
   [ lattice_dirs { :lo :h :N 4 -1 roll frame_line_starts } forall ] !rays
-  :rays :lo :hi clip !lines
+  realtime !t_rays
+  :rays :lo :hi clip !lines realtime !t_clip
   % --- 3 carved by the artefact, 4 eroded for clearance
-  :lines :mesh carve  :mesh radius clearance add erode !kept
+  :lines :mesh carve realtime !t_carve
+  :mesh radius clearance add erode !kept realtime !t_erode
   % --- 5 split by a plane across split_axis at split_at (a fraction of the artefact's extent)
   << /x (1,0,0) /y (0,1,0) /z (0,0,1) >> split_axis cvn get !n
   :amin :asize :n mul split_at mul :n mul add !p
-  :kept :p :n plane split !above !below
-  :below length 0 eq :above length 0 eq or {
-    "split_at " split_at 2 fixed concat " leaves a half with no struts; choose a value between 0 and 1" concat warn stop
-  } if
+  :kept :p :n plane split !above !below realtime !t_split
+  :below length 0 gt :above length 0 gt and
+    "split_at " split_at 2 fixed concat " leaves a half with no struts; move the plane (-D split_at=...)" concat frame_need
   % --- 6 struts
   :below radius sides prism !base
-  :above radius sides prism !summit
+  :above radius sides prism !summit realtime !t_struts
   % --- 7 files and the report
   outdir "/" concat :stem concat !prefix
   [ [ "base" :base :below ] [ "summit" :summit :above ] ] !halves
   [ :halves { aload pop !segs !m !name
       :prefix "_" concat :name concat ".stl" concat !file
-      :m :file savemesh
-      :segs radius sides unionvolume !uv
+      realtime !t_ws :m :file savemesh realtime !t_w0
+      :segs radius sides unionvolume !uv realtime !t_w1
       :m bbox exch sub dup getX exch dup getY exch getZ mul mul !boxvol
       :uv /volume get !vol
       :vol density mul 1000 div !mass
@@ -86,7 +103,8 @@
          /volume_method "union of the overlapping prisms: exact prism volumes minus their overlap, integrated by parallel rays"
          /volume_error_mm3 :uv /error get /ray_spacing_mm :uv /spacing get
          /fill_fraction :vol :boxvol div /mass_g :mass /cost :mass price mul /struts :segs length
-         /min_clearance_mm :m :mesh mindistance >>
+         /min_clearance_mm :m :mesh mindistance
+         /timings_ms << /write :t_w0 :t_ws sub /volume :t_w1 :t_w0 sub /clearance realtime :t_w1 sub >> >>
   } forall ] !parts
   [ [ "base" :base (0.85,0.55,0.2) ] [ "summit" :summit (0.2,0.5,0.85) ] [ "artefact" :mesh (0.9,0.9,0.85) ] ]
     :prefix "_frame.glb" concat savescene
@@ -99,6 +117,9 @@
      /split << /point :p /normal :n >>
      /cells_per_axis :ncell  /cell_mm :c
      /seconds realtime :t0 sub 1000 div
+     /timings_ms << /load :t_load :t0 sub /bvh :t_bvh :t_load sub /rays :t_rays :t_bvh sub /clip :t_clip :t_rays sub
+                    /carve :t_carve :t_clip sub /erode :t_erode :t_carve sub /split :t_split :t_erode sub
+                    /struts :t_struts :t_split sub /write_volume_clearance realtime :t_struts sub >>
   >> dup !report :prefix "_report.json" concat writejson
   % --- the table
   "frame for " print :path print "  (" print :stem print ")\n" print
@@ -115,6 +136,9 @@
   "  min clearance " print :clear 3 fixed print " mm, " print
   :report /seconds get 2 fixed print " s; wrote " print :prefix print "_{base,summit}.stl, _frame.glb, _report.json\n" print
 } def
+
+% bool message frame_need: refuses the run (exit status 2) with message unless bool is true.
+/frame_need { exch { pop } { refuse } ifelse } def
 
 % string width frame_pad -> string padded on the left to width
 /frame_pad {
