@@ -11,11 +11,12 @@
 /split_axis "z" default   % x, y or z: the normal of the parting plane
 /split_at 0.5 default     % where the plane cuts, as a fraction of the artefact's extent
 /units "mm" default       % units of the artefact file: mm, cm, m or in
+/size 0 default           % when > 0, scale the artefact so that its longest side is this many mm
 /density 1.3 default      % g/cm3 of the printed material (the paper's)
 /price 0.166 default      % cost per gram (the paper's)
 
 /frame_parameters << /cell cell /cells cells /radius radius /sides sides /clearance clearance
-  /margin margin /split_axis split_axis /split_at split_at /units units /density density /price price >> def
+  /margin margin /split_axis split_axis /split_at split_at /units units /size size /density density /price price >> def
 
 % The lattice: every grid point is a node, one cell apart; struts along x, y and z.
 /lattice_step 1 def

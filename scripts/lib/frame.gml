@@ -42,6 +42,11 @@
     artefact loadmesh artefact pathstem artefact
   } ifelse !path !stem
   units scaleunits !mesh
+  size 0 ge "size must be 0 (keep) or more (-D size=...)" frame_need
+  size 0 gt {
+    :mesh bbox exch sub dup getX exch dup getY exch getZ max max !longest
+    :mesh size :longest div scale !mesh
+  } if
   realtime !t_load
   :mesh meshscene pop realtime !t_bvh
   :mesh bbox !amax !amin
