@@ -45,7 +45,6 @@ Lines parallelMap(const Lines& segs, size_t minParallel, Fn fn) {
     for (const Seg& s : segs) fn(s, out);
     return out;
   }
-  std::vector<Lines> parts(T);
   std::vector<std::exception_ptr> errors(T);
   std::vector<std::thread> pool;
   // Interleaved blocks balance the work: the cost per segment varies wildly with how close
@@ -321,7 +320,6 @@ Lines erode(const Lines& segs, const Scene& scene, double d, double resolution) 
         havePrev = false;
         continue;
       }
-      double next;
       if (F >= h) {
         keep(std::max(lo, t - F), std::min(hi, t + F));
         covered = std::max(covered, t + F);
@@ -340,7 +338,7 @@ Lines erode(const Lines& segs, const Scene& scene, double d, double resolution) 
         const double sl = std::clamp((F - FPrev) / (t - tPrev), -0.95, 0.95);
         w = std::clamp(0.9 * 2 / (F > 0 ? 1 - sl : 1 + sl), 1.0, 4.0);
       }
-      next = r >= h ? std::max(covered, t + w * r) : covered;
+      const double next = r >= h ? std::max(covered, t + w * r) : covered;
       tPrev = t;
       FPrev = F;
       havePrev = true;

@@ -166,10 +166,13 @@ Scene::Scene(const Mesh& mesh, Quality quality) : mesh_(mesh) {
         throw GeomError("Embree: cannot allocate mesh buffers");
       }
       for (size_t i = 0; i < nv; ++i) {
-        vb[4 * i + 0] = float(mesh_.V[i].x);
-        vb[4 * i + 1] = float(mesh_.V[i].y);
-        vb[4 * i + 2] = float(mesh_.V[i].z);
+        const V3& v = mesh_.V[i];
+        vb[4 * i + 0] = float(v.x);
+        vb[4 * i + 1] = float(v.y);
+        vb[4 * i + 2] = float(v.z);
         vb[4 * i + 3] = 0.0f;
+        const double e = norm(v - V3{double(vb[4 * i]), double(vb[4 * i + 1]), double(vb[4 * i + 2])});
+        if (std::isfinite(e)) floatSlack_ = std::max(floatSlack_, e);
       }
       for (size_t i = 0; i < nf; ++i)
         for (int k = 0; k < 3; ++k) ib[3 * i + k] = mesh_.F[i][k];
@@ -196,7 +199,12 @@ void Scene::release() {
 Scene::~Scene() { release(); }
 
 Scene::Scene(Scene&& o) noexcept
-    : mesh_(std::move(o.mesh_)), box_(o.box_), scale_(o.scale_), device_(o.device_), scene_(o.scene_) {
+    : mesh_(std::move(o.mesh_)),
+      box_(o.box_),
+      scale_(o.scale_),
+      floatSlack_(o.floatSlack_),
+      device_(o.device_),
+      scene_(o.scene_) {
   o.device_ = nullptr;
   o.scene_ = nullptr;
 }
@@ -207,6 +215,7 @@ Scene& Scene::operator=(Scene&& o) noexcept {
     mesh_ = std::move(o.mesh_);
     box_ = o.box_;
     scale_ = o.scale_;
+    floatSlack_ = o.floatSlack_;
     device_ = std::exchange(o.device_, nullptr);
     scene_ = std::exchange(o.scene_, nullptr);
   }
@@ -310,7 +319,9 @@ Scene::Nearest Scene::closestPoint(V3 p, double maxDist) const {
   q.z = float(p.z);
   q.time = 0.0f;
   V3 pf{double(q.x), double(q.y), double(q.z)};
-  QueryState st{&mesh_, p, norm(p - pf) + 1e-7 * scale_, maxDist, 0, {}};
+  // Embree culls with float bounds of float vertices around float(p): widen its radius by
+  // both roundings so that no triangle closer in double is ever culled.
+  QueryState st{&mesh_, p, norm(p - pf) + floatSlack_ + 1e-7 * scale_, maxDist, 0, {}};
   q.radius = roundUp((maxDist + st.slack) * (1 + 1e-6));
   RTCPointQueryContext ctx;
   rtcInitPointQueryContext(&ctx);

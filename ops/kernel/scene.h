@@ -72,6 +72,7 @@ class Scene {
   Mesh mesh_;
   Box box_;
   double scale_ = 1;
+  double floatSlack_ = 0;  // max |v - float(v)| over the vertices: float BVH bounds vs double
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
   void release();

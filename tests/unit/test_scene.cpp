@@ -132,6 +132,13 @@ TEST_CASE("scene: double precision far from the origin") {
   CHECK(std::fabs(h[1] - 2) < 1e-9);
   V3 p = off + V3{0.5, 0.5, 1.25};
   CHECK(std::fabs(s.distance(p) - 0.25) < 1e-9);
+  // Embree culls with float bounds there (rounding ~4e-3): the radius slack must cover it.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-0.5, 1.5);
+  for (int i = 0; i < 300; ++i) {
+    V3 q = off + V3{u(rng), u(rng), u(rng)};
+    CHECK(std::fabs(s.distance(q) - boxSurfaceDistance(q, lo, hi)) < 1e-9);
+  }
 }
 
 TEST_CASE("scene: empty mesh, bad index, degenerate input") {
