@@ -47,9 +47,13 @@ def clearance(stl, artefact_path, factor, out):
     scene.add_triangles(o3d.t.geometry.TriangleMesh.from_legacy(art))
     v = np.asarray(part.vertices)
     f = np.asarray(part.triangles)
-    pts = np.concatenate([v, v[f].mean(axis=1)]).astype(np.float32)
-    d = scene.compute_distance(o3d.core.Tensor(pts)).numpy()
-    return float(d.min())
+    dense = np.asarray(part.sample_points_uniformly(number_of_points=200000).points)
+    pts = o3d.core.Tensor(np.concatenate([v, v[f].mean(axis=1), dense]).astype(np.float32))
+    d = scene.compute_distance(pts).numpy()
+    inside = None
+    if art.is_watertight():  # only then is inside well defined for Open3D
+        inside = int(scene.compute_occupancy(pts).numpy().sum())
+    return float(d.min()), inside
 
 
 def job(name, artefact, units, extra):
@@ -82,8 +86,10 @@ def job(name, artefact, units, extra):
                 run(["scripts/examples/amphora.gml", "-o", out], cwd=ROOT)
                 src = os.path.join(out, "amphora.stl")
             for f in files[:2]:
-                c = clearance(f, src, FACTOR[units], out)
+                c, inside = clearance(f, src, FACTOR[units], out)
                 check(c >= CLEARANCE - 0.05, "%s: Open3D measures %.3f mm from %s to the artefact" % (name, c, os.path.basename(f)))
+                if inside is not None:
+                    check(inside == 0, "%s: no point of %s is inside the artefact (%d are)" % (name, os.path.basename(f), inside))
         else:
             print("skip independent clearance: python3-open3d is not importable by %s" % sys.executable)
 
