@@ -105,3 +105,10 @@ foreach(src ${BENCH_SOURCES})
   add_executable(bench_${name} ${src})
   target_link_libraries(bench_${name} PRIVATE gmlcore)
 endforeach()
+
+# Fuzz targets (clang and libFuzzer): configure a separate build with
+#   CXX=clang++ cmake -S . -B build-fuzz -DGMLRUN_FUZZ=ON
+option(GMLRUN_FUZZ "Build the libFuzzer targets in tests/fuzz" OFF)
+if(GMLRUN_FUZZ AND EXISTS ${PROJECT_SOURCE_DIR}/tests/fuzz/CMakeLists.txt)
+  add_subdirectory(tests/fuzz)
+endif()
