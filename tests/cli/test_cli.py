@@ -2,7 +2,7 @@
 import os
 import tempfile
 
-from common import run, check, finish
+from common import ROOT, run, check, finish
 
 with tempfile.TemporaryDirectory() as d:
     script = os.path.join(d, "s.gml")
@@ -76,6 +76,22 @@ with tempfile.TemporaryDirectory() as d:
 
     rc, out, err = run(["-e", '"no/such/file.gml" run'])
     check(rc == 2 and "ioerror" in err and "no/such/file.gml" in err, "an unreadable included file exits 2", err)
+
+with tempfile.TemporaryDirectory() as d:
+    big = os.path.join(d, "amphora.stl")
+    run([os.path.join(ROOT, "scripts", "examples", "amphora.gml"), "-o", d])
+    tiny = os.path.join(d, "tiny.stl")
+    run(["-e", '"%s" loadmesh 0.001 scale "%s" savemesh' % (big, tiny)])
+    rc, out, err = run([os.path.join(ROOT, "scripts", "octet_truss.gml"), tiny, "-o", d])
+    check("looks like the wrong units" in err and "-D units=" in err, "a 0.12 mm artefact gets the wrong-units warning", err)
+    rc, out, err = run([os.path.join(ROOT, "scripts", "octet_truss.gml"), big, "-o", d, "-D", "radius=0"])
+    check(rc == 2 and "radius must be positive" in err and not os.path.exists(os.path.join(d, "amphora_base.stl")),
+          "a bad parameter exits 2 and writes nothing", err)
+    rc, out, err = run([os.path.join(ROOT, "scripts", "octet_truss.gml"), big, "-o", d, "-D", "split_at=1.5"])
+    check(rc == 2 and "split_at must be a fraction" in err, "split_at outside 0..1 is refused", err)
+    open(os.path.join(d, "garbage.stl"), "wb").write(b"\x00\x01garbage")
+    rc, out, err = run([os.path.join(ROOT, "scripts", "octet_truss.gml"), os.path.join(d, "garbage.stl"), "-o", d])
+    check(rc == 2 and "garbage.stl" in err and "ioerror" in err, "an unusable mesh is refused with exit status 2, naming the file", err)
 
 rc, out, err = run(["--help"])
 check(rc == 0 and "usage: gmlrun" in out and "-D name=value" in out and "--ops" in out, "--help prints usage", out)
