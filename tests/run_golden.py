@@ -29,8 +29,10 @@ import difflib
 import os
 import re
 import shlex
+import signal
 import subprocess
 import sys
+import time
 
 TIMEOUT = 20  # seconds per case
 
@@ -68,8 +70,12 @@ def _value(raw):
 
 def parse_spec(path):
     spec = Spec()
-    with open(path, encoding="utf-8", errors="replace") as f:
-        lines = f.read().splitlines()
+    try:
+        with open(path, encoding="utf-8", errors="replace") as f:
+            lines = f.read().splitlines()
+    except OSError as e:
+        spec.problems.append(f"cannot read the script: {e}")
+        return spec
     for n, line in enumerate(lines, 1):
         m = DIRECTIVE.match(line)
         if not m:
@@ -129,12 +135,21 @@ def run_case(gmlrun, script):
     if spec.mode == "script":
         cmd.append(script)
     stdin_text = "\n".join(spec.stdin) + "\n" if spec.stdin is not None else ""
-    try:
-        proc = subprocess.run(cmd, input=stdin_text.encode(), stdout=subprocess.PIPE,
-                              stderr=subprocess.PIPE, timeout=TIMEOUT)
-    except subprocess.TimeoutExpired as e:
-        out = (e.stdout or b"").decode(errors="replace")
-        return False, f"{script}: TIMEOUT after {TIMEOUT} s\ncommand: {shlex.join(cmd)}\nstdout so far:\n{out}"
+    proc = None
+    for attempt in range(3):
+        try:
+            proc = subprocess.run(cmd, input=stdin_text.encode(), stdout=subprocess.PIPE,
+                                  stderr=subprocess.PIPE, timeout=TIMEOUT)
+            break
+        except subprocess.TimeoutExpired as e:
+            out = (e.stdout or b"").decode(errors="replace")
+            return False, (f"FAIL {script}: TIMEOUT after {TIMEOUT} s\ncommand: {shlex.join(cmd)}\n"
+                           f"stdout so far:\n{out[:4000]}")
+        except OSError as e:
+            # The binary may be being relinked by a concurrent build: wait and try again.
+            if attempt == 2:
+                return False, f"FAIL {script}: cannot run {cmd[0]}: {e}"
+            time.sleep(1.0)
     out = proc.stdout.decode(errors="replace")
     err = proc.stderr.decode(errors="replace")
     got = [l.rstrip() for l in out.splitlines()]
@@ -153,7 +168,13 @@ def run_case(gmlrun, script):
         want_exit = 2 if spec.error in EXIT2_ERRORS else 1
     else:
         want_exit = 0
-    if proc.returncode != want_exit:
+    if proc.returncode < 0:
+        try:
+            sig = signal.Signals(-proc.returncode).name
+        except ValueError:
+            sig = f"signal {-proc.returncode}"
+        failures.append(f"gmlrun CRASHED ({sig}); expected exit status {want_exit}")
+    elif proc.returncode != want_exit:
         failures.append(f"exit status {proc.returncode}, expected {want_exit}")
 
     err_lines = err.splitlines()
@@ -232,7 +253,19 @@ def coverage(gmlrun, root):
         with open(path, encoding="utf-8", errors="replace") as f:
             text = f.read()
         rel = os.path.relpath(path, root)
-        for t in tokens(text):
+        code = text
+        # REPL input and -e code count as code too
+        for line in text.splitlines():
+            m = DIRECTIVE.match(line)
+            if m and m.group(1) == "stdin":
+                code += "\n" + _value(m.group(2))
+            elif m and m.group(1) == "args":
+                try:
+                    a = shlex.split(_value(m.group(2)))
+                except ValueError:
+                    a = []
+                code += "".join("\n" + a[k + 1] for k in range(len(a) - 1) if a[k] == "-e")
+        for t in tokens(code):
             name = t.lstrip("/")
             # an executable use, or a literal name handed to help/load (e.g. /add help)
             used.setdefault(name if not t.startswith("/") else "/" + name, set()).add(rel)

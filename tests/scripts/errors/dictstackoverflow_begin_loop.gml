@@ -1,0 +1,3 @@
+% beginning dictionaries forever overflows the dictionary stack
+{currentdict begin} loop
+% expect error: dictstackoverflow in 'begin'

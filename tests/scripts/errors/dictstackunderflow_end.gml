@@ -1,0 +1,3 @@
+% end at the top level
+end
+% expect error: dictstackunderflow in 'end'

@@ -1,0 +1,3 @@
+% operators cannot be removed from systemdict
+systemdict /add undef
+% expect error: invalidaccess in 'undef'

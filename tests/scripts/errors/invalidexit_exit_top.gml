@@ -1,0 +1,3 @@
+% exit at the top level
+exit
+% expect error: invalidexit in 'exit'

@@ -1,0 +1,4 @@
+% pushing forever fills the operand stack
+{1} loop
+% expect error: stackoverflow
+% expect stderr: operand stack is full

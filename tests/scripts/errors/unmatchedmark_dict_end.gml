@@ -1,0 +1,3 @@
+% >> with no <<
+/a 1 >>
+% expect error: unmatchedmark in '>>'

@@ -1,0 +1,6 @@
+% an unknown extension is refused, naming the supported ones
+% args: -o /tmp/gmlrun_golden_io_ext
+"../geometry/cube.inc" run
+unitcube outdir "/cube.xyz" concat savemesh
+% expect error: ioerror in 'savemesh'
+% expect stderr: unknown extension

@@ -1,0 +1,3 @@
+% writing JSON into a folder that does not exist is an ioerror
+<< /a 1 >> "/nonexistent_gmlrun_dir/r.json" writejson
+% expect error: ioerror in 'writejson'
