@@ -1,0 +1,535 @@
+// solidify.cpp: node hulls over strut-end rings (offsets from exact circle bounds, exact hulls on
+// a snapped grid), sleeves stitched to the rings, flat and flush caps; loose-piece removal.
+#include "solidify.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "hull3.h"
+#include "lattice_graph.h"
+
+namespace gk {
+
+namespace {
+
+constexpr uint32_t kNone = 0xFFFFFFFFu;
+constexpr double kHuge = 1e30;
+
+// A strut's geometry: from node a along unit d for length L, radius ra at a and rb at b, and
+// the polygon frame (u, v, d) right-handed, built as prism() builds it.
+struct StrutGeo {
+  V3 a, d, u, v;
+  double L, ra, rb, R;  // R = max(ra, rb): the radius every clearance test uses
+  double radiusAt(double x) const { return ra + (rb - ra) * (x / L); }
+};
+
+StrutGeo strutGeo(V3 a, V3 b, double ra, double rb) {
+  StrutGeo s;
+  s.a = a;
+  V3 d = b - a;
+  s.L = norm(d);
+  s.d = d / s.L;
+  int k = 0;
+  const double ax = std::fabs(s.d.x), ay = std::fabs(s.d.y), az = std::fabs(s.d.z);
+  if (ay < ax && ay <= az) k = 1;
+  else if (az < ax && az < ay) k = 2;
+  V3 e{0, 0, 0};
+  e[k] = 1;
+  s.u = normalized(cross(s.d, e));
+  s.v = cross(s.d, s.u);
+  s.ra = ra;
+  s.rb = rb;
+  s.R = std::max(ra, rb);
+  return s;
+}
+
+// A ring that must become a face of its cluster's hull: strut end `end` (2 * strut + e) at
+// node position `node`, pointing away from the node along `d`, at offset `off` from it.
+struct RingSrc {
+  uint32_t end;
+  V3 node, d;
+  double R, off, offMin;
+};
+// A fixed circle inside a hull (an internal strut's end polygon): centre, axis, radius.
+struct CircleSrc {
+  uint32_t end;
+  V3 c, a;
+  double R;
+};
+
+struct Solidifier {
+  const LatticeGraph& g;
+  const SolidifyOptions& opt;
+  SolidifyStats st;
+  int n = 0;
+  std::vector<double> cs, sn;      // cos, sin of the ring angles
+  std::vector<StrutGeo> sg;        // per strut
+  std::vector<double> off;         // per strut end: ring offset from its node
+  std::vector<uint8_t> cut;        // per strut end: its node is on the flush plane, and its
+                                   // polygon there is the strut's section in the plane
+  std::vector<uint32_t> csize;     // per cluster root: number of nodes
+  std::vector<uint8_t> onPlane;    // per node
+  std::vector<uint32_t> parent;    // clusters: union-find over nodes
+  std::vector<uint32_t> ringBase;  // per strut end: first of its ring's n vertices in the mesh
+  bool hasPlane = false;
+  V3 pn, p0;                       // flush plane: unit normal, point
+  double sinFlush = 0;
+  Mesh out;
+
+  // Scratch for one cluster (kept between clusters: no allocation per node).
+  std::vector<RingSrc> rings;
+  std::vector<CircleSrc> circles;   // node polygons that are circles (perpendicular)
+  std::vector<uint32_t> cutEnds;    // node polygons that are plane sections
+  std::vector<V3> pts;
+  std::vector<IP3> ipts;
+  std::vector<uint32_t> localToGlobal;
+  std::vector<std::array<uint32_t, 3>> tris;
+  HullWorkspace hws;
+  std::vector<uint64_t> scratchMask;
+  std::vector<uint32_t> scratchCount;
+  std::vector<uint8_t> scratchBad;
+
+  Solidifier(const LatticeGraph& g_, const SolidifyOptions& o) : g(g_), opt(o) {}
+
+  uint32_t find(uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  uint32_t otherNode(uint32_t end) const {
+    const auto& s = g.struts[end >> 1];
+    return (end & 1) ? s.a : s.b;
+  }
+  uint32_t nodeOf(uint32_t end) const {
+    const auto& s = g.struts[end >> 1];
+    return (end & 1) ? s.b : s.a;
+  }
+  double h(V3 p) const { return dot(p - p0, pn); }
+
+  V3 ringPoint(const StrutGeo& s, double x, int k) const {
+    return s.a + s.d * x + (s.u * cs[k] + s.v * sn[k]) * s.radiusAt(x);
+  }
+  // Axial position of generator k's crossing with the flush plane.
+  double flushX(const StrutGeo& s, int k) const {
+    const double en = dot(s.u * cs[k] + s.v * sn[k], pn);
+    const double den = dot(s.d, pn) + (s.rb - s.ra) / s.L * en;
+    return -(h(s.a) + s.ra * en) / den;
+  }
+  // True when strut s can be cut by the plane at its end: steep enough, and every generator
+  // line crosses the plane on the same side as the axis does.
+  bool flushable(const StrutGeo& s) const {
+    const double dn = dot(s.d, pn);
+    if (std::fabs(dn) < sinFlush) return false;
+    const double slope = std::fabs(s.rb - s.ra) / s.L;
+    return slope < 0.5 * std::fabs(dn);
+  }
+  // A cap end: its node is a dangling end alone in its cluster, so its ring is its node polygon.
+  bool isCap(uint32_t end) {
+    const uint32_t v = nodeOf(end);
+    return g.valence(v) == 1 && csize[find(v)] == 1;
+  }
+  // Axial position of the ring vertex k at strut end `end`.
+  double endX(uint32_t end, int k) {
+    const StrutGeo& s = sg[end >> 1];
+    if (isCap(end)) return cut[end] ? flushX(s, k) : ((end & 1) ? s.L : 0.0);
+    return (end & 1) ? s.L - off[end] : off[end];
+  }
+  // Vertex k of strut end `end`'s ring (which a sleeve joins).
+  V3 endPoint(uint32_t end, int k) {
+    if (isCap(end)) return nodePoint(end, k);
+    return ringPoint(sg[end >> 1], endX(end, k), k);
+  }
+  // Vertex k of the strut's polygon at its node: perpendicular, or the section in the plane.
+  V3 nodePoint(uint32_t end, int k) const {
+    const StrutGeo& s = sg[end >> 1];
+    if (!cut[end]) return ringPoint(s, (end & 1) ? s.L : 0.0, k);
+    const V3 p = ringPoint(s, flushX(s, k), k);
+    return p - pn * h(p);
+  }
+
+  void run(const Lines& segs);
+  void gather(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me);
+  bool offsets();
+  double need(size_t i) const;
+  void emitCluster(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me);
+  void emitCap(uint32_t end);
+  uint32_t emitRing(uint32_t end);
+};
+
+// The offset ring i needs so that every other part of its cluster is behind its plane by the
+// margin: the farthest reach along d_i of the other rings and of all node polygons, plus the
+// margin. A circle (c, a, R) reaches dot(c, e) + R sqrt(1 - (e.a)^2) along a unit e.
+double Solidifier::need(size_t i) const {
+  const RingSrc& ri = rings[i];
+  const double m = opt.ringMargin * ri.R;
+  double best = ri.offMin;
+  auto reach = [&](V3 c, V3 a, double R) {
+    const double ea = dot(ri.d, a);
+    return dot(c - ri.node, ri.d) + R * std::sqrt(std::max(0.0, 1 - ea * ea));
+  };
+  for (size_t j = 0; j < rings.size(); ++j) {
+    if (j == i) continue;
+    const RingSrc& rj = rings[j];
+    best = std::max(best, reach(rj.node + rj.d * rj.off, rj.d, rj.R) + m);
+  }
+  for (const CircleSrc& c : circles) best = std::max(best, reach(c.c, c.a, c.R) + m);
+  for (uint32_t end : cutEnds)
+    for (int k = 0; k < n; ++k) best = std::max(best, dot(nodePoint(end, k) - ri.node, ri.d) + m);
+  return std::min(best, kHuge);
+}
+
+// Ring offsets for the gathered cluster: pairwise bounds for rings at one node, then raised
+// until every ring's bound holds. Returns false if that did not settle.
+bool Solidifier::offsets() {
+  const size_t k = rings.size();
+  for (size_t i = 0; i < k; ++i) rings[i].off = rings[i].offMin;
+  for (size_t i = 0; i < k; ++i)
+    for (size_t j = i + 1; j < k; ++j) {
+      const RingSrc &a = rings[i], &b = rings[j];
+      if (a.node.x != b.node.x || a.node.y != b.node.y || a.node.z != b.node.z) continue;
+      const double c = dot(a.d, b.d);
+      const double R = std::max(a.R, b.R), m = opt.ringMargin * R;
+      const double O = c < 1 - 1e-15 ? (R * std::sqrt(std::max(0.0, 1 - c * c)) + m) / (1 - c) : kHuge;
+      rings[i].off = std::max(rings[i].off, O);
+      rings[j].off = std::max(rings[j].off, O);
+    }
+  for (int sweep = 0; sweep < 400; ++sweep) {
+    bool ok = true;
+    for (size_t i = 0; i < k; ++i) {
+      const double nd = need(i);
+      if (nd > rings[i].off) {
+        rings[i].off = std::min(kHuge, nd + 0.05 * opt.ringMargin * rings[i].R);
+        ok = false;
+      }
+    }
+    if (ok) return true;
+    if (sweep == 100) {  // slow: jump to the largest offset everywhere, then continue
+      double mx = 0;
+      for (auto& r : rings) mx = std::max(mx, r.off);
+      for (auto& r : rings) r.off = mx;
+    }
+  }
+  return false;
+}
+
+// Collects a cluster's rings (its external strut ends) and the node polygons of all its strut
+// ends (external and internal): the hull contains every strut from its node to its ring.
+void Solidifier::gather(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me) {
+  rings.clear();
+  circles.clear();
+  cutEnds.clear();
+  auto addNodePolygon = [&](uint32_t end) {
+    const StrutGeo& s = sg[end >> 1];
+    if (cut[end]) cutEnds.push_back(end);
+    else circles.push_back({end, (end & 1) ? s.a + s.d * s.L : s.a, s.d, (end & 1) ? s.rb : s.ra});
+  };
+  for (size_t q = mb; q < me; ++q) {
+    const uint32_t v = members[q];
+    for (uint32_t x = g.adjStart[v]; x < g.adjStart[v + 1]; ++x) {
+      const uint32_t end = g.adj[x];
+      const StrutGeo& s = sg[end >> 1];
+      if (find(otherNode(end)) != root) {
+        rings.push_back({end, g.nodes[v], (end & 1) ? -s.d : s.d, s.R, 0, 0.25 * s.R});
+        addNodePolygon(end);
+      } else if ((end & 1) == 0) {  // internal: both its node polygons, once
+        addNodePolygon(end);
+        addNodePolygon(end + 1);
+      }
+    }
+  }
+}
+
+void Solidifier::run(const Lines& segs) {
+  const uint32_t NN = uint32_t(g.nodes.size()), NS = uint32_t(g.struts.size());
+  n = opt.sides;
+  cs.resize(n);
+  sn.resize(n);
+  for (int k = 0; k < n; ++k) {
+    const double a = 2 * std::numbers::pi * k / n;
+    cs[k] = std::cos(a);
+    sn[k] = std::sin(a);
+  }
+  hasPlane = opt.flushPlane != nullptr;
+  if (hasPlane) {
+    const double nl = norm(opt.flushPlane->normal);
+    if (!(nl > 0) || !std::isfinite(nl)) throw GeomError("solidify: the flush plane's normal must be non-zero");
+    pn = opt.flushPlane->normal / nl;
+    p0 = opt.flushPlane->point;
+    sinFlush = std::sin(std::clamp(opt.minFlushAngle, 0.1, 89.0) * std::numbers::pi / 180);
+  }
+
+  // --- strut geometry and radii
+  sg.resize(NS);
+  for (uint32_t i = 0; i < NS; ++i) {
+    const auto& s = g.struts[i];
+    const Seg& in = segs[s.seg];
+    const double ra = in.ra > 0 ? in.ra : opt.radius, rb = in.rb > 0 ? in.rb : opt.radius;
+    if (!(ra > 0) || !(rb > 0) || !std::isfinite(ra) || !std::isfinite(rb))
+      throw GeomError("solidify: strut radius must be positive (segment " + std::to_string(s.seg) + ")");
+    sg[i] = strutGeo(g.nodes[s.a], g.nodes[s.b], ra + (rb - ra) * s.t0, ra + (rb - ra) * s.t1);
+  }
+  off.assign(2 * size_t(NS), 0);
+  cut.assign(2 * size_t(NS), 0);
+  onPlane.assign(NN, 0);
+  if (hasPlane)
+    for (uint32_t v = 0; v < NN; ++v) onPlane[v] = std::fabs(h(g.nodes[v])) <= g.tolerance;
+  for (uint32_t v = 0; v < NN; ++v) {
+    const size_t val = g.valence(v);
+    if (val >= 2) ++st.nodes;
+    if (val == 1) ++st.ends;
+    if (!onPlane[v]) continue;
+    for (uint32_t x = g.adjStart[v]; x < g.adjStart[v + 1]; ++x) {
+      const uint32_t end = g.adj[x];
+      if (flushable(sg[end >> 1])) {
+        cut[end] = 1;
+        if (val == 1) ++st.flushEnds;
+      }
+    }
+  }
+
+  // --- clusters: start with one per node; junction offsets; merge across too-short struts.
+  parent.resize(NN);
+  csize.assign(NN, 1);
+  for (uint32_t v = 0; v < NN; ++v) parent[v] = v;
+  std::vector<uint32_t> members(NN), mstart(NN + 1), single(1);
+  std::vector<uint8_t> dirty(NN, 0), failed(NN, 0);
+  for (uint32_t v = 0; v < NN; ++v) {
+    if (g.valence(v) < 2) continue;
+    single[0] = v;
+    gather(v, single, 0, 1);
+    if (!offsets()) failed[v] = 1;
+    for (const RingSrc& r : rings) off[r.end] = r.off;
+  }
+  auto groupMembers = [&]() {
+    std::fill(mstart.begin(), mstart.end(), 0);
+    for (uint32_t v = 0; v < NN; ++v) ++mstart[find(v) + 1];
+    for (uint32_t v = 0; v < NN; ++v) mstart[v + 1] += mstart[v];
+    std::vector<uint32_t> at(mstart.begin(), mstart.end() - 1);
+    for (uint32_t v = 0; v < NN; ++v) members[at[find(v)]++] = v;
+  };
+  for (int round = 0; round < 1000; ++round) {
+    bool merged = false;
+    for (uint32_t i = 0; i < NS; ++i) {
+      const uint32_t A = find(g.struts[i].a), B = find(g.struts[i].b);
+      if (A == B) continue;
+      double gap = kHuge;
+      for (int k = 0; k < n; ++k) gap = std::min(gap, endX(2 * i + 1, k) - endX(2 * i, k));
+      if (gap >= 0.05 * sg[i].R) continue;
+      parent[std::max(A, B)] = std::min(A, B);
+      csize[std::min(A, B)] += csize[std::max(A, B)];
+      dirty[std::min(A, B)] = 1;
+      merged = true;
+    }
+    if (!merged) break;
+    groupMembers();
+    for (uint32_t r = 0; r < NN; ++r) {
+      if (!dirty[r] || find(r) != r) continue;
+      dirty[r] = 0;
+      gather(r, members, mstart[r], mstart[r + 1]);
+      failed[r] = !offsets();
+      for (const RingSrc& q : rings) off[q.end] = q.off;
+    }
+  }
+  groupMembers();
+
+  // --- emit: cluster hulls and caps, then the sleeves
+  ringBase.assign(2 * size_t(NS), kNone);
+  out.V.reserve(size_t(NS) * 3 * n);
+  out.F.reserve(size_t(NS) * 5 * n);
+  for (uint32_t r = 0; r < NN; ++r) {
+    if (find(r) != r || mstart[r + 1] == mstart[r]) continue;
+    const size_t sz = mstart[r + 1] - mstart[r];
+    if (sz == 1 && g.valence(r) == 0) continue;
+    if (sz == 1 && g.valence(r) == 1) {
+      emitCap(g.adj[g.adjStart[r]]);
+      continue;
+    }
+    if (sz > 1) st.mergedNodes += sz;
+    if (failed[r]) ++st.fallbackNodes;
+    emitCluster(r, members, mstart[r], mstart[r + 1]);
+  }
+  for (uint32_t i = 0; i < NS; ++i) {
+    if (find(g.struts[i].a) == find(g.struts[i].b)) continue;
+    uint32_t A = ringBase[2 * i], B = ringBase[2 * i + 1];
+    if (A == kNone) A = emitRing(2 * i);  // a fallback end: its own cap
+    if (B == kNone) B = emitRing(2 * i + 1);
+    for (uint32_t k = 0; k < uint32_t(n); ++k) {
+      const uint32_t k1 = (k + 1) % uint32_t(n);
+      out.F.push_back({A + k, A + k1, B + k1});
+      out.F.push_back({A + k, B + k1, B + k});
+    }
+  }
+  std::vector<uint32_t> comp;
+  st.pieces = graphComponents(g, comp);
+  st.struts = NS;
+  st.crossings = g.crossings;
+  st.tolerance = g.tolerance;
+}
+
+// A ring with its own flat cap (a dangling end, or a fallback end). Returns its first vertex.
+uint32_t Solidifier::emitRing(uint32_t end) {
+  const uint32_t base = uint32_t(out.V.size());
+  for (int k = 0; k < n; ++k) out.V.push_back(endPoint(end, k));
+  for (uint32_t k = 1; k + 1 < uint32_t(n); ++k) {
+    if (end & 1) out.F.push_back({base, base + k, base + k + 1});  // outward +d at b
+    else out.F.push_back({base, base + k + 1, base + k});          // outward -d at a
+  }
+  return base;
+}
+
+void Solidifier::emitCap(uint32_t end) { ringBase[end] = emitRing(end); }
+
+void Solidifier::emitCluster(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me) {
+  gather(root, members, mb, me);
+  // Offsets were settled already; read them back.
+  for (RingSrc& r : rings) r.off = off[r.end];
+  // --- the points: rings first (n each), then the node polygons.
+  pts.clear();
+  for (const RingSrc& r : rings)
+    for (int k = 0; k < n; ++k) pts.push_back(endPoint(r.end, k));
+  const size_t nRingPts = pts.size();
+  for (const CircleSrc& c : circles)
+    for (int k = 0; k < n; ++k) pts.push_back(nodePoint(c.end, k));
+  for (uint32_t end : cutEnds)
+    for (int k = 0; k < n; ++k) pts.push_back(nodePoint(end, k));
+  if (!cutEnds.empty()) ++st.flushNodes;
+  // --- snap to the integer grid of the hull: origin at the root node, 2^24 steps per extent
+  const V3 o = g.nodes[root];
+  double E = 0;
+  for (const V3& p : pts) E = std::max({E, std::fabs(p.x - o.x), std::fabs(p.y - o.y), std::fabs(p.z - o.z)});
+  const double res = E > 0 ? E / double(int64_t(1) << 24) : 1;
+  ipts.resize(pts.size());
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const V3 q = (pts[i] - o) / res;
+    ipts[i] = {std::llround(q.x), std::llround(q.y), std::llround(q.z)};
+  }
+  ++st.hulls;
+  const bool okHull = convexHull(ipts.data(), ipts.size(), hws, tris);
+  auto snapped = [&](size_t i) { return o + V3(double(ipts[i].x), double(ipts[i].y), double(ipts[i].z)) * res; };
+  if (!okHull) {  // flat: nothing to hull; every strut end gets its own cap
+    ++st.fallbackNodes;
+    return;
+  }
+  // --- which rings came out as faces: n - 2 triangles of only its corners, with every
+  // polygon edge once, in the direction of an outward face (+d at a strut's a, -d at b).
+  const size_t R = rings.size();
+  std::vector<uint64_t>& fwd = scratchMask;
+  fwd.assign(2 * R, 0);
+  std::vector<uint32_t>& cnt = scratchCount;
+  cnt.assign(R, 0);
+  std::vector<uint8_t>& bad = scratchBad;
+  bad.assign(R, 0);
+  const uint32_t un = uint32_t(n);
+  for (const auto& t : tris) {
+    if (t[0] >= nRingPts || t[1] >= nRingPts || t[2] >= nRingPts) continue;
+    const uint32_t ri = t[0] / un;
+    if (t[1] / un != ri || t[2] / un != ri) continue;
+    ++cnt[ri];
+    const bool atB = rings[ri].end & 1;
+    for (int e = 0; e < 3; ++e) {
+      const uint32_t p = t[e] % un, q = t[(e + 1) % 3] % un;
+      const uint32_t ef = atB ? q : p, et = atB ? p : q;  // as if at a: edges k -> k+1
+      if (et == (ef + 1) % un) {
+        const uint64_t bit = uint64_t(1) << ef;
+        if (fwd[2 * ri] & bit) bad[ri] = 1;
+        fwd[2 * ri] |= bit;
+      } else if (ef == (et + 1) % un) {
+        bad[ri] = 1;  // a polygon edge the wrong way round
+      }
+    }
+  }
+  const uint64_t full = un == 64 ? ~uint64_t(0) : ((uint64_t(1) << un) - 1);
+  bool anyBad = false;
+  for (size_t i = 0; i < R; ++i) {
+    if (bad[i] || cnt[i] != un - 2 || fwd[2 * i] != full) bad[i] = 1, anyBad = true;
+  }
+  if (anyBad) ++st.fallbackNodes;
+  // --- emit: good rings' vertices first, consecutively, then the other corners on demand.
+  localToGlobal.assign(pts.size(), kNone);
+  for (size_t i = 0; i < R; ++i) {
+    if (bad[i]) continue;
+    ringBase[rings[i].end] = uint32_t(out.V.size());
+    for (uint32_t k = 0; k < un; ++k) {
+      localToGlobal[i * un + k] = uint32_t(out.V.size());
+      out.V.push_back(snapped(i * un + k));
+    }
+  }
+  for (const auto& t : tris) {
+    if (t[0] < nRingPts && t[1] < nRingPts && t[2] < nRingPts) {
+      const uint32_t ri = t[0] / un;
+      if (t[1] / un == ri && t[2] / un == ri && !bad[ri]) continue;  // the ring's face: the sleeve goes there
+    }
+    std::array<uint32_t, 3> f;
+    for (int e = 0; e < 3; ++e) {
+      uint32_t& gi = localToGlobal[t[e]];
+      if (gi == kNone) {
+        gi = uint32_t(out.V.size());
+        out.V.push_back(snapped(t[e]));
+      }
+      f[e] = gi;
+    }
+    out.F.push_back(f);
+  }
+}
+
+}  // namespace
+
+Mesh solidify(const Lines& segs, const SolidifyOptions& opt, SolidifyStats* stats) {
+  if (opt.sides < 3 || opt.sides > 64)
+    throw GeomError("solidify: sides must be between 3 and 64, got " + std::to_string(opt.sides));
+  const LatticeGraph g = buildLatticeGraph(segs, opt.nodeTolerance);
+  Solidifier S(g, opt);
+  S.run(segs);
+  if (S.out.V.size() >= size_t(0xFFFFFFFFu)) throw GeomError("solidify: too many vertices for one mesh");
+  if (stats) *stats = S.st;
+  return std::move(S.out);
+}
+
+std::vector<PieceInfo> framePieces(const Lines& segs, const Box& box, double tol, std::vector<uint32_t>* pieceOfSegment) {
+  const LatticeGraph g = buildLatticeGraph(segs, tol);
+  std::vector<uint32_t> comp;
+  const size_t count = graphComponents(g, comp);
+  std::vector<PieceInfo> info(count);
+  std::vector<uint32_t> segPiece(segs.size(), kNone);
+  for (const auto& s : g.struts) {
+    PieceInfo& p = info[comp[s.a]];
+    ++p.struts;
+    p.bounds.add(g.nodes[s.a]);
+    p.bounds.add(g.nodes[s.b]);
+    if (segPiece[s.seg] == kNone) {
+      segPiece[s.seg] = comp[s.a];
+      ++p.segments;
+    }
+  }
+  const double t = g.tolerance;
+  auto onFace = [&](V3 p) {
+    for (int k = 0; k < 3; ++k)
+      if (p[k] < box.min[k] - t || p[k] > box.max[k] + t) return false;
+    for (int k = 0; k < 3; ++k)
+      if (std::fabs(p[k] - box.min[k]) <= t || std::fabs(p[k] - box.max[k]) <= t) return true;
+    return false;
+  };
+  if (!box.empty())
+    for (size_t i = 0; i < segs.size(); ++i)
+      if (segPiece[i] != kNone && (onFace(segs[i].a) || onFace(segs[i].b))) info[segPiece[i]].touchesBox = true;
+  if (pieceOfSegment) pieceOfSegment->swap(segPiece);
+  return info;
+}
+
+Lines keepConnected(const Lines& segs, const Box& box, double tol, size_t* removedPieces, size_t* removedStruts) {
+  std::vector<uint32_t> piece;
+  const std::vector<PieceInfo> info = framePieces(segs, box, tol, &piece);
+  Lines out;
+  out.reserve(segs.size());
+  for (size_t i = 0; i < segs.size(); ++i)
+    if (piece[i] != kNone && info[piece[i]].touchesBox) out.push_back(segs[i]);
+  size_t rp = 0, rs = 0;
+  for (const PieceInfo& p : info)
+    if (!p.touchesBox) ++rp, rs += p.struts;
+  if (removedPieces) *removedPieces = rp;
+  if (removedStruts) *removedStruts = rs;
+  return out;
+}
+
+}  // namespace gk

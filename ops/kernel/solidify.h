@@ -1,0 +1,83 @@
+// solidify.h: a frame's segments as one watertight, 2-manifold solid per connected piece (struts
+// joined at node hulls, dangling ends capped), and the removal of pieces cut loose from a frame.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "geom.h"
+
+namespace gk {
+
+struct SolidifyOptions {
+  double radius = 0;             // strut radius (mm) wherever a segment's ra/rb is 0 (unset)
+  int sides = 8;                 // sides of each strut's polygon, 3..64
+  double nodeTolerance = 0;      // points closer than this are one node; <= 0: 1e-6 x the diagonal
+  const Plane* flushPlane = nullptr;  // ends on this plane (within nodeTolerance) end flat on it
+  double minFlushAngle = 15;     // degrees: a strut closer than this to the plane is not cut flat
+  double ringMargin = 0.02;      // gap kept between neighbouring rings at a node, x the radius
+};
+
+struct SolidifyStats {
+  size_t nodes = 0;          // junctions: nodes where two or more struts meet
+  size_t ends = 0;           // dangling ends (one strut), each capped
+  size_t flushEnds = 0;      // dangling ends cut flat on the flush plane (counted in ends too)
+  size_t flushNodes = 0;     // junctions on the flush plane whose hull ends flat on it
+  size_t struts = 0;         // node-to-node pieces, after splitting at crossings
+  size_t crossings = 0;      // nodes made by splitting segments where they cross or touch
+  size_t mergedNodes = 0;    // nodes (junctions and ends) hulled together with a neighbour
+                             // because the strut between them was too short for two rings
+  size_t fallbackNodes = 0;  // hulls that could not join every strut cleanly: those struts
+                             // are closed by their own cap there (closed, but overlapping)
+  size_t pieces = 0;         // connected pieces of the frame = closed shells in the mesh
+  size_t hulls = 0;          // convex hulls computed
+  size_t hullsReused = 0;    // node hulls copied from an identical node (same strut layout)
+  double tolerance = 0;      // node tolerance used
+};
+
+// Solidifies a frame.
+//   segs   the frame's segments; each end's radius is ra/rb when > 0, else opt.radius. Radii
+//          vary linearly along a segment (a frustum when they differ).
+//   opt    see SolidifyOptions
+//   stats  optional counters (see SolidifyStats)
+// Returns one closed, outward-oriented, 2-manifold shell per connected piece of the frame (all
+// in one mesh). Method:
+//   - nodes are shared ends and crossings within the tolerance (buildLatticeGraph); segments
+//     are split there into struts;
+//   - at each junction every strut gets a ring (its regular polygon, in a frame shared by both
+//     ends so the sleeve is straight), placed along the strut far enough from the node that
+//     every other ring at the node lies strictly behind its plane (a per-ring offset, found by
+//     iterating the exact bound on circles; for two struts at angle t about r / tan(t/2));
+//     the node is the exact convex hull of its rings, which then has each ring as a face;
+//     those faces are removed and the strut's sleeve (2n triangles) is stitched to the rings;
+//   - a dangling end is capped flat; an end on opt.flushPlane is cut by the plane (its ring is
+//     the sleeve's section in the plane), and a junction on the plane with all its struts on one
+//     side gets a flat face on the plane (the hull includes the rings' projections onto it);
+//   - a strut too short for the rings at its two ends joins its nodes into one hull (which
+//     then also contains that strut's end polygons); this repeats until every sleeve fits.
+// Throws GeomError unless 3 <= sides <= 64, or when an end radius would be <= 0.
+Mesh solidify(const Lines& segs, const SolidifyOptions& opt, SolidifyStats* stats = nullptr);
+
+// One connected piece of a frame (connected through shared ends and crossings).
+struct PieceInfo {
+  size_t segments = 0;      // input segments in it
+  size_t struts = 0;        // node-to-node struts in it
+  Box bounds;               // of its nodes
+  bool touchesBox = false;  // a segment end lies within tol of a face of the box
+};
+
+// The connected pieces of segs.
+//   box              the frame's bounding box (the box the lattice was clipped to)
+//   tol              node tolerance, as for buildLatticeGraph (<= 0: automatic)
+//   pieceOfSegment   optional: per input segment, its piece index (0xFFFFFFFF for dropped
+//                    degenerate segments)
+std::vector<PieceInfo> framePieces(const Lines& segs, const Box& box, double tol,
+                                   std::vector<uint32_t>* pieceOfSegment = nullptr);
+
+// segs without the pieces that do not touch the box boundary (loose pieces that would fall out
+// of a print), in input order; degenerate segments are dropped too. removedPieces and
+// removedStruts (optional) count what was dropped.
+Lines keepConnected(const Lines& segs, const Box& box, double tol, size_t* removedPieces = nullptr,
+                    size_t* removedStruts = nullptr);
+
+}  // namespace gk

@@ -1,0 +1,429 @@
+// test_solidify.cpp: unit tests of solidify (node hulls, sleeves, caps, flush cuts), its exact
+// hull and node finding, and keepConnected; checked through invariants and volumes.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "hull3.h"
+#include "lattice.h"
+#include "lattice_graph.h"
+#include "mesh_check.h"
+#include "solidify.h"
+
+using namespace gk;
+
+namespace {
+
+const V3 kDirs110[6] = {{1, 1, 0}, {1, -1, 0}, {1, 0, 1}, {1, 0, -1}, {0, 1, 1}, {0, 1, -1}};
+
+// True when segment pq crosses triangle abc properly (not merely touching), with a tolerance
+// relative to the triangle's size.
+bool segmentHitsTriangle(V3 p, V3 q, V3 a, V3 b, V3 c) {
+  const V3 nrm = cross(b - a, c - a);
+  const double area2 = norm(nrm);
+  if (!(area2 > 0)) return false;
+  const double scale = std::max({norm(b - a), norm(c - a), norm(c - b)});
+  const double eps = 1e-9 * scale * area2;
+  const double dp = dot(nrm, p - a), dq = dot(nrm, q - a);
+  if (!((dp > eps && dq < -eps) || (dp < -eps && dq > eps))) return false;
+  const V3 x = p + (q - p) * (dp / (dp - dq));
+  const double w0 = dot(cross(b - a, x - a), nrm), w1 = dot(cross(c - b, x - b), nrm), w2 = dot(cross(a - c, x - c), nrm);
+  const double e2 = 1e-9 * area2 * area2;
+  return w0 > e2 && w1 > e2 && w2 > e2;
+}
+
+// Number of pairs of triangles that intersect, ignoring pairs that share a vertex (by index or
+// by position). Sweep and prune on x.
+size_t intersectingPairs(const Mesh& m) {
+  const size_t T = m.F.size();
+  std::vector<Box> bb(T);
+  for (size_t i = 0; i < T; ++i)
+    for (int k = 0; k < 3; ++k) bb[i].add(m.V[m.F[i][k]]);
+  std::vector<size_t> order(T);
+  for (size_t i = 0; i < T; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return bb[a].min.x < bb[b].min.x; });
+  auto same = [](V3 a, V3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; };
+  size_t hits = 0;
+  for (size_t x = 0; x < T; ++x) {
+    const size_t i = order[x];
+    for (size_t y = x + 1; y < T && bb[order[y]].min.x <= bb[i].max.x; ++y) {
+      const size_t j = order[y];
+      if (bb[j].min.y > bb[i].max.y || bb[j].max.y < bb[i].min.y || bb[j].min.z > bb[i].max.z || bb[j].max.z < bb[i].min.z)
+        continue;
+      bool share = false;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b)
+          share |= m.F[i][a] == m.F[j][b] || same(m.V[m.F[i][a]], m.V[m.F[j][b]]);
+      if (share) continue;
+      const V3 A[3] = {m.V[m.F[i][0]], m.V[m.F[i][1]], m.V[m.F[i][2]]};
+      const V3 B[3] = {m.V[m.F[j][0]], m.V[m.F[j][1]], m.V[m.F[j][2]]};
+      bool hit = false;
+      for (int e = 0; e < 3 && !hit; ++e) {
+        hit |= segmentHitsTriangle(A[e], A[(e + 1) % 3], B[0], B[1], B[2]);
+        hit |= segmentHitsTriangle(B[e], B[(e + 1) % 3], A[0], A[1], A[2]);
+      }
+      hits += hit;
+    }
+  }
+  return hits;
+}
+
+// The invariants every solidify result must have.
+void checkSolid(const Mesh& m, size_t components, bool bruteForce = true) {
+  const MeshStats s = analyze(m);
+  CHECK(s.boundary_edges == 0);
+  CHECK(s.nonmanifold_edges == 0);
+  CHECK(s.nonmanifold_vertices == 0);
+  CHECK(s.oriented);
+  CHECK(s.components == components);
+  CHECK(s.degenerate == 0);
+  CHECK(s.volume > 0);
+  CHECK(std::fabs(s.volume - signedVolume(m)) <= 1e-9 * std::fabs(s.volume));
+  if (bruteForce) CHECK(intersectingPairs(m) == 0);
+}
+
+double relDiff(double a, double b) { return std::fabs(a - b) / std::fabs(b); }
+
+// Struts between the FCC nodes (cell a, n cells per axis, from the origin) that are nearest
+// neighbours, each node jittered by up to `jitter` per axis.
+Lines octetStruts(int cells, double a, double jitter, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-jitter, jitter);
+  const int N = 2 * cells;  // half-cell grid
+  auto id = [&](int i, int j, int k) { return (i * (N + 1) + j) * (N + 1) + k; };
+  std::vector<V3> pos((N + 1) * (N + 1) * (N + 1));
+  for (int i = 0; i <= N; ++i)
+    for (int j = 0; j <= N; ++j)
+      for (int k = 0; k <= N; ++k) pos[id(i, j, k)] = V3{i * a / 2 + u(rng), j * a / 2 + u(rng), k * a / 2 + u(rng)};
+  Lines out;
+  for (int i = 0; i <= N; ++i)
+    for (int j = 0; j <= N; ++j)
+      for (int k = 0; k <= N; ++k) {
+        if ((i + j + k) % 2) continue;
+        for (V3 d : kDirs110) {
+          const int i2 = i + int(d.x), j2 = j + int(d.y), k2 = k + int(d.z);
+          if (i2 < 0 || j2 < 0 || k2 < 0 || i2 > N || j2 > N || k2 > N) continue;
+          out.push_back({pos[id(i, j, k)], pos[id(i2, j2, k2)]});
+        }
+      }
+  return out;
+}
+
+// The octet's lattice lines through the box [0, cells*a]^3, clipped to it (long segments that
+// cross at the nodes), as the frame script builds them: one ray per line through the FCC nodes.
+Lines octetLines(int cells, double a) {
+  std::vector<Ray> rays;
+  const int N = 2 * cells;
+  const double far = 4 * cells * a;
+  for (V3 d0 : kDirs110) {
+    const V3 d = normalized(d0);
+    std::vector<std::array<long, 3>> seen;
+    for (int i = 0; i <= N; ++i)
+      for (int j = 0; j <= N; ++j)
+        for (int k = 0; k <= N; ++k) {
+          if ((i + j + k) % 2) continue;
+          const V3 p{i * a / 2, j * a / 2, k * a / 2};
+          const V3 q = p - d * dot(p, d);  // the line's foot: one key per line
+          std::array<long, 3> key{std::lround(q.x * 64 / a), std::lround(q.y * 64 / a), std::lround(q.z * 64 / a)};
+          if (std::find(seen.begin(), seen.end(), key) != seen.end()) continue;
+          seen.push_back(key);
+          rays.push_back({p - d * far, d});
+        }
+  }
+  return clip(rays, {0, 0, 0}, {cells * a, cells * a, cells * a});
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------- hull
+
+TEST_CASE("solidify: exact hull of random and degenerate point sets") {
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int64_t> u(-1000, 1000);
+  HullWorkspace ws;
+  std::vector<std::array<uint32_t, 3>> tris;
+  for (int trial = 0; trial < 50; ++trial) {
+    std::vector<IP3> p(4 + trial * 7);
+    for (auto& q : p) q = {u(rng), u(rng), trial % 3 == 0 ? u(rng) / 100 * 100 : u(rng)};  // many coplanar ties
+    REQUIRE(convexHull(p.data(), p.size(), ws, tris));
+    Mesh m;
+    for (auto& q : p) m.V.push_back(V3(double(q.x), double(q.y), double(q.z)));
+    m.F = tris;
+    // drop unreferenced vertices for analyze's counts
+    const MeshStats s = analyze(m);
+    CHECK(s.boundary_edges == 0);
+    CHECK(s.nonmanifold_edges == 0);
+    CHECK(s.oriented);
+    CHECK(s.volume > 0);
+    // every point is behind or on every face
+    bool convex = true;
+    for (auto& t : tris) {
+      const V3 a = m.V[t[0]], b = m.V[t[1]], c = m.V[t[2]];
+      const V3 nn = cross(b - a, c - a);
+      for (auto& q : m.V) convex &= dot(nn, q - a) <= 1e-9;
+    }
+    CHECK(convex);
+  }
+  std::vector<IP3> flat = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {5, 5, 0}};
+  CHECK_FALSE(convexHull(flat.data(), flat.size(), ws, tris));
+  std::vector<IP3> cube;
+  for (int i = 0; i < 8; ++i) cube.push_back({i & 1, (i >> 1) & 1, (i >> 2) & 1});
+  cube.push_back({0, 0, 0});  // a duplicate
+  cube.push_back({1, 0, 0});
+  REQUIRE(convexHull(cube.data(), cube.size(), ws, tris));
+  CHECK(tris.size() == 12);
+}
+
+// ---------------------------------------------------------------------------- graph
+
+TEST_CASE("solidify: node finding splits crossings, merges shared ends, drops duplicates") {
+  Lines ls = {{{-10, 0, 0}, {10, 0, 0}}, {{0, -10, 0}, {0, 10, 0}},  // a crossing
+              {{10, 0, 0}, {20, 0, 0}},                            // collinear, end to end
+              {{5, 0, 0}, {5, 5, 0}},                              // T on the first
+              {{12, 0, 0}, {15, 0, 0}}};                           // overlaps the third
+  LatticeGraph g = buildLatticeGraph(ls);
+  // nodes: the ends, the crossing (0,0,0), (5,0,0) split point, 12 and 15 on the third
+  std::vector<uint32_t> comp;
+  CHECK(graphComponents(g, comp) == 1);
+  CHECK(g.crossings == 1);  // (0,0,0); the T and the overlap split at input ends
+  size_t maxVal = 0;
+  for (uint32_t v = 0; v < g.nodes.size(); ++v) maxVal = std::max(maxVal, g.valence(v));
+  CHECK(maxVal == 4);
+  // strut count: x axis -10..0..5..10..12..15..20 (6), y axis 2, T 1; overlap duplicates gone
+  CHECK(g.struts.size() == 9);
+  CHECK(g.duplicates == 1);
+}
+
+TEST_CASE("solidify: lattice lines clipped to a box become the octet's struts") {
+  const Lines lines = octetLines(3, 10);
+  LatticeGraph g = buildLatticeGraph(lines);
+  // interior FCC nodes have 12 struts
+  size_t twelve = 0;
+  for (uint32_t v = 0; v < g.nodes.size(); ++v) twelve += g.valence(v) == 12;
+  CHECK(twelve > 0);
+  double lenSegs = totalLength(lines), lenStruts = 0;
+  for (auto& s : g.struts) lenStruts += norm(g.nodes[s.b] - g.nodes[s.a]);
+  CHECK(relDiff(lenStruts, lenSegs) < 1e-9);
+  for (auto& s : g.struts) CHECK(norm(g.nodes[s.b] - g.nodes[s.a]) <= 10 / std::sqrt(2.0) + 1e-9);
+}
+
+// ---------------------------------------------------------------------------- solidify
+
+TEST_CASE("solidify: a single strut is exactly its prism") {
+  const Lines ls = {{{0, 0, 0}, {10, 3, -2}}};
+  SolidifyStats st;
+  const Mesh m = solidify(ls, {.radius = 1, .sides = 8}, &st);
+  checkSolid(m, 1);
+  CHECK(relDiff(signedVolume(m), prismVolume(ls[0], 1, 8)) < 1e-12);
+  CHECK(st.struts == 1);
+  CHECK(st.ends == 2);
+  CHECK(st.nodes == 0);
+  CHECK(st.pieces == 1);
+}
+
+TEST_CASE("solidify: a star node of 12 octet struts") {
+  for (int sides : {3, 4, 8, 16, 64}) {
+    Lines ls;
+    const double L = 20;
+    for (V3 d : kDirs110) {
+      ls.push_back({{0, 0, 0}, normalized(d) * L});
+      ls.push_back({{0, 0, 0}, normalized(d) * -L});
+    }
+    SolidifyStats st;
+    const Mesh m = solidify(ls, {.radius = 1, .sides = sides}, &st);
+    CAPTURE(sides);
+    checkSolid(m, 1, sides <= 16);
+    CHECK(st.nodes == 1);
+    CHECK(st.ends == 12);
+    CHECK(st.fallbackNodes == 0);
+    CHECK(st.mergedNodes == 0);
+    const UnionVolumeInfo uv = unionVolume(ls, 1, sides);
+    CHECK(signedVolume(m) > uv.volume);  // the hull fills between the struts
+    CHECK(relDiff(signedVolume(m), uv.volume) < (sides == 3 ? 0.04 : 0.03));
+  }
+}
+
+TEST_CASE("solidify: two struts at 10 degrees sharing an end") {
+  const double t = 10 * std::numbers::pi / 180;
+  for (double L : {80.0, 30.0, 5.0}) {
+    const Lines ls = {{{0, 0, 0}, {L, 0, 0}}, {{0, 0, 0}, {L * std::cos(t), L * std::sin(t), 0}}};
+    SolidifyStats st;
+    const Mesh m = solidify(ls, {.radius = 1, .sides = 8}, &st);
+    CAPTURE(L);
+    checkSolid(m, 1);
+    const UnionVolumeInfo uv = unionVolume(ls, 1, 8);
+    // Long struts: a node hull between rings about r / tan(5 deg) = 11.4 r out. Short ones
+    // (5 r) cannot have rings: the struts are hulled whole with their node.
+    if (L == 80) CHECK(relDiff(signedVolume(m), uv.volume) < 0.05);
+    if (L == 5) CHECK(st.mergedNodes == 3);
+    CHECK(signedVolume(m) >= uv.volume * 0.999);
+  }
+}
+
+TEST_CASE("solidify: struts shorter than their radius") {
+  SUBCASE("alone") {
+    const Lines ls = {{{0, 0, 0}, {0.4, 0.1, 0}}};
+    const Mesh m = solidify(ls, {.radius = 1, .sides = 8});
+    checkSolid(m, 1);
+    CHECK(relDiff(signedVolume(m), prismVolume(ls[0], 1, 8)) < 1e-9);
+  }
+  SUBCASE("between two junctions") {
+    // A zig-zag whose middle strut (0.5 long, radius 1) joins two 3-valent nodes.
+    const V3 A{0, 0, 0}, B{0.5, 0, 0};
+    const Lines ls = {{A, B}, {A, {-10, 8, 0}}, {A, {-10, -8, 1}}, {B, {10, 8, 0}}, {B, {10, -8, -1}}};
+    SolidifyStats st;
+    const Mesh m = solidify(ls, {.radius = 1, .sides = 8}, &st);
+    checkSolid(m, 1);
+    CHECK(st.mergedNodes == 2);
+    const UnionVolumeInfo uv = unionVolume(ls, 1, 8);
+    CHECK(relDiff(signedVolume(m), uv.volume) < 0.06);
+  }
+  SUBCASE("a stub at a node") {
+    // A strut carved to a stub 0.3 long next to a 6-valent node.
+    Lines ls;
+    for (V3 d : {V3{1, 0, 0}, V3{-1, 0, 0}, V3{0, 1, 0}, V3{0, -1, 0}, V3{0, 0, 1}}) ls.push_back({{0, 0, 0}, d * 15});
+    ls.push_back({{0, 0, 0}, {0, 0, -0.3}});
+    SolidifyStats st;
+    const Mesh m = solidify(ls, {.radius = 1, .sides = 6}, &st);
+    checkSolid(m, 1);
+    CHECK(st.mergedNodes == 2);
+  }
+}
+
+TEST_CASE("solidify: radius varying per end") {
+  const Lines one = {{{0, 0, 0}, {0, 0, 12}, 0.5, 1.5}};
+  const Mesh m1 = solidify(one, {.radius = 1, .sides = 12});
+  checkSolid(m1, 1);
+  CHECK(relDiff(signedVolume(m1), prismVolume(one[0], 1, 12)) < 1e-12);
+  // A node joining a thin and a thick end, and a graded chain.
+  const Lines ls = {{{0, 0, 0}, {20, 0, 0}, 2, 0.5}, {{0, 0, 0}, {0, 20, 0}, 2, 1}, {{0, 0, 0}, {-14, -14, 3}, 0.7, 0}};
+  SolidifyStats st;
+  const Mesh m = solidify(ls, {.radius = 1, .sides = 8}, &st);
+  checkSolid(m, 1);
+  CHECK(st.fallbackNodes == 0);
+  const UnionVolumeInfo uv = unionVolume(ls, 1, 8);
+  CHECK(relDiff(signedVolume(m), uv.volume) < 0.08);
+}
+
+TEST_CASE("solidify: a crossing of two segments in their middles") {
+  const Lines ls = {{{-10, 0, 0}, {10, 0, 0}}, {{0, -10, 0}, {0, 10, 0}}};
+  SolidifyStats st;
+  const Mesh m = solidify(ls, {.radius = 1, .sides = 8}, &st);
+  checkSolid(m, 1);
+  CHECK(st.crossings == 1);
+  CHECK(st.nodes == 1);
+  CHECK(st.struts == 4);
+  CHECK(st.ends == 4);
+  const UnionVolumeInfo uv = unionVolume(ls, 1, 8);
+  CHECK(relDiff(signedVolume(m), uv.volume) < 0.03);
+  // Near misses within the tolerance are crossings too; farther ones are not.
+  const Lines near = {{{-10, 0, 0}, {10, 0, 0}}, {{0, -10, 1e-7}, {0, 10, 1e-7}}};
+  CHECK(analyze(solidify(near, {.radius = 1, .sides = 8})).components == 1);
+  const Lines apart = {{{-10, 0, 0}, {10, 0, 0}}, {{0, -10, 3}, {0, 10, 3}}};
+  CHECK(analyze(solidify(apart, {.radius = 1, .sides = 8})).components == 2);
+}
+
+TEST_CASE("solidify: a randomly jittered octet lattice") {
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const Lines ls = octetStruts(2, 10, 0.4, seed);
+    SolidifyStats st;
+    const Mesh m = solidify(ls, {.radius = 0.6, .sides = 6}, &st);
+    CAPTURE(seed);
+    checkSolid(m, 1);
+    CHECK(st.fallbackNodes == 0);
+    const UnionVolumeInfo uv = unionVolume(ls, 0.6, 6);
+    CHECK(relDiff(signedVolume(m), uv.volume) < 0.06);
+    MESSAGE("jittered octet: struts ", st.struts, " nodes ", st.nodes, " volume ", signedVolume(m), " union ", uv.volume);
+  }
+}
+
+TEST_CASE("solidify: octet lattice lines as the frame script makes them") {
+  const Lines ls = octetLines(2, 10);
+  SolidifyStats st;
+  const Mesh m = solidify(ls, {.radius = 0.75, .sides = 8}, &st);
+  checkSolid(m, 1);
+  CHECK(st.fallbackNodes == 0);
+  CHECK(st.crossings > 0);
+  const UnionVolumeInfo uv = unionVolume(ls, 0.75, 8);
+  CHECK(relDiff(signedVolume(m), uv.volume) < 0.06);
+}
+
+TEST_CASE("solidify: ends on the flush plane end flat on it") {
+  const Lines ls = octetLines(2, 10);
+  for (double z : {2.5, 10.0}) {  // between node layers, and through one
+    const Plane pl{{0, 0, z}, {0, 0, 1}};
+    auto [below, above] = split(ls, pl);
+    SolidifyOptions o{.radius = 0.75, .sides = 8, .flushPlane = &pl};
+    SolidifyStats sb, sa;
+    const Mesh mb = solidify(below, o, &sb), ma = solidify(above, o, &sa);
+    CAPTURE(z);
+    checkSolid(mb, sb.pieces, true);
+    checkSolid(ma, sa.pieces, true);
+    CHECK(sb.flushEnds + sb.flushNodes > 0);
+    // The base stays below the plane and reaches it with flat faces.
+    CHECK(mb.bbox().max.z <= z + 1e-9);
+    double flatArea = 0;
+    for (auto& f : mb.F) {
+      const V3 a = mb.V[f[0]], b = mb.V[f[1]], c = mb.V[f[2]];
+      if (std::fabs(a.z - z) < 1e-9 && std::fabs(b.z - z) < 1e-9 && std::fabs(c.z - z) < 1e-9) {
+        const V3 nn = cross(b - a, c - a);
+        CHECK(nn.z > 0);  // facing up, out of the base
+        flatArea += norm(nn) / 2;
+      }
+    }
+    CHECK(flatArea > 0);
+    if (z == 2.5) CHECK(ma.bbox().min.z >= z - 1e-9);
+  }
+}
+
+TEST_CASE("solidify: high valence with random directions and shallow angles stays closed") {
+  std::mt19937 rng(9);
+  std::normal_distribution<double> gn;
+  for (int trial = 0; trial < 10; ++trial) {
+    Lines ls;
+    const int k = 6 + trial * 3;
+    for (int i = 0; i < k; ++i) {
+      V3 d{gn(rng), gn(rng), gn(rng)};
+      ls.push_back({{0, 0, 0}, normalized(d) * (trial % 2 ? 8.0 : 40.0)});
+    }
+    SolidifyStats st;
+    const Mesh m = solidify(ls, {.radius = 1, .sides = 6}, &st);
+    CAPTURE(trial);
+    checkSolid(m, 1);
+    CHECK(st.fallbackNodes == 0);
+  }
+}
+
+TEST_CASE("solidify: bad parameters are refused") {
+  const Lines ls = {{{0, 0, 0}, {1, 0, 0}}};
+  CHECK_THROWS_AS(solidify(ls, {.radius = 1, .sides = 2}), GeomError);
+  CHECK_THROWS_AS(solidify(ls, {.radius = 0, .sides = 8}), GeomError);
+  CHECK(solidify({}, {.radius = 1, .sides = 8}).F.empty());
+  const Lines junk = {{{0, 0, 0}, {0, 0, 0}}, {{NAN, 0, 0}, {1, 1, 1}}};
+  CHECK(solidify(junk, {.radius = 1, .sides = 8}).F.empty());
+}
+
+// ---------------------------------------------------------------------------- keepConnected
+
+TEST_CASE("solidify: keepConnected drops exactly the floating piece") {
+  Lines ls = octetLines(2, 10);
+  const size_t n0 = ls.size();
+  // A loose triangle in the middle of a cell, touching no lattice line.
+  ls.push_back({{4, 6, 1.2}, {6, 6, 1.2}});
+  ls.push_back({{6, 6, 1.2}, {5, 7, 1.2}});
+  ls.push_back({{5, 7, 1.2}, {4, 6, 1.2}});
+  Box box;
+  box.add({0, 0, 0});
+  box.add({20, 20, 20});
+  size_t pieces = 0, struts = 0;
+  const Lines kept = keepConnected(ls, box, 0, &pieces, &struts);
+  CHECK(pieces == 1);
+  CHECK(struts == 3);
+  CHECK(kept.size() == n0);
+  std::vector<uint32_t> pieceOf;
+  const auto info = framePieces(ls, box, 0, &pieceOf);
+  CHECK(info.size() == 2);
+}
