@@ -4,11 +4,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numbers>
+#include <numeric>
 #include <string>
+#include <unordered_map>
 
 #include "hull3.h"
 #include "lattice_graph.h"
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace gk {
 
@@ -16,6 +23,21 @@ namespace {
 
 constexpr uint32_t kNone = 0xFFFFFFFFu;
 constexpr double kHuge = 1e30;
+
+// Asks the kernel to back a large output buffer with huge pages: the mesh of a big frame is
+// tens of MB, and first touching it page by page costs more than building it.
+template <class T>
+void adviseHugePages(std::vector<T>& v) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  const size_t bytes = v.capacity() * sizeof(T);
+  if (bytes < (size_t(8) << 20)) return;
+  const uintptr_t huge = uintptr_t(2) << 20;
+  const uintptr_t b = (uintptr_t(v.data()) + huge - 1) & ~(huge - 1), e = (uintptr_t(v.data()) + bytes) & ~(huge - 1);
+  if (e > b) (void)madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
+#else
+  (void)v;
+#endif
+}
 
 // A strut's geometry: from node a along unit d for length L, radius ra at a and rb at b, and
 // the polygon frame (u, v, d) right-handed, built as prism() builds it.
@@ -59,6 +81,43 @@ struct CircleSrc {
   double R;
 };
 
+// Nodes with the same strut layout (directions to 2^-20, ends, radii) share their ring offsets
+// (safe: a ring keeps a clearance of the margin, far more than such a change of direction
+// moves anything), and, when their snapped hull input is identical too, their hull: an exact
+// reuse, since the hull is a function of that input.
+struct NodeCache {
+  struct Entry {
+    std::vector<int64_t> key;   // per ring, in canonical order: direction (quantized), end, radius
+    std::vector<double> off;    // ring offsets, canonical order
+    bool hasHull = false;
+    double res = 0;             // grid step of the snapped points
+    std::vector<uint32_t> used;  // hull input points the surface uses: rings, then others
+    std::vector<IP3> usedPts;    // their snapped coordinates
+    std::vector<std::array<uint32_t, 3>> kept;  // hull triangles that stay (ring faces removed)
+    std::vector<uint8_t> bad;   // rings that did not come out as faces
+  };
+  static constexpr size_t kMaxEntries = 4096;
+  std::vector<Entry> entries;
+  std::vector<uint32_t> chain;                 // next entry with the same hash bucket
+  std::unordered_map<uint64_t, uint32_t> head;  // hash -> first entry
+  uint32_t find(const std::vector<int64_t>& key, uint64_t h) const {
+    auto it = head.find(h);
+    for (uint32_t i = it == head.end() ? kNone : it->second; i != kNone; i = chain[i])
+      if (entries[i].key == key) return i;
+    return kNone;
+  }
+  uint32_t insert(const std::vector<int64_t>& key, uint64_t h) {
+    if (entries.size() >= kMaxEntries) return kNone;
+    const uint32_t id = uint32_t(entries.size());
+    entries.emplace_back();
+    entries.back().key = key;
+    auto [it, fresh] = head.try_emplace(h, id);
+    chain.push_back(fresh ? kNone : it->second);
+    it->second = id;
+    return id;
+  }
+};
+
 struct Solidifier {
   const LatticeGraph& g;
   const SolidifyOptions& opt;
@@ -89,7 +148,15 @@ struct Solidifier {
   HullWorkspace hws;
   std::vector<uint64_t> scratchMask;
   std::vector<uint32_t> scratchCount;
-  std::vector<uint8_t> scratchBad;
+  std::vector<uint8_t> scratchBad, scratchUsed;
+  std::vector<std::array<uint32_t, 3>> kept;
+  std::vector<int64_t> key;
+  std::vector<uint32_t> perm;
+  std::vector<RingSrc> ringTmp;
+  std::vector<CircleSrc> circleTmp;
+  NodeCache cache;
+  std::vector<std::array<int64_t, 5>> desc;
+  uint64_t keyHash = 0;
 
   Solidifier(const LatticeGraph& g_, const SolidifyOptions& o) : g(g_), opt(o) {}
 
@@ -153,6 +220,10 @@ struct Solidifier {
   bool offsets();
   double need(size_t i) const;
   void emitCluster(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me);
+  uint32_t canonical(size_t members);
+  void clusterOffsets(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me, uint8_t& failed);
+  bool hullRings(std::vector<uint8_t>& bad);
+  V3 localPoint(size_t i);
   void emitCap(uint32_t end);
   uint32_t emitRing(uint32_t end);
 };
@@ -297,9 +368,7 @@ void Solidifier::run(const Lines& segs) {
   for (uint32_t v = 0; v < NN; ++v) {
     if (g.valence(v) < 2) continue;
     single[0] = v;
-    gather(v, single, 0, 1);
-    if (!offsets()) failed[v] = 1;
-    for (const RingSrc& r : rings) off[r.end] = r.off;
+    clusterOffsets(v, single, 0, 1, failed[v]);
   }
   auto groupMembers = [&]() {
     std::fill(mstart.begin(), mstart.end(), 0);
@@ -326,9 +395,7 @@ void Solidifier::run(const Lines& segs) {
     for (uint32_t r = 0; r < NN; ++r) {
       if (!dirty[r] || find(r) != r) continue;
       dirty[r] = 0;
-      gather(r, members, mstart[r], mstart[r + 1]);
-      failed[r] = !offsets();
-      for (const RingSrc& q : rings) off[q.end] = q.off;
+      clusterOffsets(r, members, mstart[r], mstart[r + 1], failed[r]);
     }
   }
   groupMembers();
@@ -337,6 +404,8 @@ void Solidifier::run(const Lines& segs) {
   ringBase.assign(2 * size_t(NS), kNone);
   out.V.reserve(size_t(NS) * 3 * n);
   out.F.reserve(size_t(NS) * 5 * n);
+  adviseHugePages(out.V);
+  adviseHugePages(out.F);
   for (uint32_t r = 0; r < NN; ++r) {
     if (find(r) != r || mstart[r + 1] == mstart[r]) continue;
     const size_t sz = mstart[r + 1] - mstart[r];
@@ -380,51 +449,87 @@ uint32_t Solidifier::emitRing(uint32_t end) {
 
 void Solidifier::emitCap(uint32_t end) { ringBase[end] = emitRing(end); }
 
-void Solidifier::emitCluster(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me) {
+// Puts a single-node cluster's rings (and their node circles, one per ring) in a canonical
+// order and builds its cache key. Returns its cache entry, or kNone (key left empty when the
+// cluster cannot be cached: several nodes, plane cuts, or a strut whose radius varies).
+uint32_t Solidifier::canonical(size_t members) {
+  key.clear();
+  const size_t k = rings.size();
+  if (members != 1 || !cutEnds.empty() || circles.size() != k) return kNone;
+  desc.resize(k);
+  for (size_t i = 0; i < k; ++i) {
+    const StrutGeo& s = sg[rings[i].end >> 1];
+    if (s.ra != s.rb) {
+      key.clear();
+      return kNone;
+    }
+    const V3 d = rings[i].d;
+    int64_t rbits;
+    std::memcpy(&rbits, &s.R, sizeof rbits);
+    desc[i] = {std::llround(d.x * 1048576.0), std::llround(d.y * 1048576.0), std::llround(d.z * 1048576.0),
+               int64_t(rings[i].end & 1), rbits};
+  }
+  perm.resize(k);
+  std::iota(perm.begin(), perm.end(), 0u);
+  std::sort(perm.begin(), perm.end(), [&](uint32_t x, uint32_t y) { return desc[x] < desc[y]; });
+  ringTmp.assign(rings.begin(), rings.end());
+  circleTmp.assign(circles.begin(), circles.end());
+  uint64_t hsh = 0x9E3779B97F4A7C15ull ^ k;
+  for (size_t i = 0; i < k; ++i) {
+    rings[i] = ringTmp[perm[i]];
+    circles[i] = circleTmp[perm[i]];
+    for (int64_t v : desc[perm[i]]) {
+      key.push_back(v);
+      hsh = (hsh ^ uint64_t(v)) * 0x100000001B3ull;
+      hsh ^= hsh >> 29;
+    }
+  }
+  keyHash = hsh;
+  return cache.find(key, keyHash);
+}
+
+// Ring offsets of a cluster, from the cache when an identical node was seen; stored in off[].
+void Solidifier::clusterOffsets(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me,
+                                uint8_t& failed) {
   gather(root, members, mb, me);
-  // Offsets were settled already; read them back.
-  for (RingSrc& r : rings) r.off = off[r.end];
-  // --- the points: rings first (n each), then the node polygons.
-  pts.clear();
-  for (const RingSrc& r : rings)
-    for (int k = 0; k < n; ++k) pts.push_back(endPoint(r.end, k));
-  const size_t nRingPts = pts.size();
-  for (const CircleSrc& c : circles)
-    for (int k = 0; k < n; ++k) pts.push_back(nodePoint(c.end, k));
-  for (uint32_t end : cutEnds)
-    for (int k = 0; k < n; ++k) pts.push_back(nodePoint(end, k));
-  if (!cutEnds.empty()) ++st.flushNodes;
-  // --- snap to the integer grid of the hull: origin at the root node, 2^24 steps per extent
-  const V3 o = g.nodes[root];
-  double E = 0;
-  for (const V3& p : pts) E = std::max({E, std::fabs(p.x - o.x), std::fabs(p.y - o.y), std::fabs(p.z - o.z)});
-  const double res = E > 0 ? E / double(int64_t(1) << 24) : 1;
-  ipts.resize(pts.size());
-  for (size_t i = 0; i < pts.size(); ++i) {
-    const V3 q = (pts[i] - o) / res;
-    ipts[i] = {std::llround(q.x), std::llround(q.y), std::llround(q.z)};
+  const uint32_t e = canonical(me - mb);
+  if (e != kNone) {
+    for (size_t i = 0; i < rings.size(); ++i) rings[i].off = cache.entries[e].off[i];
+    failed = 0;
+  } else {
+    failed = !offsets();
+    if (!key.empty() && !failed) {
+      const uint32_t id = cache.insert(key, keyHash);
+      if (id != kNone)
+        for (const RingSrc& r : rings) cache.entries[id].off.push_back(r.off);
+    }
   }
+  for (const RingSrc& r : rings) off[r.end] = r.off;
+}
+
+// The hull of ipts, and which rings came out as faces: a ring is a face when exactly n - 2
+// triangles have only its corners and every polygon edge appears once among them, in the
+// direction of an outward face (+d at a strut's a end, -d at its b end). `kept` gets the other
+// triangles (and those of bad rings, so the hull stays closed). False if the hull is flat.
+bool Solidifier::hullRings(std::vector<uint8_t>& bad) {
   ++st.hulls;
-  const bool okHull = convexHull(ipts.data(), ipts.size(), hws, tris);
-  auto snapped = [&](size_t i) { return o + V3(double(ipts[i].x), double(ipts[i].y), double(ipts[i].z)) * res; };
-  if (!okHull) {  // flat: nothing to hull; every strut end gets its own cap
-    ++st.fallbackNodes;
-    return;
-  }
-  // --- which rings came out as faces: n - 2 triangles of only its corners, with every
-  // polygon edge once, in the direction of an outward face (+d at a strut's a, -d at b).
+  if (!convexHull(ipts.data(), ipts.size(), hws, tris)) return false;
   const size_t R = rings.size();
+  const uint32_t un = uint32_t(n);
+  const size_t nRingPts = R * un;
   std::vector<uint64_t>& fwd = scratchMask;
-  fwd.assign(2 * R, 0);
+  fwd.assign(R, 0);
   std::vector<uint32_t>& cnt = scratchCount;
   cnt.assign(R, 0);
-  std::vector<uint8_t>& bad = scratchBad;
   bad.assign(R, 0);
-  const uint32_t un = uint32_t(n);
-  for (const auto& t : tris) {
-    if (t[0] >= nRingPts || t[1] >= nRingPts || t[2] >= nRingPts) continue;
+  auto ringOf = [&](const std::array<uint32_t, 3>& t) {
+    if (t[0] >= nRingPts || t[1] >= nRingPts || t[2] >= nRingPts) return kNone;
     const uint32_t ri = t[0] / un;
-    if (t[1] / un != ri || t[2] / un != ri) continue;
+    return (t[1] / un == ri && t[2] / un == ri) ? ri : kNone;
+  };
+  for (const auto& t : tris) {
+    const uint32_t ri = ringOf(t);
+    if (ri == kNone) continue;
     ++cnt[ri];
     const bool atB = rings[ri].end & 1;
     for (int e = 0; e < 3; ++e) {
@@ -432,21 +537,103 @@ void Solidifier::emitCluster(uint32_t root, const std::vector<uint32_t>& members
       const uint32_t ef = atB ? q : p, et = atB ? p : q;  // as if at a: edges k -> k+1
       if (et == (ef + 1) % un) {
         const uint64_t bit = uint64_t(1) << ef;
-        if (fwd[2 * ri] & bit) bad[ri] = 1;
-        fwd[2 * ri] |= bit;
+        if (fwd[ri] & bit) bad[ri] = 1;
+        fwd[ri] |= bit;
       } else if (ef == (et + 1) % un) {
         bad[ri] = 1;  // a polygon edge the wrong way round
       }
     }
   }
   const uint64_t full = un == 64 ? ~uint64_t(0) : ((uint64_t(1) << un) - 1);
-  bool anyBad = false;
-  for (size_t i = 0; i < R; ++i) {
-    if (bad[i] || cnt[i] != un - 2 || fwd[2 * i] != full) bad[i] = 1, anyBad = true;
+  for (size_t i = 0; i < R; ++i)
+    if (cnt[i] != un - 2 || fwd[i] != full) bad[i] = 1;
+  kept.clear();
+  for (const auto& t : tris) {
+    const uint32_t ri = ringOf(t);
+    if (ri == kNone || bad[ri]) kept.push_back(t);
   }
+  return true;
+}
+
+// Hull input point i of the gathered cluster: ring points (n per ring), then node polygons.
+V3 Solidifier::localPoint(size_t i) {
+  const size_t un = size_t(n), nr = rings.size() * un, nc = circles.size() * un;
+  if (i < nr) return endPoint(rings[i / un].end, int(i % un));
+  if (i < nr + nc) return nodePoint(circles[(i - nr) / un].end, int((i - nr) % un));
+  return nodePoint(cutEnds[(i - nr - nc) / un], int((i - nr - nc) % un));
+}
+
+void Solidifier::emitCluster(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me) {
+  gather(root, members, mb, me);
+  const uint32_t entry = canonical(me - mb);
+  for (RingSrc& r : rings) r.off = off[r.end];  // settled already
+  const uint32_t un = uint32_t(n);
+  const size_t R = rings.size();
+  const size_t np = (R + circles.size() + cutEnds.size()) * un;
+  if (!cutEnds.empty()) ++st.flushNodes;
+  const V3 o = g.nodes[root];
+  auto rnd = [](double x) { return int64_t(x < 0 ? x - 0.5 : x + 0.5); };
+  auto snap = [&](V3 p, double inv) {
+    const V3 q = (p - o) * inv;
+    return IP3{rnd(q.x), rnd(q.y), rnd(q.z)};
+  };
+  ipts.resize(np);
+  std::vector<uint8_t>& bad = scratchBad;
+  NodeCache::Entry* ce = entry != kNone ? &cache.entries[entry] : nullptr;
+  const std::vector<std::array<uint32_t, 3>>* use = &kept;
+  double res = 0;
+  // --- a node seen before: the same surface if the points it uses snap to the same grid
+  // points (the others are not in the output at all).
+  bool hit = false;
+  if (ce && ce->hasHull) {
+    res = ce->res;
+    const double inv = 1 / res;
+    hit = true;
+    for (size_t j = 0; j < ce->used.size() && hit; ++j) {
+      const uint32_t i = ce->used[j];
+      ipts[i] = snap(localPoint(i), inv);
+      const IP3 &a = ipts[i], &b = ce->usedPts[j];
+      hit = a.x == b.x && a.y == b.y && a.z == b.z;
+    }
+  }
+  if (hit) {
+    ++st.hullsReused;
+    use = &ce->kept;
+    bad.assign(ce->bad.begin(), ce->bad.end());
+  } else {
+    // --- snap every point to the hull's integer grid: origin at the root node, a power-of-two
+    // step giving 2^23..2^24 steps over the extent (so identical nodes snap identically).
+    pts.resize(np);
+    double E = 0;
+    for (size_t i = 0; i < np; ++i) {
+      pts[i] = localPoint(i);
+      E = std::max({E, std::fabs(pts[i].x - o.x), std::fabs(pts[i].y - o.y), std::fabs(pts[i].z - o.z)});
+    }
+    res = E > 0 ? std::ldexp(1.0, std::ilogb(E) + 1 - 24) : 1;
+    for (size_t i = 0; i < np; ++i) ipts[i] = snap(pts[i], 1 / res);
+    if (!hullRings(bad)) {  // flat: nothing to hull; every strut end gets its own cap
+      ++st.fallbackNodes;
+      return;
+    }
+    if (ce && !ce->hasHull) {
+      ce->hasHull = true;
+      ce->res = res;
+      ce->kept = kept;
+      ce->bad = bad;
+      std::vector<uint8_t>& usedMark = scratchUsed;
+      usedMark.assign(np, 0);
+      for (uint32_t i = 0; i < R * un; ++i) usedMark[i] = 1;
+      for (const auto& t : kept) usedMark[t[0]] = usedMark[t[1]] = usedMark[t[2]] = 1;
+      for (uint32_t i = 0; i < np; ++i)
+        if (usedMark[i]) ce->used.push_back(i), ce->usedPts.push_back(ipts[i]);
+    }
+  }
+  bool anyBad = false;
+  for (size_t i = 0; i < R; ++i) anyBad |= bad[i] != 0;
   if (anyBad) ++st.fallbackNodes;
   // --- emit: good rings' vertices first, consecutively, then the other corners on demand.
-  localToGlobal.assign(pts.size(), kNone);
+  auto snapped = [&](size_t i) { return o + V3(double(ipts[i].x), double(ipts[i].y), double(ipts[i].z)) * res; };
+  localToGlobal.assign(np, kNone);
   for (size_t i = 0; i < R; ++i) {
     if (bad[i]) continue;
     ringBase[rings[i].end] = uint32_t(out.V.size());
@@ -455,11 +642,7 @@ void Solidifier::emitCluster(uint32_t root, const std::vector<uint32_t>& members
       out.V.push_back(snapped(i * un + k));
     }
   }
-  for (const auto& t : tris) {
-    if (t[0] < nRingPts && t[1] < nRingPts && t[2] < nRingPts) {
-      const uint32_t ri = t[0] / un;
-      if (t[1] / un == ri && t[2] / un == ri && !bad[ri]) continue;  // the ring's face: the sleeve goes there
-    }
+  for (const auto& t : *use) {
     std::array<uint32_t, 3> f;
     for (int e = 0; e < 3; ++e) {
       uint32_t& gi = localToGlobal[t[e]];

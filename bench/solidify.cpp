@@ -1,0 +1,117 @@
+// solidify.cpp (bench_solidify): solidify throughput in struts per second on one core, for octet
+// frames of about 100k struts (plain, and carved around a sphere and split), against 1 M/s.
+//
+// usage: bench_solidify [--cells N] [--runs N] [--sides N] [--radius R]
+//   --cells N   octet cells per axis (default 16: about 100k struts)
+//   --runs N    runs per measurement; the median is printed (default 5)
+//   --sides N   polygon sides (default 8)   --radius R  strut radius, cell 10 mm (default 0.75)
+// Next to the times it prints struts, nodes, triangles and the closedness check, so a result can
+// be checked. Node finding alone (buildLatticeGraph) is timed too.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
+#include <set>
+#include <tuple>
+
+#include "lattice.h"
+#include "lattice_graph.h"
+#include "mesh_check.h"
+#include "scene.h"
+#include "solidify.h"
+#include "../tests/unit/test_meshes.h"
+
+using namespace gk;
+
+namespace {
+
+double seconds(const std::function<void()>& f) {
+  auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double median(int runs, const std::function<void()>& f) {
+  std::vector<double> t;
+  for (int i = 0; i < runs; ++i) t.push_back(seconds(f));
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+// The octet's lattice lines (FCC nodes, six <110> directions) clipped to [lo, lo + cells*a]^3.
+Lines octetLines(V3 lo, int cells, double a) {
+  const V3 dirs[6] = {{1, 1, 0}, {1, -1, 0}, {1, 0, 1}, {1, 0, -1}, {0, 1, 1}, {0, 1, -1}};
+  const int N = 2 * cells;
+  std::vector<Ray> rays;
+  const double far = 4 * cells * a;
+  for (V3 d0 : dirs) {
+    const V3 d = normalized(d0);
+    std::set<std::tuple<long, long, long>> seen;
+    for (int i = 0; i <= N; ++i)
+      for (int j = 0; j <= N; ++j)
+        for (int k = 0; k <= N; ++k) {
+          if ((i + j + k) % 2) continue;
+          const V3 p = V3{i * a / 2, j * a / 2, k * a / 2};
+          const V3 q = p - d * dot(p, d);
+          if (!seen.insert({std::lround(q.x * 64 / a), std::lround(q.y * 64 / a), std::lround(q.z * 64 / a)}).second) continue;
+          rays.push_back({lo + p - d * far, d});
+        }
+  }
+  const double L = cells * a;
+  return clip(rays, lo, lo + V3{L, L, L});
+}
+
+void measure(const char* name, const Lines& ls, const SolidifyOptions& o, int runs) {
+  SolidifyStats st;
+  Mesh m;
+  const double tg = median(runs, [&] { (void)buildLatticeGraph(ls, o.nodeTolerance); });
+  const double ts = median(runs, [&] { m = solidify(ls, o, &st); });
+  const MeshStats ms = analyze(m);
+  std::printf("%-22s segments %7zu  struts %7zu  nodes %6zu  ends %6zu  merged %4zu  fallback %zu  pieces %zu\n", name,
+              ls.size(), st.struts, st.nodes, st.ends, st.mergedNodes, st.fallbackNodes, st.pieces);
+  std::printf("%-22s hulls computed %zu, reused %zu\n", "", st.hulls, st.hullsReused);
+  std::printf("%-22s triangles %8zu  closed %s  manifold %s  oriented %s  shells %zu  volume %.1f mm3\n", "", ms.triangles,
+              ms.closed() ? "yes" : "NO", ms.manifold() ? "yes" : "NO", ms.oriented ? "yes" : "NO", ms.components, ms.volume);
+  std::printf("%-22s node finding %7.1f ms   solidify %7.1f ms   %6.2f M struts/s  (target 1.00 M struts/s, %.0f%%)\n", "",
+              tg * 1e3, ts * 1e3, double(st.struts) / ts / 1e6, 100 * double(st.struts) / ts / 1e6);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int cells = 16, runs = 5, sides = 8;
+  double radius = 0.75;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--cells") && i + 1 < argc) cells = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--sides") && i + 1 < argc) sides = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--radius") && i + 1 < argc) radius = std::atof(argv[++i]);
+    else {
+      std::fprintf(stderr, "usage: bench_solidify [--cells N] [--runs N] [--sides N] [--radius R]\n");
+      return 2;
+    }
+  }
+  const double a = 10;
+  const double L = cells * a;
+  const V3 lo{-L / 2, -L / 2, -L / 2};
+  std::printf("bench_solidify: octet, %d cells of %.0f mm per axis, radius %.2f, %d sides, one core, median of %d\n",
+              cells, a, radius, sides, runs);
+  const Lines plain = octetLines(lo, cells, a);
+  SolidifyOptions o{.radius = radius, .sides = sides};
+  measure("plain lattice", plain, o, runs);
+
+  // The frame pipeline around a sphere of 0.35 L: carve, erode, split at z = 0.1 L.
+  const Mesh ball = testmesh::icosphere(0.35 * L, 5);
+  Scene scene(ball);
+  const Lines carved = erode(carve(plain, scene), scene, radius + 1);
+  const Plane pl{{0, 0, 0.1 * L}, {0, 0, 1}};
+  auto [below, above] = split(carved, pl);
+  SolidifyOptions of = o;
+  of.flushPlane = &pl;
+  measure("carved, split: base", below, of, runs);
+  measure("carved, split: summit", above, of, runs);
+  return 0;
+}
