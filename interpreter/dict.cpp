@@ -83,6 +83,7 @@ void DictObj::put(const Value& key, const Value& val) {
     *v = val;
     return;
   }
+  gDictEpoch++;
   if ((used + 1) * 4 > slots.size() * 3) grow();
   size_t mask = slots.size() - 1;
   size_t h = size_t(hashKey(key) >> 32) & mask;
@@ -102,10 +103,12 @@ bool DictObj::remove(const Value& key) {
   s->key.aux = 1;  // deleted: lookups probe past it
   s->val = Value();
   count--;
+  gDictEpoch++;
   return true;
 }
 
 void DictObj::grow() {
+  gDictEpoch++;
   std::vector<Slot> old;
   old.swap(slots);
   size_t n = old.size();

@@ -28,6 +28,10 @@ struct DictObj : Obj {
   void grow();
 };
 
+// Bumped whenever any dictionary gains or loses a key or moves its slots, and whenever the
+// dictionary stack changes: name lookups cache their result per name until it moves.
+inline uint64_t gDictEpoch = 1;
+
 // Strings become names and integral reals become integers, as PostScript does for keys.
 Value normKey(const Value& k);
 uint64_t hashKey(const Value& k);

@@ -120,7 +120,7 @@ void Interp::collectGarbage() {
   heap.mark(params);
   for (auto& r : regs_) heap.mark(r.second);
   for (auto& r : roots) heap.mark(r);
-  heap.mark(curArr_);
+  heap.mark(tailArr_);
   heap.finishMarkAndSweep();
   if (limits.maxMemory && heap.liveBytes() > limits.maxMemory)
     raise(Err::VMerror, "memory in use (" + std::to_string(heap.liveBytes() >> 20) + " MB) is over --max-memory");
@@ -128,10 +128,22 @@ void Interp::collectGarbage() {
 
 // ---------------------------------------------------------------- lookup and dispatch
 
-Value* Interp::lookup(uint32_t name) {
-  for (size_t i = dstack.size(); i-- > 0;)
-    if (Value* v = dstack[i]->findName(name)) return v;
-  return nullptr;
+Value* Interp::lookupSlow(uint32_t name) {
+  Value* found = nullptr;
+  for (size_t i = dstack.size(); i-- > 0 && !found;) found = dstack[i]->findName(name);
+  if (name >= nameCache_.size()) nameCache_.resize(Names::get().size() + 256);
+  nameCache_[name] = {gDictEpoch, found};  // undefined names are cached too, as null
+  return found;
+}
+
+void Interp::stepLimit() {
+  if (quitting_) return;
+  if (limits.maxSteps) {
+    stepsLeft_ = 1;  // every further step fails too
+    curOp_ = nullptr;
+    raise(Err::limitcheck, "the script ran more than --max-steps=" + std::to_string(limits.maxSteps) + " steps");
+  }
+  stepsLeft_ = UINT64_MAX;
 }
 
 void Interp::opCheckFailed(const OpDef* op) {
@@ -300,23 +312,25 @@ void Interp::stop() {
 
 void Interp::loop(size_t base) {
   for (;;) {
+    // Every run sits on a Barrier frame, which ends this loop; quit and --max-steps make
+    // stepsLeft_ reach zero, so one decrement covers both.
     if (heap.pending) collectGarbage();
-    if (estack.size() <= base || quitting_) return;
-    if (limits.maxSteps && ++steps > limits.maxSteps) {
-      curOp_ = nullptr;
-      raise(Err::limitcheck, "the script ran more than --max-steps=" + std::to_string(limits.maxSteps) + " steps");
+    if (__builtin_expect(--stepsLeft_ == 0, 0)) {
+      stepLimit();
+      if (quitting_) return;
     }
     Frame& f = estack.back();
     switch (f.kind) {
       case FK::Proc: {
         const Value* ip = f.ip;
         if (ip == f.end) { estack.pop_back(); break; }
-        curArr_ = static_cast<ArrayObj*>(f.owner);
         curIp_ = ip;
-        curName_ = f.name;
-        curFromSource_ = false;
         // The last element runs after its frame is gone: tail calls take no stack.
-        if (++f.ip == f.end) estack.pop_back();
+        if (++f.ip == f.end) {
+          tailArr_ = static_cast<ArrayObj*>(f.owner);
+          tailName_ = f.name;
+          estack.pop_back();
+        }
         const Value& v = *ip;
         switch (v.type) {
           case T::Name:
@@ -336,9 +350,8 @@ void Interp::loop(size_t base) {
         Value v;
         SrcPos p;
         if (!readObject(*s, v, p)) { estack.pop_back(); break; }
-        curFromSource_ = true;
+        curIp_ = nullptr;
         curTokPos_ = p;
-        curArr_ = nullptr;
         execToken(v);
         break;
       }
@@ -406,7 +419,7 @@ void Interp::loop(size_t base) {
         regBase_ = size_t(f.b.i);
         estack.pop_back();
         break;
-      case FK::Barrier: return;
+      case FK::Barrier: (void)base; return;
     }
   }
 }
@@ -515,11 +528,34 @@ uint32_t Interp::fileId(const std::string& name) {
   return uint32_t(files_.size() - 1);
 }
 
-SrcPos Interp::currentPos() const {
-  if (!curFromSource_ && curArr_ && !curArr_->pos.empty()) {
-    size_t k = size_t(curIp_ - curArr_->v.data());
-    if (k < curArr_->pos.size()) return curArr_->pos[k];
+bool Interp::locateCurrent(const ArrayObj*& arr, uint32_t& name, bool& onStack) const {
+  if (!curIp_) return false;
+  for (size_t i = estack.size(); i-- > 0;) {
+    const Frame& f = estack[i];
+    if (f.kind == FK::Barrier) break;
+    if (f.kind != FK::Proc) continue;
+    if (f.ip == curIp_ + 1) {
+      arr = static_cast<const ArrayObj*>(f.owner);
+      name = f.name;
+      onStack = true;
+      return true;
+    }
+    break;
   }
+  if (tailArr_ && curIp_ >= tailArr_->v.data() && curIp_ < tailArr_->v.data() + tailArr_->v.size()) {
+    arr = tailArr_;
+    name = tailName_;
+    onStack = false;
+    return true;
+  }
+  return false;
+}
+
+SrcPos Interp::currentPos() const {
+  const ArrayObj* a;
+  uint32_t name;
+  bool onStack;
+  if (locateCurrent(a, name, onStack) && !a->pos.empty()) return a->pos[size_t(curIp_ - a->v.data())];
   return curTokPos_;
 }
 
@@ -540,17 +576,15 @@ std::string Interp::currentFileDir() const {
 std::string Interp::traceback(size_t maxLines) const {
   std::vector<std::string> lines;
   // The procedure whose last element failed has already left the stack (a tail call): name it.
-  if (!curFromSource_ && curArr_) {
-    bool onStack = false;
-    for (size_t i = estack.size(); i-- > 0 && !onStack;)
-      if (estack[i].kind == FK::Proc) onStack = estack[i].owner == curArr_ && estack[i].ip == curIp_ + 1;
-    if (!onStack) {
-      std::string line = "  in ";
-      if (curName_) line.append("'").append(nameStr(curName_)).append("'");
-      else line.append("procedure");
-      if (!curArr_->pos.empty()) line += " at " + posString(currentPos());
-      lines.push_back(line);
-    }
+  const ArrayObj* cur;
+  uint32_t curName;
+  bool onStack;
+  if (locateCurrent(cur, curName, onStack) && !onStack) {
+    std::string line = "  in ";
+    if (curName) line.append("'").append(nameStr(curName)).append("'");
+    else line.append("procedure");
+    if (!cur->pos.empty()) line += " at " + posString(currentPos());
+    lines.push_back(line);
   }
   for (size_t i = estack.size(); i-- > 0;) {
     const Frame& f = estack[i];

@@ -126,7 +126,7 @@ class Interp {
   Value& top(size_t i = 0) { return osp_[-1 - ptrdiff_t(i)]; }
   size_t depth() const { return size_t(osp_ - obase_); }
   void push(const Value& v) {
-    if (osp_ == olimit_) raise(Err::stackoverflow, "operand stack is full (" + std::to_string(limits.ostack) + " entries)");
+    if (osp_ >= olimit_) raise(Err::stackoverflow, "operand stack is full (" + std::to_string(limits.ostack) + " entries)");
     *osp_++ = v;
   }
   void pop(size_t n = 1) { osp_ -= n; }
@@ -146,7 +146,13 @@ class Interp {
   O* make(A&&... args) { return heap.make<O>(std::forward<A>(args)...); }
 
   // ---- dictionaries
-  Value* lookup(uint32_t name);  // through the dictionary stack, top first
+  // Through the dictionary stack, top first. Each name caches its answer until gDictEpoch moves
+  // (a new key anywhere, begin or end): a bound-free loop then looks names up in one compare.
+  Value* lookup(uint32_t name) {
+    if (name < nameCache_.size() && nameCache_[name].epoch == gDictEpoch) return nameCache_[name].slot;
+    return lookupSlow(name);
+  }
+  Value* lookupSlow(uint32_t name);
   DictObj* currentDict() { return dstack.back(); }
   std::vector<DictObj*> dstack;
   DictObj* systemdict = nullptr;
@@ -188,7 +194,8 @@ class Interp {
   void checkedCall(const OpDef* op);
   void stop();       // unwind to the nearest `stopped`
   void exitLoop();   // unwind to the nearest loop
-  void quit() { quitting_ = true; }
+  void quit() { quitting_ = true; stepsLeft_ = 1; }  // the loop's next step notices
+  void setMaxSteps(uint64_t n) { limits.maxSteps = n; stepsLeft_ = n ? n + 1 : UINT64_MAX; }
   void openRegisters();  // usereg
   Value* reg(uint32_t name);  // nullptr when not set in the current frame
   void setReg(uint32_t name, const Value& v);
@@ -240,11 +247,17 @@ class Interp {
   size_t regBase_ = 0;
 
   const OpDef* curOp_ = nullptr;
-  const Value* curIp_ = nullptr;   // the procedure element being executed
-  ArrayObj* curArr_ = nullptr;     // its array (positions live there)
-  uint32_t curName_ = 0;           // the name that invoked that procedure
+  // What is running, for messages. The loop stores only curIp_ per element; the array it
+  // belongs to is found at error time: the top procedure frame, or the one a tail call popped.
+  const Value* curIp_ = nullptr;   // the procedure element being executed (null: a source token)
+  ArrayObj* tailArr_ = nullptr;    // the procedure whose frame the last tail call popped
+  uint32_t tailName_ = 0;          // and the name that invoked it
+  uint64_t stepsLeft_ = UINT64_MAX;
+  struct NameCacheEntry { uint64_t epoch = 0; Value* slot = nullptr; };
+  std::vector<NameCacheEntry> nameCache_;
+  bool locateCurrent(const ArrayObj*& arr, uint32_t& name, bool& onStack) const;
+  void stepLimit();
   SrcPos curTokPos_;               // position of the token being executed from a source
-  bool curFromSource_ = false;
   bool quitting_ = false;
   std::vector<std::string> files_;
   std::vector<SrcPos> pendingPos_;

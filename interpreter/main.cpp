@@ -117,7 +117,7 @@ int reportFailure(Interp& I, const RunResult& r) {
 int main(int argc, char** argv) {
   Options o = parseArgs(argc, argv);
   Interp I;
-  I.limits.maxSteps = o.maxSteps;
+  I.setMaxSteps(o.maxSteps);
   I.limits.maxMemory = o.maxMemory;
 
   std::string script = o.positional.empty() ? "" : o.positional[0];

@@ -2,6 +2,7 @@
 // write text, with --nostringval-- for composites as Ghostscript does.
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include "interp.h"
 #include "names.h"
@@ -13,6 +14,7 @@ void formatReal(std::string& out, double r) {
   char buf[40];
   if (std::isnan(r)) { out += "nan"; return; }
   if (std::isinf(r)) { out += r > 0 ? "inf" : "-inf"; return; }
+  if (r == 0) r = 0;  // -0.0 prints as 0.0, as in Ghostscript
   if (r == std::floor(r) && std::fabs(r) < 1e15) {
     std::snprintf(buf, sizeof buf, "%.1f", r);
   } else {
@@ -20,7 +22,12 @@ void formatReal(std::string& out, double r) {
     bool plain = true;
     for (char* c = buf; *c; c++)
       if (*c == '.' || *c == 'e' || *c == 'n' || *c == 'i') plain = false;
-    if (plain) { out += buf; out += ".0"; return; }
+    if (plain) {  // 12 digits would make a fraction look integral: print all it needs
+      std::snprintf(buf, sizeof buf, "%.17g", r);
+      out += buf;
+      if (!std::strchr(buf, '.') && !std::strchr(buf, 'e')) out += ".0";
+      return;
+    }
   }
   out += buf;
 }

@@ -103,9 +103,8 @@ bool Interp::readObject(SourceObj& src, Value& out, SrcPos& pos) {
   std::vector<Open> open;
 
   auto fail = [&](const SrcPos& at, std::string msg) -> void {
-    curFromSource_ = true;
+    curIp_ = nullptr;
     curTokPos_ = at;
-    curArr_ = nullptr;
     curOp_ = nullptr;
     raise(Err::syntaxerror, std::move(msg));
   };
@@ -225,7 +224,7 @@ bool Interp::readObject(SourceObj& src, Value& out, SrcPos& pos) {
       if (immediate) {
         Value* v = lookup(id);
         if (!v) {
-          curFromSource_ = true;
+          curIp_ = nullptr;
           curTokPos_ = at;
           curOp_ = nullptr;
           raise(Err::undefined, "'//" + name + "' is not defined when read");

@@ -70,7 +70,7 @@ void op_put(Interp& I) {
 }
 
 void checkInterval(const Value& c, int64_t i, int64_t n) {
-  if (i < 0 || n < 0 || i + n > int64_t(c.len))
+  if (i < 0 || n < 0 || i > int64_t(c.len) || n > int64_t(c.len) - i)  // no i + n: it can overflow
     raise(Err::rangecheck, "interval " + std::to_string(i) + "+" + std::to_string(n) + " is outside the length " + std::to_string(c.len));
 }
 

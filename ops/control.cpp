@@ -1,5 +1,7 @@
 // control.cpp: control operators. Each pushes a frame on the execution stack and returns; the
 // loop in interp.cpp does the iterating, so nothing here recurses.
+#include <unordered_set>
+
 #include "opkit.h"
 
 namespace gml {
@@ -107,12 +109,12 @@ void op_quit(Interp& I) { I.quit(); }
 // bind: replaces executable names that denote operators by the operators themselves, in the
 // procedure and every procedure inside it (iteratively; each array once).
 void op_bind(Interp& I) {
-  std::vector<ArrayObj*> work{I.top().arr()}, seen;
+  std::vector<ArrayObj*> work{I.top().arr()};
+  std::unordered_set<ArrayObj*> seen;
   while (!work.empty()) {
     ArrayObj* a = work.back();
     work.pop_back();
-    if (std::find(seen.begin(), seen.end(), a) != seen.end()) continue;
-    seen.push_back(a);
+    if (!seen.insert(a).second) continue;
     for (Value& e : a->v) {
       if (e.type == T::Name && e.exec()) {
         Value* d = I.lookup(e.name);

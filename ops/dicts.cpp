@@ -25,12 +25,14 @@ void op_dict(Interp& I) {
 void op_begin(Interp& I) {
   if (I.dstack.size() >= I.limits.dstack) raise(Err::dictstackoverflow, "more than " + std::to_string(I.limits.dstack) + " dictionaries begun");
   I.dstack.push_back(I.top().dict());
+  gDictEpoch++;
   I.pop();
 }
 
 void op_end(Interp& I) {
   if (I.dstack.size() <= 2) raise(Err::dictstackunderflow, "'end' without a matching 'begin'");
   I.dstack.pop_back();
+  gDictEpoch++;
 }
 
 void op_def(Interp& I) {

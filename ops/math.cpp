@@ -79,7 +79,8 @@ void op_div(Interp& I) { arith(I, Ar::Div); }
 void op_idiv(Interp& I) {
   int64_t a = I.top(1).i, b = I.top().i;
   if (b == 0) raise(Err::undefinedresult, "division by zero");
-  I.top(1) = (a == std::numeric_limits<int64_t>::min() && b == -1) ? Value::Real(-double(a)) : Value::Int(a / b);
+  if (a == std::numeric_limits<int64_t>::min() && b == -1) raise(Err::undefinedresult, "the quotient does not fit in an integer");
+  I.top(1) = Value::Int(a / b);
   I.pop();
 }
 
