@@ -1,0 +1,1 @@
+"x.stl" loadmesh "lib/frame.gml" run << /a 1 >> "r.json" writejson

@@ -1,0 +1,2 @@
+"esc \n \t \r \" \\ \0 \
+ end" "bad \q" "open
