@@ -33,6 +33,7 @@ Interp::Interp() : estack(Limits{}.estack + 4) {
   if (!ostore_) throw std::bad_alloc();
   obase_ = osp_ = ostore_;
   olimit_ = obase_ + limits.ostack;
+  estack.setLimit(limits.estack);
   files_.push_back("?");
 
   systemdict = make<DictObj>(1024);
@@ -51,6 +52,10 @@ Interp::Interp() : estack(Limits{}.estack + 4) {
 }
 
 Interp::~Interp() { std::free(ostore_); }
+
+void Interp::stackFull() {
+  raise(Err::stackoverflow, "operand stack is full (" + std::to_string(limits.ostack) + " entries)");
+}
 
 void Interp::execOverflow() {
   raise(Err::execstackoverflow, "execution stack is full (" + std::to_string(limits.estack) + " frames): runaway recursion?");
@@ -171,8 +176,7 @@ void Interp::checkedCall(const OpDef* op) {
   }
 }
 
-void Interp::execName(uint32_t name) {
-  Value* v = lookup(name);
+void Interp::execNameSlow(uint32_t name, Value* v) {
   if (!v) {
     curOp_ = nullptr;
     raise(Err::undefined, "'" + std::string(nameStr(name)) + "' is not defined");
@@ -322,26 +326,38 @@ void Interp::loop(size_t base) {
     Frame& f = estack.back();
     switch (f.kind) {
       case FK::Proc: {
-        const Value* ip = f.ip;
-        if (ip == f.end) { estack.pop_back(); break; }
-        curIp_ = ip;
-        // The last element runs after its frame is gone: tail calls take no stack.
-        if (++f.ip == f.end) {
-          tailArr_ = static_cast<ArrayObj*>(f.owner);
-          tailName_ = f.name;
-          estack.pop_back();
-        }
-        const Value& v = *ip;
-        switch (v.type) {
-          case T::Name:
-            if (v.flags & F_EXEC) execName(v.name);
-            else push(v);
-            break;
-          case T::Op: callOp(v.op); break;
-          case T::RegLoad:
-          case T::RegStore:
-          case T::Path: execToken(v); break;
-          default: push(v);
+        // Runs elements while a procedure frame is on top, without going back through the
+        // frame switch: a tail call or a procedure pushed by an element is picked up here too.
+        Frame* fp = &f;
+        for (;;) {
+          const Value* ip = fp->ip;
+          if (ip == fp->end) { estack.pop_back(); break; }
+          curIp_ = ip;
+          fp->ip = ip + 1;
+          // The last element runs after its frame is gone: tail calls take no stack.
+          if (ip + 1 == fp->end) {
+            tailArr_ = static_cast<ArrayObj*>(fp->owner);
+            tailName_ = fp->name;
+            estack.pop_back();
+          }
+          const Value& v = *ip;
+          switch (v.type) {
+            case T::Name:
+              if (v.flags & F_EXEC) execName(v.name);
+              else push(v);
+              break;
+            case T::Op: callOp(v.op); break;
+            case T::RegLoad:
+            case T::RegStore:
+            case T::Path: execToken(v); break;
+            default: push(v);
+          }
+          if (estack.end() != fp + 1 || fp->kind != FK::Proc) break;  // something else is on top now
+          if (heap.pending) collectGarbage();
+          if (__builtin_expect(--stepsLeft_ == 0, 0)) {
+            stepLimit();
+            if (quitting_) return;
+          }
         }
         break;
       }

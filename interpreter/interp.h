@@ -55,6 +55,8 @@ class FrameStack {
   FrameStack& operator=(const FrameStack&) = delete;
   size_t size() const { return size_t(top_ - buf_); }
   bool empty() const { return top_ == buf_; }
+  bool full() const { return top_ >= limit_; }  // a pointer compare: no division by sizeof(Frame)
+  void setLimit(size_t n) { limit_ = buf_ + n; }
   Frame& back() { return top_[-1]; }
   const Frame& back() const { return top_[-1]; }
   void pop_back() { --top_; }
@@ -70,6 +72,7 @@ class FrameStack {
  private:
   Frame* buf_;
   Frame* top_;
+  Frame* limit_;
 };
 
 // A text being read token by token.
@@ -126,9 +129,10 @@ class Interp {
   Value& top(size_t i = 0) { return osp_[-1 - ptrdiff_t(i)]; }
   size_t depth() const { return size_t(osp_ - obase_); }
   void push(const Value& v) {
-    if (osp_ >= olimit_) raise(Err::stackoverflow, "operand stack is full (" + std::to_string(limits.ostack) + " entries)");
+    if (__builtin_expect(osp_ >= olimit_, 0)) stackFull();
     *osp_++ = v;
   }
+  [[noreturn, gnu::cold, gnu::noinline]] void stackFull();
   void pop(size_t n = 1) { osp_ -= n; }
   Value popv() { return *--osp_; }
   Value* stackBase() { return obase_; }
@@ -161,11 +165,11 @@ class Interp {
 
   // ---- execution stack helpers for control operators
   void pushFrame(const Frame& f) {
-    if (estack.size() >= limits.estack) execOverflow();
+    if (estack.full()) execOverflow();
     estack.push_back(f);
   }
   void pushProc(const Value& proc, uint32_t name = 0) {
-    if (estack.size() >= limits.estack) execOverflow();
+    if (__builtin_expect(estack.full(), 0)) execOverflow();
     Frame& f = estack.grow();
     f.kind = FK::Proc;
     f.name = name;
@@ -173,24 +177,38 @@ class Interp {
     f.end = f.ip + proc.len;
     f.owner = proc.ref.obj;
   }
-  [[noreturn]] void execOverflow();
+  [[noreturn, gnu::cold, gnu::noinline]] void execOverflow();
   // Executes v as `exec` does: procedures run, names are looked up, others are pushed.
   void execValue(const Value& v);
-  void execName(uint32_t name);
+  // The hot path of running a name: an operator is called, a procedure pushed.
+  void execName(uint32_t name) {
+    Value* v = lookup(name);
+    if (v && v->type == T::Op) { callOp(v->op); return; }
+    if (v && v->type == T::Array && (v->flags & F_EXEC)) { curOp_ = nullptr; pushProc(*v, name); return; }
+    execNameSlow(name, v);
+  }
+  void execNameSlow(uint32_t name, Value* v);
   // Checks the operand count and types declared in the registry, then runs the body.
   void callOp(const OpDef* op) {
     curOp_ = op;
     size_t n = size_t(op->nargs);
-    if (depth() < n) opCheckFailed(op);
-    for (size_t k = 0; k < n; k++)
-      if (!(typeBit(top(n - 1 - k)) & op->types[k])) opCheckFailed(op);
+    if (__builtin_expect(osp_ < obase_ + n, 0)) opCheckFailed(op);
+    if (!op->anyTypes) {
+      // One shift and mask per operand; only operands that must be procedures look at flags.
+      const Value* args = osp_ - n;
+      for (size_t k = 0; k < n; k++)
+        if (!((1u << unsigned(args[k].type)) & op->fast[k])) opCheckFailed(op);
+      if (op->procArgs)
+        for (size_t k = 0; k < n; k++)
+          if ((op->procArgs >> k & 1) && !(args[k].flags & F_EXEC)) opCheckFailed(op);
+    }
 #ifdef GML_CHECK_EFFECTS
     checkedCall(op);
 #else
     op->fn(*this);
 #endif
   }
-  [[noreturn]] void opCheckFailed(const OpDef* op);
+  [[noreturn, gnu::cold, gnu::noinline]] void opCheckFailed(const OpDef* op);
   void checkedCall(const OpDef* op);
   void stop();       // unwind to the nearest `stopped`
   void exitLoop();   // unwind to the nearest loop

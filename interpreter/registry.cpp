@@ -17,7 +17,17 @@ const std::vector<OpTable>& allOpTables() {
                               vectorOps, gmlOps};
     for (const OpTable** e = extraOpTables; *e; e++) t.push_back(**e);
     for (auto& tab : t)
-      for (size_t i = 0; i < tab.count; i++) const_cast<OpDef&>(tab.ops[i]).family = tab.family;
+      for (size_t i = 0; i < tab.count; i++) {
+        OpDef& o = const_cast<OpDef&>(tab.ops[i]);
+        o.family = tab.family;
+        o.anyTypes = true;
+        for (int k = 0; k < o.nargs; k++) {
+          o.anyTypes &= o.types[k] == tm::ANY;
+          o.fast[k] = o.types[k] & ~PROC_BIT;
+          if (o.types[k] & PROC_BIT) o.fast[k] |= bit(T::Array);
+          if ((o.types[k] & PROC_BIT) && !(o.types[k] & bit(T::Array))) o.procArgs |= uint8_t(1u << k);
+        }
+      }
     return t;
   }();
   return tables;

@@ -51,6 +51,9 @@ struct OpDef {
   int8_t nres;         // results it leaves in their place; -1 when it varies
   uint32_t types[4];   // masks for operands 1..nargs, in reading order (1 is deepest)
   const char* family = "";  // set at registration
+  bool anyTypes = false;    // set at registration: every operand may be anything, skip the check
+  uint8_t procArgs = 0;     // set at registration: bit k when operand k must be a procedure
+  uint32_t fast[4] = {};    // set at registration: types, with procedure widened to array
 };
 
 struct OpTable {
