@@ -126,21 +126,22 @@ struct Solidifier {
   std::vector<double> cs, sn;      // cos, sin of the ring angles
   std::vector<StrutGeo> sg;        // per strut
   std::vector<double> off;         // per strut end: ring offset from its node
-  std::vector<uint8_t> cut;        // per strut end: its node is on the flush plane, and its
-                                   // polygon there is the strut's section in the plane
+  std::vector<uint8_t> cut;        // per strut end: its polygon at the node crosses the flush
+                                   // plane, so the hull uses the strut clipped to the kept side
   std::vector<uint32_t> csize;     // per cluster root: number of nodes
-  std::vector<uint8_t> onPlane;    // per node
   std::vector<uint32_t> parent;    // clusters: union-find over nodes
   std::vector<uint32_t> ringBase;  // per strut end: first of its ring's n vertices in the mesh
   bool hasPlane = false;
   V3 pn, p0;                       // flush plane: unit normal, point
+  double sigma = 0;                // the frame's side of it: sigma * h >= 0 is kept
   double sinFlush = 0;
   Mesh out;
 
   // Scratch for one cluster (kept between clusters: no allocation per node).
   std::vector<RingSrc> rings;
   std::vector<CircleSrc> circles;   // node polygons that are circles (perpendicular)
-  std::vector<uint32_t> cutEnds;    // node polygons that are plane sections
+  std::vector<uint32_t> cutEnds;    // strut ends whose node polygon is clipped by the plane
+  std::vector<V3> cutPts;           // their clipped corners
   std::vector<V3> pts;
   std::vector<IP3> ipts;
   std::vector<uint32_t> localToGlobal;
@@ -177,50 +178,93 @@ struct Solidifier {
   V3 ringPoint(const StrutGeo& s, double x, int k) const {
     return s.a + s.d * x + (s.u * cs[k] + s.v * sn[k]) * s.radiusAt(x);
   }
-  // Axial position of generator k's crossing with the flush plane.
-  double flushX(const StrutGeo& s, int k) const {
-    const double en = dot(s.u * cs[k] + s.v * sn[k], pn);
-    const double den = dot(s.d, pn) + (s.rb - s.ra) / s.L * en;
-    return -(h(s.a) + s.ra * en) / den;
-  }
-  // True when strut s can be cut by the plane at its end: steep enough, and every generator
-  // line crosses the plane on the same side as the axis does.
+  // True when strut s can be cut by the plane: steep enough, and its radius changes slowly
+  // enough that every generator line crosses the plane like the axis does.
   bool flushable(const StrutGeo& s) const {
     const double dn = dot(s.d, pn);
     if (std::fabs(dn) < sinFlush) return false;
     const double slope = std::fabs(s.rb - s.ra) / s.L;
     return slope < 0.5 * std::fabs(dn);
   }
-  // A cap end: its node is a dangling end alone in its cluster, so its ring is its node polygon.
+  // A cap end: a dangling end alone in its cluster and clear of the plane: its ring is its
+  // node polygon, closed by a flat cap.
   bool isCap(uint32_t end) {
     const uint32_t v = nodeOf(end);
-    return g.valence(v) == 1 && csize[find(v)] == 1;
+    return g.valence(v) == 1 && csize[find(v)] == 1 && !cut[end];
   }
   // Axial position of the ring vertex k at strut end `end`.
-  double endX(uint32_t end, int k) {
+  double endX(uint32_t end, int) {
     const StrutGeo& s = sg[end >> 1];
-    if (isCap(end)) return cut[end] ? flushX(s, k) : ((end & 1) ? s.L : 0.0);
+    if (isCap(end)) return (end & 1) ? s.L : 0.0;
     return (end & 1) ? s.L - off[end] : off[end];
   }
   // Vertex k of strut end `end`'s ring (which a sleeve joins).
-  V3 endPoint(uint32_t end, int k) {
-    if (isCap(end)) return nodePoint(end, k);
-    return ringPoint(sg[end >> 1], endX(end, k), k);
-  }
-  // Vertex k of the strut's polygon at its node: perpendicular, or the section in the plane.
+  V3 endPoint(uint32_t end, int k) { return ringPoint(sg[end >> 1], endX(end, k), k); }
+  // Vertex k of the strut's polygon at its node.
   V3 nodePoint(uint32_t end, int k) const {
     const StrutGeo& s = sg[end >> 1];
-    if (!cut[end]) return ringPoint(s, (end & 1) ? s.L : 0.0, k);
-    const V3 p = ringPoint(s, flushX(s, k), k);
-    return p - pn * h(p);
+    return ringPoint(s, (end & 1) ? s.L : 0.0, k);
+  }
+  // Point of generator k of strut end `end` at axial distance x from its node.
+  V3 genPoint(uint32_t end, double x, int k) const {
+    const StrutGeo& s = sg[end >> 1];
+    return ringPoint(s, (end & 1) ? s.L - x : x, k);
+  }
+  // The corners near its node of strut end `end` clipped to the kept side of the plane (the
+  // exact clip of its prism, so nothing reaches past the strut): the polygon's kept corners,
+  // where its edges cross the plane, and where the other generators cross into the kept side
+  // (within the strut). Appends them to out; returns the largest such crossing distance from
+  // the node (kHuge if some generator never reaches the kept side within the strut).
+  double clippedNodePoints(uint32_t end, std::vector<V3>& out) const {
+    const StrutGeo& s = sg[end >> 1];
+    const double tol = g.tolerance;
+    double far = 0;
+    auto onPlane = [&](V3 p) { return p - pn * h(p); };
+    double h0prev = 0, h0first = 0;
+    V3 pprev, pfirst;
+    for (int k = 0; k <= n; ++k) {
+      const int kk = k % n;
+      const V3 p = genPoint(end, 0, kk);
+      const double h0 = k < n ? sigma * h(p) : h0first;
+      if (k < n) {
+        if (h0 >= -tol) {
+          out.push_back(std::fabs(h0) <= tol ? onPlane(p) : p);
+        } else {
+          const double hL = sigma * h(genPoint(end, s.L, kk));
+          if (hL > tol) {
+            const double x = s.L * (-h0) / (hL - h0);
+            out.push_back(onPlane(genPoint(end, x, kk)));
+            far = std::max(far, x);
+          } else {
+            far = kHuge;
+          }
+        }
+      }
+      if (k > 0 && (h0 >= -tol) != (h0prev >= -tol) && std::fabs(h0 - h0prev) > 0) {
+        const double t = h0prev / (h0prev - h0);
+        out.push_back(onPlane(pprev + (p - pprev) * t));
+      }
+      if (k == 0) h0first = h0, pfirst = p;
+      h0prev = h0;
+      pprev = p;
+    }
+    return far;
   }
 
   void run(const Lines& segs);
   void gather(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me);
   bool offsets();
   double need(size_t i) const;
-  void emitCluster(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me);
+  bool emitCluster(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me);
   uint32_t canonical(size_t members);
+  void join(uint32_t a, uint32_t b, std::vector<uint8_t>& dirty) {
+    a = find(a), b = find(b);
+    if (a == b) return;
+    parent[std::max(a, b)] = std::min(a, b);
+    csize[std::min(a, b)] += csize[std::max(a, b)];
+    dirty[std::min(a, b)] = 1;
+  }
+  void joinTouchingEnds(std::vector<uint8_t>& dirty);
   void clusterOffsets(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me, uint8_t& failed);
   bool hullRings(std::vector<uint8_t>& bad);
   V3 localPoint(size_t i);
@@ -245,8 +289,7 @@ double Solidifier::need(size_t i) const {
     best = std::max(best, reach(rj.node + rj.d * rj.off, rj.d, rj.R) + m);
   }
   for (const CircleSrc& c : circles) best = std::max(best, reach(c.c, c.a, c.R) + m);
-  for (uint32_t end : cutEnds)
-    for (int k = 0; k < n; ++k) best = std::max(best, dot(nodePoint(end, k) - ri.node, ri.d) + m);
+  for (const V3& p : cutPts) best = std::max(best, dot(p - ri.node, ri.d) + m);
   return std::min(best, kHuge);
 }
 
@@ -290,10 +333,16 @@ void Solidifier::gather(uint32_t root, const std::vector<uint32_t>& members, siz
   rings.clear();
   circles.clear();
   cutEnds.clear();
+  cutPts.clear();
+  // Returns the farthest plane crossing along the strut (0 when not cut).
   auto addNodePolygon = [&](uint32_t end) {
     const StrutGeo& s = sg[end >> 1];
-    if (cut[end]) cutEnds.push_back(end);
-    else circles.push_back({end, (end & 1) ? s.a + s.d * s.L : s.a, s.d, (end & 1) ? s.rb : s.ra});
+    if (!cut[end]) {
+      circles.push_back({end, (end & 1) ? s.a + s.d * s.L : s.a, s.d, (end & 1) ? s.rb : s.ra});
+      return 0.0;
+    }
+    cutEnds.push_back(end);
+    return clippedNodePoints(end, cutPts);
   };
   for (size_t q = mb; q < me; ++q) {
     const uint32_t v = members[q];
@@ -301,8 +350,10 @@ void Solidifier::gather(uint32_t root, const std::vector<uint32_t>& members, siz
       const uint32_t end = g.adj[x];
       const StrutGeo& s = sg[end >> 1];
       if (find(otherNode(end)) != root) {
-        rings.push_back({end, g.nodes[v], (end & 1) ? -s.d : s.d, s.R, 0, 0.25 * s.R});
-        addNodePolygon(end);
+        // The ring must lie beyond where the plane cuts the strut.
+        const double far = addNodePolygon(end);
+        const double offMin = std::max(0.25 * s.R, far + opt.ringMargin * s.R);
+        rings.push_back({end, g.nodes[v], (end & 1) ? -s.d : s.d, s.R, 0, std::min(offMin, kHuge)});
       } else if ((end & 1) == 0) {  // internal: both its node polygons, once
         addNodePolygon(end);
         addNodePolygon(end + 1);
@@ -342,34 +393,39 @@ void Solidifier::run(const Lines& segs) {
   }
   off.assign(2 * size_t(NS), 0);
   cut.assign(2 * size_t(NS), 0);
-  onPlane.assign(NN, 0);
-  if (hasPlane)
-    for (uint32_t v = 0; v < NN; ++v) onPlane[v] = std::fabs(h(g.nodes[v])) <= g.tolerance;
   for (uint32_t v = 0; v < NN; ++v) {
     const size_t val = g.valence(v);
     if (val >= 2) ++st.nodes;
     if (val == 1) ++st.ends;
-    if (!onPlane[v]) continue;
-    for (uint32_t x = g.adjStart[v]; x < g.adjStart[v + 1]; ++x) {
-      const uint32_t end = g.adj[x];
-      if (flushable(sg[end >> 1])) {
-        cut[end] = 1;
-        if (val == 1) ++st.flushEnds;
+  }
+  if (hasPlane) {
+    // The kept side is the side the frame is on; strut ends whose polygon crosses the plane
+    // are clipped to it.
+    double side = 0;
+    for (uint32_t i = 0; i < NS; ++i) side += h(sg[i].a) + h(sg[i].a + sg[i].d * sg[i].L);
+    sigma = side > 0 ? 1 : (side < 0 ? -1 : 0);
+    if (sigma != 0)
+      for (uint32_t i = 0; i < NS; ++i) {
+        const StrutGeo& s = sg[i];
+        if (!flushable(s) || sigma * h(s.a + s.d * (0.5 * s.L)) <= 0) continue;
+        for (uint32_t e = 0; e < 2; ++e) {
+          double lowest = kHuge;
+          for (int k = 0; k < n; ++k) lowest = std::min(lowest, sigma * h(nodePoint(2 * i + e, k)));
+          if (lowest >= -g.tolerance) continue;
+          cut[2 * i + e] = 1;
+          if (g.valence(e ? g.struts[i].b : g.struts[i].a) == 1) ++st.flushEnds;
+        }
       }
-    }
   }
 
-  // --- clusters: start with one per node; junction offsets; merge across too-short struts.
+  // --- clusters: start with one per node, join dangling ends that touch other struts, then
+  // the offsets of every cluster; merge across too-short struts below.
   parent.resize(NN);
   csize.assign(NN, 1);
   for (uint32_t v = 0; v < NN; ++v) parent[v] = v;
   std::vector<uint32_t> members(NN), mstart(NN + 1), single(1);
   std::vector<uint8_t> dirty(NN, 0), failed(NN, 0);
-  for (uint32_t v = 0; v < NN; ++v) {
-    if (g.valence(v) < 2) continue;
-    single[0] = v;
-    clusterOffsets(v, single, 0, 1, failed[v]);
-  }
+  joinTouchingEnds(dirty);
   auto groupMembers = [&]() {
     std::fill(mstart.begin(), mstart.end(), 0);
     for (uint32_t v = 0; v < NN; ++v) ++mstart[find(v) + 1];
@@ -377,6 +433,17 @@ void Solidifier::run(const Lines& segs) {
     std::vector<uint32_t> at(mstart.begin(), mstart.end() - 1);
     for (uint32_t v = 0; v < NN; ++v) members[at[find(v)]++] = v;
   };
+  groupMembers();
+  for (uint32_t r = 0; r < NN; ++r) {
+    if (find(r) != r) continue;
+    if (csize[r] > 1) {
+      dirty[r] = 0;
+      clusterOffsets(r, members, mstart[r], mstart[r + 1], failed[r]);
+    } else if (g.valence(r) >= 2 || (g.valence(r) == 1 && cut[g.adj[g.adjStart[r]]])) {
+      single[0] = r;
+      clusterOffsets(r, single, 0, 1, failed[r]);
+    }
+  }
   for (int round = 0; round < 1000; ++round) {
     bool merged = false;
     for (uint32_t i = 0; i < NS; ++i) {
@@ -385,9 +452,7 @@ void Solidifier::run(const Lines& segs) {
       double gap = kHuge;
       for (int k = 0; k < n; ++k) gap = std::min(gap, endX(2 * i + 1, k) - endX(2 * i, k));
       if (gap >= 0.05 * sg[i].R) continue;
-      parent[std::max(A, B)] = std::min(A, B);
-      csize[std::min(A, B)] += csize[std::max(A, B)];
-      dirty[std::min(A, B)] = 1;
+      join(A, B, dirty);
       merged = true;
     }
     if (!merged) break;
@@ -410,13 +475,13 @@ void Solidifier::run(const Lines& segs) {
     if (find(r) != r || mstart[r + 1] == mstart[r]) continue;
     const size_t sz = mstart[r + 1] - mstart[r];
     if (sz == 1 && g.valence(r) == 0) continue;
-    if (sz == 1 && g.valence(r) == 1) {
+    if (sz == 1 && g.valence(r) == 1 && isCap(g.adj[g.adjStart[r]])) {
       emitCap(g.adj[g.adjStart[r]]);
       continue;
     }
     if (sz > 1) st.mergedNodes += sz;
-    if (failed[r]) ++st.fallbackNodes;
-    emitCluster(r, members, mstart[r], mstart[r + 1]);
+    const bool clean = emitCluster(r, members, mstart[r], mstart[r + 1]);
+    if (failed[r] || !clean) ++st.fallbackNodes;
   }
   for (uint32_t i = 0; i < NS; ++i) {
     if (find(g.struts[i].a) == find(g.struts[i].b)) continue;
@@ -429,11 +494,80 @@ void Solidifier::run(const Lines& segs) {
       out.F.push_back({A + k, B + k1, B + k});
     }
   }
-  std::vector<uint32_t> comp;
-  st.pieces = graphComponents(g, comp);
+  // Pieces: connected through struts and through shared hulls (joined ends join pieces).
+  for (uint32_t i = 0; i < NS; ++i) {
+    const uint32_t A = find(g.struts[i].a), B = find(g.struts[i].b);
+    if (A != B) parent[std::max(A, B)] = std::min(A, B);
+  }
+  for (uint32_t v = 0; v < NN; ++v) st.pieces += g.valence(v) > 0 && find(v) == v;
   st.struts = NS;
   st.crossings = g.crossings;
   st.tolerance = g.tolerance;
+}
+
+// Dangling ends that touch another strut: a strut ending (after carving or eroding) just short
+// of a node, or next to another strut, would overlap it with its cap. An end closer to another
+// strut's axis than the sum of their radii is hulled together with that strut's nearer node
+// (with every such strut's, so ends around one eroded node all join one hull).
+// Candidates come from a grid of nodes with cells about a strut long; struts longer than two
+// cells are only found near their end nodes. Contacts too far from any node to join are
+// counted in st.clashes.
+void Solidifier::joinTouchingEnds(std::vector<uint8_t>& dirty) {
+  const uint32_t NN = uint32_t(g.nodes.size()), NS = uint32_t(g.struts.size());
+  size_t dangling = 0;
+  for (uint32_t v = 0; v < NN; ++v) dangling += g.valence(v) == 1;
+  if (dangling == 0 || NS < 2) return;
+  std::vector<double> lens(NS);
+  double Rmax = 0;
+  for (uint32_t i = 0; i < NS; ++i) lens[i] = sg[i].L, Rmax = std::max(Rmax, sg[i].R);
+  std::nth_element(lens.begin(), lens.begin() + NS * 9 / 10, lens.end());
+  const double c = std::max(lens[NS * 9 / 10], 4 * Rmax);
+  // nodes sorted by cell
+  Box bb;
+  for (const V3& p : g.nodes) bb.add(p);
+  auto cellOf = [&](V3 p, int k) { return int64_t(std::floor((p[k] - bb.min[k]) / c)) + 1; };
+  auto key = [](int64_t x, int64_t y, int64_t z) { return uint64_t(x) | (uint64_t(y) << 21) | (uint64_t(z) << 42); };
+  std::vector<std::pair<uint64_t, uint32_t>> cells(NN);
+  for (uint32_t v = 0; v < NN; ++v) cells[v] = {key(cellOf(g.nodes[v], 0), cellOf(g.nodes[v], 1), cellOf(g.nodes[v], 2)), v};
+  std::sort(cells.begin(), cells.end());
+  std::vector<uint32_t> seen(NS, kNone);
+  for (uint32_t e = 0; e < NN; ++e) {
+    if (g.valence(e) != 1) continue;
+    const uint32_t own = g.adj[g.adjStart[e]] >> 1;
+    const V3 E = g.nodes[e];
+    const double RE = (g.adj[g.adjStart[e]] & 1) ? sg[own].rb : sg[own].ra;
+    bool joined = false, far = false;
+    const int64_t cx = cellOf(E, 0), cy = cellOf(E, 1), cz = cellOf(E, 2);
+    for (int64_t z = cz - 1; z <= cz + 1; ++z)
+      for (int64_t y = cy - 1; y <= cy + 1; ++y)
+        for (int64_t x = cx - 1; x <= cx + 1; ++x) {
+          const uint64_t k = key(x, y, z);
+          auto it = std::lower_bound(cells.begin(), cells.end(), std::make_pair(k, uint32_t(0)));
+          for (; it != cells.end() && it->first == k; ++it) {
+            const uint32_t v = it->second;
+            for (uint32_t q = g.adjStart[v]; q < g.adjStart[v + 1]; ++q) {
+              const uint32_t si = g.adj[q] >> 1;
+              if (si == own || seen[si] == e) continue;
+              seen[si] = e;
+              const StrutGeo& s = sg[si];
+              const double t = std::clamp(dot(E - s.a, s.d), 0.0, s.L);
+              const double dist = norm(s.a + s.d * t - E);
+              if (dist >= RE + s.radiusAt(t)) continue;
+              // The nearer end node of s: joined if the contact is within reach of it.
+              const uint32_t Y = t < 0.5 * s.L ? g.struts[si].a : g.struts[si].b;
+              const double dy = norm(g.nodes[Y] - E);
+              if (dy > 2 * (RE + s.R)) {
+                far = true;
+                continue;
+              }
+              join(e, Y, dirty);
+              joined = true;
+            }
+          }
+        }
+    if (joined) ++st.joinedEnds;
+    else if (far) ++st.clashes;
+  }
 }
 
 // A ring with its own flat cap (a dangling end, or a fallback end). Returns its first vertex.
@@ -455,7 +589,7 @@ void Solidifier::emitCap(uint32_t end) { ringBase[end] = emitRing(end); }
 uint32_t Solidifier::canonical(size_t members) {
   key.clear();
   const size_t k = rings.size();
-  if (members != 1 || !cutEnds.empty() || circles.size() != k) return kNone;
+  if (members != 1 || !cutEnds.empty() || !cutPts.empty() || circles.size() != k) return kNone;
   desc.resize(k);
   for (size_t i = 0; i < k; ++i) {
     const StrutGeo& s = sg[rings[i].end >> 1];
@@ -560,16 +694,19 @@ V3 Solidifier::localPoint(size_t i) {
   const size_t un = size_t(n), nr = rings.size() * un, nc = circles.size() * un;
   if (i < nr) return endPoint(rings[i / un].end, int(i % un));
   if (i < nr + nc) return nodePoint(circles[(i - nr) / un].end, int((i - nr) % un));
-  return nodePoint(cutEnds[(i - nr - nc) / un], int((i - nr - nc) % un));
+  return cutPts[i - nr - nc];
 }
 
-void Solidifier::emitCluster(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me) {
+// Emits a cluster's hull with its ring faces removed (recording where each ring's vertices
+// are). Returns false when some ring did not come out as a face (that strut end gets its own
+// cap), or the hull was flat.
+bool Solidifier::emitCluster(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me) {
   gather(root, members, mb, me);
   const uint32_t entry = canonical(me - mb);
   for (RingSrc& r : rings) r.off = off[r.end];  // settled already
   const uint32_t un = uint32_t(n);
   const size_t R = rings.size();
-  const size_t np = (R + circles.size() + cutEnds.size()) * un;
+  const size_t np = (R + circles.size()) * un + cutPts.size();
   if (!cutEnds.empty()) ++st.flushNodes;
   const V3 o = g.nodes[root];
   auto rnd = [](double x) { return int64_t(x < 0 ? x - 0.5 : x + 0.5); };
@@ -611,10 +748,7 @@ void Solidifier::emitCluster(uint32_t root, const std::vector<uint32_t>& members
     }
     res = E > 0 ? std::ldexp(1.0, std::ilogb(E) + 1 - 24) : 1;
     for (size_t i = 0; i < np; ++i) ipts[i] = snap(pts[i], 1 / res);
-    if (!hullRings(bad)) {  // flat: nothing to hull; every strut end gets its own cap
-      ++st.fallbackNodes;
-      return;
-    }
+    if (!hullRings(bad)) return false;  // flat: nothing to hull; every strut end gets its own cap
     if (ce && !ce->hasHull) {
       ce->hasHull = true;
       ce->res = res;
@@ -630,7 +764,6 @@ void Solidifier::emitCluster(uint32_t root, const std::vector<uint32_t>& members
   }
   bool anyBad = false;
   for (size_t i = 0; i < R; ++i) anyBad |= bad[i] != 0;
-  if (anyBad) ++st.fallbackNodes;
   // --- emit: good rings' vertices first, consecutively, then the other corners on demand.
   auto snapped = [&](size_t i) { return o + V3(double(ipts[i].x), double(ipts[i].y), double(ipts[i].z)) * res; };
   localToGlobal.assign(np, kNone);
@@ -654,6 +787,7 @@ void Solidifier::emitCluster(uint32_t root, const std::vector<uint32_t>& members
     }
     out.F.push_back(f);
   }
+  return !anyBad;
 }
 
 }  // namespace

@@ -29,6 +29,10 @@ struct SolidifyStats {
                              // because the strut between them was too short for two rings
   size_t fallbackNodes = 0;  // hulls that could not join every strut cleanly: those struts
                              // are closed by their own cap there (closed, but overlapping)
+  size_t joinedEnds = 0;     // dangling ends that touched another strut near one of its nodes,
+                             // hulled together with that node (see solidify)
+  size_t clashes = 0;        // dangling ends touching a strut far from its nodes: left as they
+                             // are, so those shells overlap there
   size_t pieces = 0;         // connected pieces of the frame = closed shells in the mesh
   size_t hulls = 0;          // convex hulls computed
   size_t hullsReused = 0;    // node hulls copied from an identical node (same strut layout)
@@ -41,20 +45,31 @@ struct SolidifyStats {
 //   opt    see SolidifyOptions
 //   stats  optional counters (see SolidifyStats)
 // Returns one closed, outward-oriented, 2-manifold shell per connected piece of the frame (all
-// in one mesh). Method:
+// in one mesh), with no intersecting triangles where the frame's struts only meet at nodes.
+// Method:
 //   - nodes are shared ends and crossings within the tolerance (buildLatticeGraph); segments
 //     are split there into struts;
 //   - at each junction every strut gets a ring (its regular polygon, in a frame shared by both
 //     ends so the sleeve is straight), placed along the strut far enough from the node that
-//     every other ring at the node lies strictly behind its plane (a per-ring offset, found by
-//     iterating the exact bound on circles; for two struts at angle t about r / tan(t/2));
-//     the node is the exact convex hull of its rings, which then has each ring as a face;
-//     those faces are removed and the strut's sleeve (2n triangles) is stitched to the rings;
-//   - a dangling end is capped flat; an end on opt.flushPlane is cut by the plane (its ring is
-//     the sleeve's section in the plane), and a junction on the plane with all its struts on one
-//     side gets a flat face on the plane (the hull includes the rings' projections onto it);
+//     every other ring, and every strut's polygon at the node, lies strictly behind the ring's
+//     plane by a margin (a per-ring offset found by iterating exact bounds on circles; for two
+//     struts at angle t about r / tan(t/2)). The node is the exact convex hull of the rings and
+//     of the struts' polygons at the node (so it contains every strut up to its ring); each
+//     ring is then a face of it, which is removed, and the strut's sleeve (2n triangles) is
+//     stitched to the two rings, sharing their vertices;
+//   - a dangling end is capped flat;
 //   - a strut too short for the rings at its two ends joins its nodes into one hull (which
-//     then also contains that strut's end polygons); this repeats until every sleeve fits.
+//     then also contains that strut); a dangling end that comes closer to another strut's axis
+//     than the sum of their radii (a strut eroded just short of a node) is hulled together
+//     with that strut's nearer node; both repeat until every sleeve fits;
+//   - with opt.flushPlane, strut ends whose polygon crosses the plane (ends cut by split, and
+//     junctions on the plane) use the strut clipped to the frame's side of the plane (its
+//     section in the plane where it crosses, never past the strut's own extent): the node, or
+//     the dangling end, ends flat on the plane, so split halves sit flush. Struts closer than
+//     opt.minFlushAngle to the plane are not clipped (they cross it as they are).
+// Every vertex lies on the surface of some strut's prism, within the strut's extent (up to
+// the hulls' snapping, ~1e-7 of a node's size), so the solid never reaches farther from the
+// axes than the prisms do.
 // Throws GeomError unless 3 <= sides <= 64, or when an end radius would be <= 0.
 Mesh solidify(const Lines& segs, const SolidifyOptions& opt, SolidifyStats* stats = nullptr);
 

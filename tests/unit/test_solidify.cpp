@@ -71,8 +71,28 @@ size_t intersectingPairs(const Mesh& m) {
   return hits;
 }
 
-// The invariants every solidify result must have.
-void checkSolid(const Mesh& m, size_t components, bool bruteForce = true) {
+// How far the solid reaches past the prisms: the largest (distance to the nearest segment's
+// axis - that segment's radius there) over the vertices. Never more than the hulls' snapping.
+double reachPastPrisms(const Mesh& m, const Lines& ls, double radius) {
+  double worst = -INFINITY;
+  for (const V3& p : m.V) {
+    double best = INFINITY;
+    for (const Seg& sg : ls) {
+      const V3 d = sg.b - sg.a;
+      const double dd = dot(d, d);
+      if (!(dd > 0)) continue;
+      const double t = std::clamp(dot(p - sg.a, d) / dd, 0.0, 1.0);
+      const double ra = sg.ra > 0 ? sg.ra : radius, rb = sg.rb > 0 ? sg.rb : radius;
+      best = std::min(best, norm(sg.a + d * t - p) - (ra + (rb - ra) * t));
+    }
+    worst = std::max(worst, best);
+  }
+  return worst;
+}
+
+// The invariants every solidify result must have; with segments, also that no vertex lies
+// outside the prisms (beyond snapping).
+void checkSolid(const Mesh& m, size_t components, bool bruteForce = true, const Lines* ls = nullptr, double radius = 0) {
   const MeshStats s = analyze(m);
   CHECK(s.boundary_edges == 0);
   CHECK(s.nonmanifold_edges == 0);
@@ -83,6 +103,7 @@ void checkSolid(const Mesh& m, size_t components, bool bruteForce = true) {
   CHECK(s.volume > 0);
   CHECK(std::fabs(s.volume - signedVolume(m)) <= 1e-9 * std::fabs(s.volume));
   if (bruteForce) CHECK(intersectingPairs(m) == 0);
+  if (ls) CHECK(reachPastPrisms(m, *ls, radius) < 1e-6 * norm(m.bbox().size()));
 }
 
 double relDiff(double a, double b) { return std::fabs(a - b) / std::fabs(b); }
@@ -235,7 +256,7 @@ TEST_CASE("solidify: a star node of 12 octet struts") {
     SolidifyStats st;
     const Mesh m = solidify(ls, {.radius = 1, .sides = sides}, &st);
     CAPTURE(sides);
-    checkSolid(m, 1, sides <= 16);
+    checkSolid(m, 1, sides <= 16, &ls, 1);
     CHECK(st.nodes == 1);
     CHECK(st.ends == 12);
     CHECK(st.fallbackNodes == 0);
@@ -253,7 +274,7 @@ TEST_CASE("solidify: two struts at 10 degrees sharing an end") {
     SolidifyStats st;
     const Mesh m = solidify(ls, {.radius = 1, .sides = 8}, &st);
     CAPTURE(L);
-    checkSolid(m, 1);
+    checkSolid(m, 1, true, &ls, 1);
     const UnionVolumeInfo uv = unionVolume(ls, 1, 8);
     // Long struts: a node hull between rings about r / tan(5 deg) = 11.4 r out. Short ones
     // (5 r) cannot have rings: the struts are hulled whole with their node.
@@ -332,7 +353,7 @@ TEST_CASE("solidify: a randomly jittered octet lattice") {
     SolidifyStats st;
     const Mesh m = solidify(ls, {.radius = 0.6, .sides = 6}, &st);
     CAPTURE(seed);
-    checkSolid(m, 1);
+    checkSolid(m, 1, true, &ls, 0.6);
     CHECK(st.fallbackNodes == 0);
     const UnionVolumeInfo uv = unionVolume(ls, 0.6, 6);
     CHECK(relDiff(signedVolume(m), uv.volume) < 0.06);
@@ -360,8 +381,8 @@ TEST_CASE("solidify: ends on the flush plane end flat on it") {
     SolidifyStats sb, sa;
     const Mesh mb = solidify(below, o, &sb), ma = solidify(above, o, &sa);
     CAPTURE(z);
-    checkSolid(mb, sb.pieces, true);
-    checkSolid(ma, sa.pieces, true);
+    checkSolid(mb, sb.pieces, true, &below, 0.75);
+    checkSolid(ma, sa.pieces, true, &above, 0.75);
     CHECK(sb.flushEnds + sb.flushNodes > 0);
     // The base stays below the plane and reaches it with flat faces.
     CHECK(mb.bbox().max.z <= z + 1e-9);
@@ -379,6 +400,49 @@ TEST_CASE("solidify: ends on the flush plane end flat on it") {
   }
 }
 
+TEST_CASE("solidify: ends eroded just short of a node are hulled together") {
+  // Six lines through X, each stopping 0.02..0.4 short of it (X itself was eroded): their
+  // caps would overlap. They touch each other's struts, so they share one hull.
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> gap(0.02, 0.4);
+  for (int trial = 0; trial < 5; ++trial) {
+    Lines ls;
+    for (V3 d0 : kDirs110) {
+      const V3 d = normalized(d0);
+      ls.push_back({d * gap(rng), d * 12});
+      if (trial % 2) ls.push_back({d * -gap(rng), d * -12});
+    }
+    SolidifyStats st;
+    const Mesh m = solidify(ls, {.radius = 0.75, .sides = 8}, &st);
+    CAPTURE(trial);
+    checkSolid(m, 1, true, &ls, 0.75);
+    CHECK(st.pieces == 1);
+    CHECK(st.joinedEnds == ls.size());
+    CHECK(st.clashes == 0);
+  }
+  // Ends that only pass near a strut far from its nodes are left (and counted).
+  const Lines tee = {{{-20, 0, 0}, {20, 0, 0}}, {{0, 1, 0}, {0, 15, 0}}};
+  SolidifyStats st;
+  const Mesh m = solidify(tee, {.radius = 0.75, .sides = 8}, &st);
+  CHECK(st.clashes == 1);
+  CHECK(analyze(m).components == 2);
+}
+
+TEST_CASE("solidify: a junction on the flush plane with a short stub stays on its side") {
+  // A node on z = 0 with four struts going down at 45 degrees, one of them a 0.1 stub (eroded),
+  // and a dangling end 0.05 below the plane.
+  const Plane pl{{0, 0, 0}, {0, 0, 1}};
+  const double s = std::sqrt(0.5);
+  Lines ls = {{{0, 0, 0}, {-10 * s, 0, -10 * s}}, {{0, 0, 0}, {0, 10 * s, -10 * s}}, {{0, 0, 0}, {0, -10 * s, -10 * s}},
+              {{0, 0, 0}, {0.1 * s, 0, -0.1 * s}}, {{0, -10 * s, -10 * s}, {-10 * s + 0.05, -10 * s, -0.05}}};
+  SolidifyStats st;
+  const Mesh m = solidify(ls, {.radius = 0.75, .sides = 8, .flushPlane = &pl}, &st);
+  checkSolid(m, 1, true, &ls, 0.75);
+  CHECK(m.bbox().max.z <= 1e-9);
+  CHECK(st.flushNodes >= 1);
+  CHECK(st.fallbackNodes == 0);
+}
+
 TEST_CASE("solidify: high valence with random directions and shallow angles stays closed") {
   std::mt19937 rng(9);
   std::normal_distribution<double> gn;
@@ -392,7 +456,7 @@ TEST_CASE("solidify: high valence with random directions and shallow angles stay
     SolidifyStats st;
     const Mesh m = solidify(ls, {.radius = 1, .sides = 6}, &st);
     CAPTURE(trial);
-    checkSolid(m, 1);
+    checkSolid(m, 1, true, &ls, 1);
     CHECK(st.fallbackNodes == 0);
   }
 }
