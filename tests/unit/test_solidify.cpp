@@ -11,7 +11,9 @@
 #include "lattice.h"
 #include "lattice_graph.h"
 #include "mesh_check.h"
+#include "scene.h"
 #include "solidify.h"
+#include "test_meshes.h"
 
 using namespace gk;
 
@@ -441,6 +443,38 @@ TEST_CASE("solidify: a junction on the flush plane with a short stub stays on it
   CHECK(m.bbox().max.z <= 1e-9);
   CHECK(st.flushNodes >= 1);
   CHECK(st.fallbackNodes == 0);
+}
+
+TEST_CASE("solidify: a frame carved and eroded around a sphere, split, loose pieces removed") {
+  // The frame pipeline in small: lattice lines, carve, erode (radius + clearance), split,
+  // keepConnected, solidify each half flush on the plane.
+  const double r = 0.75;
+  Lines ls = translate(octetLines(3, 10), {-15, -15, -15});
+  const Mesh ball = testmesh::icosphere(9, 3);
+  Scene scene(ball);
+  ls = erode(carve(ls, scene), scene, r + 1);
+  const Plane pl{{0, 0, 1.3}, {0, 0, 1}};
+  auto [below, above] = split(ls, pl);
+  Box box;
+  box.add({-15, -15, -15});
+  box.add({15, 15, 15});
+  for (const Lines* half : {&below, &above}) {
+    const Lines kept = keepConnected(*half, box, 0);
+    SolidifyStats st;
+    const Mesh m = solidify(kept, {.radius = r, .sides = 6, .flushPlane = &pl}, &st);
+    checkSolid(m, 1, true, &kept, r);
+    CHECK(st.pieces == 1);
+    CHECK(st.fallbackNodes == 0);
+    CHECK(st.clashes == 0);
+    if (half == &below) CHECK(m.bbox().max.z <= 1.3 + 1e-9);
+    else CHECK(m.bbox().min.z >= 1.3 - 1e-9);
+    // the solid keeps the prisms' clearance from the artefact
+    double clear = INFINITY;
+    for (const V3& p : m.V) clear = std::min(clear, scene.distance(p));
+    CHECK(clear >= 1 - 1e-6);
+    MESSAGE("carved half: struts ", st.struts, ", joined ends ", st.joinedEnds, ", merged nodes ", st.mergedNodes,
+            ", flush ends ", st.flushEnds, ", triangles ", m.F.size());
+  }
 }
 
 TEST_CASE("solidify: high valence with random directions and shallow angles stays closed") {
