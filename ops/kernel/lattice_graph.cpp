@@ -355,8 +355,45 @@ LatticeGraph buildLatticeGraph(const Lines& segs, double tolerance) {
     step(endNode[2 * i + 1], 1.0);
   }
 
-  // --- adjacency (CSR), dropping struts that repeat a node pair
+  // --- nodes in Morton order of their position and struts by their first node, so that what
+  // is near in space is near in memory (a node's struts come from lines far apart in input).
   const uint32_t NN = uint32_t(G.nodes.size());
+  {
+    const V3 sz = box.size();
+    const double ext = std::max({sz.x, sz.y, sz.z, 1e-300});
+    auto spread = [](uint64_t x) {  // 21 bits -> every third bit
+      x &= 0x1FFFFF;
+      x = (x | x << 32) & 0x1F00000000FFFFull;
+      x = (x | x << 16) & 0x1F0000FF0000FFull;
+      x = (x | x << 8) & 0x100F00F00F00F00Full;
+      x = (x | x << 4) & 0x10C30C30C30C30C3ull;
+      x = (x | x << 2) & 0x1249249249249249ull;
+      return x;
+    };
+    std::vector<std::pair<uint64_t, uint32_t>> order(NN);
+    for (uint32_t v = 0; v < NN; ++v) {
+      uint64_t code = 0;
+      for (int k = 0; k < 3; ++k) {
+        const double f = std::clamp((G.nodes[v][k] - box.min[k]) / ext, 0.0, 1.0);
+        code |= spread(uint64_t(f * 2097151.0)) << k;
+      }
+      order[v] = {code, v};
+    }
+    std::sort(order.begin(), order.end());
+    std::vector<uint32_t> rename(NN);
+    std::vector<V3> sorted(NN);
+    for (uint32_t i = 0; i < NN; ++i) rename[order[i].second] = i, sorted[i] = G.nodes[order[i].second];
+    G.nodes.swap(sorted);
+    for (auto& st : G.struts) st.a = rename[st.a], st.b = rename[st.b];
+    std::vector<uint32_t> cnt(NN + 1, 0);
+    for (const auto& st : G.struts) ++cnt[std::min(st.a, st.b) + 1];
+    for (uint32_t v = 0; v < NN; ++v) cnt[v + 1] += cnt[v];
+    std::vector<LatticeGraph::Strut> bynode(G.struts.size());
+    for (const auto& st : G.struts) bynode[cnt[std::min(st.a, st.b)]++] = st;
+    G.struts.swap(bynode);
+  }
+
+  // --- adjacency (CSR), dropping struts that repeat a node pair
   auto buildCSR = [&]() {
     G.adjStart.assign(NN + 1, 0);
     for (const auto& s : G.struts) ++G.adjStart[s.a + 1], ++G.adjStart[s.b + 1];

@@ -18,8 +18,9 @@ struct LatticeGraph {
     uint32_t seg;     // index of the input segment it is a piece of
     double t0, t1;    // where it starts and ends along that segment, 0..1, t0 < t1
   };
-  std::vector<V3> nodes;        // node positions (an input end point where there is one)
-  std::vector<Strut> struts;
+  std::vector<V3> nodes;        // node positions (an input end point where there is one), in
+                                // Morton order (near in space, near in memory)
+  std::vector<Strut> struts;    // ordered by their lower node index
   // Incident strut ends, CSR: node i has adj[adjStart[i] .. adjStart[i+1]), each entry
   // 2 * strut + end (end 0: the node is the strut's a, 1: its b).
   std::vector<uint32_t> adjStart, adj;

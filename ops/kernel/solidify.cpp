@@ -708,7 +708,9 @@ bool Solidifier::emitCluster(uint32_t root, const std::vector<uint32_t>& members
   const size_t R = rings.size();
   const size_t np = (R + circles.size()) * un + cutPts.size();
   if (!cutEnds.empty()) ++st.flushNodes;
-  const V3 o = g.nodes[root];
+  // The grid's origin: the root node, or its projection onto the flush plane when the hull
+  // has corners on it, so those stay exactly on an axis-aligned plane.
+  const V3 o = cutPts.empty() ? g.nodes[root] : g.nodes[root] - pn * h(g.nodes[root]);
   auto rnd = [](double x) { return int64_t(x < 0 ? x - 0.5 : x + 0.5); };
   auto snap = [&](V3 p, double inv) {
     const V3 q = (p - o) * inv;
