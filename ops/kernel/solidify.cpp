@@ -192,14 +192,14 @@ struct Solidifier {
     const uint32_t v = nodeOf(end);
     return g.valence(v) == 1 && csize[find(v)] == 1 && !cut[end];
   }
-  // Axial position of the ring vertex k at strut end `end`.
-  double endX(uint32_t end, int) {
+  // Axial position (from the strut's a) of the ring at strut end `end`.
+  double endX(uint32_t end) {
     const StrutGeo& s = sg[end >> 1];
     if (isCap(end)) return (end & 1) ? s.L : 0.0;
     return (end & 1) ? s.L - off[end] : off[end];
   }
   // Vertex k of strut end `end`'s ring (which a sleeve joins).
-  V3 endPoint(uint32_t end, int k) { return ringPoint(sg[end >> 1], endX(end, k), k); }
+  V3 endPoint(uint32_t end, int k) { return ringPoint(sg[end >> 1], endX(end), k); }
   // Vertex k of the strut's polygon at its node.
   V3 nodePoint(uint32_t end, int k) const {
     const StrutGeo& s = sg[end >> 1];
@@ -221,7 +221,7 @@ struct Solidifier {
     double far = 0;
     auto onPlane = [&](V3 p) { return p - pn * h(p); };
     double h0prev = 0, h0first = 0;
-    V3 pprev, pfirst;
+    V3 pprev;
     for (int k = 0; k <= n; ++k) {
       const int kk = k % n;
       const V3 p = genPoint(end, 0, kk);
@@ -244,7 +244,7 @@ struct Solidifier {
         const double t = h0prev / (h0prev - h0);
         out.push_back(onPlane(pprev + (p - pprev) * t));
       }
-      if (k == 0) h0first = h0, pfirst = p;
+      if (k == 0) h0first = h0;
       h0prev = h0;
       pprev = p;
     }
@@ -449,9 +449,7 @@ void Solidifier::run(const Lines& segs) {
     for (uint32_t i = 0; i < NS; ++i) {
       const uint32_t A = find(g.struts[i].a), B = find(g.struts[i].b);
       if (A == B) continue;
-      double gap = kHuge;
-      for (int k = 0; k < n; ++k) gap = std::min(gap, endX(2 * i + 1, k) - endX(2 * i, k));
-      if (gap >= 0.05 * sg[i].R) continue;
+      if (endX(2 * i + 1) - endX(2 * i) >= 0.05 * sg[i].R) continue;  // room for a sleeve
       join(A, B, dirty);
       merged = true;
     }
