@@ -67,7 +67,7 @@ struct SolidifyStats {
 //     section in the plane where it crosses, never past the strut's own extent): the node, or
 //     the dangling end, ends flat on the plane, so split halves sit flush. Struts closer than
 //     opt.minFlushAngle to the plane are not clipped (they cross it as they are).
-// Every vertex lies on the surface of some strut's prism, within the strut's extent (up to
+// Every vertex lies on the boundary of some strut's prism, within the strut's extent (up to
 // the hulls' snapping, ~1e-7 of a node's size), so the solid never reaches farther from the
 // axes than the prisms do.
 // Throws GeomError unless 3 <= sides <= 64, or when an end radius would be <= 0.
@@ -91,7 +91,8 @@ std::vector<PieceInfo> framePieces(const Lines& segs, const Box& box, double tol
 
 // segs without the pieces that do not touch the box boundary (loose pieces that would fall out
 // of a print), in input order; degenerate segments are dropped too. removedPieces and
-// removedStruts (optional) count what was dropped.
+// removedStruts (optional) count what was dropped. Pieces are connected through shared ends and
+// crossings only (not through the near contacts that solidify joins), so run this first.
 Lines keepConnected(const Lines& segs, const Box& box, double tol, size_t* removedPieces = nullptr,
                     size_t* removedStruts = nullptr);
 
