@@ -2,6 +2,7 @@
 // erode split prism cast unionvolume. Each works on the whole set at once in C++.
 #include "geomvalues.h"
 #include "lattice.h"
+#include "solidify.h"
 
 namespace gml {
 namespace {
@@ -141,6 +142,66 @@ void op_unionvolume(Interp& I) {
   I.top() = d;
 }
 
+Value solidifyStats(Interp& I, const gk::SolidifyStats& st) {
+  Value d = I.newDict(16);
+  auto put = [&](const char* k, size_t v) { d.dict()->put(Value::Name(intern(k)), Value::Int(int64_t(v))); };
+  put("nodes", st.nodes);
+  put("ends", st.ends);
+  put("flush_ends", st.flushEnds);
+  put("struts", st.struts);
+  put("crossings", st.crossings);
+  put("merged_nodes", st.mergedNodes);
+  put("fallback_nodes", st.fallbackNodes);
+  put("joined_ends", st.joinedEnds);
+  put("clashes", st.clashes);
+  put("pieces", st.pieces);
+  return d;
+}
+
+// lines radius sides solidify: struts joined at their nodes into closed, manifold shells.
+void op_solidify(Interp& I) {
+  double r = I.top(1).num();
+  int64_t sides = I.top().i;
+  checkStrut(r, sides);
+  gk::SolidifyOptions opt;
+  opt.radius = r;
+  opt.sides = int(sides);
+  gk::Mesh m = kernel(Err::rangecheck, [&] { return gk::solidify(linesOf(I.top(2))->lines, opt); });
+  I.pop(2);
+  I.top() = newMesh(I, std::move(m));
+}
+
+// lines radius sides plane solidifyat: as solidify, with ends on the plane cut flat on it, and
+// a dictionary of counts (nodes, struts, ends, fallback_nodes, pieces...).
+void op_solidifyat(Interp& I) {
+  double r = I.top(2).num();
+  int64_t sides = I.top(1).i;
+  checkStrut(r, sides);
+  gk::SolidifyOptions opt;
+  opt.radius = r;
+  opt.sides = int(sides);
+  gk::Plane plane = static_cast<PlaneObj*>(I.top().ref.obj)->plane;
+  opt.flushPlane = &plane;
+  gk::SolidifyStats st;
+  gk::Mesh m = kernel(Err::rangecheck, [&] { return gk::solidify(linesOf(I.top(3))->lines, opt, &st); });
+  Value stats = solidifyStats(I, st);
+  I.pop(2);
+  I.top(1) = newMesh(I, std::move(m));
+  I.top() = stats;
+}
+
+// lines min max keepconnected: drops the pieces that touch no face of the box.
+void op_keepconnected(Interp& I) {
+  gk::Box box;
+  box.add(toV3(I.top(1)));
+  box.add(toV3(I.top()));
+  size_t pieces = 0, struts = 0;
+  gk::Lines kept = gk::keepConnected(linesOf(I.top(2))->lines, box, 0, &pieces, &struts);
+  I.top(2) = newLines(I, std::move(kept));
+  I.top(1) = Value::Int(int64_t(pieces));
+  I.top() = Value::Int(int64_t(struts));
+}
+
 }  // namespace
 
 GML_TABLE(latticeOps, "lattice",
@@ -154,6 +215,9 @@ GML_TABLE(latticeOps, "lattice",
   {"erode", "lines mesh d → lines", "Trims lines so that no point is closer than d to the mesh surface.", op_erode, 3, 1, {tm::LINES, tm::MESH, tm::NUM}},
   {"split", "lines plane → below above", "Cuts at the plane; crossing segments end exactly on it. below is opposite the normal.", op_split, 2, 2, {tm::LINES, tm::PLANE}},
   {"prism", "lines radius sides → mesh", "One closed n-sided prism per segment (3 to 64 sides), overlapping as in the paper.", op_prism, 3, 1, {tm::LINES, tm::NUM, tm::INT}},
+  {"solidify", "lines radius sides → mesh", "Joins the struts at their nodes into one closed, manifold solid per connected piece.", op_solidify, 3, 1, {tm::LINES, tm::NUM, tm::INT}},
+  {"solidifyat", "lines radius sides plane → mesh stats", "As solidify, ends on the plane cut flat on it; stats counts nodes, struts, fallbacks.", op_solidifyat, 4, 2, {tm::LINES, tm::NUM, tm::INT, tm::PLANE}},
+  {"keepconnected", "lines min max → lines pieces struts", "Drops the pieces that touch no face of the box [min,max]; counts what went.", op_keepconnected, 3, 3, {tm::LINES, tm::VEC3, tm::VEC3}},
   {"cast", "mesh ray → [t ...]", "Every hit distance along the ray, sorted, hits at shared edges merged.", op_cast, 2, 1, {tm::MESH, tm::RAY}},
   {"unionvolume", "lines radius sides → dict", "Estimates the volume of the union of the prisms (volume, sum, overlap, spacing, error).", op_unionvolume, 3, 1, {tm::LINES, tm::NUM, tm::INT}},
 );

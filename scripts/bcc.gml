@@ -5,7 +5,8 @@
 /cell 10 default          % cell size, mm
 /cells 0 default          % cells along the longest axis; when > 0 it sets cell
 /radius 0.75 default      % strut radius, mm
-/sides 8 default          % sides of each strut prism
+/sides 8 default          % sides of each strut's polygon
+/joints "solidify" default  % solidify: struts joined into one solid per half; prism: the paper's overlapping prisms
 /clearance 1 default      % gap between struts and artefact, mm
 /margin 5 default         % lattice around the artefact's bounding box, mm
 /split_axis "z" default   % x, y or z: the normal of the parting plane
@@ -15,7 +16,7 @@
 /density 1.3 default      % g/cm3 of the printed material (the paper's)
 /price 0.166 default      % cost per gram (the paper's)
 
-/frame_parameters << /cell cell /cells cells /radius radius /sides sides /clearance clearance
+/frame_parameters << /cell cell /cells cells /radius radius /sides sides /joints joints /clearance clearance
   /margin margin /split_axis split_axis /split_at split_at /units units /size size /density density /price price >> def
 
 % The lattice: on a half-cell grid, nodes where i, j, k are all even or all odd.

@@ -82,49 +82,85 @@
   [ lattice_dirs { :lo :h :N 4 -1 roll frame_line_starts } forall ] !rays
   realtime !t_rays
   :rays :lo :hi clip !lines realtime !t_clip
-  % --- 3 carved by the artefact, 4 eroded for clearance
-  :lines :mesh carve realtime !t_carve
-  :mesh radius clearance add erode !kept realtime !t_erode
-  % --- 5 split by a plane across split_axis at split_at (a fraction of the artefact's extent)
+  % --- 3 carved by the artefact
+  :lines :mesh carve !carved realtime !t_carve
   << /x (1,0,0) /y (0,1,0) /z (0,0,1) >> split_axis cvn get !n
   :amin :asize :n mul split_at mul :n mul add !p
-  :kept :p :n plane split !above !below realtime !t_split
-  :below length 0 gt :above length 0 gt and
-    "split_at " split_at 2 fixed concat " leaves a half with no struts; move the plane (-D split_at=...)" concat frame_need
-  % --- 6 struts
-  :below radius sides prism !base
-  :above radius sides prism !summit realtime !t_struts
+  % Steps 4 to 6 run until the solid keeps its clearance: struts are eroded by radius +
+  % clearance, but node hulls bulge past the strut radius, so when the measured distance from
+  % the solid to the artefact falls short, the erosion grows by the shortfall and they run again.
+  radius clearance add !d
+  0 !rounds
+  {
+    % --- 4 eroded for clearance
+    :carved :mesh :d erode !kept realtime !t_erode
+    % --- 5 split by a plane across split_axis at split_at (a fraction of the artefact's extent)
+    :kept :p :n plane split !above !below realtime !t_split
+    :below length 0 gt :above length 0 gt and
+      "split_at " split_at 2 fixed concat " leaves a half with no struts; move the plane (-D split_at=...)" concat frame_need
+    % --- no loose pieces: each half keeps what is connected to the box
+    :below :lo :hi keepconnected !bstruts !bpieces !below
+    :above :lo :hi keepconnected !astruts !apieces !above
+    :below length 0 gt :above length 0 gt and
+      "nothing of a half is connected to the frame's box; move the plane (-D split_at=...)" frame_need
+    realtime !t_loose
+    % --- 6 struts: joined into one solid per half (joints=solidify), or the paper's prisms
+    joints "solidify" eq {
+      :below radius sides :p :n plane solidifyat !bstats !base
+      :above radius sides :p :n plane solidifyat !astats !summit
+    } {
+      :below radius sides prism !base  :above radius sides prism !summit
+      << >> !bstats << >> !astats
+    } ifelse
+    realtime !t_struts
+    :base :mesh mindistance !bclear  :summit :mesh mindistance !aclear
+    :bclear :aclear min !clear
+    :rounds 1 add !rounds
+    :clear clearance 0.02 sub ge :rounds 4 ge or { exit } if
+    :d clearance :clear sub 1.1 mul 0.005 add add !d
+  } loop
+  realtime !t_measure
   % --- 7 files and the report
   outdir "/" concat :stem concat !prefix
-  [ [ "base" :base :below ] [ "summit" :summit :above ] ] !halves
-  [ :halves { aload pop !segs !m !name
+  [ [ "base" :base :below :bstats :bpieces :bstruts :bclear ] [ "summit" :summit :above :astats :apieces :astruts :aclear ] ] !halves
+  [ :halves { aload pop !hclear !lstruts !lpieces !stats !segs !m !name
       :prefix "_" concat :name concat ".stl" concat !file
       realtime !t_ws :m :file savemesh realtime !t_w0
-      :segs radius sides unionvolume !uv realtime !t_w1
+      joints "solidify" eq {
+        :m volume !vol
+        << /volume_method "exact: the signed volume of the closed, manifold mesh written" >> !vinfo
+      } {
+        :segs radius sides unionvolume !uv  :uv /volume get !vol
+        << /volume_method "union of the overlapping prisms: exact prism volumes minus their overlap, integrated by parallel rays"
+           /volume_error_mm3 :uv /error get /ray_spacing_mm :uv /spacing get >> !vinfo
+      } ifelse
+      realtime !t_w1
       :m bbox exch sub dup getX exch dup getY exch getZ mul mul !boxvol
-      :uv /volume get !vol
       :vol density mul 1000 div !mass
       << /name :name /file :file /triangles :m length /volume_mm3 :vol
-         /volume_method "union of the overlapping prisms: exact prism volumes minus their overlap, integrated by parallel rays"
-         /volume_error_mm3 :uv /error get /ray_spacing_mm :uv /spacing get
          /fill_fraction :vol :boxvol div /mass_g :mass /cost :mass price mul /struts :segs length
-         /min_clearance_mm :m :mesh mindistance
-         /timings_ms << /write :t_w0 :t_ws sub /volume :t_w1 :t_w0 sub /clearance realtime :t_w1 sub >> >>
+         /loose_pieces_removed :lpieces /loose_struts_removed :lstruts
+         /nodes :stats /nodes known { :stats /nodes get } { 0 } ifelse
+         /fallback_nodes :stats /fallback_nodes known { :stats /fallback_nodes get } { 0 } ifelse
+         /solid :stats
+         /min_clearance_mm :hclear
+         /timings_ms << /write :t_w0 :t_ws sub /volume :t_w1 :t_w0 sub >> >>
+      dup :vinfo { put dup } forall pop
   } forall ] !parts
   [ [ "base" :base (0.85,0.55,0.2) ] [ "summit" :summit (0.2,0.5,0.85) ] [ "artefact" :mesh (0.9,0.9,0.85) ] ]
     :prefix "_frame.glb" concat savescene
-  :parts 0 get /min_clearance_mm get :parts 1 get /min_clearance_mm get min !clear
   << /artefact << /path :path /triangles :mesh length /bbox_mm [ :amin :amax ] >>
      /parameters frame_parameters
      /parts :parts
      /struts :below length :above length add
      /min_clearance_mm :clear
+     /erosion_mm :d /erosion_rounds :rounds
      /split << /point :p /normal :n >>
      /cells_per_axis :ncell  /cell_mm :c
      /seconds realtime :t0 sub 1000 div
      /timings_ms << /load :t_load :t0 sub /bvh :t_bvh :t_load sub /rays :t_rays :t_bvh sub /clip :t_clip :t_rays sub
                     /carve :t_carve :t_clip sub /erode :t_erode :t_carve sub /split :t_split :t_erode sub
-                    /struts :t_struts :t_split sub /write_volume_clearance realtime :t_struts sub >>
+                    /loose :t_loose :t_split sub /struts :t_struts :t_loose sub /measure :t_measure :t_struts sub /write_volume_clearance realtime :t_struts sub >>
   >> dup !report :prefix "_report.json" concat writejson
   % --- the table
   "frame for " print :path print "  (" print :stem print ")\n" print

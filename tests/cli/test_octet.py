@@ -75,10 +75,20 @@ def job(name, artefact, units, extra):
               "%s: both halves are non-empty" % name, str(parts))
         check(all(0 < p["fill_fraction"] < 1 and p["volume_mm3"] > 0 and abs(p["mass_g"] - p["volume_mm3"] * 1.3e-3) < 1e-6 * p["mass_g"] + 1e-9
                   for p in parts), "%s: volume, fill and mass are consistent" % name, str(parts))
-        for f in files[:2]:
+        for f, part in zip(files[:2], parts):
             info = prusa_info(f)
-            if info is not None:
-                check("size_x" in info and "volume" in info, "%s: PrusaSlicer loads %s" % (name, os.path.basename(f)), info)
+            if info is None:
+                continue
+            check("size_x" in info and "volume" in info, "%s: PrusaSlicer loads %s" % (name, os.path.basename(f)), info)
+            if "-D" in extra and "joints=prism" in extra:
+                continue
+            fields = dict(l.split("=", 1) for l in info.splitlines() if "=" in l)
+            fields = {k.strip(): v.strip() for k, v in fields.items()}
+            check(fields.get("manifold") == "yes" and fields.get("number_of_parts") == "1",
+                  "%s: PrusaSlicer finds %s manifold and one part" % (name, os.path.basename(f)), info)
+            vol = float(fields.get("volume", "nan"))
+            check(abs(vol - part["volume_mm3"]) <= 0.005 * part["volume_mm3"],
+                  "%s: PrusaSlicer's volume %.1f agrees with the report's %.1f within 0.5%%" % (name, vol, part["volume_mm3"]))
         check(rep["min_clearance_mm"] >= CLEARANCE - 0.05, "%s: reported clearance %.3f >= %.2f" % (name, rep["min_clearance_mm"], CLEARANCE - 0.05))
         if o3d is not None:
             src = artefact
@@ -95,12 +105,17 @@ def job(name, artefact, units, extra):
 
 
 job("amphora", None, "mm", [])
+job("amphora-prisms", None, "mm", ["-D", "joints=prism"])
 shared = os.path.join(os.path.dirname(ROOT), "shared", "artefacts")
-if os.path.isdir(shared):
+if os.environ.get("GMLRUN_SKIP_SCANS"):
+    print("skip the shared scans: GMLRUN_SKIP_SCANS is set (the sanitizer pass runs the amphora only)")
+elif os.path.isdir(shared):
     for fname, units in sorted(SHARED_UNITS.items()):
         path = os.path.join(shared, fname)
         if os.path.exists(path):
-            job(fname, path, units, ["-D", "cells=12"])
+            # Large scans get 12 cells along their longest side; the others the default 10 mm cell.
+            big = fname in ("nefertiti_lowres.obj", "demosthenes_lowres.obj", "laurana50k.ply")
+            job(fname, path, units, ["-D", "cells=12"] if big else [])
 else:
     print("skip the shared scans: %s is absent" % shared)
 finish()
