@@ -10,7 +10,9 @@
 namespace gml {
 
 DictObj::DictObj(uint32_t cap) : capacity(cap) {
-  size_t n = std::bit_ceil(std::max<size_t>(8, size_t(cap) * 2));
+  // The capacity asked for is a hint: tables grow as needed, so a huge request (72036854 dict)
+  // costs nothing until it is filled.
+  size_t n = std::bit_ceil(std::max<size_t>(8, std::min<size_t>(cap, 1u << 16) * 2));
   slots.resize(n);
 }
 

@@ -503,6 +503,14 @@ struct PlyElem {
 };
 
 // Binary body source: bounds-checked reads.
+// A list count for messages: counts past 2^64 (1e30 in a broken file) cannot become integers.
+static std::string countText(double count) {
+  if (count >= 0 && count < 1.8e19) return std::to_string(static_cast<uint64_t>(count));
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", count);
+  return b;
+}
+
 struct PlyBinary {
   const Ctx& c;
   const unsigned char *p, *e;
@@ -529,7 +537,7 @@ struct PlyBinary {
   // Fails fast when a list claims more items than the file can hold.
   void needItems(double count, PlyType item) {
     if (count > static_cast<double>(remaining() / plySize(item)))
-      c.fail("truncated PLY (a list in element '" + *where + "' claims " + std::to_string(static_cast<uint64_t>(count)) +
+      c.fail("truncated PLY (a list in element '" + *where + "' claims " + countText(count) +
              " items)");
   }
 };
@@ -552,7 +560,7 @@ struct PlyAscii {
   }
   void needItems(double count, PlyType) {
     if (count > static_cast<double>(remaining()))
-      c.fail("truncated PLY (a list in element '" + *where + "' claims " + std::to_string(static_cast<uint64_t>(count)) +
+      c.fail("truncated PLY (a list in element '" + *where + "' claims " + countText(count) +
              " items)");
   }
 };
