@@ -20,6 +20,7 @@
 #include <tuple>
 
 #include "lattice.h"
+#include "timing.h"
 #include "mesh_io.h"
 #include "scene.h"
 #include "../tests/unit/test_meshes.h"
@@ -28,19 +29,8 @@ using namespace gk;
 
 namespace {
 
-double seconds(const std::function<void()>& f) {
-  auto t0 = std::chrono::steady_clock::now();
-  f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-// Median time of `runs` calls of f.
-double median(int runs, const std::function<void()>& f) {
-  std::vector<double> t;
-  for (int i = 0; i < runs; ++i) t.push_back(seconds(f));
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
-}
+using benchutil::median;
+using benchutil::seconds;
 
 // Rays of an octet truss: the lines through the nodes of an FCC grid (cell a, from lo) along
 // the six <110> directions, each started well outside the box [lo, hi].

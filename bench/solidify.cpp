@@ -18,6 +18,7 @@
 #include <tuple>
 
 #include "lattice.h"
+#include "timing.h"
 #include "lattice_graph.h"
 #include "mesh_check.h"
 #include "scene.h"
@@ -28,18 +29,8 @@ using namespace gk;
 
 namespace {
 
-double seconds(const std::function<void()>& f) {
-  auto t0 = std::chrono::steady_clock::now();
-  f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-double median(int runs, const std::function<void()>& f) {
-  std::vector<double> t;
-  for (int i = 0; i < runs; ++i) t.push_back(seconds(f));
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
-}
+using benchutil::median;
+using benchutil::seconds;
 
 // The octet's lattice lines (FCC nodes, six <110> directions) clipped to [lo, lo + cells*a]^3.
 Lines octetLines(V3 lo, int cells, double a) {

@@ -30,6 +30,19 @@ inline V3 normalized(V3 a) { double n = norm(a); return n > 0 ? a / n : a; }
 inline V3 vmin(V3 a, V3 b) { return {std::fmin(a.x, b.x), std::fmin(a.y, b.y), std::fmin(a.z, b.z)}; }
 inline V3 vmax(V3 a, V3 b) { return {std::fmax(a.x, b.x), std::fmax(a.y, b.y), std::fmax(a.z, b.z)}; }
 
+// Two unit vectors u, v completing the unit direction w to a right-handed frame (u x v = w),
+// built from the coordinate axis least aligned with w, so any direction works.
+inline void perpendicularFrame(V3 w, V3& u, V3& v) {
+  int k = 0;
+  double ax = std::fabs(w.x), ay = std::fabs(w.y), az = std::fabs(w.z);
+  if (ay < ax && ay <= az) k = 1;
+  else if (az < ax && az < ay) k = 2;
+  V3 e{0, 0, 0};
+  e[k] = 1;
+  u = normalized(cross(w, e));
+  v = cross(w, u);
+}
+
 // Axis-aligned box; empty when min > max.
 struct Box {
   V3 min{INFINITY, INFINITY, INFINITY}, max{-INFINITY, -INFINITY, -INFINITY};

@@ -132,14 +132,7 @@ bool segmentFrame(const Seg& s, Frame& f) {
   f.length = norm(d);
   if (!(f.length > 0) || !std::isfinite(f.length)) return false;
   f.w = d / f.length;
-  int k = 0;
-  double ax = std::fabs(f.w.x), ay = std::fabs(f.w.y), az = std::fabs(f.w.z);
-  if (ay < ax && ay <= az) k = 1;
-  else if (az < ax && az < ay) k = 2;
-  V3 e{0, 0, 0};
-  e[k] = 1;
-  f.u = normalized(cross(f.w, e));
-  f.v = cross(f.w, f.u);
+  perpendicularFrame(f.w, f.u, f.v);
   return true;
 }
 

@@ -53,14 +53,7 @@ StrutGeo strutGeo(V3 a, V3 b, double ra, double rb) {
   V3 d = b - a;
   s.L = norm(d);
   s.d = d / s.L;
-  int k = 0;
-  const double ax = std::fabs(s.d.x), ay = std::fabs(s.d.y), az = std::fabs(s.d.z);
-  if (ay < ax && ay <= az) k = 1;
-  else if (az < ax && az < ay) k = 2;
-  V3 e{0, 0, 0};
-  e[k] = 1;
-  s.u = normalized(cross(s.d, e));
-  s.v = cross(s.d, s.u);
+  perpendicularFrame(s.d, s.u, s.v);
   s.ra = ra;
   s.rb = rb;
   s.R = std::max(ra, rb);
