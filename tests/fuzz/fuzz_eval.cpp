@@ -1,12 +1,12 @@
 // fuzz_eval.cpp: the evaluator on arbitrary scripts. Each input runs with Interp::runSource in a
-// fresh machine, under the limits a shared script would get: at most 100 000 steps, 64 MB of
+// machine in its initial state (see reset below), under the limits a shared script would get: at most 100 000 steps, 64 MB of
 // heap, 1000 execution frames and 100 dictionaries.
 //
 // File access is cut off: the operators that read or write files (run loadmesh savemesh
 // savescene writejson) are replaced in systemdict by one that raises invalidfileaccess, so no
 // spelling of their names (a literal, `cvn cvx exec`, `load`) can reach the file system. The
 // script sees `artefact` null, `outdir` a private temporary directory and `args` empty, as
-// the command line would set them.
+// the command line would set them (the directory is never created: nothing can write there).
 //
 // Any outcome of the run (success, an uncaught PostScript error, quit) is fine. A C++ exception
 // escaping runSource, a sanitizer report, a timeout or running out of memory is a finding.
@@ -30,11 +30,6 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string gDir;
-
-void removeDir() {
-  std::error_code ec;
-  if (!gDir.empty()) fs::remove_all(gDir, ec);
-}
 
 void op_denied(gml::Interp&) { gml::raise(gml::Err::invalidfileaccess, "file access is disabled in the fuzzer"); }
 
@@ -65,9 +60,7 @@ void setStepLimit(M& I, uint64_t n) {
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   const char* base = fs::is_directory("/dev/shm") ? "/dev/shm" : nullptr;
   std::string root = base ? base : fs::temp_directory_path().string();
-  gDir = root + "/gmlfuzz-eval-" + std::to_string(getpid());
-  fs::create_directories(gDir);
-  std::atexit(removeDir);
+  gDir = root + "/gmlfuzz-eval-" + std::to_string(getpid()) + "-out";
   gk::setLatticeThreads(1);  // deterministic and cheap; results do not depend on it
   return 0;
 }
@@ -82,19 +75,15 @@ void clearDict(gml::DictObj* d) {
 }
 
 // A machine costs ~40 ms to build and free under ASan (it callocs its 8 MB operand stack and
-// 6 MB execution stack), so one is kept and reset between inputs to the state a new one has:
+// 6 MB execution stack), so one is kept and, after each input, reset to the state a new one has:
 // empty stacks, the two standard dictionaries, an empty userdict apart from what the command line
-// defines, a fresh $error, and the limits. After `quit` (which latches) it is rebuilt. Set
+// defines, a fresh $error, the limits, and everything else collected. Resetting at the end rather
+// than the start keeps each input's allocations and frees balanced, so libFuzzer's leak check only
+// re-runs inputs that really leak. After `quit` (which latches) the machine is rebuilt. Set
 // GMLFUZZ_FRESH=1 to build a new machine for every input instead, e.g. to confirm that a
 // reproducer does not depend on what ran before it.
-gml::Interp* prepare(bool fresh) {
+void reset(gml::Interp* I) {
   using namespace gml;
-  static Interp* I = nullptr;
-  if (fresh && I) { delete I; I = nullptr; }
-  if (!I) {
-    I = new Interp();
-    for (const OpDef& d : gDenied) I->systemdict->put(Value::Name(intern(d.name)), Value::Op(&d));
-  }
   I->truncate(0);
   I->dstack.resize(2);  // systemdict userdict
   clearDict(I->userdict);
@@ -104,15 +93,26 @@ gml::Interp* prepare(bool fresh) {
   I->declaredParams.clear();
   I->roots.clear();
   I->randState = 1;
-  I->out.buf.clear();
+  I->out.buf.clear();  // what the script printed: not worth writing out
   I->limits.maxMemory = size_t(64) << 20;
   I->limits.estack = 1000;
   I->limits.dstack = 100;
   setStepLimit(*I, 100000);
-  I->collectGarbage();  // frees what the last input made; the GC pace restarts from here
   I->userdict->put(Value::Name(intern("artefact")), Value::Null());
   I->userdict->put(Value::Name(intern("outdir")), I->newString(gDir));
   I->userdict->put(Value::Name(intern("args")), I->newArray(0));
+  I->collectGarbage();  // frees what the input made; the GC pace restarts from here
+}
+
+gml::Interp* machine(bool fresh) {
+  using namespace gml;
+  static Interp* I = nullptr;
+  if (fresh && I) { delete I; I = nullptr; }
+  if (!I) {
+    I = new Interp();
+    for (const OpDef& d : gDenied) I->systemdict->put(Value::Name(intern(d.name)), Value::Op(&d));
+    reset(I);
+  }
   return I;
 }
 
@@ -123,10 +123,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const bool fresh = std::getenv("GMLFUZZ_FRESH") != nullptr;
   static bool rebuild = false;
   try {
-    Interp* I = prepare(fresh || rebuild);
+    Interp* I = machine(fresh || rebuild);
     RunResult r = I->runSource(std::string(reinterpret_cast<const char*>(data), size), "<fuzz>");
     rebuild = r.quit;
-    I->out.buf.clear();  // what the script printed: not worth writing out
+    reset(I);
   } catch (const std::exception& e) {
     finding("C++ exception escaped runSource:", e.what());
   } catch (const gml::Error& e) {

@@ -61,11 +61,25 @@ void checkContract(const gk::Mesh& m) {
   }
 }
 
+// A crash, timeout or OOM ends the process with _Exit, so atexit never runs: remove the
+// directories of earlier runs whose process is gone.
+void removeStaleDirs(const std::string& root) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(root, ec)) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind("gmlfuzz-", 0) != 0) continue;
+    const std::string pid = n.substr(8);
+    if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    if (!fs::exists("/proc/" + pid, ec)) fs::remove_all(e.path(), ec);
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   const char* base = fs::is_directory("/dev/shm") ? "/dev/shm" : nullptr;
   std::string root = base ? base : fs::temp_directory_path().string();
+  removeStaleDirs(root);
   gDir = root + "/gmlfuzz-" + std::to_string(getpid());
   fs::create_directories(gDir);
   gPath = gDir + "/input" GMLFUZZ_EXT;

@@ -11,7 +11,8 @@
 #              (default: all)
 #
 # Environment: GMLFUZZ_BUILD (build directory, default build-fuzz in the repository),
-# GMLFUZZ_FLAGS (extra libFuzzer flags, e.g. "-runs=1000000" or "-fork=2").
+# GMLFUZZ_FLAGS (extra libFuzzer flags, e.g. "-runs=1000000" or "-fork=2"), GMLFUZZ_SKIP_REPLAY=1
+# (do not replay the saved reproducers in tests/fuzz/crashes/TARGET/ first).
 #
 # On a fresh Debian 12 as root it installs what is missing: clang, libclang-rt-14-dev (libFuzzer
 # and the sanitizer runtimes), ninja-build and nlohmann-json3-dev (tinygltf's JSON parser, so
@@ -105,12 +106,18 @@ run_target() {
   mkdir -p "$dir/corpus" "$dir/artifacts"
   [[ -d $HERE/corpus/$name ]] && cp -r "$HERE/corpus/$name/." "$dir/corpus/"
   # Saved reproducers of past crashes must not crash any more.
-  if [[ -d $HERE/crashes/$t ]] && compgen -G "$HERE/crashes/$t/*" >/dev/null; then
-    if ! (cd "$dir" && "$bin" -runs=1 -timeout=10 -rss_limit_mb=2048 "$HERE/crashes/$t"/* >"$dir/replay.log" 2>&1); then
-      echo "FAIL 0 0 a saved reproducer in tests/fuzz/crashes/$t still fails (see $dir/replay.log)" >"$WORK/$t.result"
-      [[ $KEEP -eq 1 ]] || tail -60 "$dir/replay.log" >&2
-      return
-    fi
+  if [[ -z ${GMLFUZZ_SKIP_REPLAY:-} && -d $HERE/crashes/$t ]]; then
+    local f
+    for f in "$HERE/crashes/$t"/*; do
+      [[ -f $f ]] || continue
+      if ! (cd "$dir" && "$bin" -timeout=10 -rss_limit_mb=2048 "$f" >"$dir/replay.log" 2>&1); then
+        local why
+        why=$(grep -m1 -o -E 'ERROR: [A-Za-z]+: [a-zA-Z -]+(\([^)]*\))?|runtime error: .*' "$dir/replay.log" || echo "exit status")
+        echo "FAIL 0 0 saved reproducer tests/fuzz/crashes/$t/${f##*/} still fails: $why" >"$WORK/$t.result"
+        [[ $KEEP -eq 1 ]] || { echo "---- $t replay of ${f##*/} (tail)" >&2; tail -40 "$dir/replay.log" >&2; }
+        return
+      fi
+    done
   fi
   local dict=$HERE/dict/$(dict_for "$t").dict dictflag=()
   [[ -f $dict ]] && dictflag=(-dict="$dict")
