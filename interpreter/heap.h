@@ -33,6 +33,7 @@ class Heap {
   void mark(const Value& v) { pushChild(work_, v); }
   void finishMarkAndSweep();
   size_t liveBytes() const { return live_; }
+  size_t projectedBytes() const { return live_ + sinceGc_; }  // an upper bound on what is held now
   size_t objects() const { return objects_; }
   bool pending = false;
 

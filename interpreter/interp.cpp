@@ -76,8 +76,16 @@ static void checkSize(size_t n, const char* what) {
                                std::to_string(kMaxElements));
 }
 
+// Refuses an allocation that would take the heap past --max-memory, before it is made.
+static void checkMemory(const Interp& I, size_t bytes) {
+  if (I.limits.maxMemory && I.heap.projectedBytes() + bytes > I.limits.maxMemory)
+    raise(Err::VMerror, "allocating " + std::to_string(bytes >> 20) + " MB would pass --max-memory (" +
+                            std::to_string(I.limits.maxMemory >> 20) + " MB)");
+}
+
 Value Interp::newString(size_t len, char fill) {
   checkSize(len, "a string");
+  checkMemory(*this, len);
   StringObj* s = make<StringObj>();
   s->s.assign(len, fill);
   heap.account(len);
@@ -86,6 +94,7 @@ Value Interp::newString(size_t len, char fill) {
 
 Value Interp::newString(std::string_view sv) {
   checkSize(sv.size(), "a string");
+  checkMemory(*this, sv.size());
   StringObj* s = make<StringObj>();
   s->s.assign(sv);
   heap.account(sv.size());
@@ -94,6 +103,7 @@ Value Interp::newString(std::string_view sv) {
 
 Value Interp::newArray(size_t n, bool exec) {
   checkSize(n, "an array");
+  checkMemory(*this, n * sizeof(Value));
   ArrayObj* a = make<ArrayObj>();
   a->v.assign(n, Value());
   heap.account(n * sizeof(Value));
@@ -472,6 +482,7 @@ bool Interp::handleError(const Error& e, size_t base, RunResult& res) {
 
 RunResult Interp::run(size_t base) {
   RunResult res;
+  if (limits.maxSteps && stepsLeft_ == UINT64_MAX) setMaxSteps(limits.maxSteps);  // set directly, not armed
   for (;;) {
     try {
       loop(base);
