@@ -97,6 +97,10 @@ foreach(t ${CLI_TESTS})
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli/${case} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
+# The main job on the amphora and all eleven shared scans, each checked by PrusaSlicer and Open3D.
+if(TEST cli/test_octet)
+  set_tests_properties(cli/test_octet PROPERTIES TIMEOUT 1800)
+endif()
 
 # Benchmarks: each bench/*.cpp is a program linked against the core.
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)

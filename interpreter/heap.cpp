@@ -40,7 +40,7 @@ void Heap::finishMarkAndSweep() {
   sinceGc_ = 0;
   pending = false;
   // Collect again after allocating as much as is live now (at least 16 MB): amortised O(1).
-  threshold_ = std::max<size_t>(16u << 20, live);
+  threshold_ = std::min(std::max<size_t>(16u << 20, live), capped_);
 }
 
 }  // namespace gml

@@ -1,7 +1,9 @@
 // heap.h: owner of every heap object. Objects are linked in a list and freed by mark and sweep
 // from the interpreter's roots; collection runs only between operators, never inside one.
 #pragma once
+#include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -33,7 +35,8 @@ class Heap {
   void mark(const Value& v) { pushChild(work_, v); }
   void finishMarkAndSweep();
   size_t liveBytes() const { return live_; }
-  size_t projectedBytes() const { return live_ + sinceGc_; }  // an upper bound on what is held now
+  // With a memory limit, collect at least every quarter of it, so the limit sees live bytes.
+  void capThreshold(size_t bytes) { capped_ = bytes; threshold_ = std::min(threshold_, bytes); }
   size_t objects() const { return objects_; }
   bool pending = false;
 
@@ -43,6 +46,7 @@ class Heap {
   size_t sinceGc_ = 0;
   size_t live_ = 0;
   size_t threshold_ = 16u << 20;
+  size_t capped_ = SIZE_MAX;
   std::vector<Obj*> work_;
 };
 

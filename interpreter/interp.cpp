@@ -78,7 +78,7 @@ static void checkSize(size_t n, const char* what) {
 
 // Refuses an allocation that would take the heap past --max-memory, before it is made.
 static void checkMemory(const Interp& I, size_t bytes) {
-  if (I.limits.maxMemory && I.heap.projectedBytes() + bytes > I.limits.maxMemory)
+  if (I.limits.maxMemory && I.heap.liveBytes() + bytes > I.limits.maxMemory)
     raise(Err::VMerror, "allocating " + std::to_string(bytes >> 20) + " MB would pass --max-memory (" +
                             std::to_string(I.limits.maxMemory >> 20) + " MB)");
 }
@@ -454,8 +454,14 @@ void Interp::setError(const Error& e) {
   errordict->put(Value::Name(intern("newerror")), Value::Bool(true));
   errordict->put(Value::Name(intern("errorname")), Value::Name(intern(errName(e.code))));
   errordict->put(Value::Name(intern("command")), curOp_ ? Value::Name(intern(curOp_->name)) : Value::Null());
-  errordict->put(Value::Name(intern("message")), newString(e.msg));
-  errordict->put(Value::Name(intern("position")), newString(posString(currentPos())));
+  // Reporting an error must not fail itself (a VMerror is being reported): no limit checks here.
+  auto text = [&](std::string s) {
+    StringObj* o = make<StringObj>();
+    o->s = std::move(s);
+    return Value::Ref(T::String, o, 0, uint32_t(o->s.size()));
+  };
+  errordict->put(Value::Name(intern("message")), text(e.msg));
+  errordict->put(Value::Name(intern("position")), text(posString(currentPos())));
 }
 
 bool Interp::handleError(const Error& e, size_t base, RunResult& res) {
@@ -483,6 +489,7 @@ bool Interp::handleError(const Error& e, size_t base, RunResult& res) {
 RunResult Interp::run(size_t base) {
   RunResult res;
   if (limits.maxSteps && stepsLeft_ == UINT64_MAX) setMaxSteps(limits.maxSteps);  // set directly, not armed
+  if (limits.maxMemory) heap.capThreshold(std::max<size_t>(limits.maxMemory / 4, 1u << 20));
   for (;;) {
     try {
       loop(base);
