@@ -61,7 +61,12 @@ target_compile_options(unit_tests PRIVATE ${GML_WARNINGS})
 target_compile_definitions(unit_tests PRIVATE GML_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(unit_tests TEST_PREFIX "unit/")
 
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# The script-driven tests need Python 3; building gmlrun does not (tests/run_all.sh installs it).
+find_package(Python3 COMPONENTS Interpreter)
+if(NOT Python3_FOUND)
+  message(STATUS "python3 not found: only the unit tests are registered (bash tests/run_all.sh installs it)")
+endif()
+if(Python3_FOUND)
 
 # Golden scripts: one ctest case per file, checked by tests/run_golden.py.
 file(GLOB_RECURSE GOLDEN_SCRIPTS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/tests/scripts
@@ -101,6 +106,7 @@ endforeach()
 if(TEST cli/test_octet)
   set_tests_properties(cli/test_octet PROPERTIES TIMEOUT 1800)
 endif()
+endif()  # Python3_FOUND
 
 # Benchmarks: each bench/*.cpp is a program linked against the core.
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
