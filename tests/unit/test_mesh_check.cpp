@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "test_meshes.h"
 #include "mesh_check.h"
 #include "mesh_ops.h"
 
@@ -12,13 +13,7 @@ using namespace gk;
 namespace {
 
 // The unit cube [0,1]^3, 8 vertices, 12 outward counter-clockwise triangles.
-Mesh unitCube() {
-  Mesh m;
-  for (int i = 0; i < 8; ++i) m.V.emplace_back(i & 1, (i >> 1) & 1, (i >> 2) & 1);
-  m.F = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
-         {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
-  return m;
-}
+Mesh unitCube() { return testmesh::cube({0, 0, 0}, {1, 1, 1}); }
 
 // The same cube with every triangle owning its three corners (as an STL stores it).
 Mesh unweldedCube() {

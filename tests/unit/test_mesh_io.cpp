@@ -14,6 +14,7 @@
 #include <tiny_gltf.h>
 #include <unistd.h>
 
+#include "test_meshes.h"
 #include "mesh_check.h"
 #include "mesh_io.h"
 #include "mesh_ops.h"
@@ -56,13 +57,7 @@ bool hasTempFiles(const fs::path& dir) {
   return false;
 }
 
-Mesh unitCube() {
-  Mesh m;
-  for (int i = 0; i < 8; ++i) m.V.emplace_back(i & 1, (i >> 1) & 1, (i >> 2) & 1);
-  m.F = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
-         {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
-  return m;
-}
+Mesh unitCube() { return testmesh::cube({0, 0, 0}, {1, 1, 1}); }
 
 // A closed, outward-oriented sphere approximation: a subdivided icosahedron.
 Mesh icosphere(int subdivisions, double radius, V3 center) {
