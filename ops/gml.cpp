@@ -72,7 +72,7 @@ GML_TABLE(gmlOps, "GML",
 );
 
 // The geometry families, in the order the reference lists them.
-extern const OpTable meshOps, latticeOps, reportOps;
-const OpTable* extraOpTables[] = {&meshOps, &latticeOps, &reportOps, nullptr};
+extern const OpTable meshOps, latticeOps, reportOps, fitOps;
+const OpTable* extraOpTables[] = {&meshOps, &latticeOps, &reportOps, &fitOps, nullptr};
 
 }  // namespace gml

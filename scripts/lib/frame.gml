@@ -48,7 +48,14 @@
     :mesh size :longest div scale !mesh
   } if
   realtime !t_load
-  :mesh meshscene pop realtime !t_bvh
+  % The artefact as a solid: every hole capped (scripts/lib/frame.gml's rule, see closeholes).
+  % Carving, erosion, demoulding and the clearance measure all use it.
+  :mesh closeholes !holes !solid
+  :holes /ambiguous get {
+    "the scan is open: caps over " :holes /cap_area_mm2 get :holes /surface_area_mm2 get div 100 mul 0 fixed concat
+    "% of its surface decide what counts as inside the artefact; check the cavity in the _frame.glb" concat warn
+  } if
+  :solid meshscene pop realtime !t_bvh
   :mesh bbox !amax !amin
   :amax :amin sub !asize
   :asize getX :asize getY max :asize getZ max !across
@@ -61,8 +68,9 @@
   clearance 0 ge "clearance must be 0 or more (-D clearance=...)" frame_need
   margin 0 ge "margin must be 0 or more (-D margin=...)" frame_need
   cells 0 ge "cells must be 0 (use cell) or more (-D cells=...)" frame_need
-  split_at 0 ge split_at 1 le and "split_at must be a fraction from 0 to 1 (-D split_at=...)" frame_need
-  [ "x" "y" "z" ] false exch { split_axis eq or } forall "split_axis must be x, y or z (-D split_axis=...)" frame_need
+  split_at "auto" eq { true } { split_at type /stringtype eq { false } { split_at 0 ge split_at 1 le and } ifelse } ifelse
+    "split_at must be a fraction from 0 to 1, or auto (-D split_at=...)" frame_need
+  [ "x" "y" "z" "auto" ] false exch { split_axis eq or } forall "split_axis must be x, y, z or auto (-D split_axis=...)" frame_need
   density 0 gt "density must be positive (-D density=...)" frame_need
   price 0 ge "price must be 0 or more (-D price=...)" frame_need
   % --- the box: artefact plus margin, grown to whole cells
@@ -82,48 +90,69 @@
   [ lattice_dirs { :lo :h :N 4 -1 roll frame_line_starts } forall ] !rays
   realtime !t_rays
   :rays :lo :hi clip !lines realtime !t_clip
-  % --- 3 carved by the artefact
-  :lines :mesh carve !carved realtime !t_carve
-  << /x (1,0,0) /y (0,1,0) /z (0,0,1) >> split_axis cvn get !n
-  :amin :asize :n mul split_at mul :n mul add !p
-  % Steps 4 to 6 run until the solid keeps its clearance: struts are eroded by radius +
-  % clearance, but node hulls bulge past the strut radius, so when the measured distance from
-  % the solid to the artefact falls short, the erosion grows by the shortfall and they run again.
+  % --- 3 carved by the artefact (first to last hit along each line, on the capped solid)
+  :lines :solid carve !carved realtime !t_carve
+  % --- 4 eroded for clearance: no point of a centre line nearer than radius + clearance
   radius clearance add !d
-  0 !rounds
-  {
-    % --- 4 eroded for clearance
-    :carved :mesh :d erode !kept realtime !t_erode
-    % --- 5 split by a plane across split_axis at split_at (a fraction of the artefact's extent)
-    :kept :p :n plane split !above !below realtime !t_split
-    :below length 0 gt :above length 0 gt and
-      "split_at " split_at 2 fixed concat " leaves a half with no struts; move the plane (-D split_at=...)" concat frame_need
-    % --- no loose pieces: each half keeps what is connected to the box
-    :below :lo :hi keepconnected !bstruts !bpieces !below
-    :above :lo :hi keepconnected !astruts !apieces !above
-    :below length 0 gt :above length 0 gt and
-      "nothing of a half is connected to the frame's box; move the plane (-D split_at=...)" frame_need
-    realtime !t_loose
-    % --- 6 struts: joined into one solid per half (joints=solidify), or the paper's prisms
-    joints "solidify" eq {
-      :below radius sides :p :n plane solidifyat !bstats !base
-      :above radius sides :p :n plane solidifyat !astats !summit
-    } {
-      :below radius sides prism !base  :above radius sides prism !summit
-      << >> !bstats << >> !astats
-    } ifelse
-    realtime !t_struts
-    :base :mesh mindistance !bclear  :summit :mesh mindistance !aclear
-    :bclear :aclear min !clear
-    :rounds 1 add !rounds
-    :clear clearance 0.02 sub ge :rounds 4 ge or { exit } if
-    :d clearance :clear sub 1.1 mul 0.005 add add !d
-  } loop
+  :carved :solid :d erode !kept realtime !t_erode
+  % --- 5 split by a plane, then demoulded: the base loses what would stop the artefact lifting
+  % out along +n, the summit what would stop it lifting off along +n. The plane is split_axis at
+  % split_at (a fraction of the artefact's extent), or chosen for the most support near the
+  % artefact: strut length within reach = radius + clearance + cell/2 of its surface.
+  :d :c 0.5 mul add !reach
+  split_axis "auto" eq { [ 0 1 2 ] } { [ << /x 0 /y 1 /z 2 >> split_axis cvn get ] } ifelse !axes
+  split_at "auto" eq { 0.5 } { split_at } ifelse !at0
+  % the planes to build in full: the reference plane (at0) on each allowed axis, and with
+  % split_at=auto the four best by the quick estimate
+  [ :axes { !ax [ :ax :at0 ] } forall
+    split_at "auto" eq {
+      0 :kept :solid :d :reach partingplanes {
+        !cand << /x 0 /y 1 /z 2 >> :cand /axis get cvn get !ax
+        :axes false exch { :ax eq or } forall 1 index 4 lt and :cand /at get :at0 ne and { 1 add [ :ax :cand /at get ] exch } if
+      } forall pop
+    } if
+  ] !tries
+  null !best
+  [ :tries { aload pop !at !ax
+      [ (1,0,0) (0,1,0) (0,0,1) ] :ax get !n1
+      :amin :asize :n1 mul :at mul :n1 mul add !p1
+      :kept :solid :p1 :n1 :d :lo :hi frame_halves !info1 !above1 !below1
+      :below1 length 0 gt :above1 length 0 gt and {
+        :below1 :above1 joinlines :solid :reach support } { -1 } ifelse !sup1
+      << /axis [ "x" "y" "z" ] :ax get /at :at /support_mm :sup1 /point :p1 /normal :n1 >> !try
+      :best null eq { true } { :sup1 :best /support_mm get gt } ifelse {
+        :try !best :below1 !below :above1 !above :info1 !hinfo
+      } if
+      :try
+  } forall ] !tried
+  :best /support_mm get 0 ge
+    "the parting plane leaves a half with no struts connected to the frame; move it (-D split_at=..., -D split_axis=...)" frame_need
+  :best /point get !p  :best /normal get !n
+  :tried 0 get /support_mm get !midsup
+  realtime !t_split realtime !t_loose
+  % --- 6 struts: joined into one solid per half (joints=solidify), or the paper's prisms
+  joints "solidify" eq {
+    :below radius sides :p :n plane solidifyat !bstats !base
+    :above radius sides :p :n plane solidifyat !astats !summit
+  } {
+    :below radius sides prism !base  :above radius sides prism !summit
+    << >> !bstats << >> !astats
+  } ifelse
+  realtime !t_struts
+  % --- the fit, measured on what is written: the distance from each solid to the artefact
+  % (vertices, edge midpoints and face centres), and whether the artefact's vertices can move
+  % out along the pull directions without meeting a strut
+  :base :solid mindistance !bclear  :summit :solid mindistance !aclear
+  :bclear :aclear min !clear
+  :base :solid :n pullblocked !bblocked
+  :summit :solid :n neg pullblocked !ablocked
+  :hinfo /bpieces get !bpieces :hinfo /bstruts get !bstruts :hinfo /apieces get !apieces :hinfo /astruts get !astruts
   realtime !t_measure
   % --- 7 files and the report
   outdir "/" concat :stem concat !prefix
-  [ [ "base" :base :below :bstats :bpieces :bstruts :bclear ] [ "summit" :summit :above :astats :apieces :astruts :aclear ] ] !halves
-  [ :halves { aload pop !hclear !lstruts !lpieces !stats !segs !m !name
+  [ [ "base" :base :below :bstats :bpieces :bstruts :bclear :bblocked :n :hinfo /base_demould get ]
+    [ "summit" :summit :above :astats :apieces :astruts :aclear :ablocked :n neg :hinfo /summit_demould get ] ] !halves
+  [ :halves { aload pop !dm !pull !blocked !hclear !lstruts !lpieces !stats !segs !m !name
       :prefix "_" concat :name concat ".stl" concat !file
       realtime !t_ws :m :file savemesh realtime !t_w0
       joints "solidify" eq {
@@ -144,6 +173,8 @@
          /fallback_nodes :stats /fallback_nodes known { :stats /fallback_nodes get } { 0 } ifelse
          /solid :stats
          /min_clearance_mm :hclear
+         /removable :blocked 0 eq /blocked_vertices :blocked /artefact_moves :pull
+         /demould << /struts_trimmed :dm /trimmed get /struts_removed :dm /removed get /length_removed_mm :dm /length_removed_mm get >>
          /timings_ms << /write :t_w0 :t_ws sub /volume :t_w1 :t_w0 sub >> >>
       dup :vinfo { put dup } forall pop
   } forall ] !parts
@@ -154,8 +185,14 @@
      /parts :parts
      /struts :below length :above length add
      /min_clearance_mm :clear
-     /erosion_mm :d /erosion_rounds :rounds
-     /split << /point :p /normal :n >>
+     /erosion_mm :d
+     /split << /point :p /normal :n /axis :best /axis get /at :best /at get /chosen split_at "auto" eq split_axis "auto" eq or >>
+     /support << /rule "strut centre line within reach_mm of the artefact, after demoulding and loose-piece removal"
+                 /reach_mm :reach /support_mm :best /support_mm get /reference_plane_mm :midsup
+                 /reference_plane << /axis :tried 0 get /axis get /at :at0 >> /planes_built :tried length
+                 /tried :tried >>
+     /solid << /hole_loops :holes /loops get /cap_area_mm2 :holes /cap_area_mm2 get /surface_area_mm2 :holes /surface_area_mm2 get
+               /ambiguous :holes /ambiguous get /cracks_left :holes /cracks get >>
      /cells_per_axis :ncell  /cell_mm :c
      /seconds realtime :t0 sub 1000 div
      /timings_ms << /load :t_load :t0 sub /bvh :t_bvh :t_load sub /rays :t_rays :t_bvh sub /clip :t_clip :t_rays sub
@@ -174,12 +211,29 @@
     :q /mass_g get 2 fixed 9 frame_pad print
     :q /cost get 2 fixed 8 frame_pad print "\n" print
   } forall
-  "  min clearance " print :clear 3 fixed print " mm, " print
+  "  min clearance " print :clear 3 fixed print " mm; removable: base " print :bblocked 0 eq { "yes" } { "NO" } ifelse print
+  ", summit " print :ablocked 0 eq { "yes" } { "NO" } ifelse print
+  "; split " print :best /axis get print " at " print :best /at get 2 fixed print
+  ", support " print :best /support_mm get 0 fixed print " mm\n  " print
   :report /seconds get 2 fixed print " s; wrote " print :prefix print "_{base,summit}.stl, _frame.glb, _report.json\n" print
 } def
 
 % bool message frame_need: refuses the run (exit status 2) with message unless bool is true.
 /frame_need { exch { pop } { refuse } ifelse } def
+
+% kept solid p n d lo hi frame_halves -> below above info: the eroded lines split by the plane
+% (p, n), each half demoulded (base: nothing of the solid below along -n within d; summit:
+% nothing above along +n) and rid of pieces that no longer reach the box [lo, hi].
+/frame_halves {
+  usereg !hi !lo !d !n !p !solid !kept
+  :kept :p :n plane split !above !below
+  :below :solid :n neg :d demould !bdm !below
+  :above :solid :n :d demould !adm !above
+  :below :lo :hi keepconnected !bstruts !bpieces !below
+  :above :lo :hi keepconnected !astruts !apieces !above
+  :below :above
+  << /base_demould :bdm /summit_demould :adm /bpieces :bpieces /bstruts :bstruts /apieces :apieces /astruts :astruts >>
+} def
 
 % string width frame_pad -> string padded on the left to width
 /frame_pad {

@@ -34,7 +34,7 @@ def prusa_info(path):
     return p.stdout
 
 
-def clearance(stl, artefact_path, factor, out):
+def load_artefact(artefact_path, factor, out):
     art = o3d.io.read_triangle_mesh(artefact_path)
     if len(art.triangles) == 0:
         # Open3D cannot read this file (e.g. an OBJ with polygons): let gmlrun convert it to STL.
@@ -42,6 +42,13 @@ def clearance(stl, artefact_path, factor, out):
         run(["-e", '"%s" loadmesh "%s" savemesh' % (artefact_path, conv)])
         art = o3d.io.read_triangle_mesh(conv)
     art.scale(factor, center=(0, 0, 0))
+    return art
+
+
+def clearance(stl, art, pull):
+    """Distance from the part to the artefact (vertices, face centres and 200k uniform samples),
+    points of the part inside a watertight artefact, and the artefact's vertices whose ray along
+    the pull direction (the artefact's motion relative to the part) hits the part."""
     part = o3d.io.read_triangle_mesh(stl)
     scene = o3d.t.geometry.RaycastingScene()
     scene.add_triangles(o3d.t.geometry.TriangleMesh.from_legacy(art))
@@ -53,7 +60,13 @@ def clearance(stl, artefact_path, factor, out):
     inside = None
     if art.is_watertight():  # only then is inside well defined for Open3D
         inside = int(scene.compute_occupancy(pts).numpy().sum())
-    return float(d.min()), inside
+    pscene = o3d.t.geometry.RaycastingScene()
+    pscene.add_triangles(o3d.t.geometry.TriangleMesh.from_legacy(part))
+    av = np.asarray(art.vertices)
+    rays = np.concatenate([av, np.tile(np.asarray(pull, dtype=float), (len(av), 1))], axis=1).astype(np.float32)
+    hit = pscene.cast_rays(o3d.core.Tensor(rays))["t_hit"].numpy()
+    blocked = int(np.isfinite(hit).sum())
+    return float(d.min()), inside, blocked
 
 
 def job(name, artefact, units, extra):
@@ -90,20 +103,33 @@ def job(name, artefact, units, extra):
             check(abs(vol - part["volume_mm3"]) <= 0.005 * part["volume_mm3"],
                   "%s: PrusaSlicer's volume %.1f agrees with the report's %.1f within 0.5%%" % (name, vol, part["volume_mm3"]))
         check(rep["min_clearance_mm"] >= CLEARANCE - 0.05, "%s: reported clearance %.3f >= %.2f" % (name, rep["min_clearance_mm"], CLEARANCE - 0.05))
+        n = rep["split"]["normal"]
+        check(all(p["removable"] is True and p["blocked_vertices"] == 0 for p in parts)
+              and parts[0]["artefact_moves"] == n and parts[1]["artefact_moves"] == [-x for x in n],
+              "%s: the report finds both halves removable (base: artefact along +n, summit: along -n)" % name,
+              str([(p["name"], p["removable"], p["blocked_vertices"], p["artefact_moves"]) for p in parts]))
+        sup = rep["support"]
+        check(sup["support_mm"] > 0 and sup["support_mm"] >= sup["reference_plane_mm"],
+              "%s: support %.0f mm at the plane used >= %.0f mm at the reference plane" % (name, sup["support_mm"], sup["reference_plane_mm"]))
+        RESULTS.append((name, rep, []))
         if o3d is not None:
             src = artefact
             if not src:  # the built-in amphora, written by its own script
                 run(["scripts/examples/amphora.gml", "-o", out], cwd=ROOT)
                 src = os.path.join(out, "amphora.stl")
-            for f in files[:2]:
-                c, inside = clearance(f, src, FACTOR[units], out)
+            art = load_artefact(src, FACTOR[units], out)
+            for f, part in zip(files[:2], parts):
+                c, inside, blocked = clearance(f, art, part["artefact_moves"])
+                RESULTS[-1][2].append((c, blocked))
                 check(c >= CLEARANCE - 0.05, "%s: Open3D measures %.3f mm from %s to the artefact" % (name, c, os.path.basename(f)))
+                check(blocked == 0, "%s: Open3D: no artefact vertex moving along %s hits %s (%d do)" % (name, part["artefact_moves"], os.path.basename(f), blocked))
                 if inside is not None:
                     check(inside == 0, "%s: no point of %s is inside the artefact (%d are)" % (name, os.path.basename(f), inside))
         else:
             print("skip independent clearance: python3-open3d is not importable by %s" % sys.executable)
 
 
+RESULTS = []
 job("amphora", None, "mm", [])
 job("amphora-prisms", None, "mm", ["-D", "joints=prism"])
 shared = os.path.join(os.path.dirname(ROOT), "shared", "artefacts")
@@ -115,7 +141,18 @@ elif os.path.isdir(shared):
         if os.path.exists(path):
             # Large scans get 12 cells along their longest side; the others the default 10 mm cell.
             big = fname in ("nefertiti_lowres.obj", "demosthenes_lowres.obj", "laurana50k.ply")
-            job(fname, path, units, ["-D", "cells=12"] if big else [])
+            # The scans run with an automatic parting height, which must support at least as
+            # much as the mid-plane (the report gives both).
+            job(fname, path, units, (["-D", "cells=12"] if big else []) + ["-D", "split_at=auto"])
 else:
     print("skip the shared scans: %s is absent" % shared)
+# The fit table (for the closing notes): clearance measured, removable, support, demould trims.
+print("| mesh | reported clearance | Open3D clearance base/summit | removable (report; Open3D blocked) | split | support mid / used mm | struts trimmed by demould base/summit |")
+for name, rep, o3 in RESULTS:
+    ps = rep["parts"]
+    print("| %s | %.3f | %s | %s; %s | %s %.2f | %.0f / %.0f | %d / %d |" % (
+        name, rep["min_clearance_mm"], "/".join("%.3f" % c for c, _ in o3) or "-",
+        "/".join("yes" if p["removable"] else "NO" for p in ps), "/".join(str(b) for _, b in o3) or "-",
+        rep["split"]["axis"], rep["split"]["at"], rep["support"]["reference_plane_mm"], rep["support"]["support_mm"],
+        ps[0]["demould"]["struts_trimmed"], ps[1]["demould"]["struts_trimmed"]))
 finish()

@@ -1,0 +1,112 @@
+// fit.cpp: the operators that make a frame fit and open (DESIGN section 6): closeholes demould
+// pullblocked support partingplanes. The geometry is in ops/kernel/fit.cpp.
+#include "fit.h"
+#include "geomvalues.h"
+
+namespace gml {
+namespace {
+
+void putNum(Value& d, const char* k, double v) { d.dict()->put(Value::Name(intern(k)), Value::Real(v)); }
+void putInt(Value& d, const char* k, size_t v) { d.dict()->put(Value::Name(intern(k)), Value::Int(int64_t(v))); }
+
+double distanceArg(const Value& v, const char* what) {
+  double d = v.num();
+  if (!(d >= 0) || !std::isfinite(d)) raise(Err::rangecheck, std::string(what) + " must be 0 or more");
+  return d;
+}
+
+gk::V3 directionArg(const Value& v) {
+  gk::V3 d = toV3(v);
+  if (!(gk::norm(d) > 0) || !std::isfinite(gk::norm(d))) raise(Err::rangecheck, "the direction must be non-zero");
+  return d;
+}
+
+// mesh closeholes → solid info: every boundary loop capped by a fan from its centroid.
+void op_closeholes(Interp& I) {
+  gk::HoleInfo hi;
+  gk::Mesh m = gk::capHoles(meshOf(I.top())->mesh, &hi);
+  Value d = I.newDict(12);
+  putInt(d, "loops", hi.loops);
+  putInt(d, "boundary_edges", hi.boundaryEdges);
+  putInt(d, "cap_triangles", hi.capTriangles);
+  putInt(d, "open_chains", hi.openChains);
+  putInt(d, "cracks", hi.cracks);
+  putNum(d, "surface_area_mm2", hi.surfaceArea);
+  putNum(d, "cap_area_mm2", hi.capArea);
+  putNum(d, "largest_cap_area_mm2", hi.largestCapArea);
+  putNum(d, "cap_flatness_mm", hi.capFlatness);
+  d.dict()->put(Value::Name(intern("ambiguous")), Value::Bool(hi.ambiguous()));
+  Value solid = newMesh(I, std::move(m));
+  I.top() = solid;
+  I.push(d);
+}
+
+// lines mesh dir d demould → lines info: removes what the artefact, moving along -dir, would
+// sweep within d of.
+void op_demould(Interp& I) {
+  double d = distanceArg(I.top(), "the demoulding distance");
+  gk::V3 dir = directionArg(I.top(1));
+  gk::DemouldStats st;
+  gk::Lines out = kernel(Err::rangecheck, [&] { return gk::demould(linesOf(I.top(3))->lines, meshOf(I.top(2))->mesh, dir, d, &st); });
+  Value info = I.newDict(6);
+  putInt(info, "segments", st.segments);
+  putInt(info, "trimmed", st.trimmed);
+  putInt(info, "removed", st.removed);
+  putNum(info, "length_removed_mm", st.lengthRemoved);
+  Value l = newLines(I, std::move(out));
+  I.pop(2);
+  I.top(1) = l;
+  I.top() = info;
+}
+
+// part artefact dir pullblocked → n: artefact vertices whose ray along dir hits the part.
+void op_pullblocked(Interp& I) {
+  gk::V3 dir = directionArg(I.top());
+  size_t n = gk::blockedVertices(meshOf(I.top(2))->getScene(), meshOf(I.top(1))->mesh, dir);
+  I.pop(2);
+  I.top() = Value::Int(int64_t(n));
+}
+
+// lines mesh reach support → length: centre line within reach of the mesh's surface.
+void op_support(Interp& I) {
+  double reach = distanceArg(I.top(), "the support reach");
+  double s = gk::supportLength(linesOf(I.top(2))->lines, meshOf(I.top(1))->getScene(), reach);
+  I.pop(2);
+  I.top() = Value::Real(s);
+}
+
+// lines mesh d reach partingplanes → [<< /axis /at /point /normal /support >> ...], best first.
+void op_partingplanes(Interp& I) {
+  double reach = distanceArg(I.top(), "the support reach");
+  double d = distanceArg(I.top(1), "the demoulding distance");
+  MeshObj* m = meshOf(I.top(2));
+  gk::Box b = m->mesh.bbox();
+  if (b.empty()) raise(Err::rangecheck, "the mesh is empty");
+  std::vector<gk::PartingCandidate> cs =
+      gk::partingCandidates(linesOf(I.top(3))->lines, m->mesh, m->getScene(), 7u, d, reach, b.min, b.max);
+  Value out = I.newArray(cs.size());
+  static const char* names[] = {"x", "y", "z"};
+  for (size_t k = 0; k < cs.size(); k++) {
+    Value c = I.newDict(6);
+    c.dict()->put(Value::Name(intern("axis")), I.newString(names[cs[k].axis]));
+    putNum(c, "at", cs[k].at);
+    c.dict()->put(Value::Name(intern("point")), fromV3(cs[k].plane.point));
+    c.dict()->put(Value::Name(intern("normal")), fromV3(cs[k].plane.normal));
+    putNum(c, "support", cs[k].support);
+    out.elems()[k] = c;
+  }
+  I.pop(3);
+  I.top() = out;
+}
+
+}  // namespace
+
+GML_TABLE(fitOps, "fit",
+  {"closeholes", "mesh → solid info", "Caps every hole (boundary loop) with a fan from its centroid; info counts loops and cap area, ambiguous when caps exceed 1/4 of the surface.", op_closeholes, 1, 2, {tm::MESH}},
+  {"demould", "lines mesh dir d → lines info", "Removes the parts from which the half-line along dir passes within d of the mesh: base dir -n, summit +n.", op_demould, 4, 2, {tm::LINES, tm::MESH, tm::VEC3, tm::NUM}},
+  {"pullblocked", "part artefact dir → n", "How many artefact vertices cast a ray along dir that hits the part (0: nothing in the way).", op_pullblocked, 3, 1, {tm::MESH, tm::MESH, tm::VEC3}},
+  {"support", "lines mesh reach → length", "Length of centre line within reach of the mesh's surface.", op_support, 3, 1, {tm::LINES, tm::MESH, tm::NUM}},
+  {"partingplanes", "lines mesh d reach → [dict ...]", "Candidate parting planes (x, y, z at 5..95% of the extent) by estimated support after demoulding, best first.", op_partingplanes, 4, 1, {tm::LINES, tm::MESH, tm::NUM, tm::NUM}},
+);
+
+}  // namespace gml

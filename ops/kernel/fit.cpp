@@ -1,0 +1,488 @@
+// fit.cpp: capped holes, shadows, demoulding, support and parting-plane candidates (fit.h).
+#include "fit.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <thread>
+
+namespace gk {
+
+namespace {
+
+constexpr float kNone = -std::numeric_limits<float>::infinity();
+
+// Runs body(begin, end) over [0, n) on up to two threads when n is large enough to pay for
+// them (thread start-up is ~50 us; a distance query ~1-5 us, so 4000 items is the break-even
+// order of magnitude on this kind of machine).
+template <class F>
+void parallelFor(size_t n, F&& body) {
+  unsigned hw = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+  if (n < 4000 || hw < 2) {
+    body(size_t(0), n);
+    return;
+  }
+  std::vector<std::thread> pool;
+  size_t chunk = (n + hw - 1) / hw;
+  for (unsigned t = 1; t < hw; t++) {
+    size_t b = std::min(n, t * chunk), e = std::min(n, b + chunk);
+    if (b < e) pool.emplace_back([&, b, e] { body(b, e); });
+  }
+  body(0, std::min(n, chunk));
+  for (auto& th : pool) th.join();
+}
+
+double triArea(V3 a, V3 b, V3 c) { return 0.5 * norm(cross(b - a, c - a)); }
+
+// The smallest float not below x: stored shadow heights never understate the surface.
+float roundUp(double x) {
+  float f = static_cast<float>(x);
+  if (static_cast<double>(f) < x) f = std::nextafter(f, std::numeric_limits<float>::infinity());
+  return f;
+}
+
+// Sliding-window maximum over a row with half-width h (van Herk / Gil-Werman: two passes,
+// O(n) whatever h). Windows clipped by the row's ends may take in a few cells more: that only
+// errs towards "blocked".
+void rowMax(const float* a, int n, int h, std::vector<float>& pre, std::vector<float>& suf, float* out) {
+  if (h == 0) {
+    for (int i = 0; i < n; i++) out[i] = std::max(out[i], a[i]);
+    return;
+  }
+  int W = 2 * h + 1;
+  for (int i = 0; i < n; i++) pre[i] = (i % W == 0) ? a[i] : std::max(pre[i - 1], a[i]);
+  for (int i = n - 1; i >= 0; i--) suf[i] = (i == n - 1 || (i + 1) % W == 0) ? a[i] : std::max(suf[i + 1], a[i]);
+  for (int i = 0; i < n; i++) {
+    int lo = std::max(0, i - h), hi = std::min(n - 1, i + h);
+    out[i] = std::max(out[i], std::max(suf[lo], pre[hi]));
+  }
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// capHoles
+
+Mesh capHoles(const Mesh& mesh, HoleInfo* info) {
+  HoleInfo hi;
+  Mesh out = mesh;
+  size_t nv = mesh.V.size();
+  // Undirected edges with the direction they have in their (first) triangle.
+  struct E { uint64_t key; uint32_t a, b; };
+  std::vector<E> edges;
+  edges.reserve(mesh.F.size() * 3);
+  for (const auto& f : mesh.F) {
+    if (f[0] >= nv || f[1] >= nv || f[2] >= nv) continue;
+    hi.surfaceArea += triArea(mesh.V[f[0]], mesh.V[f[1]], mesh.V[f[2]]);
+    for (int k = 0; k < 3; k++) {
+      uint32_t a = f[k], b = f[(k + 1) % 3];
+      if (a == b) continue;
+      uint64_t key = (uint64_t(std::min(a, b)) << 32) | std::max(a, b);
+      edges.push_back({key, a, b});
+    }
+  }
+  std::sort(edges.begin(), edges.end(), [](const E& x, const E& y) { return x.key < y.key; });
+  std::vector<E> boundary;
+  for (size_t i = 0; i < edges.size();) {
+    size_t j = i;
+    while (j < edges.size() && edges[j].key == edges[i].key) j++;
+    if (j - i == 1) boundary.push_back(edges[i]);
+    i = j;
+  }
+  hi.boundaryEdges = boundary.size();
+  if (!boundary.empty()) {
+    // Incidence lists of boundary edges per vertex (CSR).
+    std::vector<uint32_t> start(nv + 1, 0), inc(boundary.size() * 2);
+    for (const E& e : boundary) { start[e.a + 1]++; start[e.b + 1]++; }
+    for (size_t v = 0; v < nv; v++) start[v + 1] += start[v];
+    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+    for (uint32_t k = 0; k < boundary.size(); k++) { inc[fill[boundary[k].a]++] = k; inc[fill[boundary[k].b]++] = k; }
+    std::vector<char> used(boundary.size(), 0);
+    std::vector<int> pos(nv, -1);      // index of a vertex in the current walk, or -1
+    std::vector<uint32_t> walk;
+    std::vector<int> dirs;             // +1 when walk edge i runs in its triangle's direction
+    // Caps one simple loop (a closed walk that visits no vertex twice).
+    auto capLoop = [&](const uint32_t* loop, const int* dir, size_t n) {
+      if (n < 3) return;
+      long along = 0;
+      for (size_t i = 0; i < n; i++) along += dir[i];
+      V3 c{0, 0, 0};
+      for (size_t i = 0; i < n; i++) c = c + mesh.V[loop[i]];
+      c = c / double(n);
+      V3 nrm{0, 0, 0};  // Newell's normal: its length is twice the area the loop encloses
+      double fan = 0;
+      for (size_t i = 0; i < n; i++) {
+        V3 p = mesh.V[loop[i]], q = mesh.V[loop[(i + 1) % n]];
+        nrm = nrm + cross(p - c, q - c);
+        fan += triArea(c, p, q);
+      }
+      // A loop that encloses next to no area is a crack (both sides of a seam that was never
+      // stitched, as in an unwelded scan with T-junctions): its sides already meet, and a fan
+      // across it would cut through the solid, so it is left as it is.
+      if (0.5 * norm(nrm) < 0.2 * fan) { hi.cracks++; return; }
+      nrm = normalized(nrm);
+      for (size_t i = 0; i < n; i++) hi.capFlatness = std::max(hi.capFlatness, std::fabs(dot(mesh.V[loop[i]] - c, nrm)));
+      uint32_t ci = static_cast<uint32_t>(out.V.size());
+      out.V.push_back(c);
+      for (size_t i = 0; i < n; i++) {
+        uint32_t p = loop[i], q = loop[(i + 1) % n];
+        // The loop's edges run along their triangles' boundary direction; the cap runs against it.
+        if (along >= 0) out.F.push_back({ci, q, p});
+        else out.F.push_back({ci, p, q});
+      }
+      hi.capTriangles += n;
+      hi.capArea += fan;
+      hi.largestCapArea = std::max(hi.largestCapArea, fan);
+      hi.loops++;
+    };
+    for (uint32_t k0 = 0; k0 < boundary.size(); k0++) {
+      if (used[k0]) continue;
+      // Walk from edge k0 along unused boundary edges. Where several loops meet at a vertex the
+      // walk may come back to a vertex it has passed: the stretch since then is a simple loop
+      // and is capped on its own, so loops touching at a vertex are never merged into one.
+      used[k0] = 1;
+      walk.assign(1, boundary[k0].a);
+      dirs.assign(1, 1);
+      pos[boundary[k0].a] = 0;
+      uint32_t cur = boundary[k0].b;
+      for (;;) {
+        if (pos[cur] >= 0) {
+          size_t at = size_t(pos[cur]);
+          capLoop(&walk[at], &dirs[at], walk.size() - at);
+          for (size_t i = at + 1; i < walk.size(); i++) pos[walk[i]] = -1;
+          walk.resize(at + 1);
+          dirs.resize(at + 1);
+        } else {
+          pos[cur] = int(walk.size());
+          walk.push_back(cur);
+          dirs.push_back(0);
+        }
+        // Next edge: prefer one that goes on in the triangles' direction.
+        uint32_t pick = UINT32_MAX;
+        for (uint32_t q = start[cur]; q < start[cur + 1]; q++) {
+          uint32_t k = inc[q];
+          if (used[k]) continue;
+          if (pick == UINT32_MAX || boundary[k].a == cur) pick = k;
+          if (boundary[k].a == cur) break;
+        }
+        if (pick == UINT32_MAX) break;
+        used[pick] = 1;
+        const E& e = boundary[pick];
+        dirs.back() = e.a == cur ? 1 : -1;
+        cur = e.a == cur ? e.b : e.a;
+      }
+      if (walk.size() > 1) hi.openChains++;  // a chain that did not close: nothing sensible to cap
+      for (uint32_t v : walk) pos[v] = -1;
+    }
+  }
+  if (info) *info = hi;
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Shadow
+
+Shadow::Shadow(const Mesh& mesh, V3 dir, double radius, double cell) {
+  w_ = normalized(dir);
+  if (!(norm(w_) > 0.5)) throw GeomError("a direction must be non-zero");
+  if (!(radius >= 0) || !std::isfinite(radius)) throw GeomError("the demoulding distance must be 0 or more");
+  perpendicularFrame(w_, u_, v_);
+  double umin = INFINITY, umax = -INFINITY, vmin_ = INFINITY, vmax_ = -INFINITY;
+  for (const V3& p : mesh.V) {
+    double pu = dot(p, u_), pv = dot(p, v_);
+    if (!std::isfinite(pu) || !std::isfinite(pv)) continue;
+    umin = std::min(umin, pu); umax = std::max(umax, pu);
+    vmin_ = std::min(vmin_, pv); vmax_ = std::max(vmax_, pv);
+  }
+  if (!(umin <= umax)) { nu_ = nv_ = 0; return; }
+  cell_ = cell > 0 ? cell : (radius > 0 ? radius / 8 : 1e-3 * std::max(umax - umin, vmax_ - vmin_));
+  if (!(cell_ > 0)) cell_ = 1;
+  reach_ = radius + cell_ / 2;
+  for (;;) {
+    double pad = reach_ + 2 * cell_;
+    double nu = std::ceil((umax - umin + 2 * pad) / cell_), nv = std::ceil((vmax_ - vmin_ + 2 * pad) / cell_);
+    if (nu * nv <= 16e6) {
+      u0_ = umin - pad; v0_ = vmin_ - pad;
+      nu_ = static_cast<int>(nu); nv_ = static_cast<int>(nv);
+      break;
+    }
+    cell_ *= 1.5;
+    reach_ = radius + cell_ / 2;
+  }
+  // Per cell, an upper bound of a.w over the surface points projecting into it.
+  std::vector<float> top(size_t(nu_) * nv_, kNone);
+  const size_t nvtx = mesh.V.size();
+  for (const auto& f : mesh.F) {
+    if (f[0] >= nvtx || f[1] >= nvtx || f[2] >= nvtx) continue;
+    double pu[3], pv[3], pw[3];
+    bool ok = true;
+    for (int k = 0; k < 3; k++) {
+      const V3& p = mesh.V[f[k]];
+      pu[k] = (dot(p, u_) - u0_) / cell_; pv[k] = (dot(p, v_) - v0_) / cell_; pw[k] = dot(p, w_);
+      ok = ok && std::isfinite(pu[k]) && std::isfinite(pv[k]) && std::isfinite(pw[k]);
+    }
+    if (!ok) continue;
+    double maxW = std::max({pw[0], pw[1], pw[2]});
+    int i0 = std::max(0, static_cast<int>(std::floor(std::min({pu[0], pu[1], pu[2]}))));
+    int i1 = std::min(nu_ - 1, static_cast<int>(std::floor(std::max({pu[0], pu[1], pu[2]}))));
+    int j0 = std::max(0, static_cast<int>(std::floor(std::min({pv[0], pv[1], pv[2]}))));
+    int j1 = std::min(nv_ - 1, static_cast<int>(std::floor(std::max({pv[0], pv[1], pv[2]}))));
+    // w as a linear function of (u, v) over the triangle, when its projection is not a sliver.
+    double e1u = pu[1] - pu[0], e1v = pv[1] - pv[0], e2u = pu[2] - pu[0], e2v = pv[2] - pv[0];
+    double det = e1u * e2v - e2u * e1v;
+    double longest = std::max({e1u * e1u + e1v * e1v, e2u * e2u + e2v * e2v,
+                               (pu[2] - pu[1]) * (pu[2] - pu[1]) + (pv[2] - pv[1]) * (pv[2] - pv[1])});
+    bool planar = std::fabs(det) > 1e-6 * longest && longest > 0;
+    double gu = 0, gv = 0;
+    if (planar) {
+      double dw1 = pw[1] - pw[0], dw2 = pw[2] - pw[0];
+      gu = (dw1 * e2v - dw2 * e1v) / det;
+      gv = (e1u * dw2 - e2u * dw1) / det;
+    }
+    float single = roundUp(maxW);
+    if (i0 == i1 && j0 == j1) {
+      float& t = top[size_t(j0) * nu_ + i0];
+      t = std::max(t, single);
+      continue;
+    }
+    double sgn = det >= 0 ? 1 : -1;
+    for (int j = j0; j <= j1; j++) {
+      for (int i = i0; i <= i1; i++) {
+        if (planar) {
+          // Separating axes: the square [i,i+1]x[j,j+1] lies wholly outside an edge's line?
+          bool outside = false;
+          for (int k = 0; k < 3 && !outside; k++) {
+            int k2 = (k + 1) % 3;
+            double nu = sgn * (pv[k2] - pv[k]), nvv = -sgn * (pu[k2] - pu[k]);  // outward normal
+            double best = INFINITY;
+            for (int c = 0; c < 4; c++) {
+              double cu = i + (c & 1), cv = j + (c >> 1);
+              best = std::min(best, nu * (cu - pu[k]) + nvv * (cv - pv[k]));
+            }
+            outside = best > 1e-9 * (std::fabs(nu) + std::fabs(nvv));
+          }
+          if (outside) continue;
+          double hi = -INFINITY;
+          for (int c = 0; c < 4; c++) {
+            double cu = i + (c & 1), cv = j + (c >> 1);
+            hi = std::max(hi, pw[0] + gu * (cu - pu[0]) + gv * (cv - pv[0]));
+          }
+          float val = roundUp(std::min(maxW, hi) + 1e-9 * std::fabs(maxW));
+          float& t = top[size_t(j) * nu_ + i];
+          t = std::max(t, val);
+        } else {
+          float& t = top[size_t(j) * nu_ + i];
+          t = std::max(t, single);
+        }
+      }
+    }
+  }
+  // Dilate by a disk: a point in cell C and a surface point within reach of it lie in cells whose
+  // centres are less than reach + cell*sqrt(2) apart.
+  double R = reach_ / cell_ + std::sqrt(2.0);
+  int K = static_cast<int>(std::ceil(R));
+  std::vector<int> half(K + 1);
+  for (int dj = 0; dj <= K; dj++) {
+    double s = R * R - double(dj) * dj;
+    half[dj] = s < 0 ? -1 : static_cast<int>(std::floor(std::sqrt(s)));
+  }
+  top_.assign(size_t(nu_) * nv_, kNone);
+  std::vector<float> pre(nu_), suf(nu_);
+  for (int r = 0; r < nv_; r++) {
+    const float* row = &top[size_t(r) * nu_];
+    bool any = false;
+    for (int i = 0; i < nu_ && !any; i++) any = row[i] != kNone;
+    if (!any) continue;
+    for (int dj = -K; dj <= K; dj++) {
+      int h = half[std::abs(dj)];
+      int j = r + dj;
+      if (h < 0 || j < 0 || j >= nv_) continue;
+      rowMax(row, nu_, h, pre, suf, &top_[size_t(j) * nu_]);
+    }
+  }
+}
+
+bool Shadow::blocked(V3 p) const {
+  if (nu_ == 0) return false;
+  double fu = (dot(p, u_) - u0_) / cell_, fv = (dot(p, v_) - v0_) / cell_;
+  if (!(fu >= 0 && fv >= 0 && fu < nu_ && fv < nv_)) return false;
+  float t = top_[size_t(fv) * nu_ + size_t(fu)];
+  return t != kNone && double(t) > dot(p, w_) - reach_;
+}
+
+// ---------------------------------------------------------------------------------------------
+// demould
+
+Lines demould(const Lines& segs, const Shadow& shadow, DemouldStats* stats) {
+  DemouldStats st;
+  st.segments = segs.size();
+  const double s = shadow.cell();
+  std::vector<Lines> parts(segs.size());
+  std::vector<double> lost(segs.size(), 0);
+  parallelFor(segs.size(), [&](size_t b, size_t e) {
+    std::vector<char> blk;
+    for (size_t k = b; k < e; k++) {
+      const Seg& g = segs[k];
+      V3 d = g.b - g.a;
+      double L = norm(d);
+      if (!std::isfinite(L)) continue;
+      int n = std::max(1, static_cast<int>(std::ceil(L / s)));
+      blk.assign(n + 1, 0);
+      bool anyBlocked = false;
+      for (int i = 0; i <= n; i++) {
+        blk[i] = shadow.blocked(g.a + d * (double(i) / n));
+        anyBlocked = anyBlocked || blk[i];
+      }
+      if (!anyBlocked) { parts[k].push_back(g); continue; }
+      double keptLen = 0;
+      for (int i = 0; i <= n;) {
+        if (blk[i]) { i++; continue; }
+        int j = i;
+        while (j + 1 <= n && !blk[j + 1]) j++;
+        double t0 = i == 0 ? 0.0 : (i - 0.5) / n, t1 = j == n ? 1.0 : (j + 0.5) / n;
+        if ((t1 - t0) * L > 1e-9 * std::max(1.0, L)) {
+          Seg p = g;
+          p.a = g.a + d * t0;
+          p.b = g.a + d * t1;
+          if (g.ra > 0 || g.rb > 0) {
+            p.ra = g.ra + (g.rb - g.ra) * t0;
+            p.rb = g.ra + (g.rb - g.ra) * t1;
+          }
+          parts[k].push_back(p);
+          keptLen += (t1 - t0) * L;
+        }
+        i = j + 1;
+      }
+      lost[k] = L - keptLen;
+    }
+  });
+  Lines out;
+  out.reserve(segs.size());
+  for (size_t k = 0; k < segs.size(); k++) {
+    if (lost[k] > 0) {
+      st.trimmed++;
+      st.lengthRemoved += lost[k];
+      if (parts[k].empty()) st.removed++;
+    }
+    out.insert(out.end(), parts[k].begin(), parts[k].end());
+  }
+  if (stats) *stats = st;
+  return out;
+}
+
+Lines demould(const Lines& segs, const Mesh& mesh, V3 dir, double d, DemouldStats* stats) {
+  Shadow sh(mesh, dir, d);
+  return demould(segs, sh, stats);
+}
+
+// ---------------------------------------------------------------------------------------------
+// removable
+
+size_t blockedVertices(const Scene& part, const Mesh& artefact, V3 dir) {
+  std::atomic<size_t> count{0};
+  parallelFor(artefact.V.size(), [&](size_t b, size_t e) {
+    std::vector<double> hits;
+    size_t c = 0;
+    for (size_t k = b; k < e; k++) {
+      part.hits(artefact.V[k], dir, 0, INFINITY, hits);
+      if (!hits.empty()) c++;
+    }
+    count += c;
+  });
+  return count;
+}
+
+// ---------------------------------------------------------------------------------------------
+// support
+
+double supportLength(const Lines& segs, const Scene& scene, double reach, double piece) {
+  if (piece <= 0) piece = reach / 8;
+  if (!(piece > 0)) return 0;
+  std::vector<double> per(segs.size(), 0);
+  parallelFor(segs.size(), [&](size_t b, size_t e) {
+    for (size_t k = b; k < e; k++) {
+      V3 d = segs[k].b - segs[k].a;
+      double L = norm(d);
+      if (!std::isfinite(L) || L <= 0) continue;
+      int n = std::max(1, static_cast<int>(std::ceil(L / piece)));
+      // A whole segment farther than reach + L/2 from the surface at its midpoint has no piece near.
+      if (scene.distance(segs[k].a + d * 0.5, reach + L / 2) >= reach + L / 2) continue;
+      double sum = 0;
+      for (int i = 0; i < n; i++) {
+        V3 m = segs[k].a + d * ((i + 0.5) / n);
+        if (scene.distance(m, reach) < reach) sum += L / n;
+      }
+      per[k] = sum;
+    }
+  });
+  double total = 0;
+  for (double x : per) total += x;
+  return total;
+}
+
+// ---------------------------------------------------------------------------------------------
+// parting planes
+
+std::vector<PartingCandidate> partingCandidates(const Lines& eroded, const Mesh& solid, const Scene& scene,
+                                                unsigned axisMask, double d, double reach, V3 lo, V3 hi) {
+  // The near pieces of centre line, each no longer than the shadows' cell (so its midpoint's
+  // test stands for the whole piece, as in demould).
+  double cell = d > 0 ? d / 8 : reach / 8;
+  struct Piece { V3 mid; double len; };
+  std::vector<std::vector<Piece>> per(eroded.size());
+  parallelFor(eroded.size(), [&](size_t b, size_t e) {
+    for (size_t k = b; k < e; k++) {
+      V3 dv = eroded[k].b - eroded[k].a;
+      double L = norm(dv);
+      if (!std::isfinite(L) || L <= 0) continue;
+      if (scene.distance(eroded[k].a + dv * 0.5, reach + L / 2) >= reach + L / 2) continue;
+      int n = std::max(1, static_cast<int>(std::ceil(L / cell)));
+      for (int i = 0; i < n; i++) {
+        V3 m = eroded[k].a + dv * ((i + 0.5) / n);
+        if (scene.distance(m, reach) < reach) per[k].push_back({m, L / n});
+      }
+    }
+  });
+  std::vector<Piece> pieces;
+  for (auto& v : per) pieces.insert(pieces.end(), v.begin(), v.end());
+  std::vector<PartingCandidate> out;
+  for (int axis = 0; axis < 3; axis++) {
+    if (!(axisMask & (1u << axis))) continue;
+    V3 n{0, 0, 0};
+    n[axis] = 1;
+    Shadow base(solid, -n, d, cell), summit(solid, n, d, cell);
+    struct P { double pos, kb, ks; };
+    std::vector<P> ps(pieces.size());
+    parallelFor(pieces.size(), [&](size_t b, size_t e) {
+      for (size_t k = b; k < e; k++) {
+        const Piece& q = pieces[k];
+        ps[k] = {q.mid[axis], base.blocked(q.mid) ? 0.0 : q.len, summit.blocked(q.mid) ? 0.0 : q.len};
+      }
+    });
+    std::sort(ps.begin(), ps.end(), [](const P& a, const P& b) { return a.pos < b.pos; });
+    std::vector<double> below(ps.size() + 1, 0), above(ps.size() + 1, 0);
+    for (size_t k = 0; k < ps.size(); k++) below[k + 1] = below[k] + ps[k].kb;
+    for (size_t k = ps.size(); k-- > 0;) above[k] = above[k + 1] + ps[k].ks;
+    for (int step = 5; step <= 95; step++) {
+      double f = step / 100.0;
+      double h = lo[axis] + f * (hi[axis] - lo[axis]);
+      size_t idx = std::lower_bound(ps.begin(), ps.end(), h, [](const P& a, double x) { return a.pos < x; }) - ps.begin();
+      PartingCandidate c;
+      c.axis = axis;
+      c.at = f;
+      V3 p = lo + (hi - lo) * f;
+      c.plane = {p, n};
+      c.support = below[idx] + above[idx];
+      out.push_back(c);
+    }
+  }
+  std::stable_sort(out.begin(), out.end(), [](const PartingCandidate& a, const PartingCandidate& b) {
+    if (a.support != b.support) return a.support > b.support;
+    return std::fabs(a.at - 0.5) < std::fabs(b.at - 0.5);
+  });
+  return out;
+}
+
+}  // namespace gk
