@@ -44,20 +44,22 @@ float roundUp(double x) {
 }
 
 // Sliding-window maximum over a row with half-width h (van Herk / Gil-Werman: two passes,
-// O(n) whatever h). Windows clipped by the row's ends may take in a few cells more: that only
-// errs towards "blocked".
-void rowMax(const float* a, int n, int h, std::vector<float>& pre, std::vector<float>& suf, float* out) {
+// O(n) whatever h), max-ed into out. The row is padded with h empty cells at each end so that
+// every window has the full width 2h+1 and spans at most two blocks: exact.
+void rowMax(const float* a, int n, int h, std::vector<float>& ext, std::vector<float>& pre, std::vector<float>& suf,
+            float* out) {
   if (h == 0) {
     for (int i = 0; i < n; i++) out[i] = std::max(out[i], a[i]);
     return;
   }
-  int W = 2 * h + 1;
-  for (int i = 0; i < n; i++) pre[i] = (i % W == 0) ? a[i] : std::max(pre[i - 1], a[i]);
-  for (int i = n - 1; i >= 0; i--) suf[i] = (i == n - 1 || (i + 1) % W == 0) ? a[i] : std::max(suf[i + 1], a[i]);
-  for (int i = 0; i < n; i++) {
-    int lo = std::max(0, i - h), hi = std::min(n - 1, i + h);
-    out[i] = std::max(out[i], std::max(suf[lo], pre[hi]));
-  }
+  const int W = 2 * h + 1, m = n + 2 * h;
+  ext.assign(m, kNone);
+  std::copy(a, a + n, ext.begin() + h);
+  pre.resize(m);
+  suf.resize(m);
+  for (int i = 0; i < m; i++) pre[i] = (i % W == 0) ? ext[i] : std::max(pre[i - 1], ext[i]);
+  for (int i = m - 1; i >= 0; i--) suf[i] = (i == m - 1 || (i + 1) % W == 0) ? ext[i] : std::max(suf[i + 1], ext[i]);
+  for (int i = 0; i < n; i++) out[i] = std::max(out[i], std::max(suf[i], pre[i + 2 * h]));
 }
 
 }  // namespace
@@ -229,53 +231,46 @@ Shadow::Shadow(const Mesh& mesh, V3 dir, double radius, double cell) {
     int i1 = std::min(nu_ - 1, static_cast<int>(std::floor(std::max({pu[0], pu[1], pu[2]}))));
     int j0 = std::max(0, static_cast<int>(std::floor(std::min({pv[0], pv[1], pv[2]}))));
     int j1 = std::min(nv_ - 1, static_cast<int>(std::floor(std::max({pv[0], pv[1], pv[2]}))));
-    // w as a linear function of (u, v) over the triangle, when its projection is not a sliver.
-    double e1u = pu[1] - pu[0], e1v = pv[1] - pv[0], e2u = pu[2] - pu[0], e2v = pv[2] - pv[0];
-    double det = e1u * e2v - e2u * e1v;
-    double longest = std::max({e1u * e1u + e1v * e1v, e2u * e2u + e2v * e2v,
-                               (pu[2] - pu[1]) * (pu[2] - pu[1]) + (pv[2] - pv[1]) * (pv[2] - pv[1])});
-    bool planar = std::fabs(det) > 1e-6 * longest && longest > 0;
-    double gu = 0, gv = 0;
-    if (planar) {
-      double dw1 = pw[1] - pw[0], dw2 = pw[2] - pw[0];
-      gu = (dw1 * e2v - dw2 * e1v) / det;
-      gv = (e1u * dw2 - e2u * dw1) / det;
-    }
     float single = roundUp(maxW);
     if (i0 == i1 && j0 == j1) {
       float& t = top[size_t(j0) * nu_ + i0];
       t = std::max(t, single);
       continue;
     }
-    double sgn = det >= 0 ? 1 : -1;
+    // Larger triangles: per cell, the largest w over the part of the triangle inside the cell's
+    // prism, found by clipping the triangle (in u, v, w) to the prism. Exact whatever the
+    // triangle's slope; the clip planes are pushed out by a hair so rounding only adds cells.
     for (int j = j0; j <= j1; j++) {
       for (int i = i0; i <= i1; i++) {
-        if (planar) {
-          // Separating axes: the square [i,i+1]x[j,j+1] lies wholly outside an edge's line?
-          bool outside = false;
-          for (int k = 0; k < 3 && !outside; k++) {
-            int k2 = (k + 1) % 3;
-            double nu = sgn * (pv[k2] - pv[k]), nvv = -sgn * (pu[k2] - pu[k]);  // outward normal
-            double best = INFINITY;
-            for (int c = 0; c < 4; c++) {
-              double cu = i + (c & 1), cv = j + (c >> 1);
-              best = std::min(best, nu * (cu - pu[k]) + nvv * (cv - pv[k]));
+        double poly[2][9][3];
+        int n = 3, cur = 0;
+        for (int k = 0; k < 3; k++) { poly[0][k][0] = pu[k]; poly[0][k][1] = pv[k]; poly[0][k][2] = pw[k]; }
+        const double eps = 1e-7;
+        const double lim[4] = {i - eps, i + 1 + eps, j - eps, j + 1 + eps};
+        for (int side = 0; side < 4 && n > 0; side++) {
+          int ax = side / 2;
+          double sign = (side % 2 == 0) ? 1 : -1;  // keep sign * (x - lim) >= 0
+          int m = 0;
+          for (int k = 0; k < n; k++) {
+            const double* P = poly[cur][k];
+            const double* Q = poly[cur][(k + 1) % n];
+            double fp = sign * (P[ax] - lim[side]), fq = sign * (Q[ax] - lim[side]);
+            if (fp >= 0) { std::memcpy(poly[1 - cur][m++], P, sizeof(double) * 3); }
+            if ((fp >= 0) != (fq >= 0)) {
+              double t = fp / (fp - fq);
+              for (int c = 0; c < 3; c++) poly[1 - cur][m][c] = P[c] + (Q[c] - P[c]) * t;
+              m++;
             }
-            outside = best > 1e-9 * (std::fabs(nu) + std::fabs(nvv));
           }
-          if (outside) continue;
-          double hi = -INFINITY;
-          for (int c = 0; c < 4; c++) {
-            double cu = i + (c & 1), cv = j + (c >> 1);
-            hi = std::max(hi, pw[0] + gu * (cu - pu[0]) + gv * (cv - pv[0]));
-          }
-          float val = roundUp(std::min(maxW, hi) + 1e-9 * std::fabs(maxW));
-          float& t = top[size_t(j) * nu_ + i];
-          t = std::max(t, val);
-        } else {
-          float& t = top[size_t(j) * nu_ + i];
-          t = std::max(t, single);
+          n = m;
+          cur = 1 - cur;
         }
+        if (n == 0) continue;
+        double hiW = -INFINITY;
+        for (int k = 0; k < n; k++) hiW = std::max(hiW, poly[cur][k][2]);
+        float val = roundUp(std::min(maxW, hiW) + 1e-9 * std::fabs(maxW));
+        float& t = top[size_t(j) * nu_ + i];
+        t = std::max(t, val);
       }
     }
   }
@@ -289,7 +284,7 @@ Shadow::Shadow(const Mesh& mesh, V3 dir, double radius, double cell) {
     half[dj] = s < 0 ? -1 : static_cast<int>(std::floor(std::sqrt(s)));
   }
   top_.assign(size_t(nu_) * nv_, kNone);
-  std::vector<float> pre(nu_), suf(nu_);
+  std::vector<float> ext, pre, suf;
   for (int r = 0; r < nv_; r++) {
     const float* row = &top[size_t(r) * nu_];
     bool any = false;
@@ -299,7 +294,7 @@ Shadow::Shadow(const Mesh& mesh, V3 dir, double radius, double cell) {
       int h = half[std::abs(dj)];
       int j = r + dj;
       if (h < 0 || j < 0 || j >= nv_) continue;
-      rowMax(row, nu_, h, pre, suf, &top_[size_t(j) * nu_]);
+      rowMax(row, nu_, h, ext, pre, suf, &top_[size_t(j) * nu_]);
     }
   }
 }
