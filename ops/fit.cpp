@@ -99,6 +99,24 @@ void op_partingplanes(Interp& I) {
   I.top() = out;
 }
 
+// balls mesh clearance failingballs → balls: the node balls closer than R + clearance to the mesh.
+void op_failingballs(Interp& I) {
+  double c = distanceArg(I.top(), "the clearance");
+  gk::Lines f = gk::failingBalls(linesOf(I.top(2))->lines, meshOf(I.top(1))->getScene(), c);
+  Value v = newLines(I, std::move(f));
+  I.pop(2);
+  I.top() = v;
+}
+
+// lines balls extra cutballs → lines: the parts of the lines within R + extra of a ball's centre removed.
+void op_cutballs(Interp& I) {
+  double extra = distanceArg(I.top(), "the extra distance");
+  gk::Lines l = gk::cutBalls(linesOf(I.top(2))->lines, linesOf(I.top(1))->lines, extra);
+  Value v = newLines(I, std::move(l));
+  I.pop(2);
+  I.top() = v;
+}
+
 }  // namespace
 
 GML_TABLE(fitOps, "fit",
@@ -106,6 +124,8 @@ GML_TABLE(fitOps, "fit",
   {"demould", "lines mesh dir d → lines info", "Removes the parts from which the half-line along dir passes within d of the mesh: base dir -n, summit +n.", op_demould, 4, 2, {tm::LINES, tm::MESH, tm::VEC3, tm::NUM}},
   {"pullblocked", "part artefact dir → n", "How many artefact vertices cast a ray along dir that hits the part (0: nothing in the way).", op_pullblocked, 3, 1, {tm::MESH, tm::MESH, tm::VEC3}},
   {"support", "lines mesh reach → length", "Length of centre line within reach of the mesh's surface.", op_support, 3, 1, {tm::LINES, tm::MESH, tm::NUM}},
+  {"failingballs", "balls mesh clearance → balls", "The balls (zero-length lines, radius R) whose centre is nearer than R + clearance to the mesh.", op_failingballs, 3, 1, {tm::LINES, tm::MESH, tm::NUM}},
+  {"cutballs", "lines balls extra → lines", "Removes the parts of the lines within R + extra of each ball's centre.", op_cutballs, 3, 1, {tm::LINES, tm::LINES, tm::NUM}},
   {"partingplanes", "lines mesh d reach → [dict ...]", "Candidate parting planes (x, y, z at 5..95% of the extent) by estimated support after demoulding, best first.", op_partingplanes, 4, 1, {tm::LINES, tm::MESH, tm::NUM, tm::NUM}},
 );
 

@@ -32,9 +32,17 @@ void op_lines(Interp& I) {
   l.reserve(a.len);
   for (uint32_t k = 0; k < a.len; k++) {
     const Value& p = a.elems()[k];
-    if (p.type != T::Array || p.len != 2 || p.elems()[0].type != T::Vec3 || p.elems()[1].type != T::Vec3)
-      raise(Err::typecheck, "element " + std::to_string(k) + " must be a pair [(x,y,z) (x,y,z)]");
-    l.push_back({toV3(p.elems()[0]), toV3(p.elems()[1]), 0, 0});
+    if (p.type != T::Array || p.len < 2 || p.len > 4 || p.elems()[0].type != T::Vec3 || p.elems()[1].type != T::Vec3)
+      raise(Err::typecheck, "element " + std::to_string(k) + " must be [(x,y,z) (x,y,z)], optionally with a radius or two");
+    double r[2] = {0, 0};
+    for (uint32_t j = 2; j < p.len; j++) {
+      const Value& q = p.elems()[j];
+      if (!q.isNum()) raise(Err::typecheck, "element " + std::to_string(k) + ": a radius must be a number");
+      r[j - 2] = q.num();
+      if (!(r[j - 2] >= 0) || !std::isfinite(r[j - 2])) raise(Err::rangecheck, "element " + std::to_string(k) + ": a radius must be 0 or more");
+    }
+    if (p.len == 3) r[1] = r[0];
+    l.push_back({toV3(p.elems()[0]), toV3(p.elems()[1]), r[0], r[1]});
   }
   I.top() = newLines(I, std::move(l));
 }
@@ -207,7 +215,7 @@ void op_keepconnected(Interp& I) {
 GML_TABLE(latticeOps, "lattice",
   {"ray", "origin dir → ray", "A half-line from origin along dir.", op_ray, 2, 1, {tm::VEC3, tm::VEC3}},
   {"plane", "point normal → plane", "The plane through point with that normal.", op_plane, 2, 1, {tm::VEC3, tm::VEC3}},
-  {"lines", "[[p q] ...] → lines", "Packs point pairs into a lines set.", op_lines, 1, 1, {tm::ARR}},
+  {"lines", "[[p q (r) (rb)] ...] → lines", "Packs point pairs, each with an optional radius or pair of end radii, into a lines set.", op_lines, 1, 1, {tm::ARR}},
   {"segments", "lines → [[p q] ...]", "Unpacks a lines set into point pairs.", op_segments, 1, 1, {tm::LINES}},
   {"joinlines", "lines1 lines2 → lines", "Both sets of segments as one.", op_joinlines, 2, 1, {tm::LINES, tm::LINES}},
   {"clip", "rays|lines min max → lines", "Keeps the parts inside the box [min,max]; a ray becomes a segment.", op_clip, 3, 1, {tm::ARR | tm::LINES, tm::VEC3, tm::VEC3}},

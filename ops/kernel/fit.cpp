@@ -418,6 +418,74 @@ double supportLength(const Lines& segs, const Scene& scene, double reach, double
 }
 
 // ---------------------------------------------------------------------------------------------
+// node balls
+
+Lines failingBalls(const Lines& balls, const Scene& scene, double clearance) {
+  std::vector<char> bad(balls.size(), 0);
+  parallelFor(balls.size(), [&](size_t b, size_t e) {
+    for (size_t k = b; k < e; k++) {
+      double need = std::max(balls[k].ra, balls[k].rb) + clearance;
+      bad[k] = scene.distance(balls[k].a, need) < need;
+    }
+  });
+  Lines out;
+  for (size_t k = 0; k < balls.size(); k++)
+    if (bad[k]) out.push_back(balls[k]);
+  return out;
+}
+
+Lines cutBalls(const Lines& segs, const Lines& balls, double extra) {
+  if (balls.empty()) return segs;
+  // Balls sorted by x, so each segment tests only those whose x range it can reach.
+  std::vector<Seg> bs(balls.begin(), balls.end());
+  std::sort(bs.begin(), bs.end(), [](const Seg& p, const Seg& q) { return p.a.x < q.a.x; });
+  double rmax = 0;
+  for (const Seg& b : bs) rmax = std::max(rmax, std::max(b.ra, b.rb) + extra);
+  Lines out;
+  std::vector<std::pair<double, double>> cuts;
+  for (const Seg& g : segs) {
+    V3 d = g.b - g.a;
+    double L2 = dot(d, d);
+    double x0 = std::min(g.a.x, g.b.x) - rmax, x1 = std::max(g.a.x, g.b.x) + rmax;
+    auto it = std::lower_bound(bs.begin(), bs.end(), x0, [](const Seg& p, double x) { return p.a.x < x; });
+    cuts.clear();
+    for (; it != bs.end() && it->a.x <= x1; ++it) {
+      double rr = std::max(it->ra, it->rb) + extra;
+      if (L2 <= 0) {
+        if (norm(g.a - it->a) < rr) cuts.push_back({0, 1});
+        continue;
+      }
+      // |a + t d - c| < rr: a quadratic in t
+      V3 f = g.a - it->a;
+      double bq = dot(f, d), cq = dot(f, f) - rr * rr;
+      double disc = bq * bq - L2 * cq;
+      if (disc <= 0) continue;
+      double sq = std::sqrt(disc);
+      double t0 = (-bq - sq) / L2, t1 = (-bq + sq) / L2;
+      if (t1 <= 0 || t0 >= 1) continue;
+      cuts.push_back({std::max(0.0, t0), std::min(1.0, t1)});
+    }
+    if (cuts.empty()) { out.push_back(g); continue; }
+    std::sort(cuts.begin(), cuts.end());
+    double t = 0;
+    auto emit = [&](double u0, double u1) {
+      if ((u1 - u0) * std::sqrt(L2) <= 1e-9 * std::max(1.0, std::sqrt(L2))) return;
+      Seg p = g;
+      p.a = g.a + d * u0;
+      p.b = g.a + d * u1;
+      if (g.ra > 0 || g.rb > 0) { p.ra = g.ra + (g.rb - g.ra) * u0; p.rb = g.ra + (g.rb - g.ra) * u1; }
+      out.push_back(p);
+    };
+    for (const auto& c : cuts) {
+      if (c.first > t) emit(t, c.first);
+      t = std::max(t, c.second);
+    }
+    if (t < 1) emit(t, 1);
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
 // parting planes
 
 std::vector<PartingCandidate> partingCandidates(const Lines& eroded, const Mesh& solid, const Scene& scene,

@@ -83,6 +83,15 @@ size_t blockedVertices(const Scene& part, const Mesh& artefact, V3 dir);
 // Pieces no longer than `piece` are classified by their midpoint (piece <= 0: reach / 8).
 double supportLength(const Lines& segs, const Scene& scene, double reach, double piece = 0);
 
+// --- node balls: solidify reports, for each node hull, a ball B(c, R) that holds it (as a
+// zero-length segment at c with radius R). A hull keeps `clearance` from the artefact when its
+// ball does: distance(c) >= R + clearance.
+// failingBalls: the balls that do not.
+Lines failingBalls(const Lines& balls, const Scene& scene, double clearance);
+// cutBalls: removes the parts of the segments within R + extra of each ball's centre, so the
+// node they met at is gone and their ends are capped apart (extra keeps the caps from touching).
+Lines cutBalls(const Lines& segs, const Lines& balls, double extra);
+
 // --- the parting plane
 // Candidates: planes normal to each box axis (mask bit k for axis k), at fractions 0.05, 0.06,
 // ..., 0.95 of the artefact's extent [lo, hi] along it. The support of a candidate is
