@@ -155,6 +155,12 @@ Value solidifyStats(Interp& I, const gk::SolidifyStats& st) {
   put("joined_ends", st.joinedEnds);
   put("clashes", st.clashes);
   put("pieces", st.pieces);
+  // node_bounds: one zero-length segment per node hull, a = b = c with ra = rb = R: the hull
+  // lies inside the ball B(c, R); the rest of the solid is within radius of the centre lines.
+  gk::Lines nb;
+  nb.reserve(st.nodeBounds.size());
+  for (const gk::NodeBound& b : st.nodeBounds) nb.push_back({b.c, b.c, b.R, b.R});
+  d.dict()->put(Value::Name(intern("node_bounds")), newLines(I, std::move(nb)));
   return d;
 }
 
@@ -166,6 +172,7 @@ void op_solidify(Interp& I) {
   gk::SolidifyOptions opt;
   opt.radius = r;
   opt.sides = int(sides);
+  // No stats: solidify leaves only the mesh (solidifyat also gives the stats and node_bounds).
   gk::Mesh m = kernel(Err::rangecheck, [&] { return gk::solidify(linesOf(I.top(2))->lines, opt); });
   I.pop(2);
   I.top() = newMesh(I, std::move(m));

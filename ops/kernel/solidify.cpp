@@ -125,6 +125,7 @@ struct Solidifier {
   std::vector<uint32_t> parent;    // clusters: union-find over nodes
   std::vector<uint32_t> ringBase;  // per strut end: first of its ring's n vertices in the mesh
   bool hasPlane = false;
+  bool wantBounds = false;         // fill st.nodeBounds
   V3 pn, p0;                       // flush plane: unit normal, point
   double sigma = 0;                // the frame's side of it: sigma * h >= 0 is kept
   double sinFlush = 0;
@@ -757,6 +758,7 @@ bool Solidifier::emitCluster(uint32_t root, const std::vector<uint32_t>& members
   }
   bool anyBad = false;
   for (size_t i = 0; i < R; ++i) anyBad |= bad[i] != 0;
+  const size_t firstV = out.V.size();
   // --- emit: good rings' vertices first, consecutively, then the other corners on demand.
   auto snapped = [&](size_t i) { return o + V3(double(ipts[i].x), double(ipts[i].y), double(ipts[i].z)) * res; };
   localToGlobal.assign(np, kNone);
@@ -780,6 +782,23 @@ bool Solidifier::emitCluster(uint32_t root, const std::vector<uint32_t>& members
     }
     out.F.push_back(f);
   }
+  if (wantBounds && out.V.size() > firstV) {
+    // The hull's ball: about the node (the merged hull's box centre), through its farthest
+    // vertex, enlarged by a relative 1e-9 (the vertices are the hull's snapped corners).
+    V3 c = g.nodes[root];
+    if (me - mb > 1) {
+      Box b;
+      for (size_t i = firstV; i < out.V.size(); ++i) b.add(out.V[i]);
+      c = (b.min + b.max) * 0.5;
+    }
+    double r2 = 0;
+    for (size_t i = firstV; i < out.V.size(); ++i) {
+      const V3 q = out.V[i] - c;
+      r2 = std::max(r2, dot(q, q));
+    }
+    const double r = std::sqrt(r2);
+    st.nodeBounds.push_back({c, r * (1 + 1e-9) + 1e-12 * (std::fabs(c.x) + std::fabs(c.y) + std::fabs(c.z))});
+  }
   return !anyBad;
 }
 
@@ -790,9 +809,10 @@ Mesh solidify(const Lines& segs, const SolidifyOptions& opt, SolidifyStats* stat
     throw GeomError("solidify: sides must be between 3 and 64, got " + std::to_string(opt.sides));
   const LatticeGraph g = buildLatticeGraph(segs, opt.nodeTolerance);
   Solidifier S(g, opt);
+  S.wantBounds = stats != nullptr;
   S.run(segs);
   if (S.out.V.size() >= size_t(0xFFFFFFFFu)) throw GeomError("solidify: too many vertices for one mesh");
-  if (stats) *stats = S.st;
+  if (stats) *stats = std::move(S.st);
   return std::move(S.out);
 }
 

@@ -18,6 +18,13 @@ struct SolidifyOptions {
   double ringMargin = 0.02;      // gap kept between neighbouring rings at a node, x the radius
 };
 
+// A ball that holds one piece of the solid that is not a sleeve or a cap: a node hull (of one
+// node, or of several nodes merged across short struts or joined dangling ends).
+struct NodeBound {
+  V3 c;          // centre: the node, or for a merged hull the centre of its vertices' box
+  double R = 0;  // radius: the hull's farthest vertex from c, enlarged by a relative 1e-9
+};
+
 struct SolidifyStats {
   size_t nodes = 0;          // junctions: nodes where two or more struts meet
   size_t ends = 0;           // dangling ends (one strut), each capped
@@ -37,6 +44,7 @@ struct SolidifyStats {
   size_t hulls = 0;          // convex hulls computed
   size_t hullsReused = 0;    // node hulls copied from an identical node (same strut layout)
   double tolerance = 0;      // node tolerance used
+  std::vector<NodeBound> nodeBounds;  // one per emitted node hull (see solidify's guarantee)
 };
 
 // Solidifies a frame.
@@ -70,6 +78,14 @@ struct SolidifyStats {
 // Every vertex lies on the boundary of some strut's prism, within the strut's extent (up to
 // the hulls' snapping, ~1e-7 of a node's size), so the solid never reaches farther from the
 // axes than the prisms do.
+// Clearance guarantee (stats->nodeBounds): every point of the output solid (surface and
+// inside) either lies within radius of a point of the input centre lines (sleeves, caps, flat
+// ends: the radius at that point, ra..rb interpolated, within the hulls' snapping) or lies
+// inside one of the balls B(c, R) in stats->nodeBounds, one per node hull emitted (single
+// nodes, merged and joined clusters, fallback nodes; a flat hull is not emitted, so it has
+// none). A hull is convex, so its ball is the one about c through its farthest vertex. So the
+// solid keeps a clearance d from a surface when the centre lines do (distance >= radius + d)
+// and every ball does (distance from c >= R + d).
 // Throws GeomError unless 3 <= sides <= 64, or when an end radius would be <= 0.
 Mesh solidify(const Lines& segs, const SolidifyOptions& opt, SolidifyStats* stats = nullptr);
 

@@ -525,3 +525,128 @@ TEST_CASE("solidify: keepConnected drops exactly the floating piece") {
   const auto info = framePieces(ls, box, 0, &pieceOf);
   CHECK(info.size() == 2);
 }
+
+// ---------------------------------------------------------------------------- node bounds
+
+namespace {
+
+// Checks solidify's clearance guarantee on points sampled over m's surface (vertices, edge
+// midpoints, face centres and points near each corner): each is within its radius of a centre
+// line of ls (up to the hulls' snapping) or inside one of st.nodeBounds. Returns how many
+// points needed a ball (so a test can see the bounds mattered), and counts the points that
+// were covered by neither into `outside`.
+size_t checkNodeBounds(const Mesh& m, const Lines& ls, double radius, const SolidifyStats& st, size_t& outside) {
+  const double tol = 1e-6 * norm(m.bbox().size());
+  size_t needed = 0;
+  outside = 0;
+  auto inLines = [&](V3 p) {
+    for (const Seg& sg : ls) {
+      const V3 d = sg.b - sg.a;
+      const double dd = dot(d, d);
+      const double t = dd > 0 ? std::clamp(dot(p - sg.a, d) / dd, 0.0, 1.0) : 0.0;
+      const double ra = sg.ra > 0 ? sg.ra : radius, rb = sg.rb > 0 ? sg.rb : radius;
+      if (norm(sg.a + d * t - p) <= ra + (rb - ra) * t + tol) return true;
+    }
+    return false;
+  };
+  auto inBall = [&](V3 p) {
+    for (const NodeBound& b : st.nodeBounds)
+      if (norm(p - b.c) <= b.R) return true;
+    return false;
+  };
+  auto sample = [&](V3 p) {
+    if (inLines(p)) return;
+    ++needed;
+    if (!inBall(p)) ++outside;
+  };
+  for (const V3& p : m.V) sample(p);
+  for (const auto& f : m.F) {
+    const V3 a = m.V[f[0]], b = m.V[f[1]], c = m.V[f[2]];
+    sample((a + b + c) / 3);
+    sample((a + b) * 0.5);
+    sample((b + c) * 0.5);
+    sample((c + a) * 0.5);
+    sample(a * 0.8 + b * 0.1 + c * 0.1);
+    sample(a * 0.1 + b * 0.8 + c * 0.1);
+    sample(a * 0.1 + b * 0.1 + c * 0.8);
+  }
+  return needed;
+}
+
+}  // namespace
+
+TEST_CASE("solidify: node bounds hold every hull that bulges past the struts") {
+  SUBCASE("a star node of 12 octet struts") {
+    Lines ls;
+    for (V3 d : kDirs110) {
+      ls.push_back({{0, 0, 0}, normalized(d) * 20});
+      ls.push_back({{0, 0, 0}, normalized(d) * -20});
+    }
+    SolidifyStats st;
+    const Mesh m = solidify(ls, {.radius = 1, .sides = 8}, &st);
+    REQUIRE(st.nodeBounds.size() == 1);
+    const NodeBound b = st.nodeBounds[0];
+    CHECK(norm(b.c) == 0);  // about the node
+    // The hull's reach: beyond the radius (it bulges), and its ball is tight (its farthest
+    // vertex lies on it, up to the epsilon).
+    CHECK(b.R > 1);
+    double far = 0;
+    for (const V3& p : m.V)
+      if (norm(p) < b.R * 1.0001) far = std::max(far, norm(p));
+    CHECK(b.R >= far);
+    CHECK(b.R <= far * (1 + 1e-6));
+    size_t outside = 0;
+    CHECK(checkNodeBounds(m, ls, 1, st, outside) > 0);  // the hull's faces bulge past the struts
+    CHECK(outside == 0);
+    // Without the ball, those points are covered by nothing: the check can fail.
+    SolidifyStats none = st;
+    none.nodeBounds.clear();
+    checkNodeBounds(m, ls, 1, none, outside);
+    CHECK(outside > 0);
+    // Without stats nothing is collected, and the mesh is the same.
+    const Mesh m2 = solidify(ls, {.radius = 1, .sides = 8});
+    CHECK(m2.V.size() == m.V.size());
+  }
+  SUBCASE("merged nodes, joined ends and varying radii") {
+    const V3 A{0, 0, 0}, B{0.5, 0, 0};
+    const Lines zig = {{A, B}, {A, {-10, 8, 0}}, {A, {-10, -8, 1}}, {B, {10, 8, 0}}, {B, {10, -8, -1}}};
+    Lines eroded;
+    for (V3 d0 : kDirs110) {
+      const V3 d = normalized(d0);
+      eroded.push_back({d * 0.1, d * 12});
+      eroded.push_back({d * -0.3, d * -12});
+    }
+    const Lines graded = {{{0, 0, 0}, {20, 0, 0}, 2, 0.5}, {{0, 0, 0}, {0, 20, 0}, 2, 1}, {{0, 0, 0}, {-14, -14, 3}, 0.7, 0}};
+    for (const Lines* ls : {&zig, static_cast<const Lines*>(&eroded), &graded}) {
+      SolidifyStats st;
+      const Mesh m = solidify(*ls, {.radius = 1, .sides = 8}, &st);
+      CHECK(st.nodeBounds.size() >= 1);
+      size_t outside = 0;
+      CHECK(checkNodeBounds(m, *ls, 1, st, outside) > 0);
+      CHECK(outside == 0);
+    }
+  }
+  SUBCASE("a frame carved around a sphere, split flush on a plane, with random directions") {
+    const double r = 0.75;
+    Lines ls = translate(octetLines(3, 10), {-15, -15, -15});
+    const Mesh ball = testmesh::icosphere(9, 3);
+    Scene scene(ball);
+    ls = erode(carve(ls, scene), scene, r + 1);
+    const Plane pl{{0, 0, 1.3}, {0, 0, 1}};
+    const Lines below = split(ls, pl).first;
+    SolidifyStats st;
+    const Mesh m = solidify(below, {.radius = r, .sides = 6, .flushPlane = &pl}, &st);
+    CHECK(st.nodeBounds.size() >= st.nodes);
+    size_t outside = 0;
+    CHECK(checkNodeBounds(m, below, r, st, outside) > 0);
+    CHECK(outside == 0);
+    std::mt19937 rng(9);
+    std::normal_distribution<double> gn;
+    Lines star;
+    for (int i = 0; i < 20; ++i) star.push_back({{0, 0, 0}, normalized(V3{gn(rng), gn(rng), gn(rng)}) * 8.0});
+    SolidifyStats st2;
+    const Mesh m2 = solidify(star, {.radius = 1, .sides = 6}, &st2);
+    checkNodeBounds(m2, star, 1, st2, outside);
+    CHECK(outside == 0);
+  }
+}
