@@ -132,8 +132,8 @@
   realtime !t_split realtime !t_loose
   % --- 6 struts: joined into one solid per half (joints=solidify), or the paper's prisms
   joints "solidify" eq {
-    :below radius sides :p :n plane solidifyat !bstats !base
-    :above radius sides :p :n plane solidifyat !astats !summit
+    :below :p :n :solid :lo :hi frame_solid !bstats !base !below
+    :above :p :n :solid :lo :hi frame_solid !astats !summit !above
   } {
     :below radius sides prism !base  :above radius sides prism !summit
     << >> !bstats << >> !astats
@@ -185,6 +185,7 @@
      /parts :parts
      /struts :below length :above length add
      /min_clearance_mm :clear
+     /clearance_guaranteed joints "solidify" eq { :bstats /clearance_guaranteed get :astats /clearance_guaranteed get and } { true } ifelse
      /erosion_mm :d
      /split << /point :p /normal :n /axis :best /axis get /at :best /at get /chosen split_at "auto" eq split_axis "auto" eq or >>
      /support << /rule "strut centre line within reach_mm of the artefact, after demoulding and loose-piece removal"
@@ -211,7 +212,8 @@
     :q /mass_g get 2 fixed 9 frame_pad print
     :q /cost get 2 fixed 8 frame_pad print "\n" print
   } forall
-  "  min clearance " print :clear 3 fixed print " mm; removable: base " print :bblocked 0 eq { "yes" } { "NO" } ifelse print
+  "  min clearance " print :clear 3 fixed print " mm (" print :report /clearance_guaranteed get { "guaranteed >= " clearance 3 fixed concat } { "NOT guaranteed" } ifelse print
+  "); removable: base " print :bblocked 0 eq { "yes" } { "NO" } ifelse print
   ", summit " print :ablocked 0 eq { "yes" } { "NO" } ifelse print
   "; split " print :best /axis get print " at " print :best /at get 2 fixed print
   ", support " print :best /support_mm get 0 fixed print " mm\n  " print
@@ -220,6 +222,29 @@
 
 % bool message frame_need: refuses the run (exit status 2) with message unless bool is true.
 /frame_need { exch { pop } { refuse } ifelse } def
+
+% segs p n solid lo hi frame_solid -> segs mesh stats: the struts joined into one solid, with
+% every node hull clear of the artefact. The sleeves and caps are within radius of centre lines
+% that keep radius + clearance from it; each node hull lies in a ball B(c, R) that solidifyat
+% reports, so a node whose centre is nearer than R + clearance is cut out (its struts end
+% apart, capped) and the half is rebuilt, at most four times.
+/frame_solid {
+  usereg !hi !lo !solid !n !p !segs
+  0 !cut 0 !rounds 0 !lpieces 0 !lstruts
+  {
+    :segs radius sides :p :n plane solidifyat !stats !m
+    :rounds 1 add !rounds
+    :stats /node_bounds get :solid clearance failingballs !bad
+    :bad length 0 eq :rounds 4 ge or { exit } if
+    :cut :bad length add !cut
+    :segs :bad radius 1.5 mul cutballs :lo :hi keepconnected :lstruts add !lstruts :lpieces add !lpieces !segs
+  } loop
+  :stats dup /node_bounds undef
+  dup /nodes_cut_for_clearance :cut put  dup /solidify_rounds :rounds put
+  dup /clearance_guaranteed :bad length 0 eq put
+  dup /loose_pieces_after_cuts :lpieces put  dup /loose_struts_after_cuts :lstruts put pop
+  :segs :m :stats
+} def
 
 % kept solid p n d lo hi frame_halves -> below above info: the eroded lines split by the plane
 % (p, n), each half demoulded (base: nothing of the solid below along -n within d; summit:

@@ -103,6 +103,10 @@ def job(name, artefact, units, extra):
             check(abs(vol - part["volume_mm3"]) <= 0.005 * part["volume_mm3"],
                   "%s: PrusaSlicer's volume %.1f agrees with the report's %.1f within 0.5%%" % (name, vol, part["volume_mm3"]))
         check(rep["min_clearance_mm"] >= CLEARANCE - 0.05, "%s: reported clearance %.3f >= %.2f" % (name, rep["min_clearance_mm"], CLEARANCE - 0.05))
+        if "joints=prism" not in extra:
+            check(rep["clearance_guaranteed"] is True and all(p["solid"]["clearance_guaranteed"] for p in parts),
+                  "%s: every node hull's ball keeps the clearance (the report's guarantee)" % name,
+                  str([p["solid"].get("nodes_cut_for_clearance") for p in parts]))
         n = rep["split"]["normal"]
         check(all(p["removable"] is True and p["blocked_vertices"] == 0 for p in parts)
               and parts[0]["artefact_moves"] == n and parts[1]["artefact_moves"] == [-x for x in n],
