@@ -215,8 +215,8 @@
   "  min clearance " print :clear 3 fixed print " mm (" print :report /clearance_guaranteed get { "guaranteed >= " clearance 3 fixed concat } { "NOT guaranteed" } ifelse print
   "); removable: base " print :bblocked 0 eq { "yes" } { "NO" } ifelse print
   ", summit " print :ablocked 0 eq { "yes" } { "NO" } ifelse print
-  "; split " print :best /axis get print " at " print :best /at get 2 fixed print
-  ", support " print :best /support_mm get 0 fixed print " mm\n  " print
+  "\n  split " print :best /axis get print " at " print :best /at get 2 fixed print
+  ", support " print :best /support_mm get 0 fixed print " mm; " print
   :report /seconds get 2 fixed print " s; wrote " print :prefix print "_{base,summit}.stl, _frame.glb, _report.json\n" print
 } def
 
