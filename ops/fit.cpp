@@ -47,7 +47,7 @@ void op_demould(Interp& I) {
   double d = distanceArg(I.top(), "the demoulding distance");
   gk::V3 dir = directionArg(I.top(1));
   gk::DemouldStats st;
-  gk::Lines out = kernel(Err::rangecheck, [&] { return gk::demould(linesOf(I.top(3))->lines, meshOf(I.top(2))->mesh, dir, d, &st); });
+  gk::Lines out = kernel(Err::rangecheck, [&] { return gk::demould(linesOf(I.top(3))->lines, meshOf(I.top(2))->getShadow(dir, d), &st); });
   Value info = I.newDict(6);
   putInt(info, "segments", st.segments);
   putInt(info, "trimmed", st.trimmed);
@@ -82,8 +82,14 @@ void op_partingplanes(Interp& I) {
   MeshObj* m = meshOf(I.top(2));
   gk::Box b = m->mesh.bbox();
   if (b.empty()) raise(Err::rangecheck, "the mesh is empty");
-  std::vector<gk::PartingCandidate> cs =
-      gk::partingCandidates(linesOf(I.top(3))->lines, m->mesh, m->getScene(), 7u, d, reach, b.min, b.max);
+  std::vector<gk::PartingCandidate> cs = kernel(Err::rangecheck, [&] {
+    return gk::partingCandidates(linesOf(I.top(3))->lines, m->getScene(), 7u, reach, b.min, b.max,
+                                 [&](int axis, bool up) -> const gk::Shadow& {
+                                   gk::V3 n{0, 0, 0};
+                                   n[axis] = up ? 1 : -1;
+                                   return m->getShadow(n, d);
+                                 });
+  });
   Value out = I.newArray(cs.size());
   static const char* names[] = {"x", "y", "z"};
   for (size_t k = 0; k < cs.size(); k++) {

@@ -4,6 +4,7 @@
 #pragma once
 #include <memory>
 
+#include "fit.h"
 #include "geom.h"
 #include "opkit.h"
 #include "scene.h"
@@ -16,6 +17,18 @@ struct MeshObj : Obj {
   const gk::Scene& getScene() {
     if (!scene) scene = std::make_unique<gk::Scene>(mesh);
     return *scene;
+  }
+  // Demoulding shadows, kept per (direction, distance): the parting-plane search and both
+  // halves of every plane it builds share them (at most 8 kept; each ~0.3 MB for a 60 mm scan).
+  struct ShadowEntry { gk::V3 dir; double d; std::unique_ptr<gk::Shadow> shadow; };
+  std::vector<ShadowEntry> shadows;
+  const gk::Shadow& getShadow(gk::V3 dir, double d) {
+    dir = gk::normalized(dir);
+    for (auto& e : shadows)
+      if (e.d == d && e.dir.x == dir.x && e.dir.y == dir.y && e.dir.z == dir.z) return *e.shadow;
+    if (shadows.size() >= 8) shadows.erase(shadows.begin());
+    shadows.push_back({dir, d, std::make_unique<gk::Shadow>(mesh, dir, d)});
+    return *shadows.back().shadow;
   }
   size_t bytes() const override { return sizeof(*this) + mesh.V.capacity() * sizeof(gk::V3) + mesh.F.capacity() * 12; }
   std::string describe() const override { return "-mesh:" + std::to_string(mesh.F.size()) + " tris-"; }

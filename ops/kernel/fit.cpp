@@ -36,6 +36,31 @@ void parallelFor(size_t n, F&& body) {
 
 double triArea(V3 a, V3 b, V3 c) { return 0.5 * norm(cross(b - a, c - a)); }
 
+// Calls near(midpoint, length) for each of the n equal pieces of segment g whose midpoint is
+// within reach of the surface. The distance is 1-Lipschitz, so one query at a piece's midpoint
+// settles the pieces around it too: a distance f > reach rules out the next (f - reach) / len
+// pieces, f < reach takes in the next (reach - f) / len. On a 60 mm scan with 0.8 mm pieces this
+// cuts the queries about 5x (bench_fit: support 89 -> 17 ms, loaded machine).
+template <class F>
+void nearPieces(const Seg& g, const Scene& scene, double reach, double piece, F&& near) {
+  V3 d = g.b - g.a;
+  double L = norm(d);
+  if (!std::isfinite(L) || L <= 0) return;
+  int n = std::max(1, static_cast<int>(std::ceil(L / piece)));
+  double len = L / n;
+  for (int i = 0; i < n;) {
+    V3 m = g.a + d * ((i + 0.5) / n);
+    double f = scene.distance(m, reach + L);
+    if (f >= reach) {
+      i += 1 + static_cast<int>(std::floor((f - reach) / len));
+      continue;
+    }
+    int run = 1 + static_cast<int>(std::floor((reach - f) / len));
+    for (int j = i; j < std::min(n, i + run); j++) near(g.a + d * ((j + 0.5) / n), len);
+    i += run;
+  }
+}
+
 // The smallest float not below x: stored shadow heights never understate the surface.
 float roundUp(double x) {
   float f = static_cast<float>(x);
@@ -60,6 +85,29 @@ void rowMax(const float* a, int n, int h, std::vector<float>& ext, std::vector<f
   for (int i = 0; i < m; i++) pre[i] = (i % W == 0) ? ext[i] : std::max(pre[i - 1], ext[i]);
   for (int i = m - 1; i >= 0; i--) suf[i] = (i == m - 1 || (i + 1) % W == 0) ? ext[i] : std::max(suf[i + 1], ext[i]);
   for (int i = 0; i < n; i++) out[i] = std::max(out[i], std::max(suf[i], pre[i + 2 * h]));
+}
+
+// Clips the convex polygon in (n points of u, v, w) to lo <= p[ax] <= hi into out (tmp is
+// scratch); returns the count. A triangle clipped by two slabs has at most 7 points.
+int clipSlab(const double (*in)[3], int n, int ax, double lo, double hi, double (*out)[3], double (*tmp)[3]) {
+  auto clip = [ax](const double (*src)[3], int m, double lim, double sign, double (*dst)[3]) {
+    int k = 0;
+    for (int i = 0; i < m; i++) {
+      const double* P = src[i];
+      const double* Q = src[(i + 1) % m];
+      double fp = sign * (P[ax] - lim), fq = sign * (Q[ax] - lim);
+      if (fp >= 0) { dst[k][0] = P[0]; dst[k][1] = P[1]; dst[k][2] = P[2]; k++; }
+      if ((fp >= 0) != (fq >= 0)) {
+        double t = fp / (fp - fq);
+        for (int c = 0; c < 3; c++) dst[k][c] = P[c] + (Q[c] - P[c]) * t;
+        k++;
+      }
+    }
+    return k;
+  };
+  int m = clip(in, n, lo, 1, tmp);
+  if (m == 0) return 0;
+  return clip(tmp, m, hi, -1, out);
 }
 
 }  // namespace
@@ -213,10 +261,14 @@ Shadow::Shadow(const Mesh& mesh, V3 dir, double radius, double cell) {
     cell_ *= 1.5;
     reach_ = radius + cell_ / 2;
   }
-  // Per cell, an upper bound of a.w over the surface points projecting into it.
-  std::vector<float> top(size_t(nu_) * nv_, kNone);
+  // Per cell, an upper bound of a.w over the surface points projecting into it. Two threads
+  // each take half of the triangles into their own grid, merged after.
+  const size_t ncell = size_t(nu_) * nv_;
+  std::vector<float> top(ncell, kNone), top2;
   const size_t nvtx = mesh.V.size();
-  for (const auto& f : mesh.F) {
+  auto raster = [&](size_t f0, size_t f1, std::vector<float>& top) {
+  for (size_t fi = f0; fi < f1; fi++) {
+    const auto& f = mesh.F[fi];
     if (f[0] >= nvtx || f[1] >= nvtx || f[2] >= nvtx) continue;
     double pu[3], pv[3], pw[3];
     bool ok = true;
@@ -238,41 +290,43 @@ Shadow::Shadow(const Mesh& mesh, V3 dir, double radius, double cell) {
       continue;
     }
     // Larger triangles: per cell, the largest w over the part of the triangle inside the cell's
-    // prism, found by clipping the triangle (in u, v, w) to the prism. Exact whatever the
-    // triangle's slope; the clip planes are pushed out by a hair so rounding only adds cells.
+    // prism, found by clipping the triangle (in u, v, w) to the prism: first to each row's slab,
+    // then the row's strip to each cell. Exact whatever the triangle's slope; the clip planes
+    // are pushed out by a hair so rounding only adds cells. (Row strips first: 2x fewer clips
+    // and no empty cells of the bounding box, bench_fit shadow 152 -> ~70 ms, loaded machine.)
+    double tri[3][3] = {{pu[0], pv[0], pw[0]}, {pu[1], pv[1], pw[1]}, {pu[2], pv[2], pw[2]}};
+    double strip[8][3], piece[8][3], tmp[8][3];
     for (int j = j0; j <= j1; j++) {
-      for (int i = i0; i <= i1; i++) {
-        double poly[2][9][3];
-        int n = 3, cur = 0;
-        for (int k = 0; k < 3; k++) { poly[0][k][0] = pu[k]; poly[0][k][1] = pv[k]; poly[0][k][2] = pw[k]; }
-        const double eps = 1e-7;
-        const double lim[4] = {i - eps, i + 1 + eps, j - eps, j + 1 + eps};
-        for (int side = 0; side < 4 && n > 0; side++) {
-          int ax = side / 2;
-          double sign = (side % 2 == 0) ? 1 : -1;  // keep sign * (x - lim) >= 0
-          int m = 0;
-          for (int k = 0; k < n; k++) {
-            const double* P = poly[cur][k];
-            const double* Q = poly[cur][(k + 1) % n];
-            double fp = sign * (P[ax] - lim[side]), fq = sign * (Q[ax] - lim[side]);
-            if (fp >= 0) { std::memcpy(poly[1 - cur][m++], P, sizeof(double) * 3); }
-            if ((fp >= 0) != (fq >= 0)) {
-              double t = fp / (fp - fq);
-              for (int c = 0; c < 3; c++) poly[1 - cur][m][c] = P[c] + (Q[c] - P[c]) * t;
-              m++;
-            }
-          }
-          n = m;
-          cur = 1 - cur;
-        }
-        if (n == 0) continue;
+      int ns = clipSlab(tri, 3, 1, j - 1e-7, j + 1 + 1e-7, strip, tmp);
+      if (ns == 0) continue;
+      double smin = INFINITY, smax = -INFINITY, sw = -INFINITY;
+      for (int k = 0; k < ns; k++) { smin = std::min(smin, strip[k][0]); smax = std::max(smax, strip[k][0]); sw = std::max(sw, strip[k][2]); }
+      int a0 = std::max(i0, static_cast<int>(std::floor(smin))), a1 = std::min(i1, static_cast<int>(std::floor(smax)));
+      float* row = &top[size_t(j) * nu_];
+      if (a0 == a1) {
+        row[a0] = std::max(row[a0], roundUp(std::min(maxW, sw) + 1e-9 * std::fabs(maxW)));
+        continue;
+      }
+      for (int i = a0; i <= a1; i++) {
+        int np = clipSlab(strip, ns, 0, i - 1e-7, i + 1 + 1e-7, piece, tmp);
+        if (np == 0) continue;
         double hiW = -INFINITY;
-        for (int k = 0; k < n; k++) hiW = std::max(hiW, poly[cur][k][2]);
-        float val = roundUp(std::min(maxW, hiW) + 1e-9 * std::fabs(maxW));
-        float& t = top[size_t(j) * nu_ + i];
-        t = std::max(t, val);
+        for (int k = 0; k < np; k++) hiW = std::max(hiW, piece[k][2]);
+        row[i] = std::max(row[i], roundUp(std::min(maxW, hiW) + 1e-9 * std::fabs(maxW)));
       }
     }
+  }
+  };
+  const size_t nf = mesh.F.size();
+  if (nf > 20000 && std::thread::hardware_concurrency() > 1) {
+    top2.assign(ncell, kNone);
+    std::thread other([&] { raster(nf / 2, nf, top2); });
+    raster(0, nf / 2, top);
+    other.join();
+    for (size_t k = 0; k < ncell; k++) top[k] = std::max(top[k], top2[k]);
+    std::vector<float>().swap(top2);
+  } else {
+    raster(0, nf, top);
   }
   // Dilate by a disk: a point in cell C and a surface point within reach of it lie in cells whose
   // centres are less than reach + cell*sqrt(2) apart.
@@ -283,19 +337,37 @@ Shadow::Shadow(const Mesh& mesh, V3 dir, double radius, double cell) {
     double s = R * R - double(dj) * dj;
     half[dj] = s < 0 ? -1 : static_cast<int>(std::floor(std::sqrt(s)));
   }
-  top_.assign(size_t(nu_) * nv_, kNone);
-  std::vector<float> ext, pre, suf;
-  for (int r = 0; r < nv_; r++) {
-    const float* row = &top[size_t(r) * nu_];
-    bool any = false;
-    for (int i = 0; i < nu_ && !any; i++) any = row[i] != kNone;
-    if (!any) continue;
-    for (int dj = -K; dj <= K; dj++) {
-      int h = half[std::abs(dj)];
-      int j = r + dj;
-      if (h < 0 || j < 0 || j >= nv_) continue;
-      rowMax(row, nu_, h, ext, pre, suf, &top_[size_t(j) * nu_]);
+  top_.assign(ncell, kNone);
+  // Output rows [j0, j1): each source row within K of them is dilated once per distinct
+  // half-width and max-ed into the output rows it reaches.
+  auto dilate = [&](int j0, int j1) {
+    std::vector<float> ext, pre, suf, tmp(nu_);
+    for (int r = std::max(0, j0 - K); r < std::min(nv_, j1 + K); r++) {
+      const float* row = &top[size_t(r) * nu_];
+      bool any = false;
+      for (int i = 0; i < nu_ && !any; i++) any = row[i] != kNone;
+      if (!any) continue;
+      for (int dj = 0; dj <= K; dj++) {
+        int h = half[dj];
+        if (h < 0) continue;
+        bool lo = r - dj >= j0 && r - dj < j1, hi = dj > 0 && r + dj >= j0 && r + dj < j1;
+        if (!lo && !hi) continue;
+        std::fill(tmp.begin(), tmp.end(), kNone);
+        rowMax(row, nu_, h, ext, pre, suf, tmp.data());
+        for (int side = 0; side < 2; side++) {
+          if (!(side == 0 ? lo : hi)) continue;
+          float* out = &top_[size_t(side == 0 ? r - dj : r + dj) * nu_];
+          for (int i = 0; i < nu_; i++) out[i] = std::max(out[i], tmp[i]);
+        }
+      }
     }
+  };
+  if (ncell > 50000 && std::thread::hardware_concurrency() > 1) {
+    std::thread other([&] { dilate(nv_ / 2, nv_); });
+    dilate(0, nv_ / 2);
+    other.join();
+  } else {
+    dilate(0, nv_);
   }
 }
 
@@ -397,20 +469,7 @@ double supportLength(const Lines& segs, const Scene& scene, double reach, double
   if (!(piece > 0)) return 0;
   std::vector<double> per(segs.size(), 0);
   parallelFor(segs.size(), [&](size_t b, size_t e) {
-    for (size_t k = b; k < e; k++) {
-      V3 d = segs[k].b - segs[k].a;
-      double L = norm(d);
-      if (!std::isfinite(L) || L <= 0) continue;
-      int n = std::max(1, static_cast<int>(std::ceil(L / piece)));
-      // A whole segment farther than reach + L/2 from the surface at its midpoint has no piece near.
-      if (scene.distance(segs[k].a + d * 0.5, reach + L / 2) >= reach + L / 2) continue;
-      double sum = 0;
-      for (int i = 0; i < n; i++) {
-        V3 m = segs[k].a + d * ((i + 0.5) / n);
-        if (scene.distance(m, reach) < reach) sum += L / n;
-      }
-      per[k] = sum;
-    }
+    for (size_t k = b; k < e; k++) nearPieces(segs[k], scene, reach, piece, [&](V3, double len) { per[k] += len; });
   });
   double total = 0;
   for (double x : per) total += x;
@@ -488,25 +547,19 @@ Lines cutBalls(const Lines& segs, const Lines& balls, double extra) {
 // ---------------------------------------------------------------------------------------------
 // parting planes
 
-std::vector<PartingCandidate> partingCandidates(const Lines& eroded, const Mesh& solid, const Scene& scene,
-                                                unsigned axisMask, double d, double reach, V3 lo, V3 hi) {
+std::vector<PartingCandidate> partingCandidates(const Lines& eroded, const Scene& scene, unsigned axisMask,
+                                                double reach, V3 lo, V3 hi, const ShadowFor& shadow) {
   // The near pieces of centre line, each no longer than the shadows' cell (so its midpoint's
   // test stands for the whole piece, as in demould).
-  double cell = d > 0 ? d / 8 : reach / 8;
+  double cell = INFINITY;
+  for (int axis = 0; axis < 3; axis++)
+    if (axisMask & (1u << axis)) cell = std::min({cell, shadow(axis, false).cell(), shadow(axis, true).cell()});
+  if (!std::isfinite(cell)) return {};
   struct Piece { V3 mid; double len; };
   std::vector<std::vector<Piece>> per(eroded.size());
   parallelFor(eroded.size(), [&](size_t b, size_t e) {
-    for (size_t k = b; k < e; k++) {
-      V3 dv = eroded[k].b - eroded[k].a;
-      double L = norm(dv);
-      if (!std::isfinite(L) || L <= 0) continue;
-      if (scene.distance(eroded[k].a + dv * 0.5, reach + L / 2) >= reach + L / 2) continue;
-      int n = std::max(1, static_cast<int>(std::ceil(L / cell)));
-      for (int i = 0; i < n; i++) {
-        V3 m = eroded[k].a + dv * ((i + 0.5) / n);
-        if (scene.distance(m, reach) < reach) per[k].push_back({m, L / n});
-      }
-    }
+    for (size_t k = b; k < e; k++)
+      nearPieces(eroded[k], scene, reach, cell, [&](V3 m, double len) { per[k].push_back({m, len}); });
   });
   std::vector<Piece> pieces;
   for (auto& v : per) pieces.insert(pieces.end(), v.begin(), v.end());
@@ -515,7 +568,8 @@ std::vector<PartingCandidate> partingCandidates(const Lines& eroded, const Mesh&
     if (!(axisMask & (1u << axis))) continue;
     V3 n{0, 0, 0};
     n[axis] = 1;
-    Shadow base(solid, -n, d, cell), summit(solid, n, d, cell);
+    const Shadow& base = shadow(axis, false);
+    const Shadow& summit = shadow(axis, true);
     struct P { double pos, kb, ks; };
     std::vector<P> ps(pieces.size());
     parallelFor(pieces.size(), [&](size_t b, size_t e) {

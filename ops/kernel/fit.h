@@ -6,6 +6,7 @@
 #include "geom.h"
 #include "scene.h"
 
+#include <functional>
 #include <vector>
 
 namespace gk {
@@ -105,8 +106,11 @@ struct PartingCandidate {
   Plane plane;
   double support = 0;   // estimated, mm of centre line
 };
+// shadow(axis, up) gives the demoulding shadow for the plane normal to that axis: up = false
+// for the base (direction -axis), true for the summit (+axis), all with the same distance d.
 // Sorted by support, best first (ties: nearer the middle first).
-std::vector<PartingCandidate> partingCandidates(const Lines& eroded, const Mesh& solid, const Scene& scene,
-                                                unsigned axisMask, double d, double reach, V3 lo, V3 hi);
+using ShadowFor = std::function<const Shadow&(int axis, bool up)>;
+std::vector<PartingCandidate> partingCandidates(const Lines& eroded, const Scene& scene, unsigned axisMask,
+                                                double reach, V3 lo, V3 hi, const ShadowFor& shadow);
 
 }  // namespace gk

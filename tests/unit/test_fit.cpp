@@ -215,7 +215,9 @@ TEST_CASE("partingCandidates puts the plane of a double cone at its waist") {
     for (int k = 0; k <= 40 && ok; k++) ok = sc.distance(g.a + (g.b - g.a) * (k / 40.0)) > d;
     if (ok) far.push_back(g);
   }
-  auto cs = partingCandidates(far, m, sc, 4u, d, d + 3, {-8, -8, -10}, {8, 8, 10});
+  Shadow down(m, {0, 0, -1}, d), up(m, {0, 0, 1}, d);
+  auto cs = partingCandidates(far, sc, 4u, d + 3, {-8, -8, -10}, {8, 8, 10},
+                              [&](int, bool isUp) -> const Shadow& { return isUp ? up : down; });
   REQUIRE(cs.size() == 91);
   CHECK(cs[0].axis == 2);
   CHECK(std::fabs(cs[0].at - 0.5) <= 0.05);
