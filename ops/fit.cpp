@@ -123,6 +123,41 @@ void op_cutballs(Interp& I) {
   I.top() = v;
 }
 
+// part artefact clearance clearanceof → dict: the certified lower bound and the measured
+// minimum of the distance from the part's surface to the artefact (see certifyClearance).
+void op_clearanceof(Interp& I) {
+  double c = distanceArg(I.top(), "the clearance");
+  gk::ClearanceCert cert = gk::certifyClearance(meshOf(I.top(2))->mesh, meshOf(I.top(1))->getScene(), c);
+  gk::Lines pts;
+  pts.reserve(cert.failing.size());
+  for (gk::V3 p : cert.failing) pts.push_back({p, p, 0, 0});
+  Value d = I.newDict(8);
+  putNum(d, "lower_bound_mm", cert.lowerBound);
+  putNum(d, "measured_mm", cert.measured);
+  d.dict()->put(Value::Name(intern("certified")), Value::Bool(cert.certified));
+  putInt(d, "queries", cert.queries);
+  d.dict()->put(Value::Name(intern("failing")), newLines(I, std::move(pts)));
+  I.pop(2);
+  I.top() = d;
+}
+
+// balls points ballsholding → balls: the balls holding at least one of the points (zero-length lines).
+void op_ballsholding(Interp& I) {
+  std::vector<gk::V3> pts;
+  for (const gk::Seg& s : linesOf(I.top())->lines) pts.push_back(s.a);
+  gk::Lines b = gk::ballsHolding(linesOf(I.top(1))->lines, pts);
+  Value v = newLines(I, std::move(b));
+  I.pop();
+  I.top() = v;
+}
+
+// lines maxradius → r: the largest end radius in the set (0 when none is set).
+void op_maxradius(Interp& I) {
+  double r = 0;
+  for (const gk::Seg& g : linesOf(I.top())->lines) r = std::max({r, g.ra, g.rb});
+  I.top() = Value::Real(r);
+}
+
 }  // namespace
 
 GML_TABLE(fitOps, "fit",
@@ -132,6 +167,9 @@ GML_TABLE(fitOps, "fit",
   {"support", "lines mesh reach → length", "Length of centre line within reach of the mesh's surface.", op_support, 3, 1, {tm::LINES, tm::MESH, tm::NUM}},
   {"failingballs", "balls mesh clearance → balls", "The balls (zero-length lines, radius R) whose centre is nearer than R + clearance to the mesh.", op_failingballs, 3, 1, {tm::LINES, tm::MESH, tm::NUM}},
   {"cutballs", "lines balls extra → lines", "Removes the parts of the lines within R + extra of each ball's centre.", op_cutballs, 3, 1, {tm::LINES, tm::LINES, tm::NUM}},
+  {"clearanceof", "part artefact clearance → dict", "Certified lower bound and measured minimum of the distance from the part's surface to the artefact; failing points.", op_clearanceof, 3, 1, {tm::MESH, tm::MESH, tm::NUM}},
+  {"ballsholding", "balls points → balls", "The balls (zero-length lines, radius R) that hold at least one of the points.", op_ballsholding, 2, 1, {tm::LINES, tm::LINES}},
+  {"maxradius", "lines → r", "The largest end radius in the set (0 when none is set).", op_maxradius, 1, 1, {tm::LINES}},
   {"partingplanes", "lines mesh d reach → [dict ...]", "Candidate parting planes (x, y, z at 5..95% of the extent) by estimated support after demoulding, best first.", op_partingplanes, 4, 1, {tm::LINES, tm::MESH, tm::NUM, tm::NUM}},
 );
 

@@ -545,6 +545,83 @@ Lines cutBalls(const Lines& segs, const Lines& balls, double extra) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// certified clearance
+
+ClearanceCert certifyClearance(const Mesh& part, const Scene& scene, double clearance, int depth) {
+  struct Acc { double lb = INFINITY, meas = INFINITY; std::vector<V3> failing; size_t q = 0; };
+  unsigned nt = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+  std::vector<Acc> acc(nt);
+  std::atomic<unsigned> slot{0};
+  const size_t nv = part.V.size();
+  parallelFor(part.F.size(), [&](size_t b, size_t e) {
+    Acc& A = acc[slot++ % acc.size()];
+    struct T { V3 a, b, c; int level; };
+    std::vector<T> stack;
+    for (size_t k = b; k < e; k++) {
+      const auto& f = part.F[k];
+      if (f[0] >= nv || f[1] >= nv || f[2] >= nv) continue;
+      stack.push_back({part.V[f[0]], part.V[f[1]], part.V[f[2]], 0});
+      while (!stack.empty()) {
+        T t = stack.back();
+        stack.pop_back();
+        V3 m = (t.a + t.b + t.c) / 3.0;
+        double R = std::max({norm(t.a - m), norm(t.b - m), norm(t.c - m)});
+        // Enough to know: is m farther than clearance + R? (the query stops early beyond that)
+        double need = clearance + R;
+        double f0 = scene.distance(m, std::max(need, A.meas));
+        A.q++;
+        A.meas = std::min(A.meas, f0);
+        // f0 >= need (the query's cap included) means every point of t clears; compared on f0
+        // itself so that rounding in f0 - R cannot turn a capped answer into a miss.
+        if (f0 >= need) { A.lb = std::min(A.lb, std::max(clearance, f0 - R)); continue; }
+        if (t.level >= depth) {
+          A.lb = std::min(A.lb, f0 - R);
+          A.failing.push_back(m);
+          continue;
+        }
+        V3 ab = (t.a + t.b) * 0.5, bc = (t.b + t.c) * 0.5, ca = (t.c + t.a) * 0.5;
+        stack.push_back({t.a, ab, ca, t.level + 1});
+        stack.push_back({ab, t.b, bc, t.level + 1});
+        stack.push_back({ca, bc, t.c, t.level + 1});
+        stack.push_back({ab, bc, ca, t.level + 1});
+      }
+    }
+  });
+  // The vertices too, for the measured minimum (each query stops at the smallest seen so far).
+  double seen = INFINITY;
+  for (auto& A : acc) seen = std::min(seen, A.meas);
+  std::vector<double> vmin(nt, INFINITY);
+  slot = 0;
+  parallelFor(nv, [&](size_t b, size_t e) {
+    double& m = vmin[slot++ % vmin.size()];
+    m = seen;
+    for (size_t k = b; k < e; k++) m = std::min(m, scene.distance(part.V[k], m));
+  });
+  ClearanceCert c;
+  for (double m : vmin) c.measured = std::min(c.measured, m);
+  c.queries = nv;
+  for (auto& A : acc) {
+    c.lowerBound = std::min(c.lowerBound, A.lb);
+    c.measured = std::min(c.measured, A.meas);
+    c.failing.insert(c.failing.end(), A.failing.begin(), A.failing.end());
+    c.queries += A.q;
+  }
+  if (part.F.empty()) c.lowerBound = c.measured = INFINITY;
+  c.certified = c.lowerBound >= clearance;
+  return c;
+}
+
+Lines ballsHolding(const Lines& balls, const std::vector<V3>& points) {
+  Lines out;
+  for (const Seg& b : balls) {
+    double R = std::max(b.ra, b.rb);
+    for (V3 p : points)
+      if (norm(p - b.a) <= R) { out.push_back(b); break; }
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
 // parting planes
 
 std::vector<PartingCandidate> partingCandidates(const Lines& eroded, const Scene& scene, unsigned axisMask,

@@ -93,6 +93,23 @@ Lines failingBalls(const Lines& balls, const Scene& scene, double clearance);
 // node they met at is gone and their ends are capped apart (extra keeps the caps from touching).
 Lines cutBalls(const Lines& segs, const Lines& balls, double extra);
 
+// --- certified clearance of a solid: a lower bound on the distance from every point of the
+// part's surface to the scene, by the distance's Lipschitz bound: for a triangle with centroid
+// m and circumradius-like reach R_t (farthest vertex from m), every point x of it has
+// distance(x) >= distance(m) - R_t. Triangles that do not clear `clearance` this way are split in
+// four, down to `depth` levels. Also the smallest distance seen at any sample (an upper bound
+// on the true minimum, and within the leaves' R_t of it).
+struct ClearanceCert {
+  double lowerBound = INFINITY;  // min over leaves of distance(m) - R_t: <= the true minimum
+  double measured = INFINITY;    // min distance at any centroid or vertex sampled: >= the true minimum
+  bool certified = false;        // lowerBound >= clearance
+  std::vector<V3> failing;       // centroids of leaves that could not be certified
+  size_t queries = 0;
+};
+ClearanceCert certifyClearance(const Mesh& part, const Scene& scene, double clearance, int depth = 6);
+// The balls that hold at least one of the points.
+Lines ballsHolding(const Lines& balls, const std::vector<V3>& points);
+
 // --- the parting plane
 // Candidates: planes normal to each box axis (mask bit k for axis k), at fractions 0.05, 0.06,
 // ..., 0.95 of the artefact's extent [lo, hi] along it. The support of a candidate is

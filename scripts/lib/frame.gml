@@ -132,17 +132,18 @@
   realtime !t_split realtime !t_loose
   % --- 6 struts: joined into one solid per half (joints=solidify), or the paper's prisms
   joints "solidify" eq {
-    :below :p :n :solid :lo :hi frame_solid !bstats !base !below
-    :above :p :n :solid :lo :hi frame_solid !astats !summit !above
+    :below :p :n :solid :lo :hi :c frame_solid !bcert !bstats !base !below
+    :above :p :n :solid :lo :hi :c frame_solid !acert !astats !summit !above
   } {
     :below radius sides prism !base  :above radius sides prism !summit
     << >> !bstats << >> !astats
+    :base :solid clearance clearanceof !bcert  :summit :solid clearance clearanceof !acert
   } ifelse
   realtime !t_struts
   % --- the fit, measured on what is written: the distance from each solid to the artefact
   % (vertices, edge midpoints and face centres), and whether the artefact's vertices can move
   % out along the pull directions without meeting a strut
-  :base :solid mindistance !bclear  :summit :solid mindistance !aclear
+  :bcert /measured_mm get !bclear  :acert /measured_mm get !aclear
   :bclear :aclear min !clear
   :base :solid :n pullblocked !bblocked
   :summit :solid :n neg pullblocked !ablocked
@@ -185,7 +186,8 @@
      /parts :parts
      /struts :below length :above length add
      /min_clearance_mm :clear
-     /clearance_guaranteed joints "solidify" eq { :bstats /clearance_guaranteed get :astats /clearance_guaranteed get and } { true } ifelse
+     /clearance_guaranteed :bcert /certified get :acert /certified get and
+     /clearance_lower_bound_mm :bcert /lower_bound_mm get :acert /lower_bound_mm get min
      /erosion_mm :d
      /split << /point :p /normal :n /axis :best /axis get /at :best /at get /chosen split_at "auto" eq split_axis "auto" eq or >>
      /support << /rule "strut centre line within reach_mm of the artefact, after demoulding and loose-piece removal"
@@ -223,27 +225,38 @@
 % bool message frame_need: refuses the run (exit status 2) with message unless bool is true.
 /frame_need { exch { pop } { refuse } ifelse } def
 
-% segs p n solid lo hi frame_solid -> segs mesh stats: the struts joined into one solid, with
-% every node hull clear of the artefact. The sleeves and caps are within radius of centre lines
-% that keep radius + clearance from it; each node hull lies in a ball B(c, R) that solidifyat
-% reports, so a node whose centre is nearer than R + clearance is cut out (its struts end
-% apart, capped) and the half is rebuilt, at most four times.
+% segs p n solid lo hi cell frame_solid -> segs mesh stats cert: the struts joined into one solid,
+% with the clearance certified on the solid itself (clearanceof: every surface triangle clears
+% the artefact by the distance's Lipschitz bound, refined where needed). The sleeves and caps
+% are within radius of centre lines that keep radius + clearance; only node hulls can bulge
+% nearer. Where a triangle cannot be certified, the node hulls holding those points (each
+% lies in a ball B(c, R) that solidifyat reports) are cut out - their struts end apart,
+% capped - and the half is rebuilt, at most four times.
 /frame_solid {
-  usereg !hi !lo !solid !n !p !segs
+  usereg !c !hi !lo !solid !n !p !segs
   0 !cut 0 !rounds 0 !lpieces 0 !lstruts
   {
     :segs radius sides :p :n plane solidifyat !stats !m
     :rounds 1 add !rounds
-    :stats /node_bounds get :solid clearance failingballs !bad
-    :bad length 0 eq :rounds 4 ge or { exit } if
+    % A node hull wider than a cell means solidify merged a chain of nodes across struts too
+    % short for their rings (fat struts in small cells): the solid would be a blob.
+    :stats /node_bounds get maxradius !rmax
+    :rmax :c le
+      "the struts are too thick for the cell: solidify merged nodes into one hull of radius " :rmax 1 fixed concat
+      " mm; use a larger cell or a smaller radius (-D cell=..., -D radius=...), or -D joints=prism" concat frame_need
+    :m :solid clearance clearanceof !cert
+    :cert /certified get :rounds 4 ge or { exit } if
+    :stats /node_bounds get :cert /failing get ballsholding !bad
+    :bad length 0 eq { exit } if
     :cut :bad length add !cut
     :segs :bad radius 1.5 mul cutballs :lo :hi keepconnected :lstruts add !lstruts :lpieces add !lpieces !segs
   } loop
   :stats dup /node_bounds undef
   dup /nodes_cut_for_clearance :cut put  dup /solidify_rounds :rounds put
-  dup /clearance_guaranteed :bad length 0 eq put
+  dup /clearance_guaranteed :cert /certified get put
+  dup /clearance_lower_bound_mm :cert /lower_bound_mm get put
   dup /loose_pieces_after_cuts :lpieces put  dup /loose_struts_after_cuts :lstruts put pop
-  :segs :m :stats
+  :segs :m :stats :cert
 } def
 
 % kept solid p n d lo hi frame_halves -> below above info: the eroded lines split by the plane
