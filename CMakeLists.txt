@@ -50,6 +50,7 @@ target_compile_definitions(gmlcore PUBLIC GMLRUN_VERSION="${PROJECT_VERSION}")
 add_executable(gmlrun interpreter/main.cpp)
 target_link_libraries(gmlrun PRIVATE gmlcore)
 target_compile_options(gmlrun PRIVATE ${GML_WARNINGS})
+target_compile_definitions(gmlrun PRIVATE GMLRUN_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 
 # ---------------------------------------------------------------- tests
 enable_testing()

@@ -12,6 +12,9 @@
 #include "cli.h"
 #include "interp.h"
 #include "names.h"
+#include "sandbox.h"
+#include "tempfiles.h"
+#include "worklimits.h"
 
 using namespace gml;
 
@@ -27,13 +30,22 @@ const char* kUsage =
     "  -o DIR          output directory (default: the current directory)\n"
     "  -i              drop into the REPL after the script, with its stack and definitions\n"
     "  -e CODE         run CODE before SCRIPT (repeatable)\n"
+    "  -I DIR          let the script read files under DIR too (repeatable)\n"
+    "  --unsafe        lift the file sandbox: read and write anywhere (the artefact is still never\n"
+    "                  overwritten)\n"
     "  --max-steps N   stop with limitcheck after N steps\n"
     "  --max-memory MB stop with VMerror when the heap holds more than MB megabytes\n"
+    "  --max-struts N  refuse a lattice of more than N struts before building it (default 20000000)\n"
     "  --help          this text\n"
     "  --version       the version\n"
     "  --ops           list the operators with their stack effects and docs\n"
     "\n"
-    "exit status: 0 done, 1 script error, 2 usage or file error\n";
+    "\n"
+    "file sandbox: a script reads only under its own folder, the artefact, -I folders, the\n"
+    "installed scripts folder and -o DIR, and writes only inside -o DIR; anything else is\n"
+    "invalidfileaccess. Without a script (-e, the REPL) the current folder stands for its folder.\n"
+    "\n"
+    "exit status: 0 done, 1 script error, 2 usage or file error (ioerror, invalidfileaccess)\n";
 
 [[noreturn]] void usageError(const std::string& msg) {
   std::fprintf(stderr, "gmlrun: %s\n(gmlrun --help lists the options)\n", msg.c_str());
@@ -44,7 +56,10 @@ struct Options {
   std::vector<std::pair<std::string, std::string>> defines;
   std::vector<std::string> code;
   std::vector<std::string> positional;
+  std::vector<std::string> includes;
   std::string outdir = ".";
+  bool unsafe = false;
+  uint64_t maxStruts = 0;
   bool interactive = false;
   uint64_t maxSteps = 0;
   size_t maxMemory = 0;
@@ -94,6 +109,13 @@ Options parseArgs(int argc, char** argv) {
       o.interactive = true;
     } else if (a == "-e") {
       o.code.push_back(value("-e"));
+    } else if (a.rfind("-I", 0) == 0) {
+      o.includes.push_back(a.size() > 2 ? a.substr(2) : value("-I"));
+    } else if (a == "--unsafe") {
+      o.unsafe = true;
+    } else if (a == "--max-struts") {
+      o.maxStruts = parseCount(a, value(a));
+      if (o.maxStruts == 0) usageError("--max-struts needs a positive number");
     } else if (a == "--max-steps") {
       o.maxSteps = parseCount(a, value(a));
     } else if (a == "--max-memory") {
@@ -112,6 +134,51 @@ int reportFailure(Interp& I, const RunResult& r) {
   return (r.usage || r.err == Err::ioerror || r.err == Err::invalidfileaccess) ? 2 : 1;
 }
 
+// The installed scripts folder (the one holding lib/frame.gml), readable by every script: next to
+// the executable's folder (build/ or bin/), under share/gmlrun, or where CMake found the sources.
+std::vector<std::filesystem::path> scriptsDirs() {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> cands;
+  std::error_code ec;
+  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    cands.push_back(exe.parent_path().parent_path() / "scripts");
+    cands.push_back(exe.parent_path().parent_path() / "share" / "gmlrun" / "scripts");
+  }
+#ifdef GMLRUN_SCRIPTS_DIR
+  cands.push_back(GMLRUN_SCRIPTS_DIR);
+#endif
+  std::vector<fs::path> found;
+  for (auto& c : cands)
+    if (fs::is_regular_file(c / "lib" / "frame.gml", ec)) found.push_back(c);
+  return found;
+}
+
+void setUpSandbox(const Options& o, const std::string& script, const std::string& artefact) {
+  namespace fs = std::filesystem;
+  Sandbox& sb = sandbox();
+  sb.clear();
+  sb.active = !o.unsafe;
+  if (!artefact.empty()) {
+    sb.allowReadFile(artefact);
+    sb.protect(artefact);  // never overwritten, not even with --unsafe
+  }
+  if (!script.empty()) {
+    fs::path dir = fs::path(script).parent_path();
+    sb.allowReadDir(dir.empty() ? fs::path(".") : dir);
+  } else {
+    sb.allowReadDir(".");  // -e code and the REPL on their own read under the current folder
+  }
+  for (auto& d : o.includes) {
+    std::error_code ec;
+    if (!fs::is_directory(d, ec)) usageError("-I " + d + ": not a folder");
+    sb.allowReadDir(d);
+  }
+  for (auto& d : scriptsDirs()) sb.allowReadDir(d);
+  sb.allowWriteDir(o.outdir);
+  sb.allowReadDir(o.outdir);  // a script may read back what it wrote
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -119,6 +186,8 @@ int main(int argc, char** argv) {
   Interp I;
   I.setMaxSteps(o.maxSteps);
   I.limits.maxMemory = o.maxMemory;
+  if (o.maxStruts) workLimits().maxStruts = o.maxStruts;
+  gk::installTempFileCleanup();  // SIGINT and SIGTERM remove half-written outputs
 
   std::string script = o.positional.empty() ? "" : o.positional[0];
   if (!script.empty()) {
@@ -137,6 +206,7 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(o.outdir, ec);
     if (!std::filesystem::is_directory(o.outdir, ec)) usageError("cannot use output directory '" + o.outdir + "'");
   }
+  setUpSandbox(o, script, artefact);
 
   // The script's view of the command line.
   auto def = [&](const char* name, const Value& v) { I.userdict->put(Value::Name(intern(name)), v); };

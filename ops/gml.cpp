@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "opkit.h"
+#include "sandbox.h"
 
 namespace gml {
 namespace {
@@ -26,6 +27,7 @@ void op_run(Interp& I) {
   std::string path(I.top().sv());
   std::filesystem::path p(path);
   if (p.is_relative()) p = std::filesystem::path(I.currentFileDir()) / p;
+  sandbox().checkRead(p.string());
   std::error_code ec;
   if (std::filesystem::is_directory(p, ec)) raise(Err::invalidfileaccess, "'" + p.string() + "' is a directory, not a script");
   std::ifstream in(p, std::ios::binary);

@@ -3,6 +3,7 @@
 #include "geomvalues.h"
 #include "lattice.h"
 #include "solidify.h"
+#include "worklimits.h"
 
 namespace gml {
 namespace {
@@ -59,9 +60,31 @@ void op_joinlines(Interp& I) {
   I.top() = newLines(I, std::move(l));
 }
 
+// With thousands-separators, for messages about big counts.
+std::string grouped(uint64_t n) {
+  std::string s = std::to_string(n);
+  for (int i = int(s.size()) - 3; i > 0; i -= 3) s.insert(size_t(i), ",");
+  return s;
+}
+
 void op_clip(Interp& I) {
   const Value& src = I.top(2);
   gk::V3 lo = toV3(I.top(1)), hi = toV3(I.top());
+  // Each ray or line gives at most one segment: refuse a lattice over --max-struts (or one whose
+  // lines alone would pass --max-memory) before clipping it, let alone carving or meshing it.
+  const uint64_t projected = src.type == T::Lines ? linesOf(src)->lines.size() : src.len;
+  const uint64_t limit = workLimits().maxStruts;
+  if (projected > limit)
+    throw Error{Err::limitcheck,
+                "the lattice would have " + grouped(projected) + " struts, over the limit of " + grouped(limit) +
+                    ": use a larger cell (-D cell=...) or fewer cells, or raise the limit with --max-struts N",
+                true};
+  const uint64_t bytes = projected * sizeof(gk::Seg);
+  if (I.limits.maxMemory && I.heap.liveBytes() + bytes > I.limits.maxMemory)
+    throw Error{Err::VMerror,
+                "the lattice's " + grouped(projected) + " struts would take " + grouped(bytes >> 20) +
+                    " MB, past --max-memory (" + grouped(I.limits.maxMemory >> 20) + " MB): use a larger cell (-D cell=...)",
+                true};
   gk::Lines out;
   if (src.type == T::Lines) {
     out = gk::clip(linesOf(src)->lines, lo, hi);

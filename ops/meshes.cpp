@@ -6,6 +6,7 @@
 #include "mesh_check.h"
 #include "mesh_io.h"
 #include "mesh_ops.h"
+#include "sandbox.h"
 
 namespace gml {
 
@@ -20,6 +21,7 @@ namespace {
 
 void op_loadmesh(Interp& I) {
   std::string path(I.top().sv());
+  sandbox().checkRead(path);
   std::string warnings;
   gk::Mesh m = kernel(Err::ioerror, [&] { return gk::loadMesh(path, &warnings); });
   if (!warnings.empty()) {
@@ -36,6 +38,7 @@ void beforeWrite(Interp& I) {
 void op_savemesh(Interp& I) {
   beforeWrite(I);
   std::string path(I.top().sv());
+  sandbox().checkWrite(path);
   kernel(Err::ioerror, [&] { gk::saveMesh(meshOf(I.top(1))->mesh, path); });
   I.pop(2);
 }
@@ -57,6 +60,7 @@ void op_savescene(Interp& I) {
     sp.push_back(part);
   }
   std::string path(I.top().sv());
+  sandbox().checkWrite(path);
   kernel(Err::ioerror, [&] { gk::saveScene(sp, path); });
   I.pop(2);
 }

@@ -6,6 +6,7 @@
 
 #include "geomvalues.h"
 #include "mesh_io.h"
+#include "sandbox.h"
 
 namespace gml {
 namespace {
@@ -97,6 +98,7 @@ void op_writejson(Interp& I) {
   toJson(o, I.top(1), 0, 0);
   o += '\n';
   std::string path(I.top().sv());
+  sandbox().checkWrite(path);
   kernel(Err::ioerror, [&] { gk::writeFileAtomic(path, o); });
   I.pop(2);
 }

@@ -15,7 +15,8 @@ A script carries its expectations as whole-line comments:
                                 is FILE:LINE:COL: NAME...
     % expect error: NAME in 'op'   ... and the failing operator is op
     % expect stderr: SUBSTRING  stderr contains SUBSTRING (repeatable)
-    % args: ARGS                extra command-line arguments (shlex-split), before the script
+    % args: ARGS                extra command-line arguments (shlex-split), before the script;
+                                {here} stands for the script's folder (e.g. -I {here}/../geometry)
     % stdin: TEXT               a line of standard input (repeatable)
     % mode: repl                run `gmlrun ARGS` with the stdin lines and no script path;
                                 an expected error is then looked for on any stderr line and
@@ -131,7 +132,8 @@ def run_case(gmlrun, script):
     if spec.problems:
         return False, "\n".join(f"{script}: {p}" for p in spec.problems)
 
-    cmd = [gmlrun] + spec.args
+    here = os.path.dirname(os.path.abspath(script))
+    cmd = [gmlrun] + [a.replace("{here}", here) for a in spec.args]
     if spec.mode == "script":
         cmd.append(script)
     stdin_text = "\n".join(spec.stdin) + "\n" if spec.stdin is not None else ""

@@ -20,6 +20,7 @@
 #include <tiny_gltf.h>
 
 #include "mesh_ops.h"
+#include "tempfiles.h"
 
 namespace gk {
 
@@ -991,6 +992,52 @@ bool noImageLoader(tinygltf::Image*, const int, std::string*, std::string*, int,
   return true;  // images are not needed; never decode them
 }
 
+// File access for a glTF's external buffers and images: only files inside the glTF file's own
+// folder (after resolving `..` and symlinks), so "uri": "../../etc/hostname" reads nothing. The
+// first refused path is kept for the message. No `~` or $VAR expansion of URIs either.
+struct GltfFolder {
+  fs::path base;         // resolved folder of the .gltf / .glb
+  std::string escaped;   // the first path refused
+};
+
+fs::path resolvedPath(const fs::path& p) {
+  std::error_code ec;
+  fs::path abs = fs::absolute(p, ec);
+  if (ec) abs = p;
+  fs::path r = fs::weakly_canonical(abs, ec);
+  return ec ? abs.lexically_normal() : r;
+}
+
+bool insideGltfFolder(const std::string& path, void* user) {
+  auto* g = static_cast<GltfFolder*>(user);
+  const fs::path r = resolvedPath(path);
+  auto ri = r.begin();
+  for (auto bi = g->base.begin(); bi != g->base.end(); ++bi, ++ri) {
+    if (bi->empty()) continue;
+    if (ri == r.end() || *ri != *bi) {
+      if (g->escaped.empty()) g->escaped = path;
+      return false;
+    }
+  }
+  return true;
+}
+
+bool gltfFileExists(const std::string& path, void* user) {
+  return insideGltfFolder(path, user) && tinygltf::FileExists(path, nullptr);
+}
+std::string gltfExpandPath(const std::string& path, void*) { return path; }
+bool gltfReadFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+  if (!insideGltfFolder(path, user)) {
+    if (err) *err += "outside the glTF file's folder";
+    return false;
+  }
+  return tinygltf::ReadWholeFile(out, err, path, nullptr);
+}
+bool gltfNoWrite(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+  if (err) *err += "writing is not allowed";
+  return false;
+}
+
 std::string firstLine(std::string s) {
   const size_t nl = s.find('\n');
   if (nl != std::string::npos) s.resize(nl);
@@ -1072,9 +1119,11 @@ Mesh readGltf(const Ctx& c, std::string_view data, bool binary) {
 
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(noImageLoader, nullptr);
+  const std::string baseDir = fs::path(c.path).parent_path().string();
+  GltfFolder folder{resolvedPath(baseDir.empty() ? fs::path(".") : fs::path(baseDir)), {}};
+  loader.SetFsCallbacks({gltfFileExists, gltfExpandPath, gltfReadFile, gltfNoWrite, &folder});
   tinygltf::Model model;
   std::string err, warn;
-  const std::string baseDir = fs::path(c.path).parent_path().string();
   bool ok = false;
   try {
     ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(data.data()),
@@ -1083,6 +1132,8 @@ Mesh readGltf(const Ctx& c, std::string_view data, bool binary) {
   } catch (const std::exception& ex) {
     c.fail(std::string("malformed glTF: ") + firstLine(ex.what()));
   }
+  if (!folder.escaped.empty())
+    c.fail("refers to '" + excerpt(folder.escaped, 200) + "', outside the glTF file's folder (external files must be beside it or below)");
   if (!ok) c.fail("malformed glTF: " + (err.empty() ? std::string("unknown error") : firstLine(err)));
   for (const auto& ext : model.extensionsRequired)
     if (!requiredExtensionOk(ext)) c.fail("requires glTF extension " + excerpt(ext, 60) + ", which is not supported");
@@ -1202,14 +1253,20 @@ class AtomicFile {
     if (name.empty() || name == "." || name == "..") failWrite(path, "not a file name");
     static std::atomic<unsigned> serial{0};
     tmp_ = (target.parent_path() / ("." + name + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(serial++))).string();
+    slot_ = registerTempFile(tmp_.c_str());  // before it exists, so a signal never leaves it behind
     f_ = std::fopen(tmp_.c_str(), "wb");
-    if (!f_) failWrite(path, std::strerror(errno));
+    if (!f_) {
+      const int err = errno;
+      unregisterTempFile(slot_);
+      failWrite(path, std::strerror(err));
+    }
   }
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
   ~AtomicFile() {
     if (f_) std::fclose(f_);
     if (!committed_) std::remove(tmp_.c_str());
+    unregisterTempFile(slot_);
   }
   void write(const void* p, size_t n) {
     if (n && std::fwrite(p, 1, n, f_) != n) failWrite(path_, std::strerror(errno));
@@ -1230,6 +1287,7 @@ class AtomicFile {
   std::string path_, tmp_;
   std::FILE* f_ = nullptr;
   bool committed_ = false;
+  int slot_ = -1;  // in the registry of temporary files that SIGINT/SIGTERM remove
 };
 
 // Buffered text output with shortest round-trip numbers.

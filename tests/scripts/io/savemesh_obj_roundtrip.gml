@@ -1,5 +1,5 @@
 % the same through OBJ
-% args: -o /tmp/gmlrun_golden_io_obj
+% args: -o /tmp/gmlrun_golden_io_obj -I {here}/../geometry
 "../geometry/cube.inc" run
 unitcube (2,0,0) translate outdir "/cube.obj" concat savemesh
 outdir "/cube.obj" concat loadmesh dup meshinfo /triangles get = bbox == ==

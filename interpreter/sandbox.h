@@ -1,0 +1,50 @@
+// sandbox.h: the file-access policy that every file-opening operator asks before it opens a file
+// (run, loadmesh, savemesh, savescene, writejson), in the spirit of Ghostscript's -dSAFER.
+//
+// gmlrun turns it on for every run (main.cpp): a script may READ under its own folder tree, the
+// artefact, the -I folders, the installed scripts folder and the output folder, and WRITE only
+// inside the output folder (-o DIR). Paths are resolved first (absolute, `..` removed, symlinks
+// followed, for a file that does not exist yet through its nearest existing parent), so `../`
+// tricks, absolute paths and symlinks that lead out are refused with invalidfileaccess. --unsafe
+// turns the read and write places off; the artefact is still never overwritten.
+//
+// Embedders (unit tests, fuzz targets) get an inactive policy unless they configure one.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace gml {
+
+struct Sandbox {
+  bool active = false;                            // false: any path is allowed (except protectedFiles)
+  std::vector<std::filesystem::path> readDirs;    // resolved; a file under any of them may be read
+  std::vector<std::filesystem::path> readFiles;   // resolved single files (the artefact)
+  std::vector<std::filesystem::path> writeDirs;   // resolved; a file under any of them may be written
+  std::vector<std::filesystem::path> protectedFiles;  // never written, even when inactive
+
+  void clear() { *this = Sandbox{}; }
+  // Adds a place, resolving it now (it should exist). Duplicates are harmless.
+  void allowReadDir(const std::filesystem::path& dir);
+  void allowReadFile(const std::filesystem::path& file);
+  void allowWriteDir(const std::filesystem::path& dir);
+  void protect(const std::filesystem::path& file);
+
+  // Raise invalidfileaccess (through gml::raise) when the path may not be read / written.
+  void checkRead(const std::string& path) const;
+  void checkWrite(const std::string& path) const;
+
+  // A one-line list of the places, for messages and --help: "the script's folder 'a', ...".
+  std::string describeRead() const;
+  std::string describeWrite() const;
+};
+
+// The process's policy (one interpreter per process in gmlrun; the operators consult this).
+Sandbox& sandbox();
+
+// The path made absolute, `.`/`..` removed and symlinks resolved as far as the path exists.
+std::filesystem::path resolvePath(const std::filesystem::path& p);
+// True when `p` (resolved) is `dir` or lies below it (both resolved).
+bool pathUnder(const std::filesystem::path& p, const std::filesystem::path& dir);
+
+}  // namespace gml
