@@ -127,11 +127,17 @@ Options parseArgs(int argc, char** argv) {
   return o;
 }
 
+// A script error prints its line and the chain of procedures (exit 1). Bad input -- a refused
+// parameter, an unreadable or malformed file, a path outside the sandbox -- is not the script's
+// fault: one line, naming the file and the problem, and exit status 2.
 int reportFailure(Interp& I, const RunResult& r) {
   I.out.flush();
-  std::fputs(r.message.c_str(), stderr);
-  if (!r.message.empty() && r.message.back() != '\n') std::fputc('\n', stderr);
-  return (r.usage || r.err == Err::ioerror || r.err == Err::invalidfileaccess) ? 2 : 1;
+  const int status = (r.usage || r.err == Err::ioerror || r.err == Err::invalidfileaccess) ? 2 : 1;
+  std::string m = r.message;
+  if (status == 2 && m.find('\n') != std::string::npos) m.resize(m.find('\n'));
+  std::fputs(m.c_str(), stderr);
+  if (!m.empty() && m.back() != '\n') std::fputc('\n', stderr);
+  return status;
 }
 
 // The installed scripts folder (the one holding lib/frame.gml), readable by every script: next to

@@ -1134,6 +1134,8 @@ Mesh readGltf(const Ctx& c, std::string_view data, bool binary) {
   }
   if (!folder.escaped.empty())
     c.fail("refers to '" + excerpt(folder.escaped, 200) + "', outside the glTF file's folder (external files must be beside it or below)");
+  if (!ok && err.find("Failed to decode 'uri'") != std::string::npos)
+    c.fail("malformed glTF: a buffer's data URI is not valid base64 or does not hold its byteLength bytes");
   if (!ok) c.fail("malformed glTF: " + (err.empty() ? std::string("unknown error") : firstLine(err)));
   for (const auto& ext : model.extensionsRequired)
     if (!requiredExtensionOk(ext)) c.fail("requires glTF extension " + excerpt(ext, 60) + ", which is not supported");
