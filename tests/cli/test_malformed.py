@@ -78,6 +78,10 @@ PARAMS = [
 for d, name in PARAMS:
     refused(["-D", d], ["-D " + name + "="], r"must be", "-D %s is refused" % d)
 
+# A lattice over --max-struts is refused by clip before carving or meshing, saying what to change.
+refused(["--max-struts", "100"], ["100", "--max-struts", "-D cell="], r"would have [0-9,]+ struts, over the limit of 100",
+        "a lattice over --max-struts is refused before any work")
+
 # Cases that need a check scripts/lib/frame.gml does not have yet (it is owned elsewhere): they
 # are run and reported, but do not fail the suite until the check lands. Each must then pass
 # and move up into PARAMS.
