@@ -1,12 +1,20 @@
 #!/usr/bin/env bash
-# run_all.sh: installs what the tests need (Debian 12), builds gmlrun twice -- Release, and with
-# address and undefined-behaviour sanitizers -- and runs the whole test suite in both.
+# run_all.sh: installs what the tests need (Debian 12), builds gmlrun twice and runs the whole
+# test suite in both builds, then fuzzes:
+#   1. Release;
+#   2. address + undefined-behaviour sanitizers AND libstdc++ assertions (-D_GLIBCXX_ASSERTIONS,
+#      bounds-checked operator[] and friends) in one build, so a single pass covers both;
+#   3. the libFuzzer targets (clang, tests/fuzz/), each run on its seed corpus for
+#      GMLRUN_FUZZ_SECONDS (default 45) seconds, two at a time; a crash fails the run and its
+#      reproducer is kept in build-fuzz/crashes/TARGET/.
 # Usage: bash tests/run_all.sh            (from the project root; .ci/run calls this)
+#        GMLRUN_FUZZ_SECONDS=0 bash tests/run_all.sh    skips the fuzzing
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(cmake ninja-build g++ pkg-config python3 libembree-dev libopenmesh-dev libtinygltf-dev
-          doctest-dev libreadline-dev ghostscript tmux prusa-slicer python3-open3d)
+          doctest-dev libreadline-dev ghostscript tmux prusa-slicer python3-open3d
+          clang libclang-rt-14-dev nlohmann-json3-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -28,13 +36,20 @@ cmake --build build -j "$jobs"
 echo "== Release tests"
 (cd build && ctest -j "$jobs" --output-on-failure --timeout 300) || status=1
 
-echo "== sanitizer build (address + undefined)"
-cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGMLRUN_SANITIZE=ON > /dev/null
+echo "== sanitizer build (address + undefined, with libstdc++ assertions)"
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGMLRUN_SANITIZE=ON -DGMLRUN_ASSERTIONS=ON > /dev/null
 cmake --build build-asan -j "$jobs"
 echo "== sanitizer tests"
 # The shared scans are framed in the Release pass; under the sanitizers the amphora is enough.
 (cd build-asan && GMLRUN_SKIP_SCANS=1 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
    ctest -j "$jobs" --output-on-failure --timeout 600) || status=1
 
-if [ $status -eq 0 ]; then echo "== all tests passed (Release and sanitizers)"; else echo "== some tests FAILED"; fi
+fuzz_seconds=${GMLRUN_FUZZ_SECONDS:-45}
+if [ "$fuzz_seconds" -gt 0 ]; then
+  echo "== fuzzing: every target ${fuzz_seconds}s on its seed corpus, 2 at a time (tests/fuzz/run.sh)"
+  GMLFUZZ_BUILD="$PWD/build-fuzz" GMLFUZZ_SAVE="$PWD/build-fuzz/crashes" \
+    bash tests/fuzz/run.sh -j 2 "$fuzz_seconds" || status=1
+fi
+
+if [ $status -eq 0 ]; then echo "== all tests passed (Release, sanitizers + assertions, fuzzing)"; else echo "== some tests FAILED"; fi
 exit $status

@@ -12,7 +12,8 @@
 #
 # Environment: GMLFUZZ_BUILD (build directory, default build-fuzz in the repository),
 # GMLFUZZ_FLAGS (extra libFuzzer flags, e.g. "-runs=1000000" or "-fork=2"), GMLFUZZ_SKIP_REPLAY=1
-# (do not replay the saved reproducers in tests/fuzz/crashes/TARGET/ first).
+# (do not replay the saved reproducers in tests/fuzz/crashes/TARGET/ first), GMLFUZZ_SAVE=DIR
+# (copy the crash files of a failed run into DIR/TARGET/, e.g. for CI to keep).
 #
 # On a fresh Debian 12 as root it installs what is missing: clang, libclang-rt-14-dev (libFuzzer
 # and the sanitizer runtimes), ninja-build and nlohmann-json3-dev (tinygltf's JSON parser, so
@@ -163,6 +164,14 @@ for t in "${TARGETS[@]}"; do
 done
 if [[ $failed -ne 0 ]]; then
   KEEP=1  # keep the crash files
+  if [[ -n ${GMLFUZZ_SAVE:-} ]]; then
+    for t in "${TARGETS[@]}"; do
+      if compgen -G "$WORK/$t/artifacts/*" >/dev/null; then
+        mkdir -p "$GMLFUZZ_SAVE/$t" && cp "$WORK/$t/artifacts/"* "$GMLFUZZ_SAVE/$t/"
+        echo "run.sh: reproducers of $t saved in $GMLFUZZ_SAVE/$t/" >&2
+      fi
+    done
+  fi
   echo "run.sh: FAILED: crash files are under $WORK/<target>/artifacts/; reproduce one with" >&2
   echo "  $BUILD/fuzz/TARGET FILE            (add -minimize_crash=1 -runs=100000 to shrink it)" >&2
   exit 1
