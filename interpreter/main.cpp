@@ -35,7 +35,7 @@ const char* kUsage =
     "                  overwritten)\n"
     "  --max-steps N   stop with limitcheck after N steps\n"
     "  --max-memory MB stop with VMerror when the heap holds more than MB megabytes\n"
-    "  --max-struts N  refuse a lattice of more than N struts before building it (default 20000000)\n"
+    "  --max-struts N  refuse a lattice of more than N struts before building it (default 2000000)\n"
     "  --help          this text\n"
     "  --version       the version\n"
     "  --ops           list the operators with their stack effects and docs\n"

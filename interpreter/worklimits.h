@@ -6,9 +6,10 @@
 namespace gml {
 
 struct WorkLimits {
-  // clip refuses to make more segments than this (--max-struts). 20 M struts are ~1 GB as lines
-  // and far more as meshes; a real frame has thousands to a few hundred thousand.
-  uint64_t maxStruts = 20'000'000;
+  // clip refuses to make more segments than this (--max-struts). A real frame has thousands of
+  // strut lines (a 30 cm artefact at 2 mm cells ~300 000); 2 M are 128 MB as lines and several
+  // GB once meshed, so more is a mistake in the parameters, refused before any work.
+  uint64_t maxStruts = 2'000'000;
 };
 
 inline WorkLimits& workLimits() {
