@@ -39,7 +39,8 @@ def clearance(stl, artefact_path, factor, out):
     if len(art.triangles) == 0:
         # Open3D cannot read this file (e.g. an OBJ with polygons): let gmlrun convert it to STL.
         conv = os.path.join(out, "artefact_for_open3d.stl")
-        run(["-e", '"%s" loadmesh "%s" savemesh' % (artefact_path, conv)])
+        run(["-e", '"%s" loadmesh "%s" savemesh' % (artefact_path, conv),
+             "-I", os.path.dirname(os.path.abspath(artefact_path)), "-o", out])
         art = o3d.io.read_triangle_mesh(conv)
     art.scale(factor, center=(0, 0, 0))
     part = o3d.io.read_triangle_mesh(stl)
