@@ -96,6 +96,7 @@ void reset(gml::Interp* I) {
   I->out.buf.clear();  // what the script printed: not worth writing out
   I->limits.maxMemory = size_t(64) << 20;
   I->limits.estack = 1000;
+  I->estack.setLimit(I->limits.estack);  // the Interp applies limits.estack only when it is made
   I->limits.dstack = 100;
   setStepLimit(*I, 100000);
   I->userdict->put(Value::Name(intern("artefact")), Value::Null());

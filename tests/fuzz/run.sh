@@ -13,7 +13,8 @@
 # Environment: GMLFUZZ_BUILD (build directory, default build-fuzz in the repository),
 # GMLFUZZ_FLAGS (extra libFuzzer flags, e.g. "-runs=1000000" or "-fork=2"), GMLFUZZ_SKIP_REPLAY=1
 # (do not replay the saved reproducers in tests/fuzz/crashes/TARGET/ first), GMLFUZZ_SAVE=DIR
-# (copy the crash files of a failed run into DIR/TARGET/, e.g. for CI to keep).
+# (copy the crash files of a failed run into DIR/TARGET/, e.g. for CI to keep), GMLFUZZ_TIMEOUT
+# (seconds an input may take before it counts as a hang, default 30).
 #
 # On a fresh Debian 12 as root it installs what is missing: clang, libclang-rt-14-dev (libFuzzer
 # and the sanitizer runtimes), ninja-build and nlohmann-json3-dev (tinygltf's JSON parser, so
@@ -21,11 +22,14 @@
 set -euo pipefail
 
 usage() {
-  sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//' >&2
+  sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//' >&2
   exit 2
 }
 
 JOBS=1
+# Wall-clock seconds one input may take. An input the evaluator finishes in 0.5 s of CPU can take
+# 12 s on a loaded 2-core machine, so the default leaves room; a real hang still trips it.
+TIMEOUT=${GMLFUZZ_TIMEOUT:-30}
 KEEP=0
 while getopts "j:kh" opt; do
   case $opt in
@@ -111,7 +115,7 @@ run_target() {
     local f
     for f in "$HERE/crashes/$t"/*; do
       [[ -f $f ]] || continue
-      if ! (cd "$dir" && "$bin" -timeout=10 -rss_limit_mb=2048 "$f" >"$dir/replay.log" 2>&1); then
+      if ! (cd "$dir" && "$bin" -timeout="$TIMEOUT" -rss_limit_mb=2048 "$f" >"$dir/replay.log" 2>&1); then
         local why
         why=$(grep -m1 -o -E 'ERROR: [A-Za-z]+: [a-zA-Z -]+(\([^)]*\))?|runtime error: .*' "$dir/replay.log" || echo "exit status")
         echo "FAIL 0 0 saved reproducer tests/fuzz/crashes/$t/${f##*/} still fails: $why" >"$WORK/$t.result"
@@ -126,7 +130,7 @@ run_target() {
   [[ $t == fuzz_eval ]] && mask=3  # scripts print and warn; sanitizer reports still go through
   local start=$SECONDS rc=0
   (cd "$dir" && "$bin" -max_total_time="$SECONDS_PER_TARGET" \
-      -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 -close_fd_mask=$mask "${dictflag[@]}" \
+      -rss_limit_mb=2048 -timeout="$TIMEOUT" -print_final_stats=1 -close_fd_mask=$mask "${dictflag[@]}" \
       -artifact_prefix="$dir/artifacts/" ${GMLFUZZ_FLAGS:-} "$dir/corpus" >"$dir/log" 2>&1) || rc=$?
   local execs
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$dir/log" | grep -o '[0-9]*$' | tail -1 || true)
