@@ -1,12 +1,14 @@
 // lattice.cpp (bench_lattice): times the frame pipeline kernels (scene build, clip, carve, erode,
 // split, prism, unionVolume) on an octet lattice at 6, 12 and 24 cells around one artefact.
 //
-// usage: bench_lattice [MESH] [--runs N] [--threads N] [--high]
+// usage: bench_lattice [MESH] [--runs N] [--threads N] [--high] [--job]
 //   MESH       a mesh file (any format gk::loadMesh reads); default a generated ~100k-triangle
 //              UV sphere of radius 50 mm
 //   --runs N   runs per step; the median is printed (default 5)
 //   --threads  threads for carve/erode/unionVolume (default: all cores); prints 1 vs N too
 //   --high     build the Embree scene with RTC_BUILD_QUALITY_HIGH
+//   --job      the main job's setting: the artefact scaled to 60 mm, margin 5 mm, radius 0.75,
+//              clearance 1 (erode by 1.75), cells 6, 12, 24 along the longest side
 // Next to the times it prints the segment counts and lengths, so a result can be checked.
 #include <algorithm>
 #include <chrono>
@@ -22,6 +24,7 @@
 #include "lattice.h"
 #include "timing.h"
 #include "mesh_io.h"
+#include "mesh_ops.h"
 #include "scene.h"
 #include "../tests/unit/test_meshes.h"
 
@@ -65,11 +68,12 @@ int main(int argc, char** argv) {
   std::string path;
   int runs = 5;
   unsigned threads = 0;
-  bool high = false;
+  bool high = false, job = false;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = unsigned(std::atoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--high")) high = true;
+    else if (!std::strcmp(argv[i], "--job")) job = true;
     else path = argv[i];
   }
   Mesh mesh;
@@ -78,6 +82,10 @@ int main(int argc, char** argv) {
   } catch (const GeomError& e) {
     std::fprintf(stderr, "bench_lattice: %s\n", e.what());
     return 2;
+  }
+  if (job) {
+    const Box b = mesh.bbox();
+    mesh = scale(mesh, 60 / std::max({b.size().x, b.size().y, b.size().z}));
   }
   std::printf("artefact: %s, %zu triangles; scene quality %s; %d runs per step (median)\n",
               path.empty() ? "generated UV sphere r=50" : path.c_str(), mesh.F.size(), high ? "HIGH" : "MEDIUM", runs);
@@ -88,7 +96,7 @@ int main(int argc, char** argv) {
 
   const Box ab = scene.bounds();
   const double extent = std::max({ab.size().x, ab.size().y, ab.size().z});
-  const double margin = 0.1 * extent;
+  const double margin = job ? 5 : 0.1 * extent;
   const V3 lo = ab.min - V3{margin, margin, margin}, hi = ab.max + V3{margin, margin, margin};
   const int sides = 8;
 
@@ -97,7 +105,7 @@ int main(int argc, char** argv) {
               "spacing");
   for (int cells : {6, 12, 24}) {
     const double a = (extent + 2 * margin) / cells;
-    const double radius = a / 12, clearance = a / 20;
+    const double radius = job ? 0.75 : a / 12, clearance = job ? 1 : a / 20;
     std::vector<Ray> rays = octetRays(lo, hi, a);
     Lines clipped, carved, eroded, below, above;
     Mesh pm;

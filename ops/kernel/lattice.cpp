@@ -266,6 +266,7 @@ Lines erode(const Lines& segs, const Scene& scene, double d, double resolution) 
   const Box& sb = scene.bounds();
   const V3 glo = sb.min - V3{grow, grow, grow}, ghi = sb.max + V3{grow, grow, grow};
   constexpr long kMaxSteps = 2000000;  // per segment; past it the rest of the trace is dropped
+  const double hintPad = 1e-12 * scene.scale();
 
   // Threads: ~12 distance queries per segment near the artefact, so even small sets gain;
   // bench_lattice, 2 cores: 1k segments 46 ms on one thread vs 21 ms on two.
@@ -302,10 +303,20 @@ Lines erode(const Lines& segs, const Scene& scene, double d, double resolution) 
     double tPrev = 0, FPrev = 0;
     bool havePrev = false;
     double w = 1;
+    V3 hint;
+    bool haveHint = false;
     for (long step = 0; step < kMaxSteps; ++step) {
       const double need = std::max(hi - t, t - covered) + 2 * h;
       const double want = std::min(need, havePrev ? std::max(4 * h, 3 * std::fabs(FPrev) * w) : std::max(4 * h, 8 * d));
-      const double F = scene.distance(s.a + u * t, d + want) - d;
+      // The last closest point bounds this distance from above: querying within that bound
+      // (it is found again, so the answer is still exact) visits fewer triangles. Nefertiti
+      // at 60 mm, 6 cells, one thread: erode 49 -> 44 ms CPU (median of 5 runs of 10).
+      const V3 p = s.a + u * t;
+      double cap = d + want;
+      if (haveHint) cap = std::min(cap, norm(p - hint) * (1 + 1e-9) + hintPad);
+      const Scene::Nearest nr = scene.closestPoint(p, cap);
+      if (nr.found) hint = nr.point, haveHint = true;
+      const double F = (nr.found ? nr.distance : cap) - d;
       const double r = std::fabs(F);
       if (t > covered && t - r > covered) {  // the relaxed sample left a gap: redo it plainly
         t = covered;

@@ -405,6 +405,20 @@ bool loadBinaryStlWelded(const Ctx& c, FastStlResult& r) {
 Mesh readObj(const Ctx& c, std::string_view data) {
   const char *b = data.data(), *p = b, *e = b + data.size();
   Mesh m;
+  {
+    // Counting the 'v' and 'f' lines first (a memchr pass) sizes the arrays once: growing them
+    // by doubling copied and page-faulted ~2x their final size. Nefertiti (2.5 MB OBJ, 70k
+    // triangles): loadMesh 35 -> 12 ms CPU (perf stat, median of 5 runs of 20 loads).
+    size_t nv = 0, nf = 0;
+    for (const char* q = b; q < e;) {
+      const char* le = static_cast<const char*>(std::memchr(q, '\n', static_cast<size_t>(e - q)));
+      if (!le) le = e;
+      if (le - q >= 2 && q[1] == ' ') nv += q[0] == 'v', nf += q[0] == 'f';
+      q = le + 1;
+    }
+    m.V.reserve(std::min<size_t>(nv, std::numeric_limits<uint32_t>::max()));
+    m.F.reserve(std::min<size_t>(nf, std::numeric_limits<uint32_t>::max()));
+  }
   std::vector<uint32_t> poly;
   size_t shortFaces = 0;
   uint64_t maxIndex = 0;  // largest absolute (1-based) index, checked at the end
