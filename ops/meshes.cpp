@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "geomvalues.h"
+#include "lattice.h"
 #include "mesh_check.h"
 #include "mesh_io.h"
 #include "mesh_ops.h"
@@ -184,14 +185,8 @@ void op_meshinfo(Interp& I) {
 // part artefact mindistance: the smallest distance from the part's surface to the artefact's,
 // sampled at the part's vertices, edge midpoints and face centres.
 void op_mindistance(Interp& I) {
-  const gk::Mesh& part = meshOf(I.top(1))->mesh;
   const gk::Scene& sc = meshOf(I.top())->getScene();
-  double best = INFINITY;
-  for (const gk::V3& p : part.V) best = std::min(best, sc.distance(p, best));
-  for (const auto& f : part.F) {
-    gk::V3 a = part.V[f[0]], b = part.V[f[1]], c = part.V[f[2]];
-    for (gk::V3 q : {(a + b + c) / 3.0, (a + b) * 0.5, (b + c) * 0.5, (c + a) * 0.5}) best = std::min(best, sc.distance(q, best));
-  }
+  const double best = kernel(Err::rangecheck, [&] { return gk::minSurfaceDistance(meshOf(I.top(1))->mesh, sc); });
   I.pop();
   I.top() = Value::Real(best);
 }

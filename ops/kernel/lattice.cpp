@@ -354,6 +354,66 @@ Lines erode(const Lines& segs, const Scene& scene, double d, double resolution) 
   });
 }
 
+// ------------------------------------------------------------------ minSurfaceDistance
+
+double minSurfaceDistance(const Mesh& part, const Scene& scene) {
+  const size_t nv = part.V.size(), nf = part.F.size(), n = nv + nf;
+  for (const auto& f : part.F)
+    if (f[0] >= nv || f[1] >= nv || f[2] >= nv) throw GeomError("minSurfaceDistance: a triangle refers to a missing vertex");
+  // Every query is capped at the best distance so far (shared between the threads): a sample
+  // farther than that costs little, and a closer one is found exactly (~60 ns a sample on the
+  // Nefertiti job's base: 41k triangles, 190k samples, 15-20 ms on one core). Threads as for
+  // erode: they pay on a quiet machine and for the 1M-triangle scan's halves.
+  std::atomic<double> best{kInf};
+  auto lower = [&](double d) {
+    double b = best.load(std::memory_order_relaxed);
+    while (d < b && !best.compare_exchange_weak(b, d, std::memory_order_relaxed)) {
+    }
+  };
+  auto work = [&](size_t lo, size_t hi) {
+    double mine = best.load(std::memory_order_relaxed);
+    auto sample = [&](V3 q) {
+      const double d = scene.distance(q, mine);
+      if (d < mine) mine = d;
+    };
+    for (size_t i = lo; i < hi; ++i) {
+      mine = std::min(mine, best.load(std::memory_order_relaxed));
+      if (i < nv) {
+        sample(part.V[i]);
+      } else {
+        const auto& f = part.F[i - nv];
+        const V3 a = part.V[f[0]], b = part.V[f[1]], c = part.V[f[2]];
+        sample((a + b + c) / 3.0);
+        sample((a + b) * 0.5);
+        sample((b + c) * 0.5);
+        sample((c + a) * 0.5);
+      }
+    }
+    lower(mine);
+  };
+  const unsigned T = n >= 4096 ? maxThreads() : 1;
+  if (T == 1) {
+    work(0, n);
+    return best.load();
+  }
+  constexpr size_t kBlock = 2048;
+  std::atomic<size_t> next{0};
+  std::vector<std::exception_ptr> errors(T);
+  std::vector<std::thread> pool;
+  for (unsigned w = 0; w < T; ++w)
+    pool.emplace_back([&, w] {
+      try {
+        for (size_t lo; (lo = next.fetch_add(kBlock)) < n;) work(lo, std::min(n, lo + kBlock));
+      } catch (...) {
+        errors[w] = std::current_exception();
+      }
+    });
+  for (auto& t : pool) t.join();
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  return best.load();
+}
+
 // ------------------------------------------------------------------------------ split
 
 std::pair<Lines, Lines> split(const Lines& segs, const Plane& plane) {

@@ -94,7 +94,12 @@ struct UnionVolumeInfo {
 // is reported). Multi-threaded (see setLatticeThreads). Throws like prism().
 UnionVolumeInfo unionVolume(const Lines& segs, double radius, int sides, double spacing = 0);
 
-// --- threads: carve, erode and unionVolume use up to this many threads (0, the default,
+// --- minSurfaceDistance: the smallest distance from part's surface to the scene's, sampled at
+// part's vertices, edge midpoints and face centres (each sample exact in double, so the result
+// does not depend on the thread count). +inf when part or the scene is empty. Multi-threaded.
+double minSurfaceDistance(const Mesh& part, const Scene& scene);
+
+// --- threads: carve, erode, minSurfaceDistance and unionVolume use up to this many threads (0, the default,
 // means std::thread::hardware_concurrency(), at most 8). Results do not depend on it.
 void setLatticeThreads(unsigned n);
 

@@ -486,3 +486,31 @@ TEST_CASE("lattice: bounds, length, translate and scale") {
   CHECK(s3[0].ra == doctest::Approx(2));
   CHECK(bounds(Lines{}).empty());
 }
+
+TEST_CASE("lattice: minSurfaceDistance is the smallest sampled distance, on any thread count") {
+  const Mesh ball = testmesh::icosphere(10, 3);
+  Scene scene(ball);
+  // A frame of prisms around the ball: some close, most far.
+  Lines ls;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 300; ++i) {
+    const V3 d = normalized(V3{u(rng), u(rng), u(rng)});
+    const V3 p = d * (11.5 + 6 * (u(rng) + 1));
+    ls.push_back({p, p + normalized(V3{u(rng), u(rng), u(rng)}) * 4});
+  }
+  const Mesh part = prism(ls, 0.5, 6);
+  double want = INFINITY;
+  for (const V3& p : part.V) want = std::min(want, scene.distance(p));
+  for (const auto& f : part.F) {
+    const V3 a = part.V[f[0]], b = part.V[f[1]], c = part.V[f[2]];
+    for (V3 q : {(a + b + c) / 3.0, (a + b) * 0.5, (b + c) * 0.5, (c + a) * 0.5}) want = std::min(want, scene.distance(q));
+  }
+  REQUIRE(std::isfinite(want));
+  for (unsigned t : {1u, 2u, 3u}) {
+    setLatticeThreads(t);
+    CHECK(minSurfaceDistance(part, scene) == want);
+  }
+  setLatticeThreads(0);
+  CHECK(minSurfaceDistance(Mesh{}, scene) == INFINITY);
+}
