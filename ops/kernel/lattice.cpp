@@ -266,6 +266,7 @@ Lines erode(const Lines& segs, const Scene& scene, double d, double resolution) 
   const Box& sb = scene.bounds();
   const V3 glo = sb.min - V3{grow, grow, grow}, ghi = sb.max + V3{grow, grow, grow};
   constexpr long kMaxSteps = 2000000;  // per segment; past it the rest of the trace is dropped
+  const double hintPad = 1e-12 * scene.scale();
 
   // Threads: ~12 distance queries per segment near the artefact, so even small sets gain;
   // bench_lattice, 2 cores: 1k segments 46 ms on one thread vs 21 ms on two.
@@ -302,10 +303,20 @@ Lines erode(const Lines& segs, const Scene& scene, double d, double resolution) 
     double tPrev = 0, FPrev = 0;
     bool havePrev = false;
     double w = 1;
+    V3 hint;
+    bool haveHint = false;
     for (long step = 0; step < kMaxSteps; ++step) {
       const double need = std::max(hi - t, t - covered) + 2 * h;
       const double want = std::min(need, havePrev ? std::max(4 * h, 3 * std::fabs(FPrev) * w) : std::max(4 * h, 8 * d));
-      const double F = scene.distance(s.a + u * t, d + want) - d;
+      // The last closest point bounds this distance from above: querying within that bound
+      // (it is found again, so the answer is still exact) visits fewer triangles. Nefertiti
+      // at 60 mm, 6 cells, one thread: erode 49 -> 44 ms CPU (median of 5 runs of 10).
+      const V3 p = s.a + u * t;
+      double cap = d + want;
+      if (haveHint) cap = std::min(cap, norm(p - hint) * (1 + 1e-9) + hintPad);
+      const Scene::Nearest nr = scene.closestPoint(p, cap);
+      if (nr.found) hint = nr.point, haveHint = true;
+      const double F = (nr.found ? nr.distance : cap) - d;
       const double r = std::fabs(F);
       if (t > covered && t - r > covered) {  // the relaxed sample left a gap: redo it plainly
         t = covered;
@@ -341,6 +352,66 @@ Lines erode(const Lines& segs, const Scene& scene, double d, double resolution) 
     for (auto [a, b] : kept)
       if (b - a >= h) out.push_back(piece(s, a / L, b / L));
   });
+}
+
+// ------------------------------------------------------------------ minSurfaceDistance
+
+double minSurfaceDistance(const Mesh& part, const Scene& scene) {
+  const size_t nv = part.V.size(), nf = part.F.size(), n = nv + nf;
+  for (const auto& f : part.F)
+    if (f[0] >= nv || f[1] >= nv || f[2] >= nv) throw GeomError("minSurfaceDistance: a triangle refers to a missing vertex");
+  // Every query is capped at the best distance so far (shared between the threads): a sample
+  // farther than that costs little, and a closer one is found exactly (~60 ns a sample on the
+  // Nefertiti job's base: 41k triangles, 190k samples, 15-20 ms on one core). Threads as for
+  // erode: they pay on a quiet machine and for the 1M-triangle scan's halves.
+  std::atomic<double> best{kInf};
+  auto lower = [&](double d) {
+    double b = best.load(std::memory_order_relaxed);
+    while (d < b && !best.compare_exchange_weak(b, d, std::memory_order_relaxed)) {
+    }
+  };
+  auto work = [&](size_t lo, size_t hi) {
+    double mine = best.load(std::memory_order_relaxed);
+    auto sample = [&](V3 q) {
+      const double d = scene.distance(q, mine);
+      if (d < mine) mine = d;
+    };
+    for (size_t i = lo; i < hi; ++i) {
+      mine = std::min(mine, best.load(std::memory_order_relaxed));
+      if (i < nv) {
+        sample(part.V[i]);
+      } else {
+        const auto& f = part.F[i - nv];
+        const V3 a = part.V[f[0]], b = part.V[f[1]], c = part.V[f[2]];
+        sample((a + b + c) / 3.0);
+        sample((a + b) * 0.5);
+        sample((b + c) * 0.5);
+        sample((c + a) * 0.5);
+      }
+    }
+    lower(mine);
+  };
+  const unsigned T = n >= 4096 ? maxThreads() : 1;
+  if (T == 1) {
+    work(0, n);
+    return best.load();
+  }
+  constexpr size_t kBlock = 2048;
+  std::atomic<size_t> next{0};
+  std::vector<std::exception_ptr> errors(T);
+  std::vector<std::thread> pool;
+  for (unsigned w = 0; w < T; ++w)
+    pool.emplace_back([&, w] {
+      try {
+        for (size_t lo; (lo = next.fetch_add(kBlock)) < n;) work(lo, std::min(n, lo + kBlock));
+      } catch (...) {
+        errors[w] = std::current_exception();
+      }
+    });
+  for (auto& t : pool) t.join();
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  return best.load();
 }
 
 // ------------------------------------------------------------------------------ split
