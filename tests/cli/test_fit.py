@@ -74,7 +74,7 @@ with tempfile.TemporaryDirectory() as out:
         check(all(p["removable"] for p in rep["parts"]), "open can: both halves removable")
         if o3d is not None:
             capped = os.path.join(out, "can_capped.ply")
-            run(["-e", '"%s" loadmesh closeholes pop "%s" savemesh' % (can, capped)])
+            run(["-I", out, "-o", out, "-e", '"%s" loadmesh closeholes pop "%s" savemesh' % (can, capped)])
             solid = o3d.io.read_triangle_mesh(capped)
             check(solid.is_watertight(), "open can: the capped can is watertight for Open3D")
             scene = o3d.t.geometry.RaycastingScene()
