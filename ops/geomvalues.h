@@ -26,8 +26,12 @@ struct MeshObj : Obj {
     dir = gk::normalized(dir);
     for (auto& e : shadows)
       if (e.d == d && e.dir.x == dir.x && e.dir.y == dir.y && e.dir.z == dir.z) return *e.shadow;
-    if (shadows.size() >= 8) shadows.erase(shadows.begin());
-    shadows.push_back({dir, d, std::make_unique<gk::Shadow>(mesh, dir, d)});
+    // Built with its opposite (-dir) in one raster pass: the other half of a plane needs it.
+    while (shadows.size() >= 8) shadows.erase(shadows.begin(), shadows.begin() + 2);
+    auto other = std::make_unique<gk::Shadow>();
+    auto sh = std::make_unique<gk::Shadow>(mesh, dir, d, 0, other.get());
+    shadows.push_back({-dir, d, std::move(other)});
+    shadows.push_back({dir, d, std::move(sh)});
     return *shadows.back().shadow;
   }
   size_t bytes() const override { return sizeof(*this) + mesh.V.capacity() * sizeof(gk::V3) + mesh.F.capacity() * 12; }

@@ -50,7 +50,8 @@ void nearPieces(const Seg& g, const Scene& scene, double reach, double piece, F&
   double len = L / n;
   for (int i = 0; i < n;) {
     V3 m = g.a + d * ((i + 0.5) / n);
-    double f = scene.distance(m, reach + L);
+    // Capped at 2 x reach: enough to skip far pieces, and a query's cost grows with its radius.
+    double f = scene.distance(m, 2 * reach);
     if (f >= reach) {
       i += 1 + static_cast<int>(std::floor((f - reach) / len));
       continue;
@@ -234,7 +235,7 @@ Mesh capHoles(const Mesh& mesh, HoleInfo* info) {
 // ---------------------------------------------------------------------------------------------
 // Shadow
 
-Shadow::Shadow(const Mesh& mesh, V3 dir, double radius, double cell) {
+Shadow::Shadow(const Mesh& mesh, V3 dir, double radius, double cell, Shadow* opposite) {
   w_ = normalized(dir);
   if (!(norm(w_) > 0.5)) throw GeomError("a direction must be non-zero");
   if (!(radius >= 0) || !std::isfinite(radius)) throw GeomError("the demoulding distance must be 0 or more");
@@ -264,9 +265,12 @@ Shadow::Shadow(const Mesh& mesh, V3 dir, double radius, double cell) {
   // Per cell, an upper bound of a.w over the surface points projecting into it. Two threads
   // each take half of the triangles into their own grid, merged after.
   const size_t ncell = size_t(nu_) * nv_;
-  std::vector<float> top(ncell, kNone), top2;
+  // With an opposite shadow (-w, the same grid), bot holds the largest -w per cell as well: one
+  // clip gives both (the base's and the summit's shadows of a plane for one raster pass).
+  const bool both = opposite != nullptr;
+  std::vector<float> top(ncell, kNone), top2, bot(both ? ncell : 0, kNone), bot2;
   const size_t nvtx = mesh.V.size();
-  auto raster = [&](size_t f0, size_t f1, std::vector<float>& top) {
+  auto raster = [&](size_t f0, size_t f1, std::vector<float>& top, std::vector<float>& bot) {
   for (size_t fi = f0; fi < f1; fi++) {
     const auto& f = mesh.F[fi];
     if (f[0] >= nvtx || f[1] >= nvtx || f[2] >= nvtx) continue;
@@ -283,10 +287,12 @@ Shadow::Shadow(const Mesh& mesh, V3 dir, double radius, double cell) {
     int i1 = std::min(nu_ - 1, static_cast<int>(std::floor(std::max({pu[0], pu[1], pu[2]}))));
     int j0 = std::max(0, static_cast<int>(std::floor(std::min({pv[0], pv[1], pv[2]}))));
     int j1 = std::min(nv_ - 1, static_cast<int>(std::floor(std::max({pv[0], pv[1], pv[2]}))));
+    double minW = std::min({pw[0], pw[1], pw[2]});
     float single = roundUp(maxW);
     if (i0 == i1 && j0 == j1) {
       float& t = top[size_t(j0) * nu_ + i0];
       t = std::max(t, single);
+      if (both) bot[size_t(j0) * nu_ + i0] = std::max(bot[size_t(j0) * nu_ + i0], roundUp(-minW));
       continue;
     }
     // Larger triangles: per cell, the largest w over the part of the triangle inside the cell's
@@ -299,20 +305,27 @@ Shadow::Shadow(const Mesh& mesh, V3 dir, double radius, double cell) {
     for (int j = j0; j <= j1; j++) {
       int ns = clipSlab(tri, 3, 1, j - 1e-7, j + 1 + 1e-7, strip, tmp);
       if (ns == 0) continue;
-      double smin = INFINITY, smax = -INFINITY, sw = -INFINITY;
-      for (int k = 0; k < ns; k++) { smin = std::min(smin, strip[k][0]); smax = std::max(smax, strip[k][0]); sw = std::max(sw, strip[k][2]); }
+      double smin = INFINITY, smax = -INFINITY, sw = -INFINITY, swl = INFINITY;
+      for (int k = 0; k < ns; k++) {
+        smin = std::min(smin, strip[k][0]); smax = std::max(smax, strip[k][0]);
+        sw = std::max(sw, strip[k][2]); swl = std::min(swl, strip[k][2]);
+      }
       int a0 = std::max(i0, static_cast<int>(std::floor(smin))), a1 = std::min(i1, static_cast<int>(std::floor(smax)));
       float* row = &top[size_t(j) * nu_];
+      float* brow = both ? &bot[size_t(j) * nu_] : nullptr;
+      const double eps = 1e-9 * std::max(std::fabs(maxW), std::fabs(minW));
       if (a0 == a1) {
-        row[a0] = std::max(row[a0], roundUp(std::min(maxW, sw) + 1e-9 * std::fabs(maxW)));
+        row[a0] = std::max(row[a0], roundUp(std::min(maxW, sw) + eps));
+        if (both) brow[a0] = std::max(brow[a0], roundUp(-std::max(minW, swl) + eps));
         continue;
       }
       for (int i = a0; i <= a1; i++) {
         int np = clipSlab(strip, ns, 0, i - 1e-7, i + 1 + 1e-7, piece, tmp);
         if (np == 0) continue;
-        double hiW = -INFINITY;
-        for (int k = 0; k < np; k++) hiW = std::max(hiW, piece[k][2]);
-        row[i] = std::max(row[i], roundUp(std::min(maxW, hiW) + 1e-9 * std::fabs(maxW)));
+        double hiW = -INFINITY, loW = INFINITY;
+        for (int k = 0; k < np; k++) { hiW = std::max(hiW, piece[k][2]); loW = std::min(loW, piece[k][2]); }
+        row[i] = std::max(row[i], roundUp(std::min(maxW, hiW) + eps));
+        if (both) brow[i] = std::max(brow[i], roundUp(-std::max(minW, loW) + eps));
       }
     }
   }
@@ -320,13 +333,16 @@ Shadow::Shadow(const Mesh& mesh, V3 dir, double radius, double cell) {
   const size_t nf = mesh.F.size();
   if (nf > 20000 && std::thread::hardware_concurrency() > 1) {
     top2.assign(ncell, kNone);
-    std::thread other([&] { raster(nf / 2, nf, top2); });
-    raster(0, nf / 2, top);
+    if (both) bot2.assign(ncell, kNone);
+    std::thread other([&] { raster(nf / 2, nf, top2, bot2); });
+    raster(0, nf / 2, top, bot);
     other.join();
     for (size_t k = 0; k < ncell; k++) top[k] = std::max(top[k], top2[k]);
+    for (size_t k = 0; k < bot.size(); k++) bot[k] = std::max(bot[k], bot2[k]);
     std::vector<float>().swap(top2);
+    std::vector<float>().swap(bot2);
   } else {
-    raster(0, nf, top);
+    raster(0, nf, top, bot);
   }
   // Dilate by a disk: a point in cell C and a surface point within reach of it lie in cells whose
   // centres are less than reach + cell*sqrt(2) apart.
@@ -337,6 +353,7 @@ Shadow::Shadow(const Mesh& mesh, V3 dir, double radius, double cell) {
     double s = R * R - double(dj) * dj;
     half[dj] = s < 0 ? -1 : static_cast<int>(std::floor(std::sqrt(s)));
   }
+  auto dilateInto = [&](const std::vector<float>& top, std::vector<float>& top_) {
   top_.assign(ncell, kNone);
   // Output rows [j0, j1): each source row within K of them is dilated once per distinct
   // half-width and max-ed into the output rows it reaches.
@@ -368,6 +385,14 @@ Shadow::Shadow(const Mesh& mesh, V3 dir, double radius, double cell) {
     other.join();
   } else {
     dilate(0, nv_);
+  }
+  };
+  dilateInto(top, top_);
+  if (both) {
+    opposite->u_ = u_; opposite->v_ = v_; opposite->w_ = -w_;
+    opposite->u0_ = u0_; opposite->v0_ = v0_; opposite->cell_ = cell_; opposite->reach_ = reach_;
+    opposite->nu_ = nu_; opposite->nv_ = nv_;
+    dilateInto(bot, opposite->top_);
   }
 }
 

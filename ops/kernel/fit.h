@@ -46,8 +46,10 @@ Mesh capHoles(const Mesh& mesh, HoleInfo* info = nullptr);
 // half cell lets one test stand for every point within half a cell of p.
 class Shadow {
  public:
-  // cell <= 0 chooses radius / 8, coarsened so the grid stays under about 16 M cells.
-  Shadow(const Mesh& mesh, V3 dir, double radius, double cell = 0);
+  // cell <= 0 chooses radius / 8, coarsened so the grid stays under about 16 M cells. With
+  // `opposite`, that shadow is made too, for -dir on the same grid, from the same raster pass.
+  Shadow(const Mesh& mesh, V3 dir, double radius, double cell = 0, Shadow* opposite = nullptr);
+  Shadow() = default;
   bool blocked(V3 p) const;
   double cell() const { return cell_; }
   V3 dir() const { return w_; }

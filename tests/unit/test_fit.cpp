@@ -162,6 +162,27 @@ TEST_CASE("demould keeps exactly what the moving artefact cannot touch") {
     CHECK(clear > 1000);
     CHECK(lostClear == 0);
   }
+  // A shadow made as the opposite of another blocks exactly as one made on its own.
+  {
+    Shadow down2, up(art, {0, 0, 1}, d, 0, &down2), down(art, {0, 0, -1}, d);
+    size_t same = 0, total = 0, blockedAny = 0;
+    for (const Seg& g : l)
+      for (int k = 0; k <= 16; k++, total++) {
+        V3 p = g.a + (g.b - g.a) * (k / 16.0);
+        bool a = down.blocked(p), b = down2.blocked(p);
+        same += a == b;
+        blockedAny += a;
+      }
+    CHECK(blockedAny > 100);
+    // the grids differ (frames of u, v), so a point near a boundary may differ; nearly all agree
+    CHECK(same > 0.98 * total);
+    // and keeps the guarantee
+    size_t bad = 0;
+    for (const Seg& g : demould(l, down2))
+      for (int k = 0; k <= 8; k++)
+        if (!clearAlong(g.a + (g.b - g.a) * (k / 8.0), {0, 0, -1}, d, surf)) bad++;
+    CHECK(bad == 0);
+  }
   // For the base (dir = -z) the struts under the sphere stay, and those over it go.
   Lines under = {{{0, 0, -9}, {0, 0, -7}}}, over = {{{0, 0, 7}, {0, 0, 9}}};
   CHECK(demould(under, art, {0, 0, -1}, d).size() == 1);
