@@ -248,7 +248,11 @@ Shadow::Shadow(const Mesh& mesh, V3 dir, double radius, double cell, Shadow* opp
     vmin_ = std::min(vmin_, pv); vmax_ = std::max(vmax_, pv);
   }
   if (!(umin <= umax)) { nu_ = nv_ = 0; return; }
-  cell_ = cell > 0 ? cell : (radius > 0 ? radius / 8 : 1e-3 * std::max(umax - umin, vmax_ - vmin_));
+  // The default cell: radius / 8, but no finer than 1/1500 of the extent (about 2 M cells), so a
+  // 2.7 m statue costs what a 30 cm one does (demosthenes in metres: split step 27 -> ~3 s,
+  // loaded machine); the over-removal it allows (about 2.8 cells) stays small against its cells.
+  const double extent = std::max(umax - umin, vmax_ - vmin_);
+  cell_ = cell > 0 ? cell : std::max(radius > 0 ? radius / 8 : 0.0, extent / 1500);
   if (!(cell_ > 0)) cell_ = 1;
   reach_ = radius + cell_ / 2;
   for (;;) {
@@ -599,7 +603,10 @@ ClearanceCert certifyClearance(const Mesh& part, const Scene& scene, double clea
         // f0 >= need (the query's cap included) means every point of t clears; compared on f0
         // itself so that rounding in f0 - R cannot turn a capped answer into a miss.
         if (f0 >= need) { A.lb = std::min(A.lb, std::max(clearance, f0 - R)); continue; }
-        if (t.level >= depth) {
+        // f0 <= clearance: a real shortfall (m itself is too near); else refine, down to depth
+        // levels (the leaves' reach halves each level: 16 levels take a 100 mm sleeve
+        // triangle to 2 um)
+        if (f0 <= clearance || t.level >= depth) {
           A.lb = std::min(A.lb, f0 - R);
           A.failing.push_back(m);
           continue;

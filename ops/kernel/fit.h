@@ -46,7 +46,8 @@ Mesh capHoles(const Mesh& mesh, HoleInfo* info = nullptr);
 // half cell lets one test stand for every point within half a cell of p.
 class Shadow {
  public:
-  // cell <= 0 chooses radius / 8, coarsened so the grid stays under about 16 M cells. With
+  // cell <= 0 chooses radius / 8 or 1/1500 of the extent, whichever is larger (and coarsens
+  // it so the grid stays under about 16 M cells). With
   // `opposite`, that shadow is made too, for -dir on the same grid, from the same raster pass.
   Shadow(const Mesh& mesh, V3 dir, double radius, double cell = 0, Shadow* opposite = nullptr);
   Shadow() = default;
@@ -99,7 +100,7 @@ Lines cutBalls(const Lines& segs, const Lines& balls, double extra);
 // part's surface to the scene, by the distance's Lipschitz bound: for a triangle with centroid
 // m and circumradius-like reach R_t (farthest vertex from m), every point x of it has
 // distance(x) >= distance(m) - R_t. Triangles that do not clear `clearance` this way are split in
-// four, down to `depth` levels. Also the smallest distance seen at any sample (an upper bound
+// four, down to `depth` levels, or until a centroid itself is too near. Also the smallest distance seen at any sample (an upper bound
 // on the true minimum, and within the leaves' R_t of it).
 struct ClearanceCert {
   double lowerBound = INFINITY;  // min over leaves of distance(m) - R_t: <= the true minimum
@@ -108,7 +109,7 @@ struct ClearanceCert {
   std::vector<V3> failing;       // centroids of leaves that could not be certified
   size_t queries = 0;
 };
-ClearanceCert certifyClearance(const Mesh& part, const Scene& scene, double clearance, int depth = 6);
+ClearanceCert certifyClearance(const Mesh& part, const Scene& scene, double clearance, int depth = 16);
 // The balls that hold at least one of the points.
 Lines ballsHolding(const Lines& balls, const std::vector<V3>& points);
 
