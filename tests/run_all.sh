@@ -5,7 +5,7 @@
 #   2. address + undefined-behaviour sanitizers AND libstdc++ assertions (-D_GLIBCXX_ASSERTIONS,
 #      bounds-checked operator[] and friends) in one build, so a single pass covers both;
 #   3. the libFuzzer targets (clang, tests/fuzz/), each run on its seed corpus for
-#      GMLRUN_FUZZ_SECONDS (default 45) seconds, two at a time; a crash fails the run and its
+#      GMLRUN_FUZZ_SECONDS (default 30) seconds, two at a time; a crash fails the run and its
 #      reproducer is kept in build-fuzz/crashes/TARGET/.
 # Usage: bash tests/run_all.sh            (from the project root; .ci/run calls this)
 #        GMLRUN_FUZZ_SECONDS=0 bash tests/run_all.sh    skips the fuzzing
@@ -44,7 +44,9 @@ echo "== sanitizer tests"
 (cd build-asan && GMLRUN_SKIP_SCANS=1 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
    ctest -j "$jobs" --output-on-failure --timeout 600) || status=1
 
-fuzz_seconds=${GMLRUN_FUZZ_SECONDS:-45}
+# 30 s each keeps the whole run under 20 minutes on 2 cores (the fuzz build is ~1 min, the runs
+# 8 x 30 s / 2 = 2 min); longer runs are for tests/fuzz/run.sh by hand.
+fuzz_seconds=${GMLRUN_FUZZ_SECONDS:-30}
 if [ "$fuzz_seconds" -gt 0 ]; then
   echo "== fuzzing: every target ${fuzz_seconds}s on its seed corpus, 2 at a time (tests/fuzz/run.sh)"
   GMLFUZZ_BUILD="$PWD/build-fuzz" GMLFUZZ_SAVE="$PWD/build-fuzz/crashes" \
