@@ -154,6 +154,7 @@ Value solidifyStats(Interp& I, const gk::SolidifyStats& st) {
   put("fallback_nodes", st.fallbackNodes);
   put("joined_ends", st.joinedEnds);
   put("clashes", st.clashes);
+  put("detached_struts", st.detachedStruts);
   put("pieces", st.pieces);
   // node_bounds: one zero-length segment per node hull, a = b = c with ra = rb = R: the hull
   // lies inside the ball B(c, R); the rest of the solid is within radius of the centre lines.

@@ -122,6 +122,8 @@ struct Solidifier {
   std::vector<uint8_t> cut;        // per strut end: its polygon at the node crosses the flush
                                    // plane, so the hull uses the strut clipped to the kept side
   std::vector<uint32_t> csize;     // per cluster root: number of nodes
+  std::vector<uint32_t> jsize;     // per cluster root: number of junctions (valence >= 2)
+  std::vector<uint8_t> detached;   // per strut: its own closed prism, in no cluster (see run)
   std::vector<uint32_t> parent;    // clusters: union-find over nodes
   std::vector<uint32_t> ringBase;  // per strut end: first of its ring's n vertices in the mesh
   bool hasPlane = false;
@@ -184,7 +186,7 @@ struct Solidifier {
   // node polygon, closed by a flat cap.
   bool isCap(uint32_t end) {
     const uint32_t v = nodeOf(end);
-    return g.valence(v) == 1 && csize[find(v)] == 1 && !cut[end];
+    return g.valence(v) == 1 && csize[find(v)] == 1 && !cut[end] && !detached[end >> 1];
   }
   // Axial position (from the strut's a) of the ring at strut end `end`.
   double endX(uint32_t end) {
@@ -256,6 +258,7 @@ struct Solidifier {
     if (a == b) return;
     parent[std::max(a, b)] = std::min(a, b);
     csize[std::min(a, b)] += csize[std::max(a, b)];
+    jsize[std::min(a, b)] += jsize[std::max(a, b)];
     dirty[std::min(a, b)] = 1;
   }
   void joinTouchingEnds(std::vector<uint8_t>& dirty);
@@ -343,6 +346,7 @@ void Solidifier::gather(uint32_t root, const std::vector<uint32_t>& members, siz
     for (uint32_t x = g.adjStart[v]; x < g.adjStart[v + 1]; ++x) {
       const uint32_t end = g.adj[x];
       const StrutGeo& s = sg[end >> 1];
+      if (detached[end >> 1]) continue;
       if (find(otherNode(end)) != root) {
         // The ring must lie beyond where the plane cuts the strut.
         const double far = addNodePolygon(end);
@@ -416,6 +420,9 @@ void Solidifier::run(const Lines& segs) {
   // the offsets of every cluster; merge across too-short struts below.
   parent.resize(NN);
   csize.assign(NN, 1);
+  jsize.resize(NN);
+  for (uint32_t v = 0; v < NN; ++v) jsize[v] = g.valence(v) >= 2;
+  detached.assign(NS, 0);
   for (uint32_t v = 0; v < NN; ++v) parent[v] = v;
   std::vector<uint32_t> members(NN), mstart(NN + 1), single(1);
   std::vector<uint8_t> dirty(NN, 0), failed(NN, 0);
@@ -438,13 +445,30 @@ void Solidifier::run(const Lines& segs) {
       clusterOffsets(r, single, 0, 1, failed[r]);
     }
   }
+  // A merged hull's rings must clear the whole cluster, so they sit farther out and can make
+  // more struts too short: at 4 mm struts (radius 0.75) this ran away into one hull of 2500
+  // nodes (Nefertiti, 12 cells: minutes in the offsets, a hull across the frame). 8 junctions
+  // (test "merged hulls stay local"): 185 of 20k struts detached, largest hull ball 7.4 mm;
+  // 16: 301 detached, 10.2 mm. A detached strut may cross the flush plane by up to its radius
+  // (the prism is not clipped). Past
+  // kMaxJunctions junctions a hull (dangling ends do not spread it: a star of 33 short struts
+  // is one hull), a too-short strut is detached instead: its own closed prism, overlapping the
+  // hulls at its ends, which close without it (offsets only shrink, so this settles).
+  constexpr uint32_t kMaxJunctions = 8;
   for (int round = 0; round < 1000; ++round) {
     bool merged = false;
     for (uint32_t i = 0; i < NS; ++i) {
+      if (detached[i]) continue;
       const uint32_t A = find(g.struts[i].a), B = find(g.struts[i].b);
       if (A == B) continue;
       if (endX(2 * i + 1) - endX(2 * i) >= 0.05 * sg[i].R) continue;  // room for a sleeve
-      join(A, B, dirty);
+      if (jsize[A] + jsize[B] > kMaxJunctions) {
+        detached[i] = 1;
+        dirty[A] = dirty[B] = 1;
+        ++st.detachedStruts;
+      } else {
+        join(A, B, dirty);
+      }
       merged = true;
     }
     if (!merged) break;
@@ -467,6 +491,12 @@ void Solidifier::run(const Lines& segs) {
     if (find(r) != r || mstart[r + 1] == mstart[r]) continue;
     const size_t sz = mstart[r + 1] - mstart[r];
     if (sz == 1 && g.valence(r) == 0) continue;
+    if (st.detachedStruts) {  // a cluster left with no strut (all detached) has no hull
+      bool live = false;
+      for (size_t q = mstart[r]; q < mstart[r + 1] && !live; ++q)
+        for (uint32_t x = g.adjStart[members[q]]; x < g.adjStart[members[q] + 1] && !live; ++x) live = !detached[g.adj[x] >> 1];
+      if (!live) continue;
+    }
     if (sz == 1 && g.valence(r) == 1 && isCap(g.adj[g.adjStart[r]])) {
       emitCap(g.adj[g.adjStart[r]]);
       continue;
@@ -478,6 +508,17 @@ void Solidifier::run(const Lines& segs) {
   for (uint32_t i = 0; i < NS; ++i) {
     if (find(g.struts[i].a) == find(g.struts[i].b)) continue;
     uint32_t A = ringBase[2 * i], B = ringBase[2 * i + 1];
+    if (detached[i]) {  // the strut's own prism, node to node, capped at both ends
+      const StrutGeo& s = sg[i];
+      A = uint32_t(out.V.size());
+      B = A + uint32_t(n);
+      for (int k = 0; k < n; ++k) out.V.push_back(ringPoint(s, 0, k));
+      for (int k = 0; k < n; ++k) out.V.push_back(ringPoint(s, s.L, k));
+      for (uint32_t k = 1; k + 1 < uint32_t(n); ++k) {
+        out.F.push_back({A, A + k + 1, A + k});
+        out.F.push_back({B, B + k, B + k + 1});
+      }
+    }
     if (A == kNone) A = emitRing(2 * i);  // a fallback end: its own cap
     if (B == kNone) B = emitRing(2 * i + 1);
     for (uint32_t k = 0; k < uint32_t(n); ++k) {

@@ -38,9 +38,13 @@ struct SolidifyStats {
                              // are closed by their own cap there (closed, but overlapping)
   size_t joinedEnds = 0;     // dangling ends that touched another strut near one of its nodes,
                              // hulled together with that node (see solidify)
+  size_t detachedStruts = 0;  // struts too short for rings between two clusters too big to
+                              // merge (over 8 junctions together): each is its own closed
+                              // prism, overlapping the hulls at its ends (closed, overlapping)
   size_t clashes = 0;        // dangling ends touching a strut far from its nodes: left as they
                              // are, so those shells overlap there
-  size_t pieces = 0;         // connected pieces of the frame = closed shells in the mesh
+  size_t pieces = 0;         // connected pieces of the frame = closed shells in the mesh (plus
+                             // one shell per detached strut)
   size_t hulls = 0;          // convex hulls computed
   size_t hullsReused = 0;    // node hulls copied from an identical node (same strut layout)
   double tolerance = 0;      // node tolerance used
@@ -69,7 +73,8 @@ struct SolidifyStats {
 //   - a strut too short for the rings at its two ends joins its nodes into one hull (which
 //     then also contains that strut); a dangling end that comes closer to another strut's axis
 //     than the sum of their radii (a strut eroded just short of a node) is hulled together
-//     with that strut's nearer node; both repeat until every sleeve fits;
+//     with that strut's nearer node; both repeat until every sleeve fits; merging stops at 8
+//     junctions a hull, and a strut still too short then is its own closed prism (detachedStruts);
 //   - with opt.flushPlane, strut ends whose polygon crosses the plane (ends cut by split, and
 //     junctions on the plane) use the strut clipped to the frame's side of the plane (its
 //     section in the plane where it crosses, never past the strut's own extent): the node, or

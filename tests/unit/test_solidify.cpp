@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -11,6 +12,8 @@
 #include "lattice.h"
 #include "lattice_graph.h"
 #include "mesh_check.h"
+#include "mesh_io.h"
+#include "mesh_ops.h"
 #include "scene.h"
 #include "solidify.h"
 #include "test_meshes.h"
@@ -648,5 +651,44 @@ TEST_CASE("solidify: node bounds hold every hull that bulges past the struts") {
     const Mesh m2 = solidify(star, {.radius = 1, .sides = 6}, &st2);
     checkNodeBounds(m2, star, 1, st2, outside);
     CHECK(outside == 0);
+  }
+}
+
+TEST_CASE("solidify: merged hulls stay local with struts a few radii long") {
+  // The octet job around Nefertiti at 60 mm and 12 cells (struts 4.1 mm, 5.5 radii): merging
+  // across too-short struts once ran away here, into one hull of 2500 nodes (minutes in the
+  // offsets, a convex blob across the frame). Every hull must stay within about a cell.
+  namespace fs = std::filesystem;
+  const fs::path file = fs::path(GML_SOURCE_DIR) / ".." / "shared" / "artefacts" / "nefertiti_lowres.obj";
+  if (!fs::exists(file)) {
+    MESSAGE("skipped: no " << file.string());
+    return;
+  }
+  Mesh art = loadMesh(file.string());
+  const Box ab = art.bbox();
+  art = scale(std::move(art), 60 / std::max({ab.size().x, ab.size().y, ab.size().z}));
+  Scene scene(art);
+  const Box b = scene.bounds();
+  const double r = 0.75, ext = std::max({b.size().x, b.size().y, b.size().z}) + 10, cell = ext / 12;
+  const V3 c = (b.min + b.max) * 0.5;
+  Lines ls = translate(octetLines(12, cell), c - V3{ext / 2, ext / 2, ext / 2});
+  ls = erode(carve(ls, scene), scene, r + 1);
+  const Plane pl{c, {0, 0, 1}};
+  for (int half = 0; half < 2; ++half) {
+    const Lines part = half ? split(ls, pl).second : split(ls, pl).first;
+    SolidifyStats st;
+    const Mesh m = solidify(part, {.radius = r, .sides = 8, .flushPlane = &pl}, &st);
+    CAPTURE(half);
+    // Detached struts are closed prisms of their own (overlapping the hulls at their ends).
+    const MeshStats ms = analyze(m);
+    CHECK(ms.closed());
+    CHECK(ms.oriented);
+    CHECK(ms.components >= st.pieces);
+    CHECK(ms.components <= st.pieces + 2 * st.detachedStruts);
+    CHECK(st.detachedStruts * 50 < st.struts);
+    double worst = 0;
+    for (const NodeBound& nb : st.nodeBounds) worst = std::max(worst, nb.R);
+    CHECK(worst < 1.5 * cell);
+    MESSAGE("struts ", st.struts, ", merged nodes ", st.mergedNodes, ", detached ", st.detachedStruts, ", largest hull ball ", worst);
   }
 }
