@@ -95,6 +95,10 @@ void DictObj::put(const Value& key, const Value& val) {
   slots[h].key.aux = 0;
   slots[h].val = val;
   count++;
+  if (key.type == T::Name && nfew <= kFewNames) {
+    if (nfew < kFewNames) few[nfew] = key.name;
+    nfew++;
+  }
 }
 
 bool DictObj::remove(const Value& key) {
@@ -116,7 +120,7 @@ void DictObj::grow() {
   size_t n = old.size();
   if (size_t(count + 1) * 2 > n) n *= 2;
   slots.assign(n, Slot{});
-  count = used = 0;
+  count = used = nfew = 0;
   for (auto& s : old)
     if (s.key.type != T::Null) put(s.key, s.val);
 }

@@ -14,6 +14,11 @@ struct DictObj : Obj {
   uint32_t count = 0;       // live entries
   uint32_t used = 0;        // live + deleted
   uint32_t capacity = 0;    // the capacity asked for at creation, reported by maxlength
+  // The first few name keys ever put (kFewNames + 1: more), so begin and end can forget the
+  // cached lookups of just those names instead of all of them (Interp::forgetNames).
+  static constexpr uint8_t kFewNames = 8;
+  uint8_t nfew = 0;
+  uint32_t few[kFewNames];
 
   explicit DictObj(uint32_t cap = 8);
   Value* find(const Value& key);        // key must be normalised (normKey)

@@ -2,6 +2,7 @@
 // Everything a script does passes through Interp::loop; it never calls itself.
 #include "interp.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -29,9 +30,9 @@ FrameStack::~FrameStack() { std::free(buf_); }
 Interp::Interp() : estack(Limits{}.estack + 4) {
   intern("");  // name id 0: anonymous
   // A little slack past the limit lets error handling push `true` even on a full stack.
-  ostore_ = static_cast<Value*>(std::calloc(limits.ostack + 16, sizeof(Value)));
+  ostore_ = static_cast<Value*>(std::calloc(kStackGuard + limits.ostack + 16, sizeof(Value)));
   if (!ostore_) throw std::bad_alloc();
-  obase_ = osp_ = ostore_;
+  obase_ = osp_ = ostore_ + kStackGuard;  // the guard stays null: the loop's fast paths rely on it
   olimit_ = obase_ + limits.ostack;
   estack.setLimit(limits.estack);
   files_.push_back("?");
@@ -137,6 +138,7 @@ void Interp::collectGarbage() {
   for (auto& r : roots) heap.mark(r);
   heap.mark(tailArr_);
   heap.finishMarkAndSweep();
+  gDictEpoch++;  // no cached lookup may point into a freed dictionary
   if (limits.maxMemory && heap.liveBytes() > limits.maxMemory)
     raise(Err::VMerror, "memory in use (" + std::to_string(heap.liveBytes() >> 20) + " MB) is over --max-memory");
 }
@@ -146,9 +148,24 @@ void Interp::collectGarbage() {
 Value* Interp::lookupSlow(uint32_t name) {
   Value* found = nullptr;
   for (size_t i = dstack.size(); i-- > 0 && !found;) found = dstack[i]->findName(name);
-  if (name >= nameCache_.size()) nameCache_.resize(Names::get().size() + 256);
-  nameCache_[name] = {gDictEpoch, found};  // undefined names are cached too, as null
+  if (name >= ncacheSize_) {
+    nameCache_.resize(Names::get().size() + 256);
+    ncache_ = nameCache_.data();
+    ncacheSize_ = nameCache_.size();
+  }
+  ncache_[name] = {gDictEpoch, found};  // undefined names are cached too, as null
   return found;
+}
+
+// callgrind on 300 k rounds of `d begin /x exch def /y x 2 mul def y pop end`: 360 M
+// instructions when begin and end forgot every cached lookup, 290 M forgetting only d's names.
+void Interp::forgetNames(const DictObj* d) {
+  if (d->nfew > DictObj::kFewNames) {
+    gDictEpoch++;
+    return;
+  }
+  for (uint8_t k = 0; k < d->nfew; k++)
+    if (d->few[k] < ncacheSize_) ncache_[d->few[k]].epoch = 0;
 }
 
 void Interp::stepLimit() {
@@ -324,7 +341,26 @@ void Interp::stop() {
 
 // ---------------------------------------------------------------- the loop
 
+// Results written in place over an operand of the same size: whole Values cost 9 instructions
+// each, these 2 or 3 (the other fields are unused by integers and booleans).
+static inline void setInt(Value* a, int64_t x) {
+  a->flags = 0;
+  a->i = x;
+}
+static inline void setBool(Value* a, bool x) {
+  a->type = T::Bool;
+  a->flags = 0;
+  a->i = 0;
+  a->b = x;
+}
+
+// The inline fast paths (Inl in registry.h): the commonest operators on their commonest operands
+// run here, without the call through the table, the generic checks or the body's general cases.
+// Whatever they do not cover (other types, too few operands, overflow, an error) goes to callOp,
+// which checks and reports exactly as before. Below the operand stack's base lie kStackGuard
+// null values, so a type test on a missing operand fails and sends it there too.
 void Interp::loop(size_t base) {
+  Frame* fp;
   for (;;) {
     // Every run sits on a Barrier frame, which ends this loop; quit and --max-steps make
     // stepsLeft_ reach zero, so one decrement covers both.
@@ -333,46 +369,241 @@ void Interp::loop(size_t base) {
       stepLimit();
       if (quitting_) return;
     }
-    Frame& f = estack.back();
-    switch (f.kind) {
-      case FK::Proc: {
-        // Runs elements while a procedure frame is on top, without going back through the
-        // frame switch: a tail call or a procedure pushed by an element is picked up here too.
-        Frame* fp = &f;
+    fp = &estack.back();
+    switch (fp->kind) {
+      case FK::Proc:
+      proc: {
+        // Runs elements while a procedure frame is on top, without going back through the frame
+        // switch: a tail call or a procedure pushed by an element is picked up here too.
+        // ip, end and sp (the operand stack top) live in registers; SAVE writes them back to
+        // fp->ip, curIp_ and osp_ before anything else may look: a call, an error, a new frame.
+        // fib(32) with bind: 0.49 s cpu before the fast paths and register-held ip/sp, 0.25 s after
+        // (same run, alternating); callgrind on fib(24): 105 M instructions before, 54 M after.
+        const Value* ip = fp->ip;
+        const Value* end = fp->end;
+        Value* sp = osp_;
+#define SAVE() (osp_ = sp, curIp_ = ip - 1, fp->ip = ip)
+        // Pushes a procedure frame and runs it here; counts a step, so endless recursion or
+        // loops built from fast paths still meet --max-steps.
+#define ENTER(procv, nameid, opdef)                          \
+  do {                                                       \
+    const Value& pv_ = (procv);                              \
+    if (__builtin_expect(--stepsLeft_ == 0, 0)) {            \
+      SAVE();                                                \
+      stepLimit();                                           \
+      if (quitting_) return;                                 \
+    }                                                        \
+    if (ip == end) { /* a tail call: the new body takes this frame */ \
+      tailArr_ = static_cast<ArrayObj*>(fp->owner);          \
+      tailName_ = fp->name;                                  \
+    } else {                                                 \
+      if (__builtin_expect(estack.full(), 0)) {              \
+        SAVE();                                              \
+        curOp_ = (opdef);                                    \
+        execOverflow();                                      \
+      }                                                      \
+      fp->ip = ip;                                           \
+      fp = &estack.grow();                                   \
+      fp->kind = FK::Proc;                                   \
+    }                                                        \
+    fp->name = (nameid);                                     \
+    ip = pv_.elems();                                        \
+    end = ip + pv_.len;                                      \
+    fp->end = end;                                           \
+    fp->owner = pv_.ref.obj;                                 \
+  } while (0)
         for (;;) {
-          const Value* ip = fp->ip;
-          if (ip == fp->end) { estack.pop_back(); break; }
-          curIp_ = ip;
-          fp->ip = ip + 1;
-          // The last element runs after its frame is gone: tail calls take no stack.
-          if (ip + 1 == fp->end) {
-            tailArr_ = static_cast<ArrayObj*>(fp->owner);
-            tailName_ = fp->name;
+          if (ip == end) {  // this procedure is done: go on with the one below, if it is one
             estack.pop_back();
+            fp = &estack.back();
+            if (fp->kind != FK::Proc) goto leave;
+            ip = fp->ip;
+            end = fp->end;
+            continue;
           }
-          const Value& v = *ip;
-          switch (v.type) {
-            case T::Name:
-              if (v.flags & F_EXEC) execName(v.name);
-              else push(v);
-              break;
-            case T::Op: callOp(v.op); break;
-            case T::RegLoad:
-            case T::RegStore:
-            case T::Path: execToken(v); break;
-            default: push(v);
+          const Value& v = *ip++;
+          const OpDef* op;
+          Value *a, *b, *c;
+          int64_t r;
+          if (v.type == T::Op) {
+            op = v.op;
+          } else if (v.type == T::Name && (v.flags & F_EXEC)) {
+            Value* d = lookup(v.name);
+            if (d && d->type == T::Op) {
+              op = d->op;
+            } else if (d && d->type == T::Array && (d->flags & F_EXEC)) {
+              ENTER(*d, v.name, nullptr);
+              continue;
+            } else if (d && !(d->flags & F_EXEC)) {  // a variable: its value is pushed
+              if (__builtin_expect(sp >= olimit_, 0)) {
+                SAVE();
+                curOp_ = nullptr;
+                stackFull();
+              }
+              *sp++ = *d;
+              continue;
+            } else {
+              SAVE();
+              popIfLast(fp, ip == end);
+              execNameSlow(v.name, d);
+              goto general;
+            }
+          } else if (v.type == T::RegLoad || v.type == T::RegStore || v.type == T::Path) {
+            SAVE();
+            popIfLast(fp, ip == end);
+            execToken(v);
+            goto general;
+          } else {
+            if (__builtin_expect(sp >= olimit_, 0)) {
+              SAVE();
+              curOp_ = nullptr;
+              stackFull();
+            }
+            *sp++ = v;
+            continue;
           }
-          if (estack.end() != fp + 1 || fp->kind != FK::Proc) break;  // something else is on top now
+          a = sp - 2;
+          b = sp - 1;
+          switch (Inl(op->inl)) {
+            case Inl::None: break;
+            case Inl::Add:
+              if (a->type == T::Int && b->type == T::Int) {
+                if (__builtin_add_overflow(a->i, b->i, &r)) break;
+                setInt(a, r);
+              } else if (a->type == T::Real && b->type == T::Real && std::isfinite(a->r + b->r)) {
+                a->flags = 0;
+                a->r += b->r;
+              } else {
+                break;
+              }
+              sp = b;
+              continue;
+            case Inl::Sub:
+              if (a->type == T::Int && b->type == T::Int) {
+                if (__builtin_sub_overflow(a->i, b->i, &r)) break;
+                setInt(a, r);
+              } else if (a->type == T::Real && b->type == T::Real && std::isfinite(a->r - b->r)) {
+                a->flags = 0;
+                a->r -= b->r;
+              } else {
+                break;
+              }
+              sp = b;
+              continue;
+            case Inl::Mul:
+              if (a->type == T::Int && b->type == T::Int) {
+                if (__builtin_mul_overflow(a->i, b->i, &r)) break;
+                setInt(a, r);
+              } else if (a->type == T::Real && b->type == T::Real && std::isfinite(a->r * b->r)) {
+                a->flags = 0;
+                a->r *= b->r;
+              } else {
+                break;
+              }
+              sp = b;
+              continue;
+            // Comparisons of two integers; `order` in logic.cpp gives the same answers.
+            case Inl::Lt:
+              if (a->type != T::Int || b->type != T::Int) break;
+              setBool(a, a->i < b->i);
+              sp = b;
+              continue;
+            case Inl::Le:
+              if (a->type != T::Int || b->type != T::Int) break;
+              setBool(a, a->i <= b->i);
+              sp = b;
+              continue;
+            case Inl::Gt:
+              if (a->type != T::Int || b->type != T::Int) break;
+              setBool(a, a->i > b->i);
+              sp = b;
+              continue;
+            case Inl::Ge:
+              if (a->type != T::Int || b->type != T::Int) break;
+              setBool(a, a->i >= b->i);
+              sp = b;
+              continue;
+            case Inl::Eq:
+              if (a->type != T::Int || b->type != T::Int) break;
+              setBool(a, a->i == b->i);
+              sp = b;
+              continue;
+            case Inl::Ne:
+              if (a->type != T::Int || b->type != T::Int) break;
+              setBool(a, a->i != b->i);
+              sp = b;
+              continue;
+            case Inl::Dup:
+              if (sp <= obase_ || sp >= olimit_) break;
+              *sp = *b;
+              sp++;
+              continue;
+            case Inl::Exch:
+              if (sp - obase_ < 2) break;
+              std::swap(*a, *b);
+              continue;
+            case Inl::Pop:
+              if (sp <= obase_) break;
+              sp = b;
+              continue;
+            case Inl::Index:
+              if (b->type != T::Int || b->i < 0 || b->i >= sp - obase_ - 1) break;
+              *b = b[-1 - b->i];
+              continue;
+            case Inl::If:
+              if (a->type != T::Bool || b->type != T::Array || !(b->flags & F_EXEC)) break;
+              if (a->b) ENTER(*b, 0, op);  // the operands stay on the stack if this throws
+              sp = a;
+              continue;
+            case Inl::IfElse:
+              c = sp - 3;
+              if (c->type != T::Bool || a->type != T::Array || !(a->flags & F_EXEC) || b->type != T::Array ||
+                  !(b->flags & F_EXEC))
+                break;
+              ENTER(c->b ? *a : *b, 0, op);
+              sp = c;
+              continue;
+            case Inl::Get:
+              if (b->type != T::Int || b->i < 0 || b->i >= int64_t(a->len)) break;
+              if (a->type == T::Array) *a = Value(a->elems()[b->i]);
+              else if (a->type == T::String) *a = Value::Int(uint8_t(a->chars()[b->i]));
+              else break;
+              sp = b;
+              continue;
+            case Inl::Put:
+              c = sp - 3;
+              if (a->type != T::Int || a->i < 0 || a->i >= int64_t(c->len)) break;
+              if (c->type == T::Array) c->elems()[a->i] = *b;
+              else if (c->type == T::String && b->type == T::Int && b->i >= 0 && b->i <= 255) c->chars()[a->i] = char(b->i);
+              else break;
+              sp = c;
+              continue;
+          }
+          SAVE();
+          popIfLast(fp, ip == end);
+          callOp(op);
+        general:  // something was called: the operand stack, the frames or the heap may have changed
+          sp = osp_;
           if (heap.pending) collectGarbage();
           if (__builtin_expect(--stepsLeft_ == 0, 0)) {
             stepLimit();
             if (quitting_) return;
           }
+          fp = &estack.back();
+          if (fp->kind != FK::Proc) break;  // a loop, a source or the barrier: the frame switch
+          ip = fp->ip;
+          end = fp->end;
+          continue;
         }
         break;
+      leave:
+        osp_ = sp;
+        break;
+#undef ENTER
+#undef SAVE
       }
       case FK::Source: {
-        SourceObj* s = static_cast<SourceObj*>(f.owner);
+        SourceObj* s = static_cast<SourceObj*>(fp->owner);
         Value v;
         SrcPos p;
         if (!readObject(*s, v, p)) { estack.pop_back(); break; }
@@ -381,7 +612,9 @@ void Interp::loop(size_t base) {
         execToken(v);
         break;
       }
+      // The loops push the next round's body and go straight to it.
       case FK::ForI: {
+        Frame& f = *fp;
         bool done = f.flag ? (f.b.i >= 0 ? double(f.a.i) > f.c.r : double(f.a.i) < f.c.r)
                            : (f.b.i >= 0 ? f.a.i > f.c.i : f.a.i < f.c.i);
         if (done) { estack.pop_back(); break; }
@@ -390,34 +623,43 @@ void Interp::loop(size_t base) {
           Value body = f.body;
           estack.pop_back();
           pushProc(body);
-          break;
+        } else {
+          pushProc(f.body);
         }
-        pushProc(f.body);
-        break;
+        fp = &estack.back();
+        goto proc;
       }
       case FK::ForR: {
+        Frame& f = *fp;
         if (f.b.r >= 0 ? f.a.r > f.c.r : f.a.r < f.c.r) { estack.pop_back(); break; }
         push(Value::Real(f.a.r));
         f.a.r += f.b.r;
         pushProc(f.body);
-        break;
+        fp = &estack.back();
+        goto proc;
       }
       case FK::Repeat: {
+        Frame& f = *fp;
         if (f.a.i <= 0) { estack.pop_back(); break; }
         f.a.i--;
         pushProc(f.body);
-        break;
+        fp = &estack.back();
+        goto proc;
       }
       case FK::Loop:
-        pushProc(f.body);
-        break;
+        pushProc(fp->body);
+        fp = &estack.back();
+        goto proc;
       case FK::ForallA: {
+        Frame& f = *fp;
         if (f.ip == f.end) { estack.pop_back(); break; }
         push(*f.ip++);
         pushProc(f.body);
-        break;
+        fp = &estack.back();
+        goto proc;
       }
       case FK::ForallD: {
+        Frame& f = *fp;
         DictObj* d = static_cast<DictObj*>(f.owner);
         size_t k = size_t(f.a.i);
         while (k < d->slots.size() && d->slots[k].key.type == T::Null) k++;
@@ -427,22 +669,25 @@ void Interp::loop(size_t base) {
         push(key);
         push(val);
         pushProc(f.body);
-        break;
+        fp = &estack.back();
+        goto proc;
       }
       case FK::ForallS: {
+        Frame& f = *fp;
         if (f.a.i >= f.b.i) { estack.pop_back(); break; }
         StringObj* s = static_cast<StringObj*>(f.owner);
         push(Value::Int(uint8_t(s->s[size_t(f.a.i++)])));
         pushProc(f.body);
-        break;
+        fp = &estack.back();
+        goto proc;
       }
       case FK::Stopped:
         estack.pop_back();
         push(Value::Bool(false));
         break;
       case FK::RegPop:
-        regs_.resize(size_t(f.a.i));
-        regBase_ = size_t(f.b.i);
+        regs_.resize(size_t(fp->a.i));
+        regBase_ = size_t(fp->b.i);
         estack.pop_back();
         break;
       case FK::Barrier: (void)base; return;

@@ -153,11 +153,22 @@ class Interp {
   // Through the dictionary stack, top first. Each name caches its answer until gDictEpoch moves
   // (a new key anywhere, begin or end): a bound-free loop then looks names up in one compare.
   Value* lookup(uint32_t name) {
-    if (name < nameCache_.size() && nameCache_[name].epoch == gDictEpoch) return nameCache_[name].slot;
+    if (name < ncacheSize_ && ncache_[name].epoch == gDictEpoch) return ncache_[name].slot;
     return lookupSlow(name);
   }
   Value* lookupSlow(uint32_t name);
   DictObj* currentDict() { return dstack.back(); }
+  // begin and end: only the cached lookups of names the dictionary holds can change answer.
+  void beginDict(DictObj* d) {
+    dstack.push_back(d);
+    forgetNames(d);
+  }
+  void endDict() {
+    DictObj* d = dstack.back();
+    dstack.pop_back();
+    forgetNames(d);
+  }
+  void forgetNames(const DictObj* d);
   std::vector<DictObj*> dstack;
   DictObj* systemdict = nullptr;
   DictObj* userdict = nullptr;
@@ -168,7 +179,7 @@ class Interp {
     if (estack.full()) execOverflow();
     estack.push_back(f);
   }
-  void pushProc(const Value& proc, uint32_t name = 0) {
+  [[gnu::always_inline]] void pushProc(const Value& proc, uint32_t name = 0) {
     if (__builtin_expect(estack.full(), 0)) execOverflow();
     Frame& f = estack.grow();
     f.kind = FK::Proc;
@@ -252,6 +263,14 @@ class Interp {
   bool handleError(const Error& e, size_t base, RunResult& res);
   void unwindTo(size_t level);  // pops frames, closing register frames on the way
   void execToken(const Value& v);
+  // The last element of a procedure is called after its frame is gone, so tail calls take no
+  // stack; the frame is remembered for messages.
+  void popIfLast(const Frame* fp, bool last) {
+    if (!last) return;
+    tailArr_ = static_cast<ArrayObj*>(fp->owner);
+    tailName_ = fp->name;
+    estack.pop_back();
+  }
   void setError(const Error& e);
   void registerOps();
 
@@ -259,6 +278,7 @@ class Interp {
   Value* osp_ = nullptr;
   Value* olimit_ = nullptr;
   Value* ostore_ = nullptr;  // calloc'ed: zero bytes are null values, untouched pages cost nothing
+  static constexpr size_t kStackGuard = 4;  // null values below obase_, never written
 
   // Registers: one flat list of (name, value); each usereg frame starts at an index.
   std::vector<std::pair<uint32_t, Value>> regs_;
@@ -273,6 +293,8 @@ class Interp {
   uint64_t stepsLeft_ = UINT64_MAX;
   struct NameCacheEntry { uint64_t epoch = 0; Value* slot = nullptr; };
   std::vector<NameCacheEntry> nameCache_;
+  NameCacheEntry* ncache_ = nullptr;  // nameCache_'s data and size, one load each on the hot path
+  size_t ncacheSize_ = 0;
   bool locateCurrent(const ArrayObj*& arr, uint32_t& name, bool& onStack) const;
   void stepLimit();
   SrcPos curTokPos_;               // position of the token being executed from a source

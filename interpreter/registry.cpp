@@ -11,6 +11,22 @@ extern const OpTable stackOps, mathOps, logicOps, controlOps, typeOps, arrayOps,
     gmlOps;
 extern const OpTable* extraOpTables[];  // later families (geometry); null-terminated
 
+// The operators Interp::loop runs inline, by family and name.
+static Inl inlineCode(std::string_view family, std::string_view name) {
+  struct Entry { const char* family; const char* name; Inl code; };
+  static const Entry entries[] = {
+      {"math", "add", Inl::Add},     {"math", "sub", Inl::Sub},      {"math", "mul", Inl::Mul},
+      {"comparison and logic", "lt", Inl::Lt},      {"comparison and logic", "le", Inl::Le},       {"comparison and logic", "gt", Inl::Gt},
+      {"comparison and logic", "ge", Inl::Ge},      {"comparison and logic", "eq", Inl::Eq},       {"comparison and logic", "ne", Inl::Ne},
+      {"stack", "dup", Inl::Dup},    {"stack", "exch", Inl::Exch},   {"stack", "pop", Inl::Pop},
+      {"stack", "index", Inl::Index}, {"control", "if", Inl::If},    {"control", "ifelse", Inl::IfElse},
+      {"arrays and strings", "get", Inl::Get}, {"arrays and strings", "put", Inl::Put},
+  };
+  for (const Entry& e : entries)
+    if (family == e.family && name == e.name) return e.code;
+  return Inl::None;
+}
+
 const std::vector<OpTable>& allOpTables() {
   static const std::vector<OpTable> tables = [] {
     std::vector<OpTable> t = {stackOps, mathOps, logicOps, controlOps, typeOps, arrayOps, dictOps, printOps,
@@ -20,6 +36,7 @@ const std::vector<OpTable>& allOpTables() {
       for (size_t i = 0; i < tab.count; i++) {
         OpDef& o = const_cast<OpDef&>(tab.ops[i]);
         o.family = tab.family;
+        o.inl = uint8_t(inlineCode(tab.family, o.name));
         o.anyTypes = true;
         for (int k = 0; k < o.nargs; k++) {
           o.anyTypes &= o.types[k] == tm::ANY;

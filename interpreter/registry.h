@@ -54,7 +54,12 @@ struct OpDef {
   bool anyTypes = false;    // set at registration: every operand may be anything, skip the check
   uint8_t procArgs = 0;     // set at registration: bit k when operand k must be a procedure
   uint32_t fast[4] = {};    // set at registration: types, with procedure widened to array
+  uint8_t inl = 0;          // set at registration: the execution loop's inline fast path (Inl)
 };
+
+// Operators the execution loop runs inline on their commonest operands (interp.cpp, Interp::loop).
+// Any other case goes through callOp and the body in the table, so behaviour is the table's.
+enum class Inl : uint8_t { None, Add, Sub, Mul, Lt, Le, Gt, Ge, Eq, Ne, Dup, Exch, Pop, Index, If, IfElse, Get, Put };
 
 struct OpTable {
   const char* family;  // "stack", "math", ...

@@ -24,18 +24,24 @@ void op_dict(Interp& I) {
 
 void op_begin(Interp& I) {
   if (I.dstack.size() >= I.limits.dstack) raise(Err::dictstackoverflow, "more than " + std::to_string(I.limits.dstack) + " dictionaries begun");
-  I.dstack.push_back(I.top().dict());
-  gDictEpoch++;
+  I.beginDict(I.top().dict());
   I.pop();
 }
 
 void op_end(Interp& I) {
   if (I.dstack.size() <= 2) raise(Err::dictstackunderflow, "'end' without a matching 'begin'");
-  I.dstack.pop_back();
-  gDictEpoch++;
+  I.endDict();
 }
 
 void op_def(Interp& I) {
+  // A name already in the dictionary takes one probe, without normalising the key.
+  DictObj* cur = I.currentDict();
+  if (I.top(1).type == T::Name && cur != I.systemdict)
+    if (Value* v = cur->findName(I.top(1).name)) {
+      *v = I.top();
+      I.pop(2);
+      return;
+    }
   Value k = keyOf(I.top(1));
   checkWritable(I, I.currentDict());
   I.currentDict()->put(k, I.top());

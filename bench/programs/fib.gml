@@ -1,3 +1,3 @@
 % fib.gml: recursive Fibonacci with bind.
 /fib { dup 2 lt {} { dup 1 sub fib exch 2 sub fib add } ifelse } bind def
-27 fib =
+35 fib =
