@@ -423,14 +423,17 @@ void Interp::loop(size_t base) {
           }
           const Value& v = *ip++;
           const OpDef* op;
+          unsigned inl;  // the Value's aux: fib(32) 8% less cpu than loading op->inl after op
           Value *a, *b, *c;
           int64_t r;
           if (v.type == T::Op) {
             op = v.op;
+            inl = v.aux;
           } else if (v.type == T::Name && (v.flags & F_EXEC)) {
             Value* d = lookup(v.name);
             if (d && d->type == T::Op) {
               op = d->op;
+              inl = d->aux;
             } else if (d && d->type == T::Array && (d->flags & F_EXEC)) {
               ENTER(*d, v.name, nullptr);
               continue;
@@ -454,6 +457,27 @@ void Interp::loop(size_t base) {
             execToken(v);
             goto general;
           } else {
+            // `bool {..} if` and `bool {..} {..} ifelse` in a bound body run without pushing
+            // the procedures. fib(24): 51 M instructions with this, 54 M without; fib(32) 3%
+            // less cpu. Not when the frame or the step limit would fail: those report with the
+            // operands on the stack, as ever.
+            if (v.type == T::Array && (v.flags & F_EXEC) && sp[-1].type == T::Bool && ip != end &&
+                !estack.full() && stepsLeft_ > 1) {
+              if (ip->type == T::Op && Inl(ip->aux) == Inl::If) {
+                const OpDef* ifop = ip->op;
+                ip++;
+                if ((--sp)->b) ENTER(v, 0, ifop);
+                continue;
+              }
+              if (end - ip >= 2 && ip->type == T::Array && (ip->flags & F_EXEC) && ip[1].type == T::Op &&
+                  Inl(ip[1].aux) == Inl::IfElse) {
+                const Value& other = *ip;
+                const OpDef* ifop = ip[1].op;
+                ip += 2;
+                ENTER((--sp)->b ? v : other, 0, ifop);
+                continue;
+              }
+            }
             if (__builtin_expect(sp >= olimit_, 0)) {
               SAVE();
               curOp_ = nullptr;
@@ -464,7 +488,7 @@ void Interp::loop(size_t base) {
           }
           a = sp - 2;
           b = sp - 1;
-          switch (Inl(op->inl)) {
+          switch (Inl(inl)) {
             case Inl::None: break;
             case Inl::Add:
               if (a->type == T::Int && b->type == T::Int) {

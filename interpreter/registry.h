@@ -61,6 +61,15 @@ struct OpDef {
 // Any other case goes through callOp and the body in the table, so behaviour is the table's.
 enum class Inl : uint8_t { None, Add, Sub, Mul, Lt, Le, Gt, Ge, Eq, Ne, Dup, Exch, Pop, Index, If, IfElse, Get, Put };
 
+inline Value Value::Op(const OpDef* op) {
+  Value v;
+  v.type = T::Op;
+  v.op = op;
+  v.flags = F_EXEC;
+  v.aux = op->inl;
+  return v;
+}
+
 struct OpTable {
   const char* family;  // "stack", "math", ...
   const OpDef* ops;

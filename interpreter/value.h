@@ -45,7 +45,7 @@ enum : uint8_t { F_EXEC = 1 };
 struct Value {
   T type = T::Null;
   uint8_t flags = 0;
-  uint16_t aux = 0;
+  uint16_t aux = 0;  // operators: their inline code (OpDef::inl), read without loading the OpDef
   uint32_t len = 0;  // length of strings and arrays
   union {
     int64_t i;
@@ -84,7 +84,7 @@ struct Value {
   static Value Name(uint32_t id, bool exec = false) {
     Value v; v.type = T::Name; v.name = id; v.flags = exec ? F_EXEC : 0; return v;
   }
-  static Value Op(const OpDef* op) { Value v; v.type = T::Op; v.op = op; v.flags = F_EXEC; return v; }
+  static inline Value Op(const OpDef* op);  // in registry.h: aux carries the operator's inline code
   static Value Vec2(double x, double y) { Value v; v.type = T::Vec2; v.v[0] = x; v.v[1] = y; v.v[2] = 0; return v; }
   static Value Vec3(double x, double y, double z) {
     Value v; v.type = T::Vec3; v.v[0] = x; v.v[1] = y; v.v[2] = z; return v;
