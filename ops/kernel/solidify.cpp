@@ -23,6 +23,8 @@ namespace {
 
 constexpr uint32_t kNone = 0xFFFFFFFFu;
 constexpr double kHuge = 1e30;
+// Junctions (valence >= 2) a merged hull may hold; see Solidifier::run and joinTouchingEnds.
+constexpr uint32_t kMaxJunctions = 8;
 
 // Asks the kernel to back a large output buffer with huge pages: the mesh of a big frame is
 // tens of MB, and first touching it page by page costs more than building it.
@@ -454,7 +456,6 @@ void Solidifier::run(const Lines& segs) {
   // kMaxJunctions junctions a hull (dangling ends do not spread it: a star of 33 short struts
   // is one hull), a too-short strut is detached instead: its own closed prism, overlapping the
   // hulls at its ends, which close without it (offsets only shrink, so this settles).
-  constexpr uint32_t kMaxJunctions = 8;
   for (int round = 0; round < 1000; ++round) {
     bool merged = false;
     for (uint32_t i = 0; i < NS; ++i) {
@@ -590,6 +591,13 @@ void Solidifier::joinTouchingEnds(std::vector<uint8_t>& dirty) {
               const uint32_t Y = t < 0.5 * s.L ? g.struts[si].a : g.struts[si].b;
               const double dy = norm(g.nodes[Y] - E);
               if (dy > 2 * (RE + s.R)) {
+                far = true;
+                continue;
+              }
+              // Chains of touching ends would join one hull across the frame (Nefertiti at 24
+              // cells, 2 mm struts: 2318 nodes, and the offsets never finished): past
+              // kMaxJunctions the contact is left as a clash (overlapping caps).
+              if (jsize[find(e)] + jsize[find(Y)] > kMaxJunctions) {
                 far = true;
                 continue;
               }
