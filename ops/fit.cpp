@@ -2,6 +2,7 @@
 // pullblocked support partingplanes. The geometry is in ops/kernel/fit.cpp.
 #include "fit.h"
 #include "geomvalues.h"
+#include "worklimits.h"
 
 namespace gml {
 namespace {
@@ -158,6 +159,9 @@ void op_maxradius(Interp& I) {
   I.top() = Value::Real(r);
 }
 
+// maxstruts → n: the --max-struts limit that clip enforces, so a script can refuse early.
+void op_maxstruts(Interp& I) { I.push(Value::Int(int64_t(workLimits().maxStruts))); }
+
 }  // namespace
 
 GML_TABLE(fitOps, "fit",
@@ -170,6 +174,7 @@ GML_TABLE(fitOps, "fit",
   {"clearanceof", "part artefact clearance → dict", "Certified lower bound and measured minimum of the distance from the part's surface to the artefact; failing points.", op_clearanceof, 3, 1, {tm::MESH, tm::MESH, tm::NUM}},
   {"ballsholding", "balls points → balls", "The balls (zero-length lines, radius R) that hold at least one of the points.", op_ballsholding, 2, 1, {tm::LINES, tm::LINES}},
   {"maxradius", "lines → r", "The largest end radius in the set (0 when none is set).", op_maxradius, 1, 1, {tm::LINES}},
+  {"maxstruts", "→ n", "The --max-struts limit: the most lattice lines clip will make.", op_maxstruts, 0, 1, {}},
   {"partingplanes", "lines mesh d reach → [dict ...]", "Candidate parting planes (x, y, z at 5..95% of the extent) by estimated support after demoulding, best first.", op_partingplanes, 4, 1, {tm::LINES, tm::MESH, tm::NUM, tm::NUM}},
 );
 

@@ -64,7 +64,7 @@
   } if
   % --- parameters that must make sense (refused with exit status 2)
   radius 0 gt "radius must be positive (-D radius=...)" frame_need
-  sides 3 ge sides 64 le and "sides must be 3 to 64 (-D sides=...)" frame_need
+  sides type /integertype eq { sides 3 ge sides 64 le and } { false } ifelse "sides must be a whole number from 3 to 64 (-D sides=...)" frame_need
   clearance 0 ge "clearance must be 0 or more (-D clearance=...)" frame_need
   margin 0 ge "margin must be 0 or more (-D margin=...)" frame_need
   cells 0 ge "cells must be 0 (use cell) or more (-D cells=...)" frame_need
@@ -86,6 +86,13 @@
   :centre :ncell :c mul 0.5 mul add !hi
   :c lattice_step mul !h
   :ncell lattice_step div !N
+  % --- refused before any work when the lattice would be too big: one ray per lattice line,
+  % at most (nodes on the three entry faces) per direction
+  :N getX 1 add :N getY 1 add mul :N getY 1 add :N getZ 1 add mul add :N getX 1 add :N getZ 1 add mul add
+    lattice_dirs length mul !projected
+  :projected maxstruts le
+    "the lattice would have " :projected 0 fixed concat " struts, over the limit of " concat maxstruts 0 fixed concat
+    " (counting one per lattice line, at most); use a larger cell (-D cell=..., -D cells=...) or raise --max-struts" concat frame_need
   % --- 1 rays from the box faces, 2 clipped to the box
   [ lattice_dirs { :lo :h :N 4 -1 roll frame_line_starts } forall ] !rays
   realtime !t_rays

@@ -82,19 +82,9 @@ for d, name in PARAMS:
 refused(["--max-struts", "100"], ["100", "--max-struts", "-D cell="], r"would have [0-9,]+ struts, over the limit of 100",
         "a lattice over --max-struts is refused before any work")
 
-# Cases that need a check scripts/lib/frame.gml does not have yet (it is owned elsewhere): they
-# are run and reported, but do not fail the suite until the check lands. Each must then pass
-# and move up into PARAMS.
-PENDING = [
-    (["-D", "cell=0.001"], "-D cell=", "a cell so small the lattice is astronomically large (now: stackoverflow, exit 1)"),
-    (["-D", "sides=3.5"], "-D sides=", "a non-integer number of sides (now: typecheck in solidifyat, exit 1)"),
-]
-for args, name, what in PENDING:
-    with tempfile.TemporaryDirectory() as out:
-        rc, so, se = run([OCTET] + args + ["-o", out], timeout=120)
-        lines = [l for l in se.splitlines() if l.strip()]
-        good = rc == 2 and len(lines) == 1 and name in lines[0] and not os.listdir(out)
-        print(("ok   (now passes: move it into PARAMS) " if good else "PENDING (needs a frame.gml check) ")
-              + " ".join(args) + ": " + what)
+# Refused by frame.gml before the rays are made: an astronomically large lattice (it would
+# overflow the operand stack), and a fractional number of sides.
+refused(["-D", "cell=0.001"], ["-D cell="], r"would have [0-9]+ struts, over the limit", "a cell so small the lattice is astronomically large is refused")
+refused(["-D", "sides=3.5"], ["-D sides="], r"whole number", "-D sides=3.5 is refused")
 
 finish()
