@@ -1,0 +1,3 @@
+% args: --max-struts 1234
+maxstruts ==
+% expect: 1234
