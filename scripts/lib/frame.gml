@@ -258,6 +258,9 @@
     :cut :bad length add !cut
     :segs :bad radius 1.5 mul cutballs :lo :hi keepconnected :lstruts add !lstruts :lpieces add !lpieces !segs
   } loop
+  :stats /detached_struts known { :stats /detached_struts get 0 gt {
+    :stats /detached_struts get 0 fixed " struts were too short for their node hulls and are separate, overlapping prisms: the half is not one solid part; use a larger cell or a smaller radius (-D cell=..., -D radius=...)" concat warn
+  } if } if
   :stats dup /node_bounds undef
   dup /nodes_cut_for_clearance :cut put  dup /solidify_rounds :rounds put
   dup /clearance_guaranteed :cert /certified get put
