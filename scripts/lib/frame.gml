@@ -136,7 +136,8 @@
     "the parting plane leaves a half with no struts connected to the frame; move it (-D split_at=..., -D split_axis=...)" frame_need
   :best /point get !p  :best /normal get !n
   :tried 0 get /support_mm get !midsup
-  realtime !t_split realtime !t_loose
+  % loose pieces are removed inside frame_halves, so their time is in split's (loose reads 0)
+  realtime dup !t_split !t_loose
   % --- 6 struts: joined into one solid per half (joints=solidify), or the paper's prisms
   joints "solidify" eq {
     :below :p :n :solid :lo :hi :c frame_solid !bcert !bstats !base !below

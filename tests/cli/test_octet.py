@@ -106,7 +106,7 @@ def job(name, artefact, units, extra):
         check(rep["min_clearance_mm"] >= CLEARANCE - 0.05, "%s: reported clearance %.3f >= %.2f" % (name, rep["min_clearance_mm"], CLEARANCE - 0.05))
         if "joints=prism" not in extra:
             check(rep["clearance_guaranteed"] is True and all(p["solid"]["clearance_guaranteed"] for p in parts),
-                  "%s: every node hull's ball keeps the clearance (the report's guarantee)" % name,
+                  "%s: the clearance is certified on both written solids (the report's guarantee)" % name,
                   str([p["solid"].get("nodes_cut_for_clearance") for p in parts]))
         n = rep["split"]["normal"]
         check(all(p["removable"] is True and p["blocked_vertices"] == 0 for p in parts)
