@@ -13,7 +13,15 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "GMLRUN_FUZZ needs clang (libFuzzer): configure with CXX=clang++ CC=clang")
 endif()
 
-set(GMLFUZZ_SAN -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+# GMLRUN_FUZZ_SANITIZE=OFF builds the targets with coverage and the assertions only, for long
+# campaigns: the mesh loaders then run 3-6x more inputs per second. Every input such a campaign
+# keeps is then replayed under the ASan+UBSan build (tests/fuzz/campaign.sh does both).
+option(GMLRUN_FUZZ_SANITIZE "Build the fuzz targets with ASan and UBSan" ON)
+if(GMLRUN_FUZZ_SANITIZE)
+  set(GMLFUZZ_SAN -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+else()
+  set(GMLFUZZ_SAN)
+endif()
 set(GMLFUZZ_LIB_FLAGS -fsanitize=fuzzer-no-link ${GMLFUZZ_SAN})
 # Checks that are free to have while fuzzing: libstdc++'s bounds assertions, and the interpreter's
 # check that every operator leaves the number of results its registry entry declares.

@@ -14,7 +14,8 @@
 # GMLFUZZ_FLAGS (extra libFuzzer flags, e.g. "-runs=1000000" or "-fork=2"), GMLFUZZ_SKIP_REPLAY=1
 # (do not replay the saved reproducers in tests/fuzz/crashes/TARGET/ first), GMLFUZZ_SAVE=DIR
 # (copy the crash files of a failed run into DIR/TARGET/, e.g. for CI to keep), GMLFUZZ_TIMEOUT
-# (seconds an input may take before it counts as a hang, default 30).
+# (seconds an input may take before it counts as a hang, default 30), GMLFUZZ_WORK=DIR (work in
+# DIR and keep it, instead of a temporary directory).
 #
 # On a fresh Debian 12 as root it installs what is missing: clang, libclang-rt-14-dev (libFuzzer
 # and the sanitizer runtimes), ninja-build and nlohmann-json3-dev (tinygltf's JSON parser, so
@@ -22,7 +23,7 @@
 set -euo pipefail
 
 usage() {
-  sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//' >&2
+  sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//' >&2
   exit 2
 }
 
@@ -75,7 +76,11 @@ if [[ ${#missing[@]} -gt 0 ]]; then
 fi
 
 # ---------------------------------------------------------------- build
-WORK=$(mktemp -d "${TMPDIR:-/tmp}/gmlfuzz.XXXXXX")
+if [[ -n ${GMLFUZZ_WORK:-} ]]; then
+  mkdir -p "$GMLFUZZ_WORK" && WORK=$(cd "$GMLFUZZ_WORK" && pwd) && KEEP=1
+else
+  WORK=$(mktemp -d "${TMPDIR:-/tmp}/gmlfuzz.XXXXXX")
+fi
 cleanup() { if [[ $KEEP -eq 0 ]]; then rm -rf "$WORK"; else echo "run.sh: kept $WORK"; fi; }
 trap cleanup EXIT
 trap 'exit 130' INT TERM
