@@ -2,7 +2,11 @@
 // Everything a script does passes through Interp::loop; it never calls itself.
 #include "interp.h"
 
+#include <sys/mman.h>
+
+#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -20,18 +24,27 @@ void Out::flush() {
   std::fflush(stdout);
 }
 
-FrameStack::FrameStack(size_t cap) {
-  buf_ = top_ = static_cast<Frame*>(std::calloc(cap, sizeof(Frame)));
-  if (!buf_) throw std::bad_alloc();
+namespace {
+// The stacks are large (8 MB and 6 MB) and mostly never touched: their own zero-page mappings,
+// apart from the heap that main() sets up for huge pages, keep an empty program at 7 MB RSS.
+void* mapZeroed(size_t bytes) {
+  void* p = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+  if (p == MAP_FAILED) throw std::bad_alloc();
+  return p;
 }
-FrameStack::~FrameStack() { std::free(buf_); }
+}  // namespace
+
+FrameStack::FrameStack(size_t cap) : bytes_(cap * sizeof(Frame)) {
+  buf_ = top_ = static_cast<Frame*>(mapZeroed(bytes_));
+}
+FrameStack::~FrameStack() { munmap(buf_, bytes_); }
 
 // Frames are referenced while new ones are pushed; the fixed block keeps those references valid.
 Interp::Interp() : estack(Limits{}.estack + 4) {
   intern("");  // name id 0: anonymous
   // A little slack past the limit lets error handling push `true` even on a full stack.
-  ostore_ = static_cast<Value*>(std::calloc(kStackGuard + limits.ostack + 16, sizeof(Value)));
-  if (!ostore_) throw std::bad_alloc();
+  ostoreBytes_ = (kStackGuard + limits.ostack + 16) * sizeof(Value);
+  ostore_ = static_cast<Value*>(mapZeroed(ostoreBytes_));
   obase_ = osp_ = ostore_ + kStackGuard;  // the guard stays null: the loop's fast paths rely on it
   olimit_ = obase_ + limits.ostack;
   estack.setLimit(limits.estack);
@@ -52,7 +65,7 @@ Interp::Interp() : estack(Limits{}.estack + 4) {
   dstack = {systemdict, userdict};
 }
 
-Interp::~Interp() { std::free(ostore_); }
+Interp::~Interp() { munmap(ostore_, ostoreBytes_); }
 
 void Interp::stackFull() {
   raise(Err::stackoverflow, "operand stack is full (" + std::to_string(limits.ostack) + " entries)");
@@ -190,6 +203,37 @@ void Interp::opCheckFailed(const OpDef* op) {
                                 typeWord(x));
   }
   raise(Err::unregistered, "operand check");
+}
+
+namespace {
+double processCpuSeconds() {
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+}  // namespace
+
+void Interp::profiledCall(const OpDef* op) {
+  using clock = std::chrono::steady_clock;
+  OpProfile& P = *profile;
+  P.childTime.push_back({0, 0});
+  struct Done {  // also when the body raises
+    OpProfile& P;
+    const OpDef* op;
+    clock::time_point t0 = clock::now();
+    double c0 = processCpuSeconds();
+    ~Done() {
+      double wall = std::chrono::duration<double>(clock::now() - t0).count(), cpu = processCpuSeconds() - c0;
+      auto [cw, cc] = P.childTime.back();
+      P.childTime.pop_back();
+      if (!P.childTime.empty()) P.childTime.back().first += wall, P.childTime.back().second += cpu;
+      auto& st = P.stats[op];
+      st.calls++;
+      st.self += wall - cw;
+      st.cpu += cpu - cc;
+    }
+  } done{P, op};
+  op->fn(*this);
 }
 
 // The sanitizer build checks that each body left the number of results its entry declares.

@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "dict.h"
@@ -73,6 +74,7 @@ class FrameStack {
   Frame* buf_;
   Frame* top_;
   Frame* limit_;
+  size_t bytes_;
 };
 
 // A text being read token by token.
@@ -216,9 +218,19 @@ class Interp {
 #ifdef GML_CHECK_EFFECTS
     checkedCall(op);
 #else
-    op->fn(*this);
+    if (__builtin_expect(profile != nullptr, 0)) profiledCall(op);
+    else op->fn(*this);
 #endif
   }
+  // --profile: time spent in each operator's body, excluding operators it calls (self time).
+  struct OpProfile {
+    struct Stat { uint64_t calls = 0; double self = 0, cpu = 0; };
+    std::unordered_map<const OpDef*, Stat> stats;
+    // per active call: wall and CPU time (all threads) spent in operators it called
+    std::vector<std::pair<double, double>> childTime;
+  };
+  OpProfile* profile = nullptr;
+  void profiledCall(const OpDef* op);
   [[noreturn, gnu::cold, gnu::noinline]] void opCheckFailed(const OpDef* op);
   void checkedCall(const OpDef* op);
   void stop();       // unwind to the nearest `stopped`
@@ -277,7 +289,8 @@ class Interp {
   Value* obase_ = nullptr;
   Value* osp_ = nullptr;
   Value* olimit_ = nullptr;
-  Value* ostore_ = nullptr;  // calloc'ed: zero bytes are null values, untouched pages cost nothing
+  Value* ostore_ = nullptr;  // mapped zero pages: zero bytes are null values, untouched pages cost nothing
+  size_t ostoreBytes_ = 0;
   static constexpr size_t kStackGuard = 4;  // null values below obase_, never written
 
   // Registers: one flat list of (name, value); each usereg frame starts at an index.

@@ -1,7 +1,11 @@
 // main.cpp: the gmlrun command line. It parses options, sets up artefact/outdir/args and -D
 // parameters, runs -e code and the script, and maps outcomes to exit status 0, 1 or 2.
+#include <malloc.h>
+#include <sys/mman.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -36,6 +40,8 @@ const char* kUsage =
     "  --max-steps N   stop with limitcheck after N steps\n"
     "  --max-memory MB stop with VMerror when the heap holds more than MB megabytes\n"
     "  --max-struts N  refuse a lattice of more than N struts before building it (default 2000000)\n"
+    "  --profile       at exit, print to stderr the time spent in each operator (self time,\n"
+    "                  heaviest first)\n"
     "  --help          this text\n"
     "  --version       the version\n"
     "  --ops           list the operators with their stack effects and docs\n"
@@ -61,6 +67,7 @@ struct Options {
   bool unsafe = false;
   uint64_t maxStruts = 0;
   bool interactive = false;
+  bool profile = false;
   uint64_t maxSteps = 0;
   size_t maxMemory = 0;
 };
@@ -116,6 +123,8 @@ Options parseArgs(int argc, char** argv) {
     } else if (a == "--max-struts") {
       o.maxStruts = parseCount(a, value(a));
       if (o.maxStruts == 0) usageError("--max-struts needs a positive number");
+    } else if (a == "--profile") {
+      o.profile = true;
     } else if (a == "--max-steps") {
       o.maxSteps = parseCount(a, value(a));
     } else if (a == "--max-memory") {
@@ -187,9 +196,64 @@ void setUpSandbox(const Options& o, const std::string& script, const std::string
 
 }  // namespace
 
+// Page faults are expensive on this kind of machine (a VM): the 6-cell Nefertiti job took 13 000
+// of them, one per 4 KB page it touched, for about a fifth of its 0.42 s. So the heap is set up
+// for transparent huge pages (2 MB a fault) and to keep what is freed for reuse: one arena (the
+// worker threads' allocations come from it too), a large virtual reserve that brk takes in one
+// step, marked MADV_HUGEPAGE, and no trimming or mmap of blocks under 32 MB. Measured on that
+// job: 13 000 -> ~900 faults and 0.42 -> 0.26 s wall; peak RSS 52 -> 64 MB. Nothing is touched
+// here, so an unused reserve costs address space only.
+// GMLRUN_PLAIN_HEAP=1 leaves glibc's defaults, to compare.
+void tuneHeap() {
+  if (const char* e = getenv("GMLRUN_PLAIN_HEAP"); e && *e && *e != '0') return;
+  constexpr size_t kReserve = size_t(1) << 30, kHuge = size_t(2) << 20;
+  mallopt(M_ARENA_MAX, 1);
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, int(kReserve / 2));
+  mallopt(M_TOP_PAD, int(kReserve / 2));
+  char* lo = static_cast<char*>(sbrk(0));
+  void* volatile probe = malloc(kHuge);  // grows the heap by the pad: one brk (volatile: kept)
+  free(probe);
+  char* hi = static_cast<char*>(sbrk(0));
+  mallopt(M_TOP_PAD, int(kHuge));  // later growth (past the reserve) in 2 MB steps
+  auto start = reinterpret_cast<uintptr_t>(lo + kHuge - 1) & ~(kHuge - 1);
+  if (hi > reinterpret_cast<char*>(start)) madvise(reinterpret_cast<void*>(start), size_t(hi - reinterpret_cast<char*>(start)), MADV_HUGEPAGE);
+}
+
+// --profile's table: operators by self time (wall; cpu ms adds up every thread's CPU time, which
+// stays meaningful on a loaded machine), the rest of the run (the execution loop, its
+// inline arithmetic, stack and control paths, and start-up) as one row.
+struct ProfilePrinter {
+  Interp& I;
+  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+  ~ProfilePrinter() {
+    if (!I.profile) return;
+    double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::vector<std::pair<const OpDef*, Interp::OpProfile::Stat>> rows(I.profile->stats.begin(), I.profile->stats.end());
+    std::sort(rows.begin(), rows.end(), [](auto& a, auto& b) { return a.second.self > b.second.self; });
+    double ops = 0;
+    for (auto& r : rows) ops += r.second.self;
+    std::fprintf(stderr, "profile: %.1f ms in all, %.1f ms in %zu operators\n", total * 1e3, ops * 1e3, rows.size());
+    std::fprintf(stderr, "  %-16s %10s %11s %6s %11s\n", "operator", "calls", "self ms", "%", "cpu ms");
+    size_t shown = 0;
+    for (auto& [op, st] : rows) {
+      if (++shown > 30) break;
+      std::fprintf(stderr, "  %-16s %10llu %11.2f %6.1f %11.2f\n", op->name, (unsigned long long)st.calls, st.self * 1e3,
+                   total > 0 ? 100 * st.self / total : 0.0, st.cpu * 1e3);
+    }
+    if (rows.size() > 30) std::fprintf(stderr, "  (%zu more operators)\n", rows.size() - 30);
+    std::fprintf(stderr, "  %-16s %10s %11.2f %6.1f\n", "(rest)", "", (total - ops) * 1e3,
+                 total > 0 ? 100 * (total - ops) / total : 0.0);
+  }
+};
+
 int main(int argc, char** argv) {
+  tuneHeap();
   Options o = parseArgs(argc, argv);
   Interp I;
+  Interp::OpProfile profile;
+  if (o.profile) I.profile = &profile;
+  ProfilePrinter printProfile{I};
   I.setMaxSteps(o.maxSteps);
   I.limits.maxMemory = o.maxMemory;
   if (o.maxStruts) workLimits().maxStruts = o.maxStruts;

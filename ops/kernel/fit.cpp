@@ -8,31 +8,13 @@
 #include <limits>
 #include <thread>
 
+#include "parallel.h"
+
 namespace gk {
 
 namespace {
 
 constexpr float kNone = -std::numeric_limits<float>::infinity();
-
-// Runs body(begin, end) over [0, n) on up to two threads when n is large enough to pay for
-// them (thread start-up is ~50 us; a distance query ~1-5 us, so 4000 items is the break-even
-// order of magnitude on this kind of machine).
-template <class F>
-void parallelFor(size_t n, F&& body) {
-  unsigned hw = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
-  if (n < 4000 || hw < 2) {
-    body(size_t(0), n);
-    return;
-  }
-  std::vector<std::thread> pool;
-  size_t chunk = (n + hw - 1) / hw;
-  for (unsigned t = 1; t < hw; t++) {
-    size_t b = std::min(n, t * chunk), e = std::min(n, b + chunk);
-    if (b < e) pool.emplace_back([&, b, e] { body(b, e); });
-  }
-  body(0, std::min(n, chunk));
-  for (auto& th : pool) th.join();
-}
 
 double triArea(V3 a, V3 b, V3 c) { return 0.5 * norm(cross(b - a, c - a)); }
 
@@ -48,10 +30,19 @@ void nearPieces(const Seg& g, const Scene& scene, double reach, double piece, F&
   if (!std::isfinite(L) || L <= 0) return;
   int n = std::max(1, static_cast<int>(std::ceil(L / piece)));
   double len = L / n;
+  double prevF = INFINITY;
+  int prevI = 0;
   for (int i = 0; i < n;) {
     V3 m = g.a + d * ((i + 0.5) / n);
     // Capped at 2 x reach: enough to skip far pieces, and a query's cost grows with its radius.
-    double f = scene.distance(m, 2 * reach);
+    // Also at the previous answer plus the distance moved since (Lipschitz: the distance here
+    // is at most that), so the query starts with a radius near its answer; a capped answer is
+    // still a lower bound, which is all the skipping needs. Support on Nefertiti (6 cells):
+    // 54 -> ... ms.
+    double cap = std::min(2 * reach, prevF + (i - prevI) * len * (1 + 1e-9) + 1e-9 * reach);
+    double f = scene.distance(m, cap);
+    prevF = f;
+    prevI = i;
     if (f >= reach) {
       i += 1 + static_cast<int>(std::floor((f - reach) / len));
       continue;
@@ -417,7 +408,7 @@ Lines demould(const Lines& segs, const Shadow& shadow, DemouldStats* stats) {
   const double s = shadow.cell();
   std::vector<Lines> parts(segs.size());
   std::vector<double> lost(segs.size(), 0);
-  parallelFor(segs.size(), [&](size_t b, size_t e) {
+  parallelFor(segs.size(), 512, [&](size_t b, size_t e, unsigned) {
     std::vector<char> blk;
     for (size_t k = b; k < e; k++) {
       const Seg& g = segs[k];
@@ -478,7 +469,7 @@ Lines demould(const Lines& segs, const Mesh& mesh, V3 dir, double d, DemouldStat
 
 size_t blockedVertices(const Scene& part, const Mesh& artefact, V3 dir) {
   std::atomic<size_t> count{0};
-  parallelFor(artefact.V.size(), [&](size_t b, size_t e) {
+  parallelFor(artefact.V.size(), 4000, [&](size_t b, size_t e, unsigned) {
     std::vector<double> hits;
     size_t c = 0;
     for (size_t k = b; k < e; k++) {
@@ -497,7 +488,7 @@ double supportLength(const Lines& segs, const Scene& scene, double reach, double
   if (piece <= 0) piece = reach / 8;
   if (!(piece > 0)) return 0;
   std::vector<double> per(segs.size(), 0);
-  parallelFor(segs.size(), [&](size_t b, size_t e) {
+  parallelFor(segs.size(), 64, [&](size_t b, size_t e, unsigned) {
     for (size_t k = b; k < e; k++) nearPieces(segs[k], scene, reach, piece, [&](V3, double len) { per[k] += len; });
   });
   double total = 0;
@@ -510,7 +501,7 @@ double supportLength(const Lines& segs, const Scene& scene, double reach, double
 
 Lines failingBalls(const Lines& balls, const Scene& scene, double clearance) {
   std::vector<char> bad(balls.size(), 0);
-  parallelFor(balls.size(), [&](size_t b, size_t e) {
+  parallelFor(balls.size(), 4000, [&](size_t b, size_t e, unsigned) {
     for (size_t k = b; k < e; k++) {
       double need = std::max(balls[k].ra, balls[k].rb) + clearance;
       bad[k] = scene.distance(balls[k].a, need) < need;
@@ -578,12 +569,11 @@ Lines cutBalls(const Lines& segs, const Lines& balls, double extra) {
 
 ClearanceCert certifyClearance(const Mesh& part, const Scene& scene, double clearance, int depth) {
   struct Acc { double lb = INFINITY, meas = INFINITY; std::vector<V3> failing; size_t q = 0; };
-  unsigned nt = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+  const unsigned nt = std::max(1u, maxThreads());
   std::vector<Acc> acc(nt);
-  std::atomic<unsigned> slot{0};
   const size_t nv = part.V.size();
-  parallelFor(part.F.size(), [&](size_t b, size_t e) {
-    Acc& A = acc[slot++ % acc.size()];
+  parallelFor(part.F.size(), 4000, [&](size_t b, size_t e, unsigned w) {
+    Acc& A = acc[w];
     struct T { V3 a, b, c; int level; };
     std::vector<T> stack;
     for (size_t k = b; k < e; k++) {
@@ -622,11 +612,9 @@ ClearanceCert certifyClearance(const Mesh& part, const Scene& scene, double clea
   // The vertices too, for the measured minimum (each query stops at the smallest seen so far).
   double seen = INFINITY;
   for (auto& A : acc) seen = std::min(seen, A.meas);
-  std::vector<double> vmin(nt, INFINITY);
-  slot = 0;
-  parallelFor(nv, [&](size_t b, size_t e) {
-    double& m = vmin[slot++ % vmin.size()];
-    m = seen;
+  std::vector<double> vmin(nt, seen);
+  parallelFor(nv, 4000, [&](size_t b, size_t e, unsigned w) {
+    double& m = vmin[w];
     for (size_t k = b; k < e; k++) m = std::min(m, scene.distance(part.V[k], m));
   });
   ClearanceCert c;
@@ -666,7 +654,7 @@ std::vector<PartingCandidate> partingCandidates(const Lines& eroded, const Scene
   if (!std::isfinite(cell)) return {};
   struct Piece { V3 mid; double len; };
   std::vector<std::vector<Piece>> per(eroded.size());
-  parallelFor(eroded.size(), [&](size_t b, size_t e) {
+  parallelFor(eroded.size(), 64, [&](size_t b, size_t e, unsigned) {
     for (size_t k = b; k < e; k++)
       nearPieces(eroded[k], scene, reach, cell, [&](V3 m, double len) { per[k].push_back({m, len}); });
   });
@@ -681,7 +669,7 @@ std::vector<PartingCandidate> partingCandidates(const Lines& eroded, const Scene
     const Shadow& summit = shadow(axis, true);
     struct P { double pos, kb, ks; };
     std::vector<P> ps(pieces.size());
-    parallelFor(pieces.size(), [&](size_t b, size_t e) {
+    parallelFor(pieces.size(), 4000, [&](size_t b, size_t e, unsigned) {
       for (size_t k = b; k < e; k++) {
         const Piece& q = pieces[k];
         ps[k] = {q.mid[axis], base.blocked(q.mid) ? 0.0 : q.len, summit.blocked(q.mid) ? 0.0 : q.len};

@@ -10,6 +10,8 @@
 #include <numbers>
 #include <thread>
 
+#include "parallel.h"
+
 namespace gk {
 namespace {
 
@@ -25,64 +27,26 @@ Seg piece(const Seg& s, double f0, double f1) {
   return {at(f0), at(f1), rad(f0), rad(f1)};
 }
 
-std::atomic<unsigned> gThreads{0};
-
-unsigned maxThreads() {
-  unsigned t = gThreads.load();
-  return t > 0 ? t : std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
-}
-
 // Runs fn(seg, out) over segs, on several threads when there are at least minParallel
-// segments, each thread writing its own output; the outputs are concatenated in input order
-// (so the result does not depend on the thread count).
+// segments; the outputs of blocks of 64 segments are concatenated in input order, so the result
+// does not depend on the thread count.
 template <class Fn>
 Lines parallelMap(const Lines& segs, size_t minParallel, Fn fn) {
-  const size_t n = segs.size();
-  const unsigned T = n >= minParallel ? maxThreads() : 1;
-  if (T == 1) {
-    Lines out;
-    out.reserve(n + n / 4);
-    for (const Seg& s : segs) fn(s, out);
-    return out;
-  }
-  std::vector<std::exception_ptr> errors(T);
-  std::vector<std::thread> pool;
-  // Interleaved blocks balance the work: the cost per segment varies wildly with how close
-  // it runs to the artefact.
   constexpr size_t kBlock = 64;
-  std::atomic<size_t> next{0};
-  std::vector<std::vector<std::pair<size_t, Lines>>> blocks(T);
-  for (unsigned w = 0; w < T; ++w)
-    pool.emplace_back([&, w] {
-      try {
-        for (;;) {
-          size_t b = next.fetch_add(1);
-          size_t lo = b * kBlock;
-          if (lo >= n) break;
-          size_t hi = std::min(n, lo + kBlock);
-          Lines out;
-          out.reserve(hi - lo + 8);
-          for (size_t i = lo; i < hi; ++i) fn(segs[i], out);
-          blocks[w].emplace_back(b, std::move(out));
-        }
-      } catch (...) {
-        errors[w] = std::current_exception();
-      }
-    });
-  for (auto& t : pool) t.join();
-  for (auto& e : errors)
-    if (e) std::rethrow_exception(e);
-  std::vector<Lines*> ordered((n + kBlock - 1) / kBlock, nullptr);
-  size_t total = 0;
-  for (auto& bl : blocks)
-    for (auto& [b, ls] : bl) {
-      ordered[b] = &ls;
-      total += ls.size();
+  const size_t n = segs.size(), nb = (n + kBlock - 1) / kBlock;
+  std::vector<Lines> outs(nb);
+  parallelFor(nb, std::max<size_t>(2, minParallel / kBlock), [&](size_t b, size_t e, unsigned) {
+    for (size_t k = b; k < e; ++k) {
+      Lines& out = outs[k];
+      out.reserve(kBlock + 8);
+      for (size_t i = k * kBlock; i < std::min(n, (k + 1) * kBlock); ++i) fn(segs[i], out);
     }
+  });
+  size_t total = 0;
+  for (const Lines& o : outs) total += o.size();
   Lines out;
   out.reserve(total);
-  for (Lines* ls : ordered)
-    if (ls) out.insert(out.end(), ls->begin(), ls->end());
+  for (const Lines& o : outs) out.insert(out.end(), o.begin(), o.end());
   return out;
 }
 
@@ -391,26 +355,7 @@ double minSurfaceDistance(const Mesh& part, const Scene& scene) {
     }
     lower(mine);
   };
-  const unsigned T = n >= 4096 ? maxThreads() : 1;
-  if (T == 1) {
-    work(0, n);
-    return best.load();
-  }
-  constexpr size_t kBlock = 2048;
-  std::atomic<size_t> next{0};
-  std::vector<std::exception_ptr> errors(T);
-  std::vector<std::thread> pool;
-  for (unsigned w = 0; w < T; ++w)
-    pool.emplace_back([&, w] {
-      try {
-        for (size_t lo; (lo = next.fetch_add(kBlock)) < n;) work(lo, std::min(n, lo + kBlock));
-      } catch (...) {
-        errors[w] = std::current_exception();
-      }
-    });
-  for (auto& t : pool) t.join();
-  for (auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  parallelFor(n, 4096, [&](size_t lo, size_t hi, unsigned) { work(lo, hi); });
   return best.load();
 }
 
@@ -757,19 +702,10 @@ UnionVolumeInfo unionVolume(const Lines& segs, double radius, int sides, double 
   };
 
   // Bands are independent; two threads halve the time on the 2-core machine.
-  const unsigned T = std::max(1u, std::min<unsigned>(maxThreads(), unsigned(nbands)));
-  std::atomic<int> next{0};
-  auto worker = [&] {
-    Scratch S;
-    for (int b; (b = next.fetch_add(1)) < nbands;) doBand(b, S);
-  };
-  if (T == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    for (unsigned i = 0; i < T; ++i) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-  }
+  std::vector<Scratch> scratch(std::max(1u, maxThreads()));
+  parallelFor(size_t(nbands), 2, [&](size_t lo, size_t hi, unsigned w) {
+    for (size_t b = lo; b < hi; ++b) doBand(int(b), scratch[w]);
+  });
   double fine = 0, coarse = 0;
   for (const auto& r : results) {
     fine += r.fine;
@@ -784,6 +720,15 @@ UnionVolumeInfo unionVolume(const Lines& segs, double radius, int sides, double 
 }
 
 // ---------------------------------------------------------------------------- helpers
+
+namespace {
+std::atomic<unsigned> gThreads{0};
+}  // namespace
+
+unsigned maxThreads() {
+  unsigned t = gThreads.load();
+  return t > 0 ? t : std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+}
 
 void setLatticeThreads(unsigned n) { gThreads = n; }
 

@@ -84,6 +84,9 @@ void clearDict(gml::DictObj* d) {
 // reproducer does not depend on what ran before it.
 void reset(gml::Interp* I) {
   using namespace gml;
+  // No memory limit while resetting: the input's garbage is still counted until the collection
+  // below, and defining `outdir` must not raise VMerror here (the campaign found that).
+  I->limits.maxMemory = 0;
   I->truncate(0);
   I->dstack.resize(2);  // systemdict userdict
   clearDict(I->userdict);
@@ -94,7 +97,6 @@ void reset(gml::Interp* I) {
   I->roots.clear();
   I->randState = 1;
   I->out.buf.clear();  // what the script printed: not worth writing out
-  I->limits.maxMemory = size_t(64) << 20;
   I->limits.estack = 1000;
   I->estack.setLimit(I->limits.estack);  // the Interp applies limits.estack only when it is made
   I->limits.dstack = 100;
@@ -103,6 +105,7 @@ void reset(gml::Interp* I) {
   I->userdict->put(Value::Name(intern("outdir")), I->newString(gDir));
   I->userdict->put(Value::Name(intern("args")), I->newArray(0));
   I->collectGarbage();  // frees what the input made; the GC pace restarts from here
+  I->limits.maxMemory = size_t(64) << 20;
 }
 
 gml::Interp* machine(bool fresh) {
