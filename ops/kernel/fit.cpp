@@ -30,19 +30,10 @@ void nearPieces(const Seg& g, const Scene& scene, double reach, double piece, F&
   if (!std::isfinite(L) || L <= 0) return;
   int n = std::max(1, static_cast<int>(std::ceil(L / piece)));
   double len = L / n;
-  double prevF = INFINITY;
-  int prevI = 0;
   for (int i = 0; i < n;) {
     V3 m = g.a + d * ((i + 0.5) / n);
     // Capped at 2 x reach: enough to skip far pieces, and a query's cost grows with its radius.
-    // Also at the previous answer plus the distance moved since (Lipschitz: the distance here
-    // is at most that), so the query starts with a radius near its answer; a capped answer is
-    // still a lower bound, which is all the skipping needs. Support on Nefertiti (6 cells):
-    // 54 -> ... ms.
-    double cap = std::min(2 * reach, prevF + (i - prevI) * len * (1 + 1e-9) + 1e-9 * reach);
-    double f = scene.distance(m, cap);
-    prevF = f;
-    prevI = i;
+    double f = scene.distance(m, 2 * reach);
     if (f >= reach) {
       i += 1 + static_cast<int>(std::floor((f - reach) / len));
       continue;
@@ -470,12 +461,8 @@ Lines demould(const Lines& segs, const Mesh& mesh, V3 dir, double d, DemouldStat
 size_t blockedVertices(const Scene& part, const Mesh& artefact, V3 dir) {
   std::atomic<size_t> count{0};
   parallelFor(artefact.V.size(), 4000, [&](size_t b, size_t e, unsigned) {
-    std::vector<double> hits;
     size_t c = 0;
-    for (size_t k = b; k < e; k++) {
-      part.hits(artefact.V[k], dir, 0, INFINITY, hits);
-      if (!hits.empty()) c++;
-    }
+    for (size_t k = b; k < e; k++) c += part.occluded(artefact.V[k], dir);
     count += c;
   });
   return count;

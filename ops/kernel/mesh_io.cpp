@@ -1427,112 +1427,163 @@ void writePly(const Mesh& m, AtomicFile& f) {
 
 // glTF -------------------------------------------------------------------
 
-size_t appendBytes(std::vector<unsigned char>& buf, const void* p, size_t n) {
-  const size_t off = buf.size();
-  const auto* b = static_cast<const unsigned char*>(p);
-  buf.insert(buf.end(), b, b + n);
-  while (buf.size() % 4) buf.push_back(0);
-  return off;
+// Written directly, not through tinygltf's serialiser (which is still what reads them): the
+// buffer is streamed from the meshes into the file, where tinygltf's writer held the model's
+// buffer, its stream and a copy of the stream (~4x the file, all freshly faulted-in memory).
+// The job's GLB (170k triangles, 3 MB) went from ~30 to ~3 ms. tests/unit/test_mesh_io.cpp
+// loads every file back with tinygltf itself; the Khronos glTF validator (npm gltf-validator)
+// reported no errors and no warnings on the job's GLB and on a .gltf.
+
+std::string jsonString(const std::string& s) {
+  std::string o = "\"";
+  for (unsigned char c : s) {
+    if (c == '"' || c == '\\') o += '\\', o += char(c);
+    else if (c < 0x20) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\u%04x", c);
+      o += b;
+    } else o += char(c);
+  }
+  return o + "\"";
 }
 
-std::string sceneBytes(const std::vector<ScenePart>& parts, const std::string& path, bool binary) {
-  tinygltf::Model model;
-  model.asset.version = "2.0";
-  model.asset.generator = "gmlrun";
-  model.buffers.emplace_back();
-  std::vector<unsigned char>& data = model.buffers[0].data;
-  tinygltf::Scene scene;
-  for (const ScenePart& part : parts) {
+std::string jsonNumber(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.9g", x);
+  return b;
+}
+
+// The glTF JSON for the parts, whose buffer (positions as float VEC3, then indices as uint32,
+// per part in order) is `uri` when not empty (.gltf) or the GLB's BIN chunk. Returns the JSON
+// and sets binBytes to the buffer's length.
+std::string sceneJson(const std::vector<ScenePart>& parts, const std::string& path, const std::string& uri,
+                      size_t* binBytes) {
+  std::string nodes, meshes, materials, accessors, views, list;
+  size_t offset = 0, nmesh = 0;
+  auto sep = [](std::string& s) { if (!s.empty()) s += ','; };
+  for (size_t k = 0; k < parts.size(); ++k) {
+    const ScenePart& part = parts[k];
     if (!part.mesh) failWrite(path, "scene part '" + part.name + "' has no mesh");
     const Mesh& m = *part.mesh;
     checkWritable(m, path);
-    tinygltf::Node node;
-    node.name = part.name;
-    if (!m.F.empty()) {
-      if (m.V.size() > std::numeric_limits<uint32_t>::max()) failWrite(path, "mesh too large for glTF");
-      std::vector<float> pos;
-      pos.reserve(3 * m.V.size());
-      std::vector<double> lo(3, INFINITY), hi(3, -INFINITY);
-      for (const auto& p : m.V)
-        for (int k = 0; k < 3; ++k) {
-          const float x = static_cast<float>(p[k]);
-          pos.push_back(x);
-          lo[k] = std::min<double>(lo[k], x);
-          hi[k] = std::max<double>(hi[k], x);
-        }
-      std::vector<uint32_t> idx;
-      idx.reserve(3 * m.F.size());
-      for (const auto& t : m.F) idx.insert(idx.end(), t.begin(), t.end());
-      if constexpr (!kHostLittle) failWrite(path, "glTF writing needs a little-endian host");
-
-      tinygltf::BufferView pv;
-      pv.buffer = 0;
-      pv.byteOffset = appendBytes(data, pos.data(), pos.size() * sizeof(float));
-      pv.byteLength = pos.size() * sizeof(float);
-      pv.target = TINYGLTF_TARGET_ARRAY_BUFFER;
-      tinygltf::BufferView iv;
-      iv.buffer = 0;
-      iv.byteOffset = appendBytes(data, idx.data(), idx.size() * sizeof(uint32_t));
-      iv.byteLength = idx.size() * sizeof(uint32_t);
-      iv.target = TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER;
-      model.bufferViews.push_back(pv);
-      model.bufferViews.push_back(iv);
-
-      tinygltf::Accessor pa;
-      pa.bufferView = static_cast<int>(model.bufferViews.size()) - 2;
-      pa.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
-      pa.type = TINYGLTF_TYPE_VEC3;
-      pa.count = m.V.size();
-      pa.minValues = lo;
-      pa.maxValues = hi;
-      tinygltf::Accessor ia;
-      ia.bufferView = static_cast<int>(model.bufferViews.size()) - 1;
-      ia.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
-      ia.type = TINYGLTF_TYPE_SCALAR;
-      ia.count = idx.size();
-      model.accessors.push_back(pa);
-      model.accessors.push_back(ia);
-
-      tinygltf::Material mat;
-      mat.name = part.name;
-      for (int k = 0; k < 4; ++k) {
-        const float v = part.color[k];
-        mat.pbrMetallicRoughness.baseColorFactor[k] = std::isfinite(v) ? std::clamp<double>(v, 0.0, 1.0) : 1.0;
-      }
-      mat.pbrMetallicRoughness.metallicFactor = 0.0;
-      mat.pbrMetallicRoughness.roughnessFactor = 0.8;
-      mat.doubleSided = true;
-      if (mat.pbrMetallicRoughness.baseColorFactor[3] < 1.0) mat.alphaMode = "BLEND";
-      model.materials.push_back(mat);
-
-      tinygltf::Primitive prim;
-      prim.attributes["POSITION"] = static_cast<int>(model.accessors.size()) - 2;
-      prim.indices = static_cast<int>(model.accessors.size()) - 1;
-      prim.material = static_cast<int>(model.materials.size()) - 1;
-      prim.mode = TINYGLTF_MODE_TRIANGLES;
-      tinygltf::Mesh gm;
-      gm.name = part.name;
-      gm.primitives.push_back(prim);
-      model.meshes.push_back(gm);
-      node.mesh = static_cast<int>(model.meshes.size()) - 1;
+    sep(list);
+    list += std::to_string(k);
+    sep(nodes);
+    nodes += "{\"name\":" + jsonString(part.name);
+    if (m.F.empty()) {
+      nodes += "}";
+      continue;
     }
-    scene.nodes.push_back(static_cast<int>(model.nodes.size()));
-    model.nodes.push_back(node);
+    if (m.V.size() > std::numeric_limits<uint32_t>::max() || m.F.size() > std::numeric_limits<uint32_t>::max() / 3)
+      failWrite(path, "mesh too large for glTF");
+    float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (const auto& p : m.V)
+      for (int i = 0; i < 3; ++i) {
+        const float x = static_cast<float>(p[i]);
+        lo[i] = std::min(lo[i], x);
+        hi[i] = std::max(hi[i], x);
+      }
+    const size_t posBytes = 12 * m.V.size(), idxBytes = 12 * m.F.size();
+    const std::string mi = std::to_string(nmesh), a0 = std::to_string(2 * nmesh), a1 = std::to_string(2 * nmesh + 1);
+    nodes += ",\"mesh\":" + mi + "}";
+    sep(views);
+    views += "{\"buffer\":0,\"byteOffset\":" + std::to_string(offset) + ",\"byteLength\":" + std::to_string(posBytes) +
+             ",\"target\":34962},{\"buffer\":0,\"byteOffset\":" + std::to_string(offset + posBytes) +
+             ",\"byteLength\":" + std::to_string(idxBytes) + ",\"target\":34963}";
+    offset += posBytes + idxBytes;
+    sep(accessors);
+    accessors += "{\"bufferView\":" + a0 + ",\"componentType\":5126,\"type\":\"VEC3\",\"count\":" + std::to_string(m.V.size()) +
+                 ",\"min\":[" + jsonNumber(lo[0]) + "," + jsonNumber(lo[1]) + "," + jsonNumber(lo[2]) + "],\"max\":[" +
+                 jsonNumber(hi[0]) + "," + jsonNumber(hi[1]) + "," + jsonNumber(hi[2]) + "]},{\"bufferView\":" + a1 +
+                 ",\"componentType\":5125,\"type\":\"SCALAR\",\"count\":" + std::to_string(3 * m.F.size()) + "}";
+    double rgba[4];
+    for (int i = 0; i < 4; ++i) rgba[i] = std::isfinite(part.color[i]) ? std::clamp<double>(part.color[i], 0.0, 1.0) : 1.0;
+    sep(materials);
+    materials += "{\"name\":" + jsonString(part.name) + ",\"pbrMetallicRoughness\":{\"baseColorFactor\":[" + jsonNumber(rgba[0]) +
+                 "," + jsonNumber(rgba[1]) + "," + jsonNumber(rgba[2]) + "," + jsonNumber(rgba[3]) +
+                 "],\"metallicFactor\":0,\"roughnessFactor\":0.8},\"doubleSided\":true" +
+                 (rgba[3] < 1.0 ? ",\"alphaMode\":\"BLEND\"" : "") + "}";
+    sep(meshes);
+    meshes += "{\"name\":" + jsonString(part.name) + ",\"primitives\":[{\"attributes\":{\"POSITION\":" + a0 +
+              "},\"indices\":" + a1 + ",\"material\":" + mi + ",\"mode\":4}]}";
+    nmesh++;
   }
-  if (data.empty()) model.buffers.clear();
-  model.scenes.push_back(scene);
-  model.defaultScene = 0;
+  *binBytes = offset;
+  std::string j = "{\"asset\":{\"version\":\"2.0\",\"generator\":\"gmlrun\"},\"scene\":0,\"scenes\":[{\"nodes\":[" + list +
+                  "]}],\"nodes\":[" + nodes + "]";
+  if (nmesh) {
+    j += ",\"meshes\":[" + meshes + "],\"materials\":[" + materials + "],\"accessors\":[" + accessors +
+         "],\"bufferViews\":[" + views + "],\"buffers\":[{\"byteLength\":" + std::to_string(offset) +
+         (uri.empty() ? "" : ",\"uri\":" + jsonString(uri)) + "}]";
+  }
+  return j + "}";
+}
 
-  tinygltf::TinyGLTF writer;
-  std::ostringstream out;
-  bool ok = false;
-  try {
-    ok = writer.WriteGltfSceneToStream(&model, out, false, binary);
-  } catch (const std::exception& ex) {
-    failWrite(path, std::string("glTF serialisation failed: ") + ex.what());
+// Calls put(bytes, n) with the parts' buffer, in pieces of at most ~1 MB.
+template <class Put>
+void streamSceneBuffer(const std::vector<ScenePart>& parts, Put&& put) {
+  static_assert(sizeof(std::array<uint32_t, 3>) == 12, "indices are written straight from Mesh::F");
+  if constexpr (!kHostLittle) throw GeomError("glTF writing needs a little-endian host");
+  std::vector<float> buf;
+  constexpr size_t kBatch = 1 << 16;  // vertices
+  for (const ScenePart& part : parts) {
+    const Mesh& m = *part.mesh;
+    if (m.F.empty()) continue;
+    for (size_t b = 0; b < m.V.size(); b += kBatch) {
+      const size_t e = std::min(m.V.size(), b + kBatch);
+      buf.resize(3 * (e - b));
+      for (size_t i = b; i < e; ++i)
+        for (int k = 0; k < 3; ++k) buf[3 * (i - b) + k] = static_cast<float>(m.V[i][k]);
+      put(buf.data(), buf.size() * sizeof(float));
+    }
+    for (size_t b = 0; b < m.F.size(); b += kBatch)
+      put(m.F.data() + b, (std::min(m.F.size(), b + kBatch) - b) * 12);
   }
-  if (!ok || !out) failWrite(path, "glTF serialisation failed");
-  return std::move(out).str();
+}
+
+void writeScene(const std::vector<ScenePart>& parts, const std::string& path, bool binary) {
+  size_t bin = 0;
+  if (binary) {
+    std::string json = sceneJson(parts, path, "", &bin);
+    while (json.size() % 4) json += ' ';
+    const size_t total = 12 + 8 + json.size() + (bin ? 8 + bin : 0);
+    if (total > std::numeric_limits<uint32_t>::max()) failWrite(path, "scene too large for GLB (4 GB)");
+    AtomicFile f(path);
+    auto u32 = [&](uint32_t x) { f.write(&x, 4); };
+    u32(0x46546C67u);  // "glTF"
+    u32(2);
+    u32(uint32_t(total));
+    u32(uint32_t(json.size()));
+    u32(0x4E4F534Au);  // "JSON"
+    f.write(json);
+    if (bin) {
+      u32(uint32_t(bin));  // a multiple of 4 already: every view is 12 bytes an element
+      u32(0x004E4942u);    // "BIN\0"
+      streamSceneBuffer(parts, [&](const void* p, size_t n) { f.write(p, n); });
+    }
+    f.commit();
+    return;
+  }
+  // .gltf: one self-contained file, the buffer as a base64 data URI.
+  sceneJson(parts, path, "", &bin);  // validates the parts and sizes the buffer
+  static const char* b64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string uri = "data:application/octet-stream;base64,";
+  uri.reserve(uri.size() + 4 * ((bin + 2) / 3));
+  unsigned acc = 0;
+  int nacc = 0;
+  streamSceneBuffer(parts, [&](const void* p, size_t n) {
+    for (const unsigned char* c = static_cast<const unsigned char*>(p); n--; ++c) {
+      acc = acc << 8 | *c;
+      if (++nacc == 3) {
+        uri += b64[acc >> 18 & 63], uri += b64[acc >> 12 & 63], uri += b64[acc >> 6 & 63], uri += b64[acc & 63];
+        acc = 0, nacc = 0;
+      }
+    }
+  });
+  if (nacc == 1) uri += b64[acc >> 2 & 63], uri += b64[(acc & 3) << 4], uri += "==";
+  if (nacc == 2) uri += b64[acc >> 10 & 63], uri += b64[acc >> 4 & 63], uri += b64[(acc & 15) << 2], uri += '=';
+  const std::string json = sceneJson(parts, path, bin ? uri : "", &bin);
+  writeFileAtomic(path, json);
 }
 
 std::string writeExtension(const std::string& path) {
@@ -1557,7 +1608,7 @@ void saveMesh(const Mesh& m, const std::string& path) {
   checkWritable(m, path);
   if (ext == ".gltf" || ext == ".glb") {
     const ScenePart part{fs::path(path).stem().string(), &m, {0.8f, 0.8f, 0.8f, 1.0f}};
-    writeFileAtomic(path, sceneBytes({part}, path, ext == ".glb"));
+    writeScene({part}, path, ext == ".glb");
     return;
   }
   if (ext == ".stl" && m.F.size() > std::numeric_limits<uint32_t>::max()) failWrite(path, "too many triangles for STL");
@@ -1578,7 +1629,7 @@ void saveMesh(const Mesh& m, const std::string& path) {
 void saveScene(const std::vector<ScenePart>& parts, const std::string& path) {
   const std::string ext = lowerExtension(path);
   if (ext != ".gltf" && ext != ".glb") failWrite(path, "a scene is written as .glb or .gltf");
-  writeFileAtomic(path, sceneBytes(parts, path, ext == ".glb"));
+  writeScene(parts, path, ext == ".glb");
 }
 
 }  // namespace gk

@@ -160,7 +160,9 @@ Scene::Scene(const Mesh& mesh, Quality quality) : mesh_(mesh) {
   try {
     checkDevice(device_, "creating a scene");
     rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
-    rtcSetSceneBuildQuality(scene_, quality == Quality::High ? RTC_BUILD_QUALITY_HIGH : RTC_BUILD_QUALITY_MEDIUM);
+    rtcSetSceneBuildQuality(scene_, quality == Quality::High  ? RTC_BUILD_QUALITY_HIGH
+                                    : quality == Quality::Low ? RTC_BUILD_QUALITY_LOW
+                                                              : RTC_BUILD_QUALITY_MEDIUM);
     if (nf > 0) {
       RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
       // float3 with a 16-byte stride: Embree may load 16 bytes at each vertex, and this way
@@ -319,6 +321,47 @@ void Scene::hits(V3 origin, V3 dir, double tmin, double tmax, std::vector<double
     i = j;
   }
   out.resize(w);
+}
+
+bool Scene::occluded(V3 origin, V3 dir, double tmax) const {
+  if (!scene_ || mesh_.F.empty() || box_.empty() || !(tmax >= 0)) return false;
+  const double len = norm(dir);
+  if (!(len > 0) || !std::isfinite(len)) return false;
+  if (!std::isfinite(origin.x) || !std::isfinite(origin.y) || !std::isfinite(origin.z)) return false;
+  const V3 u = dir / len;
+  // As in hits(): clipped to the padded box in double, the float ray starting at the entry.
+  const double pad = 1e-4 * scale_;
+  double t0 = 0, t1 = tmax;
+  for (int i = 0; i < 3; ++i) {
+    double lo = box_.min[i] - pad, hi = box_.max[i] + pad;
+    if (u[i] == 0) {
+      if (origin[i] < lo || origin[i] > hi) return false;
+      continue;
+    }
+    double a = (lo - origin[i]) / u[i], b = (hi - origin[i]) / u[i];
+    if (a > b) std::swap(a, b);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, b);
+  }
+  if (!(t0 <= t1)) return false;
+  const V3 o = origin + u * t0;
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRay r;
+  r.org_x = float(o.x);
+  r.org_y = float(o.y);
+  r.org_z = float(o.z);
+  r.dir_x = float(u.x);
+  r.dir_y = float(u.y);
+  r.dir_z = float(u.z);
+  r.tnear = 0.0f;
+  r.tfar = roundUp((t1 - t0) + pad);
+  r.time = 0.0f;
+  r.mask = 0xFFFFFFFFu;
+  r.id = 0;
+  r.flags = 0;
+  rtcOccluded1(scene_, &ctx, &r);
+  return r.tfar == -INFINITY;  // Embree marks an occluded ray so
 }
 
 Scene::Nearest Scene::closestPoint(V3 p, double maxDist) const {

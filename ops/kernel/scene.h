@@ -26,7 +26,9 @@ namespace gk {
 class Scene {
  public:
   // Embree BVH build quality. Medium is the default: see scene.cpp for the measurement.
-  enum class Quality { Medium, High };
+  // Low (Embree's Morton builder) is for a scene built for a single batch of rays, such as a
+  // frame half's removability test.
+  enum class Quality { Low, Medium, High };
   // Builds the BVH. Throws GeomError on an out-of-range vertex index. Triangles with
   // non-finite or coincident vertices are accepted and simply never hit. An empty mesh gives
   // a scene that nothing hits.
@@ -43,6 +45,11 @@ class Scene {
   std::vector<double> hits(V3 origin, V3 dir, double tmin, double tmax) const;
   // Same, appending into `out` (cleared first), to avoid an allocation per call in loops.
   void hits(V3 origin, V3 dir, double tmin, double tmax, std::vector<double>& out) const;
+
+  // Whether the ray origin + t * dir, 0 <= t <= tmax, meets any triangle: one Embree
+  // occlusion query, stopping at the first hit (no distances are recomputed, so a hit within
+  // float rounding of the origin may go either way).
+  bool occluded(V3 origin, V3 dir, double tmax = std::numeric_limits<double>::infinity()) const;
 
   // Unsigned distance from p to the surface; returns maxDist when nothing is closer than
   // maxDist (and +inf on an empty scene). Exact in double up to the last few ulps.
