@@ -101,4 +101,14 @@ rc, out, err = run(["--ops"])
 check(rc == 0 and "  add" in out and "roll" in out and "usereg" in out and len(out.split("\n")) > 100,
       "--ops lists the operators with their docs", out[:200])
 
+# --profile: the operators' self time, on stderr, and nothing else changes
+rc, out, err = run(["--profile", "-e", "1 1 2000 { pop 100 array pop } for 42 ="])
+rows = {l.split()[0]: l.split() for l in err.splitlines() if l.startswith("  ") and len(l.split()) >= 3}
+check(rc == 0 and out == "42\n", "--profile leaves the output as it is", out + err)
+check(err.startswith("profile: ") and "array" in rows and rows["array"][1] == "2000" and rows["for"][1] == "1",
+      "--profile counts each operator's calls (2000 array, 1 for)", err)
+check("(rest)" in rows, "--profile gives the rest of the run a row", err)
+rc, out, err = run(["-e", "1 ="])
+check("profile:" not in err, "no profile without --profile", err)
+
 finish()

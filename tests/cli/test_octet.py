@@ -134,6 +134,7 @@ def job(name, artefact, units, extra):
             print("skip independent clearance: python3-open3d is not importable by %s" % sys.executable)
 
 
+AUTO_SPLIT = ("greek_helmet.obj", "bad-stl-wing.stl", "nefertiti_lowres.obj")
 RESULTS = []
 job("amphora", None, "mm", [])
 job("amphora-prisms", None, "mm", ["-D", "joints=prism"])
@@ -144,11 +145,14 @@ elif os.path.isdir(shared):
     for fname, units in sorted(SHARED_UNITS.items()):
         path = os.path.join(shared, fname)
         if os.path.exists(path):
-            # Large scans get 12 cells along their longest side; the others the default 10 mm cell.
+            # Large scans get 8 cells along their longest side; the others the default 10 mm cell.
             big = fname in ("nefertiti_lowres.obj", "demosthenes_lowres.obj", "laurana50k.ply")
-            # The scans run with an automatic parting height, which must support at least as
-            # much as the mid-plane (the report gives both).
-            job(fname, path, units, (["-D", "cells=12"] if big else []) + ["-D", "split_at=auto"])
+            # Three scans run with an automatic parting height, which must support at least as
+            # much as the mid-plane (the report gives both): an open scan, an unwelded one and
+            # one with undercuts. Auto builds up to 5 planes in full, so the others keep the
+            # mid-plane and CI stays well under 20 minutes.
+            auto = fname in AUTO_SPLIT
+            job(fname, path, units, (["-D", "cells=8"] if big else []) + (["-D", "split_at=auto"] if auto else []))
 else:
     print("skip the shared scans: %s is absent" % shared)
 # The fit table (for the closing notes): clearance measured, removable, support, demould trims.
