@@ -21,11 +21,11 @@ STEPS = ["load", "bvh", "rays", "clip", "carve", "erode", "split", "loose", "str
          "write_volume_clearance"]
 
 
-def one(gmlrun, scan, cells):
+def one(gmlrun, scan, cells, size=60):
     """One run: (wall s, peak RSS KB, report dict)."""
     with tempfile.TemporaryDirectory() as out:
         args = [gmlrun, os.path.join(ROOT, "scripts", "octet_truss.gml"), os.path.join(SHARED, scan), "-o", out,
-                "-D", "units=" + UNITS.get(scan, "mm"), "-D", "size=60", "-D", "cells=%d" % cells]
+                "-D", "units=" + UNITS.get(scan, "mm"), "-D", "size=%g" % size, "-D", "cells=%d" % cells]
         t = time.perf_counter()
         p = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
         err = p.stderr.read()
@@ -37,9 +37,9 @@ def one(gmlrun, scan, cells):
             return wall, ru.ru_maxrss, json.load(f)
 
 
-def median_job(gmlrun, scan, cells, runs):
+def median_job(gmlrun, scan, cells, runs, size=60):
     """Medians over runs: (wall s, peak RSS KB, struts, {step: ms})."""
-    rs = [one(gmlrun, scan, cells) for _ in range(max(1, runs))]
+    rs = [one(gmlrun, scan, cells, size) for _ in range(max(1, runs))]
     steps = {k: statistics.median(r[2]["timings_ms"].get(k, 0) for r in rs) for k in rs[0][2].get("timings_ms", {})}
     return (statistics.median(r[0] for r in rs), statistics.median(r[1] for r in rs), rs[0][2]["struts"], steps)
 
