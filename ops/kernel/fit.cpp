@@ -116,7 +116,22 @@ Mesh capHoles(const Mesh& mesh, HoleInfo* info) {
       edges.push_back({key, a, b});
     }
   }
-  std::sort(edges.begin(), edges.end(), [](const E& x, const E& y) { return x.key < y.key; });
+  // In key order: a counting sort on the smaller vertex, then each vertex's few edges by the
+  // larger one (the 1.1M-triangle scan: std::sort of 3.4M edges took ~150 of closeholes' 230 ms).
+  {
+    std::vector<uint32_t> at(nv + 1, 0);
+    for (const E& e : edges) at[(e.key >> 32) + 1]++;
+    for (size_t v = 0; v < nv; v++) at[v + 1] += at[v];
+    std::vector<E> sorted(edges.size());
+    for (const E& e : edges) sorted[at[e.key >> 32]++] = e;
+    size_t b = 0;
+    for (size_t v = 0; v < nv; v++) {
+      const size_t e = at[v];  // the fill moved each start to the next vertex's
+      std::sort(sorted.begin() + b, sorted.begin() + e, [](const E& x, const E& y) { return x.key < y.key; });
+      b = e;
+    }
+    edges.swap(sorted);
+  }
   std::vector<E> boundary;
   for (size_t i = 0; i < edges.size();) {
     size_t j = i;
