@@ -7,6 +7,7 @@
 #include <bit>
 #include <cerrno>
 #include <charconv>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -651,6 +652,10 @@ PlyHeader readPlyHeader(const Ctx& c, std::string_view data) {
       }
       h.elems.back().props.push_back(std::move(pr));
     } else {
+      // A number or a binary byte where a keyword should be: the data has begun without one.
+      const unsigned char c0 = static_cast<unsigned char>(w[0][0]);
+      if (std::isdigit(c0) || c0 == '-' || c0 == '+' || c0 == '.' || c0 < 0x20 || c0 >= 0x7f)
+        bad(line, "no 'end_header' before the data (found '" + excerpt(w[0]) + "' where a keyword should be)");
       bad(line, "unknown keyword '" + excerpt(w[0]) + "'");
     }
   }

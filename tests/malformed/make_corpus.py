@@ -89,7 +89,7 @@ CASES = [
     ("obj_no_triangles.obj", obj(TETRA_V, []), r"no triangle|triangles"),
     ("obj_degenerate_only.obj", obj(TETRA_V, [(1, 1, 2), (3, 3, 3)]), r"no triangle|triangles|degenerate"),
     # PLY
-    ("ply_no_end_header.ply", ply_ascii(PLY_HEAD[:-1], PLY_BODY), r"header|end_header"),
+    ("ply_no_end_header.ply", ply_ascii(PLY_HEAD[:-1], PLY_BODY), r"no .end_header. before the data"),
     ("ply_bad_format.ply", ply_ascii(["ply", "format utf8 9.0"] + PLY_HEAD[2:], PLY_BODY), r"format"),
     ("ply_bad_property_type.ply", ply_ascii(PLY_HEAD[:3] + ["property quaternion x"] + PLY_HEAD[4:], PLY_BODY),
      r"type|property"),
