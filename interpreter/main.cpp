@@ -48,8 +48,8 @@ const char* kUsage =
     "\n"
     "\n"
     "file sandbox: a script reads only under its own folder, the artefact, -I folders, the\n"
-    "installed scripts folder and -o DIR, and writes only inside -o DIR; anything else is\n"
-    "invalidfileaccess. Without a script (-e, the REPL) the current folder stands for its folder.\n"
+    "installed scripts folder and the files it wrote, and writes only inside -o DIR; anything\n"
+    "else is invalidfileaccess. Without a script (-e, the REPL) the current folder stands for its folder.\n"
     "\n"
     "exit status: 0 done, 1 script error, 2 usage or file error (ioerror, invalidfileaccess)\n";
 
@@ -190,8 +190,7 @@ void setUpSandbox(const Options& o, const std::string& script, const std::string
     sb.allowReadDir(d);
   }
   for (auto& d : scriptsDirs()) sb.allowReadDir(d);
-  sb.allowWriteDir(o.outdir);
-  sb.allowReadDir(o.outdir);  // a script may read back what it wrote
+  sb.allowWriteDir(o.outdir);  // and a script may read back the files it wrote (Sandbox::written)
 }
 
 }  // namespace

@@ -68,8 +68,10 @@ void Sandbox::checkRead(const std::string& path) const {
     if (sameFile(r, f)) return;
   for (auto& d : readDirs)
     if (pathUnder(r, d)) return;
+  for (auto& f : written)
+    if (r == f) return;
   raise(Err::invalidfileaccess, "reading '" + path + "' (" + r.string() + ") is not allowed: scripts may read only under " +
-                                    describeRead() + "; add -I DIR, or run with --unsafe");
+                                    describeRead() + " and the files they wrote; add -I DIR, or run with --unsafe");
 }
 
 void Sandbox::checkWrite(const std::string& path) const {
@@ -78,7 +80,10 @@ void Sandbox::checkWrite(const std::string& path) const {
     if (sameFile(r, f)) raise(Err::invalidfileaccess, "writing '" + path + "' is not allowed: it is the input artefact, which is never overwritten");
   if (!active) return;
   for (auto& d : writeDirs)
-    if (pathUnder(r, d) && r != d) return;
+    if (pathUnder(r, d) && r != d) {
+      addUnique(written, r);
+      return;
+    }
   raise(Err::invalidfileaccess, "writing '" + path + "' (" + r.string() + ") is not allowed: scripts may write only inside " +
                                     describeWrite() + " (the -o folder), or run with --unsafe");
 }

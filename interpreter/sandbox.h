@@ -2,8 +2,8 @@
 // (run, loadmesh, savemesh, savescene, writejson), in the spirit of Ghostscript's -dSAFER.
 //
 // gmlrun turns it on for every run (main.cpp): a script may READ under its own folder tree, the
-// artefact, the -I folders, the installed scripts folder and the output folder, and WRITE only
-// inside the output folder (-o DIR). Paths are resolved first (absolute, `..` removed, symlinks
+// artefact, the -I folders, the installed scripts folder and the files it wrote itself in this
+// run, and WRITE only inside the output folder (-o DIR). Paths are resolved first (absolute, `..` removed, symlinks
 // followed, for a file that does not exist yet through its nearest existing parent), so `../`
 // tricks, absolute paths and symlinks that lead out are refused with invalidfileaccess. --unsafe
 // turns the read and write places off; the artefact is still never overwritten.
@@ -22,6 +22,9 @@ struct Sandbox {
   std::vector<std::filesystem::path> readFiles;   // resolved single files (the artefact)
   std::vector<std::filesystem::path> writeDirs;   // resolved; a file under any of them may be written
   std::vector<std::filesystem::path> protectedFiles;  // never written, even when inactive
+  // Files this run was allowed to write: a script may read those back, and nothing else of the
+  // output folder (which defaults to the current one: reading all of it would open $HOME).
+  mutable std::vector<std::filesystem::path> written;
 
   void clear() { *this = Sandbox{}; }
   // Adds a place, resolving it now (it should exist). Duplicates are harmless.

@@ -81,7 +81,7 @@ with tempfile.TemporaryDirectory() as d:
     big = os.path.join(d, "amphora.stl")
     run([os.path.join(ROOT, "scripts", "examples", "amphora.gml"), "-o", d])
     tiny = os.path.join(d, "tiny.stl")
-    run(["-e", '"%s" loadmesh 0.001 scale "%s" savemesh' % (big, tiny), "-o", d])
+    run(["-e", '"%s" loadmesh 0.001 scale "%s" savemesh' % (big, tiny), "-o", d, "-I", d])
     rc, out, err = run([os.path.join(ROOT, "scripts", "octet_truss.gml"), tiny, "-o", d])
     check("looks like the wrong units" in err and "-D units=" in err, "a 0.12 mm artefact gets the wrong-units warning", err)
     rc, out, err = run([os.path.join(ROOT, "scripts", "octet_truss.gml"), big, "-o", d, "-D", "radius=0"])

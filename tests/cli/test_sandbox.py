@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """test_sandbox.py: the file-access sandbox. A script reads only under its own folder, the
-artefact, -I folders, the installed scripts folder and -o DIR, and writes only inside -o DIR;
+artefact, -I folders, the installed scripts folder and the files it wrote, and writes only inside -o DIR;
 ../ tricks, absolute paths and symlinks out get invalidfileaccess (exit 2, one line);
 --unsafe lifts it; the artefact is never overwritten, not even with --unsafe."""
 import hashlib
 import os
+import shutil
 import sys
 import tempfile
 
@@ -80,8 +81,14 @@ with tempfile.TemporaryDirectory() as top:
     # writes
     rc, so, err = run_script(CUBE + ' outdir "/a.stl" concat savemesh')
     check(rc == 0 and os.path.exists(os.path.join(out, "a.stl")), "writing inside -o works", err)
-    rc, so, err = run_script(CUBE + ' outdir "/a.stl" concat loadmesh ==')
+    rc, so, err = run_script(CUBE + ' outdir "/b.stl" concat savemesh outdir "/b.stl" concat loadmesh ==')
     check(rc == 0 and "-mesh:12 tris-" in so, "a script may read back what it wrote in -o", err)
+    # but not what it did not write there (the default -o is the current folder: $HOME, say)
+    shutil.copy(os.path.join(out, "a.stl"), os.path.join(out, "private.stl"))
+    rc, so, err = run_script('outdir "/private.stl" concat loadmesh ==')
+    denied(rc, err, "loadmesh", "a file in -o that the script did not write is not readable")
+    rc, so, err = run(["-e", '"private.stl" loadmesh =='], cwd=out)
+    check(rc == 0, "with -e alone the current folder is readable (it stands for the script's folder)", err)
     for what, path, op in [
         ("an absolute path outside -o", top + "/outside/w.stl", "savemesh"),
         ("../ out of -o", out + "/../w.stl", "savemesh"),
