@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "process_heap.h"
 #include "fit.h"
 #include "mesh_io.h"
 #include "timing.h"
@@ -13,6 +14,7 @@
 using namespace gk;
 
 int main(int argc, char** argv) {
+  gk::setUpProcessHeap();  // as gmlrun runs them
   std::string path = argc > 1 ? argv[1] : "../shared/artefacts/nefertiti_lowres.obj";
   if (!std::filesystem::exists(path)) {
     std::printf("skip: %s is absent\n", path.c_str());

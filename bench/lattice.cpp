@@ -21,6 +21,7 @@
 #include <string>
 #include <tuple>
 
+#include "process_heap.h"
 #include "lattice.h"
 #include "timing.h"
 #include "mesh_io.h"
@@ -65,6 +66,7 @@ std::vector<Ray> octetRays(V3 lo, V3 hi, double a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  gk::setUpProcessHeap();  // as gmlrun runs them
   std::string path;
   int runs = 5;
   unsigned threads = 0;

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "process_heap.h"
 #include "mesh_io.h"
 
 namespace {
@@ -104,6 +105,7 @@ double medianSeconds(int runs, F&& f) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  gk::setUpProcessHeap();  // as gmlrun runs them
   std::string path;
   int runs = 5;
   for (int i = 1; i < argc; ++i) {

@@ -17,6 +17,7 @@
 #include <set>
 #include <tuple>
 
+#include "process_heap.h"
 #include "lattice.h"
 #include "timing.h"
 #include "lattice_graph.h"
@@ -73,6 +74,7 @@ void measure(const char* name, const Lines& ls, const SolidifyOptions& o, int ru
 }  // namespace
 
 int main(int argc, char** argv) {
+  gk::setUpProcessHeap();  // as gmlrun runs them
   int cells = 16, runs = 5, sides = 8;
   double radius = 0.75;
   for (int i = 1; i < argc; ++i) {

@@ -1,7 +1,5 @@
 // main.cpp: the gmlrun command line. It parses options, sets up artefact/outdir/args and -D
 // parameters, runs -e code and the script, and maps outcomes to exit status 0, 1 or 2.
-#include <malloc.h>
-#include <sys/mman.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -17,6 +15,7 @@
 #include "interp.h"
 #include "names.h"
 #include "sandbox.h"
+#include "process_heap.h"
 #include "tempfiles.h"
 #include "worklimits.h"
 
@@ -195,30 +194,6 @@ void setUpSandbox(const Options& o, const std::string& script, const std::string
 
 }  // namespace
 
-// Page faults are expensive on this kind of machine (a VM): the 6-cell Nefertiti job took 13 000
-// of them, one per 4 KB page it touched, for about a fifth of its 0.42 s. So the heap is set up
-// for transparent huge pages (2 MB a fault) and to keep what is freed for reuse: one arena (the
-// worker threads' allocations come from it too), a large virtual reserve that brk takes in one
-// step, marked MADV_HUGEPAGE, and no trimming or mmap of blocks under 32 MB. Measured on that
-// job: 13 000 -> ~900 faults and 0.42 -> 0.26 s wall; peak RSS 52 -> 64 MB. Nothing is touched
-// here, so an unused reserve costs address space only.
-// GMLRUN_PLAIN_HEAP=1 leaves glibc's defaults, to compare.
-void tuneHeap() {
-  if (const char* e = getenv("GMLRUN_PLAIN_HEAP"); e && *e && *e != '0') return;
-  constexpr size_t kReserve = size_t(1) << 30, kHuge = size_t(2) << 20;
-  mallopt(M_ARENA_MAX, 1);
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);
-  mallopt(M_TRIM_THRESHOLD, int(kReserve / 2));
-  mallopt(M_TOP_PAD, int(kReserve / 2));
-  char* lo = static_cast<char*>(sbrk(0));
-  void* volatile probe = malloc(kHuge);  // grows the heap by the pad: one brk (volatile: kept)
-  free(probe);
-  char* hi = static_cast<char*>(sbrk(0));
-  mallopt(M_TOP_PAD, int(kHuge));  // later growth (past the reserve) in 2 MB steps
-  auto start = reinterpret_cast<uintptr_t>(lo + kHuge - 1) & ~(kHuge - 1);
-  if (hi > reinterpret_cast<char*>(start)) madvise(reinterpret_cast<void*>(start), size_t(hi - reinterpret_cast<char*>(start)), MADV_HUGEPAGE);
-}
-
 // --profile's table: operators by self time (wall; cpu ms adds up every thread's CPU time, which
 // stays meaningful on a loaded machine), the rest of the run (the execution loop, its
 // inline arithmetic, stack and control paths, and start-up) as one row.
@@ -247,7 +222,7 @@ struct ProfilePrinter {
 };
 
 int main(int argc, char** argv) {
-  tuneHeap();
+  gk::setUpProcessHeap();  // huge pages, freed memory kept (process_heap.h)
   Options o = parseArgs(argc, argv);
   Interp I;
   Interp::OpProfile profile;
