@@ -456,213 +456,255 @@ void Interp::loop(size_t base) {
     fp->end = end;                                           \
     fp->owner = pv_.ref.obj;                                 \
   } while (0)
-        for (;;) {
-          if (ip == end) {  // this procedure is done: go on with the one below, if it is one
-            estack.pop_back();
-            fp = &estack.back();
-            if (fp->kind != FK::Proc) goto leave;
-            ip = fp->ip;
-            end = fp->end;
-            continue;
-          }
-          const Value& v = *ip++;
-          const OpDef* op;
-          unsigned inl;  // the Value's aux: fib(32) 8% less cpu than loading op->inl after op
-          Value *a, *b, *c;
-          int64_t r;
-          if (v.type == T::Op) {
-            op = v.op;
-            inl = v.aux;
-          } else if (v.type == T::Name && (v.flags & F_EXEC)) {
-            Value* d = lookup(v.name);
-            if (d && d->type == T::Op) {
-              op = d->op;
-              inl = d->aux;
-            } else if (d && d->type == T::Array && (d->flags & F_EXEC)) {
-              ENTER(*d, v.name, nullptr);
-              continue;
-            } else if (d && !(d->flags & F_EXEC)) {  // a variable: its value is pushed
-              if (__builtin_expect(sp >= olimit_, 0)) {
-                SAVE();
-                curOp_ = nullptr;
-                stackFull();
-              }
-              *sp++ = *d;
-              continue;
-            } else {
-              SAVE();
-              popIfLast(fp, ip == end);
-              execNameSlow(v.name, d);
-              goto general;
-            }
-          } else if (v.type == T::RegLoad || v.type == T::RegStore || v.type == T::Path) {
+        // Threaded dispatch (GNU labels as values, GCC and Clang): every element jumps through
+        // one table, operators by their inline code and other values by type, and each handler
+        // ends with its own copy of that jump (NEXT), so the branch predictor sees one indirect
+        // jump per handler instead of a type test chain and one shared switch.
+        // fib(35): 0.83 s user cpu with the switch, 0.68 s with this (medians of 5, alternating; gs
+        // 1.48 s); callgrind on fib(25): 80.9 M instructions before, 72.9 M after, so most of the
+        // gain is fewer mispredicted jumps. The other bench programs: same or fewer instructions.
+        static void* const kDispatch[] = {
+            // by type (T); T::Op is never dispatched on its type
+            &&lit, &&lit, &&lit, &&lit, &&lit, &&name, &&lit, &&lit, &&lit, &&lit, &&array, &&lit,
+            &&token, &&token, &&token, &&lit, &&lit, &&lit, &&lit,
+            // operators by inline code (Inl), from kOpBase
+            &&callop, &&i_add, &&i_sub, &&i_mul, &&i_lt, &&i_le, &&i_gt, &&i_ge, &&i_eq, &&i_ne,
+            &&i_dup, &&i_exch, &&i_pop, &&i_index, &&i_if, &&i_ifelse, &&i_get, &&i_put};
+        constexpr unsigned kOpBase = unsigned(T::Count);
+        static_assert(sizeof(kDispatch) / sizeof(void*) == kOpBase + unsigned(Inl::Count));
+        static_assert(T::Name == T(5) && T::Op == T(6) && T::Array == T(10) && T::RegLoad == T(12) &&
+                      T::RegStore == T(13) && T::Path == T(14) && T::Count == T(19));
+        const Value* v;  // the element being run; for a name that finds an operator, the operator
+        Value *a, *b, *c;
+        int64_t r;
+        // The operator's aux is its inline code: fib(32) 8% less cpu than loading op->inl after op.
+#define NEXT()                                                                          \
+  do {                                                                                  \
+    if (ip == end) goto done;                                                           \
+    v = ip++;                                                                           \
+    goto* kDispatch[v->type == T::Op ? kOpBase + v->aux : unsigned(v->type)];           \
+  } while (0)
+#define OPNEXT()  \
+  do {            \
+    sp = b;       \
+    NEXT();       \
+  } while (0)
+        NEXT();
+      done:  // this procedure is done: go on with the one below, if it is one
+        estack.pop_back();
+        fp = &estack.back();
+        if (fp->kind != FK::Proc) goto leave;
+        ip = fp->ip;
+        end = fp->end;
+        NEXT();
+      name:
+        if (v->flags & F_EXEC) {
+          Value* d = lookup(v->name);
+          if (d && d->type == T::Op) {
+            v = d;
+            goto* kDispatch[kOpBase + d->aux];
+          } else if (d && d->type == T::Array && (d->flags & F_EXEC)) {
+            ENTER(*d, v->name, nullptr);
+            NEXT();
+          } else if (d && !(d->flags & F_EXEC)) {  // a variable: its value is pushed
+            v = d;
+            goto lit;
+          } else {
             SAVE();
             popIfLast(fp, ip == end);
-            execToken(v);
+            execNameSlow(v->name, d);
             goto general;
-          } else {
-            // `bool {..} if` and `bool {..} {..} ifelse` in a bound body run without pushing
-            // the procedures. fib(24): 51 M instructions with this, 54 M without; fib(32) 3%
-            // less cpu. Not when the frame or the step limit would fail: those report with the
-            // operands on the stack, as ever.
-            if (v.type == T::Array && (v.flags & F_EXEC) && sp[-1].type == T::Bool && ip != end &&
-                !estack.full() && stepsLeft_ > 1) {
-              if (ip->type == T::Op && Inl(ip->aux) == Inl::If) {
-                const OpDef* ifop = ip->op;
-                ip++;
-                if ((--sp)->b) ENTER(v, 0, ifop);
-                continue;
-              }
-              if (end - ip >= 2 && ip->type == T::Array && (ip->flags & F_EXEC) && ip[1].type == T::Op &&
-                  Inl(ip[1].aux) == Inl::IfElse) {
-                const Value& other = *ip;
-                const OpDef* ifop = ip[1].op;
-                ip += 2;
-                ENTER((--sp)->b ? v : other, 0, ifop);
-                continue;
-              }
-            }
-            if (__builtin_expect(sp >= olimit_, 0)) {
-              SAVE();
-              curOp_ = nullptr;
-              stackFull();
-            }
-            *sp++ = v;
-            continue;
           }
-          a = sp - 2;
-          b = sp - 1;
-          switch (Inl(inl)) {
-            case Inl::None: break;
-            case Inl::Add:
-              if (a->type == T::Int && b->type == T::Int) {
-                if (__builtin_add_overflow(a->i, b->i, &r)) break;
-                setInt(a, r);
-              } else if (a->type == T::Real && b->type == T::Real && std::isfinite(a->r + b->r)) {
-                a->flags = 0;
-                a->r += b->r;
-              } else {
-                break;
-              }
-              sp = b;
-              continue;
-            case Inl::Sub:
-              if (a->type == T::Int && b->type == T::Int) {
-                if (__builtin_sub_overflow(a->i, b->i, &r)) break;
-                setInt(a, r);
-              } else if (a->type == T::Real && b->type == T::Real && std::isfinite(a->r - b->r)) {
-                a->flags = 0;
-                a->r -= b->r;
-              } else {
-                break;
-              }
-              sp = b;
-              continue;
-            case Inl::Mul:
-              if (a->type == T::Int && b->type == T::Int) {
-                if (__builtin_mul_overflow(a->i, b->i, &r)) break;
-                setInt(a, r);
-              } else if (a->type == T::Real && b->type == T::Real && std::isfinite(a->r * b->r)) {
-                a->flags = 0;
-                a->r *= b->r;
-              } else {
-                break;
-              }
-              sp = b;
-              continue;
-            // Comparisons of two integers; `order` in logic.cpp gives the same answers.
-            case Inl::Lt:
-              if (a->type != T::Int || b->type != T::Int) break;
-              setBool(a, a->i < b->i);
-              sp = b;
-              continue;
-            case Inl::Le:
-              if (a->type != T::Int || b->type != T::Int) break;
-              setBool(a, a->i <= b->i);
-              sp = b;
-              continue;
-            case Inl::Gt:
-              if (a->type != T::Int || b->type != T::Int) break;
-              setBool(a, a->i > b->i);
-              sp = b;
-              continue;
-            case Inl::Ge:
-              if (a->type != T::Int || b->type != T::Int) break;
-              setBool(a, a->i >= b->i);
-              sp = b;
-              continue;
-            case Inl::Eq:
-              if (a->type != T::Int || b->type != T::Int) break;
-              setBool(a, a->i == b->i);
-              sp = b;
-              continue;
-            case Inl::Ne:
-              if (a->type != T::Int || b->type != T::Int) break;
-              setBool(a, a->i != b->i);
-              sp = b;
-              continue;
-            case Inl::Dup:
-              if (sp <= obase_ || sp >= olimit_) break;
-              *sp = *b;
-              sp++;
-              continue;
-            case Inl::Exch:
-              if (sp - obase_ < 2) break;
-              std::swap(*a, *b);
-              continue;
-            case Inl::Pop:
-              if (sp <= obase_) break;
-              sp = b;
-              continue;
-            case Inl::Index:
-              if (b->type != T::Int || b->i < 0 || b->i >= sp - obase_ - 1) break;
-              *b = b[-1 - b->i];
-              continue;
-            case Inl::If:
-              if (a->type != T::Bool || b->type != T::Array || !(b->flags & F_EXEC)) break;
-              if (a->b) ENTER(*b, 0, op);  // the operands stay on the stack if this throws
-              sp = a;
-              continue;
-            case Inl::IfElse:
-              c = sp - 3;
-              if (c->type != T::Bool || a->type != T::Array || !(a->flags & F_EXEC) || b->type != T::Array ||
-                  !(b->flags & F_EXEC))
-                break;
-              ENTER(c->b ? *a : *b, 0, op);
-              sp = c;
-              continue;
-            case Inl::Get:
-              if (b->type != T::Int || b->i < 0 || b->i >= int64_t(a->len)) break;
-              if (a->type == T::Array) *a = Value(a->elems()[b->i]);
-              else if (a->type == T::String) *a = Value::Int(uint8_t(a->chars()[b->i]));
-              else break;
-              sp = b;
-              continue;
-            case Inl::Put:
-              c = sp - 3;
-              if (a->type != T::Int || a->i < 0 || a->i >= int64_t(c->len)) break;
-              if (c->type == T::Array) c->elems()[a->i] = *b;
-              else if (c->type == T::String && b->type == T::Int && b->i >= 0 && b->i <= 255) c->chars()[a->i] = char(b->i);
-              else break;
-              sp = c;
-              continue;
-          }
-          SAVE();
-          popIfLast(fp, ip == end);
-          callOp(op);
-        general:  // something was called: the operand stack, the frames or the heap may have changed
-          sp = osp_;
-          if (heap.pending) collectGarbage();
-          if (__builtin_expect(--stepsLeft_ == 0, 0)) {
-            stepLimit();
-            if (quitting_) return;
-          }
-          fp = &estack.back();
-          if (fp->kind != FK::Proc) break;  // a loop, a source or the barrier: the frame switch
-          ip = fp->ip;
-          end = fp->end;
-          continue;
         }
+        goto lit;
+      token:  // :x, !x, .a.b
+        SAVE();
+        popIfLast(fp, ip == end);
+        execToken(*v);
+        goto general;
+      array:
+        // `bool {..} if` and `bool {..} {..} ifelse` in a bound body run without pushing
+        // the procedures. fib(24): 51 M instructions with this, 54 M without; fib(32) 3%
+        // less cpu. Not when the frame or the step limit would fail: those report with the
+        // operands on the stack, as ever.
+        if ((v->flags & F_EXEC) && sp[-1].type == T::Bool && ip != end && !estack.full() && stepsLeft_ > 1) {
+          if (ip->type == T::Op && Inl(ip->aux) == Inl::If) {
+            const OpDef* ifop = ip->op;
+            ip++;
+            if ((--sp)->b) ENTER(*v, 0, ifop);
+            NEXT();
+          }
+          if (end - ip >= 2 && ip->type == T::Array && (ip->flags & F_EXEC) && ip[1].type == T::Op &&
+              Inl(ip[1].aux) == Inl::IfElse) {
+            const Value& other = *ip;
+            const OpDef* ifop = ip[1].op;
+            ip += 2;
+            ENTER((--sp)->b ? *v : other, 0, ifop);
+            NEXT();
+          }
+        }
+        goto lit;
+      lit:  // pushed as it is
+        if (__builtin_expect(sp >= olimit_, 0)) {
+          SAVE();
+          curOp_ = nullptr;
+          stackFull();
+        }
+        *sp++ = *v;
+        NEXT();
+      i_add:
+        a = sp - 2;
+        b = sp - 1;
+        if (a->type == T::Int && b->type == T::Int) {
+          if (__builtin_add_overflow(a->i, b->i, &r)) goto callop;
+          setInt(a, r);
+        } else if (a->type == T::Real && b->type == T::Real && std::isfinite(a->r + b->r)) {
+          a->flags = 0;
+          a->r += b->r;
+        } else {
+          goto callop;
+        }
+        OPNEXT();
+      i_sub:
+        a = sp - 2;
+        b = sp - 1;
+        if (a->type == T::Int && b->type == T::Int) {
+          if (__builtin_sub_overflow(a->i, b->i, &r)) goto callop;
+          setInt(a, r);
+        } else if (a->type == T::Real && b->type == T::Real && std::isfinite(a->r - b->r)) {
+          a->flags = 0;
+          a->r -= b->r;
+        } else {
+          goto callop;
+        }
+        OPNEXT();
+      i_mul:
+        a = sp - 2;
+        b = sp - 1;
+        if (a->type == T::Int && b->type == T::Int) {
+          if (__builtin_mul_overflow(a->i, b->i, &r)) goto callop;
+          setInt(a, r);
+        } else if (a->type == T::Real && b->type == T::Real && std::isfinite(a->r * b->r)) {
+          a->flags = 0;
+          a->r *= b->r;
+        } else {
+          goto callop;
+        }
+        OPNEXT();
+      // Comparisons of two integers; `order` in logic.cpp gives the same answers.
+      i_lt:
+        a = sp - 2;
+        b = sp - 1;
+        if (a->type != T::Int || b->type != T::Int) goto callop;
+        setBool(a, a->i < b->i);
+        OPNEXT();
+      i_le:
+        a = sp - 2;
+        b = sp - 1;
+        if (a->type != T::Int || b->type != T::Int) goto callop;
+        setBool(a, a->i <= b->i);
+        OPNEXT();
+      i_gt:
+        a = sp - 2;
+        b = sp - 1;
+        if (a->type != T::Int || b->type != T::Int) goto callop;
+        setBool(a, a->i > b->i);
+        OPNEXT();
+      i_ge:
+        a = sp - 2;
+        b = sp - 1;
+        if (a->type != T::Int || b->type != T::Int) goto callop;
+        setBool(a, a->i >= b->i);
+        OPNEXT();
+      i_eq:
+        a = sp - 2;
+        b = sp - 1;
+        if (a->type != T::Int || b->type != T::Int) goto callop;
+        setBool(a, a->i == b->i);
+        OPNEXT();
+      i_ne:
+        a = sp - 2;
+        b = sp - 1;
+        if (a->type != T::Int || b->type != T::Int) goto callop;
+        setBool(a, a->i != b->i);
+        OPNEXT();
+      i_dup:
+        a = sp - 2;
+        b = sp - 1;
+        if (sp <= obase_ || sp >= olimit_) goto callop;
+        *sp = *b;
+        sp++;
+        NEXT();
+      i_exch:
+        a = sp - 2;
+        b = sp - 1;
+        if (sp - obase_ < 2) goto callop;
+        std::swap(*a, *b);
+        NEXT();
+      i_pop:
+        a = sp - 2;
+        b = sp - 1;
+        if (sp <= obase_) goto callop;
+        OPNEXT();
+      i_index:
+        a = sp - 2;
+        b = sp - 1;
+        if (b->type != T::Int || b->i < 0 || b->i >= sp - obase_ - 1) goto callop;
+        *b = b[-1 - b->i];
+        NEXT();
+      i_if:
+        a = sp - 2;
+        b = sp - 1;
+        if (a->type != T::Bool || b->type != T::Array || !(b->flags & F_EXEC)) goto callop;
+        if (a->b) ENTER(*b, 0, v->op);  // the operands stay on the stack if this throws
+        sp = a;
+        NEXT();
+      i_ifelse:
+        a = sp - 2;
+        b = sp - 1;
+        c = sp - 3;
+        if (c->type != T::Bool || a->type != T::Array || !(a->flags & F_EXEC) || b->type != T::Array ||
+            !(b->flags & F_EXEC))
+          goto callop;
+        ENTER(c->b ? *a : *b, 0, v->op);
+        sp = c;
+        NEXT();
+      i_get:
+        a = sp - 2;
+        b = sp - 1;
+        if (b->type != T::Int || b->i < 0 || b->i >= int64_t(a->len)) goto callop;
+        if (a->type == T::Array) *a = Value(a->elems()[b->i]);
+        else if (a->type == T::String) *a = Value::Int(uint8_t(a->chars()[b->i]));
+        else goto callop;
+        OPNEXT();
+      i_put:
+        a = sp - 2;
+        b = sp - 1;
+        c = sp - 3;
+        if (a->type != T::Int || a->i < 0 || a->i >= int64_t(c->len)) goto callop;
+        if (c->type == T::Array) c->elems()[a->i] = *b;
+        else if (c->type == T::String && b->type == T::Int && b->i >= 0 && b->i <= 255) c->chars()[a->i] = char(b->i);
+        else goto callop;
+        sp = c;
+        NEXT();
+      callop:  // an operator without a fast path, or a case its fast path does not cover
+        SAVE();
+        popIfLast(fp, ip == end);
+        callOp(v->op);
+      general:  // something was called: the operand stack, the frames or the heap may have changed
+        sp = osp_;
+        if (heap.pending) collectGarbage();
+        if (__builtin_expect(--stepsLeft_ == 0, 0)) {
+          stepLimit();
+          if (quitting_) return;
+        }
+        fp = &estack.back();
+        if (fp->kind != FK::Proc) break;  // a loop, a source or the barrier: the frame switch
+        ip = fp->ip;
+        end = fp->end;
+        NEXT();
+#undef NEXT
+#undef OPNEXT
         break;
       leave:
         osp_ = sp;

@@ -59,7 +59,7 @@ struct OpDef {
 
 // Operators the execution loop runs inline on their commonest operands (interp.cpp, Interp::loop).
 // Any other case goes through callOp and the body in the table, so behaviour is the table's.
-enum class Inl : uint8_t { None, Add, Sub, Mul, Lt, Le, Gt, Ge, Eq, Ne, Dup, Exch, Pop, Index, If, IfElse, Get, Put };
+enum class Inl : uint8_t { None, Add, Sub, Mul, Lt, Le, Gt, Ge, Eq, Ne, Dup, Exch, Pop, Index, If, IfElse, Get, Put, Count };
 
 inline Value Value::Op(const OpDef* op) {
   Value v;
