@@ -552,45 +552,26 @@ void Interp::loop(size_t base) {
         }
         *sp++ = *v;
         NEXT();
-      i_add:
-        a = sp - 2;
-        b = sp - 1;
-        if (a->type == T::Int && b->type == T::Int) {
-          if (__builtin_add_overflow(a->i, b->i, &r)) goto callop;
-          setInt(a, r);
-        } else if (a->type == T::Real && b->type == T::Real && std::isfinite(a->r + b->r)) {
-          a->flags = 0;
-          a->r += b->r;
-        } else {
-          goto callop;
-        }
-        OPNEXT();
-      i_sub:
-        a = sp - 2;
-        b = sp - 1;
-        if (a->type == T::Int && b->type == T::Int) {
-          if (__builtin_sub_overflow(a->i, b->i, &r)) goto callop;
-          setInt(a, r);
-        } else if (a->type == T::Real && b->type == T::Real && std::isfinite(a->r - b->r)) {
-          a->flags = 0;
-          a->r -= b->r;
-        } else {
-          goto callop;
-        }
-        OPNEXT();
-      i_mul:
-        a = sp - 2;
-        b = sp - 1;
-        if (a->type == T::Int && b->type == T::Int) {
-          if (__builtin_mul_overflow(a->i, b->i, &r)) goto callop;
-          setInt(a, r);
-        } else if (a->type == T::Real && b->type == T::Real && std::isfinite(a->r * b->r)) {
-          a->flags = 0;
-          a->r *= b->r;
-        } else {
-          goto callop;
-        }
-        OPNEXT();
+      // add, sub, mul: integers unless they overflow, finite reals; anything else is the
+      // operator's own body (mixed types, overflow to real, errors).
+#define GML_ARITH(LABEL, OVERFLOW, OP)                                                   \
+  LABEL:                                                                                 \
+  a = sp - 2;                                                                            \
+  b = sp - 1;                                                                            \
+  if (a->type == T::Int && b->type == T::Int) {                                          \
+    if (OVERFLOW(a->i, b->i, &r)) goto callop;                                           \
+    setInt(a, r);                                                                        \
+  } else if (a->type == T::Real && b->type == T::Real && std::isfinite(a->r OP b->r)) { \
+    a->flags = 0;                                                                        \
+    a->r = a->r OP b->r;                                                                 \
+  } else {                                                                               \
+    goto callop;                                                                         \
+  }                                                                                      \
+  OPNEXT();
+      GML_ARITH(i_add, __builtin_add_overflow, +)
+      GML_ARITH(i_sub, __builtin_sub_overflow, -)
+      GML_ARITH(i_mul, __builtin_mul_overflow, *)
+#undef GML_ARITH
       // Comparisons of two integers; `order` in logic.cpp gives the same answers.
       i_lt:
         a = sp - 2;
