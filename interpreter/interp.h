@@ -237,6 +237,15 @@ class Interp {
   void exitLoop();   // unwind to the nearest loop
   void quit() { quitting_ = true; stepsLeft_ = 1; }  // the loop's next step notices
   void setMaxSteps(uint64_t n) { limits.maxSteps = n; stepsLeft_ = n ? n + 1 : UINT64_MAX; }
+  // An operator whose work grows with a count it is given (values printed, moved or copied)
+  // charges that count against --max-steps, so a step limit bounds the time a run can take:
+  // the fuzzer found `stack` inside a loop that grows the stack running minutes in 100 000
+  // steps. Raises limitcheck when the steps run out.
+  void chargeSteps(uint64_t n) {
+    if (!limits.maxSteps || quitting_ || n == 0) return;
+    if (n + 1 >= stepsLeft_) stepLimit();
+    else stepsLeft_ -= n;
+  }
   void openRegisters();  // usereg
   Value* reg(uint32_t name);  // nullptr when not set in the current frame
   void setReg(uint32_t name, const Value& v);

@@ -98,6 +98,7 @@ void op_putinterval(Interp& I) {
 void op_aload(Interp& I) {
   Value a = I.top();
   if (I.depth() - 1 + a.len + 1 > I.limits.ostack) raise(Err::stackoverflow, "the array does not fit on the stack");
+  I.chargeSteps(a.len);
   I.pop();
   for (uint32_t k = 0; k < a.len; k++) I.push(a.elems()[k]);
   I.push(a);
@@ -106,6 +107,7 @@ void op_aload(Interp& I) {
 void op_astore(Interp& I) {
   Value a = I.top();
   if (I.depth() - 1 < a.len) raise(Err::stackunderflow, "astore needs " + std::to_string(a.len) + " values below the array");
+  I.chargeSteps(a.len);
   Value* base = I.stackBase() + I.depth() - 1 - a.len;
   std::copy(base, base + a.len, a.elems());
   I.pop(a.len + 1);

@@ -4,14 +4,19 @@
 namespace gml {
 namespace {
 
+// Printing charges a step per 64 bytes written (Interp::chargeSteps).
 void op_eqeq(Interp& I) {
+  size_t before = I.out.buf.size();
   writeRepr(I.out.buf, I.top());
+  I.chargeSteps((I.out.buf.size() - before) / 64);
   I.out.put("\n");
   I.pop();
 }
 
 void op_eq1(Interp& I) {
+  size_t before = I.out.buf.size();
   writeText(I.out.buf, I.top());
+  I.chargeSteps((I.out.buf.size() - before) / 64);
   I.out.put("\n");
   I.pop();
 }
@@ -22,6 +27,7 @@ void op_print(Interp& I) {
 }
 
 void op_pstack(Interp& I) {
+  I.chargeSteps(I.depth());
   for (size_t k = 0; k < I.depth(); k++) {
     writeRepr(I.out.buf, I.top(k));
     I.out.put("\n");
@@ -29,6 +35,7 @@ void op_pstack(Interp& I) {
 }
 
 void op_stack(Interp& I) {
+  I.chargeSteps(I.depth());
   for (size_t k = 0; k < I.depth(); k++) {
     writeText(I.out.buf, I.top(k));
     I.out.put("\n");

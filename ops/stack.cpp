@@ -16,6 +16,7 @@ void op_copy(Interp& I) {
     if (n < 0) raise(Err::rangecheck, "copy count " + std::to_string(n) + " is negative");
     if (size_t(n) > I.depth() - 1) raise(Err::stackunderflow, "cannot copy " + std::to_string(n) + " values, the stack has " + std::to_string(I.depth() - 1));
     if (I.depth() - 1 + size_t(n) > I.limits.ostack) raise(Err::stackoverflow);
+    I.chargeSteps(uint64_t(n));
     I.pop();
     Value* base = I.stackBase() + I.depth() - size_t(n);
     for (int64_t k = 0; k < n; k++) I.push(base[k]);
@@ -61,6 +62,7 @@ void op_roll(Interp& I) {
   int64_t n = I.top(1).i, j = I.top().i;
   if (n < 0) raise(Err::rangecheck, "roll count " + std::to_string(n) + " is negative");
   if (size_t(n) > I.depth() - 2) raise(Err::stackunderflow, "cannot roll " + std::to_string(n) + " values, the stack has " + std::to_string(I.depth() - 2));
+  I.chargeSteps(uint64_t(n));
   I.pop(2);
   if (n == 0) return;
   j %= n;

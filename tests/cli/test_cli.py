@@ -111,4 +111,10 @@ check("(rest)" in rows, "--profile gives the rest of the run a row", err)
 rc, out, err = run(["-e", "1 ="])
 check("profile:" not in err, "no profile without --profile", err)
 
+# Printing charges a step per value: a loop printing a growing stack stops at --max-steps,
+# having printed no more values than the limit (found by fuzz_eval: minutes for 100 000 steps).
+rc, out, err = run(["--max-steps", "100000", "-e", "0 1 0 273.0 { 0 11 10 /for stack pop } for"])
+check(rc == 1 and "limitcheck" in err and "--max-steps=100000" in err, "stack in a runaway loop stops with limitcheck", err)
+check(0 < out.count("\n") <= 100000, "no more values printed than the step limit (%d lines)" % out.count("\n"))
+
 finish()
