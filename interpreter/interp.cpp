@@ -233,7 +233,11 @@ void Interp::profiledCall(const OpDef* op) {
       st.cpu += cpu - cc;
     }
   } done{P, op};
+#ifdef GML_CHECK_EFFECTS
+  checkedCall(op);
+#else
   op->fn(*this);
+#endif
 }
 
 // The sanitizer build checks that each body left the number of results its entry declares.

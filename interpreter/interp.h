@@ -215,10 +215,10 @@ class Interp {
         for (size_t k = 0; k < n; k++)
           if ((op->procArgs >> k & 1) && !(args[k].flags & F_EXEC)) opCheckFailed(op);
     }
-#ifdef GML_CHECK_EFFECTS
-    checkedCall(op);
-#else
     if (__builtin_expect(profile != nullptr, 0)) profiledCall(op);
+#ifdef GML_CHECK_EFFECTS
+    else checkedCall(op);
+#else
     else op->fn(*this);
 #endif
   }
