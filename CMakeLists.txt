@@ -63,6 +63,12 @@ target_compile_definitions(unit_tests PRIVATE GML_SOURCE_DIR="${PROJECT_SOURCE_D
 doctest_discover_tests(unit_tests TEST_PREFIX "unit/")
 
 # The script-driven tests need Python 3; building gmlrun does not (tests/run_all.sh installs it).
+# Debian's own python3 first: python3-open3d is installed for it, and a version manager's shim
+# (pyenv) in front of it costs ~0.5 s a start, which over the ~1300 script runs of CI's two
+# passes was ~12 CPU-minutes.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 find_package(Python3 COMPONENTS Interpreter)
 if(NOT Python3_FOUND)
   message(STATUS "python3 not found: only the unit tests are registered (bash tests/run_all.sh installs it)")
