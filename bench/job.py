@@ -41,7 +41,16 @@ def median_job(gmlrun, scan, cells, runs, size=60):
     """Medians over runs: (wall s, peak RSS KB, struts, {step: ms})."""
     rs = [one(gmlrun, scan, cells, size) for _ in range(max(1, runs))]
     steps = {k: statistics.median(r[2]["timings_ms"].get(k, 0) for r in rs) for k in rs[0][2].get("timings_ms", {})}
-    return (statistics.median(r[0] for r in rs), statistics.median(r[1] for r in rs), rs[0][2]["struts"], steps)
+    return (statistics.median(r[0] for r in rs), statistics.median(r[1] for r in rs), struts_of(rs[0][2]), steps)
+
+
+def struts_of(report):
+    """Node-to-node struts in the written halves (solidify's count); the report's top-level
+    "struts" counts lattice lines, each spanning several cells, which grows slower than the work."""
+    try:
+        return sum(p["solid"]["struts"] for p in report["parts"])
+    except (KeyError, TypeError):
+        return report["struts"]
 
 
 def ordered_steps(steps):
