@@ -448,16 +448,23 @@ TEST_CASE("solidify: a junction on the flush plane with a short stub stays on it
   CHECK(st.fallbackNodes == 0);
 }
 
+// The frame pipeline in small, shared by the tests below: a 3-cell octet lattice of 10 mm cells
+// around sphereBall(), carved and eroded for struts of radius r and 1 mm clearance, to be split
+// on kSphereFramePlane.
+const Plane kSphereFramePlane{{0, 0, 1.3}, {0, 0, 1}};
+static Mesh sphereBall() { return testmesh::icosphere(9, 3); }
+static Lines sphereFrame(const Scene& scene, double r) {
+  return erode(carve(translate(octetLines(3, 10), {-15, -15, -15}), scene), scene, r + 1);
+}
+
 TEST_CASE("solidify: a frame carved and eroded around a sphere, split, loose pieces removed") {
   // The frame pipeline in small: lattice lines, carve, erode (radius + clearance), split,
   // keepConnected, solidify each half flush on the plane.
   const double r = 0.75;
-  Lines ls = translate(octetLines(3, 10), {-15, -15, -15});
-  const Mesh ball = testmesh::icosphere(9, 3);
+  const Mesh ball = sphereBall();
   Scene scene(ball);
-  ls = erode(carve(ls, scene), scene, r + 1);
-  const Plane pl{{0, 0, 1.3}, {0, 0, 1}};
-  auto [below, above] = split(ls, pl);
+  const Plane pl = kSphereFramePlane;
+  auto [below, above] = split(sphereFrame(scene, r), pl);
   Box box;
   box.add({-15, -15, -15});
   box.add({15, 15, 15});
@@ -631,12 +638,10 @@ TEST_CASE("solidify: node bounds hold every hull that bulges past the struts") {
   }
   SUBCASE("a frame carved around a sphere, split flush on a plane, with random directions") {
     const double r = 0.75;
-    Lines ls = translate(octetLines(3, 10), {-15, -15, -15});
-    const Mesh ball = testmesh::icosphere(9, 3);
+    const Mesh ball = sphereBall();
     Scene scene(ball);
-    ls = erode(carve(ls, scene), scene, r + 1);
-    const Plane pl{{0, 0, 1.3}, {0, 0, 1}};
-    const Lines below = split(ls, pl).first;
+    const Plane pl = kSphereFramePlane;
+    const Lines below = split(sphereFrame(scene, r), pl).first;
     SolidifyStats st;
     const Mesh m = solidify(below, {.radius = r, .sides = 6, .flushPlane = &pl}, &st);
     CHECK(st.nodeBounds.size() >= st.nodes);
