@@ -1,6 +1,7 @@
 // geom.h: plain geometry value types shared by the kernels and the operators.
 // Units are millimetres; everything is double precision unless a library needs float.
 #pragma once
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -41,6 +42,22 @@ inline void perpendicularFrame(V3 w, V3& u, V3& v) {
   e[k] = 1;
   u = normalized(cross(w, e));
   v = cross(w, u);
+}
+
+// Slab clip of p(s) = o + d*s, s in [s0, s1], against the box [lo, hi]; false if nothing is left.
+inline bool slab(V3 o, V3 d, V3 lo, V3 hi, double& s0, double& s1) {
+  for (int i = 0; i < 3; ++i) {
+    if (d[i] == 0) {
+      if (o[i] < lo[i] || o[i] > hi[i]) return false;
+      continue;
+    }
+    double a = (lo[i] - o[i]) / d[i], b = (hi[i] - o[i]) / d[i];
+    if (a > b) std::swap(a, b);
+    s0 = std::max(s0, a);
+    s1 = std::min(s1, b);
+    if (!(s0 <= s1)) return false;
+  }
+  return s0 <= s1;
 }
 
 // Axis-aligned box; empty when min > max.

@@ -50,22 +50,6 @@ Lines parallelMap(const Lines& segs, size_t minParallel, Fn fn) {
   return out;
 }
 
-// Slab clip of p(s) = o + d*s, s in [s0, s1], against [lo, hi]; false if nothing is left.
-bool slab(V3 o, V3 d, V3 lo, V3 hi, double& s0, double& s1) {
-  for (int i = 0; i < 3; ++i) {
-    if (d[i] == 0) {
-      if (o[i] < lo[i] || o[i] > hi[i]) return false;
-      continue;
-    }
-    double a = (lo[i] - o[i]) / d[i], b = (hi[i] - o[i]) / d[i];
-    if (a > b) std::swap(a, b);
-    s0 = std::max(s0, a);
-    s1 = std::min(s1, b);
-    if (!(s0 <= s1)) return false;
-  }
-  return s0 <= s1;
-}
-
 V3 clampToBox(V3 p, V3 lo, V3 hi) {
   return {std::clamp(p.x, lo.x, hi.x), std::clamp(p.y, lo.y, hi.y), std::clamp(p.z, lo.z, hi.z)};
 }

@@ -118,6 +118,24 @@ float roundUp(double r) {
   return double(f) >= r ? f : std::nextafter(f, INFINITY);
 }
 
+// The float ray Embree casts from o (the entry into the scene's box) along the unit u, len long.
+RTCRay floatRay(V3 o, V3 u, double len) {
+  RTCRay r;
+  r.org_x = float(o.x);
+  r.org_y = float(o.y);
+  r.org_z = float(o.z);
+  r.dir_x = float(u.x);
+  r.dir_y = float(u.y);
+  r.dir_z = float(u.z);
+  r.tnear = 0.0f;
+  r.tfar = roundUp(len);
+  r.time = 0.0f;
+  r.mask = 0xFFFFFFFFu;
+  r.id = 0;
+  r.flags = 0;
+  return r;
+}
+
 bool pointQueryCallback(RTCPointQueryFunctionArguments* args) {
   auto* q = static_cast<QueryState*>(args->userPtr);
   const auto& f = q->mesh->F[args->primID];
@@ -254,18 +272,7 @@ void Scene::hits(V3 origin, V3 dir, double tmin, double tmax, std::vector<double
   // the entry point, so float precision is relative to the scene, not to the query origin.
   const double pad = 1e-4 * scale_;
   double t0 = tmin, t1 = tmax;
-  for (int i = 0; i < 3; ++i) {
-    double lo = box_.min[i] - pad, hi = box_.max[i] + pad;
-    if (u[i] == 0) {
-      if (origin[i] < lo || origin[i] > hi) return;
-      continue;
-    }
-    double a = (lo - origin[i]) / u[i], b = (hi - origin[i]) / u[i];
-    if (a > b) std::swap(a, b);
-    t0 = std::max(t0, a);
-    t1 = std::min(t1, b);
-  }
-  if (!(t0 <= t1)) return;
+  if (!slab(origin, u, box_.min - V3{pad, pad, pad}, box_.max + V3{pad, pad, pad}, t0, t1)) return;
   const V3 o = origin + u * t0;
 
   thread_local std::vector<RawHit> raw;
@@ -274,18 +281,7 @@ void Scene::hits(V3 origin, V3 dir, double tmin, double tmax, std::vector<double
   rtcInitIntersectContext(&hc.ctx);
   hc.out = &raw;
   RTCRayHit rh;
-  rh.ray.org_x = float(o.x);
-  rh.ray.org_y = float(o.y);
-  rh.ray.org_z = float(o.z);
-  rh.ray.dir_x = float(u.x);
-  rh.ray.dir_y = float(u.y);
-  rh.ray.dir_z = float(u.z);
-  rh.ray.tnear = 0.0f;
-  rh.ray.tfar = roundUp((t1 - t0) + pad);
-  rh.ray.time = 0.0f;
-  rh.ray.mask = 0xFFFFFFFFu;
-  rh.ray.id = 0;
-  rh.ray.flags = 0;
+  rh.ray = floatRay(o, u, (t1 - t0) + pad);
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
@@ -332,34 +328,11 @@ bool Scene::occluded(V3 origin, V3 dir, double tmax) const {
   // As in hits(): clipped to the padded box in double, the float ray starting at the entry.
   const double pad = 1e-4 * scale_;
   double t0 = 0, t1 = tmax;
-  for (int i = 0; i < 3; ++i) {
-    double lo = box_.min[i] - pad, hi = box_.max[i] + pad;
-    if (u[i] == 0) {
-      if (origin[i] < lo || origin[i] > hi) return false;
-      continue;
-    }
-    double a = (lo - origin[i]) / u[i], b = (hi - origin[i]) / u[i];
-    if (a > b) std::swap(a, b);
-    t0 = std::max(t0, a);
-    t1 = std::min(t1, b);
-  }
-  if (!(t0 <= t1)) return false;
+  if (!slab(origin, u, box_.min - V3{pad, pad, pad}, box_.max + V3{pad, pad, pad}, t0, t1)) return false;
   const V3 o = origin + u * t0;
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
-  RTCRay r;
-  r.org_x = float(o.x);
-  r.org_y = float(o.y);
-  r.org_z = float(o.z);
-  r.dir_x = float(u.x);
-  r.dir_y = float(u.y);
-  r.dir_z = float(u.z);
-  r.tnear = 0.0f;
-  r.tfar = roundUp((t1 - t0) + pad);
-  r.time = 0.0f;
-  r.mask = 0xFFFFFFFFu;
-  r.id = 0;
-  r.flags = 0;
+  RTCRay r = floatRay(o, u, (t1 - t0) + pad);
   rtcOccluded1(scene_, &ctx, &r);
   return r.tfar == -INFINITY;  // Embree marks an occluded ray so
 }
