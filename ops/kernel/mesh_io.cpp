@@ -1458,19 +1458,32 @@ std::string jsonNumber(double x) {
   return b;
 }
 
-// The glTF JSON for the parts, whose buffer (positions as float VEC3, then indices as uint32,
-// per part in order) is `uri` when not empty (.gltf) or the GLB's BIN chunk. Returns the JSON
-// and sets binBytes to the buffer's length.
-std::string sceneJson(const std::vector<ScenePart>& parts, const std::string& path, const std::string& uri,
-                      size_t* binBytes) {
+// Refuses parts that cannot be written (no mesh, a bad index or coordinate, too large for glTF's
+// 32-bit counts); returns the length of their buffer: positions as float VEC3, then indices as
+// uint32, per part with triangles, in order.
+size_t checkScene(const std::vector<ScenePart>& parts, const std::string& path) {
+  size_t bytes = 0;
+  for (const ScenePart& part : parts) {
+    if (!part.mesh) failWrite(path, "scene part '" + part.name + "' has no mesh");
+    const Mesh& m = *part.mesh;
+    checkWritable(m, path);
+    if (m.F.empty()) continue;
+    if (m.V.size() > std::numeric_limits<uint32_t>::max() || m.F.size() > std::numeric_limits<uint32_t>::max() / 3)
+      failWrite(path, "mesh too large for glTF");
+    bytes += 12 * m.V.size() + 12 * m.F.size();
+  }
+  return bytes;
+}
+
+// The glTF JSON for parts that passed checkScene; their buffer is `uri` when not empty (.gltf)
+// or the GLB's BIN chunk.
+std::string sceneJson(const std::vector<ScenePart>& parts, const std::string& uri) {
   std::string nodes, meshes, materials, accessors, views, list;
   size_t offset = 0, nmesh = 0;
   auto sep = [](std::string& s) { if (!s.empty()) s += ','; };
   for (size_t k = 0; k < parts.size(); ++k) {
     const ScenePart& part = parts[k];
-    if (!part.mesh) failWrite(path, "scene part '" + part.name + "' has no mesh");
     const Mesh& m = *part.mesh;
-    checkWritable(m, path);
     sep(list);
     list += std::to_string(k);
     sep(nodes);
@@ -1479,8 +1492,6 @@ std::string sceneJson(const std::vector<ScenePart>& parts, const std::string& pa
       nodes += "}";
       continue;
     }
-    if (m.V.size() > std::numeric_limits<uint32_t>::max() || m.F.size() > std::numeric_limits<uint32_t>::max() / 3)
-      failWrite(path, "mesh too large for glTF");
     float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     for (const auto& p : m.V)
       for (int i = 0; i < 3; ++i) {
@@ -1513,7 +1524,6 @@ std::string sceneJson(const std::vector<ScenePart>& parts, const std::string& pa
               "},\"indices\":" + a1 + ",\"material\":" + mi + ",\"mode\":4}]}";
     nmesh++;
   }
-  *binBytes = offset;
   std::string j = "{\"asset\":{\"version\":\"2.0\",\"generator\":\"gmlrun\"},\"scene\":0,\"scenes\":[{\"nodes\":[" + list +
                   "]}],\"nodes\":[" + nodes + "]";
   if (nmesh) {
@@ -1547,9 +1557,9 @@ void streamSceneBuffer(const std::vector<ScenePart>& parts, Put&& put) {
 }
 
 void writeScene(const std::vector<ScenePart>& parts, const std::string& path, bool binary) {
-  size_t bin = 0;
+  const size_t bin = checkScene(parts, path);
   if (binary) {
-    std::string json = sceneJson(parts, path, "", &bin);
+    std::string json = sceneJson(parts, "");
     while (json.size() % 4) json += ' ';
     const size_t total = 12 + 8 + json.size() + (bin ? 8 + bin : 0);
     if (total > std::numeric_limits<uint32_t>::max()) failWrite(path, "scene too large for GLB (4 GB)");
@@ -1570,7 +1580,6 @@ void writeScene(const std::vector<ScenePart>& parts, const std::string& path, bo
     return;
   }
   // .gltf: one self-contained file, the buffer as a base64 data URI.
-  sceneJson(parts, path, "", &bin);  // validates the parts and sizes the buffer
   static const char* b64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string uri = "data:application/octet-stream;base64,";
   uri.reserve(uri.size() + 4 * ((bin + 2) / 3));
@@ -1587,7 +1596,7 @@ void writeScene(const std::vector<ScenePart>& parts, const std::string& path, bo
   });
   if (nacc == 1) uri += b64[acc >> 2 & 63], uri += b64[(acc & 3) << 4], uri += "==";
   if (nacc == 2) uri += b64[acc >> 10 & 63], uri += b64[acc >> 4 & 63], uri += b64[(acc & 15) << 2], uri += '=';
-  const std::string json = sceneJson(parts, path, bin ? uri : "", &bin);
+  const std::string json = sceneJson(parts, bin ? uri : "");
   writeFileAtomic(path, json);
 }
 
