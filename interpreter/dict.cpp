@@ -17,7 +17,7 @@ DictObj::DictObj(uint32_t cap) : capacity(cap) {
 }
 
 Value normKey(const Value& k) {
-  if (k.type == T::String) return Value::Name(intern(k.sv()));
+  if (k.type == T::String) return Value::Name(internLimited(k.sv()));
   if (k.type == T::Real && std::isfinite(k.r) && k.r == std::floor(k.r) && std::fabs(k.r) < 9.2e18)
     return Value::Int(int64_t(k.r));
   if (k.type == T::Name) return Value::Name(k.name);  // executable and literal names are one key

@@ -91,10 +91,14 @@ static void checkSize(size_t n, const char* what) {
 }
 
 // Refuses an allocation that would take the heap past --max-memory, before it is made.
-static void checkMemory(const Interp& I, size_t bytes) {
-  if (I.limits.maxMemory && I.heap.liveBytes() + bytes > I.limits.maxMemory)
-    raise(Err::VMerror, "allocating " + std::to_string(bytes >> 20) + " MB would pass --max-memory (" +
-                            std::to_string(I.limits.maxMemory >> 20) + " MB)");
+// Allocation charges a step per 64 bytes (Interp::chargeSteps), so --max-steps bounds the time
+// spent clearing memory: `{100000 array pop} loop` took 4.7 s in 100 000 steps before.
+static void checkMemory(Interp& I, size_t bytes) {
+  I.chargeSteps(bytes / 64);
+  if (I.limits.maxMemory && I.memoryInUse() + bytes > I.limits.maxMemory)
+    raise(Err::VMerror, "allocating " + (bytes >= (1u << 20) ? std::to_string(bytes >> 20) + " MB" : std::to_string(bytes) + " bytes") +
+                            " would pass --max-memory (" + std::to_string(I.limits.maxMemory >> 20) + " MB, " +
+                            std::to_string(I.memoryInUse() >> 20) + " MB in use)");
 }
 
 Value Interp::newString(size_t len, char fill) {
@@ -126,6 +130,7 @@ Value Interp::newArray(size_t n, bool exec) {
 
 Value Interp::newDict(uint32_t cap) {
   checkSize(cap, "a dictionary");
+  chargeSteps(std::min<uint32_t>(cap, 1u << 16));  // ~2 slots of 32 bytes an entry, capped as DictObj does
   DictObj* d = make<DictObj>(cap);
   heap.account(d->slots.size() * sizeof(DictObj::Slot));
   return Value::Ref(T::Dict, d);
@@ -152,8 +157,8 @@ void Interp::collectGarbage() {
   heap.mark(tailArr_);
   heap.finishMarkAndSweep();
   gDictEpoch++;  // no cached lookup may point into a freed dictionary
-  if (limits.maxMemory && heap.liveBytes() > limits.maxMemory)
-    raise(Err::VMerror, "memory in use (" + std::to_string(heap.liveBytes() >> 20) + " MB) is over --max-memory");
+  if (limits.maxMemory && memoryInUse() > limits.maxMemory)
+    raise(Err::VMerror, "memory in use (" + std::to_string(memoryInUse() >> 20) + " MB) is over --max-memory");
 }
 
 // ---------------------------------------------------------------- lookup and dispatch

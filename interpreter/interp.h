@@ -12,6 +12,7 @@
 #include "dict.h"
 #include "errors.h"
 #include "heap.h"
+#include "names.h"
 #include "registry.h"
 #include "value.h"
 
@@ -150,6 +151,28 @@ class Interp {
   Value newDict(uint32_t cap);
   template <class O, class... A>
   O* make(A&&... args) { return heap.make<O>(std::forward<A>(args)...); }
+  // What --max-memory compares: the heap's live bytes plus the names made since namesBase
+  // (names are never freed, so a loop of cvn on new strings would otherwise grow without bound).
+  size_t memoryInUse() const { return heap.liveBytes() + (Names::get().bytes() - namesBase); }
+  size_t namesBase = Names::get().bytes();
+  size_t namesNoted_ = namesBase;
+  // Counts only names made from now on (the fuzz harness, resetting a kept machine).
+  void restartNameCount() { namesBase = namesNoted_ = Names::get().bytes(); }
+  // Paces collection by the names made since the last call (cvn, string keys, the reader).
+  void noteNames() {
+    size_t b = Names::get().bytes();
+    if (b != namesNoted_) {
+      heap.account(b - namesNoted_);
+      namesNoted_ = b;
+    }
+  }
+  // DictObj::put for operators: a table that grows counts its new slots, so the collector runs
+  // and --max-memory sees them (a loop of `d i 1 put` grew to gigabytes unseen).
+  void dictPut(DictObj* d, const Value& k, const Value& v) {
+    size_t before = d->slots.size();
+    d->put(k, v);
+    if (d->slots.size() != before) heap.account((d->slots.size() - before) * sizeof(DictObj::Slot));
+  }
 
   // ---- dictionaries
   // Through the dictionary stack, top first. Each name caches its answer until gDictEpoch moves

@@ -220,7 +220,7 @@ bool Interp::readObject(SourceObj& src, Value& out, SrcPos& pos) {
       if (L.peek() == '/') { L.adv(); immediate = true; }
       std::string name;
       while (!L.atEnd() && isRegular(L.peek())) { name.push_back(L.peek()); L.adv(); }
-      uint32_t id = intern(name);
+      uint32_t id = internLimited(name);
       if (immediate) {
         Value* v = lookup(id);
         if (!v) {
@@ -240,7 +240,7 @@ bool Interp::readObject(SourceObj& src, Value& out, SrcPos& pos) {
       } else if ((t[0] == '!' || t[0] == ':') && t.size() > 1) {
         tok.type = t[0] == '!' ? T::RegStore : T::RegLoad;
         tok.flags = F_EXEC;
-        tok.name = intern(std::string_view(t).substr(1));
+        tok.name = internLimited(std::string_view(t).substr(1));
       } else if (t[0] == '.' && t.size() > 1 && isNameStart(t[1])) {
         PathObj* po = make<PathObj>();
         size_t k = 1;
@@ -248,12 +248,13 @@ bool Interp::readObject(SourceObj& src, Value& out, SrcPos& pos) {
           size_t dot = t.find('.', k);
           if (dot == std::string::npos) dot = t.size();
           if (dot == k) fail(at, "empty key in path '" + t + "'");
-          po->keys.push_back(intern(std::string_view(t).substr(k, dot - k)));
+          po->keys.push_back(internLimited(std::string_view(t).substr(k, dot - k)));
           k = dot + 1;
         }
         tok = Value::Ref(T::Path, po, 0, uint32_t(po->keys.size()), true);
       } else {
-        tok = Value::Name(intern(t), true);
+        tok = Value::Name(internLimited(t), true);
+        noteNames();
       }
     }
     (void)have;

@@ -40,6 +40,7 @@ void op_get(Interp& I) {
     default: {
       if (k.type == T::Null) raise(Err::typecheck, "null cannot be a key");
       Value* v = c.dict()->find(normKey(k));
+      I.noteNames();
       if (!v) raise(Err::undefined, "key " + repr(k) + " is not in the dictionary");
       r = *v;
     }
@@ -64,7 +65,8 @@ void op_put(Interp& I) {
     default:
       if (k.type == T::Null) raise(Err::typecheck, "null cannot be a key");
       checkWritable(I, c.dict());
-      c.dict()->put(normKey(k), v);
+      I.dictPut(c.dict(), normKey(k), v);
+      I.noteNames();
   }
   I.pop(3);
 }
@@ -90,6 +92,7 @@ void op_putinterval(Interp& I) {
   const Value& s = I.top();
   if (d.type != s.type) raise(Err::typecheck, std::string("putinterval needs two arrays or two strings, got ") + typeWord(d) + " and " + typeWord(s));
   checkInterval(d, i, s.len);
+  I.chargeSteps(d.type == T::Array ? s.len : s.len / 64);  // the work moved, as copy
   if (d.type == T::Array) std::copy(s.elems(), s.elems() + s.len, d.elems() + i);
   else std::memmove(d.chars() + i, s.chars(), s.len);
   I.pop(3);
@@ -119,6 +122,7 @@ void op_arraystart(Interp& I) { I.push(Value::Mark()); }
 void op_arrayend(Interp& I) {
   size_t n = 0;
   while (n < I.depth() && I.top(n).type != T::Mark) n++;
+  I.chargeSteps(n);  // the scan and the copy, as counttomark
   if (n == I.depth()) raise(Err::unmatchedmark, "']' has no matching '['");
   Value a = I.newArray(n);
   std::copy(I.stackBase() + I.depth() - n, I.stackBase() + I.depth(), a.elems());

@@ -115,6 +115,7 @@ void op_bind(Interp& I) {
     ArrayObj* a = work.back();
     work.pop_back();
     if (!seen.insert(a).second) continue;
+    I.chargeSteps(a->v.size());  // a step per element walked, so a bind loop is bounded
     for (Value& e : a->v) {
       if (e.type == T::Name && e.exec()) {
         Value* d = I.lookup(e.name);

@@ -5,9 +5,11 @@
 namespace gml {
 namespace {
 
-Value keyOf(const Value& k) {
+Value keyOf(Interp& I, const Value& k) {
   if (k.type == T::Null) raise(Err::typecheck, "null cannot be a key");
-  return normKey(k);
+  Value r = normKey(k);
+  if (k.type == T::String) I.noteNames();
+  return r;
 }
 
 std::string keyText(const Value& k) {
@@ -42,14 +44,14 @@ void op_def(Interp& I) {
       I.pop(2);
       return;
     }
-  Value k = keyOf(I.top(1));
+  Value k = keyOf(I, I.top(1));
   checkWritable(I, I.currentDict());
-  I.currentDict()->put(k, I.top());
+  I.dictPut(I.currentDict(), k, I.top());
   I.pop(2);
 }
 
 void op_load(Interp& I) {
-  Value k = keyOf(I.top());
+  Value k = keyOf(I, I.top());
   Value* v = k.type == T::Name ? I.lookup(k.name) : nullptr;
   if (!v)
     for (size_t i = I.dstack.size(); i-- > 0 && !v;) v = I.dstack[i]->find(k);
@@ -64,30 +66,30 @@ DictObj* whereDefined(Interp& I, const Value& k) {
 }
 
 void op_store(Interp& I) {
-  Value k = keyOf(I.top(1));
+  Value k = keyOf(I, I.top(1));
   DictObj* d = whereDefined(I, k);
   if (!d) d = I.currentDict();
   checkWritable(I, d);
-  d->put(k, I.top());
+  I.dictPut(d, k, I.top());
   I.pop(2);
 }
 
 void op_known(Interp& I) {
-  Value k = keyOf(I.top());
+  Value k = keyOf(I, I.top());
   bool r = I.top(1).dict()->find(k) != nullptr;
   I.pop();
   I.top() = Value::Bool(r);
 }
 
 void op_undef(Interp& I) {
-  Value k = keyOf(I.top());
+  Value k = keyOf(I, I.top());
   checkWritable(I, I.top(1).dict());
   I.top(1).dict()->remove(k);
   I.pop(2);
 }
 
 void op_where(Interp& I) {
-  Value k = keyOf(I.top());
+  Value k = keyOf(I, I.top());
   DictObj* d = whereDefined(I, k);
   if (d) {
     I.push(Value::Bool(true));  // room first: a full stack leaves the key in place
@@ -105,14 +107,15 @@ void op_dictstart(Interp& I) { I.push(Value::Mark()); }
 void op_dictend(Interp& I) {
   size_t n = 0;
   while (n < I.depth() && I.top(n).type != T::Mark) n++;
+  I.chargeSteps(n);  // the scan and the copy, as counttomark
   if (n == I.depth()) raise(Err::unmatchedmark, "'>>' has no matching '<<'");
   if (n % 2) raise(Err::rangecheck, "'<< >>' needs key value pairs, got an odd count of " + std::to_string(n));
   Value* base = I.stackBase() + I.depth() - n;
-  for (size_t k = 0; k < n; k += 2) keyOf(base[k]);
+  for (size_t k = 0; k < n; k += 2) keyOf(I, base[k]);
   Value d = I.newDict(uint32_t(n / 2));
   for (size_t k = 0; k < n; k += 2) {  // a repeated key keeps its first value, as in Ghostscript
     Value key = normKey(base[k]);
-    if (!d.dict()->find(key)) d.dict()->put(key, base[k + 1]);
+    if (!d.dict()->find(key)) I.dictPut(d.dict(), key, base[k + 1]);
   }
   I.pop(n + 1);
   I.push(d);

@@ -19,7 +19,7 @@ void op_default(Interp& I) {
   if (Value* p = I.params->findName(name)) v = *p;
   if (std::find(I.declaredParams.begin(), I.declaredParams.end(), name) == I.declaredParams.end())
     I.declaredParams.push_back(name);
-  I.currentDict()->put(Value::Name(name), v);
+  I.dictPut(I.currentDict(), Value::Name(name), v);
   I.pop(2);
 }
 

@@ -88,7 +88,7 @@ void op_clip(Interp& I) {
                     ": use a larger cell (-D cell=...) or fewer cells, or raise the limit with --max-struts N",
                 true};
   const uint64_t bytes = projected * sizeof(gk::Seg);
-  if (I.limits.maxMemory && I.heap.liveBytes() + bytes > I.limits.maxMemory)
+  if (I.limits.maxMemory && I.memoryInUse() + bytes > I.limits.maxMemory)
     throw Error{Err::VMerror,
                 "the lattice's " + grouped(projected) + " struts would take " + grouped(bytes >> 20) +
                     " MB, past --max-memory (" + grouped(I.limits.maxMemory >> 20) + " MB): use a larger cell (-D cell=...)",

@@ -32,8 +32,14 @@ bool valuesEqual(const Value& a, const Value& b) {
 
 namespace {
 
-void op_eq(Interp& I) { bool r = valuesEqual(I.top(1), I.top()); I.pop(); I.top() = Value::Bool(r); }
-void op_ne(Interp& I) { bool r = !valuesEqual(I.top(1), I.top()); I.pop(); I.top() = Value::Bool(r); }
+// Comparing strings charges a step per 64 characters (Interp::chargeSteps), so --max-steps
+// bounds the time of a loop comparing long strings.
+void chargeStrings(Interp& I, const Value& a, const Value& b) {
+  if (a.type == T::String || b.type == T::String) I.chargeSteps(std::min(a.len, b.len) / 64);
+}
+
+void op_eq(Interp& I) { chargeStrings(I, I.top(1), I.top()); bool r = valuesEqual(I.top(1), I.top()); I.pop(); I.top() = Value::Bool(r); }
+void op_ne(Interp& I) { chargeStrings(I, I.top(1), I.top()); bool r = !valuesEqual(I.top(1), I.top()); I.pop(); I.top() = Value::Bool(r); }
 
 // Ordering of two numbers or two strings: <0, 0, >0.
 int order(const Value& a, const Value& b) {
@@ -52,6 +58,7 @@ int order(const Value& a, const Value& b) {
 template <bool (*P)(int)>
 void compare(Interp& I) {
   const Value &a = I.top(1), &b = I.top();
+  if (a.type == T::String) chargeStrings(I, a, b);
   int c = (a.type == T::Int && b.type == T::Int) ? (a.i < b.i ? -1 : a.i > b.i) : order(a, b);
   bool r = P(c);
   I.pop();

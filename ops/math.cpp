@@ -200,11 +200,20 @@ bool parseNum(std::string_view s, Value& out) {
   return parseNumber(s.substr(b, e - b), out);
 }
 
+// A string's number, charging a step per 64 characters read; the message quotes at most 40.
+Value numberOf(Interp& I, const Value& s) {
+  I.chargeSteps(s.len / 64);
+  Value v;
+  if (!parseNum(s.sv(), v)) {
+    std::string_view t = s.sv();
+    raise(Err::typecheck, "\"" + std::string(t.substr(0, 40)) + (t.size() > 40 ? "...\"" : "\"") + " is not a number");
+  }
+  return v;
+}
+
 void op_cvi(Interp& I) {
   Value v = I.top();
-  if (v.type == T::String) {
-    if (!parseNum(v.sv(), v)) raise(Err::typecheck, "\"" + std::string(I.top().sv()) + "\" is not a number");
-  }
+  if (v.type == T::String) v = numberOf(I, v);
   if (v.type == T::Int) { I.top() = v; return; }
   double t = std::trunc(v.r);
   if (!(t >= -9.2233720368547758e18 && t < 9.2233720368547758e18)) raise(Err::rangecheck, "the number is too large for an integer");
@@ -213,9 +222,7 @@ void op_cvi(Interp& I) {
 
 void op_cvr(Interp& I) {
   Value v = I.top();
-  if (v.type == T::String) {
-    if (!parseNum(v.sv(), v)) raise(Err::typecheck, "\"" + std::string(I.top().sv()) + "\" is not a number");
-  }
+  if (v.type == T::String) v = numberOf(I, v);
   I.top() = Value::Real(v.num());
 }
 

@@ -26,6 +26,7 @@ void op_copy(Interp& I) {
   Value& s = I.top(1);
   if (t.type == T::Array && s.type == T::Array) {
     if (s.len > t.len) raise(Err::rangecheck, "destination array is shorter than the source");
+    I.chargeSteps(s.len);
     std::copy(s.elems(), s.elems() + s.len, t.elems());
     Value r = t;
     r.len = s.len;
@@ -33,6 +34,7 @@ void op_copy(Interp& I) {
     I.push(r);
   } else if (t.type == T::String && s.type == T::String) {
     if (s.len > t.len) raise(Err::rangecheck, "destination string is shorter than the source");
+    I.chargeSteps(s.len / 64);
     std::memmove(t.chars(), s.chars(), s.len);
     Value r = t;
     r.len = s.len;
@@ -40,8 +42,9 @@ void op_copy(Interp& I) {
     I.push(r);
   } else if (t.type == T::Dict && s.type == T::Dict) {
     checkWritable(I, t.dict());
+    I.chargeSteps(s.dict()->slots.size());
     for (auto& sl : s.dict()->slots)
-      if (sl.key.type != T::Null) t.dict()->put(sl.key, sl.val);
+      if (sl.key.type != T::Null) I.dictPut(t.dict(), sl.key, sl.val);
     Value r = t;
     I.pop(2);
     I.push(r);

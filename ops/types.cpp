@@ -36,7 +36,8 @@ void op_xcheck(Interp& I) { I.top() = Value::Bool(I.top().exec()); }
 
 void op_cvn(Interp& I) {
   Value& s = I.top();
-  s = Value::Name(intern(s.sv()), s.exec());
+  s = Value::Name(internLimited(s.sv()), s.exec());
+  I.noteNames();
 }
 
 void op_cvs(Interp& I) {

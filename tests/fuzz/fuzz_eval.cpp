@@ -105,6 +105,7 @@ void reset(gml::Interp* I) {
   I->userdict->put(Value::Name(intern("outdir")), I->newString(gDir));
   I->userdict->put(Value::Name(intern("args")), I->newArray(0));
   I->collectGarbage();  // frees what the input made; the GC pace restarts from here
+  if constexpr (requires { I->restartNameCount(); }) I->restartNameCount();  // names are never freed
   I->limits.maxMemory = size_t(64) << 20;
 }
 
