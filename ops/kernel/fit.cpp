@@ -32,12 +32,17 @@ void nearPieces(const Seg& g, const Scene& scene, double reach, double piece, F&
   double len = L / n;
   for (int i = 0; i < n;) {
     V3 m = g.a + d * ((i + 0.5) / n);
+    // Bounds first (10% tolerance: a far point opens a few leaves), the exact distance only
+    // when they straddle reach. Either way each piece is classified by its own distance, so
+    // the length is the same as with exact queries throughout.
     // Capped at 2 x reach: enough to skip far pieces, and a query's cost grows with its radius.
-    double f = scene.distance(m, 2 * reach);
-    if (f >= reach) {
-      i += 1 + static_cast<int>(std::floor((f - reach) / len));
+    Scene::Bounds fb = scene.distanceBounds(m, 2 * reach, 0.1);
+    if (fb.lo < reach && fb.hi >= reach) fb.lo = fb.hi = scene.distance(m, 2 * reach);
+    if (fb.lo >= reach) {
+      i += 1 + static_cast<int>(std::floor((fb.lo - reach) / len));
       continue;
     }
+    const double f = fb.hi;
     int run = 1 + static_cast<int>(std::floor((reach - f) / len));
     for (int j = i; j < std::min(n, i + run); j++) near(g.a + d * ((j + 0.5) / n), len);
     i += run;

@@ -110,6 +110,7 @@ struct QueryState {
   double best;
   uint32_t tri;
   V3 point;
+  double keep = 1;  // the search radius is keep * best (distanceBounds' tolerance)
 };
 
 float roundUp(double r) {
@@ -145,7 +146,7 @@ bool pointQueryCallback(RTCPointQueryFunctionArguments* args) {
   q->best = d;
   q->tri = args->primID;
   q->point = c;
-  args->query->radius = roundUp((d + q->slack) * (1 + 1e-6));
+  args->query->radius = roundUp((q->keep * d + q->slack) * (1 + 1e-6));
   return true;
 }
 
@@ -361,6 +362,28 @@ Scene::Nearest Scene::closestPoint(V3 p, double maxDist) const {
     r.triangle = st.tri;
   }
   return r;
+}
+
+Scene::Bounds Scene::distanceBounds(V3 p, double maxDist, double tol) const {
+  tol = std::clamp(tol, 0.0, 0.5);
+  const double keep = 1 - tol;
+  if (!scene_ || mesh_.F.empty() || !(maxDist > 0)) return {std::max(maxDist, 0.0), kInf};
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return {maxDist, kInf};
+  RTCPointQuery q;
+  q.x = float(p.x);
+  q.y = float(p.y);
+  q.z = float(p.z);
+  q.time = 0.0f;
+  V3 pf{double(q.x), double(q.y), double(q.z)};
+  QueryState st{&mesh_, p, norm(p - pf) + floatSlack_ + 1e-7 * scale_, maxDist, 0, {}, keep};
+  q.radius = roundUp((maxDist + st.slack) * (1 + 1e-6));
+  RTCPointQueryContext ctx;
+  rtcInitPointQueryContext(&ctx);
+  rtcPointQuery(scene_, &q, &ctx, pointQueryCallback, &st);
+  // Nothing nearer than maxDist: the radius never shrank, so every triangle within it was seen.
+  if (!(st.best < maxDist)) return {maxDist, kInf};
+  // Every triangle left unvisited lies beyond the final radius, keep * best.
+  return {std::min(keep * st.best, st.best), st.best};
 }
 
 double Scene::distance(V3 p, double maxDist) const {

@@ -121,6 +121,36 @@ TEST_CASE("scene: distance matches the analytic distance to a cube and a sphere"
   CHECK(sph.distance(c + V3{100, 0, 0}, 200) == doctest::Approx(100 - r).epsilon(1e-6));
 }
 
+TEST_CASE("scene: distance bounds hold the exact distance and are as tight as asked") {
+  // A finely tessellated sphere, where far points are the expensive case the bounds are for.
+  std::mt19937 rng(11);
+  const V3 c{1, 2, 3};
+  Scene sph(testmesh::icosphere(4, 5, c));
+  int loose = 0, capped = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const V3 p = c + randomUnit(rng) * (0.2 + 16.0 * i / 2000);
+    const double exact = sph.distance(p);
+    for (double tol : {0.0, 0.05, 0.1, 0.5}) {
+      for (double cap : {kInf, 6.0, 1.0}) {
+        const Scene::Bounds b = sph.distanceBounds(p, cap, tol);
+        if (exact >= cap) {  // nothing within the cap: lo is the cap itself
+          CHECK(b.hi == kInf);
+          CHECK(b.lo == cap);
+          capped++;
+          continue;
+        }
+        CHECK(b.lo <= exact);
+        CHECK(exact <= b.hi);
+        CHECK(b.lo >= (1 - tol) * b.hi * (1 - 1e-12));
+        if (tol == 0) CHECK(b.hi == exact);
+        if (b.hi > exact * (1 + 1e-9)) loose++;
+      }
+    }
+  }
+  CHECK(capped > 0);
+  CHECK(loose > 0);  // the tolerance is used: some answers are not the nearest triangle
+}
+
 TEST_CASE("scene: double precision far from the origin") {
   // Float alone would give ~1e-2 mm at 1e5 mm from the origin; results are refined in double.
   const V3 off{1e5, -2e5, 3e5};
