@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   double ts = benchutil::median(5, [&] { Shadow sh(capped, {0, 0, -1}, 1.75); });
   Scene sc(capped);
   size_t nb = 0;
-  double tr = benchutil::median(5, [&] { nb = blockedVertices(sc, capped, {0, 0, 1}); });
+  double tr = benchutil::median(5, [&] { nb = blockedVertices(capped, capped, {0, 0, 1}); });
   Lines l;
   Box cb = capped.bbox();
   for (double x = cb.min.x; x <= cb.max.x; x += 5)

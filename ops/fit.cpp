@@ -63,15 +63,7 @@ void op_demould(Interp& I) {
 // part artefact dir pullblocked → n: artefact vertices whose ray along dir hits the part.
 void op_pullblocked(Interp& I) {
   gk::V3 dir = directionArg(I.top());
-  // A part's scene is built for this one batch of rays, unless it is already there: Embree's
-  // quick builder then, and occlusion rays that stop at the first hit. The two halves of the
-  // 6-cell Nefertiti job: ~55 -> ~35 ms CPU.
-  MeshObj* part = meshOf(I.top(2));
-  size_t n = kernel(Err::rangecheck, [&] {
-    if (part->scene) return gk::blockedVertices(*part->scene, meshOf(I.top(1))->mesh, dir);
-    gk::Scene quick(part->mesh, gk::Scene::Quality::Low);
-    return gk::blockedVertices(quick, meshOf(I.top(1))->mesh, dir);
-  });
+  size_t n = kernel(Err::rangecheck, [&] { return gk::blockedVertices(meshOf(I.top(2))->mesh, meshOf(I.top(1))->mesh, dir); });
   I.pop(2);
   I.top() = Value::Int(int64_t(n));
 }

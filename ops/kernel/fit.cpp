@@ -478,13 +478,98 @@ Lines demould(const Lines& segs, const Mesh& mesh, V3 dir, double d, DemouldStat
 // ---------------------------------------------------------------------------------------------
 // removable
 
-size_t blockedVertices(const Scene& part, const Mesh& artefact, V3 dir) {
-  std::atomic<size_t> count{0};
-  parallelFor(artefact.V.size(), 4000, [&](size_t b, size_t e, unsigned) {
-    size_t c = 0;
-    for (size_t k = b; k < e; k++) c += part.occluded(artefact.V[k], dir);
-    count += c;
+// The rays are few (one per artefact vertex) and the part is big (millions of triangles at 24
+// cells), so the vertices go into a grid across dir and each triangle, streamed once, tests
+// the vertices under its shadow: no acceleration structure over the part. It replaced an Embree
+// BVH of the part (built for this one batch of occlusion rays), which held ~100 bytes a
+// triangle: Nefertiti at 240 mm, 24 cells, wall 3.0 -> ~1.6 s and peak memory 431 -> ~150 MB;
+// at 6 cells ~33 -> ~10 ms CPU.
+size_t blockedVertices(const Mesh& part, const Mesh& artefact, V3 dir) {
+  const size_t nv = artefact.V.size();
+  if (nv == 0 || part.F.empty()) return 0;
+  const double dl = norm(dir);
+  if (!(dl > 0) || !std::isfinite(dl)) return 0;
+  const V3 d = dir / dl;
+  // u, w, d: an orthonormal frame; a point's shadow is (p.u, p.w), its height p.d.
+  const V3 helper = std::fabs(d.x) < 0.6 ? V3{1, 0, 0} : V3{0, 1, 0};
+  const V3 u = normalized(cross(d, helper)), w = cross(d, u);
+  struct P { double x, y, h; };
+  std::vector<P> pv(nv);
+  double umin = INFINITY, wmin = INFINITY, umax = -INFINITY, wmax = -INFINITY;
+  for (size_t k = 0; k < nv; k++) {
+    const V3& v = artefact.V[k];
+    pv[k] = {dot(v, u), dot(v, w), dot(v, d)};
+    if (!std::isfinite(pv[k].x + pv[k].y + pv[k].h)) continue;
+    umin = std::min(umin, pv[k].x), umax = std::max(umax, pv[k].x), wmin = std::min(wmin, pv[k].y), wmax = std::max(wmax, pv[k].y);
+  }
+  if (!(umin <= umax && wmin <= wmax)) return 0;
+  // About two vertices a cell, at most 4096 cells a side.
+  const double area = std::max((umax - umin) * (wmax - wmin), 1e-300);
+  double cs = std::sqrt(2 * area / double(nv));
+  cs = std::max({cs, (umax - umin) / 4096, (wmax - wmin) / 4096, 1e-12 * std::max(umax - umin, wmax - wmin), 1e-300});
+  const int gx = std::max(1, int(std::floor((umax - umin) / cs)) + 1), gy = std::max(1, int(std::floor((wmax - wmin) / cs)) + 1);
+  auto cellX = [&](double x) { return std::clamp(int(std::floor((x - umin) / cs)), 0, gx - 1); };
+  auto cellY = [&](double y) { return std::clamp(int(std::floor((y - wmin) / cs)), 0, gy - 1); };
+  // Counting sort of the vertices by cell.
+  std::vector<uint32_t> start(size_t(gx) * gy + 1, 0), items(nv);
+  std::vector<uint32_t> cellOfV(nv, UINT32_MAX);
+  for (size_t k = 0; k < nv; k++) {
+    if (!std::isfinite(pv[k].x + pv[k].y + pv[k].h)) continue;
+    cellOfV[k] = uint32_t(cellY(pv[k].y)) * uint32_t(gx) + uint32_t(cellX(pv[k].x));
+    start[cellOfV[k] + 1]++;
+  }
+  for (size_t c = 1; c < start.size(); c++) start[c] += start[c - 1];
+  {
+    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+    for (size_t k = 0; k < nv; k++)
+      if (cellOfV[k] != UINT32_MAX) items[fill[cellOfV[k]]++] = uint32_t(k);
+  }
+  const unsigned nt = std::max(1u, maxThreads());
+  std::vector<std::vector<uint8_t>> blocked(nt, std::vector<uint8_t>(nv, 0));
+  const size_t pn = part.V.size();
+  parallelFor(part.F.size(), 4096, [&](size_t b, size_t e, unsigned wk) {
+    uint8_t* hit = blocked[wk].data();
+    for (size_t f = b; f < e; f++) {
+      const auto& t = part.F[f];
+      if (t[0] >= pn || t[1] >= pn || t[2] >= pn) continue;
+      const V3 &A = part.V[t[0]], &B = part.V[t[1]], &C = part.V[t[2]];
+      const double ax = dot(A, u), ay = dot(A, w), bx = dot(B, u), by = dot(B, w), cx = dot(C, u), cy = dot(C, w);
+      const double ah = dot(A, d), bh = dot(B, d), ch = dot(C, d);
+      const double area2 = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+      if (!(std::fabs(area2) > 0) || !std::isfinite(area2 + ah + bh + ch)) continue;  // edge-on or broken
+      const double tx0 = std::min({ax, bx, cx}), tx1 = std::max({ax, bx, cx});
+      const double ty0 = std::min({ay, by, cy}), ty1 = std::max({ay, by, cy});
+      if (tx1 < umin || tx0 > umax || ty1 < wmin || ty0 > wmax) continue;
+      const double hmax = std::max({ah, bh, ch});
+      const int i0 = cellX(tx0), i1 = cellX(tx1), j0 = cellY(ty0), j1 = cellY(ty1);
+      const double sgn = area2 > 0 ? 1 : -1;
+      for (int j = j0; j <= j1; j++)
+        for (int i = i0; i <= i1; i++) {
+          const size_t c = size_t(j) * size_t(gx) + size_t(i);
+          for (uint32_t q = start[c]; q < start[c + 1]; q++) {
+            const uint32_t k = items[q];
+            if (hit[k]) continue;
+            const P& p = pv[k];
+            if (p.h > hmax) continue;  // the triangle is wholly behind the vertex
+            // Inside the shadow, edges included (a ray along a shared edge is blocked).
+            const double e0 = sgn * ((bx - ax) * (p.y - ay) - (by - ay) * (p.x - ax));
+            const double e1 = sgn * ((cx - bx) * (p.y - by) - (cy - by) * (p.x - bx));
+            const double e2 = sgn * ((ax - cx) * (p.y - cy) - (ay - cy) * (p.x - cx));
+            if (e0 < 0 || e1 < 0 || e2 < 0) continue;
+            // The triangle's height over the vertex's shadow, by barycentric weights.
+            const double sum = e0 + e1 + e2;
+            const double th = (e1 * ah + e2 * bh + e0 * ch) / sum;
+            if (th >= p.h) hit[k] = 1;
+          }
+        }
+    }
   });
+  size_t count = 0;
+  for (size_t k = 0; k < nv; k++) {
+    bool any = false;
+    for (unsigned t = 0; t < nt; t++) any |= blocked[t][k] != 0;
+    count += any;
+  }
   return count;
 }
 

@@ -80,8 +80,10 @@ Lines demould(const Lines& segs, const Shadow& shadow, DemouldStats* stats = nul
 Lines demould(const Lines& segs, const Mesh& mesh, V3 dir, double d, DemouldStats* stats = nullptr);
 
 // --- removable: casts a ray from every vertex of `artefact` along `dir` against `part`; returns
-// how many hit it (0 means the part does not stand in the way of that motion).
-size_t blockedVertices(const Scene& part, const Mesh& artefact, V3 dir);
+// how many hit it (0 means the part does not stand in the way of that motion). Exact in double;
+// a ray through a triangle's edge or vertex counts as blocked, an edge-on triangle blocks
+// nothing (its neighbours do).
+size_t blockedVertices(const Mesh& part, const Mesh& artefact, V3 dir);
 
 // --- support: the length of centre line within distance `reach` of the artefact's surface.
 // Pieces no longer than `piece` are classified by their midpoint (piece <= 0: reach / 8).

@@ -26,8 +26,7 @@ namespace gk {
 class Scene {
  public:
   // Embree BVH build quality. Medium is the default: see scene.cpp for the measurement.
-  // Low (Embree's Morton builder) is for a scene built for a single batch of rays, such as a
-  // frame half's removability test.
+  // Low (Embree's Morton builder) builds faster, for a scene used for a single batch of rays.
   enum class Quality { Low, Medium, High };
   // Builds the BVH. Throws GeomError on an out-of-range vertex index. Triangles with
   // non-finite or coincident vertices are accepted and simply never hit. An empty mesh gives

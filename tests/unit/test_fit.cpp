@@ -193,14 +193,39 @@ TEST_CASE("demould keeps exactly what the moving artefact cannot touch") {
 
 TEST_CASE("blockedVertices sees a part in the way and not one beside it") {
   Mesh art = testmesh::icosphere(5, 2);
-  Scene above(testmesh::cube({-20, -20, 8}, {20, 20, 10}));
-  Scene beside(testmesh::cube({8, 0, -20}, {10, 20, 20}));
+  Mesh above = testmesh::cube({-20, -20, 8}, {20, 20, 10});
+  Mesh beside = testmesh::cube({8, 0, -20}, {10, 20, 20});
   CHECK(blockedVertices(above, art, {0, 0, 1}) == art.V.size());
   CHECK(blockedVertices(above, art, {0, 0, -1}) == 0);
   CHECK(blockedVertices(beside, art, {0, 0, 1}) == 0);
   size_t some = blockedVertices(beside, art, {1, 0, 0});
   CHECK(some > 0);
   CHECK(some < art.V.size());
+}
+
+TEST_CASE("blockedVertices agrees with ray casting vertex by vertex") {
+  // Random small spheres around a sphere, pulled along random directions: the count must be
+  // the number of vertices whose ray Embree finds occluded.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-12, 12), r(0.5, 2.5);
+  Mesh art = testmesh::icosphere(5, 3);
+  Mesh part;
+  for (int i = 0; i < 40; i++) {
+    V3 c{u(rng), u(rng), u(rng)};
+    if (norm(c) < 8) continue;
+    part = testmesh::concat(std::move(part), testmesh::icosphere(r(rng), 2, c));
+  }
+  Scene ps(part);
+  std::normal_distribution<double> g;
+  int nonzero = 0;
+  for (int k = 0; k < 12; k++) {
+    V3 dir = normalized(V3{g(rng), g(rng), g(rng)});
+    size_t expect = 0;
+    for (const V3& v : art.V) expect += ps.occluded(v, dir);
+    CHECK(blockedVertices(part, art, dir) == expect);
+    nonzero += expect > 0;
+  }
+  CHECK(nonzero > 3);  // the directions do meet the spheres
 }
 
 TEST_CASE("supportLength counts the centre line within reach") {
