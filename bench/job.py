@@ -38,10 +38,21 @@ def one(gmlrun, scan, cells, size=60):
 
 
 def median_job(gmlrun, scan, cells, runs, size=60):
-    """Medians over runs: (wall s, peak RSS KB, struts, {step: ms})."""
+    """Medians over runs: (wall s, peak RSS KB, struts, {step: ms}, bytes of the written halves
+    as held in memory)."""
     rs = [one(gmlrun, scan, cells, size) for _ in range(max(1, runs))]
     steps = {k: statistics.median(r[2]["timings_ms"].get(k, 0) for r in rs) for k in rs[0][2].get("timings_ms", {})}
-    return (statistics.median(r[0] for r in rs), statistics.median(r[1] for r in rs), struts_of(rs[0][2]), steps)
+    return (statistics.median(r[0] for r in rs), statistics.median(r[1] for r in rs), struts_of(rs[0][2]), steps,
+            frame_bytes(rs[0][2]))
+
+
+def frame_bytes(report):
+    """The written halves as gmlrun holds them: 24 bytes a vertex (double x, y, z) and 12 a
+    triangle (three indices). 0 when the report does not give the vertices."""
+    try:
+        return sum(p["triangles"] * 12 + p["solid"]["vertices"] * 24 for p in report["parts"])
+    except (KeyError, TypeError):
+        return 0
 
 
 def struts_of(report):
@@ -67,7 +78,7 @@ if __name__ == "__main__":
     print("%-22s %5s %7s %8s %8s  steps, ms" % ("scan (60 mm)", "cells", "struts", "wall s", "peak MB"))
     for scan in scans:
         for cells in (6, 12, 24):
-            wall, peak, struts, steps = median_job(gml, scan, cells, runs)
+            wall, peak, struts, steps, _ = median_job(gml, scan, cells, runs)
             print("%-22s %5d %7d %8.3f %8.1f  " % (scan, cells, struts, wall, peak / 1024) +
                   " ".join("%s %.0f" % (s, steps[s]) for s in ordered_steps(steps)))
     print("anchor: OpenSCAD 2025 (Manifold), Nefertiti at 60 mm, 6 cells, no clearance/halves/loose-piece removal: 31.5 s")

@@ -173,7 +173,7 @@ void op_unionvolume(Interp& I) {
   I.top() = d;
 }
 
-Value solidifyStats(Interp& I, const gk::SolidifyStats& st) {
+Value solidifyStats(Interp& I, const gk::SolidifyStats& st, const gk::Mesh& m) {
   Value d = I.newDict(16);
   auto put = [&](const char* k, size_t v) { d.dict()->put(Value::Name(intern(k)), Value::Int(int64_t(v))); };
   put("nodes", st.nodes);
@@ -187,6 +187,7 @@ Value solidifyStats(Interp& I, const gk::SolidifyStats& st) {
   put("clashes", st.clashes);
   put("detached_struts", st.detachedStruts);
   put("pieces", st.pieces);
+  put("vertices", m.V.size());  // with the part's triangles: the solid's size in memory
   // node_bounds: one zero-length segment per node hull, a = b = c with ra = rb = R: the hull
   // lies inside the ball B(c, R); the rest of the solid is within radius of the centre lines.
   gk::Lines nb;
@@ -223,7 +224,7 @@ void op_solidifyat(Interp& I) {
   opt.flushPlane = &plane;
   gk::SolidifyStats st;
   gk::Mesh m = kernel(Err::rangecheck, [&] { return gk::solidify(linesOf(I.top(3))->lines, opt, &st); });
-  Value stats = solidifyStats(I, st);
+  Value stats = solidifyStats(I, st, m);
   I.pop(2);
   I.top(1) = newMesh(I, std::move(m));
   I.top() = stats;
