@@ -338,10 +338,11 @@ bool Scene::occluded(V3 origin, V3 dir, double tmax) const {
   return r.tfar == -INFINITY;  // Embree marks an occluded ray so
 }
 
-Scene::Nearest Scene::closestPoint(V3 p, double maxDist) const {
-  Nearest r;
-  if (!scene_ || mesh_.F.empty() || !(maxDist > 0)) return r;
-  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return r;
+// The point query behind closestPoint and distanceBounds: the search radius shrinks to keep
+// times the best distance so far (keep = 1: exact). Fills r when a triangle is nearer than maxDist.
+void Scene::pointQuery(V3 p, double maxDist, double keep, Nearest& r) const {
+  if (!scene_ || mesh_.F.empty() || !(maxDist > 0)) return;
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return;
   RTCPointQuery q;
   q.x = float(p.x);
   q.y = float(p.y);
@@ -350,7 +351,7 @@ Scene::Nearest Scene::closestPoint(V3 p, double maxDist) const {
   V3 pf{double(q.x), double(q.y), double(q.z)};
   // Embree culls with float bounds of float vertices around float(p): widen its radius by
   // both roundings so that no triangle closer in double is ever culled.
-  QueryState st{&mesh_, p, norm(p - pf) + floatSlack_ + 1e-7 * scale_, maxDist, 0, {}};
+  QueryState st{&mesh_, p, norm(p - pf) + floatSlack_ + 1e-7 * scale_, maxDist, 0, {}, keep};
   q.radius = roundUp((maxDist + st.slack) * (1 + 1e-6));
   RTCPointQueryContext ctx;
   rtcInitPointQueryContext(&ctx);
@@ -361,29 +362,22 @@ Scene::Nearest Scene::closestPoint(V3 p, double maxDist) const {
     r.distance = st.best;
     r.triangle = st.tri;
   }
+}
+
+Scene::Nearest Scene::closestPoint(V3 p, double maxDist) const {
+  Nearest r;
+  pointQuery(p, maxDist, 1, r);
   return r;
 }
 
 Scene::Bounds Scene::distanceBounds(V3 p, double maxDist, double tol) const {
-  tol = std::clamp(tol, 0.0, 0.5);
-  const double keep = 1 - tol;
-  if (!scene_ || mesh_.F.empty() || !(maxDist > 0)) return {std::max(maxDist, 0.0), kInf};
-  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return {maxDist, kInf};
-  RTCPointQuery q;
-  q.x = float(p.x);
-  q.y = float(p.y);
-  q.z = float(p.z);
-  q.time = 0.0f;
-  V3 pf{double(q.x), double(q.y), double(q.z)};
-  QueryState st{&mesh_, p, norm(p - pf) + floatSlack_ + 1e-7 * scale_, maxDist, 0, {}, keep};
-  q.radius = roundUp((maxDist + st.slack) * (1 + 1e-6));
-  RTCPointQueryContext ctx;
-  rtcInitPointQueryContext(&ctx);
-  rtcPointQuery(scene_, &q, &ctx, pointQueryCallback, &st);
+  const double keep = 1 - std::clamp(tol, 0.0, 0.5);
+  Nearest r;
+  pointQuery(p, maxDist, keep, r);
   // Nothing nearer than maxDist: the radius never shrank, so every triangle within it was seen.
-  if (!(st.best < maxDist)) return {maxDist, kInf};
+  if (!r.found) return {std::max(maxDist, 0.0), kInf};
   // Every triangle left unvisited lies beyond the final radius, keep * best.
-  return {std::min(keep * st.best, st.best), st.best};
+  return {keep * r.distance, r.distance};
 }
 
 double Scene::distance(V3 p, double maxDist) const {

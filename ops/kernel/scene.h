@@ -90,6 +90,7 @@ class Scene {
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
   void release();
+  void pointQuery(V3 p, double maxDist, double keep, Nearest& r) const;
 };
 
 }  // namespace gk
