@@ -93,7 +93,8 @@ static void checkSize(size_t n, const char* what) {
 // Refuses an allocation that would take the heap past --max-memory, before it is made.
 // Allocation charges a step per 64 bytes (Interp::chargeSteps), so --max-steps bounds the time
 // spent clearing memory: `{100000 array pop} loop` took 4.7 s in 100 000 steps before.
-static void checkMemory(Interp& I, size_t bytes) {
+void Interp::checkAlloc(size_t bytes) {
+  Interp& I = *this;
   I.chargeSteps(bytes / 64);
   if (I.limits.maxMemory && I.memoryInUse() + bytes > I.limits.maxMemory)
     raise(Err::VMerror, "allocating " + (bytes >= (1u << 20) ? std::to_string(bytes >> 20) + " MB" : std::to_string(bytes) + " bytes") +
@@ -103,7 +104,7 @@ static void checkMemory(Interp& I, size_t bytes) {
 
 Value Interp::newString(size_t len, char fill) {
   checkSize(len, "a string");
-  checkMemory(*this, len);
+  checkAlloc(len);
   StringObj* s = make<StringObj>();
   s->s.assign(len, fill);
   heap.account(len);
@@ -112,7 +113,7 @@ Value Interp::newString(size_t len, char fill) {
 
 Value Interp::newString(std::string_view sv) {
   checkSize(sv.size(), "a string");
-  checkMemory(*this, sv.size());
+  checkAlloc(sv.size());
   StringObj* s = make<StringObj>();
   s->s.assign(sv);
   heap.account(sv.size());
@@ -121,7 +122,7 @@ Value Interp::newString(std::string_view sv) {
 
 Value Interp::newArray(size_t n, bool exec) {
   checkSize(n, "an array");
-  checkMemory(*this, n * sizeof(Value));
+  checkAlloc(n * sizeof(Value));
   ArrayObj* a = make<ArrayObj>();
   a->v.assign(n, Value());
   heap.account(n * sizeof(Value));
@@ -319,9 +320,9 @@ void Interp::execValue(const Value& v) {
   switch (v.type) {
     case T::Array: pushProc(v); return;
     case T::String: {
-      SourceObj* s = make<SourceObj>();
-      s->text.assign(v.sv());
-      s->file = fileId("(string)");
+      // The text is copied (the string may change while it runs), so it is counted like any
+      // allocation: `500000 string cvx {dup exec} loop` ran past 6 GB and --max-steps before.
+      SourceObj* s = newSource(std::string(v.sv()), "(string)");
       Frame f{FK::Source};
       f.owner = s;
       pushFrame(f);
@@ -854,10 +855,17 @@ RunResult Interp::run(size_t base) {
   return res;
 }
 
-RunResult Interp::runSource(std::string text, const std::string& fileName) {
+SourceObj* Interp::newSource(std::string text, const std::string& fileName) {
+  checkAlloc(text.size());
   SourceObj* s = make<SourceObj>();
   s->text = std::move(text);
+  heap.account(s->text.size());
   s->file = fileId(fileName);
+  return s;
+}
+
+RunResult Interp::runSource(std::string text, const std::string& fileName) {
+  SourceObj* s = newSource(std::move(text), fileName);
   size_t base = estack.size();
   Frame b{FK::Barrier};
   pushFrame(b);

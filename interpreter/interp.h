@@ -149,6 +149,11 @@ class Interp {
   Value newString(std::string_view s);
   Value newArray(size_t n, bool exec = false);
   Value newDict(uint32_t cap);
+  // Script text to run (a file, a string being executed), counted as an allocation.
+  SourceObj* newSource(std::string text, const std::string& fileName);
+  // Before allocating bytes: a step per 64 of them against --max-steps, and VMerror if they
+  // would take the heap past --max-memory.
+  void checkAlloc(size_t bytes);
   template <class O, class... A>
   O* make(A&&... args) { return heap.make<O>(std::forward<A>(args)...); }
   // What --max-memory compares: the heap's live bytes plus the names made since namesBase

@@ -34,10 +34,7 @@ void op_run(Interp& I) {
   if (!in) raise(Err::ioerror, "cannot read '" + p.string() + "'");
   std::stringstream ss;
   ss << in.rdbuf();
-  SourceObj* s = I.make<SourceObj>();
-  s->text = ss.str();
-  I.heap.account(s->text.size());
-  s->file = I.fileId(p.lexically_normal().string());
+  SourceObj* s = I.newSource(ss.str(), p.lexically_normal().string());
   Frame f{FK::Source};
   f.owner = s;
   I.pushFrame(f);
