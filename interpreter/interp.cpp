@@ -817,6 +817,11 @@ bool Interp::handleError(const Error& e, size_t base, RunResult& res) {
     if (estack[i].kind == FK::Stopped) {
       unwindTo(i);
       *osp_++ = Value::Bool(true);  // the slack past the limit guarantees room
+      // A caught error charges kErrorSteps against --max-steps: it costs ~4 us (setting up
+      // $error, the message, unwinding), ~400 plain steps, and the fuzzer's slowest inputs were
+      // loops of `{ 1 0 idiv } stopped` running 100 000 steps in 0.3 s. At the limit the next
+      // step raises limitcheck.
+      if (limits.maxSteps && !quitting_) stepsLeft_ = stepsLeft_ > kErrorSteps + 1 ? stepsLeft_ - kErrorSteps : 1;
       return true;
     }
   }

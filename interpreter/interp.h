@@ -269,6 +269,7 @@ class Interp {
   // charges that count against --max-steps, so a step limit bounds the time a run can take:
   // the fuzzer found `stack` inside a loop that grows the stack running minutes in 100 000
   // steps. Raises limitcheck when the steps run out.
+  static constexpr uint64_t kErrorSteps = 100;  // what an error caught by `stopped` charges
   void chargeSteps(uint64_t n) {
     if (!limits.maxSteps || quitting_ || n == 0) return;
     if (n + 1 >= stepsLeft_) stepLimit();
