@@ -162,6 +162,9 @@ void op_unionvolume(Interp& I) {
   int64_t sides = I.top().i;
   checkStrut(r, sides);
   gk::UnionVolumeInfo info = kernel(Err::rangecheck, [&] { return gk::unionVolume(linesOf(I.top(2))->lines, r, int(sides)); });
+  // A step per 64 ray-prism intervals (each ~30 ns, a few plain steps): up to ~0.3 s a call,
+  // so a loop of unionvolume ran minutes within 100 000 steps (fuzz_eval, a timeout).
+  I.chargeSteps(uint64_t(std::min(info.work, 1e18)) / 64);
   Value d = I.newDict(8);
   auto put = [&](const char* k, double v) { d.dict()->put(Value::Name(intern(k)), Value::Real(v)); };
   put("volume", info.volume);

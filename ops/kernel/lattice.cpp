@@ -539,6 +539,7 @@ UnionVolumeInfo unionVolume(const Lines& segs, double radius, int sides, double 
   // Guard against absurd requests: at most ~1e6 rows or columns and ~4e9 intervals.
   h = std::max({h, std::max(maxX - minX, maxY - minY) / 1e6, std::sqrt(area / 4e9)});
   info.spacing = h;
+  info.work = area / (h * h);
   const double x0 = minX, y0 = minY;
   const int NX = int(std::ceil((maxX - minX) / h)) + 1, NY = int(std::ceil((maxY - minY) / h)) + 1;
 

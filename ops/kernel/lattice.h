@@ -88,6 +88,7 @@ struct UnionVolumeInfo {
   double errorEstimate = 0;  // |overlap(h) - overlap(2h)|, a practical error bar on volume
   size_t rays = 0;           // rays with at least one prism interval
   size_t prisms = 0;         // non-degenerate prisms counted
+  double work = 0;           // ray-prism intervals, about: footprint area / spacing^2
 };
 // spacing <= 0 means auto: the smallest end radius / 8, coarsened if needed so that the
 // ray-prism work stays under ~1e7 interval computations, ~0.3 s on one core (the value used
