@@ -538,6 +538,10 @@ UnionVolumeInfo unionVolume(const Lines& segs, double radius, int sides, double 
   }
   // Guard against absurd requests: at most ~1e6 rows or columns and ~4e9 intervals.
   h = std::max({h, std::max(maxX - minX, maxY - minY) / 1e6, std::sqrt(area / 4e9)});
+  // Coordinates near the double range overflow the extents (inf - inf): nothing to integrate
+  // on (UBSan found the NaN reaching an int below, in fuzz_eval's corpus).
+  if (!std::isfinite(maxX - minX) || !std::isfinite(maxY - minY) || !std::isfinite(area) || !(h > 0) || !std::isfinite(h))
+    throw GeomError("unionvolume: the prisms are too large or too far out to integrate (coordinates near the double range)");
   info.spacing = h;
   info.work = area / (h * h);
   const double x0 = minX, y0 = minY;
