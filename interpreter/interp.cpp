@@ -94,12 +94,11 @@ static void checkSize(size_t n, const char* what) {
 // Allocation charges a step per 64 bytes (Interp::chargeSteps), so --max-steps bounds the time
 // spent clearing memory: `{100000 array pop} loop` took 4.7 s in 100 000 steps before.
 void Interp::checkAlloc(size_t bytes) {
-  Interp& I = *this;
-  I.chargeSteps(bytes / 64);
-  if (I.limits.maxMemory && I.memoryInUse() + bytes > I.limits.maxMemory)
+  chargeSteps(bytes / 64);
+  if (limits.maxMemory && memoryInUse() + bytes > limits.maxMemory)
     raise(Err::VMerror, "allocating " + (bytes >= (1u << 20) ? std::to_string(bytes >> 20) + " MB" : std::to_string(bytes) + " bytes") +
-                            " would pass --max-memory (" + std::to_string(I.limits.maxMemory >> 20) + " MB, " +
-                            std::to_string(I.memoryInUse() >> 20) + " MB in use)");
+                            " would pass --max-memory (" + std::to_string(limits.maxMemory >> 20) + " MB, " +
+                            std::to_string(memoryInUse() >> 20) + " MB in use)");
 }
 
 Value Interp::newString(size_t len, char fill) {
