@@ -25,6 +25,9 @@ gk::V3 directionArg(const Value& v) {
 // mesh closeholes → solid info: every boundary loop capped by a fan from its centroid.
 void op_closeholes(Interp& I) {
   gk::HoleInfo hi;
+  WorkMeter w(I);
+  w.add(64.0 * double(meshOf(I.top())->mesh.F.size()));  // edges matched and loops walked, as meshinfo
+  w.done();
   gk::Mesh m = gk::capHoles(meshOf(I.top())->mesh, &hi);
   Value d = I.newDict(12);
   putInt(d, "loops", hi.loops);
@@ -48,7 +51,12 @@ void op_demould(Interp& I) {
   double d = distanceArg(I.top(), "the demoulding distance");
   gk::V3 dir = directionArg(I.top(1));
   gk::DemouldStats st;
-  gk::Lines out = kernel(Err::rangecheck, [&] { return gk::demould(linesOf(I.top(3))->lines, meshOf(I.top(2))->getShadow(dir, d), &st); });
+  WorkMeter w(I);
+  const gk::Shadow& sh = kernel(Err::rangecheck, [&]() -> const gk::Shadow& { return w.shadow(I.top(2), dir, d); });
+  const gk::Lines& in = linesOf(I.top(3))->lines;
+  w.prepay(4 * gk::pieceCount(in, sh.cell()));  // a shadow test ~60 ns
+  gk::Lines out = kernel(Err::rangecheck, [&] { return gk::demould(in, sh, &st); });
+  w.done();
   Value info = I.newDict(6);
   putInt(info, "segments", st.segments);
   putInt(info, "trimmed", st.trimmed);
@@ -63,7 +71,11 @@ void op_demould(Interp& I) {
 // part artefact dir pullblocked → n: artefact vertices whose ray along dir hits the part.
 void op_pullblocked(Interp& I) {
   gk::V3 dir = directionArg(I.top());
-  size_t n = kernel(Err::rangecheck, [&] { return gk::blockedVertices(meshOf(I.top(2))->mesh, meshOf(I.top(1))->mesh, dir); });
+  double work = 0;
+  size_t n = kernel(Err::rangecheck, [&] { return gk::blockedVertices(meshOf(I.top(2))->mesh, meshOf(I.top(1))->mesh, dir, &work); });
+  WorkMeter w(I);
+  w.add(4 * work);
+  w.done();
   I.pop(2);
   I.top() = Value::Int(int64_t(n));
 }
@@ -71,7 +83,12 @@ void op_pullblocked(Interp& I) {
 // lines mesh reach support → length: centre line within reach of the mesh's surface.
 void op_support(Interp& I) {
   double reach = distanceArg(I.top(), "the support reach");
-  double s = gk::supportLength(linesOf(I.top(2))->lines, meshOf(I.top(1))->getScene(), reach);
+  WorkMeter w(I);
+  const gk::Scene& sc = w.scene(I.top(1));
+  const gk::Lines& in = linesOf(I.top(2))->lines;
+  w.prepay(gk::pieceCount(in, reach / 8));  // the pieces walked; the queries are charged after
+  double s = kernel(Err::rangecheck, [&] { return gk::supportLength(in, sc, reach); });
+  w.done();
   I.pop(2);
   I.top() = Value::Real(s);
 }
@@ -83,14 +100,23 @@ void op_partingplanes(Interp& I) {
   MeshObj* m = meshOf(I.top(2));
   gk::Box b = m->mesh.bbox();
   if (b.empty()) raise(Err::rangecheck, "the mesh is empty");
+  WorkMeter w(I);
+  auto shadow = [&](int axis, bool up) -> const gk::Shadow& {
+    gk::V3 n{0, 0, 0};
+    n[axis] = up ? 1 : -1;
+    return w.shadow(I.top(2), n, d);
+  };
+  // The shadows first, then the pieces they cut the lines into, charged before the search.
+  double cell = INFINITY;
+  for (int axis = 0; axis < 3; axis++)
+    cell = std::min(cell, kernel(Err::rangecheck, [&] { return shadow(axis, false).cell(); }));
+  const gk::Lines& in = linesOf(I.top(3))->lines;
+  w.prepay(16 * gk::pieceCount(in, cell));  // a piece: its test against six shadows and its copy
+  const gk::Scene& sc = w.scene(I.top(2));
   std::vector<gk::PartingCandidate> cs = kernel(Err::rangecheck, [&] {
-    return gk::partingCandidates(linesOf(I.top(3))->lines, m->getScene(), 7u, reach, b.min, b.max,
-                                 [&](int axis, bool up) -> const gk::Shadow& {
-                                   gk::V3 n{0, 0, 0};
-                                   n[axis] = up ? 1 : -1;
-                                   return m->getShadow(n, d);
-                                 });
+    return gk::partingCandidates(in, sc, 7u, reach, b.min, b.max, shadow);
   });
+  w.done();
   Value out = I.newArray(cs.size());
   static const char* names[] = {"x", "y", "z"};
   for (size_t k = 0; k < cs.size(); k++) {
@@ -109,7 +135,10 @@ void op_partingplanes(Interp& I) {
 // balls mesh clearance failingballs → balls: the node balls closer than R + clearance to the mesh.
 void op_failingballs(Interp& I) {
   double c = distanceArg(I.top(), "the clearance");
-  gk::Lines f = gk::failingBalls(linesOf(I.top(2))->lines, meshOf(I.top(1))->getScene(), c);
+  WorkMeter w(I);
+  const gk::Scene& sc = w.scene(I.top(1));
+  gk::Lines f = gk::failingBalls(linesOf(I.top(2))->lines, sc, c);
+  w.done();
   Value v = newLines(I, std::move(f));
   I.pop(2);
   I.top() = v;
@@ -118,7 +147,11 @@ void op_failingballs(Interp& I) {
 // lines balls extra cutballs → lines: the parts of the lines within R + extra of a ball's centre removed.
 void op_cutballs(Interp& I) {
   double extra = distanceArg(I.top(), "the extra distance");
-  gk::Lines l = gk::cutBalls(linesOf(I.top(2))->lines, linesOf(I.top(1))->lines, extra);
+  double work = 0;
+  gk::Lines l = gk::cutBalls(linesOf(I.top(2))->lines, linesOf(I.top(1))->lines, extra, &work);
+  WorkMeter w(I);
+  w.add(4 * work);
+  w.done();
   Value v = newLines(I, std::move(l));
   I.pop(2);
   I.top() = v;
@@ -128,7 +161,10 @@ void op_cutballs(Interp& I) {
 // minimum of the distance from the part's surface to the artefact (see certifyClearance).
 void op_clearanceof(Interp& I) {
   double c = distanceArg(I.top(), "the clearance");
-  gk::ClearanceCert cert = gk::certifyClearance(meshOf(I.top(2))->mesh, meshOf(I.top(1))->getScene(), c);
+  WorkMeter w(I);
+  const gk::Scene& sc = w.scene(I.top(1));
+  gk::ClearanceCert cert = gk::certifyClearance(meshOf(I.top(2))->mesh, sc, c);
+  w.done();
   gk::Lines pts;
   pts.reserve(cert.failing.size());
   for (gk::V3 p : cert.failing) pts.push_back({p, p, 0, 0});
@@ -146,6 +182,8 @@ void op_clearanceof(Interp& I) {
 void op_ballsholding(Interp& I) {
   std::vector<gk::V3> pts;
   for (const gk::Seg& s : linesOf(I.top())->lines) pts.push_back(s.a);
+  WorkMeter w(I);
+  w.prepay(2 * double(linesOf(I.top(1))->lines.size()) * double(pts.size()));  // each ball against each point
   gk::Lines b = gk::ballsHolding(linesOf(I.top(1))->lines, pts);
   Value v = newLines(I, std::move(b));
   I.pop();
@@ -154,6 +192,9 @@ void op_ballsholding(Interp& I) {
 
 // lines maxradius → r: the largest end radius in the set (0 when none is set).
 void op_maxradius(Interp& I) {
+  WorkMeter w(I);
+  w.add(16.0 * double(linesOf(I.top())->lines.size()));
+  w.done();
   double r = 0;
   for (const gk::Seg& g : linesOf(I.top())->lines) r = std::max({r, g.ra, g.rb});
   I.top() = Value::Real(r);

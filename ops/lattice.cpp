@@ -111,8 +111,10 @@ void op_clip(Interp& I) {
 }
 
 void op_carve(Interp& I) {
-  const gk::Scene& sc = kernel(Err::rangecheck, [&]() -> const gk::Scene& { return meshOf(I.top())->getScene(); });
+  WorkMeter w(I);
+  const gk::Scene& sc = w.scene(I.top());
   gk::Lines out = gk::carve(linesOf(I.top(1))->lines, sc);
+  w.done();
   I.pop();
   I.top() = newLines(I, std::move(out));
 }
@@ -120,16 +122,19 @@ void op_carve(Interp& I) {
 void op_erode(Interp& I) {
   double d = I.top().num();
   if (!(d >= 0) || !std::isfinite(d)) raise(Err::rangecheck, "the erosion distance must be 0 or more");
-  const gk::Scene& sc = meshOf(I.top(1))->getScene();
+  WorkMeter w(I);
+  const gk::Scene& sc = w.scene(I.top(1));
   gk::Lines out = gk::erode(linesOf(I.top(2))->lines, sc, d);
+  w.done();
   I.pop(2);
   I.top() = newLines(I, std::move(out));
 }
 
 void op_split(Interp& I) {
   auto halves = kernel(Err::rangecheck, [&] { return gk::split(linesOf(I.top(1))->lines, static_cast<PlaneObj*>(I.top().ref.obj)->plane); });
-  I.top(1) = newLines(I, std::move(halves.first));
-  I.top() = newLines(I, std::move(halves.second));
+  Value below = newLines(I, std::move(halves.first)), above = newLines(I, std::move(halves.second));
+  I.top(1) = below;
+  I.top() = above;
 }
 
 void checkStrut(double r, int64_t sides) {
@@ -148,7 +153,9 @@ void op_prism(Interp& I) {
 
 void op_cast(Interp& I) {
   const gk::Ray& r = static_cast<RayObj*>(I.top().ref.obj)->ray;
-  std::vector<double> h = meshOf(I.top(1))->getScene().hits(r.origin, r.dir, 0, INFINITY);
+  WorkMeter w(I);
+  std::vector<double> h = w.scene(I.top(1)).hits(r.origin, r.dir, 0, INFINITY);
+  w.done();
   Value out = I.newArray(h.size());
   for (size_t k = 0; k < h.size(); k++) out.elems()[k] = Value::Real(h[k]);
   I.pop();
@@ -200,6 +207,14 @@ Value solidifyStats(Interp& I, const gk::SolidifyStats& st, const gk::Mesh& m) {
   return d;
 }
 
+// A step a strut (~1 us each), and one per 64 of the inner steps of offsets and hulls: a block of
+// parallel struts closer than their radii took ~250 us a strut in the offsets.
+void chargeSolidify(Interp& I, const gk::SolidifyStats& st) {
+  WorkMeter w(I);
+  w.add(st.work + 64.0 * double(st.struts));
+  w.done();
+}
+
 // lines radius sides solidify: struts joined at their nodes into closed, manifold shells.
 void op_solidify(Interp& I) {
   double r = I.top(1).num();
@@ -208,8 +223,10 @@ void op_solidify(Interp& I) {
   gk::SolidifyOptions opt;
   opt.radius = r;
   opt.sides = int(sides);
-  // No stats: solidify leaves only the mesh (solidifyat also gives the stats and node_bounds).
-  gk::Mesh m = kernel(Err::rangecheck, [&] { return gk::solidify(linesOf(I.top(2))->lines, opt); });
+  // solidify leaves only the mesh (solidifyat also gives the stats and node_bounds).
+  gk::SolidifyStats st;
+  gk::Mesh m = kernel(Err::rangecheck, [&] { return gk::solidify(linesOf(I.top(2))->lines, opt, &st); });
+  chargeSolidify(I, st);
   I.pop(2);
   I.top() = newMesh(I, std::move(m));
 }
@@ -227,6 +244,7 @@ void op_solidifyat(Interp& I) {
   opt.flushPlane = &plane;
   gk::SolidifyStats st;
   gk::Mesh m = kernel(Err::rangecheck, [&] { return gk::solidify(linesOf(I.top(3))->lines, opt, &st); });
+  chargeSolidify(I, st);
   Value stats = solidifyStats(I, st, m);
   I.pop(2);
   I.top(1) = newMesh(I, std::move(m));
@@ -240,6 +258,9 @@ void op_keepconnected(Interp& I) {
   box.add(toV3(I.top()));
   size_t pieces = 0, struts = 0;
   gk::Lines kept = gk::keepConnected(linesOf(I.top(2))->lines, box, 0, &pieces, &struts);
+  WorkMeter w(I);
+  w.add(512.0 * double(linesOf(I.top(2))->lines.size()));  // ~8 us a segment: nodes merged, crossings found
+  w.done();
   I.top(2) = newLines(I, std::move(kept));
   I.top(1) = Value::Int(int64_t(pieces));
   I.top() = Value::Int(int64_t(struts));

@@ -108,6 +108,9 @@ gk::Box boxOf(const Value& v) {
 }
 
 void op_bbox(Interp& I) {
+  WorkMeter w(I);  // a step per 4 points
+  w.add(16.0 * double(I.top().type == T::Mesh ? meshOf(I.top())->mesh.V.size() : 2 * linesOf(I.top())->lines.size()));
+  w.done();
   gk::Box b = boxOf(I.top());
   if (b.empty()) raise(Err::rangecheck, "the bounding box of an empty set");
   I.push(fromV3(b.max));
@@ -165,11 +168,19 @@ void op_units(Interp& I) {
   I.pop();
 }
 
-void op_volume(Interp& I) { I.top() = Value::Real(gk::signedVolume(meshOf(I.top())->mesh)); }
+void op_volume(Interp& I) {
+  WorkMeter w(I);
+  w.add(4.0 * double(meshOf(I.top())->mesh.F.size()));
+  w.done();
+  I.top() = Value::Real(gk::signedVolume(meshOf(I.top())->mesh));
+}
 
 // mesh meshinfo → dict of counts and invariants: triangles vertices boundary_edges
 // nonmanifold_edges components closed oriented volume area.
 void op_meshinfo(Interp& I) {
+  WorkMeter w(I);
+  w.add(64.0 * double(meshOf(I.top())->mesh.F.size()));  // edges sorted and walked: ~1 us a triangle
+  w.done();
   gk::MeshStats st = gk::analyze(meshOf(I.top())->mesh);
   Value d = I.newDict(16);
   auto put = [&](const char* k, const Value& v) { d.dict()->put(Value::Name(intern(k)), v); };
@@ -189,14 +200,24 @@ void op_meshinfo(Interp& I) {
 // part artefact mindistance: the smallest distance from the part's surface to the artefact's,
 // sampled at the part's vertices, edge midpoints and face centres.
 void op_mindistance(Interp& I) {
-  const gk::Scene& sc = meshOf(I.top())->getScene();
+  WorkMeter w(I);
+  const gk::Scene& sc = w.scene(I.top());
+  // A sample a vertex and a triangle: most end at once once a small distance is found (no
+  // query work counted), so they are paid for first, a step per 8.
+  const gk::Mesh& part = meshOf(I.top(1))->mesh;
+  w.prepay(8.0 * double(part.V.size() + part.F.size()));
   const double best = kernel(Err::rangecheck, [&] { return gk::minSurfaceDistance(meshOf(I.top(1))->mesh, sc); });
+  w.done();
   I.pop();
   I.top() = Value::Real(best);
 }
 
 // Builds the mesh's Embree scene now rather than at its first query, so it can be timed.
-void op_meshscene(Interp& I) { meshOf(I.top())->getScene(); }
+void op_meshscene(Interp& I) {
+  WorkMeter w(I);
+  w.scene(I.top());
+  w.done();
+}
 
 }  // namespace
 

@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <string>
 #include <limits>
 #include <thread>
 
@@ -18,6 +20,15 @@ constexpr float kNone = -std::numeric_limits<float>::infinity();
 
 double triArea(V3 a, V3 b, V3 c) { return 0.5 * norm(cross(b - a, c - a)); }
 
+// A segment is cut into at most this many pieces or samples (n is an int; a longer one would be
+// hours of queries): past it the operator refuses (rangecheck), naming the lengths.
+constexpr double kMaxPieces = 1e9;
+std::string tooManyPieces(double L, double piece) {
+  char b[200];
+  std::snprintf(b, sizeof b, "a segment %.6g mm long would be cut into %.3g pieces of %.3g mm, over the limit of 1e9", L, L / piece, piece);
+  return b;
+}
+
 // Calls near(midpoint, length) for each of the n equal pieces of segment g whose midpoint is
 // within reach of the surface. The distance is 1-Lipschitz, so one query at a piece's midpoint
 // settles the pieces around it too: a distance f > reach rules out the next (f - reach) / len
@@ -28,6 +39,7 @@ void nearPieces(const Seg& g, const Scene& scene, double reach, double piece, F&
   V3 d = g.b - g.a;
   double L = norm(d);
   if (!std::isfinite(L) || L <= 0) return;
+  if (!(L / piece <= kMaxPieces)) throw GeomError(tooManyPieces(L, piece));
   int n = std::max(1, static_cast<int>(std::ceil(L / piece)));
   double len = L / n;
   for (int i = 0; i < n;) {
@@ -426,6 +438,7 @@ Lines demould(const Lines& segs, const Shadow& shadow, DemouldStats* stats) {
       V3 d = g.b - g.a;
       double L = norm(d);
       if (!std::isfinite(L)) continue;
+      if (!(L / s <= kMaxPieces)) throw GeomError(tooManyPieces(L, s));
       int n = std::max(1, static_cast<int>(std::ceil(L / s)));
       blk.assign(n + 1, 0);
       bool anyBlocked = false;
@@ -459,6 +472,8 @@ Lines demould(const Lines& segs, const Shadow& shadow, DemouldStats* stats) {
   Lines out;
   out.reserve(segs.size());
   for (size_t k = 0; k < segs.size(); k++) {
+    const double L = norm(segs[k].b - segs[k].a);
+    if (std::isfinite(L)) st.samples += std::max(1.0, std::ceil(L / s)) + 1;
     if (lost[k] > 0) {
       st.trimmed++;
       st.lengthRemoved += lost[k];
@@ -484,7 +499,7 @@ Lines demould(const Lines& segs, const Mesh& mesh, V3 dir, double d, DemouldStat
 // BVH of the part (built for this one batch of occlusion rays), which held ~100 bytes a
 // triangle: Nefertiti at 240 mm, 24 cells, wall 3.0 -> ~1.6 s and peak memory 431 -> ~150 MB;
 // at 6 cells ~33 -> ~10 ms CPU.
-size_t blockedVertices(const Mesh& part, const Mesh& artefact, V3 dir) {
+size_t blockedVertices(const Mesh& part, const Mesh& artefact, V3 dir, double* work) {
   const size_t nv = artefact.V.size();
   if (nv == 0 || part.F.empty()) return 0;
   const double dl = norm(dir);
@@ -526,6 +541,7 @@ size_t blockedVertices(const Mesh& part, const Mesh& artefact, V3 dir) {
   }
   const unsigned nt = std::max(1u, maxThreads());
   std::vector<std::vector<uint8_t>> blocked(nt, std::vector<uint8_t>(nv, 0));
+  std::vector<double> visited(nt, 0);
   const size_t pn = part.V.size();
   parallelFor(part.F.size(), 4096, [&](size_t b, size_t e, unsigned wk) {
     uint8_t* hit = blocked[wk].data();
@@ -543,9 +559,11 @@ size_t blockedVertices(const Mesh& part, const Mesh& artefact, V3 dir) {
       const double hmax = std::max({ah, bh, ch});
       const int i0 = cellX(tx0), i1 = cellX(tx1), j0 = cellY(ty0), j1 = cellY(ty1);
       const double sgn = area2 > 0 ? 1 : -1;
+      visited[wk] += 8 + double(j1 - j0 + 1) * double(i1 - i0 + 1);
       for (int j = j0; j <= j1; j++)
         for (int i = i0; i <= i1; i++) {
           const size_t c = size_t(j) * size_t(gx) + size_t(i);
+          visited[wk] += start[c + 1] - start[c];
           for (uint32_t q = start[c]; q < start[c + 1]; q++) {
             const uint32_t k = items[q];
             if (hit[k]) continue;
@@ -564,6 +582,10 @@ size_t blockedVertices(const Mesh& part, const Mesh& artefact, V3 dir) {
         }
     }
   });
+  if (work) {
+    *work = double(nv) + double(gx) * double(gy);
+    for (double x : visited) *work += x;
+  }
   size_t count = 0;
   for (size_t k = 0; k < nv; k++) {
     bool any = false;
@@ -605,8 +627,9 @@ Lines failingBalls(const Lines& balls, const Scene& scene, double clearance) {
   return out;
 }
 
-Lines cutBalls(const Lines& segs, const Lines& balls, double extra) {
+Lines cutBalls(const Lines& segs, const Lines& balls, double extra, double* work) {
   if (balls.empty()) return segs;
+  double tested = double(balls.size());
   // Balls sorted by x, so each segment tests only those whose x range it can reach.
   std::vector<Seg> bs(balls.begin(), balls.end());
   std::sort(bs.begin(), bs.end(), [](const Seg& p, const Seg& q) { return p.a.x < q.a.x; });
@@ -620,7 +643,9 @@ Lines cutBalls(const Lines& segs, const Lines& balls, double extra) {
     double x0 = std::min(g.a.x, g.b.x) - rmax, x1 = std::max(g.a.x, g.b.x) + rmax;
     auto it = std::lower_bound(bs.begin(), bs.end(), x0, [](const Seg& p, double x) { return p.a.x < x; });
     cuts.clear();
+    tested += 4;
     for (; it != bs.end() && it->a.x <= x1; ++it) {
+      tested += 1;
       double rr = std::max(it->ra, it->rb) + extra;
       if (L2 <= 0) {
         if (norm(g.a - it->a) < rr) cuts.push_back({0, 1});
@@ -653,6 +678,7 @@ Lines cutBalls(const Lines& segs, const Lines& balls, double extra) {
     }
     if (t < 1) emit(t, 1);
   }
+  if (work) *work = tested;
   return out;
 }
 
@@ -798,6 +824,16 @@ std::vector<PartingCandidate> partingCandidates(const Lines& eroded, const Scene
     return std::fabs(a.at - 0.5) < std::fabs(b.at - 0.5);
   });
   return out;
+}
+
+double pieceCount(const Lines& segs, double piece) {
+  if (!(piece > 0)) return 0;
+  double n = 0;
+  for (const Seg& g : segs) {
+    const double L = norm(g.b - g.a);
+    if (std::isfinite(L)) n += std::max(1.0, std::ceil(L / piece));
+  }
+  return n;
 }
 
 }  // namespace gk

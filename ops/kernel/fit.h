@@ -53,6 +53,7 @@ class Shadow {
   Shadow() = default;
   bool blocked(V3 p) const;
   double cell() const { return cell_; }
+  size_t cells() const { return top_.size(); }  // the grid, 4 bytes a cell
   V3 dir() const { return w_; }
 
  private:
@@ -74,6 +75,7 @@ struct DemouldStats {
   size_t segments = 0;       // in
   size_t trimmed = 0;        // segments that lost some part
   size_t removed = 0;        // segments that lost everything
+  double samples = 0;        // shadow tests made (the work, for --max-steps)
   double lengthRemoved = 0;  // mm of centre line
 };
 Lines demould(const Lines& segs, const Shadow& shadow, DemouldStats* stats = nullptr);
@@ -83,7 +85,8 @@ Lines demould(const Lines& segs, const Mesh& mesh, V3 dir, double d, DemouldStat
 // how many hit it (0 means the part does not stand in the way of that motion). Exact in double;
 // a ray through a triangle's edge or vertex counts as blocked, an edge-on triangle blocks
 // nothing (its neighbours do).
-size_t blockedVertices(const Mesh& part, const Mesh& artefact, V3 dir);
+// work, when given, gets the number of grid cells and vertex tests visited (for --max-steps).
+size_t blockedVertices(const Mesh& part, const Mesh& artefact, V3 dir, double* work = nullptr);
 
 // --- support: the length of centre line within distance `reach` of the artefact's surface.
 // Pieces no longer than `piece` are classified by their midpoint (piece <= 0: reach / 8).
@@ -96,7 +99,7 @@ double supportLength(const Lines& segs, const Scene& scene, double reach, double
 Lines failingBalls(const Lines& balls, const Scene& scene, double clearance);
 // cutBalls: removes the parts of the segments within R + extra of each ball's centre, so the
 // node they met at is gone and their ends are capped apart (extra keeps the caps from touching).
-Lines cutBalls(const Lines& segs, const Lines& balls, double extra);
+Lines cutBalls(const Lines& segs, const Lines& balls, double extra, double* work = nullptr);  // work: ball tests made
 
 // --- certified clearance of a solid: a lower bound on the distance from every point of the
 // part's surface to the scene, by the distance's Lipschitz bound: for a triangle with centroid
@@ -134,5 +137,9 @@ struct PartingCandidate {
 using ShadowFor = std::function<const Shadow&(int axis, bool up)>;
 std::vector<PartingCandidate> partingCandidates(const Lines& eroded, const Scene& scene, unsigned axisMask,
                                                 double reach, V3 lo, V3 hi, const ShadowFor& shadow);
+
+// How many pieces of at most `piece` the segments make (support, partingplanes and demould
+// test one point a piece), so an operator can charge --max-steps before it starts.
+double pieceCount(const Lines& segs, double piece);
 
 }  // namespace gk

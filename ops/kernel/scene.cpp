@@ -111,6 +111,7 @@ struct QueryState {
   uint32_t tri;
   V3 point;
   double keep = 1;  // the search radius is keep * best (distanceBounds' tolerance)
+  uint64_t tested = 0;  // triangles the callback saw (Scene::work)
 };
 
 float roundUp(double r) {
@@ -139,6 +140,7 @@ RTCRay floatRay(V3 o, V3 u, double len) {
 
 bool pointQueryCallback(RTCPointQueryFunctionArguments* args) {
   auto* q = static_cast<QueryState*>(args->userPtr);
+  ++q->tested;
   const auto& f = q->mesh->F[args->primID];
   V3 c = closestOnTriangle(q->p, q->mesh->V[f[0]], q->mesh->V[f[1]], q->mesh->V[f[2]]);
   double d = norm(q->p - c);
@@ -287,6 +289,7 @@ void Scene::hits(V3 origin, V3 dir, double tmin, double tmax, std::vector<double
   rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(scene_, &hc.ctx, &rh);
+  addWork(16 + raw.size());
 
   // Recompute each distance in double from the double triangle; keep Embree's float value
   // when the ray runs (nearly) in the triangle's plane or the two disagree grossly.
@@ -335,6 +338,7 @@ bool Scene::occluded(V3 origin, V3 dir, double tmax) const {
   rtcInitIntersectContext(&ctx);
   RTCRay r = floatRay(o, u, (t1 - t0) + pad);
   rtcOccluded1(scene_, &ctx, &r);
+  addWork(16);
   return r.tfar == -INFINITY;  // Embree marks an occluded ray so
 }
 
@@ -356,6 +360,7 @@ void Scene::pointQuery(V3 p, double maxDist, double keep, Nearest& r) const {
   RTCPointQueryContext ctx;
   rtcInitPointQueryContext(&ctx);
   rtcPointQuery(scene_, &q, &ctx, pointQueryCallback, &st);
+  addWork(16 + st.tested);
   if (st.best < maxDist) {
     r.found = true;
     r.point = st.point;

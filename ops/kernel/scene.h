@@ -3,6 +3,7 @@
 #pragma once
 #include "geom.h"
 
+#include <atomic>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -81,6 +82,11 @@ class Scene {
   // Length of the bounding-box diagonal (1 for an empty scene): the yardstick for tolerances.
   double scale() const { return scale_; }
   double mergeTolerance() const { return 1e-6 * scale_; }
+  // Work done by the queries so far, for --max-steps: 16 a query (hits, occluded, point
+  // query) plus 1 a triangle it tested (each ~30-50 ns). Counted from every thread.
+  uint64_t work() const { return work_.load(std::memory_order_relaxed); }
+  // Roughly the bytes the scene holds: Embree's BVH and float vertices, and its copy of the mesh.
+  size_t bytes() const { return mesh_.F.size() * 108 + mesh_.V.size() * 40; }
 
  private:
   Mesh mesh_;
@@ -89,6 +95,8 @@ class Scene {
   double floatSlack_ = 0;  // max |v - float(v)| over the vertices: float BVH bounds vs double
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
+  mutable std::atomic<uint64_t> work_{0};
+  void addWork(uint64_t n) const { work_.fetch_add(n, std::memory_order_relaxed); }
   void release();
   void pointQuery(V3 p, double maxDist, double keep, Nearest& r) const;
 };

@@ -25,6 +25,11 @@ constexpr uint32_t kNone = 0xFFFFFFFFu;
 constexpr double kHuge = 1e30;
 // Junctions (valence >= 2) a merged hull may hold; see Solidifier::run and joinTouchingEnds.
 constexpr uint32_t kMaxJunctions = 8;
+// Nodes a hull may gather by joining touching ends (joinTouchingEnds). Dangling ends do not
+// count as junctions, so without this a block of parallel struts closer than their radii
+// joined end to end into one hull: 1100 struts took 5.3 s in the offsets (quadratic in the
+// rings, up to 400 sweeps), 4100 took 59 s.
+constexpr uint32_t kMaxClusterNodes = 16;
 
 // Asks the kernel to back a large output buffer with huge pages: the mesh of a big frame is
 // tens of MB, and first touching it page by page costs more than building it.
@@ -307,7 +312,10 @@ bool Solidifier::offsets() {
       rings[i].off = std::max(rings[i].off, O);
       rings[j].off = std::max(rings[j].off, O);
     }
+  const double perSweep = double(k) * double(k + circles.size() + cutPts.size());
+  st.work += double(k) * double(k);
   for (int sweep = 0; sweep < 400; ++sweep) {
+    st.work += perSweep;
     bool ok = true;
     for (size_t i = 0; i < k; ++i) {
       const double nd = need(i);
@@ -579,6 +587,7 @@ void Solidifier::joinTouchingEnds(std::vector<uint8_t>& dirty) {
           auto it = std::lower_bound(cells.begin(), cells.end(), std::make_pair(k, uint32_t(0)));
           for (; it != cells.end() && it->first == k; ++it) {
             const uint32_t v = it->second;
+            st.work += 2 + (g.adjStart[v + 1] - g.adjStart[v]);
             for (uint32_t q = g.adjStart[v]; q < g.adjStart[v + 1]; ++q) {
               const uint32_t si = g.adj[q] >> 1;
               if (si == own || seen[si] == e) continue;
@@ -596,8 +605,9 @@ void Solidifier::joinTouchingEnds(std::vector<uint8_t>& dirty) {
               }
               // Chains of touching ends would join one hull across the frame (Nefertiti at 24
               // cells, 2 mm struts: 2318 nodes, and the offsets never finished): past
-              // kMaxJunctions the contact is left as a clash (overlapping caps).
-              if (jsize[find(e)] + jsize[find(Y)] > kMaxJunctions) {
+              // kMaxJunctions (or kMaxClusterNodes) the contact is left as a clash (overlapping caps).
+              if (jsize[find(e)] + jsize[find(Y)] > kMaxJunctions ||
+                  (find(e) != find(Y) && csize[find(e)] + csize[find(Y)] > kMaxClusterNodes)) {
                 far = true;
                 continue;
               }
@@ -688,6 +698,7 @@ void Solidifier::clusterOffsets(uint32_t root, const std::vector<uint32_t>& memb
 // triangles (and those of bad rings, so the hull stays closed). False if the hull is flat.
 bool Solidifier::hullRings(std::vector<uint8_t>& bad) {
   ++st.hulls;
+  st.work += 8.0 * double(ipts.size());
   if (!convexHull(ipts.data(), ipts.size(), hws, tris)) return false;
   const size_t R = rings.size();
   const uint32_t un = uint32_t(n);

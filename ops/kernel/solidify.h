@@ -47,6 +47,7 @@ struct SolidifyStats {
                              // one shell per detached strut)
   size_t hulls = 0;          // convex hulls computed
   size_t hullsReused = 0;    // node hulls copied from an identical node (same strut layout)
+  double work = 0;           // inner steps in node offsets and hulls, ~ns each (for --max-steps)
   double tolerance = 0;      // node tolerance used
   std::vector<NodeBound> nodeBounds;  // one per emitted node hull (see solidify's guarantee)
 };
