@@ -556,7 +556,11 @@ UnionVolumeInfo unionVolume(const Lines& segs, double radius, int sides, double 
     p.row1 = std::min(NY - 1, int(std::floor((p.ymax - y0) / h - 0.5)));
     if (p.row0 > p.row1) continue;
     for (int b = p.row0 / kBand; b <= p.row1 / kBand; ++b) ++bandCount[b + 1];
+    info.work += 4.0 * (p.row1 - p.row0 + 1);  // each row it spans looks at it
   }
+  // The rows are walked even where a thin prism covers few cells (fuzz_eval: radii near 1e116
+  // gave a million rows and ~6 ms a call, while the intervals counted stayed few).
+  info.work += 2.0 * NY;
   for (int b = 0; b < nbands; ++b) bandCount[b + 1] += bandCount[b];
   std::vector<uint32_t> bandList(bandCount[nbands]);
   {
@@ -603,6 +607,10 @@ UnionVolumeInfo unionVolume(const Lines& segs, double radius, int sides, double 
       for (uint32_t li = bandCount[band]; li < bandCount[band + 1]; ++li) {
         const VPrism& p = prisms[bandList[li]];
         if (row < p.row0 || row > p.row1) continue;
+        // A bounded prism has faces the ray enters and leaves by; one without (its planes
+        // rounded to vertical, radii near 1e116: fuzz_eval, an out-of-range index under
+        // _GLIBCXX_ASSERTIONS) gives no interval.
+        if (p.nenter == 0 || p.nexit == 0) continue;
         // The columns worth trying on this row.
         double xlo = p.xmin, xhi = p.xmax;
         if (p.band) {
@@ -647,7 +655,7 @@ UnionVolumeInfo unionVolume(const Lines& segs, double radius, int sides, double 
           const Span& sp = S.spans[si];
           if (sp.c1 < c) continue;  // finished: leaves the active list
           const VPrism& p = prisms[sp.prism];
-          const double* bs = &S.bases[sp.base];  // (base, a) per face
+          const double* bs = S.bases.data() + sp.base;  // (base, a) per face
           double t0 = -kInf, t1 = kInf;
           for (uint32_t k = 0; k < p.nenter; ++k) t0 = std::max(t0, bs[2 * k] + bs[2 * k + 1] * x);
           for (uint32_t k = p.nenter; k < p.nenter + p.nexit; ++k) t1 = std::min(t1, bs[2 * k] + bs[2 * k + 1] * x);

@@ -257,6 +257,12 @@ Scene& Scene::operator=(Scene&& o) noexcept {
   return *this;
 }
 
+void Scene::addWork(uint64_t n) const {
+  static std::atomic<unsigned> threads{0};
+  thread_local const unsigned slot = threads.fetch_add(1, std::memory_order_relaxed) % 4;
+  work_[slot].n.fetch_add(n, std::memory_order_relaxed);
+}
+
 std::vector<double> Scene::hits(V3 origin, V3 dir, double tmin, double tmax) const {
   std::vector<double> out;
   hits(origin, dir, tmin, tmax, out);

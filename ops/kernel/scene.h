@@ -84,7 +84,11 @@ class Scene {
   double mergeTolerance() const { return 1e-6 * scale_; }
   // Work done by the queries so far, for --max-steps: 16 a query (hits, occluded, point
   // query) plus 1 a triangle it tested (each ~30-50 ns). Counted from every thread.
-  uint64_t work() const { return work_.load(std::memory_order_relaxed); }
+  uint64_t work() const {
+    uint64_t n = 0;
+    for (const WorkSlot& w : work_) n += w.n.load(std::memory_order_relaxed);
+    return n;
+  }
   // Roughly the bytes the scene holds: Embree's BVH and float vertices, and its copy of the mesh.
   size_t bytes() const { return mesh_.F.size() * 108 + mesh_.V.size() * 40; }
 
@@ -95,8 +99,11 @@ class Scene {
   double floatSlack_ = 0;  // max |v - float(v)| over the vertices: float BVH bounds vs double
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
-  mutable std::atomic<uint64_t> work_{0};
-  void addWork(uint64_t n) const { work_.fetch_add(n, std::memory_order_relaxed); }
+  // One counter per cache line, threads spread over them, so two threads querying at once do
+  // not contend for one line on every query.
+  struct alignas(64) WorkSlot { std::atomic<uint64_t> n{0}; };
+  mutable WorkSlot work_[4];
+  void addWork(uint64_t n) const;
   void release();
   void pointQuery(V3 p, double maxDist, double keep, Nearest& r) const;
 };
