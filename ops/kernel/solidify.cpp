@@ -564,14 +564,39 @@ void Solidifier::joinTouchingEnds(std::vector<uint8_t>& dirty) {
   for (uint32_t i = 0; i < NS; ++i) lens[i] = sg[i].L, Rmax = std::max(Rmax, sg[i].R);
   std::nth_element(lens.begin(), lens.begin() + NS * 9 / 10, lens.end());
   const double c = std::max(lens[NS * 9 / 10], 4 * Rmax);
-  // nodes sorted by cell
+  // Nodes sorted by cell, in two grids: cells about a strut long (c), to find contacts far
+  // along a strut, and cells of 4 Rmax, which hold every node an end can join (the joined node
+  // lies within 2 (RE + R) <= 4 Rmax of the end). An end whose coarse neighbourhood holds more
+  // than kDenseNodes nodes searches the fine one: the same joins, but contacts far from any
+  // node there are not counted as clashes. Without it a block of long parallel struts was
+  // quadratic: 20 000 struts of 75 mm, 7.4 s in this loop alone.
+  constexpr size_t kDenseNodes = 2048;
   Box bb;
   for (const V3& p : g.nodes) bb.add(p);
-  auto cellOf = [&](V3 p, int k) { return int64_t(std::floor((p[k] - bb.min[k]) / c)) + 1; };
   auto key = [](int64_t x, int64_t y, int64_t z) { return uint64_t(x) | (uint64_t(y) << 21) | (uint64_t(z) << 42); };
-  std::vector<std::pair<uint64_t, uint32_t>> cells(NN);
-  for (uint32_t v = 0; v < NN; ++v) cells[v] = {key(cellOf(g.nodes[v], 0), cellOf(g.nodes[v], 1), cellOf(g.nodes[v], 2)), v};
-  std::sort(cells.begin(), cells.end());
+  struct Grid {
+    double c;
+    std::vector<std::pair<uint64_t, uint32_t>> cells;
+  };
+  auto cellOf = [&](const Grid& G, V3 p, int k) { return int64_t(std::floor((p[k] - bb.min[k]) / G.c)) + 1; };
+  auto makeGrid = [&](double cell) {
+    Grid G{cell, std::vector<std::pair<uint64_t, uint32_t>>(NN)};
+    for (uint32_t v = 0; v < NN; ++v)
+      G.cells[v] = {key(cellOf(G, g.nodes[v], 0), cellOf(G, g.nodes[v], 1), cellOf(G, g.nodes[v], 2)), v};
+    std::sort(G.cells.begin(), G.cells.end());
+    return G;
+  };
+  const Grid coarse = makeGrid(c);
+  Grid fine;
+  const double cf = 4 * Rmax * (1 + 1e-9);
+  const bool twoGrids = cf < c;
+  if (twoGrids) fine = makeGrid(cf);
+  auto cellRange = [&](const Grid& G, uint64_t k) {
+    auto lo = std::lower_bound(G.cells.begin(), G.cells.end(), std::make_pair(k, uint32_t(0)));
+    auto hi = lo;
+    while (hi != G.cells.end() && hi->first == k) ++hi;
+    return std::make_pair(lo, hi);
+  };
   std::vector<uint32_t> seen(NS, kNone);
   for (uint32_t e = 0; e < NN; ++e) {
     if (g.valence(e) != 1) continue;
@@ -579,13 +604,28 @@ void Solidifier::joinTouchingEnds(std::vector<uint8_t>& dirty) {
     const V3 E = g.nodes[e];
     const double RE = (g.adj[g.adjStart[e]] & 1) ? sg[own].rb : sg[own].ra;
     bool joined = false, far = false;
-    const int64_t cx = cellOf(E, 0), cy = cellOf(E, 1), cz = cellOf(E, 2);
+    const Grid* G = &coarse;
+    if (twoGrids) {
+      size_t around = 0;
+      const int64_t cx = cellOf(coarse, E, 0), cy = cellOf(coarse, E, 1), cz = cellOf(coarse, E, 2);
+      for (int64_t z = cz - 1; z <= cz + 1; ++z)
+        for (int64_t y = cy - 1; y <= cy + 1; ++y)
+          for (int64_t x = cx - 1; x <= cx + 1; ++x) {
+            auto r = std::lower_bound(coarse.cells.begin(), coarse.cells.end(), std::make_pair(key(x, y, z), uint32_t(0)));
+            auto q = std::lower_bound(r, coarse.cells.end(), std::make_pair(key(x, y, z) + 1, uint32_t(0)));
+            around += size_t(q - r);
+          }
+      st.work += 54;
+      if (around > kDenseNodes) G = &fine;
+    }
+    const int64_t cx = cellOf(*G, E, 0), cy = cellOf(*G, E, 1), cz = cellOf(*G, E, 2);
     for (int64_t z = cz - 1; z <= cz + 1; ++z)
       for (int64_t y = cy - 1; y <= cy + 1; ++y)
         for (int64_t x = cx - 1; x <= cx + 1; ++x) {
           const uint64_t k = key(x, y, z);
-          auto it = std::lower_bound(cells.begin(), cells.end(), std::make_pair(k, uint32_t(0)));
-          for (; it != cells.end() && it->first == k; ++it) {
+          auto range = cellRange(*G, k);
+          auto it = range.first;
+          for (; it != range.second; ++it) {
             const uint32_t v = it->second;
             st.work += 2 + (g.adjStart[v + 1] - g.adjStart[v]);
             for (uint32_t q = g.adjStart[v]; q < g.adjStart[v + 1]; ++q) {

@@ -697,3 +697,27 @@ TEST_CASE("solidify: merged hulls stay local with struts a few radii long") {
     MESSAGE("struts ", st.struts, ", merged nodes ", st.mergedNodes, ", detached ", st.detachedStruts, ", largest hull ball ", worst);
   }
 }
+
+TEST_CASE("solidify: a block of parallel struts closer than their radii stays linear") {
+  // Rows of long parallel struts 0.3 apart with radius 0.5: every end touches its neighbours'
+  // struts. Joined end to end without a bound this made hulls of thousands of rings (offsets
+  // quadratic in the rings) and the contact search scanned every node for every end.
+  auto block = [](int rows) {
+    Lines ls;
+    for (int i = 0; i < rows; ++i)
+      for (int j = 0; j < 25; ++j) ls.push_back({{i * 0.3, -5, j * 0.3}, {i * 0.3, 70, j * 0.3}});
+    return ls;
+  };
+  SolidifyStats small, big;
+  const Lines a = block(8), b = block(32);
+  const Mesh ma = solidify(a, {.radius = 0.5, .sides = 8}, &small);
+  const Mesh mb = solidify(b, {.radius = 0.5, .sides = 8}, &big);
+  CHECK(small.struts == a.size());
+  CHECK(big.struts == b.size());
+  CHECK(small.joinedEnds > 0);
+  // Four times the struts: the work stays within ~4x (quadratic would be ~16x).
+  CHECK(big.work < 6 * small.work);
+  const MeshStats sa = analyze(ma);
+  CHECK(sa.boundary_edges == 0);
+  CHECK(sa.nonmanifold_edges == 0);
+}
