@@ -25,9 +25,7 @@ gk::V3 directionArg(const Value& v) {
 // mesh closeholes → solid info: every boundary loop capped by a fan from its centroid.
 void op_closeholes(Interp& I) {
   gk::HoleInfo hi;
-  WorkMeter w(I);
-  w.add(64.0 * double(meshOf(I.top())->mesh.F.size()));  // edges matched and loops walked, as meshinfo
-  w.done();
+  chargeWork(I, 64.0 * double(meshOf(I.top())->mesh.F.size()));  // edges matched and loops walked, as meshinfo
   gk::Mesh m = gk::capHoles(meshOf(I.top())->mesh, &hi);
   Value d = I.newDict(12);
   putInt(d, "loops", hi.loops);
@@ -73,9 +71,7 @@ void op_pullblocked(Interp& I) {
   gk::V3 dir = directionArg(I.top());
   double work = 0;
   size_t n = kernel(Err::rangecheck, [&] { return gk::blockedVertices(meshOf(I.top(2))->mesh, meshOf(I.top(1))->mesh, dir, &work); });
-  WorkMeter w(I);
-  w.add(4 * work);
-  w.done();
+  chargeWork(I, 4 * work);
   I.pop(2);
   I.top() = Value::Int(int64_t(n));
 }
@@ -149,9 +145,7 @@ void op_cutballs(Interp& I) {
   double extra = distanceArg(I.top(), "the extra distance");
   double work = 0;
   gk::Lines l = gk::cutBalls(linesOf(I.top(2))->lines, linesOf(I.top(1))->lines, extra, &work);
-  WorkMeter w(I);
-  w.add(4 * work);
-  w.done();
+  chargeWork(I, 4 * work);
   Value v = newLines(I, std::move(l));
   I.pop(2);
   I.top() = v;
@@ -182,8 +176,7 @@ void op_clearanceof(Interp& I) {
 void op_ballsholding(Interp& I) {
   std::vector<gk::V3> pts;
   for (const gk::Seg& s : linesOf(I.top())->lines) pts.push_back(s.a);
-  WorkMeter w(I);
-  w.prepay(2 * double(linesOf(I.top(1))->lines.size()) * double(pts.size()));  // each ball against each point
+  chargeWork(I, 2 * double(linesOf(I.top(1))->lines.size()) * double(pts.size()));  // each ball against each point, first
   gk::Lines b = gk::ballsHolding(linesOf(I.top(1))->lines, pts);
   Value v = newLines(I, std::move(b));
   I.pop();
@@ -192,9 +185,7 @@ void op_ballsholding(Interp& I) {
 
 // lines maxradius → r: the largest end radius in the set (0 when none is set).
 void op_maxradius(Interp& I) {
-  WorkMeter w(I);
-  w.add(16.0 * double(linesOf(I.top())->lines.size()));
-  w.done();
+  chargeWork(I, 16.0 * double(linesOf(I.top())->lines.size()));
   double r = 0;
   for (const gk::Seg& g : linesOf(I.top())->lines) r = std::max({r, g.ra, g.rb});
   I.top() = Value::Real(r);

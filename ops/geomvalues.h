@@ -98,6 +98,9 @@ auto kernel(Err code, F&& f) -> decltype(f()) {
   }
 }
 
+// Charges work an operator measured itself, in ~15 ns units: a step per 64 (see WorkMeter).
+inline void chargeWork(Interp& I, double units) { I.chargeSteps(uint64_t(std::min(units, 1e18)) / 64); }
+
 // What a geometry operator's work costs under --max-steps and --max-memory. A plain step is
 // ~15 ns, and these operators run for milliseconds (fuzz_eval found a loop of unionvolume
 // running minutes within 100 000 steps), so each charges about a step per microsecond of work:
@@ -138,15 +141,13 @@ class WorkMeter {
   }
   void add(double units) { units_ += units; }
   // Charges work known before it starts (a step per 64 units), so --max-steps refuses it first.
-  void prepay(double units) { I_.chargeSteps(uint64_t(std::min(units, 1e18)) / 64); }
+  void prepay(double units) { chargeWork(I_, units); }
   void done() {
     uint64_t q = 0;
     for (auto& s : seen_) q += s.first->work() - s.second;
     seen_.clear();
-    const double u = std::min(units_, 1e18);
-    units_ = 0;
-    const uint64_t steps = steps_ + q / 16 + uint64_t(u) / 64;
-    steps_ = 0;
+    const uint64_t steps = steps_ + q / 16 + uint64_t(std::min(units_, 1e18)) / 64;
+    units_ = steps_ = 0;
     if (bytes_) {
       I_.heap.account(bytes_);
       bytes_ = 0;

@@ -209,11 +209,7 @@ Value solidifyStats(Interp& I, const gk::SolidifyStats& st, const gk::Mesh& m) {
 
 // A step a strut (~1 us each), and one per 64 of the inner steps of offsets and hulls: a block of
 // parallel struts closer than their radii took ~250 us a strut in the offsets.
-void chargeSolidify(Interp& I, const gk::SolidifyStats& st) {
-  WorkMeter w(I);
-  w.add(st.work + 64.0 * double(st.struts));
-  w.done();
-}
+void chargeSolidify(Interp& I, const gk::SolidifyStats& st) { chargeWork(I, st.work + 64.0 * double(st.struts)); }
 
 // lines radius sides solidify: struts joined at their nodes into closed, manifold shells.
 void op_solidify(Interp& I) {
@@ -258,9 +254,7 @@ void op_keepconnected(Interp& I) {
   box.add(toV3(I.top()));
   size_t pieces = 0, struts = 0;
   gk::Lines kept = gk::keepConnected(linesOf(I.top(2))->lines, box, 0, &pieces, &struts);
-  WorkMeter w(I);
-  w.add(512.0 * double(linesOf(I.top(2))->lines.size()));  // ~8 us a segment: nodes merged, crossings found
-  w.done();
+  chargeWork(I, 512.0 * double(linesOf(I.top(2))->lines.size()));  // ~8 us a segment: nodes merged, crossings found
   I.top(2) = newLines(I, std::move(kept));
   I.top(1) = Value::Int(int64_t(pieces));
   I.top() = Value::Int(int64_t(struts));

@@ -108,9 +108,7 @@ gk::Box boxOf(const Value& v) {
 }
 
 void op_bbox(Interp& I) {
-  WorkMeter w(I);  // a step per 4 points
-  w.add(16.0 * double(I.top().type == T::Mesh ? meshOf(I.top())->mesh.V.size() : 2 * linesOf(I.top())->lines.size()));
-  w.done();
+  chargeWork(I, 16.0 * double(I.top().type == T::Mesh ? meshOf(I.top())->mesh.V.size() : 2 * linesOf(I.top())->lines.size()));  // a step per 4 points
   gk::Box b = boxOf(I.top());
   if (b.empty()) raise(Err::rangecheck, "the bounding box of an empty set");
   I.push(fromV3(b.max));
@@ -169,18 +167,14 @@ void op_units(Interp& I) {
 }
 
 void op_volume(Interp& I) {
-  WorkMeter w(I);
-  w.add(4.0 * double(meshOf(I.top())->mesh.F.size()));
-  w.done();
+  chargeWork(I, 4.0 * double(meshOf(I.top())->mesh.F.size()));
   I.top() = Value::Real(gk::signedVolume(meshOf(I.top())->mesh));
 }
 
 // mesh meshinfo → dict of counts and invariants: triangles vertices boundary_edges
 // nonmanifold_edges components closed oriented volume area.
 void op_meshinfo(Interp& I) {
-  WorkMeter w(I);
-  w.add(64.0 * double(meshOf(I.top())->mesh.F.size()));  // edges sorted and walked: ~1 us a triangle
-  w.done();
+  chargeWork(I, 64.0 * double(meshOf(I.top())->mesh.F.size()));  // edges sorted and walked: ~1 us a triangle
   gk::MeshStats st = gk::analyze(meshOf(I.top())->mesh);
   Value d = I.newDict(16);
   auto put = [&](const char* k, const Value& v) { d.dict()->put(Value::Name(intern(k)), v); };
@@ -206,7 +200,7 @@ void op_mindistance(Interp& I) {
   // query work counted), so they are paid for first, a step per 8.
   const gk::Mesh& part = meshOf(I.top(1))->mesh;
   w.prepay(8.0 * double(part.V.size() + part.F.size()));
-  const double best = kernel(Err::rangecheck, [&] { return gk::minSurfaceDistance(meshOf(I.top(1))->mesh, sc); });
+  const double best = kernel(Err::rangecheck, [&] { return gk::minSurfaceDistance(part, sc); });
   w.done();
   I.pop();
   I.top() = Value::Real(best);

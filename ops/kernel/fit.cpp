@@ -472,8 +472,6 @@ Lines demould(const Lines& segs, const Shadow& shadow, DemouldStats* stats) {
   Lines out;
   out.reserve(segs.size());
   for (size_t k = 0; k < segs.size(); k++) {
-    const double L = norm(segs[k].b - segs[k].a);
-    if (std::isfinite(L)) st.samples += std::max(1.0, std::ceil(L / s)) + 1;
     if (lost[k] > 0) {
       st.trimmed++;
       st.lengthRemoved += lost[k];

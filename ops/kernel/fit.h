@@ -75,7 +75,6 @@ struct DemouldStats {
   size_t segments = 0;       // in
   size_t trimmed = 0;        // segments that lost some part
   size_t removed = 0;        // segments that lost everything
-  double samples = 0;        // shadow tests made (the work, for --max-steps)
   double lengthRemoved = 0;  // mm of centre line
 };
 Lines demould(const Lines& segs, const Shadow& shadow, DemouldStats* stats = nullptr);
