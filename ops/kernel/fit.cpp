@@ -537,6 +537,10 @@ size_t blockedVertices(const Mesh& part, const Mesh& artefact, V3 dir, double* w
     for (size_t k = 0; k < nv; k++)
       if (cellOfV[k] != UINT32_MAX) items[fill[cellOfV[k]]++] = uint32_t(k);
   }
+  // Per cell, the lowest vertex: a triangle wholly below it blocks none of the cell's vertices.
+  std::vector<double> lowest(size_t(gx) * gy, INFINITY);
+  for (size_t k = 0; k < nv; k++)
+    if (cellOfV[k] != UINT32_MAX) lowest[cellOfV[k]] = std::min(lowest[cellOfV[k]], pv[k].h);
   const unsigned nt = std::max(1u, maxThreads());
   std::vector<std::vector<uint8_t>> blocked(nt, std::vector<uint8_t>(nv, 0));
   std::vector<double> visited(nt, 0);
@@ -557,10 +561,41 @@ size_t blockedVertices(const Mesh& part, const Mesh& artefact, V3 dir, double* w
       const double hmax = std::max({ah, bh, ch});
       const int i0 = cellX(tx0), i1 = cellX(tx1), j0 = cellY(ty0), j1 = cellY(ty1);
       const double sgn = area2 > 0 ? 1 : -1;
-      visited[wk] += 8 + double(j1 - j0 + 1) * double(i1 - i0 + 1);
-      for (int j = j0; j <= j1; j++)
-        for (int i = i0; i <= i1; i++) {
+      const double ex[3] = {ax, bx, cx}, ey[3] = {ay, by, cy};
+      const double pad = 1e-6 * cs;
+      visited[wk] += 8;
+      for (int j = j0; j <= j1; j++) {
+        // Only the cells of this row that the triangle crosses: its x-range inside the row's
+        // strip (padded by a hair, so rounding adds cells and never drops one). A strut's long
+        // thin triangles lie diagonally across the grid, and their bounding boxes were mostly
+        // empty cells. With the per-cell lowest vertex below, the main job's pullblocked (2 calls)
+        // went from ~50 to ~22 ms CPU.
+        int a0 = i0, a1 = i1;
+        if (j0 < j1) {
+          const double ylo = j == 0 ? -INFINITY : wmin + j * cs - pad;
+          const double yhi = j == gy - 1 ? INFINITY : wmin + (j + 1) * cs + pad;
+          double xlo = INFINITY, xhi = -INFINITY;
+          for (int k = 0; k < 3; k++) {
+            const double px = ex[k], py = ey[k], qx = ex[(k + 1) % 3], qy = ey[(k + 1) % 3];
+            double t0 = 0, t1 = 1;
+            if (py == qy) {
+              if (py < ylo || py > yhi) continue;
+            } else {
+              double s0 = (ylo - py) / (qy - py), s1 = (yhi - py) / (qy - py);
+              if (s0 > s1) std::swap(s0, s1);
+              t0 = std::max(t0, s0), t1 = std::min(t1, s1);
+              if (!(t0 <= t1)) continue;
+            }
+            const double x0 = px + (qx - px) * t0, x1 = px + (qx - px) * t1;
+            xlo = std::min({xlo, x0, x1}), xhi = std::max({xhi, x0, x1});
+          }
+          if (!(xlo <= xhi)) continue;
+          a0 = std::max(i0, cellX(xlo - pad)), a1 = std::min(i1, cellX(xhi + pad));
+        }
+        visited[wk] += double(a1 - a0 + 1);
+        for (int i = a0; i <= a1; i++) {
           const size_t c = size_t(j) * size_t(gx) + size_t(i);
+          if (hmax < lowest[c]) continue;
           visited[wk] += start[c + 1] - start[c];
           for (uint32_t q = start[c]; q < start[c + 1]; q++) {
             const uint32_t k = items[q];
@@ -578,6 +613,7 @@ size_t blockedVertices(const Mesh& part, const Mesh& artefact, V3 dir, double* w
             if (th >= p.h) hit[k] = 1;
           }
         }
+      }
     }
   });
   if (work) {

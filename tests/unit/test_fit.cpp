@@ -7,6 +7,8 @@
 #include <random>
 
 #include "fit.h"
+#include "lattice.h"
+#include "scene.h"
 #include "mesh_check.h"
 #include "test_meshes.h"
 
@@ -226,6 +228,34 @@ TEST_CASE("blockedVertices agrees with ray casting vertex by vertex") {
     nonzero += expect > 0;
   }
   CHECK(nonzero > 3);  // the directions do meet the spheres
+}
+
+TEST_CASE("blockedVertices agrees with ray casting under long thin diagonal struts") {
+  // A frame's triangles are long and thin and lie across the vertex grid at every angle; only
+  // the cells they cross are tested (row spans, each cell's lowest vertex), so check those
+  // shortcuts against Embree on struts like a lattice's, vertex by vertex.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-14, 14);
+  std::normal_distribution<double> g;
+  Mesh art = testmesh::icosphere(6, 4);
+  Lines struts;
+  for (int i = 0; i < 300; i++) {
+    V3 a{u(rng), u(rng), u(rng)};
+    V3 b = a + normalized(V3{g(rng), g(rng), g(rng)}) * 9.0;
+    if (norm(a) < 7 || norm(b) < 7) continue;
+    struts.push_back(Seg{a, b});
+  }
+  Mesh part = prism(struts, 0.3, 8);
+  Scene ps(part);
+  int partial = 0;
+  for (int k = 0; k < 8; k++) {
+    V3 dir = normalized(V3{g(rng), g(rng), g(rng)});
+    size_t expect = 0;
+    for (const V3& v : art.V) expect += ps.occluded(v, dir);
+    CHECK(blockedVertices(part, art, dir) == expect);
+    partial += expect > 0 && expect < art.V.size();
+  }
+  CHECK(partial > 3);  // some vertices blocked and some free: the test can tell
 }
 
 TEST_CASE("supportLength counts the centre line within reach") {
