@@ -547,6 +547,7 @@ size_t blockedVertices(const Mesh& part, const Mesh& artefact, V3 dir, double* w
   const size_t pn = part.V.size();
   parallelFor(part.F.size(), 4096, [&](size_t b, size_t e, unsigned wk) {
     uint8_t* hit = blocked[wk].data();
+    double seen = 0;  // the work, summed here: visited[] entries share a cache line between threads
     for (size_t f = b; f < e; f++) {
       const auto& t = part.F[f];
       if (t[0] >= pn || t[1] >= pn || t[2] >= pn) continue;
@@ -563,7 +564,7 @@ size_t blockedVertices(const Mesh& part, const Mesh& artefact, V3 dir, double* w
       const double sgn = area2 > 0 ? 1 : -1;
       const double ex[3] = {ax, bx, cx}, ey[3] = {ay, by, cy};
       const double pad = 1e-6 * cs;
-      visited[wk] += 8;
+      seen += 8;
       for (int j = j0; j <= j1; j++) {
         // Only the cells of this row that the triangle crosses: its x-range inside the row's
         // strip (padded by a hair, so rounding adds cells and never drops one). A strut's long
@@ -592,11 +593,11 @@ size_t blockedVertices(const Mesh& part, const Mesh& artefact, V3 dir, double* w
           if (!(xlo <= xhi)) continue;
           a0 = std::max(i0, cellX(xlo - pad)), a1 = std::min(i1, cellX(xhi + pad));
         }
-        visited[wk] += double(a1 - a0 + 1);
+        seen += double(a1 - a0 + 1);
         for (int i = a0; i <= a1; i++) {
           const size_t c = size_t(j) * size_t(gx) + size_t(i);
           if (hmax < lowest[c]) continue;
-          visited[wk] += start[c + 1] - start[c];
+          seen += start[c + 1] - start[c];
           for (uint32_t q = start[c]; q < start[c + 1]; q++) {
             const uint32_t k = items[q];
             if (hit[k]) continue;
@@ -615,6 +616,7 @@ size_t blockedVertices(const Mesh& part, const Mesh& artefact, V3 dir, double* w
         }
       }
     }
+    visited[wk] += seen;
   });
   if (work) {
     *work = double(nv) + double(gx) * double(gy);
