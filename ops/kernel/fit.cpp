@@ -541,6 +541,19 @@ size_t blockedVertices(const Mesh& part, const Mesh& artefact, V3 dir, double* w
   std::vector<double> lowest(size_t(gx) * gy, INFINITY);
   for (size_t k = 0; k < nv; k++)
     if (cellOfV[k] != UINT32_MAX) lowest[cellOfV[k]] = std::min(lowest[cellOfV[k]], pv[k].h);
+  // And per block of 8 x 8 cells, and overall: most of a half's triangles are below every
+  // vertex near them, and these reject them before any row is walked: pullblocked's 2 calls,
+  // main job ~22 -> ~8 ms CPU, Nefertiti at 240 mm and 24 cells ~600 -> ~250 ms.
+  constexpr int kBlock = 8;
+  const int bgx = (gx + kBlock - 1) / kBlock, bgy = (gy + kBlock - 1) / kBlock;
+  std::vector<double> blockLowest(size_t(bgx) * bgy, INFINITY);
+  double lowestAll = INFINITY;
+  for (int j = 0; j < gy; j++)
+    for (int i = 0; i < gx; i++) {
+      double& b = blockLowest[size_t(j / kBlock) * bgx + i / kBlock];
+      b = std::min(b, lowest[size_t(j) * gx + i]);
+      lowestAll = std::min(lowestAll, b);
+    }
   const unsigned nt = std::max(1u, maxThreads());
   std::vector<std::vector<uint8_t>> blocked(nt, std::vector<uint8_t>(nv, 0));
   std::vector<double> visited(nt, 0);
@@ -552,15 +565,20 @@ size_t blockedVertices(const Mesh& part, const Mesh& artefact, V3 dir, double* w
       const auto& t = part.F[f];
       if (t[0] >= pn || t[1] >= pn || t[2] >= pn) continue;
       const V3 &A = part.V[t[0]], &B = part.V[t[1]], &C = part.V[t[2]];
-      const double ax = dot(A, u), ay = dot(A, w), bx = dot(B, u), by = dot(B, w), cx = dot(C, u), cy = dot(C, w);
       const double ah = dot(A, d), bh = dot(B, d), ch = dot(C, d);
+      const double hmax = std::max({ah, bh, ch});
+      if (hmax < lowestAll) continue;  // below every vertex
+      const double ax = dot(A, u), ay = dot(A, w), bx = dot(B, u), by = dot(B, w), cx = dot(C, u), cy = dot(C, w);
       const double area2 = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
       if (!(std::fabs(area2) > 0) || !std::isfinite(area2 + ah + bh + ch)) continue;  // edge-on or broken
       const double tx0 = std::min({ax, bx, cx}), tx1 = std::max({ax, bx, cx});
       const double ty0 = std::min({ay, by, cy}), ty1 = std::max({ay, by, cy});
       if (tx1 < umin || tx0 > umax || ty1 < wmin || ty0 > wmax) continue;
-      const double hmax = std::max({ah, bh, ch});
       const int i0 = cellX(tx0), i1 = cellX(tx1), j0 = cellY(ty0), j1 = cellY(ty1);
+      bool reaches = false;  // is some block under the triangle's box lower than its top?
+      for (int bj = j0 / kBlock; bj <= j1 / kBlock && !reaches; bj++)
+        for (int bi = i0 / kBlock; bi <= i1 / kBlock && !reaches; bi++) reaches = hmax >= blockLowest[size_t(bj) * bgx + bi];
+      if (!reaches) continue;
       const double sgn = area2 > 0 ? 1 : -1;
       const double ex[3] = {ax, bx, cx}, ey[3] = {ay, by, cy};
       const double pad = 1e-6 * cs;
