@@ -26,7 +26,8 @@ gk::V3 directionArg(const Value& v) {
 void op_closeholes(Interp& I) {
   gk::HoleInfo hi;
   chargeWork(I, 64.0 * double(meshOf(I.top())->mesh.F.size()));  // edges matched and loops walked, as meshinfo
-  gk::Mesh m = gk::capHoles(meshOf(I.top())->mesh, &hi);
+  gk::Mesh m;
+  const bool capped = gk::capHolesInto(meshOf(I.top())->mesh, m, &hi);
   Value d = I.newDict(12);
   putInt(d, "loops", hi.loops);
   putInt(d, "boundary_edges", hi.boundaryEdges);
@@ -38,8 +39,7 @@ void op_closeholes(Interp& I) {
   putNum(d, "largest_cap_area_mm2", hi.largestCapArea);
   putNum(d, "cap_flatness_mm", hi.capFlatness);
   d.dict()->put(Value::Name(intern("ambiguous")), Value::Bool(hi.ambiguous()));
-  Value solid = newMesh(I, std::move(m));
-  I.top() = solid;
+  if (capped) I.top() = newMesh(I, std::move(m));  // else the mesh is its own solid (meshes never change)
   I.push(d);
 }
 

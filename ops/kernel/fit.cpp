@@ -116,45 +116,51 @@ int clipSlab(const double (*in)[3], int n, int ax, double lo, double hi, double 
 // capHoles
 
 Mesh capHoles(const Mesh& mesh, HoleInfo* info) {
+  Mesh out;
+  if (!capHolesInto(mesh, out, info)) out = mesh;
+  return out;
+}
+
+bool capHolesInto(const Mesh& mesh, Mesh& out, HoleInfo* info) {
   HoleInfo hi;
-  Mesh out = mesh;
+  bool copied = false;  // out becomes the mesh at the first cap: a closed scan is never copied
   size_t nv = mesh.V.size();
-  // Undirected edges with the direction they have in their (first) triangle.
-  struct E { uint64_t key; uint32_t a, b; };
-  std::vector<E> edges;
-  edges.reserve(mesh.F.size() * 3);
-  for (const auto& f : mesh.F) {
-    if (f[0] >= nv || f[1] >= nv || f[2] >= nv) continue;
-    hi.surfaceArea += triArea(mesh.V[f[0]], mesh.V[f[1]], mesh.V[f[2]]);
-    for (int k = 0; k < 3; k++) {
-      uint32_t a = f[k], b = f[(k + 1) % 3];
-      if (a == b) continue;
-      uint64_t key = (uint64_t(std::min(a, b)) << 32) | std::max(a, b);
-      edges.push_back({key, a, b});
+  if (nv >= (size_t(1) << 31)) throw GeomError("closeholes: the mesh has 2^31 vertices or more");
+  // The undirected edges grouped by their smaller vertex (a counting sort), each held as its
+  // larger vertex with the top bit set when its triangle runs it from the larger end: 4 bytes
+  // an edge. Then each vertex's few edges are sorted, and an edge met once is on the boundary.
+  // (It held 16 bytes an edge twice over, as key and ends, sorted: the 1.1M-triangle scan's
+  // closeholes ~110 -> ~75 ms, and not copying it when closed ~65 ms.)
+  std::vector<uint32_t> at(nv + 1, 0);
+  auto eachEdge = [&](auto&& f) {
+    for (const auto& t : mesh.F) {
+      if (t[0] >= nv || t[1] >= nv || t[2] >= nv) continue;
+      for (int k = 0; k < 3; k++)
+        if (t[k] != t[(k + 1) % 3]) f(t[k], t[(k + 1) % 3]);
     }
-  }
-  // In key order: a counting sort on the smaller vertex, then each vertex's few edges by the
-  // larger one (the 1.1M-triangle scan: std::sort of 3.4M edges took ~150 of closeholes' 230 ms).
-  {
-    std::vector<uint32_t> at(nv + 1, 0);
-    for (const E& e : edges) at[(e.key >> 32) + 1]++;
-    for (size_t v = 0; v < nv; v++) at[v + 1] += at[v];
-    std::vector<E> sorted(edges.size());
-    for (const E& e : edges) sorted[at[e.key >> 32]++] = e;
-    size_t b = 0;
-    for (size_t v = 0; v < nv; v++) {
-      const size_t e = at[v];  // the fill moved each start to the next vertex's
-      std::sort(sorted.begin() + b, sorted.begin() + e, [](const E& x, const E& y) { return x.key < y.key; });
-      b = e;
-    }
-    edges.swap(sorted);
-  }
+  };
+  for (const auto& t : mesh.F)
+    if (t[0] < nv && t[1] < nv && t[2] < nv) hi.surfaceArea += triArea(mesh.V[t[0]], mesh.V[t[1]], mesh.V[t[2]]);
+  eachEdge([&](uint32_t a, uint32_t b) { at[std::min(a, b) + 1]++; });
+  for (size_t v = 0; v < nv; v++) at[v + 1] += at[v];
+  constexpr uint32_t kDown = 0x80000000u, kIndex = 0x7FFFFFFFu;
+  std::vector<uint32_t> other(at[nv]);
+  eachEdge([&](uint32_t a, uint32_t b) { other[at[std::min(a, b)]++] = a < b ? b : (a | kDown); });
+  struct E { uint32_t a, b; };  // a boundary edge, in its triangle's direction
   std::vector<E> boundary;
-  for (size_t i = 0; i < edges.size();) {
-    size_t j = i;
-    while (j < edges.size() && edges[j].key == edges[i].key) j++;
-    if (j - i == 1) boundary.push_back(edges[i]);
-    i = j;
+  for (size_t v = 0, b = 0; v < nv; v++) {
+    const size_t e = at[v];  // the fill moved each start to the next vertex's
+    std::sort(other.begin() + b, other.begin() + e, [](uint32_t x, uint32_t y) { return (x & kIndex) < (y & kIndex); });
+    for (size_t i = b; i < e;) {
+      size_t j = i + 1;
+      while (j < e && (other[j] & kIndex) == (other[i] & kIndex)) j++;
+      if (j - i == 1) {
+        const uint32_t w = other[i] & kIndex;
+        boundary.push_back(other[i] & kDown ? E{w, uint32_t(v)} : E{uint32_t(v), w});
+      }
+      i = j;
+    }
+    b = e;
   }
   hi.boundaryEdges = boundary.size();
   if (!boundary.empty()) {
@@ -189,6 +195,7 @@ Mesh capHoles(const Mesh& mesh, HoleInfo* info) {
       if (0.5 * norm(nrm) < 0.2 * fan) { hi.cracks++; return; }
       nrm = normalized(nrm);
       for (size_t i = 0; i < n; i++) hi.capFlatness = std::max(hi.capFlatness, std::fabs(dot(mesh.V[loop[i]] - c, nrm)));
+      if (!copied) out = mesh, copied = true;
       uint32_t ci = static_cast<uint32_t>(out.V.size());
       out.V.push_back(c);
       for (size_t i = 0; i < n; i++) {
@@ -243,7 +250,7 @@ Mesh capHoles(const Mesh& mesh, HoleInfo* info) {
     }
   }
   if (info) *info = hi;
-  return out;
+  return copied;
 }
 
 // ---------------------------------------------------------------------------------------------

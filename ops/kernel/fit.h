@@ -35,6 +35,9 @@ struct HoleInfo {
   bool ambiguous() const { return capArea > 0.25 * surfaceArea; }
 };
 Mesh capHoles(const Mesh& mesh, HoleInfo* info = nullptr);
+// The same into out, which is left alone (no copy of the mesh) when nothing is capped: then
+// it returns false and the mesh itself is the solid.
+bool capHolesInto(const Mesh& mesh, Mesh& out, HoleInfo* info = nullptr);
 
 // --- shadows: the artefact seen along a direction
 // For the unit direction w, a grid over the plane perpendicular to w (coordinates u, v) holds,

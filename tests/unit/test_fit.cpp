@@ -74,13 +74,17 @@ TEST_CASE("capHoles closes an open box and an open sphere, and leaves a closed m
   Mesh same = capHoles(box, &none);
   CHECK(none.loops == 0);
   CHECK(same.F.size() == box.F.size());
+  Mesh untouched;
+  CHECK_FALSE(capHolesInto(box, untouched));  // closed: nothing capped, nothing copied
+  CHECK(untouched.F.empty());
 
   Mesh open = box;
   open.F.erase(open.F.begin() + 2, open.F.begin() + 4);  // the top face (z = 10)
   MeshStats before = analyze(open);
   REQUIRE(before.boundary_edges == 4);
   HoleInfo hi;
-  Mesh capped = capHoles(open, &hi);
+  Mesh capped;
+  CHECK(capHolesInto(open, capped, &hi));
   MeshStats after = analyze(capped);
   CHECK(hi.loops == 1);
   CHECK(after.closed());
