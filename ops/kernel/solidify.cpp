@@ -589,7 +589,14 @@ void Solidifier::joinTouchingEnds(std::vector<uint8_t>& dirty) {
   const Grid coarse = makeGrid(c);
   Grid fine;
   const double cf = 4 * Rmax * (1 + 1e-9);
-  const bool twoGrids = cf < c;
+  // No end can be dense when 27 of the fullest cell hold no more than kDenseNodes: then the
+  // check is skipped (it cost 54 binary searches an end, the carved bench's base 150 -> 159 ms).
+  size_t fullest = 0;
+  for (size_t i = 0, j; i < coarse.cells.size(); i = j) {
+    for (j = i + 1; j < coarse.cells.size() && coarse.cells[j].first == coarse.cells[i].first;) ++j;
+    fullest = std::max(fullest, j - i);
+  }
+  const bool twoGrids = cf < c && 27 * fullest > kDenseNodes;
   if (twoGrids) fine = makeGrid(cf);
   auto cellRange = [&](const Grid& G, uint64_t k) {
     auto lo = std::lower_bound(G.cells.begin(), G.cells.end(), std::make_pair(k, uint32_t(0)));
