@@ -304,3 +304,69 @@ def prove_manifold(check):
             and abs(r[2]["volume"] - 280) < 1e-6 and abs(r[3]["volume"]) < 1e-9 and r[4]["status"] != "NoError")
     return check(good, "oracle control: Manifold gives box volumes 1000, 1000 mm3, their intersection 280 mm3, "
                  "0 for boxes sharing a face, and rejects an open box", json.dumps(r))
+
+
+def prusa_objects(path):
+    """PrusaSlicer's --info for each object of a file (STL or 3MF): a list of dicts of its
+    key = value lines, or None when PrusaSlicer is not installed."""
+    if not shutil.which("prusa-slicer"):
+        return None
+    p = subprocess.run(["prusa-slicer", "--info", path], capture_output=True, text=True, timeout=600)
+    objs = []
+    for line in p.stdout.splitlines():
+        if line.startswith("["):
+            objs.append({})
+        elif "=" in line and objs:
+            k, v = line.split("=", 1)
+            objs[-1][k.strip()] = v.strip()
+    return [o for o in objs if o]  # a log line in brackets opens an empty one
+
+
+CUBE_GML = ("[ (0,0,0) (1,0,0) (1,1,0) (0,1,0) (0,0,1) (1,0,1) (1,1,1) (0,1,1) ] "
+            "[ [0 2 1] [0 3 2] [4 5 6] [4 6 7] [0 1 5] [0 5 4] [3 7 6] [3 6 2] [0 4 7] [0 7 3] [1 2 6] [1 6 5] ] ")
+
+
+def prove_prusa(check, run):
+    """PrusaSlicer's controls, for STL and for 3MF: a closed box reads as one manifold part of
+    its volume, an open box as not manifold; a 3MF of a 2 mm and a 1 mm cube (written by gmlrun,
+    `run` being the test's runner) as two manifold objects of 8 and 1 mm3."""
+    if not check(shutil.which("prusa-slicer") is not None, "oracle: PrusaSlicer is installed"):
+        return False
+    with tempfile.TemporaryDirectory() as d:
+        good, opened = os.path.join(d, "good.stl"), os.path.join(d, "open.stl")
+        write_stl(good, *box((0, 0, 0), (10, 10, 4)))
+        ov, of = box((0, 0, 0), (10, 10, 10))
+        write_stl(opened, ov, of[:-1])
+        g, o = prusa_objects(good), prusa_objects(opened)
+        ok = check(len(g) == 1 and g[0].get("manifold") == "yes" and g[0].get("number_of_parts") == "1"
+                   and abs(float(g[0].get("volume", "nan")) - 400) < 1e-2 and all(x.get("manifold") != "yes" for x in o),
+                   "oracle control: PrusaSlicer reads a closed STL box as one manifold part of 400 mm3, and an open one "
+                   "not as manifold (it refuses to load it)", str((g, o)))
+        rc, so, se = run(["-o", d, "-e", CUBE_GML + "meshfrom !c "
+                          "[ [ \"big\" :c 2 scale ] [ \"small\" :c (5,0,0) translate ] ] outdir \"/ctl.3mf\" concat savescene "
+                          + CUBE_GML.replace("[1 6 5] ]", "]") + "meshfrom outdir \"/open.3mf\" concat savemesh"])
+        if not check(rc == 0, "oracle control: gmlrun writes the control 3MFs", so + se):
+            return False
+        objs, op = prusa_objects(os.path.join(d, "ctl.3mf")), prusa_objects(os.path.join(d, "open.3mf"))
+        vols = sorted(float(x.get("volume", "nan")) for x in objs)
+        ok &= check(len(objs) == 2 and all(x.get("manifold") == "yes" for x in objs) and abs(vols[0] - 1) < 1e-3
+                    and abs(vols[1] - 8) < 1e-3 and len(op) == 1 and op[0].get("manifold") == "no",
+                    "oracle control: PrusaSlicer reads a 3MF of two cubes as manifold objects of 1 and 8 mm3, an open "
+                    "cube's as not manifold", str((objs, op)))
+    return ok
+
+
+def check_3mf(check, name, path, parts, manifold=True):
+    """The frame's 3MF against the report's parts: one object per part, each manifold (unless the
+    joints are overlapping prisms), with the report's volume within 0.5 % and its triangle count."""
+    objs = prusa_objects(path)
+    check(len(objs) == len(parts), "%s: PrusaSlicer sees %d objects in the 3MF (%d)" % (name, len(parts), len(objs)))
+    if manifold:
+        check(all(o.get("manifold") == "yes" for o in objs), "%s: each 3MF object is manifold" % name, str(objs))
+    for o, part in zip(objs, parts):
+        v, want = float(o.get("volume", "nan")), part["volume_mm3"]
+        if manifold:
+            check(abs(v - want) <= 0.005 * want, "%s: 3MF %s volume %.1f mm3 vs the report's %.1f (%.4f %%)"
+                  % (name, part["name"], v, want, 100 * abs(v - want) / want))
+        check(o.get("number_of_facets") == str(part["triangles"]), "%s: 3MF %s has the report's %s triangles"
+              % (name, part["name"], part["triangles"]), str(o))

@@ -53,3 +53,12 @@ def read_png(path):
         out[y] = cur
         prev = cur
     return out.reshape(h, w, bpp)
+
+
+def preview_classes(img):
+    """Masks of a preview's three colours: orange (base), blue (summit), ivory (artefact)."""
+    r, g, b = img[..., 0], img[..., 1], img[..., 2]
+    orange = (r > b + 60) & (r > g + 15) & (g > b + 20)
+    blue = (b > r + 60) & (b > g + 15)
+    ivory = (r > 110) & (g > 110) & (b > 95) & (abs(r - g) < 25) & (r - b < 45) & (r - b >= -5)
+    return orange, blue, ivory

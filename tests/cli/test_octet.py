@@ -10,6 +10,7 @@
 # is set. The halves' overlap is measured here; with GMLRUN_OVERLAP_DEFERRED set (ctest) it is
 # only recorded, and cli/test_overlap asserts it, so an overlap fails that case alone.
 import json
+import re
 import os
 import shutil
 import subprocess
@@ -36,6 +37,7 @@ if len(sys.argv) > 1 and sys.argv[1] == "--list":
 import numpy as np  # noqa: E402  (--list runs without them)
 
 import oracle  # noqa: E402
+from pngread import preview_classes, read_png  # noqa: E402
 from common import GMLRUN, ROOT, run, check, finish, forget_overlap, record_overlap  # noqa: E402
 
 FACTOR = {"mm": 1.0, "cm": 10.0, "m": 1000.0, "in": 25.4}
@@ -143,6 +145,25 @@ def overlap(name, files, parts):
     return x["volume"]
 
 
+def sending_checks(name, out, stem, parts, prisms, oracles):
+    """The outputs for looking and sending (issue 20), on every scan: the preview shows both halves
+    and the artefact in their colours; the 3MF holds both halves, manifold, with the report's
+    volumes (PrusaSlicer); the HTML report is one self-contained file that names the artefact."""
+    png, tmf, html = (os.path.join(out, stem + s) for s in ("_preview.png", "_frame.3mf", "_report.html"))
+    if check(os.path.isfile(png), "%s: the preview picture is written" % name):
+        o, b, i = preview_classes(read_png(png))
+        check(o.mean() > 0.01 and b.mean() > 0.01 and i.mean() > 0.002,
+              "%s: the preview shows the base, the summit and the artefact (orange %.3f, blue %.3f, ivory %.3f)"
+              % (name, o.mean(), b.mean(), i.mean()))
+    if check(os.path.isfile(tmf), "%s: the 3MF is written" % name) and oracles["prusa3mf"]:
+        oracle.check_3mf(check, name, tmf, parts, manifold=not prisms)
+    if check(os.path.isfile(html), "%s: the HTML report is written" % name):
+        text = open(html, encoding="utf-8").read()
+        check(stem in text and "<svg" in text and "data:image/png;base64," in text
+              and not re.search(r"""(src|href)\s*=\s*["']?(https?:|//)""", text),
+              "%s: the HTML report names the artefact, has its histogram and pictures, and loads nothing from outside" % name)
+
+
 def job(name, artefact, units, extra, oracles):
     row = {"name": name, "o3d": [], "blocked": [], "inside": "-", "overlap": None}
     forget_overlap("test_octet", name)
@@ -180,6 +201,7 @@ def job(name, artefact, units, extra, oracles):
             vol = float(fields.get("volume", "nan"))
             check(abs(vol - part["volume_mm3"]) <= 0.005 * part["volume_mm3"],
                   "%s: PrusaSlicer's volume %.1f agrees with the report's %.1f within 0.5%%" % (name, vol, part["volume_mm3"]))
+        sending_checks(name, out, stem, parts, prisms, oracles)
         check(rep["min_clearance_mm"] >= CLEARANCE - 0.05, "%s: reported clearance %.3f >= %.2f" % (name, rep["min_clearance_mm"], CLEARANCE - 0.05))
         if not prisms:
             check(rep["clearance_guaranteed"] is True and all(p["solid"]["clearance_guaranteed"] for p in parts),
@@ -208,6 +230,7 @@ def prove_oracles():
     """Every oracle's control, once per run; a tool that is missing fails here (CI installs all)."""
     o = {"prusa": None if shutil.which("prusa-slicer") else "prusa-slicer is not installed"}
     check(o["prusa"] is None, "oracle: PrusaSlicer is installed", o["prusa"] or "")
+    o["prusa3mf"] = o["prusa"] is None and oracle.prove_prusa(check, run)
     o["rays"] = oracle.prove_rays(check)
     o["distance"] = check(o3d is not None, "oracle: python3-open3d is importable by %s" % sys.executable) \
         and oracle.prove_distance(check, o3d)

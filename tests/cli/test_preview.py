@@ -15,35 +15,12 @@ import zlib
 import numpy as np
 
 from common import ROOT, run, check, finish, failures
-from pngread import read_png
+from pngread import read_png, preview_classes
+import oracle
 
 
-def prusa_objects(path):
-    """PrusaSlicer's --info for each object of a file: a list of dicts, or None without it."""
-    if not shutil.which("prusa-slicer"):
-        return None
-    p = subprocess.run(["prusa-slicer", "--info", path], capture_output=True, text=True, timeout=600)
-    objs = []
-    for line in p.stdout.splitlines():
-        if line.startswith("["):
-            objs.append({})
-        elif "=" in line and objs:
-            k, v = line.split("=", 1)
-            objs[-1][k.strip()] = v.strip()
-    return [o for o in objs if o]  # a log line in brackets opens an empty one
-
-
-CUBE = ("[ (0,0,0) (1,0,0) (1,1,0) (0,1,0) (0,0,1) (1,0,1) (1,1,1) (0,1,1) ] "
-        "[ [0 2 1] [0 3 2] [4 5 6] [4 6 7] [0 1 5] [0 5 4] [3 7 6] [3 6 2] [0 4 7] [0 7 3] [1 2 6] [1 6 5] ] ")
-
-
-def classes(img):
-    """Masks of the preview's three colours: orange (base), blue (summit), ivory (artefact)."""
-    r, g, b = img[..., 0], img[..., 1], img[..., 2]
-    orange = (r > b + 60) & (r > g + 15) & (g > b + 20)
-    blue = (b > r + 60) & (b > g + 15)
-    ivory = (r > 110) & (g > 110) & (b > 95) & (abs(r - g) < 25) & (r - b < 45) & (r - b >= -5)
-    return orange, blue, ivory
+classes = preview_classes
+CUBE = oracle.CUBE_GML
 
 
 # --- the oracle's control: a picture of one orange cube, and one of a blue and an ivory cube
@@ -67,24 +44,8 @@ with tempfile.TemporaryDirectory() as out:
         xs = np.nonzero(iv2.any(axis=0))[0].mean() - np.nonzero(bl2.any(axis=0))[0].mean()
         check(xs > 10, "control: the ivory cube (at +x) is right of the blue one (%.0f px)" % xs)
 
-# --- PrusaSlicer's control: a 3MF of a 2 mm cube and a 1 mm cube reads as two manifold objects
-# of 8 and 1 mm3, and an open cube as not manifold
-prusa_ok = False
-with tempfile.TemporaryDirectory() as out:
-    rc, so, se = run(["-o", out, "-e", CUBE + "meshfrom !c "
-                      "[ [ \"big\" :c 2 scale ] [ \"small\" :c (5,0,0) translate ] ] outdir \"/ctl.3mf\" concat savescene "
-                      + CUBE.replace("[1 6 5] ]", "]") + "meshfrom outdir \"/open.3mf\" concat savemesh"])
-    check(rc == 0, "control 3MFs are written", so + se)
-    objs = prusa_objects(os.path.join(out, "ctl.3mf"))
-    if objs is None:
-        print("skip PrusaSlicer checks: prusa-slicer is not installed")
-    elif rc == 0:
-        vols = sorted(float(o.get("volume", "nan")) for o in objs)
-        check(len(objs) == 2 and all(o.get("manifold") == "yes" for o in objs) and abs(vols[0] - 1) < 1e-3
-              and abs(vols[1] - 8) < 1e-3, "control: PrusaSlicer sees two manifold cubes of 1 and 8 mm3", str(objs))
-        op = prusa_objects(os.path.join(out, "open.3mf"))
-        check(len(op) == 1 and op[0].get("manifold") == "no", "control: PrusaSlicer calls an open cube not manifold", str(op))
-        prusa_ok = not failures
+# --- PrusaSlicer's controls (STL and 3MF, closed and open)
+prusa_ok = oracle.prove_prusa(check, run) and not failures
 
 # --- the main job: the preview shows the halves and the artefact, the summit lifted off
 with tempfile.TemporaryDirectory() as out:
@@ -118,16 +79,7 @@ with tempfile.TemporaryDirectory() as out:
     check(os.path.isfile(tmf) and "_frame.3mf" in so, "it writes amphora_frame.3mf and names it", so)
     rep = os.path.join(out, "amphora_report.json")
     if prusa_ok and os.path.isfile(tmf) and os.path.isfile(rep):
-        parts = json.load(open(rep))["parts"]
-        objs = prusa_objects(tmf)
-        check(len(objs) == 2, "PrusaSlicer sees two objects in the 3MF (%d)" % len(objs))
-        check(all(o.get("manifold") == "yes" for o in objs), "each 3MF object is manifold", str(objs))
-        for o, part in zip(objs, parts):
-            v, want = float(o.get("volume", "nan")), part["volume_mm3"]
-            check(abs(v - want) <= 0.005 * want, "3MF %s: volume %.1f mm3 vs the report's %.1f (%.4f %%)"
-                  % (part["name"], v, want, 100 * abs(v - want) / want))
-            check(o.get("number_of_facets") == str(part["triangles"]), "3MF %s: %s triangles as the report"
-                  % (part["name"], part["triangles"]))
+        oracle.check_3mf(check, "amphora", tmf, json.load(open(rep))["parts"])
 
     # --- the GLB in metres, by the Khronos validator (optional: npm install --prefix build gltf-validator)
     glb = os.path.join(out, "amphora_frame.glb")
