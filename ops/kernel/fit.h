@@ -1,7 +1,7 @@
 // fit.h: what makes a frame fit the artefact and open around it (DESIGN section 6): the
 // artefact taken as a solid (holes capped), demoulding (struts that would block lifting the
 // artefact out are removed), the support a frame gives near the artefact, and the choice of
-// the parting plane.
+// the parting plane. Kernels: holes.cpp, shadow.cpp, pull_test.cpp, clearance.cpp, parting.cpp.
 #pragma once
 #include "geom.h"
 #include "scene.h"
