@@ -34,6 +34,12 @@ enum class FK : uint8_t {
   Barrier,   // bottom of a nested run (Interp::run)
 };
 
+// The frames of the looping operators (for, repeat, loop, forall).
+inline bool isLoop(FK k) {
+  return k == FK::ForI || k == FK::ForR || k == FK::Repeat || k == FK::Loop || k == FK::ForallA ||
+         k == FK::ForallD || k == FK::ForallS;
+}
+
 struct SourceObj;
 
 // The registers of one usereg activation. A heap object, so that a procedure pushed while it is
