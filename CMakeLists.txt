@@ -36,10 +36,12 @@ find_package(nlohmann_json 3 REQUIRED)
 
 set(GML_WARNINGS -Wall -Wextra)
 
-# Geometry kernels: plain C++ over concrete types, testable without the interpreter.
-file(GLOB KERNEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/ops/kernel/*.cpp)
+# Geometry kernels: plain C++ over concrete types, testable without the interpreter; with them
+# the process services they stand on (ops/system: safe file opening, temporary files, the heap,
+# the parallel loop, the progress line), kept apart from the geometry in their own folder.
+file(GLOB KERNEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/ops/kernel/*.cpp ${PROJECT_SOURCE_DIR}/ops/system/*.cpp)
 add_library(gmlkernel STATIC ${KERNEL_SOURCES})
-target_include_directories(gmlkernel PUBLIC ${PROJECT_SOURCE_DIR}/ops/kernel)
+target_include_directories(gmlkernel PUBLIC ${PROJECT_SOURCE_DIR}/ops/kernel ${PROJECT_SOURCE_DIR}/ops/system)
 target_link_libraries(gmlkernel PUBLIC embree OpenMeshCore TinyGLTF::TinyGLTF PNG::PNG ${LIB3MF_LIBRARY} Threads::Threads ${CMAKE_DL_LIBS})
 target_include_directories(gmlkernel SYSTEM PRIVATE ${LIB3MF_INCLUDE_DIRS})
 target_compile_options(gmlkernel PRIVATE ${GML_WARNINGS})

@@ -1,5 +1,5 @@
 // render.cpp: what a user sees of a run: render (a picture; the kernel is ops/kernel/render.cpp)
-// and progress (the line on a terminal, ops/kernel/progress.cpp).
+// and progress (the line on a terminal, ops/system/progress.cpp).
 #include "geomvalues.h"
 #include "progress.h"
 #include "render.h"

@@ -29,7 +29,7 @@ set(GMLFUZZ_DEFS _GLIBCXX_ASSERTIONS GML_CHECK_EFFECTS)
 
 # The parent defines KERNEL_SOURCES and CORE_SOURCES; glob again if it ever stops doing so.
 if(NOT KERNEL_SOURCES)
-  file(GLOB KERNEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/ops/kernel/*.cpp)
+  file(GLOB KERNEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/ops/kernel/*.cpp ${PROJECT_SOURCE_DIR}/ops/system/*.cpp)
 endif()
 if(NOT CORE_SOURCES)
   file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/interpreter/*.cpp ${PROJECT_SOURCE_DIR}/ops/*.cpp)
@@ -50,7 +50,7 @@ else()
 endif()
 
 add_library(gmlkernel_fuzz STATIC ${KERNEL_SOURCES})
-target_include_directories(gmlkernel_fuzz PUBLIC ${PROJECT_SOURCE_DIR}/ops/kernel)
+target_include_directories(gmlkernel_fuzz PUBLIC ${PROJECT_SOURCE_DIR}/ops/kernel ${PROJECT_SOURCE_DIR}/ops/system)
 target_link_libraries(gmlkernel_fuzz PUBLIC embree OpenMeshCore ${GMLFUZZ_GLTF} PNG::PNG ${LIB3MF_LIBRARY} Threads::Threads ${CMAKE_DL_LIBS})
 target_include_directories(gmlkernel_fuzz SYSTEM PRIVATE ${LIB3MF_INCLUDE_DIRS})
 target_compile_options(gmlkernel_fuzz PRIVATE ${GMLFUZZ_LIB_FLAGS})
