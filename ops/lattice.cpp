@@ -1,9 +1,10 @@
 // lattice.cpp: the mission's operators on rays and lines: ray plane lines segments joinlines clip
-// carve erode split prism solidify solidifyat keepconnected cast unionvolume unionvolumeat, and a
+// carve carvesegs erode erodestruts distanceto radii withradius tile gabriel split prism solidify solidifyat keepconnected cast unionvolume unionvolumeat, and a
 // mesh cut by a plane: clipmesh pastplane. Each works on the whole set at once in C++.
 #include "geomvalues.h"
 #include "lattice.h"
 #include "meshclip.h"
+#include "parallel.h"
 #include "solidify.h"
 #include "worklimits.h"
 
@@ -130,6 +131,126 @@ void op_erode(Interp& I) {
   w.done();
   I.pop(2);
   I.top() = newLines(I, std::move(out));
+}
+
+// lines mesh carvesegs → lines: per segment, the parts inside the closed mesh go (the crossings
+// along its line counted, an odd count settled by inside tests), so a bond stands for itself
+// and not for its whole grid line as in carve.
+void op_carvesegs(Interp& I) {
+  WorkMeter w(I);
+  const gk::Scene& sc = w.scene(I.top());
+  gk::Lines out = gk::carve(linesOf(I.top(1))->lines, sc, gk::CarveMode::Parity);
+  w.done();
+  I.pop();
+  I.top() = newLines(I, std::move(out));
+}
+
+// lines mesh clearance erodestruts → lines: as erode, each segment kept clearance plus its own
+// radius (ra at a to rb at b) from the surface.
+void op_erodestruts(Interp& I) {
+  double d = I.top().num();
+  if (!(d >= 0) || !std::isfinite(d)) raise(Err::rangecheck, "the clearance must be 0 or more");
+  WorkMeter w(I);
+  const gk::Scene& sc = w.scene(I.top(1));
+  gk::Lines out = gk::erode(linesOf(I.top(2))->lines, sc, d, 0, true);
+  w.done();
+  I.pop(2);
+  I.top() = newLines(I, std::move(out));
+}
+
+// mesh point distanceto → d, mesh [points] distanceto → [d ...]: unsigned distance to the surface.
+void op_distanceto(Interp& I) {
+  const Value& q = I.top();
+  if (q.type == T::Array)
+    for (uint32_t k = 0; k < q.len; k++)
+      if (q.elems()[k].type != T::Vec3) raise(Err::typecheck, "element " + std::to_string(k) + " must be a point (x,y,z), got " + typeWord(q.elems()[k]));
+  WorkMeter w(I);
+  const gk::Scene& sc = w.scene(I.top(1));
+  Value out;
+  if (q.type == T::Vec3) {
+    out = Value::Real(sc.distance(toV3(q)));
+  } else {
+    out = I.newArray(q.len);
+    std::vector<double> d(q.len);
+    gk::parallelFor(q.len, 256, [&](size_t lo, size_t hi, unsigned) {
+      for (size_t k = lo; k < hi; k++) d[k] = sc.distance(toV3(q.elems()[k]));
+    });
+    for (uint32_t k = 0; k < q.len; k++) out.elems()[k] = Value::Real(d[k]);
+  }
+  w.done();
+  I.pop();
+  I.top() = out;
+}
+
+// lines radii → [[ra rb] ...]: each segment's end radii (0: unset).
+void op_radii(Interp& I) {
+  const gk::Lines& l = linesOf(I.top())->lines;
+  Value out = I.newArray(l.size());
+  for (size_t k = 0; k < l.size(); k++) {
+    Value pair = I.newArray(2);
+    pair.elems()[0] = Value::Real(l[k].ra);
+    pair.elems()[1] = Value::Real(l[k].rb);
+    out.elems()[k] = pair;
+  }
+  I.top() = out;
+}
+
+// lines r withradius → lines: every end's radius r (0 unsets them).
+void op_withradius(Interp& I) {
+  double r = I.top().num();
+  if (!(r >= 0) || !std::isfinite(r)) raise(Err::rangecheck, "a radius must be 0 or more");
+  gk::Lines l = linesOf(I.top(1))->lines;
+  for (gk::Seg& g : l) g.ra = g.rb = r;
+  I.pop();
+  I.top() = newLines(I, std::move(l));
+}
+
+// cell lo counts size tile → lines: the unit cell's struts in each cell of the box.
+void op_tile(Interp& I) {
+  const gk::Lines& cellStruts = linesOf(I.top(3))->lines;
+  const gk::V3 lo = toV3(I.top(2)), n = toV3(I.top(1));
+  const double c = I.top().num();
+  if (!(c > 0) || !std::isfinite(c)) raise(Err::rangecheck, "the cell size must be a positive number");
+  for (double v : {n.x, n.y, n.z})
+    if (!(v >= 1) || v != std::floor(v) || v > 1e6) raise(Err::rangecheck, "the cell counts must be whole numbers from 1");
+  const uint64_t projected = uint64_t(n.x) * uint64_t(n.y) * uint64_t(n.z) * cellStruts.size(), limit = workLimits().maxStruts;
+  if (projected > limit)
+    throw Error{Err::limitcheck,
+                "the lattice would have " + grouped(projected) + " struts, over the limit of " + grouped(limit) +
+                    ": use a larger cell (-D cell=...) or fewer cells, or raise the limit with --max-struts N",
+                true};
+  I.checkMemory(size_t(projected * (sizeof(gk::Seg) + 64)));
+  chargeWork(I, 8.0 * double(projected));
+  gk::Lines out = gk::tile(cellStruts, lo, int(n.x), int(n.y), int(n.z), c);
+  I.pop(3);
+  I.top() = newLines(I, std::move(out));
+}
+
+// [points] reach gabriel → lines: the Gabriel graph's edges (empty diametral ball) up to reach long.
+void op_gabriel(Interp& I) {
+  const Value& a = I.top(1);
+  const double reach = I.top().num();
+  if (!(reach > 0) || !std::isfinite(reach)) raise(Err::rangecheck, "the reach must be a positive number");
+  std::vector<gk::V3> pts(a.len);
+  for (uint32_t k = 0; k < a.len; k++) {
+    if (a.elems()[k].type != T::Vec3) raise(Err::typecheck, "element " + std::to_string(k) + " must be a point (x,y,z), got " + typeWord(a.elems()[k]));
+    pts[k] = toV3(a.elems()[k]);
+  }
+  gk::Box b;
+  for (const gk::V3& p : pts) b.add(p);
+  // Candidate pairs: about (4/3 pi reach^3 x density)^2 tests a point; refuse absurd reaches.
+  if (!pts.empty()) {
+    const gk::V3 e = b.size();
+    const double vol = std::max(e.x, reach) * std::max(e.y, reach) * std::max(e.z, reach);
+    const double per = std::min(double(pts.size()), 4.2 * reach * reach * reach * double(pts.size()) / vol + 1);
+    chargeWork(I, 4.0 * double(pts.size()) * per * per);
+  }
+  auto edges = gk::gabriel(pts, reach);
+  gk::Lines l;
+  l.reserve(edges.size());
+  for (auto [i, j] : edges) l.push_back({pts[i], pts[j], 0, 0});
+  I.pop();
+  I.top() = newLines(I, std::move(l));
 }
 
 void op_split(Interp& I) {
@@ -352,6 +473,13 @@ GML_TABLE(latticeOps, "lattice",
   {"joinlines", "lines1 lines2 → lines", "Both sets of segments as one.", op_joinlines, 2, 1, {tm::LINES, tm::LINES}},
   {"clip", "rays|lines min max → lines", "Keeps the parts inside the box [min,max]; a ray becomes a segment.", op_clip, 3, 1, {tm::ARR | tm::LINES, tm::VEC3, tm::VEC3}},
   {"carve", "lines mesh → lines", "Removes the part of each line between its first and last hit on the mesh (Embree).", op_carve, 2, 1, {tm::LINES, tm::MESH}},
+  {"carvesegs", "lines mesh → lines", "Per segment, removes the parts inside the closed mesh: one inside goes, one that crosses is cut at the surface.", op_carvesegs, 2, 1, {tm::LINES, tm::MESH}},
+  {"erodestruts", "lines mesh clearance → lines", "As erode, each segment kept clearance plus its own radius (ra to rb along it) from the mesh surface.", op_erodestruts, 3, 1, {tm::LINES, tm::MESH, tm::NUM}},
+  {"distanceto", "mesh point|[points] → d|[d ...]", "Unsigned distance from each point to the mesh surface.", op_distanceto, 2, 1, {tm::MESH, tm::VEC3 | tm::ARR}},
+  {"radii", "lines → [[ra rb] ...]", "Each segment's end radii (0 where unset).", op_radii, 1, 1, {tm::LINES}},
+  {"withradius", "lines r → lines", "The segments with radius r at every end (0 unsets them).", op_withradius, 2, 1, {tm::LINES, tm::NUM}},
+  {"tile", "cell lo counts size → lines", "Copies a unit cell's struts (lines in cell coordinates) into counts (x,y,z) cells of size from lo; shared struts once.", op_tile, 4, 1, {tm::LINES, tm::VEC3, tm::VEC3, tm::NUM}},
+  {"gabriel", "[points] reach → lines", "The Gabriel graph of the points (Delaunay edges with an empty diametral ball), edges up to reach long.", op_gabriel, 2, 1, {tm::ARR, tm::NUM}},
   {"erode", "lines mesh d → lines", "Trims lines so that no point is closer than d to the mesh surface.", op_erode, 3, 1, {tm::LINES, tm::MESH, tm::NUM}},
   {"split", "lines plane → below above", "Cuts at the plane; crossing segments end exactly on it. below is opposite the normal.", op_split, 2, 2, {tm::LINES, tm::PLANE}},
   {"prism", "lines radius sides → mesh", "One closed n-sided prism per segment (3 to 64 sides), overlapping as in the paper.", op_prism, 3, 1, {tm::LINES, tm::NUM, tm::INT}},

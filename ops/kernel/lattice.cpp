@@ -202,19 +202,15 @@ Lines carve(const Lines& segs, const Scene& scene, CarveMode mode, double minLen
 
 // ------------------------------------------------------------------------------ erode
 
-Lines erode(const Lines& segs, const Scene& scene, double d, double resolution) {
-  if (!(d > 0)) {
+Lines erode(const Lines& segs, const Scene& scene, double d, double resolution, bool ownRadius) {
+  if (!(d > 0) && !ownRadius) {
     Lines out;
     out.reserve(segs.size());
     for (const Seg& s : segs)
       if (finite(s.a) && finite(s.b) && norm(s.b - s.a) > 0) out.push_back(s);
     return out;
   }
-  const double h = resolution > 0 ? resolution : std::max(5e-3 * d, 1e-9 * scene.scale());
-  // Points outside the artefact's box grown by `grow` are farther than d from it.
-  const double grow = d * (1 + 1e-9) + 1e-9 * scene.scale();
   const Box& sb = scene.bounds();
-  const V3 glo = sb.min - V3{grow, grow, grow}, ghi = sb.max + V3{grow, grow, grow};
   constexpr long kMaxSteps = 2000000;  // per segment; past it the rest of the trace is dropped
   const double hintPad = 1e-12 * scene.scale();
 
@@ -222,8 +218,24 @@ Lines erode(const Lines& segs, const Scene& scene, double d, double resolution) 
   // bench_lattice, 2 cores: 1k segments 46 ms on one thread vs 21 ms on two.
   return parallelMap(segs, 64, [&](const Seg& s, Lines& out) {
     if (!finite(s.a) || !finite(s.b)) return;
+    // The distance to keep: d, or with ownRadius d plus the segment's radius, linear along it
+    // from d0 at a to d1 at b. Then F(t) = distance - d(t) is K-Lipschitz with K = 1 + |d1 - d0| / L,
+    // and the trace below runs on F / K, which is 1-Lipschitz (K = 1 for a constant d).
+    const double d0 = ownRadius ? d + s.ra : d, d1 = ownRadius ? d + s.rb : d;
+    const double dmin = std::min(d0, d1), dmax = std::max(d0, d1);
+    if (!(dmax > 0)) {
+      if (norm(s.b - s.a) > 0) out.push_back(s);
+      return;
+    }
+    const double h = resolution > 0 ? resolution : std::max(5e-3 * (dmin > 0 ? dmin : dmax), 1e-9 * scene.scale());
     const double L = norm(s.b - s.a);
     if (!(L >= h)) return;
+    const double K = d0 == d1 ? 1.0 : 1 + (dmax - dmin) / L;
+    auto dAt = [&](double t) { return d0 == d1 ? d0 : d0 + (d1 - d0) * (t / L); };
+    // Points outside the artefact's box grown by `grow` are farther than d(t) from it.
+    const double grow = dmax * (1 + 1e-9) + 1e-9 * scene.scale();
+    const V3 glo = sb.min - V3{grow, grow, grow}, ghi = sb.max + V3{grow, grow, grow};
+    const double d = dmax;  // the start of the trace asks for a ball of a few times it
     const V3 u = (s.b - s.a) / L;
     double lo = 0, hi = L;
     if (sb.empty() || !slab(s.a, u, glo, ghi, lo, hi)) {
@@ -262,11 +274,12 @@ Lines erode(const Lines& segs, const Scene& scene, double d, double resolution) 
       // (it is found again, so the answer is still exact) visits fewer triangles. Nefertiti
       // at 60 mm, 6 cells, one thread: erode 49 -> 44 ms CPU (median of 5 runs of 10).
       const V3 p = s.a + u * t;
-      double cap = d + want;
+      const double dt = dAt(t);
+      double cap = dt + want * K;
       if (haveHint) cap = std::min(cap, norm(p - hint) * (1 + 1e-9) + hintPad);
       const Scene::Nearest nr = scene.closestPoint(p, cap);
       if (nr.found) hint = nr.point, haveHint = true;
-      const double F = (nr.found ? nr.distance : cap) - d;
+      const double F = ((nr.found ? nr.distance : cap) - dt) / K;
       const double r = std::fabs(F);
       if (t > covered && t - r > covered) {  // the relaxed sample left a gap: redo it plainly
         t = covered;

@@ -52,7 +52,21 @@ Lines carve(const Lines& segs, const Scene& scene, CarveMode mode = CarveMode::O
 //   every point with distance >= d + 2*resolution is kept.
 // resolution <= 0 means 5e-3 x d (and at least 1e-9 x the scene diagonal); pieces shorter
 // than resolution are dropped. d <= 0 returns the input (minus degenerate segments).
-Lines erode(const Lines& segs, const Scene& scene, double d, double resolution = 0);
+// ownRadius: each segment keeps d plus its own radius instead, ra at a to rb at b (linear, so
+// the distance to keep is Lipschitz too and the same certificate holds); struts of different
+// thickness then clear the surface by the same d.
+Lines erode(const Lines& segs, const Scene& scene, double d, double resolution = 0, bool ownRadius = false);
+
+// --- tile: a unit cell's struts (pairs of points in cell coordinates, [0,1]^3 for a cell that
+// fills space) copied into each of the n.x x n.y x n.z cells of size `cell` from lo. A strut
+// two cells share (on a common face or edge) is made once. Radii are copied.
+Lines tile(const Lines& cellStruts, V3 lo, int nx, int ny, int nz, double cell);
+
+// --- gabriel: the Gabriel graph of the points (the Delaunay edges whose diametral ball holds no
+// other point), as index pairs i < j. Candidate pairs are the points within `reach` of each
+// other (a grid of that size), so edges longer than reach are missed: pass about twice the
+// points' spacing.
+std::vector<std::pair<uint32_t, uint32_t>> gabriel(const std::vector<V3>& pts, double reach);
 
 // --- split by a plane: returns (below, above), below being the side opposite to the normal.
 // A crossing segment is cut at the plane; both cut ends are the same point, projected onto
