@@ -1,22 +1,176 @@
-% frame.gml: the shared frame-building library (Sa et al., VAST 2012). A lattice script sets
-% its parameters and three lattice settings, then calls frame_run:
-%   lattice_dirs  an array of integer (i,j,k) strut directions, in node-grid steps
-%   lattice_node  a procedure i j k -> bool: is grid point (i,j,k) a node?
-%   lattice_step  the node-grid step as a fraction of the cell (1 for cubic, 0.5 for FCC/BCC)
-% frame_run then: box around the artefact with margin, whole cells, rays from the box faces
-% along each direction (each lattice line once), clip, carve, erode, split, struts (each half
-% then cut at the parting plane, so neither reaches past it), and writes STEM_base.stl,
-% STEM_summit.stl, STEM_frame.glb, STEM_frame.3mf, STEM_preview.png, STEM_report.json and
-% STEM_report.html into outdir.
+% frame.gml: the shared frame-building library (Sa et al., VAST 2012). A lattice script says what
+% its lattice is and calls frame_run, which builds the frame in stages over one frame dictionary:
+%   frame_check   the parameters (a bad one refused, exit status 2, before anything is read)
+%   frame_load    the artefact in mm, capped into a solid, refused when it has nothing to hold
+%   frame_box     the box: artefact plus margin, grown to whole cells
+%   frame_lattice the lattice: a lines value (strut segments, a radius at each end), clipped
+%   frame_carve   carved by the artefact, radii by the field, eroded for clearance
+%   frame_split   split by the parting plane and demoulded, loose pieces removed
+%   frame_struts  struts joined into one solid per half (or the paper's prisms)
+%   frame_measure clearance, removability, the contact radius and the uniform lattice's mass
+%   frame_write   STEM_{base,summit}.stl, _frame.glb, _frame.3mf, _preview.png, _report.json/html
+%   frame_table   the table on stdout
+% Each stage is `frame STAGE`: it reads what the stages before put in the dictionary and puts
+% its own results there. A script may call them one by one, redefine one before frame_run, or
+% look at `frame` (the last run's dictionary) at the REPL. frame_stages lists them in order.
+%
+% The lattice, from one of these (the first defined wins):
+%   lattice_make  a procedure frame -> lines: any GML that makes segments (frame has /lo /hi
+%                 /cell /ncell, the box and its cells; /solid, the artefact)
+%   lattice_cell  a lines value of struts in cell coordinates ([0,1]^3), tiled over the box
+%   lattice_dirs, lattice_node, lattice_step: the paper's rays from the box faces, one per lattice
+%                 line: integer strut directions, a procedure i j k -> bool (is it a node?) and
+%                 the node grid's step as a fraction of the cell. Whole lines are carved by the
+%                 paper's rule (first to last hit, carve); any other lattice segment by segment
+%                 (carvesegs). lattice_carve, a procedure lines solid -> lines, overrides it.
+% and optionally lattice_field, a procedure point distance -> radius: the radius at each strut
+% end, from the point and its distance to the artefact; without it every strut has `radius`.
 
-% Parameters the lattice script did not declare take the octet's values (the README's example
-% declares none), declared with default so that -D sets them.
-/frame_defaults [ /cell 10 /cells 0 /radius 0.75 /sides 8 /joints "solidify" /clearance 1 /margin 5
-  /split_axis "z" /split_at 0.5 /units "mm" /size 0 /density 1.3 /price 0.166 ] def
-0 2 frame_defaults length 1 sub { frame_defaults exch 2 getinterval aload pop 1 index where { pop pop pop } { default } ifelse } for
+% --- the parameters, declared here once with default so that -D sets them. A script that wants
+% another default declares the parameter itself first (`/cell 14 default`).
+/frame_defaults [
+  /cell 10          % cell size, mm
+  /cells 0          % cells along the longest axis; when > 0 it sets cell
+  /radius 0.75      % strut radius, mm (with a field: its value where struts bear the artefact)
+  /sides 8          % sides of each strut's polygon
+  /joints "solidify"  % solidify: struts joined into one solid per half; prism: the paper's overlapping prisms
+  /clearance 1      % gap between struts and artefact, mm
+  /margin 5         % lattice around the artefact's bounding box, mm
+  /split_axis "z"   % x, y or z: the normal of the parting plane
+  /split_at 0.5     % where the plane cuts, as a fraction of the artefact's extent, or auto
+  /units "mm"       % units of the artefact file: mm, cm, m or in
+  /size 0           % when > 0, scale the artefact so that its longest side is this many mm
+  /density 1.3      % g/cm3 of the printed material (the paper's)
+  /price 0.166      % cost per gram (the paper's)
+] def
+0 2 frame_defaults length 1 sub { frame_defaults exch 2 getinterval aload pop 1 index where { pop pop pop } {
+  1 index /split_at eq { [ "auto" ] defaultor } { default } ifelse } ifelse } for
 /frame_parameters where { pop } { /frame_parameters << 0 2 frame_defaults length 1 sub { frame_defaults exch get dup load } for >> def } ifelse
 
 "shapes.gml" run
+
+/frame_stages [ /frame_check /frame_load /frame_box /frame_lattice /frame_carve /frame_split
+  /frame_struts /frame_measure /frame_write /frame_table ] def
+
+% frame_run: every stage in turn over a new frame dictionary, left in `frame`.
+/frame_run {
+  << /t0 realtime /parameters frame_parameters >> dup /frame exch def
+  frame_stages { 1 index exch load exec } forall pop
+} def
+
+% frame frame_check: refuses a bad parameter with exit status 2 and one line naming it, the
+% value given, what it accepts and its default (`default` has refused a -D of the wrong type
+% already, e.g. -D cell=8mm).
+/frame_check {
+  pop
+  args length 1 gt {
+    "frame_run frames one artefact, and was given " args length 0 fixed concat ":" concat
+    args { " " exch concat concat } forall "; run it once for each" concat refuse
+  } if
+  cell 0 gt /cell "cell must be a positive number of mm" frame_param
+  cells 0 ge /cells "cells must be 0 (use cell) or a positive number of cells along the longest side" frame_param
+  radius 0 gt /radius "radius must be a positive number of mm" frame_param
+  sides type /integertype eq { sides 3 ge sides 64 le and } { false } ifelse /sides "sides must be a whole number from 3 to 64" frame_param
+  [ "solidify" "prism" ] false exch { joints eq or } forall /joints "joints must be solidify or prism" frame_param
+  clearance 0 ge /clearance "clearance must be 0 or more mm" frame_param
+  margin 0 ge /margin "margin must be 0 or more mm" frame_param
+  [ "x" "y" "z" "auto" ] false exch { split_axis eq or } forall /split_axis "split_axis must be x, y, z or auto" frame_param
+  split_at "auto" eq { true } { split_at 0 ge split_at 1 le and } ifelse /split_at "split_at must be a fraction from 0 to 1, or auto" frame_param
+  [ "mm" "cm" "m" "in" ] false exch { units eq or } forall /units "units must be mm, cm, m or in" frame_param
+  size 0 ge /size "size must be 0 (keep the scan's size) or a positive number of mm" frame_param
+  density 0 gt /density "density must be a positive number of g/cm3" frame_param
+  price 0 ge /price "price must be 0 or more (per gram)" frame_param
+} def
+
+% frame frame_load: /mesh /stem /path (the artefact in mm), /solid (holes capped: carving,
+% erosion, demoulding and the clearance measure use it), /holes, /amin /amax /asize.
+/frame_load {
+  usereg !F
+  artefact null eq {
+    /amphora_as_library true def "../examples/amphora.gml" run amphora "amphora" "(built-in amphora)"
+  } {
+    % the outputs' stem: the artefact's, or the distinct one a batch run was given (gmlrun a/x.obj b/x.obj)
+    artefact loadmesh /artefact_stem where { pop artefact_stem } { null } ifelse dup null eq { pop artefact pathstem } if artefact
+  } ifelse !path !stem
+  units scaleunits !mesh
+  size 0 gt {
+    :mesh bbox exch sub dup getX exch dup getY exch getZ max max !longest
+    :mesh size :longest div scale !mesh
+  } if
+  realtime !t_load
+  :mesh closeholes !holes !solid
+  % A mesh of degenerate triangles, or one flat as a sheet, has nothing to hold: refused here
+  % with the reason (it would otherwise be framed, or get the wrong-units warning).
+  :mesh bbox exch sub !ext0
+  :ext0 getX :ext0 getY min :ext0 getZ min !thin  :ext0 getX :ext0 getY max :ext0 getZ max !wide
+  :holes /surface_area_mm2 get :wide dup mul 1e-12 mul gt
+    :path ": its " concat :mesh length 0 fixed concat " triangles have no area (each is a line or a point): no surface to frame" concat frame_need
+  :thin :wide 1e-6 mul gt
+    :path ": the artefact is flat, " concat :thin 3 fixed concat " mm thick and " concat :wide 1 fixed concat
+    " mm across: a sheet of triangles, not a solid to frame" concat frame_need
+  :holes /ambiguous get {
+    "the scan is open: caps over " :holes /cap_area_mm2 get :holes /surface_area_mm2 get div 100 mul 0 fixed concat
+    "% of its surface decide what counts as inside the artefact; check the cavity in the _frame.glb" concat warn
+  } if
+  :solid meshscene pop realtime !t_bvh
+  :mesh bbox !amax !amin
+  :amax :amin sub !asize
+  :asize getX :asize getY max :asize getZ max !across
+  :across 5 lt :across 3000 gt or {
+    "the artefact is " :across 1 fixed concat " mm across, which looks like the wrong units; set -D units=mm, cm, m or in" concat warn
+  } if
+  :F << /path :path /stem :stem /mesh :mesh /solid :solid /holes :holes /amin :amin /amax :amax /asize :asize
+        /t_load :t_load /t_bvh :t_bvh >> { put :F } forall pop
+} def
+
+% frame frame_box: /lo /hi (the artefact plus margin, grown to whole cells about its centre),
+% /cell (mm) and /ncell (cells along each axis).
+/frame_box {
+  usereg !F
+  :F /amin get margin sub !lo0  :F /amax get margin add !hi0
+  :hi0 :lo0 sub !bsize
+  cells 0 gt { :bsize getX :bsize getY max :bsize getZ max cells div } { cell } ifelse !c
+  :c 0 gt "cell must be positive (-D cell=...)" frame_need
+  :bsize getX :c div 1e-9 sub ceiling
+  :bsize getY :c div 1e-9 sub ceiling
+  :bsize getZ :c div 1e-9 sub ceiling vector3 !ncell
+  :lo0 :hi0 add 0.5 mul !centre
+  :F /lo :centre :ncell :c mul 0.5 mul sub put
+  :F /hi :centre :ncell :c mul 0.5 mul add put
+  :F /cell :c put  :F /ncell :ncell put
+} def
+
+% frame frame_lattice: /lines, the lattice clipped to the box, each end with its radius (the
+% field's, later, or radius), and /carve, the rule that carves it.
+/frame_lattice {
+  usereg !F
+  /lattice_make where { pop :F lattice_make { carvesegs } } {
+    /lattice_cell where { pop lattice_cell :F /lo get :F /ncell get :F /cell get tile { carvesegs } } {
+      :F frame_rays { carve } } ifelse } ifelse !rule !L
+  /lattice_carve where { pop /lattice_carve load !rule } if
+  realtime !t_rays
+  :L :F /lo get :F /hi get clip radius fillradius !lines realtime !t_clip
+  :F /lines :lines put  :F /carve ;rule put
+  :F /t_rays :t_rays put  :F /t_clip :t_clip put
+} def
+
+% frame frame_rays -> rays: the paper's lattice, one ray per lattice line from the box faces
+% (lattice_dirs, lattice_node, lattice_step), refused before any work when it would be too big:
+% at most (nodes on the three entry faces) per direction, each side's count capped at 1e9 first
+% so that an absurd cell (-D cell=1e-300) gives this refusal and no overflow.
+/frame_rays {
+  usereg !F
+  :F /lo get !lo
+  :F /cell get lattice_step mul !h
+  :F /ncell get lattice_step div !N
+  :N getX 1e9 min :N getY 1e9 min :N getZ 1e9 min vector3 !Nc
+  :Nc getX 1 add :Nc getY 1 add mul :Nc getY 1 add :Nc getZ 1 add mul add :Nc getX 1 add :Nc getZ 1 add mul add
+    lattice_dirs length mul !projected
+  :projected maxstruts le
+    "the lattice would have " :projected 0 fixed concat " struts, over the limit of " concat maxstruts 0 fixed concat
+    " (counting one per lattice line, at most); use a larger cell (-D cell=..., -D cells=...) or raise --max-struts" concat frame_need
+  [ lattice_dirs { :lo :h :N 4 -1 roll frame_line_starts } forall ]
+} def
 
 % The first node of every lattice line along d: the nodes whose predecessor (node - d) lies
 % outside the grid. They lie on the box faces that d enters through, so only those faces are
@@ -40,104 +194,50 @@
   } for
 } def
 
-% The octet script's whole job, driven by the parameters in the current dictionary.
-/frame_run {
-  usereg
-  realtime !t0
-  % --- the parameters, checked before anything is loaded or written: a bad one is refused with
-  % exit status 2 and one line naming it, the value given, what it accepts and its default
-  % (`default` has refused a -D of the wrong type already, e.g. -D cell=8mm)
-  args length 1 gt {
-    "frame_run frames one artefact, and was given " args length 0 fixed concat ":" concat
-    args { " " exch concat concat } forall "; run it once for each" concat refuse
-  } if
-  cell 0 gt /cell "cell must be a positive number of mm" frame_param
-  cells 0 ge /cells "cells must be 0 (use cell) or a positive number of cells along the longest side" frame_param
-  radius 0 gt /radius "radius must be a positive number of mm" frame_param
-  sides type /integertype eq { sides 3 ge sides 64 le and } { false } ifelse /sides "sides must be a whole number from 3 to 64" frame_param
-  [ "solidify" "prism" ] false exch { joints eq or } forall /joints "joints must be solidify or prism" frame_param
-  clearance 0 ge /clearance "clearance must be 0 or more mm" frame_param
-  margin 0 ge /margin "margin must be 0 or more mm" frame_param
-  [ "x" "y" "z" "auto" ] false exch { split_axis eq or } forall /split_axis "split_axis must be x, y, z or auto" frame_param
-  split_at "auto" eq { true } { split_at 0 ge split_at 1 le and } ifelse /split_at "split_at must be a fraction from 0 to 1, or auto" frame_param
-  [ "mm" "cm" "m" "in" ] false exch { units eq or } forall /units "units must be mm, cm, m or in" frame_param
-  size 0 ge /size "size must be 0 (keep the scan's size) or a positive number of mm" frame_param
-  density 0 gt /density "density must be a positive number of g/cm3" frame_param
-  price 0 ge /price "price must be 0 or more (per gram)" frame_param
-  % --- the artefact, in millimetres
-  artefact null eq {
-    /amphora_as_library true def "../examples/amphora.gml" run amphora "amphora" "(built-in amphora)"
-  } {
-    % the outputs' stem: the artefact's, or the distinct one a batch run was given (gmlrun a/x.obj b/x.obj)
-    artefact loadmesh /artefact_stem where { pop artefact_stem } { null } ifelse dup null eq { pop artefact pathstem } if artefact
-  } ifelse !path !stem
-  units scaleunits !mesh
-  size 0 gt {
-    :mesh bbox exch sub dup getX exch dup getY exch getZ max max !longest
-    :mesh size :longest div scale !mesh
-  } if
-  realtime !t_load
-  % The artefact as a solid: every hole capped (scripts/lib/frame.gml's rule, see closeholes).
-  % Carving, erosion, demoulding and the clearance measure all use it.
-  :mesh closeholes !holes !solid
-  % A mesh of degenerate triangles, or one flat as a sheet, has nothing to hold: refused here
-  % with the reason (it would otherwise be framed, or get the wrong-units warning).
-  :mesh bbox exch sub !ext0
-  :ext0 getX :ext0 getY min :ext0 getZ min !thin  :ext0 getX :ext0 getY max :ext0 getZ max !wide
-  :holes /surface_area_mm2 get :wide dup mul 1e-12 mul gt
-    :path ": its " concat :mesh length 0 fixed concat " triangles have no area (each is a line or a point): no surface to frame" concat frame_need
-  :thin :wide 1e-6 mul gt
-    :path ": the artefact is flat, " concat :thin 3 fixed concat " mm thick and " concat :wide 1 fixed concat
-    " mm across: a sheet of triangles, not a solid to frame" concat frame_need
-  :holes /ambiguous get {
-    "the scan is open: caps over " :holes /cap_area_mm2 get :holes /surface_area_mm2 get div 100 mul 0 fixed concat
-    "% of its surface decide what counts as inside the artefact; check the cavity in the _frame.glb" concat warn
-  } if
-  :solid meshscene pop realtime !t_bvh
-  :mesh bbox !amax !amin
-  :amax :amin sub !asize
-  :asize getX :asize getY max :asize getZ max !across
-  :across 5 lt :across 3000 gt or {
-    "the artefact is " :across 1 fixed concat " mm across, which looks like the wrong units; set -D units=mm, cm, m or in" concat warn
-  } if
-  % --- the box: artefact plus margin, grown to whole cells
-  :amin margin sub !lo0  :amax margin add !hi0
-  :hi0 :lo0 sub !bsize
-  cells 0 gt { :bsize getX :bsize getY max :bsize getZ max cells div } { cell } ifelse !c
-  :c 0 gt "cell must be positive (-D cell=...)" frame_need
-  :bsize getX :c div 1e-9 sub ceiling
-  :bsize getY :c div 1e-9 sub ceiling
-  :bsize getZ :c div 1e-9 sub ceiling vector3 !ncell
-  :lo0 :hi0 add 0.5 mul !centre
-  :centre :ncell :c mul 0.5 mul sub !lo
-  :centre :ncell :c mul 0.5 mul add !hi
-  :c lattice_step mul !h
-  :ncell lattice_step div !N
-  % --- refused before any work when the lattice would be too big: one ray per lattice line,
-  % at most (nodes on the three entry faces) per direction; each side's count is capped at 1e9
-  % first, so that an absurd cell (-D cell=1e-300) gives this refusal and no overflow
-  :N getX 1e9 min :N getY 1e9 min :N getZ 1e9 min vector3 !Nc
-  :Nc getX 1 add :Nc getY 1 add mul :Nc getY 1 add :Nc getZ 1 add mul add :Nc getX 1 add :Nc getZ 1 add mul add
-    lattice_dirs length mul !projected
-  :projected maxstruts le
-    "the lattice would have " :projected 0 fixed concat " struts, over the limit of " concat maxstruts 0 fixed concat
-    " (counting one per lattice line, at most); use a larger cell (-D cell=..., -D cells=...) or raise --max-struts" concat frame_need
-  % --- 1 rays from the box faces, 2 clipped to the box
-  [ lattice_dirs { :lo :h :N 4 -1 roll frame_line_starts } forall ] !rays
-  realtime !t_rays
-  :rays :lo :hi clip !lines realtime !t_clip
-  % --- 3 carved by the artefact (first to last hit along each line, on the capped solid)
-  :lines :solid carve !carved realtime !t_carve
+% frame frame_carve: /kept, the lines carved by the artefact (the lattice's rule), given their
+% radii by lattice_field, and eroded: no point of a centre line nearer the artefact than
+% clearance plus its own radius. With a field, the radii are set again at the eroded ends and
+% eroded once more, so the ends that bear the artefact have the field's radius there.
+/frame_carve {
+  usereg !F
+  :F /solid get !solid
+  :F /lines get :solid :F /carve get exec !carved realtime !t_carve
   "erode" 0.01 progress
-  % --- 4 eroded for clearance: no point of a centre line nearer than radius + clearance
-  radius clearance add !d
-  :carved :solid :d erode !kept realtime !t_erode
+  /lattice_field where { pop
+    :carved :solid frame_field :solid clearance erodestruts :solid frame_field :solid clearance erodestruts
+  } { :carved :solid clearance erodestruts } ifelse !kept realtime !t_erode
+  :kept maxradius radius max !rmax
+  :F << /kept :kept /rmax :rmax /d :rmax clearance add /t_carve :t_carve /t_erode :t_erode >> { put :F } forall pop
+} def
+
+% lines solid frame_field -> lines: each end's radius lattice_field of the point and its
+% distance to the artefact (refused unless a positive number).
+/frame_field {
+  usereg !solid !L
+  :L segments !segs
+  :solid [ :segs { aload pop } forall ] distanceto !ds
+  [ 0 1 :segs length 1 sub { !i
+      :segs :i get aload pop !q !p
+      [ :p :q :p :ds :i 2 mul get lattice_field :q :ds :i 2 mul 1 add get lattice_field ]
+      dup 2 get frame_goodradius dup 3 get frame_goodradius
+  } for ] lines
+} def
+/frame_goodradius {
+  dup type dup /realtype eq exch /integertype eq or { 0 gt } { pop false } ifelse
+  "lattice_field must give a positive radius (mm) at every strut end" frame_need
+} def
+
+% frame frame_split: the parting plane (/best: axis, at, point, normal), the halves' segments
+% /below and /above, demoulded (the base loses what would stop the artefact lifting out along
+% +n, the summit what would stop it lifting off along +n) and rid of loose pieces. The plane is
+% split_axis at split_at (a fraction of the artefact's extent), or chosen for the most support
+% near the artefact: strut length within reach = erosion distance + cell/2 of its surface.
+/frame_split {
+  usereg !F
   "split" 0.03 progress
-  % --- 5 split by a plane, then demoulded: the base loses what would stop the artefact lifting
-  % out along +n, the summit what would stop it lifting off along +n. The plane is split_axis at
-  % split_at (a fraction of the artefact's extent), or chosen for the most support near the
-  % artefact: strut length within reach = radius + clearance + cell/2 of its surface.
-  :d :c 0.5 mul add !reach
+  :F /kept get !kept  :F /solid get !solid  :F /d get !d
+  :F /amin get !amin  :F /asize get !asize  :F /lo get !lo  :F /hi get !hi
+  :d :F /cell get 0.5 mul add !reach
   split_axis "auto" eq { [ 0 1 2 ] } { [ << /x 0 /y 1 /z 2 >> split_axis cvn get ] } ifelse !axes
   split_at "auto" eq { 0.5 } { split_at } ifelse !at0
   % the planes to build in full: the reference plane (at0) on each allowed axis, and with
@@ -165,143 +265,66 @@
   } forall ] !tried
   :best /support_mm get 0 ge
     "the parting plane leaves a half with no struts connected to the frame; move it (-D split_at=..., -D split_axis=...)" frame_need
-  :best /point get !p  :best /normal get !n
-  :tried 0 get /support_mm get !midsup
   % loose pieces are removed inside frame_halves, so their time is in split's (loose reads 0)
-  realtime dup !t_split !t_loose
+  realtime !t_split
+  :F << /best :best /tried :tried /reach :reach /below :below /above :above /hinfo :hinfo
+        /p :best /point get /n :best /normal get /t_split :t_split /t_loose :t_split >> { put :F } forall pop
+} def
+
+% frame frame_struts: /base and /summit, the halves' meshes: the struts joined into one solid
+% per half (joints=solidify) or the paper's prisms, each cut at the plane; /bstats /astats and
+% the clearance certificates /bcert /acert.
+/frame_struts {
+  usereg !F
   "struts" 0.09 progress
-  % --- 6 struts: joined into one solid per half (joints=solidify), or the paper's prisms
+  :F /p get !p  :F /n get !n  :F /solid get !solid
   joints "solidify" eq {
-    :below :p :n :n :solid :lo :hi :c frame_solid !bcert !bstats !base !below
-    :above :p :n :n neg :solid :lo :hi :c frame_solid !acert !astats !summit !above
+    :F /below get :p :n :n :solid :F /lo get :F /hi get :F /cell get frame_solid !bcert !bstats !base !below
+    :F /above get :p :n :n neg :solid :F /lo get :F /hi get :F /cell get frame_solid !acert !astats !summit !above
   } {
     % each prism cut at the plane on its own (clipmesh caps each shell apart)
-    :below radius sides prism :p :n plane clipmesh !bclip !base
-    :above radius sides prism :p :n neg plane clipmesh !aclip !summit
+    :F /below get dup !below radius sides prism :p :n plane clipmesh !bclip !base
+    :F /above get dup !above radius sides prism :p :n neg plane clipmesh !aclip !summit
     << /clip :bclip >> !bstats << /clip :aclip >> !astats
     :base :solid clearance clearanceof !bcert  :summit :solid clearance clearanceof !acert
   } ifelse
   realtime !t_struts
-  "measure" 0.22 progress
-  % --- the fit, measured on what is written: the distance from each solid to the artefact
-  % (clearanceof's measured minimum, beside its certified bound), and whether the artefact's
-  % vertices can move out along the pull directions without meeting a strut
-  :bcert /measured_mm get !bclear  :acert /measured_mm get !aclear
-  :bclear :aclear min !clear
-  :base :solid :n pullblocked !bblocked
-  :summit :solid :n neg pullblocked !ablocked
-  :hinfo /bpieces get !bpieces :hinfo /bstruts get !bstruts :hinfo /apieces get !apieces :hinfo /astruts get !astruts
-  realtime !t_measure
-  "write" 0.25 progress
-  % --- 7 files and the report
-  outdir "/" concat :stem concat !prefix
-  [ [ "base" :base :below :bstats :bpieces :bstruts :bclear :bblocked :n :hinfo /base_demould get ]
-    [ "summit" :summit :above :astats :apieces :astruts :aclear :ablocked :n neg :hinfo /summit_demould get ] ] !halves
-  [ :halves { aload pop !dm !pull !blocked !hclear !lstruts !lpieces !stats !segs !m !name
-      :prefix "_" concat :name concat ".stl" concat !file
-      "write " :name concat :name "base" eq { 0.25 } { 0.27 } ifelse progress
-      realtime !t_ws :m :file savemesh realtime !t_w0
-      joints "solidify" eq {
-        :m volume !vol
-        << /volume_method "exact: the signed volume of the closed, manifold mesh written" >> !vinfo
-      } {
-        :segs radius sides :p :pull plane unionvolumeat !uv  :uv /volume get !vol
-        << /volume_method "union of the overlapping prisms cut at the plane: exact cut prism volumes minus their overlap, integrated by parallel rays"
-           /volume_error_mm3 :uv /error get /ray_spacing_mm :uv /spacing get >> !vinfo
-      } ifelse
-      realtime !t_w1
-      :m :p :pull plane pastplane !past
-      :m bbox exch sub dup getX exch dup getY exch getZ mul mul !boxvol
-      :vol density mul 1000 div !mass
-      << /name :name /file :file /triangles :m length /volume_mm3 :vol
-         /fill_fraction :vol :boxvol div /mass_g :mass /cost :mass price mul /struts :segs length
-         /loose_pieces_removed :lpieces /loose_struts_removed :lstruts
-         /nodes :stats /nodes known { :stats /nodes get } { 0 } ifelse
-         /fallback_nodes :stats /fallback_nodes known { :stats /fallback_nodes get } { 0 } ifelse
-         /solid :stats
-         /min_clearance_mm :hclear
-         /past_plane_mm :past /distance_mm get /past_plane_mm3 :past /volume_mm3 get
-         /removable :blocked 0 eq /blocked_vertices :blocked /artefact_moves :pull
-         /demould << /struts_trimmed :dm /trimmed get /struts_removed :dm /removed get /length_removed_mm :dm /length_removed_mm get >>
-         /timings_ms << /write :t_w0 :t_ws sub /volume :t_w1 :t_w0 sub >> >>
-      dup :vinfo { put dup } forall pop
-  } forall ] !parts
-  :parts { !q :q frame_pieces 1 gt {
-      "the " :q /name get concat " comes out as " concat :q frame_pieces 0 fixed concat
-      " separate pieces, not one part: print them apart, or change the cell, radius or split (see parts/solid/pieces in the report)" concat warn
-  } if } forall
-  "write glb" 0.29 progress
-  [ [ "base" :base (0.85,0.55,0.2) ] [ "summit" :summit (0.2,0.5,0.85) ] [ "artefact" :mesh (0.9,0.9,0.85) ] ]
-    :prefix "_frame.glb" concat savescene
-  "write 3mf" 0.30 progress
-  % for a print service: both halves as named, coloured objects in millimetres
-  [ [ "base" :base (0.85,0.55,0.2) ] [ "summit" :summit (0.2,0.5,0.85) ] ] :prefix "_frame.3mf" concat savescene
-  "preview" 0.78 progress
-  % the preview: the summit lifted off along its pull direction +n by 0.6 of the box's height
-  % along n, seen with n up, so the cavity, the artefact in it and both halves show apart
-  [ [ "base" :base (0.85,0.55,0.2) ] [ "summit" :summit :n :hi :lo sub :n dot abs 0.6 mul mul translate (0.2,0.5,0.85) ]
-    [ "artefact" :mesh (0.9,0.9,0.85) ] ] << /up :n >> [ 800 600 ] :prefix "_preview.png" concat render
-  << /artefact << /path :path /triangles :mesh length /bbox_mm [ :amin :amax ] >>
-     /parameters frame_parameters
-     /parts :parts
-     /struts :below length :above length add
-     /min_clearance_mm :clear
-     /halves_overlap_mm3 0 :parts { /past_plane_mm3 get add } forall
-     /clearance_guaranteed :bcert /certified get :acert /certified get and
-     /clearance_lower_bound_mm :bcert /lower_bound_mm get :acert /lower_bound_mm get min
-     /erosion_mm :d
-     /split << /point :p /normal :n /axis :best /axis get /at :best /at get /chosen split_at "auto" eq split_axis "auto" eq or >>
-     /support << /rule "strut centre line within reach_mm of the artefact, after demoulding and loose-piece removal"
-                 /reach_mm :reach /support_mm :best /support_mm get /reference_plane_mm :midsup
-                 /reference_plane << /axis :tried 0 get /axis get /at :at0 >> /planes_built :tried length
-                 /tried :tried >>
-     /solid << /hole_loops :holes /loops get /cap_area_mm2 :holes /cap_area_mm2 get /surface_area_mm2 :holes /surface_area_mm2 get
-               /ambiguous :holes /ambiguous get /cracks_left :holes /cracks get >>
-     /cells_per_axis :ncell  /cell_mm :c
-     /seconds realtime :t0 sub 1000 div
-     /timings_ms << /load :t_load :t0 sub /bvh :t_bvh :t_load sub /rays :t_rays :t_bvh sub /clip :t_clip :t_rays sub
-                    /carve :t_carve :t_clip sub /erode :t_erode :t_carve sub /split :t_split :t_erode sub
-                    /loose :t_loose :t_split sub /struts :t_struts :t_loose sub /measure :t_measure :t_struts sub /write_volume_clearance realtime :t_struts sub >>
-  >> dup !report :prefix "_report.json" concat writejson
-  % --- the same for people: one self-contained HTML page (tables, the distance histograms, a 3D
-  % view in which the summit lifts off along n)
-  << /title "gmlrun frame for " :stem concat
-     /report :report
-     /scene [ [ "base" :below (0.85,0.55,0.2) ] [ "summit" :above (0.2,0.5,0.85) ] [ "artefact" :mesh (0.9,0.9,0.85) ] ]
-     /lift [ "summit" ] /pull :n /radius radius
-     /images [ [ "the summit lifted off the base" :prefix "_preview.png" concat ] ]
-     /histograms [ [ [ "base" :base ] [ "summit" :summit ] ] { aload pop !hm !hn
-         :hm :solid 40 :c distancehist dup /marker clearance put
-         dup /caption "the " :hn concat ": distance from its vertices to the artefact (the dashed line is the clearance set)" concat put
-     } forall ]
-  >> :prefix "_report.html" concat htmlreport
-  "done" 1 progress
-  % --- the table
-  "frame for " print :path print "  (" print :stem print ")\n" print
-  "  part    segments   struts   triangles   volume mm3   fill %   mass g    cost   pieces\n" print
-  :parts { !q
-    "  " print :q /name get print :q /name get length 8 exch sub { " " print } repeat
-    :q /struts get 0 fixed 8 frame_pad print
-    :q /solid get /struts known { :q /solid get /struts get 0 fixed } { "-" } ifelse 9 frame_pad print
-    :q /triangles get 0 fixed 12 frame_pad print
-    :q /volume_mm3 get 0 fixed 13 frame_pad print
-    :q /fill_fraction get 100 mul 2 fixed 9 frame_pad print
-    :q /mass_g get 2 fixed 9 frame_pad print
-    :q /cost get 2 fixed 8 frame_pad print
-    :q frame_pieces dup 1 gt { 0 fixed " (!)" concat } { 0 fixed } ifelse 9 frame_pad print "\n" print
-  } forall
-  "  segments: lattice lines as cut by carving, erosion and the split; struts: node-to-node pieces in the solid\n" print
-  :report /halves_overlap_mm3 get 0 gt {
-    "  HALVES OVERLAP up to " print :report /halves_overlap_mm3 get 1 fixed print " mm3 past the plane: base reaches " print
-    :parts 0 get /past_plane_mm get 3 fixed print " mm past it, summit " print :parts 1 get /past_plane_mm get 3 fixed print " mm\n" print
-  } if
-  "  min clearance " print :clear 3 fixed print " mm (" print :report /clearance_guaranteed get { "guaranteed >= " clearance 3 fixed concat } { "NOT guaranteed" } ifelse print
-  "); removable: base " print :bblocked 0 eq { "yes" } { "NO" } ifelse print
-  ", summit " print :ablocked 0 eq { "yes" } { "NO" } ifelse print
-  "\n  split " print :best /axis get print " at " print :best /at get 2 fixed print
-  ", support " print :best /support_mm get 0 fixed print " mm; " print
-  :report /seconds get 2 fixed print " s; wrote " print :prefix print "_{base,summit}.stl, _frame.glb, _frame.3mf, _preview.png, _report.json, _report.html\n" print
+  :F << /below :below /above :above /base :base /summit :summit /bstats :bstats /astats :astats
+        /bcert :bcert /acert :acert /t_struts :t_struts >> { put :F } forall pop
 } def
+
+% frame frame_measure: the fit, measured on what is written: the distance from each solid to the
+% artefact (clearanceof's measured minimum, beside its certified bound), whether the artefact's
+% vertices can move out along the pull directions without meeting a strut, the contact radius
+% (the smallest strut radius at an end that bears the artefact) and, with a field, the mass of
+% the same struts all at the contact radius.
+/frame_measure {
+  usereg !F
+  "measure" 0.22 progress
+  :F /solid get !solid  :F /n get !n
+  :F /base get :solid :n pullblocked !bblocked
+  :F /summit get :solid :n neg pullblocked !ablocked
+  :F /below get :F /above get joinlines !all
+  :all segments !segs  :all radii !rr
+  :solid [ :segs { aload pop } forall ] distanceto !ds
+  null 0 1 :segs length 1 sub { !i 0 1 1 { !e
+      :ds :i 2 mul :e add get :rr :i get :e get dup !r clearance add 0.05 add :F /cell get 0.02 mul add le {
+        dup null eq { pop :r } { :r min } ifelse } if
+  } for } for dup null eq { pop radius } if !contact
+  /lattice_field where { pop
+    [ [ :F /below get :n ] [ :F /above get :n neg ] ] { aload pop !out !segs1
+      :segs1 length 0 eq { 0 } {
+        joints "solidify" eq { :segs1 :contact withradius radius sides :F /p get :n plane solidifyat pop }
+        { :segs1 :contact withradius radius sides prism } ifelse
+        :F /p get :out plane clipmesh pop volume } ifelse
+    } forall add density mul 1000 div
+  } { null } ifelse !umass
+  realtime !t_measure
+  :F << /bblocked :bblocked /ablocked :ablocked /contact_radius :contact /uniform_mass :umass /t_measure :t_measure >>
+    { put :F } forall pop
+} def
+
+"frame_write.gml" run
 
 % bool message frame_need: refuses the run (exit status 2) with message unless bool is true.
 /frame_need { exch { pop } { refuse } ifelse } def
@@ -314,30 +337,30 @@
 % the normal towards the other half: struts lying in the plane keep their half on this side, and
 % nothing reaches past the plane), with the clearance certified on the solid itself (clearanceof:
 % every surface triangle clears the artefact by the distance's Lipschitz bound, refined where
-% needed). The sleeves and caps
-% are within radius of centre lines that keep radius + clearance; only node hulls can bulge
-% nearer. Where a triangle cannot be certified, the node hulls holding those points (each
-% lies in a ball B(c, R) that solidifyat reports) are cut out - their struts end apart,
-% capped - and the half is rebuilt, at most four times.
+% needed). The sleeves and caps are within each strut's radius of centre lines that keep it
+% plus clearance; only node hulls can bulge nearer. Where a triangle cannot be certified, the
+% node hulls holding those points (each lies in a ball B(c, R) that solidifyat reports) are cut
+% out - their struts end apart, capped - and the half is rebuilt, at most four times.
 /frame_solid {
   usereg !c !hi !lo !solid !out !n !p !segs
   0 !cut 0 !rounds 0 !lpieces 0 !lstruts
+  :segs maxradius radius max !rmax
   {
     :segs radius sides :p :n plane solidifyat !stats !m
     :m :p :out plane clipmesh !clip !m
     :rounds 1 add !rounds
     % A node hull wider than a cell means solidify merged a chain of nodes across struts too
     % short for their rings (fat struts in small cells): the solid would be a blob.
-    :stats /node_bounds get maxradius !rmax
-    :rmax :c le
-      "the struts are too thick for the cell: solidify merged nodes into one hull of radius " :rmax 1 fixed concat
+    :stats /node_bounds get maxradius !rhull
+    :rhull :c le
+      "the struts are too thick for the cell: solidify merged nodes into one hull of radius " :rhull 1 fixed concat
       " mm; use a larger cell or a smaller radius (-D cell=..., -D radius=...), or -D joints=prism" concat frame_need
     :m :solid clearance clearanceof !cert
     :cert /certified get :rounds 4 ge or { exit } if
     :stats /node_bounds get :cert /failing get ballsholding !bad
     :bad length 0 eq { exit } if
     :cut :bad length add !cut
-    :segs :bad radius 1.5 mul cutballs :lo :hi keepconnected :lstruts add !lstruts :lpieces add !lpieces !segs
+    :segs :bad :rmax 1.5 mul cutballs :lo :hi keepconnected :lstruts add !lstruts :lpieces add !lpieces !segs
   } loop
   :stats /detached_struts known { :stats /detached_struts get 0 gt {
     :stats /detached_struts get 0 fixed " struts were too short for their node hulls and are separate, overlapping prisms: the half is not one solid part; use a larger cell or a smaller radius (-D cell=..., -D radius=...)" concat warn
@@ -363,13 +386,4 @@
   :above :lo :hi keepconnected !astruts !apieces !above
   :below :above
   << /base_demould :bdm /summit_demould :adm /bpieces :bpieces /bstruts :bstruts /apieces :apieces /astruts :astruts >>
-} def
-
-% part frame_pieces -> n: the closed shells in a part's solid (1 when joints=prism: no count)
-/frame_pieces { /solid get dup /pieces known { /pieces get } { pop 1 } ifelse } def
-
-% string width frame_pad -> string padded on the left to width
-/frame_pad {
-  usereg !w !s
-  :w :s length sub dup 0 gt { string 0 1 2 index length 1 sub { 1 index exch 32 put } for :s concat } { pop :s } ifelse
 } def
