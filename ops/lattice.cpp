@@ -1,5 +1,5 @@
 // lattice.cpp: the mission's operators on rays and lines: ray plane lines segments joinlines clip
-// carve carvesegs erode erodestruts distanceto radii withradius tile gabriel split prism solidify solidifyat keepconnected cast unionvolume unionvolumeat, and a
+// carve carvesegs erode erodestruts distanceto radii withradius fillradius tile gabriel split prism solidify solidifyat keepconnected keeplargest cast unionvolume unionvolumeat, and a
 // mesh cut by a plane: clipmesh pastplane. Each works on the whole set at once in C++.
 #include "geomvalues.h"
 #include "lattice.h"
@@ -201,6 +201,19 @@ void op_withradius(Interp& I) {
   if (!(r >= 0) || !std::isfinite(r)) raise(Err::rangecheck, "a radius must be 0 or more");
   gk::Lines l = linesOf(I.top(1))->lines;
   for (gk::Seg& g : l) g.ra = g.rb = r;
+  I.pop();
+  I.top() = newLines(I, std::move(l));
+}
+
+// lines r fillradius → lines: every unset end's radius (0) becomes r; set ones stay.
+void op_fillradius(Interp& I) {
+  double r = I.top().num();
+  if (!(r >= 0) || !std::isfinite(r)) raise(Err::rangecheck, "a radius must be 0 or more");
+  gk::Lines l = linesOf(I.top(1))->lines;
+  for (gk::Seg& g : l) {
+    if (g.ra == 0) g.ra = r;
+    if (g.rb == 0) g.rb = r;
+  }
   I.pop();
   I.top() = newLines(I, std::move(l));
 }
@@ -424,6 +437,28 @@ void op_keepconnected(Interp& I) {
   I.top() = Value::Int(int64_t(struts));
 }
 
+// lines min max keeplargest: only the piece with the most struts.
+void op_keeplargest(Interp& I) {
+  gk::Box box;
+  box.add(toV3(I.top(1)));
+  box.add(toV3(I.top()));
+  size_t pieces = 0, struts = 0;
+  const uint64_t left = I.stepsLeft();
+  const double maxWork = left == UINT64_MAX ? 0 : std::max(1.0, 64.0 * double(left));
+  gk::Lines kept = kernel(Err::rangecheck, [&] {
+    try {
+      return gk::keepLargest(linesOf(I.top(2))->lines, box, &pieces, &struts, maxWork);
+    } catch (const gk::WorkLimitError&) {
+      I.chargeSteps(left + 1);  // limitcheck
+      throw;
+    }
+  });
+  chargeWork(I, 512.0 * double(linesOf(I.top(2))->lines.size()));  // as keepconnected
+  I.top(2) = newLines(I, std::move(kept));
+  I.top(1) = Value::Int(int64_t(pieces));
+  I.top() = Value::Int(int64_t(struts));
+}
+
 // mesh plane clipmesh → mesh info: the part of a closed mesh below the plane, capped in it.
 void op_clipmesh(Interp& I) {
   const gk::Mesh& m = meshOf(I.top(1))->mesh;
@@ -478,6 +513,7 @@ GML_TABLE(latticeOps, "lattice",
   {"distanceto", "mesh point|[points] → d|[d ...]", "Unsigned distance from each point to the mesh surface.", op_distanceto, 2, 1, {tm::MESH, tm::VEC3 | tm::ARR}},
   {"radii", "lines → [[ra rb] ...]", "Each segment's end radii (0 where unset).", op_radii, 1, 1, {tm::LINES}},
   {"withradius", "lines r → lines", "The segments with radius r at every end (0 unsets them).", op_withradius, 2, 1, {tm::LINES, tm::NUM}},
+  {"fillradius", "lines r → lines", "The segments with radius r at every end that has none (0); set radii stay.", op_fillradius, 2, 1, {tm::LINES, tm::NUM}},
   {"tile", "cell lo counts size → lines", "Copies a unit cell's struts (lines in cell coordinates) into counts (x,y,z) cells of size from lo; shared struts once.", op_tile, 4, 1, {tm::LINES, tm::VEC3, tm::VEC3, tm::NUM}},
   {"gabriel", "[points] reach → lines", "The Gabriel graph of the points (Delaunay edges with an empty diametral ball), edges up to reach long.", op_gabriel, 2, 1, {tm::ARR, tm::NUM}},
   {"erode", "lines mesh d → lines", "Trims lines so that no point is closer than d to the mesh surface.", op_erode, 3, 1, {tm::LINES, tm::MESH, tm::NUM}},
@@ -486,6 +522,7 @@ GML_TABLE(latticeOps, "lattice",
   {"solidify", "lines radius sides → mesh", "Joins the struts at their nodes into one closed, manifold solid per connected piece.", op_solidify, 3, 1, {tm::LINES, tm::NUM, tm::INT}},
   {"solidifyat", "lines radius sides plane → mesh stats", "As solidify, ends on the plane cut flat on it; stats counts nodes, struts, fallbacks.", op_solidifyat, 4, 2, {tm::LINES, tm::NUM, tm::INT, tm::PLANE}},
   {"keepconnected", "lines min max → lines pieces struts", "Drops the pieces that touch no face of the box [min,max]; counts what went.", op_keepconnected, 3, 3, {tm::LINES, tm::VEC3, tm::VEC3}},
+  {"keeplargest", "lines min max → lines pieces struts", "Keeps only the connected piece with the most struts; counts what went.", op_keeplargest, 3, 3, {tm::LINES, tm::VEC3, tm::VEC3}},
   {"cast", "mesh ray → [t ...]", "Every hit distance along the ray, sorted, hits at shared edges merged.", op_cast, 2, 1, {tm::MESH, tm::RAY}},
   {"unionvolumeat", "lines radius sides plane → dict", "As unionvolume, of the part of the union below the plane (the prisms cut there, as clipmesh cuts them).", op_unionvolumeat, 4, 1, {tm::LINES, tm::NUM, tm::INT, tm::PLANE}},
   {"clipmesh", "mesh plane → mesh info", "The part of a closed mesh below the plane (opposite its normal), capped in the plane: closed and manifold again.", op_clipmesh, 2, 2, {tm::MESH, tm::PLANE}},

@@ -62,6 +62,13 @@ Lines erode(const Lines& segs, const Scene& scene, double d, double resolution =
 // two cells share (on a common face or edge) is made once. Radii are copied.
 Lines tile(const Lines& cellStruts, V3 lo, int nx, int ny, int nz, double cell);
 
+// --- keepLargest: only the connected piece with the most struts (through shared ends and
+// crossings, as framePieces in solidify.h), in input order; removedPieces and removedStruts
+// count what went. For lattices of bonds, where a fragment cut off near the artefact may still
+// touch the box and so pass keepConnected.
+Lines keepLargest(const Lines& segs, const Box& box, size_t* removedPieces = nullptr, size_t* removedStruts = nullptr,
+                  double maxWork = 0);
+
 // --- gabriel: the Gabriel graph of the points (the Delaunay edges whose diametral ball holds no
 // other point), as index pairs i < j. Candidate pairs are the points within `reach` of each
 // other (a grid of that size), so edges longer than reach are missed: pass about twice the

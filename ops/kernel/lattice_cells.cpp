@@ -1,6 +1,7 @@
 // lattice_cells.cpp: lattices that are not whole grid lines: a unit cell tiled over a box, and
 // the Gabriel graph of scattered points (a foam). Parameters are documented in lattice.h.
 #include "lattice.h"
+#include "solidify.h"
 
 #include <algorithm>
 #include <cmath>
@@ -96,6 +97,24 @@ std::vector<std::pair<uint32_t, uint32_t>> gabriel(const std::vector<V3>& pts, d
     });
   }
   return edges;
+}
+
+Lines keepLargest(const Lines& segs, const Box& box, size_t* removedPieces, size_t* removedStruts, double maxWork) {
+  std::vector<uint32_t> piece;
+  const std::vector<PieceInfo> info = framePieces(segs, box, 0, &piece, maxWork);
+  size_t best = 0;
+  for (size_t k = 1; k < info.size(); ++k)
+    if (info[k].struts > info[best].struts) best = k;
+  Lines out;
+  out.reserve(segs.size());
+  for (size_t i = 0; i < segs.size(); ++i)
+    if (piece[i] == best && !info.empty()) out.push_back(segs[i]);
+  size_t rp = 0, rs = 0;
+  for (size_t k = 0; k < info.size(); ++k)
+    if (k != best) ++rp, rs += info[k].struts;
+  if (removedPieces) *removedPieces = rp;
+  if (removedStruts) *removedStruts = rs;
+  return out;
 }
 
 }  // namespace gk

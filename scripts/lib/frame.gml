@@ -148,9 +148,13 @@
     /lattice_cell where { pop lattice_cell :F /lo get :F /ncell get :F /cell get tile { carvesegs } } {
       :F frame_rays { carve } } ifelse } ifelse !rule !L
   /lattice_carve where { pop /lattice_carve load !rule } if
+  % whole lines all reach the box; a lattice of bonds keeps its largest piece only (a fragment
+  % cut off near the artefact may touch the box too)
+  /lattice_make where { pop true } { false } ifelse /lattice_cell where { pop true } { false } ifelse or
+    { { frame_keepone } } { { keepconnected } } ifelse !keep
   realtime !t_rays
   :L :F /lo get :F /hi get clip radius fillradius !lines realtime !t_clip
-  :F /lines :lines put  :F /carve ;rule put
+  :F /lines :lines put  :F /carve ;rule put  :F /keep ;keep put
   :F /t_rays :t_rays put  :F /t_clip :t_clip put
 } def
 
@@ -254,7 +258,7 @@
   [ :tries { aload pop !at !ax
       [ (1,0,0) (0,1,0) (0,0,1) ] :ax get !n1
       :amin :asize :n1 mul :at mul :n1 mul add !p1
-      :kept :solid :p1 :n1 :d :lo :hi frame_halves !info1 !above1 !below1
+      :kept :solid :p1 :n1 :d :lo :hi :F /keep get frame_halves !info1 !above1 !below1
       :below1 length 0 gt :above1 length 0 gt and {
         :below1 :above1 joinlines :solid :reach support } { -1 } ifelse !sup1
       << /axis [ "x" "y" "z" ] :ax get /at :at /support_mm :sup1 /point :p1 /normal :n1 >> !try
@@ -326,6 +330,13 @@
 
 "frame_write.gml" run
 
+% lines lo hi frame_keepone -> lines pieces struts: the piece with the most struts, and what went
+/frame_keepone {
+  usereg !hi !lo
+  :lo :hi keepconnected !s1 !p1
+  :lo :hi keeplargest :s1 add exch :p1 add exch
+} def
+
 % bool message frame_need: refuses the run (exit status 2) with message unless bool is true.
 /frame_need { exch { pop } { refuse } ifelse } def
 % bool /name message frame_param: refuses parameter name unless bool is true, in one line:
@@ -374,16 +385,17 @@
   :segs :m :stats :cert
 } def
 
-% kept solid p n d lo hi frame_halves -> below above info: the eroded lines split by the plane
-% (p, n), each half demoulded (base: nothing of the solid below along -n within d; summit:
-% nothing above along +n) and rid of pieces that no longer reach the box [lo, hi].
+% kept solid p n d lo hi keep frame_halves -> below above info: the eroded lines split by the
+% plane (p, n), each half demoulded (base: nothing of the solid below along -n within d;
+% summit: nothing above along +n) and rid of loose pieces by keep (lines lo hi -> lines pieces
+% struts: keepconnected, or frame_keepone).
 /frame_halves {
-  usereg !hi !lo !d !n !p !solid !kept
+  usereg !keep !hi !lo !d !n !p !solid !kept
   :kept :p :n plane split !above !below
   :below :solid :n neg :d demould !bdm !below
   :above :solid :n :d demould !adm !above
-  :below :lo :hi keepconnected !bstruts !bpieces !below
-  :above :lo :hi keepconnected !astruts !apieces !above
+  :below :lo :hi :keep !bstruts !bpieces !below
+  :above :lo :hi :keep !astruts !apieces !above
   :below :above
   << /base_demould :bdm /summit_demould :adm /bpieces :bpieces /bstruts :bstruts /apieces :apieces /astruts :astruts >>
 } def
