@@ -142,7 +142,7 @@ if(NOT SYSTEM_PYTHON3)
   set(SYSTEM_PYTHON3 ${Python3_EXECUTABLE})
 endif()
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/tests/cli ${PROJECT_SOURCE_DIR}/tests/cli/test_*.py)
-list(REMOVE_ITEM CLI_TESTS test_octet.py)
+list(REMOVE_ITEM CLI_TESTS test_octet.py test_lattices.py)
 foreach(t ${CLI_TESTS})
   string(REGEX REPLACE "\\.py$" "" case ${t})
   add_test(NAME cli/${case}
@@ -153,7 +153,8 @@ endforeach()
 # The main job on the amphora and each shared scan, one case each (so ctest -j runs them side by
 # side), checked by PrusaSlicer and the outside oracles (tests/cli/oracle.py). A scan that is
 # absent, or every scan under GMLRUN_SKIP_SCANS, is a skipped case.
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/cli/test_octet.py)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/cli/test_octet.py
+             ${PROJECT_SOURCE_DIR}/tests/cli/test_lattices.py)
 execute_process(COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/cli/test_octet.py --list
                 OUTPUT_VARIABLE OCTET_JOBS OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE octet_list_rc)
 if(NOT octet_list_rc EQUAL 0)
@@ -166,6 +167,16 @@ foreach(job ${OCTET_JOBS})
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli/test_octet/${job} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1800
                        FIXTURES_SETUP halves ENVIRONMENT GMLRUN_OVERLAP_DEFERRED=1)
+endforeach()
+# The catalogue of lattices, one case each (amphora and three shared scans, the same checks).
+execute_process(COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/cli/test_lattices.py --list
+                OUTPUT_VARIABLE LATTICE_JOBS OUTPUT_STRIP_TRAILING_WHITESPACE)
+string(REPLACE "\n" ";" LATTICE_JOBS "${LATTICE_JOBS}")
+foreach(job ${LATTICE_JOBS})
+  add_test(NAME cli/test_lattices/${job}
+           COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/cli/test_lattices.py $<TARGET_FILE:gmlrun> ${job}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli/test_lattices/${job} PROPERTIES TIMEOUT 900)
 endforeach()
 # The halves' overlap (issue 15), measured by test_octet and test_fit and asserted in one case
 # of its own, after them (a fixture: ctest -R test_overlap runs them too).

@@ -103,7 +103,10 @@ def outside_checks(name, files, parts, rep, art, row):
         # to 400k: the vertices evenly thinned, and the uniform samples), to keep within the time.
         few = np.concatenate([pv[::max(1, len(pv) // 200000)], dense])
         if art_rays is not None:
-            n_in = int((art_rays.crossings(few, +1, signed=True) != 0).sum())
+            # inside by the winding number both ways along the axis: a ray through a vertex or
+            # edge of the artefact exactly (the Kelvin frame's node ends at (16, 4) below the
+            # amphora) can miscount one way; a point inside winds both ways
+            n_in = int(((art_rays.crossings(few, +1, signed=True) != 0) & (art_rays.crossings(few, -1, signed=True) != 0)).sum())
             check(n_in == 0, "%s: winding number: no point of %s is inside the artefact (%d of %d are)" % (name, stl, n_in, len(few)))
         move = part["artefact_moves"]
         axis = int(np.argmax(np.abs(move)))
@@ -124,7 +127,7 @@ def outside_checks(name, files, parts, rep, art, row):
     row["inside"] = "checked" if closed else "open scan"
 
 
-def overlap(name, files, parts):
+def overlap(name, files, parts, test="test_octet"):
     """Manifold: each half valid with the report's volume; the intersection of base and summit,
     recorded (and asserted unless deferred to cli/test_overlap)."""
     try:
@@ -139,15 +142,16 @@ def overlap(name, files, parts):
     x = ans[2]
     if not check(x["status"] == "NoError", "%s: Manifold intersects the halves" % name, json.dumps(x)):
         return None
-    record_overlap("test_octet", name, x["volume"], [a["volume"] for a in ans[:2]])
+    record_overlap(test, name, x["volume"], [a["volume"] for a in ans[:2]])
     return x["volume"]
 
 
-def job(name, artefact, units, extra, oracles):
+def job(name, artefact, units, extra, oracles, script="scripts/octet_truss.gml", test="test_octet", more=None):
+    """One frame run and every check on it; more(name, rep, files), when given, adds its own."""
     row = {"name": name, "o3d": [], "blocked": [], "inside": "-", "overlap": None}
-    forget_overlap("test_octet", name)
+    forget_overlap(test, name)
     with tempfile.TemporaryDirectory() as out:
-        args = ["scripts/octet_truss.gml"] + ([artefact] if artefact else []) + ["-o", out, "-D", "units=" + units,
+        args = [script] + ([artefact] if artefact else []) + ["-o", out, "-D", "units=" + units,
                                                                                   "-D", "clearance=%g" % CLEARANCE] + extra
         rc, stdout, stderr = run(args, cwd=ROOT, timeout=600)
         stem = os.path.splitext(os.path.basename(artefact))[0] if artefact else "amphora"
@@ -200,7 +204,9 @@ def job(name, artefact, units, extra, oracles):
                 src = os.path.join(out, "amphora.stl")
             outside_checks(name, files[:2], parts, rep, load_artefact(src, FACTOR[units], out), row)
         if oracles["manifold"] and not prisms:
-            row["overlap"] = overlap(name, files[:2], parts)
+            row["overlap"] = overlap(name, files[:2], parts, test)
+        if more:
+            more(name, rep, files)
     return row
 
 
@@ -217,28 +223,21 @@ def prove_oracles():
     return o
 
 
-def main(names):
-    todo = []
-    for name in names:
-        if name not in JOBS:
-            sys.exit("test_octet.py: no job %r (see --list)" % name)
-        if name in SHARED_UNITS:
-            path = os.path.join(SHARED, name)
-            if os.environ.get("GMLRUN_SKIP_SCANS"):
-                print("skip %s: GMLRUN_SKIP_SCANS is set (the sanitizer pass runs the amphora only)" % name)
-                continue
-            if not os.path.exists(path):
-                print("skip %s: %s is absent" % (name, path))
-                continue
-            todo.append((name, path, SHARED_UNITS[name],
-                         (["-D", "cells=8"] if name in BIG else []) + (["-D", "split_at=auto"] if name in AUTO_SPLIT else [])))
-        else:
-            todo.append((name, None, "mm", ["-D", "joints=prism"] if name == "amphora-prisms" else []))
-    if not todo:
-        sys.exit(77)
-    oracles = prove_oracles()
-    rows = [r for r in (job(*t, oracles) for t in todo) if r]
-    # The fit table (for the closing notes).
+def shared_job(name):
+    """(name, path, units, extra) for a shared scan, or None (with the reason printed) to skip it."""
+    path = os.path.join(SHARED, name)
+    if os.environ.get("GMLRUN_SKIP_SCANS"):
+        print("skip %s: GMLRUN_SKIP_SCANS is set (the sanitizer pass runs the amphora only)" % name)
+        return None
+    if not os.path.exists(path):
+        print("skip %s: %s is absent" % (name, path))
+        return None
+    return (name, path, SHARED_UNITS[name],
+            (["-D", "cells=8"] if name in BIG else []) + (["-D", "split_at=auto"] if name in AUTO_SPLIT else []))
+
+
+def print_rows(rows):
+    """The fit table (for the closing notes)."""
     print("| mesh | reported clearance | Open3D clearance base/summit | removable (report; rays blocked artefact+part) "
           "| inside | overlap mm3 | split | support mid / used mm | struts trimmed by demould base/summit |")
     for r in rows:
@@ -250,7 +249,26 @@ def main(names):
             "-" if r["overlap"] is None else "%.3f" % r["overlap"],
             rep["split"]["axis"], rep["split"]["at"], rep["support"]["reference_plane_mm"], rep["support"]["support_mm"],
             ps[0]["demould"]["struts_trimmed"], ps[1]["demould"]["struts_trimmed"]))
+
+
+def main(names):
+    todo = []
+    for name in names:
+        if name not in JOBS:
+            sys.exit("test_octet.py: no job %r (see --list)" % name)
+        if name in SHARED_UNITS:
+            t = shared_job(name)
+            if t:
+                todo.append(t)
+        else:
+            todo.append((name, None, "mm", ["-D", "joints=prism"] if name == "amphora-prisms" else []))
+    if not todo:
+        sys.exit(77)
+    oracles = prove_oracles()
+    rows = [r for r in (job(*t, oracles) for t in todo) if r]
+    print_rows(rows)
     finish()
 
 
-main(sys.argv[2:] or JOBS)
+if __name__ == "__main__":
+    main(sys.argv[2:] or JOBS)

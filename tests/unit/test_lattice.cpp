@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <set>
 
 #include <filesystem>
 
@@ -248,6 +249,87 @@ TEST_CASE("lattice: erode keeps every point at least d from the surface") {
   }
   CHECK(checked > 1000);
   CHECK(lost == 0);
+}
+
+TEST_CASE("lattice: erode with own radii keeps every point d plus its radius from the surface") {
+  const V3 c{0, 0, 0};
+  const double r = 5, d = 0.5;
+  Scene sc(testmesh::icosphere(r, 4, c));
+  std::mt19937 rng(22);
+  std::uniform_real_distribution<double> rad(0.1, 2.0);
+  Lines in = carve(randomLines(rng, 300, c, 6, 10), sc);
+  for (Seg& s : in) s.ra = rad(rng), s.rb = rad(rng);  // tapered struts, up to 20:1
+  Lines out = erode(in, sc, d, 0, true);
+  REQUIRE(!out.empty());
+  const double tol = 1e-6 * sc.scale();
+  double worst = kInf;
+  size_t tapered = 0;
+  for (const Seg& s : out) {
+    tapered += s.ra != s.rb;
+    const int n = std::max(2, int(norm(s.b - s.a) / 0.02));
+    for (int k = 0; k <= n; ++k) {
+      const double f = double(k) / n;
+      worst = std::min(worst, sc.distance(s.a + (s.b - s.a) * f) - (d + s.ra + (s.rb - s.ra) * f));
+    }
+  }
+  CHECK(tapered > 100);
+  CHECK(worst >= -tol);
+  // Not wasteful either: a point of an input segment that clears its own distance by 2 % is kept.
+  int lost = 0, checked = 0;
+  for (const Seg& s0 : in) {
+    const Lines mine = erode(Lines{s0}, sc, d, 0, true);
+    const V3 ab0 = s0.b - s0.a;
+    samplePoints(Lines{s0}, 40, [&](V3 p) {
+      const double f = dot(p - s0.a, ab0) / dot(ab0, ab0);
+      if (sc.distance(p) < (d + s0.ra + (s0.rb - s0.ra) * f) * 1.02) return;
+      ++checked;
+      bool covered = false;
+      for (const Seg& s : mine) {
+        V3 ab = s.b - s.a;
+        double t = std::clamp(dot(p - s.a, ab) / dot(ab, ab), 0.0, 1.0);
+        covered = covered || norm(s.a + ab * t - p) < 1e-9;
+      }
+      lost += !covered;
+    });
+  }
+  CHECK(checked > 1000);
+  CHECK(lost == 0);
+}
+
+TEST_CASE("lattice: tile makes a strut two cells share once, and gabriel drops a blocked diagonal") {
+  Lines cube;
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b) {
+      cube.push_back({{0, double(a), double(b)}, {1, double(a), double(b)}});
+      cube.push_back({{double(a), 0, double(b)}, {double(a), 1, double(b)}});
+      cube.push_back({{double(a), double(b), 0}, {double(a), double(b), 1}});
+    }
+  // n^3 cells of a cube's edges: 3 n (n+1)^2 distinct struts
+  for (int n : {1, 2, 3, 5}) CHECK(tile(cube, {1, 2, 3}, n, n, n, 0.1).size() == size_t(3 * n * (n + 1) * (n + 1)));
+  // a jittered grid's Gabriel graph: every edge's diametral ball empty, checked by brute force
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> j(-0.25, 0.25);
+  std::vector<V3> pts;
+  for (int x = 0; x < 6; ++x)
+    for (int y = 0; y < 6; ++y)
+      for (int z = 0; z < 6; ++z) pts.push_back({x + j(rng), y + j(rng), z + j(rng)});
+  auto edges = gabriel(pts, 2);
+  CHECK(edges.size() > pts.size());
+  size_t bad = 0, missed = 0;
+  std::set<std::pair<uint32_t, uint32_t>> got(edges.begin(), edges.end());
+  for (uint32_t a = 0; a < pts.size(); ++a)
+    for (uint32_t b = a + 1; b < pts.size(); ++b) {
+      const V3 m = (pts[a] + pts[b]) * 0.5;
+      const double r2 = dot(pts[b] - m, pts[b] - m);
+      bool empty = true;
+      for (uint32_t k = 0; k < pts.size() && empty; ++k)
+        if (k != a && k != b && dot(pts[k] - m, pts[k] - m) < r2 * (1 - 1e-9)) empty = false;
+      const bool has = got.count({a, b}) > 0;
+      bad += has && !empty;
+      missed += empty && !has && norm(pts[b] - pts[a]) <= 2;
+    }
+  CHECK(bad == 0);
+  CHECK(missed == 0);
 }
 
 TEST_CASE("lattice: erode splits a segment that grazes the artefact without crossing it") {
