@@ -113,50 +113,35 @@ void op_clip(Interp& I) {
   I.top() = newLines(I, std::move(out));
 }
 
-void op_carve(Interp& I) {
+// carve (the paper's rule for whole lines: first to last hit) and carvesegs (per segment: the
+// parts inside the closed mesh go, the crossings along its line counted and an odd count settled
+// by inside tests, so a bond stands for itself and not for its whole grid line).
+void carveOp(Interp& I, gk::CarveMode mode) {
   WorkMeter w(I);
   const gk::Scene& sc = w.scene(I.top());
-  gk::Lines out = gk::carve(linesOf(I.top(1))->lines, sc);
+  gk::Lines out = gk::carve(linesOf(I.top(1))->lines, sc, mode);
   w.done();
   I.pop();
   I.top() = newLines(I, std::move(out));
 }
+void op_carve(Interp& I) { carveOp(I, gk::CarveMode::Outer); }
+void op_carvesegs(Interp& I) { carveOp(I, gk::CarveMode::Parity); }
 
-void op_erode(Interp& I) {
+// erode (lines mesh d: every point d from the surface) and erodestruts (lines mesh clearance:
+// each segment clearance plus its own radius, ra at a to rb at b).
+void erodeOp(Interp& I, bool ownRadius) {
   double d = I.top().num();
-  if (!(d >= 0) || !std::isfinite(d)) raise(Err::rangecheck, "the erosion distance must be 0 or more");
+  if (!(d >= 0) || !std::isfinite(d))
+    raise(Err::rangecheck, ownRadius ? "the clearance must be 0 or more" : "the erosion distance must be 0 or more");
   WorkMeter w(I);
   const gk::Scene& sc = w.scene(I.top(1));
-  gk::Lines out = gk::erode(linesOf(I.top(2))->lines, sc, d);
+  gk::Lines out = gk::erode(linesOf(I.top(2))->lines, sc, d, 0, ownRadius);
   w.done();
   I.pop(2);
   I.top() = newLines(I, std::move(out));
 }
-
-// lines mesh carvesegs → lines: per segment, the parts inside the closed mesh go (the crossings
-// along its line counted, an odd count settled by inside tests), so a bond stands for itself
-// and not for its whole grid line as in carve.
-void op_carvesegs(Interp& I) {
-  WorkMeter w(I);
-  const gk::Scene& sc = w.scene(I.top());
-  gk::Lines out = gk::carve(linesOf(I.top(1))->lines, sc, gk::CarveMode::Parity);
-  w.done();
-  I.pop();
-  I.top() = newLines(I, std::move(out));
-}
-
-// lines mesh clearance erodestruts → lines: as erode, each segment kept clearance plus its own
-// radius (ra at a to rb at b) from the surface.
-void op_erodestruts(Interp& I) {
-  double d = I.top().num();
-  if (!(d >= 0) || !std::isfinite(d)) raise(Err::rangecheck, "the clearance must be 0 or more");
-  WorkMeter w(I);
-  const gk::Scene& sc = w.scene(I.top(1));
-  gk::Lines out = gk::erode(linesOf(I.top(2))->lines, sc, d, 0, true);
-  w.done();
-  I.pop(2);
-  I.top() = newLines(I, std::move(out));
-}
+void op_erode(Interp& I) { erodeOp(I, false); }
+void op_erodestruts(Interp& I) { erodeOp(I, true); }
 
 // mesh point distanceto → d, mesh [points] distanceto → [d ...]: unsigned distance to the surface.
 void op_distanceto(Interp& I) {

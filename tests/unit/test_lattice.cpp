@@ -214,6 +214,16 @@ TEST_CASE("lattice: carve on an unwelded soup matches the welded mesh") {
 
 // ---------------------------------------------------------------------------- erode
 
+// Whether p lies on one of the pieces (within 1e-9).
+static bool onSomePiece(const Lines& pieces, V3 p) {
+  for (const Seg& s : pieces) {
+    V3 ab = s.b - s.a;
+    double t = std::clamp(dot(p - s.a, ab) / dot(ab, ab), 0.0, 1.0);
+    if (norm(s.a + ab * t - p) < 1e-9) return true;
+  }
+  return false;
+}
+
 TEST_CASE("lattice: erode keeps every point at least d from the surface") {
   const V3 c{0, 0, 0};
   const double r = 5, d = 0.8;
@@ -238,13 +248,7 @@ TEST_CASE("lattice: erode keeps every point at least d from the surface") {
     samplePoints(Lines{s0}, 40, [&](V3 p) {
       if (sc.distance(p) < d * 1.01) return;
       ++checked;
-      bool covered = false;
-      for (const Seg& s : mine) {
-        V3 ab = s.b - s.a;
-        double t = std::clamp(dot(p - s.a, ab) / dot(ab, ab), 0.0, 1.0);
-        covered = covered || norm(s.a + ab * t - p) < 1e-9;
-      }
-      lost += !covered;
+      lost += !onSomePiece(mine, p);
     });
   }
   CHECK(checked > 1000);
@@ -283,13 +287,7 @@ TEST_CASE("lattice: erode with own radii keeps every point d plus its radius fro
       const double f = dot(p - s0.a, ab0) / dot(ab0, ab0);
       if (sc.distance(p) < (d + s0.ra + (s0.rb - s0.ra) * f) * 1.02) return;
       ++checked;
-      bool covered = false;
-      for (const Seg& s : mine) {
-        V3 ab = s.b - s.a;
-        double t = std::clamp(dot(p - s.a, ab) / dot(ab, ab), 0.0, 1.0);
-        covered = covered || norm(s.a + ab * t - p) < 1e-9;
-      }
-      lost += !covered;
+      lost += !onSomePiece(mine, p);
     });
   }
   CHECK(checked > 1000);
