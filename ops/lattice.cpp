@@ -1,9 +1,10 @@
 // lattice.cpp: the mission's operators on rays and lines: ray plane lines segments joinlines clip
-// carve erode split prism solidify solidifyat keepconnected cast unionvolume unionvolumeat, and a
+// carve carvesegs erode erodestruts distanceto radii withradius fillradius tile gabriel split prism solidify solidifyat keepconnected keeplargest cast unionvolume unionvolumeat, and a
 // mesh cut by a plane: clipmesh pastplane. Each works on the whole set at once in C++.
 #include "geomvalues.h"
 #include "lattice.h"
 #include "meshclip.h"
+#include "parallel.h"
 #include "solidify.h"
 #include "worklimits.h"
 
@@ -112,24 +113,142 @@ void op_clip(Interp& I) {
   I.top() = newLines(I, std::move(out));
 }
 
-void op_carve(Interp& I) {
+// carve (the paper's rule for whole lines: first to last hit) and carvesegs (per segment: the
+// parts inside the closed mesh go, the crossings along its line counted and an odd count settled
+// by inside tests, so a bond stands for itself and not for its whole grid line).
+void carveOp(Interp& I, gk::CarveMode mode) {
   WorkMeter w(I);
   const gk::Scene& sc = w.scene(I.top());
-  gk::Lines out = gk::carve(linesOf(I.top(1))->lines, sc);
+  gk::Lines out = gk::carve(linesOf(I.top(1))->lines, sc, mode);
   w.done();
   I.pop();
   I.top() = newLines(I, std::move(out));
 }
+void op_carve(Interp& I) { carveOp(I, gk::CarveMode::Outer); }
+void op_carvesegs(Interp& I) { carveOp(I, gk::CarveMode::Parity); }
 
-void op_erode(Interp& I) {
+// erode (lines mesh d: every point d from the surface) and erodestruts (lines mesh clearance:
+// each segment clearance plus its own radius, ra at a to rb at b).
+void erodeOp(Interp& I, bool ownRadius) {
   double d = I.top().num();
-  if (!(d >= 0) || !std::isfinite(d)) raise(Err::rangecheck, "the erosion distance must be 0 or more");
+  if (!(d >= 0) || !std::isfinite(d))
+    raise(Err::rangecheck, ownRadius ? "the clearance must be 0 or more" : "the erosion distance must be 0 or more");
   WorkMeter w(I);
   const gk::Scene& sc = w.scene(I.top(1));
-  gk::Lines out = gk::erode(linesOf(I.top(2))->lines, sc, d);
+  gk::Lines out = gk::erode(linesOf(I.top(2))->lines, sc, d, 0, ownRadius);
   w.done();
   I.pop(2);
   I.top() = newLines(I, std::move(out));
+}
+void op_erode(Interp& I) { erodeOp(I, false); }
+void op_erodestruts(Interp& I) { erodeOp(I, true); }
+
+// mesh point distanceto → d, mesh [points] distanceto → [d ...]: unsigned distance to the surface.
+void op_distanceto(Interp& I) {
+  const Value& q = I.top();
+  if (q.type == T::Array)
+    for (uint32_t k = 0; k < q.len; k++)
+      if (q.elems()[k].type != T::Vec3) raise(Err::typecheck, "element " + std::to_string(k) + " must be a point (x,y,z), got " + typeWord(q.elems()[k]));
+  WorkMeter w(I);
+  const gk::Scene& sc = w.scene(I.top(1));
+  Value out;
+  if (q.type == T::Vec3) {
+    out = Value::Real(sc.distance(toV3(q)));
+  } else {
+    out = I.newArray(q.len);
+    std::vector<double> d(q.len);
+    gk::parallelFor(q.len, 256, [&](size_t lo, size_t hi, unsigned) {
+      for (size_t k = lo; k < hi; k++) d[k] = sc.distance(toV3(q.elems()[k]));
+    });
+    for (uint32_t k = 0; k < q.len; k++) out.elems()[k] = Value::Real(d[k]);
+  }
+  w.done();
+  I.pop();
+  I.top() = out;
+}
+
+// lines radii → [[ra rb] ...]: each segment's end radii (0: unset).
+void op_radii(Interp& I) {
+  const gk::Lines& l = linesOf(I.top())->lines;
+  Value out = I.newArray(l.size());
+  for (size_t k = 0; k < l.size(); k++) {
+    Value pair = I.newArray(2);
+    pair.elems()[0] = Value::Real(l[k].ra);
+    pair.elems()[1] = Value::Real(l[k].rb);
+    out.elems()[k] = pair;
+  }
+  I.top() = out;
+}
+
+// lines r withradius → lines: every end's radius r (0 unsets them).
+void op_withradius(Interp& I) {
+  double r = I.top().num();
+  if (!(r >= 0) || !std::isfinite(r)) raise(Err::rangecheck, "a radius must be 0 or more");
+  gk::Lines l = linesOf(I.top(1))->lines;
+  for (gk::Seg& g : l) g.ra = g.rb = r;
+  I.pop();
+  I.top() = newLines(I, std::move(l));
+}
+
+// lines r fillradius → lines: every unset end's radius (0) becomes r; set ones stay.
+void op_fillradius(Interp& I) {
+  double r = I.top().num();
+  if (!(r >= 0) || !std::isfinite(r)) raise(Err::rangecheck, "a radius must be 0 or more");
+  gk::Lines l = linesOf(I.top(1))->lines;
+  for (gk::Seg& g : l) {
+    if (g.ra == 0) g.ra = r;
+    if (g.rb == 0) g.rb = r;
+  }
+  I.pop();
+  I.top() = newLines(I, std::move(l));
+}
+
+// cell lo counts size tile → lines: the unit cell's struts in each cell of the box.
+void op_tile(Interp& I) {
+  const gk::Lines& cellStruts = linesOf(I.top(3))->lines;
+  const gk::V3 lo = toV3(I.top(2)), n = toV3(I.top(1));
+  const double c = I.top().num();
+  if (!(c > 0) || !std::isfinite(c)) raise(Err::rangecheck, "the cell size must be a positive number");
+  for (double v : {n.x, n.y, n.z})
+    if (!(v >= 1) || v != std::floor(v) || v > 1e6) raise(Err::rangecheck, "the cell counts must be whole numbers from 1");
+  const uint64_t projected = uint64_t(n.x) * uint64_t(n.y) * uint64_t(n.z) * cellStruts.size(), limit = workLimits().maxStruts;
+  if (projected > limit)
+    throw Error{Err::limitcheck,
+                "the lattice would have " + grouped(projected) + " struts, over the limit of " + grouped(limit) +
+                    ": use a larger cell (-D cell=...) or fewer cells, or raise the limit with --max-struts N",
+                true};
+  I.checkMemory(size_t(projected * (sizeof(gk::Seg) + 64)));
+  chargeWork(I, 8.0 * double(projected));
+  gk::Lines out = gk::tile(cellStruts, lo, int(n.x), int(n.y), int(n.z), c);
+  I.pop(3);
+  I.top() = newLines(I, std::move(out));
+}
+
+// [points] reach gabriel → lines: the Gabriel graph's edges (empty diametral ball) up to reach long.
+void op_gabriel(Interp& I) {
+  const Value& a = I.top(1);
+  const double reach = I.top().num();
+  if (!(reach > 0) || !std::isfinite(reach)) raise(Err::rangecheck, "the reach must be a positive number");
+  std::vector<gk::V3> pts(a.len);
+  for (uint32_t k = 0; k < a.len; k++) {
+    if (a.elems()[k].type != T::Vec3) raise(Err::typecheck, "element " + std::to_string(k) + " must be a point (x,y,z), got " + typeWord(a.elems()[k]));
+    pts[k] = toV3(a.elems()[k]);
+  }
+  gk::Box b;
+  for (const gk::V3& p : pts) b.add(p);
+  // Candidate pairs: about (4/3 pi reach^3 x density)^2 tests a point; refuse absurd reaches.
+  if (!pts.empty()) {
+    const gk::V3 e = b.size();
+    const double vol = std::max(e.x, reach) * std::max(e.y, reach) * std::max(e.z, reach);
+    const double per = std::min(double(pts.size()), 4.2 * reach * reach * reach * double(pts.size()) / vol + 1);
+    chargeWork(I, 4.0 * double(pts.size()) * per * per);
+  }
+  auto edges = gk::gabriel(pts, reach);
+  gk::Lines l;
+  l.reserve(edges.size());
+  for (auto [i, j] : edges) l.push_back({pts[i], pts[j], 0, 0});
+  I.pop();
+  I.top() = newLines(I, std::move(l));
 }
 
 void op_split(Interp& I) {
@@ -303,6 +422,28 @@ void op_keepconnected(Interp& I) {
   I.top() = Value::Int(int64_t(struts));
 }
 
+// lines min max keeplargest: only the piece with the most struts.
+void op_keeplargest(Interp& I) {
+  gk::Box box;
+  box.add(toV3(I.top(1)));
+  box.add(toV3(I.top()));
+  size_t pieces = 0, struts = 0;
+  const uint64_t left = I.stepsLeft();
+  const double maxWork = left == UINT64_MAX ? 0 : std::max(1.0, 64.0 * double(left));
+  gk::Lines kept = kernel(Err::rangecheck, [&] {
+    try {
+      return gk::keepLargest(linesOf(I.top(2))->lines, box, &pieces, &struts, maxWork);
+    } catch (const gk::WorkLimitError&) {
+      I.chargeSteps(left + 1);  // limitcheck
+      throw;
+    }
+  });
+  chargeWork(I, 512.0 * double(linesOf(I.top(2))->lines.size()));  // as keepconnected
+  I.top(2) = newLines(I, std::move(kept));
+  I.top(1) = Value::Int(int64_t(pieces));
+  I.top() = Value::Int(int64_t(struts));
+}
+
 // mesh plane clipmesh → mesh info: the part of a closed mesh below the plane, capped in it.
 void op_clipmesh(Interp& I) {
   const gk::Mesh& m = meshOf(I.top(1))->mesh;
@@ -352,12 +493,21 @@ GML_TABLE(latticeOps, "lattice",
   {"joinlines", "lines1 lines2 → lines", "Both sets of segments as one.", op_joinlines, 2, 1, {tm::LINES, tm::LINES}},
   {"clip", "rays|lines min max → lines", "Keeps the parts inside the box [min,max]; a ray becomes a segment.", op_clip, 3, 1, {tm::ARR | tm::LINES, tm::VEC3, tm::VEC3}},
   {"carve", "lines mesh → lines", "Removes the part of each line between its first and last hit on the mesh (Embree).", op_carve, 2, 1, {tm::LINES, tm::MESH}},
+  {"carvesegs", "lines mesh → lines", "Per segment, removes the parts inside the closed mesh: one inside goes, one that crosses is cut at the surface.", op_carvesegs, 2, 1, {tm::LINES, tm::MESH}},
+  {"erodestruts", "lines mesh clearance → lines", "As erode, each segment kept clearance plus its own radius (ra to rb along it) from the mesh surface.", op_erodestruts, 3, 1, {tm::LINES, tm::MESH, tm::NUM}},
+  {"distanceto", "mesh point|[points] → d|[d ...]", "Unsigned distance from each point to the mesh surface.", op_distanceto, 2, 1, {tm::MESH, tm::VEC3 | tm::ARR}},
+  {"radii", "lines → [[ra rb] ...]", "Each segment's end radii (0 where unset).", op_radii, 1, 1, {tm::LINES}},
+  {"withradius", "lines r → lines", "The segments with radius r at every end (0 unsets them).", op_withradius, 2, 1, {tm::LINES, tm::NUM}},
+  {"fillradius", "lines r → lines", "The segments with radius r at every end that has none (0); set radii stay.", op_fillradius, 2, 1, {tm::LINES, tm::NUM}},
+  {"tile", "cell lo counts size → lines", "Copies a unit cell's struts (lines in cell coordinates) into counts (x,y,z) cells of size from lo; shared struts once.", op_tile, 4, 1, {tm::LINES, tm::VEC3, tm::VEC3, tm::NUM}},
+  {"gabriel", "[points] reach → lines", "The Gabriel graph of the points (Delaunay edges with an empty diametral ball), edges up to reach long.", op_gabriel, 2, 1, {tm::ARR, tm::NUM}},
   {"erode", "lines mesh d → lines", "Trims lines so that no point is closer than d to the mesh surface.", op_erode, 3, 1, {tm::LINES, tm::MESH, tm::NUM}},
   {"split", "lines plane → below above", "Cuts at the plane; crossing segments end exactly on it. below is opposite the normal.", op_split, 2, 2, {tm::LINES, tm::PLANE}},
   {"prism", "lines radius sides → mesh", "One closed n-sided prism per segment (3 to 64 sides), overlapping as in the paper.", op_prism, 3, 1, {tm::LINES, tm::NUM, tm::INT}},
   {"solidify", "lines radius sides → mesh", "Joins the struts at their nodes into one closed, manifold solid per connected piece.", op_solidify, 3, 1, {tm::LINES, tm::NUM, tm::INT}},
   {"solidifyat", "lines radius sides plane → mesh stats", "As solidify, ends on the plane cut flat on it; stats counts nodes, struts, fallbacks.", op_solidifyat, 4, 2, {tm::LINES, tm::NUM, tm::INT, tm::PLANE}},
   {"keepconnected", "lines min max → lines pieces struts", "Drops the pieces that touch no face of the box [min,max]; counts what went.", op_keepconnected, 3, 3, {tm::LINES, tm::VEC3, tm::VEC3}},
+  {"keeplargest", "lines min max → lines pieces struts", "Keeps only the connected piece with the most struts; counts what went.", op_keeplargest, 3, 3, {tm::LINES, tm::VEC3, tm::VEC3}},
   {"cast", "mesh ray → [t ...]", "Every hit distance along the ray, sorted, hits at shared edges merged.", op_cast, 2, 1, {tm::MESH, tm::RAY}},
   {"unionvolumeat", "lines radius sides plane → dict", "As unionvolume, of the part of the union below the plane (the prisms cut there, as clipmesh cuts them).", op_unionvolumeat, 4, 1, {tm::LINES, tm::NUM, tm::INT, tm::PLANE}},
   {"clipmesh", "mesh plane → mesh info", "The part of a closed mesh below the plane (opposite its normal), capped in the plane: closed and manifold again.", op_clipmesh, 2, 2, {tm::MESH, tm::PLANE}},

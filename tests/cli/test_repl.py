@@ -149,13 +149,15 @@ if shutil.which("tmux"):
         check("stack: 1 2 3 7 5" in s[mark:], "definitions made before and within the interrupted lines are kept", s[mark:])
         keys("C-d")
         dead = ""
-        for _ in range(50):
-            dead = subprocess.run(t + ["display", "-p", "-t", "r:w", "#{pane_dead} #{pane_dead_status}"],
+        for _ in range(100):
+            dead = subprocess.run(t + ["display", "-p", "-t", "r:w", "#{pane_dead} #{pane_dead_status}#{pane_dead_signal}"],
                                   capture_output=True, text=True).stdout.strip()
-            if dead.startswith("1"):
+            # tmux can mark the pane dead when the terminal closes, before it has reaped the
+            # process: its status (or signal) is empty until then, so wait for it.
+            if dead.startswith("1 "):
                 break
             time.sleep(0.1)
-        check(dead == "1 0", "Ctrl-D then ends the session with exit status 0", dead)
+        check(dead == "1 0", "Ctrl-D then ends the session with exit status 0 (pane dead, status/signal: %s)" % dead, dead)
     finally:
         subprocess.run(t + ["kill-server"], capture_output=True)
         if os.path.exists(hist):
