@@ -54,7 +54,7 @@ cmake --build build-asan -j "$jobs"
 echo "== sanitizer tests"
 # The shared scans are framed in the Release pass; under the sanitizers the amphora is enough.
 (cd build-asan && GMLRUN_SKIP_SCANS=1 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-   ctest -j "$jobs" --output-on-failure --timeout 600 --repeat until-pass:2) || status=1
+   ctest -j "$jobs" --output-on-failure --timeout 600) || status=1
 
 # 30 s each keeps the whole run under 20 minutes on 2 cores (the fuzz build is ~1 min, the runs
 # 8 x 30 s / 2 = 2 min); longer runs are for tests/fuzz/run.sh by hand.

@@ -1,6 +1,8 @@
 # test_repl.py: the REPL, piped (no terminal) and, when tmux is present, in a real terminal:
 # stack display, errors that keep the stack, continuation lines, help, completion, history.
 import os
+import re
+import shlex
 import shutil
 import subprocess
 import tempfile
@@ -103,7 +105,11 @@ if shutil.which("tmux"):
     subprocess.run(t + ["new-session", "-d", "-s", "r", "-x", "120", "-y", "60", "sleep 600"], check=True)
     try:
         subprocess.run(t + ["set-window-option", "-g", "remain-on-exit", "on"], check=True)
-        subprocess.run(t + ["new-window", "-t", "r", "-n", "w", "env", "GMLRUN_HISTORY=" + hist, GMLRUN], check=True)
+        # The exit status is read from a shell around gmlrun (`trap : INT` keeps the shell alive
+        # through Ctrl-C and leaves gmlrun SIGINT's default): tmux's own pane_dead_status can be
+        # empty when it marks the pane dead at the terminal's close, before reaping the process.
+        subprocess.run(t + ["new-window", "-t", "r", "-n", "w", "sh", "-c", "trap : INT; env GMLRUN_HISTORY=%s %s; echo gmlrun-exit=$?"
+                            % (shlex.quote(hist), shlex.quote(GMLRUN))], check=True)
         wait_for("gml>")  # capture-pane drops trailing spaces
         keys("/x 7 def 1 2 3", "Enter")
         s = wait_for("stack: 1 2 3\n")
@@ -148,16 +154,10 @@ if shutil.which("tmux"):
         s = wait_for("stack: 1 2 3 7 5", mark)
         check("stack: 1 2 3 7 5" in s[mark:], "definitions made before and within the interrupted lines are kept", s[mark:])
         keys("C-d")
-        dead = ""
-        for _ in range(100):
-            dead = subprocess.run(t + ["display", "-p", "-t", "r:w", "#{pane_dead} #{pane_dead_status}#{pane_dead_signal}"],
-                                  capture_output=True, text=True).stdout.strip()
-            # tmux can mark the pane dead when the terminal closes, before it has reaped the
-            # process: its status (or signal) is empty until then, so wait for it.
-            if dead.startswith("1 "):
-                break
-            time.sleep(0.1)
-        check(dead == "1 0", "Ctrl-D then ends the session with exit status 0 (pane dead, status/signal: %s)" % dead, dead)
+        s = wait_for("gmlrun-exit=", mark)
+        m = re.search(r"gmlrun-exit=(\d+)", s)
+        check(m is not None and m.group(1) == "0", "Ctrl-D then ends the session with exit status 0",
+              s[mark:].strip()[-300:])
     finally:
         subprocess.run(t + ["kill-server"], capture_output=True)
         if os.path.exists(hist):
