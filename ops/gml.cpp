@@ -223,7 +223,7 @@ GML_TABLE(gmlOps, "GML",
 );
 
 // The geometry families, in the order the reference lists them.
-extern const OpTable meshOps, latticeOps, reportOps, htmlOps, fitOps, renderOps, brepOps, modelOps;
-const OpTable* extraOpTables[] = {&meshOps, &latticeOps, &reportOps, &htmlOps, &fitOps, &renderOps, &brepOps, &modelOps, nullptr};
+extern const OpTable meshOps, latticeOps, reportOps, htmlOps, fitOps, renderOps, brepOps, modelOps, packOps;
+const OpTable* extraOpTables[] = {&meshOps, &latticeOps, &reportOps, &htmlOps, &fitOps, &renderOps, &brepOps, &modelOps, &packOps, nullptr};
 
 }  // namespace gml

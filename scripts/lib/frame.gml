@@ -17,6 +17,7 @@
 /frame_parameters where { pop } { /frame_parameters << 0 2 frame_defaults length 1 sub { frame_defaults exch get dup load } for >> def } ifelse
 
 "shapes.gml" run
+"pack.gml" run
 
 % The first node of every lattice line along d: the nodes whose predecessor (node - d) lies
 % outside the grid. They lie on the box faces that d enters through, so only those faces are
@@ -64,6 +65,7 @@
   size 0 ge /size "size must be 0 (keep the scan's size) or a positive number of mm" frame_param
   density 0 gt /density "density must be a positive number of g/cm3" frame_param
   price 0 ge /price "price must be 0 or more (per gram)" frame_param
+  pack_check
   % --- the artefact, in millimetres
   artefact null eq {
     /amphora_as_library true def "../examples/amphora.gml" run amphora "amphora" "(built-in amphora)"
@@ -76,6 +78,7 @@
     :mesh bbox exch sub dup getX exch dup getY exch getZ max max !longest
     :mesh size :longest div scale !mesh
   } if
+  :mesh pack_turn !orient !mesh
   realtime !t_load
   % The artefact as a solid: every hole capped (scripts/lib/frame.gml's rule, see closeholes).
   % Carving, erosion, demoulding and the clearance measure all use it.
@@ -169,6 +172,7 @@
   :tried 0 get /support_mm get !midsup
   % loose pieces are removed inside frame_halves, so their time is in split's (loose reads 0)
   realtime dup !t_split !t_loose
+  :below :above :solid :p :n :lo :hi :h :c pack_pads !pininfo !above !below
   "struts" 0.09 progress
   % --- 6 struts: joined into one solid per half (joints=solidify), or the paper's prisms
   joints "solidify" eq {
@@ -181,6 +185,9 @@
     << /clip :bclip >> !bstats << /clip :aclip >> !astats
     :base :solid clearance clearanceof !bcert  :summit :solid clearance clearanceof !acert
   } ifelse
+  /pack_prepin << /base :base /summit :summit >> def
+  :base :summit :p :n :pininfo pack_pins !pininfo !summit !base
+  :pininfo /count get 0 gt { :base :solid clearance clearanceof !bcert  :summit :solid clearance clearanceof !acert } if
   realtime !t_struts
   "measure" 0.22 progress
   % --- the fit, measured on what is written: the distance from each solid to the artefact
@@ -210,7 +217,7 @@
            /volume_error_mm3 :uv /error get /ray_spacing_mm :uv /spacing get >> !vinfo
       } ifelse
       realtime !t_w1
-      :m :p :pull plane pastplane !past
+      :name :m pack_unpinned :p :pull plane pastplane !past
       :m bbox exch sub dup getX exch dup getY exch getZ mul mul !boxvol
       :vol density mul 1000 div !mass
       << /name :name /file :file /triangles :m length /volume_mm3 :vol
@@ -243,6 +250,7 @@
     [ "artefact" :mesh (0.9,0.9,0.85) ] ] << /up :n >> [ 800 600 ] :prefix "_preview.png" concat render
   << /artefact << /path :path /triangles :mesh length /bbox_mm [ :amin :amax ] >>
      /parameters frame_parameters
+     /orientation :orient /pins :pininfo
      /parts :parts
      /struts :below length :above length add
      /min_clearance_mm :clear
@@ -295,6 +303,7 @@
     "  HALVES OVERLAP up to " print :report /halves_overlap_mm3 get 1 fixed print " mm3 past the plane: base reaches " print
     :parts 0 get /past_plane_mm get 3 fixed print " mm past it, summit " print :parts 1 get /past_plane_mm get 3 fixed print " mm\n" print
   } if
+  :orient :pininfo pack_table
   "  min clearance " print :clear 3 fixed print " mm (" print :report /clearance_guaranteed get { "guaranteed >= " clearance 3 fixed concat } { "NOT guaranteed" } ifelse print
   "); removable: base " print :bblocked 0 eq { "yes" } { "NO" } ifelse print
   ", summit " print :ablocked 0 eq { "yes" } { "NO" } ifelse print

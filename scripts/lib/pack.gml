@@ -1,0 +1,148 @@
+% pack.gml: what packaging asks of a frame beyond the fit (issue 21), for frame.gml:
+%   up        the scan turned before framing: x, y, z, -x, -y, -z (that axis of the file points
+%             up), or auto (the turn with the most support; ties go to the one that stands best)
+%   pins      registration pins on the parting plane: 0 (none) or 3 to 6, on the base, with
+%             sockets in the summit, placed so the summit seats one way only
+%   pin_tolerance  radial gap between a pin and its socket, mm (a print tolerance)
+% frame.gml calls pack_check with the other parameter checks, pack_turn on the artefact in mm,
+% pack_pads on the halves' segments, pack_pins on the solid halves, pack_unpinned when it
+% measures what lies past the plane.
+
+/pack_defaults [ /up "z" /pins 3 /pin_tolerance 0.2 ] def
+0 2 pack_defaults length 1 sub { pack_defaults exch 2 getinterval aload pop 1 index where { pop pop pop } { default } ifelse } for
+
+/pack_ups [ "z" "-z" "y" "-y" "x" "-x" ] def
+
+/pack_check {
+  pack_ups [ "auto" ] concat false exch { up eq or } forall /up "up must be x, y, z, -x, -y, -z or auto" frame_param
+  pins type /integertype eq { pins 0 eq pins 3 ge pins 6 le and or } { false } ifelse /pins "pins must be 0 (none) or a whole number from 3 to 6" frame_param
+  pin_tolerance 0 ge pin_tolerance 1 le and /pin_tolerance "pin_tolerance must be 0 to 1 mm" frame_param
+} def
+
+% mesh pack_estimate -> support: the quick estimate split_at=auto ranks planes by (partingplanes:
+% strut length within reach of the artefact after demoulding), best over the planes normal to
+% split_axis (any axis with split_axis=auto), for the lattice frame_run would build round mesh.
+/pack_estimate {
+  usereg !mesh
+  :mesh closeholes pop !solid
+  :mesh bbox margin add !hi0 margin sub !lo0
+  :hi0 :lo0 sub !bsize
+  cells 0 gt { :bsize getX :bsize getY max :bsize getZ max cells div } { cell } ifelse !c
+  :bsize getX :c div 1e-9 sub ceiling :bsize getY :c div 1e-9 sub ceiling :bsize getZ :c div 1e-9 sub ceiling vector3 !ncell
+  :lo0 :hi0 add 0.5 mul !centre
+  :centre :ncell :c mul 0.5 mul sub !lo  :centre :ncell :c mul 0.5 mul add !hi
+  :c lattice_step mul !h  :ncell lattice_step div !N
+  [ lattice_dirs { :lo :h :N 4 -1 roll frame_line_starts } forall ] :lo :hi clip :solid carve
+  :solid radius clearance add erode !kept
+  0 :kept :solid radius clearance add dup :c 0.5 mul add partingplanes {
+    !cand split_axis "auto" eq { true } { :cand /axis get split_axis eq } ifelse { :cand /support get max } if
+  } forall
+} def
+
+% mesh pack_turn -> mesh' info: the artefact turned by up (before anything else is done with it),
+% and what the report says of it. With up=auto, each of the six turns is scored by pack_estimate;
+% those within 5% of the best (the estimate moves that much with the lattice's phase alone) are
+% ties, and of those the one with the largest footprint (it stands on its base) wins.
+/pack_turn {
+  usereg !mesh
+  up "auto" eq {
+    :mesh bbox exch sub dup getX exch dup getY exch getZ max max 0.01 mul 0.5 max !band
+    [ pack_ups { !u :mesh :u turnmesh !m
+        << /up :u /support_mm :m pack_estimate /footprint_mm2 :m :band footprint >> } forall ] !scores
+    0 :scores { /support_mm get max } forall 0.95 mul !tie
+    null :scores { !s :s /support_mm get :tie ge {
+        dup null eq { pop :s } { dup /footprint_mm2 get :s /footprint_mm2 get lt { pop :s } if } ifelse
+    } if } forall /up get !u
+    << /up :u /chosen true /scores :scores /tie_within 0.05 /footprint_band_mm :band
+       /rule "the most support (partingplanes' estimate); within 5% of it, the largest footprint" >>
+  } {
+    up !u << /up :u /chosen false >>
+  } ifelse !info
+  :info /turn :u turnof put
+  :u "z" eq { :mesh } { :mesh :u turnmesh } ifelse :info
+} def
+
+% The pins' sizes for a cell of c mm: a pad (a thick strut, apothem pad) under each pin and over
+% each socket, the pin's apothem and height, the socket 0.3 mm deeper than the pin is tall.
+/pack_sizes {
+  usereg !c
+  :c 0.25 mul 4 min !pad
+  << /pad :pad /pin :pad 0.8 sub pin_tolerance sub /height :c 0.25 mul 4 min /depth :c 0.25 mul 4 min 0.3 add
+     /run :c 0.25 mul 4 min 1.3 add >>
+} def
+
+% below above solid p n lo hi h c pack_pads -> below' above' info: with pins, each half's
+% segments with a pad per pin (from the plane, straight for the socket's depth and more, then
+% narrowing to the strut radius at the half's node on that column), and what the report says.
+% When no places are found the halves go without pins, with a warning saying why.
+/pack_pads {
+  usereg !c !h !hi !lo !n !p !solid !above !below
+  pins 0 eq { :below :above << /count 0 /why "-D pins=0" >> } {
+    :c pack_sizes !sz
+    :sz /pin get 0.5 lt {
+      :below :above << /count 0 /why "the cell is too small for pins" >>
+      "no registration pins: a cell of " :c 1 fixed concat " mm is too small for them (at least 7 mm with pin_tolerance " concat pin_tolerance 1 fixed concat ")" concat warn
+    } {
+      :sz /pad get sides 180 exch div cos div !rp
+      :rp 2 mul radius add clearance add !keep
+      { :below :above :solid << /plane :p :n plane /lo :lo /hi :hi /step :h /keep :keep
+          /minrun :sz /run get 1 add /count pins >> pinsites } stopped {
+        $error /message get !why
+        "no registration pins: " :why concat warn
+        :below :above << /count 0 /why :why >>
+      } {
+        !sites
+        [ :sites { aload pop pop !qb !q :q :qb :sz :rp pack_pad } forall ] lines !bp
+        [ :sites { aload pop !qa pop !q :q :qa :sz :rp pack_pad } forall ] lines !ap
+        :below :bp joinlines :above :ap joinlines
+        << /count :sites length /places [ :sites { 0 get } forall ] /pin_apothem_mm :sz /pin get
+           /socket_apothem_mm :sz /pin get pin_tolerance add /tolerance_mm pin_tolerance
+           /pin_height_mm :sz /height get /socket_depth_mm :sz /depth get /pad_apothem_mm :sz /pad get
+           /sides 32 /keyed true >>
+      } ifelse
+    } ifelse
+  } ifelse
+} def
+
+% q end sizes rp pack_pad -> [p q ra rb]...: a pad from q on the plane to the node end, straight
+% (radius rp) for the run, narrowing to the strut radius halfway to the end, then a plain strut:
+% a segment's every clearance test uses its larger radius, so a pad thick at the lattice node
+% would push that node's rings out and merge it with its neighbours.
+/pack_pad {
+  usereg !rp !sz !e !q
+  :e :q dist !len  :e :q sub normalize !dir
+  :q :dir :sz /run get mul add !m
+  :q :dir :sz /run get :len add 0.5 mul mul add !m2
+  [ :q :m :rp :rp ] [ :m :m2 :rp radius ] [ :m2 :e radius radius ]
+} def
+
+% base summit p n info pack_pins -> base' summit' info': the pins built on the base's flat face
+% and the sockets into the summit's, at the places pack_pads chose.
+/pack_pins {
+  usereg !info !n !p !summit !base
+  :info /count get 0 gt {
+    0 !pv 0 !sv
+    :info /places get { !q
+      :base << /point :p /out :n /axis :n /centre :q /apothem :info /pin_apothem_mm get /height :info /pin_height_mm get
+               /chamfer 0.3 /sides 32 /socket false /margin 0.4 >> addpin /volume_mm3 get :pv add !pv !base
+      :summit << /point :p /out :n neg /axis :n /centre :q /apothem :info /socket_apothem_mm get /height :info /socket_depth_mm get
+               /chamfer 0 /sides 32 /socket true /margin 0.4 >> addpin /volume_mm3 get :sv add !sv !summit
+    } forall
+    :info /pins_volume_mm3 :pv put  :info /sockets_volume_mm3 :sv put
+  } if
+  :base :summit :info
+} def
+
+% name mesh pack_unpinned -> mesh: the half as it was before its pins (what lies past the plane
+% is measured on it: the pins stand in the summit's sockets, clear of it by the tolerance)
+/pack_prepin << >> def
+/pack_unpinned { exch pack_prepin exch 2 copy known { get exch pop } { pop pop } ifelse } def
+
+% orient pins pack_table: the table's line on the turn and the pins
+/pack_table {
+  usereg !pi !or
+  "  up " print :or /up get print :or /chosen get { " (auto)" print } if
+  "; pins " print :pi /count get 0 gt {
+    :pi /count get 0 fixed print ", tolerance " print :pi /tolerance_mm get 2 fixed print " mm" print
+  } { "none (" print :pi /why get print ")" print } ifelse "\n" print
+} def
