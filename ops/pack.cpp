@@ -45,7 +45,7 @@ void op_footprint(Interp& I) {
   I.top() = Value::Real(a);
 }
 
-// below above artefact options pinsites → [[q below above] ...]
+// below above artefact options pinsites → [[q below above blocker] ...]
 void op_pinsites(Interp& I) {
   const Value& o = I.top();
   const char* what = "pinsites";
@@ -67,10 +67,11 @@ void op_pinsites(Interp& I) {
   w.done();
   Value out = I.newArray(s.size());
   for (size_t k = 0; k < s.size(); k++) {
-    Value e = I.newArray(3);
+    Value e = I.newArray(4);
     e.elems()[0] = fromV3(s[k].q);
     e.elems()[1] = fromV3(s[k].below);
     e.elems()[2] = fromV3(s[k].above);
+    e.elems()[3] = Value::Bool(s[k].blocker);
     out.elems()[k] = e;
   }
   I.pop(3);
@@ -108,7 +109,7 @@ GML_TABLE(packOps, "packaging",
   {"turnmesh", "mesh up → mesh", "Turns the mesh so that its axis up (x, y, z, -x, -y or -z) points along +z (a proper rotation about the origin).", op_turnmesh, 2, 1, {tm::MESH, tm::STRNAME}},
   {"turnof", "up → [row row row]", "The rotation turnmesh applies for up, as three rows.", op_turnof, 1, 1, {tm::STRNAME}},
   {"footprint", "mesh band → mm2", "Area of the convex hull (in xy) of the vertices within band mm of the lowest z: what the mesh stands on.", op_footprint, 2, 1, {tm::MESH, tm::NUM}},
-  {"pinsites", "below above artefact options → [[q below above] ...]", "Registration pin places on the parting plane (options /plane /lo /hi /step /keep /minrun /count), keyed: no turn of the summit fits them but one.", op_pinsites, 4, 1, {tm::LINES, tm::LINES, tm::MESH, tm::DICT}},
+  {"pinsites", "below above artefact options → [[q below above blocker] ...]", "Registration pin places on the parting plane (options /plane /lo /hi /step /keep /minrun /count), keyed, and the summit's blocking pads: no turn of the summit seats but one.", op_pinsites, 4, 1, {tm::LINES, tm::LINES, tm::MESH, tm::DICT}},
   {"addpin", "half options → half info", "Builds a pin (or with /socket true a socket) into a half's flat face in the plane; options /point /out /axis /centre /apothem /height /chamfer /sides /margin.", op_addpin, 2, 2, {tm::MESH, tm::DICT}},
 );
 

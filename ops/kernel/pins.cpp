@@ -83,6 +83,24 @@ std::vector<PinSite> pinSites(const Lines& below, const Lines& above, const Scen
     for (int j = 0; j <= Nd; j++) cols.push_back({i, j});
   std::vector<PinSite> out;
   size_t tried = 0;
+  // a column at q for a pad: clear of the artefact over the box's height, with a node of the
+  // half's segments at least minRun from the plane on it (below, above, or both)
+  auto column = [&](V3 q, bool wantBelow, PinSite& s) {
+    V3 bot = q, top = q;
+    bot[a] = lo[a];
+    top[a] = hi[a];
+    if (lineClearance(art, bot, top, 0.5) < opt.keep) return false;
+    s = PinSite{q, q, q, false};
+    bool okb = !wantBelow, oka = false;
+    for (int kk = 0; kk <= Na && !(okb && oka); kk++) {
+      V3 g = q;
+      g[a] = lo[a] + kk * opt.h;
+      double hh = dot(g - plane.point, n);
+      if (!okb && hh <= -opt.minRun && hh >= -opt.minRun - 2 * opt.h && onLines(g, below, tol)) { s.below = g; okb = true; }
+      if (!oka && hh >= opt.minRun && hh <= opt.minRun + 2 * opt.h && onLines(g, above, tol)) { s.above = g; oka = true; }
+    }
+    return okb && oka;
+  };
   for (int t = 0; t < opt.count; t++) {
     std::sort(cols.begin(), cols.end(), [&](auto& p, auto& q) {
       double pb = lo[b] + p.first * opt.h - tb[t], pd = lo[d] + p.second * opt.h - td[t];
@@ -98,21 +116,8 @@ std::vector<PinSite> pinSites(const Lines& below, const Lines& above, const Scen
       for (auto& s : out) apart = apart && norm(s.q - q) >= 2 * opt.keep;
       if (!apart) continue;
       tried++;
-      V3 bot = q, top = q;
-      bot[a] = lo[a];
-      top[a] = hi[a];
-      if (lineClearance(art, bot, top, 0.5) < opt.keep) continue;
-      // the nearest nodes of each half on the column, at least minRun from the plane
-      PinSite s{q, q, q};
-      bool okb = false, oka = false;
-      for (int kk = 0; kk <= Na && !(okb && oka); kk++) {
-        V3 g = q;
-        g[a] = lo[a] + kk * opt.h;
-        double h = dot(g - plane.point, n);
-        if (!okb && h <= -opt.minRun && h >= -opt.minRun - 2 * opt.h && onLines(g, below, tol)) { s.below = g; okb = true; }
-        if (!oka && h >= opt.minRun && h <= opt.minRun + 2 * opt.h && onLines(g, above, tol)) { s.above = g; oka = true; }
-      }
-      if (okb && oka) { out.push_back(s); found = true; }
+      PinSite s;
+      if (column(q, true, s)) { out.push_back(s); found = true; }
     }
     if (!found)
       throw GeomError("no room for pin " + std::to_string(t + 1) + " of " + std::to_string(opt.count) +
@@ -122,9 +127,32 @@ std::vector<PinSite> pinSites(const Lines& below, const Lines& above, const Scen
   }
   std::vector<V3> qs;
   for (auto& s : out) qs.push_back(s.q);
-  V3 c = 0.5 * (lo + hi);
+  const V3 c = 0.5 * (lo + hi);
   if (pinsSymmetric(qs, c, a, 0.5 * opt.h))
     throw GeomError("the pins found would let the summit seat more than one way; use -D pins=0 or another margin");
+  // Blockers: the summit turned by a half turn (or a quarter, when the box is square, so that a
+  // quarter-turned summit covers the base) would bring some pin under a place where its socket is
+  // not; a pad there (no socket) stops the pin, so the turned summit cannot sit down.
+  const bool square = std::fabs((hi[b] - lo[b]) - (hi[d] - lo[d])) < 0.5 * opt.h;
+  const size_t npins = out.size();
+  for (int turn = 1; turn < 4; turn++) {
+    if (turn != 2 && !square) continue;
+    for (size_t i = 0; i < npins; i++) {
+      double x = out[i].q[b] - c[b], y = out[i].q[d] - c[d];
+      for (int k = 0; k < turn; k++) { double t = x; x = -y; y = t; }
+      V3 r = out[i].q;
+      r[b] = c[b] + x;
+      r[d] = c[d] + y;
+      bool taken = false;
+      for (auto& s : out) taken = taken || norm(s.q - r) < 0.5 * opt.h;
+      if (taken) continue;
+      PinSite s;
+      if (!column(r, false, s))
+        throw GeomError("no room for a blocking pad in the summit opposite a pin (so a turned summit cannot seat); use -D pins=0 or another margin");
+      s.blocker = true;
+      out.push_back(s);
+    }
+  }
   return out;
 }
 

@@ -12,8 +12,9 @@ class Scene;
 
 // One pin: q lies in the parting plane; below and above are lattice nodes of the base's and the
 // summit's segments on the line through q along the plane's normal, to which the pads (thick
-// struts carrying the pin and the socket) run.
-struct PinSite { V3 q, below, above; };
+// struts carrying the pin and the socket) run. A blocker is a pad of the summit alone (below = q),
+// with no socket, where a pin would come if the summit were put on turned.
+struct PinSite { V3 q, below, above; bool blocker = false; };
 
 struct PinSiteOptions {
   Box box;             // the lattice's box; its grid points are box.min + h * (i, j, k)
@@ -30,7 +31,7 @@ struct PinSiteOptions {
 // over the box's whole height (so the pads never block the artefact's way out) and has a node
 // of `below` under the plane and of `above` over it, at least minRun away. The sites form a
 // triangle (or polygon) that no turn of the summit about the normal maps onto itself, so the
-// summit seats one way only. Throws GeomError, saying why, when there are not enough sites.
+// summit seats one way only; blockers follow the pins (see PinSite). Throws GeomError, saying why, when there are not enough sites.
 std::vector<PinSite> pinSites(const Lines& below, const Lines& above, const Scene& artefact, const Plane& plane,
                               const PinSiteOptions& opt);
 

@@ -63,11 +63,12 @@
 } def
 
 % The pins' sizes for a cell of c mm: a pad (a thick strut, apothem pad) under each pin and over
-% each socket, the pin's apothem and height, the socket 0.3 mm deeper than the pin is tall.
+% each socket, the pin's apothem and height, the socket deeper than the pin is tall by the
+% tolerance (at least 0.3 mm, so that the pin never holds the summit off the base).
 /pack_sizes {
   usereg !c
   :c 0.25 mul 4 min !pad
-  << /pad :pad /pin :pad 0.8 sub pin_tolerance sub /height :c 0.25 mul 4 min /depth :c 0.25 mul 4 min 0.3 add
+  << /pad :pad /pin :pad 0.8 sub pin_tolerance sub /height :c 0.25 mul 4 min /depth :c 0.25 mul 4 min 0.3 pin_tolerance max add
      /run :c 0.25 mul 4 min 1.3 add >>
 } def
 
@@ -92,13 +93,15 @@
         :below :above << /count 0 /why :why >>
       } {
         !sites
-        [ :sites { aload pop pop !qb !q :q :qb :sz :rp pack_pad } forall ] lines !bp
-        [ :sites { aload pop !qa pop !q :q :qa :sz :rp pack_pad } forall ] lines !ap
+        [ :sites { aload pop { pop pop pop } { pop !qb !q :q :qb :sz :rp pack_pad } ifelse } forall ] lines !bp
+        [ :sites { aload pop pop !qa pop !q :q :qa :sz :rp pack_pad } forall ] lines !ap
         :below :bp joinlines :above :ap joinlines
-        << /count :sites length /places [ :sites { 0 get } forall ] /pin_apothem_mm :sz /pin get
+        << /count 0 :sites { 3 get { 0 } { 1 } ifelse add } forall
+           /places [ :sites { dup 3 get { pop } { 0 get } ifelse } forall ]
+           /blockers [ :sites { dup 3 get { 0 get } { pop } ifelse } forall ] /pin_apothem_mm :sz /pin get
            /socket_apothem_mm :sz /pin get pin_tolerance add /tolerance_mm pin_tolerance
            /pin_height_mm :sz /height get /socket_depth_mm :sz /depth get /pad_apothem_mm :sz /pad get
-           /sides 32 /keyed true >>
+           /sides 32 /keyed true /box [ :lo :hi ] >>
       } ifelse
     } ifelse
   } ifelse
