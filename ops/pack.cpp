@@ -1,4 +1,4 @@
-// pack.cpp: the packaging operators (issue 21): turnmesh footprint pinsites addpin. Kernels in
+// pack.cpp: the packaging operators (issue 21): turnmesh turnof footprint pinsites nodeson addpin. Kernels in
 // ops/kernel/orient.cpp and ops/kernel/pins.cpp; bodies pop, call and push.
 #include "geomvalues.h"
 #include "orient.h"
@@ -103,6 +103,25 @@ void op_addpin(Interp& I) {
   I.top() = info;
 }
 
+// lines [p ...] nodeson → [bool ...]: which points lie on a segment (within 1e-6 of the lines'
+// extent), e.g. which lattice nodes a half still has.
+void op_nodeson(Interp& I) {
+  const gk::Lines& l = linesOf(I.top(1))->lines;
+  const Value& pts = I.top();
+  gk::Box b;
+  for (auto& s : l) { b.add(s.a); b.add(s.b); }
+  const double tol = b.empty() ? 0 : 1e-6 * std::max(1.0, gk::norm(b.max - b.min));
+  chargeWork(I, 4.0 * double(l.size()) * double(pts.len));
+  Value out = I.newArray(pts.len);
+  for (uint32_t k = 0; k < pts.len; k++) {
+    const Value& p = pts.elems()[k];
+    if (p.type != T::Vec3) raise(Err::typecheck, "nodeson: point " + std::to_string(k) + " must be a 3D vector");
+    out.elems()[k] = Value::Bool(gk::onLines(toV3(p), l, tol));
+  }
+  I.pop();
+  I.top() = out;
+}
+
 }  // namespace
 
 GML_TABLE(packOps, "packaging",
@@ -110,6 +129,7 @@ GML_TABLE(packOps, "packaging",
   {"turnof", "up → [row row row]", "The rotation turnmesh applies for up, as three rows.", op_turnof, 1, 1, {tm::STRNAME}},
   {"footprint", "mesh band → mm2", "Area of the convex hull (in xy) of the vertices within band mm of the lowest z: what the mesh stands on.", op_footprint, 2, 1, {tm::MESH, tm::NUM}},
   {"pinsites", "below above artefact options → [[q below above blocker] ...]", "Registration pin places on the parting plane (options /plane /lo /hi /step /keep /minrun /count), keyed, and the summit's blocking pads: no turn of the summit seats but one.", op_pinsites, 4, 1, {tm::LINES, tm::LINES, tm::MESH, tm::DICT}},
+  {"nodeson", "lines [p ...] → [bool ...]", "Which points lie on a segment of the lines (within 1e-6 of their extent): which lattice nodes a half still has.", op_nodeson, 2, 1, {tm::LINES, tm::ARR}},
   {"addpin", "half options → half info", "Builds a pin (or with /socket true a socket) into a half's flat face in the plane; options /point /out /axis /centre /apothem /height /chamfer /sides /margin.", op_addpin, 2, 2, {tm::MESH, tm::DICT}},
 );
 

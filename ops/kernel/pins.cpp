@@ -25,12 +25,6 @@ double segDistance(V3 p, const Seg& s) {
   return norm(p - (s.a + d * t));
 }
 
-bool onLines(V3 p, const Lines& l, double tol) {
-  for (const Seg& s : l)
-    if (segDistance(p, s) <= tol) return true;
-  return false;
-}
-
 // The least distance from the line segment [a, b] to the artefact, sampled every `step` (each
 // sample's distance less half a step bounds the segment's).
 double lineClearance(const Scene& art, V3 a, V3 b, double step) {
@@ -42,6 +36,12 @@ double lineClearance(const Scene& art, V3 a, V3 b, double step) {
 }
 
 }  // namespace
+
+bool onLines(V3 p, const Lines& l, double tol) {
+  for (const Seg& s : l)
+    if (segDistance(p, s) <= tol) return true;
+  return false;
+}
 
 bool pinsSymmetric(const std::vector<V3>& sites, V3 c, int a, double tol) {
   const int b = (a + 1) % 3, d = (a + 2) % 3;

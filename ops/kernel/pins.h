@@ -40,6 +40,9 @@ std::vector<PinSite> pinSites(const Lines& below, const Lines& above, const Scen
 // given, whether any maps every site onto a site within tol. False means: seats one way only.
 bool pinsSymmetric(const std::vector<V3>& sites, V3 c, int axis, double tol);
 
+// Whether p lies within tol of a segment of l (a node of the lattice there, for a pad or a post).
+bool onLines(V3 p, const Lines& l, double tol);
+
 struct PinStats {
   size_t capTriangles = 0;   // triangles of the flat cut face around the pin, replaced
   size_t fillTriangles = 0;  // triangles that fill it again around the pin's polygon

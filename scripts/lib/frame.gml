@@ -173,6 +173,7 @@
   % loose pieces are removed inside frame_halves, so their time is in split's (loose reads 0)
   realtime dup !t_split !t_loose
   :below :above :solid :p :n :lo :hi :h :c pack_pads !pininfo !above !below
+  :below :lo :hi :h :p :n true pack_label !blabel !below  :above :lo :hi :h :p :n false pack_label !alabel !above
   "struts" 0.09 progress
   % --- 6 struts: joined into one solid per half (joints=solidify), or the paper's prisms
   joints "solidify" eq {
@@ -247,10 +248,12 @@
   % the preview: the summit lifted off along its pull direction +n by 0.6 of the box's height
   % along n, seen with n up, so the cavity, the artefact in it and both halves show apart
   [ [ "base" :base (0.85,0.55,0.2) ] [ "summit" :summit :n :hi :lo sub :n dot abs 0.6 mul mul translate (0.2,0.5,0.85) ]
-    [ "artefact" :mesh (0.9,0.9,0.85) ] ] << /up :n >> [ 800 600 ] :prefix "_preview.png" concat render
+    [ "artefact" :mesh (0.9,0.9,0.85) ] :n :hi :lo sub :n dot abs 0.6 mul mul :blabel :alabel pack_label_parts ]
+    << /up :n >> [ 800 600 ] :prefix "_preview.png" concat render
+  :blabel :base :n :prefix pack_label_closeup
   << /artefact << /path :path /triangles :mesh length /bbox_mm [ :amin :amax ] >>
      /parameters frame_parameters
-     /orientation :orient /pins :pininfo
+     /orientation :orient /pins :pininfo /label << /base :blabel /summit :alabel >>
      /parts :parts
      /struts :below length :above length add
      /min_clearance_mm :clear

@@ -4,12 +4,16 @@
 %   pins      registration pins on the parting plane: 0 (none) or 3 to 6, on the base, with
 %             sockets in the summit, placed so the summit seats one way only
 %   pin_tolerance  radial gap between a pin and its socket, mm (a print tolerance)
+%   label     text embossed on the front face of both halves (the face the preview shows), 5 mm
+%             tall, in font.gml's single-stroke font, each stroke a strut
 % frame.gml calls pack_check with the other parameter checks, pack_turn on the artefact in mm,
 % pack_pads on the halves' segments, pack_pins on the solid halves, pack_unpinned when it
 % measures what lies past the plane.
 
-/pack_defaults [ /up "z" /pins 3 /pin_tolerance 0.2 ] def
+/pack_defaults [ /up "z" /pins 3 /pin_tolerance 0.2 /label "" ] def
 0 2 pack_defaults length 1 sub { pack_defaults exch 2 getinterval aload pop 1 index where { pop pop pop } { default } ifelse } for
+
+"font.gml" run
 
 /pack_ups [ "z" "-z" "y" "-y" "x" "-x" ] def
 
@@ -17,6 +21,8 @@
   pack_ups [ "auto" ] concat false exch { up eq or } forall /up "up must be x, y, z, -x, -y, -z or auto" frame_param
   pins type /integertype eq { pins 0 eq pins 3 ge pins 6 le and or } { false } ifelse /pins "pins must be 0 (none) or a whole number from 3 to 6" frame_param
   pin_tolerance 0 ge pin_tolerance 1 le and /pin_tolerance "pin_tolerance must be 0 to 1 mm" frame_param
+  label type /stringtype eq { label font_missing length 0 eq label length 60 le and } { false } ifelse
+    /label "label must be text of at most 60 characters: 0-9, A-Z, a-z, full stop, slash, space" frame_param
 } def
 
 % mesh pack_estimate -> support: the quick estimate split_at=auto ranks planes by (partingplanes:
@@ -148,4 +154,112 @@
   "; pins " print :pi /count get 0 gt {
     :pi /count get 0 fixed print ", tolerance " print :pi /tolerance_mm get 2 fixed print " mm" print
   } { "none (" print :pi /why get print ")" print } ifelse "\n" print
+} def
+
+% The label's sizes: letters 5 mm tall, strokes of radius 0.4 mm (0.8 mm lines: two perimeters
+% of a 0.4 mm nozzle), standing proud of the face by the face's strut radius and a gap.
+/pack_label_height 5 def
+/pack_label_radius 0.4 def
+
+% segs lo hi h p n lowside pack_label -> segs' info: the label's struts added to one half (the
+% base when lowside, else the summit): on the front face (outward normal f: -y, or -x when the
+% normal is along y), in a plane e = radius + label radius + 0.4 mm outside it, on a baseline
+% along a row of the face's lattice nodes; posts from those nodes (every one under the text and
+% one past each end) carry the baseline, and every glyph stands on it. The row is the one nearest
+% the middle of the half's face where the posts' nodes are there.
+/pack_label {
+  usereg !low !n !p !h !hi !lo !segs
+  label length 0 eq { :segs << /text "" >> } {
+    (0,-1,0) !f  :f :n dot abs 0.9 gt { (-1,0,0) !f } if
+    :f :n cross neg !right
+    radius pack_label_radius add 0.4 add !e
+    label pack_label_height font_strokes !w !strokes
+    % the face's coordinates: along right (r), along n (t); the face lies at lo on f's axis
+    :lo :hi add 0.5 mul !mid
+    :lo :right dot :hi :right dot 2 copy min !r0 max !r1
+    :lo :n dot :hi :n dot 2 copy min !t0 max !t1
+    :p :n dot !tp
+    :low { :t0 :tp } { :tp :t1 } ifelse !tb !ta
+    :w :r1 :r0 sub 2 sub le {
+      :mid :right dot :w 0.5 mul sub !xs  :xs :w add !xe
+      % rows: grid levels t0 + k h inside [ta + 1, tb - height - 1], nearest the middle first
+      [ 0 1 :t1 :t0 sub :h div round cvi { :h mul :t0 add !t
+          :t :ta 1 add ge :t pack_label_height add 1 add :tb le and { :t } if } for ] !rows
+      :ta :tb add pack_label_height sub 0.5 mul !tm
+      :rows { :tm sub abs } pack_sortby !rows
+      null !found
+      :rows { !t :found null eq {
+          % the face's grid points on row t from one cell before xs to one after xe
+          [ 0 1 :r1 :r0 sub :h div round cvi { :h mul :r0 add !r
+              :r :xs :h 2 mul sub ge :r :xe :h 2 mul add le and {
+                :mid :right :mid :right dot neg :r add mul add :n :mid :n dot neg :t add mul add
+                :f :lo :f dot :mid :f dot sub mul add
+              } if } for ] !cand
+          :segs :cand nodeson !there
+          [ 0 1 :cand length 1 sub { !k :there :k get { :cand :k get } if } for ] !posts
+          :posts length 2 ge { :posts 0 get :right dot :xs le :posts dup length 1 sub get :right dot :xe ge and } { false } ifelse {
+            [ :t :posts ] !found } if
+      } if } forall
+      :found null eq {
+        "no label: the front face of the " :low { "base" } { "summit" } ifelse concat
+        " has no row of lattice nodes round the text to carry it" concat warn  :segs << /text label /placed false >>
+      } {
+        :found aload pop !posts !t
+        % only the posts from the last one at or before xs to the first one at or after xe
+        [ :posts { dup :right dot :xs le { } { pop } ifelse } forall ] dup length 1 sub get !pa
+        [ :posts { dup :right dot :xe ge { } { pop } ifelse } forall ] 0 get !pb
+        [ :posts { dup :right dot :pa :right dot ge 1 index :right dot :pb :right dot le and { } { pop } ifelse } forall ] !posts
+        :f :e mul !out
+        :pa :out add :right :pa :right dot neg :xs add mul add !o
+        % the baseline from post to post, and the glyphs' strokes, in the label's plane
+        [ 0 1 :posts length 2 sub { !k [ :posts :k get :out add :posts :k 1 add get :out add ] } for
+          :strokes { aload pop !b !a
+            [ :o :right :a getX mul add :n :a getY mul add  :o :right :b getX mul add :n :b getY mul add ]
+          } forall ] !flat
+        [ :posts { dup :out add pack_label_radius dup 4 array astore } forall
+          :flat { aload pop pack_label_radius dup 4 array astore } forall ] lines !ls
+        :segs :ls joinlines
+        % for the preview only: the same strokes a little fatter, drawn dark over the half's own
+        [ :flat { aload pop pack_label_radius 0.06 add dup 4 array astore } forall ] lines radius sides solidify !ink
+        << /text label /placed true /face_normal :f /baseline_mm :t /left_mm :xs /width_mm :w /height_mm pack_label_height
+           /stroke_radius_mm pack_label_radius /proud_mm :e /posts :posts length /strokes :strokes length
+           /centre :o :right :w 0.5 mul mul add :n pack_label_height 0.5 mul mul add /ink :ink >>
+      } ifelse
+    } {
+      "no label: the text is " :w 0 fixed concat " mm long, the face " concat :r1 :r0 sub 0 fixed concat " mm wide" concat warn
+      :segs << /text label /placed false >>
+    } ifelse
+  } ifelse
+} def
+
+% array key pack_sortby -> array sorted by the key procedure, ascending (insertion sort: rows are few)
+/pack_sortby {
+  usereg !key !a
+  [ :a { } forall ] !b
+  1 1 :b length 1 sub { !i
+    :b :i get !x  :x :key !kx  :i 1 sub !j
+    { :j 0 lt { exit } if :b :j get :key :kx le { exit } if
+      :b :j 1 add :b :j get put  :j 1 sub !j } loop
+    :b :j 1 add :x put
+  } for
+  :b
+} def
+
+% lift blabel alabel pack_label_parts -> parts...: the labels' ink for the preview (the summit's
+% lifted as the summit is), as [name mesh colour] parts
+/pack_label_parts {
+  usereg !al !bl !lift
+  :bl /ink known { [ "base label" :bl /ink get (0.15,0.1,0.05) ] } if
+  :al /ink known { [ "summit label" :al /ink get :lift translate (0.05,0.1,0.2) ] } if
+} def
+
+% blabel base n prefix pack_label_closeup: STEM_label.png, the base's label seen square on from
+% 100 mm, with its ink
+/pack_label_closeup {
+  usereg !prefix !n !base !bl
+  :bl /ink known {
+    :bl /centre get !c
+    [ [ "base" :base (0.85,0.55,0.2) ] [ "base label" :bl /ink get (0.15,0.1,0.05) ] ] !parts
+    :parts << /eye :c :bl /face_normal get 100 mul add /target :c /up :n /fov 30 >> [ 800 400 ] :prefix "_label.png" concat render
+  } if
 } def
