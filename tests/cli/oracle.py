@@ -304,3 +304,24 @@ def prove_manifold(check):
             and abs(r[2]["volume"] - 280) < 1e-6 and abs(r[3]["volume"]) < 1e-9 and r[4]["status"] != "NoError")
     return check(good, "oracle control: Manifold gives box volumes 1000, 1000 mm3, their intersection 280 mm3, "
                  "0 for boxes sharing a face, and rejects an open box", json.dumps(r))
+
+
+def prusa_info(path, timeout=900):
+    """prusa-slicer --info of a mesh file, as a dict of its key = value lines (stripped)."""
+    p = subprocess.run(["prusa-slicer", "--info", path], capture_output=True, text=True, timeout=timeout)
+    return {k.strip(): v.strip() for k, v in (l.split("=", 1) for l in p.stdout.splitlines() if "=" in l)}
+
+
+def prove_prusa(check, folder):
+    """PrusaSlicer's control: two boxes in one file are two manifold parts, an open box is not
+    manifold. False (a failed check) when it is not installed."""
+    if not shutil.which("prusa-slicer"):
+        return check(False, "oracle control: prusa-slicer is installed")
+    pv, pf = box((0, 0, 0), (1, 1, 1))
+    qv, qf = box((3, 0, 0), (4, 1, 1))
+    two, opened = os.path.join(folder, "prusa_two.stl"), os.path.join(folder, "prusa_open.stl")
+    write_stl(two, np.vstack([pv, qv]), np.vstack([pf, np.array(qf) + len(pv)]))
+    write_stl(opened, pv, pf[:-1])
+    ti, oi = prusa_info(two), prusa_info(opened)
+    return check(ti.get("number_of_parts") == "2" and ti.get("manifold") == "yes" and oi.get("manifold") == "no",
+                 "oracle control: prusa-slicer finds two boxes two parts and an open box not manifold", repr((ti, oi)))

@@ -10,8 +10,6 @@
 #   - -D pins=0 leaves them out (nothing past the plane), bad values exit 2 with one line.
 import json
 import os
-import shutil
-import subprocess
 import sys
 import tempfile
 
@@ -24,11 +22,6 @@ try:
     import open3d as o3d
 except Exception:
     o3d = None
-
-
-def prusa_info(path):
-    p = subprocess.run(["prusa-slicer", "--info", path], capture_output=True, text=True, timeout=900)
-    return {k.strip(): v.strip() for k, v in (l.split("=", 1) for l in p.stdout.splitlines() if "=" in l)}
 
 
 def turned_copy(src, dst, centre, axis, quarter_turns):
@@ -56,18 +49,9 @@ if not check(why is None, "Manifold is installed for the oracle", why or ""):
     finish()
 man_ok = oracle.prove_manifold(check)
 dist_ok = check(o3d is not None, "oracle: python3-open3d is importable by %s" % sys.executable) and oracle.prove_distance(check, o3d)
-have_prusa = shutil.which("prusa-slicer") is not None
-check(have_prusa, "prusa-slicer is installed")
 
 with tempfile.TemporaryDirectory() as d:
-    # PrusaSlicer's control: two boxes are two parts, an open box not manifold
-    pv, pf = oracle.box((0, 0, 0), (1, 1, 1))
-    qv, qf = oracle.box((3, 0, 0), (4, 1, 1))
-    oracle.write_stl(os.path.join(d, "two.stl"), np.vstack([pv, qv]), np.vstack([pf, np.array(qf) + len(pv)]))
-    oracle.write_stl(os.path.join(d, "open.stl"), pv, pf[:-1])
-    ti, oi = prusa_info(os.path.join(d, "two.stl")), prusa_info(os.path.join(d, "open.stl"))
-    prusa_ok = check(ti.get("number_of_parts") == "2" and ti.get("manifold") == "yes" and oi.get("manifold") == "no",
-                     "control: prusa-slicer finds two boxes two parts and an open box not manifold", repr((ti, oi)))
+    prusa_ok = oracle.prove_prusa(check, d)
 
     results = {}
     for tag, extra in (("pins", []), ("tol35", ["-D", "pin_tolerance=0.35"]), ("nopins", ["-D", "pins=0"])):
@@ -142,7 +126,7 @@ with tempfile.TemporaryDirectory() as d:
 
     if prusa_ok:
         for f in (base, summit):
-            info = prusa_info(f)
+            info = oracle.prusa_info(f)
             check(info.get("manifold") == "yes" and info.get("number_of_parts") == "1",
                   "prusa-slicer: %s is one manifold part" % os.path.basename(f), repr(info))
 
