@@ -1,5 +1,9 @@
-// pack.cpp: the packaging operators (issue 21): turnmesh turnof footprint pinsites nodeson addpin. Kernels in
-// ops/kernel/orient.cpp and ops/kernel/pins.cpp; bodies pop, call and push.
+// pack.cpp: the packaging operators (issue 21): turnmesh turnof footprint pinsites nodeson
+// coverage coveragebands unsupported feelers addpin. Kernels in ops/kernel/orient.cpp, pins.cpp
+// and coverage.cpp; bodies pop, call and push.
+#include <unordered_map>
+
+#include "coverage.h"
 #include "geomvalues.h"
 #include "orient.h"
 #include "pins.h"
@@ -122,6 +126,139 @@ void op_nodeson(Interp& I) {
   I.top() = out;
 }
 
+// The artefact's faces that look into its capped solid (a vessel's inside) are left out of the
+// coverage: an outer face's centre moved this far along its normal is outside the solid.
+constexpr double kInnerOffset = 0.2;
+
+const gk::Scene* solidOpt(WorkMeter& w, const Value& o) {
+  const Value* v = o.dict()->findName(intern("solid"));
+  if (!v) return nullptr;
+  if (v->type != T::Mesh) raise(Err::typecheck, "coverage: /solid must be a mesh");
+  return &w.scene(*v);
+}
+
+// lines mesh << /reach /cap (/solid) >> coverage → << /share /max_mm /worst /area_mm2
+// /covered_mm2 /inner_mm2 >>
+void op_coverage(Interp& I) {
+  const Value& o = I.top();
+  const double reach = num(o, "reach", "coverage"), cap = num(o, "cap", "coverage");
+  if (!(reach > 0) || !(cap > 0)) raise(Err::rangecheck, "coverage: /reach and /cap must be positive");
+  const gk::Mesh& m = meshOf(I.top(1))->mesh;
+  const gk::Lines& l = linesOf(I.top(2))->lines;
+  WorkMeter w(I);
+  const gk::Scene* solid = solidOpt(w, o);
+  w.prepay(64.0 * double(m.F.size() + m.V.size()) + 16.0 * double(l.size()));
+  gk::Coverage cv = kernel(Err::rangecheck, [&] { return gk::coverage(l, m, reach, cap, solid, kInnerOffset); });
+  w.done();
+  Value d = I.newDict(8);
+  auto put = [&](const char* k, Value v) { d.dict()->put(Value::Name(intern(k)), v); };
+  put("share", Value::Real(cv.area > 0 ? cv.coveredArea / cv.area : 0));
+  put("max_mm", Value::Real(cv.maxDistance));
+  put("worst", fromV3(cv.worst));
+  put("area_mm2", Value::Real(cv.area));
+  put("covered_mm2", Value::Real(cv.coveredArea));
+  put("inner_mm2", Value::Real(cv.innerArea));
+  I.pop(2);
+  I.top() = d;
+}
+
+// lines mesh << /limits [l ...] (/solid) >> coveragebands → [mesh ...]: the mesh's triangles by
+// the distance from their centre to the nearest centre line: band k holds those up to limit k
+// (and past the previous one), the next band those past every limit, the last the inner faces.
+void op_coveragebands(Interp& I) {
+  const Value& lim = need(I.top(), "limits", tm::ARR, "coveragebands");
+  std::vector<double> limits;
+  for (uint32_t k = 0; k < lim.len; k++) {
+    if (!lim.elems()[k].isNum()) raise(Err::typecheck, "coveragebands: the limits must be numbers");
+    limits.push_back(lim.elems()[k].num());
+  }
+  if (limits.empty()) raise(Err::rangecheck, "coveragebands: give at least one limit");
+  const gk::Mesh& m = meshOf(I.top(1))->mesh;
+  const gk::Lines& l = linesOf(I.top(2))->lines;
+  WorkMeter w(I);
+  const gk::Scene* solid = solidOpt(w, I.top());
+  w.prepay(64.0 * double(m.F.size() + m.V.size()) + 16.0 * double(l.size()));
+  const double cap = 2 * *std::max_element(limits.begin(), limits.end()) + 1;
+  gk::Coverage cv = kernel(Err::rangecheck, [&] { return gk::coverage(l, m, limits[0], cap, solid, kInnerOffset); });
+  w.done();
+  std::vector<gk::Mesh> bands(limits.size() + 2);
+  std::vector<std::unordered_map<uint32_t, uint32_t>> maps(bands.size());
+  for (size_t f = 0; f < m.F.size(); f++) {
+    size_t b = 0;
+    if (cv.faceDistance[f] < 0) b = limits.size() + 1;
+    else while (b < limits.size() && cv.faceDistance[f] > limits[b]) b++;
+    std::array<uint32_t, 3> t{};
+    for (int c = 0; c < 3; c++) {
+      auto [it, fresh] = maps[b].try_emplace(m.F[f][c], uint32_t(bands[b].V.size()));
+      if (fresh) bands[b].V.push_back(m.V[m.F[f][c]]);
+      t[c] = it->second;
+    }
+    bands[b].F.push_back(t);
+  }
+  Value out = I.newArray(bands.size());
+  for (size_t b = 0; b < bands.size(); b++) out.elems()[b] = newMesh(I, std::move(bands[b]));
+  I.pop(2);
+  I.top() = out;
+}
+
+// lines mesh << /limit /most (/solid) >> unsupported → [p ...]: centres of outer faces farther
+// than limit from every segment, farthest first, no two within limit/2, at most most.
+void op_unsupported(Interp& I) {
+  const Value& o = I.top();
+  const double limit = num(o, "limit", "unsupported"), most = num(o, "most", "unsupported");
+  if (!(limit > 0) || !(most >= 1)) raise(Err::rangecheck, "unsupported: /limit must be positive, /most at least 1");
+  const gk::Mesh& m = meshOf(I.top(1))->mesh;
+  const gk::Lines& l = linesOf(I.top(2))->lines;
+  WorkMeter w(I);
+  const gk::Scene* solid = solidOpt(w, o);
+  w.prepay(64.0 * double(m.F.size() + m.V.size()) + 16.0 * double(l.size()));
+  std::vector<gk::V3> pts = kernel(Err::rangecheck, [&] {
+    return gk::unsupportedPoints(l, m, limit, 0.5 * limit, size_t(most), solid, kInnerOffset);
+  });
+  w.done();
+  Value out = I.newArray(pts.size());
+  for (size_t k = 0; k < pts.size(); k++) out.elems()[k] = fromV3(pts[k]);
+  I.pop(2);
+  I.top() = out;
+}
+
+// lines artefact [p ...] options feelers → lines info: struts from the half's nodes towards the
+// points (options /lo /hi /step /keep /radius /reach /within); see gk::feelers.
+void op_feelers(Interp& I) {
+  const Value& o = I.top();
+  const char* what = "feelers";
+  gk::FeelerOptions opt;
+  opt.box.add(vec(o, "lo", what));
+  opt.box.add(vec(o, "hi", what));
+  opt.h = num(o, "step", what);
+  opt.keep = num(o, "keep", what);
+  opt.radius = num(o, "radius", what);
+  opt.reach = num(o, "reach", what);
+  opt.within = num(o, "within", what);
+  std::vector<gk::V3> pts;
+  const Value& pv = I.top(1);
+  for (uint32_t k = 0; k < pv.len; k++) {
+    if (pv.elems()[k].type != T::Vec3) raise(Err::typecheck, "feelers: the points must be 3D vectors");
+    pts.push_back(toV3(pv.elems()[k]));
+  }
+  WorkMeter w(I);
+  const gk::Scene& sc = w.scene(I.top(2));
+  const gk::Lines& l = linesOf(I.top(3))->lines;
+  w.prepay(16.0 * double(l.size()) + 4096.0 * double(pts.size()));
+  gk::FeelerStats st;
+  gk::Lines f = kernel(Err::rangecheck, [&] { return gk::feelers(l, sc, pts, opt, &st); });
+  w.done();
+  Value info = I.newDict(4);
+  auto put = [&](const char* k, size_t v) { info.dict()->put(Value::Name(intern(k)), Value::Int(int64_t(v))); };
+  put("points", st.points);
+  put("added", st.added);
+  put("no_node", st.noNode);
+  put("blocked", st.blocked);
+  I.pop(2);
+  I.top(1) = newLines(I, std::move(f));
+  I.top() = info;
+}
+
 }  // namespace
 
 GML_TABLE(packOps, "packaging",
@@ -130,6 +267,10 @@ GML_TABLE(packOps, "packaging",
   {"footprint", "mesh band → mm2", "Area of the convex hull (in xy) of the vertices within band mm of the lowest z: what the mesh stands on.", op_footprint, 2, 1, {tm::MESH, tm::NUM}},
   {"pinsites", "below above artefact options → [[q below above blocker] ...]", "Registration pin places on the parting plane (options /plane /lo /hi /step /keep /minrun /count), keyed, and the summit's blocking pads: no turn of the summit seats but one.", op_pinsites, 4, 1, {tm::LINES, tm::LINES, tm::MESH, tm::DICT}},
   {"nodeson", "lines [p ...] → [bool ...]", "Which points lie on a segment of the lines (within 1e-6 of their extent): which lattice nodes a half still has.", op_nodeson, 2, 1, {tm::LINES, tm::ARR}},
+  {"coverage", "lines mesh options → dict", "How the struts cover the mesh (options /reach /cap, /solid to leave out faces looking into it): /share of the outer area within reach of a centre line, /max_mm the largest distance (capped), /worst where.", op_coverage, 3, 1, {tm::LINES, tm::MESH, tm::DICT}},
+  {"coveragebands", "lines mesh options → [mesh ...]", "The mesh's triangles in bands by the distance from their centre to the nearest centre line (options /limits [l ...], /solid): up to each limit, past them all, inner faces.", op_coveragebands, 3, 1, {tm::LINES, tm::MESH, tm::DICT}},
+  {"unsupported", "lines mesh options → [p ...]", "Centres of outer faces farther than /limit from every centre line, farthest first, thinned to limit/2 apart, at most /most (options, /solid as coverage).", op_unsupported, 3, 1, {tm::LINES, tm::MESH, tm::DICT}},
+  {"feelers", "lines artefact [p ...] options → lines info", "Extra struts from the half's nodes towards unsupported points, stopping radius + clearance off the artefact, clear of other struts (options /lo /hi /step /keep /radius /reach /within).", op_feelers, 4, 2, {tm::LINES, tm::MESH, tm::ARR, tm::DICT}},
   {"addpin", "half options → half info", "Builds a pin (or with /socket true a socket) into a half's flat face in the plane; options /point /out /axis /centre /apothem /height /chamfer /sides /margin.", op_addpin, 2, 2, {tm::MESH, tm::DICT}},
 );
 

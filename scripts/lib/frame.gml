@@ -173,6 +173,7 @@
   % loose pieces are removed inside frame_halves, so their time is in split's (loose reads 0)
   realtime dup !t_split !t_loose
   :below :above :solid :p :n :lo :hi :h :c pack_pads !pininfo !above !below
+  :below :above :mesh :solid :p :n :lo :hi :h :c :reach pack_support !coverage !above !below
   :below :lo :hi :h :p :n true pack_label !blabel !below  :above :lo :hi :h :p :n false pack_label !alabel !above
   "struts" 0.09 progress
   % --- 6 struts: joined into one solid per half (joints=solidify), or the paper's prisms
@@ -239,7 +240,8 @@
       " separate pieces, not one part: print them apart, or change the cell, radius or split (see parts/solid/pieces in the report)" concat warn
   } if } forall
   "write glb" 0.29 progress
-  [ [ "base" :base (0.85,0.55,0.2) ] [ "summit" :summit (0.2,0.5,0.85) ] [ "artefact" :mesh (0.9,0.9,0.85) ] ]
+  % the artefact coloured by how far it lies from the nearest strut (pack_bands)
+  [ [ "base" :base (0.85,0.55,0.2) ] [ "summit" :summit (0.2,0.5,0.85) ] :below :above :mesh :solid :reach :c pack_bands ]
     :prefix "_frame.glb" concat savescene
   "write 3mf" 0.30 progress
   % for a print service: both halves as named, coloured objects in millimetres
@@ -253,7 +255,7 @@
   :blabel :base :n :prefix pack_label_closeup
   << /artefact << /path :path /triangles :mesh length /bbox_mm [ :amin :amax ] >>
      /parameters frame_parameters
-     /orientation :orient /pins :pininfo /label << /base :blabel /summit :alabel >>
+     /orientation :orient /pins :pininfo /label << /base :blabel /summit :alabel >> /coverage :coverage
      /parts :parts
      /struts :below length :above length add
      /min_clearance_mm :clear

@@ -263,3 +263,52 @@
     :parts << /eye :c :bl /face_normal get 100 mul add /target :c /up :n /fov 30 >> [ 800 400 ] :prefix "_label.png" concat render
   } if
 } def
+
+% below above mesh solid p n lo hi h c reach pack_support -> below' above' info: the coverage of
+% the artefact's surface by each half's struts (the share within reach, the largest distance to
+% a strut's axis), then, while some of it lies farther than a cell from every strut of both
+% halves, feelers: struts from the nearest nodes towards those places (at most three rounds of
+% up to 64 places each), demoulded as the halves were and kept only where they stay joined to
+% the frame. The report says how far it got, and why not further.
+/pack_support {
+  usereg !reach !c !h !hi !lo !n !p !solid !mesh !above !below
+  << /reach :reach /cap :c 4 mul /solid :solid >> !copt
+  << /base :below :mesh :copt coverage /summit :above :mesh :copt coverage
+     /both :below :above joinlines :mesh :copt coverage >> !before
+  radius clearance add !d
+  << /lo :lo /hi :hi /step :h /keep :d /radius radius /reach :reach /within :c 2 mul >> !fopt
+  [ ] !rounds  0 !added
+  0 1 2 { pop
+    % face centres a little nearer than a cell too: a vertex of theirs may lie past it
+    :below :above joinlines :mesh << /limit :c 0.9 mul /most 64 /solid :solid >> unsupported !pts
+    :pts length 0 eq { exit } if
+    [ :pts { dup :p sub :n dot 0 lt { } { pop } ifelse } forall ] !bpts
+    [ :pts { dup :p sub :n dot 0 lt { pop } if } forall ] !apts
+    :below :mesh :bpts :fopt feelers !binfo :solid :n neg :d demould pop !bf
+    :above :mesh :apts :fopt feelers !ainfo :solid :n :d demould pop !af
+    :below :bf joinlines :lo :hi keepconnected pop pop !below
+    :above :af joinlines :lo :hi keepconnected pop pop !above
+    :rounds [ << /places :pts length /base :binfo /summit :ainfo /kept :bf length :af length add >> ] concat !rounds
+    :added :bf length :af length add add !added
+    :bf length :af length add 0 eq { exit } if
+  } for
+  << /base :below :mesh :copt coverage /summit :above :mesh :copt coverage
+     /both :below :above joinlines :mesh :copt coverage >> !after
+  :after /both get /max_mm get :c le { null } {
+    "after " :rounds length 0 fixed concat " rounds of feelers, " concat :after /both get /max_mm get 1 fixed concat
+    " mm of the artefact's surface lie farther than a cell from every strut: near those places no node of the half has a straight way to them that keeps the clearance, stays clear of other struts and lets the artefact out (an undercut or a deep hollow)" concat
+  } ifelse !why
+  :below :above
+  << /reach_mm :reach /cell_mm :c /rule "distance from the artefact's vertices and face centres to the nearest strut's centre line; share: the area of faces whose centre is within reach_mm"
+     /before :before /after :after /feelers_added :added /rounds :rounds /why :why >>
+} def
+
+% below above mesh solid reach c pack_bands -> parts...: the artefact for the GLB in four parts
+% coloured by the distance to the nearest strut: within reach (green), within a cell (amber),
+% farther (red), and the inner faces no strut can reach (grey)
+/pack_bands {
+  usereg !c !reach !solid !mesh !above !below
+  :below :above joinlines :mesh << /limits [ :reach :c ] /solid :solid >> coveragebands aload pop !b3 !b2 !b1 !b0
+  [ "artefact within reach" :b0 (0.35,0.75,0.35) ] [ "artefact within a cell" :b1 (0.95,0.7,0.2) ]
+  [ "artefact beyond a cell" :b2 (0.85,0.2,0.2) ] [ "artefact inside" :b3 (0.6,0.6,0.6) ]
+} def

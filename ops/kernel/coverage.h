@@ -1,0 +1,77 @@
+// coverage.h: how well a frame's struts cover the artefact (issue 21.4): the distance from points
+// of the artefact's surface to the nearest strut centre line, on a grid of segment samples.
+#pragma once
+#include <vector>
+
+#include "geom.h"
+
+namespace gk {
+
+// Nearest-segment distances: the segments are sampled every cell/2 into a grid of `cell`; a
+// query searches rings of cells outwards until no unvisited cell can hold a nearer segment
+// (one ring more than the samples' spacing needs), so each answer is exact.
+class SegmentGrid {
+ public:
+  SegmentGrid(const Lines& segs, double cell);
+  // The distance from p to the nearest segment's centre line; maxDist when none is nearer.
+  double distance(V3 p, double maxDist) const;
+  bool empty() const { return segs_.empty(); }
+
+ private:
+  const Lines& segs_;
+  double g_;
+  V3 lo_;
+  int nx_ = 0, ny_ = 0, nz_ = 0;
+  std::vector<uint32_t> start_, items_;  // CSR: cell -> segment indices
+  long cellOf(int i, int j, int k) const { return (long(k) * ny_ + j) * nx_ + i; }
+};
+
+struct Coverage {
+  double area = 0;          // the outer surface's area, mm2 (faces not looking into the solid)
+  double innerArea = 0;     // faces whose outside lies inside the solid (a vessel's inside,
+                            // behind a capped hole): no strut can reach them, they count nowhere
+  double coveredArea = 0;   // of which, faces whose centre is within reach of a strut
+  double maxDistance = 0;   // the largest distance from a vertex or face centre to a strut's axis
+  V3 worst;                 // where it is
+  std::vector<double> faceDistance;  // per face: the distance from its centre (-1: inner)
+};
+
+class Scene;
+
+// The coverage of mesh by segs: per face, the distance from its centre to the nearest centre
+// line; the vertices of outer faces count for the maximum too. Distances are capped at cap (> 0).
+// With solid (the artefact with its holes capped), a face whose centre moved `offset` along its
+// normal lies inside the solid (odd crossings of a ray) is inner.
+Coverage coverage(const Lines& segs, const Mesh& mesh, double reach, double cap, const Scene* solid = nullptr,
+                  double offset = 0);
+
+struct FeelerOptions {
+  Box box;            // the lattice's grid: box.min + h * (i, j, k)
+  double h = 0;       // its step
+  double keep = 0;    // radius + clearance: how near the artefact a centre line may come
+  double radius = 0;  // strut radius (the clash test keeps 2 radius + 0.2 mm between axes)
+  double reach = 0;   // a feeler must end within this of its point (it then supports it)
+  double within = 0;  // look for nodes within this of the point
+};
+
+struct FeelerStats {
+  size_t points = 0;     // points asked for
+  size_t added = 0;      // feelers made
+  size_t noNode = 0;     // points with no node of the half near enough
+  size_t blocked = 0;    // points every candidate feeler of which met the artefact, ended too far, or clashed
+};
+
+// Extra struts for points of the artefact far from any strut ("feelers"): for each point, from
+// the nearest node of segs (a grid point on a segment) whose straight way towards the point
+// stays keep from the artefact up to within reach of the point, and passes no other strut
+// nearer than 2 radius + 0.2 mm beyond 4 radius from the node (so no shells overlap). Each is
+// cut where it would come nearer than keep. Returns the feelers only (segments at opt.radius).
+Lines feelers(const Lines& segs, const Scene& artefact, const std::vector<V3>& points, const FeelerOptions& opt,
+              FeelerStats* stats = nullptr);
+
+// The points of the mesh (centres and corners of outer faces, see coverage) farther than limit from every segment, thinned so that
+// no two lie within spacing of each other, farthest first, at most `most`.
+std::vector<V3> unsupportedPoints(const Lines& segs, const Mesh& mesh, double limit, double spacing, size_t most,
+                                  const Scene* solid = nullptr, double offset = 0);
+
+}  // namespace gk
