@@ -62,22 +62,46 @@ bool pinsSymmetric(const std::vector<V3>& sites, V3 c, int a, double tol) {
   return false;
 }
 
+static std::vector<PinSite> pinSitesOmitting(const Lines& below, const Lines& above, const Scene& art, const Plane& plane,
+                                      const PinSiteOptions& opt, int omit);
+
 std::vector<PinSite> pinSites(const Lines& below, const Lines& above, const Scene& art, const Plane& plane,
                               const PinSiteOptions& opt) {
+  axisOf(plane.normal);
+  if (!(opt.h > 0) || opt.box.empty()) throw GeomError("pins: the lattice box is empty");
+  if (opt.count < 3 || opt.count > 6) throw GeomError("pins must be 0 or 3 to 6");
+  // Three of the four corners (each left out in turn until the pins and their blockers fit), then
+  // the middles of the sides.
+  std::string last;
+  for (int omit = 3; omit >= 0; omit--) {
+    try {
+      return pinSitesOmitting(below, above, art, plane, opt, omit);
+    } catch (const GeomError& e) {
+      last = e.what();
+    }
+  }
+  throw GeomError(last);
+}
+
+static std::vector<PinSite> pinSitesOmitting(const Lines& below, const Lines& above, const Scene& art, const Plane& plane,
+                                      const PinSiteOptions& opt, int omit) {
   const int a = axisOf(plane.normal), b = (a + 1) % 3, d = (a + 2) % 3;
   const V3 n = normalized(plane.normal);
   const V3 lo = opt.box.min, hi = opt.box.max;
-  if (!(opt.h > 0) || opt.box.empty()) throw GeomError("pins: the lattice box is empty");
   const int Nb = int(std::lround((hi[b] - lo[b]) / opt.h)), Nd = int(std::lround((hi[d] - lo[d]) / opt.h));
   const int Na = int(std::lround((hi[a] - lo[a]) / opt.h));
   const double tol = 1e-6 * std::max(1.0, norm(hi - lo));
   const double inset = opt.keep;
-  // targets: three corners, then the middles of the sides (never the fourth corner: with it the
-  // four would be symmetric under a half turn)
   const double mb = 0.5 * (lo[b] + hi[b]), md = 0.5 * (lo[d] + hi[d]);
-  const double tb[] = {lo[b] + inset, hi[b] - inset, lo[b] + inset, mb, hi[b] - inset, mb};
-  const double td[] = {lo[d] + inset, lo[d] + inset, hi[d] - inset, hi[d] - inset, md, lo[d] + inset};
-  if (opt.count < 3 || opt.count > 6) throw GeomError("pins must be 0 or 3 to 6");
+  const double cb[] = {lo[b] + inset, hi[b] - inset, lo[b] + inset, hi[b] - inset};
+  const double cd[] = {lo[d] + inset, lo[d] + inset, hi[d] - inset, hi[d] - inset};
+  double tb[6], td[6];
+  for (int k = 0, m = 0; k < 4; k++)
+    if (k != omit) { tb[m] = cb[k]; td[m] = cd[k]; m++; }
+  // the middles of the sides, the one nearest the left-out corner last
+  tb[3] = mb, td[3] = omit < 2 ? hi[d] - inset : lo[d] + inset;
+  tb[4] = omit % 2 ? lo[b] + inset : hi[b] - inset, td[4] = md;
+  tb[5] = mb, td[5] = omit < 2 ? lo[d] + inset : hi[d] - inset;
   std::vector<std::pair<int, int>> cols;
   for (int i = 0; i <= Nb; i++)
     for (int j = 0; j <= Nd; j++) cols.push_back({i, j});
@@ -85,11 +109,13 @@ std::vector<PinSite> pinSites(const Lines& below, const Lines& above, const Scen
   size_t tried = 0;
   // a column at q for a pad: clear of the artefact over the box's height, with a node of the
   // half's segments at least minRun from the plane on it (below, above, or both)
+  std::string why;
   auto column = [&](V3 q, bool wantBelow, PinSite& s) {
     V3 bot = q, top = q;
     bot[a] = lo[a];
     top[a] = hi[a];
-    if (lineClearance(art, bot, top, 0.5) < opt.keep) return false;
+    if (lineClearance(art, bot, top, 0.5) < opt.keep) { why = "it would come nearer the artefact than the pad's keep"; return false; }
+    why = "the half has no node on that column at the pad's length";
     s = PinSite{q, q, q, false};
     bool okb = !wantBelow, oka = false;
     for (int kk = 0; kk <= Na && !(okb && oka); kk++) {
@@ -131,27 +157,48 @@ std::vector<PinSite> pinSites(const Lines& below, const Lines& above, const Scen
   if (pinsSymmetric(qs, c, a, 0.5 * opt.h))
     throw GeomError("the pins found would let the summit seat more than one way; use -D pins=0 or another margin");
   // Blockers: the summit turned by a half turn (or a quarter, when the box is square, so that a
-  // quarter-turned summit covers the base) would bring some pin under a place where its socket is
-  // not; a pad there (no socket) stops the pin, so the turned summit cannot sit down.
+  // quarter-turned summit covers the base) must meet at least one pin with something solid. The
+  // pin at s meets the turned summit's feature at the turn's inverse of s: a strut of the summit
+  // near it, or a pad's flat face off its socket, stops it; when none does for any pin, a pad
+  // (no socket) is added there for the first pin whose place has room for one.
   const bool square = std::fabs((hi[b] - lo[b]) - (hi[d] - lo[d])) < 0.5 * opt.h;
   const size_t npins = out.size();
+  auto turned = [&](V3 q, int quarter) {
+    double x = q[b] - c[b], y = q[d] - c[d];
+    for (int k = 0; k < quarter; k++) { double t = x; x = -y; y = t; }
+    V3 r = q;
+    r[b] = c[b] + x;
+    r[d] = c[d] + y;
+    return r;
+  };
+  auto stops = [&](V3 x) {
+    for (const PinSite& f : out) {
+      const double dq = norm(f.q - x);
+      if (!f.blocker && dq < 0.5 * opt.h) return false;  // its socket: the pin goes in
+      if (dq < opt.pad + opt.pin) return true;              // the pad's face, off its socket
+    }
+    for (const Seg& g : above)
+      if (segDistance(x, g) <= opt.block) return true;
+    return false;
+  };
   for (int turn = 1; turn < 4; turn++) {
     if (turn != 2 && !square) continue;
-    for (size_t i = 0; i < npins; i++) {
-      double x = out[i].q[b] - c[b], y = out[i].q[d] - c[d];
-      for (int k = 0; k < turn; k++) { double t = x; x = -y; y = t; }
-      V3 r = out[i].q;
-      r[b] = c[b] + x;
-      r[d] = c[d] + y;
-      bool taken = false;
-      for (auto& s : out) taken = taken || norm(s.q - r) < 0.5 * opt.h;
-      if (taken) continue;
+    bool held = false;
+    for (size_t i = 0; i < npins && !held; i++) held = stops(turned(out[i].q, 4 - turn));
+    for (size_t i = 0; i < npins && !held; i++) {
+      const V3 x = turned(out[i].q, 4 - turn);
+      bool apart = true;
+      for (auto& f : out) apart = apart && norm(f.q - x) >= 2 * opt.keep;
       PinSite s;
-      if (!column(r, false, s))
-        throw GeomError("no room for a blocking pad in the summit opposite a pin (so a turned summit cannot seat); use -D pins=0 or another margin");
+      if (!apart || !column(x, false, s)) continue;
       s.blocker = true;
       out.push_back(s);
+      held = true;
     }
+    if (!held)
+      throw GeomError("no room for a blocking pad in the summit (so that a summit turned " + std::to_string(90 * turn) +
+                      " degrees cannot seat): " + (why.empty() ? std::string("too near another pad") : why) +
+                      "; use -D pins=0 or another margin");
   }
   return out;
 }

@@ -13,7 +13,8 @@ class Scene;
 // One pin: q lies in the parting plane; below and above are lattice nodes of the base's and the
 // summit's segments on the line through q along the plane's normal, to which the pads (thick
 // struts carrying the pin and the socket) run. A blocker is a pad of the summit alone (below = q),
-// with no socket, where a pin would come if the summit were put on turned.
+// with no socket, where a pin would come if the summit were put on turned and no strut of the
+// summit is in its way already.
 struct PinSite { V3 q, below, above; bool blocker = false; };
 
 struct PinSiteOptions {
@@ -23,6 +24,10 @@ struct PinSiteOptions {
                        // to the artefact: pad radius + clearance, and the hull's bulge
   double minRun = 0;   // the least length of a pad on each side of the plane
   int count = 3;       // pins wanted (3 or more)
+  double block = 0;    // a summit strut whose axis comes this near a place (pin radius + strut
+                       // radius) stops a pin there: no blocker is needed
+  double pad = 0;      // a pad's radius, and a pin's: a pin this near a pad off its socket stops
+  double pin = 0;
 };
 
 // Chooses opt.count pin sites on the plane (normal along a coordinate axis): the first three

@@ -68,12 +68,13 @@
   :u "z" eq { :mesh } { :mesh :u turnmesh } ifelse :info
 } def
 
-% The pins' sizes for a cell of c mm: a pad (a thick strut, apothem pad) under each pin and over
-% each socket, the pin's apothem and height, the socket deeper than the pin is tall by the
+% The pins' sizes for a cell of c mm: a pad (a thick strut, apothem pad: a fifth of the cell; at
+% a quarter, its rings pushed its neighbours' so far out that solidify merged them into clusters
+% too big to hull, on the teapot and the pig) under each pin and over each socket, the pin's apothem and height, the socket deeper than the pin is tall by the
 % tolerance (at least 0.3 mm, so that the pin never holds the summit off the base).
 /pack_sizes {
   usereg !c
-  :c 0.25 mul 4 min !pad
+  :c 0.2 mul 4 min !pad
   << /pad :pad /pin :pad 0.8 sub pin_tolerance sub /height :c 0.25 mul 4 min /depth :c 0.25 mul 4 min 0.3 pin_tolerance max add
      /run :c 0.25 mul 4 min 1.3 add >>
 } def
@@ -88,12 +89,13 @@
     :c pack_sizes !sz
     :sz /pin get 0.5 lt {
       :below :above << /count 0 /why "the cell is too small for pins" >>
-      "no registration pins: a cell of " :c 1 fixed concat " mm is too small for them (at least 7 mm with pin_tolerance " concat pin_tolerance 1 fixed concat ")" concat warn
+      "no registration pins: a cell of " :c 1 fixed concat " mm is too small for them (at least " concat
+        1.3 pin_tolerance add 0.2 div 1 fixed concat " mm with pin_tolerance " concat pin_tolerance 2 fixed concat ")" concat warn
     } {
       :sz /pad get sides 180 exch div cos div !rp
       :rp 2 mul radius add clearance add !keep
       { :below :above :solid << /plane :p :n plane /lo :lo /hi :hi /step :h /keep :keep
-          /minrun :sz /run get 1 add /count pins >> pinsites } stopped {
+          /minrun :sz /run get :c 0.5 mul add /count pins /block :sz /pin get radius add 0.1 sub /pad :rp /pin :sz /pin get >> pinsites } stopped {
         $error /message get !why
         "no registration pins: " :why concat warn
         :below :above << /count 0 /why :why >>
