@@ -79,7 +79,7 @@ with tempfile.TemporaryDirectory() as d:
     # in-plane struts reach one radius (0.75 mm) below the plane, and both the report and the
     # STL oracle must see it
     out = os.path.join(d, "nocut")
-    rc, so, se = run(["-e", "/clipmesh { pop << /unchanged true >> } def", "scripts/octet_truss.gml", "-o", out],
+    rc, so, se = run(["-e", "/clipmesh { pop << /unchanged true >> } def", "scripts/octet_truss.gml", "-D", "pins=0", "-o", out],
                      cwd=ROOT, timeout=900)
     if rc == 0:
         rep = json.load(open(os.path.join(out, "amphora_report.json")))
@@ -95,7 +95,8 @@ with tempfile.TemporaryDirectory() as d:
 
     for joints in ("solidify", "prism"):
         out = os.path.join(d, joints)
-        rc, so, se = run(["scripts/octet_truss.gml", "-D", "joints=" + joints, "-o", out],
+        # without registration pins, which stand past the plane in their sockets (test_pins)
+        rc, so, se = run(["scripts/octet_truss.gml", "-D", "joints=" + joints, "-D", "pins=0", "-o", out],
                          cwd=ROOT, timeout=900)
         check(rc == 0, "the amphora frames with joints=%s" % joints, so + se)
         if rc != 0:
