@@ -1,6 +1,7 @@
 // pack.cpp: the packaging operators (issue 21): turnmesh turnof footprint pinsites nodeson
-// coverage coveragebands unsupported feelers addpin. Kernels in ops/kernel/orient.cpp, pins.cpp
+// coverage coveragebands unsupported feelers bedsize addpin. Kernels in ops/kernel/orient.cpp, pins.cpp
 // and coverage.cpp; bodies pop, call and push.
+#include <cstdlib>
 #include <unordered_map>
 
 #include "coverage.h"
@@ -262,6 +263,26 @@ void op_feelers(Interp& I) {
   I.top() = info;
 }
 
+// string bedsize → [x y z]: a printer's bed as "250x210x210" (mm), each a positive number.
+void op_bedsize(Interp& I) {
+  std::string t(I.top().sv());
+  double v[3];
+  size_t pos = 0;
+  for (int k = 0; k < 3; k++) {
+    size_t end = k < 2 ? t.find('x', pos) : t.size();
+    if (end == std::string::npos) raise(Err::rangecheck, "a bed is three sizes in mm as 250x210x210, not '" + t + "'");
+    std::string part = t.substr(pos, end - pos);
+    char* stop = nullptr;
+    v[k] = part.empty() ? 0 : std::strtod(part.c_str(), &stop);
+    if (part.empty() || *stop || !(v[k] > 0) || !std::isfinite(v[k]) || v[k] > 1e5)
+      raise(Err::rangecheck, "a bed is three sizes in mm as 250x210x210, not '" + t + "'");
+    pos = end + 1;
+  }
+  Value a = I.newArray(3);
+  for (int k = 0; k < 3; k++) a.elems()[k] = Value::Real(v[k]);
+  I.top() = a;
+}
+
 }  // namespace
 
 GML_TABLE(packOps, "packaging",
@@ -274,6 +295,7 @@ GML_TABLE(packOps, "packaging",
   {"coveragebands", "lines mesh options → [mesh ...]", "The mesh's triangles in bands by the distance from their centre to the nearest centre line (options /limits [l ...], /solid): up to each limit, past them all, inner faces.", op_coveragebands, 3, 1, {tm::LINES, tm::MESH, tm::DICT}},
   {"unsupported", "lines mesh options → [p ...]", "Centres of outer faces farther than /limit from every centre line, farthest first, thinned to limit/2 apart, at most /most (options, /solid as coverage).", op_unsupported, 3, 1, {tm::LINES, tm::MESH, tm::DICT}},
   {"feelers", "lines artefact [p ...] options → lines info", "Extra struts from the half's nodes towards unsupported points, stopping radius + clearance off the artefact, clear of other struts (options /lo /hi /step /keep /radius /reach /within).", op_feelers, 4, 2, {tm::LINES, tm::MESH, tm::ARR, tm::DICT}},
+  {"bedsize", "string → [x y z]", "A printer's bed given as 250x210x210 (mm): three positive sizes.", op_bedsize, 1, 1, {tm::STR}},
   {"addpin", "half options → half info", "Builds a pin (or with /socket true a socket) into a half's flat face in the plane; options /point /out /axis /centre /apothem /height /chamfer /sides /margin.", op_addpin, 2, 2, {tm::MESH, tm::DICT}},
 );
 

@@ -175,6 +175,7 @@
   :below :above :solid :p :n :lo :hi :h :c pack_pads !pininfo !above !below
   :below :above :mesh :solid :p :n :lo :hi :h :c :reach pack_support !coverage !above !below
   :below :lo :hi :h :p :n true pack_label !blabel !below  :above :lo :hi :h :p :n false pack_label !alabel !above
+  :below :solid :lo :hi :h :c :p :n true pack_bedcuts !bcuts !below  :above :solid :lo :hi :h :c :p :n false pack_bedcuts !acuts !above
   "struts" 0.09 progress
   % --- 6 struts: joined into one solid per half (joints=solidify), or the paper's prisms
   joints "solidify" eq {
@@ -190,6 +191,7 @@
   /pack_prepin << /base :base /summit :summit >> def
   :base :summit :p :n :pininfo pack_pins !pininfo !summit !base
   :pininfo /count get 0 gt { :base :solid clearance clearanceof !bcert  :summit :solid clearance clearanceof !acert } if
+  :base :bcuts :c pack_bedpieces !bedb  :summit :acuts :c pack_bedpieces !beda
   realtime !t_struts
   "measure" 0.22 progress
   % --- the fit, measured on what is written: the distance from each solid to the artefact
@@ -239,6 +241,7 @@
       "the " :q /name get concat " comes out as " concat :q frame_pieces 0 fixed concat
       " separate pieces, not one part: print them apart, or change the cell, radius or split (see parts/solid/pieces in the report)" concat warn
   } if } forall
+  :prefix "base" :bedb pack_write_pieces :prefix "summit" :beda pack_write_pieces concat !pieceinfo
   "write glb" 0.29 progress
   % the artefact coloured by how far it lies from the nearest strut (pack_bands)
   [ [ "base" :base (0.85,0.55,0.2) ] [ "summit" :summit (0.2,0.5,0.85) ] :below :above :mesh :solid :reach :c pack_bands ]
@@ -256,6 +259,7 @@
   << /artefact << /path :path /triangles :mesh length /bbox_mm [ :amin :amax ] >>
      /parameters frame_parameters
      /orientation :orient /pins :pininfo /label << /base :blabel /summit :alabel >> /coverage :coverage
+     /bed << /size_mm bed "" eq { null } { bed bedsize } ifelse /cuts << /base :bcuts /summit :acuts >> /pieces :pieceinfo >>
      /parts :parts
      /struts :below length :above length add
      /min_clearance_mm :clear

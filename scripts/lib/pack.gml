@@ -4,13 +4,15 @@
 %   pins      registration pins on the parting plane: 0 (none) or 3 to 6, on the base, with
 %             sockets in the summit, placed so the summit seats one way only
 %   pin_tolerance  radial gap between a pin and its socket, mm (a print tolerance)
+%   bed       a printer's bed, "250x210x210" (mm): a half larger is cut into pieces that fit,
+%             joined by pins and sockets as the halves are ("" : no bed)
 %   label     text embossed on the front face of both halves (the face the preview shows), 5 mm
 %             tall, in font.gml's single-stroke font, each stroke a strut
 % frame.gml calls pack_check with the other parameter checks, pack_turn on the artefact in mm,
 % pack_pads on the halves' segments, pack_pins on the solid halves, pack_unpinned when it
 % measures what lies past the plane.
 
-/pack_defaults [ /up "z" /pins 3 /pin_tolerance 0.2 /label "" ] def
+/pack_defaults [ /up "z" /pins 3 /pin_tolerance 0.2 /label "" /bed "" ] def
 0 2 pack_defaults length 1 sub { pack_defaults exch 2 getinterval aload pop 1 index where { pop pop pop } { default } ifelse } for
 
 "font.gml" run
@@ -23,6 +25,8 @@
   pin_tolerance 0 ge pin_tolerance 1 le and /pin_tolerance "pin_tolerance must be 0 to 1 mm" frame_param
   label type /stringtype eq { label font_missing length 0 eq label length 60 le and } { false } ifelse
     /label "label must be text of at most 60 characters: 0-9, A-Z, a-z, full stop, slash, space" frame_param
+  bed type /stringtype eq { bed "" eq { true } { { bed bedsize pop } stopped not } ifelse } { false } ifelse
+    /bed "bed must be the printer's bed in mm as 250x210x210" frame_param
 } def
 
 % mesh pack_estimate -> support: the quick estimate split_at=auto ranks planes by (partingplanes:
@@ -95,7 +99,7 @@
       :sz /pad get sides 180 exch div cos div !rp
       :rp 2 mul radius add clearance add !keep
       { :below :above :solid << /plane :p :n plane /lo :lo /hi :hi /step :h /keep :keep
-          /minrun :sz /run get :c 0.5 mul add /count pins /block :sz /pin get radius add 0.1 sub /pad :rp /pin :sz /pin get >> pinsites } stopped {
+          /minrun :sz /run get 1 add /count pins /block :sz /pin get radius add 0.1 sub /pad :rp /pin :sz /pin get >> pinsites } stopped {
         $error /message get !why
         "no registration pins: " :why concat warn
         :below :above << /count 0 /why :why >>
@@ -313,4 +317,104 @@
   :below :above joinlines :mesh << /limits [ :reach :c ] /solid :solid >> coveragebands aload pop !b3 !b2 !b1 !b0
   [ "artefact within reach" :b0 (0.35,0.75,0.35) ] [ "artefact within a cell" :b1 (0.95,0.7,0.2) ]
   [ "artefact beyond a cell" :b2 (0.85,0.2,0.2) ] [ "artefact inside" :b3 (0.6,0.6,0.6) ]
+} def
+
+% v i pack_comp -> the i-th component of v
+/pack_comp { usereg !i !v [ :v getX :v getY :v getZ ] :i get } def
+
+% segs solid lo hi h c p n low pack_bedcuts -> segs' cuts (low: the base, below the plane p, n): with a bed, the planes that cut this half into
+% pieces that fit it (the half's extent matched to the bed's sizes, largest to largest; planes
+% evenly spaced, on grid levels), each with pins placed as the halves' are (pinsites, in a
+% slab of the box four grid steps each side of the plane) and their pads added to the segments.
+/pack_bedcuts {
+  usereg !low !n !p !c !h !hi !lo !solid !segs
+  % the half's part of the box: pins on a cut keep off the parting plane as off the box's faces
+  :low { :hi :n :p :n dot :hi :n dot sub mul add !hi } { :lo :n :p :n dot :lo :n dot sub mul add !lo } ifelse
+  bed "" eq { :segs [ ] } {
+    bed bedsize !bedv
+    :c pack_sizes !sz
+    :segs bbox !bmax !bmin
+    :bmax :bmin sub radius 2 mul add !ext
+    [ 0 1 2 ] { :ext exch pack_comp neg } pack_sortby !axes
+    :bedv { neg } pack_sortby !beds
+    [ 0 1 2 { !k :axes :k get !ax :beds :k get !room
+        :ext :ax pack_comp :room :sz /height get 2 mul sub 2 sub div ceiling cvi !np
+        1 1 :np 1 sub { !j
+          :bmin :ax pack_comp :ext :ax pack_comp :j mul :np div add !x
+          :lo :ax pack_comp :x :lo :ax pack_comp sub :h div round :h mul add !x
+          [ (1,0,0) (0,1,0) (0,0,1) ] :ax get !e
+          [ :ax :x :e ]
+        } for
+    } for ] !planes
+    [ :planes { aload pop !e !x !ax
+        :lo :e :x :lo :ax pack_comp sub 4 :h mul sub mul add !slo
+        :hi :e :x :hi :ax pack_comp sub 4 :h mul add mul add !shi
+        :lo :e :x :lo :ax pack_comp sub mul add !pt
+        :segs :pt :e plane split !sa !sb
+        :sz /pad get sides 180 exch div cos div !rp
+        mark { :sb :sa :solid << /plane :pt :e plane /lo :slo /hi :shi /step :h /keep :rp 2 mul radius add clearance add
+            /minrun :sz /run get 1 add /count 3 /block :sz /pin get radius add 0.1 sub /pad :rp /pin :sz /pin get >> pinsites } stopped {
+          cleartomark $error /message get !why
+          "a bed cut at " :x 1 fixed concat " mm has no joint: " concat :why concat warn
+          << /axis :ax /at_mm :x /point :pt /normal :e /places [ ] /why :why >>
+        } {
+          !sites pop
+          :segs [ :sites { aload pop { pop pop pop } { pop !qb !q :q :qb :sz :rp pack_pad } ifelse } forall ] lines joinlines
+          [ :sites { aload pop pop !qa pop !q :q :qa :sz :rp pack_pad } forall ] lines joinlines !segs
+          << /axis :ax /at_mm :x /point :pt /normal :e /places [ :sites { dup 3 get { pop } { 0 get } ifelse } forall ] >>
+        } ifelse
+    } forall ] !cuts
+    :segs :cuts
+  } ifelse
+} def
+
+% mesh cuts c pack_bedpieces -> [mesh ...]: the solid half cut at each plane (clipmesh, capped),
+% with a pin on the lower piece's cut face and a socket in the upper one's at each place
+/pack_bedpieces {
+  usereg !c !cuts !mesh
+  :cuts length 0 eq { [ :mesh ] } {
+    :c pack_sizes !sz
+    [ :mesh ] !pieces
+    :cuts { !cut
+      :cut /point get !pt :cut /normal get !e
+      [ :pieces { !m :m :pt :e plane clipmesh pop :m :pt :e neg plane clipmesh pop } forall ]
+      [ exch { dup length 0 eq { pop } if } forall ] !pieces
+      0 !made
+      :cut /places get { !q
+        [ [ :e false :sz /pin get :sz /height get 0.3 ] [ :e neg true :sz /pin get pin_tolerance add :sz /depth get 0 ] ] {
+          aload pop !ch !ht !ap !sock !o
+          false !done
+          [ :pieces { !m :done { :m } {
+              mark :m << /point :pt /out :o /axis :e /centre :q /apothem :ap /height :ht /chamfer :ch /sides 32 /socket :sock /margin 0.4 >>
+              { addpin } stopped { cleartomark :m } { pop exch pop true !done } ifelse
+          } ifelse } forall ] !pieces
+          :done { :made 1 add !made } if
+        } forall
+      } forall
+      % a pin and a socket for each place
+      :cut /joints_built :made 2 idiv put  :cut /joints_placed :cut /places get length put
+    } forall
+    :pieces
+  } ifelse
+} def
+
+% prefix name pieces bed pack_write_pieces -> [dict ...]: with more than one piece, each written
+% as STEM_NAME_piece_K.stl, with its size and whether it fits the bed (turned any way square to it)
+/pack_write_pieces {
+  usereg !pieces !name !prefix
+  bed "" eq { [ ] } {
+    bed bedsize { neg } pack_sortby !beds
+    0 !k
+    [ :pieces { !m
+        :k 1 add !k
+        :m bbox exch sub !sz
+        [ :sz getX :sz getY :sz getZ ] { neg } pack_sortby !ss
+        true 0 1 2 { !j :ss :j get :beds :j get le and } for !fits
+        :m meshinfo !mi
+        :prefix "_" concat :name concat "_piece_" concat :k 0 fixed concat ".stl" concat !file
+        :pieces length 1 gt { :m :file savemesh } if
+        << /half :name /file :pieces length 1 gt { :file } { null } ifelse /size_mm :sz /fits :fits
+           /closed :mi /closed get /shells :mi /components get /volume_mm3 :m volume >>
+    } forall ]
+  } ifelse
 } def
