@@ -277,6 +277,48 @@ Mesh addPin(const Mesh& half, V3 point, V3 out, V3 axis, V3 c, double apothem, d
   if (room < R + margin)
     throw GeomError("the flat face at the pin's place is too small: " + std::to_string(room).substr(0, 5) + " mm from its centre to its edge, " +
                     std::to_string(R + margin).substr(0, 5) + " mm needed");
+  // Only the face's triangles near the polygon are filled again: a large face (struts lying in
+  // the plane, joined at their nodes) may touch itself at vertices, and its outline would then
+  // not come apart into simple loops. Those meeting the disc of radius R + margin, reached from
+  // the seed, cover the disc (the face holds it); their outline is simple round it.
+  const double Rsel = R + 0.5 * margin;
+  auto nearDisc = [&](uint32_t f) {
+    P2 p[3];
+    for (int k = 0; k < 3; k++) p[k] = to2(half.V[half.F[f][k]]);
+    bool inside = true;
+    for (int k = 0; k < 3; k++) {
+      const P2 &e0 = p[k], &e1 = p[(k + 1) % 3];
+      inside = inside && (e1.x - e0.x) * (0 - e0.y) - (e1.y - e0.y) * (0 - e0.x) >= 0;
+      double dx = e1.x - e0.x, dy = e1.y - e0.y, L2 = dx * dx + dy * dy;
+      double t = L2 > 0 ? std::clamp(-(e0.x * dx + e0.y * dy) / L2, 0.0, 1.0) : 0.0;
+      if (std::hypot(e0.x + t * dx, e0.y + t * dy) < Rsel) return true;
+    }
+    return inside;
+  };
+  std::fill(in.begin(), in.end(), 0);
+  region.clear();
+  stack = {uint32_t(seed)};
+  in[seed] = 1;
+  while (!stack.empty()) {
+    uint32_t f = stack.back();
+    stack.pop_back();
+    region.push_back(f);
+    for (int k = 0; k < 3; k++) {
+      uint32_t i = half.F[f][k], j = half.F[f][(k + 1) % 3];
+      const auto& l = edges[{std::min(i, j), std::max(i, j)}];
+      if (l.size() != 2) continue;
+      for (uint32_t g : l)
+        if (!in[g] && nearDisc(g)) { in[g] = 1; stack.push_back(g); }
+    }
+  }
+  next.clear();
+  for (uint32_t f : region)
+    for (int k = 0; k < 3; k++) {
+      uint32_t i = half.F[f][k], j = half.F[f][(k + 1) % 3];
+      const auto& l = edges[{std::min(i, j), std::max(i, j)}];
+      bool inner = l.size() == 2 && in[l[0]] && in[l[1]];
+      if (!inner) next.insert({i, j});
+    }
   std::vector<P2> pts;
   std::vector<uint32_t> meshIndex;
   std::unordered_map<uint32_t, uint32_t> local;
