@@ -65,6 +65,17 @@ void op_pinsites(Interp& I) {
   opt.block = num(o, "block", what);
   opt.pad = num(o, "pad", what);
   opt.pin = num(o, "pin", what);
+  if (const Value* pa = o.dict()->findName(intern("pull"))) {
+    // [axis lo hi run]: see PinSiteOptions
+    if (pa->type != T::Array || pa->len != 4) raise(Err::typecheck, "pinsites: /pull must be [axis lo hi run]");
+    for (uint32_t k = 0; k < 4; k++)
+      if (!pa->elems()[k].isNum()) raise(Err::typecheck, "pinsites: /pull must be [axis lo hi run]");
+    opt.pullAxis = int(pa->elems()[0].num());
+    if (opt.pullAxis < 0 || opt.pullAxis > 2) raise(Err::rangecheck, "pinsites: /pull's axis must be 0, 1 or 2");
+    opt.pullLo = pa->elems()[1].num();
+    opt.pullHi = pa->elems()[2].num();
+    opt.pullRun = pa->elems()[3].num();
+  }
   WorkMeter w(I);
   const gk::Scene& sc = w.scene(I.top(1));
   const gk::Lines &below = linesOf(I.top(3))->lines, &above = linesOf(I.top(2))->lines;
@@ -289,7 +300,7 @@ GML_TABLE(packOps, "packaging",
   {"turnmesh", "mesh up → mesh", "Turns the mesh so that its axis up (x, y, z, -x, -y or -z) points along +z (a proper rotation about the origin).", op_turnmesh, 2, 1, {tm::MESH, tm::STRNAME}},
   {"turnof", "up → [row row row]", "The rotation turnmesh applies for up, as three rows.", op_turnof, 1, 1, {tm::STRNAME}},
   {"footprint", "mesh band → mm2", "Area of the convex hull (in xy) of the vertices within band mm of the lowest z: what the mesh stands on.", op_footprint, 2, 1, {tm::MESH, tm::NUM}},
-  {"pinsites", "below above artefact options → [[q below above blocker] ...]", "Registration pin places on the parting plane (options /plane /lo /hi /step /keep /minrun /count /block /pad /pin), keyed, and the summit's blocking pads: no turn of the summit seats but one.", op_pinsites, 4, 1, {tm::LINES, tm::LINES, tm::MESH, tm::DICT}},
+  {"pinsites", "below above artefact options → [[q below above blocker] ...]", "Registration pin places on the parting plane (options /plane /lo /hi /step /keep /minrun /count /block /pad /pin, /pull for a bed's cut), keyed, and the summit's blocking pads: no turn of the summit seats but one.", op_pinsites, 4, 1, {tm::LINES, tm::LINES, tm::MESH, tm::DICT}},
   {"nodeson", "lines [p ...] → [bool ...]", "Which points lie on a segment of the lines (within 1e-6 of their extent): which lattice nodes a half still has.", op_nodeson, 2, 1, {tm::LINES, tm::ARR}},
   {"coverage", "lines mesh options → dict", "How the struts cover the mesh (options /reach /cap, /solid to leave out faces looking into it): /share of the outer area within reach of a centre line, /max_mm the largest distance (capped), /worst where.", op_coverage, 3, 1, {tm::LINES, tm::MESH, tm::DICT}},
   {"coveragebands", "lines mesh options → [mesh ...]", "The mesh's triangles in bands by the distance from their centre to the nearest centre line (options /limits [l ...], /solid): up to each limit, past them all, inner faces.", op_coveragebands, 3, 1, {tm::LINES, tm::MESH, tm::DICT}},

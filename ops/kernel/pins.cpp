@@ -115,6 +115,15 @@ static std::vector<PinSite> pinSitesOmitting(const Lines& below, const Lines& ab
     bot[a] = lo[a];
     top[a] = hi[a];
     if (lineClearance(art, bot, top, 0.5) < opt.keep) { why = "it would come nearer the artefact than the pad's keep"; return false; }
+    // a pad across a bed cut lies along the cut's normal: the lines along the pull through it,
+    // across the whole frame, must keep clear too, or the pad would stand in the artefact's way
+    if (opt.pullAxis >= 0)
+      for (double t = -opt.pullRun; t <= opt.pullRun + 1e-9; t += 1.0) {
+        V3 x = q + n * t, x0 = x, x1 = x;
+        x0[opt.pullAxis] = opt.pullLo;
+        x1[opt.pullAxis] = opt.pullHi;
+        if (lineClearance(art, x0, x1, 0.5) < opt.keep) { why = "it would stand in the artefact's way out"; return false; }
+      }
     why = "the half has no node on that column at the pad's length";
     s = PinSite{q, q, q, false};
     bool okb = !wantBelow, oka = false;

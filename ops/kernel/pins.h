@@ -28,6 +28,9 @@ struct PinSiteOptions {
                        // radius) stops a pin there: no blocker is needed
   double pad = 0;      // a pad's radius, and a pin's: a pin this near a pad off its socket stops
   double pin = 0;
+  int pullAxis = -1;   // for a cut across the frame (a bed's): the parting normal's axis; the
+  double pullLo = 0, pullHi = 0, pullRun = 0;  // lines along it from pullLo to pullHi through
+                       // the pad (pullRun each side of the plane) must keep opt.keep too
 };
 
 // Chooses opt.count pin sites on the plane (normal along a coordinate axis): the first three

@@ -319,6 +319,9 @@
   [ "artefact beyond a cell" :b2 (0.85,0.2,0.2) ] [ "artefact inside" :b3 (0.6,0.6,0.6) ]
 } def
 
+% array pred pack_index -> the index of the first element for which pred is true (-1: none)
+/pack_index { usereg !pred !a -1 0 1 :a length 1 sub { !k dup 0 lt { :a :k get :pred { pop :k } if } if } for } def
+
 % v i pack_comp -> the i-th component of v
 /pack_comp { usereg !i !v [ :v getX :v getY :v getZ ] :i get } def
 
@@ -329,6 +332,9 @@
 /pack_bedcuts {
   usereg !low !n !p !c !h !hi !lo !solid !segs
   % the half's part of the box: pins on a cut keep off the parting plane as off the box's faces
+  % the frame's extent along the pull, for the pads' way-out check (pinsites /pull)
+  [ (1,0,0) (0,1,0) (0,0,1) ] { :n dot abs 0.5 gt } pack_index !pax
+  :lo :n dot !plo  :hi :n dot !phi
   :low { :hi :n :p :n dot :hi :n dot sub mul add !hi } { :lo :n :p :n dot :lo :n dot sub mul add !lo } ifelse
   bed "" eq { :segs [ ] } {
     bed bedsize !bedv
@@ -353,7 +359,8 @@
         :segs :pt :e plane split !sa !sb
         :sz /pad get sides 180 exch div cos div !rp
         mark { :sb :sa :solid << /plane :pt :e plane /lo :slo /hi :shi /step :h /keep :rp 2 mul radius add clearance add
-            /minrun :sz /run get 1 add /count 3 /block :sz /pin get radius add 0.1 sub /pad :rp /pin :sz /pin get >> pinsites } stopped {
+            /minrun :sz /run get 1 add /count 3 /block :sz /pin get radius add 0.1 sub /pad :rp /pin :sz /pin get
+            /pull [ :pax :plo :phi :sz /run get 1 add 2 :h mul add ] >> pinsites } stopped {
           cleartomark $error /message get !why
           "a bed cut at " :x 1 fixed concat " mm has no joint: " concat :why concat warn
           << /axis :ax /at_mm :x /point :pt /normal :e /places [ ] /why :why >>
@@ -361,7 +368,8 @@
           !sites pop
           :segs [ :sites { aload pop { pop pop pop } { pop !qb !q :q :qb :sz :rp pack_pad } ifelse } forall ] lines joinlines
           [ :sites { aload pop pop !qa pop !q :q :qa :sz :rp pack_pad } forall ] lines joinlines !segs
-          << /axis :ax /at_mm :x /point :pt /normal :e /places [ :sites { dup 3 get { pop } { 0 get } ifelse } forall ] >>
+          << /axis :ax /at_mm :x /point :pt /normal :e /places [ :sites { dup 3 get { pop } { 0 get } ifelse } forall ]
+             /blockers [ :sites { dup 3 get { 0 get } { pop } ifelse } forall ] /box [ :slo :shi ] >>
         } ifelse
     } forall ] !cuts
     :segs :cuts
