@@ -21,6 +21,14 @@ const Value& need(const Value& d, const char* key, uint32_t types, const char* w
 double num(const Value& d, const char* key, const char* what) { return need(d, key, tm::NUM, what).num(); }
 gk::V3 vec(const Value& d, const char* key, const char* what) { return toV3(need(d, key, tm::VEC3, what)); }
 
+// The lattice options pinsites and feelers share: /lo /hi (the box), /step (its grid), /keep.
+void latticeOpts(const Value& o, const char* what, gk::Box& box, double& step, double& keep) {
+  box.add(vec(o, "lo", what));
+  box.add(vec(o, "hi", what));
+  step = num(o, "step", what);
+  keep = num(o, "keep", what);
+}
+
 std::string upWord(const Value& v) { return std::string(v.type == T::String ? v.sv() : nameStr(v.name)); }
 
 // mesh up turnmesh → mesh: turned so that its axis up (x y z -x -y -z) points along +z.
@@ -56,10 +64,7 @@ void op_pinsites(Interp& I) {
   const char* what = "pinsites";
   const Value& pl = need(o, "plane", tm::PLANE, what);
   gk::PinSiteOptions opt;
-  opt.box.add(vec(o, "lo", what));
-  opt.box.add(vec(o, "hi", what));
-  opt.h = num(o, "step", what);
-  opt.keep = num(o, "keep", what);
+  latticeOpts(o, what, opt.box, opt.h, opt.keep);
   opt.minRun = num(o, "minrun", what);
   opt.count = int(num(o, "count", what));
   opt.block = num(o, "block", what);
@@ -243,10 +248,7 @@ void op_feelers(Interp& I) {
   const Value& o = I.top();
   const char* what = "feelers";
   gk::FeelerOptions opt;
-  opt.box.add(vec(o, "lo", what));
-  opt.box.add(vec(o, "hi", what));
-  opt.h = num(o, "step", what);
-  opt.keep = num(o, "keep", what);
+  latticeOpts(o, what, opt.box, opt.h, opt.keep);
   opt.radius = num(o, "radius", what);
   opt.reach = num(o, "reach", what);
   opt.within = num(o, "within", what);

@@ -251,30 +251,38 @@ Mesh addPin(const Mesh& half, V3 point, V3 out, V3 axis, V3 c, double apothem, d
         uint32_t i = half.F[f][k], j = half.F[f][(k + 1) % 3];
         edges[{std::min(i, j), std::max(i, j)}].push_back(uint32_t(f));
       }
+  // the face region around it: cap faces joined through shared edges (and passing keep), and
+  // its outline as directed edges (counter-clockwise seen from o round the outside)
   std::vector<char> in(half.F.size(), 0);
-  std::vector<uint32_t> stack{uint32_t(seed)}, region;
-  in[seed] = 1;
-  while (!stack.empty()) {
-    uint32_t f = stack.back();
-    stack.pop_back();
-    region.push_back(f);
-    for (int k = 0; k < 3; k++) {
-      uint32_t i = half.F[f][k], j = half.F[f][(k + 1) % 3];
-      const auto& l = edges[{std::min(i, j), std::max(i, j)}];
-      if (l.size() != 2) continue;
-      for (uint32_t g : l)
-        if (!in[g]) { in[g] = 1; stack.push_back(g); }
-    }
-  }
-  // its boundary, as loops of directed edges (counter-clockwise seen from o round the outside)
+  std::vector<uint32_t> region;
   std::multimap<uint32_t, uint32_t> next;
-  for (uint32_t f : region)
-    for (int k = 0; k < 3; k++) {
-      uint32_t i = half.F[f][k], j = half.F[f][(k + 1) % 3];
-      const auto& l = edges[{std::min(i, j), std::max(i, j)}];
-      bool inner = l.size() == 2 && in[l[0]] && in[l[1]];
-      if (!inner) next.insert({i, j});
+  auto flood = [&](auto keep) {
+    std::fill(in.begin(), in.end(), 0);
+    region.clear();
+    std::vector<uint32_t> stack{uint32_t(seed)};
+    in[seed] = 1;
+    while (!stack.empty()) {
+      uint32_t f = stack.back();
+      stack.pop_back();
+      region.push_back(f);
+      for (int k = 0; k < 3; k++) {
+        uint32_t i = half.F[f][k], j = half.F[f][(k + 1) % 3];
+        const auto& l = edges[{std::min(i, j), std::max(i, j)}];
+        if (l.size() != 2) continue;
+        for (uint32_t g : l)
+          if (!in[g] && keep(g)) { in[g] = 1; stack.push_back(g); }
+      }
     }
+    next.clear();
+    for (uint32_t f : region)
+      for (int k = 0; k < 3; k++) {
+        uint32_t i = half.F[f][k], j = half.F[f][(k + 1) % 3];
+        const auto& l = edges[{std::min(i, j), std::max(i, j)}];
+        bool inner = l.size() == 2 && in[l[0]] && in[l[1]];
+        if (!inner) next.insert({i, j});
+      }
+  };
+  flood([](uint32_t) { return true; });
   const double R = apothem / std::cos(M_PI / sides);
   double room = INFINITY;
   for (auto& [i, j] : next) {
@@ -304,30 +312,7 @@ Mesh addPin(const Mesh& half, V3 point, V3 out, V3 axis, V3 c, double apothem, d
     }
     return inside;
   };
-  std::fill(in.begin(), in.end(), 0);
-  region.clear();
-  stack = {uint32_t(seed)};
-  in[seed] = 1;
-  while (!stack.empty()) {
-    uint32_t f = stack.back();
-    stack.pop_back();
-    region.push_back(f);
-    for (int k = 0; k < 3; k++) {
-      uint32_t i = half.F[f][k], j = half.F[f][(k + 1) % 3];
-      const auto& l = edges[{std::min(i, j), std::max(i, j)}];
-      if (l.size() != 2) continue;
-      for (uint32_t g : l)
-        if (!in[g] && nearDisc(g)) { in[g] = 1; stack.push_back(g); }
-    }
-  }
-  next.clear();
-  for (uint32_t f : region)
-    for (int k = 0; k < 3; k++) {
-      uint32_t i = half.F[f][k], j = half.F[f][(k + 1) % 3];
-      const auto& l = edges[{std::min(i, j), std::max(i, j)}];
-      bool inner = l.size() == 2 && in[l[0]] && in[l[1]];
-      if (!inner) next.insert({i, j});
-    }
+  flood(nearDisc);
   std::vector<P2> pts;
   std::vector<uint32_t> meshIndex;
   std::unordered_map<uint32_t, uint32_t> local;
