@@ -156,7 +156,7 @@ static std::vector<PinSite> pinSitesOmitting(const Lines& below, const Lines& ab
     }
     if (!found)
       throw GeomError("no room for pin " + std::to_string(t + 1) + " of " + std::to_string(opt.count) +
-                      ": no grid column near that corner of the parting plane keeps " + std::to_string(opt.keep).substr(0, 5) +
+                      ": no grid column near that corner of the plane keeps " + std::to_string(opt.keep).substr(0, 5) +
                       " mm from the artefact with struts of both halves on it (" + std::to_string(tried) +
                       " columns tried); use a larger margin (-D margin=...) or -D pins=0");
   }
