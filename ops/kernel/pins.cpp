@@ -124,6 +124,11 @@ static std::vector<PinSite> pinSitesOmitting(const Lines& below, const Lines& ab
         x1[opt.pullAxis] = opt.pullHi;
         if (lineClearance(art, x0, x1, 0.5) < opt.keep) { why = "it would stand in the artefact's way out"; return false; }
       }
+    // a lattice line along the column (a cubic lattice's) would run inside the pad
+    if (onLines(q + n * (0.5 * opt.h), above, tol) || onLines(q - n * (0.5 * opt.h), below, tol)) {
+      why = "a strut of the lattice runs along it";
+      return false;
+    }
     why = "the half has no node on that column at the pad's length";
     s = PinSite{q, q, q, false};
     bool okb = !wantBelow, oka = false;

@@ -137,13 +137,22 @@
   usereg !info !n !p !summit !base
   :info /count get 0 gt {
     0 !pv 0 !sv
+    0 !failed
     :info /places get { !q
-      :base << /point :p /out :n /axis :n /centre :q /apothem :info /pin_apothem_mm get /height :info /pin_height_mm get
-               /chamfer 0.3 /sides 32 /socket false /margin 0.4 >> addpin /volume_mm3 get :pv add !pv !base
-      :summit << /point :p /out :n neg /axis :n /centre :q /apothem :info /socket_apothem_mm get /height :info /socket_depth_mm get
-               /chamfer 0 /sides 32 /socket true /margin 0.4 >> addpin /volume_mm3 get :sv add !sv !summit
+      % a face too small (its pad cut for clearance) leaves that pin out, with a warning
+      mark { :base << /point :p /out :n /axis :n /centre :q /apothem :info /pin_apothem_mm get /height :info /pin_height_mm get
+               /chamfer 0.3 /sides 32 /socket false /margin 0.4 >> addpin
+             :summit << /point :p /out :n neg /axis :n /centre :q /apothem :info /socket_apothem_mm get /height :info /socket_depth_mm get
+               /chamfer 0 /sides 32 /socket true /margin 0.4 >> addpin } stopped {
+        cleartomark :failed 1 add !failed
+        "registration pin at (" :q getX 1 fixed concat "," concat :q getY 1 fixed concat "," concat :q getZ 1 fixed concat
+        ") left out: " concat $error /message get concat warn
+      } {
+        /volume_mm3 get :sv add !sv !s1 /volume_mm3 get :pv add !pv !b1 pop :b1 !base :s1 !summit
+      } ifelse
     } forall
-    :info /pins_volume_mm3 :pv put  :info /sockets_volume_mm3 :sv put
+    :info /pins_volume_mm3 :pv put  :info /sockets_volume_mm3 :sv put  :info /pins_left_out :failed put
+    :info /count :info /count get :failed sub put
   } if
   :base :summit :info
 } def
