@@ -25,7 +25,7 @@ def frame(out, bed):
 
 
 with tempfile.TemporaryDirectory() as d:
-    prusa_ok = oracle.prove_prusa(check, d)
+    prusa_ok = oracle.prove_prusa(check, run)
     out = os.path.join(d, "four")
     rep = frame(out, "80x80x80")
     if rep:
@@ -40,7 +40,7 @@ with tempfile.TemporaryDirectory() as d:
             size = sorted(v.max(axis=0) - v.min(axis=0), reverse=True)
             check(all(a <= b + 1e-3 for a, b in zip(size, bed)), "%s fits the bed (%s mm)" % (os.path.basename(f), " x ".join("%.1f" % x for x in size)))
             if prusa_ok:
-                info = oracle.prusa_info(f)
+                info = (oracle.prusa_objects(f) or [{}])[0]
                 check(info.get("manifold") == "yes" and info.get("number_of_parts") == "1",
                       "prusa-slicer: %s is one manifold part" % os.path.basename(f), repr(info))
         if man_ok:

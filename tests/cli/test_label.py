@@ -5,22 +5,19 @@
 # font lacks, or too long, is refused with one line and exit status 2.
 import json
 import os
-import shutil
 import tempfile
 
 import numpy as np
 
 import oracle
 from common import ROOT, run, check, finish
-from oracle import prusa_info, prove_prusa
 from pngread import read_png
 
 why = oracle.manifold_missing()
 man_ok = check(why is None, "Manifold is installed for the oracle", why or "") and oracle.prove_manifold(check)
-check(shutil.which("prusa-slicer") is not None, "prusa-slicer is installed")
 
 with tempfile.TemporaryDirectory() as d:
-    prusa_ok = prove_prusa(check, d)
+    prusa_ok = oracle.prove_prusa(check, run)
     out = os.path.join(d, "lab")
     rc, so, se = run(["scripts/octet_truss.gml", "-o", out, "-q", "-D", "label=1998.123.4"], cwd=ROOT, timeout=1200)
     check(rc == 0 and not se.strip(), "the amphora frames with a label, no warning", so + se)
@@ -34,7 +31,7 @@ with tempfile.TemporaryDirectory() as d:
     files = [os.path.join(out, "amphora_%s.stl" % h) for h in ("base", "summit")]
     if prusa_ok:
         for f in files:
-            info = prusa_info(f)
+            info = (oracle.prusa_objects(f) or [{}])[0]
             check(info.get("manifold") == "yes" and info.get("number_of_parts") == "1",
                   "prusa-slicer: %s with its label is one manifold part" % os.path.basename(f), repr(info))
     if man_ok:

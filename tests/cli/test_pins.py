@@ -51,7 +51,7 @@ man_ok = oracle.prove_manifold(check)
 dist_ok = check(o3d is not None, "oracle: python3-open3d is importable by %s" % sys.executable) and oracle.prove_distance(check, o3d)
 
 with tempfile.TemporaryDirectory() as d:
-    prusa_ok = oracle.prove_prusa(check, d)
+    prusa_ok = oracle.prove_prusa(check, run)
 
     results = {}
     for tag, extra in (("pins", []), ("tol35", ["-D", "pin_tolerance=0.35"]), ("nopins", ["-D", "pins=0"])):
@@ -126,7 +126,7 @@ with tempfile.TemporaryDirectory() as d:
 
     if prusa_ok:
         for f in (base, summit):
-            info = oracle.prusa_info(f)
+            info = (oracle.prusa_objects(f) or [{}])[0]
             check(info.get("manifold") == "yes" and info.get("number_of_parts") == "1",
                   "prusa-slicer: %s is one manifold part" % os.path.basename(f), repr(info))
 
