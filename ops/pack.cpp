@@ -1,0 +1,315 @@
+// pack.cpp: the packaging operators (issue 21): turnmesh turnof footprint pinsites nodeson
+// coverage coveragebands unsupported feelers bedsize addpin. Kernels in ops/kernel/orient.cpp, pins.cpp
+// and coverage.cpp; bodies pop, call and push.
+#include <cstdlib>
+#include <unordered_map>
+
+#include "coverage.h"
+#include "geomvalues.h"
+#include "orient.h"
+#include "pins.h"
+
+namespace gml {
+namespace {
+
+const Value& need(const Value& d, const char* key, uint32_t types, const char* what) {
+  const Value* v = d.dict()->findName(intern(key));
+  if (!v) raise(Err::undefined, std::string(what) + ": the options have no /" + key);
+  if (!(typeBit(*v) & types)) raise(Err::typecheck, std::string(what) + ": /" + key + " has the wrong type: " + typeWord(*v));
+  return *v;
+}
+double num(const Value& d, const char* key, const char* what) { return need(d, key, tm::NUM, what).num(); }
+gk::V3 vec(const Value& d, const char* key, const char* what) { return toV3(need(d, key, tm::VEC3, what)); }
+
+// The lattice options pinsites and feelers share: /lo /hi (the box), /step (its grid), /keep.
+void latticeOpts(const Value& o, const char* what, gk::Box& box, double& step, double& keep) {
+  box.add(vec(o, "lo", what));
+  box.add(vec(o, "hi", what));
+  step = num(o, "step", what);
+  keep = num(o, "keep", what);
+}
+
+std::string upWord(const Value& v) { return std::string(v.type == T::String ? v.sv() : nameStr(v.name)); }
+
+// mesh up turnmesh → mesh: turned so that its axis up (x y z -x -y -z) points along +z.
+void op_turnmesh(Interp& I) {
+  gk::Turn t = kernel(Err::rangecheck, [&] { return gk::turnFor(upWord(I.top())); });
+  chargeWork(I, 4.0 * double(meshOf(I.top(1))->mesh.V.size()));
+  Value m = newMesh(I, gk::turnMesh(meshOf(I.top(1))->mesh, t));
+  I.pop();
+  I.top() = m;
+}
+
+// up turnof → [(row) (row) (row)]: the rotation turnmesh applies, for the report.
+void op_turnof(Interp& I) {
+  gk::Turn t = kernel(Err::rangecheck, [&] { return gk::turnFor(upWord(I.top())); });
+  Value a = I.newArray(3);
+  for (int k = 0; k < 3; k++) a.elems()[k] = fromV3(t[size_t(k)]);
+  I.top() = a;
+}
+
+// mesh band footprint → mm2: the convex hull of the vertices within band of the lowest z.
+void op_footprint(Interp& I) {
+  double band = I.top().num();
+  if (!(band >= 0) || !std::isfinite(band)) raise(Err::rangecheck, "footprint: the band must be 0 or more mm");
+  chargeWork(I, 16.0 * double(meshOf(I.top(1))->mesh.V.size()));
+  double a = gk::footprintArea(meshOf(I.top(1))->mesh, band);
+  I.pop();
+  I.top() = Value::Real(a);
+}
+
+// below above artefact options pinsites → [[q below above blocker] ...]
+void op_pinsites(Interp& I) {
+  const Value& o = I.top();
+  const char* what = "pinsites";
+  const Value& pl = need(o, "plane", tm::PLANE, what);
+  gk::PinSiteOptions opt;
+  latticeOpts(o, what, opt.box, opt.h, opt.keep);
+  opt.minRun = num(o, "minrun", what);
+  opt.count = int(num(o, "count", what));
+  opt.block = num(o, "block", what);
+  opt.pad = num(o, "pad", what);
+  opt.pin = num(o, "pin", what);
+  if (const Value* pa = o.dict()->findName(intern("pull"))) {
+    // [axis lo hi run]: see PinSiteOptions
+    if (pa->type != T::Array || pa->len != 4) raise(Err::typecheck, "pinsites: /pull must be [axis lo hi run]");
+    for (uint32_t k = 0; k < 4; k++)
+      if (!pa->elems()[k].isNum()) raise(Err::typecheck, "pinsites: /pull must be [axis lo hi run]");
+    opt.pullAxis = int(pa->elems()[0].num());
+    if (opt.pullAxis < 0 || opt.pullAxis > 2) raise(Err::rangecheck, "pinsites: /pull's axis must be 0, 1 or 2");
+    opt.pullLo = pa->elems()[1].num();
+    opt.pullHi = pa->elems()[2].num();
+    opt.pullRun = pa->elems()[3].num();
+  }
+  WorkMeter w(I);
+  const gk::Scene& sc = w.scene(I.top(1));
+  const gk::Lines &below = linesOf(I.top(3))->lines, &above = linesOf(I.top(2))->lines;
+  w.prepay(double(below.size() + above.size()) * 64.0);
+  std::vector<gk::PinSite> s = kernel(Err::rangecheck, [&] {
+    return gk::pinSites(below, above, sc, static_cast<PlaneObj*>(pl.ref.obj)->plane, opt);
+  });
+  w.done();
+  Value out = I.newArray(s.size());
+  for (size_t k = 0; k < s.size(); k++) {
+    Value e = I.newArray(4);
+    e.elems()[0] = fromV3(s[k].q);
+    e.elems()[1] = fromV3(s[k].below);
+    e.elems()[2] = fromV3(s[k].above);
+    e.elems()[3] = Value::Bool(s[k].blocker);
+    out.elems()[k] = e;
+  }
+  I.pop(3);
+  I.top() = out;
+}
+
+// half options addpin → half' info: a pin (or with /socket true a socket) built into the half's
+// flat face in the plane. Options: /point /out /axis /centre /apothem /height /chamfer /sides
+// /socket /margin.
+void op_addpin(Interp& I) {
+  const Value& o = I.top();
+  const char* what = "addpin";
+  const bool socket = need(o, "socket", tm::BOOL, what).b;
+  gk::PinStats st;
+  const gk::Mesh& half = meshOf(I.top(1))->mesh;
+  chargeWork(I, 64.0 * double(half.F.size()));
+  gk::Mesh m = kernel(Err::rangecheck, [&] {
+    return gk::addPin(half, vec(o, "point", what), vec(o, "out", what), vec(o, "axis", what), vec(o, "centre", what),
+                      num(o, "apothem", what), num(o, "height", what), num(o, "chamfer", what), int(num(o, "sides", what)),
+                      socket, num(o, "margin", what), &st);
+  });
+  Value info = I.newDict(6);
+  auto put = [&](const char* k, double v) { info.dict()->put(Value::Name(intern(k)), Value::Real(v)); };
+  put("volume_mm3", st.volume);
+  put("room_mm", st.room);
+  info.dict()->put(Value::Name(intern("cap_triangles")), Value::Int(int64_t(st.capTriangles)));
+  info.dict()->put(Value::Name(intern("fill_triangles")), Value::Int(int64_t(st.fillTriangles)));
+  I.top(1) = newMesh(I, std::move(m));
+  I.top() = info;
+}
+
+// lines [p ...] nodeson → [bool ...]: which points lie on a segment (within 1e-6 of the lines'
+// extent), e.g. which lattice nodes a half still has.
+void op_nodeson(Interp& I) {
+  const gk::Lines& l = linesOf(I.top(1))->lines;
+  const Value& pts = I.top();
+  gk::Box b;
+  for (auto& s : l) { b.add(s.a); b.add(s.b); }
+  const double tol = b.empty() ? 0 : 1e-6 * std::max(1.0, gk::norm(b.max - b.min));
+  chargeWork(I, 4.0 * double(l.size()) * double(pts.len));
+  Value out = I.newArray(pts.len);
+  for (uint32_t k = 0; k < pts.len; k++) {
+    const Value& p = pts.elems()[k];
+    if (p.type != T::Vec3) raise(Err::typecheck, "nodeson: point " + std::to_string(k) + " must be a 3D vector");
+    out.elems()[k] = Value::Bool(gk::onLines(toV3(p), l, tol));
+  }
+  I.pop();
+  I.top() = out;
+}
+
+// The artefact's faces that look into its capped solid (a vessel's inside) are left out of the
+// coverage: an outer face's centre moved this far along its normal is outside the solid.
+constexpr double kInnerOffset = 0.2;
+
+const gk::Scene* solidOpt(WorkMeter& w, const Value& o) {
+  const Value* v = o.dict()->findName(intern("solid"));
+  if (!v) return nullptr;
+  if (v->type != T::Mesh) raise(Err::typecheck, "coverage: /solid must be a mesh");
+  return &w.scene(*v);
+}
+
+// lines mesh << /reach /cap (/solid) >> coverage → << /share /max_mm /worst /area_mm2
+// /covered_mm2 /inner_mm2 >>
+void op_coverage(Interp& I) {
+  const Value& o = I.top();
+  const double reach = num(o, "reach", "coverage"), cap = num(o, "cap", "coverage");
+  if (!(reach > 0) || !(cap > 0)) raise(Err::rangecheck, "coverage: /reach and /cap must be positive");
+  const gk::Mesh& m = meshOf(I.top(1))->mesh;
+  const gk::Lines& l = linesOf(I.top(2))->lines;
+  WorkMeter w(I);
+  const gk::Scene* solid = solidOpt(w, o);
+  w.prepay(64.0 * double(m.F.size() + m.V.size()) + 16.0 * double(l.size()));
+  gk::Coverage cv = kernel(Err::rangecheck, [&] { return gk::coverage(l, m, reach, cap, solid, kInnerOffset); });
+  w.done();
+  Value d = I.newDict(8);
+  auto put = [&](const char* k, Value v) { d.dict()->put(Value::Name(intern(k)), v); };
+  put("share", Value::Real(cv.area > 0 ? cv.coveredArea / cv.area : 0));
+  put("max_mm", Value::Real(cv.maxDistance));
+  put("worst", fromV3(cv.worst));
+  put("area_mm2", Value::Real(cv.area));
+  put("covered_mm2", Value::Real(cv.coveredArea));
+  put("inner_mm2", Value::Real(cv.innerArea));
+  I.pop(2);
+  I.top() = d;
+}
+
+// lines mesh << /limits [l ...] (/solid) >> coveragebands → [mesh ...]: the mesh's triangles by
+// the distance from their centre to the nearest centre line: band k holds those up to limit k
+// (and past the previous one), the next band those past every limit, the last the inner faces.
+void op_coveragebands(Interp& I) {
+  const Value& lim = need(I.top(), "limits", tm::ARR, "coveragebands");
+  std::vector<double> limits;
+  for (uint32_t k = 0; k < lim.len; k++) {
+    if (!lim.elems()[k].isNum()) raise(Err::typecheck, "coveragebands: the limits must be numbers");
+    limits.push_back(lim.elems()[k].num());
+  }
+  if (limits.empty()) raise(Err::rangecheck, "coveragebands: give at least one limit");
+  const gk::Mesh& m = meshOf(I.top(1))->mesh;
+  const gk::Lines& l = linesOf(I.top(2))->lines;
+  WorkMeter w(I);
+  const gk::Scene* solid = solidOpt(w, I.top());
+  w.prepay(64.0 * double(m.F.size() + m.V.size()) + 16.0 * double(l.size()));
+  const double cap = 2 * *std::max_element(limits.begin(), limits.end()) + 1;
+  gk::Coverage cv = kernel(Err::rangecheck, [&] { return gk::coverage(l, m, limits[0], cap, solid, kInnerOffset); });
+  w.done();
+  std::vector<gk::Mesh> bands(limits.size() + 2);
+  std::vector<std::unordered_map<uint32_t, uint32_t>> maps(bands.size());
+  for (size_t f = 0; f < m.F.size(); f++) {
+    size_t b = 0;
+    if (cv.faceDistance[f] < 0) b = limits.size() + 1;
+    else while (b < limits.size() && cv.faceDistance[f] > limits[b]) b++;
+    std::array<uint32_t, 3> t{};
+    for (int c = 0; c < 3; c++) {
+      auto [it, fresh] = maps[b].try_emplace(m.F[f][c], uint32_t(bands[b].V.size()));
+      if (fresh) bands[b].V.push_back(m.V[m.F[f][c]]);
+      t[c] = it->second;
+    }
+    bands[b].F.push_back(t);
+  }
+  Value out = I.newArray(bands.size());
+  for (size_t b = 0; b < bands.size(); b++) out.elems()[b] = newMesh(I, std::move(bands[b]));
+  I.pop(2);
+  I.top() = out;
+}
+
+// lines mesh << /limit /most (/solid) >> unsupported → [p ...]: centres of outer faces farther
+// than limit from every segment, farthest first, no two within limit/2, at most most.
+void op_unsupported(Interp& I) {
+  const Value& o = I.top();
+  const double limit = num(o, "limit", "unsupported"), most = num(o, "most", "unsupported");
+  if (!(limit > 0) || !(most >= 1)) raise(Err::rangecheck, "unsupported: /limit must be positive, /most at least 1");
+  const gk::Mesh& m = meshOf(I.top(1))->mesh;
+  const gk::Lines& l = linesOf(I.top(2))->lines;
+  WorkMeter w(I);
+  const gk::Scene* solid = solidOpt(w, o);
+  w.prepay(64.0 * double(m.F.size() + m.V.size()) + 16.0 * double(l.size()));
+  std::vector<gk::V3> pts = kernel(Err::rangecheck, [&] {
+    return gk::unsupportedPoints(l, m, limit, 0.5 * limit, size_t(most), solid, kInnerOffset);
+  });
+  w.done();
+  Value out = I.newArray(pts.size());
+  for (size_t k = 0; k < pts.size(); k++) out.elems()[k] = fromV3(pts[k]);
+  I.pop(2);
+  I.top() = out;
+}
+
+// lines artefact [p ...] options feelers → lines info: struts from the half's nodes towards the
+// points (options /lo /hi /step /keep /radius /reach /within); see gk::feelers.
+void op_feelers(Interp& I) {
+  const Value& o = I.top();
+  const char* what = "feelers";
+  gk::FeelerOptions opt;
+  latticeOpts(o, what, opt.box, opt.h, opt.keep);
+  opt.radius = num(o, "radius", what);
+  opt.reach = num(o, "reach", what);
+  opt.within = num(o, "within", what);
+  std::vector<gk::V3> pts;
+  const Value& pv = I.top(1);
+  for (uint32_t k = 0; k < pv.len; k++) {
+    if (pv.elems()[k].type != T::Vec3) raise(Err::typecheck, "feelers: the points must be 3D vectors");
+    pts.push_back(toV3(pv.elems()[k]));
+  }
+  WorkMeter w(I);
+  const gk::Scene& sc = w.scene(I.top(2));
+  const gk::Lines& l = linesOf(I.top(3))->lines;
+  w.prepay(16.0 * double(l.size()) + 4096.0 * double(pts.size()));
+  gk::FeelerStats st;
+  gk::Lines f = kernel(Err::rangecheck, [&] { return gk::feelers(l, sc, pts, opt, &st); });
+  w.done();
+  Value info = I.newDict(4);
+  auto put = [&](const char* k, size_t v) { info.dict()->put(Value::Name(intern(k)), Value::Int(int64_t(v))); };
+  put("points", st.points);
+  put("added", st.added);
+  put("no_node", st.noNode);
+  put("blocked", st.blocked);
+  I.pop(2);
+  I.top(1) = newLines(I, std::move(f));
+  I.top() = info;
+}
+
+// string bedsize → [x y z]: a printer's bed as "250x210x210" (mm), each a positive number.
+void op_bedsize(Interp& I) {
+  std::string t(I.top().sv());
+  double v[3];
+  size_t pos = 0;
+  for (int k = 0; k < 3; k++) {
+    size_t end = k < 2 ? t.find('x', pos) : t.size();
+    if (end == std::string::npos) raise(Err::rangecheck, "a bed is three sizes in mm as 250x210x210, not '" + t + "'");
+    std::string part = t.substr(pos, end - pos);
+    char* stop = nullptr;
+    v[k] = part.empty() ? 0 : std::strtod(part.c_str(), &stop);
+    if (part.empty() || *stop || !(v[k] > 0) || !std::isfinite(v[k]) || v[k] > 1e5)
+      raise(Err::rangecheck, "a bed is three sizes in mm as 250x210x210, not '" + t + "'");
+    pos = end + 1;
+  }
+  Value a = I.newArray(3);
+  for (int k = 0; k < 3; k++) a.elems()[k] = Value::Real(v[k]);
+  I.top() = a;
+}
+
+}  // namespace
+
+GML_TABLE(packOps, "packaging",
+  {"turnmesh", "mesh up → mesh", "Turns the mesh so that its axis up (x, y, z, -x, -y or -z) points along +z (a proper rotation about the origin).", op_turnmesh, 2, 1, {tm::MESH, tm::STRNAME}},
+  {"turnof", "up → [row row row]", "The rotation turnmesh applies for up, as three rows.", op_turnof, 1, 1, {tm::STRNAME}},
+  {"footprint", "mesh band → mm2", "Area of the convex hull (in xy) of the vertices within band mm of the lowest z: what the mesh stands on.", op_footprint, 2, 1, {tm::MESH, tm::NUM}},
+  {"pinsites", "below above artefact options → [[q below above blocker] ...]", "Registration pin places on the parting plane (options /plane /lo /hi /step /keep /minrun /count /block /pad /pin, /pull for a bed's cut), keyed, and the summit's blocking pads: no turn of the summit seats but one.", op_pinsites, 4, 1, {tm::LINES, tm::LINES, tm::MESH, tm::DICT}},
+  {"nodeson", "lines [p ...] → [bool ...]", "Which points lie on a segment of the lines (within 1e-6 of their extent): which lattice nodes a half still has.", op_nodeson, 2, 1, {tm::LINES, tm::ARR}},
+  {"coverage", "lines mesh options → dict", "How the struts cover the mesh (options /reach /cap, /solid to leave out faces looking into it): /share of the outer area within reach of a centre line, /max_mm the largest distance (capped), /worst where.", op_coverage, 3, 1, {tm::LINES, tm::MESH, tm::DICT}},
+  {"coveragebands", "lines mesh options → [mesh ...]", "The mesh's triangles in bands by the distance from their centre to the nearest centre line (options /limits [l ...], /solid): up to each limit, past them all, inner faces.", op_coveragebands, 3, 1, {tm::LINES, tm::MESH, tm::DICT}},
+  {"unsupported", "lines mesh options → [p ...]", "Centres of outer faces farther than /limit from every centre line, farthest first, thinned to limit/2 apart, at most /most (options, /solid as coverage).", op_unsupported, 3, 1, {tm::LINES, tm::MESH, tm::DICT}},
+  {"feelers", "lines artefact [p ...] options → lines info", "Extra struts from the half's nodes towards unsupported points, stopping radius + clearance off the artefact, clear of other struts (options /lo /hi /step /keep /radius /reach /within).", op_feelers, 4, 2, {tm::LINES, tm::MESH, tm::ARR, tm::DICT}},
+  {"bedsize", "string → [x y z]", "A printer's bed given as 250x210x210 (mm): three positive sizes.", op_bedsize, 1, 1, {tm::STR}},
+  {"addpin", "half options → half info", "Builds a pin (or with /socket true a socket) into a half's flat face in the plane; options /point /out /axis /centre /apothem /height /chamfer /sides /margin.", op_addpin, 2, 2, {tm::MESH, tm::DICT}},
+);
+
+}  // namespace gml
