@@ -591,14 +591,14 @@ void Interp::loop() {
         static void* const kDispatch[] = {
             // by type (T); T::Op is never dispatched on its type
             &&lit, &&lit, &&lit, &&lit, &&lit, &&name, &&lit, &&lit, &&lit, &&lit, &&array, &&lit,
-            &&token, &&token, &&token, &&lit, &&lit, &&lit, &&lit, &&lit, &&lit,
+            &&token, &&token, &&token, &&lit, &&lit, &&lit, &&lit, &&lit, &&lit, &&lit, &&lit,
             // operators by inline code (Inl), from kOpBase
             &&callop, &&i_add, &&i_sub, &&i_mul, &&i_lt, &&i_le, &&i_gt, &&i_ge, &&i_eq, &&i_ne,
             &&i_dup, &&i_exch, &&i_pop, &&i_index, &&i_if, &&i_ifelse, &&i_get, &&i_put};
         constexpr unsigned kOpBase = unsigned(T::Count);
         static_assert(sizeof(kDispatch) / sizeof(void*) == kOpBase + unsigned(Inl::Count));
         static_assert(T::Name == T(5) && T::Op == T(6) && T::Array == T(10) && T::RegLoad == T(12) &&
-                      T::RegStore == T(13) && T::Path == T(14) && T::Count == T(21));
+                      T::RegStore == T(13) && T::Path == T(14) && T::Count == T(23));
         const Value* v;  // the element being run; for a name that finds an operator, the operator
         Value *a, *b, *c;
         int64_t r;

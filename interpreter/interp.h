@@ -146,12 +146,18 @@ struct RunResult {
 
 class Interp {
  public:
+  // Every limit a run has, set from the command line (main.cpp). maxSteps is armed with
+  // setMaxSteps; geometry operators meter their work against it (registry.cpp, work.h).
   struct Limits {
     size_t ostack = 500000;
     size_t estack = 100000;
     size_t dstack = 1000;
     uint64_t maxSteps = 0;   // 0: none
     size_t maxMemory = 0;    // bytes, 0: none
+    // clip refuses to make more segments than this (--max-struts). A real frame has thousands of
+    // strut lines (a 30 cm artefact at 2 mm cells ~300 000); 2 M are 128 MB as lines and several
+    // GB once meshed, so more is a mistake in the parameters, refused before any work.
+    uint64_t maxStruts = 2'000'000;
   } limits;
 
   Interp();

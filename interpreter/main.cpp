@@ -20,7 +20,6 @@
 #include "process_heap.h"
 #include "progress.h"
 #include "tempfiles.h"
-#include "worklimits.h"
 
 using namespace gml;
 
@@ -270,7 +269,7 @@ int main(int argc, char** argv) {
   ProfilePrinter printProfile{I};
   I.setMaxSteps(o.maxSteps);
   I.limits.maxMemory = o.maxMemory;
-  if (o.maxStruts) workLimits().maxStruts = o.maxStruts;
+  if (o.maxStruts) I.limits.maxStruts = o.maxStruts;
   gk::installTempFileCleanup();  // SIGINT and SIGTERM remove half-written outputs
 
   std::string script = o.positional.empty() ? "" : o.positional[0];

@@ -76,6 +76,8 @@ static bool writeSimple(std::string& out, const Value& v) {
     case T::Vec3: writeVec(out, v); return true;
     case T::Mesh:
     case T::Lines:
+    case T::Balls:
+    case T::Points:
     case T::Ray:
     case T::Plane:
     case T::Brep: out += v.ref.obj->describe(); return true;

@@ -2,49 +2,82 @@
 // the generated reference (--ops text and the README's Markdown section).
 #include "registry.h"
 
+#include <cstdio>
+#include <cstdlib>
 #include <unordered_map>
+
+#include "interp.h"
 
 namespace gml {
 
-// Each ops/*.cpp file defines one table.
+// Each ops/*.cpp file defines one table (GML_TABLE, ops/opkit.h).
 extern const OpTable stackOps, mathOps, logicOps, controlOps, typeOps, arrayOps, dictOps, printOps, vectorOps,
-    gmlOps, gmlWordOps;
-extern const OpTable* extraOpTables[];  // later families (geometry); null-terminated
+    gmlOps, gmlWordOps, meshOps, latticeOps, reportOps, htmlOps, fitOps, renderOps, brepOps, modelOps;
 
-// The operators Interp::loop runs inline, by family and name.
-static Inl inlineCode(std::string_view family, std::string_view name) {
-  struct Entry { const char* family; const char* name; Inl code; };
-  static const Entry entries[] = {
-      {"math", "add", Inl::Add},     {"math", "sub", Inl::Sub},      {"math", "mul", Inl::Mul},
-      {"comparison and logic", "lt", Inl::Lt},      {"comparison and logic", "le", Inl::Le},       {"comparison and logic", "gt", Inl::Gt},
-      {"comparison and logic", "ge", Inl::Ge},      {"comparison and logic", "eq", Inl::Eq},       {"comparison and logic", "ne", Inl::Ne},
-      {"stack", "dup", Inl::Dup},    {"stack", "exch", Inl::Exch},   {"stack", "pop", Inl::Pop},
-      {"stack", "index", Inl::Index}, {"control", "if", Inl::If},    {"control", "ifelse", Inl::IfElse},
-      {"arrays and strings", "get", Inl::Get}, {"arrays and strings", "put", Inl::Put},
-  };
-  for (const Entry& e : entries)
-    if (family == e.family && name == e.name) return e.code;
-  return Inl::None;
+// The one list of every family's table, in the order the reference documents them. Rows of a
+// geometry family each declare a cost unit, and the dispatcher meters their work in it.
+namespace {
+struct Family {
+  const OpTable* table;
+  bool geometry;
+};
+const Family kFamilies[] = {
+    {&stackOps, false},  {&mathOps, false},   {&logicOps, false},  {&controlOps, false}, {&typeOps, false},
+    {&arrayOps, false},  {&dictOps, false},   {&printOps, false},  {&vectorOps, false},  {&gmlOps, false},
+    {&gmlWordOps, false}, {&meshOps, true},   {&latticeOps, true}, {&reportOps, true},   {&htmlOps, true},
+    {&fitOps, true},     {&renderOps, true},  {&brepOps, true},    {&modelOps, true},
+};
+
+// A geometry operator's call, in place of its body: the work its kernels report (gk::tick, in
+// the row's cost unit) is metered against the steps --max-steps has left, stopped with
+// limitcheck once past them, and charged here when the body is done: the one place geometry
+// work is charged. An error on the way charges nothing more (the error's own steps apart).
+void meteredCall(Interp& I) {
+  const OpDef* op = I.currentOp();
+  const uint64_t left = I.stepsLeft();
+  if (left == UINT64_MAX) return op->body(I);  // no --max-steps: nothing to meter, ticks cost a load
+  gk::Work work(op->traits.cost, gk::costTicks(Cost::Walk, left));
+  struct Scope {
+    gk::Work* prev;
+    ~Scope() { gk::currentWork.store(prev, std::memory_order_relaxed); }
+  } scope{gk::currentWork.exchange(&work, std::memory_order_relaxed)};
+  try {
+    op->body(I);
+  } catch (const gk::WorkLimitError&) {
+    I.chargeSteps(left + 1);  // all that is left and one more: limitcheck, as any step past the limit
+    throw;
+  }
+  I.chargeSteps(work.ticks() / gk::costTicks(Cost::Walk, 1));
 }
+
+void registerRow(OpDef& o, const OpTable& tab) {
+  o.family = tab.family;
+  o.inl = uint8_t(o.traits.inl);
+  if (tab.geometry && o.traits.cost == Cost::Unset) {
+    // Found at start-up, by every test, rather than by a fuzzer finding a loop of it unbounded.
+    std::fprintf(stderr, "internal error: operator '%s' (%s) declares no cost unit\n", o.name, tab.family);
+    std::abort();
+  }
+  o.body = o.fn;
+  if (o.traits.cost > Cost::Call) o.fn = meteredCall;
+  o.anyTypes = true;
+  for (int k = 0; k < o.nargs; k++) {
+    o.anyTypes &= o.types[k] == tm::ANY;
+    o.fast[k] = o.types[k] & ~PROC_BIT;
+    if (o.types[k] & PROC_BIT) o.fast[k] |= bit(T::Array);
+    if ((o.types[k] & PROC_BIT) && !(o.types[k] & bit(T::Array))) o.procArgs |= uint8_t(1u << k);
+  }
+}
+}  // namespace
 
 const std::vector<OpTable>& allOpTables() {
   static const std::vector<OpTable> tables = [] {
-    std::vector<OpTable> t = {stackOps, mathOps, logicOps, controlOps, typeOps, arrayOps, dictOps, printOps,
-                              vectorOps, gmlOps, gmlWordOps};
-    for (const OpTable** e = extraOpTables; *e; e++) t.push_back(**e);
-    for (auto& tab : t)
-      for (size_t i = 0; i < tab.count; i++) {
-        OpDef& o = const_cast<OpDef&>(tab.ops[i]);
-        o.family = tab.family;
-        o.inl = uint8_t(inlineCode(tab.family, o.name));
-        o.anyTypes = true;
-        for (int k = 0; k < o.nargs; k++) {
-          o.anyTypes &= o.types[k] == tm::ANY;
-          o.fast[k] = o.types[k] & ~PROC_BIT;
-          if (o.types[k] & PROC_BIT) o.fast[k] |= bit(T::Array);
-          if ((o.types[k] & PROC_BIT) && !(o.types[k] & bit(T::Array))) o.procArgs |= uint8_t(1u << k);
-        }
-      }
+    std::vector<OpTable> t;
+    for (const Family& f : kFamilies) {
+      t.push_back(*f.table);
+      t.back().geometry = f.geometry;
+      for (size_t i = 0; i < f.table->count; i++) registerRow(const_cast<OpDef&>(f.table->ops[i]), t.back());
+    }
     return t;
   }();
   return tables;
@@ -84,6 +117,8 @@ const char* typeWord(T t) {
     case T::Plane: return "plane";
     case T::Brep: return "brep";
     case T::Edge: return "edge";
+    case T::Balls: return "balls";
+    case T::Points: return "points";
     default: return "?";
   }
 }
@@ -103,6 +138,7 @@ std::string maskPhrase(uint32_t mask) {
       {tm::BOOLINT, "a boolean or integer"}, {tm::STRNAME, "a string or name"}, {tm::ARRSTR, "an array or string"},
       {tm::MESH, "a mesh"},         {tm::LINES, "lines"},            {tm::RAY, "a ray"},
       {tm::PLANE, "a plane"},       {tm::BREP, "a B-rep"},           {tm::EDGE, "an edge"},
+      {tm::BALLS, "balls"},         {tm::POINTS, "points"},
   };
   for (auto& k : known)
     if (k.m == mask) return k.p;
@@ -148,12 +184,19 @@ std::string opsMarkdown() {
   for (auto& t : allOpTables()) {
     s += "\n### ";
     s += t.family;
-    s += "\n\n| operator | stack effect | what it does |\n|---|---|---|\n";
+    s += t.geometry ? "\n\n| operator | stack effect | what it does | cost unit |\n|---|---|---|---|\n"
+                    : "\n\n| operator | stack effect | what it does |\n|---|---|---|\n";
     for (size_t i = 0; i < t.count; i++) {
       const OpDef& o = t.ops[i];
-      s += "| `" + mdEscape(o.name) + "` | `" + mdEscape(o.effect) + "` | " + mdEscape(o.doc) + " |\n";
+      s += "| `" + mdEscape(o.name) + "` | `" + mdEscape(o.effect) + "` | " + mdEscape(o.doc) + " |";
+      if (t.geometry) s += std::string(" ") + gk::kCostUnits[size_t(o.traits.cost)].name + " |";
+      s += "\n";
     }
   }
+  s += "\n### cost units\n\nWhat a unit of a geometry operator's work costs against `--max-steps` (its row's last column);"
+       " its kernels count the units as they work.\n\n| unit | what one costs |\n|---|---|\n";
+  for (size_t c = size_t(Cost::Call); c < size_t(Cost::Count); c++)
+    s += std::string("| ") + gk::kCostUnits[c].name + " | " + mdEscape(gk::kCostUnits[c].what) + " |\n";
   return s;
 }
 

@@ -38,6 +38,8 @@ enum class T : uint8_t {
   Plane,
   Brep,      // a half-edge B-rep (ops/brep.cpp)
   Edge,      // a half-edge of a B-rep: obj is the B-rep, off the half-edge
+  Balls,     // node balls: a centre and a radius each (ops/geomvalues.h)
+  Points,    // a set of 3D points
   Count
 };
 

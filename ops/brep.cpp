@@ -80,7 +80,7 @@ void op_setbrep(Interp& I) {
 
 void op_brepinfo(Interp& I) {
   const gk::Brep& b = brepOf(I.top())->b;
-  chargeWork(I, 8.0 * double(b.slots()));
+  gk::tick(b.slots());
   std::string why;
   bool ok = b.valid(&why);
   Value d = I.newDict(12);
@@ -99,7 +99,7 @@ void op_brepinfo(Interp& I) {
 
 void op_brep2mesh(Interp& I) {
   const gk::Brep& b = brepOf(I.top())->b;
-  chargeWork(I, 64.0 * double(b.slots()));
+  gk::tick(b.slots());
   gk::Mesh m = b.toMesh();
   I.top() = newMesh(I, std::move(m));
 }
@@ -121,7 +121,7 @@ void op_makeEVone(Interp& I) {
   gk::V3 p = pointArg(I.top(), "the point");
   chargeMake(I);
   int n = kernel(Err::rangecheck, [&] { return o->b.makeEVone(e, p); });
-  chargeWalk(I, o->b);
+  chargeWalk(o->b);
   I.pop();
   I.top() = edgeValue(o, n);
 }
@@ -132,7 +132,7 @@ void op_makeEV(Interp& I) {
   gk::V3 p = pointArg(I.top(), "the point");
   chargeMake(I);
   int n = kernel(Err::rangecheck, [&] { return o->b.makeEV(e0, e1, p); });
-  chargeWalk(I, o->b);
+  chargeWalk(o->b);
   I.pop(2);
   I.top() = edgeValue(o, n);
 }
@@ -144,7 +144,7 @@ void twoEdges(Interp& I) {
   int e0 = edgeArg(I.top(1)), e1 = edgeIn(I.top(), o);
   chargeMake(I);
   int n = kernel(Err::rangecheck, [&] { return (o->b.*F)(e0, e1); });
-  chargeWalk(I, o->b);
+  chargeWalk(o->b);
   I.pop();
   I.top() = edgeValue(o, n);
 }
@@ -154,7 +154,7 @@ void oneEdgeKill(Interp& I) {
   BrepObj* o = brepOf(I.top());
   int e = edgeArg(I.top());
   kernel(Err::rangecheck, [&] { (o->b.*F)(e); });
-  chargeWalk(I, o->b);
+  chargeWalk(o->b);
   I.pop();
 }
 
@@ -163,7 +163,7 @@ void op_killEmakeR(Interp& I) {
   int e = edgeArg(I.top());
   chargeMake(I);
   int r = kernel(Err::rangecheck, [&] { return o->b.killEmakeR(e); });
-  chargeWalk(I, o->b);
+  chargeWalk(o->b);
   I.top() = edgeValue(o, r);
 }
 
@@ -171,7 +171,7 @@ void op_killFmakeRH(Interp& I) {
   BrepObj* o = brepOf(I.top(1));
   int e0 = edgeArg(I.top(1)), e1 = edgeIn(I.top(), o);
   kernel(Err::rangecheck, [&] { o->b.killFmakeRH(e0, e1); });
-  chargeWalk(I, o->b);
+  chargeWalk(o->b);
   I.pop(2);
 }
 
@@ -181,7 +181,7 @@ void moveOp(Interp& I) {
   int e = edgeArg(I.top(1));
   gk::V3 p = pointArg(I.top(), "the point or offset");
   kernel(Err::rangecheck, [&] { (o->b.*F)(e, p); });
-  chargeWalk(I, o->b);
+  chargeWalk(o->b);
   I.pop(2);
 }
 
@@ -192,7 +192,7 @@ void navigate(Interp& I) {
   BrepObj* o = brepOf(I.top());
   int e = edgeArg(I.top());
   int n = kernel(Err::rangecheck, [&] { return (o->b.*F)(e); });
-  chargeWalk(I, o->b);
+  chargeWalk(o->b);
   I.top() = edgeValue(o, n);
 }
 
@@ -202,7 +202,7 @@ void op_facenormal(Interp& I) {
   const gk::Brep& b = brepOf(I.top())->b;
   int e = edgeArg(I.top());
   Value r = fromV3(kernel(Err::undefinedresult, [&] { return b.faceNormal(e); }));
-  chargeWalk(I, b);
+  chargeWalk(b);
   I.top() = r;
 }
 
@@ -210,7 +210,7 @@ void op_faceplane(Interp& I) {
   const gk::Brep& b = brepOf(I.top())->b;
   int e = edgeArg(I.top());
   gk::V3 n = kernel(Err::undefinedresult, [&] { return b.faceNormal(e); });
-  chargeWalk(I, b);
+  chargeWalk(b);
   I.top() = fromV3(n);
   I.push(Value::Real(-gk::dot(n, b.vertexPos(e))));
 }
@@ -218,14 +218,14 @@ void op_faceplane(Interp& I) {
 void op_facemidpoint(Interp& I) {
   const gk::Brep& b = brepOf(I.top())->b;
   Value r = fromV3(b.faceMidpoint(edgeArg(I.top())));
-  chargeWalk(I, b);
+  chargeWalk(b);
   I.top() = r;
 }
 
 void op_facedegree(Interp& I) {
   const gk::Brep& b = brepOf(I.top())->b;
   Value r = Value::Int(b.faceDegree(edgeArg(I.top())));
-  chargeWalk(I, b);
+  chargeWalk(b);
   I.top() = r;
 }
 
@@ -237,7 +237,7 @@ void op_vertexpos(Interp& I) {
 void op_valence(Interp& I) {
   const gk::Brep& b = brepOf(I.top())->b;
   Value r = Value::Int(b.valence(edgeArg(I.top())));
-  chargeWalk(I, b);
+  chargeWalk(b);
   I.top() = r;
 }
 
@@ -276,43 +276,43 @@ void op_sameEdge(Interp& I) {
 constexpr uint32_t PT = tm::VEC;
 
 GML_TABLE(brepOps, "B-rep (Euler operators)",
-  {"newbrep", "→ brep", "Makes a new, empty B-rep and makes it current (makeVEFS and poly2doubleface build into the current one).", op_newbrep, 0, 1, {}},
-  {"currentbrep", "→ brep", "The current B-rep (one is made on first use).", op_currentbrep, 0, 1, {}},
-  {"setbrep", "brep →", "Makes a B-rep current.", op_setbrep, 1, 0, {tm::BREP}},
-  {"brepinfo", "brep|edge → dict", "Counts and checks: faces (base faces), rings, vertices, edges, halfedges, shells, genus, valid (every link, loop, ring and Euler-Poincaré per shell).", op_brepinfo, 1, 1, {tm::BREP | tm::EDGE}},
-  {"brep2mesh", "brep|edge → mesh", "Triangulates every face with its rings (holes) into a mesh, sharing vertices: savemesh, meshinfo and the frame stages take it.", op_brep2mesh, 1, 1, {tm::BREP | tm::EDGE}},
-  {"makeVEFS", "p0 p1 → e", "Make vertex, edge, face, shell: a new shell of one edge from p0 to p1 in the current B-rep; e runs from p1 to p0.", op_makeVEFS, 2, 1, {PT, PT}},
-  {"makeEVone", "e p → e'", "Make edge and vertex: a new vertex at p joined to e's vertex inside e's face; e' runs from p to e's vertex.", op_makeEVone, 2, 1, {tm::EDGE, PT}},
-  {"makeEV", "e0 e1 p → e'", "Make edge and vertex: splits the vertex e0 and e1 start at; e0 up to e1 (round the vertex) move to a new vertex at p, joined by e'.", op_makeEV, 3, 1, {tm::EDGE, tm::EDGE, PT}},
-  {"makeEF", "e0 e1 → e", "Make edge and face: joins the vertices of e0 and e1 (on one face) by an edge, splitting the face; e is on the new face, from e1's vertex to e0's.", twoEdges<&gk::Brep::makeEF>, 2, 1, {tm::EDGE, tm::EDGE}},
-  {"makeEkillR", "ering eface → e", "Make edge, kill ring: joins a ring to its face by an edge from ering's vertex to eface's.", twoEdges<&gk::Brep::makeEkillR>, 2, 1, {tm::EDGE, tm::EDGE}},
-  {"makeFkillRH", "ering →", "Make face, kill ring and hole: the ring becomes a face of its own.", oneEdgeKill<&gk::Brep::makeFkillRH>, 1, 0, {tm::EDGE}},
-  {"killVEFS", "e →", "Kills a shell of one edge, its two vertices and its face (undoes makeVEFS).", oneEdgeKill<&gk::Brep::killVEFS>, 1, 0, {tm::EDGE}},
-  {"killEV", "e →", "Kills e's edge and e's vertex, joining the vertex to e's other end (undoes makeEV).", oneEdgeKill<&gk::Brep::killEV>, 1, 0, {tm::EDGE}},
-  {"killEF", "e →", "Kills e's edge and e's face, joining the face to the one on the other side (undoes makeEF).", oneEdgeKill<&gk::Brep::killEF>, 1, 0, {tm::EDGE}},
-  {"killEmakeR", "e → ering", "Kills an edge with one face on both sides, splitting its loop into the face and a ring (undoes makeEkillR).", op_killEmakeR, 1, 1, {tm::EDGE}},
-  {"killFmakeRH", "eface ebase →", "Kills eface's face, making it a ring (a hole) of ebase's face (undoes makeFkillRH).", op_killFmakeRH, 2, 0, {tm::EDGE, tm::EDGE}},
-  {"moveV", "e p →", "Moves e's vertex to p.", moveOp<&gk::Brep::moveV>, 2, 0, {tm::EDGE, PT}},
-  {"moveE", "e v →", "Moves both vertices of e's edge by v.", moveOp<&gk::Brep::moveE>, 2, 0, {tm::EDGE, PT}},
-  {"moveF", "e v →", "Moves every vertex of e's face by v.", moveOp<&gk::Brep::moveF>, 2, 0, {tm::EDGE, PT}},
-  {"edgemate", "e → e'", "The other half-edge of e's edge (on the face across it).", op_edgemate, 1, 1, {tm::EDGE}},
-  {"faceCCW", "e → e'", "The next edge round e's face, counter-clockwise seen from outside.", navigate<&gk::Brep::faceCCW>, 1, 1, {tm::EDGE}},
-  {"faceCW", "e → e'", "The previous edge round e's face.", navigate<&gk::Brep::faceCW>, 1, 1, {tm::EDGE}},
-  {"vertexCW", "e → e'", "The next edge leaving e's vertex, clockwise seen from outside (edgemate faceCCW).", navigate<&gk::Brep::vertexCW>, 1, 1, {tm::EDGE}},
-  {"vertexCCW", "e → e'", "The previous edge leaving e's vertex (faceCW edgemate).", navigate<&gk::Brep::vertexCCW>, 1, 1, {tm::EDGE}},
-  {"baseface", "e → e'", "An edge of the base face of e's loop (e's own face unless e is on a ring).", navigate<&gk::Brep::baseface>, 1, 1, {tm::EDGE}},
-  {"nextring", "e → e'", "An edge of the next ring of e's base face, or of the base face after the last ring.", navigate<&gk::Brep::nextring>, 1, 1, {tm::EDGE}},
-  {"isBaseface", "e → bool", "Whether e's loop is a face rather than a ring.", op_isBaseface, 1, 1, {tm::EDGE}},
-  {"isValidEdge", "e → bool", "Whether e is still an edge of its B-rep (not killed).", op_isValidEdge, 1, 1, {tm::EDGE}},
-  {"sameFace", "e0 e1 → bool", "Whether the two edges are on one loop.", op_sameFace, 2, 1, {tm::EDGE, tm::EDGE}},
-  {"sameVertex", "e0 e1 → bool", "Whether the two edges start at one vertex.", op_sameVertex, 2, 1, {tm::EDGE, tm::EDGE}},
-  {"sameEdge", "e0 e1 → bool", "Whether the two are halves of one edge.", op_sameEdge, 2, 1, {tm::EDGE, tm::EDGE}},
-  {"facenormal", "e → n", "The unit normal of e's face (Newell's, right-handed round the loop).", op_facenormal, 1, 1, {tm::EDGE}},
-  {"faceplane", "e → n d", "The plane of e's face: points x on it have n·x + d = 0.", op_faceplane, 1, 2, {tm::EDGE}},
-  {"facemidpoint", "e → p", "The mean of the vertices of e's face.", op_facemidpoint, 1, 1, {tm::EDGE}},
-  {"facedegree", "e → int", "The number of edges round e's face.", op_facedegree, 1, 1, {tm::EDGE}},
-  {"vertexpos", "e → p", "The position of e's vertex (where e starts).", op_vertexpos, 1, 1, {tm::EDGE}},
-  {"valence", "e → int", "The number of edges at e's vertex.", op_valence, 1, 1, {tm::EDGE}},
+  {"newbrep", "→ brep", "Makes a new, empty B-rep and makes it current (makeVEFS and poly2doubleface build into the current one).", op_newbrep, 0, 1, {}, Cost::Call},
+  {"currentbrep", "→ brep", "The current B-rep (one is made on first use).", op_currentbrep, 0, 1, {}, Cost::Call},
+  {"setbrep", "brep →", "Makes a B-rep current.", op_setbrep, 1, 0, {tm::BREP}, Cost::Call},
+  {"brepinfo", "brep|edge → dict", "Counts and checks: faces (base faces), rings, vertices, edges, halfedges, shells, genus, valid (every link, loop, ring and Euler-Poincaré per shell).", op_brepinfo, 1, 1, {tm::BREP | tm::EDGE}, Cost::Probe},
+  {"brep2mesh", "brep|edge → mesh", "Triangulates every face with its rings (holes) into a mesh, sharing vertices: savemesh, meshinfo and the frame stages take it.", op_brep2mesh, 1, 1, {tm::BREP | tm::EDGE}, Cost::Walk},
+  {"makeVEFS", "p0 p1 → e", "Make vertex, edge, face, shell: a new shell of one edge from p0 to p1 in the current B-rep; e runs from p1 to p0.", op_makeVEFS, 2, 1, {PT, PT}, Cost::Probe},
+  {"makeEVone", "e p → e'", "Make edge and vertex: a new vertex at p joined to e's vertex inside e's face; e' runs from p to e's vertex.", op_makeEVone, 2, 1, {tm::EDGE, PT}, Cost::Probe},
+  {"makeEV", "e0 e1 p → e'", "Make edge and vertex: splits the vertex e0 and e1 start at; e0 up to e1 (round the vertex) move to a new vertex at p, joined by e'.", op_makeEV, 3, 1, {tm::EDGE, tm::EDGE, PT}, Cost::Probe},
+  {"makeEF", "e0 e1 → e", "Make edge and face: joins the vertices of e0 and e1 (on one face) by an edge, splitting the face; e is on the new face, from e1's vertex to e0's.", twoEdges<&gk::Brep::makeEF>, 2, 1, {tm::EDGE, tm::EDGE}, Cost::Probe},
+  {"makeEkillR", "ering eface → e", "Make edge, kill ring: joins a ring to its face by an edge from ering's vertex to eface's.", twoEdges<&gk::Brep::makeEkillR>, 2, 1, {tm::EDGE, tm::EDGE}, Cost::Probe},
+  {"makeFkillRH", "ering →", "Make face, kill ring and hole: the ring becomes a face of its own.", oneEdgeKill<&gk::Brep::makeFkillRH>, 1, 0, {tm::EDGE}, Cost::Probe},
+  {"killVEFS", "e →", "Kills a shell of one edge, its two vertices and its face (undoes makeVEFS).", oneEdgeKill<&gk::Brep::killVEFS>, 1, 0, {tm::EDGE}, Cost::Probe},
+  {"killEV", "e →", "Kills e's edge and e's vertex, joining the vertex to e's other end (undoes makeEV).", oneEdgeKill<&gk::Brep::killEV>, 1, 0, {tm::EDGE}, Cost::Probe},
+  {"killEF", "e →", "Kills e's edge and e's face, joining the face to the one on the other side (undoes makeEF).", oneEdgeKill<&gk::Brep::killEF>, 1, 0, {tm::EDGE}, Cost::Probe},
+  {"killEmakeR", "e → ering", "Kills an edge with one face on both sides, splitting its loop into the face and a ring (undoes makeEkillR).", op_killEmakeR, 1, 1, {tm::EDGE}, Cost::Probe},
+  {"killFmakeRH", "eface ebase →", "Kills eface's face, making it a ring (a hole) of ebase's face (undoes makeFkillRH).", op_killFmakeRH, 2, 0, {tm::EDGE, tm::EDGE}, Cost::Probe},
+  {"moveV", "e p →", "Moves e's vertex to p.", moveOp<&gk::Brep::moveV>, 2, 0, {tm::EDGE, PT}, Cost::Probe},
+  {"moveE", "e v →", "Moves both vertices of e's edge by v.", moveOp<&gk::Brep::moveE>, 2, 0, {tm::EDGE, PT}, Cost::Probe},
+  {"moveF", "e v →", "Moves every vertex of e's face by v.", moveOp<&gk::Brep::moveF>, 2, 0, {tm::EDGE, PT}, Cost::Probe},
+  {"edgemate", "e → e'", "The other half-edge of e's edge (on the face across it).", op_edgemate, 1, 1, {tm::EDGE}, Cost::Probe},
+  {"faceCCW", "e → e'", "The next edge round e's face, counter-clockwise seen from outside.", navigate<&gk::Brep::faceCCW>, 1, 1, {tm::EDGE}, Cost::Probe},
+  {"faceCW", "e → e'", "The previous edge round e's face.", navigate<&gk::Brep::faceCW>, 1, 1, {tm::EDGE}, Cost::Probe},
+  {"vertexCW", "e → e'", "The next edge leaving e's vertex, clockwise seen from outside (edgemate faceCCW).", navigate<&gk::Brep::vertexCW>, 1, 1, {tm::EDGE}, Cost::Probe},
+  {"vertexCCW", "e → e'", "The previous edge leaving e's vertex (faceCW edgemate).", navigate<&gk::Brep::vertexCCW>, 1, 1, {tm::EDGE}, Cost::Probe},
+  {"baseface", "e → e'", "An edge of the base face of e's loop (e's own face unless e is on a ring).", navigate<&gk::Brep::baseface>, 1, 1, {tm::EDGE}, Cost::Probe},
+  {"nextring", "e → e'", "An edge of the next ring of e's base face, or of the base face after the last ring.", navigate<&gk::Brep::nextring>, 1, 1, {tm::EDGE}, Cost::Probe},
+  {"isBaseface", "e → bool", "Whether e's loop is a face rather than a ring.", op_isBaseface, 1, 1, {tm::EDGE}, Cost::Probe},
+  {"isValidEdge", "e → bool", "Whether e is still an edge of its B-rep (not killed).", op_isValidEdge, 1, 1, {tm::EDGE}, Cost::Probe},
+  {"sameFace", "e0 e1 → bool", "Whether the two edges are on one loop.", op_sameFace, 2, 1, {tm::EDGE, tm::EDGE}, Cost::Probe},
+  {"sameVertex", "e0 e1 → bool", "Whether the two edges start at one vertex.", op_sameVertex, 2, 1, {tm::EDGE, tm::EDGE}, Cost::Probe},
+  {"sameEdge", "e0 e1 → bool", "Whether the two are halves of one edge.", op_sameEdge, 2, 1, {tm::EDGE, tm::EDGE}, Cost::Probe},
+  {"facenormal", "e → n", "The unit normal of e's face (Newell's, right-handed round the loop).", op_facenormal, 1, 1, {tm::EDGE}, Cost::Probe},
+  {"faceplane", "e → n d", "The plane of e's face: points x on it have n·x + d = 0.", op_faceplane, 1, 2, {tm::EDGE}, Cost::Probe},
+  {"facemidpoint", "e → p", "The mean of the vertices of e's face.", op_facemidpoint, 1, 1, {tm::EDGE}, Cost::Probe},
+  {"facedegree", "e → int", "The number of edges round e's face.", op_facedegree, 1, 1, {tm::EDGE}, Cost::Probe},
+  {"vertexpos", "e → p", "The position of e's vertex (where e starts).", op_vertexpos, 1, 1, {tm::EDGE}, Cost::Probe},
+  {"valence", "e → int", "The number of edges at e's vertex.", op_valence, 1, 1, {tm::EDGE}, Cost::Probe},
 );
 
 }  // namespace gml

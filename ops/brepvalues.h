@@ -25,7 +25,7 @@ int edgeArg(const Value& v);      // the half-edge, or rangecheck when it was ki
 int edgeIn(const Value& v, const BrepObj* o);  // and it must belong to o
 gk::V3 pointArg(const Value& v, const char* what);
 void chargeMake(Interp& I);
-// Charges the walks round loops a word made: a step per 16 half-edges.
-inline void chargeWalk(Interp& I, const gk::Brep& b) { I.chargeSteps(b.takeWalked() / 16); }
+// Reports the walks round loops a word made: a probe a half-edge, in the word's cost unit.
+inline void chargeWalk(const gk::Brep& b) { gk::tick(b.takeWalked()); }
 
 }  // namespace gml

@@ -131,8 +131,8 @@ void op_bind(Interp& I) {
 
 GML_TABLE(controlOps, "control",
   {"exec", "any →", "Executes a value: a procedure runs, a name is looked up and run, others are pushed.", op_exec, 1, -1, {tm::ANY}},
-  {"if", "bool proc →", "Runs proc when bool is true.", op_if, 2, 0, {tm::BOOL, tm::PROC}},
-  {"ifelse", "bool proc1 proc2 →", "Runs proc1 when bool is true, else proc2.", op_ifelse, 3, 0, {tm::BOOL, tm::PROC, tm::PROC}},
+  {"if", "bool proc →", "Runs proc when bool is true.", op_if, 2, 0, {tm::BOOL, tm::PROC}, Inl::If},
+  {"ifelse", "bool proc1 proc2 →", "Runs proc1 when bool is true, else proc2.", op_ifelse, 3, 0, {tm::BOOL, tm::PROC, tm::PROC}, Inl::IfElse},
   {"for", "init inc limit proc →", "Runs proc with a counter from init by inc while it has not passed limit.", op_for, 4, 0, {tm::NUM, tm::NUM, tm::NUM, tm::PROC}},
   {"repeat", "n proc →", "Runs proc n times.", op_repeat, 2, 0, {tm::INT, tm::PROC}},
   {"loop", "proc →", "Runs proc until it calls exit.", op_loop, 1, 0, {tm::PROC}},

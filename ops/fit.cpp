@@ -2,7 +2,6 @@
 // pullblocked support partingplanes. The geometry is in ops/kernel/fit.cpp.
 #include "fit.h"
 #include "geomvalues.h"
-#include "worklimits.h"
 
 namespace gml {
 namespace {
@@ -25,7 +24,7 @@ gk::V3 directionArg(const Value& v) {
 // mesh closeholes → solid info: every boundary loop capped by a fan from its centroid.
 void op_closeholes(Interp& I) {
   gk::HoleInfo hi;
-  chargeWork(I, 64.0 * double(meshOf(I.top())->mesh.F.size()));  // edges matched and loops walked, as meshinfo
+  gk::tick(meshOf(I.top())->mesh.F.size());  // edges matched and loops walked, as meshinfo
   gk::Mesh m;
   const bool capped = gk::capHolesInto(meshOf(I.top())->mesh, m, &hi);
   Value d = I.newDict(12);
@@ -49,12 +48,10 @@ void op_demould(Interp& I) {
   double d = distanceArg(I.top(), "the demoulding distance");
   gk::V3 dir = directionArg(I.top(1));
   gk::DemouldStats st;
-  WorkMeter w(I);
-  const gk::Shadow& sh = kernel(Err::rangecheck, [&]() -> const gk::Shadow& { return w.shadow(I.top(2), dir, d); });
+  const gk::Shadow& sh = shadowOf(I, I.top(2), dir, d);
   const gk::Lines& in = linesOf(I.top(3))->lines;
-  w.prepay(4 * gk::pieceCount(in, sh.cell()));  // a shadow test ~60 ns
+  gk::tick(gk::units(gk::pieceCount(in, sh.cell())));  // a shadow test a piece, known before
   gk::Lines out = kernel(Err::rangecheck, [&] { return gk::demould(in, sh, &st); });
-  w.done();
   Value info = I.newDict(6);
   putInt(info, "segments", st.segments);
   putInt(info, "trimmed", st.trimmed);
@@ -71,7 +68,7 @@ void op_pullblocked(Interp& I) {
   gk::V3 dir = directionArg(I.top());
   double work = 0;
   size_t n = kernel(Err::rangecheck, [&] { return gk::blockedVertices(meshOf(I.top(2))->mesh, meshOf(I.top(1))->mesh, dir, &work); });
-  chargeWork(I, 4 * work);
+  gk::tick(gk::units(work));
   I.pop(2);
   I.top() = Value::Int(int64_t(n));
 }
@@ -79,12 +76,10 @@ void op_pullblocked(Interp& I) {
 // lines mesh reach support → length: centre line within reach of the mesh's surface.
 void op_support(Interp& I) {
   double reach = distanceArg(I.top(), "the support reach");
-  WorkMeter w(I);
-  const gk::Scene& sc = w.scene(I.top(1));
+  const gk::Scene& sc = sceneOf(I, I.top(1));
   const gk::Lines& in = linesOf(I.top(2))->lines;
-  w.prepay(gk::pieceCount(in, reach / 8));  // the pieces walked; the queries are charged after
+  gk::tick(Cost::Test, gk::units(gk::pieceCount(in, reach / 8)));  // the pieces walked; the queries tick their own
   double s = kernel(Err::rangecheck, [&] { return gk::supportLength(in, sc, reach); });
-  w.done();
   I.pop(2);
   I.top() = Value::Real(s);
 }
@@ -96,23 +91,21 @@ void op_partingplanes(Interp& I) {
   MeshObj* m = meshOf(I.top(2));
   gk::Box b = m->mesh.bbox();
   if (b.empty()) raise(Err::rangecheck, "the mesh is empty");
-  WorkMeter w(I);
   auto shadow = [&](int axis, bool up) -> const gk::Shadow& {
     gk::V3 n{0, 0, 0};
     n[axis] = up ? 1 : -1;
-    return w.shadow(I.top(2), n, d);
+    return shadowOf(I, I.top(2), n, d);
   };
   // The shadows first, then the pieces they cut the lines into, charged before the search.
   double cell = INFINITY;
   for (int axis = 0; axis < 3; axis++)
-    cell = std::min(cell, kernel(Err::rangecheck, [&] { return shadow(axis, false).cell(); }));
+    cell = std::min(cell, shadow(axis, false).cell());
   const gk::Lines& in = linesOf(I.top(3))->lines;
-  w.prepay(16 * gk::pieceCount(in, cell));  // a piece: its test against six shadows and its copy
-  const gk::Scene& sc = w.scene(I.top(2));
+  gk::tick(gk::units(gk::pieceCount(in, cell)));  // a piece: its test against six shadows and its copy
+  const gk::Scene& sc = sceneOf(I, I.top(2));
   std::vector<gk::PartingCandidate> cs = kernel(Err::rangecheck, [&] {
     return gk::partingCandidates(in, sc, 7u, reach, b.min, b.max, shadow);
   });
-  w.done();
   Value out = I.newArray(cs.size());
   static const char* names[] = {"x", "y", "z"};
   for (size_t k = 0; k < cs.size(); k++) {
@@ -131,11 +124,9 @@ void op_partingplanes(Interp& I) {
 // balls mesh clearance failingballs → balls: the node balls closer than R + clearance to the mesh.
 void op_failingballs(Interp& I) {
   double c = distanceArg(I.top(), "the clearance");
-  WorkMeter w(I);
-  const gk::Scene& sc = w.scene(I.top(1));
-  gk::Lines f = gk::failingBalls(linesOf(I.top(2))->lines, sc, c);
-  w.done();
-  Value v = newLines(I, std::move(f));
+  const gk::Scene& sc = sceneOf(I, I.top(1));
+  gk::Lines f = kernel(Err::rangecheck, [&] { return gk::failingBalls(ballsOf(I.top(2)), sc, c); });
+  Value v = newBalls(I, std::move(f));
   I.pop(2);
   I.top() = v;
 }
@@ -144,8 +135,8 @@ void op_failingballs(Interp& I) {
 void op_cutballs(Interp& I) {
   double extra = distanceArg(I.top(), "the extra distance");
   double work = 0;
-  gk::Lines l = gk::cutBalls(linesOf(I.top(2))->lines, linesOf(I.top(1))->lines, extra, &work);
-  chargeWork(I, 4 * work);
+  gk::Lines l = gk::cutBalls(linesOf(I.top(2))->lines, ballsOf(I.top(1)), extra, &work);
+  gk::tick(gk::units(work));
   Value v = newLines(I, std::move(l));
   I.pop(2);
   I.top() = v;
@@ -155,59 +146,115 @@ void op_cutballs(Interp& I) {
 // minimum of the distance from the part's surface to the artefact (see certifyClearance).
 void op_clearanceof(Interp& I) {
   double c = distanceArg(I.top(), "the clearance");
-  WorkMeter w(I);
-  const gk::Scene& sc = w.scene(I.top(1));
-  gk::ClearanceCert cert = gk::certifyClearance(meshOf(I.top(2))->mesh, sc, c);
-  w.done();
-  gk::Lines pts;
-  pts.reserve(cert.failing.size());
-  for (gk::V3 p : cert.failing) pts.push_back({p, p, 0, 0});
+  const gk::Scene& sc = sceneOf(I, I.top(1));
+  gk::ClearanceCert cert = kernel(Err::rangecheck, [&] { return gk::certifyClearance(meshOf(I.top(2))->mesh, sc, c); });
   Value d = I.newDict(8);
   putNum(d, "lower_bound_mm", cert.lowerBound);
   putNum(d, "measured_mm", cert.measured);
   d.dict()->put(Value::Name(intern("certified")), Value::Bool(cert.certified));
   putInt(d, "queries", cert.queries);
-  d.dict()->put(Value::Name(intern("failing")), newLines(I, std::move(pts)));
+  d.dict()->put(Value::Name(intern("failing")), newPoints(I, std::move(cert.failing)));
   I.pop(2);
   I.top() = d;
 }
 
-// balls points ballsholding → balls: the balls holding at least one of the points (zero-length lines).
+// balls points ballsholding → balls: the balls holding at least one of the points.
 void op_ballsholding(Interp& I) {
-  std::vector<gk::V3> pts;
-  for (const gk::Seg& s : linesOf(I.top())->lines) pts.push_back(s.a);
-  chargeWork(I, 2 * double(linesOf(I.top(1))->lines.size()) * double(pts.size()));  // each ball against each point, first
-  gk::Lines b = gk::ballsHolding(linesOf(I.top(1))->lines, pts);
-  Value v = newLines(I, std::move(b));
+  const gk::Lines& balls = ballsOf(I.top(1));
+  const std::vector<gk::V3>& pts = pointsOf(I.top());
+  gk::tick(gk::units(double(balls.size()) * double(pts.size())));  // each ball against each point, first
+  Value v = newBalls(I, gk::ballsHolding(balls, pts));
   I.pop();
   I.top() = v;
 }
 
-// lines maxradius → r: the largest end radius in the set (0 when none is set).
+// lines|balls maxradius → r: the largest end radius in the set (0 when none is set).
 void op_maxradius(Interp& I) {
-  chargeWork(I, 16.0 * double(linesOf(I.top())->lines.size()));
+  const gk::Lines& l = I.top().type == T::Balls ? ballsOf(I.top()) : linesOf(I.top())->lines;
+  gk::tick(l.size());
   double r = 0;
-  for (const gk::Seg& g : linesOf(I.top())->lines) r = std::max({r, g.ra, g.rb});
+  for (const gk::Seg& g : l) r = std::max({r, g.ra, g.rb});
   I.top() = Value::Real(r);
 }
 
+// A point given as (x,y,z), with the element's index for messages.
+gk::V3 pointAt(const Value& p, uint32_t k) {
+  if (p.type != T::Vec3) raise(Err::typecheck, "element " + std::to_string(k) + " must be a point (x,y,z), got " + typeWord(p));
+  const gk::V3 v = toV3(p);
+  if (!std::isfinite(v.x + v.y + v.z)) raise(Err::rangecheck, "element " + std::to_string(k) + ": a point must be finite");
+  return v;
+}
+
+// [[c R] ...] balls → balls: node balls from centres and radii.
+void op_balls(Interp& I) {
+  const Value& a = I.top();
+  gk::tick(a.len);
+  gk::Lines b;
+  b.reserve(a.len);
+  for (uint32_t k = 0; k < a.len; k++) {
+    const Value& e = a.elems()[k];
+    if (e.type != T::Array || e.len != 2 || !e.elems()[1].isNum())
+      raise(Err::typecheck, "element " + std::to_string(k) + " must be [(x,y,z) radius]");
+    const gk::V3 c = pointAt(e.elems()[0], k);
+    const double r = e.elems()[1].num();
+    if (!(r >= 0) || !std::isfinite(r)) raise(Err::rangecheck, "element " + std::to_string(k) + ": a radius must be 0 or more");
+    b.push_back({c, c, r, r});
+  }
+  I.top() = newBalls(I, std::move(b));
+}
+
+// [c ...] points → points.
+void op_points(Interp& I) {
+  const Value& a = I.top();
+  gk::tick(a.len);
+  std::vector<gk::V3> p;
+  p.reserve(a.len);
+  for (uint32_t k = 0; k < a.len; k++) p.push_back(pointAt(a.elems()[k], k));
+  I.top() = newPoints(I, std::move(p));
+}
+
+// balls|points unpack → [[c R] ...]|[c ...]: the elements as arrays, as segments does for lines.
+void op_unpack(Interp& I) {
+  if (I.top().type == T::Points) {
+    const std::vector<gk::V3>& p = pointsOf(I.top());
+    gk::tick(p.size());
+    Value out = I.newArray(p.size());
+    for (size_t k = 0; k < p.size(); k++) out.elems()[k] = fromV3(p[k]);
+    I.top() = out;
+    return;
+  }
+  const gk::Lines& b = ballsOf(I.top());
+  gk::tick(b.size());
+  Value out = I.newArray(b.size());
+  for (size_t k = 0; k < b.size(); k++) {
+    Value pair = I.newArray(2);
+    pair.elems()[0] = fromV3(b[k].a);
+    pair.elems()[1] = Value::Real(b[k].ra);
+    out.elems()[k] = pair;
+  }
+  I.top() = out;
+}
+
 // maxstruts → n: the --max-struts limit that clip enforces, so a script can refuse early.
-void op_maxstruts(Interp& I) { I.push(Value::Int(int64_t(workLimits().maxStruts))); }
+void op_maxstruts(Interp& I) { I.push(Value::Int(int64_t(I.limits.maxStruts))); }
 
 }  // namespace
 
 GML_TABLE(fitOps, "fit",
-  {"closeholes", "mesh → solid info", "Caps every hole (boundary loop) with a fan from its centroid; info counts loops and cap area, ambiguous when caps exceed 1/4 of the surface.", op_closeholes, 1, 2, {tm::MESH}},
-  {"demould", "lines mesh dir d → lines info", "Removes the parts from which the half-line along dir passes within d of the mesh: base dir -n, summit +n.", op_demould, 4, 2, {tm::LINES, tm::MESH, tm::VEC3, tm::NUM}},
-  {"pullblocked", "part artefact dir → n", "How many artefact vertices cast a ray along dir that hits the part (0: nothing in the way).", op_pullblocked, 3, 1, {tm::MESH, tm::MESH, tm::VEC3}},
-  {"support", "lines mesh reach → length", "Length of centre line within reach of the mesh's surface.", op_support, 3, 1, {tm::LINES, tm::MESH, tm::NUM}},
-  {"failingballs", "balls mesh clearance → balls", "The balls (zero-length lines, radius R) whose centre is nearer than R + clearance to the mesh.", op_failingballs, 3, 1, {tm::LINES, tm::MESH, tm::NUM}},
-  {"cutballs", "lines balls extra → lines", "Removes the parts of the lines within R + extra of each ball's centre.", op_cutballs, 3, 1, {tm::LINES, tm::LINES, tm::NUM}},
-  {"clearanceof", "part artefact clearance → dict", "Certified lower bound and measured minimum of the distance from the part's surface to the artefact; failing points.", op_clearanceof, 3, 1, {tm::MESH, tm::MESH, tm::NUM}},
-  {"ballsholding", "balls points → balls", "The balls (zero-length lines, radius R) that hold at least one of the points.", op_ballsholding, 2, 1, {tm::LINES, tm::LINES}},
-  {"maxradius", "lines → r", "The largest end radius in the set (0 when none is set).", op_maxradius, 1, 1, {tm::LINES}},
-  {"maxstruts", "→ n", "The --max-struts limit: the most lattice lines clip will make.", op_maxstruts, 0, 1, {}},
-  {"partingplanes", "lines mesh d reach → [dict ...]", "Candidate parting planes (x, y, z at 5..95% of the extent) by estimated support after demoulding, best first.", op_partingplanes, 4, 1, {tm::LINES, tm::MESH, tm::NUM, tm::NUM}},
+  {"closeholes", "mesh → solid info", "Caps every hole (boundary loop) with a fan from its centroid; info counts loops and cap area, ambiguous when caps exceed 1/4 of the surface.", op_closeholes, 1, 2, {tm::MESH}, Cost::Walk},
+  {"demould", "lines mesh dir d → lines info", "Removes the parts from which the half-line along dir passes within d of the mesh: base dir -n, summit +n.", op_demould, 4, 2, {tm::LINES, tm::MESH, tm::VEC3, tm::NUM}, Cost::Probe},
+  {"pullblocked", "part artefact dir → n", "How many artefact vertices cast a ray along dir that hits the part (0: nothing in the way).", op_pullblocked, 3, 1, {tm::MESH, tm::MESH, tm::VEC3}, Cost::Probe},
+  {"support", "lines mesh reach → length", "Length of centre line within reach of the mesh's surface.", op_support, 3, 1, {tm::LINES, tm::MESH, tm::NUM}, Cost::Probe},
+  {"failingballs", "balls mesh clearance → balls", "The balls whose centre is nearer than R + clearance to the mesh.", op_failingballs, 3, 1, {tm::BALLS, tm::MESH, tm::NUM}, Cost::Probe},
+  {"cutballs", "lines balls extra → lines", "Removes the parts of the lines within R + extra of each ball's centre.", op_cutballs, 3, 1, {tm::LINES, tm::BALLS, tm::NUM}, Cost::Probe},
+  {"clearanceof", "part artefact clearance → dict", "Certified lower bound and measured minimum of the distance from the part's surface to the artefact; /failing: the points where it may be less.", op_clearanceof, 3, 1, {tm::MESH, tm::MESH, tm::NUM}, Cost::Probe},
+  {"ballsholding", "balls points → balls", "The balls that hold at least one of the points.", op_ballsholding, 2, 1, {tm::BALLS, tm::POINTS}, Cost::Test},
+  {"maxradius", "lines|balls → r", "The largest end radius or ball radius in the set (0 when none is set).", op_maxradius, 1, 1, {tm::LINES | tm::BALLS}, Cost::Item},
+  {"balls", "[[c R] ...] → balls", "Node balls from (x,y,z) centres and radii.", op_balls, 1, 1, {tm::ARR}, Cost::Item},
+  {"points", "[c ...] → points", "A set of (x,y,z) points.", op_points, 1, 1, {tm::ARR}, Cost::Item},
+  {"unpack", "balls|points → [[c R] ...]|[c ...]", "The balls or points as arrays, as segments unpacks lines.", op_unpack, 1, 1, {tm::BALLS | tm::POINTS}, Cost::Item},
+  {"maxstruts", "→ n", "The --max-struts limit: the most lattice lines clip will make.", op_maxstruts, 0, 1, {}, Cost::Call},
+  {"partingplanes", "lines mesh d reach → [dict ...]", "Candidate parting planes (x, y, z at 5..95% of the extent) by estimated support after demoulding, best first.", op_partingplanes, 4, 1, {tm::LINES, tm::MESH, tm::NUM, tm::NUM}, Cost::Item},
 );
 
 }  // namespace gml

@@ -22,7 +22,7 @@ struct MeshObj : Obj {
   // halves of every plane it builds share them (at most 8 kept; each ~0.3 MB for a 60 mm scan).
   struct ShadowEntry { gk::V3 dir; double d; std::unique_ptr<gk::Shadow> shadow; };
   std::vector<ShadowEntry> shadows;
-  size_t shadowBuilds = 0;  // pairs built, for WorkMeter
+  size_t shadowBuilds = 0;  // pairs built, for shadowOf
   const gk::Shadow& getShadow(gk::V3 dir, double d) {
     dir = gk::normalized(dir);
     for (auto& e : shadows)
@@ -36,7 +36,7 @@ struct MeshObj : Obj {
     shadows.push_back({dir, d, std::move(sh)});
     return *shadows.back().shadow;
   }
-  // With the scene and shadows it has built (WorkMeter accounts them as they are made).
+  // With the scene and shadows it has built (sceneOf and shadowOf account them as they are made).
   size_t bytes() const override {
     size_t n = sizeof(*this) + mesh.V.capacity() * sizeof(gk::V3) + mesh.F.capacity() * 12;
     if (scene) n += scene->bytes();
@@ -50,6 +50,21 @@ struct LinesObj : Obj {
   gk::Lines lines;
   size_t bytes() const override { return sizeof(*this) + lines.capacity() * sizeof(gk::Seg); }
   std::string describe() const override { return "-lines:" + std::to_string(lines.size()) + "-"; }
+};
+
+// Node balls: a centre and a radius each (the bounds of solidifyat's node hulls, the balls the
+// clearance loop cuts). Held as the kernels take them: zero-length segments, a = b, ra = rb = R.
+struct BallsObj : Obj {
+  gk::Lines balls;
+  size_t bytes() const override { return sizeof(*this) + balls.capacity() * sizeof(gk::Seg); }
+  std::string describe() const override { return "-balls:" + std::to_string(balls.size()) + "-"; }
+};
+
+// A set of 3D points (the failing points of a clearance check).
+struct PointsObj : Obj {
+  std::vector<gk::V3> points;
+  size_t bytes() const override { return sizeof(*this) + points.capacity() * sizeof(gk::V3); }
+  std::string describe() const override { return "-points:" + std::to_string(points.size()) + "-"; }
 };
 
 struct RayObj : Obj {
@@ -69,8 +84,10 @@ inline Value fromV3(gk::V3 p) { return Value::Vec3(p.x, p.y, p.z); }
 
 inline MeshObj* meshOf(const Value& v) { return static_cast<MeshObj*>(v.ref.obj); }
 inline LinesObj* linesOf(const Value& v) { return static_cast<LinesObj*>(v.ref.obj); }
+inline const gk::Lines& ballsOf(const Value& v) { return static_cast<BallsObj*>(v.ref.obj)->balls; }
+inline const std::vector<gk::V3>& pointsOf(const Value& v) { return static_cast<PointsObj*>(v.ref.obj)->points; }
 
-// Both charge the result's bytes as an allocation (Interp::checkAlloc: --max-memory, and a step
+// Each charges the result's bytes as an allocation (Interp::checkAlloc: --max-memory, and a step
 // per 64 bytes, about the time it takes to fill them) before making it.
 inline Value newMesh(Interp& I, gk::Mesh m) {
   I.checkAlloc(m.V.size() * sizeof(gk::V3) + m.F.size() * 12);
@@ -88,80 +105,64 @@ inline Value newLines(Interp& I, gk::Lines l) {
   return Value::Ref(T::Lines, o);
 }
 
+inline Value newBalls(Interp& I, gk::Lines b) {
+  I.checkAlloc(b.size() * sizeof(gk::Seg));
+  BallsObj* o = I.make<BallsObj>();
+  o->balls = std::move(b);
+  I.heap.account(o->bytes());
+  return Value::Ref(T::Balls, o);
+}
+
+inline Value newPoints(Interp& I, std::vector<gk::V3> p) {
+  I.checkAlloc(p.size() * sizeof(gk::V3));
+  PointsObj* o = I.make<PointsObj>();
+  o->points = std::move(p);
+  I.heap.account(o->bytes());
+  return Value::Ref(T::Points, o);
+}
+
 // Runs a kernel call, turning its GeomError into a PostScript error with the kernel's message.
+// A WorkLimitError goes on to the dispatcher's meter, which makes it limitcheck (registry.cpp).
 template <class F>
 auto kernel(Err code, F&& f) -> decltype(f()) {
   try {
     return f();
+  } catch (const gk::WorkLimitError&) {
+    throw;
   } catch (const gk::GeomError& e) {
     raise(code, e.what());
   }
 }
 
-// Charges work an operator measured itself, in ~15 ns units: a step per 64 (see WorkMeter).
-inline void chargeWork(Interp& I, double units) { I.chargeSteps(uint64_t(std::min(units, 1e18)) / 64); }
+// A mesh's Embree scene, built on its first use and kept in the mesh: the build is an item a
+// triangle (~19 ms for 70k triangles), ticked before it starts, and the scene's bytes count
+// against --max-memory (VMerror past it) until the mesh is collected. Its queries tick their
+// own work (Scene::addWork).
+inline const gk::Scene& sceneOf(Interp& I, const Value& mesh) {
+  MeshObj* m = meshOf(mesh);
+  if (!m->scene) {
+    gk::tick(Cost::Item, m->mesh.F.size());
+    kernel(Err::rangecheck, [&]() -> const gk::Scene& { return m->getScene(); });
+    I.heap.account(m->scene->bytes());
+    I.checkAlloc(0);
+  }
+  return *m->scene;
+}
 
-// What a geometry operator's work costs under --max-steps and --max-memory. A plain step is
-// ~15 ns, and these operators run for milliseconds (fuzz_eval found a loop of unionvolume
-// running minutes within 100 000 steps), so each charges about a step per microsecond of work:
-//   - building a mesh's Embree scene: a step per 8 triangles (~1 us; 19 ms for 70k triangles);
-//   - building a demoulding shadow pair: a step per 16 grid cells and per 8 triangles;
-//   - queries on a scene: a step per 16 units of Scene::work (a query, or 16 triangles tested);
-//   - other work an operator measures (add(), in ~15 ns units): a step per 64.
-// A scene or shadow made here is accounted against --max-memory (VMerror past it; it stays
-// cached in its mesh until the mesh is collected). Bodies get scenes and shadows through
-// scene()/shadow() and call done() before pushing their results; an error on the way charges
-// nothing more.
-class WorkMeter {
- public:
-  explicit WorkMeter(Interp& I) : I_(I) {}
-  const gk::Scene& scene(const Value& mesh) {
-    MeshObj* m = meshOf(mesh);
-    if (!m->scene) {
-      kernel(Err::rangecheck, [&]() -> const gk::Scene& { return m->getScene(); });
-      steps_ += m->mesh.F.size() / 8;
-      bytes_ += m->scene->bytes();
-    }
-    const gk::Scene& s = *m->scene;
-    for (auto& q : seen_)
-      if (q.first == &s) return s;
-    seen_.push_back({&s, s.work()});
-    return s;
+// A demoulding shadow of the mesh, built with its opposite in one raster pass when not kept
+// already: a probe per cell of the pair and an item per triangle rastered, and the pair's bytes
+// against --max-memory (at most 8 are kept; what was dropped is left for the next collection).
+inline const gk::Shadow& shadowOf(Interp& I, const Value& mesh, gk::V3 dir, double d) {
+  MeshObj* m = meshOf(mesh);
+  const size_t before = m->shadowBuilds;
+  const gk::Shadow& sh = kernel(Err::rangecheck, [&]() -> const gk::Shadow& { return m->getShadow(dir, d); });
+  if (m->shadowBuilds != before) {
+    gk::tick(Cost::Probe, 2 * sh.cells());
+    gk::tick(Cost::Item, m->mesh.F.size());
+    I.heap.account(2 * sh.cells() * sizeof(float));
+    I.checkAlloc(0);
   }
-  const gk::Shadow& shadow(const Value& mesh, gk::V3 dir, double d) {
-    MeshObj* m = meshOf(mesh);
-    const size_t before = m->shadowBuilds;
-    const gk::Shadow& sh = m->getShadow(dir, d);
-    if (m->shadowBuilds != before) {
-      // a new pair (at most 8 kept: what was dropped is left for the next collection)
-      steps_ += 2 * sh.cells() / 16 + m->mesh.F.size() / 8;
-      bytes_ += 2 * sh.cells() * sizeof(float);
-    }
-    return sh;
-  }
-  void add(double units) { units_ += units; }
-  // Charges work known before it starts (a step per 64 units), so --max-steps refuses it first.
-  void prepay(double units) { chargeWork(I_, units); }
-  void done() {
-    uint64_t q = 0;
-    for (auto& s : seen_) q += s.first->work() - s.second;
-    seen_.clear();
-    const uint64_t steps = steps_ + q / 16 + uint64_t(std::min(units_, 1e18)) / 64;
-    units_ = steps_ = 0;
-    if (bytes_) {
-      I_.heap.account(bytes_);
-      bytes_ = 0;
-      I_.checkAlloc(0);
-    }
-    I_.chargeSteps(steps);
-  }
-
- private:
-  Interp& I_;
-  std::vector<std::pair<const gk::Scene*, uint64_t>> seen_;
-  uint64_t steps_ = 0;
-  size_t bytes_ = 0;
-  double units_ = 0;
-};
+  return sh;
+}
 
 }  // namespace gml

@@ -222,8 +222,4 @@ GML_TABLE(gmlOps, "GML",
   {"help", "/name → | help NAME", "Prints an operator's stack effect and doc, or what a name is defined as; without a name or string on the stack it takes the next name of the running script (help clip), and with none lists the operators.", op_help, 0, -1, {}},
 );
 
-// The geometry families, in the order the reference lists them.
-extern const OpTable meshOps, latticeOps, reportOps, htmlOps, fitOps, renderOps, brepOps, modelOps;
-const OpTable* extraOpTables[] = {&meshOps, &latticeOps, &reportOps, &htmlOps, &fitOps, &renderOps, &brepOps, &modelOps, nullptr};
-
 }  // namespace gml

@@ -213,7 +213,7 @@ void op_htmlreport(Interp& I) {
   if (const Value* pull = field(d, "pull"); pull && pull->type == T::Vec3) in.pull = toV3(*pull);
   viewerSources(in.threeJs, in.orbitJs);
   const std::string page = gk::htmlReport(in);
-  chargeWork(I, double(page.size()));
+  gk::tick(page.size());
   kernel(Err::ioerror, [&] { gk::writeFileAtomic(out, page, &place); });
   I.pop(2);
 }
@@ -225,16 +225,14 @@ void op_distancehist(Interp& I) {
   const double hi = I.top().num();
   if (bins < 1 || bins > 1000) raise(Err::rangecheck, "bins must be 1 to 1000");
   if (!(hi > 0) || !std::isfinite(hi)) raise(Err::rangecheck, "hi must be a positive number of mm");
-  WorkMeter w(I);
-  const gk::Scene& sc = w.scene(I.top(2));
+  const gk::Scene& sc = sceneOf(I, I.top(2));
   const gk::Mesh& part = meshOf(I.top(3))->mesh;
   const size_t n = std::min<size_t>(part.V.size(), 20000);
-  w.prepay(16.0 * double(n));
+  gk::tick(Cost::Item, n);
   std::vector<double> dist(n);
   gk::parallelFor(n, 256, [&](size_t b, size_t e, unsigned) {
     for (size_t k = b; k < e; ++k) dist[k] = sc.distance(part.V[k * part.V.size() / n], hi);
   });
-  w.done();
   std::vector<double> counts(size_t(bins), 0.0);
   double beyond = 0, lo = INFINITY;
   for (double x : dist) {
@@ -258,8 +256,8 @@ void op_distancehist(Interp& I) {
 }  // namespace
 
 GML_TABLE(htmlOps, "HTML reports",
-  {"htmlreport", "dict path →", "Writes one self-contained HTML page: the report's tables (/report), pictures (/images [[caption png]...]), histograms (/histograms), a 3D view of /scene [[name mesh|lines (r,g,b)]...] with the /lift parts lifting along /pull.", op_htmlreport, 2, 0, {tm::DICT, tm::STR}},
-  {"distancehist", "part artefact bins hi → dict", "Histogram of the distance from the part's vertices (up to 20000) to the artefact, in bins on [0, hi] mm: /counts /beyond /samples /min.", op_distancehist, 4, 1, {tm::MESH, tm::MESH, tm::INT, tm::NUM}},
+  {"htmlreport", "dict path →", "Writes one self-contained HTML page: the report's tables (/report), pictures (/images [[caption png]...]), histograms (/histograms), a 3D view of /scene [[name mesh|lines (r,g,b)]...] with the /lift parts lifting along /pull.", op_htmlreport, 2, 0, {tm::DICT, tm::STR}, Cost::Test},
+  {"distancehist", "part artefact bins hi → dict", "Histogram of the distance from the part's vertices (up to 20000) to the artefact, in bins on [0, hi] mm: /counts /beyond /samples /min.", op_distancehist, 4, 1, {tm::MESH, tm::MESH, tm::INT, tm::NUM}, Cost::Probe},
 );
 
 }  // namespace gml

@@ -5,7 +5,6 @@
 #include "lattice.h"
 #include "meshclip.h"
 #include "solidify.h"
-#include "worklimits.h"
 
 namespace gml {
 namespace {
@@ -31,6 +30,7 @@ void op_plane(Interp& I) {
 // [[p q] ...] lines: segments from point pairs.
 void op_lines(Interp& I) {
   const Value& a = I.top();
+  gk::tick(a.len);
   gk::Lines l;
   l.reserve(a.len);
   for (uint32_t k = 0; k < a.len; k++) {
@@ -52,6 +52,7 @@ void op_lines(Interp& I) {
 
 void op_segments(Interp& I) {
   const gk::Lines& l = linesOf(I.top())->lines;
+  gk::tick(l.size());
   Value out = I.newArray(l.size());
   for (size_t k = 0; k < l.size(); k++) {
     Value pair = I.newArray(2);
@@ -65,6 +66,7 @@ void op_segments(Interp& I) {
 void op_joinlines(Interp& I) {
   gk::Lines l = linesOf(I.top(1))->lines;
   const gk::Lines& b = linesOf(I.top())->lines;
+  gk::tick(l.size() + b.size());
   l.insert(l.end(), b.begin(), b.end());
   I.pop();
   I.top() = newLines(I, std::move(l));
@@ -83,7 +85,7 @@ void op_clip(Interp& I) {
   // Each ray or line gives at most one segment: refuse a lattice over --max-struts (or one whose
   // lines alone would pass --max-memory) before clipping it, let alone carving or meshing it.
   const uint64_t projected = src.type == T::Lines ? linesOf(src)->lines.size() : src.len;
-  const uint64_t limit = workLimits().maxStruts;
+  const uint64_t limit = I.limits.maxStruts;
   if (projected > limit)
     throw Error{Err::limitcheck,
                 "the lattice would have " + grouped(projected) + " struts, over the limit of " + grouped(limit) +
@@ -95,6 +97,7 @@ void op_clip(Interp& I) {
                 "the lattice's " + grouped(projected) + " struts would take " + grouped(bytes >> 20) +
                     " MB, past --max-memory (" + grouped(I.limits.maxMemory >> 20) + " MB): use a larger cell (-D cell=...)",
                 true};
+  gk::tick(projected);
   gk::Lines out;
   if (src.type == T::Lines) {
     out = gk::clip(linesOf(src)->lines, lo, hi);
@@ -113,10 +116,8 @@ void op_clip(Interp& I) {
 }
 
 void op_carve(Interp& I) {
-  WorkMeter w(I);
-  const gk::Scene& sc = w.scene(I.top());
-  gk::Lines out = gk::carve(linesOf(I.top(1))->lines, sc);
-  w.done();
+  const gk::Scene& sc = sceneOf(I, I.top());
+  gk::Lines out = kernel(Err::rangecheck, [&] { return gk::carve(linesOf(I.top(1))->lines, sc); });
   I.pop();
   I.top() = newLines(I, std::move(out));
 }
@@ -124,15 +125,14 @@ void op_carve(Interp& I) {
 void op_erode(Interp& I) {
   double d = I.top().num();
   if (!(d >= 0) || !std::isfinite(d)) raise(Err::rangecheck, "the erosion distance must be 0 or more");
-  WorkMeter w(I);
-  const gk::Scene& sc = w.scene(I.top(1));
-  gk::Lines out = gk::erode(linesOf(I.top(2))->lines, sc, d);
-  w.done();
+  const gk::Scene& sc = sceneOf(I, I.top(1));
+  gk::Lines out = kernel(Err::rangecheck, [&] { return gk::erode(linesOf(I.top(2))->lines, sc, d); });
   I.pop(2);
   I.top() = newLines(I, std::move(out));
 }
 
 void op_split(Interp& I) {
+  gk::tick(linesOf(I.top(1))->lines.size());
   auto halves = kernel(Err::rangecheck, [&] { return gk::split(linesOf(I.top(1))->lines, static_cast<PlaneObj*>(I.top().ref.obj)->plane); });
   Value below = newLines(I, std::move(halves.first)), above = newLines(I, std::move(halves.second));
   I.top(1) = below;
@@ -151,6 +151,7 @@ void op_prism(Interp& I) {
   // 2 sides vertices (24 bytes) and 4 sides - 4 triangles (12 bytes) a segment: known up front.
   const double n = double(sides), segs = double(linesOf(I.top(2))->lines.size());
   I.checkMemory(size_t(std::min(segs * (2 * n * 24 + (4 * n - 4) * 12), 1e18)));
+  gk::tick(linesOf(I.top(2))->lines.size());
   gk::Mesh m = kernel(Err::rangecheck, [&] { return gk::prism(linesOf(I.top(2))->lines, r, int(sides)); });
   I.pop(2);
   I.top() = newMesh(I, std::move(m));
@@ -158,9 +159,7 @@ void op_prism(Interp& I) {
 
 void op_cast(Interp& I) {
   const gk::Ray& r = static_cast<RayObj*>(I.top().ref.obj)->ray;
-  WorkMeter w(I);
-  std::vector<double> h = w.scene(I.top(1)).hits(r.origin, r.dir, 0, INFINITY);
-  w.done();
+  std::vector<double> h = sceneOf(I, I.top(1)).hits(r.origin, r.dir, 0, INFINITY);
   Value out = I.newArray(h.size());
   for (size_t k = 0; k < h.size(); k++) out.elems()[k] = Value::Real(h[k]);
   I.pop();
@@ -176,9 +175,9 @@ void unionVolumeOp(Interp& I, int extra, const gk::Plane* plane) {
   checkStrut(r, sides);
   gk::UnionVolumeInfo info =
       kernel(Err::rangecheck, [&] { return gk::unionVolume(linesOf(I.top(2 + extra))->lines, r, int(sides), 0, plane); });
-  // A step per 64 ray-prism intervals (each ~30 ns, a few plain steps): up to ~0.3 s a call,
-  // so a loop of unionvolume ran minutes within 100 000 steps (fuzz_eval, a timeout).
-  I.chargeSteps(uint64_t(std::min(info.work, 1e18)) / 64);
+  // The ray-prism intervals (each ~30 ns): up to ~0.3 s a call, so a loop of unionvolume ran
+  // minutes within 100 000 steps (fuzz_eval, a timeout) before they were counted.
+  gk::tick(gk::units(info.work));
   Value d = I.newDict(8);
   auto put = [&](const char* k, double v) { d.dict()->put(Value::Name(intern(k)), Value::Real(v)); };
   put("volume", info.volume);
@@ -215,18 +214,21 @@ Value solidifyStats(Interp& I, const gk::SolidifyStats& st, const gk::Mesh& m) {
   put("detached_struts", st.detachedStruts);
   put("pieces", st.pieces);
   put("vertices", m.V.size());  // with the part's triangles: the solid's size in memory
-  // node_bounds: one zero-length segment per node hull, a = b = c with ra = rb = R: the hull
-  // lies inside the ball B(c, R); the rest of the solid is within radius of the centre lines.
+  // node_bounds: a ball B(c, R) per node hull, which the hull lies inside; the rest of the solid
+  // is within radius of the centre lines.
   gk::Lines nb;
   nb.reserve(st.nodeBounds.size());
   for (const gk::NodeBound& b : st.nodeBounds) nb.push_back({b.c, b.c, b.R, b.R});
-  d.dict()->put(Value::Name(intern("node_bounds")), newLines(I, std::move(nb)));
+  d.dict()->put(Value::Name(intern("node_bounds")), newBalls(I, std::move(nb)));
   return d;
 }
 
-// A step a strut (~1 us each), and one per 64 of the inner steps of offsets and hulls: a block of
+// The inner steps of offsets and hulls (tests), and a walk a strut (~1 us each): a block of
 // parallel struts closer than their radii took ~250 us a strut in the offsets.
-void chargeSolidify(Interp& I, const gk::SolidifyStats& st) { chargeWork(I, st.work + 64.0 * double(st.struts)); }
+void chargeSolidify(const gk::SolidifyStats& st) {
+  gk::tick(gk::units(st.work));
+  gk::tick(Cost::Walk, st.struts);
+}
 
 // solidify with its work polled against the steps left (a star of 10,000 struts at one node ran
 // minutes before its steps were charged): past them, limitcheck.
@@ -254,7 +256,7 @@ void op_solidify(Interp& I) {
   // solidify leaves only the mesh (solidifyat also gives the stats and node_bounds).
   gk::SolidifyStats st;
   gk::Mesh m = solidifyLimited(I, linesOf(I.top(2))->lines, opt, st);
-  chargeSolidify(I, st);
+  chargeSolidify(st);
   I.pop(2);
   I.top() = newMesh(I, std::move(m));
 }
@@ -272,7 +274,7 @@ void op_solidifyat(Interp& I) {
   opt.flushPlane = &plane;
   gk::SolidifyStats st;
   gk::Mesh m = solidifyLimited(I, linesOf(I.top(3))->lines, opt, st);
-  chargeSolidify(I, st);
+  chargeSolidify(st);
   Value stats = solidifyStats(I, st, m);
   I.pop(2);
   I.top(1) = newMesh(I, std::move(m));
@@ -297,7 +299,7 @@ void op_keepconnected(Interp& I) {
       throw;
     }
   });
-  chargeWork(I, 512.0 * double(linesOf(I.top(2))->lines.size()));  // ~8 us a segment: nodes merged, crossings found
+  gk::tick(linesOf(I.top(2))->lines.size());  // nodes merged, crossings found
   I.top(2) = newLines(I, std::move(kept));
   I.top(1) = Value::Int(int64_t(pieces));
   I.top() = Value::Int(int64_t(struts));
@@ -306,11 +308,11 @@ void op_keepconnected(Interp& I) {
 // mesh plane clipmesh → mesh info: the part of a closed mesh below the plane, capped in it.
 void op_clipmesh(Interp& I) {
   const gk::Mesh& m = meshOf(I.top(1))->mesh;
-  chargeWork(I, 32.0 * double(m.F.size()));  // sides classified, cut edges hashed: ~0.5 us a triangle
+  gk::tick(m.F.size());  // sides classified, cut edges hashed
   const gk::Plane plane = static_cast<PlaneObj*>(I.top().ref.obj)->plane;
   gk::ClipStats st;
   gk::Mesh out = kernel(Err::rangecheck, [&] { return gk::clipBelow(m, plane, 0, &st); });
-  chargeWork(I, 256.0 * double(st.capTriangles));  // ear tests on the cap's grid
+  gk::tick(Cost::Node, st.capTriangles);  // ear tests on the cap's grid
   Value info = I.newDict(12);
   auto put = [&](const char* k, size_t v) { info.dict()->put(Value::Name(intern(k)), Value::Int(int64_t(v))); };
   put("kept", st.kept);
@@ -331,7 +333,7 @@ void op_clipmesh(Interp& I) {
 // mesh plane pastplane → dict: how far, and how much of, the mesh lies on the normal's side.
 void op_pastplane(Interp& I) {
   const gk::Mesh& m = meshOf(I.top(1))->mesh;
-  chargeWork(I, 8.0 * double(m.F.size()));
+  gk::tick(m.F.size());
   const gk::Plane plane = static_cast<PlaneObj*>(I.top().ref.obj)->plane;
   const gk::PastPlane r = kernel(Err::rangecheck, [&] { return gk::pastPlane(m, plane); });
   Value d = I.newDict(4);
@@ -345,24 +347,24 @@ void op_pastplane(Interp& I) {
 }  // namespace
 
 GML_TABLE(latticeOps, "lattice",
-  {"ray", "origin dir → ray", "A half-line from origin along dir.", op_ray, 2, 1, {tm::VEC3, tm::VEC3}},
-  {"plane", "point normal → plane", "The plane through point with that normal.", op_plane, 2, 1, {tm::VEC3, tm::VEC3}},
-  {"lines", "[[p q (r) (rb)] ...] → lines", "Packs point pairs, each with an optional radius or pair of end radii, into a lines set.", op_lines, 1, 1, {tm::ARR}},
-  {"segments", "lines → [[p q] ...]", "Unpacks a lines set into point pairs.", op_segments, 1, 1, {tm::LINES}},
-  {"joinlines", "lines1 lines2 → lines", "Both sets of segments as one.", op_joinlines, 2, 1, {tm::LINES, tm::LINES}},
-  {"clip", "rays|lines min max → lines", "Keeps the parts inside the box [min,max]; a ray becomes a segment.", op_clip, 3, 1, {tm::ARR | tm::LINES, tm::VEC3, tm::VEC3}},
-  {"carve", "lines mesh → lines", "Removes the part of each line between its first and last hit on the mesh (Embree).", op_carve, 2, 1, {tm::LINES, tm::MESH}},
-  {"erode", "lines mesh d → lines", "Trims lines so that no point is closer than d to the mesh surface.", op_erode, 3, 1, {tm::LINES, tm::MESH, tm::NUM}},
-  {"split", "lines plane → below above", "Cuts at the plane; crossing segments end exactly on it. below is opposite the normal.", op_split, 2, 2, {tm::LINES, tm::PLANE}},
-  {"prism", "lines radius sides → mesh", "One closed n-sided prism per segment (3 to 64 sides), overlapping as in the paper.", op_prism, 3, 1, {tm::LINES, tm::NUM, tm::INT}},
-  {"solidify", "lines radius sides → mesh", "Joins the struts at their nodes into one closed, manifold solid per connected piece.", op_solidify, 3, 1, {tm::LINES, tm::NUM, tm::INT}},
-  {"solidifyat", "lines radius sides plane → mesh stats", "As solidify, ends on the plane cut flat on it; stats counts nodes, struts, fallbacks.", op_solidifyat, 4, 2, {tm::LINES, tm::NUM, tm::INT, tm::PLANE}},
-  {"keepconnected", "lines min max → lines pieces struts", "Drops the pieces that touch no face of the box [min,max]; counts what went.", op_keepconnected, 3, 3, {tm::LINES, tm::VEC3, tm::VEC3}},
-  {"cast", "mesh ray → [t ...]", "Every hit distance along the ray, sorted, hits at shared edges merged.", op_cast, 2, 1, {tm::MESH, tm::RAY}},
-  {"unionvolumeat", "lines radius sides plane → dict", "As unionvolume, of the part of the union below the plane (the prisms cut there, as clipmesh cuts them).", op_unionvolumeat, 4, 1, {tm::LINES, tm::NUM, tm::INT, tm::PLANE}},
-  {"clipmesh", "mesh plane → mesh info", "The part of a closed mesh below the plane (opposite its normal), capped in the plane: closed and manifold again.", op_clipmesh, 2, 2, {tm::MESH, tm::PLANE}},
-  {"pastplane", "mesh plane → dict", "How far (distance_mm) and how much (volume_mm3) of the mesh lies past the plane, on its normal's side.", op_pastplane, 2, 1, {tm::MESH, tm::PLANE}},
-  {"unionvolume", "lines radius sides → dict", "Estimates the volume of the union of the prisms (volume, sum, overlap, spacing, error).", op_unionvolume, 3, 1, {tm::LINES, tm::NUM, tm::INT}},
+  {"ray", "origin dir → ray", "A half-line from origin along dir.", op_ray, 2, 1, {tm::VEC3, tm::VEC3}, Cost::Call},
+  {"plane", "point normal → plane", "The plane through point with that normal.", op_plane, 2, 1, {tm::VEC3, tm::VEC3}, Cost::Call},
+  {"lines", "[[p q (r) (rb)] ...] → lines", "Packs point pairs, each with an optional radius or pair of end radii, into a lines set.", op_lines, 1, 1, {tm::ARR}, Cost::Item},
+  {"segments", "lines → [[p q] ...]", "Unpacks a lines set into point pairs.", op_segments, 1, 1, {tm::LINES}, Cost::Item},
+  {"joinlines", "lines1 lines2 → lines", "Both sets of segments as one.", op_joinlines, 2, 1, {tm::LINES, tm::LINES}, Cost::Test},
+  {"clip", "rays|lines min max → lines", "Keeps the parts inside the box [min,max]; a ray becomes a segment.", op_clip, 3, 1, {tm::ARR | tm::LINES, tm::VEC3, tm::VEC3}, Cost::Probe},
+  {"carve", "lines mesh → lines", "Removes the part of each line between its first and last hit on the mesh (Embree).", op_carve, 2, 1, {tm::LINES, tm::MESH}, Cost::Probe},
+  {"erode", "lines mesh d → lines", "Trims lines so that no point is closer than d to the mesh surface.", op_erode, 3, 1, {tm::LINES, tm::MESH, tm::NUM}, Cost::Probe},
+  {"split", "lines plane → below above", "Cuts at the plane; crossing segments end exactly on it. below is opposite the normal.", op_split, 2, 2, {tm::LINES, tm::PLANE}, Cost::Test},
+  {"prism", "lines radius sides → mesh", "One closed n-sided prism per segment (3 to 64 sides), overlapping as in the paper.", op_prism, 3, 1, {tm::LINES, tm::NUM, tm::INT}, Cost::Item},
+  {"solidify", "lines radius sides → mesh", "Joins the struts at their nodes into one closed, manifold solid per connected piece.", op_solidify, 3, 1, {tm::LINES, tm::NUM, tm::INT}, Cost::Test},
+  {"solidifyat", "lines radius sides plane → mesh stats", "As solidify, ends on the plane cut flat on it; stats counts nodes, struts, fallbacks.", op_solidifyat, 4, 2, {tm::LINES, tm::NUM, tm::INT, tm::PLANE}, Cost::Test},
+  {"keepconnected", "lines min max → lines pieces struts", "Drops the pieces that touch no face of the box [min,max]; counts what went.", op_keepconnected, 3, 3, {tm::LINES, tm::VEC3, tm::VEC3}, Cost::Node},
+  {"cast", "mesh ray → [t ...]", "Every hit distance along the ray, sorted, hits at shared edges merged.", op_cast, 2, 1, {tm::MESH, tm::RAY}, Cost::Probe},
+  {"unionvolumeat", "lines radius sides plane → dict", "As unionvolume, of the part of the union below the plane (the prisms cut there, as clipmesh cuts them).", op_unionvolumeat, 4, 1, {tm::LINES, tm::NUM, tm::INT, tm::PLANE}, Cost::Test},
+  {"clipmesh", "mesh plane → mesh info", "The part of a closed mesh below the plane (opposite its normal), capped in the plane: closed and manifold again.", op_clipmesh, 2, 2, {tm::MESH, tm::PLANE}, Cost::Item},
+  {"pastplane", "mesh plane → dict", "How far (distance_mm) and how much (volume_mm3) of the mesh lies past the plane, on its normal's side.", op_pastplane, 2, 1, {tm::MESH, tm::PLANE}, Cost::Probe},
+  {"unionvolume", "lines radius sides → dict", "Estimates the volume of the union of the prisms (volume, sum, overlap, spacing, error).", op_unionvolume, 3, 1, {tm::LINES, tm::NUM, tm::INT}, Cost::Test},
 );
 
 }  // namespace gml

@@ -111,12 +111,12 @@ void op_false(Interp& I) { I.push(Value::Bool(false)); }
 }  // namespace
 
 GML_TABLE(logicOps, "comparison and logic",
-  {"eq", "a b → bool", "Equal: numbers by value, strings and names by text, vectors by components, others by identity.", op_eq, 2, 1, {tm::ANY, tm::ANY}},
-  {"ne", "a b → bool", "Not equal.", op_ne, 2, 1, {tm::ANY, tm::ANY}},
-  {"gt", "a b → bool", "Greater than, for two numbers or two strings.", compare<pGt>, 2, 1, {tm::NUM | tm::STR, tm::NUM | tm::STR}},
-  {"ge", "a b → bool", "Greater than or equal.", compare<pGe>, 2, 1, {tm::NUM | tm::STR, tm::NUM | tm::STR}},
-  {"lt", "a b → bool", "Less than.", compare<pLt>, 2, 1, {tm::NUM | tm::STR, tm::NUM | tm::STR}},
-  {"le", "a b → bool", "Less than or equal.", compare<pLe>, 2, 1, {tm::NUM | tm::STR, tm::NUM | tm::STR}},
+  {"eq", "a b → bool", "Equal: numbers by value, strings and names by text, vectors by components, others by identity.", op_eq, 2, 1, {tm::ANY, tm::ANY}, Inl::Eq},
+  {"ne", "a b → bool", "Not equal.", op_ne, 2, 1, {tm::ANY, tm::ANY}, Inl::Ne},
+  {"gt", "a b → bool", "Greater than, for two numbers or two strings.", compare<pGt>, 2, 1, {tm::NUM | tm::STR, tm::NUM | tm::STR}, Inl::Gt},
+  {"ge", "a b → bool", "Greater than or equal.", compare<pGe>, 2, 1, {tm::NUM | tm::STR, tm::NUM | tm::STR}, Inl::Ge},
+  {"lt", "a b → bool", "Less than.", compare<pLt>, 2, 1, {tm::NUM | tm::STR, tm::NUM | tm::STR}, Inl::Lt},
+  {"le", "a b → bool", "Less than or equal.", compare<pLe>, 2, 1, {tm::NUM | tm::STR, tm::NUM | tm::STR}, Inl::Le},
   {"and", "a b → a&b", "Logical and of booleans, bitwise and of integers.", op_and, 2, 1, {tm::BOOLINT, tm::BOOLINT}},
   {"or", "a b → a|b", "Logical or of booleans, bitwise or of integers.", op_or, 2, 1, {tm::BOOLINT, tm::BOOLINT}},
   {"xor", "a b → a^b", "Exclusive or of booleans or integers.", op_xor, 2, 1, {tm::BOOLINT, tm::BOOLINT}},

@@ -242,9 +242,9 @@ void op_max(Interp& I) {
 }  // namespace
 
 GML_TABLE(mathOps, "math",
-  {"add", "a b → a+b", "Adds numbers, or vectors component-wise; a scalar broadcasts over a vector.", op_add, 2, 1, {tm::NUMVEC, tm::NUMVEC}},
-  {"sub", "a b → a-b", "Subtracts, with the same broadcasting as add.", op_sub, 2, 1, {tm::NUMVEC, tm::NUMVEC}},
-  {"mul", "a b → a*b", "Multiplies; a vector times a scalar scales it, two vectors give their dot product.", op_mul, 2, 1, {tm::NUMVEC, tm::NUMVEC}},
+  {"add", "a b → a+b", "Adds numbers, or vectors component-wise; a scalar broadcasts over a vector.", op_add, 2, 1, {tm::NUMVEC, tm::NUMVEC}, Inl::Add},
+  {"sub", "a b → a-b", "Subtracts, with the same broadcasting as add.", op_sub, 2, 1, {tm::NUMVEC, tm::NUMVEC}, Inl::Sub},
+  {"mul", "a b → a*b", "Multiplies; a vector times a scalar scales it, two vectors give their dot product.", op_mul, 2, 1, {tm::NUMVEC, tm::NUMVEC}, Inl::Mul},
   {"div", "a b → a/b", "Divides, always giving a real; a vector divided by a scalar is scaled.", op_div, 2, 1, {tm::NUMVEC, tm::NUMVEC}},
   {"idiv", "int1 int2 → quotient", "Integer division, truncating toward zero.", op_idiv, 2, 1, {tm::INT, tm::INT}},
   {"mod", "int1 int2 → remainder", "Remainder of integer division; it has the sign of int1.", op_mod, 2, 1, {tm::INT, tm::INT}},

@@ -33,6 +33,7 @@ void op_loadmesh(Interp& I) {
       raise(Err::VMerror, e.what());
     }
   });
+  gk::tick(m.V.size() + m.F.size());  // read, welded and checked
   if (!warnings.empty()) {
     I.out.flush();
     std::fprintf(stderr, "gmlrun: warning: %s\n", warnings.c_str());
@@ -47,8 +48,10 @@ void beforeWrite(Interp& I) {
 void op_savemesh(Interp& I) {
   beforeWrite(I);
   std::string path(I.top().sv());
+  const gk::Mesh& m = meshOf(I.top(1))->mesh;
+  gk::tick(m.V.size() + m.F.size());  // known before a byte is written
   gk::OutputPlace place = sandbox().openWrite(path);
-  kernel(Err::ioerror, [&] { gk::saveMesh(meshOf(I.top(1))->mesh, path, &place); });
+  kernel(Err::ioerror, [&] { gk::saveMesh(m, path, &place); });
   I.pop(2);
 }
 
@@ -67,6 +70,7 @@ void op_savescene(Interp& I) {
     if (p.len > 2 && p.elems()[2].type == T::Vec3)
       part.color = {float(p.elems()[2].v[0]), float(p.elems()[2].v[1]), float(p.elems()[2].v[2]), 1.0f};
     sp.push_back(part);
+    gk::tick(part.mesh->V.size() + part.mesh->F.size());
   }
   std::string path(I.top().sv());
   gk::OutputPlace place = sandbox().openWrite(path);
@@ -77,6 +81,7 @@ void op_savescene(Interp& I) {
 // vertices faces meshfrom: an array of (x,y,z) and an array of [i j k] index triples.
 void op_meshfrom(Interp& I) {
   const Value &vs = I.top(1), &fs = I.top();
+  gk::tick(uint64_t(vs.len) + fs.len);
   gk::Mesh m;
   m.V.reserve(vs.len);
   for (uint32_t k = 0; k < vs.len; k++) {
@@ -105,6 +110,7 @@ void op_meshfrom(Interp& I) {
 void op_merge(Interp& I) {
   const gk::Mesh &a = meshOf(I.top(1))->mesh, &b = meshOf(I.top())->mesh;
   I.checkMemory((a.V.size() + b.V.size()) * sizeof(gk::V3) + (a.F.size() + b.F.size()) * 12);  // before it is built
+  gk::tick(a.V.size() + b.V.size() + a.F.size() + b.F.size());
   gk::Mesh m = gk::merge(meshOf(I.top(1))->mesh, meshOf(I.top())->mesh);
   I.pop();
   I.top() = newMesh(I, std::move(m));
@@ -118,7 +124,7 @@ gk::Box boxOf(const Value& v) {
 }
 
 void op_bbox(Interp& I) {
-  chargeWork(I, 16.0 * double(I.top().type == T::Mesh ? meshOf(I.top())->mesh.V.size() : 2 * linesOf(I.top())->lines.size()));  // a step per 4 points
+  gk::tick(I.top().type == T::Mesh ? meshOf(I.top())->mesh.V.size() : 2 * linesOf(I.top())->lines.size());  // points bounded
   gk::Box b = boxOf(I.top());
   if (b.empty()) raise(Err::rangecheck, "the bounding box of an empty set");
   I.push(fromV3(b.max));
@@ -128,6 +134,7 @@ void op_bbox(Interp& I) {
 void op_translate(Interp& I) {
   gk::V3 d = toV3(I.top());
   Value& x = I.top(1);
+  gk::tick(x.type == T::Mesh ? meshOf(x)->mesh.V.size() : linesOf(x)->lines.size());
   if (x.type == T::Mesh) {
     x = newMesh(I, gk::translate(meshOf(x)->mesh, d));
   } else {
@@ -143,6 +150,7 @@ void op_scale(Interp& I) {
   gk::V3 s = f.isNum() ? gk::V3(f.num(), f.num(), f.num()) : toV3(f);
   if (!(s.x > 0 && s.y > 0 && s.z > 0) || !std::isfinite(s.x + s.y + s.z)) raise(Err::rangecheck, "scale factors must be positive");
   Value& x = I.top(1);
+  gk::tick(x.type == T::Mesh ? meshOf(x)->mesh.V.size() : linesOf(x)->lines.size());
   if (x.type == T::Mesh) {
     x = newMesh(I, gk::scale(meshOf(x)->mesh, s));
   } else {
@@ -172,19 +180,20 @@ void op_units(Interp& I) {
   const Value& u = I.top();
   double f = unitFactor(u.type == T::String ? u.sv() : nameStr(u.name));
   Value& m = I.top(1);
+  if (f != 1) gk::tick(meshOf(m)->mesh.V.size());
   if (f != 1) m = newMesh(I, gk::scale(meshOf(m)->mesh, f));
   I.pop();
 }
 
 void op_volume(Interp& I) {
-  chargeWork(I, 4.0 * double(meshOf(I.top())->mesh.F.size()));
+  gk::tick(meshOf(I.top())->mesh.F.size());
   I.top() = Value::Real(gk::signedVolume(meshOf(I.top())->mesh));
 }
 
 // mesh meshinfo → dict of counts and invariants: triangles vertices boundary_edges
 // nonmanifold_edges components closed oriented volume area.
 void op_meshinfo(Interp& I) {
-  chargeWork(I, 64.0 * double(meshOf(I.top())->mesh.F.size()));  // edges sorted and walked: ~1 us a triangle
+  gk::tick(meshOf(I.top())->mesh.F.size());  // edges sorted and walked
   gk::MeshStats st = gk::analyze(meshOf(I.top())->mesh);
   Value d = I.newDict(16);
   auto put = [&](const char* k, const Value& v) { d.dict()->put(Value::Name(intern(k)), v); };
@@ -204,41 +213,37 @@ void op_meshinfo(Interp& I) {
 // part artefact mindistance: the smallest distance from the part's surface to the artefact's,
 // sampled at the part's vertices, edge midpoints and face centres.
 void op_mindistance(Interp& I) {
-  WorkMeter w(I);
-  const gk::Scene& sc = w.scene(I.top());
-  // A sample a vertex and a triangle: most end at once once a small distance is found (no
-  // query work counted), so they are paid for first, a step per 8.
+  const gk::Scene& sc = sceneOf(I, I.top());
+  // A sample a vertex and a triangle: most end at once once a small distance is found (little
+  // query work counted), so they are paid for first.
   const gk::Mesh& part = meshOf(I.top(1))->mesh;
-  w.prepay(8.0 * double(part.V.size() + part.F.size()));
+  gk::tick(part.V.size() + part.F.size());
   const double best = kernel(Err::rangecheck, [&] { return gk::minSurfaceDistance(part, sc); });
-  w.done();
   I.pop();
   I.top() = Value::Real(best);
 }
 
 // Builds the mesh's Embree scene now rather than at its first query, so it can be timed.
 void op_meshscene(Interp& I) {
-  WorkMeter w(I);
-  w.scene(I.top());
-  w.done();
+  sceneOf(I, I.top());
 }
 
 }  // namespace
 
 GML_TABLE(meshOps, "meshes",
-  {"loadmesh", "path → mesh", "Reads OBJ, STL, PLY, OFF, glTF or GLB (glTF in metres, into mm), welding coincident vertices; refuses unusable files.", op_loadmesh, 1, 1, {tm::STR}},
-  {"savemesh", "mesh path →", "Writes STL (binary), OBJ, PLY, OFF, glTF, GLB or 3MF by extension, via a temporary file.", op_savemesh, 2, 0, {tm::MESH, tm::STR}},
-  {"savescene", "[[name mesh color]...] path →", "Writes a glTF/GLB scene with one named node per part, in metres (a root node scales the mm by 0.001), or a 3MF of named, coloured objects in mm.", op_savescene, 2, 0, {tm::ARR, tm::STR}},
-  {"meshfrom", "vertices faces → mesh", "A mesh from an array of (x,y,z) and an array of [i j k] triangles.", op_meshfrom, 2, 1, {tm::ARR, tm::ARR}},
-  {"merge", "mesh1 mesh2 → mesh", "Both meshes as one (their triangles together; no boolean union).", op_merge, 2, 1, {tm::MESH, tm::MESH}},
-  {"bbox", "mesh|lines → min max", "The axis-aligned bounding box.", op_bbox, 1, 2, {tm::MESH | tm::LINES}},
-  {"translate", "mesh|lines vec → mesh|lines", "Moves by a vector.", op_translate, 2, 1, {tm::MESH | tm::LINES, tm::VEC}},
-  {"scale", "mesh|lines s|vec → mesh|lines", "Scales about the origin, uniformly or per axis.", op_scale, 2, 1, {tm::MESH | tm::LINES, tm::NUMVEC}},
-  {"scaleunits", "mesh unit → mesh", "Scales a mesh given in mm, cm, m or in to millimetres.", op_units, 2, 1, {tm::MESH, tm::STRNAME}},
-  {"volume", "mesh → real", "Signed enclosed volume (exact for a closed, outward mesh).", op_volume, 1, 1, {tm::MESH}},
- {"mindistance", "part artefact → real", "Smallest distance from part's surface (vertices, edge midpoints, face centres) to the artefact.", op_mindistance, 2, 1, {tm::MESH, tm::MESH}},
-  {"meshscene", "mesh → mesh", "Builds the mesh's ray-casting scene (Embree BVH) now; carve, erode and cast reuse it.", op_meshscene, 1, 1, {tm::MESH}},
-  {"meshinfo", "mesh → dict", "Counts and invariants: triangles, boundary_edges, components, closed, volume...", op_meshinfo, 1, 1, {tm::MESH}},
+  {"loadmesh", "path → mesh", "Reads OBJ, STL, PLY, OFF, glTF or GLB (glTF in metres, into mm), welding coincident vertices; refuses unusable files.", op_loadmesh, 1, 1, {tm::STR}, Cost::Item},
+  {"savemesh", "mesh path →", "Writes STL (binary), OBJ, PLY, OFF, glTF, GLB or 3MF by extension, via a temporary file.", op_savemesh, 2, 0, {tm::MESH, tm::STR}, Cost::Item},
+  {"savescene", "[[name mesh color]...] path →", "Writes a glTF/GLB scene with one named node per part, in metres (a root node scales the mm by 0.001), or a 3MF of named, coloured objects in mm.", op_savescene, 2, 0, {tm::ARR, tm::STR}, Cost::Item},
+  {"meshfrom", "vertices faces → mesh", "A mesh from an array of (x,y,z) and an array of [i j k] triangles.", op_meshfrom, 2, 1, {tm::ARR, tm::ARR}, Cost::Item},
+  {"merge", "mesh1 mesh2 → mesh", "Both meshes as one (their triangles together; no boolean union).", op_merge, 2, 1, {tm::MESH, tm::MESH}, Cost::Test},
+  {"bbox", "mesh|lines → min max", "The axis-aligned bounding box.", op_bbox, 1, 2, {tm::MESH | tm::LINES}, Cost::Item},
+  {"translate", "mesh|lines vec → mesh|lines", "Moves by a vector.", op_translate, 2, 1, {tm::MESH | tm::LINES, tm::VEC}, Cost::Test},
+  {"scale", "mesh|lines s|vec → mesh|lines", "Scales about the origin, uniformly or per axis.", op_scale, 2, 1, {tm::MESH | tm::LINES, tm::NUMVEC}, Cost::Test},
+  {"scaleunits", "mesh unit → mesh", "Scales a mesh given in mm, cm, m or in to millimetres.", op_units, 2, 1, {tm::MESH, tm::STRNAME}, Cost::Test},
+  {"volume", "mesh → real", "Signed enclosed volume (exact for a closed, outward mesh).", op_volume, 1, 1, {tm::MESH}, Cost::Probe},
+ {"mindistance", "part artefact → real", "Smallest distance from part's surface (vertices, edge midpoints, face centres) to the artefact.", op_mindistance, 2, 1, {tm::MESH, tm::MESH}, Cost::Probe},
+  {"meshscene", "mesh → mesh", "Builds the mesh's ray-casting scene (Embree BVH) now; carve, erode and cast reuse it.", op_meshscene, 1, 1, {tm::MESH}, Cost::Item},
+  {"meshinfo", "mesh → dict", "Counts and invariants: triangles, boundary_edges, components, closed, volume...", op_meshinfo, 1, 1, {tm::MESH}, Cost::Walk},
 );
 
 }  // namespace gml

@@ -37,7 +37,7 @@ void op_poly2doubleface(Interp& I) {
     for (size_t i = 2; i < pts.size(); i++) e = b.makeEVone(e, pts[i]);
     return b.faceCCW(b.makeEF(first, e));
   });
-  chargeWalk(I, b);
+  chargeWalk(b);
   I.pop();
   I.top() = edgeValue(o, n);
 }
@@ -67,7 +67,7 @@ void op_extrude(Interp& I) {
     b.makeEF(e0, end);
     return end;
   });
-  chargeWalk(I, b);
+  chargeWalk(b);
   I.pop(2);
   I.top() = edgeValue(o, eEnd);
 }
@@ -97,7 +97,7 @@ void op_bridgerings(Interp& I) {
     }
     return x;
   });
-  chargeWalk(I, b);
+  chargeWalk(b);
   I.pop(2);
   I.top() = edgeValue(o, eb);
 }
@@ -127,6 +127,7 @@ void op_project_polyplane(Interp& I) {
   std::vector<gk::V3> pts = polygonArg(I.top(3));
   gk::V3 dir = toV3(I.top(2)), n = toV3(I.top(1));
   double d = I.top().num();
+  gk::tick(pts.size());
   I.checkAlloc(pts.size() * sizeof(Value));
   Value out = I.newArray(pts.size());
   for (size_t i = 0; i < pts.size(); i++) out.elems()[i] = fromV3(ptPlane(pts[i], dir, n, d));
@@ -142,7 +143,7 @@ void op_catmullclark(Interp& I) {
   double faces = double(b.faces());
   for (int64_t k = 0; k < n; k++) faces *= 4;
   I.checkAlloc(size_t(faces) * 160);
-  chargeWork(I, faces * 200);
+  gk::tick(gk::units(faces));
   gk::Brep out = kernel(Err::rangecheck, [&] { return gk::catmullClark(b, int(n)); });
   BrepObj* o = newBrepObj(I);
   o->b = std::move(out);
@@ -156,7 +157,7 @@ void op_decimate(Interp& I) {
   const gk::Mesh& m = meshOf(I.top(1))->mesh;
   int64_t n = I.top().i;
   if (n < 0) raise(Err::rangecheck, "the triangle count must not be negative");
-  chargeWork(I, double(m.F.size()) * 2000);
+  gk::tick(m.F.size());
   gk::Mesh out = kernel(Err::rangecheck, [&] { return gk::decimate(m, size_t(n)); });
   I.pop();
   I.top() = newMesh(I, std::move(out));
@@ -165,14 +166,14 @@ void op_decimate(Interp& I) {
 }  // namespace
 
 GML_TABLE(modelOps, "B-rep modelling",
-  {"poly2doubleface", "[p] mode → e", "A polygon (3 or more distinct points) as a new shell of two faces back to back in the current B-rep; e starts at p0 on the face whose normal is the polygon's (right-handed). mode is GML's sharpness mode, 0 to 7 (sharpness does not change the shape here).", op_poly2doubleface, 2, 1, {tm::ARR, tm::NUM}},
-  {"extrude-simple", "e dist sharp → e'", "Extrudes e's face by dist along its normal: a new face per edge round it; e' is on the moved face.", op_extrude, 3, 1, {tm::EDGE, tm::NUM, tm::NUM | tm::BOOL}},
-  {"bridgerings-simple", "e1 e2 sharp → e", "Joins two faces of equal degree by a tube: e1's face becomes a ring of e2's, joined to it by a face per edge, e1's vertex to e2's.", op_bridgerings, 3, 1, {tm::EDGE, tm::EDGE, tm::NUM | tm::BOOL}},
-  {"catmullclark", "brep|edge n → brep'", "A new B-rep: n steps (0 to 6) of Catmull-Clark subdivision by OpenMesh, of a closed B-rep without rings.", op_catmullclark, 2, 1, {tm::BREP | tm::EDGE, tm::INT}},
-  {"decimate", "mesh n → mesh'", "OpenMesh's quadric decimater: the mesh simplified to about n triangles (it must be manifold).", op_decimate, 2, 1, {tm::MESH, tm::INT}},
-  {"project_ptline", "p p0 p1 → q", "The point of the line through p0 and p1 nearest p.", op_project_ptline, 3, 1, {tm::VEC, tm::VEC, tm::VEC}},
-  {"project_ptplane", "p dir n d → q", "Where the line from p along dir meets the plane n·x + d = 0.", op_project_ptplane, 4, 1, {tm::VEC, tm::VEC, tm::VEC, tm::NUM}},
-  {"project_polyplane", "[p] dir n d → [q]", "project_ptplane for every point of a polygon.", op_project_polyplane, 4, 1, {tm::ARR, tm::VEC, tm::VEC, tm::NUM}},
+  {"poly2doubleface", "[p] mode → e", "A polygon (3 or more distinct points) as a new shell of two faces back to back in the current B-rep; e starts at p0 on the face whose normal is the polygon's (right-handed). mode is GML's sharpness mode, 0 to 7 (sharpness does not change the shape here).", op_poly2doubleface, 2, 1, {tm::ARR, tm::NUM}, Cost::Probe},
+  {"extrude-simple", "e dist sharp → e'", "Extrudes e's face by dist along its normal: a new face per edge round it; e' is on the moved face.", op_extrude, 3, 1, {tm::EDGE, tm::NUM, tm::NUM | tm::BOOL}, Cost::Probe},
+  {"bridgerings-simple", "e1 e2 sharp → e", "Joins two faces of equal degree by a tube: e1's face becomes a ring of e2's, joined to it by a face per edge, e1's vertex to e2's.", op_bridgerings, 3, 1, {tm::EDGE, tm::EDGE, tm::NUM | tm::BOOL}, Cost::Probe},
+  {"catmullclark", "brep|edge n → brep'", "A new B-rep: n steps (0 to 6) of Catmull-Clark subdivision by OpenMesh, of a closed B-rep without rings.", op_catmullclark, 2, 1, {tm::BREP | tm::EDGE, tm::INT}, Cost::Node},
+  {"decimate", "mesh n → mesh'", "OpenMesh's quadric decimater: the mesh simplified to about n triangles (it must be manifold).", op_decimate, 2, 1, {tm::MESH, tm::INT}, Cost::Heavy},
+  {"project_ptline", "p p0 p1 → q", "The point of the line through p0 and p1 nearest p.", op_project_ptline, 3, 1, {tm::VEC, tm::VEC, tm::VEC}, Cost::Call},
+  {"project_ptplane", "p dir n d → q", "Where the line from p along dir meets the plane n·x + d = 0.", op_project_ptplane, 4, 1, {tm::VEC, tm::VEC, tm::VEC, tm::NUM}, Cost::Call},
+  {"project_polyplane", "[p] dir n d → [q]", "project_ptplane for every point of a polygon.", op_project_polyplane, 4, 1, {tm::ARR, tm::VEC, tm::VEC, tm::NUM}, Cost::Test},
 );
 
 }  // namespace gml

@@ -78,8 +78,9 @@ void op_render(Interp& I) {
   if (path.size() < 4 || !(path.compare(path.size() - 4, 4, ".png") == 0 || path.compare(path.size() - 4, 4, ".PNG") == 0))
     raise(Err::ioerror, "cannot write '" + path + "': a picture is written as .png");
   gk::OutputPlace place = sandbox().openWrite(path);
-  // Paid before: the BVH a step per 8 triangles, a step a pixel (two rays and the shading).
-  chargeWork(I, 8.0 * tris + 64.0 * double(w) * double(h));
+  // Paid before: the BVH an item a triangle, as a scene's; a pixel (two rays and the shading).
+  gk::tick(Cost::Item, gk::units(tris));
+  gk::tick(uint64_t(w) * uint64_t(h));
   const gk::Image img = kernel(Err::rangecheck, [&] { return gk::render(parts, cam, w, h); });
   kernel(Err::ioerror, [&] { gk::savePng(img, path, &place); });
   I.pop(4);
@@ -101,10 +102,10 @@ void op_progress(Interp& I) {
 GML_TABLE(renderOps, "preview and progress",
   {"render", "mesh|[[name mesh color]...] camera|null size path →",
    "Draws a PNG by ray casting: camera << /eye /target /dir /up /fov >> (any left out, or null: a 3/4 view fitted to the box), size width or [w h].",
-   op_render, 4, 0, {tm::MESH | tm::ARR, tm::DICT | bit(T::Null), tm::INT | tm::ARR, tm::STR}},
+   op_render, 4, 0, {tm::MESH | tm::ARR, tm::DICT | bit(T::Null), tm::INT | tm::ARR, tm::STR}, Cost::Walk},
   {"progress", "step done →",
    "Shows 'gmlrun: step  45% done, about 3 s left' on stderr when it is a terminal (not with --quiet); done >= 1 clears it.",
-   op_progress, 2, 0, {tm::STRNAME, tm::NUM}},
+   op_progress, 2, 0, {tm::STRNAME, tm::NUM}, Cost::Call},
 );
 
 }  // namespace gml

@@ -96,6 +96,7 @@ void toJson(std::string& o, const Value& v, int depth, int indent) {
 void op_writejson(Interp& I) {
   if (I.beforeWrite) I.beforeWrite();
   std::string o = jsonText(I.top(1));
+  gk::tick(o.size());
   std::string path(I.top().sv());
   gk::OutputPlace place = sandbox().openWrite(path);
   kernel(Err::ioerror, [&] { gk::writeFileAtomic(path, o, &place); });
@@ -135,11 +136,11 @@ std::string jsonText(const Value& v) {
 }
 
 GML_TABLE(reportOps, "reports",
-  {"writejson", "dict|array path →", "Writes a value as JSON (keys sorted, vectors as lists) via a temporary file.", op_writejson, 2, 0, {tm::DICT | tm::ARR, tm::STR}},
-  {"fixed", "num n → string", "The number as text with n decimals.", op_fixed, 2, 1, {tm::NUM, tm::INT}},
-  {"pathstem", "path → string", "The file name without folder and extension.", op_pathstem, 1, 1, {tm::STR}},
-  {"realtime", "→ ms", "Milliseconds on a monotonic clock, for timing.", op_realtime, 0, 1, {}},
-  {"warn", "string →", "Prints a warning line on standard error.", op_warn, 1, 0, {tm::STR}},
+  {"writejson", "dict|array path →", "Writes a value as JSON (keys sorted, vectors as lists) via a temporary file.", op_writejson, 2, 0, {tm::DICT | tm::ARR, tm::STR}, Cost::Test},
+  {"fixed", "num n → string", "The number as text with n decimals.", op_fixed, 2, 1, {tm::NUM, tm::INT}, Cost::Call},
+  {"pathstem", "path → string", "The file name without folder and extension.", op_pathstem, 1, 1, {tm::STR}, Cost::Call},
+  {"realtime", "→ ms", "Milliseconds on a monotonic clock, for timing.", op_realtime, 0, 1, {}, Cost::Call},
+  {"warn", "string →", "Prints a warning line on standard error.", op_warn, 1, 0, {tm::STR}, Cost::Call},
 );
 
 }  // namespace gml

@@ -23,6 +23,8 @@ const char* typeName(const Value& v) {
     case T::Path: return "pathtype";
     case T::Mesh: return "meshtype";
     case T::Lines: return "linestype";
+    case T::Balls: return "ballstype";
+    case T::Points: return "pointstype";
     case T::Ray: return "raytype";
     case T::Plane: return "planetype";
     case T::Brep: return "breptype";
@@ -60,6 +62,8 @@ void op_length(Interp& I) {
     case T::Dict: n = v.dict()->count; break;
     case T::Name: n = int64_t(nameStr(v.name).size()); break;
     case T::Lines: n = int64_t(linesOf(v)->lines.size()); break;
+    case T::Balls: n = int64_t(ballsOf(v).size()); break;
+    case T::Points: n = int64_t(pointsOf(v).size()); break;
     case T::Mesh: n = int64_t(meshOf(v)->mesh.F.size()); break;
     default: n = v.len;
   }
@@ -77,7 +81,7 @@ GML_TABLE(typeOps, "types",
   {"xcheck", "any → bool", "Whether a value is executable.", op_xcheck, 1, 1, {tm::ANY}},
   {"cvn", "string → name", "Converts a string to a name.", op_cvn, 1, 1, {tm::STR}},
   {"cvs", "any string → substring", "Writes the text form of any into string; returns the part used.", op_cvs, 2, 1, {tm::ANY, tm::STR}},
-  {"length", "array|string|dict|name|lines|mesh → int", "Number of elements, characters, entries, segments or triangles.", op_length, 1, 1, {tm::ARR | tm::STR | tm::DICT | tm::NAME | tm::LINES | tm::MESH}},
+  {"length", "array|string|dict|name|lines|balls|points|mesh → int", "Number of elements, characters, entries, segments, balls, points or triangles.", op_length, 1, 1, {tm::ARR | tm::STR | tm::DICT | tm::NAME | tm::LINES | tm::BALLS | tm::POINTS | tm::MESH}},
   {"null", "→ null", "Pushes the null object.", op_null, 0, 1, {}},
 );
 

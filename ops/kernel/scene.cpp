@@ -1,6 +1,7 @@
 // scene.cpp: Embree 3 scene over a double-precision mesh: all-hits ray casts via an intersect
 // filter, and closest-point queries via rtcPointQuery with an exact point-triangle callback.
 #include "scene.h"
+#include "work.h"
 
 #include <embree3/rtcore.h>
 
@@ -258,6 +259,7 @@ Scene& Scene::operator=(Scene&& o) noexcept {
 }
 
 void Scene::addWork(uint64_t n) const {
+  tick(Cost::Probe, n);  // the running operator's meter: --max-steps stops a long run of queries
   static std::atomic<unsigned> threads{0};
   thread_local const unsigned slot = threads.fetch_add(1, std::memory_order_relaxed) % 4;
   work_[slot].n.fetch_add(n, std::memory_order_relaxed);

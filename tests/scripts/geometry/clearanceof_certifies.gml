@@ -4,7 +4,7 @@
 "cube.inc" run
 unitcube (3,0,0) translate unitcube 1.5 clearanceof dup /certified get == dup /measured_mm get == /failing get length ==
 unitcube (3,0,0) translate unitcube 2.5 clearanceof dup /certified get == /failing get length 0 gt ==
-[ [(3,0.5,0.5) (3,0.5,0.5) 0.6] [(9,9,9) (9,9,9) 1] ] lines
+[ [(3,0.5,0.5) 0.6] [(9,9,9) 1] ] balls
   unitcube (3,0,0) translate unitcube 2.5 clearanceof /failing get ballsholding length ==
 % expect: true
 % expect: 2.0
