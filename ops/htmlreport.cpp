@@ -207,6 +207,7 @@ void op_htmlreport(Interp& I) {
       if (p.len > 2) part.color = colorOf(p.elems()[2]);
       part.radius = radius;
       part.lifts = std::find(lifts.begin(), lifts.end(), part.name) != lifts.end();
+      gk::tick(Cost::Probe, part.mesh ? part.mesh->V.size() + part.mesh->F.size() : part.lines->size());  // encoded into the page
       in.parts.push_back(part);
     }
   }

@@ -3,7 +3,7 @@
 S1 symlinks planted at the temporary names, S2 a hard link to the artefact there, S3 a folder
 inside -o switched to a symlink out while a script writes, S4 a mesh path switched while a script
 loads it; FIFOs given to `run` and as a glTF buffer; memory bombs under --max-memory (peak RSS
-measured); solidify under --max-steps; SIGXFSZ; temporaries of a KILLed run; two runs into one -o.
+measured); solidify and every geometry family under --max-steps; SIGXFSZ; temporaries of a KILLed run; two runs into one -o.
 Every race loop is bounded in time and in count.
 
 Usage: test_attacks.py GMLRUN [ONLY...] (ONLY: names of parts to run, e.g. s1 fifo)."""
@@ -278,10 +278,13 @@ if part("memory"):
 # ---- solidify under --max-steps: N struts at one node stops within 2 s of a limit of 1e6 steps
 # (the CPU time of the run: the machine running the suite may be shared, so its wall time is
 # printed but not judged)
-def run_steps_limited(code):
-    """gmlrun -e code under --max-steps 1e6 (killed after 300 s): exit code, stderr, CPU s, wall s."""
+def run_steps_limited(code, steps=1000000):
+    """gmlrun -e code under --max-steps (none when steps is None; killed after 300 s): exit code,
+    stderr, CPU s, wall s."""
     t0 = time.time()
-    p = subprocess.Popen([GMLRUN, "--max-steps", "1000000", "-e", code], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    limit = ["--max-steps", str(steps)] if steps else []
+    p = subprocess.Popen([GMLRUN] + limit + ["-e", code], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                         cwd=tempfile.gettempdir())
     timer = threading.Timer(300, p.kill)
     timer.start()
     se = p.stderr.read().decode(errors="replace")
@@ -308,6 +311,57 @@ if part("solidify"):
     check(rc == 1 and "limitcheck" in se and cpu < 2.0 * SLOWER,
           "keepconnected of 30,000 segments through one point stops with limitcheck within %.0f s under --max-steps 1e6 (%.2f s)"
           % (2.0 * SLOWER, cpu), str(se)[-300:])
+
+# ---- every geometry family under --max-steps (issue 22 item 5): a big input under a small limit
+# stops with limitcheck in the operator doing the work, within about a second of CPU time, and
+# the same script without the limit runs to its end (normal runs are unaffected). Where the whole
+# takes long enough to tell, the limited run must also have stopped early, while it worked (an
+# operator charged only after its work takes as long as the whole).
+def star(n, r=20):
+    """n segments of length r from the origin, spread round the z axis, as lines."""
+    return ('[ 0 1 %d { usereg !k :k %r mul dup cos exch sin 0 vector3 %d mul (0,0,0) exch 2 array astore } for ] lines '
+            % (n - 1, 360.0 / n, r))
+
+
+if part("steps"):
+    tmp = tempfile.mkdtemp(prefix="gml-steps-")
+    BOX = '[(0,0,0) (1,0,0) (1,1,0) (0,1,0)] 0 poly2doubleface 1 0 extrude-simple pop currentbrep '
+    cases = [
+        # family, what, code, the operator that must stop, --max-steps, compare with the whole
+        ("meshes", "mindistance of a 1M-triangle part", star(4000) + "0.3 64 prism " + star(1000) + "0.5 16 prism "
+         "(45,0,0) translate mindistance pop", "mindistance", 1000000, False),
+        ("lattice", "unionvolume of a 1 km strut", "[ [(0,0,0) (0,1000000,0)] ] lines 8.5 8 unionvolume pop",
+         "unionvolume", 100000, True),
+        ("reports", "writejson of a 1M-element array", '1000000 array "%s/big.json" writejson' % tmp, "writejson",
+         550000, False),
+        ("HTML reports", "htmlreport of a 1M-triangle scene", star(4000) + '0.3 64 prism /m exch def '
+         '<< /scene [ [ "part" m (1,0,0) ] ] >> "%s/big.html" htmlreport' % tmp, "htmlreport", 550000, False),
+        ("fit", "pullblocked of 64k vertices against 126k triangles", star(500) + "0.3 64 prism dup (0,0,1) pullblocked pop",
+         "pullblocked", 1000000, True),
+        ("fit", "cutballs of 20,000 lines through 2,000 balls at one point",
+         star(20000) + "[ 0 1 1999 { pop [ (0,0,0) 1 ] } for ] balls 0.1 cutballs pop", "cutballs", 1000000, True),
+        ("preview", "render of 3000 x 3000 pixels",
+         '[[(0,0,-5) (0,0,5)]] lines 3 16 prism null 3000 "%s/big.png" render' % tmp, "render", 1000000, False),
+        ("B-rep modelling", "catmullclark of a box, 6 steps", BOX + "6 catmullclark pop", "catmullclark", 60000, False),
+        ("B-rep", "brep2mesh of a box subdivided 6 times", BOX + "6 catmullclark brep2mesh pop", "brep2mesh", 200000,
+         False),
+    ]
+    for family, what, code, op, limit, compare in cases:
+        at = "-e:1:%d: limitcheck" % (code.rindex(op) + 1)
+        rc, se, cpu, _ = run_steps_limited(code, limit)
+        print("     %s: %s under --max-steps %d: exit %s after %.2f s CPU" % (family, what, limit, rc, cpu))
+        check(rc == 1 and at in se and cpu < 2.0 * SLOWER,
+              "%s: %s under --max-steps %d stops with limitcheck in %s within %.0f s (%.2f s)"
+              % (family, what, limit, op, 2.0 * SLOWER, cpu), se[-300:])
+        left = [f for f in os.listdir(tmp)]
+        check(not left, "%s: %s stopped by the limit wrote nothing (%s)" % (family, what, " ".join(left)))
+        rc0, se0, cpu0, _ = run_steps_limited(code, None)
+        check(rc0 == 0, "%s: %s without --max-steps runs to its end (%.2f s)" % (family, what, cpu0), se0[-300:])
+        if compare:
+            check(cpu < 0.6 * cpu0, "%s: %s stopped while it worked: %.2f s against %.2f s for the whole"
+                  % (family, what, cpu, cpu0))
+        for f in os.listdir(tmp):
+            os.unlink(os.path.join(tmp, f))
 
 # ---- SIGXFSZ: a file past ulimit -f ends in exit 2 naming it, no temporary left
 if part("xfsz"):
