@@ -175,9 +175,8 @@ void unionVolumeOp(Interp& I, int extra, const gk::Plane* plane) {
   checkStrut(r, sides);
   gk::UnionVolumeInfo info =
       kernel(Err::rangecheck, [&] { return gk::unionVolume(linesOf(I.top(2 + extra))->lines, r, int(sides), 0, plane); });
-  // The ray-prism intervals (each ~30 ns): up to ~0.3 s a call, so a loop of unionvolume ran
-  // minutes within 100 000 steps (fuzz_eval, a timeout) before they were counted.
-  gk::tick(gk::units(info.work));
+  // The kernel ticked its ray-prism intervals (each ~30 ns) before its sweep: up to ~0.3 s a
+  // call, so a loop of unionvolume ran minutes within 100 000 steps (fuzz_eval) uncounted.
   Value d = I.newDict(8);
   auto put = [&](const char* k, double v) { d.dict()->put(Value::Name(intern(k)), Value::Real(v)); };
   put("volume", info.volume);

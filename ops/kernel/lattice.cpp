@@ -1,6 +1,7 @@
 // lattice.cpp: the frame-building kernels over gk::Lines: clip, carve, erode, split, prism,
 // and the union-volume estimate of overlapping prisms. Parameters are documented in lattice.h.
 #include "lattice.h"
+#include "work.h"
 #include "mesh_check.h"
 #include "meshclip.h"
 
@@ -591,6 +592,7 @@ UnionVolumeInfo unionVolume(const Lines& segs, double radius, int sides, double 
   // The rows are walked even where a thin prism covers few cells (fuzz_eval: radii near 1e116
   // gave a million rows and ~6 ms a call, while the intervals counted stayed few).
   info.work += 2.0 * NY;
+  tick(units(info.work));  // the sweep's intervals, known now: --max-steps stops it before it starts
   for (int b = 0; b < nbands; ++b) bandCount[b + 1] += bandCount[b];
   std::vector<uint32_t> bandList(bandCount[nbands]);
   {

@@ -354,7 +354,7 @@ if part("steps"):
               "%s: %s under --max-steps %d stops with limitcheck in %s within %.0f s (%.2f s)"
               % (family, what, limit, op, 2.0 * SLOWER, cpu), se[-300:])
         left = [f for f in os.listdir(tmp)]
-        check(not left, "%s: %s stopped by the limit wrote nothing (%s)" % (family, what, " ".join(left)))
+        check(not left, "%s: %s stopped by the limit wrote nothing" % (family, what), " ".join(left))
         rc0, se0, cpu0, _ = run_steps_limited(code, None)
         check(rc0 == 0, "%s: %s without --max-steps runs to its end (%.2f s)" % (family, what, cpu0), se0[-300:])
         if compare:
