@@ -66,9 +66,7 @@ void op_demould(Interp& I) {
 // part artefact dir pullblocked → n: artefact vertices whose ray along dir hits the part.
 void op_pullblocked(Interp& I) {
   gk::V3 dir = directionArg(I.top());
-  double work = 0;
-  size_t n = kernel(Err::rangecheck, [&] { return gk::blockedVertices(meshOf(I.top(2))->mesh, meshOf(I.top(1))->mesh, dir, &work); });
-  gk::tick(gk::units(work));
+  size_t n = kernel(Err::rangecheck, [&] { return gk::blockedVertices(meshOf(I.top(2))->mesh, meshOf(I.top(1))->mesh, dir); });  // it ticks its work
   I.pop(2);
   I.top() = Value::Int(int64_t(n));
 }
@@ -134,9 +132,7 @@ void op_failingballs(Interp& I) {
 // lines balls extra cutballs → lines: the parts of the lines within R + extra of a ball's centre removed.
 void op_cutballs(Interp& I) {
   double extra = distanceArg(I.top(), "the extra distance");
-  double work = 0;
-  gk::Lines l = gk::cutBalls(linesOf(I.top(2))->lines, ballsOf(I.top(1)), extra, &work);
-  gk::tick(gk::units(work));
+  gk::Lines l = kernel(Err::rangecheck, [&] { return gk::cutBalls(linesOf(I.top(2))->lines, ballsOf(I.top(1)), extra); });  // it ticks its work
   Value v = newLines(I, std::move(l));
   I.pop(2);
   I.top() = v;

@@ -1,5 +1,6 @@
 // clearance.cpp: support near the artefact, node balls, and the certified clearance of a solid (fit.h).
 #include "fit.h"
+#include "work.h"
 
 #include <algorithm>
 #include <atomic>
@@ -51,6 +52,7 @@ Lines failingBalls(const Lines& balls, const Scene& scene, double clearance) {
 Lines cutBalls(const Lines& segs, const Lines& balls, double extra, double* work) {
   if (balls.empty()) return segs;
   double tested = double(balls.size());
+  tick(balls.size());  // their sort
   // Balls sorted by x, so each segment tests only those whose x range it can reach.
   std::vector<Seg> bs(balls.begin(), balls.end());
   std::sort(bs.begin(), bs.end(), [](const Seg& p, const Seg& q) { return p.a.x < q.a.x; });
@@ -65,6 +67,7 @@ Lines cutBalls(const Lines& segs, const Lines& balls, double extra, double* work
     auto it = std::lower_bound(bs.begin(), bs.end(), x0, [](const Seg& p, double x) { return p.a.x < x; });
     cuts.clear();
     tested += 4;
+    const double before = tested - 4;
     for (; it != bs.end() && it->a.x <= x1; ++it) {
       tested += 1;
       double rr = std::max(it->ra, it->rb) + extra;
@@ -82,6 +85,7 @@ Lines cutBalls(const Lines& segs, const Lines& balls, double extra, double* work
       if (t1 <= 0 || t0 >= 1) continue;
       cuts.push_back({std::max(0.0, t0), std::min(1.0, t1)});
     }
+    tick(units(tested - before));  // this segment's ball tests, as it goes (--max-steps)
     if (cuts.empty()) { out.push_back(g); continue; }
     std::sort(cuts.begin(), cuts.end());
     double t = 0;

@@ -1,5 +1,6 @@
 // pull_test.cpp: does a part stand in the way of pulling the artefact out (blockedVertices, fit.h).
 #include "fit.h"
+#include "work.h"
 
 #include <algorithm>
 #include <atomic>
@@ -80,9 +81,10 @@ size_t blockedVertices(const Mesh& part, const Mesh& artefact, V3 dir, double* w
   std::vector<std::vector<uint8_t>> blocked(nt, std::vector<uint8_t>(nv, 0));
   std::vector<double> visited(nt, 0);
   const size_t pn = part.V.size();
+  tick(uint64_t(nv) + uint64_t(gx) * uint64_t(gy));  // the vertices binned and the grid, done by now
   parallelFor(part.F.size(), 4096, [&](size_t b, size_t e, unsigned wk) {
     uint8_t* hit = blocked[wk].data();
-    double seen = 0;  // the work, summed here: visited[] entries share a cache line between threads
+    double seen = 0, ticked = 0;  // the work, summed here: visited[] entries share a cache line between threads
     for (size_t f = b; f < e; f++) {
       const auto& t = part.F[f];
       if (t[0] >= pn || t[1] >= pn || t[2] >= pn) continue;
@@ -155,6 +157,7 @@ size_t blockedVertices(const Mesh& part, const Mesh& artefact, V3 dir, double* w
           }
         }
       }
+      tick(units(seen - ticked)), ticked = seen;  // this triangle's cells and tests, as it goes (--max-steps)
     }
     visited[wk] += seen;
   });
