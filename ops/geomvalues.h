@@ -150,15 +150,14 @@ inline const gk::Scene& sceneOf(Interp& I, const Value& mesh) {
 }
 
 // A demoulding shadow of the mesh, built with its opposite in one raster pass when not kept
-// already: a probe per cell of the pair and an item per triangle rastered, and the pair's bytes
-// against --max-memory (at most 8 are kept; what was dropped is left for the next collection).
+// already (the build ticks a probe per cell of the pair and an item per triangle rastered,
+// before it rasters), and the pair's bytes against --max-memory (at most 8 are kept; what was
+// dropped is left for the next collection).
 inline const gk::Shadow& shadowOf(Interp& I, const Value& mesh, gk::V3 dir, double d) {
   MeshObj* m = meshOf(mesh);
   const size_t before = m->shadowBuilds;
   const gk::Shadow& sh = kernel(Err::rangecheck, [&]() -> const gk::Shadow& { return m->getShadow(dir, d); });
   if (m->shadowBuilds != before) {
-    gk::tick(Cost::Probe, 2 * sh.cells());
-    gk::tick(Cost::Item, m->mesh.F.size());
     I.heap.account(2 * sh.cells() * sizeof(float));
     I.checkAlloc(0);
   }

@@ -311,7 +311,6 @@ void op_clipmesh(Interp& I) {
   const gk::Plane plane = static_cast<PlaneObj*>(I.top().ref.obj)->plane;
   gk::ClipStats st;
   gk::Mesh out = kernel(Err::rangecheck, [&] { return gk::clipBelow(m, plane, 0, &st); });
-  gk::tick(Cost::Node, st.capTriangles);  // ear tests on the cap's grid
   Value info = I.newDict(12);
   auto put = [&](const char* k, size_t v) { info.dict()->put(Value::Name(intern(k)), Value::Int(int64_t(v))); };
   put("kept", st.kept);

@@ -10,6 +10,7 @@
 
 #include "mesh_ops.h"
 #include "polyfill.h"
+#include "work.h"
 
 namespace gk {
 
@@ -202,6 +203,7 @@ Mesh clipBelow(const Mesh& m, const Plane& plane, double tol, ClipStats* stats) 
     st.capLoops += loops.size();
     st.capHoles += fs.holes;
     st.capTriangles += fs.triangles;
+    tick(Cost::Node, fs.triangles);  // this cap's ear tests, cap by cap (--max-steps)
     st.capDropped += fs.dropped;
     st.capForced += fs.forced;
     st.capTests += fs.tests;

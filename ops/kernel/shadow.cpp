@@ -1,5 +1,6 @@
 // shadow.cpp: the artefact seen along a direction (Shadow) and demoulding by it (demould, fit.h).
 #include "fit.h"
+#include "work.h"
 
 #include <algorithm>
 #include <atomic>
@@ -112,6 +113,7 @@ Shadow::Shadow(const Mesh& mesh, V3 dir, double radius, double cell, Shadow* opp
   // With an opposite shadow (-w, the same grid), bot holds the largest -w per cell as well: one
   // clip gives both (the base's and the summit's shadows of a plane for one raster pass).
   const bool both = opposite != nullptr;
+  tick(Cost::Probe, (both ? 2 : 1) * ncell), tick(Cost::Item, mesh.F.size());  // before the raster pass (--max-steps)
   std::vector<float> top(ncell, kNone), top2, bot(both ? ncell : 0, kNone), bot2;
   const size_t nvtx = mesh.V.size();
   auto raster = [&](size_t f0, size_t f1, std::vector<float>& top, std::vector<float>& bot) {
