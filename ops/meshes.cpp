@@ -23,6 +23,7 @@ namespace {
 void op_loadmesh(Interp& I) {
   std::string path(I.top().sv());
   gk::InputFile in = sandbox().openRead(path);
+  gk::tick(in.size);  // the file's bytes, read and parsed: known before a byte is read
   std::string warnings;
   const size_t used = I.memoryInUse(), limit = I.limits.maxMemory;
   const size_t budget = limit ? (limit > used ? limit - used : 1) : 0;
@@ -33,7 +34,6 @@ void op_loadmesh(Interp& I) {
       raise(Err::VMerror, e.what());
     }
   });
-  gk::tick(m.V.size() + m.F.size());  // read, welded and checked
   if (!warnings.empty()) {
     I.out.flush();
     std::fprintf(stderr, "gmlrun: warning: %s\n", warnings.c_str());
@@ -231,7 +231,7 @@ void op_meshscene(Interp& I) {
 }  // namespace
 
 GML_TABLE(meshOps, "meshes",
-  {"loadmesh", "path → mesh", "Reads OBJ, STL, PLY, OFF, glTF or GLB (glTF in metres, into mm), welding coincident vertices; refuses unusable files.", op_loadmesh, 1, 1, {tm::STR}, Cost::Item},
+  {"loadmesh", "path → mesh", "Reads OBJ, STL, PLY, OFF, glTF or GLB (glTF in metres, into mm), welding coincident vertices; refuses unusable files.", op_loadmesh, 1, 1, {tm::STR}, Cost::Test},
   {"savemesh", "mesh path →", "Writes STL (binary), OBJ, PLY, OFF, glTF, GLB or 3MF by extension, via a temporary file.", op_savemesh, 2, 0, {tm::MESH, tm::STR}, Cost::Item},
   {"savescene", "[[name mesh color]...] path →", "Writes a glTF/GLB scene with one named node per part, in metres (a root node scales the mm by 0.001), or a 3MF of named, coloured objects in mm.", op_savescene, 2, 0, {tm::ARR, tm::STR}, Cost::Item},
   {"meshfrom", "vertices faces → mesh", "A mesh from an array of (x,y,z) and an array of [i j k] triangles.", op_meshfrom, 2, 1, {tm::ARR, tm::ARR}, Cost::Item},
