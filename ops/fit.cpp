@@ -181,21 +181,21 @@ gk::V3 pointAt(const Value& p, uint32_t k) {
   return v;
 }
 
+// A ball given as [(x,y,z) radius], as a zero-length segment with both radii R.
+gk::Seg ballAt(const Value& e, uint32_t k) {
+  if (e.type != T::Array || e.len != 2 || !e.elems()[1].isNum())
+    raise(Err::typecheck, "element " + std::to_string(k) + " must be [(x,y,z) radius]");
+  const gk::V3 c = pointAt(e.elems()[0], k);
+  const double r = e.elems()[1].num();
+  if (!(r >= 0) || !std::isfinite(r)) raise(Err::rangecheck, "element " + std::to_string(k) + ": a radius must be 0 or more");
+  return {c, c, r, r};
+}
+
 // [[c R] ...] balls → balls: node balls from centres and radii.
 void op_balls(Interp& I) {
-  const Value& a = I.top();
-  gk::tick(a.len);
-  gk::Lines b;
-  b.reserve(a.len);
-  for (uint32_t k = 0; k < a.len; k++) {
-    const Value& e = a.elems()[k];
-    if (e.type != T::Array || e.len != 2 || !e.elems()[1].isNum())
-      raise(Err::typecheck, "element " + std::to_string(k) + " must be [(x,y,z) radius]");
-    const gk::V3 c = pointAt(e.elems()[0], k);
-    const double r = e.elems()[1].num();
-    if (!(r >= 0) || !std::isfinite(r)) raise(Err::rangecheck, "element " + std::to_string(k) + ": a radius must be 0 or more");
-    b.push_back({c, c, r, r});
-  }
+  gk::tick(I.top().len);
+  gk::Lines b(I.top().len);
+  for (uint32_t k = 0; k < b.size(); k++) b[k] = ballAt(I.top().elems()[k], k);
   I.top() = newBalls(I, std::move(b));
 }
 

@@ -87,38 +87,33 @@ inline LinesObj* linesOf(const Value& v) { return static_cast<LinesObj*>(v.ref.o
 inline const gk::Lines& ballsOf(const Value& v) { return static_cast<BallsObj*>(v.ref.obj)->balls; }
 inline const std::vector<gk::V3>& pointsOf(const Value& v) { return static_cast<PointsObj*>(v.ref.obj)->points; }
 
-// Each charges the result's bytes as an allocation (Interp::checkAlloc: --max-memory, and a step
-// per 64 bytes, about the time it takes to fill them) before making it.
+// A geometry value of the given type holding payload (moved into member), its bytes charged as an
+// allocation (Interp::checkAlloc: --max-memory, and a step per 64 bytes, about the time it takes
+// to fill them) before it is made.
+template <class O, class P>
+Value newGeomValue(Interp& I, T type, P O::*member, P payload, size_t bytes) {
+  I.checkAlloc(bytes);
+  O* o = I.make<O>();
+  o->*member = std::move(payload);
+  I.heap.account(o->bytes());
+  return Value::Ref(type, o);
+}
+
 inline Value newMesh(Interp& I, gk::Mesh m) {
-  I.checkAlloc(m.V.size() * sizeof(gk::V3) + m.F.size() * 12);
-  MeshObj* o = I.make<MeshObj>();
-  o->mesh = std::move(m);
-  I.heap.account(o->bytes());
-  return Value::Ref(T::Mesh, o);
+  const size_t bytes = m.V.size() * sizeof(gk::V3) + m.F.size() * 12;
+  return newGeomValue(I, T::Mesh, &MeshObj::mesh, std::move(m), bytes);
 }
-
 inline Value newLines(Interp& I, gk::Lines l) {
-  I.checkAlloc(l.size() * sizeof(gk::Seg));
-  LinesObj* o = I.make<LinesObj>();
-  o->lines = std::move(l);
-  I.heap.account(o->bytes());
-  return Value::Ref(T::Lines, o);
+  const size_t bytes = l.size() * sizeof(gk::Seg);
+  return newGeomValue(I, T::Lines, &LinesObj::lines, std::move(l), bytes);
 }
-
 inline Value newBalls(Interp& I, gk::Lines b) {
-  I.checkAlloc(b.size() * sizeof(gk::Seg));
-  BallsObj* o = I.make<BallsObj>();
-  o->balls = std::move(b);
-  I.heap.account(o->bytes());
-  return Value::Ref(T::Balls, o);
+  const size_t bytes = b.size() * sizeof(gk::Seg);
+  return newGeomValue(I, T::Balls, &BallsObj::balls, std::move(b), bytes);
 }
-
 inline Value newPoints(Interp& I, std::vector<gk::V3> p) {
-  I.checkAlloc(p.size() * sizeof(gk::V3));
-  PointsObj* o = I.make<PointsObj>();
-  o->points = std::move(p);
-  I.heap.account(o->bytes());
-  return Value::Ref(T::Points, o);
+  const size_t bytes = p.size() * sizeof(gk::V3);
+  return newGeomValue(I, T::Points, &PointsObj::points, std::move(p), bytes);
 }
 
 // Runs a kernel call, turning its GeomError into a PostScript error with the kernel's message.
