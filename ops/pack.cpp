@@ -34,7 +34,7 @@ std::string upWord(const Value& v) { return std::string(v.type == T::String ? v.
 // mesh up turnmesh → mesh: turned so that its axis up (x y z -x -y -z) points along +z.
 void op_turnmesh(Interp& I) {
   gk::Turn t = kernel(Err::rangecheck, [&] { return gk::turnFor(upWord(I.top())); });
-  chargeWork(I, 4.0 * double(meshOf(I.top(1))->mesh.V.size()));
+  gk::tick(Cost::Probe, meshOf(I.top(1))->mesh.V.size());
   Value m = newMesh(I, gk::turnMesh(meshOf(I.top(1))->mesh, t));
   I.pop();
   I.top() = m;
@@ -52,7 +52,7 @@ void op_turnof(Interp& I) {
 void op_footprint(Interp& I) {
   double band = I.top().num();
   if (!(band >= 0) || !std::isfinite(band)) raise(Err::rangecheck, "footprint: the band must be 0 or more mm");
-  chargeWork(I, 16.0 * double(meshOf(I.top(1))->mesh.V.size()));
+  gk::tick(Cost::Item, meshOf(I.top(1))->mesh.V.size());
   double a = gk::footprintArea(meshOf(I.top(1))->mesh, band);
   I.pop();
   I.top() = Value::Real(a);
@@ -81,14 +81,12 @@ void op_pinsites(Interp& I) {
     opt.pullHi = pa->elems()[2].num();
     opt.pullRun = pa->elems()[3].num();
   }
-  WorkMeter w(I);
-  const gk::Scene& sc = w.scene(I.top(1));
+  const gk::Scene& sc = sceneOf(I, I.top(1));
   const gk::Lines &below = linesOf(I.top(3))->lines, &above = linesOf(I.top(2))->lines;
-  w.prepay(double(below.size() + above.size()) * 64.0);
+  gk::tick(Cost::Walk, below.size() + above.size());
   std::vector<gk::PinSite> s = kernel(Err::rangecheck, [&] {
     return gk::pinSites(below, above, sc, static_cast<PlaneObj*>(pl.ref.obj)->plane, opt);
   });
-  w.done();
   Value out = I.newArray(s.size());
   for (size_t k = 0; k < s.size(); k++) {
     Value e = I.newArray(4);
@@ -111,7 +109,7 @@ void op_addpin(Interp& I) {
   const bool socket = need(o, "socket", tm::BOOL, what).b;
   gk::PinStats st;
   const gk::Mesh& half = meshOf(I.top(1))->mesh;
-  chargeWork(I, 64.0 * double(half.F.size()));
+  gk::tick(Cost::Walk, half.F.size());
   gk::Mesh m = kernel(Err::rangecheck, [&] {
     return gk::addPin(half, vec(o, "point", what), vec(o, "out", what), vec(o, "axis", what), vec(o, "centre", what),
                       num(o, "apothem", what), num(o, "height", what), num(o, "chamfer", what), int(num(o, "sides", what)),
@@ -135,7 +133,7 @@ void op_nodeson(Interp& I) {
   gk::Box b;
   for (auto& s : l) { b.add(s.a); b.add(s.b); }
   const double tol = b.empty() ? 0 : 1e-6 * std::max(1.0, gk::norm(b.max - b.min));
-  chargeWork(I, 4.0 * double(l.size()) * double(pts.len));
+  gk::tick(Cost::Probe, gk::units(double(l.size()) * double(pts.len)));
   Value out = I.newArray(pts.len);
   for (uint32_t k = 0; k < pts.len; k++) {
     const Value& p = pts.elems()[k];
@@ -150,11 +148,11 @@ void op_nodeson(Interp& I) {
 // coverage: an outer face's centre moved this far along its normal is outside the solid.
 constexpr double kInnerOffset = 0.2;
 
-const gk::Scene* solidOpt(WorkMeter& w, const Value& o) {
+const gk::Scene* solidOpt(Interp& I, const Value& o) {
   const Value* v = o.dict()->findName(intern("solid"));
   if (!v) return nullptr;
   if (v->type != T::Mesh) raise(Err::typecheck, "coverage: /solid must be a mesh");
-  return &w.scene(*v);
+  return &sceneOf(I, *v);
 }
 
 // lines mesh << /reach /cap (/solid) >> coverage → << /share /max_mm /worst /area_mm2
@@ -165,11 +163,10 @@ void op_coverage(Interp& I) {
   if (!(reach > 0) || !(cap > 0)) raise(Err::rangecheck, "coverage: /reach and /cap must be positive");
   const gk::Mesh& m = meshOf(I.top(1))->mesh;
   const gk::Lines& l = linesOf(I.top(2))->lines;
-  WorkMeter w(I);
-  const gk::Scene* solid = solidOpt(w, o);
-  w.prepay(64.0 * double(m.F.size() + m.V.size()) + 16.0 * double(l.size()));
+  const gk::Scene* solid = solidOpt(I, o);
+  gk::tick(Cost::Walk, m.F.size() + m.V.size());
+  gk::tick(Cost::Item, l.size());
   gk::Coverage cv = kernel(Err::rangecheck, [&] { return gk::coverage(l, m, reach, cap, solid, kInnerOffset); });
-  w.done();
   Value d = I.newDict(8);
   auto put = [&](const char* k, Value v) { d.dict()->put(Value::Name(intern(k)), v); };
   put("share", Value::Real(cv.area > 0 ? cv.coveredArea / cv.area : 0));
@@ -195,12 +192,11 @@ void op_coveragebands(Interp& I) {
   if (limits.empty()) raise(Err::rangecheck, "coveragebands: give at least one limit");
   const gk::Mesh& m = meshOf(I.top(1))->mesh;
   const gk::Lines& l = linesOf(I.top(2))->lines;
-  WorkMeter w(I);
-  const gk::Scene* solid = solidOpt(w, I.top());
-  w.prepay(64.0 * double(m.F.size() + m.V.size()) + 16.0 * double(l.size()));
+  const gk::Scene* solid = solidOpt(I, I.top());
+  gk::tick(Cost::Walk, m.F.size() + m.V.size());
+  gk::tick(Cost::Item, l.size());
   const double cap = 2 * *std::max_element(limits.begin(), limits.end()) + 1;
   gk::Coverage cv = kernel(Err::rangecheck, [&] { return gk::coverage(l, m, limits[0], cap, solid, kInnerOffset); });
-  w.done();
   std::vector<gk::Mesh> bands(limits.size() + 2);
   std::vector<std::unordered_map<uint32_t, uint32_t>> maps(bands.size());
   for (size_t f = 0; f < m.F.size(); f++) {
@@ -229,13 +225,12 @@ void op_unsupported(Interp& I) {
   if (!(limit > 0) || !(most >= 1)) raise(Err::rangecheck, "unsupported: /limit must be positive, /most at least 1");
   const gk::Mesh& m = meshOf(I.top(1))->mesh;
   const gk::Lines& l = linesOf(I.top(2))->lines;
-  WorkMeter w(I);
-  const gk::Scene* solid = solidOpt(w, o);
-  w.prepay(64.0 * double(m.F.size() + m.V.size()) + 16.0 * double(l.size()));
+  const gk::Scene* solid = solidOpt(I, o);
+  gk::tick(Cost::Walk, m.F.size() + m.V.size());
+  gk::tick(Cost::Item, l.size());
   std::vector<gk::V3> pts = kernel(Err::rangecheck, [&] {
     return gk::unsupportedPoints(l, m, limit, 0.5 * limit, size_t(most), solid, kInnerOffset);
   });
-  w.done();
   Value out = I.newArray(pts.size());
   for (size_t k = 0; k < pts.size(); k++) out.elems()[k] = fromV3(pts[k]);
   I.pop(2);
@@ -258,13 +253,12 @@ void op_feelers(Interp& I) {
     if (pv.elems()[k].type != T::Vec3) raise(Err::typecheck, "feelers: the points must be 3D vectors");
     pts.push_back(toV3(pv.elems()[k]));
   }
-  WorkMeter w(I);
-  const gk::Scene& sc = w.scene(I.top(2));
+  const gk::Scene& sc = sceneOf(I, I.top(2));
   const gk::Lines& l = linesOf(I.top(3))->lines;
-  w.prepay(16.0 * double(l.size()) + 4096.0 * double(pts.size()));
+  gk::tick(Cost::Item, l.size());
+  gk::tick(Cost::Heavy, 2 * pts.size());
   gk::FeelerStats st;
   gk::Lines f = kernel(Err::rangecheck, [&] { return gk::feelers(l, sc, pts, opt, &st); });
-  w.done();
   Value info = I.newDict(4);
   auto put = [&](const char* k, size_t v) { info.dict()->put(Value::Name(intern(k)), Value::Int(int64_t(v))); };
   put("points", st.points);
@@ -299,17 +293,17 @@ void op_bedsize(Interp& I) {
 }  // namespace
 
 GML_TABLE(packOps, "packaging",
-  {"turnmesh", "mesh up → mesh", "Turns the mesh so that its axis up (x, y, z, -x, -y or -z) points along +z (a proper rotation about the origin).", op_turnmesh, 2, 1, {tm::MESH, tm::STRNAME}},
-  {"turnof", "up → [row row row]", "The rotation turnmesh applies for up, as three rows.", op_turnof, 1, 1, {tm::STRNAME}},
-  {"footprint", "mesh band → mm2", "Area of the convex hull (in xy) of the vertices within band mm of the lowest z: what the mesh stands on.", op_footprint, 2, 1, {tm::MESH, tm::NUM}},
-  {"pinsites", "below above artefact options → [[q below above blocker] ...]", "Registration pin places on the parting plane (options /plane /lo /hi /step /keep /minrun /count /block /pad /pin, /pull for a bed's cut), keyed, and the summit's blocking pads: no turn of the summit seats but one.", op_pinsites, 4, 1, {tm::LINES, tm::LINES, tm::MESH, tm::DICT}},
-  {"nodeson", "lines [p ...] → [bool ...]", "Which points lie on a segment of the lines (within 1e-6 of their extent): which lattice nodes a half still has.", op_nodeson, 2, 1, {tm::LINES, tm::ARR}},
-  {"coverage", "lines mesh options → dict", "How the struts cover the mesh (options /reach /cap, /solid to leave out faces looking into it): /share of the outer area within reach of a centre line, /max_mm the largest distance (capped), /worst where.", op_coverage, 3, 1, {tm::LINES, tm::MESH, tm::DICT}},
-  {"coveragebands", "lines mesh options → [mesh ...]", "The mesh's triangles in bands by the distance from their centre to the nearest centre line (options /limits [l ...], /solid): up to each limit, past them all, inner faces.", op_coveragebands, 3, 1, {tm::LINES, tm::MESH, tm::DICT}},
-  {"unsupported", "lines mesh options → [p ...]", "Centres of outer faces farther than /limit from every centre line, farthest first, thinned to limit/2 apart, at most /most (options, /solid as coverage).", op_unsupported, 3, 1, {tm::LINES, tm::MESH, tm::DICT}},
-  {"feelers", "lines artefact [p ...] options → lines info", "Extra struts from the half's nodes towards unsupported points, stopping radius + clearance off the artefact, clear of other struts (options /lo /hi /step /keep /radius /reach /within).", op_feelers, 4, 2, {tm::LINES, tm::MESH, tm::ARR, tm::DICT}},
-  {"bedsize", "string → [x y z]", "A printer's bed given as 250x210x210 (mm): three positive sizes.", op_bedsize, 1, 1, {tm::STR}},
-  {"addpin", "half options → half info", "Builds a pin (or with /socket true a socket) into a half's flat face in the plane; options /point /out /axis /centre /apothem /height /chamfer /sides /margin.", op_addpin, 2, 2, {tm::MESH, tm::DICT}},
+  {"turnmesh", "mesh up → mesh", "Turns the mesh so that its axis up (x, y, z, -x, -y or -z) points along +z (a proper rotation about the origin).", op_turnmesh, 2, 1, {tm::MESH, tm::STRNAME}, Cost::Item},
+  {"turnof", "up → [row row row]", "The rotation turnmesh applies for up, as three rows.", op_turnof, 1, 1, {tm::STRNAME}, Cost::Call},
+  {"footprint", "mesh band → mm2", "Area of the convex hull (in xy) of the vertices within band mm of the lowest z: what the mesh stands on.", op_footprint, 2, 1, {tm::MESH, tm::NUM}, Cost::Item},
+  {"pinsites", "below above artefact options → [[q below above blocker] ...]", "Registration pin places on the parting plane (options /plane /lo /hi /step /keep /minrun /count /block /pad /pin, /pull for a bed's cut), keyed, and the summit's blocking pads: no turn of the summit seats but one.", op_pinsites, 4, 1, {tm::LINES, tm::LINES, tm::MESH, tm::DICT}, Cost::Walk},
+  {"nodeson", "lines [p ...] → [bool ...]", "Which points lie on a segment of the lines (within 1e-6 of their extent): which lattice nodes a half still has.", op_nodeson, 2, 1, {tm::LINES, tm::ARR}, Cost::Probe},
+  {"coverage", "lines mesh options → dict", "How the struts cover the mesh (options /reach /cap, /solid to leave out faces looking into it): /share of the outer area within reach of a centre line, /max_mm the largest distance (capped), /worst where.", op_coverage, 3, 1, {tm::LINES, tm::MESH, tm::DICT}, Cost::Walk},
+  {"coveragebands", "lines mesh options → [mesh ...]", "The mesh's triangles in bands by the distance from their centre to the nearest centre line (options /limits [l ...], /solid): up to each limit, past them all, inner faces.", op_coveragebands, 3, 1, {tm::LINES, tm::MESH, tm::DICT}, Cost::Walk},
+  {"unsupported", "lines mesh options → [p ...]", "Centres of outer faces farther than /limit from every centre line, farthest first, thinned to limit/2 apart, at most /most (options, /solid as coverage).", op_unsupported, 3, 1, {tm::LINES, tm::MESH, tm::DICT}, Cost::Walk},
+  {"feelers", "lines artefact [p ...] options → lines info", "Extra struts from the half's nodes towards unsupported points, stopping radius + clearance off the artefact, clear of other struts (options /lo /hi /step /keep /radius /reach /within).", op_feelers, 4, 2, {tm::LINES, tm::MESH, tm::ARR, tm::DICT}, Cost::Heavy},
+  {"bedsize", "string → [x y z]", "A printer's bed given as 250x210x210 (mm): three positive sizes.", op_bedsize, 1, 1, {tm::STR}, Cost::Call},
+  {"addpin", "half options → half info", "Builds a pin (or with /socket true a socket) into a half's flat face in the plane; options /point /out /axis /centre /apothem /height /chamfer /sides /margin.", op_addpin, 2, 2, {tm::MESH, tm::DICT}, Cost::Walk},
 );
 
 }  // namespace gml
