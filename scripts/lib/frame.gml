@@ -144,14 +144,14 @@
 % field's, later, or radius), and /carve, the rule that carves it.
 /frame_lattice {
   usereg !F
-  /lattice_make where { pop :F lattice_make { carvesegs } } {
-    /lattice_cell where { pop lattice_cell :F /lo get :F /ncell get :F /cell get tile { carvesegs } } {
+  /lattice_make where { pop :F lattice_make
+      dup type /linestype eq "lattice_make must leave a lines value (struts: [ [p q] ... ] lines)" frame_need { carvesegs } } {
+    /lattice_cell where { pop lattice_cell
+      dup type /linestype eq "lattice_cell must be a lines value (struts in cell coordinates: [ [p q] ... ] lines)" frame_need
+      :F /lo get :F /ncell get :F /cell get tile { carvesegs } } {
       :F frame_rays { carve } } ifelse } ifelse !rule !L
   /lattice_carve where { pop /lattice_carve load !rule } if
-  % whole lines all reach the box; a lattice of bonds keeps its largest piece only (a fragment
-  % cut off near the artefact may touch the box too)
-  /lattice_make where { pop true } { false } ifelse /lattice_cell where { pop true } { false } ifelse or
-    { { frame_keepone } } { { keepconnected } } ifelse !keep
+  { frame_keepone } !keep
   realtime !t_rays
   :L :F /lo get :F /hi get clip radius fillradius !lines realtime !t_clip
   :F /lines :lines put  :F /carve ;rule put  :F /keep ;keep put
