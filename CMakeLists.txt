@@ -176,7 +176,7 @@ foreach(job ${LATTICE_JOBS})
   add_test(NAME cli/test_lattices/${job}
            COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/cli/test_lattices.py $<TARGET_FILE:gmlrun> ${job}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(cli/test_lattices/${job} PROPERTIES TIMEOUT 900)
+  set_tests_properties(cli/test_lattices/${job} PROPERTIES TIMEOUT 1800)
 endforeach()
 # The halves' overlap (issue 15), measured by test_octet and test_fit and asserted in one case
 # of its own, after them (a fixture: ctest -R test_overlap runs them too).

@@ -4,7 +4,8 @@
 # certified and measured by Open3D >= the set value, removable by the report and by the ray
 # caster, the halves' intersection 0 by Manifold, each oracle proved on its control first). The
 # graded octet must keep the contact radius (within 1 %) and weigh at least 25 % less than the
-# same struts at that radius (the report's uniform mass), on each.
+# same struts at that radius (the report's uniform mass), on each. octet runs the amphora only
+# here: it is octet_truss.gml, which cli/test_octet runs on every scan.
 # Usage: test_lattices.py GMLRUN LATTICE   (CMake registers one case per lattice: they run side
 #        by side under ctest -j); test_lattices.py --list
 import os
@@ -37,7 +38,8 @@ def main(lattice):
     if lattice not in LATTICES:
         sys.exit("test_lattices.py: no lattice %r (see --list)" % lattice)
     todo = [("amphora", None, "mm", [])]
-    for scan, extra in SCANS.items():
+    # octet is octet_truss.gml, which cli/test_octet frames every shared scan with
+    for scan, extra in ({} if lattice == "octet" else SCANS).items():
         t = test_octet.shared_job(scan)
         if t:
             todo.append((t[0], t[1], t[2], extra))
