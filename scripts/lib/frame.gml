@@ -153,6 +153,7 @@
   /lattice_carve where { pop /lattice_carve load !rule } if
   { frame_keepone } !keep
   realtime !t_rays
+  :F /own_radii :L type /linestype eq { :L maxradius 0 gt } { false } ifelse put
   :L :F /lo get :F /hi get clip radius fillradius !lines realtime !t_clip
   :F /lines :lines put  :F /carve ;rule put  :F /keep ;keep put
   :F /t_rays :t_rays put  :F /t_clip :t_clip put
@@ -308,13 +309,16 @@
   :F /solid get !solid  :F /n get !n
   :F /base get :solid :n pullblocked !bblocked
   :F /summit get :solid :n neg pullblocked !ablocked
-  :F /below get :F /above get joinlines !all
-  :all segments !segs  :all radii !rr
-  :solid [ :segs { aload pop } forall ] distanceto !ds
-  null 0 1 :segs length 1 sub { !i 0 1 1 { !e
-      :ds :i 2 mul :e add get :rr :i get :e get dup !r clearance add 0.05 add :F /cell get 0.02 mul add le {
-        dup null eq { pop :r } { :r min } ifelse } if
-  } for } for dup null eq { pop radius } if !contact
+  % every strut has radius unless the lattice or a field gave its own
+  /lattice_field where { pop true } { :F /own_radii get } ifelse {
+    :F /below get :F /above get joinlines !all
+    :all segments !segs  :all radii !rr
+    :solid [ :segs { aload pop } forall ] distanceto !ds
+    null 0 1 :segs length 1 sub { !i 0 1 1 { !e
+        :ds :i 2 mul :e add get :rr :i get :e get dup !r clearance add 0.05 add :F /cell get 0.02 mul add le {
+          dup null eq { pop :r } { :r min } ifelse } if
+    } for } for dup null eq { pop radius } if
+  } { radius } ifelse !contact
   /lattice_field where { pop
     [ [ :F /below get :n ] [ :F /above get :n neg ] ] { aload pop !out !segs1
       :segs1 length 0 eq { 0 } {
