@@ -48,9 +48,10 @@
 /frame_parameters where { pop } { /frame_parameters << 0 2 frame_defaults length 1 sub { frame_defaults exch get dup load } for >> def } ifelse
 
 "shapes.gml" run
+"pack.gml" run
 
-/frame_stages [ /frame_check /frame_load /frame_box /frame_lattice /frame_carve /frame_split
-  /frame_struts /frame_measure /frame_write /frame_table ] def
+/frame_stages [ /frame_check /frame_load /frame_box /frame_lattice /frame_carve /frame_split /frame_pack
+  /frame_struts /frame_pins /frame_measure /frame_write /frame_table ] def
 
 % frame_run: every stage in turn over a new frame dictionary, left in `frame`.
 /frame_run {
@@ -80,6 +81,7 @@
   size 0 ge /size "size must be 0 (keep the scan's size) or a positive number of mm" frame_param
   density 0 gt /density "density must be a positive number of g/cm3" frame_param
   price 0 ge /price "price must be 0 or more (per gram)" frame_param
+  pack_check
 } def
 
 % frame frame_load: /mesh /stem /path (the artefact in mm), /solid (holes capped: carving,
@@ -97,6 +99,7 @@
     :mesh bbox exch sub dup getX exch dup getY exch getZ max max !longest
     :mesh size :longest div scale !mesh
   } if
+  :mesh pack_turn !orient !mesh
   realtime !t_load
   :mesh closeholes !holes !solid
   % A mesh of degenerate triangles, or one flat as a sheet, has nothing to hold: refused here
@@ -120,7 +123,7 @@
     "the artefact is " :across 1 fixed concat " mm across, which looks like the wrong units; set -D units=mm, cm, m or in" concat warn
   } if
   :F << /path :path /stem :stem /mesh :mesh /solid :solid /holes :holes /amin :amin /amax :amax /asize :asize
-        /t_load :t_load /t_bvh :t_bvh >> { put :F } forall pop
+        /orient :orient /t_load :t_load /t_bvh :t_bvh >> { put :F } forall pop
 } def
 
 % frame frame_box: /lo /hi (the artefact plus margin, grown to whole cells about its centre),
@@ -276,6 +279,23 @@
         /p :best /point get /n :best /normal get /t_split :t_split /t_loose :t_split >> { put :F } forall pop
 } def
 
+% frame frame_pack: what packaging adds to the halves' segments (scripts/lib/pack.gml): the
+% pads that will carry the pins (/pininfo), feelers towards unsupported parts of the artefact
+% (/coverage), the label's strokes (/blabel /alabel) and the cuts that fit a half to the bed
+% (/bcuts /acuts). h is the node grid's step (the cell, for lattices without lattice_step).
+/frame_pack {
+  usereg !F
+  :F /below get !below  :F /above get !above  :F /solid get !solid  :F /p get !p  :F /n get !n
+  :F /lo get !lo  :F /hi get !hi  :F /cell get !c  :F /reach get !reach
+  /lattice_step where { pop :c lattice_step mul } { :c } ifelse !h
+  :below :above :solid :p :n :lo :hi :h :c pack_pads !pininfo !above !below
+  :below :above :F /mesh get :solid :p :n :lo :hi :h :c :reach pack_support !coverage !above !below
+  :below :lo :hi :h :p :n true pack_label !blabel !below  :above :lo :hi :h :p :n false pack_label !alabel !above
+  :below :solid :lo :hi :h :c :p :n true pack_bedcuts !bcuts !below  :above :solid :lo :hi :h :c :p :n false pack_bedcuts !acuts !above
+  :F << /below :below /above :above /pininfo :pininfo /coverage :coverage /blabel :blabel /alabel :alabel
+        /bcuts :bcuts /acuts :acuts >> { put :F } forall pop
+} def
+
 % frame frame_struts: /base and /summit, the halves' meshes: the struts joined into one solid
 % per half (joints=solidify) or the paper's prisms, each cut at the plane; /bstats /astats and
 % the clearance certificates /bcert /acert.
@@ -296,6 +316,21 @@
   realtime !t_struts
   :F << /below :below /above :above /base :base /summit :summit /bstats :bstats /astats :astats
         /bcert :bcert /acert :acert /t_struts :t_struts >> { put :F } forall pop
+} def
+
+% frame frame_pins: the pins built on the base's flat face and the sockets into the summit's
+% (the halves before them kept in pack_prepin, for what lies past the plane), the clearance
+% certified again when there are pins, and each half cut into pieces that fit the bed.
+/frame_pins {
+  usereg !F
+  :F /base get !base  :F /summit get !summit  :F /solid get !solid  :F /cell get !c
+  /pack_prepin << /base :base /summit :summit >> def
+  :base :summit :F /p get :F /n get :F /pininfo get pack_pins !pininfo !summit !base
+  :pininfo /count get 0 gt {
+    :F /bcert :base :solid clearance clearanceof put  :F /acert :summit :solid clearance clearanceof put
+  } if
+  :F << /base :base /summit :summit /pininfo :pininfo
+        /bedb :base :F /bcuts get :c pack_bedpieces /beda :summit :F /acuts get :c pack_bedpieces >> { put :F } forall pop
 } def
 
 % frame frame_measure: the fit, measured on what is written: the distance from each solid to the

@@ -37,7 +37,7 @@
            /volume_error_mm3 :uv /error get /ray_spacing_mm :uv /spacing get >> !vinfo
       } ifelse
       realtime !t_w1
-      :m :p :pull plane pastplane !past
+      :name :m pack_unpinned :p :pull plane pastplane !past
       :m bbox exch sub dup getX exch dup getY exch getZ mul mul !boxvol
       :vol density mul 1000 div !mass
       << /name :name /file :file /triangles :m length /volume_mm3 :vol
@@ -57,8 +57,10 @@
       "the " :q /name get concat " comes out as " concat :q frame_pieces 0 fixed concat
       " separate pieces, not one part: print them apart, or change the cell, radius or split (see parts/solid/pieces in the report)" concat warn
   } if } forall
+  :prefix "base" :F /bedb get pack_write_pieces :prefix "summit" :F /beda get pack_write_pieces concat !pieceinfo
   "write glb" 0.29 progress
-  [ [ "base" :base (0.85,0.55,0.2) ] [ "summit" :summit (0.2,0.5,0.85) ] [ "artefact" :mesh (0.9,0.9,0.85) ] ]
+  % the artefact coloured by how far it lies from the nearest strut (pack_bands)
+  [ [ "base" :base (0.85,0.55,0.2) ] [ "summit" :summit (0.2,0.5,0.85) ] :below :above :mesh :solid :reach :c pack_bands ]
     :prefix "_frame.glb" concat savescene
   "write 3mf" 0.30 progress
   % for a print service: both halves as named, coloured objects in millimetres
@@ -67,9 +69,14 @@
   % the preview: the summit lifted off along its pull direction +n by 0.6 of the box's height
   % along n, seen with n up, so the cavity, the artefact in it and both halves show apart
   [ [ "base" :base (0.85,0.55,0.2) ] [ "summit" :summit :n :hi :lo sub :n dot abs 0.6 mul mul translate (0.2,0.5,0.85) ]
-    [ "artefact" :mesh (0.9,0.9,0.85) ] ] << /up :n >> [ 800 600 ] :prefix "_preview.png" concat render
+    [ "artefact" :mesh (0.9,0.9,0.85) ] :n :hi :lo sub :n dot abs 0.6 mul mul :F /blabel get :F /alabel get pack_label_parts ]
+    << /up :n >> [ 800 600 ] :prefix "_preview.png" concat render
+  :F /blabel get :base :n :prefix pack_label_closeup
   << /artefact << /path :path /triangles :mesh length /bbox_mm [ :amin :amax ] >>
      /parameters frame_parameters
+     /orientation :F /orient get /pins :F /pininfo get /label << /base :F /blabel get /summit :F /alabel get >>
+     /coverage :F /coverage get
+     /bed << /size_mm bed "" eq { null } { bed bedsize } ifelse /cuts << /base :F /bcuts get /summit :F /acuts get >> /pieces :pieceinfo >>
      /parts :parts
      /struts :below length :above length add
      /min_clearance_mm :clear
@@ -135,6 +142,7 @@
     "  HALVES OVERLAP up to " print :report /halves_overlap_mm3 get 1 fixed print " mm3 past the plane: base reaches " print
     :parts 0 get /past_plane_mm get 3 fixed print " mm past it, summit " print :parts 1 get /past_plane_mm get 3 fixed print " mm\n" print
   } if
+  :F /orient get :F /pininfo get pack_table
   /lattice_field where { pop
     :report /lattice get !lat
     "  lattice field: contact radius " print :lat /contact_radius_mm get 3 fixed print " mm, mass " print :lat /mass_g get 2 fixed print

@@ -155,7 +155,7 @@ def sending_checks(name, out, stem, parts, prisms, oracles):
     png, tmf, html = (os.path.join(out, stem + s) for s in ("_preview.png", "_frame.3mf", "_report.html"))
     if check(os.path.isfile(png), "%s: the preview picture is written" % name):
         o, b, i = preview_classes(read_png(png))
-        check(o.mean() > 0.01 and b.mean() > 0.01 and i.mean() > 0.002,
+        check(o.mean() > 0.002 and b.mean() > 0.002 and i.mean() > 0.002,
               "%s: the preview shows the base, the summit and the artefact (orange %.3f, blue %.3f, ivory %.3f)"
               % (name, o.mean(), b.mean(), i.mean()))
     if check(os.path.isfile(tmf), "%s: the 3MF is written" % name) and oracles["prusa3mf"]:

@@ -21,5 +21,5 @@ frame_stages length ==
 % expect: [0.75 0.75]
 % expect: true
 % expect: true
-% expect: 10
+% expect: 12
 % expect: 2
