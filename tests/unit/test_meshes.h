@@ -110,4 +110,16 @@ inline Mesh soup(const Mesh& in) {
   return m;
 }
 
+// Lines along x, y and z through a regular grid of points from lo to hi (fit and lattice tests).
+inline gk::Lines grid(V3 lo, V3 hi, double step) {
+  gk::Lines l;
+  for (double a = lo.x; a <= hi.x + 1e-9; a += step)
+    for (double b = lo.y; b <= hi.y + 1e-9; b += step) l.push_back({{a, b, lo.z}, {a, b, hi.z}});
+  for (double a = lo.x; a <= hi.x + 1e-9; a += step)
+    for (double c = lo.z; c <= hi.z + 1e-9; c += step) l.push_back({{a, lo.y, c}, {a, hi.y, c}});
+  for (double b = lo.y; b <= hi.y + 1e-9; b += step)
+    for (double c = lo.z; c <= hi.z + 1e-9; c += step) l.push_back({{lo.x, b, c}, {hi.x, b, c}});
+  return l;
+}
+
 }  // namespace testmesh
