@@ -17,12 +17,14 @@
 #include "scene.h"
 #include "solidify.h"
 #include "test_meshes.h"
+#include "octet_lines.h"
 
 using namespace gk;
+using testmesh::kDirs110;
+using testmesh::octetLines;
+using testmesh::relDiff;
 
 namespace {
-
-const V3 kDirs110[6] = {{1, 1, 0}, {1, -1, 0}, {1, 0, 1}, {1, 0, -1}, {0, 1, 1}, {0, 1, -1}};
 
 // True when segment pq crosses triangle abc properly (not merely touching), with a tolerance
 // relative to the triangle's size.
@@ -111,8 +113,6 @@ void checkSolid(const Mesh& m, size_t components, bool bruteForce = true, const 
   if (ls) CHECK(reachPastPrisms(m, *ls, radius) < 1e-6 * norm(m.bbox().size()));
 }
 
-double relDiff(double a, double b) { return std::fabs(a - b) / std::fabs(b); }
-
 // Struts between the FCC nodes (cell a, n cells per axis, from the origin) that are nearest
 // neighbours, each node jittered by up to `jitter` per axis.
 Lines octetStruts(int cells, double a, double jitter, unsigned seed) {
@@ -138,106 +138,7 @@ Lines octetStruts(int cells, double a, double jitter, unsigned seed) {
   return out;
 }
 
-// The octet's lattice lines through the box [0, cells*a]^3, clipped to it (long segments that
-// cross at the nodes), as the frame script builds them: one ray per line through the FCC nodes.
-Lines octetLines(int cells, double a) {
-  std::vector<Ray> rays;
-  const int N = 2 * cells;
-  const double far = 4 * cells * a;
-  for (V3 d0 : kDirs110) {
-    const V3 d = normalized(d0);
-    std::vector<std::array<long, 3>> seen;
-    for (int i = 0; i <= N; ++i)
-      for (int j = 0; j <= N; ++j)
-        for (int k = 0; k <= N; ++k) {
-          if ((i + j + k) % 2) continue;
-          const V3 p{i * a / 2, j * a / 2, k * a / 2};
-          const V3 q = p - d * dot(p, d);  // the line's foot: one key per line
-          std::array<long, 3> key{std::lround(q.x * 64 / a), std::lround(q.y * 64 / a), std::lround(q.z * 64 / a)};
-          if (std::find(seen.begin(), seen.end(), key) != seen.end()) continue;
-          seen.push_back(key);
-          rays.push_back({p - d * far, d});
-        }
-  }
-  return clip(rays, {0, 0, 0}, {cells * a, cells * a, cells * a});
-}
-
 }  // namespace
-
-// ---------------------------------------------------------------------------- hull
-
-TEST_CASE("solidify: exact hull of random and degenerate point sets") {
-  std::mt19937 rng(5);
-  std::uniform_int_distribution<int64_t> u(-1000, 1000);
-  HullWorkspace ws;
-  std::vector<std::array<uint32_t, 3>> tris;
-  for (int trial = 0; trial < 50; ++trial) {
-    std::vector<IP3> p(4 + trial * 7);
-    for (auto& q : p) q = {u(rng), u(rng), trial % 3 == 0 ? u(rng) / 100 * 100 : u(rng)};  // many coplanar ties
-    REQUIRE(convexHull(p.data(), p.size(), ws, tris));
-    Mesh m;
-    for (auto& q : p) m.V.push_back(V3(double(q.x), double(q.y), double(q.z)));
-    m.F = tris;
-    // drop unreferenced vertices for analyze's counts
-    const MeshStats s = analyze(m);
-    CHECK(s.boundary_edges == 0);
-    CHECK(s.nonmanifold_edges == 0);
-    CHECK(s.oriented);
-    CHECK(s.volume > 0);
-    // every point is behind or on every face
-    bool convex = true;
-    for (auto& t : tris) {
-      const V3 a = m.V[t[0]], b = m.V[t[1]], c = m.V[t[2]];
-      const V3 nn = cross(b - a, c - a);
-      for (auto& q : m.V) convex &= dot(nn, q - a) <= 1e-9;
-    }
-    CHECK(convex);
-  }
-  std::vector<IP3> flat = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {5, 5, 0}};
-  CHECK_FALSE(convexHull(flat.data(), flat.size(), ws, tris));
-  std::vector<IP3> cube;
-  for (int i = 0; i < 8; ++i) cube.push_back({i & 1, (i >> 1) & 1, (i >> 2) & 1});
-  cube.push_back({0, 0, 0});  // a duplicate
-  cube.push_back({1, 0, 0});
-  REQUIRE(convexHull(cube.data(), cube.size(), ws, tris));
-  CHECK(tris.size() == 12);
-}
-
-// ---------------------------------------------------------------------------- graph
-
-TEST_CASE("solidify: node finding splits crossings, merges shared ends, drops duplicates") {
-  Lines ls = {{{-10, 0, 0}, {10, 0, 0}}, {{0, -10, 0}, {0, 10, 0}},  // a crossing
-              {{10, 0, 0}, {20, 0, 0}},                            // collinear, end to end
-              {{5, 0, 0}, {5, 5, 0}},                              // T on the first
-              {{12, 0, 0}, {15, 0, 0}}};                           // overlaps the third
-  LatticeGraph g = buildLatticeGraph(ls);
-  // nodes: the ends, the crossing (0,0,0), (5,0,0) split point, 12 and 15 on the third
-  std::vector<uint32_t> comp;
-  CHECK(graphComponents(g, comp) == 1);
-  CHECK(g.crossings == 1);  // (0,0,0); the T and the overlap split at input ends
-  size_t maxVal = 0;
-  for (uint32_t v = 0; v < g.nodes.size(); ++v) maxVal = std::max(maxVal, g.valence(v));
-  CHECK(maxVal == 4);
-  // strut count: x axis -10..0..5..10..12..15..20 (6), y axis 2, T 1; overlap duplicates gone
-  CHECK(g.struts.size() == 9);
-  CHECK(g.duplicates == 1);
-}
-
-TEST_CASE("solidify: lattice lines clipped to a box become the octet's struts") {
-  const Lines lines = octetLines(3, 10);
-  LatticeGraph g = buildLatticeGraph(lines);
-  // interior FCC nodes have 12 struts
-  size_t twelve = 0;
-  for (uint32_t v = 0; v < g.nodes.size(); ++v) twelve += g.valence(v) == 12;
-  CHECK(twelve > 0);
-  double lenSegs = totalLength(lines), lenStruts = 0;
-  for (auto& s : g.struts) lenStruts += norm(g.nodes[s.b] - g.nodes[s.a]);
-  CHECK(relDiff(lenStruts, lenSegs) < 1e-9);
-  for (auto& s : g.struts) CHECK(norm(g.nodes[s.b] - g.nodes[s.a]) <= 10 / std::sqrt(2.0) + 1e-9);
-}
-
-// ---------------------------------------------------------------------------- solidify
-
 TEST_CASE("solidify: a single strut is exactly its prism") {
   const Lines ls = {{{0, 0, 0}, {10, 3, -2}}};
   SolidifyStats st;
