@@ -21,24 +21,6 @@ Sandbox& sandbox() {
   return s;
 }
 
-fs::path resolvePath(const fs::path& p) {
-  std::error_code ec;
-  fs::path abs = fs::absolute(p, ec);
-  if (ec) abs = p;
-  fs::path r = fs::weakly_canonical(abs, ec);
-  if (ec) r = abs.lexically_normal();
-  return r;
-}
-
-bool pathUnder(const fs::path& p, const fs::path& dir) {
-  auto pi = p.begin(), di = dir.begin();
-  for (; di != dir.end(); ++di, ++pi) {
-    if (di->empty()) continue;  // a trailing separator
-    if (pi == p.end() || *pi != *di) return false;
-  }
-  return true;
-}
-
 namespace {
 
 void addUnique(std::vector<fs::path>& v, const fs::path& p) {

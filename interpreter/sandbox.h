@@ -61,9 +61,8 @@ struct Sandbox {
 // The process's policy (one interpreter per process in gmlrun; the operators consult this).
 Sandbox& sandbox();
 
-// The path made absolute, `.`/`..` removed and symlinks resolved as far as the path exists.
-std::filesystem::path resolvePath(const std::filesystem::path& p);
-// True when `p` (resolved) is `dir` or lies below it (both resolved).
-bool pathUnder(const std::filesystem::path& p, const std::filesystem::path& dir);
+// The one path resolver (ops/system/safefs.h), also the glTF reader's.
+using gk::pathUnder;
+using gk::resolvePath;
 
 }  // namespace gml

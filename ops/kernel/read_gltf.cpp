@@ -145,32 +145,17 @@ struct GltfFolder {
   std::string refused;   // why the first buffer that could not be read was refused
 };
 
-fs::path resolvedPath(const fs::path& p) {
-  std::error_code ec;
-  fs::path abs = fs::absolute(p, ec);
-  if (ec) abs = p;
-  fs::path r = fs::weakly_canonical(abs, ec);
-  return ec ? abs.lexically_normal() : r;
-}
-
 bool insideGltfFolder(const std::string& path, void* user) {
   auto* g = static_cast<GltfFolder*>(user);
-  const fs::path r = resolvedPath(path);
-  auto ri = r.begin();
-  for (auto bi = g->base.begin(); bi != g->base.end(); ++bi, ++ri) {
-    if (bi->empty()) continue;
-    if (ri == r.end() || *ri != *bi) {
-      if (g->escaped.empty()) g->escaped = path;
-      return false;
-    }
-  }
-  return true;
+  if (pathUnder(resolvePath(path), g->base)) return true;
+  if (g->escaped.empty()) g->escaped = path;
+  return false;
 }
 
 // Opens a buffer below the glTF's folder handle (a FIFO or device is refused after an O_NONBLOCK
 // open, never read: tinygltf's own FileExists fopen()s, which blocks on a FIFO).
 int openGltfBuffer(const std::string& path, GltfFolder* g, int flags) {
-  const fs::path rel = resolvedPath(path).lexically_relative(g->base);
+  const fs::path rel = resolvePath(path).lexically_relative(g->base);
   if (g->dir < 0 || rel.empty()) return ::open(path.c_str(), flags | O_CLOEXEC);
   return openBeneath(g->dir, rel, flags);
 }
@@ -295,7 +280,7 @@ Mesh readGltf(const Ctx& c, std::string_view data, bool binary) {
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(noImageLoader, nullptr);
   const std::string baseDir = fs::path(c.path).parent_path().string();
-  GltfFolder folder{resolvedPath(baseDir.empty() ? fs::path(".") : fs::path(baseDir)), {}, c.in->dir.get(), c.maxBytes, {}};
+  GltfFolder folder{resolvePath(baseDir.empty() ? fs::path(".") : fs::path(baseDir)), {}, c.in->dir.get(), c.maxBytes, {}};
   // URIs are relative to the folder of the path as given; when that is not the folder the file
   // was opened in (the path is a symlink to a file elsewhere), that folder is opened now.
   Fd ownDir;

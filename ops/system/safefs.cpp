@@ -279,4 +279,22 @@ bool isTemporaryName(const std::string& name, long* pid) {
   return true;
 }
 
+fs::path resolvePath(const fs::path& p) {
+  std::error_code ec;
+  fs::path abs = fs::absolute(p, ec);
+  if (ec) abs = p;
+  fs::path r = fs::weakly_canonical(abs, ec);
+  if (ec) r = abs.lexically_normal();
+  return r;
+}
+
+bool pathUnder(const fs::path& p, const fs::path& dir) {
+  auto pi = p.begin(), di = dir.begin();
+  for (; di != dir.end(); ++di, ++pi) {
+    if (di->empty()) continue;  // a trailing separator
+    if (pi == p.end() || *pi != *di) return false;
+  }
+  return true;
+}
+
 }  // namespace gk

@@ -101,4 +101,9 @@ void beforeCreatingIn(int dir);
 // True when `name` has the form of this project's temporaries: ".NAME.tmp-PID-XXXXXXXXXXXX".
 bool isTemporaryName(const std::string& name, long* pid = nullptr);
 
+// The path made absolute, `.`/`..` removed and symlinks resolved as far as the path exists.
+std::filesystem::path resolvePath(const std::filesystem::path& p);
+// True when `p` (resolved) is `dir` or lies below it (both resolved).
+bool pathUnder(const std::filesystem::path& p, const std::filesystem::path& dir);
+
 }  // namespace gk
