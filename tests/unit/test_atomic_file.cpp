@@ -32,7 +32,7 @@ TEST_CASE("mesh io: atomic writes leave no temporary and never touch the old fil
   // A write that fails half way (file size limit): old content kept, no temporary left.
   const std::string big = tmp / "big.stl";
   writeBytes(big, "original");
-  const Mesh sphere = icosphere(5, 1.0, V3(0, 0, 0));  // 20480 triangles, 1 MB of STL
+  const Mesh sphere = testmesh::icosphere(1.0, 5, V3(0, 0, 0));  // 20480 triangles, 1 MB of STL
   rlimit old{};
   REQUIRE(getrlimit(RLIMIT_FSIZE, &old) == 0);
   auto oldHandler = std::signal(SIGXFSZ, SIG_IGN);

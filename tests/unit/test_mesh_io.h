@@ -62,36 +62,14 @@ inline bool hasTempFiles(const fs::path& dir) {
 
 inline Mesh unitCube() { return testmesh::cube({0, 0, 0}, {1, 1, 1}); }
 
-// A closed, outward-oriented sphere approximation: a subdivided icosahedron.
-inline Mesh icosphere(int subdivisions, double radius, V3 center) {
-  const double t = (1 + std::sqrt(5.0)) / 2;
-  Mesh m;
-  m.V = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-         {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  m.F = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-         {11, 10, 2}, {10, 7, 6}, {7, 1, 8},   {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-         {3, 8, 9},  {4, 9, 5},  {2, 4, 11},  {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
-  for (int s = 0; s < subdivisions; ++s) {
-    std::map<std::pair<uint32_t, uint32_t>, uint32_t> mid;
-    auto midpoint = [&](uint32_t a, uint32_t b) {
-      auto key = std::minmax(a, b);
-      auto it = mid.find(key);
-      if (it != mid.end()) return it->second;
-      m.V.push_back((m.V[a] + m.V[b]) * 0.5);
-      return mid[key] = static_cast<uint32_t>(m.V.size() - 1);
-    };
-    std::vector<std::array<uint32_t, 3>> F;
-    for (auto f : m.F) {
-      const uint32_t a = midpoint(f[0], f[1]), b = midpoint(f[1], f[2]), c = midpoint(f[2], f[0]);
-      F.push_back({f[0], a, c});
-      F.push_back({f[1], b, a});
-      F.push_back({f[2], c, b});
-      F.push_back({a, b, c});
-    }
-    m.F = std::move(F);
-  }
-  for (auto& p : m.V) p = center + normalized(p) * radius;
-  return m;
+// Checks that m has nf triangles and nv vertices and bounds a closed, oriented solid of that volume.
+inline void checkClosedSolid(const Mesh& m, size_t nf, size_t nv, double volume) {
+  CHECK(m.F.size() == nf);
+  CHECK(m.V.size() == nv);
+  const MeshStats st = analyze(m);
+  CHECK(st.closed());
+  CHECK(st.oriented);
+  CHECK(st.volume == doctest::Approx(volume));
 }
 
 // The message of the GeomError that f throws; fails the test if it throws nothing or something else.

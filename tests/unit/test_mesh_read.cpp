@@ -102,7 +102,7 @@ TEST_CASE("mesh io: malformed input throws GeomError naming the file") {
 
 TEST_CASE("mesh io: random corruption of valid files never crashes") {
   TempDir tmp("mesh_fuzz");
-  const Mesh sphere = icosphere(1, 1.0, V3(0, 0, 0));
+  const Mesh sphere = testmesh::icosphere(1.0, 1, V3(0, 0, 0));
   std::mt19937 rng(777);
   for (const std::string ext : {".stl", ".obj", ".ply", ".off", ".gltf", ".glb"}) {
     const std::string good = tmp / ("good" + ext);

@@ -3,7 +3,7 @@
 
 TEST_CASE("mesh io: round trip through every writable format") {
   TempDir tmp("mesh_rt");
-  const Mesh sphere = icosphere(3, 25.0, V3(100, -40, 7.5));
+  const Mesh sphere = testmesh::icosphere(25.0, 3, V3(100, -40, 7.5));
   const Mesh cube = translate(scale(unitCube(), V3(10, 20, 30)), V3(-5, 3, 1000));
   for (const std::string ext : {".stl", ".obj", ".ply", ".off", ".gltf", ".glb", ".STL", ".Obj"}) {
     for (const Mesh* src : {&sphere, &cube}) {

@@ -16,13 +16,7 @@ TEST_CASE("mesh io: OBJ with polygons, negative indices and v/vt/vn forms") {
   s += "f 2 4 8 6\n";
   s += "l 1 2\np 3\n";
   writeBytes(path, s);
-  const Mesh m = loadMesh(path);
-  CHECK(m.F.size() == 12);
-  CHECK(m.V.size() == 8);
-  const MeshStats st = analyze(m);
-  CHECK(st.closed());
-  CHECK(st.oriented);
-  CHECK(st.volume == doctest::Approx(1.0));
+  checkClosedSolid(loadMesh(path), 12, 8, 1.0);
 }
 
 TEST_CASE("mesh io: OBJ numbers are read exactly as from_chars reads them") {

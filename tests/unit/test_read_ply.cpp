@@ -11,13 +11,7 @@ TEST_CASE("mesh io: ASCII PLY with vertex colours and quads") {
   for (int i = 0; i < 8; ++i) s += std::to_string(i & 1) + " " + std::to_string((i >> 1) & 1) + " " + std::to_string((i >> 2) & 1) + " 255 128 0\r\n";
   s += "4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 0 4 6 2\n4 1 3 7 5\n";
   writeBytes(path, s);
-  const Mesh m = loadMesh(path);
-  CHECK(m.F.size() == 12);
-  CHECK(m.V.size() == 8);
-  const MeshStats st = analyze(m);
-  CHECK(st.closed());
-  CHECK(st.oriented);
-  CHECK(st.volume == doctest::Approx(1.0));
+  checkClosedSolid(loadMesh(path), 12, 8, 1.0);
 }
 
 namespace {

@@ -38,13 +38,7 @@ TEST_CASE("mesh io: ASCII STL, several solids, upper case keywords, odd normals"
              "FACET NORMAL 0 0 0\r\nOUTER LOOP\r\nVERTEX 0 0 0\r\nVERTEX 0 0 1\r\nVERTEX 0 1 0\r\nENDLOOP\r\nENDFACET\r\n"
              "facet normal 1 1 1\nouter loop\nvertex 1e0 0 0\nvertex +0 1 0\nvertex 0 0 1.0\nendloop\nendfacet\n"
              "endsolid second\n");
-  const Mesh m = loadMesh(path);
-  CHECK(m.F.size() == 4);
-  CHECK(m.V.size() == 4);
-  const MeshStats s = analyze(m);
-  CHECK(s.closed());
-  CHECK(s.oriented);
-  CHECK(s.volume == doctest::Approx(1.0 / 6));
+  checkClosedSolid(loadMesh(path), 4, 4, 1.0 / 6);
 }
 
 TEST_CASE("mesh io: binary STL whose header starts with 'solid'") {
@@ -60,7 +54,7 @@ TEST_CASE("mesh io: binary STL whose header starts with 'solid'") {
 
 TEST_CASE("mesh io: unwelded STL welds to a closed mesh") {
   TempDir tmp("mesh_weld");
-  const Mesh sphere = icosphere(2, 3.0, V3(1, 2, 3));
+  const Mesh sphere = testmesh::icosphere(3.0, 2, V3(1, 2, 3));
   const std::string path = tmp / "soup.stl";
   writeBytes(path, binaryStl(sphere, "each triangle has its own corners"));
   const Mesh soup = loadMeshSoup(path);
