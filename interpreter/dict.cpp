@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "hash.h"
 #include "names.h"
 
 namespace gml {
@@ -26,27 +27,22 @@ Value normKey(const Value& k) {
   return c;
 }
 
-static uint64_t mix(uint64_t x) {
-  x ^= x >> 33;
-  x *= 0xff51afd7ed558ccdull;
-  x ^= x >> 33;
-  return x;
-}
+using gk::hashMix;
 
 uint64_t hashKey(const Value& k) {
   switch (k.type) {
     case T::Name: return hashName(k.name);
-    case T::Int: return mix(uint64_t(k.i)) * 0x9E3779B97F4A7C15ull;
-    case T::Real: { uint64_t b; std::memcpy(&b, &k.r, 8); return mix(b) * 0x9E3779B97F4A7C15ull; }
+    case T::Int: return hashMix(uint64_t(k.i)) * gk::kHashSpread;
+    case T::Real: { uint64_t b; std::memcpy(&b, &k.r, 8); return hashMix(b) * gk::kHashSpread; }
     case T::Bool: return k.b ? 0x1234567ull << 32 : 0x7654321ull << 32;
     case T::Vec2:
     case T::Vec3: {
       uint64_t h = 0;
-      for (int i = 0; i < 3; i++) { uint64_t b; std::memcpy(&b, &k.v[i], 8); h = mix(h ^ b); }
-      return h * 0x9E3779B97F4A7C15ull;
+      for (int i = 0; i < 3; i++) { uint64_t b; std::memcpy(&b, &k.v[i], 8); h = gk::hashCombine(h, b); }
+      return h * gk::kHashSpread;
     }
-    case T::Op: return mix(uint64_t(uintptr_t(k.op))) * 0x9E3779B97F4A7C15ull;
-    default: return mix(uint64_t(uintptr_t(k.ref.obj)) ^ (uint64_t(k.ref.off) << 40) ^ k.len) * 0x9E3779B97F4A7C15ull;
+    case T::Op: return hashMix(uint64_t(uintptr_t(k.op))) * gk::kHashSpread;
+    default: return hashMix(uint64_t(uintptr_t(k.ref.obj)) ^ (uint64_t(k.ref.off) << 40) ^ k.len) * gk::kHashSpread;
   }
 }
 

@@ -1,6 +1,7 @@
 // dict.h: PostScript dictionaries, open-addressed hash tables keyed by values. Names hash by id,
 // so a lookup on the hot path is a multiply, a mask and one or two compares.
 #pragma once
+#include "hash.h"
 #include "value.h"
 
 namespace gml {
@@ -46,7 +47,7 @@ inline uint64_t gDictEpoch = 1;
 Value normKey(const Value& k);
 uint64_t hashKey(const Value& k);
 
-inline uint64_t hashName(uint32_t id) { return uint64_t(id) * 0x9E3779B97F4A7C15ull; }
+inline uint64_t hashName(uint32_t id) { return uint64_t(id) * gk::kHashSpread; }
 
 inline Value* DictObj::findName(uint32_t id) {
   size_t mask = slots.size() - 1;

@@ -2,6 +2,8 @@
 // weld's exact path is a flat open-addressing hash on the coordinate bits, prefetched, O(V).
 #include "mesh_ops.h"
 
+#include "hash.h"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -64,15 +66,7 @@ namespace {
 
 inline uint64_t bitsOf(double d) { return std::bit_cast<uint64_t>(d + 0.0); }  // -0 -> +0
 
-inline uint64_t hashPoint(const V3& p) {
-  uint64_t h = bitsOf(p.x) * 0x9E3779B97F4A7C15ull;
-  h ^= bitsOf(p.y) * 0xC2B2AE3D27D4EB4Full;
-  h ^= bitsOf(p.z) * 0x165667B19E3779F9ull;
-  h ^= h >> 29;
-  h *= 0xBF58476D1CE4E5B9ull;
-  h ^= h >> 32;
-  return h;
-}
+inline uint64_t hashPoint(const V3& p) { return hashWords(bitsOf(p.x), bitsOf(p.y), bitsOf(p.z)); }
 
 inline bool samePoint(const V3& a, const V3& b) {
   return bitsOf(a.x) == bitsOf(b.x) && bitsOf(a.y) == bitsOf(b.y) && bitsOf(a.z) == bitsOf(b.z);
@@ -109,9 +103,7 @@ struct CellKey {
 };
 struct CellHash {
   size_t operator()(const CellKey& k) const {
-    uint64_t h = static_cast<uint64_t>(k.x) * 0x9E3779B97F4A7C15ull ^ static_cast<uint64_t>(k.y) * 0xC2B2AE3D27D4EB4Full ^
-                 static_cast<uint64_t>(k.z) * 0x165667B19E3779F9ull;
-    return static_cast<size_t>(h ^ (h >> 31));
+    return static_cast<size_t>(hashWords(uint64_t(k.x), uint64_t(k.y), uint64_t(k.z)));
   }
 };
 

@@ -1,6 +1,8 @@
 // read_stl.cpp: binary and ASCII STL, and the binary STL loader that welds while it reads.
 #include "mesh_io_detail.h"
 
+#include "hash.h"
+
 namespace gk::io {
 
 namespace {
@@ -124,12 +126,7 @@ namespace {
 inline uint64_t hashFloats(const float* p) {
   uint32_t b[3];
   std::memcpy(b, p, sizeof b);
-  uint64_t h = (uint64_t(b[0]) << 32 | b[1]) * 0x9E3779B97F4A7C15ull;
-  h ^= uint64_t(b[2]) * 0xC2B2AE3D27D4EB4Full;
-  h ^= h >> 29;
-  h *= 0xBF58476D1CE4E5B9ull;
-  h ^= h >> 32;
-  return h;
+  return hashCombine(hashMix(uint64_t(b[0]) << 32 | b[1]), b[2]);
 }
 
 }  // namespace
