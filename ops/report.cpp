@@ -1,10 +1,11 @@
 // report.cpp: what scripts need to write reports: writejson (a dictionary or array as JSON,
-// atomically), fixed (a number as text with n decimals), pathstem, realtime and warn.
+// by nlohmann-json, atomically), fixed (a number as text with n decimals), pathstem, realtime and warn.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 
 #include "geomvalues.h"
+#include "json_out.h"
 #include "mesh_io.h"
 #include "report.h"
 #include "sandbox.h"
@@ -12,84 +13,37 @@
 namespace gml {
 namespace {
 
-void jsonString(std::string& o, std::string_view s) {
-  o += '"';
-  for (unsigned char c : s) {
-    switch (c) {
-      case '"': o += "\\\""; break;
-      case '\\': o += "\\\\"; break;
-      case '\n': o += "\\n"; break;
-      case '\t': o += "\\t"; break;
-      default:
-        if (c < 0x20) {
-          char b[8];
-          std::snprintf(b, sizeof b, "\\u%04x", c);
-          o += b;
-        } else {
-          o += char(c);
-        }
-    }
-  }
-  o += '"';
-}
+// Reals with 10 significant digits, as the report always had them (gk::jsonNumber).
+nlohmann::json jsonReal(double d) { return gk::jsonNumber(d, 10); }
 
-void jsonNumber(std::string& o, double d) {
-  if (!std::isfinite(d)) { o += "null"; return; }
-  char b[32];
-  std::snprintf(b, sizeof b, "%.10g", d);
-  o += b;
-}
-
-// Iterative depth limit: reports are shallow; refuse absurd nesting rather than recurse deeply.
-void toJson(std::string& o, const Value& v, int depth, int indent) {
+// Reports are shallow: refuse absurd nesting rather than recurse deeply.
+nlohmann::json toJson(const Value& v, int depth) {
   if (depth > 64) raise(Err::limitcheck, "JSON nesting deeper than 64");
-  std::string pad(size_t(indent) * 2, ' ');
   switch (v.type) {
-    case T::Null: o += "null"; return;
-    case T::Bool: o += v.b ? "true" : "false"; return;
-    case T::Int: o += std::to_string(v.i); return;
-    case T::Real: jsonNumber(o, v.r); return;
-    case T::String: jsonString(o, v.sv()); return;
-    case T::Name: jsonString(o, nameStr(v.name)); return;
+    case T::Null: return nullptr;
+    case T::Bool: return v.b;
+    case T::Int: return v.i;
+    case T::Real: return jsonReal(v.r);
+    case T::String: return std::string(v.sv());
+    case T::Name: return std::string(nameStr(v.name));
     case T::Vec2:
     case T::Vec3: {
-      o += '[';
-      for (int k = 0; k < vdim(v); k++) {
-        if (k) o += ", ";
-        jsonNumber(o, v.v[k]);
-      }
-      o += ']';
-      return;
+      nlohmann::json a = nlohmann::json::array();
+      for (int k = 0; k < vdim(v); k++) a.push_back(jsonReal(v.v[k]));
+      return a;
     }
     case T::Array: {
-      if (v.len == 0) { o += "[]"; return; }
-      o += "[\n";
-      for (uint32_t k = 0; k < v.len; k++) {
-        o += pad + "  ";
-        toJson(o, v.elems()[k], depth + 1, indent + 1);
-        o += k + 1 < v.len ? ",\n" : "\n";
-      }
-      o += pad + "]";
-      return;
+      nlohmann::json a = nlohmann::json::array();
+      for (uint32_t k = 0; k < v.len; k++) a.push_back(toJson(v.elems()[k], depth + 1));
+      return a;
     }
     case T::Dict: {
-      std::vector<std::pair<std::string, Value>> items;
+      nlohmann::json o = nlohmann::json::object();  // keys sorted, as std::map keeps them
       for (auto& s : v.dict()->slots)
-        if (s.key.type != T::Null) items.emplace_back(text(s.key), s.val);
-      std::sort(items.begin(), items.end(), [](auto& a, auto& b) { return a.first < b.first; });
-      if (items.empty()) { o += "{}"; return; }
-      o += "{\n";
-      for (size_t k = 0; k < items.size(); k++) {
-        o += pad + "  ";
-        jsonString(o, items[k].first);
-        o += ": ";
-        toJson(o, items[k].second, depth + 1, indent + 1);
-        o += k + 1 < items.size() ? ",\n" : "\n";
-      }
-      o += pad + "}";
-      return;
+        if (s.key.type != T::Null) o[text(s.key)] = toJson(s.val, depth + 1);
+      return o;
     }
-    default: jsonString(o, text(v)); return;
+    default: return text(v);
   }
 }
 
@@ -127,12 +81,7 @@ void op_warn(Interp& I) {
 
 }  // namespace
 
-std::string jsonText(const Value& v) {
-  std::string o;
-  toJson(o, v, 0, 0);
-  o += '\n';
-  return o;
-}
+std::string jsonText(const Value& v) { return gk::jsonDump(toJson(v, 0), 2) + '\n'; }
 
 GML_TABLE(reportOps, "reports",
   {"writejson", "dict|array path →", "Writes a value as JSON (keys sorted, vectors as lists) via a temporary file.", op_writejson, 2, 0, {tm::DICT | tm::ARR, tm::STR}},

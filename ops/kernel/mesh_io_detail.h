@@ -21,6 +21,7 @@
 #include <vector>
 #include <unistd.h>
 
+#include "fptraps.h"
 #include "mesh_io.h"
 
 namespace gk::io {
@@ -156,6 +157,7 @@ inline bool parseReal(const char*& p, const char* e, double& out) {
     const size_t len = std::min<size_t>(static_cast<size_t>(r.ptr - q), sizeof tmp - 1);
     std::memcpy(tmp, q, len);
     tmp[len] = 0;
+    FpTrapsOff off;  // the overflow to +-inf is meant: the coordinate check refuses it with a message
     out = std::strtod(tmp, nullptr);
   } else if (r.ec != std::errc()) {
     return false;

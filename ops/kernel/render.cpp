@@ -3,6 +3,8 @@
 // of rays; one primary ray a pixel and one shadow ray a hit, rows spread over the threads.
 #include "render.h"
 
+#include "fptraps.h"
+
 #include <embree3/rtcore.h>
 
 #include <algorithm>
@@ -145,7 +147,7 @@ Image render(const std::vector<RenderPart>& parts, const Camera& camIn, int widt
   rtcSetSceneBuildQuality(sh.s, RTC_BUILD_QUALITY_LOW);
   rtcSetSceneFlags(sh.s, RTC_SCENE_FLAG_COMPACT);
   for (size_t k = 0; k < parts.size(); ++k) addPart(dev, sh.s, *parts[k].mesh, unsigned(k));
-  rtcCommitScene(sh.s);
+  { FpTrapsOff fpOff; rtcCommitScene(sh.s); }
   if (rtcGetDeviceError(dev) != RTC_ERROR_NONE) throw GeomError("Embree: cannot build the render scene");
 
   // Lights in the camera's frame: a key from the upper left behind the viewer (it casts the
@@ -184,7 +186,7 @@ Image render(const std::vector<RenderPart>& parts, const Camera& camIn, int widt
           rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID, rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
         }
         rtcInitIntersectContext(&ctx);
-        rtcIntersect8(valid, sh.s, &ctx, &rh);
+        { FpTrapsOff fpOff; rtcIntersect8(valid, sh.s, &ctx, &rh); }
         for (int k = 0; k < 8; ++k) {
           svalid[k] = 0;
           if (!valid[k] || rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
@@ -199,7 +201,7 @@ Image render(const std::vector<RenderPart>& parts, const Camera& camIn, int widt
           sr.tnear[k] = 0, sr.tfar[k] = INFINITY, sr.time[k] = 0, sr.mask[k] = 0xFFFFFFFFu, sr.id[k] = 0, sr.flags[k] = 0;
         }
         rtcInitIntersectContext(&ctx);
-        rtcOccluded8(svalid, sh.s, &ctx, &sr);
+        { FpTrapsOff fpOff; rtcOccluded8(svalid, sh.s, &ctx, &sr); }
         for (int k = 0; k < 8; ++k) {
           if (!valid[k]) continue;
           const size_t x = 4 * bx + size_t(k & 3), y = 2 * yy + size_t(k >> 2), px = y * W + x;

@@ -2,6 +2,8 @@
 // filter, and closest-point queries via rtcPointQuery with an exact point-triangle callback.
 #include "scene.h"
 
+#include "fptraps.h"
+
 #include <embree3/rtcore.h>
 
 #include <algorithm>
@@ -216,7 +218,7 @@ Scene::Scene(const Mesh& mesh, Quality quality) : mesh_(mesh) {
       rtcAttachGeometry(scene_, g);
       rtcReleaseGeometry(g);
     }
-    rtcCommitScene(scene_);
+    { FpTrapsOff fpOff; rtcCommitScene(scene_); }
     checkDevice(device_, "building the scene");
   } catch (...) {
     release();
@@ -294,7 +296,7 @@ void Scene::hits(V3 origin, V3 dir, double tmin, double tmax, std::vector<double
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(scene_, &hc.ctx, &rh);
+  { FpTrapsOff fpOff; rtcIntersect1(scene_, &hc.ctx, &rh); }
   addWork(16 + raw.size());
 
   // Recompute each distance in double from the double triangle; keep Embree's float value
@@ -343,7 +345,7 @@ bool Scene::occluded(V3 origin, V3 dir, double tmax) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRay r = floatRay(o, u, (t1 - t0) + pad);
-  rtcOccluded1(scene_, &ctx, &r);
+  { FpTrapsOff fpOff; rtcOccluded1(scene_, &ctx, &r); }
   addWork(16);
   return r.tfar == -INFINITY;  // Embree marks an occluded ray so
 }
@@ -365,7 +367,7 @@ void Scene::pointQuery(V3 p, double maxDist, double keep, Nearest& r) const {
   q.radius = roundUp((maxDist + st.slack) * (1 + 1e-6));
   RTCPointQueryContext ctx;
   rtcInitPointQueryContext(&ctx);
-  rtcPointQuery(scene_, &q, &ctx, pointQueryCallback, &st);
+  { FpTrapsOff fpOff; rtcPointQuery(scene_, &q, &ctx, pointQueryCallback, &st); }
   addWork(16 + st.tested);
   if (st.best < maxDist) {
     r.found = true;

@@ -2,6 +2,7 @@
 #include "mesh_io_detail.h"
 
 #include "atomic_file.h"
+#include "json_out.h"
 #include "write_3mf.h"
 
 namespace gk {
@@ -20,26 +21,12 @@ namespace {
 // viewers show the frame at its size. A root scale rather than positions divided by 1000: the
 // positions stay the float millimetres an STL holds and load back bit for bit (the loader's
 // 1000 x 0.001 is exactly 1 in double), where float(x / 1000) * 1000 misses x by up to ~1 ulp.
-constexpr const char* kGltfRootScale = "0.001";
+constexpr double kGltfRootScale = 0.001;
 
-std::string jsonString(const std::string& s) {
-  std::string o = "\"";
-  for (unsigned char c : s) {
-    if (c == '"' || c == '\\') o += '\\', o += char(c);
-    else if (c < 0x20) {
-      char b[8];
-      std::snprintf(b, sizeof b, "\\u%04x", c);
-      o += b;
-    } else o += char(c);
-  }
-  return o + "\"";
-}
+using Json = nlohmann::ordered_json;  // glTF's members in the order they were always written
 
-std::string jsonNumber(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.9g", x);
-  return b;
-}
+// Floats with 9 significant digits, enough to give every float back (gk::jsonNumber).
+Json jsonNumber(double x) { return gk::jsonNumber<Json>(x, 9); }
 
 // Refuses parts that cannot be written (no mesh, a bad index or coordinate, too large for glTF's
 // 32-bit counts); returns the length of their buffer: positions as float VEC3, then indices as
@@ -61,18 +48,16 @@ size_t checkScene(const std::vector<ScenePart>& parts, const std::string& path) 
 // The glTF JSON for parts that passed checkScene; their buffer is `uri` when not empty (.gltf)
 // or the GLB's BIN chunk.
 std::string sceneJson(const std::vector<ScenePart>& parts, const std::string& uri) {
-  std::string nodes, meshes, materials, accessors, views, list;
+  Json nodes = Json::array(), meshes = Json::array(), materials = Json::array(), accessors = Json::array(),
+       views = Json::array(), list = Json::array();
   size_t offset = 0, nmesh = 0;
-  auto sep = [](std::string& s) { if (!s.empty()) s += ','; };
   for (size_t k = 0; k < parts.size(); ++k) {
     const ScenePart& part = parts[k];
     const Mesh& m = *part.mesh;
-    sep(list);
-    list += std::to_string(k);
-    sep(nodes);
-    nodes += "{\"name\":" + jsonString(part.name);
+    list.push_back(k);
+    Json node = {{"name", part.name}};
     if (m.F.empty()) {
-      nodes += "}";
+      nodes.push_back(std::move(node));
       continue;
     }
     float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
@@ -83,41 +68,47 @@ std::string sceneJson(const std::vector<ScenePart>& parts, const std::string& ur
         hi[i] = std::max(hi[i], x);
       }
     const size_t posBytes = 12 * m.V.size(), idxBytes = 12 * m.F.size();
-    const std::string mi = std::to_string(nmesh), a0 = std::to_string(2 * nmesh), a1 = std::to_string(2 * nmesh + 1);
-    nodes += ",\"mesh\":" + mi + "}";
-    sep(views);
-    views += "{\"buffer\":0,\"byteOffset\":" + std::to_string(offset) + ",\"byteLength\":" + std::to_string(posBytes) +
-             ",\"target\":34962},{\"buffer\":0,\"byteOffset\":" + std::to_string(offset + posBytes) +
-             ",\"byteLength\":" + std::to_string(idxBytes) + ",\"target\":34963}";
+    const size_t mi = nmesh, a0 = 2 * nmesh, a1 = 2 * nmesh + 1;
+    node["mesh"] = mi;
+    nodes.push_back(std::move(node));
+    views.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", posBytes}, {"target", 34962}});
+    views.push_back({{"buffer", 0}, {"byteOffset", offset + posBytes}, {"byteLength", idxBytes}, {"target", 34963}});
     offset += posBytes + idxBytes;
-    sep(accessors);
-    accessors += "{\"bufferView\":" + a0 + ",\"componentType\":5126,\"type\":\"VEC3\",\"count\":" + std::to_string(m.V.size()) +
-                 ",\"min\":[" + jsonNumber(lo[0]) + "," + jsonNumber(lo[1]) + "," + jsonNumber(lo[2]) + "],\"max\":[" +
-                 jsonNumber(hi[0]) + "," + jsonNumber(hi[1]) + "," + jsonNumber(hi[2]) + "]},{\"bufferView\":" + a1 +
-                 ",\"componentType\":5125,\"type\":\"SCALAR\",\"count\":" + std::to_string(3 * m.F.size()) + "}";
+    accessors.push_back({{"bufferView", a0}, {"componentType", 5126}, {"type", "VEC3"}, {"count", m.V.size()},
+                         {"min", {jsonNumber(lo[0]), jsonNumber(lo[1]), jsonNumber(lo[2])}},
+                         {"max", {jsonNumber(hi[0]), jsonNumber(hi[1]), jsonNumber(hi[2])}}});
+    accessors.push_back({{"bufferView", a1}, {"componentType", 5125}, {"type", "SCALAR"}, {"count", 3 * m.F.size()}});
     double rgba[4];
     for (int i = 0; i < 4; ++i) rgba[i] = std::isfinite(part.color[i]) ? std::clamp<double>(part.color[i], 0.0, 1.0) : 1.0;
-    sep(materials);
-    materials += "{\"name\":" + jsonString(part.name) + ",\"pbrMetallicRoughness\":{\"baseColorFactor\":[" + jsonNumber(rgba[0]) +
-                 "," + jsonNumber(rgba[1]) + "," + jsonNumber(rgba[2]) + "," + jsonNumber(rgba[3]) +
-                 "],\"metallicFactor\":0,\"roughnessFactor\":0.8},\"doubleSided\":true" +
-                 (rgba[3] < 1.0 ? ",\"alphaMode\":\"BLEND\"" : "") + "}";
-    sep(meshes);
-    meshes += "{\"name\":" + jsonString(part.name) + ",\"primitives\":[{\"attributes\":{\"POSITION\":" + a0 +
-              "},\"indices\":" + a1 + ",\"material\":" + mi + ",\"mode\":4}]}";
+    Json material = {{"name", part.name},
+                     {"pbrMetallicRoughness",
+                      {{"baseColorFactor", {jsonNumber(rgba[0]), jsonNumber(rgba[1]), jsonNumber(rgba[2]), jsonNumber(rgba[3])}},
+                       {"metallicFactor", 0},
+                       {"roughnessFactor", jsonNumber(0.8)}}},
+                     {"doubleSided", true}};
+    if (rgba[3] < 1.0) material["alphaMode"] = "BLEND";
+    materials.push_back(std::move(material));
+    meshes.push_back({{"name", part.name},
+                      {"primitives", Json::array({{{"attributes", {{"POSITION", a0}}}, {"indices", a1}, {"material", mi}, {"mode", 4}}})}});
     nmesh++;
   }
-  sep(nodes);
-  nodes += std::string("{\"name\":\"mm\",\"scale\":[") + kGltfRootScale + "," + kGltfRootScale + "," + kGltfRootScale + "]" +
-           (list.empty() ? "" : ",\"children\":[" + list + "]") + "}";
-  std::string j = "{\"asset\":{\"version\":\"2.0\",\"generator\":\"gmlrun\"},\"scene\":0,\"scenes\":[{\"nodes\":[" +
-                  std::to_string(parts.size()) + "]}],\"nodes\":[" + nodes + "]";
+  Json root = {{"name", "mm"}, {"scale", {jsonNumber(kGltfRootScale), jsonNumber(kGltfRootScale), jsonNumber(kGltfRootScale)}}};
+  if (!list.empty()) root["children"] = std::move(list);
+  nodes.push_back(std::move(root));
+  Json j = {{"asset", {{"version", "2.0"}, {"generator", "gmlrun"}}},
+            {"scene", 0},
+            {"scenes", Json::array({{{"nodes", {parts.size()}}}})},
+            {"nodes", std::move(nodes)}};
   if (nmesh) {
-    j += ",\"meshes\":[" + meshes + "],\"materials\":[" + materials + "],\"accessors\":[" + accessors +
-         "],\"bufferViews\":[" + views + "],\"buffers\":[{\"byteLength\":" + std::to_string(offset) +
-         (uri.empty() ? "" : ",\"uri\":" + jsonString(uri)) + "}]";
+    j["meshes"] = std::move(meshes);
+    j["materials"] = std::move(materials);
+    j["accessors"] = std::move(accessors);
+    j["bufferViews"] = std::move(views);
+    Json buffer = {{"byteLength", offset}};
+    if (!uri.empty()) buffer["uri"] = uri;
+    j["buffers"] = Json::array({std::move(buffer)});
   }
-  return j + "}";
+  return jsonDump(j);
 }
 
 // Calls put(bytes, n) with the parts' buffer, in pieces of at most ~1 MB.

@@ -21,6 +21,7 @@
 #include "mesh_check.h"
 #include "mesh_io.h"
 #include "mesh_ops.h"
+#include "fptraps.h"
 
 using namespace gk;
 namespace fs = std::filesystem;
@@ -91,6 +92,7 @@ inline void putF(std::string& s, float f) { uint32_t v; std::memcpy(&v, &f, 4); 
 
 // A binary STL of m (one record per triangle, unwelded), with the given 80-byte header text.
 inline std::string binaryStl(const Mesh& m, const std::string& header, uint32_t claimed = UINT32_MAX) {
+  gk::FpTrapsOff off;  // malformed-input tests store coordinates past float on purpose (inf)
   std::string s = header;
   s.resize(80, ' ');
   put32(s, claimed == UINT32_MAX ? static_cast<uint32_t>(m.F.size()) : claimed);
