@@ -5,6 +5,10 @@
 % The parameters (cell, radius, clearance, ...) are declared in lib/frame.gml.
 
 /cell 14 default
+% No registration pins by default: the pads that carry them meet the diamond's diagonal bonds at
+% angles solidify cannot join yet (88 separate parts a half on the amphora with pins=3); -D pins=3
+% asks for them anyway.
+/pins 0 default
 "lib/cells.gml" run
 /lattice_cell cell_diamond def
 "lib/frame.gml" run
