@@ -12,7 +12,7 @@
 % pack_pads on the halves' segments, pack_pins on the solid halves, pack_unpinned when it
 % measures what lies past the plane.
 
-/pack_defaults [ /up "z" /pins 3 /pin_tolerance 0.2 /label "" /bed "" ] def
+/pack_defaults [ /up "z" /pins 0 /pin_tolerance 0.2 /label "" /bed "" ] def
 0 2 pack_defaults length 1 sub { pack_defaults exch 2 getinterval aload pop 1 index where { pop pop pop } { default } ifelse } for
 
 "font.gml" run
