@@ -401,52 +401,33 @@ void op_solidifyat(Interp& I) {
   I.top() = stats;
 }
 
-// lines min max keepconnected: drops the pieces that touch no face of the box.
-void op_keepconnected(Interp& I) {
-  gk::Box box;
-  box.add(toV3(I.top(1)));
-  box.add(toV3(I.top()));
-  size_t pieces = 0, struts = 0;
-  // The pair tests polled against the steps left, as solidify's (a star of segments through one
-  // cell is quadratic); past them, limitcheck.
-  const uint64_t left = I.stepsLeft();
-  const double maxWork = left == UINT64_MAX ? 0 : std::max(1.0, 64.0 * double(left));
-  gk::Lines kept = kernel(Err::rangecheck, [&] {
-    try {
-      return gk::keepConnected(linesOf(I.top(2))->lines, box, 0, &pieces, &struts, maxWork);
-    } catch (const gk::WorkLimitError&) {
-      I.chargeSteps(left + 1);  // limitcheck
-      throw;
-    }
-  });
-  gk::tick(linesOf(I.top(2))->lines.size());  // nodes merged, crossings found
-  I.top(2) = newLines(I, std::move(kept));
-  I.top(1) = Value::Int(int64_t(pieces));
-  I.top() = Value::Int(int64_t(struts));
-}
-
-// lines min max keeplargest: only the piece with the most struts (its pair tests polled as
-// keepconnected's).
-void op_keeplargest(Interp& I) {
+// lines min max keepconnected: drops the pieces that touch no face of the box; keeplargest:
+// keeps only the piece with the most struts. The pair tests are polled against the steps left,
+// as solidify's (a star of segments through one cell is quadratic); past them, limitcheck.
+void pieceFilterOp(Interp& I, bool largest) {
   gk::Box box;
   box.add(toV3(I.top(1)));
   box.add(toV3(I.top()));
   size_t pieces = 0, struts = 0;
   const uint64_t left = I.stepsLeft();
   const double maxWork = left == UINT64_MAX ? 0 : std::max(1.0, 64.0 * double(left));
+  const gk::Lines& in = linesOf(I.top(2))->lines;
   gk::Lines kept = kernel(Err::rangecheck, [&] {
     try {
-      return gk::keepLargest(linesOf(I.top(2))->lines, box, &pieces, &struts, maxWork);
+      return largest ? gk::keepLargest(in, box, &pieces, &struts, maxWork)
+                     : gk::keepConnected(in, box, 0, &pieces, &struts, maxWork);
     } catch (const gk::WorkLimitError&) {
       I.chargeSteps(left + 1);  // limitcheck
       throw;
     }
   });
-  gk::tick(linesOf(I.top(2))->lines.size());  // nodes merged, crossings found
+  gk::tick(in.size());  // nodes merged, crossings found
   I.top(2) = newLines(I, std::move(kept));
   I.top(1) = Value::Int(int64_t(pieces));
   I.top() = Value::Int(int64_t(struts));
 }
+void op_keepconnected(Interp& I) { pieceFilterOp(I, false); }
+void op_keeplargest(Interp& I) { pieceFilterOp(I, true); }
 
 // mesh plane clipmesh → mesh info: the part of a closed mesh below the plane, capped in it.
 void op_clipmesh(Interp& I) {
