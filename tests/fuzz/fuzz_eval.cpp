@@ -35,11 +35,11 @@ void op_denied(gml::Interp&) { gml::raise(gml::Err::invalidfileaccess, "file acc
 
 // Same names as the real operators, so messages still say "in 'savemesh'"; no operand checks.
 gml::OpDef gDenied[] = {
-    {"run", "", "", op_denied, 0, -1, {}, "fuzz"},
-    {"loadmesh", "", "", op_denied, 0, -1, {}, "fuzz"},
-    {"savemesh", "", "", op_denied, 0, -1, {}, "fuzz"},
-    {"savescene", "", "", op_denied, 0, -1, {}, "fuzz"},
-    {"writejson", "", "", op_denied, 0, -1, {}, "fuzz"},
+    {"run", "", "", op_denied, 0, -1, {}},
+    {"loadmesh", "", "", op_denied, 0, -1, {}},
+    {"savemesh", "", "", op_denied, 0, -1, {}},
+    {"savescene", "", "", op_denied, 0, -1, {}},
+    {"writejson", "", "", op_denied, 0, -1, {}},
 };
 
 // Interp's API is moving: newer versions take the step limit through setMaxSteps (which arms the
