@@ -6,8 +6,6 @@
 namespace gml {
 namespace {
 
-void putNum(Value& d, const char* k, double v) { d.dict()->put(Value::Name(intern(k)), Value::Real(v)); }
-void putInt(Value& d, const char* k, size_t v) { d.dict()->put(Value::Name(intern(k)), Value::Int(int64_t(v))); }
 
 double distanceArg(const Value& v, const char* what) {
   double d = v.num();

@@ -103,6 +103,10 @@ inline Value newMesh(Interp& I, gk::Mesh m) {
   const size_t bytes = m.V.size() * sizeof(gk::V3) + m.F.size() * 12;
   return newGeomValue(I, T::Mesh, &MeshObj::mesh, std::move(m), bytes);
 }
+// A count or a measure put into a report dictionary under key k.
+inline void putInt(Value& d, const char* k, size_t v) { d.dict()->put(Value::Name(intern(k)), Value::Int(int64_t(v))); }
+inline void putNum(Value& d, const char* k, double v) { d.dict()->put(Value::Name(intern(k)), Value::Real(v)); }
+
 inline Value newLines(Interp& I, gk::Lines l) {
   const size_t bytes = l.size() * sizeof(gk::Seg);
   return newGeomValue(I, T::Lines, &LinesObj::lines, std::move(l), bytes);

@@ -299,12 +299,11 @@ void unionVolumeOp(Interp& I, int extra, const gk::Plane* plane) {
   // The kernel ticked its ray-prism intervals (each ~30 ns) before its sweep: up to ~0.3 s a
   // call, so a loop of unionvolume ran minutes within 100 000 steps (fuzz_eval) uncounted.
   Value d = I.newDict(8);
-  auto put = [&](const char* k, double v) { d.dict()->put(Value::Name(intern(k)), Value::Real(v)); };
-  put("volume", info.volume);
-  put("sum", info.sumVolume);
-  put("overlap", info.overlap);
-  put("spacing", info.spacing);
-  put("error", info.errorEstimate);
+  putNum(d, "volume", info.volume);
+  putNum(d, "sum", info.sumVolume);
+  putNum(d, "overlap", info.overlap);
+  putNum(d, "spacing", info.spacing);
+  putNum(d, "error", info.errorEstimate);
   I.pop(2 + extra);
   I.top() = d;
 }
@@ -321,19 +320,18 @@ void op_unionvolumeat(Interp& I) {
 
 Value solidifyStats(Interp& I, const gk::SolidifyStats& st, const gk::Mesh& m) {
   Value d = I.newDict(16);
-  auto put = [&](const char* k, size_t v) { d.dict()->put(Value::Name(intern(k)), Value::Int(int64_t(v))); };
-  put("nodes", st.nodes);
-  put("ends", st.ends);
-  put("flush_ends", st.flushEnds);
-  put("struts", st.struts);
-  put("crossings", st.crossings);
-  put("merged_nodes", st.mergedNodes);
-  put("fallback_nodes", st.fallbackNodes);
-  put("joined_ends", st.joinedEnds);
-  put("clashes", st.clashes);
-  put("detached_struts", st.detachedStruts);
-  put("pieces", st.pieces);
-  put("vertices", m.V.size());  // with the part's triangles: the solid's size in memory
+  putInt(d, "nodes", st.nodes);
+  putInt(d, "ends", st.ends);
+  putInt(d, "flush_ends", st.flushEnds);
+  putInt(d, "struts", st.struts);
+  putInt(d, "crossings", st.crossings);
+  putInt(d, "merged_nodes", st.mergedNodes);
+  putInt(d, "fallback_nodes", st.fallbackNodes);
+  putInt(d, "joined_ends", st.joinedEnds);
+  putInt(d, "clashes", st.clashes);
+  putInt(d, "detached_struts", st.detachedStruts);
+  putInt(d, "pieces", st.pieces);
+  putInt(d, "vertices", m.V.size());  // with the part's triangles: the solid's size in memory
   // node_bounds: a ball B(c, R) per node hull, which the hull lies inside; the rest of the solid
   // is within radius of the centre lines.
   gk::Lines nb;
@@ -437,17 +435,16 @@ void op_clipmesh(Interp& I) {
   gk::ClipStats st;
   gk::Mesh out = kernel(Err::rangecheck, [&] { return gk::clipBelow(m, plane, 0, &st); });
   Value info = I.newDict(12);
-  auto put = [&](const char* k, size_t v) { info.dict()->put(Value::Name(intern(k)), Value::Int(int64_t(v))); };
-  put("kept", st.kept);
-  put("cut", st.cut);
-  put("dropped", st.dropped);
-  put("snapped", st.snapped);
-  put("cap_loops", st.capLoops);
-  put("cap_holes", st.capHoles);
-  put("cap_triangles", st.capTriangles);
-  put("cap_dropped", st.capDropped);
-  put("cap_forced", st.capForced);
-  put("open_edges", st.openEdges);
+  putInt(info, "kept", st.kept);
+  putInt(info, "cut", st.cut);
+  putInt(info, "dropped", st.dropped);
+  putInt(info, "snapped", st.snapped);
+  putInt(info, "cap_loops", st.capLoops);
+  putInt(info, "cap_holes", st.capHoles);
+  putInt(info, "cap_triangles", st.capTriangles);
+  putInt(info, "cap_dropped", st.capDropped);
+  putInt(info, "cap_forced", st.capForced);
+  putInt(info, "open_edges", st.openEdges);
   info.dict()->put(Value::Name(intern("unchanged")), Value::Bool(st.unchanged));
   if (!st.unchanged) I.top(1) = newMesh(I, std::move(out));  // else the mesh as it was (meshes never change)
   I.top() = info;

@@ -116,11 +116,10 @@ void op_addpin(Interp& I) {
                       socket, num(o, "margin", what), &st);
   });
   Value info = I.newDict(6);
-  auto put = [&](const char* k, double v) { info.dict()->put(Value::Name(intern(k)), Value::Real(v)); };
-  put("volume_mm3", st.volume);
-  put("room_mm", st.room);
-  info.dict()->put(Value::Name(intern("cap_triangles")), Value::Int(int64_t(st.capTriangles)));
-  info.dict()->put(Value::Name(intern("fill_triangles")), Value::Int(int64_t(st.fillTriangles)));
+  putNum(info, "volume_mm3", st.volume);
+  putNum(info, "room_mm", st.room);
+  putInt(info, "cap_triangles", st.capTriangles);
+  putInt(info, "fill_triangles", st.fillTriangles);
   I.top(1) = newMesh(I, std::move(m));
   I.top() = info;
 }
@@ -260,11 +259,10 @@ void op_feelers(Interp& I) {
   gk::FeelerStats st;
   gk::Lines f = kernel(Err::rangecheck, [&] { return gk::feelers(l, sc, pts, opt, &st); });
   Value info = I.newDict(4);
-  auto put = [&](const char* k, size_t v) { info.dict()->put(Value::Name(intern(k)), Value::Int(int64_t(v))); };
-  put("points", st.points);
-  put("added", st.added);
-  put("no_node", st.noNode);
-  put("blocked", st.blocked);
+  putInt(info, "points", st.points);
+  putInt(info, "added", st.added);
+  putInt(info, "no_node", st.noNode);
+  putInt(info, "blocked", st.blocked);
   I.pop(2);
   I.top(1) = newLines(I, std::move(f));
   I.top() = info;
