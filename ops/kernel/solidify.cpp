@@ -121,32 +121,35 @@ void Solidifier::run(const Lines& segs) {
       clusterOffsets(r, single, 0, 1, failed[r]);
     }
   }
-  // A merged hull's rings must clear the whole cluster, so they sit farther out and can make
-  // more struts too short: at 4 mm struts (radius 0.75) this ran away into one hull of 2500
-  // nodes (Nefertiti, 12 cells: minutes in the offsets, a hull across the frame). 8 junctions
-  // (test "merged hulls stay local"): 185 of 20k struts detached, largest hull ball 7.4 mm;
-  // 16: 301 detached, 10.2 mm. A detached strut may cross the flush plane by up to its radius
-  // (the prism is not clipped). Past
-  // kMaxJunctions junctions a hull (dangling ends do not spread it: a star of 33 short struts
-  // is one hull), a too-short strut is detached instead: its own closed prism, overlapping the
-  // hulls at its ends, which close without it (offsets only shrink, so this settles).
-  for (int round = 0; round < 1000; ++round) {
+  // Nodes joined across a strut too short for two rings make a cluster joined by the union of
+  // its pieces (solidify_union.cpp), whose rings only clear the pieces near their own strut: so
+  // a cluster grows only where its struts are short or its pieces come near a strut, never by
+  // its own size. (One hull over the cluster, as before, needed rings clearing the whole
+  // cluster, which made more struts too short: at 4 mm struts, radius 0.75, one hull of 2500
+  // nodes on Nefertiti.) A cluster whose union offsets do not settle (struts overlapping along
+  // their length) is one hull as before, bounded by kMaxJunctions junctions; past that a
+  // too-short strut is detached: its own closed prism, overlapping the hulls at its ends.
+  // Today's merging first: one hull over the cluster, rings clearing all of it, kMaxJunctions
+  // junctions a hull, past that detached struts. Where it stays small (no detached strut, at
+  // most kLegacyJunctions junctions a cluster) it is kept, and the frame comes out as before;
+  // otherwise it is undone and the clusters are made again as unions (below).
+  const std::vector<uint32_t> parent0 = parent, csize0 = csize, jsize0 = jsize;
+  const std::vector<double> off0 = off;
+  const std::vector<uint8_t> failed0 = failed, dirty0 = dirty;
+  const SolidifyStats st0 = st;
+  bool legacy = true;
+  for (int round = 0; round < 1000 && legacy; ++round) {
     bool merged = false;
-    for (uint32_t i = 0; i < NS; ++i) {
+    for (uint32_t i = 0; i < NS && legacy; ++i) {
       if (detached[i]) continue;
       const uint32_t A = find(g.struts[i].a), B = find(g.struts[i].b);
       if (A == B) continue;
       if (endX(2 * i + 1) - endX(2 * i) >= 0.05 * sg[i].R) continue;  // room for a sleeve
-      if (jsize[A] + jsize[B] > kMaxJunctions) {
-        detached[i] = 1;
-        dirty[A] = dirty[B] = 1;
-        ++st.detachedStruts;
-      } else {
-        join(A, B, dirty);
-      }
+      if (jsize[A] + jsize[B] > kLegacyJunctions) legacy = false;
+      else join(A, B, dirty);
       merged = true;
     }
-    if (!merged) break;
+    if (!merged || !legacy) break;
     groupMembers();
     for (uint32_t r = 0; r < NN; ++r) {
       if (!dirty[r] || find(r) != r) continue;
@@ -154,10 +157,52 @@ void Solidifier::run(const Lines& segs) {
       clusterOffsets(r, members, mstart[r], mstart[r + 1], failed[r]);
     }
   }
+  unionRoot.assign(NN, 0);
+  hullOnly.assign(NN, 0);
+  if (!legacy) {
+    parent = parent0, csize = csize0, jsize = jsize0, off = off0, failed = failed0, dirty = dirty0;
+    st = st0;
+    groupMembers();
+    offBase.assign(2 * size_t(NS), 0);
+    hasBase.assign(NN, 0);
+    for (int round = 0; round < 100000; ++round) {
+      bool merged = false;
+      for (uint32_t i = 0; i < NS; ++i) {
+        if (detached[i]) continue;
+        const uint32_t A = find(g.struts[i].a), B = find(g.struts[i].b);
+        if (A == B) continue;
+        if (endX(2 * i + 1) - endX(2 * i) >= 0.05 * sg[i].R) continue;  // room for a sleeve
+        const bool hull = hullOnly[A] || hullOnly[B];
+        if (hull && jsize[A] + jsize[B] > kMaxJunctions) {
+          detached[i] = 1;
+          dirty[A] = dirty[B] = 1;
+          ++st.detachedStruts;
+        } else {
+          join(A, B, dirty);
+          unionRoot[find(A)] = !hull;
+          hullOnly[find(A)] = hull;
+        }
+        merged = true;
+      }
+      if (!merged) break;
+      groupMembers();
+      for (uint32_t r = 0; r < NN; ++r) {
+        if (!dirty[r] || find(r) != r) continue;
+        dirty[r] = 0;
+        if (unionRoot[r] && unionOffsets(r, members, mstart[r], mstart[r + 1])) {
+          failed[r] = 0;
+          continue;
+        }
+        if (unionRoot[r]) unionRoot[r] = 0, hullOnly[r] = 1;
+        clusterOffsets(r, members, mstart[r], mstart[r + 1], failed[r]);
+      }
+    }
+  }
   groupMembers();
 
   // --- emit: cluster hulls and caps, then the sleeves
   ringBase.assign(2 * size_t(NS), kNone);
+  loopOf.assign(2 * size_t(NS), kNone);
   out.V.reserve(size_t(NS) * 3 * n);
   out.F.reserve(size_t(NS) * 5 * n);
   adviseHugePages(out.V);
@@ -177,6 +222,7 @@ void Solidifier::run(const Lines& segs) {
       continue;
     }
     if (sz > 1) st.mergedNodes += sz;
+    if (unionRoot[r] && emitUnion(r, members, mstart[r], mstart[r + 1])) continue;
     const bool clean = emitCluster(r, members, mstart[r], mstart[r + 1]);
     if (failed[r] || !clean) ++st.fallbackNodes;
   }
@@ -194,13 +240,9 @@ void Solidifier::run(const Lines& segs) {
         out.F.push_back({B, B + k, B + k + 1});
       }
     }
-    if (A == kNone) A = emitRing(2 * i);  // a fallback end: its own cap
-    if (B == kNone) B = emitRing(2 * i + 1);
-    for (uint32_t k = 0; k < uint32_t(n); ++k) {
-      const uint32_t k1 = (k + 1) % uint32_t(n);
-      out.F.push_back({A + k, A + k1, B + k1});
-      out.F.push_back({A + k, B + k1, B + k});
-    }
+    if (A == kNone && loopOf[2 * i] == kNone) A = emitRing(2 * i);  // a fallback end: its own cap
+    if (B == kNone && loopOf[2 * i + 1] == kNone) B = emitRing(2 * i + 1);
+    emitSleeve(i, A, B);
   }
   // Pieces: connected through struts and through shared hulls (joined ends join pieces).
   for (uint32_t i = 0; i < NS; ++i) {

@@ -48,6 +48,9 @@ struct SolidifyStats {
                              // are, so those shells overlap there
   size_t pieces = 0;         // connected pieces of the frame = closed shells in the mesh (plus
                              // one shell per detached strut)
+  size_t unionClusters = 0;  // clusters of several nodes joined by the union of their pieces
+                             // (node hulls, struts), meshed on a grid (joint_union.h)
+  size_t unionTriangles = 0; // triangles of those unions
   size_t hulls = 0;          // convex hulls computed
   size_t hullsReused = 0;    // node hulls copied from an identical node (same strut layout)
   double work = 0;           // inner steps in node offsets and hulls, ~ns each (for --max-steps)

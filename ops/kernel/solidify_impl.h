@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "hull3.h"
+#include "joint_union.h"
 #include "lattice_graph.h"
 #include "solidify.h"
 
@@ -18,6 +19,9 @@ constexpr uint32_t kNone = 0xFFFFFFFFu;
 constexpr double kHuge = 1e30;
 // Junctions (valence >= 2) a merged hull may hold; see Solidifier::run and joinTouchingEnds.
 constexpr uint32_t kMaxJunctions = 8;
+// Junctions a merged hull may hold before solidify makes the frame's clusters as unions instead
+// (see Solidifier::run).
+constexpr uint32_t kLegacyJunctions = 4;
 // Nodes a hull may gather by joining touching ends (joinTouchingEnds). Dangling ends do not
 // count as junctions, so without this a block of parallel struts closer than their radii
 // joined end to end into one hull: 1100 struts took 5.3 s in the offsets (quadratic in the
@@ -111,8 +115,17 @@ struct Solidifier {
   std::vector<uint8_t> detached;   // per strut: its own closed prism, in no cluster (see run)
   std::vector<uint32_t> parent;    // clusters: union-find over nodes
   std::vector<uint32_t> ringBase;  // per strut end: first of its ring's n vertices in the mesh
+  std::vector<uint8_t> unionRoot;  // per cluster root: joined by the union of its pieces
+                                   // (solidify_union.cpp), not by one hull
+  std::vector<uint8_t> hullOnly;   // per cluster root: the union's offsets did not settle, so
+                                   // the cluster is one hull as before (bounded, may detach)
+  std::vector<double> offBase;     // per strut end: its node's own ring offset (the node alone)
+  std::vector<uint8_t> hasBase;    // per node: offBase is set for its ends
+  std::vector<uint32_t> loopOf;    // per strut end: its loop in loops (a union's cut), or kNone
+  std::vector<std::vector<uint32_t>> loops;  // union cuts' loops, by angle about the strut
   bool hasPlane = false;
   bool wantBounds = false;         // fill st.nodeBounds
+  bool alone = false;              // gather(): the one node's struts all outgoing (baseOffsets)
   V3 pn, p0;                       // flush plane: unit normal, point
   double sigma = 0;                // the frame's side of it: sigma * h >= 0 is kept
   double sinFlush = 0;
@@ -256,6 +269,28 @@ struct Solidifier {
   V3 localPoint(size_t i);
   void emitCap(uint32_t end);
   uint32_t emitRing(uint32_t end);
+
+  // --- clusters joined by the union of their pieces (solidify_union.cpp)
+  struct UPiece {   // a piece's capsule (segment a-b, radius R) and the circles it is the hull of
+    V3 a, b;
+    double R;
+    uint32_t c0, c1;  // range in uCircles
+    int ring;         // the outgoing ring whose stub this is, or -1
+  };
+  std::vector<CircleSrc> uCircles;
+  std::vector<UPiece> uPieces;
+  std::vector<uint32_t> uRings;     // outgoing strut ends of the cluster
+  std::vector<ConvexPiece> uConvex;
+  std::vector<UnionCut> uCuts;
+  void baseOffsets(uint32_t v);
+  void unionGather(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me);
+  bool nearAxis(const UPiece& p, uint32_t end) const;
+  bool unionOffsets(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me);
+  bool emitUnion(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me);
+  void frustumPiece(uint32_t strut, double x0, double x1, bool flush, ConvexPiece& p) const;
+  bool nodePiece(uint32_t v, ConvexPiece& p);
+  bool loopAngles(uint32_t end, std::vector<uint32_t>& ids, std::vector<double>& ang) const;
+  void emitSleeve(uint32_t strut, uint32_t A, uint32_t B);
 };
 
 }  // namespace gk::solidify_detail

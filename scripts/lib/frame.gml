@@ -32,6 +32,7 @@
   /cell 10          % cell size, mm
   /cells 0          % cells along the longest axis; when > 0 it sets cell
   /radius 0.75      % strut radius, mm (with a field: its value where struts bear the artefact)
+  /min_radius 0.2   % the thinnest strut radius that prints, mm: a thinner strut is refused
   /sides 8          % sides of each strut's polygon
   /joints "solidify"  % solidify: struts joined into one solid per half; prism: the paper's overlapping prisms
   /clearance 1      % gap between struts and artefact, mm
@@ -395,16 +396,15 @@
   usereg !c !hi !lo !solid !out !n !p !segs
   0 !cut 0 !rounds 0 !lpieces 0 !lstruts
   :segs maxradius radius max !rmax
+  % What cannot be printed is refused: a strut thinner than min_radius (an unset end has radius).
+  radius :segs radii { aload pop dup 0 le { pop radius } if exch dup 0 le { pop radius } if min min } forall !rmin
+  :rmin min_radius ge
+    "a strut of radius " :rmin 2 fixed concat " mm is thinner than min_radius (" concat min_radius 2 fixed concat
+    " mm), the thinnest that prints; use a larger radius or set -D min_radius=..." concat frame_need
   {
     :segs radius sides :p :n plane solidifyat !stats !m
     :m :p :out plane clipmesh !clip !m
     :rounds 1 add !rounds
-    % A node hull wider than a cell means solidify merged a chain of nodes across struts too
-    % short for their rings (fat struts in small cells): the solid would be a blob.
-    :stats /node_bounds get maxradius !rhull
-    :rhull :c le
-      "the struts are too thick for the cell: solidify merged nodes into one hull of radius " :rhull 1 fixed concat
-      " mm; use a larger cell or a smaller radius (-D cell=..., -D radius=...), or -D joints=prism" concat frame_need
     :m :solid clearance clearanceof !cert
     :cert /certified get :rounds 4 ge or { exit } if
     :stats /node_bounds get :cert /failing get ballsholding !bad

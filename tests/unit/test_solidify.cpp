@@ -98,8 +98,10 @@ double reachPastPrisms(const Mesh& m, const Lines& ls, double radius) {
 }
 
 // The invariants every solidify result must have; with segments, also that no vertex lies
-// outside the prisms (beyond snapping).
-void checkSolid(const Mesh& m, size_t components, bool bruteForce = true, const Lines* ls = nullptr, double radius = 0) {
+// outside the prisms (beyond snapping, or beyond reachTol when given: a union's cut loops lie on
+// chords of its surface).
+void checkSolid(const Mesh& m, size_t components, bool bruteForce = true, const Lines* ls = nullptr, double radius = 0,
+                double reachTol = -1) {
   const MeshStats s = analyze(m);
   CHECK(s.boundary_edges == 0);
   CHECK(s.nonmanifold_edges == 0);
@@ -110,7 +112,7 @@ void checkSolid(const Mesh& m, size_t components, bool bruteForce = true, const 
   CHECK(s.volume > 0);
   CHECK(std::fabs(s.volume - signedVolume(m)) <= 1e-9 * std::fabs(s.volume));
   if (bruteForce) CHECK(intersectingPairs(m) == 0);
-  if (ls) CHECK(reachPastPrisms(m, *ls, radius) < 1e-6 * norm(m.bbox().size()));
+  if (ls) CHECK(reachPastPrisms(m, *ls, radius) < (reachTol >= 0 ? reachTol : 1e-6 * norm(m.bbox().size())));
 }
 
 // Struts between the FCC nodes (cell a, n cells per axis, from the origin) that are nearest
@@ -401,7 +403,8 @@ TEST_CASE("solidify: high valence with random directions and shallow angles stay
     SolidifyStats st;
     const Mesh m = solidify(ls, {.radius = 1, .sides = 6}, &st);
     CAPTURE(trial);
-    checkSolid(m, 1, true, &ls, 1);
+    // Where the node's rings would lie past the ends, the node and the ends are one union.
+    checkSolid(m, 1, true, &ls, 1, st.unionClusters ? 0.02 : -1);
     CHECK(st.fallbackNodes == 0);
   }
 }

@@ -1,0 +1,372 @@
+// solidify_union.cpp: clusters of nodes joined by struts too short for two rings, solidified as
+// the union of their convex pieces (each node's hull of its strut ends, the short struts whole,
+// the outgoing struts up to their rings), meshed by joint_union and cut open at each ring, where
+// the strut's sleeve is lofted onto the cut's loop.
+#include <numbers>
+
+#include "solidify_impl.h"
+
+namespace gk::solidify_detail {
+
+namespace {
+
+// Grid steps per (smallest) strut radius of a union; a second try halves the step.
+constexpr double kStepsPerRadius = 6;
+// How far (grid steps) an outgoing strut's piece runs past its ring, where it is cut open.
+constexpr double kExtension = 1.5;
+// Grid points a union may use (8 bytes each).
+constexpr double kMaxUnionCells = 4e6;
+// The cut disc's radius, x the strut radius: just over the strut's own surface.
+constexpr double kCutRadius = 1 + 1e-3;
+
+// Distance between segments p0-p1 and q0-q1.
+double segDistance(V3 p0, V3 p1, V3 q0, V3 q1) {
+  const V3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  const double a = dot(d1, d1), e = dot(d2, d2), f = dot(d2, r);
+  double s = 0, t = 0;
+  if (a <= 0 && e <= 0) return norm(r);
+  if (a <= 0) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = dot(d1, r);
+    if (e <= 0) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = dot(d1, d2), den = a * e - b * b;
+      s = den > 0 ? std::clamp((b * f - c * e) / den, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0) t = 0, s = std::clamp(-c / a, 0.0, 1.0);
+      else if (t > 1) t = 1, s = std::clamp((b - c) / a, 0.0, 1.0);
+    }
+  }
+  return norm((p0 + d1 * s) - (q0 + d2 * t));
+}
+
+}  // namespace
+
+// Node v's own ring offsets (v alone, as a single node's hull would have them) in offBase.
+void Solidifier::baseOffsets(uint32_t v) {
+  if (hasBase[v]) return;
+  hasBase[v] = 1;
+  if (g.valence(v) == 0) return;
+  const std::vector<uint32_t> one{v};
+  uint8_t failed = 0;
+  std::vector<double> keep;
+  for (uint32_t x = g.adjStart[v]; x < g.adjStart[v + 1]; ++x) keep.push_back(off[g.adj[x]]);
+  alone = true;  // gather() takes every strut at v as outgoing
+  clusterOffsets(v, one, 0, 1, failed);
+  alone = false;
+  for (uint32_t x = g.adjStart[v]; x < g.adjStart[v + 1]; ++x) {
+    offBase[g.adj[x]] = off[g.adj[x]];
+    off[g.adj[x]] = keep[x - g.adjStart[v]];
+  }
+}
+
+// The cluster's outgoing rings and its pieces as capsules over circles (see UPiece).
+void Solidifier::unionGather(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me) {
+  uRings.clear();
+  uCircles.clear();
+  uPieces.clear();
+  auto nodeCircle = [&](uint32_t end) {
+    const StrutGeo& s = sg[end >> 1];
+    return CircleSrc{end, (end & 1) ? s.a + s.d * s.L : s.a, s.d, (end & 1) ? s.rb : s.ra};
+  };
+  for (size_t q = mb; q < me; ++q) {
+    const uint32_t v = members[q];
+    UPiece node{g.nodes[v], g.nodes[v], 0, uint32_t(uCircles.size()), 0, -1};
+    for (uint32_t x = g.adjStart[v]; x < g.adjStart[v + 1]; ++x) {
+      const uint32_t end = g.adj[x];
+      if (detached[end >> 1]) continue;
+      uCircles.push_back(nodeCircle(end));
+      node.R = std::max(node.R, uCircles.back().R);
+    }
+    node.c1 = uint32_t(uCircles.size());
+    if (node.c1 > node.c0) uPieces.push_back(node);
+    for (uint32_t x = g.adjStart[v]; x < g.adjStart[v + 1]; ++x) {
+      const uint32_t end = g.adj[x];
+      if (detached[end >> 1]) continue;
+      const StrutGeo& s = sg[end >> 1];
+      if (find(otherNode(end)) == root) {
+        if (end & 1) continue;  // internal: once, whole
+        const uint32_t c0 = uint32_t(uCircles.size());
+        uCircles.push_back(nodeCircle(end));
+        uCircles.push_back(nodeCircle(end + 1));
+        uPieces.push_back({s.a, s.a + s.d * s.L, s.R, c0, c0 + 2, -1});
+      } else {
+        const uint32_t c0 = uint32_t(uCircles.size());
+        uCircles.push_back(nodeCircle(end));
+        uCircles.push_back(nodeCircle(end));  // the ring circle, placed by unionOffsets
+        uPieces.push_back({g.nodes[v], g.nodes[v], s.R, c0, c0 + 2, int(uRings.size())});
+        uRings.push_back(end);
+      }
+    }
+  }
+}
+
+// True when piece p may reach the strut of outgoing end `end` (its prism, or its cut disc).
+bool Solidifier::nearAxis(const UPiece& p, uint32_t end) const {
+  const StrutGeo& s = sg[end >> 1];
+  const V3 a = g.nodes[nodeOf(end)], b = a + ((end & 1) ? -s.d : s.d) * s.L;
+  return segDistance(p.a, p.b, a, b) < p.R + kCutRadius * s.R + 2 * opt.ringMargin * s.R;
+}
+
+// Ring offsets of a union cluster: every ring starts at its node's own offset and moves out until
+// every piece of the cluster that comes near its strut lies behind its plane by the margin (the
+// cluster's far pieces do not count: that is what keeps a cluster from spreading). False when
+// that does not settle (the struts overlap along their length).
+bool Solidifier::unionOffsets(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me) {
+  for (size_t q = mb; q < me; ++q) baseOffsets(members[q]);
+  unionGather(root, members, mb, me);
+  for (uint32_t end : uRings) off[end] = offBase[end];
+  auto placeRing = [&](const UPiece& p) {
+    const uint32_t end = uRings[size_t(p.ring)];
+    const StrutGeo& s = sg[end >> 1];
+    const V3 d = (end & 1) ? -s.d : s.d;
+    const double x = (end & 1) ? s.L - off[end] : off[end];
+    CircleSrc& c = uCircles[p.c0 + 1];
+    c.c = g.nodes[nodeOf(end)] + d * off[end];
+    c.R = s.radiusAt(std::clamp(x, 0.0, s.L));
+    return c.c;
+  };
+  for (UPiece& p : uPieces)
+    if (p.ring >= 0) p.b = placeRing(p);
+  for (int sweep = 0; sweep < 100; ++sweep) {
+    bool moved = false;
+    poll(double(uRings.size()) * double(uPieces.size()));
+    st.work += double(uRings.size()) * double(uPieces.size());
+    for (size_t i = 0; i < uRings.size(); ++i) {
+      const uint32_t end = uRings[i];
+      const StrutGeo& s = sg[end >> 1];
+      const V3 node = g.nodes[nodeOf(end)], d = (end & 1) ? -s.d : s.d;
+      const double m = opt.ringMargin * s.R;
+      double best = off[end];
+      for (const UPiece& p : uPieces) {
+        if (p.ring == int(i) || !nearAxis(p, end)) continue;
+        for (uint32_t c = p.c0; c < p.c1; ++c) {
+          const CircleSrc& C = uCircles[c];
+          const double ea = dot(d, C.a);
+          best = std::max(best, dot(C.c - node, d) + C.R * std::sqrt(std::max(0.0, 1 - ea * ea)) + m);
+        }
+      }
+      if (best > off[end]) {
+        if (!(best < s.L + s.R)) return false;  // no room for the ring within the strut at all
+        off[end] = best + 0.05 * m;
+        moved = true;
+      }
+    }
+    if (!moved) return true;
+    for (UPiece& p : uPieces)
+      if (p.ring >= 0) p.b = placeRing(p);
+  }
+  return false;
+}
+
+// The strut's polygon swept from axial x0 to x1 (from its a end), flat at both, clipped to the
+// frame's side of the flush plane when flush.
+void Solidifier::frustumPiece(uint32_t i, double x0, double x1, bool flush, ConvexPiece& p) const {
+  const StrutGeo& s = sg[i];
+  p.planes.clear();
+  p.box = Box();
+  for (int k = 0; k < n; ++k) {
+    const V3 P0 = ringPoint(s, x0, k), P1 = ringPoint(s, x0, (k + 1) % n), Q0 = ringPoint(s, x1, k);
+    V3 nr = normalized(cross(P1 - P0, Q0 - P0));
+    if (dot(nr, P0 - (s.a + s.d * x0)) < 0) nr = nr * -1.0;
+    p.planes.push_back({nr.x, nr.y, nr.z, dot(nr, P0)});
+    p.box.add(P0);
+    p.box.add(Q0);
+  }
+  const V3 c0 = s.a + s.d * x0, c1 = s.a + s.d * x1;
+  p.planes.push_back({-s.d.x, -s.d.y, -s.d.z, -dot(s.d, c0)});
+  p.planes.push_back({s.d.x, s.d.y, s.d.z, dot(s.d, c1)});
+  if (flush) {
+    const V3 q = pn * -sigma;
+    p.planes.push_back({q.x, q.y, q.z, dot(q, p0)});
+  }
+}
+
+// The hull of node v's strut ends' polygons (clipped to the kept side where the flush plane
+// cuts them): it fills the notches between the struts' flat ends.
+bool Solidifier::nodePiece(uint32_t v, ConvexPiece& p) {
+  pts.clear();
+  size_t ends = 0;
+  for (uint32_t x = g.adjStart[v]; x < g.adjStart[v + 1]; ++x) {
+    const uint32_t end = g.adj[x];
+    if (detached[end >> 1]) continue;
+    ++ends;
+    if (cut[end]) clippedNodePoints(end, pts);
+    else
+      for (int k = 0; k < n; ++k) pts.push_back(nodePoint(end, k));
+  }
+  if (ends < 2) return false;
+  const V3 o = g.nodes[v];
+  double E = 0;
+  for (const V3& q : pts) E = std::max({E, std::fabs(q.x - o.x), std::fabs(q.y - o.y), std::fabs(q.z - o.z)});
+  if (!(E > 0)) return false;
+  const double res = std::ldexp(1.0, std::ilogb(E) + 1 - 24);
+  ipts.resize(pts.size());
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const V3 q = (pts[i] - o) / res;
+    ipts[i] = IP3{std::llround(q.x), std::llround(q.y), std::llround(q.z)};
+  }
+  ++st.hulls;
+  if (!convexHull(ipts.data(), ipts.size(), hws, tris)) return false;
+  auto P = [&](uint32_t i) { return o + V3(double(ipts[i].x), double(ipts[i].y), double(ipts[i].z)) * res; };
+  p.planes.clear();
+  p.box = Box();
+  for (const auto& t : tris) {
+    const V3 a = P(t[0]), b = P(t[1]), c = P(t[2]);
+    const V3 nr = normalized(cross(b - a, c - a));
+    p.planes.push_back({nr.x, nr.y, nr.z, dot(nr, a)});
+    p.box.add(a), p.box.add(b), p.box.add(c);
+  }
+  return true;
+}
+
+// A loop's vertices (ids, rotated to start at the smallest angle) and their angles about strut
+// end's axis in the strut's (u, v) frame; false unless the angles strictly increase (the loop
+// is star-shaped about the axis, counter-clockwise about d).
+bool Solidifier::loopAngles(uint32_t end, std::vector<uint32_t>& ids, std::vector<double>& ang) const {
+  const StrutGeo& s = sg[end >> 1];
+  const size_t m = ids.size();
+  ang.resize(m);
+  size_t first = 0;
+  for (size_t i = 0; i < m; ++i) {
+    const V3 q = out.V[ids[i]] - s.a;
+    double t = std::atan2(dot(q, s.v), dot(q, s.u));
+    if (t < 0) t += 2 * std::numbers::pi;
+    ang[i] = t;
+    if (t < ang[first]) first = i;
+  }
+  std::rotate(ids.begin(), ids.begin() + first, ids.end());
+  std::rotate(ang.begin(), ang.begin() + first, ang.end());
+  for (size_t i = 1; i < m; ++i)
+    if (!(ang[i] > ang[i - 1])) return false;
+  return true;
+}
+
+// A union cluster's mesh: node hulls, internal struts whole, outgoing struts to a little past
+// their rings (clipped behind the other rings they come near, so that only the strut itself
+// crosses its ring's plane), cut open at each ring. Tries a grid of radius/6, then radius/12.
+// Returns false (nothing emitted) when neither gives one clean loop a ring.
+bool Solidifier::emitUnion(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me) {
+  unionGather(root, members, mb, me);
+  double Rmin = kHuge;
+  for (const CircleSrc& c : uCircles) Rmin = std::min(Rmin, c.R);
+  for (uint32_t end : uRings) {
+    const StrutGeo& s = sg[end >> 1];
+    Rmin = std::min(Rmin, s.radiusAt(std::clamp((end & 1) ? s.L - off[end] : off[end], 0.0, s.L)));
+  }
+  if (!(Rmin < kHuge) || !(Rmin > 0)) return false;
+  std::vector<double> ang;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const double hs = Rmin / (kStepsPerRadius * (attempt + 1));
+    uConvex.clear();
+    uCuts.clear();
+    ConvexPiece piece;
+    for (size_t q = mb; q < me; ++q)
+      if (nodePiece(members[q], piece)) uConvex.push_back(piece);
+    for (const UPiece& p : uPieces) {
+      if (p.c1 - p.c0 != 2) continue;
+      const uint32_t end = uCircles[p.c0].end, i = end >> 1;
+      const StrutGeo& s = sg[i];
+      if (p.ring < 0) {  // internal
+        frustumPiece(i, 0, s.L, cut[2 * i] || cut[2 * i + 1], piece);
+        uConvex.push_back(piece);
+        continue;
+      }
+      const double x = std::min(off[end] + kExtension * hs, s.L);
+      if (end & 1) frustumPiece(i, s.L - x, s.L, cut[end], piece);
+      else frustumPiece(i, 0, x, cut[end], piece);
+      // Behind every other ring it comes near: past its own ring it may reach across theirs.
+      for (uint32_t other : uRings) {
+        if (other == end || !nearAxis(p, other)) continue;
+        const StrutGeo& so = sg[other >> 1];
+        const V3 d = (other & 1) ? -so.d : so.d, c = g.nodes[nodeOf(other)] + d * off[other];
+        piece.planes.push_back({d.x, d.y, d.z, dot(d, c)});
+      }
+      uConvex.push_back(piece);
+      uCuts.push_back({g.nodes[nodeOf(end)] + ((end & 1) ? -s.d : s.d) * off[end], (end & 1) ? -s.d : s.d, kCutRadius * s.R});
+    }
+    const size_t v0 = out.V.size(), f0 = out.F.size(), l0 = loops.size();
+    UnionResult ur;
+    poll(double(uConvex.size()) * 1e4);
+    if (!unionOfPieces(uConvex, uCuts, hs, kMaxUnionCells, out, ur)) continue;
+    st.work += double(ur.cells) * double(uConvex.size());
+    bool ok = true;
+    for (size_t k = 0; k < uRings.size() && ok; ++k) {
+      // The union lies behind the cut, so its boundary runs clockwise about the outgoing
+      // direction: about the strut's d at its a end, counter-clockwise at its b end.
+      std::vector<uint32_t> ids = ur.loops[k];
+      if (!(uRings[k] & 1)) std::reverse(ids.begin(), ids.end());
+      ok = loopAngles(uRings[k], ids, ang);
+      loopOf[uRings[k]] = uint32_t(loops.size());
+      loops.push_back(std::move(ids));
+    }
+    if (!ok) {
+      out.V.resize(v0);
+      out.F.resize(f0);
+      for (uint32_t end : uRings) loopOf[end] = kNone;
+      loops.resize(l0);
+      continue;
+    }
+    ++st.unionClusters;
+    st.unionTriangles += out.F.size() - f0;
+    if (wantBounds && out.V.size() > v0) {
+      // A ball about the union's box centre through its farthest vertex holds the union (the
+      // hull of its vertices); the loops' sleeves are within the struts' radius of their axes.
+      Box b;
+      for (size_t v = v0; v < out.V.size(); ++v) b.add(out.V[v]);
+      const V3 c = (b.min + b.max) * 0.5;
+      double r2 = 0;
+      for (size_t v = v0; v < out.V.size(); ++v) r2 = std::max(r2, dot(out.V[v] - c, out.V[v] - c));
+      st.nodeBounds.push_back({c, std::sqrt(r2) * (1 + 1e-9) + 1e-12 * (std::fabs(c.x) + std::fabs(c.y) + std::fabs(c.z))});
+    }
+    return true;
+  }
+  return false;
+}
+
+// Strut i's sleeve between its two ends, each a ring (n vertices from A or B) or a union's loop:
+// the two merged by angle about the axis.
+void Solidifier::emitSleeve(uint32_t i, uint32_t A, uint32_t B) {
+  const uint32_t un = uint32_t(n);
+  if (loopOf[2 * i] == kNone && loopOf[2 * i + 1] == kNone) {
+    for (uint32_t k = 0; k < un; ++k) {
+      const uint32_t k1 = (k + 1) % un;
+      out.F.push_back({A + k, A + k1, B + k1});
+      out.F.push_back({A + k, B + k1, B + k});
+    }
+    return;
+  }
+  std::vector<uint32_t> P, Q;
+  std::vector<double> pa, qa;
+  auto side = [&](uint32_t end, uint32_t base, std::vector<uint32_t>& ids, std::vector<double>& ang) {
+    if (loopOf[end] != kNone) {
+      ids = loops[loopOf[end]];
+      loopAngles(end, ids, ang);
+      return;
+    }
+    ids.resize(un);
+    ang.resize(un);
+    for (uint32_t k = 0; k < un; ++k) ids[k] = base + k, ang[k] = 2 * std::numbers::pi * k / n;
+  };
+  side(2 * i, A, P, pa);
+  side(2 * i + 1, B, Q, qa);
+  const size_t np = P.size(), nq = Q.size();
+  auto angleAt = [](const std::vector<double>& ang, size_t k) {
+    return k < ang.size() ? ang[k] : ang[k - ang.size()] + 2 * std::numbers::pi;
+  };
+  size_t a = 0, b = 0;
+  while (a < np || b < nq) {
+    const bool stepP = b >= nq || (a < np && angleAt(pa, a + 1) <= angleAt(qa, b + 1));
+    if (stepP) {
+      out.F.push_back({P[a % np], P[(a + 1) % np], Q[b % nq]});
+      ++a;
+    } else {
+      out.F.push_back({P[a % np], Q[(b + 1) % nq], Q[b % nq]});
+      ++b;
+    }
+  }
+}
+
+}  // namespace gk::solidify_detail
