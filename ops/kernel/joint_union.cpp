@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
+#include <cstdio>
+#include <cstdlib>
+#define FAIL(w) do { if (getenv("GK_DBG")) fprintf(stderr, "union fail: %s\n", w); return false; } while (0)
 
 namespace gk {
 
@@ -28,14 +31,16 @@ double unionField(const std::vector<ConvexPiece>& pieces, V3 p) {
 
 bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<UnionCut>& cuts, double h,
                    double maxCells, Mesh& out, UnionResult& res) {
-  if (pieces.empty() || !(h > 0)) return false;
+  if (pieces.empty() || !(h > 0)) FAIL("line 2");
   Box bb;
   for (const ConvexPiece& p : pieces) bb.add(p.box.min), bb.add(p.box.max);
-  const V3 o = bb.min - V3{2 * h, 2 * h, 2 * h};
+  // The origin off the pieces' box by generic fractions of a step: a box corner lies on a
+  // piece, and grid points on the surface give vertices a hair apart (degenerate triangles).
+  const V3 o = bb.min - V3{2.3183 * h, 2.2718 * h, 2.1414 * h};
   const V3 ext = bb.size();
   const int64_t nx = int64_t(std::ceil(ext.x / h)) + 5, ny = int64_t(std::ceil(ext.y / h)) + 5,
                 nz = int64_t(std::ceil(ext.z / h)) + 5;
-  if (double(nx) * double(ny) * double(nz) > maxCells) return false;
+  if (double(nx) * double(ny) * double(nz) > maxCells) FAIL("line 9");
   res.cells = size_t(nx * ny * nz);
   auto gi = [&](int64_t i, int64_t j, int64_t k) { return uint64_t(i + nx * (j + ny * k)); };
   std::vector<double> F(size_t(nx * ny * nz), 1e30);
@@ -69,29 +74,46 @@ bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<Uni
                   k = int64_t(g / uint64_t(nx * ny));
     return o + V3{double(i), double(j), double(k)} * h;
   };
-  // The vertex on edge a-b: where f is 0 along it (f is piecewise linear there), by regula falsi
-  // (Illinois) from the grid values, kept strictly inside the edge.
+  // The vertex on edge a-b: where the edge leaves the union, going from its inside end: each
+  // piece meets the edge in one interval (clipped against its planes); the vertex is the end of
+  // the run of overlapping intervals that starts at the inside end. Exact, and strictly inside
+  // the edge.
+  std::vector<std::pair<double, double>> iv;
   auto root = [&](uint64_t a, uint64_t b) {
-    const V3 pa = pos(a), pb = pos(b);
-    double t0 = 0, t1 = 1, f0 = F[a], f1 = F[b];
-    double t = f0 / (f0 - f1);
-    int side = 0;
-    for (int it = 0; it < 12; ++it) {
-      const double ft = unionField(pieces, pa + (pb - pa) * t);
-      if (std::fabs(ft) < 1e-12 * h) break;
-      if ((ft < 0) == (f0 < 0)) {
-        t0 = t, f0 = ft;
-        if (side == -1) f1 *= 0.5;
-        side = -1;
-      } else {
-        t1 = t, f1 = ft;
-        if (side == 1) f0 *= 0.5;
-        side = 1;
+    V3 pa = pos(a), pb = pos(b);
+    const bool flip = !(F[a] < 0);
+    if (flip) std::swap(pa, pb);
+    Box eb;
+    eb.add(pa), eb.add(pb);
+    iv.clear();
+    const V3 d = pb - pa;
+    for (const ConvexPiece& p : pieces) {
+      if (p.box.min.x > eb.max.x || p.box.max.x < eb.min.x || p.box.min.y > eb.max.y || p.box.max.y < eb.min.y ||
+          p.box.min.z > eb.max.z || p.box.max.z < eb.min.z)
+        continue;
+      double t0 = 0, t1 = 1;
+      for (const auto& pl : p.planes) {
+        const double num = pl[3] - (pl[0] * pa.x + pl[1] * pa.y + pl[2] * pa.z);
+        const double den = pl[0] * d.x + pl[1] * d.y + pl[2] * d.z;
+        if (den == 0) {
+          if (num < 0) t1 = -1;
+        } else if (den > 0) {
+          t1 = std::min(t1, num / den);
+        } else {
+          t0 = std::max(t0, num / den);
+        }
+        if (t0 >= t1) break;
       }
-      t = t0 + (t1 - t0) * (f0 / (f0 - f1));
+      if (t0 < t1) iv.push_back({t0, t1});
+    }
+    double t = 0;
+    for (bool grew = true; grew;) {
+      grew = false;
+      for (const auto& [lo, hi] : iv)
+        if (lo <= t && hi > t) t = hi, grew = true;
     }
     t = std::clamp(t, 1e-6, 1 - 1e-6);
-    return pa + (pb - pa) * t;
+    return pa + d * t;
   };
   auto vert = [&](uint64_t g0, int ca, int cb) {  // ca's bits are a subset of cb's
     const uint64_t a = corner(g0, ca), b = corner(g0, cb);
@@ -191,7 +213,7 @@ bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<Uni
         nf.push_back({K, cutVert(K, B1), cutVert(K, B2)});
       }
     }
-    if (bad) return false;
+    if (bad) FAIL("line 165");
     m.F.swap(nf);
   }
   // --- the boundary: one simple loop a cut, made of that cut's vertices only
@@ -201,13 +223,13 @@ bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<Uni
     edges.reserve(m.F.size() * 3);
     for (const auto& t : m.F)
       for (int e = 0; e < 3; ++e)
-        if (!edges.try_emplace(uint64_t(t[e]) << 32 | t[(e + 1) % 3], 1).second) return false;
+        if (!edges.try_emplace(uint64_t(t[e]) << 32 | t[(e + 1) % 3], 1).second) FAIL("line 175");
     for (const auto& t : m.F)
       for (int e = 0; e < 3; ++e) {
         const uint32_t a = t[e], b = t[(e + 1) % 3];
         if (edges.count(uint64_t(b) << 32 | a)) continue;
-        if (cutOf[a] < 0 || cutOf[a] != cutOf[b]) return false;
-        if (!next.try_emplace(a, b).second) return false;
+        if (cutOf[a] < 0 || cutOf[a] != cutOf[b]) FAIL("line 180");
+        if (!next.try_emplace(a, b).second) FAIL("line 181");
       }
   }
   std::vector<std::vector<uint32_t>> lp(cuts.size());
@@ -218,16 +240,16 @@ bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<Uni
     do {
       L.push_back(a);
       auto it = next.find(a);
-      if (it == next.end() || L.size() > next.size()) return false;
+      if (it == next.end() || L.size() > next.size()) FAIL("line 192");
       a = it->second;
     } while (a != a0);
   }
   size_t onLoops = 0;
   for (const auto& L : lp) {
-    if (L.size() < 3) return false;
+    if (L.size() < 3) FAIL("line 198");
     onLoops += L.size();
   }
-  if (onLoops != next.size()) return false;  // a cut with two loops
+  if (onLoops != next.size()) FAIL("line 201");  // a cut with two loops
   // --- islands: the grid can sample a thin sliver of the union apart from the rest (a closed
   // shell of a few triangles); only the shells that carry a cut (or, with no cuts, the
   // largest) are kept.

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <cstdio>
+#include <cstdlib>
 
 #include "solidify_impl.h"
 
@@ -137,7 +139,7 @@ void Solidifier::run(const Lines& segs) {
   const std::vector<double> off0 = off;
   const std::vector<uint8_t> failed0 = failed, dirty0 = dirty;
   const SolidifyStats st0 = st;
-  bool legacy = true;
+  bool legacy = opt.hullClusters;
   for (int round = 0; round < 1000 && legacy; ++round) {
     bool merged = false;
     for (uint32_t i = 0; i < NS && legacy; ++i) {
@@ -164,7 +166,23 @@ void Solidifier::run(const Lines& segs) {
     st = st0;
     groupMembers();
     offBase.assign(2 * size_t(NS), 0);
-    hasBase.assign(NN, 0);
+    // Offsets of the clusters changed since the last call: unions where they settle.
+    auto settle = [&]() {
+      for (uint32_t r = 0; r < NN; ++r) {
+        if (!dirty[r] || find(r) != r) continue;
+        dirty[r] = 0;
+        if (unionRoot[r] && unionOffsets(r, members, mstart[r], mstart[r + 1])) {
+          failed[r] = 0;
+          continue;
+        }
+        if (unionRoot[r]) unionRoot[r] = 0, hullOnly[r] = 1;
+        clusterOffsets(r, members, mstart[r], mstart[r + 1], failed[r]);
+      }
+    };
+    // Ends joined to a node they touch (joinTouchingEnds) are unions too.
+    for (uint32_t r = 0; r < NN; ++r)
+      if (find(r) == r && csize[r] > 1) unionRoot[r] = dirty[r] = 1;
+    settle();
     for (int round = 0; round < 100000; ++round) {
       bool merged = false;
       for (uint32_t i = 0; i < NS; ++i) {
@@ -173,6 +191,7 @@ void Solidifier::run(const Lines& segs) {
         if (A == B) continue;
         if (endX(2 * i + 1) - endX(2 * i) >= 0.05 * sg[i].R) continue;  // room for a sleeve
         const bool hull = hullOnly[A] || hullOnly[B];
+        if (getenv("GK_DBG")) fprintf(stderr, "round %d join strut %u L/R %.2f sizes %u %u off %.2f %.2f\n", round, i, sg[i].L / sg[i].R, csize[A], csize[B], off[2*i]/sg[i].R, off[2*i+1]/sg[i].R);
         if (hull && jsize[A] + jsize[B] > kMaxJunctions) {
           detached[i] = 1;
           dirty[A] = dirty[B] = 1;
@@ -186,16 +205,7 @@ void Solidifier::run(const Lines& segs) {
       }
       if (!merged) break;
       groupMembers();
-      for (uint32_t r = 0; r < NN; ++r) {
-        if (!dirty[r] || find(r) != r) continue;
-        dirty[r] = 0;
-        if (unionRoot[r] && unionOffsets(r, members, mstart[r], mstart[r + 1])) {
-          failed[r] = 0;
-          continue;
-        }
-        if (unionRoot[r]) unionRoot[r] = 0, hullOnly[r] = 1;
-        clusterOffsets(r, members, mstart[r], mstart[r + 1], failed[r]);
-      }
+      settle();
     }
   }
   groupMembers();

@@ -16,6 +16,9 @@ struct SolidifyOptions {
   const Plane* flushPlane = nullptr;  // ends on this plane (within nodeTolerance) end flat on it
   double minFlushAngle = 15;     // degrees: a strut closer than this to the plane is not cut flat
   double ringMargin = 0.02;      // gap kept between neighbouring rings at a node, x the radius
+  bool hullClusters = true;      // nodes joined across short struts are one hull, as before,
+                                 // where no such cluster passes 4 junctions; false: always the
+                                 // union of the cluster's pieces (see solidify)
   double maxWork = 0;            // > 0: stop with WorkLimitError once SolidifyStats::work passes
                                  // it (polled while working, for --max-steps)
 };

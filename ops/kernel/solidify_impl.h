@@ -120,12 +120,12 @@ struct Solidifier {
   std::vector<uint8_t> hullOnly;   // per cluster root: the union's offsets did not settle, so
                                    // the cluster is one hull as before (bounded, may detach)
   std::vector<double> offBase;     // per strut end: its node's own ring offset (the node alone)
-  std::vector<uint8_t> hasBase;    // per node: offBase is set for its ends
   std::vector<uint32_t> loopOf;    // per strut end: its loop in loops (a union's cut), or kNone
   std::vector<std::vector<uint32_t>> loops;  // union cuts' loops, by angle about the strut
   bool hasPlane = false;
   bool wantBounds = false;         // fill st.nodeBounds
-  bool alone = false;              // gather(): the one node's struts all outgoing (baseOffsets)
+  bool alone = false;              // gather(): one node of union cluster aloneRoot, its struts
+  uint32_t aloneRoot = 0;          // out of the cluster outgoing (baseOffsets)
   V3 pn, p0;                       // flush plane: unit normal, point
   double sigma = 0;                // the frame's side of it: sigma * h >= 0 is kept
   double sinFlush = 0;
@@ -282,7 +282,7 @@ struct Solidifier {
   std::vector<uint32_t> uRings;     // outgoing strut ends of the cluster
   std::vector<ConvexPiece> uConvex;
   std::vector<UnionCut> uCuts;
-  void baseOffsets(uint32_t v);
+  void baseOffsets(uint32_t v, uint32_t root);
   void unionGather(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me);
   bool nearAxis(const UPiece& p, uint32_t end) const;
   bool unionOffsets(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me);

@@ -91,7 +91,9 @@ void Solidifier::gather(uint32_t root, const std::vector<uint32_t>& members, siz
       const uint32_t end = g.adj[x];
       const StrutGeo& s = sg[end >> 1];
       if (detached[end >> 1]) continue;
-      if (alone || find(otherNode(end)) != root) {
+      if (alone && find(otherNode(end)) == aloneRoot) {  // within the union: its polygon only
+        addNodePolygon(end);
+      } else if (alone || find(otherNode(end)) != root) {
         // The ring must lie beyond where the plane cuts the strut.
         const double far = addNodePolygon(end);
         const double offMin = std::max(0.25 * s.R, far + opt.ringMargin * s.R);

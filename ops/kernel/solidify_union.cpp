@@ -3,6 +3,8 @@
 // the outgoing struts up to their rings), meshed by joint_union and cut open at each ring, where
 // the strut's sleeve is lofted onto the cut's loop.
 #include <numbers>
+#include <cstdio>
+#include <cstdlib>
 
 #include "solidify_impl.h"
 
@@ -19,12 +21,15 @@ constexpr double kMaxUnionCells = 4e6;
 // The cut disc's radius, x the strut radius: just over the strut's own surface.
 constexpr double kCutRadius = 1 + 1e-3;
 
-// Distance between segments p0-p1 and q0-q1.
-double segDistance(V3 p0, V3 p1, V3 q0, V3 q1) {
+// Distance between segments p0-p1 and q0-q1; cp, cq get the closest points.
+double segDistance(V3 p0, V3 p1, V3 q0, V3 q1, V3& cp, V3& cq) {
   const V3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
   const double a = dot(d1, d1), e = dot(d2, d2), f = dot(d2, r);
   double s = 0, t = 0;
-  if (a <= 0 && e <= 0) return norm(r);
+  if (a <= 0 && e <= 0) {
+    cp = p0, cq = q0;
+    return norm(r);
+  }
   if (a <= 0) {
     t = std::clamp(f / e, 0.0, 1.0);
   } else {
@@ -39,21 +44,22 @@ double segDistance(V3 p0, V3 p1, V3 q0, V3 q1) {
       else if (t > 1) t = 1, s = std::clamp((b - c) / a, 0.0, 1.0);
     }
   }
-  return norm((p0 + d1 * s) - (q0 + d2 * t));
+  cp = p0 + d1 * s, cq = q0 + d2 * t;
+  return norm(cp - cq);
 }
 
 }  // namespace
 
-// Node v's own ring offsets (v alone, as a single node's hull would have them) in offBase.
-void Solidifier::baseOffsets(uint32_t v) {
-  if (hasBase[v]) return;
-  hasBase[v] = 1;
+// Node v's own ring offsets in offBase: its struts that leave the cluster `root` against each
+// other and against all of v's strut polygons, as v's own hull would have them.
+void Solidifier::baseOffsets(uint32_t v, uint32_t root) {
   if (g.valence(v) == 0) return;
   const std::vector<uint32_t> one{v};
   uint8_t failed = 0;
   std::vector<double> keep;
   for (uint32_t x = g.adjStart[v]; x < g.adjStart[v + 1]; ++x) keep.push_back(off[g.adj[x]]);
-  alone = true;  // gather() takes every strut at v as outgoing
+  alone = true;
+  aloneRoot = root;
   clusterOffsets(v, one, 0, 1, failed);
   alone = false;
   for (uint32_t x = g.adjStart[v]; x < g.adjStart[v + 1]; ++x) {
@@ -103,11 +109,51 @@ void Solidifier::unionGather(uint32_t root, const std::vector<uint32_t>& members
   }
 }
 
-// True when piece p may reach the strut of outgoing end `end` (its prism, or its cut disc).
+// True when piece p may reach the strut of outgoing end `end` past its ring (its sleeve, or its
+// cut disc). A piece over two circles (a strut) is first cut to the part whose circles reach
+// past the ring's plane; then it is far unless its capsule comes near the sleeve's axis and no
+// plane along the strut, facing the piece's nearest point, separates its circles from the sleeve.
 bool Solidifier::nearAxis(const UPiece& p, uint32_t end) const {
   const StrutGeo& s = sg[end >> 1];
-  const V3 a = g.nodes[nodeOf(end)], b = a + ((end & 1) ? -s.d : s.d) * s.L;
-  return segDistance(p.a, p.b, a, b) < p.R + kCutRadius * s.R + 2 * opt.ringMargin * s.R;
+  const V3 d = (end & 1) ? -s.d : s.d, node = g.nodes[nodeOf(end)];
+  const double o = std::min(off[end], s.L);
+  const V3 a = node + d * o, b = node + d * s.L;
+  const double reach = kCutRadius * s.R + opt.ringMargin * s.R;
+  auto ext = [&](const CircleSrc& C) {
+    const double ea = dot(d, C.a);
+    return dot(C.c - node, d) + C.R * std::sqrt(std::max(0.0, 1 - ea * ea));
+  };
+  CircleSrc two[2];
+  const CircleSrc* cb = &uCircles[p.c0];
+  uint32_t nc = p.c1 - p.c0;
+  V3 pa = p.a, pb = p.b;
+  if (nc == 2) {
+    const CircleSrc &C0 = uCircles[p.c0], &C1 = uCircles[p.c0 + 1];
+    const double e0 = ext(C0), e1 = ext(C1);
+    if (e0 < o && e1 < o) return false;  // behind the ring's plane
+    double ta = 0, tb = 1;
+    if (e0 < o) ta = (o - e0) / (e1 - e0);
+    if (e1 < o) tb = (o - e0) / (e1 - e0);
+    for (int k = 0; k < 2; ++k) {
+      const double t = std::clamp(k ? tb : ta, 0.0, 1.0);
+      two[k] = {C0.end, C0.c + (C1.c - C0.c) * t, C0.a, C0.R + (C1.R - C0.R) * t};
+    }
+    cb = two;
+    pa = two[0].c, pb = two[1].c;
+  }
+  V3 cp, cq;
+  if (segDistance(pa, pb, a, b, cp, cq) >= p.R + reach) return false;
+  V3 w = cp - cq;
+  w = w - d * dot(w, d);
+  const double wl = norm(w);
+  if (!(wl > 1e-9 * s.R)) return true;
+  w = w / wl;
+  for (uint32_t c = 0; c < nc; ++c) {
+    const CircleSrc& C = cb[c];
+    const double wa = dot(w, C.a);
+    if (dot(C.c - cq, w) - C.R * std::sqrt(std::max(0.0, 1 - wa * wa)) <= reach) return true;
+  }
+  return false;
 }
 
 // Ring offsets of a union cluster: every ring starts at its node's own offset and moves out until
@@ -115,7 +161,7 @@ bool Solidifier::nearAxis(const UPiece& p, uint32_t end) const {
 // cluster's far pieces do not count: that is what keeps a cluster from spreading). False when
 // that does not settle (the struts overlap along their length).
 bool Solidifier::unionOffsets(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me) {
-  for (size_t q = mb; q < me; ++q) baseOffsets(members[q]);
+  for (size_t q = mb; q < me; ++q) baseOffsets(members[q], root);
   unionGather(root, members, mb, me);
   for (uint32_t end : uRings) off[end] = offBase[end];
   auto placeRing = [&](const UPiece& p) {
@@ -145,16 +191,25 @@ bool Solidifier::unionOffsets(uint32_t root, const std::vector<uint32_t>& member
         for (uint32_t c = p.c0; c < p.c1; ++c) {
           const CircleSrc& C = uCircles[c];
           const double ea = dot(d, C.a);
-          best = std::max(best, dot(C.c - node, d) + C.R * std::sqrt(std::max(0.0, 1 - ea * ea)) + m);
+          const double rr = dot(C.c - node, d) + C.R * std::sqrt(std::max(0.0, 1 - ea * ea)) + m;
+          if (getenv("GK_DBG2") && rr > off[end] + 0.01 * s.R) fprintf(stderr, "ring %u (off %.2f) pushed to %.2f by piece ring %d circles %u (circle %u R %.2f at dist %.2f)\n", end, off[end] / s.R, rr / s.R, p.ring, p.c1 - p.c0, c - p.c0, C.R, norm(C.c - node) / s.R);
+          best = std::max(best, rr);
         }
       }
       if (best > off[end]) {
-        if (!(best < s.L + s.R)) return false;  // no room for the ring within the strut at all
-        off[end] = best + 0.05 * m;
+        // No room within the strut: the ring sits at its far end, so the strut is too short
+        // and the run joins its far node to the cluster (the pieces overlap it).
+        if (!(best + 0.05 * m < s.L)) {
+          if (off[end] < s.L) off[end] = s.L, moved = true;
+          continue;
+        }
+        // Rings chasing each other along overlapping struts: ever larger steps, to the end.
+        off[end] = best + 0.05 * m + (sweep > 10 ? (best - off[end]) * double(sweep - 10) : 0.0);
         moved = true;
       }
     }
     if (!moved) return true;
+    if (sweep == 99 && getenv("GK_DBG")) fprintf(stderr, "unionOffsets: unsettled\n");
     for (UPiece& p : uPieces)
       if (p.ring >= 0) p.b = placeRing(p);
   }
@@ -256,7 +311,7 @@ bool Solidifier::emitUnion(uint32_t root, const std::vector<uint32_t>& members, 
     const StrutGeo& s = sg[end >> 1];
     Rmin = std::min(Rmin, s.radiusAt(std::clamp((end & 1) ? s.L - off[end] : off[end], 0.0, s.L)));
   }
-  if (!(Rmin < kHuge) || !(Rmin > 0)) return false;
+  if (!(Rmin < kHuge) || !(Rmin > 0)) { if (getenv("GK_DBG")) fprintf(stderr, "emitUnion: Rmin\n"); return false; }
   std::vector<double> ang;
   for (int attempt = 0; attempt < 2; ++attempt) {
     const double hs = Rmin / (kStepsPerRadius * (attempt + 1));
@@ -299,6 +354,7 @@ bool Solidifier::emitUnion(uint32_t root, const std::vector<uint32_t>& members, 
       std::vector<uint32_t> ids = ur.loops[k];
       if (!(uRings[k] & 1)) std::reverse(ids.begin(), ids.end());
       ok = loopAngles(uRings[k], ids, ang);
+      if (!ok && getenv("GK_DBG")) fprintf(stderr, "loopAngles failed ring %zu of %zu\n", k, uRings.size());
       loopOf[uRings[k]] = uint32_t(loops.size());
       loops.push_back(std::move(ids));
     }
@@ -308,6 +364,19 @@ bool Solidifier::emitUnion(uint32_t root, const std::vector<uint32_t>& members, 
       for (uint32_t end : uRings) loopOf[end] = kNone;
       loops.resize(l0);
       continue;
+    }
+    // A loop vertex lies on a chord of the union's surface, which may pass a hair outside the
+    // strut where pieces meet: it is pulled in to the strut's radius, so the sleeve lofted
+    // onto it stays within the strut (the clearance guarantee).
+    for (uint32_t end : uRings) {
+      const StrutGeo& s = sg[end >> 1];
+      for (uint32_t v : loops[loopOf[end]]) {
+        const V3 q = out.V[v] - s.a;
+        const double x = dot(q, s.d);
+        const V3 radial = q - s.d * x;
+        const double rad = norm(radial), r = s.radiusAt(std::clamp(x, 0.0, s.L));
+        if (rad > r) out.V[v] = s.a + s.d * x + radial * (r / rad);
+      }
     }
     ++st.unionClusters;
     st.unionTriangles += out.F.size() - f0;
