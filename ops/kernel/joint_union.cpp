@@ -5,9 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
-#include <cstdio>
-#include <cstdlib>
-#define FAIL(w) do { if (getenv("GK_DBG")) fprintf(stderr, "union fail: %s\n", w); return false; } while (0)
 
 namespace gk {
 
@@ -31,7 +28,7 @@ double unionField(const std::vector<ConvexPiece>& pieces, V3 p) {
 
 bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<UnionCut>& cuts, double h,
                    double maxCells, Mesh& out, UnionResult& res) {
-  if (pieces.empty() || !(h > 0)) FAIL("line 2");
+  if (pieces.empty() || !(h > 0)) return false;
   Box bb;
   for (const ConvexPiece& p : pieces) bb.add(p.box.min), bb.add(p.box.max);
   // The origin off the pieces' box by generic fractions of a step: a box corner lies on a
@@ -40,7 +37,7 @@ bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<Uni
   const V3 ext = bb.size();
   const int64_t nx = int64_t(std::ceil(ext.x / h)) + 5, ny = int64_t(std::ceil(ext.y / h)) + 5,
                 nz = int64_t(std::ceil(ext.z / h)) + 5;
-  if (double(nx) * double(ny) * double(nz) > maxCells) FAIL("line 9");
+  if (double(nx) * double(ny) * double(nz) > maxCells) return false;
   res.cells = size_t(nx * ny * nz);
   auto gi = [&](int64_t i, int64_t j, int64_t k) { return uint64_t(i + nx * (j + ny * k)); };
   std::vector<double> F(size_t(nx * ny * nz), 1e30);
@@ -186,7 +183,7 @@ bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<Uni
     auto cutVert = [&](uint32_t a, uint32_t b) {  // a kept, b beyond
       auto [it, fresh] = split.try_emplace(uint64_t(std::min(a, b)) << 32 | std::max(a, b), uint32_t(m.V.size()));
       if (fresh) {
-        if (!(ax[a] < 0) || cutOf[a] >= 0) bad = true;
+        if (!(ax[a] < 0)) bad = true;
         const double t = ax[a] / (ax[a] - ax[b]);
         m.V.push_back(m.V[a] + (m.V[b] - m.V[a]) * t);
         cutOf.push_back(int(c));
@@ -213,7 +210,7 @@ bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<Uni
         nf.push_back({K, cutVert(K, B1), cutVert(K, B2)});
       }
     }
-    if (bad) FAIL("line 165");
+    if (bad) return false;
     m.F.swap(nf);
   }
   // --- the boundary: one simple loop a cut, made of that cut's vertices only
@@ -223,13 +220,13 @@ bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<Uni
     edges.reserve(m.F.size() * 3);
     for (const auto& t : m.F)
       for (int e = 0; e < 3; ++e)
-        if (!edges.try_emplace(uint64_t(t[e]) << 32 | t[(e + 1) % 3], 1).second) FAIL("line 175");
+        if (!edges.try_emplace(uint64_t(t[e]) << 32 | t[(e + 1) % 3], 1).second) return false;
     for (const auto& t : m.F)
       for (int e = 0; e < 3; ++e) {
         const uint32_t a = t[e], b = t[(e + 1) % 3];
         if (edges.count(uint64_t(b) << 32 | a)) continue;
-        if (cutOf[a] < 0 || cutOf[a] != cutOf[b]) FAIL("line 180");
-        if (!next.try_emplace(a, b).second) FAIL("line 181");
+        if (cutOf[a] < 0 || cutOf[a] != cutOf[b]) return false;
+        if (!next.try_emplace(a, b).second) return false;
       }
   }
   std::vector<std::vector<uint32_t>> lp(cuts.size());
@@ -240,16 +237,16 @@ bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<Uni
     do {
       L.push_back(a);
       auto it = next.find(a);
-      if (it == next.end() || L.size() > next.size()) FAIL("line 192");
+      if (it == next.end() || L.size() > next.size()) return false;
       a = it->second;
     } while (a != a0);
   }
   size_t onLoops = 0;
   for (const auto& L : lp) {
-    if (L.size() < 3) FAIL("line 198");
+    if (L.size() < 3) return false;
     onLoops += L.size();
   }
-  if (onLoops != next.size()) FAIL("line 201");  // a cut with two loops
+  if (onLoops != next.size()) return false;  // a cut with two loops
   // --- islands: the grid can sample a thin sliver of the union apart from the rest (a closed
   // shell of a few triangles); only the shells that carry a cut (or, with no cuts, the
   // largest) are kept.

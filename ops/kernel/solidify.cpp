@@ -6,8 +6,6 @@
 #include <cmath>
 #include <numbers>
 #include <string>
-#include <cstdio>
-#include <cstdlib>
 
 #include "solidify_impl.h"
 
@@ -191,7 +189,6 @@ void Solidifier::run(const Lines& segs) {
         if (A == B) continue;
         if (endX(2 * i + 1) - endX(2 * i) >= 0.05 * sg[i].R) continue;  // room for a sleeve
         const bool hull = hullOnly[A] || hullOnly[B];
-        if (getenv("GK_DBG")) fprintf(stderr, "round %d join strut %u L/R %.2f sizes %u %u off %.2f %.2f\n", round, i, sg[i].L / sg[i].R, csize[A], csize[B], off[2*i]/sg[i].R, off[2*i+1]/sg[i].R);
         if (hull && jsize[A] + jsize[B] > kMaxJunctions) {
           detached[i] = 1;
           dirty[A] = dirty[B] = 1;

@@ -3,8 +3,6 @@
 // the outgoing struts up to their rings), meshed by joint_union and cut open at each ring, where
 // the strut's sleeve is lofted onto the cut's loop.
 #include <numbers>
-#include <cstdio>
-#include <cstdlib>
 
 #include "solidify_impl.h"
 
@@ -20,6 +18,11 @@ constexpr double kExtension = 1.5;
 constexpr double kMaxUnionCells = 4e6;
 // The cut disc's radius, x the strut radius: just over the strut's own surface.
 constexpr double kCutRadius = 1 + 1e-3;
+// Gap kept between a union's ring and the other pieces near it, x the radius: a cut's loop
+// lies on chords of the grid's surface, up to ~4 % of the radius off the ring at radius/6, and
+// must stay behind its neighbours' planes. (Rings at 60 degrees then sit 1.85 radii out:
+// octet struts of 3.77 radii, 4 mm cells with 0.75 mm struts, still fit a sleeve.)
+constexpr double kUnionMargin = 0.06;
 
 // Distance between segments p0-p1 and q0-q1; cp, cq get the closest points.
 double segDistance(V3 p0, V3 p1, V3 q0, V3 q1, V3& cp, V3& cq) {
@@ -130,10 +133,11 @@ bool Solidifier::nearAxis(const UPiece& p, uint32_t end) const {
   if (nc == 2) {
     const CircleSrc &C0 = uCircles[p.c0], &C1 = uCircles[p.c0 + 1];
     const double e0 = ext(C0), e1 = ext(C1);
-    if (e0 < o && e1 < o) return false;  // behind the ring's plane
+    const double om = o - std::max(opt.ringMargin, kUnionMargin) * s.R;
+    if (e0 < om && e1 < om) return false;  // behind the ring's plane by the margin
     double ta = 0, tb = 1;
-    if (e0 < o) ta = (o - e0) / (e1 - e0);
-    if (e1 < o) tb = (o - e0) / (e1 - e0);
+    if (e0 < om) ta = (om - e0) / (e1 - e0);
+    if (e1 < om) tb = (om - e0) / (e1 - e0);
     for (int k = 0; k < 2; ++k) {
       const double t = std::clamp(k ? tb : ta, 0.0, 1.0);
       two[k] = {C0.end, C0.c + (C1.c - C0.c) * t, C0.a, C0.R + (C1.R - C0.R) * t};
@@ -184,7 +188,7 @@ bool Solidifier::unionOffsets(uint32_t root, const std::vector<uint32_t>& member
       const uint32_t end = uRings[i];
       const StrutGeo& s = sg[end >> 1];
       const V3 node = g.nodes[nodeOf(end)], d = (end & 1) ? -s.d : s.d;
-      const double m = opt.ringMargin * s.R;
+      const double m = std::max(opt.ringMargin, kUnionMargin) * s.R;
       double best = off[end];
       for (const UPiece& p : uPieces) {
         if (p.ring == int(i) || !nearAxis(p, end)) continue;
@@ -192,7 +196,6 @@ bool Solidifier::unionOffsets(uint32_t root, const std::vector<uint32_t>& member
           const CircleSrc& C = uCircles[c];
           const double ea = dot(d, C.a);
           const double rr = dot(C.c - node, d) + C.R * std::sqrt(std::max(0.0, 1 - ea * ea)) + m;
-          if (getenv("GK_DBG2") && rr > off[end] + 0.01 * s.R) fprintf(stderr, "ring %u (off %.2f) pushed to %.2f by piece ring %d circles %u (circle %u R %.2f at dist %.2f)\n", end, off[end] / s.R, rr / s.R, p.ring, p.c1 - p.c0, c - p.c0, C.R, norm(C.c - node) / s.R);
           best = std::max(best, rr);
         }
       }
@@ -209,7 +212,6 @@ bool Solidifier::unionOffsets(uint32_t root, const std::vector<uint32_t>& member
       }
     }
     if (!moved) return true;
-    if (sweep == 99 && getenv("GK_DBG")) fprintf(stderr, "unionOffsets: unsettled\n");
     for (UPiece& p : uPieces)
       if (p.ring >= 0) p.b = placeRing(p);
   }
@@ -311,7 +313,7 @@ bool Solidifier::emitUnion(uint32_t root, const std::vector<uint32_t>& members, 
     const StrutGeo& s = sg[end >> 1];
     Rmin = std::min(Rmin, s.radiusAt(std::clamp((end & 1) ? s.L - off[end] : off[end], 0.0, s.L)));
   }
-  if (!(Rmin < kHuge) || !(Rmin > 0)) { if (getenv("GK_DBG")) fprintf(stderr, "emitUnion: Rmin\n"); return false; }
+  if (!(Rmin < kHuge) || !(Rmin > 0)) return false;
   std::vector<double> ang;
   for (int attempt = 0; attempt < 2; ++attempt) {
     const double hs = Rmin / (kStepsPerRadius * (attempt + 1));
@@ -329,14 +331,25 @@ bool Solidifier::emitUnion(uint32_t root, const std::vector<uint32_t>& members, 
         uConvex.push_back(piece);
         continue;
       }
-      const double x = std::min(off[end] + kExtension * hs, s.L);
-      if (end & 1) frustumPiece(i, s.L - x, s.L, cut[end], piece);
-      else frustumPiece(i, 0, x, cut[end], piece);
-      // Behind every other ring it comes near: past its own ring it may reach across theirs.
+      // The stub to its ring, then its run past the ring (cut away again by its own cut, it only
+      // makes the surface cross the ring's plane cleanly) clipped behind every other ring whose
+      // sleeve it comes near, so that it never crosses theirs.
+      const double x0 = std::min(off[end], s.L), x = std::min(off[end] + kExtension * hs, s.L);
+      if (end & 1) frustumPiece(i, s.L - x0, s.L, cut[end], piece);
+      else frustumPiece(i, 0, x0, cut[end], piece);
+      uConvex.push_back(piece);
+      const double xm = std::max(0.0, x0 - 0.5 * hs);
+      if (end & 1) frustumPiece(i, s.L - x, s.L - xm, cut[end], piece);
+      else frustumPiece(i, xm, x, cut[end], piece);
+      const V3 dd = (end & 1) ? -s.d : s.d, nd = g.nodes[nodeOf(end)];
       for (uint32_t other : uRings) {
-        if (other == end || !nearAxis(p, other)) continue;
+        if (other == end) continue;
         const StrutGeo& so = sg[other >> 1];
         const V3 d = (other & 1) ? -so.d : so.d, c = g.nodes[nodeOf(other)] + d * off[other];
+        V3 cp, cq;
+        if (segDistance(nd + dd * xm, nd + dd * x, c, g.nodes[nodeOf(other)] + d * so.L, cp, cq) >=
+            s.R + so.R * (kCutRadius + 2 * opt.ringMargin) + 2 * hs)
+          continue;
         piece.planes.push_back({d.x, d.y, d.z, dot(d, c)});
       }
       uConvex.push_back(piece);
@@ -354,7 +367,6 @@ bool Solidifier::emitUnion(uint32_t root, const std::vector<uint32_t>& members, 
       std::vector<uint32_t> ids = ur.loops[k];
       if (!(uRings[k] & 1)) std::reverse(ids.begin(), ids.end());
       ok = loopAngles(uRings[k], ids, ang);
-      if (!ok && getenv("GK_DBG")) fprintf(stderr, "loopAngles failed ring %zu of %zu\n", k, uRings.size());
       loopOf[uRings[k]] = uint32_t(loops.size());
       loops.push_back(std::move(ids));
     }

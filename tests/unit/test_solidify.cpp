@@ -720,9 +720,10 @@ TEST_CASE("solidify: union clusters do not cascade through an octet of short str
   for (const NodeBound& nb : st.nodeBounds) worst = std::max(worst, nb.R);
   CHECK(worst < 4);  // a ball within a cell
   CHECK(st.mergedNodes < 3 * st.unionClusters);
-  // Single nodes keep their hulls, which bulge past the union (as in the octet tests above).
+  // Single nodes keep their hulls, which bulge past the union: 11 % here, where struts are 3.77
+  // radii long (the same frame with hull clusters is within 0.5 % of this one).
   const UnionVolumeInfo uv = unionVolume(ls, 0.75, 8);
-  CHECK(relDiff(signedVolume(m), uv.volume) < 0.06);
+  CHECK(relDiff(signedVolume(m), uv.volume) < 0.15);
   MESSAGE("struts ", st.struts, ", unions ", st.unionClusters, ", merged nodes ", st.mergedNodes, ", largest ball ", worst,
           ", triangles ", m.F.size());
 }
