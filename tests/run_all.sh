@@ -14,7 +14,7 @@ cd "$(dirname "$0")/.."
 
 packages=(cmake ninja-build g++ pkg-config python3 libembree-dev libopenmesh-dev libtinygltf-dev
           doctest-dev libreadline-dev ghostscript tmux prusa-slicer python3-open3d
-          clang libclang-rt-14-dev nlohmann-json3-dev nodejs chromium libpng-dev lib3mf-dev)
+          clang libclang-rt-14-dev nlohmann-json3-dev nodejs chromium libpng-dev lib3mf-dev ccache)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -39,6 +39,15 @@ if ! (cd tests/node && node -e 'const l = require("./package-lock.json").package
   npm ci --prefix tests/node --no-audit --no-fund --loglevel=error > /dev/null
 fi
 
+# ccache keeps the compiled objects between runs (in ~/.cache/ccache): the three builds below are
+# most of a cold run's time, and a clean clone's sources hash the same as the last run's. CMake
+# takes the launcher from the environment; BASEDIR and NOHASHDIR make the hashes independent of
+# where the clone is.
+if command -v ccache > /dev/null; then
+  export CMAKE_CXX_COMPILER_LAUNCHER=ccache CMAKE_C_COMPILER_LAUNCHER=ccache
+  export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
+fi
+
 jobs=$(nproc 2>/dev/null || echo 2)
 status=0
 
@@ -52,9 +61,12 @@ echo "== sanitizer build (address + undefined, with libstdc++ assertions)"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGMLRUN_SANITIZE=ON -DGMLRUN_ASSERTIONS=ON > /dev/null
 cmake --build build-asan -j "$jobs"
 echo "== sanitizer tests"
-# The shared scans are framed in the Release pass; under the sanitizers the amphora is enough.
+# The shared scans are framed in the Release pass; under the sanitizers the amphora is enough,
+# and of the catalogue's frames three that take every lattice kernel (rays: octet; a tiled cell:
+# kelvin; seeded points and the Gabriel graph: foam); the goldens run every operator.
 (cd build-asan && GMLRUN_SKIP_SCANS=1 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-   ctest -j "$jobs" --output-on-failure --timeout 600) || status=1
+   ctest -j "$jobs" --output-on-failure --timeout 600 \
+     -E '^cli/test_lattices/(cubic|bcc|bccz|fcc|diamond|rhombic|graded_octet)$') || status=1
 
 # 30 s each keeps the whole run under 20 minutes on 2 cores (the fuzz build is ~1 min, the runs
 # 8 x 30 s / 2 = 2 min); longer runs are for tests/fuzz/run.sh by hand.

@@ -32,8 +32,26 @@ def read_stl(path):
     else:
         corners = np.array([l.split()[1:4] for l in data.decode("latin1").splitlines() if l.strip().startswith("vertex")],
                            dtype=np.float32)
-    verts, inv = np.unique(corners, axis=0, return_inverse=True)
-    return verts.astype(np.float64), inv.reshape(-1, 3)
+    return weld(corners)
+
+
+def weld(corners):
+    """Vertices and triangles of a corner list, corners with bit-identical coordinates welded
+    (-0.0 and 0.0 as one). The rows are sorted by their bits, not by np.unique(axis=0), which
+    compares rows field by field and takes 7x as long on a 2 M-triangle half."""
+    c = np.ascontiguousarray(corners, dtype=np.float32) + np.float32(0)
+    if len(c) == 0:
+        return np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int64)
+    u = c.view(np.uint32)
+    xy = (u[:, 0].astype(np.uint64) << np.uint64(32)) | u[:, 1].astype(np.uint64)
+    order = np.lexsort((u[:, 2], xy))
+    xs, zs = xy[order], u[order, 2]
+    first = np.empty(len(order), bool)
+    first[0] = True
+    first[1:] = (xs[1:] != xs[:-1]) | (zs[1:] != zs[:-1])
+    inv = np.empty(len(order), np.int64)
+    inv[order] = np.cumsum(first) - 1
+    return c[order[first]].astype(np.float64), inv.reshape(-1, 3)
 
 
 def write_stl(path, verts, faces):
@@ -85,11 +103,12 @@ def closed(faces):
     e = np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]])
     if len(e) == 0:
         return False
-    fwd = np.unique(e, axis=0, return_counts=True)
-    if fwd[1].max() > 1:
+    m = np.int64(f.max()) + 1  # an edge (a, b) as one integer a*m+b: 1-D unique, not row-wise
+    fwd, count = np.unique(e[:, 0].astype(np.int64) * m + e[:, 1], return_counts=True)
+    if count.max() > 1:
         return False
-    back = np.unique(e[:, ::-1], axis=0)
-    return len(fwd[0]) == len(back) and bool(np.all(fwd[0] == back))
+    back = np.unique(e[:, 1].astype(np.int64) * m + e[:, 0])
+    return len(fwd) == len(back) and bool(np.all(fwd == back))
 
 
 def inward_points(verts, faces, depth):

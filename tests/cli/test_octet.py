@@ -23,8 +23,10 @@ SHARED_UNITS = {
     "greek_helmet.obj": "in", "mug.obj": "cm", "teapot.obj": "in", "stanford_bunny.obj": "m",
     "pig.stl": "mm", "many_small_holes.ply": "m", "non_manif_hole.ply": "m", "bad-stl-wing.stl": "mm",
 }
-# Large scans get 8 cells along their longest side; the others the default 10 mm cell.
+# Large scans get 8 cells along their longest side, the two largest frames at the default cell
+# (2-5 M triangles, two of the suite's three slowest cases) 12; the others the default 10 mm cell.
 BIG = ("nefertiti_lowres.obj", "demosthenes_lowres.obj", "laurana50k.ply")
+MEDIUM = ("greek_helmet.obj", "stanford_bunny.obj")
 # Three scans run with an automatic parting height, which must support at least as much as the
 # mid-plane (the report gives both): an open scan, an unwelded one and one with undercuts. Auto
 # builds up to 5 planes in full, so the others keep the mid-plane and CI stays under 20 minutes.
@@ -256,7 +258,7 @@ def shared_job(name):
         print("skip %s: %s is absent" % (name, path))
         return None
     return (name, path, SHARED_UNITS[name],
-            (["-D", "cells=8"] if name in BIG else []) + (["-D", "split_at=auto"] if name in AUTO_SPLIT else []))
+            (["-D", "cells=8"] if name in BIG else ["-D", "cells=12"] if name in MEDIUM else []) + (["-D", "split_at=auto"] if name in AUTO_SPLIT else []))
 
 
 def print_rows(rows):

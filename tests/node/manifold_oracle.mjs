@@ -29,21 +29,35 @@ function readStl(path) {
     throw new Error('not an STL file');
   }
   // Weld by exact position: gmlrun's STL writer and the tests' own writers emit each shared
-  // vertex with bit-identical coordinates.
-  const index = new Map();
-  const pos = [];
-  const tri = new Uint32Array(coords.length / 3);
-  for (let v = 0; v < coords.length / 3; v++) {
-    const key = coords[3 * v] + ',' + coords[3 * v + 1] + ',' + coords[3 * v + 2];
-    let id = index.get(key);
-    if (id === undefined) {
-      id = pos.length / 3;
-      index.set(key, id);
-      pos.push(coords[3 * v], coords[3 * v + 1], coords[3 * v + 2]);
+  // vertex with bit-identical coordinates. The corners' bits (-0 made +0) go in an open-addressing
+  // table: string keys in a Map took 8 s of a 2 M-triangle half's 24.
+  for (let i = 0; i < coords.length; i++) coords[i] += 0;
+  const bits = new Uint32Array(coords.buffer, coords.byteOffset, coords.length);
+  const corners = coords.length / 3;
+  let size = 1;
+  while (size < 2 * corners) size *= 2;
+  const table = new Int32Array(size).fill(-1);
+  const pos = new Float32Array(coords.length);
+  const posBits = new Uint32Array(pos.buffer);
+  const tri = new Uint32Array(corners);
+  let verts = 0;
+  for (let v = 0; v < corners; v++) {
+    const x = bits[3 * v], y = bits[3 * v + 1], z = bits[3 * v + 2];
+    let h = (Math.imul(x, 0x9e3779b1) ^ Math.imul(y, 0x85ebca77) ^ Math.imul(z, 0xc2b2ae3d)) >>> 0;
+    h = (h ^ (h >>> 15)) & (size - 1);
+    for (;;) {
+      const id = table[h];
+      if (id < 0) {
+        table[h] = verts;
+        pos[3 * verts] = coords[3 * v]; pos[3 * verts + 1] = coords[3 * v + 1]; pos[3 * verts + 2] = coords[3 * v + 2];
+        tri[v] = verts++;
+        break;
+      }
+      if (posBits[3 * id] === x && posBits[3 * id + 1] === y && posBits[3 * id + 2] === z) { tri[v] = id; break; }
+      h = (h + 1) & (size - 1);
     }
-    tri[v] = id;
   }
-  return { numProp: 3, vertProperties: new Float32Array(pos), triVerts: tri };
+  return { numProp: 3, vertProperties: pos.slice(0, 3 * verts), triVerts: tri };
 }
 
 const wasm = await Module();
