@@ -163,12 +163,23 @@ if(NOT octet_list_rc EQUAL 0)
   message(FATAL_ERROR "tests/cli/test_octet.py --list failed")
 endif()
 string(REPLACE "\n" ";" OCTET_JOBS "${OCTET_JOBS}")
+# The outside oracles prove themselves on their controls once per ctest run, before the frame
+# cases that use them (a fixture), and the record goes at the end.
+set(ORACLES_PROVEN ${PROJECT_BINARY_DIR}/oracles_proven.json)
+add_test(NAME cli/oracles
+         COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/cli/test_octet.py $<TARGET_FILE:gmlrun> --prove ${ORACLES_PROVEN}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli/oracles_forget
+         COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/cli/test_octet.py $<TARGET_FILE:gmlrun> --forget ${ORACLES_PROVEN})
+set_tests_properties(cli/oracles PROPERTIES FIXTURES_SETUP oracles)
+set_tests_properties(cli/oracles_forget PROPERTIES FIXTURES_CLEANUP oracles)
 foreach(job ${OCTET_JOBS})
   add_test(NAME cli/test_octet/${job}
            COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/cli/test_octet.py $<TARGET_FILE:gmlrun> ${job}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli/test_octet/${job} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1800
-                       FIXTURES_SETUP halves ENVIRONMENT GMLRUN_OVERLAP_DEFERRED=1)
+                       FIXTURES_SETUP halves FIXTURES_REQUIRED oracles
+                       ENVIRONMENT "GMLRUN_OVERLAP_DEFERRED=1;GMLRUN_ORACLES_PROVEN=${ORACLES_PROVEN}")
 endforeach()
 # The catalogue of lattices, one case each (amphora and three shared scans, the same checks).
 execute_process(COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/cli/test_lattices.py --list
@@ -178,7 +189,8 @@ foreach(job ${LATTICE_JOBS})
   add_test(NAME cli/test_lattices/${job}
            COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/cli/test_lattices.py $<TARGET_FILE:gmlrun> ${job}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(cli/test_lattices/${job} PROPERTIES TIMEOUT 1800)
+  set_tests_properties(cli/test_lattices/${job} PROPERTIES TIMEOUT 1800 FIXTURES_REQUIRED oracles
+                       ENVIRONMENT GMLRUN_ORACLES_PROVEN=${ORACLES_PROVEN})
 endforeach()
 # The halves' overlap (issue 15), measured by test_octet and test_fit and asserted in one case
 # of its own, after them (a fixture: ctest -R test_overlap runs them too).

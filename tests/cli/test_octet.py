@@ -40,7 +40,7 @@ import numpy as np  # noqa: E402  (--list runs without them)
 
 import oracle  # noqa: E402
 from pngread import preview_classes, read_png  # noqa: E402
-from common import GMLRUN, ROOT, run, check, finish, forget_overlap, record_overlap  # noqa: E402
+from common import GMLRUN, ROOT, run, check, failures, finish, forget_overlap, record_overlap  # noqa: E402
 
 FACTOR = {"mm": 1.0, "cm": 10.0, "m": 1000.0, "in": 25.4}
 CLEARANCE = 1.0
@@ -234,8 +234,17 @@ def job(name, artefact, units, extra, oracles, script="scripts/octet_truss.gml",
     return row
 
 
+# Under ctest the controls run once per run, in the case cli/oracles (a fixture every frame case
+# requires, which removes the record again at the end); run by hand, each run proves them itself.
+PROVEN = os.environ.get("GMLRUN_ORACLES_PROVEN")
+
+
 def prove_oracles():
     """Every oracle's control, once per run; a tool that is missing fails here (CI installs all)."""
+    if PROVEN and os.path.isfile(PROVEN):
+        o = json.load(open(PROVEN))
+        check(o.pop("all", False) is True, "oracle: the controls passed in this run's cli/oracles case (%s)" % PROVEN)
+        return o
     o = {"prusa": None if shutil.which("prusa-slicer") else "prusa-slicer is not installed"}
     check(o["prusa"] is None, "oracle: PrusaSlicer is installed", o["prusa"] or "")
     o["prusa3mf"] = o["prusa"] is None and oracle.prove_prusa(check, run)
@@ -295,5 +304,24 @@ def main(names):
     finish()
 
 
+def prove_once(record):
+    """cli/oracles: the controls, their verdicts recorded for this run's frame cases; nothing is
+    recorded when one fails (the cases that require them then do not run)."""
+    if os.path.exists(record):
+        os.remove(record)
+    o = prove_oracles()
+    if not failures:
+        with open(record + ".part", "w") as f:
+            json.dump(dict(o, all=True), f)
+        os.replace(record + ".part", record)
+    finish()
+
+
 if __name__ == "__main__":
-    main(sys.argv[2:] or JOBS)
+    if sys.argv[2:3] == ["--prove"]:
+        prove_once(sys.argv[3])
+    elif sys.argv[2:3] == ["--forget"]:
+        if os.path.exists(sys.argv[3]):
+            os.remove(sys.argv[3])
+    else:
+        main(sys.argv[2:] or JOBS)
