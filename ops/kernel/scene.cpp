@@ -209,7 +209,7 @@ Scene::Scene(const Mesh& mesh, Quality quality) : mesh_(mesh) {
         vb[4 * i + 2] = z;
         vb[4 * i + 3] = 0.0f;
         const double ex = v.x - x, ey = v.y - y, ez = v.z - z, e2 = ex * ex + ey * ey + ez * ez;
-        if (e2 > slack2 && std::isfinite(e2)) slack2 = e2;
+        if (std::isfinite(e2) && e2 > slack2) slack2 = e2;  // finite first: a NaN compared raises FE_INVALID
       }
       floatSlack_ = std::sqrt(slack2);
       for (size_t i = 0; i < nf; ++i)

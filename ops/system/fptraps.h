@@ -1,5 +1,5 @@
-// fptraps.h: floating-point traps off for a scope. The unit tests run with FE_INVALID,
-// FE_DIVBYZERO and FE_OVERFLOW trapping (tests/unit/main.cpp); Embree's SIMD code computes with
+// fptraps.h: floating-point traps off for a scope. The unit tests run with FE_INVALID
+// and FE_DIVBYZERO trapping (tests/unit/main.cpp); Embree's SIMD code computes with
 // infinities and NaN lanes on purpose, so every call into Embree is wrapped in FpTrapsOff. When
 // no trap is on (gmlrun itself), it costs one read of the control word.
 #pragma once
