@@ -2,6 +2,7 @@
 // it shows: pictures as data URIs, geometry as base64 float arrays, three.js inlined, so it
 // can be mailed to a registrar or opened from a USB stick with no network.
 #include "html_report.h"
+#include "json_out.h"
 
 #include <cmath>
 #include <cstdio>
@@ -136,14 +137,27 @@ std::string histogramSvg(const HtmlHistogram& h) {
   return s;
 }
 
-// Geometry for the page: each part as base64 Float32/Uint32 arrays.
+// JSON inside a <script> element: "</script>" cannot appear in it, so every '<' is written as
+// \u003c (the same character to JSON and to JavaScript).
+std::string scriptSafe(const std::string& json) {
+  std::string o;
+  o.reserve(json.size());
+  for (char c : json) {
+    if (c == '<') o += "\\u003c";
+    else o += c;
+  }
+  return o;
+}
+
+// Geometry for the page: each part as base64 Float32/Uint32 arrays, members in the order the
+// viewer reads them (ordered_json).
 std::string partsJs(const std::vector<HtmlPart>& parts, size_t maxTriangles) {
-  std::string o = "[";
-  for (size_t k = 0; k < parts.size(); ++k) {
-    const HtmlPart& p = parts[k];
-    if (k) o += ",";
-    o += "{\"name\":\"" + htmlEscape(p.name) + "\",\"color\":\"" + hexColor(p.color) + "\",\"lifts\":" +
-         (p.lifts ? "true" : "false");
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const HtmlPart& p : parts) {
+    nlohmann::ordered_json j;
+    j["name"] = p.name;
+    j["color"] = hexColor(p.color);
+    j["lifts"] = p.lifts;
     if (p.mesh) {
       const Mesh m = simplifyForView(*p.mesh, maxTriangles);
       std::vector<float> v(m.V.size() * 3);
@@ -151,8 +165,10 @@ std::string partsJs(const std::vector<HtmlPart>& parts, size_t maxTriangles) {
         v[3 * i] = float(m.V[i].x), v[3 * i + 1] = float(m.V[i].y), v[3 * i + 2] = float(m.V[i].z);
       std::vector<uint32_t> f(m.F.size() * 3);
       for (size_t i = 0; i < m.F.size(); ++i) std::memcpy(&f[3 * i], m.F[i].data(), 12);
-      o += ",\"mesh\":{\"v\":\"" + base64(v.data(), v.size() * 4) + "\",\"f\":\"" + base64(f.data(), f.size() * 4) +
-           "\",\"triangles\":" + std::to_string(m.F.size()) + ",\"of\":" + std::to_string(p.mesh->F.size()) + "}";
+      j["mesh"] = {{"v", base64(v.data(), v.size() * 4)},
+                   {"f", base64(f.data(), f.size() * 4)},
+                   {"triangles", m.F.size()},
+                   {"of", p.mesh->F.size()}};
     }
     if (p.lines) {
       std::vector<float> s;
@@ -162,11 +178,11 @@ std::string partsJs(const std::vector<HtmlPart>& parts, size_t maxTriangles) {
         const double r = 0.5 * ((g.ra > 0 ? g.ra : p.radius) + (g.rb > 0 ? g.rb : p.radius));
         for (double x : {g.a.x, g.a.y, g.a.z, g.b.x, g.b.y, g.b.z, r}) s.push_back(float(x));
       }
-      o += ",\"struts\":\"" + base64(s.data(), s.size() * 4) + "\"";
+      j["struts"] = base64(s.data(), s.size() * 4);
     }
-    o += "}";
+    out.push_back(std::move(j));
   }
-  return o + "]";
+  return scriptSafe(jsonDump(out));
 }
 
 const char* kStyle = R"(
@@ -314,11 +330,7 @@ std::string htmlReport(const HtmlReportInput& in) {
     h += "</div>\n";
   }
   h += "<script type=\"application/json\" id=\"report\">";
-  // </script> cannot appear inside: escape every '<' in the JSON (valid JSON as \u003c)
-  for (char c : in.reportJson) {
-    if (c == '<') h += "\\u003c";
-    else h += c;
-  }
+  h += scriptSafe(in.reportJson);
   h += "</script>\n";
   if (viewer) {
     h += "<script>\n" + in.threeJs + "\n</script>\n<script>\n" + in.orbitJs + "\n</script>\n<script>\nvar PARTS = " +
