@@ -169,8 +169,8 @@ void Interp::loop() {
         // switch: a tail call or a procedure pushed by an element is picked up here too.
         // ip, end and sp (the operand stack top) live in registers; SAVE writes them back to
         // fp->ip, curIp_ and osp_ before anything else may look: a call, an error, a new frame.
-        // fib(32) with bind: 0.49 s cpu before the fast paths and register-held ip/sp, 0.25 s after
-        // (same run, alternating); callgrind on fib(24): 105 M instructions before, 54 M after.
+        // (Held in memory, each element's push and pop went through them: with the fast paths this
+        // halves the instructions of a bound fib, bench/run's fib row.)
         const Value* ip = fp->ip;
         const Value* end = fp->end;
         Value* sp = osp_;

@@ -133,8 +133,8 @@ ClearanceCert certifyClearance(const Mesh& part, const Scene& scene, double clea
         const double cap = std::max(need, A.meas);
         // Bounds [flo, fhi] on m's distance (10% tolerance: far points open few leaves),
         // exact where the answer could lower the measured minimum or lies astride need or
-        // clearance; elsewhere the decisions below are the same as with the exact distance.
-        // Nefertiti, 6 cells: clearanceof 33 -> ~23 ms CPU, same results.
+        // clearance; elsewhere the decisions below are the same as with the exact distance,
+        // so the results are too, for fewer leaves opened.
         Scene::Bounds fb = scene.distanceBounds(m, cap, 0.1);
         if (fb.hi == INFINITY) fb.hi = fb.lo;  // nothing within cap: lo is cap, as an exact query gives
         if (fb.lo < A.meas || (fb.lo < need && fb.hi >= need) || (fb.lo <= clearance && fb.hi > clearance))

@@ -20,8 +20,8 @@ inline std::string tooManyPieces(double L, double piece) {
 // Calls near(midpoint, length) for each of the n equal pieces of segment g whose midpoint is
 // within reach of the surface. The distance is 1-Lipschitz, so one query at a piece's midpoint
 // settles the pieces around it too: a distance f > reach rules out the next (f - reach) / len
-// pieces, f < reach takes in the next (reach - f) / len. On a 60 mm scan with 0.8 mm pieces this
-// cuts the queries about 5x (bench_fit: support 89 -> 17 ms, loaded machine).
+// pieces, f < reach takes in the next (reach - f) / len: most pieces of a strut are far from
+// the surface or well inside reach, so most need no query of their own (bench_fit's support).
 template <class F>
 void nearPieces(const Seg& g, const Scene& scene, double reach, double piece, F&& near) {
   V3 d = g.b - g.a;

@@ -33,8 +33,8 @@ bool capHolesInto(const Mesh& mesh, Mesh& out, HoleInfo* info) {
   // The undirected edges grouped by their smaller vertex (a counting sort), each held as its
   // larger vertex with the top bit set when its triangle runs it from the larger end: 4 bytes
   // an edge. Then each vertex's few edges are sorted, and an edge met once is on the boundary.
-  // (It held 16 bytes an edge twice over, as key and ends, sorted: the 1.1M-triangle scan's
-  // closeholes ~110 -> ~75 ms, and not copying it when closed ~65 ms.)
+  // (Not 16 bytes an edge twice over, as key and ends, sorted: on a million-triangle scan that
+  // sort was most of closeholes' time.)
   std::vector<uint32_t> at(nv + 1, 0);
   auto eachEdge = [&](auto&& f) {
     for (const auto& t : mesh.F) {

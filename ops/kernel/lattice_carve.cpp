@@ -28,8 +28,8 @@ void emitComplement(const Seg& s, double L, const std::vector<std::pair<double, 
 
 Lines carve(const Lines& segs, const Scene& scene, CarveMode mode, double minLength) {
   const double minLen = minLength > 0 ? minLength : 1e-6 * scene.scale();
-  // Threads: one ray per segment (~0.3-1 us) only pays for large sets. bench_lattice, 2
-  // cores: 4k segments 1.9 ms on one thread vs 2.7 ms on two; 16k segments 15 vs 8.7 ms.
+  // Threads: one ray per segment (~0.3-1 us) only pays for starting threads from several
+  // thousand segments on (bench_lattice's carve, one thread against two, measures it).
   return parallelMap(segs, 8192, [&](const Seg& s, Lines& out) {
     if (!finite(s.a) || !finite(s.b)) return;
     const double L = norm(s.b - s.a);

@@ -21,8 +21,8 @@ Lines erode(const Lines& segs, const Scene& scene, double d, double resolution, 
   constexpr long kMaxSteps = 2000000;  // per segment; past it the rest of the trace is dropped
   const double hintPad = 1e-12 * scene.scale();
 
-  // Threads: ~12 distance queries per segment near the artefact, so even small sets gain;
-  // bench_lattice, 2 cores: 1k segments 46 ms on one thread vs 21 ms on two.
+  // Threads: ~12 distance queries per segment near the artefact, so even small sets gain
+  // (bench_lattice's erode, one thread against two, measures it).
   return parallelMap(segs, 64, [&](const Seg& s, Lines& out) {
     if (!finite(s.a) || !finite(s.b)) return;
     // The distance to keep: d, or with ownRadius d plus the segment's radius, linear along it
@@ -78,8 +78,7 @@ Lines erode(const Lines& segs, const Scene& scene, double d, double resolution, 
       const double need = std::max(hi - t, t - covered) + 2 * h;
       const double want = std::min(need, havePrev ? std::max(4 * h, 3 * std::fabs(FPrev) * w) : std::max(4 * h, 8 * d));
       // The last closest point bounds this distance from above: querying within that bound
-      // (it is found again, so the answer is still exact) visits fewer triangles. Nefertiti
-      // at 60 mm, 6 cells, one thread: erode 49 -> 44 ms CPU (median of 5 runs of 10).
+      // (it is found again, so the answer is still exact) visits fewer triangles.
       const V3 p = s.a + u * t;
       const double dt = dAt(t);
       double cap = dt + want * K;
@@ -131,9 +130,8 @@ double minSurfaceDistance(const Mesh& part, const Scene& scene) {
   for (const auto& f : part.F)
     if (f[0] >= nv || f[1] >= nv || f[2] >= nv) throw GeomError("minSurfaceDistance: a triangle refers to a missing vertex");
   // Every query is capped at the best distance so far (shared between the threads): a sample
-  // farther than that costs little, and a closer one is found exactly (~60 ns a sample on the
-  // Nefertiti job's base: 41k triangles, 190k samples, 15-20 ms on one core). Threads as for
-  // erode: they pay on a quiet machine and for the 1M-triangle scan's halves.
+  // farther than that costs little, and a closer one is found exactly. Threads as for erode:
+  // a part has hundreds of thousands of samples, enough to pay for starting them.
   std::atomic<double> best{kInf};
   auto lower = [&](double d) {
     double b = best.load(std::memory_order_relaxed);

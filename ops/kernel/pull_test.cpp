@@ -18,8 +18,7 @@ namespace gk {
 // cells), so the vertices go into a grid across dir and each triangle, streamed once, tests
 // the vertices under its shadow: no acceleration structure over the part. It replaced an Embree
 // BVH of the part (built for this one batch of occlusion rays), which held ~100 bytes a
-// triangle: Nefertiti at 240 mm, 24 cells, wall 3.0 -> ~1.6 s and peak memory 431 -> ~150 MB;
-// at 6 cells ~33 -> ~10 ms CPU.
+// triangle: building it cost more than all the rays, and at 24 cells it was most of the peak memory.
 size_t blockedVertices(const Mesh& part, const Mesh& artefact, V3 dir, double* work) {
   const size_t nv = artefact.V.size();
   if (nv == 0 || part.F.empty()) return 0;
@@ -65,8 +64,8 @@ size_t blockedVertices(const Mesh& part, const Mesh& artefact, V3 dir, double* w
   for (size_t k = 0; k < nv; k++)
     if (cellOfV[k] != UINT32_MAX) lowest[cellOfV[k]] = std::min(lowest[cellOfV[k]], pv[k].h);
   // And per block of 8 x 8 cells, and overall: most of a half's triangles are below every
-  // vertex near them, and these reject them before any row is walked: pullblocked's 2 calls,
-  // main job ~22 -> ~8 ms CPU, Nefertiti at 240 mm and 24 cells ~600 -> ~250 ms.
+  // vertex near them, and these reject them before any row is walked, which is most of
+  // pullblocked's work on a fine frame.
   constexpr int kBlock = 8;
   const int bgx = (gx + kBlock - 1) / kBlock, bgy = (gy + kBlock - 1) / kBlock;
   std::vector<double> blockLowest(size_t(bgx) * bgy, INFINITY);
@@ -111,8 +110,7 @@ size_t blockedVertices(const Mesh& part, const Mesh& artefact, V3 dir, double* w
         // Only the cells of this row that the triangle crosses: its x-range inside the row's
         // strip (padded by a hair, so rounding adds cells and never drops one). A strut's long
         // thin triangles lie diagonally across the grid, and their bounding boxes were mostly
-        // empty cells. With the per-cell lowest vertex below, the main job's pullblocked (2 calls)
-        // went from ~50 to ~22 ms CPU.
+        // empty cells, each still tested against the per-cell lowest vertex below.
         int a0 = i0, a1 = i1;
         if (j0 < j1) {
           const double ylo = j == 0 ? -INFINITY : wmin + j * cs - pad;

@@ -8,8 +8,7 @@ Mesh readObj(const Ctx& c, std::string_view data) {
   Mesh m;
   {
     // Counting the 'v' and 'f' lines first (a memchr pass) sizes the arrays once: growing them
-    // by doubling copied and page-faulted ~2x their final size. Nefertiti (2.5 MB OBJ, 70k
-    // triangles): loadMesh 35 -> 12 ms CPU (perf stat, median of 5 runs of 20 loads).
+    // by doubling copied and page-faulted ~2x their final size, which cost more than the pass.
     size_t nv = 0, nf = 0;
     for (const char* q = b; q < e;) {
       const char* le = static_cast<const char*>(std::memchr(q, '\n', static_cast<size_t>(e - q)));

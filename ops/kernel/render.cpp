@@ -142,8 +142,8 @@ Image render(const std::vector<RenderPart>& parts, const Camera& camIn, int widt
   RTCDevice dev = renderDevice();
   SceneHandle sh;
   sh.s = rtcNewScene(dev);
-  // Low quality (Morton) for the scene and each geometry, compact: on the main job's ~1M
-  // triangles the build went from ~450 to ~120-300 ms CPU (loaded host) against the default.
+  // Low quality (Morton) for the scene and each geometry, compact: the picture casts a few
+  // hundred thousand rays at ~1M triangles, too few to pay for the default build's better tree.
   rtcSetSceneBuildQuality(sh.s, RTC_BUILD_QUALITY_LOW);
   rtcSetSceneFlags(sh.s, RTC_SCENE_FLAG_COMPACT);
   for (size_t k = 0; k < parts.size(); ++k) addPart(dev, sh.s, *parts[k].mesh, unsigned(k));

@@ -18,9 +18,8 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Build quality: on a 100k-triangle sphere (2 cores, loaded machine) MEDIUM and HIGH were
-// the same within noise: build 22-33 ms, all-hits line cast ~0.3 us, near-surface distance
-// ~1.2-1.4 us. MEDIUM is the default; Scene::Quality::High is there to re-measure.
+// Build quality: MEDIUM, because HIGH's slower build bought no faster ray casts or distance
+// queries on a dense sphere; Scene::Quality::High is there to re-measure (bench_lattice).
 
 // One Embree device shared by every Scene (creating a device starts a thread pool). Each
 // Scene retains it, so it lives as long as the last Scene even during static destruction.
@@ -160,8 +159,8 @@ bool pointQueryCallback(RTCPointQueryFunctionArguments* args) {
 Scene::Scene(const Mesh& mesh, Quality quality) : mesh_(mesh) {
   const size_t nv = mesh_.V.size(), nf = mesh_.F.size();
   if (nv > 0xFFFFFFFFu || nf > 0xFFFFFFFFu) throw GeomError("mesh too large for the ray-casting scene");
-  // The box of the referenced finite vertices, with plain comparisons (Box::add's fmin/fmax
-  // are library calls): the set-up outside Embree went from ~4.5 to ~1 ms on 70k triangles.
+  // The box of the referenced finite vertices, with plain comparisons: Box::add's fmin/fmax
+  // are library calls, which made this loop most of the set-up outside Embree.
   std::vector<uint8_t> used(nv, 0);
   for (const auto& f : mesh_.F)
     for (uint32_t i : f) {

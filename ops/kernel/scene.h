@@ -57,8 +57,8 @@ class Scene {
 
   // Bounds on the distance from p, cheaper than the distance for a point far from the
   // surface: lo <= distance <= hi with lo >= (1 - tol) * hi (tol at most 0.5). The search
-  // stops shrinking at (1 - tol) of the best distance found, so it opens few leaves; support
-  // on the main job went from 57 to ~21 ms CPU with tol 0.1. When nothing lies within maxDist,
+  // stops shrinking at (1 - tol) of the best distance found, so it opens few leaves (support
+  // and clearance ask with tol 0.1: a bound decides them). When nothing lies within maxDist,
   // hi is +inf and lo is maxDist.
   struct Bounds { double lo, hi; };
   Bounds distanceBounds(V3 p, double maxDist, double tol) const;

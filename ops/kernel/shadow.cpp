@@ -90,8 +90,8 @@ Shadow::Shadow(const Mesh& mesh, V3 dir, double radius, double cell, Shadow* opp
   }
   if (!(umin <= umax)) { nu_ = nv_ = 0; return; }
   // The default cell: radius / 8, but no finer than 1/1500 of the extent (about 2 M cells), so a
-  // 2.7 m statue costs what a 30 cm one does (demosthenes in metres: split step 27 -> ~3 s,
-  // loaded machine); the over-removal it allows (about 2.8 cells) stays small against its cells.
+  // 2.7 m statue (demosthenes in metres) costs what a 30 cm one does instead of a hundred times
+  // the cells; the over-removal it allows (about 2.8 cells) stays small against its cells.
   const double extent = std::max(umax - umin, vmax_ - vmin_);
   cell_ = cell > 0 ? cell : std::max(radius > 0 ? radius / 8 : 0.0, extent / 1500);
   if (!(cell_ > 0)) cell_ = 1;
@@ -144,8 +144,8 @@ Shadow::Shadow(const Mesh& mesh, V3 dir, double radius, double cell, Shadow* opp
     // Larger triangles: per cell, the largest w over the part of the triangle inside the cell's
     // prism, found by clipping the triangle (in u, v, w) to the prism: first to each row's slab,
     // then the row's strip to each cell. Exact whatever the triangle's slope; the clip planes
-    // are pushed out by a hair so rounding only adds cells. (Row strips first: 2x fewer clips
-    // and no empty cells of the bounding box, bench_fit shadow 152 -> ~70 ms, loaded machine.)
+    // are pushed out by a hair so rounding only adds cells. (Row strips first: each row's strip
+    // is clipped once for all its cells, and the empty cells of the bounding box are never visited.)
     double tri[3][3] = {{pu[0], pv[0], pw[0]}, {pu[1], pv[1], pw[1]}, {pu[2], pv[2], pw[2]}};
     double strip[8][3], piece[8][3], tmp[8][3];
     for (int j = j0; j <= j1; j++) {

@@ -12,8 +12,8 @@ namespace {
 
 // Written directly, not through tinygltf's serialiser (which is still what reads them): the
 // buffer is streamed from the meshes into the file, where tinygltf's writer held the model's
-// buffer, its stream and a copy of the stream (~4x the file, all freshly faulted-in memory).
-// The job's GLB (170k triangles, 3 MB) went from ~30 to ~3 ms. tests/unit/test_mesh_io.cpp
+// buffer, its stream and a copy of the stream (~4x the file, all freshly faulted-in memory,
+// which was most of the time of writing it). tests/unit/test_mesh_io.cpp
 // loads every file back with tinygltf itself; the Khronos glTF validator (npm gltf-validator)
 // reported no errors and no warnings on the job's GLB and on a .gltf.
 

@@ -10,13 +10,12 @@
 
 namespace gk {
 
-// Page faults are expensive on this kind of machine (a VM): the 6-cell Nefertiti job took 13 000
-// of them, one per 4 KB page it touched, for about a fifth of its 0.42 s. So the heap is set up
+// Page faults are expensive on this kind of machine (a VM): a frame job takes one per 4 KB page
+// it touches, and they were about a fifth of a small job's time. So the heap is set up
 // for transparent huge pages (2 MB a fault) and to keep what is freed for reuse: one arena (the
 // worker threads' allocations come from it too), a large virtual reserve that brk takes in one
-// step, marked MADV_HUGEPAGE, and no trimming or mmap of blocks under 32 MB. Measured on that
-// job: 13 000 -> ~900 faults and 0.42 -> 0.26 s wall; peak RSS 52 -> 64 MB. The 1.1M-triangle
-// scan at 12 cells (loaded machine, 3 runs each): 4.25-4.6 -> 3.3-3.6 s. Nothing is touched
+// step, marked MADV_HUGEPAGE, and no trimming or mmap of blocks under 32 MB: about a fifteenth of
+// the faults, for a peak RSS about a fifth higher (what is freed is kept). Nothing is touched
 // here, so an unused reserve costs address space only. (glibc's own glibc.malloc.hugetlb=1
 // tunable does the same and also marks blocks over 32 MB, but only from the environment.)
 // GMLRUN_PLAIN_HEAP=1 leaves glibc's defaults, to compare.
