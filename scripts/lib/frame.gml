@@ -134,6 +134,7 @@
   :hi0 :lo0 sub !bsize
   cells 0 gt { :bsize getX :bsize getY max :bsize getZ max cells div } { cell } ifelse !c
   :c 0 gt "cell must be positive (-D cell=...)" frame_need
+  % 1e-9 below: a side that is a whole number of cells up to rounding (3.0000000000000004) gets no extra cell
   :bsize getX :c div 1e-9 sub ceiling
   :bsize getY :c div 1e-9 sub ceiling
   :bsize getZ :c div 1e-9 sub ceiling vector3 !ncell
@@ -410,6 +411,8 @@
     :stats /node_bounds get :cert /failing get ballsholding !bad
     :bad length 0 eq { exit } if
     :cut :bad length add !cut
+    % 1.5 rmax past each ball (R >= rmax): the new ends of struts 60 degrees apart or more (the octet's
+    % least) lie over 2 rmax from each other's axes, so solidify caps them apart, not as one new hull.
     :segs :bad :rmax 1.5 mul cutballs :lo :hi keepconnected :lstruts add !lstruts :lpieces add !lpieces !segs
   } loop
   :stats /detached_struts known { :stats /detached_struts get 0 gt {
