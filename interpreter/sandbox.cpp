@@ -179,7 +179,9 @@ gk::InputFile Sandbox::openRead(const std::string& path) const {
     in.dir = gk::Fd(parent.empty() ? ::dup(root.get()) : gk::openBeneath(root.get(), parent, O_PATH | O_DIRECTORY));
     return checked(std::move(in), path);
   }
-  fail(EXDEV);  // checkRead allowed it, yet no place holds it now: it moved
+  // checkRead allowed it, yet no place holds it now: it moved. (ioFail, not fail: a lambda is not
+  // [[noreturn]], and the function must not seem to end without a value.)
+  ioFail("read", path, EXDEV);
 }
 
 gk::OutputPlace Sandbox::openWrite(const std::string& path) const {

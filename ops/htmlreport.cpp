@@ -52,7 +52,10 @@ std::string show(const Value* v, int decimals = 3) {
     }
     case T::Array: {
       std::string o = "[";
-      for (uint32_t k = 0; k < v->len && k < 16; ++k) o += (k ? " " : "") + show(&v->elems()[k], decimals);
+      for (uint32_t k = 0; k < v->len && k < 16; ++k) {
+        if (k) o += ' ';
+        o += show(&v->elems()[k], decimals);
+      }
       return o + (v->len > 16 ? " ...]" : "]");
     }
     default: return gk::htmlEscape(text(*v));

@@ -22,7 +22,8 @@ AtomicFile::AtomicFile(const std::string& path, OutputPlace* given) : path_(path
   if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos) failWrite(path, "not a file name");
   beforeCreatingIn(place_.dir.get());
   static const char* kAlnum = "0123456789abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ";
-  const std::string stem = "." + name.substr(0, 200) + ".tmp-" + std::to_string(::getpid()) + "-";
+  std::string stem = ".";  // appended, not "." + ...: GCC 12's -Wrestrict misreads that insert (PR 105329)
+  stem.append(name, 0, 200).append(".tmp-").append(std::to_string(::getpid())).append("-");
   for (int attempt = 0;; ++attempt) {
     unsigned char r[12];
     if (::getrandom(r, sizeof r, 0) != ssize_t(sizeof r)) {

@@ -37,6 +37,8 @@ Mesh readStlAscii(const Ctx& c, std::string_view data) {
   auto failAt = [&](const char* where, const std::string& why) {
     c.fail("ASCII STL line " + std::to_string(lineOf(b, where)) + ": " + why);
   };
+  // 'word' in quotes, appended rather than "'" + ...: GCC 12's -Wrestrict misreads that insert (PR 105329)
+  auto quoted = [](std::string_view word) { return std::string("'").append(excerpt(word)).append("'"); };
   auto closeLoop = [&](const char* where) {
     if (loop.empty()) return;
     if (loop.size() < 3) failAt(where, "facet with only " + plural(loop.size(), "vertex", "vertices"));
@@ -69,17 +71,17 @@ Mesh readStlAscii(const Ctx& c, std::string_view data) {
         for (int k = 0; k < 3; ++k) p = tokenEnd(skipBlank(p, e), e);
       }
     } else if (ieq(word, "outer") || ieq(word, "loop")) {
-      if (!inFacet) failAt(w, "'" + std::string(word) + "' outside a facet");
+      if (!inFacet) failAt(w, quoted(word) + " outside a facet");
     } else if (ieq(word, "endloop")) {
       closeLoop(w);
     } else if (ieq(word, "endfacet")) {
       closeLoop(w);
       inFacet = false;
     } else if (ieq(word, "solid") || ieq(word, "endsolid")) {
-      if (inFacet) failAt(w, "'" + std::string(word) + "' inside a facet");
+      if (inFacet) failAt(w, quoted(word) + " inside a facet");
       while (p < e && *p != '\n') ++p;  // the solid's name
     } else {
-      failAt(w, "unexpected '" + excerpt(word) + "'");
+      failAt(w, "unexpected " + quoted(word));
     }
   }
   if (inFacet || !loop.empty()) c.fail("truncated ASCII STL (the file ends inside a facet)");
