@@ -198,14 +198,6 @@ void navigate(Interp& I) {
 
 void op_edgemate(Interp& I) { I.top() = edgeValue(brepOf(I.top()), edgeArg(I.top()) ^ 1); }
 
-void op_facenormal(Interp& I) {
-  const gk::Brep& b = brepOf(I.top())->b;
-  int e = edgeArg(I.top());
-  Value r = fromV3(kernel(Err::undefinedresult, [&] { return b.faceNormal(e); }));
-  chargeWalk(b);
-  I.top() = r;
-}
-
 void op_faceplane(Interp& I) {
   const gk::Brep& b = brepOf(I.top())->b;
   int e = edgeArg(I.top());
@@ -215,18 +207,25 @@ void op_faceplane(Interp& I) {
   I.push(Value::Real(-gk::dot(n, b.vertexPos(e))));
 }
 
-void op_facemidpoint(Interp& I) {
+// A query that walks the B-rep from the edge on top and replaces it with the answer, f(b, e).
+template <class F>
+void walkQuery(Interp& I, F f) {
   const gk::Brep& b = brepOf(I.top())->b;
-  Value r = fromV3(b.faceMidpoint(edgeArg(I.top())));
+  Value r = f(b, edgeArg(I.top()));
   chargeWalk(b);
   I.top() = r;
 }
 
+void op_facemidpoint(Interp& I) {
+  walkQuery(I, [](const gk::Brep& b, int e) { return fromV3(b.faceMidpoint(e)); });
+}
+
 void op_facedegree(Interp& I) {
-  const gk::Brep& b = brepOf(I.top())->b;
-  Value r = Value::Int(b.faceDegree(edgeArg(I.top())));
-  chargeWalk(b);
-  I.top() = r;
+  walkQuery(I, [](const gk::Brep& b, int e) { return Value::Int(b.faceDegree(e)); });
+}
+
+void op_facenormal(Interp& I) {
+  walkQuery(I, [](const gk::Brep& b, int e) { return fromV3(kernel(Err::undefinedresult, [&] { return b.faceNormal(e); })); });
 }
 
 void op_vertexpos(Interp& I) {
@@ -235,10 +234,7 @@ void op_vertexpos(Interp& I) {
 }
 
 void op_valence(Interp& I) {
-  const gk::Brep& b = brepOf(I.top())->b;
-  Value r = Value::Int(b.valence(edgeArg(I.top())));
-  chargeWalk(b);
-  I.top() = r;
+  walkQuery(I, [](const gk::Brep& b, int e) { return Value::Int(b.valence(e)); });
 }
 
 void op_isBaseface(Interp& I) {

@@ -10,23 +10,20 @@
 namespace gml {
 namespace {
 
-void op_ray(Interp& I) {
-  gk::V3 o = toV3(I.top(1)), d = toV3(I.top());
-  if (gk::norm(d) == 0) raise(Err::rangecheck, "a ray needs a non-zero direction");
-  RayObj* r = I.make<RayObj>();
-  r->ray = {o, d};
+// point vector → a ray or a plane (Obj's one field, {point, vector}); a zero vector is refused.
+template <class Obj, T type, auto field>
+void pointAndVector(Interp& I, const char* refusal) {
+  gk::V3 p = toV3(I.top(1)), v = toV3(I.top());
+  if (gk::norm(v) == 0) raise(Err::rangecheck, refusal);
+  Obj* o = I.make<Obj>();
+  o->*field = {p, v};
   I.pop();
-  I.top() = Value::Ref(T::Ray, r);
+  I.top() = Value::Ref(type, o);
 }
 
-void op_plane(Interp& I) {
-  gk::V3 p = toV3(I.top(1)), n = toV3(I.top());
-  if (gk::norm(n) == 0) raise(Err::rangecheck, "a plane needs a non-zero normal");
-  PlaneObj* o = I.make<PlaneObj>();
-  o->plane = {p, n};
-  I.pop();
-  I.top() = Value::Ref(T::Plane, o);
-}
+void op_ray(Interp& I) { pointAndVector<RayObj, T::Ray, &RayObj::ray>(I, "a ray needs a non-zero direction"); }
+
+void op_plane(Interp& I) { pointAndVector<PlaneObj, T::Plane, &PlaneObj::plane>(I, "a plane needs a non-zero normal"); }
 
 // [[p q] ...] lines: segments from point pairs.
 void op_lines(Interp& I) {
@@ -51,17 +48,24 @@ void op_lines(Interp& I) {
   I.top() = newLines(I, std::move(l));
 }
 
-void op_segments(Interp& I) {
+// The lines on top replaced by an array of pairs, [first(seg) second(seg)] for each segment
+// (segments, radii).
+template <class First, class Second>
+void pairsOfLines(Interp& I, First first, Second second) {
   const gk::Lines& l = linesOf(I.top())->lines;
   gk::tick(l.size());
   Value out = I.newArray(l.size());
   for (size_t k = 0; k < l.size(); k++) {
     Value pair = I.newArray(2);
-    pair.elems()[0] = fromV3(l[k].a);
-    pair.elems()[1] = fromV3(l[k].b);
+    pair.elems()[0] = first(l[k]);
+    pair.elems()[1] = second(l[k]);
     out.elems()[k] = pair;
   }
   I.top() = out;
+}
+
+void op_segments(Interp& I) {
+  pairsOfLines(I, [](const gk::Seg& s) { return fromV3(s.a); }, [](const gk::Seg& s) { return fromV3(s.b); });
 }
 
 void op_joinlines(Interp& I) {
@@ -166,16 +170,7 @@ void op_distanceto(Interp& I) {
 
 // lines radii → [[ra rb] ...]: each segment's end radii (0: unset).
 void op_radii(Interp& I) {
-  const gk::Lines& l = linesOf(I.top())->lines;
-  gk::tick(l.size());
-  Value out = I.newArray(l.size());
-  for (size_t k = 0; k < l.size(); k++) {
-    Value pair = I.newArray(2);
-    pair.elems()[0] = Value::Real(l[k].ra);
-    pair.elems()[1] = Value::Real(l[k].rb);
-    out.elems()[k] = pair;
-  }
-  I.top() = out;
+  pairsOfLines(I, [](const gk::Seg& s) { return Value::Real(s.ra); }, [](const gk::Seg& s) { return Value::Real(s.rb); });
 }
 
 // lines r withradius → lines: every end's radius r (0 unsets them).

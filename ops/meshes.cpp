@@ -135,13 +135,8 @@ void op_translate(Interp& I) {
   gk::V3 d = toV3(I.top());
   Value& x = I.top(1);
   gk::tick(x.type == T::Mesh ? meshOf(x)->mesh.V.size() : linesOf(x)->lines.size());
-  if (x.type == T::Mesh) {
-    x = newMesh(I, gk::translate(meshOf(x)->mesh, d));
-  } else {
-    gk::Lines l = linesOf(x)->lines;
-    for (auto& s : l) { s.a = s.a + d; s.b = s.b + d; }
-    x = newLines(I, std::move(l));
-  }
+  if (x.type == T::Mesh) x = newMesh(I, gk::translate(meshOf(x)->mesh, d));
+  else x = newLines(I, gk::translate(linesOf(x)->lines, d));
   I.pop();
 }
 

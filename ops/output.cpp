@@ -4,22 +4,22 @@
 namespace gml {
 namespace {
 
-// Printing charges a step per 64 bytes written (Interp::chargeSteps).
-void op_eqeq(Interp& I) {
+// Prints the top as write puts it, and a newline. Printing charges a step per 64 bytes written
+// (Interp::chargeSteps).
+template <class Write>
+void printLine(Interp& I, Write write) {
   size_t before = I.out.buf.size();
-  writeRepr(I.out.buf, I.top());
+  write(I.out.buf, I.top());
   I.chargeSteps((I.out.buf.size() - before) / 64);
   I.out.put("\n");
   I.pop();
 }
 
-void op_eq1(Interp& I) {
-  size_t before = I.out.buf.size();
-  writeText(I.out.buf, I.top());
-  I.chargeSteps((I.out.buf.size() - before) / 64);
-  I.out.put("\n");
-  I.pop();
+void op_eqeq(Interp& I) {
+  printLine(I, [](std::string& out, const Value& v) { writeRepr(out, v); });
 }
+
+void op_eq1(Interp& I) { printLine(I, writeText); }
 
 void op_print(Interp& I) {
   I.out.put(I.top().sv());

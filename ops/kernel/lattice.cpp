@@ -19,40 +19,41 @@ V3 clampToBox(V3 p, V3 lo, V3 hi) {
 
 // ------------------------------------------------------------------------------- clip
 
-Lines clip(const std::vector<Ray>& rays, V3 lo, V3 hi) {
-  V3 mn = vmin(lo, hi), mx = vmax(lo, hi);
+// Runs keep(item, mn, mx, minLen, out) over items, with the box's corners reordered per axis
+// and minLen 1e-9 x its diagonal; nothing is kept when a corner is not finite.
+template <class Items, class Keep>
+Lines clipEach(const Items& items, V3 lo, V3 hi, Keep keep) {
+  const V3 mn = vmin(lo, hi), mx = vmax(lo, hi);
   Lines out;
   if (!finite(mn) || !finite(mx)) return out;
   const double minLen = 1e-9 * norm(mx - mn);
-  out.reserve(rays.size());
-  for (const Ray& r : rays) {
-    if (!finite(r.origin) || !finite(r.dir) || norm(r.dir) == 0) continue;
-    double s0 = 0, s1 = kInf;
-    if (!slab(r.origin, r.dir, mn, mx, s0, s1) || !std::isfinite(s1)) continue;
-    V3 p = clampToBox(r.origin + r.dir * s0, mn, mx), q = clampToBox(r.origin + r.dir * s1, mn, mx);
-    if (norm(q - p) <= minLen) continue;
-    out.push_back({p, q, 0, 0});
-  }
+  out.reserve(items.size());
+  for (const auto& item : items) keep(item, mn, mx, minLen, out);
   return out;
 }
 
+Lines clip(const std::vector<Ray>& rays, V3 lo, V3 hi) {
+  return clipEach(rays, lo, hi, [](const Ray& r, V3 mn, V3 mx, double minLen, Lines& out) {
+    if (!finite(r.origin) || !finite(r.dir) || norm(r.dir) == 0) return;
+    double s0 = 0, s1 = kInf;
+    if (!slab(r.origin, r.dir, mn, mx, s0, s1) || !std::isfinite(s1)) return;
+    V3 p = clampToBox(r.origin + r.dir * s0, mn, mx), q = clampToBox(r.origin + r.dir * s1, mn, mx);
+    if (norm(q - p) <= minLen) return;
+    out.push_back({p, q, 0, 0});
+  });
+}
+
 Lines clip(const Lines& segs, V3 lo, V3 hi) {
-  V3 mn = vmin(lo, hi), mx = vmax(lo, hi);
-  Lines out;
-  if (!finite(mn) || !finite(mx)) return out;
-  const double minLen = 1e-9 * norm(mx - mn);
-  out.reserve(segs.size());
-  for (const Seg& s : segs) {
-    if (!finite(s.a) || !finite(s.b)) continue;
+  return clipEach(segs, lo, hi, [](const Seg& s, V3 mn, V3 mx, double minLen, Lines& out) {
+    if (!finite(s.a) || !finite(s.b)) return;
     double s0 = 0, s1 = 1;
-    if (!slab(s.a, s.b - s.a, mn, mx, s0, s1)) continue;
-    if ((s1 - s0) * norm(s.b - s.a) <= minLen) continue;
+    if (!slab(s.a, s.b - s.a, mn, mx, s0, s1)) return;
+    if ((s1 - s0) * norm(s.b - s.a) <= minLen) return;
     Seg p = piece(s, s0, s1);
     p.a = clampToBox(p.a, mn, mx);
     p.b = clampToBox(p.b, mn, mx);
     out.push_back(p);
-  }
-  return out;
+  });
 }
 
 // ------------------------------------------------------------------------------ split

@@ -79,6 +79,7 @@ TEST_CASE("brep: random Euler sequences keep the B-rep valid, and each kill undo
       int op = int(rng() % 11);
       if (b.edges() == 0) op = 0;
       int e = randomEdge(b, rng);
+      const int er = op == 4 || op == 5 ? randomRingEdge(b, rng) : -1;  // makeEkillR's and makeFkillRH's ring
       std::string name;
       long dv = 0, de = 0, df = 0, dr = 0;
       bool shellOrHole = false;  // makeFkillRH / killFmakeRH: a shell or a hole changes
@@ -118,7 +119,6 @@ TEST_CASE("brep: random Euler sequences keep the B-rep valid, and each kill undo
           }
           case 4: {
             name = "makeEkillR";
-            int er = randomRingEdge(b, rng);
             if (er < 0) continue;
             std::vector<int> loop = b.faceLoop(b.baseface(er));
             int n = b.makeEkillR(er, loop[rng() % loop.size()]);
@@ -128,7 +128,6 @@ TEST_CASE("brep: random Euler sequences keep the B-rep valid, and each kill undo
           }
           case 5: {
             name = "makeFkillRH";
-            int er = randomRingEdge(b, rng);
             if (er < 0) continue;
             int base = b.baseface(er);
             b.makeFkillRH(er);
