@@ -118,6 +118,25 @@ struct Filler {
   }
 
   // The node on the merged ring to bridge hole node m to, or -1.
+  // Calls f(node, its point) for each live node of a merged ring in the grid cells that the
+  // triangle (a, b, c) covers within columns x1..x2 and rows y1..y2, until f returns false;
+  // returns whether it never did.
+  template <class F>
+  bool eachNodeIn(P2 a, P2 b, P2 c, int x1, int x2, int y1, int y2, F&& f) const {
+    for (int y = y1; y <= y2; ++y) {
+      int c0, c1;
+      ng.rowSpan(a, b, c, y, c0, c1);
+      for (int x = std::max(c0, x1); x <= std::min(c1, x2); ++x)
+        for (uint32_t q : ng.cells[size_t(y) * ng.nx + x]) {
+          ++tests;
+          const Node& nq = nodes[q];
+          if (nq.removed || !merged[nq.tag]) continue;
+          if (!f(q, pts[nq.v])) return false;
+        }
+    }
+    return true;
+  }
+
   int32_t findBridge(int32_t m) const {
     const P2 h = at(m);
     double best = -std::numeric_limits<double>::infinity();
@@ -148,25 +167,17 @@ struct Filler {
       const int x1 = ng.cx(std::min(p.x, I.x)), x2 = ng.cx(h.x);
       const int y1 = ng.cy(std::min(p.y, h.y)), y2 = ng.cy(std::max(p.y, h.y));
       double tanBest = std::fabs(p.y - h.y) / std::max(h.x - p.x, 1e-300), dBest = h.x - p.x;
-      for (int y = y1; y <= y2; ++y) {
-        int c0, c1;
-        ng.rowSpan(h, I, p, y, c0, c1);
-        for (int x = std::max(c0, x1); x <= std::min(c1, x2); ++x)
-          for (uint32_t q : ng.cells[size_t(y) * ng.nx + x]) {
-            ++tests;
-            const Node& nq = nodes[q];
-            if (nq.removed || !merged[nq.tag]) continue;
-            const P2 Q = pts[nq.v];
-            if (same(Q, p) || !(Q.x < h.x)) continue;
-            if (s * orient(h, I, Q) < 0 || s * orient(I, p, Q) < 0 || s * orient(p, h, Q) < 0) continue;
-            const double t = std::fabs(Q.y - h.y) / (h.x - Q.x);
-            if ((t < tanBest || (t == tanBest && h.x - Q.x < dBest)) && wedgeHolds(int32_t(q), h)) {
-              tanBest = t;
-              dBest = h.x - Q.x;
-              pv = nq.v;
-            }
-          }
-      }
+      eachNodeIn(h, I, p, x1, x2, y1, y2, [&](uint32_t q, P2 Q) {
+        if (same(Q, p) || !(Q.x < h.x)) return true;
+        if (s * orient(h, I, Q) < 0 || s * orient(I, p, Q) < 0 || s * orient(p, h, Q) < 0) return true;
+        const double t = std::fabs(Q.y - h.y) / (h.x - Q.x);
+        if ((t < tanBest || (t == tanBest && h.x - Q.x < dBest)) && wedgeHolds(int32_t(q), h)) {
+          tanBest = t;
+          dBest = h.x - Q.x;
+          pv = nodes[q].v;
+        }
+        return true;
+      });
     }
     // the copy of that vertex whose interior wedge faces h
     int32_t any = -1;
@@ -203,20 +214,10 @@ struct Filler {
     if (!(orient(A, B, C) > 0)) return false;
     const int x1 = ng.cx(std::min({A.x, B.x, C.x})), x2 = ng.cx(std::max({A.x, B.x, C.x}));
     const int y1 = ng.cy(std::min({A.y, B.y, C.y})), y2 = ng.cy(std::max({A.y, B.y, C.y}));
-    for (int y = y1; y <= y2; ++y) {
-      int c0, c1;
-      ng.rowSpan(A, B, C, y, c0, c1);
-      for (int x = std::max(c0, x1); x <= std::min(c1, x2); ++x)
-        for (uint32_t q : ng.cells[size_t(y) * ng.nx + x]) {
-          ++tests;
-          const Node& nq = nodes[q];
-          if (nq.removed || !merged[nq.tag]) continue;
-          const P2 Q = pts[nq.v];
-          if (same(Q, A) || same(Q, B) || same(Q, C)) continue;
-          if (orient(A, B, Q) >= 0 && orient(B, C, Q) >= 0 && orient(C, A, Q) >= 0) return false;
-        }
-    }
-    return true;
+    return eachNodeIn(A, B, C, x1, x2, y1, y2, [&](uint32_t, P2 Q) {
+      if (same(Q, A) || same(Q, B) || same(Q, C)) return true;
+      return !(orient(A, B, Q) >= 0 && orient(B, C, Q) >= 0 && orient(C, A, Q) >= 0);
+    });
   }
 
   void cut(int32_t b) {

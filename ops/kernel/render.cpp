@@ -2,6 +2,7 @@
 // the part's index, so a hit names its colour), built at low quality since it serves one batch
 // of rays; one primary ray a pixel and one shadow ray a hit, rows spread over the threads.
 #include "render.h"
+#include "scene.h"
 
 #include "fptraps.h"
 
@@ -10,23 +11,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <mutex>
 
 #include "parallel.h"
 
 namespace gk {
 namespace {
-
-RTCDevice renderDevice() {
-  static std::mutex m;
-  static RTCDevice dev = nullptr;
-  std::lock_guard<std::mutex> lock(m);
-  if (!dev) {
-    dev = rtcNewDevice("verbose=0");
-    if (!dev) throw GeomError("Embree: cannot create a device for rendering");
-  }
-  return dev;
-}
 
 // Owns the scene and releases it however render() leaves.
 struct SceneHandle {
@@ -139,7 +128,7 @@ Image render(const std::vector<RenderPart>& parts, const Camera& camIn, int widt
   const Frame fr = cameraFrame(cam);
   const double scale = std::max(norm(box.size()), 1e-9);
 
-  RTCDevice dev = renderDevice();
+  RTCDevice dev = embreeDevice();  // the Scenes' (scene.h): one thread pool
   SceneHandle sh;
   sh.s = rtcNewScene(dev);
   // Low quality (Morton) for the scene and each geometry, compact: the picture casts a few

@@ -21,19 +21,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Build quality: MEDIUM, because HIGH's slower build bought no faster ray casts or distance
 // queries on a dense sphere; Scene::Quality::High is there to re-measure (bench_lattice).
 
-// One Embree device shared by every Scene (creating a device starts a thread pool). Each
-// Scene retains it, so it lives as long as the last Scene even during static destruction.
-RTCDevice sharedDevice() {
-  static std::mutex m;
-  static RTCDevice dev = nullptr;
-  std::lock_guard<std::mutex> lock(m);
-  if (!dev) {
-    dev = rtcNewDevice("verbose=0");
-    if (!dev) throw GeomError("Embree: cannot create a device: " + std::to_string(int(rtcGetDeviceError(nullptr))));
-  }
-  return dev;
-}
-
 void checkDevice(RTCDevice dev, const char* what) {
   RTCError e = rtcGetDeviceError(dev);
   if (e != RTC_ERROR_NONE) throw GeomError(std::string("Embree error ") + std::to_string(int(e)) + " while " + what);
@@ -156,6 +143,20 @@ bool pointQueryCallback(RTCPointQueryFunctionArguments* args) {
 
 }  // namespace
 
+// One Embree device for the process (creating a device starts a thread pool): every Scene and
+// the renderer's scenes. Each Scene retains it, so it lives as long as the last Scene even
+// during static destruction.
+RTCDevice embreeDevice() {
+  static std::mutex m;
+  static RTCDevice dev = nullptr;
+  std::lock_guard<std::mutex> lock(m);
+  if (!dev) {
+    dev = rtcNewDevice("verbose=0");
+    if (!dev) throw GeomError("Embree: cannot create a device: " + std::to_string(int(rtcGetDeviceError(nullptr))));
+  }
+  return dev;
+}
+
 Scene::Scene(const Mesh& mesh, Quality quality) : mesh_(mesh) {
   const size_t nv = mesh_.V.size(), nf = mesh_.F.size();
   if (nv > 0xFFFFFFFFu || nf > 0xFFFFFFFFu) throw GeomError("mesh too large for the ray-casting scene");
@@ -177,7 +178,7 @@ Scene::Scene(const Mesh& mesh, Quality quality) : mesh_(mesh) {
   if (lo.x <= hi.x) box_.min = lo, box_.max = hi;
   scale_ = box_.empty() ? 1.0 : std::max(norm(box_.size()), 1e-300);
 
-  device_ = sharedDevice();
+  device_ = embreeDevice();
   rtcRetainDevice(device_);
   scene_ = rtcNewScene(device_);
   try {

@@ -14,6 +14,9 @@ typedef struct RTCSceneTy* RTCScene;
 
 namespace gk {
 
+// The one Embree device of the process, created on first use (scene.cpp).
+RTCDevice embreeDevice();
+
 // Precision. The mesh is kept in double; Embree gets a float copy and only decides WHICH
 // triangles a ray crosses (robust mode, watertight at shared edges) and which BVH nodes a
 // point query visits. Every number returned is then recomputed in double from the double
