@@ -42,7 +42,7 @@ set(GML_WARNINGS -Wall -Wextra)
 file(GLOB KERNEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/ops/kernel/*.cpp ${PROJECT_SOURCE_DIR}/ops/system/*.cpp)
 add_library(gmlkernel STATIC ${KERNEL_SOURCES})
 target_include_directories(gmlkernel PUBLIC ${PROJECT_SOURCE_DIR}/ops/kernel ${PROJECT_SOURCE_DIR}/ops/system)
-target_link_libraries(gmlkernel PUBLIC embree OpenMeshCore TinyGLTF::TinyGLTF PNG::PNG ${LIB3MF_LIBRARY} Threads::Threads ${CMAKE_DL_LIBS} nlohmann_json::nlohmann_json)
+target_link_libraries(gmlkernel PUBLIC embree TinyGLTF::TinyGLTF PNG::PNG ${LIB3MF_LIBRARY} Threads::Threads ${CMAKE_DL_LIBS} nlohmann_json::nlohmann_json)
 target_include_directories(gmlkernel SYSTEM PRIVATE ${LIB3MF_INCLUDE_DIRS})
 target_compile_options(gmlkernel PRIVATE ${GML_WARNINGS})
 target_compile_definitions(gmlkernel PUBLIC _USE_MATH_DEFINES)
@@ -193,6 +193,9 @@ foreach(src ${BENCH_SOURCES})
   add_executable(bench_${name} ${src})
   target_link_libraries(bench_${name} PRIVATE gmlcore)
 endforeach()
+# OpenMesh is linked where it is used: the module above, and bench_mesh_io, which races the STL
+# reader against OpenMesh's.
+target_link_libraries(bench_mesh_io PRIVATE OpenMeshCore)
 
 # Fuzz targets (clang and libFuzzer): configure a separate build with
 #   CXX=clang++ cmake -S . -B build-fuzz -DGMLRUN_FUZZ=ON
