@@ -2,6 +2,7 @@
 // the Gabriel graph of scattered points (a foam). Parameters are documented in lattice.h.
 #include "lattice.h"
 #include "solidify.h"
+#include "hash.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,13 +19,8 @@ struct Key {
   int64_t x, y, z;
   bool operator==(const Key&) const = default;
 };
-struct KeyHash {
-  size_t operator()(const Key& k) const {
-    uint64_t h = uint64_t(k.x) * 0x9E3779B97F4A7C15ull;
-    h ^= uint64_t(k.y) * 0xC2B2AE3D27D4EB4Full + (h << 6) + (h >> 2);
-    h ^= uint64_t(k.z) * 0x165667B19E3779F9ull + (h << 6) + (h >> 2);
-    return size_t(h);
-  }
+struct KeyHash {  // the one hash (hash.h); the tables are only looked up, never walked, so no output depends on it
+  size_t operator()(const Key& k) const { return size_t(hashWords(uint64_t(k.x), uint64_t(k.y), uint64_t(k.z))); }
 };
 Key keyOf(V3 p, double q) { return {int64_t(std::llround(p.x / q)), int64_t(std::llround(p.y / q)), int64_t(std::llround(p.z / q))}; }
 
@@ -33,7 +29,7 @@ struct PairKey {
   bool operator==(const PairKey&) const = default;
 };
 struct PairHash {
-  size_t operator()(const PairKey& k) const { return KeyHash{}(k.a) * 31 + KeyHash{}(k.b); }
+  size_t operator()(const PairKey& k) const { return size_t(hashCombine(KeyHash{}(k.a), KeyHash{}(k.b))); }
 };
 bool less(const Key& a, const Key& b) {
   if (a.x != b.x) return a.x < b.x;

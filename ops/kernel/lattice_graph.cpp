@@ -1,6 +1,7 @@
 // lattice_graph.cpp: node finding for frames: candidate segment pairs from a uniform grid (one
 // owner cell per contact), crossings split, end points merged by a hash grid, struts and CSR.
 #include "lattice_graph.h"
+#include "hash.h"
 
 #include <algorithm>
 #include <cmath>
@@ -111,7 +112,7 @@ class PointMerger {
     return uint64_t(x & 0x1FFFFF) | (uint64_t(y & 0x1FFFFF) << 21) | (uint64_t(z & 0x1FFFFF) << 42);
   }
   size_t find(uint64_t k) const {
-    size_t i = size_t((k * 0x9E3779B97F4A7C15ull) >> 17) & mask_;
+    size_t i = size_t((k * kHashSpread) >> 17) & mask_;  // Fibonacci hashing (hash.h)
     while (keys_[i] != kEmpty && keys_[i] != k) i = (i + 1) & mask_;
     return i;
   }
