@@ -64,11 +64,7 @@ TEST_CASE("lattice: clip segments keeps the inside part and interpolates radii")
 
 TEST_CASE("lattice: split puts pieces on their sides and cut ends exactly on the plane") {
   std::mt19937 rng(4);
-  Lines in = randomLines(rng, 500, {1, 2, 3}, 5, 4);
-  for (auto& s : in) {
-    s.ra = 1;
-    s.rb = 2;
-  }
+  const Lines in = withRadii(randomLines(rng, 500, {1, 2, 3}, 5, 4), 1, 2);
   const Plane pl{{1.3, 2.1, 2.7}, {0.3, -1.2, 2.0}};  // not unit
   const V3 n = normalized(pl.normal);
   auto [below, above] = split(in, pl);

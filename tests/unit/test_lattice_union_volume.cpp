@@ -52,11 +52,7 @@ TEST_CASE("lattice: unionVolume of overlapping prisms") {
   }
   SUBCASE("own radii, tapered, and many prisms") {
     std::mt19937 rng(8);
-    Lines ls = randomLines(rng, 200, {0, 0, 0}, 3, 2);
-    for (auto& s : ls) {
-      s.ra = 0.1;
-      s.rb = 0.2;
-    }
+    const Lines ls = withRadii(randomLines(rng, 200, {0, 0, 0}, 3, 2), 0.1, 0.2);
     auto u = unionVolume(ls, 1, 8);
     CHECK(u.volume <= u.sumVolume);
     CHECK(u.volume > 0.5 * u.sumVolume);

@@ -34,6 +34,15 @@ inline Lines randomLines(std::mt19937& rng, int n, V3 c, double spread, double r
   return out;
 }
 
+// ls with every segment's end radii set to ra and rb.
+inline Lines withRadii(Lines ls, double ra, double rb) {
+  for (auto& s : ls) {
+    s.ra = ra;
+    s.rb = rb;
+  }
+  return ls;
+}
+
 // Points strictly inside every segment, `per` of them evenly, skipping the very ends.
 template <class F>
 void samplePoints(const Lines& ls, int per, F f) {
