@@ -1,5 +1,7 @@
 // lattice.h: whole-set operations on gk::Lines for building frames (Sa et al., VAST 2012):
 // clip to a box, carve out the artefact, erode to a clearance, split by a plane, make prisms.
+// Kernels: lattice.cpp (clip, split, transforms), lattice_carve.cpp, lattice_erode.cpp,
+// lattice_prism.cpp, lattice_union_volume.cpp, lattice_cells.cpp (tile, gabriel).
 #pragma once
 #include "geom.h"
 #include "scene.h"
