@@ -151,6 +151,8 @@ RTCDevice embreeDevice() {
   static RTCDevice dev = nullptr;
   std::lock_guard<std::mutex> lock(m);
   if (!dev) {
+    // Traps off while the device starts: threads it starts would inherit the caller's mask.
+    FpTrapsOff fpOff;
     dev = rtcNewDevice("verbose=0");
     if (!dev) throw GeomError("Embree: cannot create a device: " + std::to_string(int(rtcGetDeviceError(nullptr))));
   }
