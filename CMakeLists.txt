@@ -33,6 +33,7 @@ pkg_check_modules(LIB3MF REQUIRED lib3MF)
 find_library(LIB3MF_LIBRARY 3MF REQUIRED HINTS ${LIB3MF_LIBRARY_DIRS})
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(TBB REQUIRED)
 
 set(GML_WARNINGS -Wall -Wextra)
 
@@ -43,6 +44,7 @@ file(GLOB KERNEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/ops/kernel/*.cp
 add_library(gmlkernel STATIC ${KERNEL_SOURCES})
 target_include_directories(gmlkernel PUBLIC ${PROJECT_SOURCE_DIR}/ops/kernel ${PROJECT_SOURCE_DIR}/ops/system)
 target_link_libraries(gmlkernel PUBLIC embree OpenMeshCore TinyGLTF::TinyGLTF PNG::PNG ${LIB3MF_LIBRARY} Threads::Threads ${CMAKE_DL_LIBS} nlohmann_json::nlohmann_json)
+target_link_libraries(gmlkernel PRIVATE TBB::tbb)  # parallel.cpp, the pool behind parallelFor
 target_include_directories(gmlkernel SYSTEM PRIVATE ${LIB3MF_INCLUDE_DIRS})
 target_compile_options(gmlkernel PRIVATE ${GML_WARNINGS})
 target_compile_definitions(gmlkernel PUBLIC _USE_MATH_DEFINES)

@@ -14,7 +14,7 @@ cd "$(dirname "$0")/.."
 
 packages=(cmake ninja-build g++ pkg-config python3 libembree-dev libopenmesh-dev libtinygltf-dev
           doctest-dev libreadline-dev ghostscript tmux prusa-slicer python3-open3d
-          clang libclang-rt-14-dev nlohmann-json3-dev nodejs chromium libpng-dev lib3mf-dev)
+          clang libclang-rt-14-dev nlohmann-json3-dev nodejs chromium libpng-dev lib3mf-dev libtbb-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

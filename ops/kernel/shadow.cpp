@@ -9,7 +9,6 @@
 #include <cstring>
 #include <string>
 #include <limits>
-#include <thread>
 
 #include "fit_detail.h"
 #include "parallel.h"
@@ -177,12 +176,13 @@ Shadow::Shadow(const Mesh& mesh, V3 dir, double radius, double cell, Shadow* opp
   }
   };
   const size_t nf = mesh.F.size();
-  if (nf > 20000 && std::thread::hardware_concurrency() > 1) {
+  if (nf > 20000 && maxThreads() > 1) {
+    // Two halves of the faces into two grids on the pool, then max-ed: the same grid as one pass.
     top2.assign(ncell, kNone);
     if (both) bot2.assign(ncell, kNone);
-    std::thread other([&] { raster(nf / 2, nf, top2, bot2); });
-    raster(0, nf / 2, top, bot);
-    other.join();
+    parallelFor(2, 2, [&](size_t b, size_t e, unsigned) {
+      for (size_t h = b; h < e; h++) h == 0 ? raster(0, nf / 2, top, bot) : raster(nf / 2, nf, top2, bot2);
+    });
     for (size_t k = 0; k < ncell; k++) top[k] = std::max(top[k], top2[k]);
     for (size_t k = 0; k < bot.size(); k++) bot[k] = std::max(bot[k], bot2[k]);
     std::vector<float>().swap(top2);
@@ -225,10 +225,10 @@ Shadow::Shadow(const Mesh& mesh, V3 dir, double radius, double cell, Shadow* opp
       }
     }
   };
-  if (ncell > 50000 && std::thread::hardware_concurrency() > 1) {
-    std::thread other([&] { dilate(nv_ / 2, nv_); });
-    dilate(0, nv_ / 2);
-    other.join();
+  if (ncell > 50000) {
+    parallelFor(2, 2, [&](size_t b, size_t e, unsigned) {
+      for (size_t h = b; h < e; h++) h == 0 ? dilate(0, nv_ / 2) : dilate(nv_ / 2, nv_);
+    });
   } else {
     dilate(0, nv_);
   }

@@ -1,25 +1,32 @@
-// parallel.h: the kernel's one data-parallel loop. Work is handed out in blocks taken in turn,
-// so items of very different cost (a strut far from the artefact against one along its
-// surface) still balance over the threads.
+// parallel.h: the kernel's one data-parallel loop, on one persistent pool of threads (oneTBB,
+// parallel.cpp) shared by every caller. Work is handed out in blocks that idle threads steal, so
+// items of very different cost (a strut far from the artefact against one along its surface)
+// still balance over the threads. The header keeps TBB out of its includers: the body is called
+// through one pointer per block.
 #pragma once
 
 #include <algorithm>
-#include <atomic>
 #include <cstddef>
-#include <exception>
-#include <thread>
-#include <vector>
+#include <type_traits>
 
 namespace gk {
 
 // The most threads a kernel loop uses: setLatticeThreads(n) if set, else the cores (at most 8).
 unsigned maxThreads();
 
+namespace detail {
+using BlockFn = void (*)(void* body, size_t begin, size_t end, unsigned worker);
+// Runs fn(body, b, e, worker) over [0, n) in blocks of about `block` items on `threads` threads
+// of the pool (the caller among them); rethrows the first exception once every block has stopped.
+void parallelBlocks(size_t n, size_t block, unsigned threads, BlockFn fn, void* body);
+}  // namespace detail
+
 // Runs body(begin, end, worker) over [0, n) in blocks, on up to maxThreads() threads when
 // n >= minParallel, else on the calling thread alone (worker 0). worker < maxThreads() names
-// the thread, for per-thread accumulators. Set minParallel from the cost of one item: starting
-// a thread costs ~50 us here, a distance query 1-5 us, a strut's support ~50 us. The first
-// exception a body throws is rethrown once all threads have stopped.
+// the thread, for per-thread accumulators: no two blocks with the same worker run at once. Set
+// minParallel from the cost of one item against handing out a block (a few microseconds); a
+// distance query costs 1-5 us, a strut's support ~50 us. The first exception a body throws is
+// rethrown once all threads have stopped taking blocks.
 template <class F>
 void parallelFor(size_t n, size_t minParallel, F&& body) {
   const unsigned T = n >= minParallel && n > 1 ? std::max(1u, maxThreads()) : 1;
@@ -27,29 +34,12 @@ void parallelFor(size_t n, size_t minParallel, F&& body) {
     if (n) body(size_t(0), n, 0u);
     return;
   }
+  using Body = std::remove_reference_t<F>;
   const size_t block = std::max<size_t>(1, n / (size_t(T) * 16));
-  std::atomic<size_t> next{0};
-  std::atomic<bool> failed{false};
-  std::vector<std::exception_ptr> errors(T);
-  auto work = [&](unsigned w) {
-    try {
-      for (;;) {
-        size_t b = next.fetch_add(block);
-        if (b >= n || failed.load(std::memory_order_relaxed)) break;
-        body(b, std::min(n, b + block), w);
-      }
-    } catch (...) {
-      errors[w] = std::current_exception();
-      failed = true;
-    }
-  };
-  std::vector<std::thread> pool;
-  pool.reserve(T - 1);
-  for (unsigned w = 1; w < T; ++w) pool.emplace_back(work, w);
-  work(0);
-  for (auto& t : pool) t.join();
-  for (auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  detail::parallelBlocks(
+      n, block, T,
+      [](void* f, size_t b, size_t e, unsigned w) { (*static_cast<Body*>(f))(b, e, w); },
+      const_cast<void*>(static_cast<const void*>(&body)));
 }
 
 }  // namespace gk
