@@ -151,7 +151,10 @@ static inline void setBool(Value* a, bool x) {
 // Whatever they do not cover (other types, too few operands, overflow, an error) goes to callOp,
 // which checks and reports exactly as before. Below the operand stack's base lie kStackGuard
 // null values, so a type test on a missing operand fails and sends it there too.
-void Interp::loop() {
+// Aligned to a cache line, with its jump targets on 32-byte boundaries (CMakeLists.txt): the
+// loop's speed depends on where its handlers fall in the fetch blocks, which otherwise moves
+// whenever code linked before it grows (the measured effect is in this line's commit message).
+[[gnu::aligned(64)]] void Interp::loop() {
   Frame* fp;
   for (;;) {
     // Every run sits on a Barrier frame, which ends this loop; quit and --max-steps make
