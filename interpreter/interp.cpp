@@ -45,8 +45,9 @@ void Interp::stepLimit() {
     raise(Err::interrupt, "Ctrl-C");
   }
   if (limits.maxSteps) {
+    // The message names curOp_: the operator whose work (chargeSteps, a metered kernel) ran past
+    // the limit. The loop clears it before it calls here for a step of its own.
     stepsLeft_ = 1;  // every further step fails too
-    curOp_ = nullptr;
     raise(Err::limitcheck, "the script ran more than --max-steps=" + std::to_string(limits.maxSteps) + " steps");
   }
   stepsLeft_ = UINT64_MAX;
@@ -161,6 +162,7 @@ static inline void setBool(Value* a, bool x) {
     // stepsLeft_ reach zero, so one decrement covers both.
     if (heap.pending) collectGarbage();
     if (__builtin_expect(--stepsLeft_ == 0, 0)) {
+      curOp_ = nullptr;
       stepLimit();
       if (quitting_) return;
     }
@@ -185,6 +187,7 @@ static inline void setBool(Value* a, bool x) {
     const Value& pv_ = (procv);                              \
     if (__builtin_expect(--stepsLeft_ == 0, 0)) {            \
       SAVE();                                                \
+      curOp_ = nullptr;                                      \
       stepLimit();                                           \
       if (quitting_) return;                                 \
     }                                                        \
@@ -277,6 +280,7 @@ static inline void setBool(Value* a, bool x) {
         goto lit;
       token:  // :x, !x, .a.b
         SAVE();
+        curOp_ = nullptr;  // no operator runs: a limit its allocation meets is the script's
         popIfLast(fp, ip == end);
         execToken(*v);
         goto general;
@@ -451,6 +455,7 @@ static inline void setBool(Value* a, bool x) {
         sp = osp_;
         if (heap.pending) collectGarbage();
         if (__builtin_expect(--stepsLeft_ == 0, 0)) {
+          curOp_ = nullptr;
           stepLimit();
           if (quitting_) return;
         }
@@ -474,6 +479,7 @@ static inline void setBool(Value* a, bool x) {
         SourceObj* s = static_cast<SourceObj*>(fp->owner);
         Value v;
         SrcPos p;
+        curOp_ = nullptr;  // reading allocates: a limit met there is the script's, not the last operator's
         if (!readObject(*s, v, p)) { estack.pop_back(); break; }
         curIp_ = nullptr;
         curTokPos_ = p;
