@@ -33,6 +33,7 @@ pkg_check_modules(LIB3MF REQUIRED lib3MF)
 find_library(LIB3MF_LIBRARY 3MF REQUIRED HINTS ${LIB3MF_LIBRARY_DIRS})
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(TBB REQUIRED)
 
 set(GML_WARNINGS -Wall -Wextra)
 
@@ -43,6 +44,7 @@ file(GLOB KERNEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/ops/kernel/*.cp
 add_library(gmlkernel STATIC ${KERNEL_SOURCES})
 target_include_directories(gmlkernel PUBLIC ${PROJECT_SOURCE_DIR}/ops/kernel ${PROJECT_SOURCE_DIR}/ops/system)
 target_link_libraries(gmlkernel PUBLIC embree TinyGLTF::TinyGLTF PNG::PNG ${LIB3MF_LIBRARY} Threads::Threads ${CMAKE_DL_LIBS} nlohmann_json::nlohmann_json)
+target_link_libraries(gmlkernel PRIVATE TBB::tbb)  # parallel.cpp, the pool behind parallelFor
 target_include_directories(gmlkernel SYSTEM PRIVATE ${LIB3MF_INCLUDE_DIRS})
 target_compile_options(gmlkernel PRIVATE ${GML_WARNINGS})
 target_compile_definitions(gmlkernel PUBLIC _USE_MATH_DEFINES)
@@ -64,6 +66,12 @@ target_include_directories(gmlcore PUBLIC ${PROJECT_SOURCE_DIR}/interpreter ${PR
 target_link_libraries(gmlcore PUBLIC gmlkernel PkgConfig::READLINE nlohmann_json::nlohmann_json)
 target_compile_options(gmlcore PRIVATE ${GML_WARNINGS})
 target_compile_definitions(gmlcore PUBLIC GMLRUN_VERSION="${PROJECT_VERSION}")
+# The execution loop's jump targets on 32-byte boundaries (GCC; interp.cpp also aligns the loop
+# itself), so its speed does not change with whatever code the linker happens to put before it.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/interpreter/interp.cpp PROPERTIES
+                              COMPILE_OPTIONS "-falign-jumps=32;-falign-labels=32;-falign-loops=32")
+endif()
 
 # The HTML report's 3D view: three.js from npm (ops/viewer/package.json, pinned by its lock
 # file), installed into the build folder and inlined into every report. Without npm the build
