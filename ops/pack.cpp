@@ -66,6 +66,7 @@ void op_pinsites(Interp& I) {
   gk::PinSiteOptions opt;
   latticeOpts(o, what, opt.box, opt.h, opt.keep);
   opt.minRun = num(o, "minrun", what);
+  opt.minPin = o.dict()->findName(intern("minpin")) ? num(o, "minpin", what) : opt.minRun;
   opt.count = int(num(o, "count", what));
   opt.block = num(o, "block", what);
   opt.pad = num(o, "pad", what);
@@ -97,6 +98,27 @@ void op_pinsites(Interp& I) {
     out.elems()[k] = e;
   }
   I.pop(3);
+  I.top() = out;
+}
+
+// lines [pad ...] gap padclear → lines: the lines with what comes nearer a pad than its radius,
+// their own and gap cut out, but for lines that join the pad at one of its ends (gk::clearOfPads).
+void op_padclear(Interp& I) {
+  const double gap = I.top().num();
+  if (!(gap >= 0) || !std::isfinite(gap)) raise(Err::rangecheck, "padclear: the gap must be 0 or more mm");
+  const Value& pv = I.top(1);
+  std::vector<gk::Lines> pads;
+  for (uint32_t k = 0; k < pv.len; k++) {
+    if (pv.elems()[k].type != T::Lines) raise(Err::typecheck, "padclear: each pad must be a lines value");
+    pads.push_back(linesOf(pv.elems()[k])->lines);
+  }
+  const gk::Lines& l = linesOf(I.top(2))->lines;
+  gk::Box b;
+  for (auto& s : l) { b.add(s.a); b.add(s.b); }
+  const double tol = b.empty() ? 0 : 1e-6 * std::max(1.0, gk::norm(b.max - b.min));
+  gk::tick(Cost::Probe, gk::units(double(l.size()) * double(pads.size() + 1)));
+  Value out = newLines(I, gk::clearOfPads(l, pads, gap, tol));
+  I.pop(2);
   I.top() = out;
 }
 
@@ -294,13 +316,14 @@ GML_TABLE(packOps, "packaging",
   {"turnmesh", "mesh up → mesh", "Turns the mesh so that its axis up (x, y, z, -x, -y or -z) points along +z (a proper rotation about the origin).", op_turnmesh, 2, 1, {tm::MESH, tm::STRNAME}, Cost::Item},
   {"turnof", "up → [row row row]", "The rotation turnmesh applies for up, as three rows.", op_turnof, 1, 1, {tm::STRNAME}, Cost::Call},
   {"footprint", "mesh band → mm2", "Area of the convex hull (in xy) of the vertices within band mm of the lowest z: what the mesh stands on.", op_footprint, 2, 1, {tm::MESH, tm::NUM}, Cost::Item},
-  {"pinsites", "below above artefact options → [[q below above blocker] ...]", "Registration pin places on the parting plane (options /plane /lo /hi /step /keep /minrun /count /block /pad /pin, /pull for a bed's cut), keyed, and the summit's blocking pads: no turn of the summit seats but one.", op_pinsites, 4, 1, {tm::LINES, tm::LINES, tm::MESH, tm::DICT}, Cost::Walk},
+  {"pinsites", "below above artefact options → [[q below above blocker] ...]", "Registration pin places on the parting plane (options /plane /lo /hi /step /keep /minrun /minpin /count /block /pad /pin, /pull for a bed's cut), keyed, and the summit's blocking pads: no turn of the summit seats but one.", op_pinsites, 4, 1, {tm::LINES, tm::LINES, tm::MESH, tm::DICT}, Cost::Walk},
   {"nodeson", "lines [p ...] → [bool ...]", "Which points lie on a segment of the lines (within 1e-6 of their extent): which lattice nodes a half still has.", op_nodeson, 2, 1, {tm::LINES, tm::ARR}, Cost::Probe},
   {"coverage", "lines mesh options → dict", "How the struts cover the mesh (options /reach /cap, /solid to leave out faces looking into it): /share of the outer area within reach of a centre line, /max_mm the largest distance (capped), /worst where.", op_coverage, 3, 1, {tm::LINES, tm::MESH, tm::DICT}, Cost::Walk},
   {"coveragebands", "lines mesh options → [mesh ...]", "The mesh's triangles in bands by the distance from their centre to the nearest centre line (options /limits [l ...], /solid): up to each limit, past them all, inner faces.", op_coveragebands, 3, 1, {tm::LINES, tm::MESH, tm::DICT}, Cost::Walk},
   {"unsupported", "lines mesh options → [p ...]", "Centres of outer faces farther than /limit from every centre line, farthest first, thinned to limit/2 apart, at most /most (options, /solid as coverage).", op_unsupported, 3, 1, {tm::LINES, tm::MESH, tm::DICT}, Cost::Walk},
   {"feelers", "lines artefact [p ...] options → lines info", "Extra struts from the half's nodes towards unsupported points, stopping radius + clearance off the artefact, clear of other struts (options /lo /hi /step /keep /radius /reach /within).", op_feelers, 4, 2, {tm::LINES, tm::MESH, tm::ARR, tm::DICT}, Cost::Heavy},
   {"bedsize", "string → [x y z]", "A printer's bed given as 250x210x210 (mm): three positive sizes.", op_bedsize, 1, 1, {tm::STR}, Cost::Call},
+  {"padclear", "lines [pad ...] gap → lines", "Cuts out of the lines what comes nearer a pad (a lines value) than its radius, their own and gap, but for lines that join the pad at one of its ends.", op_padclear, 3, 1, {tm::LINES, tm::ARR, tm::NUM}, Cost::Probe},
   {"addpin", "half options → half info", "Builds a pin (or with /socket true a socket) into a half's flat face in the plane; options /point /out /axis /centre /apothem /height /chamfer /sides /margin.", op_addpin, 2, 2, {tm::MESH, tm::DICT}, Cost::Walk},
 );
 

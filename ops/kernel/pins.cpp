@@ -62,6 +62,61 @@ bool pinsSymmetric(const std::vector<V3>& sites, V3 c, int a, double tol) {
   return false;
 }
 
+namespace {
+
+// The least distance between a point of segment [a, b] at parameter t and segment s's axis.
+double distAt(const Seg& g, double t, const Seg& p) { return segDistance(g.a + (g.b - g.a) * t, p); }
+
+}  // namespace
+
+Lines clearOfPads(const Lines& segs, const std::vector<Lines>& pads, double gap, double tol) {
+  Lines out;
+  for (const Seg& g : segs) {
+    const double rg = std::max(g.ra, g.rb), L = norm(g.b - g.a);
+    // the parameter intervals of g to cut out
+    std::vector<std::pair<double, double>> cuts;
+    for (const Lines& pad : pads) {
+      if (pad.empty() || segDistance(pad.back().b, g) <= tol) continue;
+      for (const Seg& p : pad) {
+        const double D = std::max(p.ra, p.rb) + rg + gap;
+        // the distance along g to a segment is convex in t: its minimum by golden section,
+        // then the interval where it is below D by bisection each side
+        double lo = 0, hi = 1;
+        for (int k = 0; k < 80; k++) {
+          double m1 = lo + (hi - lo) * 0.382, m2 = lo + (hi - lo) * 0.618;
+          if (distAt(g, m1, p) < distAt(g, m2, p)) hi = m2; else lo = m1;
+        }
+        const double tm = 0.5 * (lo + hi);
+        if (distAt(g, tm, p) >= D) continue;
+        double a0 = 0, a1 = tm, b0 = tm, b1 = 1;
+        if (distAt(g, 0, p) < D) a1 = 0;
+        else for (int k = 0; k < 60; k++) { double m = 0.5 * (a0 + a1); (distAt(g, m, p) < D ? a1 : a0) = m; }
+        if (distAt(g, 1, p) < D) b0 = 1;
+        else for (int k = 0; k < 60; k++) { double m = 0.5 * (b0 + b1); (distAt(g, m, p) < D ? b0 : b1) = m; }
+        cuts.push_back({a0, b1});
+      }
+    }
+    if (cuts.empty()) { out.push_back(g); continue; }
+    std::sort(cuts.begin(), cuts.end());
+    double t = 0;
+    auto keep = [&](double t0, double t1) {
+      if ((t1 - t0) * L <= tol) return;
+      Seg s = g;
+      s.a = g.a + (g.b - g.a) * t0;
+      s.b = g.a + (g.b - g.a) * t1;
+      s.ra = g.ra + (g.rb - g.ra) * t0;
+      s.rb = g.ra + (g.rb - g.ra) * t1;
+      out.push_back(s);
+    };
+    for (auto& [c0, c1] : cuts) {
+      if (c0 > t) keep(t, c0);
+      t = std::max(t, c1);
+    }
+    if (t < 1) keep(t, 1);
+  }
+  return out;
+}
+
 static std::vector<PinSite> pinSitesOmitting(const Lines& below, const Lines& above, const Scene& art, const Plane& plane,
                                       const PinSiteOptions& opt, int omit);
 
@@ -131,13 +186,19 @@ static std::vector<PinSite> pinSitesOmitting(const Lines& below, const Lines& ab
     }
     why = "the half has no node on that column at the pad's length";
     s = PinSite{q, q, q, false};
+    // the first node of each half on the column far enough for its pad (minRun for a socket's,
+    // minPin for a pin's or a blocker's); nodes the pad passes lose their struts to clearOfPads
+    const double needAbove = wantBelow ? opt.minRun : opt.minPin;
     bool okb = !wantBelow, oka = false;
-    for (int kk = 0; kk <= Na && !(okb && oka); kk++) {
+    double hb = -INFINITY, ha = INFINITY;
+    for (int kk = 0; kk <= Na; kk++) {
       V3 g = q;
       g[a] = lo[a] + kk * opt.h;
-      double hh = dot(g - plane.point, n);
-      if (!okb && hh <= -opt.minRun && hh >= -opt.minRun - 2 * opt.h && onLines(g, below, tol)) { s.below = g; okb = true; }
-      if (!oka && hh >= opt.minRun && hh <= opt.minRun + 2 * opt.h && onLines(g, above, tol)) { s.above = g; oka = true; }
+      const double hh = dot(g - plane.point, n);
+      if (wantBelow && hh <= -opt.minPin && hh >= -opt.minPin - 2 * opt.h && hh > hb && onLines(g, below, tol)) {
+        s.below = g; hb = hh; okb = true;
+      }
+      if (hh >= needAbove && hh <= needAbove + 2 * opt.h && hh < ha && onLines(g, above, tol)) { s.above = g; ha = hh; oka = true; }
     }
     return okb && oka;
   };

@@ -22,7 +22,8 @@ struct PinSiteOptions {
   double h = 0;        // the node grid's step
   double keep = 0;     // the least distance from the pad's line (its whole run across the box)
                        // to the artefact: pad radius + clearance, and the hull's bulge
-  double minRun = 0;   // the least length of a pad on each side of the plane
+  double minRun = 0;   // the least length of a socket's pad (the summit's, over the plane)
+  double minPin = 0;   // the least length of a pin's pad (the base's) and of a blocker
   int count = 3;       // pins wanted (3 or more)
   double block = 0;    // a summit strut whose axis comes this near a place (pin radius + strut
                        // radius) stops a pin there: no blocker is needed
@@ -37,7 +38,8 @@ struct PinSiteOptions {
 // nearest three corners of the plane's rectangle (inset by the pad), further ones nearest the
 // middles of its sides, each on a grid column whose pad line keeps opt.keep from the artefact
 // over the box's whole height (so the pads never block the artefact's way out) and has a node
-// of `below` under the plane and of `above` over it, at least minRun away. The sites form a
+// of `below` under the plane and of `above` over it, the nearest at least minRun (the socket's)
+// or minPin (the pin's, a blocker's) away; the nodes a pad passes are cleared (clearOfPads). The sites form a
 // triangle (or polygon) that no turn of the summit about the normal maps onto itself, so the
 // summit seats one way only; blockers follow the pins (see PinSite). Throws GeomError, saying why, when there are not enough sites.
 std::vector<PinSite> pinSites(const Lines& below, const Lines& above, const Scene& artefact, const Plane& plane,
@@ -50,6 +52,14 @@ bool pinsSymmetric(const std::vector<V3>& sites, V3 c, int axis, double tol);
 
 // Whether p lies within tol of a segment of l (a node of the lattice there, for a pad or a post).
 bool onLines(V3 p, const Lines& l, double tol);
+
+// segs with the parts cut out that come nearer a pad than it and they can join cleanly: nearer
+// than (pad radius + own radius + gap) to the axis of any of the pad's pieces. A segment that
+// passes within tol of the pad's node (its last piece's far end) joins the pad there and is kept
+// whole for it; nodes the pad passes lose their struts round it. A stub ending beside a
+// pad, or a strut passing it, would otherwise be hulled with the pad's node by solidify, and
+// the hull grow into its neighbours (a blob). Pieces shorter than tol are dropped.
+Lines clearOfPads(const Lines& segs, const std::vector<Lines>& pads, double gap, double tol);
 
 struct PinStats {
   size_t capTriangles = 0;   // triangles of the flat cut face around the pin, replaced

@@ -12,7 +12,7 @@
 % pack_pads on the halves' segments, pack_pins on the solid halves, pack_unpinned when it
 % measures what lies past the plane.
 
-/pack_defaults [ /up "z" /pins 0 /pin_tolerance 0.2 /label "" /bed "" ] def
+/pack_defaults [ /up "z" /pins 3 /pin_tolerance 0.2 /label "" /bed "" ] def
 0 2 pack_defaults length 1 sub { pack_defaults exch 2 getinterval aload pop 1 index where { pop pop pop } { default } ifelse } for
 
 "font.gml" run
@@ -74,13 +74,18 @@
 
 % The pins' sizes for a cell of c mm: a pad (a thick strut, apothem pad: a fifth of the cell; at
 % a quarter, its rings pushed its neighbours' so far out that solidify merged them into clusters
-% too big to hull, on the teapot and the pig) under each pin and over each socket, the pin's apothem and height, the socket deeper than the pin is tall by the
-% tolerance (at least 0.3 mm, so that the pin never holds the summit off the base).
+% too big to hull, on the teapot and the pig) under each pin and over each socket, the pin's
+% apothem and height, the socket deeper than the pin is tall by the tolerance (at least 0.3 mm,
+% so that the pin never holds the summit off the base). A pad is thick for /run (the socket's:
+% its depth and 1 mm; the pin's and a blocker's: /prun), narrows to the strut radius over
+% /taper and meets its node as a plain strut /thin long: its node's other struts keep their
+% rings clear of the thick part, so solidify joins it as any strut (pack_pad).
 /pack_sizes {
   usereg !c
   :c 0.2 mul 4 min !pad
-  << /pad :pad /pin :pad 0.8 sub pin_tolerance sub /height :c 0.25 mul 4 min /depth :c 0.25 mul 4 min 0.3 pin_tolerance max add
-     /run :c 0.25 mul 4 min 1.3 add >>
+  :c 0.25 mul 4 min 0.3 pin_tolerance max add !depth
+  << /pad :pad /pin :pad 0.8 sub pin_tolerance sub /height :c 0.25 mul 4 min /depth :depth
+     /run :depth 1 add /prun 1 /taper radius 2 mul /thin radius 4 mul >>
 } def
 
 % below above solid p n lo hi h c pack_pads -> below' above' info: with pins, each half's
@@ -100,15 +105,15 @@
       :rp 2 mul radius add clearance add !keep
       % mark: an operator's error leaves its operands on the stack, cleared with the mark
       mark { :below :above :solid << /plane :p :n plane /lo :lo /hi :hi /step :h /keep :keep
-          /minrun :sz /run get 1 add /count pins /block :sz /pin get radius add 0.1 sub /pad :rp /pin :sz /pin get >> pinsites } stopped {
+          /minrun :sz /run get :sz pack_padlength /minpin :sz /prun get :sz pack_padlength /count pins /block :sz /pin get radius add 0.1 sub /pad :rp /pin :sz /pin get >> pinsites } stopped {
         cleartomark $error /message get !why
         "no registration pins: " :why concat warn
         :below :above << /count 0 /why :why >>
       } {
         !sites pop
-        [ :sites { aload pop { pop pop pop } { pop !qb !q :q :qb :sz :rp pack_pad } ifelse } forall ] lines !bp
-        [ :sites { aload pop pop !qa pop !q :q :qa :sz :rp pack_pad } forall ] lines !ap
-        :below :bp joinlines :above :ap joinlines
+        [ :sites { aload pop { pop pop pop } { pop !qb !q [ :q :qb :sz /prun get :sz :rp pack_pad ] lines } ifelse } forall ] !bp
+        [ :sites { aload pop !blk !qa pop !q [ :q :qa :blk { :sz /prun get } { :sz /run get } ifelse :sz :rp pack_pad ] lines } forall ] !ap
+        :below :bp :lo :hi pack_padded :above :ap :lo :hi pack_padded
         << /count 0 :sites { 3 get { 0 } { 1 } ifelse add } forall
            /places [ :sites { dup 3 get { pop } { 0 get } ifelse } forall ]
            /blockers [ :sites { dup 3 get { 0 get } { pop } ifelse } forall ] /pin_apothem_mm :sz /pin get
@@ -120,16 +125,27 @@
   } ifelse
 } def
 
-% q end sizes rp pack_pad -> [p q ra rb]...: a pad from q on the plane to the node end, straight
-% (radius rp) for the run, narrowing to the strut radius halfway to the end, then a plain strut:
-% a segment's every clearance test uses its larger radius, so a pad thick at the lattice node
-% would push that node's rings out and merge it with its neighbours.
+% q end run sizes rp pack_pad -> [p q ra rb]...: a pad from q on the plane to the half's node end:
+% thick (radius rp) for run, narrowing to the strut radius over the taper, then a plain strut to
+% the node, the thin length at least (pinsites puts the node at pack_padlength or more): a
+% segment's every clearance test in solidify uses its larger radius, so a pad thick near the
+% node would push the node's rings out and merge it with its neighbours.
 /pack_pad {
-  usereg !rp !sz !e !q
-  :e :q dist !len  :e :q sub normalize !dir
-  :q :dir :sz /run get mul add !m
-  :q :dir :sz /run get :len add 0.5 mul mul add !m2
+  usereg !rp !sz !run !e !q
+  :e :q sub normalize !dir
+  :q :dir :run mul add !m  :m :dir :sz /taper get mul add !m2
   [ :q :m :rp :rp ] [ :m :m2 :rp radius ] [ :m2 :e radius radius ]
+} def
+% run sizes pack_padlength -> mm: the least length of a pad thick for run
+/pack_padlength { usereg !sz !run  :run :sz /taper get add :sz /thin get add } def
+
+% segs [pad ...] lo hi pack_padded -> segs': the half's segments cleared round the pads (padclear:
+% a stub beside a pad or a strut passing it would be hulled with it into a blob), rid of what
+% that cut loose, and the pads added
+/pack_padded {
+  usereg !hi !lo !pads !segs
+  :segs :pads 0.5 padclear :lo :hi keepconnected pop pop
+  :pads { joinlines } forall
 } def
 
 % base summit p n info pack_pins -> base' summit' info': the pins built on the base's flat face
@@ -369,15 +385,15 @@
         :segs :pt :e plane split !sa !sb
         :sz /pad get sides 180 exch div cos div !rp
         mark { :sb :sa :solid << /plane :pt :e plane /lo :slo /hi :shi /step :h /keep :rp 2 mul radius add clearance add
-            /minrun :sz /run get 1 add /count 3 /block :sz /pin get radius add 0.1 sub /pad :rp /pin :sz /pin get
+            /minrun :sz /run get :sz pack_padlength /minpin :sz /prun get :sz pack_padlength /count 3 /block :sz /pin get radius add 0.1 sub /pad :rp /pin :sz /pin get
             /pull [ :pax :plo :phi :sz /run get 1 add 2 :h mul add ] >> pinsites } stopped {
           cleartomark $error /message get !why
           "a bed cut at " :x 1 fixed concat " mm has no joint: " concat :why concat warn
           << /axis :ax /at_mm :x /point :pt /normal :e /places [ ] /why :why >>
         } {
           !sites pop
-          :segs [ :sites { aload pop { pop pop pop } { pop !qb !q :q :qb :sz :rp pack_pad } ifelse } forall ] lines joinlines
-          [ :sites { aload pop pop !qa pop !q :q :qa :sz :rp pack_pad } forall ] lines joinlines !segs
+          :segs [ :sites { aload pop { pop pop pop } { pop !qb !q [ :q :qb :sz /prun get :sz :rp pack_pad ] lines } ifelse } forall
+            :sites { aload pop !blk !qa pop !q [ :q :qa :blk { :sz /prun get } { :sz /run get } ifelse :sz :rp pack_pad ] lines } forall ] :lo :hi pack_padded !segs
           << /axis :ax /at_mm :x /point :pt /normal :e /places [ :sites { dup 3 get { pop } { 0 get } ifelse } forall ]
              /blockers [ :sites { dup 3 get { 0 get } { pop } ifelse } forall ] /box [ :slo :shi ] >>
         } ifelse

@@ -54,7 +54,8 @@ with tempfile.TemporaryDirectory() as d:
     prusa_ok = oracle.prove_prusa(check, run)
 
     results = {}
-    for tag, extra in (("pins", ["-D", "pins=3"]), ("tol35", ["-D", "pins=3", "-D", "pin_tolerance=0.35"]), ("nopins", [])):
+    # pins are on by default (three); -D pins=0 leaves them out
+    for tag, extra in (("pins", []), ("tol35", ["-D", "pin_tolerance=0.35"]), ("nopins", ["-D", "pins=0"])):
         out = os.path.join(d, tag)
         rep = frame(out, *extra)
         if rep is None:
