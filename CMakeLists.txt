@@ -183,6 +183,8 @@ endforeach()
 # The halves' overlap (issue 15), measured by test_octet and test_fit and asserted in one case
 # of its own, after them (a fixture: ctest -R test_overlap runs them too).
 set_tests_properties(cli/test_fit PROPERTIES FIXTURES_SETUP halves ENVIRONMENT GMLRUN_OVERLAP_DEFERRED=1)
+# the bust on a printer's bed (pack): a 400 mm frame cut into pieces, past the default 300 s
+set_tests_properties(cli/test_bed_bust PROPERTIES TIMEOUT 1800)
 set_tests_properties(cli/test_overlap PROPERTIES FIXTURES_REQUIRED halves)
 endif()  # Python3_FOUND
 
