@@ -49,39 +49,70 @@ void sizeOf(const Value& v, int& w, int& h) {
   h = side(v.elems()[1]);
 }
 
-// scene camera size path render: draws a mesh, or [[name mesh colour] ...] as savescene takes,
-// to a PNG.
-void op_render(Interp& I) {
-  if (I.beforeWrite) I.beforeWrite();
-  const Value& sc = I.top(3);
+// A mesh, or [[name mesh colour] ...] as savescene takes, as the parts to draw.
+std::vector<gk::RenderPart> partsOf(const Value& sc) {
   std::vector<gk::RenderPart> parts;
-  double tris = 0;
   if (sc.type == T::Mesh) {
     parts.push_back({&meshOf(sc)->mesh, kPalette[0]});
-  } else {
-    for (uint32_t k = 0; k < sc.len; k++) {
-      const Value& p = sc.elems()[k];
-      const Value* e = p.type == T::Array ? p.elems() : nullptr;
-      if (!e || p.len < 2 || e[1].type != T::Mesh)
-        raise(Err::typecheck, "each part is [name mesh] or [name mesh (r,g,b)]");
-      gk::RenderPart part{&meshOf(e[1])->mesh, kPalette[k % 4]};
-      if (p.len > 2 && e[2].type == T::Vec3)
-        for (int c = 0; c < 3; ++c) part.color[size_t(c)] = float(std::clamp(e[2].v[c], 0.0, 1.0));
-      parts.push_back(part);
-    }
+    return parts;
   }
+  if (sc.type != T::Array) raise(Err::typecheck, "the parts to draw are a mesh or [[name mesh (r,g,b)] ...]");
+  for (uint32_t k = 0; k < sc.len; k++) {
+    const Value& p = sc.elems()[k];
+    const Value* e = p.type == T::Array ? p.elems() : nullptr;
+    if (!e || p.len < 2 || e[1].type != T::Mesh)
+      raise(Err::typecheck, "each part is [name mesh] or [name mesh (r,g,b)]");
+    gk::RenderPart part{&meshOf(e[1])->mesh, kPalette[k % 4]};
+    if (p.len > 2 && e[2].type == T::Vec3)
+      for (int c = 0; c < 3; ++c) part.color[size_t(c)] = float(std::clamp(e[2].v[c], 0.0, 1.0));
+    parts.push_back(part);
+  }
+  return parts;
+}
+
+// scene camera size path render: draws a mesh, or [[name mesh colour] ...] as savescene takes,
+// to a PNG. The camera's optional /inset [parts camera [w h]] draws a second picture (a close-up,
+// e.g. of a label too small to read in the whole view) into the bottom right corner, framed.
+void op_render(Interp& I) {
+  if (I.beforeWrite) I.beforeWrite();
+  std::vector<gk::RenderPart> parts = partsOf(I.top(3));
+  double tris = 0;
   for (const auto& p : parts) tris += double(p.mesh->F.size());
   const gk::Camera cam = cameraOf(I.top(2));
   int w = 0, h = 0;
   sizeOf(I.top(1), w, h);
+  std::vector<gk::RenderPart> iparts;
+  gk::Camera icam;
+  int iw = 0, ih = 0;
+  if (I.top(2).type == T::Dict)
+    if (const Value* in = I.top(2).dict()->findName(intern("inset"))) {
+      if (in->type != T::Array || in->len != 3 || in->elems()[1].type != T::Dict)
+        raise(Err::typecheck, "the camera's /inset must be [parts camera [w h]]");
+      iparts = partsOf(in->elems()[0]);
+      icam = cameraOf(in->elems()[1]);
+      sizeOf(in->elems()[2], iw, ih);
+      if (iw + 12 > w || ih + 12 > h) raise(Err::rangecheck, "the inset must be smaller than the picture");
+      for (const auto& p : iparts) tris += double(p.mesh->F.size());
+    }
   std::string path(I.top().sv());
   if (path.size() < 4 || !(path.compare(path.size() - 4, 4, ".png") == 0 || path.compare(path.size() - 4, 4, ".PNG") == 0))
     raise(Err::ioerror, "cannot write '" + path + "': a picture is written as .png");
   gk::OutputPlace place = sandbox().openWrite(path);
   // Paid before: the BVH an item a triangle, as a scene's; a pixel (two rays and the shading).
   gk::tick(Cost::Item, gk::units(tris));
-  gk::tick(uint64_t(w) * uint64_t(h));
-  const gk::Image img = kernel(Err::rangecheck, [&] { return gk::render(parts, cam, w, h); });
+  gk::tick(uint64_t(w) * uint64_t(h) + uint64_t(iw) * uint64_t(ih));
+  gk::Image img = kernel(Err::rangecheck, [&] { return gk::render(parts, cam, w, h); });
+  if (!iparts.empty()) {
+    const gk::Image in = kernel(Err::rangecheck, [&] { return gk::render(iparts, icam, iw, ih); });
+    // bottom right, 8 px in, with a 2 px dark frame round it
+    const int x0 = w - iw - 8, y0 = h - ih - 8;
+    for (int y = -2; y < ih + 2; y++)
+      for (int x = -2; x < iw + 2; x++) {
+        uint8_t* px = &img.rgb[size_t(3) * (size_t(y0 + y) * size_t(w) + size_t(x0 + x))];
+        const bool edge = x < 0 || y < 0 || x >= iw || y >= ih;
+        for (int c = 0; c < 3; c++) px[c] = edge ? 40 : in.rgb[size_t(3) * (size_t(y) * size_t(iw) + size_t(x)) + size_t(c)];
+      }
+  }
   kernel(Err::ioerror, [&] { gk::savePng(img, path, &place); });
   I.pop(4);
 }
@@ -101,7 +132,7 @@ void op_progress(Interp& I) {
 
 GML_TABLE(renderOps, "preview and progress",
   {"render", "mesh|[[name mesh color]...] camera|null size path →",
-   "Draws a PNG by ray casting: camera << /eye /target /dir /up /fov >> (any left out, or null: a 3/4 view fitted to the box), size width or [w h].",
+   "Draws a PNG by ray casting: camera << /eye /target /dir /up /fov >> (any left out, or null: a 3/4 view fitted to the box; /inset [parts camera [w h]] adds a close-up in the corner), size width or [w h].",
    op_render, 4, 0, {tm::MESH | tm::ARR, tm::DICT | bit(T::Null), tm::INT | tm::ARR, tm::STR}, Cost::Walk},
   {"progress", "step done →",
    "Shows 'gmlrun: step  45% done, about 3 s left' on stderr when it is a terminal (not with --quiet); done >= 1 clears it.",

@@ -70,7 +70,7 @@
   % along n, seen with n up, so the cavity, the artefact in it and both halves show apart
   [ [ "base" :base (0.85,0.55,0.2) ] [ "summit" :summit :n :hi :lo sub :n dot abs 0.6 mul mul translate (0.2,0.5,0.85) ]
     [ "artefact" :mesh (0.9,0.9,0.85) ] :n :hi :lo sub :n dot abs 0.6 mul mul :F /blabel get :F /alabel get pack_label_parts ]
-    << /up :n >> [ 800 600 ] :prefix "_preview.png" concat render
+    :F /blabel get :base :n pack_preview_camera [ 800 600 ] :prefix "_preview.png" concat render
   :F /blabel get :base :n :prefix pack_label_closeup
   << /artefact << /path :path /triangles :mesh length /bbox_mm [ :amin :amax ] >>
      /parameters frame_parameters

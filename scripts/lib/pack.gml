@@ -285,14 +285,32 @@
   :al /ink known { [ "summit label" :al /ink get :lift translate (0.05,0.1,0.2) ] } if
 } def
 
+% blabel n distance pack_label_camera -> camera: the base's label seen square on from distance mm
+/pack_label_camera {
+  usereg !dd !n !bl
+  :bl /centre get !c
+  << /eye :c :bl /face_normal get :dd mul add /target :c /up :n /fov 30 >>
+} def
+
 % blabel base n prefix pack_label_closeup: STEM_label.png, the base's label seen square on from
 % 100 mm, with its ink
 /pack_label_closeup {
   usereg !prefix !n !base !bl
   :bl /ink known {
-    :bl /centre get !c
-    [ [ "base" :base (0.85,0.55,0.2) ] [ "base label" :bl /ink get (0.15,0.1,0.05) ] ] !parts
-    :parts << /eye :c :bl /face_normal get 100 mul add /target :c /up :n /fov 30 >> [ 800 400 ] :prefix "_label.png" concat render
+    [ [ "base" :base (0.85,0.55,0.2) ] [ "base label" :bl /ink get (0.15,0.1,0.05) ] ]
+      :bl :n 100 pack_label_camera [ 800 400 ] :prefix "_label.png" concat render
+  } if
+} def
+
+% blabel base n pack_preview_camera -> camera: the preview's (n up, the rest fitted), and with a
+% label a close-up of it in the corner (360 x 120 px, the text across two thirds of it: in the
+% whole view its 5 mm letters are a few pixels tall and cannot be read)
+/pack_preview_camera {
+  usereg !n !base !bl
+  << /up :n >>
+  :bl /ink known {
+    dup /inset [ [ [ "base" :base (0.85,0.55,0.2) ] [ "base label" :bl /ink get (0.15,0.1,0.05) ] ]
+      :bl :n :bl /width_mm get 1.5 mul 3 div 15 tan 2 mul div pack_label_camera [ 360 120 ] ] put
   } if
 } def
 

@@ -1,7 +1,9 @@
 # test_label.py: -D label=TEXT (issue 21.2) on the amphora: both halves carry it, each is still
 # one manifold part (PrusaSlicer, proved on its control first) and a valid manifold with its
 # pins (Manifold, proved first); the label adds volume only outside the box, on the front face;
-# STEM_label.png shows dark ink where the text is, far more than round it; text the
+# STEM_label.png shows dark ink where the text is, far more than round it, and so does the
+# preview's close-up in its bottom right corner (framed; without a label the corner is the
+# whole view's, the control); text the
 # font lacks, or too long, is refused with one line and exit status 2.
 import json
 import os
@@ -61,6 +63,23 @@ with tempfile.TemporaryDirectory() as d:
         rest = dark[:int(h * 0.25)].mean()
         # (the lattice's shadows are dark too: the text's band must be far darker than the rest)
         check(band > 0.1 and band > 3 * rest, "the close-up has ink in the text's band (%.2f dark) against %.3f above it" % (band, rest))
+
+    # the preview: its inset (360 x 120 px, 8 px from the bottom right corner, in a 2 px frame)
+    # shows the text's ink in its middle band; the run without a label has no frame there
+    def corner(path):
+        img = read_png(path).astype(int)
+        h, w = img.shape[:2]
+        x0, y0 = w - 360 - 8, h - 120 - 8
+        frame = img[y0 - 2:y0, x0:x0 + 360].reshape(-1, 3)
+        inset = img[y0:y0 + 120, x0:x0 + 360]
+        return (np.abs(frame - 40).max(axis=1) == 0).mean(), inset
+    framed, inset = corner(os.path.join(out, "amphora_preview.png"))
+    framed0, _ = corner(os.path.join(out0, "amphora_preview.png"))
+    dark = inset.sum(axis=2) < 200
+    band, top = dark[40:80, 60:300].mean(), dark[:25].mean()
+    check(framed == 1 and framed0 < 0.5 and band > 0.1 and band > 3 * top,
+          "the preview's corner shows the label close up (framed %.2f, without a label %.2f; ink %.2f in the text's band against %.3f above it)"
+          % (framed, framed0, band, top))
 
     for bad, what in (("label=1998-12", "label must be"), ("label=" + "9" * 61, "label must be")):
         rc, so, se = run(["scripts/octet_truss.gml", "-o", os.path.join(d, "bad"), "-D", bad], cwd=ROOT, timeout=60)
