@@ -274,6 +274,15 @@ void op_feelers(Interp& I) {
     if (pv.elems()[k].type != T::Vec3) raise(Err::typecheck, "feelers: the points must be 3D vectors");
     pts.push_back(toV3(pv.elems()[k]));
   }
+  if (const Value* pu = o.dict()->findName(intern("pull"))) {
+    // [solid dir d]: the half's demoulding, as demould takes it
+    if (pu->type != T::Array || pu->len != 3 || pu->elems()[0].type != T::Mesh || pu->elems()[1].type != T::Vec3 ||
+        !pu->elems()[2].isNum())
+      raise(Err::typecheck, "feelers: /pull must be [solid dir d]");
+    const double d = pu->elems()[2].num();
+    if (!(d > 0) || !std::isfinite(d)) raise(Err::rangecheck, "feelers: /pull's d must be a positive number of mm");
+    opt.pull = &shadowOf(I, pu->elems()[0], gk::normalized(toV3(pu->elems()[1])), d);
+  }
   const gk::Scene& sc = sceneOf(I, I.top(2));
   const gk::Lines& l = linesOf(I.top(3))->lines;
   gk::tick(Cost::Item, l.size());
@@ -285,6 +294,7 @@ void op_feelers(Interp& I) {
   putInt(info, "added", st.added);
   putInt(info, "no_node", st.noNode);
   putInt(info, "blocked", st.blocked);
+  putInt(info, "undercut", st.undercut);
   I.pop(2);
   I.top(1) = newLines(I, std::move(f));
   I.top() = info;
@@ -321,7 +331,7 @@ GML_TABLE(packOps, "packaging",
   {"coverage", "lines mesh options → dict", "How the struts cover the mesh (options /reach /cap, /solid to leave out faces looking into it): /share of the outer area within reach of a centre line, /max_mm the largest distance (capped), /worst where.", op_coverage, 3, 1, {tm::LINES, tm::MESH, tm::DICT}, Cost::Walk},
   {"coveragebands", "lines mesh options → [mesh ...]", "The mesh's triangles in bands by the distance from their centre to the nearest centre line (options /limits [l ...], /solid): up to each limit, past them all, inner faces.", op_coveragebands, 3, 1, {tm::LINES, tm::MESH, tm::DICT}, Cost::Walk},
   {"unsupported", "lines mesh options → [p ...]", "Centres of outer faces farther than /limit from every centre line, farthest first, thinned to limit/2 apart, at most /most (options, /solid as coverage).", op_unsupported, 3, 1, {tm::LINES, tm::MESH, tm::DICT}, Cost::Walk},
-  {"feelers", "lines artefact [p ...] options → lines info", "Extra struts from the half's nodes towards unsupported points, stopping radius + clearance off the artefact, clear of other struts (options /lo /hi /step /keep /radius /reach /within).", op_feelers, 4, 2, {tm::LINES, tm::MESH, tm::ARR, tm::DICT}, Cost::Heavy},
+  {"feelers", "lines artefact [p ...] options → lines info", "Extra struts from the half's nodes towards unsupported points, stopping radius + clearance off the artefact, clear of other struts (options /lo /hi /step /keep /radius /reach /within, /pull [solid dir d] to end them where demould would cut them).", op_feelers, 4, 2, {tm::LINES, tm::MESH, tm::ARR, tm::DICT}, Cost::Heavy},
   {"bedsize", "string → [x y z]", "A printer's bed given as 250x210x210 (mm): three positive sizes.", op_bedsize, 1, 1, {tm::STR}, Cost::Call},
   {"padclear", "lines [pad ...] gap → lines", "Cuts out of the lines what comes nearer a pad (a lines value) than its radius, their own and gap, but for lines that join the pad at one of its ends.", op_padclear, 3, 1, {tm::LINES, tm::ARR, tm::NUM}, Cost::Probe},
   {"addpin", "half options → half info", "Builds a pin (or with /socket true a socket) into a half's flat face in the plane; options /point /out /axis /centre /apothem /height /chamfer /sides /margin.", op_addpin, 2, 2, {tm::MESH, tm::DICT}, Cost::Walk},

@@ -1,6 +1,8 @@
 // coverage.cpp: see coverage.h.
 #include "coverage.h"
 
+#include "fit.h"
+
 #include <algorithm>
 
 #include "scene.h"
@@ -185,22 +187,47 @@ Lines feelers(const Lines& segs, const Scene& art, const std::vector<V3>& points
         }
     if (cand.empty()) { S.noNode++; continue; }
     std::sort(cand.begin(), cand.end(), [](auto& a, auto& b) { return a.first < b.first; });
-    bool made = false;
+    bool made = false, undercut = false;
+    // the point itself, and with a pull, places beside it half a reach across the pull: a point
+    // under an overhang is reached from beside the overhang's shadow, not from under it
+    std::vector<V3> targets{pt};
+    if (opt.pull) {
+      V3 u, v;
+      perpendicularFrame(opt.pull->dir(), u, v);
+      for (V3 w : {u, -u, v, -v}) targets.push_back(pt + w * (0.5 * opt.reach));
+    }
     for (size_t c = 0; c < cand.size() && c < 24 && !made; c++) {
       const V3 q = cand[c].second;
-      const double L = norm(pt - q);
-      // walk towards the point while the axis keeps its distance from the artefact
-      double t = 0;
-      while (t + 0.25 <= L && art.distance(q + (pt - q) * ((t + 0.25) / L), opt.keep + 1) >= opt.keep + 0.05) t += 0.25;
-      if (t < 4 * opt.radius) continue;
-      const V3 e = q + (pt - q) * (t / L);
-      if (norm(e - pt) > opt.reach) continue;
-      if (!clashFree(q, e)) continue;
-      out.push_back({q, e, opt.radius, opt.radius});
-      made = true;
-      S.added++;
+      for (size_t k = 0; k < targets.size() && !made; k++) {
+        const V3 T = targets[k];
+        const double L = norm(T - q);
+        if (!(L > 0)) continue;
+        // walk towards the target while the axis keeps its distance from the artefact
+        double t = 0;
+        while (t + 0.25 <= L && art.distance(q + (T - q) * ((t + 0.25) / L), opt.keep + 1) >= opt.keep + 0.05) t += 0.25;
+        if (t < 4 * opt.radius) continue;
+        if (norm(q + (T - q) * (t / L) - pt) > opt.reach) continue;
+        if (opt.pull) {
+          // and while the half can still come off it: demoulding would cut the rest (sampled at
+          // half the shadow's cell, one cell kept back)
+          const double step = 0.5 * opt.pull->cell();
+          double w = 0;
+          while (w + step <= t && !opt.pull->blocked(q + (T - q) * ((w + step) / L))) w += step;
+          if (w < t) {
+            w = std::max(0.0, w - 2 * step);
+            if (w < 4 * opt.radius || norm(q + (T - q) * (w / L) - pt) > opt.reach) { undercut = true; continue; }
+            t = w;
+          }
+        }
+        const V3 e = q + (T - q) * (t / L);
+        if (!clashFree(q, e)) continue;
+        out.push_back({q, e, opt.radius, opt.radius});
+        made = true;
+        S.added++;
+      }
     }
     if (!made) S.blocked++;
+    if (!made && undercut) S.undercut++;
   }
   return out;
 }

@@ -52,6 +52,8 @@ struct FeelerOptions {
   double radius = 0;  // strut radius (the clash test keeps 2 radius + 0.2 mm between axes)
   double reach = 0;   // a feeler must end within this of its point (it then supports it)
   double within = 0;  // look for nodes within this of the point
+  const class Shadow* pull = nullptr;  // when set, the half's demoulding shadow (see demould): a
+                      // feeler ends before the first place the artefact's way out sweeps through
 };
 
 struct FeelerStats {
@@ -59,13 +61,15 @@ struct FeelerStats {
   size_t added = 0;      // feelers made
   size_t noNode = 0;     // points with no node of the half near enough
   size_t blocked = 0;    // points every candidate feeler of which met the artefact, ended too far, or clashed
+  size_t undercut = 0;   // of those, points that a candidate would have reached but for the half's
+                         // way off (the demoulding shadow): an undercut for that half
 };
 
 // Extra struts for points of the artefact far from any strut ("feelers"): for each point, from
 // the nearest node of segs (a grid point on a segment) whose straight way towards the point
 // stays keep from the artefact up to within reach of the point, and passes no other strut
 // nearer than 2 radius + 0.2 mm beyond 4 radius from the node (so no shells overlap). Each is
-// cut where it would come nearer than keep. Returns the feelers only (segments at opt.radius).
+// cut where it would come nearer than keep, and with opt.pull where demoulding would cut it. Returns the feelers only (segments at opt.radius).
 Lines feelers(const Lines& segs, const Scene& artefact, const std::vector<V3>& points, const FeelerOptions& opt,
               FeelerStats* stats = nullptr);
 

@@ -326,7 +326,9 @@
   << /base :below :mesh :copt coverage /summit :above :mesh :copt coverage
      /both :below :above joinlines :mesh :copt coverage >> !before
   radius clearance add !d
-  << /lo :lo /hi :hi /step :h /keep :d /radius radius /reach :reach /within :c 2 mul >> !fopt
+  % each half's feelers end where its way off would cut them (demould, as after them)
+  << /lo :lo /hi :hi /step :h /keep :d /radius radius /reach :c 0.85 mul /within :c 2 mul /pull [ :solid :n neg :d ] >> !bopt
+  << /lo :lo /hi :hi /step :h /keep :d /radius radius /reach :c 0.85 mul /within :c 2 mul /pull [ :solid :n :d ] >> !aopt
   [ ] !rounds  0 !added
   0 1 2 { pop
     % face centres a little nearer than a cell too: a vertex of theirs may lie past it
@@ -334,8 +336,8 @@
     :pts length 0 eq { exit } if
     [ :pts { dup :p sub :n dot 0 lt { } { pop } ifelse } forall ] !bpts
     [ :pts { dup :p sub :n dot 0 lt { pop } if } forall ] !apts
-    :below :mesh :bpts :fopt feelers !binfo :solid :n neg :d demould pop !bf
-    :above :mesh :apts :fopt feelers !ainfo :solid :n :d demould pop !af
+    :below :mesh :bpts :bopt feelers !binfo :solid :n neg :d demould pop !bf
+    :above :mesh :apts :aopt feelers !ainfo :solid :n :d demould pop !af
     :below :bf joinlines :lo :hi keepconnected pop pop !below
     :above :af joinlines :lo :hi keepconnected pop pop !above
     :rounds [ << /places :pts length /base :binfo /summit :ainfo /kept :bf length :af length add >> ] concat !rounds
@@ -344,9 +346,15 @@
   } for
   << /base :below :mesh :copt coverage /summit :above :mesh :copt coverage
      /both :below :above joinlines :mesh :copt coverage >> !after
+  % the places still farther than a cell, and of them those that are undercuts: a feeler would
+  % reach them but for the half's way off the artefact
+  :below :above joinlines :mesh << /limit :c /most 64 /solid :solid >> unsupported !left
+  [ :left { dup :p sub :n dot 0 lt { } { pop } ifelse } forall ] :below :mesh 3 -1 roll :bopt feelers exch pop /undercut get
+  [ :left { dup :p sub :n dot 0 lt { pop } if } forall ] :above :mesh 3 -1 roll :aopt feelers exch pop /undercut get add !under
   :after /both get /max_mm get :c le { null } {
     "after " :rounds length 0 fixed concat " rounds of feelers, " concat :after /both get /max_mm get 1 fixed concat
-    " mm of the artefact's surface lie farther than a cell from every strut: near those places no node of the half has a straight way to them that keeps the clearance, stays clear of other struts and lets the artefact out (an undercut or a deep hollow)" concat
+    " mm of the artefact's surface lie farther than a cell from every strut, at " concat :left length 0 fixed concat " places; " concat
+    :under 0 fixed concat " of them are undercuts: a strut there would stand in the way as the half comes off (the parting plane's side of them must lift across them), the others have no node of the half with a straight way to them that keeps the clearance and stays clear of other struts (a deep hollow)" concat
   } ifelse !why
   :below :above
   << /reach_mm :reach /cell_mm :c /rule "distance from the artefact's vertices and face centres to the nearest strut's centre line; share: the area of faces whose centre is within reach_mm"
