@@ -358,7 +358,7 @@
   } ifelse !why
   :below :above
   << /reach_mm :reach /cell_mm :c /rule "distance from the artefact's vertices and face centres to the nearest strut's centre line; share: the area of faces whose centre is within reach_mm"
-     /before :before /after :after /feelers_added :added /rounds :rounds /why :why >>
+     /before :before /after :after /feelers_added :added /rounds :rounds /places_left :left length /undercuts :under /why :why >>
 } def
 
 % below above mesh solid reach c pack_bands -> parts...: the artefact for the GLB in four parts
