@@ -12,6 +12,7 @@ import tempfile
 import numpy as np
 
 import oracle
+from bedpieces import piece_fits
 from common import ROOT, run, check, finish
 
 why = oracle.manifold_missing()
@@ -36,13 +37,7 @@ with tempfile.TemporaryDirectory() as d:
         for c in rep["bed"]["cuts"]["base"] + rep["bed"]["cuts"]["summit"]:
             check(c["joints_built"] == c["joints_placed"] >= 3, "the cut at %s = %.1f mm has %d joints" % ("xyz"[c["axis"]], c["at_mm"], c["joints_built"]))
         for f in files:
-            v, _ = oracle.read_stl(f)
-            size = sorted(v.max(axis=0) - v.min(axis=0), reverse=True)
-            check(all(a <= b + 1e-3 for a, b in zip(size, bed)), "%s fits the bed (%s mm)" % (os.path.basename(f), " x ".join("%.1f" % x for x in size)))
-            if prusa_ok:
-                info = (oracle.prusa_objects(f) or [{}])[0]
-                check(info.get("manifold") == "yes" and info.get("number_of_parts") == "1",
-                      "prusa-slicer: %s is one manifold part" % os.path.basename(f), repr(info))
+            piece_fits(check, f, bed, prusa_ok)
         if man_ok:
             reqs = [{"volume": f} for f in files]
             pairs = [(a, b) for h in ("base", "summit") for i, a in enumerate(files) for b in files[i + 1:]

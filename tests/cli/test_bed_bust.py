@@ -13,6 +13,7 @@ import tempfile
 import numpy as np
 
 import oracle
+from bedpieces import piece_fits
 from common import ROOT, run, check, finish
 
 SHARED = os.path.join(os.path.dirname(ROOT), "shared", "artefacts")
@@ -53,13 +54,7 @@ def bust(d, prusa_ok):
               "the bust's %s: %d cuts, each with 3 joints or more" % (h, len(cuts[h])), json.dumps(cuts[h]))
     files = {h: [p["file"] for p in pieces if p["half"] == h] for h in ("base", "summit")}
     for f in files["base"] + files["summit"]:
-        v, _ = oracle.read_stl(f)
-        size = sorted(v.max(axis=0) - v.min(axis=0), reverse=True)
-        check(all(a <= b + 1e-3 for a, b in zip(size, bed)), "bust: %s fits the bed (%s mm)" % (os.path.basename(f), " x ".join("%.1f" % x for x in size)))
-        if prusa_ok:
-            info = (oracle.prusa_objects(f) or [{}])[0]
-            check(info.get("manifold") == "yes" and info.get("number_of_parts") == "1",
-                  "bust: prusa-slicer: %s is one manifold part" % os.path.basename(f), repr(info))
+        piece_fits(check, f, bed, prusa_ok, "bust: ")
     if not man_ok:
         return
     reqs, what = [], []
