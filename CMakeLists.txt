@@ -98,6 +98,15 @@ target_link_libraries(unit_tests PRIVATE gmlcore doctest::doctest)
 target_compile_options(unit_tests PRIVATE ${GML_WARNINGS})
 target_compile_definitions(unit_tests PRIVATE GML_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(unit_tests TEST_PREFIX "unit/")
+# Issue 17's solidify property sweep (tests/unit/test_solidify_props.cpp; skipped in the unit
+# suite): ctest -L props, registered disabled until solidify passes it (-DGMLRUN_PROPS=ON runs
+# it); GMLRUN_PROP_N graphs (default 10000), GMLRUN_PROP_SEED the first seed.
+option(GMLRUN_PROPS "Run the solidify property sweep (issue 17) with the tests" OFF)
+add_test(NAME props/solidify COMMAND unit_tests "--test-case=solidify props: sweep" --no-skip)
+set_tests_properties(props/solidify PROPERTIES LABELS props TIMEOUT 1800)
+if(NOT GMLRUN_PROPS)
+  set_tests_properties(props/solidify PROPERTIES DISABLED TRUE)
+endif()
 
 # The script-driven tests need Python 3; building gmlrun does not (tests/run_all.sh installs it).
 # Debian's own python3 first: python3-open3d is installed for it, and a version manager's shim

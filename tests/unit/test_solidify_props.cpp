@@ -1,0 +1,191 @@
+// test_solidify_props.cpp: property tests of solidify on random small strut graphs (issue 17's
+// measure): each output closed, 2-manifold, oriented, one shell, free of self-intersections by
+// an exact check, within the strut radius (+2 %) of the strut axes, every axis point inside,
+// and its volume within 1 % of Manifold's union of the same strut shapes.
+//   "solidify props: claimed-clean graphs" (in the unit suite) checks, on the graphs solidify
+//     reports clean (no fallback node, detached strut or clash), what solidify.h promises today.
+//   "solidify props: sweep" (skipped unless asked: --no-skip, ctest label props) checks every
+//     graph against issue 17; GMLRUN_PROP_N graphs (default 10000) from GMLRUN_PROP_SEED (0).
+// A failing graph is named by its seed; GMLRUN_PROP_SEED=S GMLRUN_PROP_N=1 reruns just it.
+#include <doctest/doctest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "exact.h"
+#include "solid_check.h"
+#include "solidify.h"
+#include "strut_graphs.h"
+#include "test_meshes.h"
+
+using gk::V3;
+using namespace solidcheck;
+
+namespace {
+
+long envLong(const char* name, long dflt) {
+  const char* v = std::getenv(name);
+  return v && *v ? std::strtol(v, nullptr, 10) : dflt;
+}
+
+// One property's tally over the sweep.
+struct Tally {
+  const char* name = "";
+  size_t fails = 0;
+  std::vector<uint64_t> seeds;  // the first few failing seeds
+  std::string first;            // what the first failure measured
+  void fail(uint64_t seed, const std::string& what) {
+    if (fails++ == 0) first = what;
+    if (seeds.size() < 8) seeds.push_back(seed);
+  }
+};
+
+struct SweepResult {
+  size_t graphs = 0, checked = 0, skipped = 0, volumeChecked = 0;
+  double worstSample = 0, worstVertex = 0, worstVolume = 0, seconds = 0, oracleSeconds = 0;
+  std::vector<Tally> t;
+  std::string oracle;
+  size_t failedGraphs = 0;
+};
+
+// solidify.h allows its hulls' snapping (~1e-7 of a node's size) on "every vertex lies on a prism".
+constexpr double kSnap = 1e-4;
+
+// GMLRUN_PROP_VERBOSE=1 prints each failing graph (to rerun or draw it).
+void dump(uint64_t seed, const gk::Lines& g, const gk::SolidifyStats& st) {
+  std::printf("seed %llu: %zu segments; solidify: %zu nodes, %zu ends, %zu merged, %zu fallback, %zu detached, %zu clashes, %zu joined ends\n",
+              (unsigned long long)seed, g.size(), st.nodes, st.ends, st.mergedNodes, st.fallbackNodes, st.detachedStruts, st.clashes, st.joinedEnds);
+  for (const gk::Seg& s : g)
+    std::printf("  %.17g %.17g %.17g  %.17g %.17g %.17g  ra %.17g rb %.17g\n", s.a.x, s.a.y, s.a.z, s.b.x, s.b.y, s.b.z, s.ra, s.rb);
+}
+
+enum Prop { kRefused, kClosed, kManifold, kOriented, kShells, kDegenerate, kSelfX, kSurface, kVertex, kInside, kVolume, kProps };
+const char* kNames[kProps] = {"refused (threw)", "closed", "manifold", "oriented", "one shell", "no degenerate triangle",
+                              "no self-intersection", "surface within r(1+2%)", "vertices within r(1+1e-4)",
+                              "axis points inside", "volume within 1% of union"};
+
+std::string fmt(const char* f, double a, double b = 0) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, f, a, b);
+  return buf;
+}
+
+// clean: only graphs solidify reports clean, and only what solidify.h promises for them (no
+// surface samples or volume); else every graph against every property.
+SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
+  SweepResult R;
+  for (int p = 0; p < kProps; p++) { Tally t; t.name = kNames[p]; R.t.push_back(t); }
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<gk::Lines> unionGraphs;
+  std::vector<double> meshVolumes;
+  std::vector<uint64_t> unionSeeds;
+  std::vector<char> failed(n, 0);
+  const gk::SolidifyOptions opt;
+  for (size_t k = 0; k < n; k++) {
+    const uint64_t seed = seed0 + k;
+    const gk::Lines g = strutgen::randomGraph(seed);
+    R.graphs++;
+    auto fail = [&](Prop p, const std::string& what) { R.t[p].fail(seed, what); failed[k] = 1; };
+    gk::SolidifyStats st;
+    gk::Mesh m;
+    try {
+      m = gk::solidify(g, opt, &st);
+    } catch (const gk::GeomError& e) {
+      if (clean) { R.skipped++; continue; }
+      fail(kRefused, e.what());
+      continue;
+    }
+    if (clean && (st.fallbackNodes || st.detachedStruts || st.clashes)) { R.skipped++; continue; }
+    R.checked++;
+    const Topology top = topology(m);
+    if (!top.closed()) fail(kClosed, fmt("%.0f boundary edges, %.0f bad triangles", double(top.boundaryEdges), double(top.badTriangles)));
+    if (!top.manifold()) fail(kManifold, fmt("%.0f edges used > 2 times, %.0f non-manifold vertices", double(top.overusedEdges), double(top.fanVertices)));
+    if (!top.oriented()) fail(kOriented, fmt("%.0f edges used twice the same way, %.0f inward shells", double(top.sameWayEdges), double(top.inwardShells)));
+    if (top.shells != 1) fail(kShells, fmt("%.0f shells (solidify: %.0f pieces)", double(top.shells), double(st.pieces)));
+    const Intersections x = selfIntersections(m);
+    if (x.degenerate) fail(kDegenerate, fmt("%.0f triangles with collinear corners", double(x.degenerate)));
+    if (x.pairs) fail(kSelfX, fmt("%.0f intersecting triangle pairs, first %.0f", double(x.pairs), double(x.firstA)) + fmt(" x %.0f", double(x.firstB)));
+    const Reach reach = surfaceReach(m, g);
+    R.worstVertex = std::max(R.worstVertex, reach.vertexWorst);
+    if (reach.vertexWorst > 1 + kSnap) fail(kVertex, fmt("a vertex at %.9f x the radius", reach.vertexWorst));
+    if (!clean) {
+      R.worstSample = std::max(R.worstSample, reach.sampleWorst);
+      if (reach.sampleWorst > 1.02) fail(kSurface, fmt("a surface point at %.4f x the radius", reach.sampleWorst));
+    }
+    V3 where;
+    if (clean) {
+      // solidify.h does not promise today that the axes are inside (issue 17 asks it).
+    } else if (top.closed() && m.F.size()) {
+      const size_t out = axisPointsOutside(m, g, &where);
+      if (out) fail(kInside, fmt("%.0f axis points outside, first at x=%.6f", double(out), where.x) +
+                          fmt(" y=%.6f z=%.6f", where.y, where.z) + fmt(" (winding %.6f)", winding(m, where)));
+    } else if (!m.F.size()) {
+      fail(kInside, "empty mesh");
+    }
+    if (failed[k] && envLong("GMLRUN_PROP_VERBOSE", 0)) dump(seed, g, st);
+    if (!clean && top.closed() && top.oriented()) {
+      unionGraphs.push_back(g);
+      meshVolumes.push_back(top.volume);
+      unionSeeds.push_back(seed);
+    }
+  }
+  R.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!clean) {
+    const auto t1 = std::chrono::steady_clock::now();
+    constexpr size_t kBatch = 1000;  // graphs per node process
+    for (size_t b = 0; b < unionGraphs.size(); b += kBatch) {
+      const std::vector<gk::Lines> part(unionGraphs.begin() + long(b), unionGraphs.begin() + long(std::min(b + kBatch, unionGraphs.size())));
+      UnionAnswer ans;
+      std::string why;
+      if (!unionVolumes(part, opt.sides, ans, why)) { R.oracle = "volume not checked: " + why; break; }
+      R.oracle = "Manifold's controls: " + ans.controls;
+      for (size_t i = 0; i < part.size(); i++) {
+        const double u = ans.volumes[i], v = meshVolumes[b + i];
+        const uint64_t seed = unionSeeds[b + i];
+        R.volumeChecked++;
+        const double rel = std::isfinite(u) && u > 0 ? std::fabs(v - u) / u : INFINITY;
+        R.worstVolume = std::max(R.worstVolume, rel);
+        if (!(rel <= 0.01)) { R.t[kVolume].fail(seed, fmt("volume %.6g, union %.6g", v, u)); failed[seed - seed0] = 1; }
+      }
+    }
+    R.oracleSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  }
+  for (char f : failed) R.failedGraphs += f;
+  return R;
+}
+
+void print(const SweepResult& R, const char* title) {
+  std::printf("%s: %zu graphs, %zu checked (%zu skipped), %.1f s checks + %.1f s union oracle\n", title, R.graphs,
+              R.checked, R.skipped, R.seconds, R.oracleSeconds);
+  std::printf("  %zu graphs fail a property; worst vertex reach %.4f r, worst surface reach %.4f r, worst volume error %.3f %% over %zu graphs\n",
+              R.failedGraphs, R.worstVertex, R.worstSample, 100 * R.worstVolume, R.volumeChecked);
+  if (!R.oracle.empty()) std::printf("  %s\n", R.oracle.c_str());
+  for (const Tally& t : R.t) {
+    if (!t.fails) continue;
+    std::printf("  %-28s %6zu fail (%.2f %%); first seeds:", t.name, t.fails, 100.0 * double(t.fails) / double(std::max<size_t>(R.checked, 1)));
+    for (uint64_t s : t.seeds) std::printf(" %llu", (unsigned long long)s);
+    std::printf("; first: %s\n", t.first.c_str());
+  }
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+TEST_CASE("solidify props: claimed-clean graphs") {
+  const size_t n = size_t(envLong("GMLRUN_PROP_CLEAN_N", 1000));
+  const SweepResult R = sweep(uint64_t(envLong("GMLRUN_PROP_SEED", 0)), n, true);
+  print(R, "claimed-clean sweep");
+  CHECK(R.checked > n / 4);  // the family must not be empty: most graphs are claimed clean
+  CHECK(R.failedGraphs == 0);
+}
+
+TEST_CASE("solidify props: sweep" * doctest::skip()) {
+  const size_t n = size_t(envLong("GMLRUN_PROP_N", 10000));
+  const SweepResult R = sweep(uint64_t(envLong("GMLRUN_PROP_SEED", 0)), n, false);
+  print(R, "issue-17 sweep");
+  CHECK(R.oracle.rfind("volume not checked", 0) != 0);
+  CHECK(R.failedGraphs == 0);
+}
