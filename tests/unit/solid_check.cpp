@@ -306,6 +306,81 @@ std::vector<V3> strutCorners(const gk::Seg& s, int sides) {
   return c;
 }
 
+double rayUnionVolume(const gk::Lines& struts, int sides, double h) {
+  // A fixed rotation that puts no strut face of axis-aligned or lattice struts along the rays.
+  const double a = 0.3, b = 0.7, c = 1.1;
+  const V3 r0{std::cos(b) * std::cos(c), std::cos(b) * std::sin(c), -std::sin(b)};
+  const V3 r1 = normalized(cross({std::sin(a), std::cos(a), 0.2}, r0));
+  const V3 r2 = cross(r0, r1);
+  auto rot = [&](const V3& p) { return V3{dot(p, r1), dot(p, r2), dot(p, r0)}; };
+  struct Shape { std::vector<std::pair<V3, double>> planes; double x0, x1, y0, y1; };  // n.x <= d
+  std::vector<Shape> shapes;
+  double X0 = INFINITY, Y0 = INFINITY;
+  for (const gk::Seg& s : struts) {
+    std::vector<V3> c = strutCorners(s, sides);
+    if (c.empty()) continue;
+    for (V3& p : c) p = rot(p);
+    Shape sh;
+    V3 mid{0, 0, 0};
+    for (const V3& p : c) mid = mid + p / double(c.size());
+    auto plane = [&](const V3& p, const V3& q, const V3& r) {
+      V3 n = cross(q - p, r - p);
+      if (!(norm(n) > 0)) return;
+      if (dot(n, mid - p) > 0) n = -n;
+      sh.planes.push_back({n, dot(n, p)});
+    };
+    const int n = sides;
+    plane(c[0], c[1], c[2]);
+    plane(c[size_t(n)], c[size_t(n) + 1], c[size_t(n) + 2]);
+    for (int k = 0; k < n; k++) plane(c[size_t(k)], c[size_t((k + 1) % n)], c[size_t(n + k)]);
+    sh.x0 = sh.y0 = INFINITY;
+    sh.x1 = sh.y1 = -INFINITY;
+    for (const V3& p : c) {
+      sh.x0 = std::min(sh.x0, p.x); sh.x1 = std::max(sh.x1, p.x);
+      sh.y0 = std::min(sh.y0, p.y); sh.y1 = std::max(sh.y1, p.y);
+    }
+    X0 = std::min(X0, sh.x0);
+    Y0 = std::min(Y0, sh.y0);
+    shapes.push_back(std::move(sh));
+  }
+  // Chords per ray (ray (i, j) at X0 + (i + 0.5) h, Y0 + (j + 0.5) h), the shapes visited
+  // in order; rays hit by one shape only need no merging.
+  double X1 = -INFINITY, Y1 = -INFINITY;
+  for (const Shape& sh : shapes) { X1 = std::max(X1, sh.x1); Y1 = std::max(Y1, sh.y1); }
+  if (shapes.empty()) return 0;
+  const long nx = long((X1 - X0) / h) + 1, ny = long((Y1 - Y0) / h) + 1;
+  std::vector<std::vector<std::pair<double, double>>> chords(size_t(nx * ny));
+  for (const Shape& sh : shapes) {
+    const long i0 = long(std::floor((sh.x0 - X0) / h)), i1 = std::min(nx - 1, long(std::floor((sh.x1 - X0) / h)));
+    const long j0 = long(std::floor((sh.y0 - Y0) / h)), j1 = std::min(ny - 1, long(std::floor((sh.y1 - Y0) / h)));
+    for (long i = std::max(0L, i0); i <= i1; i++)
+      for (long j = std::max(0L, j0); j <= j1; j++) {
+        const double x = X0 + (double(i) + 0.5) * h, y = Y0 + (double(j) + 0.5) * h;
+        double lo = -INFINITY, hi = INFINITY;
+        for (const auto& [nrm, d] : sh.planes) {
+          const double rhs = d - nrm.x * x - nrm.y * y;
+          if (nrm.z > 0) hi = std::min(hi, rhs / nrm.z);
+          else if (nrm.z < 0) lo = std::max(lo, rhs / nrm.z);
+          else if (rhs < 0) { lo = INFINITY; break; }
+          if (!(lo < hi)) break;
+        }
+        if (lo < hi) chords[size_t(i * ny + j)].push_back({lo, hi});
+      }
+  }
+  double length = 0;
+  for (auto& v : chords) {
+    if (v.empty()) continue;
+    if (v.size() > 1) std::sort(v.begin(), v.end());
+    double lo = v[0].first, hi = v[0].second;
+    for (size_t k = 1; k < v.size(); k++) {
+      if (v[k].first > hi) { length += hi - lo; lo = v[k].first; }
+      hi = std::max(hi, v[k].second);
+    }
+    length += hi - lo;
+  }
+  return length * h * h;
+}
+
 bool unionVolumes(const std::vector<gk::Lines>& graphs, int sides, UnionAnswer& out, std::string& why) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::path(GML_SOURCE_DIR) / "tests" / "node";

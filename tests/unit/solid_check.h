@@ -62,6 +62,13 @@ size_t axisPointsOutside(const gk::Mesh& m, const gk::Lines& struts, gk::V3* fir
 // in the frame solidify uses (gk::perpendicularFrame of the axis), 2n points; none when a == b.
 std::vector<gk::V3> strutCorners(const gk::Seg& s, int sides);
 
+// Volume of the union of the graph's strut shapes (each the convex hull of strutCorners) by
+// parallel rays in a generic direction on a square grid of pitch h (mm): each shape gives an
+// exact chord per ray, the chords are merged, and the merged length times h^2 summed (the
+// midpoint rule). Its error against Manifold is measured in the sweep (see
+// test_solidify_props.cpp).
+double rayUnionVolume(const gk::Lines& struts, int sides, double h);
+
 // Union volumes of graphs of struts (each strut the convex hull of strutCorners) by Manifold in
 // one node process (tests/node/union_oracle.mjs). Also runs the oracle's controls. Returns
 // false with why set when node or manifold-3d is missing or the oracle failed (a control

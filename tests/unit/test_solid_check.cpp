@@ -161,3 +161,17 @@ TEST_CASE("solid checks: Manifold's union of strut shapes against closed forms")
   CHECK(ans.volumes[1] == doctest::Approx(v).epsilon(1e-9));
   CHECK(ans.volumes[2] == doctest::Approx(v + 3 * A).epsilon(1e-9));
 }
+
+TEST_CASE("solid checks: the ray-integrated union against closed forms") {
+  const gk::Seg s{{0.1, 0.2, 0.3}, {4, 1, 0.5}, 1.0, 0.5};
+  const double L = norm(s.b - s.a), A = 2 * std::sqrt(2.0);
+  const double v = L / 3 * (A + A * 0.25 + A * 0.5);
+  for (double h : {0.1, 0.05, 0.025}) {
+    const double one = rayUnionVolume({s}, 8, h), twice = rayUnionVolume({s, s}, 8, h);
+    const gk::Seg far{{10, 0, 0}, {10, 0, 3}, 1.0, 1.0};
+    const double two = rayUnionVolume({s, far}, 8, h);
+    MESSAGE("pitch " << h << ": one strut off by " << (one - v) / v * 100 << " %, beside another " << (two - v - 3 * A) / (v + 3 * A) * 100 << " %");
+    CHECK(std::fabs(one - v) / v < 0.002);
+    CHECK(twice == one);
+  }
+}

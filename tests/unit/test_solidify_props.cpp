@@ -45,7 +45,9 @@ struct Tally {
 
 struct SweepResult {
   size_t graphs = 0, checked = 0, skipped = 0, volumeChecked = 0;
-  double worstSample = 0, worstVertex = 0, worstVolume = 0, seconds = 0, oracleSeconds = 0;
+  double worstSample = 0, worstVertex = 0, worstVolume = 0, seconds = 0, oracleSeconds = 0, rayError = 0;
+  uint64_t worstVolumeSeed = 0;
+  bool rayProved = false;
   std::vector<Tally> t;
   std::string oracle;
   size_t failedGraphs = 0;
@@ -71,6 +73,21 @@ std::string fmt(const char* f, double a, double b = 0) {
   char buf[160];
   std::snprintf(buf, sizeof buf, f, a, b);
   return buf;
+}
+
+// The ray union's pitch: the thinnest strut end over perRadius, coarser for big graphs (at most
+// (35 perRadius)^2 rays over the graph's box).
+double rayPitch(const gk::Lines& g, double perRadius) {
+  double rmin = INFINITY;
+  gk::Box b;
+  for (const gk::Seg& s : g) {
+    rmin = std::min({rmin, s.ra, s.rb});
+    b.add(s.a);
+    b.add(s.b);
+  }
+  const V3 e = b.size();
+  const double span = std::max({e.x, e.y, e.z}) + 4;
+  return std::max(rmin / perRadius, span / (35 * perRadius));
 }
 
 // clean: only graphs solidify reports clean, and only what solidify.h promises for them (no
@@ -134,23 +151,49 @@ SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
   }
   R.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!clean) {
+    // The volume oracle: the ray-integrated union (rayUnionVolume), coarse for every graph and
+    // fine where the coarse one cannot decide. Both pitches' errors are measured in this run
+    // against Manifold's union on the first graphs: the fine one must stay under a fifth of the
+    // 1 % allowed, and a coarse verdict counts only beyond twice the coarse error from 1 %.
     const auto t1 = std::chrono::steady_clock::now();
-    constexpr size_t kBatch = 1000;  // graphs per node process
-    for (size_t b = 0; b < unionGraphs.size(); b += kBatch) {
-      const std::vector<gk::Lines> part(unionGraphs.begin() + long(b), unionGraphs.begin() + long(std::min(b + kBatch, unionGraphs.size())));
-      UnionAnswer ans;
-      std::string why;
-      if (!unionVolumes(part, opt.sides, ans, why)) { R.oracle = "volume not checked: " + why; break; }
-      R.oracle = "Manifold's controls: " + ans.controls;
-      for (size_t i = 0; i < part.size(); i++) {
-        const double u = ans.volumes[i], v = meshVolumes[b + i];
-        const uint64_t seed = unionSeeds[b + i];
-        R.volumeChecked++;
-        const double rel = std::isfinite(u) && u > 0 ? std::fabs(v - u) / u : INFINITY;
-        R.worstVolume = std::max(R.worstVolume, rel);
-        if (!(rel <= 0.01)) { R.t[kVolume].fail(seed, fmt("volume %.6g, union %.6g", v, u)); failed[seed - seed0] = 1; }
+    const size_t nu = unionGraphs.size();
+    std::vector<double> coarse(nu), fine(nu, NAN);
+    for (size_t i = 0; i < nu; i++) coarse[i] = rayUnionVolume(unionGraphs[i], opt.sides, rayPitch(unionGraphs[i], 6));
+    const size_t nm = std::min(nu, size_t(envLong("GMLRUN_PROP_MANIFOLD_N", 300)));
+    UnionAnswer ans;
+    std::string why;
+    const std::vector<gk::Lines> part(unionGraphs.begin(), unionGraphs.begin() + long(nm));
+    double coarseError = INFINITY;
+    if (nm && !unionVolumes(part, opt.sides, ans, why)) {
+      R.oracle = "ray union not proved against Manifold: " + why;
+    } else {
+      uint64_t worst = 0;
+      coarseError = 0;
+      for (size_t i = 0; i < nm; i++) {
+        fine[i] = rayUnionVolume(unionGraphs[i], opt.sides, rayPitch(unionGraphs[i], 20));
+        const double e = std::fabs(fine[i] - ans.volumes[i]) / ans.volumes[i];
+        coarseError = std::max(coarseError, std::fabs(coarse[i] - ans.volumes[i]) / ans.volumes[i]);
+        if (!(e <= R.rayError)) { R.rayError = e; worst = unionSeeds[i]; }
       }
+      R.oracle = "Manifold's controls: " + ans.controls + fmt("; ray union (fine) within %.4f %% of Manifold on %.0f graphs", 100 * R.rayError, double(nm)) +
+                 fmt(" (worst: seed %.0f)", double(worst)) + fmt(", coarse within %.4f %%", 100 * coarseError);
+      R.rayProved = nm > 0 && R.rayError <= 0.002;
     }
+    size_t refined = 0;
+    for (size_t i = 0; i < nu; i++) {
+      const double v = meshVolumes[i];
+      double u = coarse[i];
+      if (std::fabs(std::fabs(v - u) / u - 0.01) <= 2 * coarseError) {  // too close to call coarse
+        if (std::isnan(fine[i])) { fine[i] = rayUnionVolume(unionGraphs[i], opt.sides, rayPitch(unionGraphs[i], 20)); refined++; }
+        u = fine[i];
+      }
+      const uint64_t seed = unionSeeds[i];
+      R.volumeChecked++;
+      const double rel = u > 0 ? std::fabs(v - u) / u : INFINITY;
+      if (rel > R.worstVolume) { R.worstVolume = rel; R.worstVolumeSeed = seed; }
+      if (!(rel <= 0.01)) { R.t[kVolume].fail(seed, fmt("volume %.6g, union %.6g", v, u)); failed[seed - seed0] = 1; }
+    }
+    R.oracle += fmt("; %.0f graphs decided by the fine pitch", double(refined + nm));
     R.oracleSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   }
   for (char f : failed) R.failedGraphs += f;
@@ -160,8 +203,8 @@ SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
 void print(const SweepResult& R, const char* title) {
   std::printf("%s: %zu graphs, %zu checked (%zu skipped), %.1f s checks + %.1f s union oracle\n", title, R.graphs,
               R.checked, R.skipped, R.seconds, R.oracleSeconds);
-  std::printf("  %zu graphs fail a property; worst vertex reach %.4f r, worst surface reach %.4f r, worst volume error %.3f %% over %zu graphs\n",
-              R.failedGraphs, R.worstVertex, R.worstSample, 100 * R.worstVolume, R.volumeChecked);
+  std::printf("  %zu graphs fail a property; worst vertex reach %.4f r, worst surface reach %.4f r, worst volume error %.3f %% (seed %llu) over %zu graphs\n",
+              R.failedGraphs, R.worstVertex, R.worstSample, 100 * R.worstVolume, (unsigned long long)R.worstVolumeSeed, R.volumeChecked);
   if (!R.oracle.empty()) std::printf("  %s\n", R.oracle.c_str());
   for (const Tally& t : R.t) {
     if (!t.fails) continue;
@@ -186,6 +229,6 @@ TEST_CASE("solidify props: sweep" * doctest::skip()) {
   const size_t n = size_t(envLong("GMLRUN_PROP_N", 10000));
   const SweepResult R = sweep(uint64_t(envLong("GMLRUN_PROP_SEED", 0)), n, false);
   print(R, "issue-17 sweep");
-  CHECK(R.oracle.rfind("volume not checked", 0) != 0);
+  CHECK(R.rayProved);
   CHECK(R.failedGraphs == 0);
 }
