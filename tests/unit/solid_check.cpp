@@ -367,9 +367,12 @@ double rayUnionVolume(const gk::Lines& struts, int sides, double h) {
         if (lo < hi) chords[size_t(i * ny + j)].push_back({lo, hi});
       }
   }
-  double length = 0;
+  // The union's chords, and (a control variate) the sum of the shapes' own chords: the shapes'
+  // volumes are known exactly, so only the overlaps are left to the rays' discretisation.
+  double length = 0, sumOfChords = 0;
   for (auto& v : chords) {
     if (v.empty()) continue;
+    for (const auto& c : v) sumOfChords += c.second - c.first;
     if (v.size() > 1) std::sort(v.begin(), v.end());
     double lo = v[0].first, hi = v[0].second;
     for (size_t k = 1; k < v.size(); k++) {
@@ -378,7 +381,13 @@ double rayUnionVolume(const gk::Lines& struts, int sides, double h) {
     }
     length += hi - lo;
   }
-  return length * h * h;
+  double exactSum = 0;  // each shape a frustum of a regular polygon: L/3 (A + B + sqrt(AB))
+  for (const gk::Seg& s : struts) {
+    const double L = norm(s.b - s.a), k = 0.5 * sides * std::sin(2 * std::numbers::pi / sides);
+    const double A = k * s.ra * s.ra, B = k * s.rb * s.rb;
+    if (L > 0) exactSum += L / 3 * (A + B + std::sqrt(A * B));
+  }
+  return (length - sumOfChords) * h * h + exactSum;
 }
 
 bool unionVolumes(const std::vector<gk::Lines>& graphs, int sides, UnionAnswer& out, std::string& why) {

@@ -163,15 +163,22 @@ TEST_CASE("solid checks: Manifold's union of strut shapes against closed forms")
 }
 
 TEST_CASE("solid checks: the ray-integrated union against closed forms") {
-  const gk::Seg s{{0.1, 0.2, 0.3}, {4, 1, 0.5}, 1.0, 0.5};
-  const double L = norm(s.b - s.a), A = 2 * std::sqrt(2.0);
-  const double v = L / 3 * (A + A * 0.25 + A * 0.5);
-  for (double h : {0.1, 0.05, 0.025}) {
-    const double one = rayUnionVolume({s}, 8, h), twice = rayUnionVolume({s, s}, 8, h);
-    const gk::Seg far{{10, 0, 0}, {10, 0, 3}, 1.0, 1.0};
-    const double two = rayUnionVolume({s, far}, 8, h);
-    MESSAGE("pitch " << h << ": one strut off by " << (one - v) / v * 100 << " %, beside another " << (two - v - 3 * A) / (v + 3 * A) * 100 << " %");
-    CHECK(std::fabs(one - v) / v < 0.002);
-    CHECK(twice == one);
+  // Square struts (4 sides) share their frame when collinear: two overlapping by half along one
+  // axis are one strut of the joined length; eight-sided ones at a node, and a strut beside them.
+  const V3 a{0.1, 0.2, 0.3}, d = normalized(V3{4, 1, 0.5});
+  const double r = 0.7, sq = 2 * r * r;  // the square's area
+  const gk::Seg s1{a, a + d * 4, r, r}, s2{a + d * 2, a + d * 6, r, r};
+  const gk::Seg t1{a, a + d * 3, 1.0, 0.5}, t2{a, a + V3{0, 0, 3}, 1.0, 0.5}, far{{10, 0, 0}, {10, 0, 3}, 1.0, 1.0};
+  const double frustum = 3.0 / 3 * (2 * std::sqrt(2.0)) * (1 + 0.25 + 0.5), prism = 3 * 2 * std::sqrt(2.0);
+  for (double h : {0.1, 0.05}) {
+    const double two = rayUnionVolume({s1, s2}, 4, h), twice = rayUnionVolume({t1, t1}, 8, h);
+    const double apart = rayUnionVolume({t1, far}, 8, h), node = rayUnionVolume({t1, t2}, 8, h);
+    MESSAGE("pitch " << h << ": overlapping squares off by " << (two - 6 * sq) / (6 * sq) * 100 << " %, a strut twice "
+                     << (twice - frustum) / frustum * 100 << " %, two at a node " << node);
+    CHECK(two == doctest::Approx(6 * sq).epsilon(0.002));
+    CHECK(twice == doctest::Approx(frustum).epsilon(0.002));
+    CHECK(apart == doctest::Approx(frustum + prism).epsilon(1e-9));  // no overlap: exact
+    CHECK(node < 2 * frustum);
+    CHECK(node > frustum);
   }
 }

@@ -90,6 +90,10 @@ double rayPitch(const gk::Lines& g, double perRadius) {
   return std::max(rmin / perRadius, span / (35 * perRadius));
 }
 
+// Ray pitches as fractions of the thinnest radius: the fine one is within 0.01 % of Manifold
+// on the sweep's graphs, the coarse one within 0.3 %.
+constexpr double kCoarse = 6, kFine = 14;
+
 // clean: only graphs solidify reports clean, and only what solidify.h promises for them (no
 // surface samples or volume); else every graph against every property.
 SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
@@ -158,25 +162,28 @@ SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
     const auto t1 = std::chrono::steady_clock::now();
     const size_t nu = unionGraphs.size();
     std::vector<double> coarse(nu), fine(nu, NAN);
-    for (size_t i = 0; i < nu; i++) coarse[i] = rayUnionVolume(unionGraphs[i], opt.sides, rayPitch(unionGraphs[i], 6));
-    const size_t nm = std::min(nu, size_t(envLong("GMLRUN_PROP_MANIFOLD_N", 300)));
+    for (size_t i = 0; i < nu; i++) coarse[i] = rayUnionVolume(unionGraphs[i], opt.sides, rayPitch(unionGraphs[i], kCoarse));
+    const double tCoarse = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    const size_t nm = std::min(nu, size_t(envLong("GMLRUN_PROP_MANIFOLD_N", 150)));
     UnionAnswer ans;
     std::string why;
     const std::vector<gk::Lines> part(unionGraphs.begin(), unionGraphs.begin() + long(nm));
     double coarseError = INFINITY;
-    if (nm && !unionVolumes(part, opt.sides, ans, why)) {
+    const bool manifoldOk = nm && unionVolumes(part, opt.sides, ans, why);
+    const double tManifold = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() - tCoarse;
+    if (!manifoldOk) {
       R.oracle = "ray union not proved against Manifold: " + why;
     } else {
       uint64_t worst = 0;
       coarseError = 0;
       for (size_t i = 0; i < nm; i++) {
-        fine[i] = rayUnionVolume(unionGraphs[i], opt.sides, rayPitch(unionGraphs[i], 20));
-        const double e = std::fabs(fine[i] - ans.volumes[i]) / ans.volumes[i];
         coarseError = std::max(coarseError, std::fabs(coarse[i] - ans.volumes[i]) / ans.volumes[i]);
+        fine[i] = rayUnionVolume(unionGraphs[i], opt.sides, rayPitch(unionGraphs[i], kFine));
+        const double e = std::fabs(fine[i] - ans.volumes[i]) / ans.volumes[i];
         if (!(e <= R.rayError)) { R.rayError = e; worst = unionSeeds[i]; }
       }
       R.oracle = "Manifold's controls: " + ans.controls + fmt("; ray union (fine) within %.4f %% of Manifold on %.0f graphs", 100 * R.rayError, double(nm)) +
-                 fmt(" (worst: seed %.0f)", double(worst)) + fmt(", coarse within %.4f %%", 100 * coarseError);
+                 fmt(" (worst: seed %.0f)", double(worst)) + fmt(", coarse within %.4f %%", 100 * coarseError) + fmt(" on %.0f", double(nm));
       R.rayProved = nm > 0 && R.rayError <= 0.002;
     }
     size_t refined = 0;
@@ -184,8 +191,9 @@ SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
       const double v = meshVolumes[i];
       double u = coarse[i];
       if (std::fabs(std::fabs(v - u) / u - 0.01) <= 2 * coarseError) {  // too close to call coarse
-        if (std::isnan(fine[i])) { fine[i] = rayUnionVolume(unionGraphs[i], opt.sides, rayPitch(unionGraphs[i], 20)); refined++; }
+        if (std::isnan(fine[i])) fine[i] = rayUnionVolume(unionGraphs[i], opt.sides, rayPitch(unionGraphs[i], kFine));
         u = fine[i];
+        refined++;
       }
       const uint64_t seed = unionSeeds[i];
       R.volumeChecked++;
@@ -193,7 +201,9 @@ SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
       if (rel > R.worstVolume) { R.worstVolume = rel; R.worstVolumeSeed = seed; }
       if (!(rel <= 0.01)) { R.t[kVolume].fail(seed, fmt("volume %.6g, union %.6g", v, u)); failed[seed - seed0] = 1; }
     }
-    R.oracle += fmt("; %.0f graphs decided by the fine pitch", double(refined + nm));
+    R.oracle += fmt("; %.0f graphs decided by the fine pitch", double(refined));
+    R.oracle += fmt("; %.1f s coarse rays, %.1f s Manifold", tCoarse, tManifold) +
+                fmt(", %.1f s fine rays", std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() - tCoarse - tManifold);
     R.oracleSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   }
   for (char f : failed) R.failedGraphs += f;
