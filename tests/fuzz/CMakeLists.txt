@@ -80,4 +80,10 @@ foreach(fmt stl obj ply off gltf glb)
   target_compile_definitions(fuzz_${fmt} PRIVATE GMLFUZZ_EXT=".${fmt}")
 endforeach()
 
+# solidify on graphs decoded from the bytes, checked by the property tests' mesh checks.
+gml_fuzz_target(fuzz_solidify fuzz_solidify.cpp gmlkernel_fuzz)
+target_sources(fuzz_solidify PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/solid_check.cpp ${PROJECT_SOURCE_DIR}/tests/unit/exact.cpp)
+target_include_directories(fuzz_solidify PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
+target_compile_definitions(fuzz_solidify PRIVATE GML_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 add_custom_target(fuzz DEPENDS ${GMLFUZZ_ALL})

@@ -8,6 +8,7 @@
 #     -j N     run N targets at a time (default 1; each target uses one core)
 #     -k       keep the temporary directory (grown corpora, logs, crash files) and print its path
 #     TARGET   fuzz_reader fuzz_eval fuzz_stl fuzz_obj fuzz_ply fuzz_off fuzz_gltf fuzz_glb
+#              fuzz_solidify
 #              (default: all)
 #
 # Environment: GMLFUZZ_BUILD (build directory, default build-fuzz in the repository),
@@ -23,7 +24,7 @@
 set -euo pipefail
 
 usage() {
-  sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//' >&2
+  sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//' >&2
   exit 2
 }
 
@@ -47,7 +48,7 @@ shift
 HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 ROOT=$(cd "$HERE/../.." && pwd)
 BUILD=${GMLFUZZ_BUILD:-$ROOT/build-fuzz}
-ALL_TARGETS=(fuzz_reader fuzz_eval fuzz_stl fuzz_obj fuzz_ply fuzz_off fuzz_gltf fuzz_glb)
+ALL_TARGETS=(fuzz_reader fuzz_eval fuzz_stl fuzz_obj fuzz_ply fuzz_off fuzz_gltf fuzz_glb fuzz_solidify)
 if [[ $# -gt 0 ]]; then TARGETS=("$@"); else TARGETS=("${ALL_TARGETS[@]}"); fi
 for t in "${TARGETS[@]}"; do
   [[ " ${ALL_TARGETS[*]} " == *" $t "* ]] || { echo "run.sh: unknown target '$t'" >&2; exit 2; }

@@ -262,6 +262,36 @@ double winding(const gk::Mesh& m, const V3& p) {
   return sum / (4 * std::numbers::pi);
 }
 
+bool onSurface(const gk::Mesh& m, const V3& p, double tol) {
+  for (const auto& f : m.F) {
+    const V3 t[3] = {m.V[f[0]], m.V[f[1]], m.V[f[2]]};
+    bool away = false;
+    for (int k = 0; k < 3; k++)
+      away |= p[k] < std::min({t[0][k], t[1][k], t[2][k]}) - tol || p[k] > std::max({t[0][k], t[1][k], t[2][k]}) + tol;
+    if (away) continue;
+    const V3 n = cross(t[1] - t[0], t[2] - t[0]);
+    const double a2 = dot(n, n);
+    if (!(a2 > 0)) continue;
+    if (tol == 0) {
+      int i, j;
+      if (projection(t, i, j) && exact::orient3d(t[0], t[1], t[2], p) == 0 && inTriangle2(t, p, i, j)) return true;
+      continue;
+    }
+    const double h = dot(n, p - t[0]) / std::sqrt(a2);
+    if (std::fabs(h) > tol) continue;
+    // Barycentric coordinates of p's projection, each allowed tol / (the opposite edge's height).
+    const V3 q = p - n * (h / std::sqrt(a2));
+    bool in = true;
+    for (int e = 0; e < 3 && in; e++) {
+      const V3 &u = t[e], &w = t[(e + 1) % 3];
+      const double edge = norm(w - u);
+      in = dot(cross(w - u, q - u), n) / std::sqrt(a2) >= -tol * edge;
+    }
+    if (in) return true;
+  }
+  return false;
+}
+
 size_t axisPointsOutside(const gk::Mesh& m, const gk::Lines& struts, V3* first) {
   std::vector<V3> probes, ends;
   for (const gk::Seg& s : struts) {
@@ -281,10 +311,12 @@ size_t axisPointsOutside(const gk::Mesh& m, const gk::Lines& struts, V3* first) 
     k = e;
   }
   size_t out = 0;
-  for (const V3& p : probes)
-    if (!(winding(m, p) > 0.5)) {
+  for (const V3& p : probes) {
+    const double w = winding(m, p);
+    if (!(w > 0.5) && !(std::fabs(w - 0.5) < 0.01 && onSurface(m, p, 1e-9 * (1 + norm(p))))) {
       if (out++ == 0 && first) *first = p;
     }
+  }
   return out;
 }
 

@@ -54,8 +54,12 @@ Reach surfaceReach(const gk::Mesh& m, const gk::Lines& struts);
 // is not within ~1e-9 of the surface).
 double winding(const gk::Mesh& m, const gk::V3& p);
 
+// p lies on a triangle of m: within tol of it, or with tol = 0 exactly (exact predicates).
+bool onSurface(const gk::Mesh& m, const gk::V3& p, double tol);
+
 // Axis sample points (4 inside each strut of positive length, and every end shared by two or
-// more struts) with winding number below 0.5.
+// more struts) outside the closed solid: winding number below 0.5 and not on the surface
+// within 1e-9 (1 + |p|) (two struts leaving an end the same way end on a cap through it).
 size_t axisPointsOutside(const gk::Mesh& m, const gk::Lines& struts, gk::V3* first = nullptr);
 
 // The corners of the strut's shape: its regular n-gons at both ends (radius ra at a, rb at b),

@@ -138,6 +138,16 @@ TEST_CASE("solid checks: winding number, surface reach and axis points on one st
   CHECK(surfaceReach(m, thinner).vertexWorst == doctest::Approx(1 / 0.9).epsilon(1e-9));
   const gk::Lines beside = {{{0, 3, 0}, {4, 4, 0}, 1.0, 0.5}};
   CHECK(axisPointsOutside(m, beside) == 4);
+  // Two struts leaving the same end the same way: that end is on the cap (inside the closed
+  // solid), which the exact on-surface test tells from a point just outside it.
+  const gk::Lines twoWays = {{{0, 0, 0}, {4, 1, 0}, 1.0, 0.5}, {{0, 0, 0}, {2, 0.5, 0}, 1.0, 0.75}};
+  CHECK(onSurface(m, {0, 0, 0}, 0));
+  CHECK(!onSurface(m, {-1e-12, 0, 0}, 0));
+  CHECK(onSurface(m, {-1e-12, 0, 0}, 1e-9));
+  CHECK(!onSurface(m, {-1e-6, 0, 0}, 1e-9));
+  CHECK(axisPointsOutside(m, twoWays) == 0);
+  const gk::Lines twoWaysOut = {{{-1e-6, 0, 0}, {4, 1, 0}, 1.0, 0.5}, {{-1e-6, 0, 0}, {2, 0.5, 0}, 1.0, 0.75}};
+  CHECK(axisPointsOutside(m, twoWaysOut) == 1);
   // Its shape for the union: 2 x 8 corners, the mesh's volume is the frustum's.
   CHECK(strutCorners(strut[0], 8).size() == 16);
   const double L = std::sqrt(17.0), A = 2 * std::sqrt(2.0);  // octagon area = 2 sqrt(2) r^2

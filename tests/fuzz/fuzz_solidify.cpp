@@ -1,0 +1,66 @@
+// fuzz_solidify.cpp: libFuzzer target for gk::solidify. The input's bytes are decoded into a
+// small strut graph (byte 0: polygon sides 3..18; byte 1: 1-8 nodes; 3 bytes a node, on a
+// 0.125 mm lattice so ends coincide, cross and overlap; then 4 bytes a strut: its two nodes,
+// or a stub of length 0, and a radius per end, 0.3-2 mm), solidified under a work limit.
+//
+// A GeomError (a refusal, or the work limit) is fine. Anything else escaping, a sanitizer
+// report, or a mesh solidify reports clean (no fallback node, detached strut or clash) that is
+// not closed, 2-manifold and outward oriented (tests/unit/solid_check.h) is a finding.
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <string>
+
+#include "solid_check.h"
+#include "solidify.h"
+
+namespace {
+
+[[noreturn]] void finding(const char* what, const std::string& detail = {}) {
+  std::fprintf(stderr, "fuzz_solidify: %s %s\n", what, detail.c_str());
+  std::abort();
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  if (size < 2) return 0;
+  gk::SolidifyOptions opt;
+  opt.sides = 3 + data[0] % 16;
+  opt.maxWork = 2e7;  // ~20 ms of hull work: a slow input is a hang only past that
+  const size_t nn = 1 + data[1] % 8;
+  size_t at = 2;
+  std::vector<gk::V3> nodes;
+  for (size_t i = 0; i < nn && at + 3 <= size; i++, at += 3)
+    nodes.push_back(gk::V3(int8_t(data[at]) * 0.125, int8_t(data[at + 1]) * 0.125, int8_t(data[at + 2]) * 0.125));
+  if (nodes.empty()) return 0;
+  gk::Lines segs;
+  for (; at + 4 <= size && segs.size() < 32; at += 4) {
+    const size_t a = data[at] % nodes.size(), b = data[at + 1] % (nodes.size() + 1);
+    gk::Seg s;
+    s.a = nodes[a];
+    s.b = b == nodes.size() ? nodes[a] : nodes[b];
+    s.ra = 0.3 + 1.7 * data[at + 2] / 255.0;
+    s.rb = 0.3 + 1.7 * data[at + 3] / 255.0;
+    segs.push_back(s);
+  }
+  if (segs.empty()) return 0;
+  try {
+    gk::SolidifyStats st;
+    const gk::Mesh m = gk::solidify(segs, opt, &st);
+    if (st.fallbackNodes || st.detachedStruts || st.clashes) return 0;
+    const solidcheck::Topology t = solidcheck::topology(m);
+    const std::string counts = std::to_string(t.boundaryEdges) + " boundary edges, " + std::to_string(t.overusedEdges) +
+                               " overused edges, " + std::to_string(t.fanVertices) + " pinched vertices, " +
+                               std::to_string(t.sameWayEdges) + " same-way edges, " + std::to_string(t.inwardShells) + " inward shells";
+    if (!t.closed() || !t.manifold() || !t.oriented()) finding("a mesh solidify reports clean is not a closed oriented 2-manifold:", counts);
+  } catch (const gk::GeomError&) {
+    // refused, or stopped by the work limit
+  } catch (const std::exception& e) {
+    finding("exception other than GeomError escaped solidify:", e.what());
+  } catch (...) {
+    finding("non-std exception escaped solidify");
+  }
+  return 0;
+}
