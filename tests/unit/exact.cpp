@@ -4,14 +4,18 @@
 
 #include <atomic>
 #include <cmath>
-#include <vector>
 
 namespace exact {
 namespace {
 
 std::atomic<long> gExact{0};
 
-using Exp = std::vector<double>;
+// An expansion with room for the largest one orient3d builds (192 components).
+struct Exp {
+  double v[192];
+  int n = 0;
+  void push(double x) { v[n++] = x; }
+};
 
 // a + b = x + y exactly, x = fl(a + b) (branch-free two-sum).
 inline void twoSum(double a, double b, double& x, double& y) {
@@ -26,46 +30,40 @@ inline void twoProd(double a, double b, double& x, double& y) {
   y = std::fma(a, b, -x);
 }
 
-// e + b, e an expansion.
-Exp grow(const Exp& e, double b) {
-  Exp h;
-  h.reserve(e.size() + 1);
+// e += b (in place: each component is read before its slot is written).
+void grow(Exp& e, double b) {
   double q = b;
-  for (double ei : e) {
+  int m = 0;
+  for (int k = 0; k < e.n; k++) {
     double s, err;
-    twoSum(q, ei, s, err);
-    if (err != 0) h.push_back(err);
+    twoSum(q, e.v[k], s, err);
+    if (err != 0) e.v[m++] = err;
     q = s;
   }
-  if (q != 0) h.push_back(q);
-  return h;
+  if (q != 0) e.v[m++] = q;
+  e.n = m;
 }
 
 Exp add(const Exp& e, const Exp& f) {
   Exp r = e;
-  for (double x : f) r = grow(r, x);
+  for (int k = 0; k < f.n; k++) grow(r, f.v[k]);
   return r;
 }
 
 Exp neg(Exp e) {
-  for (double& x : e) x = -x;
+  for (int k = 0; k < e.n; k++) e.v[k] = -e.v[k];
   return e;
-}
-
-Exp scale(const Exp& e, double b) {
-  Exp r;
-  for (double ei : e) {
-    double p, q;
-    twoProd(ei, b, p, q);
-    if (q != 0) r = grow(r, q);
-    if (p != 0) r = grow(r, p);
-  }
-  return r;
 }
 
 Exp mul(const Exp& e, const Exp& f) {
   Exp r;
-  for (double x : f) r = add(r, scale(e, x));
+  for (int j = 0; j < f.n; j++)
+    for (int k = 0; k < e.n; k++) {
+      double p, q;
+      twoProd(e.v[k], f.v[j], p, q);
+      if (q != 0) grow(r, q);
+      if (p != 0) grow(r, p);
+    }
   return r;
 }
 
@@ -73,12 +71,12 @@ Exp diff(double a, double b) {
   double x, y;
   twoSum(a, -b, x, y);
   Exp e;
-  if (y != 0) e.push_back(y);
-  if (x != 0) e.push_back(x);
+  if (y != 0) e.push(y);
+  if (x != 0) e.push(x);
   return e;
 }
 
-int sign(const Exp& e) { return e.empty() ? 0 : (e.back() > 0 ? 1 : -1); }
+int sign(const Exp& e) { return e.n == 0 ? 0 : (e.v[e.n - 1] > 0 ? 1 : -1); }
 
 // Relative error bounds of the floating-point evaluations below (a little above the rounding
 // analysis of each formula, differences included).

@@ -345,7 +345,11 @@ double rayUnionVolume(const gk::Lines& struts, int sides, double h) {
   const V3 r1 = normalized(cross({std::sin(a), std::cos(a), 0.2}, r0));
   const V3 r2 = cross(r0, r1);
   auto rot = [&](const V3& p) { return V3{dot(p, r1), dot(p, r2), dot(p, r0)}; };
-  struct Shape { std::vector<std::pair<V3, double>> planes; double x0, x1, y0, y1; };  // n.x <= d
+  struct Shape {
+    std::vector<std::pair<V3, double>> planes;  // n.x <= d
+    std::vector<std::pair<double, double>> outline;  // the projected corners' hull, in (x, y)
+    double x0, x1, y0, y1;
+  };
   std::vector<Shape> shapes;
   double X0 = INFINITY, Y0 = INFINITY;
   for (const gk::Seg& s : struts) {
@@ -371,23 +375,54 @@ double rayUnionVolume(const gk::Lines& struts, int sides, double h) {
       sh.x0 = std::min(sh.x0, p.x); sh.x1 = std::max(sh.x1, p.x);
       sh.y0 = std::min(sh.y0, p.y); sh.y1 = std::max(sh.y1, p.y);
     }
+    std::vector<std::pair<double, double>> pts;
+    for (const V3& p : c) pts.push_back({p.x, p.y});
+    std::sort(pts.begin(), pts.end());
+    std::vector<std::pair<double, double>> hull(2 * pts.size());
+    size_t k = 0;
+    auto turn = [](const auto& o, const auto& a, const auto& b) {
+      return (a.first - o.first) * (b.second - o.second) - (a.second - o.second) * (b.first - o.first);
+    };
+    for (size_t i = 0; i < pts.size(); hull[k++] = pts[i++])
+      while (k >= 2 && turn(hull[k - 2], hull[k - 1], pts[i]) <= 0) k--;
+    for (size_t i = pts.size() - 1, t = k + 1; i > 0; hull[k++] = pts[--i])
+      while (k >= t && turn(hull[k - 2], hull[k - 1], pts[i - 1]) <= 0) k--;
+    hull.resize(k);
+    sh.outline = hull;
     X0 = std::min(X0, sh.x0);
     Y0 = std::min(Y0, sh.y0);
     shapes.push_back(std::move(sh));
   }
-  // Chords per ray (ray (i, j) at X0 + (i + 0.5) h, Y0 + (j + 0.5) h), the shapes visited
-  // in order; rays hit by one shape only need no merging.
+  // Chords per ray (ray (i, j) at X0 + (i + 0.5) h, Y0 + (j + 0.5) h), each shape visiting
+  // only the rays inside its outline (the hull of its projected corners, widened by a pitch).
   double X1 = -INFINITY, Y1 = -INFINITY;
   for (const Shape& sh : shapes) { X1 = std::max(X1, sh.x1); Y1 = std::max(Y1, sh.y1); }
   if (shapes.empty()) return 0;
   const long nx = long((X1 - X0) / h) + 1, ny = long((Y1 - Y0) / h) + 1;
-  std::vector<std::vector<std::pair<double, double>>> chords(size_t(nx * ny));
+  struct Chord { uint32_t ray; float pad; double lo, hi; };
+  std::vector<Chord> chords;
+  double sumOfChords = 0;
   for (const Shape& sh : shapes) {
-    const long i0 = long(std::floor((sh.x0 - X0) / h)), i1 = std::min(nx - 1, long(std::floor((sh.x1 - X0) / h)));
-    const long j0 = long(std::floor((sh.y0 - Y0) / h)), j1 = std::min(ny - 1, long(std::floor((sh.y1 - Y0) / h)));
-    for (long i = std::max(0L, i0); i <= i1; i++)
-      for (long j = std::max(0L, j0); j <= j1; j++) {
-        const double x = X0 + (double(i) + 0.5) * h, y = Y0 + (double(j) + 0.5) * h;
+    const long i0 = std::max(0L, long(std::floor((sh.x0 - X0) / h))), i1 = std::min(nx - 1, long(std::floor((sh.x1 - X0) / h)));
+    const long j0 = std::max(0L, long(std::floor((sh.y0 - Y0) / h))), j1 = std::min(ny - 1, long(std::floor((sh.y1 - Y0) / h)));
+    for (long i = i0; i <= i1; i++) {
+      const double x = X0 + (double(i) + 0.5) * h;
+      // The column's rays inside the outline (a convex polygon): its y range at x.
+      double ylo = INFINITY, yhi = -INFINITY;
+      for (size_t e = 0; e < sh.outline.size(); e++) {
+        const auto& p = sh.outline[e];
+        const auto& q = sh.outline[(e + 1) % sh.outline.size()];
+        if ((p.first - x) * (q.first - x) > 0) continue;
+        const double y = p.first == q.first ? std::min(p.second, q.second) : p.second + (q.second - p.second) * (x - p.first) / (q.first - p.first);
+        const double y2 = p.first == q.first ? std::max(p.second, q.second) : y;
+        ylo = std::min(ylo, y);
+        yhi = std::max(yhi, y2);
+      }
+      if (!(ylo <= yhi)) continue;
+      const double slack = 1e-9 * (1 + std::fabs(ylo) + std::fabs(yhi));
+      const long ja = std::max(j0, long(std::floor((ylo - slack - Y0) / h - 0.5))), jb = std::min(j1, long(std::ceil((yhi + slack - Y0) / h - 0.5)));
+      for (long j = ja; j <= jb; j++) {
+        const double y = Y0 + (double(j) + 0.5) * h;
         double lo = -INFINITY, hi = INFINITY;
         for (const auto& [nrm, d] : sh.planes) {
           const double rhs = d - nrm.x * x - nrm.y * y;
@@ -396,22 +431,26 @@ double rayUnionVolume(const gk::Lines& struts, int sides, double h) {
           else if (rhs < 0) { lo = INFINITY; break; }
           if (!(lo < hi)) break;
         }
-        if (lo < hi) chords[size_t(i * ny + j)].push_back({lo, hi});
+        if (lo < hi) {
+          chords.push_back({uint32_t(i * ny + j), 0, lo, hi});
+          sumOfChords += hi - lo;
+        }
       }
+    }
   }
   // The union's chords, and (a control variate) the sum of the shapes' own chords: the shapes'
   // volumes are known exactly, so only the overlaps are left to the rays' discretisation.
-  double length = 0, sumOfChords = 0;
-  for (auto& v : chords) {
-    if (v.empty()) continue;
-    for (const auto& c : v) sumOfChords += c.second - c.first;
-    if (v.size() > 1) std::sort(v.begin(), v.end());
-    double lo = v[0].first, hi = v[0].second;
-    for (size_t k = 1; k < v.size(); k++) {
-      if (v[k].first > hi) { length += hi - lo; lo = v[k].first; }
-      hi = std::max(hi, v[k].second);
+  std::sort(chords.begin(), chords.end(), [](const Chord& a, const Chord& b) { return a.ray != b.ray ? a.ray < b.ray : a.lo < b.lo; });
+  double length = 0;
+  for (size_t k = 0; k < chords.size();) {
+    double lo = chords[k].lo, hi = chords[k].hi;
+    size_t e = k + 1;
+    for (; e < chords.size() && chords[e].ray == chords[k].ray; e++) {
+      if (chords[e].lo > hi) { length += hi - lo; lo = chords[e].lo; }
+      hi = std::max(hi, chords[e].hi);
     }
     length += hi - lo;
+    k = e;
   }
   double exactSum = 0;  // each shape a frustum of a regular polygon: L/3 (A + B + sqrt(AB))
   for (const gk::Seg& s : struts) {
