@@ -124,11 +124,14 @@ struct Builder {
 
 }  // namespace
 
+const char* const kFamilies[kFamilyCount] = {"star", "tree", "pair", "chain", "offnode"};
+
 gk::Lines randomGraph(uint64_t seed, std::string* kind) {
   Rng r(seed * 0x2545F4914F6CDD1Dull + 1);
   Builder b{r, {}, {}, {}, {}, r.chance(0.5)};
   b.addNode({0, 0, 0});
-  const int family = r.below(4);
+  const int pick = r.below(10);
+  const int family = pick < 3 ? 0 : pick < 6 ? 1 : pick < 8 ? 2 : pick < 9 ? 3 : 4;
   if (family == 0) {  // star: one node of valence 2..26, plus a few struts further out
     const int k = 2 + (r.chance(0.3) ? r.below(25) : r.below(6));
     for (int i = 0; i < k; i++) b.grow(0, true);
@@ -149,6 +152,20 @@ gk::Lines randomGraph(uint64_t seed, std::string* kind) {
       const double ra = b.endR(0), rb = radius(r);
       b.segs.push_back({b.nodes[0], b.nodes[0] + d * length(r, 0.5 * (ra + rb)), ra, rb});
     }
+  } else if (family == 4) {  // offnode: two struts overlapping with axes apart (no shared node)
+    const V3 d0 = randomDir(r);
+    const double r0 = radius(r), r1 = radius(r), L0 = r0 * r.uniform(2, 6);
+    b.segs.push_back({b.nodes[0], b.nodes[0] + d0 * L0, r0, b.perEnd ? radius(r) : r0});
+    V3 u, v;
+    gk::perpendicularFrame(d0, u, v);
+    const double a = r.uniform(0, 2 * std::numbers::pi), gap = (r0 + r1) * r.uniform(0.3, 1.0);
+    const V3 side = u * std::cos(a) + v * std::sin(a);
+    const V3 c = b.nodes[0] + d0 * (L0 * r.uniform(0.2, 0.8)) + side * gap;
+    std::vector<V3> used = {d0, -d0, side, -side};  // not parallel to the first, nor towards its axis
+    V3 d1;
+    if (!pickDir(r, used, d1)) d1 = cross(d0, side);
+    const double h0 = r1 * r.uniform(1, 3), h1 = r1 * r.uniform(1, 3);
+    b.segs.push_back({c - d1 * h0, c + d1 * h1, r1, b.perEnd ? radius(r) : r1});
   } else {  // chain: collinear struts end to end, tapering, some short
     const V3 d = randomDir(r);
     V3 p = b.nodes[0];
@@ -168,7 +185,7 @@ gk::Lines randomGraph(uint64_t seed, std::string* kind) {
   bool any = false;  // at least one strut of positive length (else there is no solid to check)
   for (const auto& s : b.segs) any |= norm(s.b - s.a) > 0;
   if (!any) b.segs.push_back({b.segs.empty() ? V3{0, 0, 0} : b.segs[0].a, (b.segs.empty() ? V3{0, 0, 0} : b.segs[0].a) + V3{0, 0, 3}, 1, 1});
-  if (kind) *kind = family == 0 ? "star" : family == 1 ? "tree" : family == 2 ? "pair" : "chain";
+  if (kind) *kind = kFamilies[family];
   return b.segs;
 }
 

@@ -2,7 +2,8 @@
 // a seed on any platform (own generator, no std distributions): 1-8 nodes, struts from length 0
 // (a stub) to several radii, a radius per strut end (0.3-2 mm, tapers), angles down to 10
 // degrees between struts at a node, up to 26 struts at a node, collinear and overlapping
-// struts, dangling ends, axis-aligned struts (exact coplanar faces) and translated frames.
+// struts, struts overlapping off their nodes, dangling ends, axis-aligned struts (exact coplanar
+// faces) and translated frames.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -21,7 +22,14 @@ struct Rng {
   bool chance(double p) { return uniform(0, 1) < p; }
 };
 
-// Graph number `seed`; kind (optional) names its family: star, tree, pair, chain.
+// The graph families, in kFamilies: star (one node of valence 2-26, 30 %), tree (2-8 nodes with
+// a few extra struts closing cycles, 30 %), pair (two struts at 10-180 degrees, 20 %), chain
+// (collinear struts end to end, 10 %), offnode (two struts overlapping with their axes apart, no
+// shared node, 10 %).
+constexpr int kFamilyCount = 5;
+extern const char* const kFamilies[kFamilyCount];
+
+// Graph number `seed`; kind (optional) names its family.
 gk::Lines randomGraph(uint64_t seed, std::string* kind = nullptr);
 
 // The smallest angle (degrees) between two struts that share an end point, over the graph

@@ -192,3 +192,18 @@ TEST_CASE("solid checks: the ray-integrated union against closed forms") {
     CHECK(node > frustum);
   }
 }
+
+TEST_CASE("solid checks: solidify's own output, joined and overlapping off its nodes") {
+  // Two struts at a node: one shell, no intersections. Two struts whose sleeves overlap with
+  // axes 1.5 apart (radius 1) and no shared node: two shells, and their sleeves cross.
+  const gk::Lines joined = {{{0, 0, 0}, {10, 0, 0}, 1, 1}, {{0, 0, 0}, {0, 10, 0}, 1, 1}};
+  const Mesh a = gk::solidify(joined, gk::SolidifyOptions{});
+  CHECK(topology(a).shells == 1);
+  CHECK(selfIntersections(a).pairs == 0);
+  const gk::Lines overlapping = {{{0, 0, 0}, {10, 0, 0}, 1, 1}, {{5, 1.5, -5}, {5, 1.5, 5}, 1, 1}};
+  const Mesh b = gk::solidify(overlapping, gk::SolidifyOptions{});
+  const Topology tb = topology(b);
+  CHECK(tb.closed());
+  CHECK(tb.shells == 2);
+  CHECK(selfIntersections(b).pairs > 0);
+}

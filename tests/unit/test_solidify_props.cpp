@@ -9,6 +9,7 @@
 // A failing graph is named by its seed; GMLRUN_PROP_SEED=S GMLRUN_PROP_N=1 reruns just it.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -37,7 +38,9 @@ struct Tally {
   size_t fails = 0;
   std::vector<uint64_t> seeds;  // the first few failing seeds
   std::string first;            // what the first failure measured
-  void fail(uint64_t seed, const std::string& what) {
+  size_t byFamily[strutgen::kFamilyCount] = {};
+  void fail(uint64_t seed, int family, const std::string& what) {
+    byFamily[family]++;
     if (fails++ == 0) first = what;
     if (seeds.size() < 8) seeds.push_back(seed);
   }
@@ -51,6 +54,7 @@ struct SweepResult {
   std::vector<Tally> t;
   std::string oracle;
   size_t failedGraphs = 0;
+  size_t perFamily[strutgen::kFamilyCount] = {};  // graphs checked
 };
 
 // solidify.h allows its hulls' snapping (~1e-7 of a node's size) on "every vertex lies on a prism".
@@ -104,12 +108,18 @@ SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
   std::vector<double> meshVolumes;
   std::vector<uint64_t> unionSeeds;
   std::vector<char> failed(n, 0);
+  std::vector<int> families(n, 0);
   const gk::SolidifyOptions opt;
   for (size_t k = 0; k < n; k++) {
     const uint64_t seed = seed0 + k;
-    const gk::Lines g = strutgen::randomGraph(seed);
+    std::string kind;
+    const gk::Lines g = strutgen::randomGraph(seed, &kind);
+    const int family = int(std::find(strutgen::kFamilies, strutgen::kFamilies + strutgen::kFamilyCount, kind) - strutgen::kFamilies);
     R.graphs++;
-    auto fail = [&](Prop p, const std::string& what) { R.t[p].fail(seed, what); failed[k] = 1; };
+    families[k] = family;
+    auto fail = [&](Prop p, const std::string& what) { R.t[p].fail(seed, family, what); failed[k] = 1; };
+    // solidify.h promises no intersections only where struts meet at nodes.
+    if (clean && kind == "offnode") { R.skipped++; continue; }
     gk::SolidifyStats st;
     gk::Mesh m;
     try {
@@ -121,6 +131,7 @@ SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
     }
     if (clean && (st.fallbackNodes || st.detachedStruts || st.clashes)) { R.skipped++; continue; }
     R.checked++;
+    R.perFamily[family]++;
     const Topology top = topology(m);
     if (!top.closed()) fail(kClosed, fmt("%.0f boundary edges, %.0f bad triangles", double(top.boundaryEdges), double(top.badTriangles)));
     if (!top.manifold()) fail(kManifold, fmt("%.0f edges used > 2 times, %.0f non-manifold vertices", double(top.overusedEdges), double(top.fanVertices)));
@@ -199,7 +210,7 @@ SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
       R.volumeChecked++;
       const double rel = u > 0 ? std::fabs(v - u) / u : INFINITY;
       if (rel > R.worstVolume) { R.worstVolume = rel; R.worstVolumeSeed = seed; }
-      if (!(rel <= 0.01)) { R.t[kVolume].fail(seed, fmt("volume %.6g, union %.6g", v, u)); failed[seed - seed0] = 1; }
+      if (!(rel <= 0.01)) { R.t[kVolume].fail(seed, families[seed - seed0], fmt("volume %.6g, union %.6g", v, u)); failed[seed - seed0] = 1; }
     }
     R.oracle += fmt("; %.0f graphs decided by the fine pitch", double(refined));
     R.oracle += fmt("; %.1f s coarse rays, %.1f s Manifold", tCoarse, tManifold) +
@@ -220,7 +231,9 @@ void print(const SweepResult& R, const char* title) {
     if (!t.fails) continue;
     std::printf("  %-28s %6zu fail (%.2f %%); first seeds:", t.name, t.fails, 100.0 * double(t.fails) / double(std::max<size_t>(R.checked, 1)));
     for (uint64_t s : t.seeds) std::printf(" %llu", (unsigned long long)s);
-    std::printf("; first: %s\n", t.first.c_str());
+    std::printf("; first: %s\n    by family:", t.first.c_str());
+    for (int f = 0; f < strutgen::kFamilyCount; f++) std::printf(" %s %zu/%zu", strutgen::kFamilies[f], t.byFamily[f], R.perFamily[f]);
+    std::printf("\n");
   }
   std::fflush(stdout);
 }
