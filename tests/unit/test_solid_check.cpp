@@ -160,10 +160,10 @@ TEST_CASE("solid checks: Manifold's union of strut shapes against closed forms")
   const gk::Seg far{{10, 0, 0}, {10, 0, 3}, 1.0, 1.0};
   UnionAnswer ans;
   std::string why;
-  if (!unionVolumes({{s}, {s, back}, {s, far}}, 8, ans, why)) {
-    MESSAGE("skipped: " << why);
-    return;
-  }
+  // Like the CLI tests' oracles, a missing Manifold fails (tests/run_all.sh installs it).
+  const bool ok = unionVolumes({{s}, {s, back}, {s, far}}, 8, ans, why);
+  INFO(why);
+  REQUIRE(ok);
   MESSAGE("Manifold's controls: " << ans.controls);
   const double L = std::sqrt(17.0), A = 2 * std::sqrt(2.0);
   const double v = L / 3 * (A + A * 0.25 + A * 0.5);
