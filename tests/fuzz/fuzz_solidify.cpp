@@ -5,7 +5,8 @@
 //
 // A GeomError (a refusal, or the work limit) is fine. Anything else escaping, a sanitizer
 // report, or a mesh solidify reports clean (no fallback node, detached strut or clash) that is
-// not closed, 2-manifold and outward oriented (tests/unit/solid_check.h) is a finding.
+// not closed, 2-manifold and outward oriented with one shell per piece it reports
+// (tests/unit/solid_check.h) is a finding.
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -55,6 +56,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                                " overused edges, " + std::to_string(t.fanVertices) + " pinched vertices, " +
                                std::to_string(t.sameWayEdges) + " same-way edges, " + std::to_string(t.inwardShells) + " inward shells";
     if (!t.closed() || !t.manifold() || !t.oriented()) finding("a mesh solidify reports clean is not a closed oriented 2-manifold:", counts);
+    if (t.shells != st.pieces) finding("shells and solidify's pieces differ:", std::to_string(t.shells) + " vs " + std::to_string(st.pieces));
   } catch (const gk::GeomError&) {
     // refused, or stopped by the work limit
   } catch (const std::exception& e) {
