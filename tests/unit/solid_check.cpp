@@ -238,14 +238,22 @@ Reach surfaceReach(const gk::Mesh& m, const gk::Lines& struts) {
     if (x > r.vertexWorst) r.vertexWorst = x;
     if (x > r.sampleWorst) { r.sampleWorst = x; r.where = p; }
   }
-  static const double w[4][3] = {{1 / 3.0, 1 / 3.0, 1 / 3.0}, {4 / 6.0, 1 / 6.0, 1 / 6.0},
-                                 {1 / 6.0, 4 / 6.0, 1 / 6.0}, {1 / 6.0, 1 / 6.0, 4 / 6.0}};
+  // Inside each triangle: the points of a barycentric grid of k steps (k = 5 for a small one,
+  // up to 12 so no two samples are farther apart than half the thinnest radius), corners and
+  // edges left out (the corners are the vertices).
+  double rmin = INFINITY;
+  for (const gk::Seg& s : struts) rmin = std::min({rmin, s.ra, s.rb});
   for (const auto& f : m.F) {
-    for (const auto& b : w) {
-      const V3 p = m.V[f[0]] * b[0] + m.V[f[1]] * b[1] + m.V[f[2]] * b[2];
-      const double x = reachOf(p, struts);
-      if (x > r.sampleWorst) { r.sampleWorst = x; r.where = p; }
-    }
+    const V3 &a = m.V[f[0]], &b = m.V[f[1]], &c = m.V[f[2]];
+    const double e = std::max({norm(b - a), norm(c - b), norm(a - c)});
+    const int k = std::clamp(int(std::ceil(e / (0.5 * rmin))), 5, 12);
+    for (int i = 1; i < k; i++)
+      for (int j = 1; i + j < k; j++) {
+        const double u = double(i) / k, v = double(j) / k;
+        const V3 p = a * (1 - u - v) + b * u + c * v;
+        const double x = reachOf(p, struts);
+        if (x > r.sampleWorst) { r.sampleWorst = x; r.where = p; }
+      }
   }
   return r;
 }

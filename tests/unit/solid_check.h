@@ -45,7 +45,8 @@ bool trianglesClash(const gk::V3* p, const uint32_t* ip, const gk::V3* q, const 
 // strut radius there (the radius interpolated at the nearest axis point): 1 on a strut's corner.
 struct Reach {
   double vertexWorst = 0;  // over the vertices
-  double sampleWorst = 0;  // over points inside the triangles (and the vertices)
+  double sampleWorst = 0;  // over points inside the triangles (a barycentric grid a triangle,
+                           // samples at most half the thinnest radius apart) and the vertices
   gk::V3 where;            // the worst sample point
 };
 Reach surfaceReach(const gk::Mesh& m, const gk::Lines& struts);

@@ -5,7 +5,8 @@
 //   "solidify props: claimed-clean graphs" (in the unit suite) checks, on the graphs solidify
 //     reports clean (no fallback node, detached strut or clash), what solidify.h promises today.
 //   "solidify props: sweep" (skipped unless asked: --no-skip, ctest label props) checks every
-//     graph against issue 17; GMLRUN_PROP_N graphs (default 10000) from GMLRUN_PROP_SEED (0).
+//     graph against issue 17; GMLRUN_PROP_N graphs (default 10000) from GMLRUN_PROP_SEED (0);
+//     GMLRUN_PROP_FAMILY=star (tree, pair, chain, offnode) checks that family's graphs only.
 // A failing graph is named by its seed; GMLRUN_PROP_SEED=S GMLRUN_PROP_N=1 reruns just it.
 #include <doctest/doctest.h>
 
@@ -109,6 +110,7 @@ SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
   std::vector<uint64_t> unionSeeds;
   std::vector<char> failed(n, 0);
   std::vector<int> families(n, 0);
+  const std::string onlyFamily = std::getenv("GMLRUN_PROP_FAMILY") ? std::getenv("GMLRUN_PROP_FAMILY") : "";
   const gk::SolidifyOptions opt;
   for (size_t k = 0; k < n; k++) {
     const uint64_t seed = seed0 + k;
@@ -118,6 +120,7 @@ SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
     R.graphs++;
     families[k] = family;
     auto fail = [&](Prop p, const std::string& what) { R.t[p].fail(seed, family, what); failed[k] = 1; };
+    if (!onlyFamily.empty() && kind != onlyFamily) { R.skipped++; continue; }
     // solidify.h promises no intersections only where struts meet at nodes.
     if (clean && kind == "offnode") { R.skipped++; continue; }
     gk::SolidifyStats st;
