@@ -231,12 +231,20 @@ double reachOf(const V3& p, const gk::Lines& struts) {
 
 }  // namespace
 
-Reach surfaceReach(const gk::Mesh& m, const gk::Lines& struts) {
+Reach surfaceReach(const gk::Mesh& m, const gk::Lines& struts, const std::vector<gk::NodeBound>* bounds, double tol) {
   Reach r;
+  // A point beyond r(1 + tol) of every axis must lie in a node bound (solidify's clearance).
+  auto bounded = [&](const V3& p, double x) {
+    if (!bounds || x <= 1 + tol) return;
+    for (const gk::NodeBound& b : *bounds)
+      if (norm(p - b.c) <= b.R + 1e-9 * (1 + norm(b.c))) return;
+    if (r.unbounded++ == 0) r.unboundedAt = p;
+  };
   for (const V3& p : m.V) {
     const double x = reachOf(p, struts);
     if (x > r.vertexWorst) r.vertexWorst = x;
     if (x > r.sampleWorst) { r.sampleWorst = x; r.where = p; }
+    bounded(p, x);
   }
   // Inside each triangle: the points of a barycentric grid of k steps (k = 5 for a small one,
   // up to 12 so no two samples are farther apart than half the thinnest radius), corners and
@@ -253,6 +261,7 @@ Reach surfaceReach(const gk::Mesh& m, const gk::Lines& struts) {
         const V3 p = a * (1 - u - v) + b * u + c * v;
         const double x = reachOf(p, struts);
         if (x > r.sampleWorst) { r.sampleWorst = x; r.where = p; }
+        bounded(p, x);
       }
   }
   return r;

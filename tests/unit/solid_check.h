@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "geom.h"
+#include "solidify.h"
 
 namespace solidcheck {
 
@@ -48,8 +49,13 @@ struct Reach {
   double sampleWorst = 0;  // over points inside the triangles (a barycentric grid a triangle,
                            // samples at most half the thinnest radius apart) and the vertices
   gk::V3 where;            // the worst sample point
+  size_t unbounded = 0;    // points beyond r(1 + tol) of every axis and outside every node bound
+  gk::V3 unboundedAt;      // the first of them
 };
-Reach surfaceReach(const gk::Mesh& m, const gk::Lines& struts);
+// bounds (optional): solidify's node bounds, each point beyond r(1 + tol) must lie in one of them
+// (its clearance guarantee, solidify.h).
+Reach surfaceReach(const gk::Mesh& m, const gk::Lines& struts, const std::vector<gk::NodeBound>* bounds = nullptr,
+                   double tol = 0);
 
 // Generalized winding number of the closed mesh about p (1 inside, 0 outside; reliable when p
 // is not within ~1e-9 of the surface).

@@ -197,9 +197,18 @@ TEST_CASE("solid checks: solidify's own output, joined and overlapping off its n
   // Two struts at a node: one shell, no intersections. Two struts whose sleeves overlap with
   // axes 1.5 apart (radius 1) and no shared node: two shells, and their sleeves cross.
   const gk::Lines joined = {{{0, 0, 0}, {10, 0, 0}, 1, 1}, {{0, 0, 0}, {0, 10, 0}, 1, 1}};
-  const Mesh a = gk::solidify(joined, gk::SolidifyOptions{});
+  gk::SolidifyStats st;
+  const Mesh a = gk::solidify(joined, gk::SolidifyOptions{}, &st);
   CHECK(topology(a).shells == 1);
   CHECK(selfIntersections(a).pairs == 0);
+  // Its node hull bulges past the radius (the hull spans the two rings), inside its node bound.
+  const std::vector<gk::NodeBound> none;
+  CHECK(surfaceReach(a, joined).sampleWorst > 1.02);
+  CHECK(surfaceReach(a, joined, &none, 1e-4).unbounded > 0);
+  CHECK(surfaceReach(a, joined, &st.nodeBounds, 1e-4).unbounded == 0);
+  std::vector<gk::NodeBound> shrunk = st.nodeBounds;
+  for (auto& b : shrunk) b.R *= 0.9;
+  CHECK(surfaceReach(a, joined, &shrunk, 1e-4).unbounded > 0);
   const gk::Lines overlapping = {{{0, 0, 0}, {10, 0, 0}, 1, 1}, {{5, 1.5, -5}, {5, 1.5, 5}, 1, 1}};
   const Mesh b = gk::solidify(overlapping, gk::SolidifyOptions{});
   const Topology tb = topology(b);

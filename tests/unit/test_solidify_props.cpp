@@ -3,7 +3,8 @@
 // an exact check, within the strut radius (+2 %) of the strut axes, every axis point inside,
 // and its volume within 1 % of Manifold's union of the same strut shapes.
 //   "solidify props: claimed-clean graphs" (in the unit suite) checks, on the graphs solidify
-//     reports clean (no fallback node, detached strut or clash), what solidify.h promises today.
+//     reports clean (no fallback node, detached strut or clash), what solidify.h promises today
+//     (topology, no self-intersection, vertices on the prisms, the clearance bound).
 //   "solidify props: sweep" (skipped unless asked: --no-skip, ctest label props) checks every
 //     graph against issue 17; GMLRUN_PROP_N graphs (default 10000) from GMLRUN_PROP_SEED (0);
 //     GMLRUN_PROP_FAMILY=star (tree, pair, chain, offnode) checks that family's graphs only.
@@ -69,9 +70,9 @@ void dump(uint64_t seed, const gk::Lines& g, const gk::SolidifyStats& st) {
     std::printf("  %.17g %.17g %.17g  %.17g %.17g %.17g  ra %.17g rb %.17g\n", s.a.x, s.a.y, s.a.z, s.b.x, s.b.y, s.b.z, s.ra, s.rb);
 }
 
-enum Prop { kRefused, kClosed, kManifold, kOriented, kShells, kDegenerate, kSelfX, kSurface, kVertex, kInside, kVolume, kProps };
+enum Prop { kRefused, kClosed, kManifold, kOriented, kShells, kDegenerate, kSelfX, kSurface, kVertex, kBounds, kInside, kVolume, kProps };
 const char* kNames[kProps] = {"refused (threw)", "closed", "manifold", "oriented", "one shell", "no degenerate triangle",
-                              "no self-intersection", "surface within r(1+2%)", "vertices within r(1+1e-4)",
+                              "no self-intersection", "surface within r(1+2%)", "vertices within r(1+1e-4)", "clearance: in r or node bounds",
                               "axis points inside", "volume within 1% of union"};
 
 std::string fmt(const char* f, double a, double b = 0) {
@@ -143,7 +144,10 @@ SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
     const Intersections x = selfIntersections(m);
     if (x.degenerate) fail(kDegenerate, fmt("%.0f triangles with collinear corners", double(x.degenerate)));
     if (x.pairs) fail(kSelfX, fmt("%.0f intersecting triangle pairs, first %.0f", double(x.pairs), double(x.firstA)) + fmt(" x %.0f", double(x.firstB)));
-    const Reach reach = surfaceReach(m, g);
+    const Reach reach = surfaceReach(m, g, &st.nodeBounds, kSnap);
+    if (reach.unbounded)
+      fail(kBounds, fmt("%.0f surface points beyond the radius and every node bound, first at x=%.6f", double(reach.unbounded), reach.unboundedAt.x) +
+                        fmt(" y=%.6f z=%.6f", reach.unboundedAt.y, reach.unboundedAt.z));
     R.worstVertex = std::max(R.worstVertex, reach.vertexWorst);
     if (reach.vertexWorst > 1 + kSnap) fail(kVertex, fmt("a vertex at %.9f x the radius", reach.vertexWorst));
     if (!clean) {
