@@ -45,8 +45,9 @@ void Interp::stepLimit() {
     raise(Err::interrupt, "Ctrl-C");
   }
   if (limits.maxSteps) {
+    // The message names curOp_: the operator whose work (chargeSteps, a metered kernel) ran past
+    // the limit. The loop clears it before it calls here for a step of its own.
     stepsLeft_ = 1;  // every further step fails too
-    curOp_ = nullptr;
     raise(Err::limitcheck, "the script ran more than --max-steps=" + std::to_string(limits.maxSteps) + " steps");
   }
   stepsLeft_ = UINT64_MAX;
@@ -151,13 +152,17 @@ static inline void setBool(Value* a, bool x) {
 // Whatever they do not cover (other types, too few operands, overflow, an error) goes to callOp,
 // which checks and reports exactly as before. Below the operand stack's base lie kStackGuard
 // null values, so a type test on a missing operand fails and sends it there too.
-void Interp::loop() {
+// Aligned to a cache line, with its jump targets on 32-byte boundaries (CMakeLists.txt): the
+// loop's speed depends on where its handlers fall in the fetch blocks, which otherwise moves
+// whenever code linked before it grows (the measured effect is in this line's commit message).
+[[gnu::aligned(64)]] void Interp::loop() {
   Frame* fp;
   for (;;) {
     // Every run sits on a Barrier frame, which ends this loop; quit and --max-steps make
     // stepsLeft_ reach zero, so one decrement covers both.
     if (heap.pending) collectGarbage();
     if (__builtin_expect(--stepsLeft_ == 0, 0)) {
+      curOp_ = nullptr;
       stepLimit();
       if (quitting_) return;
     }
@@ -169,8 +174,8 @@ void Interp::loop() {
         // switch: a tail call or a procedure pushed by an element is picked up here too.
         // ip, end and sp (the operand stack top) live in registers; SAVE writes them back to
         // fp->ip, curIp_ and osp_ before anything else may look: a call, an error, a new frame.
-        // fib(32) with bind: 0.49 s cpu before the fast paths and register-held ip/sp, 0.25 s after
-        // (same run, alternating); callgrind on fib(24): 105 M instructions before, 54 M after.
+        // (Held in memory, each element's push and pop went through them: with the fast paths this
+        // halves the instructions of a bound fib, bench/run's fib row.)
         const Value* ip = fp->ip;
         const Value* end = fp->end;
         Value* sp = osp_;
@@ -182,6 +187,7 @@ void Interp::loop() {
     const Value& pv_ = (procv);                              \
     if (__builtin_expect(--stepsLeft_ == 0, 0)) {            \
       SAVE();                                                \
+      curOp_ = nullptr;                                      \
       stepLimit();                                           \
       if (quitting_) return;                                 \
     }                                                        \
@@ -274,6 +280,7 @@ void Interp::loop() {
         goto lit;
       token:  // :x, !x, .a.b
         SAVE();
+        curOp_ = nullptr;  // no operator runs: a limit its allocation meets is the script's
         popIfLast(fp, ip == end);
         execToken(*v);
         goto general;
@@ -448,6 +455,7 @@ void Interp::loop() {
         sp = osp_;
         if (heap.pending) collectGarbage();
         if (__builtin_expect(--stepsLeft_ == 0, 0)) {
+          curOp_ = nullptr;
           stepLimit();
           if (quitting_) return;
         }
@@ -471,6 +479,7 @@ void Interp::loop() {
         SourceObj* s = static_cast<SourceObj*>(fp->owner);
         Value v;
         SrcPos p;
+        curOp_ = nullptr;  // reading allocates: a limit met there is the script's, not the last operator's
         if (!readObject(*s, v, p)) { estack.pop_back(); break; }
         curIp_ = nullptr;
         curTokPos_ = p;

@@ -14,6 +14,9 @@ typedef struct RTCSceneTy* RTCScene;
 
 namespace gk {
 
+// The one Embree device of the process, created on first use (scene.cpp).
+RTCDevice embreeDevice();
+
 // Precision. The mesh is kept in double; Embree gets a float copy and only decides WHICH
 // triangles a ray crosses (robust mode, watertight at shared edges) and which BVH nodes a
 // point query visits. Every number returned is then recomputed in double from the double
@@ -57,8 +60,8 @@ class Scene {
 
   // Bounds on the distance from p, cheaper than the distance for a point far from the
   // surface: lo <= distance <= hi with lo >= (1 - tol) * hi (tol at most 0.5). The search
-  // stops shrinking at (1 - tol) of the best distance found, so it opens few leaves; support
-  // on the main job went from 57 to ~21 ms CPU with tol 0.1. When nothing lies within maxDist,
+  // stops shrinking at (1 - tol) of the best distance found, so it opens few leaves (support
+  // and clearance ask with tol 0.1: a bound decides them). When nothing lies within maxDist,
   // hi is +inf and lo is maxDist.
   struct Bounds { double lo, hi; };
   Bounds distanceBounds(V3 p, double maxDist, double tol) const;
