@@ -25,6 +25,12 @@ namespace {
 
 }  // namespace
 
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  const std::string bad = solidcheck::selfTest();  // the checks prove themselves first
+  if (!bad.empty()) finding("the mesh checks fail their controls:", bad);
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size < 2) return 0;
   gk::SolidifyOptions opt;

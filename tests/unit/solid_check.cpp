@@ -337,6 +337,33 @@ size_t axisPointsOutside(const gk::Mesh& m, const gk::Lines& struts, V3* first) 
   return out;
 }
 
+std::string selfTest() {
+  std::string bad;
+  auto need = [&](bool ok, const char* what) { if (!ok) bad += std::string(bad.empty() ? "" : "; ") + what; };
+  // A closed cube, the same with a face missing, and one with a face flipped.
+  const std::vector<V3> cv = {{0, 0, 0}, {2, 0, 0}, {0, 2, 0}, {2, 2, 0}, {0, 0, 2}, {2, 0, 2}, {0, 2, 2}, {2, 2, 2}};
+  gk::Mesh cube{cv, {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4}, {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}}};
+  const Topology t = topology(cube);
+  need(t.closed() && t.manifold() && t.oriented() && t.shells == 1 && std::fabs(t.volume - 8) < 1e-12, "a closed cube");
+  gk::Mesh open = cube;
+  open.F.pop_back();
+  need(!topology(open).closed(), "a cube with a face missing");
+  gk::Mesh flipped = cube;
+  std::swap(flipped.F[0][1], flipped.F[0][2]);
+  need(!topology(flipped).oriented(), "a cube with a face flipped");
+  need(std::fabs(winding(cube, {1, 1, 1}) - 1) < 1e-9 && std::fabs(winding(cube, {3, 1, 1})) < 1e-9, "winding about a cube");
+  need(selfIntersections(cube).pairs == 0, "a cube's own triangles");
+  // A triangle dipping one ulp through another, one ulp short of it, touching it at a corner
+  // under another index, and sharing that corner's index.
+  const V3 a{0.1, 0.2, 0.3}, b{1.7, 0.3, 0.3}, c{0.4, 2.9, 0.3};
+  auto pair = [&](V3 d, V3 e, V3 f) { return selfIntersections(gk::Mesh{{a, b, c, d, e, f}, {{0, 1, 2}, {3, 4, 5}}}).pairs; };
+  need(pair({0.6, 0.7, std::nextafter(0.3, 0.0)}, {0.6, 0.9, 2}, {0.8, 0.7, 2}) == 1, "triangles crossing by one ulp");
+  need(pair({0.6, 0.7, std::nextafter(0.3, 1.0)}, {0.6, 0.9, 2}, {0.8, 0.7, 2}) == 0, "triangles one ulp apart");
+  need(pair(b, {2, 1, 2}, {2, 0, 2}) == 1, "triangles touching at a corner under two indices");
+  need(selfIntersections(gk::Mesh{{a, b, c, {2, 1, 2}, {2, 0, 2}}, {{0, 1, 2}, {1, 3, 4}}}).pairs == 0, "triangles sharing a corner");
+  return bad;
+}
+
 std::vector<V3> strutCorners(const gk::Seg& s, int sides) {
   std::vector<V3> c;
   const V3 d = s.b - s.a;

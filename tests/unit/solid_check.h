@@ -69,6 +69,12 @@ bool onSurface(const gk::Mesh& m, const gk::V3& p, double tol);
 // within 1e-9 (1 + |p|) (two struts leaving an end the same way end on a cap through it).
 size_t axisPointsOutside(const gk::Mesh& m, const gk::Lines& struts, gk::V3* first = nullptr);
 
+// The checks' controls, for a run to prove its checks before their verdicts count: a closed
+// cube (and open, and with a face flipped), winding numbers about it, triangles crossing or
+// missing by one ulp, touching at a corner under two indices or sharing it. Returns what
+// failed, empty when all pass.
+std::string selfTest();
+
 // The corners of the strut's shape: its regular n-gons at both ends (radius ra at a, rb at b),
 // in the frame solidify uses (gk::perpendicularFrame of the axis), 2n points; none when a == b.
 std::vector<gk::V3> strutCorners(const gk::Seg& s, int sides);

@@ -248,6 +248,7 @@ void print(const SweepResult& R, const char* title) {
 }  // namespace
 
 TEST_CASE("solidify props: claimed-clean graphs") {
+  REQUIRE(selfTest() == "");  // the checks' controls, in the same run
   const size_t n = size_t(envLong("GMLRUN_PROP_CLEAN_N", 1000));
   const SweepResult R = sweep(uint64_t(envLong("GMLRUN_PROP_SEED", 0)), n, true);
   print(R, "claimed-clean sweep");
@@ -256,6 +257,7 @@ TEST_CASE("solidify props: claimed-clean graphs") {
 }
 
 TEST_CASE("solidify props: sweep" * doctest::skip()) {
+  REQUIRE(selfTest() == "");  // the checks' controls, in the same run (the union's are in sweep())
   const size_t n = size_t(envLong("GMLRUN_PROP_N", 10000));
   const SweepResult R = sweep(uint64_t(envLong("GMLRUN_PROP_SEED", 0)), n, false);
   print(R, "issue-17 sweep");
