@@ -33,6 +33,7 @@ pkg_check_modules(LIB3MF REQUIRED lib3MF)
 find_library(LIB3MF_LIBRARY 3MF REQUIRED HINTS ${LIB3MF_LIBRARY_DIRS})
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(TBB REQUIRED)
 
 set(GML_WARNINGS -Wall -Wextra)
 
@@ -42,7 +43,8 @@ set(GML_WARNINGS -Wall -Wextra)
 file(GLOB KERNEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/ops/kernel/*.cpp ${PROJECT_SOURCE_DIR}/ops/system/*.cpp)
 add_library(gmlkernel STATIC ${KERNEL_SOURCES})
 target_include_directories(gmlkernel PUBLIC ${PROJECT_SOURCE_DIR}/ops/kernel ${PROJECT_SOURCE_DIR}/ops/system)
-target_link_libraries(gmlkernel PUBLIC embree OpenMeshCore TinyGLTF::TinyGLTF PNG::PNG ${LIB3MF_LIBRARY} Threads::Threads ${CMAKE_DL_LIBS} nlohmann_json::nlohmann_json)
+target_link_libraries(gmlkernel PUBLIC embree TinyGLTF::TinyGLTF PNG::PNG ${LIB3MF_LIBRARY} Threads::Threads ${CMAKE_DL_LIBS} nlohmann_json::nlohmann_json)
+target_link_libraries(gmlkernel PRIVATE TBB::tbb)  # parallel.cpp, the pool behind parallelFor
 target_include_directories(gmlkernel SYSTEM PRIVATE ${LIB3MF_INCLUDE_DIRS})
 target_compile_options(gmlkernel PRIVATE ${GML_WARNINGS})
 target_compile_definitions(gmlkernel PUBLIC _USE_MATH_DEFINES)
@@ -64,6 +66,12 @@ target_include_directories(gmlcore PUBLIC ${PROJECT_SOURCE_DIR}/interpreter ${PR
 target_link_libraries(gmlcore PUBLIC gmlkernel PkgConfig::READLINE nlohmann_json::nlohmann_json)
 target_compile_options(gmlcore PRIVATE ${GML_WARNINGS})
 target_compile_definitions(gmlcore PUBLIC GMLRUN_VERSION="${PROJECT_VERSION}")
+# The execution loop's jump targets on 32-byte boundaries (GCC; interp.cpp also aligns the loop
+# itself), so its speed does not change with whatever code the linker happens to put before it.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/interpreter/interp.cpp PROPERTIES
+                              COMPILE_OPTIONS "-falign-jumps=32;-falign-labels=32;-falign-loops=32")
+endif()
 
 # The HTML report's 3D view: three.js from npm (ops/viewer/package.json, pinned by its lock
 # file), installed into the build folder and inlined into every report. Without npm the build
@@ -204,6 +212,8 @@ endforeach()
 # The halves' overlap (issue 15), measured by test_octet and test_fit and asserted in one case
 # of its own, after them (a fixture: ctest -R test_overlap runs them too).
 set_tests_properties(cli/test_fit PROPERTIES FIXTURES_SETUP halves ENVIRONMENT GMLRUN_OVERLAP_DEFERRED=1)
+# the bust on a printer's bed (pack): a 400 mm frame cut into pieces, past the default 300 s
+set_tests_properties(cli/test_bed_bust PROPERTIES TIMEOUT 1800)
 set_tests_properties(cli/test_overlap PROPERTIES FIXTURES_REQUIRED halves)
 endif()  # Python3_FOUND
 
@@ -214,6 +224,9 @@ foreach(src ${BENCH_SOURCES})
   add_executable(bench_${name} ${src})
   target_link_libraries(bench_${name} PRIVATE gmlcore)
 endforeach()
+# OpenMesh is linked where it is used: the module above, and bench_mesh_io, which races the STL
+# reader against OpenMesh's.
+target_link_libraries(bench_mesh_io PRIVATE OpenMeshCore)
 
 # Fuzz targets (clang and libFuzzer): configure a separate build with
 #   CXX=clang++ cmake -S . -B build-fuzz -DGMLRUN_FUZZ=ON

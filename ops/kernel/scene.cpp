@@ -18,22 +18,8 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Build quality: on a 100k-triangle sphere (2 cores, loaded machine) MEDIUM and HIGH were
-// the same within noise: build 22-33 ms, all-hits line cast ~0.3 us, near-surface distance
-// ~1.2-1.4 us. MEDIUM is the default; Scene::Quality::High is there to re-measure.
-
-// One Embree device shared by every Scene (creating a device starts a thread pool). Each
-// Scene retains it, so it lives as long as the last Scene even during static destruction.
-RTCDevice sharedDevice() {
-  static std::mutex m;
-  static RTCDevice dev = nullptr;
-  std::lock_guard<std::mutex> lock(m);
-  if (!dev) {
-    dev = rtcNewDevice("verbose=0");
-    if (!dev) throw GeomError("Embree: cannot create a device: " + std::to_string(int(rtcGetDeviceError(nullptr))));
-  }
-  return dev;
-}
+// Build quality: MEDIUM, because HIGH's slower build bought no faster ray casts or distance
+// queries on a dense sphere; Scene::Quality::High is there to re-measure (bench_lattice).
 
 void checkDevice(RTCDevice dev, const char* what) {
   RTCError e = rtcGetDeviceError(dev);
@@ -157,11 +143,27 @@ bool pointQueryCallback(RTCPointQueryFunctionArguments* args) {
 
 }  // namespace
 
+// One Embree device for the process (creating a device starts a thread pool): every Scene and
+// the renderer's scenes. Each Scene retains it, so it lives as long as the last Scene even
+// during static destruction.
+RTCDevice embreeDevice() {
+  static std::mutex m;
+  static RTCDevice dev = nullptr;
+  std::lock_guard<std::mutex> lock(m);
+  if (!dev) {
+    // Traps off while the device starts: threads it starts would inherit the caller's mask.
+    FpTrapsOff fpOff;
+    dev = rtcNewDevice("verbose=0");
+    if (!dev) throw GeomError("Embree: cannot create a device: " + std::to_string(int(rtcGetDeviceError(nullptr))));
+  }
+  return dev;
+}
+
 Scene::Scene(const Mesh& mesh, Quality quality) : mesh_(mesh) {
   const size_t nv = mesh_.V.size(), nf = mesh_.F.size();
   if (nv > 0xFFFFFFFFu || nf > 0xFFFFFFFFu) throw GeomError("mesh too large for the ray-casting scene");
-  // The box of the referenced finite vertices, with plain comparisons (Box::add's fmin/fmax
-  // are library calls): the set-up outside Embree went from ~4.5 to ~1 ms on 70k triangles.
+  // The box of the referenced finite vertices, with plain comparisons: Box::add's fmin/fmax
+  // are library calls, which made this loop most of the set-up outside Embree.
   std::vector<uint8_t> used(nv, 0);
   for (const auto& f : mesh_.F)
     for (uint32_t i : f) {
@@ -178,7 +180,7 @@ Scene::Scene(const Mesh& mesh, Quality quality) : mesh_(mesh) {
   if (lo.x <= hi.x) box_.min = lo, box_.max = hi;
   scale_ = box_.empty() ? 1.0 : std::max(norm(box_.size()), 1e-300);
 
-  device_ = sharedDevice();
+  device_ = embreeDevice();
   rtcRetainDevice(device_);
   scene_ = rtcNewScene(device_);
   try {
@@ -209,7 +211,7 @@ Scene::Scene(const Mesh& mesh, Quality quality) : mesh_(mesh) {
         vb[4 * i + 2] = z;
         vb[4 * i + 3] = 0.0f;
         const double ex = v.x - x, ey = v.y - y, ez = v.z - z, e2 = ex * ex + ey * ey + ez * ez;
-        if (e2 > slack2 && std::isfinite(e2)) slack2 = e2;
+        if (std::isfinite(e2) && e2 > slack2) slack2 = e2;  // finite first: a NaN compared raises FE_INVALID
       }
       floatSlack_ = std::sqrt(slack2);
       for (size_t i = 0; i < nf; ++i)

@@ -12,7 +12,7 @@
 % pack_pads on the halves' segments, pack_pins on the solid halves, pack_unpinned when it
 % measures what lies past the plane.
 
-/pack_defaults [ /up "z" /pins 0 /pin_tolerance 0.2 /label "" /bed "" ] def
+/pack_defaults [ /up "z" /pins 3 /pin_tolerance 0.2 /label "" /bed "" ] def
 0 2 pack_defaults length 1 sub { pack_defaults exch 2 getinterval aload pop 1 index where { pop pop pop } { default } ifelse } for
 
 "font.gml" run
@@ -74,13 +74,18 @@
 
 % The pins' sizes for a cell of c mm: a pad (a thick strut, apothem pad: a fifth of the cell; at
 % a quarter, its rings pushed its neighbours' so far out that solidify merged them into clusters
-% too big to hull, on the teapot and the pig) under each pin and over each socket, the pin's apothem and height, the socket deeper than the pin is tall by the
-% tolerance (at least 0.3 mm, so that the pin never holds the summit off the base).
+% too big to hull, on the teapot and the pig) under each pin and over each socket, the pin's
+% apothem and height, the socket deeper than the pin is tall by the tolerance (at least 0.3 mm,
+% so that the pin never holds the summit off the base). A pad is thick for /run (the socket's:
+% its depth and 1 mm; the pin's and a blocker's: /prun), narrows to the strut radius over
+% /taper and meets its node as a plain strut /thin long: its node's other struts keep their
+% rings clear of the thick part, so solidify joins it as any strut (pack_pad).
 /pack_sizes {
   usereg !c
   :c 0.2 mul 4 min !pad
-  << /pad :pad /pin :pad 0.8 sub pin_tolerance sub /height :c 0.25 mul 4 min /depth :c 0.25 mul 4 min 0.3 pin_tolerance max add
-     /run :c 0.25 mul 4 min 1.3 add >>
+  :c 0.25 mul 4 min 0.3 pin_tolerance max add !depth
+  << /pad :pad /pin :pad 0.8 sub pin_tolerance sub /height :c 0.25 mul 4 min /depth :depth
+     /run :depth 1 add /prun 1 /taper radius 2 mul /thin radius 4 mul >>
 } def
 
 % below above solid p n lo hi h c pack_pads -> below' above' info: with pins, each half's
@@ -100,15 +105,15 @@
       :rp 2 mul radius add clearance add !keep
       % mark: an operator's error leaves its operands on the stack, cleared with the mark
       mark { :below :above :solid << /plane :p :n plane /lo :lo /hi :hi /step :h /keep :keep
-          /minrun :sz /run get 1 add /count pins /block :sz /pin get radius add 0.1 sub /pad :rp /pin :sz /pin get >> pinsites } stopped {
+          /minrun :sz /run get :sz pack_padlength /minpin :sz /prun get :sz pack_padlength /count pins /block :sz /pin get radius add 0.1 sub /pad :rp /pin :sz /pin get >> pinsites } stopped {
         cleartomark $error /message get !why
         "no registration pins: " :why concat warn
         :below :above << /count 0 /why :why >>
       } {
         !sites pop
-        [ :sites { aload pop { pop pop pop } { pop !qb !q :q :qb :sz :rp pack_pad } ifelse } forall ] lines !bp
-        [ :sites { aload pop pop !qa pop !q :q :qa :sz :rp pack_pad } forall ] lines !ap
-        :below :bp joinlines :above :ap joinlines
+        [ :sites { aload pop { pop pop pop } { pop !qb !q [ :q :qb :sz /prun get :sz :rp pack_pad ] lines } ifelse } forall ] !bp
+        [ :sites { aload pop !blk !qa pop !q [ :q :qa :blk { :sz /prun get } { :sz /run get } ifelse :sz :rp pack_pad ] lines } forall ] !ap
+        :below :bp :lo :hi pack_padded :above :ap :lo :hi pack_padded
         << /count 0 :sites { 3 get { 0 } { 1 } ifelse add } forall
            /places [ :sites { dup 3 get { pop } { 0 get } ifelse } forall ]
            /blockers [ :sites { dup 3 get { 0 get } { pop } ifelse } forall ] /pin_apothem_mm :sz /pin get
@@ -120,16 +125,27 @@
   } ifelse
 } def
 
-% q end sizes rp pack_pad -> [p q ra rb]...: a pad from q on the plane to the node end, straight
-% (radius rp) for the run, narrowing to the strut radius halfway to the end, then a plain strut:
-% a segment's every clearance test uses its larger radius, so a pad thick at the lattice node
-% would push that node's rings out and merge it with its neighbours.
+% q end run sizes rp pack_pad -> [p q ra rb]...: a pad from q on the plane to the half's node end:
+% thick (radius rp) for run, narrowing to the strut radius over the taper, then a plain strut to
+% the node, the thin length at least (pinsites puts the node at pack_padlength or more): a
+% segment's every clearance test in solidify uses its larger radius, so a pad thick near the
+% node would push the node's rings out and merge it with its neighbours.
 /pack_pad {
-  usereg !rp !sz !e !q
-  :e :q dist !len  :e :q sub normalize !dir
-  :q :dir :sz /run get mul add !m
-  :q :dir :sz /run get :len add 0.5 mul mul add !m2
+  usereg !rp !sz !run !e !q
+  :e :q sub normalize !dir
+  :q :dir :run mul add !m  :m :dir :sz /taper get mul add !m2
   [ :q :m :rp :rp ] [ :m :m2 :rp radius ] [ :m2 :e radius radius ]
+} def
+% run sizes pack_padlength -> mm: the least length of a pad thick for run
+/pack_padlength { usereg !sz !run  :run :sz /taper get add :sz /thin get add } def
+
+% segs [pad ...] lo hi pack_padded -> segs': the half's segments cleared round the pads (padclear:
+% a stub beside a pad or a strut passing it would be hulled with it into a blob), rid of what
+% that cut loose, and the pads added
+/pack_padded {
+  usereg !hi !lo !pads !segs
+  :segs :pads 0.5 padclear :lo :hi keepconnected pop pop
+  :pads { joinlines } forall
 } def
 
 % base summit p n info pack_pins -> base' summit' info': the pins built on the base's flat face
@@ -269,14 +285,32 @@
   :al /ink known { [ "summit label" :al /ink get :lift translate (0.05,0.1,0.2) ] } if
 } def
 
+% blabel n distance pack_label_camera -> camera: the base's label seen square on from distance mm
+/pack_label_camera {
+  usereg !dd !n !bl
+  :bl /centre get !c
+  << /eye :c :bl /face_normal get :dd mul add /target :c /up :n /fov 30 >>
+} def
+
 % blabel base n prefix pack_label_closeup: STEM_label.png, the base's label seen square on from
 % 100 mm, with its ink
 /pack_label_closeup {
   usereg !prefix !n !base !bl
   :bl /ink known {
-    :bl /centre get !c
-    [ [ "base" :base (0.85,0.55,0.2) ] [ "base label" :bl /ink get (0.15,0.1,0.05) ] ] !parts
-    :parts << /eye :c :bl /face_normal get 100 mul add /target :c /up :n /fov 30 >> [ 800 400 ] :prefix "_label.png" concat render
+    [ [ "base" :base (0.85,0.55,0.2) ] [ "base label" :bl /ink get (0.15,0.1,0.05) ] ]
+      :bl :n 100 pack_label_camera [ 800 400 ] :prefix "_label.png" concat render
+  } if
+} def
+
+% blabel base n pack_preview_camera -> camera: the preview's (n up, the rest fitted), and with a
+% label a close-up of it in the corner (360 x 120 px, the text across two thirds of it: in the
+% whole view its 5 mm letters are a few pixels tall and cannot be read)
+/pack_preview_camera {
+  usereg !n !base !bl
+  << /up :n >>
+  :bl /ink known {
+    dup /inset [ [ [ "base" :base (0.85,0.55,0.2) ] [ "base label" :bl /ink get (0.15,0.1,0.05) ] ]
+      :bl :n :bl /width_mm get 1.5 mul 3 div 15 tan 2 mul div pack_label_camera [ 360 120 ] ] put
   } if
 } def
 
@@ -292,7 +326,9 @@
   << /base :below :mesh :copt coverage /summit :above :mesh :copt coverage
      /both :below :above joinlines :mesh :copt coverage >> !before
   radius clearance add !d
-  << /lo :lo /hi :hi /step :h /keep :d /radius radius /reach :reach /within :c 2 mul >> !fopt
+  % each half's feelers end where its way off would cut them (demould, as after them)
+  << /lo :lo /hi :hi /step :h /keep :d /radius radius /reach :c 0.85 mul /within :c 2 mul /pull [ :solid :n neg :d ] >> !bopt
+  << /lo :lo /hi :hi /step :h /keep :d /radius radius /reach :c 0.85 mul /within :c 2 mul /pull [ :solid :n :d ] >> !aopt
   [ ] !rounds  0 !added
   0 1 2 { pop
     % face centres a little nearer than a cell too: a vertex of theirs may lie past it
@@ -300,8 +336,8 @@
     :pts length 0 eq { exit } if
     [ :pts { dup :p sub :n dot 0 lt { } { pop } ifelse } forall ] !bpts
     [ :pts { dup :p sub :n dot 0 lt { pop } if } forall ] !apts
-    :below :mesh :bpts :fopt feelers !binfo :solid :n neg :d demould pop !bf
-    :above :mesh :apts :fopt feelers !ainfo :solid :n :d demould pop !af
+    :below :mesh :bpts :bopt feelers !binfo :solid :n neg :d demould pop !bf
+    :above :mesh :apts :aopt feelers !ainfo :solid :n :d demould pop !af
     :below :bf joinlines :lo :hi keepconnected pop pop !below
     :above :af joinlines :lo :hi keepconnected pop pop !above
     :rounds [ << /places :pts length /base :binfo /summit :ainfo /kept :bf length :af length add >> ] concat !rounds
@@ -310,13 +346,19 @@
   } for
   << /base :below :mesh :copt coverage /summit :above :mesh :copt coverage
      /both :below :above joinlines :mesh :copt coverage >> !after
+  % the places still farther than a cell, and of them those that are undercuts: a feeler would
+  % reach them but for the half's way off the artefact
+  :below :above joinlines :mesh << /limit :c /most 64 /solid :solid >> unsupported !left
+  [ :left { dup :p sub :n dot 0 lt { } { pop } ifelse } forall ] :below :mesh 3 -1 roll :bopt feelers exch pop /undercut get
+  [ :left { dup :p sub :n dot 0 lt { pop } if } forall ] :above :mesh 3 -1 roll :aopt feelers exch pop /undercut get add !under
   :after /both get /max_mm get :c le { null } {
     "after " :rounds length 0 fixed concat " rounds of feelers, " concat :after /both get /max_mm get 1 fixed concat
-    " mm of the artefact's surface lie farther than a cell from every strut: near those places no node of the half has a straight way to them that keeps the clearance, stays clear of other struts and lets the artefact out (an undercut or a deep hollow)" concat
+    " mm of the artefact's surface lie farther than a cell from every strut, at " concat :left length 0 fixed concat " places; " concat
+    :under 0 fixed concat " of them are undercuts: a strut there would stand in the way as the half comes off (the parting plane's side of them must lift across them), the others have no node of the half with a straight way to them that keeps the clearance and stays clear of other struts (a deep hollow)" concat
   } ifelse !why
   :below :above
   << /reach_mm :reach /cell_mm :c /rule "distance from the artefact's vertices and face centres to the nearest strut's centre line; share: the area of faces whose centre is within reach_mm"
-     /before :before /after :after /feelers_added :added /rounds :rounds /why :why >>
+     /before :before /after :after /feelers_added :added /rounds :rounds /places_left :left length /undercuts :under /why :why >>
 } def
 
 % below above mesh solid reach c pack_bands -> parts...: the artefact for the GLB in four parts
@@ -369,15 +411,15 @@
         :segs :pt :e plane split !sa !sb
         :sz /pad get sides 180 exch div cos div !rp
         mark { :sb :sa :solid << /plane :pt :e plane /lo :slo /hi :shi /step :h /keep :rp 2 mul radius add clearance add
-            /minrun :sz /run get 1 add /count 3 /block :sz /pin get radius add 0.1 sub /pad :rp /pin :sz /pin get
+            /minrun :sz /run get :sz pack_padlength /minpin :sz /prun get :sz pack_padlength /count 3 /block :sz /pin get radius add 0.1 sub /pad :rp /pin :sz /pin get
             /pull [ :pax :plo :phi :sz /run get 1 add 2 :h mul add ] >> pinsites } stopped {
           cleartomark $error /message get !why
           "a bed cut at " :x 1 fixed concat " mm has no joint: " concat :why concat warn
           << /axis :ax /at_mm :x /point :pt /normal :e /places [ ] /why :why >>
         } {
           !sites pop
-          :segs [ :sites { aload pop { pop pop pop } { pop !qb !q :q :qb :sz :rp pack_pad } ifelse } forall ] lines joinlines
-          [ :sites { aload pop pop !qa pop !q :q :qa :sz :rp pack_pad } forall ] lines joinlines !segs
+          :segs [ :sites { aload pop { pop pop pop } { pop !qb !q [ :q :qb :sz /prun get :sz :rp pack_pad ] lines } ifelse } forall
+            :sites { aload pop !blk !qa pop !q [ :q :qa :blk { :sz /prun get } { :sz /run get } ifelse :sz :rp pack_pad ] lines } forall ] :lo :hi pack_padded !segs
           << /axis :ax /at_mm :x /point :pt /normal :e /places [ :sites { dup 3 get { pop } { 0 get } ifelse } forall ]
              /blockers [ :sites { dup 3 get { 0 get } { pop } ifelse } forall ] /box [ :slo :shi ] >>
         } ifelse
