@@ -41,8 +41,10 @@ struct Tally {
   std::vector<uint64_t> seeds;  // the first few failing seeds
   std::string first;            // what the first failure measured
   size_t byFamily[strutgen::kFamilyCount] = {};
-  void fail(uint64_t seed, int family, const std::string& what) {
+  size_t byShortest[4] = {};  // by the graph's shortest strut over its radius: < 1, < 2, < 4, more
+  void fail(uint64_t seed, int family, int shortest, const std::string& what) {
     byFamily[family]++;
+    byShortest[shortest]++;
     if (fails++ == 0) first = what;
     if (seeds.size() < 8) seeds.push_back(seed);
   }
@@ -57,7 +59,18 @@ struct SweepResult {
   std::string oracle;
   size_t failedGraphs = 0;
   size_t perFamily[strutgen::kFamilyCount] = {};  // graphs checked
+  size_t perShortest[4] = {};
 };
+
+// The bucket of a graph's shortest strut of positive length, over its larger end radius.
+int shortestBucket(const gk::Lines& g) {
+  double q = INFINITY;
+  for (const gk::Seg& s : g) {
+    const double L = norm(s.b - s.a);
+    if (L > 0) q = std::min(q, L / std::max(s.ra, s.rb));
+  }
+  return q < 1 ? 0 : q < 2 ? 1 : q < 4 ? 2 : 3;
+}
 
 // solidify.h allows its hulls' snapping (~1e-7 of a node's size) on "every vertex lies on a prism".
 constexpr double kSnap = 1e-4;
@@ -110,7 +123,7 @@ SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
   std::vector<double> meshVolumes;
   std::vector<uint64_t> unionSeeds;
   std::vector<char> failed(n, 0);
-  std::vector<int> families(n, 0);
+  std::vector<int> families(n, 0), shortests(n, 0);
   const std::string onlyFamily = std::getenv("GMLRUN_PROP_FAMILY") ? std::getenv("GMLRUN_PROP_FAMILY") : "";
   const gk::SolidifyOptions opt;
   for (size_t k = 0; k < n; k++) {
@@ -120,7 +133,9 @@ SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
     const int family = int(std::find(strutgen::kFamilies, strutgen::kFamilies + strutgen::kFamilyCount, kind) - strutgen::kFamilies);
     R.graphs++;
     families[k] = family;
-    auto fail = [&](Prop p, const std::string& what) { R.t[p].fail(seed, family, what); failed[k] = 1; };
+    const int shortest = shortestBucket(g);
+    shortests[k] = shortest;
+    auto fail = [&](Prop p, const std::string& what) { R.t[p].fail(seed, family, shortest, what); failed[k] = 1; };
     if (!onlyFamily.empty() && kind != onlyFamily) { R.skipped++; continue; }
     // solidify.h promises no intersections only where struts meet at nodes.
     if (clean && kind == "offnode") { R.skipped++; continue; }
@@ -136,6 +151,7 @@ SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
     if (clean && (st.fallbackNodes || st.detachedStruts || st.clashes)) { R.skipped++; continue; }
     R.checked++;
     R.perFamily[family]++;
+    R.perShortest[shortest]++;
     const Topology top = topology(m);
     if (!top.closed()) fail(kClosed, fmt("%.0f boundary edges, %.0f bad triangles", double(top.boundaryEdges), double(top.badTriangles)));
     if (!top.manifold()) fail(kManifold, fmt("%.0f edges used > 2 times, %.0f non-manifold vertices", double(top.overusedEdges), double(top.fanVertices)));
@@ -194,7 +210,9 @@ SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
     } else {
       uint64_t worst = 0;
       coarseError = 0;
+      size_t unanswered = 0;  // Manifold could not build the union (a null volume)
       for (size_t i = 0; i < nm; i++) {
+        if (!std::isfinite(ans.volumes[i]) || !(ans.volumes[i] > 0)) { unanswered++; continue; }
         coarseError = std::max(coarseError, std::fabs(coarse[i] - ans.volumes[i]) / ans.volumes[i]);
         fine[i] = rayUnionVolume(unionGraphs[i], opt.sides, rayPitch(unionGraphs[i], kFine));
         const double e = std::fabs(fine[i] - ans.volumes[i]) / ans.volumes[i];
@@ -202,7 +220,8 @@ SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
       }
       R.oracle = "Manifold's controls: " + ans.controls + fmt("; ray union (fine) within %.4f %% of Manifold on %.0f graphs", 100 * R.rayError, double(nm)) +
                  fmt(" (worst: seed %.0f)", double(worst)) + fmt(", coarse within %.4f %%", 100 * coarseError) + fmt(" on %.0f", double(nm));
-      R.rayProved = nm > 0 && R.rayError <= 0.002;
+      if (unanswered) R.oracle += fmt("; Manifold gave no volume for %.0f graphs", double(unanswered));
+      R.rayProved = nm > 0 && unanswered == 0 && R.rayError <= 0.002;
     }
     size_t refined = 0;
     for (size_t i = 0; i < nu; i++) {
@@ -217,7 +236,7 @@ SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
       R.volumeChecked++;
       const double rel = u > 0 ? std::fabs(v - u) / u : INFINITY;
       if (rel > R.worstVolume) { R.worstVolume = rel; R.worstVolumeSeed = seed; }
-      if (!(rel <= 0.01)) { R.t[kVolume].fail(seed, families[seed - seed0], fmt("volume %.6g, union %.6g", v, u)); failed[seed - seed0] = 1; }
+      if (!(rel <= 0.01)) { R.t[kVolume].fail(seed, families[seed - seed0], shortests[seed - seed0], fmt("volume %.6g, union %.6g", v, u)); failed[seed - seed0] = 1; }
     }
     R.oracle += fmt("; %.0f graphs decided by the fine pitch", double(refined));
     R.oracle += fmt("; %.1f s coarse rays, %.1f s Manifold", tCoarse, tManifold) +
@@ -240,6 +259,9 @@ void print(const SweepResult& R, const char* title) {
     for (uint64_t s : t.seeds) std::printf(" %llu", (unsigned long long)s);
     std::printf("; first: %s\n    by family:", t.first.c_str());
     for (int f = 0; f < strutgen::kFamilyCount; f++) std::printf(" %s %zu/%zu", strutgen::kFamilies[f], t.byFamily[f], R.perFamily[f]);
+    static const char* const bucket[4] = {"<1", "1-2", "2-4", ">=4"};
+    std::printf("; by shortest strut length/radius:");
+    for (int b = 0; b < 4; b++) std::printf(" %s %zu/%zu", bucket[b], t.byShortest[b], R.perShortest[b]);
     std::printf("\n");
   }
   std::fflush(stdout);
