@@ -325,6 +325,8 @@ Value solidifyStats(Interp& I, const gk::SolidifyStats& st, const gk::Mesh& m) {
   putInt(d, "joined_ends", st.joinedEnds);
   putInt(d, "clashes", st.clashes);
   putInt(d, "detached_struts", st.detachedStruts);
+  putInt(d, "union_clusters", st.unionClusters);
+  putInt(d, "union_triangles", st.unionTriangles);
   putInt(d, "pieces", st.pieces);
   putInt(d, "vertices", m.V.size());  // with the part's triangles: the solid's size in memory
   // node_bounds: a ball B(c, R) per node hull, which the hull lies inside; the rest of the solid

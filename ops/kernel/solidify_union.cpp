@@ -11,7 +11,7 @@ namespace gk::solidify_detail {
 namespace {
 
 // Grid steps per (smallest) strut radius of a union; a second try halves the step.
-constexpr double kStepsPerRadius = 6;
+constexpr double kStepsPerRadius = 4;
 // How far (grid steps) an outgoing strut's piece runs past its ring, where it is cut open.
 constexpr double kExtension = 1.5;
 // Grid points a union may use (8 bytes each).
@@ -242,7 +242,9 @@ void Solidifier::frustumPiece(uint32_t i, double x0, double x1, bool flush, Conv
 }
 
 // The hull of node v's strut ends' polygons (clipped to the kept side where the flush plane
-// cuts them): it fills the notches between the struts' flat ends.
+// cuts them) shrunk to half about the node: it holds the node well inside the union, while the
+// union stays that of the struts themselves (a full hull of polygons of different radii reaches
+// past every strut's radius where they meet).
 bool Solidifier::nodePiece(uint32_t v, ConvexPiece& p) {
   pts.clear();
   size_t ends = 0;
@@ -256,6 +258,7 @@ bool Solidifier::nodePiece(uint32_t v, ConvexPiece& p) {
   }
   if (ends < 2) return false;
   const V3 o = g.nodes[v];
+  for (V3& q : pts) q = o + (q - o) * 0.5;
   double E = 0;
   for (const V3& q : pts) E = std::max({E, std::fabs(q.x - o.x), std::fabs(q.y - o.y), std::fabs(q.z - o.z)});
   if (!(E > 0)) return false;
@@ -301,10 +304,10 @@ bool Solidifier::loopAngles(uint32_t end, std::vector<uint32_t>& ids, std::vecto
   return true;
 }
 
-// A union cluster's mesh: node hulls, internal struts whole, outgoing struts to a little past
+// A union cluster's mesh: node fillers, internal struts whole, outgoing struts to a little past
 // their rings (clipped behind the other rings they come near, so that only the strut itself
-// crosses its ring's plane), cut open at each ring. Tries a grid of radius/6, then radius/12.
-// Returns false (nothing emitted) when neither gives one clean loop a ring.
+// crosses its ring's plane), cut open at each ring. Tries grids of radius/4, /8 and /12.
+// Returns false (nothing emitted) when none gives one clean loop a ring.
 bool Solidifier::emitUnion(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me) {
   unionGather(root, members, mb, me);
   double Rmin = kHuge;
@@ -315,7 +318,7 @@ bool Solidifier::emitUnion(uint32_t root, const std::vector<uint32_t>& members, 
   }
   if (!(Rmin < kHuge) || !(Rmin > 0)) return false;
   std::vector<double> ang;
-  for (int attempt = 0; attempt < 2; ++attempt) {
+  for (int attempt = 0; attempt < 3; ++attempt) {
     const double hs = Rmin / (kStepsPerRadius * (attempt + 1));
     uConvex.clear();
     uCuts.clear();

@@ -1,0 +1,78 @@
+# test_joints.py: joints for thick struts in small cells (issue 17). Two small shared scans framed
+# at 4 mm cells with 0.75 mm struts, where solidify joins many nodes across struts too short for
+# rings: the run must go through (it was refused as "too thick for the cell"), each half must be
+# one manifold part in PrusaSlicer, the clearance certified, the halves not overlapping (Manifold).
+# A strut thinner than min_radius is refused in one line, exit status 2.
+# Usage: test_joints.py GMLRUN. Exit 77 (skip) when ../shared/artefacts is absent.
+import json
+import os
+import sys
+import tempfile
+
+import oracle
+from common import GMLRUN, ROOT, run, check, finish
+
+SHARED = os.path.join(os.path.dirname(ROOT), "shared", "artefacts")
+SCANS = [("mug.obj", "cm"), ("pig.stl", "mm")]
+
+
+def frame(d, name, units):
+    out = os.path.join(d, name.split(".")[0])
+    rc, so, se = run(["scripts/octet_truss.gml", os.path.join(SHARED, name), "-o", out, "-D", "units=" + units,
+                      "-D", "cell=4", "-D", "radius=0.75"], cwd=ROOT, timeout=1500)
+    if not check(rc == 0, "%s at 4 mm cells, 0.75 mm struts: framed (exit 0)" % name, (se or so)[-2000:]):
+        return None
+    rep = json.load(open(os.path.join(out, name.split(".")[0] + "_report.json")))
+    return out, rep
+
+
+def main():
+    if not all(os.path.exists(os.path.join(SHARED, n)) for n, _ in SCANS):
+        print("skip: %s is absent" % SHARED)
+        sys.exit(77)
+    with tempfile.TemporaryDirectory() as d:
+        # The refusal first (cheap): a strut thinner than min_radius.
+        rc, so, se = run(["scripts/octet_truss.gml", os.path.join(SHARED, "pig.stl"), "-o", os.path.join(d, "thin"),
+                          "-D", "cell=4", "-D", "radius=0.1"], cwd=ROOT, timeout=600)
+        lines = [ln for ln in se.strip().splitlines() if ln.strip()]
+        check(rc == 2 and len(lines) == 1 and "min_radius" in lines[0],
+              "radius 0.1 mm is refused in one line naming min_radius (exit 2)", "%d: %s" % (rc, se.strip()))
+        prusa = oracle.prove_prusa(check, run)
+        why = oracle.manifold_missing()
+        mani = why is None and oracle.prove_manifold(check)
+        if why:
+            print("note: no Manifold oracle: %s" % why)
+        for name, units in SCANS:
+            r = frame(d, name, units)
+            if not r:
+                continue
+            out, rep = r
+            files = []
+            for part in rep["parts"][:2]:
+                stl = part["file"]
+                stl = stl if os.path.isabs(stl) else os.path.join(ROOT, stl)
+                files.append(stl)
+                sol = part["solid"]
+                check(sol["clearance_guaranteed"], "%s %s: clearance certified (lower bound %s mm)"
+                      % (name, part["name"], sol["clearance_lower_bound_mm"]))
+                check(sol.get("detached_struts", 0) == 0 and sol.get("fallback_nodes", 0) == 0,
+                      "%s %s: no detached struts, no fallback nodes (%s, %s; %s unions)"
+                      % (name, part["name"], sol.get("detached_struts"), sol.get("fallback_nodes"), sol.get("union_clusters")))
+                if prusa:
+                    objs = oracle.prusa_objects(stl)
+                    check(len(objs) == 1 and objs[0].get("manifold") == "yes" and objs[0].get("number_of_parts") == "1",
+                          "%s %s: PrusaSlicer reads one manifold part" % (name, part["name"]), json.dumps(objs)[:800])
+            if mani and len(files) == 2:
+                ans = oracle.manifold([{"volume": files[0]}, {"volume": files[1]}, {"intersect": files}])
+                for a, part in zip(ans[:2], rep["parts"][:2]):
+                    check(a["status"] == "NoError" and abs(a["volume"] - part["volume_mm3"]) <= 1e-3 * part["volume_mm3"],
+                          "%s %s: Manifold finds a valid manifold of the report's volume (%s, %.1f vs %.1f mm3)"
+                          % (name, part["name"], a["status"], a["volume"] or 0, part["volume_mm3"]))
+                x = ans[2]
+                check(x["status"] == "NoError" and abs(x["volume"] or 0) < 1e-3,
+                      "%s: the halves do not overlap (intersection %s mm3)" % (name, x["volume"]))
+    finish()
+
+
+if __name__ == "__main__":
+    main()
