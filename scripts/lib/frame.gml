@@ -72,6 +72,7 @@
   cell 0 gt /cell "cell must be a positive number of mm" frame_param
   cells 0 ge /cells "cells must be 0 (use cell) or a positive number of cells along the longest side" frame_param
   radius 0 gt /radius "radius must be a positive number of mm" frame_param
+  radius min_radius ge /radius "radius must be at least min_radius, the thinnest strut that prints (-D min_radius=..., default 0.2 mm)" frame_param
   sides type /integertype eq { sides 3 ge sides 64 le and } { false } ifelse /sides "sides must be a whole number from 3 to 64" frame_param
   [ "solidify" "prism" ] false exch { joints eq or } forall /joints "joints must be solidify or prism" frame_param
   clearance 0 ge /clearance "clearance must be 0 or more mm" frame_param
