@@ -80,11 +80,18 @@ struct SolidifyStats {
 //     ring is then a face of it, which is removed, and the strut's sleeve (2n triangles) is
 //     stitched to the two rings, sharing their vertices;
 //   - a dangling end is capped flat;
-//   - a strut too short for the rings at its two ends joins its nodes into one hull (which
-//     then also contains that strut); a dangling end that comes closer to another strut's axis
-//     than the sum of their radii (a strut eroded just short of a node) is hulled together
-//     with that strut's nearer node; both repeat until every sleeve fits; merging stops at 8
-//     junctions a hull, and a strut still too short then is its own closed prism (detachedStruts);
+//   - a strut too short for the rings at its two ends joins its nodes into a cluster (and a
+//     dangling end that comes closer to another strut's axis than the sum of their radii joins
+//     that strut's nearer node). Where no cluster passes 4 junctions (opt.hullClusters), a
+//     cluster is one hull, as before. Otherwise every cluster is the union of its pieces (node
+//     fillers, its struts whole, its outgoing struts to their rings), meshed by joint_union.h
+//     on a grid of radius/4 (then /8, /12) with its vertices on the exact union, cut open at
+//     each ring, where the sleeve is lofted onto the cut's loop; a union's rings clear only the
+//     pieces that reach past them, so a cluster grows only through short struts and pieces
+//     that overlap its struts. A cluster whose rings do not settle (struts overlapping along
+//     their length) is one hull, up to 8 junctions, past which a too-short strut is its own
+//     closed prism (detachedStruts); a union that no grid cuts cleanly is one hull too
+//     (fallbackNodes);
 //   - with opt.flushPlane, strut ends whose polygon crosses the plane (ends cut by split, and
 //     junctions on the plane) use the strut clipped to the frame's side of the plane (its
 //     section in the plane where it crosses, never past the strut's own extent): the node, or
@@ -92,13 +99,14 @@ struct SolidifyStats {
 //     opt.minFlushAngle to the plane are not clipped (they cross it as they are).
 // Every vertex lies on the boundary of some strut's prism, within the strut's extent (up to
 // the hulls' snapping, ~1e-7 of a node's size), so the solid never reaches farther from the
-// axes than the prisms do.
+// axes than the prisms do; a union's triangles lie on chords of its surface.
 // Clearance guarantee (stats->nodeBounds): every point of the output solid (surface and
 // inside) either lies within radius of a point of the input centre lines (sleeves, caps, flat
 // ends: the radius at that point, ra..rb interpolated, within the hulls' snapping) or lies
 // inside one of the balls B(c, R) in stats->nodeBounds, one per node hull emitted (single
 // nodes, merged and joined clusters, fallback nodes; a flat hull is not emitted, so it has
-// none). A hull is convex, so its ball is the one about c through its farthest vertex. So the
+// none) and one per union (about its box centre through its farthest vertex; its loops are
+// pulled in to the strut radius, so the sleeves lofted onto them stay within the struts). A hull is convex, so its ball is the one about c through its farthest vertex. So the
 // solid keeps a clearance d from a surface when the centre lines do (distance >= radius + d)
 // and every ball does (distance from c >= R + d).
 // Throws GeomError unless 3 <= sides <= 64, or when an end radius would be <= 0.
