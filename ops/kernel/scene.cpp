@@ -26,6 +26,10 @@ void checkDevice(RTCDevice dev, const char* what) {
   if (e != RTC_ERROR_NONE) throw GeomError(std::string("Embree error ") + std::to_string(int(e)) + " while " + what);
 }
 
+// The point a + e (num / den) on an edge from a, or a itself when den is not positive (the edge
+// is degenerate).
+V3 onEdge(V3 a, V3 e, double num, double den) { return den > 0 ? a + e * (num / den) : a; }
+
 // Closest point to p on triangle (a, b, c), double precision (Ericson, RTCD 5.1.5). Handles
 // degenerate triangles (it then returns a point on an edge or vertex).
 V3 closestOnTriangle(V3 p, V3 a, V3 b, V3 c) {
@@ -36,23 +40,14 @@ V3 closestOnTriangle(V3 p, V3 a, V3 b, V3 c) {
   double d3 = dot(ab, bp), d4 = dot(ac, bp);
   if (d3 >= 0 && d4 <= d3) return b;
   double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
-    double den = d1 - d3;
-    return den > 0 ? a + ab * (d1 / den) : a;
-  }
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return onEdge(a, ab, d1, d1 - d3);
   V3 cp = p - c;
   double d5 = dot(ab, cp), d6 = dot(ac, cp);
   if (d6 >= 0 && d5 <= d6) return c;
   double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
-    double den = d2 - d6;
-    return den > 0 ? a + ac * (d2 / den) : a;
-  }
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return onEdge(a, ac, d2, d2 - d6);
   double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
-    double den = (d4 - d3) + (d5 - d6);
-    return den > 0 ? b + (c - b) * ((d4 - d3) / den) : b;
-  }
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return onEdge(b, c - b, d4 - d3, (d4 - d3) + (d5 - d6));
   double sum = va + vb + vc;
   if (!(sum > 0)) {  // degenerate (collinear) triangle: best of the three edges
     auto onSeg = [&](V3 s, V3 e) {
