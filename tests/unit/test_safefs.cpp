@@ -13,26 +13,20 @@
 #include "mesh_io.h"
 #include "safefs.h"
 #include "sandbox.h"
+#include "temp_tree.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Tree {
-  fs::path root;
-  Tree() {
-    root = fs::temp_directory_path() / ("gml_safefs_unit_" + std::to_string(::getpid()));
-    fs::remove_all(root);
-    fs::create_directories(root / "in" / "sub");
-    fs::create_directories(root / "out");
-    fs::create_directories(root / "other");
+struct Tree : TempTree {
+  Tree() : TempTree("safefs") {
     std::ofstream(root / "in" / "sub" / "a.txt") << "inside\n";
     std::ofstream(root / "other" / "secret") << "outside\n";
     fs::create_directory_symlink(root / "other", root / "in" / "away");
     ::mkfifo((root / "in" / "pipe").c_str(), 0600);
     root = gml::resolvePath(root);
   }
-  ~Tree() { fs::remove_all(root); }
 };
 
 }  // namespace

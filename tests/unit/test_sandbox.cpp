@@ -9,26 +9,20 @@
 #include "errors.h"
 #include "sandbox.h"
 #include "tempfiles.h"
+#include "temp_tree.h"
 
 namespace fs = std::filesystem;
 using gml::Sandbox;
 
 namespace {
 
-struct TempTree {
-  fs::path root;
-  TempTree() {
-    root = fs::temp_directory_path() / ("gml_sandbox_unit_" + std::to_string(::getpid()));
-    fs::remove_all(root);
-    fs::create_directories(root / "in" / "sub");
-    fs::create_directories(root / "out");
-    fs::create_directories(root / "other");
+struct Tree : TempTree {
+  Tree() : TempTree("sandbox") {
     std::ofstream(root / "in" / "a.gml") << "1\n";
     std::ofstream(root / "other" / "secret") << "x\n";
     fs::create_symlink(root / "other" / "secret", root / "in" / "link");
     root = gml::resolvePath(root);
   }
-  ~TempTree() { fs::remove_all(root); }
 };
 
 bool refused(const std::function<void()>& f) {
@@ -51,7 +45,7 @@ TEST_CASE("pathUnder compares whole components") {
 }
 
 TEST_CASE("the sandbox: reads under its folders, writes inside the output folder, follows symlinks") {
-  TempTree t;
+  Tree t;
   Sandbox sb;
   sb.active = true;
   sb.allowReadDir(t.root / "in");
