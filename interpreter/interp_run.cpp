@@ -71,7 +71,8 @@ bool Interp::handleError(const Error& e, size_t base, RunResult& res) {
   std::string m = posString(currentPos()) + ": " + errName(e.code);
   if (curOp_) m += std::string(" in '") + curOp_->name + "'";
   if (!e.msg.empty()) m += ": " + e.msg;
-  m += "\n" + traceback();
+  m += '\n';  // appended: "\n" + traceback() trips GCC 12's -Wrestrict false positive (PR 105329)
+  m += traceback();
   if (e.whole) m = "gmlrun: " + e.msg + "\n";
   res.ok = false;
   res.err = e.code;
