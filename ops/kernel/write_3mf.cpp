@@ -4,8 +4,11 @@
 
 #include <Model/COM/NMR_DLLInterfaces.h>
 
+#include "hash.h"
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 
@@ -15,6 +18,34 @@ namespace {
 using namespace NMR;
 
 [[noreturn]] void fail(const std::string& path, const std::string& why) { throw GeomError("cannot write '" + path + "': " + why); }
+
+// A UUID from the content (RFC 9562's version 8, for names made by the writer): lib3mf would draw
+// random ones, and a 3MF of the same frame then differed from run to run in those bytes alone.
+std::string contentUuid(uint64_t h) {
+  const uint64_t hi = hashCombine(h, 1), lo = hashCombine(h, 2);
+  char b[40];
+  std::snprintf(b, sizeof b, "%08x-%04x-%04x-%04x-%012llx", unsigned(hi >> 32), unsigned(hi >> 16) & 0xFFFFu,
+                (unsigned(hi) & 0x0FFFu) | 0x8000u, (unsigned(lo >> 48) & 0x3FFFu) | 0x8000u,
+                static_cast<unsigned long long>(lo & 0xFFFFFFFFFFFFull));
+  return b;
+}
+
+// The hash of a part: its name, vertices (as written, float) and triangles.
+uint64_t partHash(const std::string& name, const std::vector<MODELMESHVERTEX>& v, const std::vector<MODELMESHTRIANGLE>& t) {
+  uint64_t h = hashMix(name.size() + 1);
+  for (unsigned char c : name) h = hashCombine(h, c);
+  for (const auto& x : v) {
+    uint32_t w[3];
+    std::memcpy(w, x.m_fPosition, sizeof w);
+    h = hashCombine(h, uint64_t(w[0]) | uint64_t(w[1]) << 32);
+    h = hashCombine(h, w[2]);
+  }
+  for (const auto& x : t) {
+    h = hashCombine(h, uint64_t(x.m_nIndices[0]) | uint64_t(x.m_nIndices[1]) << 32);
+    h = hashCombine(h, x.m_nIndices[2]);
+  }
+  return h;
+}
 
 // Releases a lib3mf handle at scope exit.
 struct Handle {
@@ -77,6 +108,7 @@ void save3mf(const std::vector<ScenePart>& parts, const std::string& path, Outpu
   lib3mf_basematerial_getresourceid(materials.p, &groupId);
   std::vector<MODELMESHVERTEX> verts;
   std::vector<MODELMESHTRIANGLE> tris;
+  uint64_t build = 0, index = 0;
   for (const ScenePart& part : parts) {
     const Mesh& m = *part.mesh;
     if (m.F.empty()) continue;
@@ -100,7 +132,13 @@ void save3mf(const std::vector<ScenePart>& parts, const std::string& path, Outpu
       fail(path, lastError(mesh.p, "colour '" + part.name + "'"));
     Handle item;
     if (lib3mf_model_addbuilditem(model.p, mesh.p, nullptr, &item.p) != LIB3MF_OK) fail(path, lastError(model.p, "add a build item"));
+    const uint64_t h = hashCombine(partHash(part.name, verts, tris), ++index);
+    build = hashCombine(build, h);
+    if (lib3mf_object_setuuidutf8(mesh.p, contentUuid(h).c_str()) != LIB3MF_OK ||
+        lib3mf_builditem_setuuidutf8(item.p, contentUuid(hashCombine(h, 3)).c_str()) != LIB3MF_OK)
+      fail(path, lastError(model.p, "name '" + part.name + "'"));
   }
+  if (lib3mf_model_setbuilduuidutf8(model.p, contentUuid(build).c_str()) != LIB3MF_OK) fail(path, lastError(model.p, "name the build"));
   Handle writer;
   if (lib3mf_model_querywriter(model.p, "3mf", &writer.p) != LIB3MF_OK) fail(path, lastError(model.p, "make a writer"));
   Sink sink;
