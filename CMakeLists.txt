@@ -66,10 +66,10 @@ target_include_directories(gmlcore PUBLIC ${PROJECT_SOURCE_DIR}/interpreter ${PR
 target_link_libraries(gmlcore PUBLIC gmlkernel PkgConfig::READLINE nlohmann_json::nlohmann_json)
 target_compile_options(gmlcore PRIVATE ${GML_WARNINGS})
 target_compile_definitions(gmlcore PUBLIC GMLRUN_VERSION="${PROJECT_VERSION}")
-# The execution loop's jump targets on 32-byte boundaries (GCC; interp.cpp also aligns the loop
-# itself), so its speed does not change with whatever code the linker happens to put before it.
+# The execution loop's jump targets on 32-byte boundaries (GCC; interp_loop.cpp aligns the loop
+# to 64), so its speed does not change with whatever code the linker happens to put before it.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(${PROJECT_SOURCE_DIR}/interpreter/interp.cpp PROPERTIES
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/interpreter/interp_loop.cpp PROPERTIES
                               COMPILE_OPTIONS "-falign-jumps=32;-falign-labels=32;-falign-loops=32")
 endif()
 
