@@ -1,5 +1,5 @@
 // control.cpp: control operators. Each pushes a frame on the execution stack and returns; the
-// loop in interp.cpp does the iterating, so nothing here recurses.
+// loop in interp_loop.cpp does the iterating, so nothing here recurses.
 #include <unordered_set>
 
 #include "opkit.h"
