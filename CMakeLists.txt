@@ -66,11 +66,12 @@ target_include_directories(gmlcore PUBLIC ${PROJECT_SOURCE_DIR}/interpreter ${PR
 target_link_libraries(gmlcore PUBLIC gmlkernel PkgConfig::READLINE nlohmann_json::nlohmann_json)
 target_compile_options(gmlcore PRIVATE ${GML_WARNINGS})
 target_compile_definitions(gmlcore PUBLIC GMLRUN_VERSION="${PROJECT_VERSION}")
-# The execution loop's jump targets on 32-byte boundaries (GCC; interp_loop.cpp aligns the loop
-# to 64), so its speed does not change with whatever code the linker happens to put before it.
+# The execution loop's jump targets and loops on 32-byte boundaries (GCC; interp_loop.cpp aligns
+# the loop to 64), so its speed does not change with whatever code the linker happens to put
+# before it. Not -falign-labels: its padding falls in paths that run through it (fib slower).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(${PROJECT_SOURCE_DIR}/interpreter/interp_loop.cpp PROPERTIES
-                              COMPILE_OPTIONS "-falign-jumps=32;-falign-labels=32;-falign-loops=32")
+                              COMPILE_OPTIONS "-falign-jumps=32;-falign-loops=32")
 endif()
 
 # The HTML report's 3D view: three.js from npm (ops/viewer/package.json, pinned by its lock
