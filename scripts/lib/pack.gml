@@ -327,8 +327,8 @@
      /both :below :above joinlines :mesh :copt coverage >> !before
   radius clearance add !d
   % each half's feelers end where its way off would cut them (demould, as after them)
-  << /lo :lo /hi :hi /step :h /keep :d /radius radius /reach :c 0.85 mul /within :c 2 mul /pull [ :solid :n neg :d ] >> !bopt
-  << /lo :lo /hi :hi /step :h /keep :d /radius radius /reach :c 0.85 mul /within :c 2 mul /pull [ :solid :n :d ] >> !aopt
+  << /lo :lo /hi :hi /step :h /keep :d /radius radius /reach :reach /within :c 2 mul /pull [ :solid :n neg :d ] >> !bopt
+  << /lo :lo /hi :hi /step :h /keep :d /radius radius /reach :reach /within :c 2 mul /pull [ :solid :n :d ] >> !aopt
   [ ] !rounds  0 !added
   0 1 2 { pop
     % face centres a little nearer than a cell too: a vertex of theirs may lie past it
