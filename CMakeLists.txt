@@ -33,6 +33,7 @@ pkg_check_modules(LIB3MF REQUIRED lib3MF)
 find_library(LIB3MF_LIBRARY 3MF REQUIRED HINTS ${LIB3MF_LIBRARY_DIRS})
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(TBB REQUIRED)
 
 set(GML_WARNINGS -Wall -Wextra)
 
@@ -42,7 +43,8 @@ set(GML_WARNINGS -Wall -Wextra)
 file(GLOB KERNEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/ops/kernel/*.cpp ${PROJECT_SOURCE_DIR}/ops/system/*.cpp)
 add_library(gmlkernel STATIC ${KERNEL_SOURCES})
 target_include_directories(gmlkernel PUBLIC ${PROJECT_SOURCE_DIR}/ops/kernel ${PROJECT_SOURCE_DIR}/ops/system)
-target_link_libraries(gmlkernel PUBLIC embree OpenMeshCore TinyGLTF::TinyGLTF PNG::PNG ${LIB3MF_LIBRARY} Threads::Threads ${CMAKE_DL_LIBS} nlohmann_json::nlohmann_json)
+target_link_libraries(gmlkernel PUBLIC embree TinyGLTF::TinyGLTF PNG::PNG ${LIB3MF_LIBRARY} Threads::Threads ${CMAKE_DL_LIBS} nlohmann_json::nlohmann_json)
+target_link_libraries(gmlkernel PRIVATE TBB::tbb)  # parallel.cpp, the pool behind parallelFor
 target_include_directories(gmlkernel SYSTEM PRIVATE ${LIB3MF_INCLUDE_DIRS})
 target_compile_options(gmlkernel PRIVATE ${GML_WARNINGS})
 target_compile_definitions(gmlkernel PUBLIC _USE_MATH_DEFINES)
@@ -64,6 +66,12 @@ target_include_directories(gmlcore PUBLIC ${PROJECT_SOURCE_DIR}/interpreter ${PR
 target_link_libraries(gmlcore PUBLIC gmlkernel PkgConfig::READLINE nlohmann_json::nlohmann_json)
 target_compile_options(gmlcore PRIVATE ${GML_WARNINGS})
 target_compile_definitions(gmlcore PUBLIC GMLRUN_VERSION="${PROJECT_VERSION}")
+# The execution loop's jump targets on 32-byte boundaries (GCC; interp.cpp also aligns the loop
+# itself), so its speed does not change with whatever code the linker happens to put before it.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/interpreter/interp.cpp PROPERTIES
+                              COMPILE_OPTIONS "-falign-jumps=32;-falign-labels=32;-falign-loops=32")
+endif()
 
 # The HTML report's 3D view: three.js from npm (ops/viewer/package.json, pinned by its lock
 # file), installed into the build folder and inlined into every report. Without npm the build
@@ -98,6 +106,15 @@ target_link_libraries(unit_tests PRIVATE gmlcore doctest::doctest)
 target_compile_options(unit_tests PRIVATE ${GML_WARNINGS})
 target_compile_definitions(unit_tests PRIVATE GML_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(unit_tests TEST_PREFIX "unit/")
+# Issue 17's solidify property sweep (tests/unit/test_solidify_props.cpp; skipped in the unit
+# suite): ctest -L props, registered disabled until solidify passes it (-DGMLRUN_PROPS=ON runs
+# it); GMLRUN_PROP_N graphs (default 10000), GMLRUN_PROP_SEED the first seed.
+option(GMLRUN_PROPS "Run the solidify property sweep (issue 17) with the tests" OFF)
+add_test(NAME props/solidify COMMAND unit_tests "--test-case=solidify props: sweep" --no-skip)
+set_tests_properties(props/solidify PROPERTIES LABELS props TIMEOUT 1800)
+if(NOT GMLRUN_PROPS)
+  set_tests_properties(props/solidify PROPERTIES DISABLED TRUE)
+endif()
 
 # The script-driven tests need Python 3; building gmlrun does not (tests/run_all.sh installs it).
 # Debian's own python3 first: python3-open3d is installed for it, and a version manager's shim
@@ -207,6 +224,9 @@ foreach(src ${BENCH_SOURCES})
   add_executable(bench_${name} ${src})
   target_link_libraries(bench_${name} PRIVATE gmlcore)
 endforeach()
+# OpenMesh is linked where it is used: the module above, and bench_mesh_io, which races the STL
+# reader against OpenMesh's.
+target_link_libraries(bench_mesh_io PRIVATE OpenMeshCore)
 
 # Fuzz targets (clang and libFuzzer): configure a separate build with
 #   CXX=clang++ cmake -S . -B build-fuzz -DGMLRUN_FUZZ=ON
