@@ -141,10 +141,13 @@
 
 % segs [pad ...] lo hi pack_padded -> segs': the half's segments cleared round the pads (padclear:
 % a stub beside a pad or a strut passing it would be hulled with it into a blob), rid of what
-% that cut loose, and the pads added
+% that cut loose, and the pads added. Pads stand near the box's corners, so a piece cut loose
+% there still touches the box: a half that was one piece keeps its largest (keeplargest), else
+% the pieces that touch the box (keepconnected).
 /pack_padded {
   usereg !hi !lo !pads !segs
-  :segs :pads 0.5 padclear :lo :hi keepconnected pop pop
+  :segs :lo :hi keeplargest pop exch pop 0 eq { { keeplargest } } { { keepconnected } } ifelse !keep
+  :segs :pads 0.5 padclear :lo :hi :keep pop pop
   :pads { joinlines } forall
 } def
 
