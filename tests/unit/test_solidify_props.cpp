@@ -1,7 +1,8 @@
 // test_solidify_props.cpp: property tests of solidify on random small strut graphs (issue 17's
 // measure): each output closed, 2-manifold, oriented, one shell, free of self-intersections by
-// an exact check, within the strut radius (+2 %) of the strut axes, every axis point inside,
-// and its volume within 1 % of Manifold's union of the same strut shapes.
+// an exact check, within the strut radius (+2 %) of the strut axes (else in a node bound),
+// every axis point inside, and its volume within 1 % of the union of the same strut shapes (the
+// ray-integrated union, proved each run against Manifold's on the first 150 graphs).
 //   "solidify props: claimed-clean graphs" (in the unit suite) checks, on the graphs solidify
 //     reports clean (no fallback node, detached strut or clash), what solidify.h promises today
 //     (topology, no self-intersection, vertices on the prisms, the clearance bound).
