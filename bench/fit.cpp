@@ -37,7 +37,8 @@ int main(int argc, char** argv) {
     for (double y = cb.min.y; y <= cb.max.y; y += 5) l.push_back({{x, y, cb.min.z - 5}, {x, y, cb.max.z + 5}});
   double sup = 0;
   double tsu = benchutil::median(5, [&] { sup = supportLength(l, sc, 6.75); });
-  std::printf("closeholes %8.2f ms\nshadow     %8.2f ms\npullblocked %7.2f ms (%zu vertices, %zu blocked)\n"
-              "support    %8.2f ms (%zu lines, %.0f mm)\n",
-              tc * 1e3, ts * 1e3, tr * 1e3, capped.V.size(), nb, tsu * 1e3, l.size(), sup);
+  std::printf(
+      "closeholes %8.2f ms\nshadow     %8.2f ms\npullblocked %7.2f ms (%zu vertices, %zu blocked)\n"
+      "support    %8.2f ms (%zu lines, %.0f mm)\n",
+      tc * 1e3, ts * 1e3, tr * 1e3, capped.V.size(), nb, tsu * 1e3, l.size(), sup);
 }

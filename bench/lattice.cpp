@@ -72,11 +72,16 @@ int main(int argc, char** argv) {
   unsigned threads = 0;
   bool high = false, job = false;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = unsigned(std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--high")) high = true;
-    else if (!std::strcmp(argv[i], "--job")) job = true;
-    else path = argv[i];
+    if (!std::strcmp(argv[i], "--runs") && i + 1 < argc)
+      runs = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc)
+      threads = unsigned(std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--high"))
+      high = true;
+    else if (!std::strcmp(argv[i], "--job"))
+      job = true;
+    else
+      path = argv[i];
   }
   Mesh mesh;
   try {
@@ -128,10 +133,11 @@ int main(int argc, char** argv) {
     std::printf("%5d %7zu | %8.2f %8zu | %8.2f %8zu | %8.2f %8zu | %8.2f %8zu | %8.2f %9zu | %8.1f %8.4f\n", cells,
                 rays.size(), tClip * 1e3, clipped.size(), tCarve * 1e3, carved.size(), tErode * 1e3, eroded.size(),
                 tSplit * 1e3, below.size() + above.size(), tPrism * 1e3, pm.F.size(), tUnion * 1e3, uv.spacing);
-    std::printf("      lengths mm: clipped %.1f carved %.1f eroded %.1f; radius %.3f d %.3f; union %.1f mm3 "
-                "(sum %.1f, +-%.2f, %zu rays)\n",
-                totalLength(clipped), totalLength(carved), totalLength(eroded), radius, radius + clearance, uv.volume,
-                uv.sumVolume, uv.errorEstimate, uv.rays);
+    std::printf(
+        "      lengths mm: clipped %.1f carved %.1f eroded %.1f; radius %.3f d %.3f; union %.1f mm3 "
+        "(sum %.1f, +-%.2f, %zu rays)\n",
+        totalLength(clipped), totalLength(carved), totalLength(eroded), radius, radius + clearance, uv.volume,
+        uv.sumVolume, uv.errorEstimate, uv.rays);
     // Threading: one thread vs the default, for the steps that use threads.
     setLatticeThreads(1);
     double c1 = median(runs, [&] { carved = carve(clipped, scene); });

@@ -28,7 +28,9 @@ class SoupImporter : public OpenMesh::IO::BaseImporter {
     return OpenMesh::VertexHandle(static_cast<int>(V.size()) - 1);
   }
   OpenMesh::VertexHandle add_vertex() override { return add_vertex(OpenMesh::Vec3f(0, 0, 0)); }
-  OpenMesh::HalfedgeHandle add_edge(OpenMesh::VertexHandle, OpenMesh::VertexHandle) override { return OpenMesh::HalfedgeHandle(-1); }
+  OpenMesh::HalfedgeHandle add_edge(OpenMesh::VertexHandle, OpenMesh::VertexHandle) override {
+    return OpenMesh::HalfedgeHandle(-1);
+  }
   OpenMesh::FaceHandle add_face(const VHandles& h) override {
     for (size_t k = 1; k + 1 < h.size(); ++k) F.push_back({h[0].idx(), h[k].idx(), h[k + 1].idx()});
     return OpenMesh::FaceHandle(static_cast<int>(F.size()) - 1);
@@ -79,7 +81,8 @@ gk::Mesh torus(int n) {
   for (int i = 0; i < u; ++i)
     for (int j = 0; j < v; ++j) {
       const double a = 2 * M_PI * i / u, b = 2 * M_PI * j / v;
-      m.V.emplace_back((100 + 30 * std::cos(b)) * std::cos(a), (100 + 30 * std::cos(b)) * std::sin(a), 30 * std::sin(b));
+      m.V.emplace_back((100 + 30 * std::cos(b)) * std::cos(a), (100 + 30 * std::cos(b)) * std::sin(a),
+                       30 * std::sin(b));
     }
   auto id = [&](int i, int j) { return static_cast<uint32_t>((i % u) * v + (j % v)); };
   for (int i = 0; i < u; ++i)
@@ -110,8 +113,10 @@ int main(int argc, char** argv) {
   int runs = 5;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--runs" && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
-    else path = a;
+    if (a == "--runs" && i + 1 < argc)
+      runs = std::max(1, std::atoi(argv[++i]));
+    else
+      path = a;
   }
   ::omlog().disable();
   ::omout().disable();

@@ -48,7 +48,8 @@ Lines octetLines(V3 lo, int cells, double a) {
           if ((i + j + k) % 2) continue;
           const V3 p = V3{i * a / 2, j * a / 2, k * a / 2};
           const V3 q = p - d * dot(p, d);
-          if (!seen.insert({std::lround(q.x * 64 / a), std::lround(q.y * 64 / a), std::lround(q.z * 64 / a)}).second) continue;
+          if (!seen.insert({std::lround(q.x * 64 / a), std::lround(q.y * 64 / a), std::lround(q.z * 64 / a)}).second)
+            continue;
           rays.push_back({lo + p - d * far, d});
         }
   }
@@ -65,10 +66,11 @@ void measure(const char* name, const Lines& ls, const SolidifyOptions& o, int ru
   std::printf("%-22s segments %7zu  struts %7zu  nodes %6zu  ends %6zu  merged %4zu  fallback %zu  pieces %zu\n", name,
               ls.size(), st.struts, st.nodes, st.ends, st.mergedNodes, st.fallbackNodes, st.pieces);
   std::printf("%-22s hulls computed %zu, reused %zu\n", "", st.hulls, st.hullsReused);
-  std::printf("%-22s triangles %8zu  closed %s  manifold %s  oriented %s  shells %zu  volume %.1f mm3\n", "", ms.triangles,
-              ms.closed() ? "yes" : "NO", ms.manifold() ? "yes" : "NO", ms.oriented ? "yes" : "NO", ms.components, ms.volume);
-  std::printf("%-22s node finding %7.1f ms   solidify %7.1f ms   %6.2f M struts/s  (target 1.00 M struts/s, %.0f%%)\n", "",
-              tg * 1e3, ts * 1e3, double(st.struts) / ts / 1e6, 100 * double(st.struts) / ts / 1e6);
+  std::printf("%-22s triangles %8zu  closed %s  manifold %s  oriented %s  shells %zu  volume %.1f mm3\n", "",
+              ms.triangles, ms.closed() ? "yes" : "NO", ms.manifold() ? "yes" : "NO", ms.oriented ? "yes" : "NO",
+              ms.components, ms.volume);
+  std::printf("%-22s node finding %7.1f ms   solidify %7.1f ms   %6.2f M struts/s  (target 1.00 M struts/s, %.0f%%)\n",
+              "", tg * 1e3, ts * 1e3, double(st.struts) / ts / 1e6, 100 * double(st.struts) / ts / 1e6);
 }
 
 }  // namespace
@@ -78,10 +80,14 @@ int main(int argc, char** argv) {
   int cells = 16, runs = 5, sides = 8;
   double radius = 0.75;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--cells") && i + 1 < argc) cells = std::max(1, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--sides") && i + 1 < argc) sides = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--radius") && i + 1 < argc) radius = std::atof(argv[++i]);
+    if (!std::strcmp(argv[i], "--cells") && i + 1 < argc)
+      cells = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--runs") && i + 1 < argc)
+      runs = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--sides") && i + 1 < argc)
+      sides = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--radius") && i + 1 < argc)
+      radius = std::atof(argv[++i]);
     else {
       std::fprintf(stderr, "usage: bench_solidify [--cells N] [--runs N] [--sides N] [--radius R]\n");
       return 2;

@@ -171,9 +171,9 @@ int runBatch(const BatchSpec& spec) {
   const int lockFd = ::open(spec.outdir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (lockFd >= 0) {
     if (::flock(lockFd, LOCK_EX | LOCK_NB) != 0) {
-      if (::isatty(2)) std::fprintf(stderr, "gmlrun: waiting for another run writing into '%s' to finish\n", spec.outdir.c_str());
-      while (::flock(lockFd, LOCK_EX) != 0 && errno == EINTR) {
-      }
+      if (::isatty(2))
+        std::fprintf(stderr, "gmlrun: waiting for another run writing into '%s' to finish\n", spec.outdir.c_str());
+      while (::flock(lockFd, LOCK_EX) != 0 && errno == EINTR) {}
     }
     ::setenv("GMLRUN_BATCH_HOLDS_LOCK", "1", 1);
   }
@@ -213,8 +213,8 @@ int runBatch(const BatchSpec& spec) {
     if (children[k].status != 0) failed.push_back(spec.artefacts[k]);
   }
   std::printf("batch of %zu artefacts (%s)\n", spec.artefacts.size(), spec.script.c_str());
-  std::printf("  %s %s %10s %10s %8s %10s %10s %7s\n", pad("artefact", 28, true).c_str(), pad("result", 8, true).c_str(),
-              "base g", "summit g", "cost", "clear mm", "removable", "s");
+  std::printf("  %s %s %10s %10s %8s %10s %10s %7s\n", pad("artefact", 28, true).c_str(),
+              pad("result", 8, true).c_str(), "base g", "summit g", "cost", "clear mm", "removable", "s");
   double cpuSum = 0;
   for (size_t k = 0; k < children.size(); ++k) {
     const Child& c = children[k];
@@ -224,7 +224,10 @@ int runBatch(const BatchSpec& spec) {
     if (c.status != 0) {
       std::string why;
       for (const auto& l : lines(c.errText))
-        if (l.find("warning:") == std::string::npos) { why = l; break; }
+        if (l.find("warning:") == std::string::npos) {
+          why = l;
+          break;
+        }
       std::printf("  %s %s %s\n", pad(name, 28, true).c_str(), pad("FAILED", 8, true).c_str(), why.c_str());
       continue;
     }
@@ -232,8 +235,8 @@ int runBatch(const BatchSpec& spec) {
     std::ifstream in(report);
     nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
     if (j.is_discarded() || !j.is_object() || !j.contains("parts")) {
-      std::printf("  %s %s %10s %10s %8s %10s %10s %7s\n", pad(name, 28, true).c_str(), pad("ok", 8, true).c_str(), "-", "-",
-                  "-", "-", "-", fmt(c.seconds, 1).c_str());
+      std::printf("  %s %s %10s %10s %8s %10s %10s %7s\n", pad(name, 28, true).c_str(), pad("ok", 8, true).c_str(), "-",
+                  "-", "-", "-", "-", fmt(c.seconds, 1).c_str());
       continue;
     }
     double mass[2] = {0, 0}, cost = 0;
@@ -248,8 +251,8 @@ int runBatch(const BatchSpec& spec) {
                 fmt(mass[0], 1).c_str(), fmt(mass[1], 1).c_str(), fmt(cost, 2).c_str(),
                 fmt(j.value("min_clearance_mm", 0.0), 3).c_str(), removable ? "yes" : "NO", fmt(c.seconds, 1).c_str());
   }
-  std::printf("  %zu framed, %zu failed; %.1f s in all (the runs took %.1f s together)\n", children.size() - failed.size(),
-              failed.size(), wall, cpuSum);
+  std::printf("  %zu framed, %zu failed; %.1f s in all (the runs took %.1f s together)\n",
+              children.size() - failed.size(), failed.size(), wall, cpuSum);
   std::fflush(stdout);
   if (failed.empty()) return 0;
   std::string names;

@@ -8,12 +8,12 @@
 namespace gml {
 
 struct BatchSpec {
-  std::string exe;                    // this program, to run once per artefact
+  std::string exe;  // this program, to run once per artefact
   std::string script;
   std::vector<std::string> artefacts;  // two or more
-  std::vector<std::string> options;   // every other argument, as given (-D, -o, -I, limits...)
+  std::vector<std::string> options;    // every other argument, as given (-D, -o, -I, limits...)
   std::string outdir = ".";
-  unsigned jobs = 0;                  // processes at once; 0: the cores
+  unsigned jobs = 0;  // processes at once; 0: the cores
 };
 
 // Whether these positional arguments (after the script) are a batch: two or more, each naming a

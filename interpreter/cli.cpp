@@ -19,7 +19,10 @@ bool numberShaped(const std::string& t) {
 }
 
 bool parseParamValue(Interp& I, const std::string& text, Value& out, std::string& err) {
-  if (text == "true" || text == "false") { out = Value::Bool(text == "true"); return true; }
+  if (text == "true" || text == "false") {
+    out = Value::Bool(text == "true");
+    return true;
+  }
   // 1e400 (or 400 digits) is no number a double holds: kept as its text, which `default` refuses
   // for any parameter but a string one (Ghostscript's reader gives limitcheck).
   if (parseNumber(text, out) && (out.type == T::Int || std::isfinite(out.r))) return true;
@@ -29,10 +32,19 @@ bool parseParamValue(Interp& I, const std::string& text, Value& out, std::string
     SrcPos pos;
     try {
       Value v;
-      if (!I.readObject(src, v, pos)) { err = "empty value"; return false; }
+      if (!I.readObject(src, v, pos)) {
+        err = "empty value";
+        return false;
+      }
       Value rest;
-      if (I.readObject(src, rest, pos)) { err = "give one value"; return false; }
-      if (!(v.isVec() || v.type == T::String)) { err = "not a value"; return false; }
+      if (I.readObject(src, rest, pos)) {
+        err = "give one value";
+        return false;
+      }
+      if (!(v.isVec() || v.type == T::String)) {
+        err = "not a value";
+        return false;
+      }
       out = v;
       return true;
     } catch (const Error& e) {
@@ -61,8 +73,8 @@ int checkParams(Interp& I, const std::vector<std::pair<std::string, std::string>
     std::string known;
     for (uint32_t k : I.declaredParams) known += (known.empty() ? "" : ", ") + std::string(nameStr(k));
     I.out.flush();
-    std::fprintf(stderr, "gmlrun: unknown parameter '%s' (-D %s=%s); the script's parameters are: %s\n", d.first.c_str(),
-                 d.first.c_str(), d.second.c_str(), known.empty() ? "(none)" : known.c_str());
+    std::fprintf(stderr, "gmlrun: unknown parameter '%s' (-D %s=%s); the script's parameters are: %s\n",
+                 d.first.c_str(), d.first.c_str(), d.second.c_str(), known.empty() ? "(none)" : known.c_str());
     if (exitNow) std::exit(2);
     return 2;
   }

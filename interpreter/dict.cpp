@@ -31,33 +31,54 @@ using gk::hashMix;
 
 uint64_t hashKey(const Value& k) {
   switch (k.type) {
-    case T::Name: return hashName(k.name);
-    case T::Int: return hashMix(uint64_t(k.i)) * gk::kHashSpread;
-    case T::Real: { uint64_t b; std::memcpy(&b, &k.r, 8); return hashMix(b) * gk::kHashSpread; }
-    case T::Bool: return k.b ? 0x1234567ull << 32 : 0x7654321ull << 32;
+    case T::Name:
+      return hashName(k.name);
+    case T::Int:
+      return hashMix(uint64_t(k.i)) * gk::kHashSpread;
+    case T::Real: {
+      uint64_t b;
+      std::memcpy(&b, &k.r, 8);
+      return hashMix(b) * gk::kHashSpread;
+    }
+    case T::Bool:
+      return k.b ? 0x1234567ull << 32 : 0x7654321ull << 32;
     case T::Vec2:
     case T::Vec3: {
       uint64_t h = 0;
-      for (int i = 0; i < 3; i++) { uint64_t b; std::memcpy(&b, &k.v[i], 8); h = gk::hashCombine(h, b); }
+      for (int i = 0; i < 3; i++) {
+        uint64_t b;
+        std::memcpy(&b, &k.v[i], 8);
+        h = gk::hashCombine(h, b);
+      }
       return h * gk::kHashSpread;
     }
-    case T::Op: return hashMix(uint64_t(uintptr_t(k.op))) * gk::kHashSpread;
-    default: return hashMix(uint64_t(uintptr_t(k.ref.obj)) ^ (uint64_t(k.ref.off) << 40) ^ k.len) * gk::kHashSpread;
+    case T::Op:
+      return hashMix(uint64_t(uintptr_t(k.op))) * gk::kHashSpread;
+    default:
+      return hashMix(uint64_t(uintptr_t(k.ref.obj)) ^ (uint64_t(k.ref.off) << 40) ^ k.len) * gk::kHashSpread;
   }
 }
 
 static bool keyEq(const Value& a, const Value& b) {
   if (a.type != b.type) return false;
   switch (a.type) {
-    case T::Name: return a.name == b.name;
-    case T::Int: return a.i == b.i;
-    case T::Real: return a.r == b.r;
-    case T::Bool: return a.b == b.b;
+    case T::Name:
+      return a.name == b.name;
+    case T::Int:
+      return a.i == b.i;
+    case T::Real:
+      return a.r == b.r;
+    case T::Bool:
+      return a.b == b.b;
     case T::Vec2:
-    case T::Vec3: return a.v[0] == b.v[0] && a.v[1] == b.v[1] && a.v[2] == b.v[2];
-    case T::Op: return a.op == b.op;
-    case T::Mark: return true;
-    default: return a.ref.obj == b.ref.obj && a.ref.off == b.ref.off && a.len == b.len;
+    case T::Vec3:
+      return a.v[0] == b.v[0] && a.v[1] == b.v[1] && a.v[2] == b.v[2];
+    case T::Op:
+      return a.op == b.op;
+    case T::Mark:
+      return true;
+    default:
+      return a.ref.obj == b.ref.obj && a.ref.off == b.ref.off && a.len == b.len;
   }
 }
 

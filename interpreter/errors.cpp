@@ -5,8 +5,9 @@ namespace gml {
 
 const char* errName(Err e) {
   switch (e) {
-#define X(n) \
-  case Err::n: return #n;
+#define X(n)   \
+  case Err::n: \
+    return #n;
     GML_ERRORS(X)
 #undef X
   }

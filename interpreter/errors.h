@@ -6,25 +6,25 @@
 
 namespace gml {
 
-#define GML_ERRORS(X) \
-  X(stackunderflow)   \
-  X(typecheck)        \
-  X(rangecheck)       \
-  X(undefined)        \
-  X(undefinedresult)  \
-  X(unmatchedmark)    \
-  X(invalidexit)      \
-  X(syntaxerror)      \
-  X(limitcheck)       \
-  X(stackoverflow)    \
-  X(execstackoverflow)\
-  X(dictstackoverflow)\
-  X(dictstackunderflow)\
-  X(VMerror)          \
-  X(ioerror)          \
-  X(invalidfileaccess)\
-  X(invalidaccess)    \
-  X(interrupt)        \
+#define GML_ERRORS(X)   \
+  X(stackunderflow)     \
+  X(typecheck)          \
+  X(rangecheck)         \
+  X(undefined)          \
+  X(undefinedresult)    \
+  X(unmatchedmark)      \
+  X(invalidexit)        \
+  X(syntaxerror)        \
+  X(limitcheck)         \
+  X(stackoverflow)      \
+  X(execstackoverflow)  \
+  X(dictstackoverflow)  \
+  X(dictstackunderflow) \
+  X(VMerror)            \
+  X(ioerror)            \
+  X(invalidfileaccess)  \
+  X(invalidaccess)      \
+  X(interrupt)          \
   X(unregistered)
 
 enum class Err {

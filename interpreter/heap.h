@@ -36,7 +36,10 @@ class Heap {
   void finishMarkAndSweep();
   size_t liveBytes() const { return live_; }
   // With a memory limit, collect at least every quarter of it, so the limit sees live bytes.
-  void capThreshold(size_t bytes) { capped_ = bytes; threshold_ = std::min(threshold_, bytes); }
+  void capThreshold(size_t bytes) {
+    capped_ = bytes;
+    threshold_ = std::min(threshold_, bytes);
+  }
   size_t objects() const { return objects_; }
   bool pending = false;
 

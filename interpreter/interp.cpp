@@ -59,7 +59,9 @@ void Interp::execNameSlow(uint32_t name, Value* v) {
     raise(Err::undefined, "'" + std::string(nameStr(name)) + "' is not defined");
   }
   switch (v->type) {
-    case T::Op: callOp(v->op); return;
+    case T::Op:
+      callOp(v->op);
+      return;
     case T::Array:
       if (v->flags & F_EXEC) {
         curOp_ = nullptr;
@@ -69,7 +71,11 @@ void Interp::execNameSlow(uint32_t name, Value* v) {
       push(*v);
       return;
     default:
-      if (v->flags & F_EXEC) { Value c = *v; execValue(c); return; }
+      if (v->flags & F_EXEC) {
+        Value c = *v;
+        execValue(c);
+        return;
+      }
       push(*v);
   }
 }
@@ -79,7 +85,8 @@ static void execPath(Interp& I, const Value& p) {
   I.need(1);
   Value cur = I.top();
   for (uint32_t k : po->keys) {
-    if (cur.type != T::Dict) raise(Err::typecheck, "path ." + std::string(nameStr(k)) + " needs a dictionary, got " + typeWord(cur));
+    if (cur.type != T::Dict)
+      raise(Err::typecheck, "path ." + std::string(nameStr(k)) + " needs a dictionary, got " + typeWord(cur));
     Value* v = cur.dict()->findName(k);
     if (!v) raise(Err::undefined, "key '" + std::string(nameStr(k)) + "' is not in the dictionary");
     cur = *v;
@@ -90,35 +97,57 @@ static void execPath(Interp& I, const Value& p) {
 void Interp::execToken(const Value& v) {
   switch (v.type) {
     case T::Name:
-      if (v.flags & F_EXEC) { execName(v.name); return; }
+      if (v.flags & F_EXEC) {
+        execName(v.name);
+        return;
+      }
       push(v);
       return;
-    case T::Op: callOp(v.op); return;
+    case T::Op:
+      callOp(v.op);
+      return;
     case T::RegLoad: {
       Value* r = reg(v.name);
       if (!r) {
         curOp_ = nullptr;
-        raise(Err::undefined, std::string("register '") + (v.aux ? ';' : ':') + std::string(nameStr(v.name)) + "' is not set");
+        raise(Err::undefined,
+              std::string("register '") + (v.aux ? ';' : ':') + std::string(nameStr(v.name)) + "' is not set");
       }
-      if (r->isProc() && !v.aux) pushProc(*r, v.name);  // :x runs a procedure, ;x pushes it
-      else push(*r);
+      if (r->isProc() && !v.aux)
+        pushProc(*r, v.name);  // :x runs a procedure, ;x pushes it
+      else
+        push(*r);
       return;
     }
     case T::RegStore:
-      if (depth() < 1) { curOp_ = nullptr; raise(Err::stackunderflow, "'!" + std::string(nameStr(v.name)) + "' needs a value on the stack"); }
+      if (depth() < 1) {
+        curOp_ = nullptr;
+        raise(Err::stackunderflow, "'!" + std::string(nameStr(v.name)) + "' needs a value on the stack");
+      }
       setReg(v.name, top());
       pop();
       return;
-    case T::Path: curOp_ = nullptr; execPath(*this, v); return;
-    case T::Array: push(capture(v)); return;  // a procedure read from a source
-    default: push(v);
+    case T::Path:
+      curOp_ = nullptr;
+      execPath(*this, v);
+      return;
+    case T::Array:
+      push(capture(v));
+      return;  // a procedure read from a source
+    default:
+      push(v);
   }
 }
 
 void Interp::execValue(const Value& v) {
-  if (!(v.flags & F_EXEC)) { push(v); return; }
+  if (!(v.flags & F_EXEC)) {
+    push(v);
+    return;
+  }
   switch (v.type) {
-    case T::Array: pushProc(v); return;
+    case T::Array:
+      pushProc(v);
+      return;
     case T::String: {
       // The text is copied (the string may change while it runs), so it is counted like any
       // allocation: `500000 string cvx {dup exec} loop` ran past 6 GB and --max-steps before.
@@ -128,7 +157,8 @@ void Interp::execValue(const Value& v) {
       pushFrame(f);
       return;
     }
-    default: execToken(v);
+    default:
+      execToken(v);
   }
 }
 

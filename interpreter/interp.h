@@ -20,24 +20,24 @@
 namespace gml {
 
 enum class FK : uint8_t {
-  Proc,      // running a procedure: ip..end
-  Source,    // reading tokens from a source text (a file, -e code, a REPL line)
-  ForI,      // integer for: a=counter b=increment c=limit
-  ForR,      // real for
-  Repeat,    // a=remaining
+  Proc,    // running a procedure: ip..end
+  Source,  // reading tokens from a source text (a file, -e code, a REPL line)
+  ForI,    // integer for: a=counter b=increment c=limit
+  ForR,    // real for
+  Repeat,  // a=remaining
   Loop,
-  ForallA,   // array: ip..end
-  ForallD,   // dict: a=slot index
-  ForallS,   // string: a=index, b=end
-  Stopped,   // catches stop and errors
-  RegPop,    // restores the register frame below: owner=the RegFrame to go back to (or null)
-  Barrier,   // bottom of a nested run (Interp::run)
+  ForallA,  // array: ip..end
+  ForallD,  // dict: a=slot index
+  ForallS,  // string: a=index, b=end
+  Stopped,  // catches stop and errors
+  RegPop,   // restores the register frame below: owner=the RegFrame to go back to (or null)
+  Barrier,  // bottom of a nested run (Interp::run)
 };
 
 // The frames of the looping operators (for, repeat, loop, forall).
 inline bool isLoop(FK k) {
-  return k == FK::ForI || k == FK::ForR || k == FK::Repeat || k == FK::Loop || k == FK::ForallA ||
-         k == FK::ForallD || k == FK::ForallS;
+  return k == FK::ForI || k == FK::ForR || k == FK::Repeat || k == FK::Loop || k == FK::ForallA || k == FK::ForallD ||
+         k == FK::ForallS;
 }
 
 struct SourceObj;
@@ -48,7 +48,7 @@ struct SourceObj;
 // registers are inline: one allocation per usereg for most procedures.
 struct RegFrame : Obj {
   static constexpr uint32_t kInline = 6;
-  RegFrame() {}  // user-provided: make<RegFrame>() then leaves names and vals unset, not zeroed
+  RegFrame() {}    // user-provided: make<RegFrame>() then leaves names and vals unset, not zeroed
   uint32_t n = 0;  // registers in names/vals; the rest are in more
   uint32_t names[kInline];
   union Slot {  // left unset until a register is stored (no 6 Values cleared per usereg)
@@ -82,12 +82,15 @@ struct Frame {
   explicit Frame(FK k) : kind(k) {}
   FK kind;
   uint8_t flag = 0;
-  uint32_t name = 0;           // the name that invoked a procedure (0: anonymous)
-  const Value* ip = nullptr;   // Proc, ForallA
+  uint32_t name = 0;          // the name that invoked a procedure (0: anonymous)
+  const Value* ip = nullptr;  // Proc, ForallA
   const Value* end = nullptr;
-  Obj* owner = nullptr;        // keeps the array, dict, string or source alive
-  Value body;                  // loop body
-  union { int64_t i; double r; } a{0}, b{0}, c{0};
+  Obj* owner = nullptr;  // keeps the array, dict, string or source alive
+  Value body;            // loop body
+  union {
+    int64_t i;
+    double r;
+  } a{0}, b{0}, c{0};
 };
 
 // The execution stack: a fixed block allocated once at the limit, so frames never move and
@@ -100,7 +103,7 @@ class FrameStack {
   FrameStack& operator=(const FrameStack&) = delete;
   size_t size() const { return size_t(top_ - buf_); }
   bool empty() const { return top_ == buf_; }
-  bool full() const { return top_ >= limit_; }  // a pointer compare: no division by sizeof(Frame)
+  bool full() const { return top_ >= limit_; }                // a pointer compare: no division by sizeof(Frame)
   bool fullFor(size_t k) const { return top_ + k > limit_; }  // no room for k more frames
   void setLimit(size_t n) { limit_ = buf_ + n; }
   Frame& back() { return top_[-1]; }
@@ -158,8 +161,8 @@ class Interp {
     size_t ostack = 500000;
     size_t estack = 100000;
     size_t dstack = 1000;
-    uint64_t maxSteps = 0;   // 0: none
-    size_t maxMemory = 0;    // bytes, 0: none
+    uint64_t maxSteps = 0;  // 0: none
+    size_t maxMemory = 0;   // bytes, 0: none
     // clip refuses to make more segments than this (--max-struts). A real frame has thousands of
     // strut lines (a 30 cm artefact at 2 mm cells ~300 000); 2 M are 128 MB as lines and several
     // GB once meshed, so more is a mistake in the parameters, refused before any work.
@@ -210,7 +213,9 @@ class Interp {
   // whose size is known before it starts (a file's size, a mesh's triangle count).
   void checkMemory(size_t bytes);
   template <class O, class... A>
-  O* make(A&&... args) { return heap.make<O>(std::forward<A>(args)...); }
+  O* make(A&&... args) {
+    return heap.make<O>(std::forward<A>(args)...);
+  }
   // What --max-memory compares: the heap's live bytes plus the names made since namesBase
   // (names are never freed, so a loop of cvn on new strings would otherwise grow without bound).
   size_t memoryInUse() const { return heap.liveBytes() + (Names::get().bytes() - namesBase); }
@@ -265,7 +270,10 @@ class Interp {
 
   // ---- execution stack helpers for control operators
   void pushFrame(const Frame& f) {
-    if (__builtin_expect(f.body.flags & F_CLOSURE, 0)) { pushLoopOfClosure(f); return; }
+    if (__builtin_expect(f.body.flags & F_CLOSURE, 0)) {
+      pushLoopOfClosure(f);
+      return;
+    }
     if (estack.full()) execOverflow();
     estack.push_back(f);
   }
@@ -289,8 +297,15 @@ class Interp {
   // The hot path of running a name: an operator is called, a procedure pushed.
   void execName(uint32_t name) {
     Value* v = lookup(name);
-    if (v && v->type == T::Op) { callOp(v->op); return; }
-    if (v && v->type == T::Array && (v->flags & F_EXEC)) { curOp_ = nullptr; pushProc(*v, name); return; }
+    if (v && v->type == T::Op) {
+      callOp(v->op);
+      return;
+    }
+    if (v && v->type == T::Array && (v->flags & F_EXEC)) {
+      curOp_ = nullptr;
+      pushProc(*v, name);
+      return;
+    }
     execNameSlow(name, v);
   }
   void execNameSlow(uint32_t name, Value* v);
@@ -310,14 +325,19 @@ class Interp {
     }
     if (__builtin_expect(profile != nullptr, 0)) profiledCall(op);
 #ifdef GML_CHECK_EFFECTS
-    else checkedCall(op);
+    else
+      checkedCall(op);
 #else
-    else op->fn(*this);
+    else
+      op->fn(*this);
 #endif
   }
   // --profile: time spent in each operator's body, excluding operators it calls (self time).
   struct OpProfile {
-    struct Stat { uint64_t calls = 0; double self = 0, cpu = 0; };
+    struct Stat {
+      uint64_t calls = 0;
+      double self = 0, cpu = 0;
+    };
     std::unordered_map<const OpDef*, Stat> stats;
     // per active call: wall and CPU time (all threads) spent in operators it called
     std::vector<std::pair<double, double>> childTime;
@@ -326,9 +346,12 @@ class Interp {
   void profiledCall(const OpDef* op);
   [[noreturn, gnu::cold, gnu::noinline]] void opCheckFailed(const OpDef* op);
   void checkedCall(const OpDef* op);
-  void stop();       // unwind to the nearest `stopped`
-  void exitLoop();   // unwind to the nearest loop
-  void quit() { quitting_ = true; stepsLeft_ = 1; }  // the loop's next step notices
+  void stop();      // unwind to the nearest `stopped`
+  void exitLoop();  // unwind to the nearest loop
+  void quit() {
+    quitting_ = true;
+    stepsLeft_ = 1;
+  }  // the loop's next step notices
   // Ctrl-C at the REPL, called from its SIGINT handler on this thread (async-signal-safe): the
   // step count drops to its end, so the loop's existing check (the one --max-steps uses, no new
   // test per element) raises interrupt at the next element, or after the running operator.
@@ -344,10 +367,15 @@ class Interp {
     interruptPending_ = 0;
     stepsLeft_ = interruptSaved_ > 1 ? interruptSaved_ : 1;
   }
-  void setMaxSteps(uint64_t n) { limits.maxSteps = n; stepsLeft_ = n ? n + 1 : UINT64_MAX; }
+  void setMaxSteps(uint64_t n) {
+    limits.maxSteps = n;
+    stepsLeft_ = n ? n + 1 : UINT64_MAX;
+  }
   // The steps an operator may still charge before limitcheck (UINT64_MAX: no limit), so a long
   // kernel can stop itself while it works instead of being charged after.
-  uint64_t stepsLeft() const { return limits.maxSteps && !quitting_ ? (stepsLeft_ > 1 ? stepsLeft_ - 1 : 0) : UINT64_MAX; }
+  uint64_t stepsLeft() const {
+    return limits.maxSteps && !quitting_ ? (stepsLeft_ > 1 ? stepsLeft_ - 1 : 0) : UINT64_MAX;
+  }
   // An operator whose work grows with a count it is given (values printed, moved or copied)
   // charges that count against --max-steps, so a step limit bounds the time a run can take:
   // the fuzzer found `stack` inside a loop that grows the stack running minutes in 100 000
@@ -355,11 +383,13 @@ class Interp {
   static constexpr uint64_t kErrorSteps = 100;  // what an error caught by `stopped` charges
   void chargeSteps(uint64_t n) {
     if (!limits.maxSteps || quitting_ || n == 0) return;
-    if (n + 1 >= stepsLeft_) stepLimit();
-    else stepsLeft_ -= n;
+    if (n + 1 >= stepsLeft_)
+      stepLimit();
+    else
+      stepsLeft_ -= n;
   }
   // ---- registers (lexical: see README's language section)
-  void openRegisters();  // usereg
+  void openRegisters();                                                          // usereg
   Value* reg(uint32_t name) { return (env_ ? env_ : globalRegs_)->find(name); }  // nullptr when not set
   void setReg(uint32_t name, const Value& v);
   // A procedure pushed as a value while a register frame is current captures it (a closure);
@@ -421,7 +451,7 @@ class Interp {
   void collectGarbage();
 
  private:
-  void loop();  // runs until the Barrier frame under the current run
+  void loop();                 // runs until the Barrier frame under the current run
   RunResult run(size_t base);  // runs frames above base, handles errors
   bool handleError(const Error& e, size_t base, RunResult& res);
   void unwindTo(size_t level);  // pops frames, closing register frames on the way
@@ -464,19 +494,22 @@ class Interp {
   const OpDef* curOp_ = nullptr;
   // What is running, for messages. The loop stores only curIp_ per element; the array it
   // belongs to is found at error time: the top procedure frame, or the one a tail call popped.
-  const Value* curIp_ = nullptr;   // the procedure element being executed (null: a source token)
-  ArrayObj* tailArr_ = nullptr;    // the procedure whose frame the last tail call popped
-  uint32_t tailName_ = 0;          // and the name that invoked it
+  const Value* curIp_ = nullptr;  // the procedure element being executed (null: a source token)
+  ArrayObj* tailArr_ = nullptr;   // the procedure whose frame the last tail call popped
+  uint32_t tailName_ = 0;         // and the name that invoked it
   uint64_t stepsLeft_ = UINT64_MAX;
-  uint64_t interruptSaved_ = 0;                   // stepsLeft_ when Ctrl-C came
+  uint64_t interruptSaved_ = 0;  // stepsLeft_ when Ctrl-C came
   volatile std::sig_atomic_t interruptPending_ = 0;
-  struct NameCacheEntry { uint64_t epoch = 0; Value* slot = nullptr; };
+  struct NameCacheEntry {
+    uint64_t epoch = 0;
+    Value* slot = nullptr;
+  };
   std::vector<NameCacheEntry> nameCache_;
   NameCacheEntry* ncache_ = nullptr;  // nameCache_'s data and size, one load each on the hot path
   size_t ncacheSize_ = 0;
   bool locateCurrent(const ArrayObj*& arr, uint32_t& name, bool& onStack) const;
   void stepLimit();
-  SrcPos curTokPos_;               // position of the token being executed from a source
+  SrcPos curTokPos_;  // position of the token being executed from a source
   bool quitting_ = false;
   std::vector<std::string> files_;
   std::vector<SrcPos> pendingPos_;

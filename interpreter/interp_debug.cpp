@@ -19,8 +19,8 @@ void Interp::opCheckFailed(const OpDef* op) {
   for (size_t k = 0; k < n; k++) {
     const Value& x = top(n - 1 - k);
     if (!(typeBit(x) & op->types[k]))
-      raise(Err::typecheck, "operand " + std::to_string(k + 1) + " must be " + maskPhrase(op->types[k]) + ", got " +
-                                typeWord(x));
+      raise(Err::typecheck,
+            "operand " + std::to_string(k + 1) + " must be " + maskPhrase(op->types[k]) + ", got " + typeWord(x));
   }
   raise(Err::unregistered, "operand check");
 }
@@ -133,8 +133,10 @@ std::string Interp::traceback(size_t maxLines) const {
   bool onStack;
   if (locateCurrent(cur, curName, onStack) && !onStack) {
     std::string line = "  in ";
-    if (curName) line.append("'").append(nameStr(curName)).append("'");
-    else line.append("procedure");
+    if (curName)
+      line.append("'").append(nameStr(curName)).append("'");
+    else
+      line.append("procedure");
     if (!cur->pos.empty()) line += " at " + posString(currentPos());
     lines.push_back(line);
   }
@@ -146,8 +148,10 @@ std::string Interp::traceback(size_t maxLines) const {
       size_t k = size_t(f.ip - a->v.data());
       if (k > 0 && k - 1 < a->pos.size()) where = " at " + posString(a->pos[k - 1]);
       std::string line = "  in ";
-      if (f.name) line.append("'").append(nameStr(f.name)).append("'");
-      else line.append("procedure");
+      if (f.name)
+        line.append("'").append(nameStr(f.name)).append("'");
+      else
+        line.append("procedure");
       lines.push_back(line + where);
     } else if (f.kind == FK::Source) {
       const SourceObj* s = static_cast<const SourceObj*>(f.owner);

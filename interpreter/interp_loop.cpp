@@ -42,7 +42,7 @@ static inline void setBool(Value* a, bool x) {
     fp = &estack.back();
     switch (fp->kind) {
       case FK::Proc:
-      proc: {
+      proc : {
         // Runs elements while a procedure frame is on top, without going back through the frame
         // switch: a tail call or a procedure pushed by an element is picked up here too.
         // ip, end and sp (the operand stack top) live in registers; SAVE writes them back to
@@ -55,37 +55,37 @@ static inline void setBool(Value* a, bool x) {
 #define SAVE() (osp_ = sp, curIp_ = ip - 1, fp->ip = ip)
         // Pushes a procedure frame and runs it here; counts a step, so endless recursion or
         // loops built from fast paths still meet --max-steps.
-#define ENTER_(procv, nameid, opdef, checkEnv)               \
-  do {                                                       \
-    const Value& pv_ = (procv);                              \
-    if (__builtin_expect(--stepsLeft_ == 0, 0)) {            \
-      SAVE();                                                \
-      curOp_ = nullptr;                                      \
-      stepLimit();                                           \
-      if (quitting_) return;                                 \
-    }                                                        \
-    if ((checkEnv) && __builtin_expect(pv_.flags & F_CLOSURE, 0) && \
-        pv_.ref.env != env_) { /* a closure of another frame */ \
-      SAVE();                                                \
-      fp = enterClosure(ip == end, pv_.ref.env, (opdef));    \
+#define ENTER_(procv, nameid, opdef, checkEnv)                               \
+  do {                                                                       \
+    const Value& pv_ = (procv);                                              \
+    if (__builtin_expect(--stepsLeft_ == 0, 0)) {                            \
+      SAVE();                                                                \
+      curOp_ = nullptr;                                                      \
+      stepLimit();                                                           \
+      if (quitting_) return;                                                 \
+    }                                                                        \
+    if ((checkEnv) && __builtin_expect(pv_.flags & F_CLOSURE, 0) &&          \
+        pv_.ref.env != env_) { /* a closure of another frame */              \
+      SAVE();                                                                \
+      fp = enterClosure(ip == end, pv_.ref.env, (opdef));                    \
     } else if (ip == end) { /* a tail call: the new body takes this frame */ \
-      tailArr_ = static_cast<ArrayObj*>(fp->owner);          \
-      tailName_ = fp->name;                                  \
-    } else {                                                 \
-      if (__builtin_expect(estack.full(), 0)) {              \
-        SAVE();                                              \
-        curOp_ = (opdef);                                    \
-        execOverflow();                                      \
-      }                                                      \
-      fp->ip = ip;                                           \
-      fp = &estack.grow();                                   \
-      fp->kind = FK::Proc;                                   \
-    }                                                        \
-    fp->name = (nameid);                                     \
-    ip = pv_.elems();                                        \
-    end = ip + pv_.len;                                      \
-    fp->end = end;                                           \
-    fp->owner = pv_.ref.obj;                                 \
+      tailArr_ = static_cast<ArrayObj*>(fp->owner);                          \
+      tailName_ = fp->name;                                                  \
+    } else {                                                                 \
+      if (__builtin_expect(estack.full(), 0)) {                              \
+        SAVE();                                                              \
+        curOp_ = (opdef);                                                    \
+        execOverflow();                                                      \
+      }                                                                      \
+      fp->ip = ip;                                                           \
+      fp = &estack.grow();                                                   \
+      fp->kind = FK::Proc;                                                   \
+    }                                                                        \
+    fp->name = (nameid);                                                     \
+    ip = pv_.elems();                                                        \
+    end = ip + pv_.len;                                                      \
+    fp->end = end;                                                           \
+    fp->owner = pv_.ref.obj;                                                 \
   } while (0)
         // ENTER_PLAIN: the caller has seen that the procedure is not a closure (F_CLOSURE clear).
 #define ENTER(procv, nameid, opdef) ENTER_(procv, nameid, opdef, true)
@@ -99,11 +99,11 @@ static inline void setBool(Value* a, bool x) {
         // gain is fewer mispredicted jumps. The other bench programs: same or fewer instructions.
         static void* const kDispatch[] = {
             // by type (T); T::Op is never dispatched on its type
-            &&lit, &&lit, &&lit, &&lit, &&lit, &&name, &&lit, &&lit, &&lit, &&lit, &&array, &&lit,
-            &&token, &&token, &&token, &&lit, &&lit, &&lit, &&lit, &&lit, &&lit, &&lit, &&lit,
+            &&lit, &&lit, &&lit, &&lit, &&lit, &&name, &&lit, &&lit, &&lit, &&lit, &&array, &&lit, &&token, &&token,
+            &&token, &&lit, &&lit, &&lit, &&lit, &&lit, &&lit, &&lit, &&lit,
             // operators by inline code (Inl), from kOpBase
-            &&callop, &&i_add, &&i_sub, &&i_mul, &&i_lt, &&i_le, &&i_gt, &&i_ge, &&i_eq, &&i_ne,
-            &&i_dup, &&i_exch, &&i_pop, &&i_index, &&i_if, &&i_ifelse, &&i_get, &&i_put};
+            &&callop, &&i_add, &&i_sub, &&i_mul, &&i_lt, &&i_le, &&i_gt, &&i_ge, &&i_eq, &&i_ne, &&i_dup, &&i_exch,
+            &&i_pop, &&i_index, &&i_if, &&i_ifelse, &&i_get, &&i_put};
         constexpr unsigned kOpBase = unsigned(T::Count);
         static_assert(sizeof(kDispatch) / sizeof(void*) == kOpBase + unsigned(Inl::Count));
         static_assert(T::Name == T(5) && T::Op == T(6) && T::Array == T(10) && T::RegLoad == T(12) &&
@@ -112,16 +112,16 @@ static inline void setBool(Value* a, bool x) {
         Value *a, *b, *c;
         int64_t r;
         // The operator's aux is its inline code: fib(32) 8% less cpu than loading op->inl after op.
-#define NEXT()                                                                          \
-  do {                                                                                  \
-    if (ip == end) goto done;                                                           \
-    v = ip++;                                                                           \
-    goto* kDispatch[v->type == T::Op ? kOpBase + v->aux : unsigned(v->type)];           \
+#define NEXT()                                                                \
+  do {                                                                        \
+    if (ip == end) goto done;                                                 \
+    v = ip++;                                                                 \
+    goto* kDispatch[v->type == T::Op ? kOpBase + v->aux : unsigned(v->type)]; \
   } while (0)
-#define OPNEXT()  \
-  do {            \
-    sp = b;       \
-    NEXT();       \
+#define OPNEXT() \
+  do {           \
+    sp = b;      \
+    NEXT();      \
   } while (0)
         NEXT();
       done:  // this procedure is done: go on with the one below, if it is one
@@ -170,8 +170,8 @@ static inline void setBool(Value* a, bool x) {
               if ((--sp)->b) ENTER_PLAIN(*v, 0, ifop);
               NEXT();
             }
-            if (end - ip >= 2 && ip->type == T::Array && ip->flags == F_EXEC &&
-                ip[1].type == T::Op && Inl(ip[1].aux) == Inl::IfElse) {
+            if (end - ip >= 2 && ip->type == T::Array && ip->flags == F_EXEC && ip[1].type == T::Op &&
+                Inl(ip[1].aux) == Inl::IfElse) {
               const Value& other = *ip;
               const OpDef* ifop = ip[1].op;
               ip += 2;
@@ -204,25 +204,25 @@ static inline void setBool(Value* a, bool x) {
         }
         *sp++ = *v;
         NEXT();
-      // add, sub, mul: integers unless they overflow, finite reals; anything else is the
-      // operator's own body (mixed types, overflow to real, errors).
-#define GML_ARITH(LABEL, OVERFLOW, OP)                                                   \
-  LABEL:                                                                                 \
-  a = sp - 2;                                                                            \
-  b = sp - 1;                                                                            \
-  if (a->type == T::Int && b->type == T::Int) {                                          \
-    if (OVERFLOW(a->i, b->i, &r)) goto callop;                                           \
-    setInt(a, r);                                                                        \
+        // add, sub, mul: integers unless they overflow, finite reals; anything else is the
+        // operator's own body (mixed types, overflow to real, errors).
+#define GML_ARITH(LABEL, OVERFLOW, OP)                                                  \
+  LABEL:                                                                                \
+  a = sp - 2;                                                                           \
+  b = sp - 1;                                                                           \
+  if (a->type == T::Int && b->type == T::Int) {                                         \
+    if (OVERFLOW(a->i, b->i, &r)) goto callop;                                          \
+    setInt(a, r);                                                                       \
   } else if (a->type == T::Real && b->type == T::Real && std::isfinite(a->r OP b->r)) { \
-    a->flags = 0;                                                                        \
-    a->r = a->r OP b->r;                                                                 \
-  } else {                                                                               \
-    goto callop;                                                                         \
-  }                                                                                      \
+    a->flags = 0;                                                                       \
+    a->r = a->r OP b->r;                                                                \
+  } else {                                                                              \
+    goto callop;                                                                        \
+  }                                                                                     \
   OPNEXT();
-      GML_ARITH(i_add, __builtin_add_overflow, +)
-      GML_ARITH(i_sub, __builtin_sub_overflow, -)
-      GML_ARITH(i_mul, __builtin_mul_overflow, *)
+        GML_ARITH(i_add, __builtin_add_overflow, +)
+        GML_ARITH(i_sub, __builtin_sub_overflow, -)
+        GML_ARITH(i_mul, __builtin_mul_overflow, *)
 #undef GML_ARITH
       // Comparisons of two integers; `order` in logic.cpp gives the same answers.
       i_lt:
@@ -306,18 +306,24 @@ static inline void setBool(Value* a, bool x) {
         a = sp - 2;
         b = sp - 1;
         if (b->type != T::Int || b->i < 0 || b->i >= int64_t(a->len)) goto callop;
-        if (a->type == T::Array) *a = Value(a->elems()[b->i]);
-        else if (a->type == T::String) *a = Value::Int(uint8_t(a->chars()[b->i]));
-        else goto callop;
+        if (a->type == T::Array)
+          *a = Value(a->elems()[b->i]);
+        else if (a->type == T::String)
+          *a = Value::Int(uint8_t(a->chars()[b->i]));
+        else
+          goto callop;
         OPNEXT();
       i_put:
         a = sp - 2;
         b = sp - 1;
         c = sp - 3;
         if (a->type != T::Int || a->i < 0 || a->i >= int64_t(c->len)) goto callop;
-        if (c->type == T::Array) c->elems()[a->i] = *b;
-        else if (c->type == T::String && b->type == T::Int && b->i >= 0 && b->i <= 255) c->chars()[a->i] = char(b->i);
-        else goto callop;
+        if (c->type == T::Array)
+          c->elems()[a->i] = *b;
+        else if (c->type == T::String && b->type == T::Int && b->i >= 0 && b->i <= 255)
+          c->chars()[a->i] = char(b->i);
+        else
+          goto callop;
         sp = c;
         NEXT();
       callop:  // an operator without a fast path, or a case its fast path does not cover
@@ -353,7 +359,10 @@ static inline void setBool(Value* a, bool x) {
         Value v;
         SrcPos p;
         curOp_ = nullptr;  // reading allocates: a limit met there is the script's, not the last operator's
-        if (!readObject(*s, v, p)) { estack.pop_back(); break; }
+        if (!readObject(*s, v, p)) {
+          estack.pop_back();
+          break;
+        }
         curIp_ = nullptr;
         curTokPos_ = p;
         execToken(v);
@@ -364,7 +373,10 @@ static inline void setBool(Value* a, bool x) {
         Frame& f = *fp;
         bool done = f.flag ? (f.b.i >= 0 ? double(f.a.i) > f.c.r : double(f.a.i) < f.c.r)
                            : (f.b.i >= 0 ? f.a.i > f.c.i : f.a.i < f.c.i);
-        if (done) { estack.pop_back(); break; }
+        if (done) {
+          estack.pop_back();
+          break;
+        }
         push(Value::Int(f.a.i));
         if (__builtin_add_overflow(f.a.i, f.b.i, &f.a.i)) {  // the counter cannot pass the limit: last round
           Value body = f.body;
@@ -378,7 +390,10 @@ static inline void setBool(Value* a, bool x) {
       }
       case FK::ForR: {
         Frame& f = *fp;
-        if (f.b.r >= 0 ? f.a.r > f.c.r : f.a.r < f.c.r) { estack.pop_back(); break; }
+        if (f.b.r >= 0 ? f.a.r > f.c.r : f.a.r < f.c.r) {
+          estack.pop_back();
+          break;
+        }
         push(Value::Real(f.a.r));
         f.a.r += f.b.r;
         pushProcFrame(f.body);
@@ -387,7 +402,10 @@ static inline void setBool(Value* a, bool x) {
       }
       case FK::Repeat: {
         Frame& f = *fp;
-        if (f.a.i <= 0) { estack.pop_back(); break; }
+        if (f.a.i <= 0) {
+          estack.pop_back();
+          break;
+        }
         f.a.i--;
         pushProcFrame(f.body);
         fp = &estack.back();
@@ -399,7 +417,10 @@ static inline void setBool(Value* a, bool x) {
         goto proc;
       case FK::ForallA: {
         Frame& f = *fp;
-        if (f.ip == f.end) { estack.pop_back(); break; }
+        if (f.ip == f.end) {
+          estack.pop_back();
+          break;
+        }
         push(*f.ip++);
         pushProcFrame(f.body);
         fp = &estack.back();
@@ -410,7 +431,10 @@ static inline void setBool(Value* a, bool x) {
         DictObj* d = static_cast<DictObj*>(f.owner);
         size_t k = size_t(f.a.i);
         while (k < d->slots.size() && d->slots[k].key.type == T::Null) k++;
-        if (k >= d->slots.size()) { estack.pop_back(); break; }
+        if (k >= d->slots.size()) {
+          estack.pop_back();
+          break;
+        }
         f.a.i = int64_t(k + 1);
         Value key = d->slots[k].key, val = d->slots[k].val;
         push(key);
@@ -421,7 +445,10 @@ static inline void setBool(Value* a, bool x) {
       }
       case FK::ForallS: {
         Frame& f = *fp;
-        if (f.a.i >= f.b.i) { estack.pop_back(); break; }
+        if (f.a.i >= f.b.i) {
+          estack.pop_back();
+          break;
+        }
         StringObj* s = static_cast<StringObj*>(f.owner);
         push(Value::Int(uint8_t(s->s[size_t(f.a.i++)])));
         pushProcFrame(f.body);
@@ -436,7 +463,8 @@ static inline void setBool(Value* a, bool x) {
         restoreEnv(fp->owner);
         estack.pop_back();
         break;
-      case FK::Barrier: return;
+      case FK::Barrier:
+        return;
     }
   }
 }

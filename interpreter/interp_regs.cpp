@@ -108,13 +108,18 @@ void Interp::openRegisters() {
   // that procedure has left the stack and the frame closes at once, as the activation is over.
   const Frame& t = estack.back();
   bool own = (t.kind == FK::Proc && curIp_ && t.ip == curIp_ + 1) || (t.kind == FK::Source && !curIp_);
-  if (own) setTopEnv(r);
-  else enterEnv(r);
+  if (own)
+    setTopEnv(r);
+  else
+    enterEnv(r);
 }
 
 void Interp::setReg(uint32_t name, const Value& v) {
   RegFrame* f = env_ ? env_ : globalRegs_;
-  if (Value* r = f->find(name)) { *r = v; return; }
+  if (Value* r = f->find(name)) {
+    *r = v;
+    return;
+  }
   if (f->n < RegFrame::kInline) {
     f->names[f->n] = name;
     f->vals[f->n++].v = v;

@@ -20,7 +20,10 @@ void Interp::unwindTo(size_t level) {
 void Interp::exitLoop() {
   for (size_t i = estack.size(); i-- > 0;) {
     FK k = estack[i].kind;
-    if (isLoop(k)) { unwindTo(i); return; }
+    if (isLoop(k)) {
+      unwindTo(i);
+      return;
+    }
     if (k == FK::Stopped || k == FK::Barrier || k == FK::Source) break;
   }
   raise(Err::invalidexit, "'exit' is not inside a loop");
@@ -151,7 +154,10 @@ RunResult Interp::runValue(const Value& v) {
   try {
     execValue(v);
   } catch (const Error& e) {
-    if (!handleError(e, base + 1, r)) { unwindTo(base); return r; }
+    if (!handleError(e, base + 1, r)) {
+      unwindTo(base);
+      return r;
+    }
   }
   r = run(base + 1);
   unwindTo(base);

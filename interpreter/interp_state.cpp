@@ -67,7 +67,8 @@ void Interp::stackFull() {
 }
 
 void Interp::execOverflow() {
-  raise(Err::execstackoverflow, "execution stack is full (" + std::to_string(limits.estack) + " frames): runaway recursion?");
+  raise(Err::execstackoverflow,
+        "execution stack is full (" + std::to_string(limits.estack) + " frames): runaway recursion?");
 }
 
 void Interp::registerOps() {
@@ -95,9 +96,11 @@ void Interp::checkAlloc(size_t bytes) {
 
 void Interp::checkMemory(size_t bytes) {
   if (limits.maxMemory && memoryInUse() + bytes > limits.maxMemory)
-    raise(Err::VMerror, "allocating " + (bytes >= (1u << 20) ? std::to_string(bytes >> 20) + " MB" : std::to_string(bytes) + " bytes") +
-                            " would pass --max-memory (" + std::to_string(limits.maxMemory >> 20) + " MB, " +
-                            std::to_string(memoryInUse() >> 20) + " MB in use)");
+    raise(Err::VMerror,
+          "allocating " +
+              (bytes >= (1u << 20) ? std::to_string(bytes >> 20) + " MB" : std::to_string(bytes) + " bytes") +
+              " would pass --max-memory (" + std::to_string(limits.maxMemory >> 20) + " MB, " +
+              std::to_string(memoryInUse() >> 20) + " MB in use)");
 }
 
 Value Interp::newString(size_t len, char fill) {

@@ -229,7 +229,8 @@ struct ProfilePrinter {
   ~ProfilePrinter() {
     if (!I.profile) return;
     double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::vector<std::pair<const OpDef*, Interp::OpProfile::Stat>> rows(I.profile->stats.begin(), I.profile->stats.end());
+    std::vector<std::pair<const OpDef*, Interp::OpProfile::Stat>> rows(I.profile->stats.begin(),
+                                                                       I.profile->stats.end());
     std::sort(rows.begin(), rows.end(), [](auto& a, auto& b) { return a.second.self > b.second.self; });
     double ops = 0;
     for (auto& r : rows) ops += r.second.self;
@@ -238,8 +239,8 @@ struct ProfilePrinter {
     size_t shown = 0;
     for (auto& [op, st] : rows) {
       if (++shown > 30) break;
-      std::fprintf(stderr, "  %-16s %10llu %11.2f %6.1f %11.2f\n", op->name, (unsigned long long)st.calls, st.self * 1e3,
-                   total > 0 ? 100 * st.self / total : 0.0, st.cpu * 1e3);
+      std::fprintf(stderr, "  %-16s %10llu %11.2f %6.1f %11.2f\n", op->name, (unsigned long long)st.calls,
+                   st.self * 1e3, total > 0 ? 100 * st.self / total : 0.0, st.cpu * 1e3);
     }
     if (rows.size() > 30) std::fprintf(stderr, "  (%zu more operators)\n", rows.size() - 30);
     std::fprintf(stderr, "  %-16s %10s %11.2f %6.1f\n", "(rest)", "", (total - ops) * 1e3,
@@ -275,14 +276,17 @@ int main(int argc, char** argv) {
   std::string script = o.positional.empty() ? "" : o.positional[0];
   if (!script.empty()) {
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(script, ec)) usageError("cannot read script '" + script + "': " + (std::filesystem::exists(script, ec) ? "not a regular file" : "no such file"));
+    if (!std::filesystem::is_regular_file(script, ec))
+      usageError("cannot read script '" + script +
+                 "': " + (std::filesystem::exists(script, ec) ? "not a regular file" : "no such file"));
     if (access(script.c_str(), R_OK) != 0) usageError("cannot read script '" + script + "': " + std::strerror(errno));
   }
   std::string artefact = o.positional.size() > 1 ? o.positional[1] : "";
   if (!artefact.empty()) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(artefact, ec) || access(artefact.c_str(), R_OK) != 0)
-      usageError("cannot read artefact '" + artefact + "': " + (std::filesystem::exists(artefact, ec) ? "not a readable file" : "no such file"));
+      usageError("cannot read artefact '" + artefact +
+                 "': " + (std::filesystem::exists(artefact, ec) ? "not a readable file" : "no such file"));
   }
   {
     std::error_code ec;
@@ -300,7 +304,7 @@ int main(int argc, char** argv) {
   auto def = [&](const char* name, const Value& v) { I.userdict->put(Value::Name(intern(name)), v); };
   def("artefact", artefact.empty() ? Value::Null() : I.newString(artefact));
   // The stem the outputs are named by: the artefact's, or the one a batch gave this run.
-  def("artefact_stem", !o.stem.empty() ? I.newString(o.stem)
+  def("artefact_stem", !o.stem.empty()    ? I.newString(o.stem)
                        : artefact.empty() ? Value::Null()
                                           : I.newString(std::filesystem::path(artefact).stem().string()));
   def("outdir", I.newString(o.outdir));
@@ -322,7 +326,10 @@ int main(int argc, char** argv) {
   for (auto& c : o.code) {
     RunResult r = I.runSource(c, "-e");
     if (!r.ok) return reportFailure(I, r);
-    if (r.quit) { I.out.flush(); return 0; }
+    if (r.quit) {
+      I.out.flush();
+      return 0;
+    }
   }
   if (!script.empty()) {
     RunResult r = I.runFile(script);

@@ -3,7 +3,6 @@
 
 #include "errors.h"
 
-
 namespace gml {
 
 Names& Names::get() {

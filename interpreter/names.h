@@ -17,8 +17,8 @@ class Names {
   // so a name is not a place to keep data.
   static constexpr size_t kMaxLength = 1023;
   uint32_t intern(std::string_view s);
-  // Bytes held by the table: every name's text plus ~96 bytes of bookkeeping (the string, its view and the index node). They are never
-  // collected, so --max-memory counts them too (Interp::memoryInUse).
+  // Bytes held by the table: every name's text plus ~96 bytes of bookkeeping (the string, its view and the index node).
+  // They are never collected, so --max-memory counts them too (Interp::memoryInUse).
   size_t bytes() const { return bytes_; }
   std::string_view str(uint32_t id) const { return strings_[id]; }
   size_t size() const { return strings_.size(); }

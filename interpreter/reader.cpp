@@ -14,8 +14,8 @@ namespace {
 
 inline bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\0'; }
 inline bool isDelim(char c) {
-  return c == '(' || c == ')' || c == '<' || c == '>' || c == '[' || c == ']' || c == '{' || c == '}' ||
-         c == '/' || c == '%' || c == '"';
+  return c == '(' || c == ')' || c == '<' || c == '>' || c == '[' || c == ']' || c == '{' || c == '}' || c == '/' ||
+         c == '%' || c == '"';
 }
 inline bool isRegular(char c) { return !isSpace(c) && !isDelim(c); }
 inline bool isNameStart(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
@@ -30,7 +30,12 @@ struct Lexer {
   char peek(size_t k = 0) const { return p + k < e ? p[k] : '\0'; }
   bool atEnd() const { return p >= e; }
   void adv() {
-    if (*p == '\n') { s.line++; s.col = 1; } else { s.col++; }
+    if (*p == '\n') {
+      s.line++;
+      s.col = 1;
+    } else {
+      s.col++;
+    }
     p++;
   }
   SrcPos here() const { return {s.file, s.line, s.col}; }
@@ -43,7 +48,10 @@ bool parseNumber(std::string_view t, Value& out) {
   if (t.empty()) return false;
   size_t i = 0;
   bool neg = false;
-  if (t[0] == '+' || t[0] == '-') { neg = t[0] == '-'; i = 1; }
+  if (t[0] == '+' || t[0] == '-') {
+    neg = t[0] == '-';
+    i = 1;
+  }
   if (i >= t.size()) return false;
   // radix: base#digits (no sign allowed)
   size_t hash = t.find('#');
@@ -58,7 +66,10 @@ bool parseNumber(std::string_view t, Value& out) {
     uint64_t v = 0;
     for (size_t k = hash + 1; k < t.size(); k++) {
       char c = t[k];
-      int d = (c >= '0' && c <= '9') ? c - '0' : (c >= 'a' && c <= 'z') ? c - 'a' + 10 : (c >= 'A' && c <= 'Z') ? c - 'A' + 10 : 99;
+      int d = (c >= '0' && c <= '9')   ? c - '0'
+              : (c >= 'a' && c <= 'z') ? c - 'a' + 10
+              : (c >= 'A' && c <= 'Z') ? c - 'A' + 10
+                                       : 99;
       if (d >= base) return false;
       v = v * uint64_t(base) + uint64_t(d);
       if (v > 0xffffffffffffffffull / 64) return false;
@@ -69,8 +80,14 @@ bool parseNumber(std::string_view t, Value& out) {
   bool digits = false, dot = false, exp = false;
   for (size_t k = i; k < t.size(); k++) {
     char c = t[k];
-    if (c >= '0' && c <= '9') { digits = true; continue; }
-    if (c == '.' && !dot && !exp) { dot = true; continue; }
+    if (c >= '0' && c <= '9') {
+      digits = true;
+      continue;
+    }
+    if (c == '.' && !dot && !exp) {
+      dot = true;
+      continue;
+    }
     if ((c == 'e' || c == 'E') && digits && !exp) {
       exp = true;
       if (k + 1 < t.size() && (t[k + 1] == '+' || t[k + 1] == '-')) k++;
@@ -85,7 +102,10 @@ bool parseNumber(std::string_view t, Value& out) {
     errno = 0;
     char* end;
     long long v = std::strtoll(buf.c_str(), &end, 10);
-    if (errno == ERANGE) { out = Value::Real(std::strtod(buf.c_str(), nullptr)); return true; }
+    if (errno == ERANGE) {
+      out = Value::Real(std::strtod(buf.c_str(), nullptr));
+      return true;
+    }
     (void)neg;
     out = Value::Int(v);
     return true;
@@ -99,7 +119,11 @@ bool parseNumber(std::string_view t, Value& out) {
 bool Interp::readObject(SourceObj& src, Value& out, SrcPos& pos) {
   Lexer L(src);
   // Procedures under construction: elements and their positions.
-  struct Open { std::vector<Value> v; std::vector<SrcPos> pos; SrcPos start; };
+  struct Open {
+    std::vector<Value> v;
+    std::vector<SrcPos> pos;
+    SrcPos start;
+  };
   std::vector<Open> open;
 
   auto fail = [&](const SrcPos& at, std::string msg) -> void {
@@ -113,8 +137,14 @@ bool Interp::readObject(SourceObj& src, Value& out, SrcPos& pos) {
     // skip white space and comments
     while (!L.atEnd()) {
       char c = L.peek();
-      if (isSpace(c)) { L.adv(); continue; }
-      if (c == '%') { while (!L.atEnd() && L.peek() != '\n') L.adv(); continue; }
+      if (isSpace(c)) {
+        L.adv();
+        continue;
+      }
+      if (c == '%') {
+        while (!L.atEnd() && L.peek() != '\n') L.adv();
+        continue;
+      }
       break;
     }
     if (L.atEnd()) {
@@ -147,21 +177,38 @@ bool Interp::readObject(SourceObj& src, Value& out, SrcPos& pos) {
       for (;;) {
         if (L.atEnd()) fail(at, "unterminated string: '\"' has no closing '\"'");
         char d = L.peek();
-        if (d == '"') { L.adv(); break; }
+        if (d == '"') {
+          L.adv();
+          break;
+        }
         if (d == '\\') {
           L.adv();
           if (L.atEnd()) fail(at, "unterminated string");
           char x = L.peek();
           L.adv();
           switch (x) {
-            case 'n': s.push_back('\n'); break;
-            case 't': s.push_back('\t'); break;
-            case 'r': s.push_back('\r'); break;
-            case '"': s.push_back('"'); break;
-            case '\\': s.push_back('\\'); break;
-            case '0': s.push_back('\0'); break;
-            case '\n': break;  // line continuation
-            default: fail(L.here(), std::string("unknown escape '\\") + x + "' in string (use \\n \\t \\\" \\\\)");
+            case 'n':
+              s.push_back('\n');
+              break;
+            case 't':
+              s.push_back('\t');
+              break;
+            case 'r':
+              s.push_back('\r');
+              break;
+            case '"':
+              s.push_back('"');
+              break;
+            case '\\':
+              s.push_back('\\');
+              break;
+            case '0':
+              s.push_back('\0');
+              break;
+            case '\n':
+              break;  // line continuation
+            default:
+              fail(L.here(), std::string("unknown escape '\\") + x + "' in string (use \\n \\t \\\" \\\\)");
           }
           continue;
         }
@@ -184,18 +231,32 @@ bool Interp::readObject(SourceObj& src, Value& out, SrcPos& pos) {
         }
         while (!L.atEnd() && (L.peek() == ' ' || L.peek() == '\t')) L.adv();
         Value nv;
-        if (!parseNumber(num, nv)) { msg = "bad"; break; }
-        if (n == 3) { msg = "too many"; break; }
+        if (!parseNumber(num, nv)) {
+          msg = "bad";
+          break;
+        }
+        if (n == 3) {
+          msg = "too many";
+          break;
+        }
         comp[n++] = nv.num();
-        if (L.atEnd()) { msg = "bad"; break; }
-        if (L.peek() == ',') { L.adv(); continue; }
-        if (L.peek() == ')') { L.adv(); break; }
+        if (L.atEnd()) {
+          msg = "bad";
+          break;
+        }
+        if (L.peek() == ',') {
+          L.adv();
+          continue;
+        }
+        if (L.peek() == ')') {
+          L.adv();
+          break;
+        }
         msg = "bad";
         break;
       }
       if (msg || n < 2) {
-        if (msg && std::string(msg) == "too many")
-          fail(at, "a vector has 2 or 3 components, as in (1,2) or (1,2,3)");
+        if (msg && std::string(msg) == "too many") fail(at, "a vector has 2 or 3 components, as in (1,2) or (1,2,3)");
         fail(at, "'(' starts a vector like (1,2,3); write strings in double quotes: \"text\"");
       }
       tok = n == 2 ? Value::Vec2(comp[0], comp[1]) : Value::Vec3(comp[0], comp[1], comp[2]);
@@ -217,9 +278,15 @@ bool Interp::readObject(SourceObj& src, Value& out, SrcPos& pos) {
     } else if (c == '/') {
       L.adv();
       bool immediate = false;
-      if (L.peek() == '/') { L.adv(); immediate = true; }
+      if (L.peek() == '/') {
+        L.adv();
+        immediate = true;
+      }
       std::string name;
-      while (!L.atEnd() && isRegular(L.peek())) { name.push_back(L.peek()); L.adv(); }
+      while (!L.atEnd() && isRegular(L.peek())) {
+        name.push_back(L.peek());
+        L.adv();
+      }
       uint32_t id = internLimited(name);
       if (immediate) {
         Value* v = lookup(id);
@@ -235,7 +302,10 @@ bool Interp::readObject(SourceObj& src, Value& out, SrcPos& pos) {
       }
     } else {
       std::string t;
-      while (!L.atEnd() && isRegular(L.peek())) { t.push_back(L.peek()); L.adv(); }
+      while (!L.atEnd() && isRegular(L.peek())) {
+        t.push_back(L.peek());
+        L.adv();
+      }
       if (parseNumber(t, tok)) {
       } else if ((t[0] == '!' || t[0] == ':' || t[0] == ';') && t.size() > 1) {
         tok.type = t[0] == '!' ? T::RegStore : T::RegLoad;

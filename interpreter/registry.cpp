@@ -11,8 +11,8 @@
 namespace gml {
 
 // Each ops/*.cpp file defines one table (GML_TABLE, ops/opkit.h).
-extern const OpTable stackOps, mathOps, logicOps, controlOps, typeOps, arrayOps, dictOps, printOps, vectorOps,
-    gmlOps, gmlWordOps, meshOps, latticeOps, reportOps, htmlOps, fitOps, renderOps, brepOps, modelOps, packOps;
+extern const OpTable stackOps, mathOps, logicOps, controlOps, typeOps, arrayOps, dictOps, printOps, vectorOps, gmlOps,
+    gmlWordOps, meshOps, latticeOps, reportOps, htmlOps, fitOps, renderOps, brepOps, modelOps, packOps;
 
 // The one list of every family's table, in the order the reference documents them. Rows of a
 // geometry family each declare a cost unit, and the dispatcher meters their work in it.
@@ -22,10 +22,10 @@ struct Family {
   bool geometry;
 };
 const Family kFamilies[] = {
-    {&stackOps, false},  {&mathOps, false},   {&logicOps, false},  {&controlOps, false}, {&typeOps, false},
-    {&arrayOps, false},  {&dictOps, false},   {&printOps, false},  {&vectorOps, false},  {&gmlOps, false},
+    {&stackOps, false},   {&mathOps, false},  {&logicOps, false},  {&controlOps, false}, {&typeOps, false},
+    {&arrayOps, false},   {&dictOps, false},  {&printOps, false},  {&vectorOps, false},  {&gmlOps, false},
     {&gmlWordOps, false}, {&meshOps, true},   {&latticeOps, true}, {&reportOps, true},   {&htmlOps, true},
-    {&fitOps, true},     {&renderOps, true},  {&brepOps, true},    {&modelOps, true},   {&packOps, true},
+    {&fitOps, true},      {&renderOps, true}, {&brepOps, true},    {&modelOps, true},    {&packOps, true},
 };
 
 // A geometry operator's call, in place of its body: the work its kernels report (gk::tick, in
@@ -96,30 +96,53 @@ const OpDef* findOp(std::string_view name) {
 
 const char* typeWord(T t) {
   switch (t) {
-    case T::Null: return "null";
-    case T::Int: return "integer";
-    case T::Real: return "real";
-    case T::Bool: return "boolean";
-    case T::Mark: return "mark";
-    case T::Name: return "name";
-    case T::Op: return "operator";
-    case T::Vec2: return "vec2";
-    case T::Vec3: return "vec3";
-    case T::String: return "string";
-    case T::Array: return "array";
-    case T::Dict: return "dictionary";
+    case T::Null:
+      return "null";
+    case T::Int:
+      return "integer";
+    case T::Real:
+      return "real";
+    case T::Bool:
+      return "boolean";
+    case T::Mark:
+      return "mark";
+    case T::Name:
+      return "name";
+    case T::Op:
+      return "operator";
+    case T::Vec2:
+      return "vec2";
+    case T::Vec3:
+      return "vec3";
+    case T::String:
+      return "string";
+    case T::Array:
+      return "array";
+    case T::Dict:
+      return "dictionary";
     case T::RegLoad:
-    case T::RegStore: return "register";
-    case T::Path: return "path";
-    case T::Mesh: return "mesh";
-    case T::Lines: return "lines";
-    case T::Ray: return "ray";
-    case T::Plane: return "plane";
-    case T::Brep: return "brep";
-    case T::Edge: return "edge";
-    case T::Balls: return "balls";
-    case T::Points: return "points";
-    default: return "?";
+    case T::RegStore:
+      return "register";
+    case T::Path:
+      return "path";
+    case T::Mesh:
+      return "mesh";
+    case T::Lines:
+      return "lines";
+    case T::Ray:
+      return "ray";
+    case T::Plane:
+      return "plane";
+    case T::Brep:
+      return "brep";
+    case T::Edge:
+      return "edge";
+    case T::Balls:
+      return "balls";
+    case T::Points:
+      return "points";
+    default:
+      return "?";
   }
 }
 
@@ -129,16 +152,34 @@ const char* typeWord(const Value& v) {
 }
 
 std::string maskPhrase(uint32_t mask) {
-  struct Known { uint32_t m; const char* p; };
+  struct Known {
+    uint32_t m;
+    const char* p;
+  };
   static const Known known[] = {
-      {tm::ANY, "any value"},       {tm::NUM, "a number"},           {tm::INT, "an integer"},
-      {tm::BOOL, "a boolean"},      {tm::NAME, "a name"},            {tm::STR, "a string"},
-      {tm::ARR, "an array"},        {tm::PROC, "a procedure"},       {tm::DICT, "a dictionary"},
-      {tm::VEC, "a vector"},        {tm::VEC3, "a 3D vector"},       {tm::NUMVEC, "a number or vector"},
-      {tm::BOOLINT, "a boolean or integer"}, {tm::STRNAME, "a string or name"}, {tm::ARRSTR, "an array or string"},
-      {tm::MESH, "a mesh"},         {tm::LINES, "lines"},            {tm::RAY, "a ray"},
-      {tm::PLANE, "a plane"},       {tm::BREP, "a B-rep"},           {tm::EDGE, "an edge"},
-      {tm::BALLS, "balls"},         {tm::POINTS, "points"},
+      {tm::ANY, "any value"},
+      {tm::NUM, "a number"},
+      {tm::INT, "an integer"},
+      {tm::BOOL, "a boolean"},
+      {tm::NAME, "a name"},
+      {tm::STR, "a string"},
+      {tm::ARR, "an array"},
+      {tm::PROC, "a procedure"},
+      {tm::DICT, "a dictionary"},
+      {tm::VEC, "a vector"},
+      {tm::VEC3, "a 3D vector"},
+      {tm::NUMVEC, "a number or vector"},
+      {tm::BOOLINT, "a boolean or integer"},
+      {tm::STRNAME, "a string or name"},
+      {tm::ARRSTR, "an array or string"},
+      {tm::MESH, "a mesh"},
+      {tm::LINES, "lines"},
+      {tm::RAY, "a ray"},
+      {tm::PLANE, "a plane"},
+      {tm::BREP, "a B-rep"},
+      {tm::EDGE, "an edge"},
+      {tm::BALLS, "balls"},
+      {tm::POINTS, "points"},
   };
   for (auto& k : known)
     if (k.m == mask) return k.p;
@@ -173,8 +214,10 @@ std::string opsText() {
 static std::string mdEscape(std::string_view in) {
   std::string s;
   for (char c : in) {
-    if (c == '|') s += "\\|";
-    else s += c;
+    if (c == '|')
+      s += "\\|";
+    else
+      s += c;
   }
   return s;
 }
@@ -193,7 +236,8 @@ std::string opsMarkdown() {
       s += "\n";
     }
   }
-  s += "\n### cost units\n\nWhat a unit of a geometry operator's work costs against `--max-steps` (its row's last column);"
+  s += "\n### cost units\n\nWhat a unit of a geometry operator's work costs against `--max-steps` (its row's last "
+       "column);"
        " its kernels count the units as they work.\n\n| unit | what one costs |\n|---|---|\n";
   for (size_t c = size_t(Cost::Call); c < size_t(Cost::Count); c++)
     s += std::string("| ") + gk::kCostUnits[c].name + " | " + mdEscape(gk::kCostUnits[c].what) + " |\n";

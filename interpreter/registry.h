@@ -44,13 +44,31 @@ constexpr uint32_t BALLS = bit(T::Balls);
 constexpr uint32_t POINTS = bit(T::Points);
 }  // namespace tm
 
-inline uint32_t typeBit(const Value& v) {
-  return (v.type == T::Array && (v.flags & F_EXEC)) ? PROC_BIT : bit(v.type);
-}
+inline uint32_t typeBit(const Value& v) { return (v.type == T::Array && (v.flags & F_EXEC)) ? PROC_BIT : bit(v.type); }
 
 // Operators the execution loop runs inline on their commonest operands (interp_loop.cpp, Interp::loop).
 // Any other case goes through callOp and the body in the table, so behaviour is the table's.
-enum class Inl : uint8_t { None, Add, Sub, Mul, Lt, Le, Gt, Ge, Eq, Ne, Dup, Exch, Pop, Index, If, IfElse, Get, Put, Count };
+enum class Inl : uint8_t {
+  None,
+  Add,
+  Sub,
+  Mul,
+  Lt,
+  Le,
+  Gt,
+  Ge,
+  Eq,
+  Ne,
+  Dup,
+  Exch,
+  Pop,
+  Index,
+  If,
+  IfElse,
+  Get,
+  Put,
+  Count
+};
 
 using gk::Cost;
 

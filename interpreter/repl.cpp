@@ -149,7 +149,8 @@ extern "C" void onSigint(int sig) {
   } else {
     if (gInterp->interruptPending()) {
       gPresses = 2;
-      static const char note[] = "\ngmlrun: interrupt: waiting for the running operator to finish; Ctrl-C once more ends gmlrun\n";
+      static const char note[] =
+          "\ngmlrun: interrupt: waiting for the running operator to finish; Ctrl-C once more ends gmlrun\n";
       ssize_t w = ::write(2, note, sizeof note - 1);
       (void)w;
     } else {
@@ -159,7 +160,9 @@ extern "C" void onSigint(int sig) {
     // The loop's fast paths load and store the step count, so a write landing between the two
     // is lost (the ifelse path holds it for ~25 instructions): the request is repeated every
     // 20 ms until the loop has taken it (Interp::stepLimit clears it) and the line has ended.
-    struct itimerval tick {{0, 20000}, {0, 20000}};
+    struct itimerval tick {
+      {0, 20000}, { 0, 20000 }
+    };
     ::setitimer(ITIMER_REAL, &tick, nullptr);
   }
   errno = savedErrno;
@@ -167,8 +170,10 @@ extern "C" void onSigint(int sig) {
 
 extern "C" void onTick(int sig) {
   const int savedErrno = errno;
-  if (!pthread_equal(pthread_self(), gMainThread)) pthread_kill(gMainThread, sig);
-  else if (gRunning && gInterp->interruptPending()) gInterp->requestInterrupt();
+  if (!pthread_equal(pthread_self(), gMainThread))
+    pthread_kill(gMainThread, sig);
+  else if (gRunning && gInterp->interruptPending())
+    gInterp->requestInterrupt();
   errno = savedErrno;
 }
 

@@ -51,7 +51,8 @@ void addDir(std::vector<fs::path>& dirs, std::vector<std::shared_ptr<gk::Fd>>& f
   if (std::find(dirs.begin(), dirs.end(), r) != dirs.end()) return;
   dirs.push_back(r);
   int fd = ::open(r.c_str(), flags | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0 && errno == EACCES && flags != O_PATH) fd = ::open(r.c_str(), O_PATH | O_DIRECTORY | O_CLOEXEC);  // write-only: no lock
+  if (fd < 0 && errno == EACCES && flags != O_PATH)
+    fd = ::open(r.c_str(), O_PATH | O_DIRECTORY | O_CLOEXEC);  // write-only: no lock
   fds.push_back(std::make_shared<gk::Fd>(fd));
 }
 
@@ -62,10 +63,11 @@ gk::FileId statId(const fs::path& p) {
 }
 
 [[noreturn]] void ioFail(const std::string& what, const std::string& path, int err) {
-  raise(Err::ioerror, "cannot " + what + " '" + path + "': " +
-                          (err == ELOOP || err == EXDEV ? std::string("the path changed while it was opened (a symlink on the way)")
-                           : err == ENOENT            ? std::string("no such file")
-                                                      : std::string(std::strerror(err))));
+  raise(Err::ioerror,
+        "cannot " + what + " '" + path + "': " +
+            (err == ELOOP || err == EXDEV ? std::string("the path changed while it was opened (a symlink on the way)")
+             : err == ENOENT              ? std::string("no such file")
+                                          : std::string(std::strerror(err))));
 }
 
 gk::InputFile checked(gk::InputFile in, const std::string& path) {
@@ -115,8 +117,9 @@ void Sandbox::checkRead(const std::string& path) const {
     if (pathUnder(r, d)) return;
   for (auto& f : written)
     if (r == f) return;
-  raise(Err::invalidfileaccess, "reading '" + path + "' (" + r.string() + ") is not allowed: scripts may read only under " +
-                                    describeRead() + " and the files they wrote; add -I DIR, or run with --unsafe");
+  raise(Err::invalidfileaccess, "reading '" + path + "' (" + r.string() +
+                                    ") is not allowed: scripts may read only under " + describeRead() +
+                                    " and the files they wrote; add -I DIR, or run with --unsafe");
 }
 
 void Sandbox::checkWrite(const std::string& path) const {
@@ -124,15 +127,18 @@ void Sandbox::checkWrite(const std::string& path) const {
   const gk::FileId rid = statId(r);
   bool prot = rid.ino && std::find(protectedIds.begin(), protectedIds.end(), rid) != protectedIds.end();
   for (auto& f : protectedFiles) prot = prot || r == f;
-  if (prot) raise(Err::invalidfileaccess, "writing '" + path + "' is not allowed: it is the input artefact, which is never overwritten");
+  if (prot)
+    raise(Err::invalidfileaccess,
+          "writing '" + path + "' is not allowed: it is the input artefact, which is never overwritten");
   if (!active) return;
   for (auto& d : writeDirs)
     if (pathUnder(r, d) && r != d) {
       addUnique(written, r);
       return;
     }
-  raise(Err::invalidfileaccess, "writing '" + path + "' (" + r.string() + ") is not allowed: scripts may write only inside " +
-                                    describeWrite() + " (the -o folder), or run with --unsafe");
+  raise(Err::invalidfileaccess, "writing '" + path + "' (" + r.string() +
+                                    ") is not allowed: scripts may write only inside " + describeWrite() +
+                                    " (the -o folder), or run with --unsafe");
 }
 
 gk::InputFile Sandbox::openRead(const std::string& path) const {
@@ -201,7 +207,8 @@ gk::OutputPlace Sandbox::openWrite(const std::string& path) const {
     gk::OutputPlace o;
     o.name = rel.filename().string();
     const fs::path parent = rel.parent_path();
-    const int f = parent.empty() ? ::dup(writeDirFds[k]->get()) : gk::openBeneath(writeDirFds[k]->get(), parent, O_PATH | O_DIRECTORY);
+    const int f = parent.empty() ? ::dup(writeDirFds[k]->get())
+                                 : gk::openBeneath(writeDirFds[k]->get(), parent, O_PATH | O_DIRECTORY);
     if (f < 0) ioFail("write", path, errno);
     o.dir = gk::Fd(f);
     return o;

@@ -20,10 +20,10 @@
 namespace gml {
 
 struct Sandbox {
-  bool active = false;                            // false: any path is allowed (except protectedFiles)
-  std::vector<std::filesystem::path> readDirs;    // resolved; a file under any of them may be read
-  std::vector<std::filesystem::path> readFiles;   // resolved single files (the artefact)
-  std::vector<std::filesystem::path> writeDirs;   // resolved; a file under any of them may be written
+  bool active = false;                                // false: any path is allowed (except protectedFiles)
+  std::vector<std::filesystem::path> readDirs;        // resolved; a file under any of them may be read
+  std::vector<std::filesystem::path> readFiles;       // resolved single files (the artefact)
+  std::vector<std::filesystem::path> writeDirs;       // resolved; a file under any of them may be written
   std::vector<std::filesystem::path> protectedFiles;  // never written, even when inactive
   // Files this run was allowed to write: a script may read those back, and nothing else of the
   // output folder (which defaults to the current one: reading all of it would open $HOME).

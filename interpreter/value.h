@@ -27,7 +27,7 @@ enum class T : uint8_t {
   Vec2,
   Vec3,
   String,
-  Array,     // literal array, or procedure when executable
+  Array,  // literal array, or procedure when executable
   Dict,
   RegLoad,   // :x, and ;x when aux is 1 (pushed without running)
   RegStore,  // !x
@@ -36,10 +36,10 @@ enum class T : uint8_t {
   Lines,
   Ray,
   Plane,
-  Brep,      // a half-edge B-rep (ops/brep.cpp)
-  Edge,      // a half-edge of a B-rep: obj is the B-rep, off the half-edge
-  Balls,     // node balls: a centre and a radius each (ops/geomvalues.h)
-  Points,    // a set of 3D points
+  Brep,    // a half-edge B-rep (ops/brep.cpp)
+  Edge,    // a half-edge of a B-rep: obj is the B-rep, off the half-edge
+  Balls,   // node balls: a centre and a radius each (ops/geomvalues.h)
+  Points,  // a set of 3D points
   Count
 };
 
@@ -82,25 +82,66 @@ struct Value {
   StringObj* str() const { return reinterpret_cast<StringObj*>(ref.obj); }
   ArrayObj* arr() const { return reinterpret_cast<ArrayObj*>(ref.obj); }
   DictObj* dict() const { return reinterpret_cast<DictObj*>(ref.obj); }
-  inline Value* elems() const;               // first element of an array value
-  inline char* chars() const;                // first byte of a string value
+  inline Value* elems() const;  // first element of an array value
+  inline char* chars() const;   // first byte of a string value
   std::string_view sv() const { return {chars(), len}; }
 
-  static Value Int(int64_t x) { Value v; v.type = T::Int; v.i = x; return v; }
-  static Value Real(double x) { Value v; v.type = T::Real; v.r = x; return v; }
-  static Value Bool(bool x) { Value v; v.type = T::Bool; v.b = x; return v; }
+  static Value Int(int64_t x) {
+    Value v;
+    v.type = T::Int;
+    v.i = x;
+    return v;
+  }
+  static Value Real(double x) {
+    Value v;
+    v.type = T::Real;
+    v.r = x;
+    return v;
+  }
+  static Value Bool(bool x) {
+    Value v;
+    v.type = T::Bool;
+    v.b = x;
+    return v;
+  }
   static Value Null() { return Value(); }
-  static Value Mark() { Value v; v.type = T::Mark; return v; }
+  static Value Mark() {
+    Value v;
+    v.type = T::Mark;
+    return v;
+  }
   static Value Name(uint32_t id, bool exec = false) {
-    Value v; v.type = T::Name; v.name = id; v.flags = exec ? F_EXEC : 0; return v;
+    Value v;
+    v.type = T::Name;
+    v.name = id;
+    v.flags = exec ? F_EXEC : 0;
+    return v;
   }
   static inline Value Op(const OpDef* op);  // in registry.h: aux carries the operator's inline code
-  static Value Vec2(double x, double y) { Value v; v.type = T::Vec2; v.v[0] = x; v.v[1] = y; v.v[2] = 0; return v; }
+  static Value Vec2(double x, double y) {
+    Value v;
+    v.type = T::Vec2;
+    v.v[0] = x;
+    v.v[1] = y;
+    v.v[2] = 0;
+    return v;
+  }
   static Value Vec3(double x, double y, double z) {
-    Value v; v.type = T::Vec3; v.v[0] = x; v.v[1] = y; v.v[2] = z; return v;
+    Value v;
+    v.type = T::Vec3;
+    v.v[0] = x;
+    v.v[1] = y;
+    v.v[2] = z;
+    return v;
   }
   static Value Ref(T t, Obj* o, uint32_t off = 0, uint32_t len = 0, bool exec = false) {
-    Value v; v.type = t; v.ref.obj = o; v.ref.off = off; v.len = len; v.flags = exec ? F_EXEC : 0; return v;
+    Value v;
+    v.type = t;
+    v.ref.obj = o;
+    v.ref.off = off;
+    v.len = len;
+    v.flags = exec ? F_EXEC : 0;
+    return v;
   }
 };
 static_assert(sizeof(Value) == 32, "Value must stay 32 bytes");
@@ -112,8 +153,8 @@ struct Obj {
   bool marked = false;
   virtual ~Obj() = default;
   virtual void trace(std::vector<Obj*>& work) { (void)work; }  // push children for marking
-  virtual size_t bytes() const = 0;                              // for GC pacing and memory limits
-  virtual std::string describe() const { return "-object-"; }    // short printed form
+  virtual size_t bytes() const = 0;                            // for GC pacing and memory limits
+  virtual std::string describe() const { return "-object-"; }  // short printed form
 };
 
 struct StringObj : Obj {
@@ -130,7 +171,9 @@ struct ArrayObj : Obj {
   std::vector<Value> v;
   std::vector<SrcPos> pos;  // parallel to v for procedures read from source; empty otherwise
   void trace(std::vector<Obj*>& work) override;
-  size_t bytes() const override { return sizeof(*this) + v.capacity() * sizeof(Value) + pos.capacity() * sizeof(SrcPos); }
+  size_t bytes() const override {
+    return sizeof(*this) + v.capacity() * sizeof(Value) + pos.capacity() * sizeof(SrcPos);
+  }
 };
 
 // A path `.a.b`: the key names in order.

@@ -20,8 +20,8 @@ inline BrepObj* brepOf(const Value& v) { return static_cast<BrepObj*>(v.ref.obj)
 inline Value edgeValue(BrepObj* o, int e) { return Value::Ref(T::Edge, o, uint32_t(e)); }
 
 BrepObj* newBrepObj(Interp& I);
-BrepObj* currentBrep(Interp& I);  // made on first use, held in Interp::roots
-int edgeArg(const Value& v);      // the half-edge, or rangecheck when it was killed
+BrepObj* currentBrep(Interp& I);               // made on first use, held in Interp::roots
+int edgeArg(const Value& v);                   // the half-edge, or rangecheck when it was killed
 int edgeIn(const Value& v, const BrepObj* o);  // and it must belong to o
 gk::V3 pointArg(const Value& v, const char* what);
 void chargeMake(Interp& I);

@@ -6,7 +6,6 @@
 namespace gml {
 namespace {
 
-
 double distanceArg(const Value& v, const char* what) {
   double d = v.num();
   if (!(d >= 0) || !std::isfinite(d)) raise(Err::rangecheck, std::string(what) + " must be 0 or more");
@@ -64,7 +63,9 @@ void op_demould(Interp& I) {
 // part artefact dir pullblocked → n: artefact vertices whose ray along dir hits the part.
 void op_pullblocked(Interp& I) {
   gk::V3 dir = directionArg(I.top());
-  size_t n = kernel(Err::rangecheck, [&] { return gk::blockedVertices(meshOf(I.top(2))->mesh, meshOf(I.top(1))->mesh, dir); });  // it ticks its work
+  size_t n = kernel(Err::rangecheck, [&] {
+    return gk::blockedVertices(meshOf(I.top(2))->mesh, meshOf(I.top(1))->mesh, dir);
+  });  // it ticks its work
   I.pop(2);
   I.top() = Value::Int(int64_t(n));
 }
@@ -94,14 +95,12 @@ void op_partingplanes(Interp& I) {
   };
   // The shadows first, then the pieces they cut the lines into, charged before the search.
   double cell = INFINITY;
-  for (int axis = 0; axis < 3; axis++)
-    cell = std::min(cell, shadow(axis, false).cell());
+  for (int axis = 0; axis < 3; axis++) cell = std::min(cell, shadow(axis, false).cell());
   const gk::Lines& in = linesOf(I.top(3))->lines;
   gk::tick(gk::units(gk::pieceCount(in, cell)));  // a piece: its test against six shadows and its copy
   const gk::Scene& sc = sceneOf(I, I.top(2));
-  std::vector<gk::PartingCandidate> cs = kernel(Err::rangecheck, [&] {
-    return gk::partingCandidates(in, sc, 7u, reach, b.min, b.max, shadow);
-  });
+  std::vector<gk::PartingCandidate> cs =
+      kernel(Err::rangecheck, [&] { return gk::partingCandidates(in, sc, 7u, reach, b.min, b.max, shadow); });
   Value out = I.newArray(cs.size());
   static const char* names[] = {"x", "y", "z"};
   for (size_t k = 0; k < cs.size(); k++) {
@@ -130,7 +129,9 @@ void op_failingballs(Interp& I) {
 // lines balls extra cutballs → lines: the parts of the lines within R + extra of a ball's centre removed.
 void op_cutballs(Interp& I) {
   double extra = distanceArg(I.top(), "the extra distance");
-  gk::Lines l = kernel(Err::rangecheck, [&] { return gk::cutBalls(linesOf(I.top(2))->lines, ballsOf(I.top(1)), extra); });  // it ticks its work
+  gk::Lines l = kernel(Err::rangecheck, [&] {
+    return gk::cutBalls(linesOf(I.top(2))->lines, ballsOf(I.top(1)), extra);
+  });  // it ticks its work
   Value v = newLines(I, std::move(l));
   I.pop(2);
   I.top() = v;
@@ -173,9 +174,11 @@ void op_maxradius(Interp& I) {
 
 // A point given as (x,y,z), with the element's index for messages.
 gk::V3 pointAt(const Value& p, uint32_t k) {
-  if (p.type != T::Vec3) raise(Err::typecheck, "element " + std::to_string(k) + " must be a point (x,y,z), got " + typeWord(p));
+  if (p.type != T::Vec3)
+    raise(Err::typecheck, "element " + std::to_string(k) + " must be a point (x,y,z), got " + typeWord(p));
   const gk::V3 v = toV3(p);
-  if (!std::isfinite(v.x + v.y + v.z)) raise(Err::rangecheck, "element " + std::to_string(k) + ": a point must be finite");
+  if (!std::isfinite(v.x + v.y + v.z))
+    raise(Err::rangecheck, "element " + std::to_string(k) + ": a point must be finite");
   return v;
 }
 
@@ -185,7 +188,8 @@ gk::Seg ballAt(const Value& e, uint32_t k) {
     raise(Err::typecheck, "element " + std::to_string(k) + " must be [(x,y,z) radius]");
   const gk::V3 c = pointAt(e.elems()[0], k);
   const double r = e.elems()[1].num();
-  if (!(r >= 0) || !std::isfinite(r)) raise(Err::rangecheck, "element " + std::to_string(k) + ": a radius must be 0 or more");
+  if (!(r >= 0) || !std::isfinite(r))
+    raise(Err::rangecheck, "element " + std::to_string(k) + ": a radius must be 0 or more");
   return {c, c, r, r};
 }
 
@@ -234,21 +238,114 @@ void op_maxstruts(Interp& I) { I.push(Value::Int(int64_t(I.limits.maxStruts))); 
 
 }  // namespace
 
-GML_TABLE(fitOps, "fit",
-  {"closeholes", "mesh → solid info", "Caps every hole (boundary loop) with a fan from its centroid; info counts loops and cap area, ambiguous when caps exceed 1/4 of the surface.", op_closeholes, 1, 2, {tm::MESH}, Cost::Walk},
-  {"demould", "lines mesh dir d → lines info", "Removes the parts from which the half-line along dir passes within d of the mesh: base dir -n, summit +n.", op_demould, 4, 2, {tm::LINES, tm::MESH, tm::VEC3, tm::NUM}, Cost::Probe},
-  {"pullblocked", "part artefact dir → n", "How many artefact vertices cast a ray along dir that hits the part (0: nothing in the way).", op_pullblocked, 3, 1, {tm::MESH, tm::MESH, tm::VEC3}, Cost::Probe},
-  {"support", "lines mesh reach → length", "Length of centre line within reach of the mesh's surface.", op_support, 3, 1, {tm::LINES, tm::MESH, tm::NUM}, Cost::Probe},
-  {"failingballs", "balls mesh clearance → balls", "The balls whose centre is nearer than R + clearance to the mesh.", op_failingballs, 3, 1, {tm::BALLS, tm::MESH, tm::NUM}, Cost::Probe},
-  {"cutballs", "lines balls extra → lines", "Removes the parts of the lines within R + extra of each ball's centre.", op_cutballs, 3, 1, {tm::LINES, tm::BALLS, tm::NUM}, Cost::Probe},
-  {"clearanceof", "part artefact clearance → dict", "Certified lower bound and measured minimum of the distance from the part's surface to the artefact; /failing: the points where it may be less.", op_clearanceof, 3, 1, {tm::MESH, tm::MESH, tm::NUM}, Cost::Probe},
-  {"ballsholding", "balls points → balls", "The balls that hold at least one of the points.", op_ballsholding, 2, 1, {tm::BALLS, tm::POINTS}, Cost::Test},
-  {"maxradius", "lines|balls → r", "The largest end radius or ball radius in the set (0 when none is set).", op_maxradius, 1, 1, {tm::LINES | tm::BALLS}, Cost::Item},
-  {"balls", "[[c R] ...] → balls", "Node balls from (x,y,z) centres and radii.", op_balls, 1, 1, {tm::ARR}, Cost::Item},
-  {"points", "[c ...] → points", "A set of (x,y,z) points.", op_points, 1, 1, {tm::ARR}, Cost::Item},
-  {"unpack", "balls|points → [[c R] ...]|[c ...]", "The balls or points as arrays, as segments unpacks lines.", op_unpack, 1, 1, {tm::BALLS | tm::POINTS}, Cost::Item},
-  {"maxstruts", "→ n", "The --max-struts limit: the most lattice lines clip will make.", op_maxstruts, 0, 1, {}, Cost::Call},
-  {"partingplanes", "lines mesh d reach → [dict ...]", "Candidate parting planes (x, y, z at 5..95% of the extent) by estimated support after demoulding, best first.", op_partingplanes, 4, 1, {tm::LINES, tm::MESH, tm::NUM, tm::NUM}, Cost::Item},
-);
+GML_TABLE(
+    fitOps, "fit",
+    {"closeholes",
+     "mesh → solid info",
+     "Caps every hole (boundary loop) with a fan from its centroid; info counts loops and cap area, ambiguous when "
+     "caps exceed 1/4 of the surface.",
+     op_closeholes,
+     1,
+     2,
+     {tm::MESH},
+     Cost::Walk},
+    {"demould",
+     "lines mesh dir d → lines info",
+     "Removes the parts from which the half-line along dir passes within d of the mesh: base dir -n, summit +n.",
+     op_demould,
+     4,
+     2,
+     {tm::LINES, tm::MESH, tm::VEC3, tm::NUM},
+     Cost::Probe},
+    {"pullblocked",
+     "part artefact dir → n",
+     "How many artefact vertices cast a ray along dir that hits the part (0: nothing in the way).",
+     op_pullblocked,
+     3,
+     1,
+     {tm::MESH, tm::MESH, tm::VEC3},
+     Cost::Probe},
+    {"support",
+     "lines mesh reach → length",
+     "Length of centre line within reach of the mesh's surface.",
+     op_support,
+     3,
+     1,
+     {tm::LINES, tm::MESH, tm::NUM},
+     Cost::Probe},
+    {"failingballs",
+     "balls mesh clearance → balls",
+     "The balls whose centre is nearer than R + clearance to the mesh.",
+     op_failingballs,
+     3,
+     1,
+     {tm::BALLS, tm::MESH, tm::NUM},
+     Cost::Probe},
+    {"cutballs",
+     "lines balls extra → lines",
+     "Removes the parts of the lines within R + extra of each ball's centre.",
+     op_cutballs,
+     3,
+     1,
+     {tm::LINES, tm::BALLS, tm::NUM},
+     Cost::Probe},
+    {"clearanceof",
+     "part artefact clearance → dict",
+     "Certified lower bound and measured minimum of the distance from the part's surface to the artefact; /failing: "
+     "the points where it may be less.",
+     op_clearanceof,
+     3,
+     1,
+     {tm::MESH, tm::MESH, tm::NUM},
+     Cost::Probe},
+    {"ballsholding",
+     "balls points → balls",
+     "The balls that hold at least one of the points.",
+     op_ballsholding,
+     2,
+     1,
+     {tm::BALLS, tm::POINTS},
+     Cost::Test},
+    {"maxradius",
+     "lines|balls → r",
+     "The largest end radius or ball radius in the set (0 when none is set).",
+     op_maxradius,
+     1,
+     1,
+     {tm::LINES | tm::BALLS},
+     Cost::Item},
+    {"balls",
+     "[[c R] ...] → balls",
+     "Node balls from (x,y,z) centres and radii.",
+     op_balls,
+     1,
+     1,
+     {tm::ARR},
+     Cost::Item},
+    {"points", "[c ...] → points", "A set of (x,y,z) points.", op_points, 1, 1, {tm::ARR}, Cost::Item},
+    {"unpack",
+     "balls|points → [[c R] ...]|[c ...]",
+     "The balls or points as arrays, as segments unpacks lines.",
+     op_unpack,
+     1,
+     1,
+     {tm::BALLS | tm::POINTS},
+     Cost::Item},
+    {"maxstruts",
+     "→ n",
+     "The --max-struts limit: the most lattice lines clip will make.",
+     op_maxstruts,
+     0,
+     1,
+     {},
+     Cost::Call},
+    {"partingplanes",
+     "lines mesh d reach → [dict ...]",
+     "Candidate parting planes (x, y, z at 5..95% of the extent) by estimated support after demoulding, best first.",
+     op_partingplanes,
+     4,
+     1,
+     {tm::LINES, tm::MESH, tm::NUM, tm::NUM},
+     Cost::Item}, );
 
 }  // namespace gml

@@ -20,7 +20,11 @@ struct MeshObj : Obj {
   }
   // Demoulding shadows, kept per (direction, distance): the parting-plane search and both
   // halves of every plane it builds share them (at most 8 kept; each ~0.3 MB for a 60 mm scan).
-  struct ShadowEntry { gk::V3 dir; double d; std::unique_ptr<gk::Shadow> shadow; };
+  struct ShadowEntry {
+    gk::V3 dir;
+    double d;
+    std::unique_ptr<gk::Shadow> shadow;
+  };
   std::vector<ShadowEntry> shadows;
   size_t shadowBuilds = 0;  // pairs built, for shadowOf
   const gk::Shadow& getShadow(gk::V3 dir, double d) {

@@ -54,7 +54,9 @@ void declareParam(Interp& I, uint32_t name, const Value& dflt, const Value* word
     if (isWord) {
       v = *p;
     } else if (outOfRange && dflt.type != T::String) {
-      refuseParam(I, Err::limitcheck, name, std::string(nameStr(name)) + " must be a number from about -1.8e308 to 1.8e308; " + text + " is out of range");
+      refuseParam(I, Err::limitcheck, name,
+                  std::string(nameStr(name)) + " must be a number from about -1.8e308 to 1.8e308; " + text +
+                      " is out of range");
     } else if (dflt.type == T::String) {
       // a string parameter takes the text as written: -D units=5 is "5", for the script to judge
       v = p->type == T::String ? *p : I.newString(text);
@@ -100,7 +102,8 @@ std::string readScriptFile(Interp& I, const std::string& path) {
   I.checkMemory(in.size);
   std::string text(in.size, '\0');
   size_t got = 0;
-  if (!gk::readAll(in.fd.get(), text.data(), text.size(), got)) raise(Err::ioerror, "cannot read '" + path + "': " + std::strerror(errno));
+  if (!gk::readAll(in.fd.get(), text.data(), text.size(), got))
+    raise(Err::ioerror, "cannot read '" + path + "': " + std::strerror(errno));
   text.resize(got);
   return text;
 }
@@ -111,9 +114,7 @@ void op_defaultor(Interp& I) {
   I.pop(3);
 }
 
-void op_refuseparam(Interp& I) {
-  refuseParam(I, Err::rangecheck, I.top(1).name, std::string(I.top().sv()));
-}
+void op_refuseparam(Interp& I) { refuseParam(I, Err::rangecheck, I.top(1).name, std::string(I.top().sv())); }
 
 // The file `run` reads. An absolute path is taken as it is; a relative one from the running
 // script's folder, else from the first folder of the library path (the -I folders, then the
@@ -140,7 +141,8 @@ void op_run(Interp& I) {
   std::filesystem::path p = runPath(I, std::string(I.top().sv()));
   sandbox().checkRead(p.string());
   std::error_code ec;
-  if (std::filesystem::is_directory(p, ec)) raise(Err::invalidfileaccess, "'" + p.string() + "' is a directory, not a script");
+  if (std::filesystem::is_directory(p, ec))
+    raise(Err::invalidfileaccess, "'" + p.string() + "' is a directory, not a script");
   SourceObj* s = I.newSource(readScriptFile(I, p.string()), p.lexically_normal().string());
   Frame f{FK::Source};
   f.owner = s;
@@ -212,14 +214,61 @@ void op_refuse(Interp& I) {
 
 }  // namespace
 
-GML_TABLE(gmlOps, "GML",
-  {"usereg", "→", "Opens a frame of registers for this run of the procedure: !x stores into x, :x pushes (or runs) it, ;x pushes it; procedures made inside keep the frame.", op_usereg, 0, 0, {}},
-  {"default", "/name value →", "Defines name as value unless -D name=... set it on the command line; a -D value of another type than the default (a word for a number) is refused at once, exit status 2.", op_default, 2, 0, {tm::NAME, tm::ANY}},
-  {"defaultor", "/name value words →", "As default, and -D name= may also give one of the strings in words (e.g. 0.5 [\"auto\"] for a fraction or auto).", op_defaultor, 3, 0, {tm::NAME, tm::ANY, tm::ARR}},
-  {"refuseparam", "/name message →", "Refuses a parameter (exit status 2) with one line: -D name=VALUE as given, the message (what it accepts), and the declared default.", op_refuseparam, 2, -1, {tm::NAME, tm::STR}},
-  {"run", "path →", "Runs another script; a relative path is looked for in the running script's folder, then the -I folders, then the installed scripts folder.", op_run, 1, 0, {tm::STR}},
-  {"refuse", "message →", "Stops with rangecheck and that message; uncaught, gmlrun exits with status 2 (a bad parameter or input).", op_refuse, 1, -1, {tm::STR}},
-  {"help", "/name → | help NAME", "Prints an operator's stack effect and doc, or what a name is defined as; without a name or string on the stack it takes the next name of the running script (help clip), and with none lists the operators.", op_help, 0, -1, {}},
-);
+GML_TABLE(
+    gmlOps, "GML",
+    {"usereg",
+     "→",
+     "Opens a frame of registers for this run of the procedure: !x stores into x, :x pushes (or runs) it, ;x pushes "
+     "it; procedures made inside keep the frame.",
+     op_usereg,
+     0,
+     0,
+     {}},
+    {"default",
+     "/name value →",
+     "Defines name as value unless -D name=... set it on the command line; a -D value of another type than the default "
+     "(a word for a number) is refused at once, exit status 2.",
+     op_default,
+     2,
+     0,
+     {tm::NAME, tm::ANY}},
+    {"defaultor",
+     "/name value words →",
+     "As default, and -D name= may also give one of the strings in words (e.g. 0.5 [\"auto\"] for a fraction or auto).",
+     op_defaultor,
+     3,
+     0,
+     {tm::NAME, tm::ANY, tm::ARR}},
+    {"refuseparam",
+     "/name message →",
+     "Refuses a parameter (exit status 2) with one line: -D name=VALUE as given, the message (what it accepts), and "
+     "the declared default.",
+     op_refuseparam,
+     2,
+     -1,
+     {tm::NAME, tm::STR}},
+    {"run",
+     "path →",
+     "Runs another script; a relative path is looked for in the running script's folder, then the -I folders, then the "
+     "installed scripts folder.",
+     op_run,
+     1,
+     0,
+     {tm::STR}},
+    {"refuse",
+     "message →",
+     "Stops with rangecheck and that message; uncaught, gmlrun exits with status 2 (a bad parameter or input).",
+     op_refuse,
+     1,
+     -1,
+     {tm::STR}},
+    {"help",
+     "/name → | help NAME",
+     "Prints an operator's stack effect and doc, or what a name is defined as; without a name or string on the stack "
+     "it takes the next name of the running script (help clip), and with none lists the operators.",
+     op_help,
+     0,
+     -1,
+     {}}, );
 
 }  // namespace gml

@@ -50,8 +50,10 @@ void op_twomap(Interp& I) {
 // a s b proc → : for, without the limit (GML's forx counts from a by s up to b - 1).
 void op_forx(Interp& I) {
   Value& lim = I.top(1);
-  if (lim.type == T::Int) lim.i -= 1;
-  else lim.r -= 1;
+  if (lim.type == T::Int)
+    lim.i -= 1;
+  else
+    lim.r -= 1;
   findOp("for")->fn(I);
 }
 
@@ -114,8 +116,10 @@ void op_flatten(Interp& I) {
   Value* o = r.elems();
   for (uint32_t i = 0; i < a.len; i++) {
     const Value& x = a.elems()[i];
-    if (x.type == T::Array) o = std::copy(x.elems(), x.elems() + x.len, o);
-    else *o++ = x;
+    if (x.type == T::Array)
+      o = std::copy(x.elems(), x.elems() + x.len, o);
+    else
+      *o++ = x;
   }
   I.top() = r;
 }
@@ -123,8 +127,10 @@ void op_flatten(Interp& I) {
 void op_slice(Interp& I) {
   Value a = I.top(2);
   int64_t from = I.top(1).i, to = I.top().i;
-  if (to < from) raise(Err::rangecheck, "the end " + std::to_string(to) + " is before the start " + std::to_string(from));
-  if (to - from > int64_t(I.limits.ostack) * 64) raise(Err::limitcheck, "" + std::to_string(to - from) + " elements is too many");
+  if (to < from)
+    raise(Err::rangecheck, "the end " + std::to_string(to) + " is before the start " + std::to_string(from));
+  if (to - from > int64_t(I.limits.ostack) * 64)
+    raise(Err::limitcheck, "" + std::to_string(to - from) + " elements is too many");
   I.checkAlloc(size_t(to - from) * sizeof(Value));
   Value r = I.newArray(size_t(to - from));
   for (int64_t i = from; i < to; i++) r.elems()[i - from] = a.elems()[wrapIndex(i, a.len)];
@@ -140,7 +146,8 @@ void op_dictfromarray(Interp& I) {
     I.need(2);
     d = I.top();
     a = I.top(1);
-    if (a.type != T::Array) raise(Err::typecheck, std::string("needs an array below the dictionary, not ") + typeWord(a));
+    if (a.type != T::Array)
+      raise(Err::typecheck, std::string("needs an array below the dictionary, not ") + typeWord(a));
     checkWritable(I, d.dict());
   } else {
     a = I.top();
@@ -200,7 +207,8 @@ void op_aNormal(Interp& I) {
 void op_planemul(Interp& I) {
   const Value &u = I.top(2), &v = I.top(1), &p = I.top();
   if (u.type != v.type) raise(Err::typecheck, "u and v must be vectors of one size");
-  Value r = makeVec(vdim(u), p.v[0] * u.v[0] + p.v[1] * v.v[0], p.v[0] * u.v[1] + p.v[1] * v.v[1], p.v[0] * u.v[2] + p.v[1] * v.v[2]);
+  Value r = makeVec(vdim(u), p.v[0] * u.v[0] + p.v[1] * v.v[0], p.v[0] * u.v[1] + p.v[1] * v.v[1],
+                    p.v[0] * u.v[2] + p.v[1] * v.v[2]);
   I.pop(2);
   I.top() = r;
 }
@@ -265,31 +273,127 @@ void op_clamp(Interp& I) {
 
 }  // namespace
 
-GML_TABLE(gmlWordOps, "GML core words",
-  {"map", "array proc → array'", "Runs proc on each element; the values it leaves make the new array.", op_map, 2, 1, {tm::ARR, tm::PROC}},
-  {"twomap", "a1 a2 proc → array", "Runs proc on each pair a1[i] a2[i] (as far as the shorter goes); the values left make the array.", op_twomap, 3, 1, {tm::ARR, tm::ARR, tm::PROC}},
-  {"forx", "a s b proc →", "for without its limit: a, a+s, ... up to b-1 (GML's forx).", op_forx, 4, 0, {tm::NUM, tm::NUM, tm::NUM, tm::PROC}},
-  {"twoforall", "a1 a2 proc →", "Runs proc on each pair a1[i] a2[i], as far as the shorter array goes.", op_twoforall, 3, 0, {tm::ARR, tm::ARR, tm::PROC}},
-  {"ifpop", "x y flag → x|y", "y when flag is true (or a nonzero number), else x.", op_ifpop, 3, 1, {tm::ANY, tm::ANY, tm::BOOL | tm::NUM}},
-  {"arrayappend", "a1 a2 → a3", "A new array of a1's elements then a2's.", op_arrayappend, 2, 1, {tm::ARR, tm::ARR}},
-  {"arrayremove", "array n → array'", "A new array without element n (counted round: -1 is the last).", op_arrayremove, 2, 1, {tm::ARR, tm::INT}},
-  {"dictfromarray", "[k v ..] → dict | [k v ..] dict → dict", "A dictionary of the key value pairs, or the pairs put into the dictionary given.", op_dictfromarray, 1, -1, {tm::ARR | tm::DICT}},
-  {"keys", "dict → array", "The dictionary's keys.", keysOrValues<true>, 1, 1, {tm::DICT}},
-  {"values", "dict → array", "The dictionary's values, in the order keys gives their keys.", keysOrValues<false>, 1, 1, {tm::DICT}},
-  {"reverse", "array → array'", "A new array of the elements in reverse order.", op_reverse, 1, 1, {tm::ARR}},
-  {"flatten", "array → array'", "A new array with the elements of the arrays inside spliced in (one level).", op_flatten, 1, 1, {tm::ARR}},
-  {"slice", "array n k → array'", "Elements n up to k-1, counted round the array (indices wrap).", op_slice, 3, 1, {tm::ARR, tm::INT, tm::INT}},
-  {"rot_vec", "v axis alpha → v'", "v turned by alpha degrees about axis (right-handed).", op_rot_vec, 3, 1, {tm::VEC, tm::VEC, tm::NUM}},
-  {"aNormal", "v → n", "A unit vector perpendicular to v (in 2D, v turned a quarter counter-clockwise).", op_aNormal, 1, 1, {tm::VEC}},
-  {"planemul", "u v p → w", "p's two coordinates in the frame u v: p.x u + p.y v.", op_planemul, 3, 1, {tm::VEC, tm::VEC, tm::VEC}},
-  {"determinant", "a b → d | a b c → d", "The determinant of two vec2 or three vec3 as rows.", op_determinant, 2, -1, {tm::VEC, tm::VEC}},
-  {"asin", "x → deg", "Arc sine in degrees.", unary<asin_, false, true>, 1, 1, {tm::NUM}},
-  {"acos", "x → deg", "Arc cosine in degrees.", unary<acos_, false, true>, 1, 1, {tm::NUM}},
-  {"tan", "deg → x", "Tangent of an angle in degrees.", unary<tan_, true, false>, 1, 1, {tm::NUM}},
-  {"atan2", "y x → deg", "The angle of (x, y) in degrees, -180 to 180 (PostScript's atan gives 0 to 360).", op_atan2, 2, 1, {tm::NUM, tm::NUM}},
-  {"pi", "→ pi", "3.14159...", op_pi, 0, 1, {}},
-  {"pow", "x y → x^y", "x to the power y, as a real (PostScript's exp, under GML's name).", op_pow, 2, 1, {tm::NUM, tm::NUM}},
-  {"clamp", "x (lo,hi) → y", "x limited to lo..hi.", op_clamp, 2, 1, {tm::NUM, bit(T::Vec2)}},
-);
+GML_TABLE(
+    gmlWordOps, "GML core words",
+    {"map",
+     "array proc → array'",
+     "Runs proc on each element; the values it leaves make the new array.",
+     op_map,
+     2,
+     1,
+     {tm::ARR, tm::PROC}},
+    {"twomap",
+     "a1 a2 proc → array",
+     "Runs proc on each pair a1[i] a2[i] (as far as the shorter goes); the values left make the array.",
+     op_twomap,
+     3,
+     1,
+     {tm::ARR, tm::ARR, tm::PROC}},
+    {"forx",
+     "a s b proc →",
+     "for without its limit: a, a+s, ... up to b-1 (GML's forx).",
+     op_forx,
+     4,
+     0,
+     {tm::NUM, tm::NUM, tm::NUM, tm::PROC}},
+    {"twoforall",
+     "a1 a2 proc →",
+     "Runs proc on each pair a1[i] a2[i], as far as the shorter array goes.",
+     op_twoforall,
+     3,
+     0,
+     {tm::ARR, tm::ARR, tm::PROC}},
+    {"ifpop",
+     "x y flag → x|y",
+     "y when flag is true (or a nonzero number), else x.",
+     op_ifpop,
+     3,
+     1,
+     {tm::ANY, tm::ANY, tm::BOOL | tm::NUM}},
+    {"arrayappend", "a1 a2 → a3", "A new array of a1's elements then a2's.", op_arrayappend, 2, 1, {tm::ARR, tm::ARR}},
+    {"arrayremove",
+     "array n → array'",
+     "A new array without element n (counted round: -1 is the last).",
+     op_arrayremove,
+     2,
+     1,
+     {tm::ARR, tm::INT}},
+    {"dictfromarray",
+     "[k v ..] → dict | [k v ..] dict → dict",
+     "A dictionary of the key value pairs, or the pairs put into the dictionary given.",
+     op_dictfromarray,
+     1,
+     -1,
+     {tm::ARR | tm::DICT}},
+    {"keys", "dict → array", "The dictionary's keys.", keysOrValues<true>, 1, 1, {tm::DICT}},
+    {"values",
+     "dict → array",
+     "The dictionary's values, in the order keys gives their keys.",
+     keysOrValues<false>,
+     1,
+     1,
+     {tm::DICT}},
+    {"reverse", "array → array'", "A new array of the elements in reverse order.", op_reverse, 1, 1, {tm::ARR}},
+    {"flatten",
+     "array → array'",
+     "A new array with the elements of the arrays inside spliced in (one level).",
+     op_flatten,
+     1,
+     1,
+     {tm::ARR}},
+    {"slice",
+     "array n k → array'",
+     "Elements n up to k-1, counted round the array (indices wrap).",
+     op_slice,
+     3,
+     1,
+     {tm::ARR, tm::INT, tm::INT}},
+    {"rot_vec",
+     "v axis alpha → v'",
+     "v turned by alpha degrees about axis (right-handed).",
+     op_rot_vec,
+     3,
+     1,
+     {tm::VEC, tm::VEC, tm::NUM}},
+    {"aNormal",
+     "v → n",
+     "A unit vector perpendicular to v (in 2D, v turned a quarter counter-clockwise).",
+     op_aNormal,
+     1,
+     1,
+     {tm::VEC}},
+    {"planemul",
+     "u v p → w",
+     "p's two coordinates in the frame u v: p.x u + p.y v.",
+     op_planemul,
+     3,
+     1,
+     {tm::VEC, tm::VEC, tm::VEC}},
+    {"determinant",
+     "a b → d | a b c → d",
+     "The determinant of two vec2 or three vec3 as rows.",
+     op_determinant,
+     2,
+     -1,
+     {tm::VEC, tm::VEC}},
+    {"asin", "x → deg", "Arc sine in degrees.", unary<asin_, false, true>, 1, 1, {tm::NUM}},
+    {"acos", "x → deg", "Arc cosine in degrees.", unary<acos_, false, true>, 1, 1, {tm::NUM}},
+    {"tan", "deg → x", "Tangent of an angle in degrees.", unary<tan_, true, false>, 1, 1, {tm::NUM}},
+    {"atan2",
+     "y x → deg",
+     "The angle of (x, y) in degrees, -180 to 180 (PostScript's atan gives 0 to 360).",
+     op_atan2,
+     2,
+     1,
+     {tm::NUM, tm::NUM}},
+    {"pi", "→ pi", "3.14159...", op_pi, 0, 1, {}},
+    {"pow",
+     "x y → x^y",
+     "x to the power y, as a real (PostScript's exp, under GML's name).",
+     op_pow,
+     2,
+     1,
+     {tm::NUM, tm::NUM}},
+    {"clamp", "x (lo,hi) → y", "x limited to lo..hi.", op_clamp, 2, 1, {tm::NUM, bit(T::Vec2)}}, );
 
 }  // namespace gml

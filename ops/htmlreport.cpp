@@ -42,12 +42,14 @@ std::string show(const Value* v, int decimals = 3) {
       std::snprintf(b, sizeof b, "%.*f", decimals, v->r);
       return b;
     }
-    case T::Bool: return v->b ? "yes" : "no";
-    case T::String: return gk::htmlEscape(std::string(v->sv()));
+    case T::Bool:
+      return v->b ? "yes" : "no";
+    case T::String:
+      return gk::htmlEscape(std::string(v->sv()));
     case T::Vec3: {
       char b[96];
-      std::snprintf(b, sizeof b, "(%.*f, %.*f, %.*f)", decimals > 2 ? 2 : decimals, v->v[0], decimals > 2 ? 2 : decimals, v->v[1],
-                    decimals > 2 ? 2 : decimals, v->v[2]);
+      std::snprintf(b, sizeof b, "(%.*f, %.*f, %.*f)", decimals > 2 ? 2 : decimals, v->v[0],
+                    decimals > 2 ? 2 : decimals, v->v[1], decimals > 2 ? 2 : decimals, v->v[2]);
       return b;
     }
     case T::Array: {
@@ -58,7 +60,8 @@ std::string show(const Value* v, int decimals = 3) {
       }
       return o + (v->len > 16 ? " ...]" : "]");
     }
-    default: return gk::htmlEscape(text(*v));
+    default:
+      return gk::htmlEscape(text(*v));
   }
 }
 
@@ -85,13 +88,12 @@ void viewerSources(std::string& three, std::string& orbit) {
   orbit = readAll(dir + "/examples/js/controls/OrbitControls.js");
   // A "</script" inside would end the inline script early.
   for (std::string* s : {&three, &orbit}) {
-    for (size_t k = s->find("</script"); k != std::string::npos; k = s->find("</script", k + 2)) s->replace(k, 2, "<\\/");
+    for (size_t k = s->find("</script"); k != std::string::npos; k = s->find("</script", k + 2))
+      s->replace(k, 2, "<\\/");
   }
 }
 
-gk::V3 colorOf(const Value& v) {
-  return v.type == T::Vec3 ? gk::V3{v.v[0], v.v[1], v.v[2]} : gk::V3{0.8, 0.8, 0.8};
-}
+gk::V3 colorOf(const Value& v) { return v.type == T::Vec3 ? gk::V3{v.v[0], v.v[1], v.v[2]} : gk::V3{0.8, 0.8, 0.8}; }
 
 // dict path htmlreport: see the table's doc, and scripts/lib/frame.gml's write stage.
 void op_htmlreport(Interp& I) {
@@ -106,8 +108,8 @@ void op_htmlreport(Interp& I) {
   if (rep && rep->type == T::Dict) {
     in.reportJson = jsonText(*rep);
     // the parts table
-    in.tableHead = {"part", "file", "triangles", "volume mm³", "fill %", "mass g", "cost", "removable", "pieces",
-                    "past the plane mm"};
+    in.tableHead = {"part",   "file", "triangles", "volume mm³", "fill %",
+                    "mass g", "cost", "removable", "pieces",     "past the plane mm"};
     if (const Value* parts = field(*rep, "parts"); parts && parts->type == T::Array) {
       for (uint32_t k = 0; k < parts->len; ++k) {
         const Value& p = parts->elems()[k];
@@ -121,9 +123,10 @@ void op_htmlreport(Interp& I) {
           std::snprintf(b, sizeof b, "%.2f", fill->r * 100);
           fillPct = b;
         }
-        in.tableRows.push_back({show(field(p, "name")), file, show(field(p, "triangles")), show(field(p, "volume_mm3"), 0),
-                                fillPct, show(field(p, "mass_g"), 2), show(field(p, "cost"), 2), yesNo(field(p, "removable")),
-                                pieces ? show(pieces) : "1", show(field(p, "past_plane_mm"), 3)});
+        in.tableRows.push_back({show(field(p, "name")), file, show(field(p, "triangles")),
+                                show(field(p, "volume_mm3"), 0), fillPct, show(field(p, "mass_g"), 2),
+                                show(field(p, "cost"), 2), yesNo(field(p, "removable")), pieces ? show(pieces) : "1",
+                                show(field(p, "past_plane_mm"), 3)});
       }
     }
     gk::HtmlSection fit{"Fit", {}};
@@ -138,8 +141,9 @@ void op_htmlreport(Interp& I) {
                                 show(field(parts->elems()[k], "blocked_vertices")) + " artefact vertices blocked)"});
     if (const Value* ov = field(*rep, "halves_overlap_mm3")) fit.rows.push_back({"halves overlap", show(ov) + " mm³"});
     fit.rows.push_back({"parting plane", "normal " + show(path(*rep, {"split", "normal"})) + " through " +
-                                             show(path(*rep, {"split", "point"})) + " (" + show(path(*rep, {"split", "axis"})) +
-                                             " at " + show(path(*rep, {"split", "at"}), 2) + ")"});
+                                             show(path(*rep, {"split", "point"})) + " (" +
+                                             show(path(*rep, {"split", "axis"})) + " at " +
+                                             show(path(*rep, {"split", "at"}), 2) + ")"});
     fit.rows.push_back({"support", show(path(*rep, {"support", "support_mm"}), 0) + " mm of strut within " +
                                        show(path(*rep, {"support", "reach_mm"}), 2) + " mm of the artefact"});
     in.sections.push_back(fit);
@@ -205,12 +209,15 @@ void op_htmlreport(Interp& I) {
         raise(Err::typecheck, "each scene part is [name mesh|lines (r,g,b)]");
       gk::HtmlPart part;
       part.name = std::string(p.elems()[0].sv());
-      if (p.elems()[1].type == T::Mesh) part.mesh = &meshOf(p.elems()[1])->mesh;
-      else part.lines = &linesOf(p.elems()[1])->lines;
+      if (p.elems()[1].type == T::Mesh)
+        part.mesh = &meshOf(p.elems()[1])->mesh;
+      else
+        part.lines = &linesOf(p.elems()[1])->lines;
       if (p.len > 2) part.color = colorOf(p.elems()[2]);
       part.radius = radius;
       part.lifts = std::find(lifts.begin(), lifts.end(), part.name) != lifts.end();
-      gk::tick(Cost::Probe, part.mesh ? part.mesh->V.size() + part.mesh->F.size() : part.lines->size());  // encoded into the page
+      gk::tick(Cost::Probe,
+               part.mesh ? part.mesh->V.size() + part.mesh->F.size() : part.lines->size());  // encoded into the page
       in.parts.push_back(part);
     }
   }
@@ -241,8 +248,10 @@ void op_distancehist(Interp& I) {
   double beyond = 0, lo = INFINITY;
   for (double x : dist) {
     lo = std::min(lo, x);
-    if (x >= hi) beyond += 1;
-    else counts[std::min(size_t(bins) - 1, size_t(x / hi * double(bins)))] += 1;
+    if (x >= hi)
+      beyond += 1;
+    else
+      counts[std::min(size_t(bins) - 1, size_t(x / hi * double(bins)))] += 1;
   }
   Value arr = I.newArray(uint32_t(bins));
   for (int64_t k = 0; k < bins; ++k) arr.elems()[k] = Value::Int(int64_t(counts[size_t(k)]));
@@ -260,8 +269,24 @@ void op_distancehist(Interp& I) {
 }  // namespace
 
 GML_TABLE(htmlOps, "HTML reports",
-  {"htmlreport", "dict path →", "Writes one self-contained HTML page: the report's tables (/report), pictures (/images [[caption png]...]), histograms (/histograms), a 3D view of /scene [[name mesh|lines (r,g,b)]...] with the /lift parts lifting along /pull.", op_htmlreport, 2, 0, {tm::DICT, tm::STR}, Cost::Test},
-  {"distancehist", "part artefact bins hi → dict", "Histogram of the distance from the part's vertices (up to 20000) to the artefact, in bins on [0, hi] mm: /counts /beyond /samples /min.", op_distancehist, 4, 1, {tm::MESH, tm::MESH, tm::INT, tm::NUM}, Cost::Probe},
-);
+          {"htmlreport",
+           "dict path →",
+           "Writes one self-contained HTML page: the report's tables (/report), pictures (/images [[caption png]...]), "
+           "histograms (/histograms), a 3D view of /scene [[name mesh|lines (r,g,b)]...] with the /lift parts lifting "
+           "along /pull.",
+           op_htmlreport,
+           2,
+           0,
+           {tm::DICT, tm::STR},
+           Cost::Test},
+          {"distancehist",
+           "part artefact bins hi → dict",
+           "Histogram of the distance from the part's vertices (up to 20000) to the artefact, in bins on [0, hi] mm: "
+           "/counts /beyond /samples /min.",
+           op_distancehist,
+           4,
+           1,
+           {tm::MESH, tm::MESH, tm::INT, tm::NUM},
+           Cost::Probe}, );
 
 }  // namespace gml

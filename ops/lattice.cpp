@@ -1,6 +1,7 @@
 // lattice.cpp: the mission's operators on rays and lines: ray plane lines segments joinlines clip
-// carve carvesegs erode erodestruts distanceto radii withradius fillradius tile gabriel split prism solidify solidifyat keepconnected keeplargest cast unionvolume unionvolumeat, and a
-// mesh cut by a plane: clipmesh pastplane. Each works on the whole set at once in C++.
+// carve carvesegs erode erodestruts distanceto radii withradius fillradius tile gabriel split prism solidify solidifyat
+// keepconnected keeplargest cast unionvolume unionvolumeat, and a mesh cut by a plane: clipmesh pastplane. Each works
+// on the whole set at once in C++.
 #include "geomvalues.h"
 #include "lattice.h"
 #include "meshclip.h"
@@ -34,13 +35,15 @@ void op_lines(Interp& I) {
   for (uint32_t k = 0; k < a.len; k++) {
     const Value& p = a.elems()[k];
     if (p.type != T::Array || p.len < 2 || p.len > 4 || p.elems()[0].type != T::Vec3 || p.elems()[1].type != T::Vec3)
-      raise(Err::typecheck, "element " + std::to_string(k) + " must be [(x,y,z) (x,y,z)], optionally with a radius or two");
+      raise(Err::typecheck,
+            "element " + std::to_string(k) + " must be [(x,y,z) (x,y,z)], optionally with a radius or two");
     double r[2] = {0, 0};
     for (uint32_t j = 2; j < p.len; j++) {
       const Value& q = p.elems()[j];
       if (!q.isNum()) raise(Err::typecheck, "element " + std::to_string(k) + ": a radius must be a number");
       r[j - 2] = q.num();
-      if (!(r[j - 2] >= 0) || !std::isfinite(r[j - 2])) raise(Err::rangecheck, "element " + std::to_string(k) + ": a radius must be 0 or more");
+      if (!(r[j - 2] >= 0) || !std::isfinite(r[j - 2]))
+        raise(Err::rangecheck, "element " + std::to_string(k) + ": a radius must be 0 or more");
     }
     if (p.len == 3) r[1] = r[0];
     l.push_back({toV3(p.elems()[0]), toV3(p.elems()[1]), r[0], r[1]});
@@ -65,7 +68,8 @@ void pairsOfLines(Interp& I, First first, Second second) {
 }
 
 void op_segments(Interp& I) {
-  pairsOfLines(I, [](const gk::Seg& s) { return fromV3(s.a); }, [](const gk::Seg& s) { return fromV3(s.b); });
+  pairsOfLines(
+      I, [](const gk::Seg& s) { return fromV3(s.a); }, [](const gk::Seg& s) { return fromV3(s.b); });
 }
 
 void op_joinlines(Interp& I) {
@@ -100,7 +104,8 @@ void op_clip(Interp& I) {
   if (I.limits.maxMemory && I.memoryInUse() + bytes > I.limits.maxMemory)
     throw Error{Err::VMerror,
                 "the lattice's " + grouped(projected) + " struts would take " + grouped(bytes >> 20) +
-                    " MB, past --max-memory (" + grouped(I.limits.maxMemory >> 20) + " MB): use a larger cell (-D cell=...)",
+                    " MB, past --max-memory (" + grouped(I.limits.maxMemory >> 20) +
+                    " MB): use a larger cell (-D cell=...)",
                 true};
   gk::tick(projected);
   gk::Lines out;
@@ -111,7 +116,8 @@ void op_clip(Interp& I) {
     rays.reserve(src.len);
     for (uint32_t k = 0; k < src.len; k++) {
       const Value& r = src.elems()[k];
-      if (r.type != T::Ray) raise(Err::typecheck, "element " + std::to_string(k) + " of the array must be a ray, got " + typeWord(r));
+      if (r.type != T::Ray)
+        raise(Err::typecheck, "element " + std::to_string(k) + " of the array must be a ray, got " + typeWord(r));
       rays.push_back(static_cast<RayObj*>(r.ref.obj)->ray);
     }
     out = gk::clip(rays, lo, hi);
@@ -151,7 +157,9 @@ void op_distanceto(Interp& I) {
   const Value& q = I.top();
   if (q.type == T::Array)
     for (uint32_t k = 0; k < q.len; k++)
-      if (q.elems()[k].type != T::Vec3) raise(Err::typecheck, "element " + std::to_string(k) + " must be a point (x,y,z), got " + typeWord(q.elems()[k]));
+      if (q.elems()[k].type != T::Vec3)
+        raise(Err::typecheck,
+              "element " + std::to_string(k) + " must be a point (x,y,z), got " + typeWord(q.elems()[k]));
   const gk::Scene& sc = sceneOf(I, I.top(1));
   Value out;
   if (q.type == T::Vec3) {
@@ -170,7 +178,8 @@ void op_distanceto(Interp& I) {
 
 // lines radii → [[ra rb] ...]: each segment's end radii (0: unset).
 void op_radii(Interp& I) {
-  pairsOfLines(I, [](const gk::Seg& s) { return Value::Real(s.ra); }, [](const gk::Seg& s) { return Value::Real(s.rb); });
+  pairsOfLines(
+      I, [](const gk::Seg& s) { return Value::Real(s.ra); }, [](const gk::Seg& s) { return Value::Real(s.rb); });
 }
 
 // lines r withradius → lines: every end's radius r (0 unsets them).
@@ -205,8 +214,10 @@ void op_tile(Interp& I) {
   const double c = I.top().num();
   if (!(c > 0) || !std::isfinite(c)) raise(Err::rangecheck, "the cell size must be a positive number");
   for (double v : {n.x, n.y, n.z})
-    if (!(v >= 1) || v != std::floor(v) || v > 1e6) raise(Err::rangecheck, "the cell counts must be whole numbers from 1");
-  const uint64_t projected = uint64_t(n.x) * uint64_t(n.y) * uint64_t(n.z) * cellStruts.size(), limit = I.limits.maxStruts;
+    if (!(v >= 1) || v != std::floor(v) || v > 1e6)
+      raise(Err::rangecheck, "the cell counts must be whole numbers from 1");
+  const uint64_t projected = uint64_t(n.x) * uint64_t(n.y) * uint64_t(n.z) * cellStruts.size(),
+                 limit = I.limits.maxStruts;
   if (projected > limit)
     throw Error{Err::limitcheck,
                 "the lattice would have " + grouped(projected) + " struts, over the limit of " + grouped(limit) +
@@ -226,7 +237,8 @@ void op_gabriel(Interp& I) {
   if (!(reach > 0) || !std::isfinite(reach)) raise(Err::rangecheck, "the reach must be a positive number");
   std::vector<gk::V3> pts(a.len);
   for (uint32_t k = 0; k < a.len; k++) {
-    if (a.elems()[k].type != T::Vec3) raise(Err::typecheck, "element " + std::to_string(k) + " must be a point (x,y,z), got " + typeWord(a.elems()[k]));
+    if (a.elems()[k].type != T::Vec3)
+      raise(Err::typecheck, "element " + std::to_string(k) + " must be a point (x,y,z), got " + typeWord(a.elems()[k]));
     pts[k] = toV3(a.elems()[k]);
   }
   gk::Box b;
@@ -249,7 +261,9 @@ void op_gabriel(Interp& I) {
 
 void op_split(Interp& I) {
   gk::tick(linesOf(I.top(1))->lines.size());
-  auto halves = kernel(Err::rangecheck, [&] { return gk::split(linesOf(I.top(1))->lines, static_cast<PlaneObj*>(I.top().ref.obj)->plane); });
+  auto halves = kernel(Err::rangecheck, [&] {
+    return gk::split(linesOf(I.top(1))->lines, static_cast<PlaneObj*>(I.top().ref.obj)->plane);
+  });
   Value below = newLines(I, std::move(halves.first)), above = newLines(I, std::move(halves.second));
   I.top(1) = below;
   I.top() = above;
@@ -289,8 +303,8 @@ void unionVolumeOp(Interp& I, int extra, const gk::Plane* plane) {
   double r = I.top(1 + extra).num();
   int64_t sides = I.top(extra).i;
   checkStrut(r, sides);
-  gk::UnionVolumeInfo info =
-      kernel(Err::rangecheck, [&] { return gk::unionVolume(linesOf(I.top(2 + extra))->lines, r, int(sides), 0, plane); });
+  gk::UnionVolumeInfo info = kernel(
+      Err::rangecheck, [&] { return gk::unionVolume(linesOf(I.top(2 + extra))->lines, r, int(sides), 0, plane); });
   // The kernel ticked its ray-prism intervals (each ~30 ns) before its sweep: up to ~0.3 s a
   // call, so a loop of unionvolume ran minutes within 100 000 steps (fuzz_eval) uncounted.
   Value d = I.newDict(8);
@@ -461,34 +475,217 @@ void op_pastplane(Interp& I) {
 
 }  // namespace
 
-GML_TABLE(latticeOps, "lattice",
-  {"ray", "origin dir → ray", "A half-line from origin along dir.", op_ray, 2, 1, {tm::VEC3, tm::VEC3}, Cost::Call},
-  {"plane", "point normal → plane", "The plane through point with that normal.", op_plane, 2, 1, {tm::VEC3, tm::VEC3}, Cost::Call},
-  {"lines", "[[p q (r) (rb)] ...] → lines", "Packs point pairs, each with an optional radius or pair of end radii, into a lines set.", op_lines, 1, 1, {tm::ARR}, Cost::Item},
-  {"segments", "lines → [[p q] ...]", "Unpacks a lines set into point pairs.", op_segments, 1, 1, {tm::LINES}, Cost::Item},
-  {"joinlines", "lines1 lines2 → lines", "Both sets of segments as one.", op_joinlines, 2, 1, {tm::LINES, tm::LINES}, Cost::Test},
-  {"clip", "rays|lines min max → lines", "Keeps the parts inside the box [min,max]; a ray becomes a segment.", op_clip, 3, 1, {tm::ARR | tm::LINES, tm::VEC3, tm::VEC3}, Cost::Probe},
-  {"carve", "lines mesh → lines", "Removes the part of each line between its first and last hit on the mesh (Embree).", op_carve, 2, 1, {tm::LINES, tm::MESH}, Cost::Probe},
-  {"erode", "lines mesh d → lines", "Trims lines so that no point is closer than d to the mesh surface.", op_erode, 3, 1, {tm::LINES, tm::MESH, tm::NUM}, Cost::Probe},
-  {"carvesegs", "lines mesh → lines", "Per segment, removes the parts inside the closed mesh: one inside goes, one that crosses is cut at the surface.", op_carvesegs, 2, 1, {tm::LINES, tm::MESH}, Cost::Probe},
-  {"erodestruts", "lines mesh clearance → lines", "As erode, each segment kept clearance plus its own radius (ra to rb along it) from the mesh surface.", op_erodestruts, 3, 1, {tm::LINES, tm::MESH, tm::NUM}, Cost::Probe},
-  {"distanceto", "mesh point|[points] → d|[d ...]", "Unsigned distance from each point to the mesh surface.", op_distanceto, 2, 1, {tm::MESH, tm::VEC3 | tm::ARR}, Cost::Probe},
-  {"radii", "lines → [[ra rb] ...]", "Each segment's end radii (0 where unset).", op_radii, 1, 1, {tm::LINES}, Cost::Item},
-  {"withradius", "lines r → lines", "The segments with radius r at every end (0 unsets them).", op_withradius, 2, 1, {tm::LINES, tm::NUM}, Cost::Item},
-  {"fillradius", "lines r → lines", "The segments with radius r at every end that has none (0); set radii stay.", op_fillradius, 2, 1, {tm::LINES, tm::NUM}, Cost::Item},
-  {"tile", "cell lo counts size → lines", "Copies a unit cell's struts (lines in cell coordinates) into counts (x,y,z) cells of size from lo; shared struts once.", op_tile, 4, 1, {tm::LINES, tm::VEC3, tm::VEC3, tm::NUM}, Cost::Item},
-  {"gabriel", "[points] reach → lines", "The Gabriel graph of the points (Delaunay edges with an empty diametral ball), edges up to reach long.", op_gabriel, 2, 1, {tm::ARR, tm::NUM}, Cost::Probe},
-  {"keeplargest", "lines min max → lines pieces struts", "Keeps only the connected piece with the most struts; counts what went.", op_keeplargest, 3, 3, {tm::LINES, tm::VEC3, tm::VEC3}, Cost::Node},
-  {"split", "lines plane → below above", "Cuts at the plane; crossing segments end exactly on it. below is opposite the normal.", op_split, 2, 2, {tm::LINES, tm::PLANE}, Cost::Test},
-  {"prism", "lines radius sides → mesh", "One closed n-sided prism per segment (3 to 64 sides), overlapping as in the paper.", op_prism, 3, 1, {tm::LINES, tm::NUM, tm::INT}, Cost::Item},
-  {"solidify", "lines radius sides → mesh", "Joins the struts at their nodes into one closed, manifold solid per connected piece.", op_solidify, 3, 1, {tm::LINES, tm::NUM, tm::INT}, Cost::Test},
-  {"solidifyat", "lines radius sides plane → mesh stats", "As solidify, ends on the plane cut flat on it; stats counts nodes, struts, fallbacks.", op_solidifyat, 4, 2, {tm::LINES, tm::NUM, tm::INT, tm::PLANE}, Cost::Test},
-  {"keepconnected", "lines min max → lines pieces struts", "Drops the pieces that touch no face of the box [min,max]; counts what went.", op_keepconnected, 3, 3, {tm::LINES, tm::VEC3, tm::VEC3}, Cost::Node},
-  {"cast", "mesh ray → [t ...]", "Every hit distance along the ray, sorted, hits at shared edges merged.", op_cast, 2, 1, {tm::MESH, tm::RAY}, Cost::Probe},
-  {"unionvolumeat", "lines radius sides plane → dict", "As unionvolume, of the part of the union below the plane (the prisms cut there, as clipmesh cuts them).", op_unionvolumeat, 4, 1, {tm::LINES, tm::NUM, tm::INT, tm::PLANE}, Cost::Test},
-  {"clipmesh", "mesh plane → mesh info", "The part of a closed mesh below the plane (opposite its normal), capped in the plane: closed and manifold again.", op_clipmesh, 2, 2, {tm::MESH, tm::PLANE}, Cost::Item},
-  {"pastplane", "mesh plane → dict", "How far (distance_mm) and how much (volume_mm3) of the mesh lies past the plane, on its normal's side.", op_pastplane, 2, 1, {tm::MESH, tm::PLANE}, Cost::Probe},
-  {"unionvolume", "lines radius sides → dict", "Estimates the volume of the union of the prisms (volume, sum, overlap, spacing, error).", op_unionvolume, 3, 1, {tm::LINES, tm::NUM, tm::INT}, Cost::Test},
-);
+GML_TABLE(
+    latticeOps, "lattice",
+    {"ray", "origin dir → ray", "A half-line from origin along dir.", op_ray, 2, 1, {tm::VEC3, tm::VEC3}, Cost::Call},
+    {"plane",
+     "point normal → plane",
+     "The plane through point with that normal.",
+     op_plane,
+     2,
+     1,
+     {tm::VEC3, tm::VEC3},
+     Cost::Call},
+    {"lines",
+     "[[p q (r) (rb)] ...] → lines",
+     "Packs point pairs, each with an optional radius or pair of end radii, into a lines set.",
+     op_lines,
+     1,
+     1,
+     {tm::ARR},
+     Cost::Item},
+    {"segments",
+     "lines → [[p q] ...]",
+     "Unpacks a lines set into point pairs.",
+     op_segments,
+     1,
+     1,
+     {tm::LINES},
+     Cost::Item},
+    {"joinlines",
+     "lines1 lines2 → lines",
+     "Both sets of segments as one.",
+     op_joinlines,
+     2,
+     1,
+     {tm::LINES, tm::LINES},
+     Cost::Test},
+    {"clip",
+     "rays|lines min max → lines",
+     "Keeps the parts inside the box [min,max]; a ray becomes a segment.",
+     op_clip,
+     3,
+     1,
+     {tm::ARR | tm::LINES, tm::VEC3, tm::VEC3},
+     Cost::Probe},
+    {"carve",
+     "lines mesh → lines",
+     "Removes the part of each line between its first and last hit on the mesh (Embree).",
+     op_carve,
+     2,
+     1,
+     {tm::LINES, tm::MESH},
+     Cost::Probe},
+    {"erode",
+     "lines mesh d → lines",
+     "Trims lines so that no point is closer than d to the mesh surface.",
+     op_erode,
+     3,
+     1,
+     {tm::LINES, tm::MESH, tm::NUM},
+     Cost::Probe},
+    {"carvesegs",
+     "lines mesh → lines",
+     "Per segment, removes the parts inside the closed mesh: one inside goes, one that crosses is cut at the surface.",
+     op_carvesegs,
+     2,
+     1,
+     {tm::LINES, tm::MESH},
+     Cost::Probe},
+    {"erodestruts",
+     "lines mesh clearance → lines",
+     "As erode, each segment kept clearance plus its own radius (ra to rb along it) from the mesh surface.",
+     op_erodestruts,
+     3,
+     1,
+     {tm::LINES, tm::MESH, tm::NUM},
+     Cost::Probe},
+    {"distanceto",
+     "mesh point|[points] → d|[d ...]",
+     "Unsigned distance from each point to the mesh surface.",
+     op_distanceto,
+     2,
+     1,
+     {tm::MESH, tm::VEC3 | tm::ARR},
+     Cost::Probe},
+    {"radii",
+     "lines → [[ra rb] ...]",
+     "Each segment's end radii (0 where unset).",
+     op_radii,
+     1,
+     1,
+     {tm::LINES},
+     Cost::Item},
+    {"withradius",
+     "lines r → lines",
+     "The segments with radius r at every end (0 unsets them).",
+     op_withradius,
+     2,
+     1,
+     {tm::LINES, tm::NUM},
+     Cost::Item},
+    {"fillradius",
+     "lines r → lines",
+     "The segments with radius r at every end that has none (0); set radii stay.",
+     op_fillradius,
+     2,
+     1,
+     {tm::LINES, tm::NUM},
+     Cost::Item},
+    {"tile",
+     "cell lo counts size → lines",
+     "Copies a unit cell's struts (lines in cell coordinates) into counts (x,y,z) cells of size from lo; shared struts "
+     "once.",
+     op_tile,
+     4,
+     1,
+     {tm::LINES, tm::VEC3, tm::VEC3, tm::NUM},
+     Cost::Item},
+    {"gabriel",
+     "[points] reach → lines",
+     "The Gabriel graph of the points (Delaunay edges with an empty diametral ball), edges up to reach long.",
+     op_gabriel,
+     2,
+     1,
+     {tm::ARR, tm::NUM},
+     Cost::Probe},
+    {"keeplargest",
+     "lines min max → lines pieces struts",
+     "Keeps only the connected piece with the most struts; counts what went.",
+     op_keeplargest,
+     3,
+     3,
+     {tm::LINES, tm::VEC3, tm::VEC3},
+     Cost::Node},
+    {"split",
+     "lines plane → below above",
+     "Cuts at the plane; crossing segments end exactly on it. below is opposite the normal.",
+     op_split,
+     2,
+     2,
+     {tm::LINES, tm::PLANE},
+     Cost::Test},
+    {"prism",
+     "lines radius sides → mesh",
+     "One closed n-sided prism per segment (3 to 64 sides), overlapping as in the paper.",
+     op_prism,
+     3,
+     1,
+     {tm::LINES, tm::NUM, tm::INT},
+     Cost::Item},
+    {"solidify",
+     "lines radius sides → mesh",
+     "Joins the struts at their nodes into one closed, manifold solid per connected piece.",
+     op_solidify,
+     3,
+     1,
+     {tm::LINES, tm::NUM, tm::INT},
+     Cost::Test},
+    {"solidifyat",
+     "lines radius sides plane → mesh stats",
+     "As solidify, ends on the plane cut flat on it; stats counts nodes, struts, fallbacks.",
+     op_solidifyat,
+     4,
+     2,
+     {tm::LINES, tm::NUM, tm::INT, tm::PLANE},
+     Cost::Test},
+    {"keepconnected",
+     "lines min max → lines pieces struts",
+     "Drops the pieces that touch no face of the box [min,max]; counts what went.",
+     op_keepconnected,
+     3,
+     3,
+     {tm::LINES, tm::VEC3, tm::VEC3},
+     Cost::Node},
+    {"cast",
+     "mesh ray → [t ...]",
+     "Every hit distance along the ray, sorted, hits at shared edges merged.",
+     op_cast,
+     2,
+     1,
+     {tm::MESH, tm::RAY},
+     Cost::Probe},
+    {"unionvolumeat",
+     "lines radius sides plane → dict",
+     "As unionvolume, of the part of the union below the plane (the prisms cut there, as clipmesh cuts them).",
+     op_unionvolumeat,
+     4,
+     1,
+     {tm::LINES, tm::NUM, tm::INT, tm::PLANE},
+     Cost::Test},
+    {"clipmesh",
+     "mesh plane → mesh info",
+     "The part of a closed mesh below the plane (opposite its normal), capped in the plane: closed and manifold again.",
+     op_clipmesh,
+     2,
+     2,
+     {tm::MESH, tm::PLANE},
+     Cost::Item},
+    {"pastplane",
+     "mesh plane → dict",
+     "How far (distance_mm) and how much (volume_mm3) of the mesh lies past the plane, on its normal's side.",
+     op_pastplane,
+     2,
+     1,
+     {tm::MESH, tm::PLANE},
+     Cost::Probe},
+    {"unionvolume",
+     "lines radius sides → dict",
+     "Estimates the volume of the union of the prisms (volume, sum, overlap, spacing, error).",
+     op_unionvolume,
+     3,
+     1,
+     {tm::LINES, tm::NUM, tm::INT},
+     Cost::Test}, );
 
 }  // namespace gml

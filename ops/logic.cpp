@@ -18,15 +18,22 @@ bool valuesEqual(const Value& a, const Value& b) {
   if (a.type != b.type) return false;
   switch (a.type) {
     case T::Null:
-    case T::Mark: return true;
-    case T::Bool: return a.b == b.b;
-    case T::Op: return a.op == b.op;
+    case T::Mark:
+      return true;
+    case T::Bool:
+      return a.b == b.b;
+    case T::Op:
+      return a.op == b.op;
     case T::Vec2:
-    case T::Vec3: return a.v[0] == b.v[0] && a.v[1] == b.v[1] && a.v[2] == b.v[2];
+    case T::Vec3:
+      return a.v[0] == b.v[0] && a.v[1] == b.v[1] && a.v[2] == b.v[2];
     case T::RegLoad:
-    case T::RegStore: return a.name == b.name && a.aux == b.aux;  // aux: ;x or :x
-    case T::Dict: return a.ref.obj == b.ref.obj;
-    default: return a.ref.obj == b.ref.obj && a.ref.off == b.ref.off && a.len == b.len;
+    case T::RegStore:
+      return a.name == b.name && a.aux == b.aux;  // aux: ;x or :x
+    case T::Dict:
+      return a.ref.obj == b.ref.obj;
+    default:
+      return a.ref.obj == b.ref.obj && a.ref.off == b.ref.off && a.len == b.len;
   }
 }
 
@@ -38,8 +45,18 @@ void chargeStrings(Interp& I, const Value& a, const Value& b) {
   if (a.type == T::String || b.type == T::String) I.chargeSteps(std::min(a.len, b.len) / 64);
 }
 
-void op_eq(Interp& I) { chargeStrings(I, I.top(1), I.top()); bool r = valuesEqual(I.top(1), I.top()); I.pop(); I.top() = Value::Bool(r); }
-void op_ne(Interp& I) { chargeStrings(I, I.top(1), I.top()); bool r = !valuesEqual(I.top(1), I.top()); I.pop(); I.top() = Value::Bool(r); }
+void op_eq(Interp& I) {
+  chargeStrings(I, I.top(1), I.top());
+  bool r = valuesEqual(I.top(1), I.top());
+  I.pop();
+  I.top() = Value::Bool(r);
+}
+void op_ne(Interp& I) {
+  chargeStrings(I, I.top(1), I.top());
+  bool r = !valuesEqual(I.top(1), I.top());
+  I.pop();
+  I.top() = Value::Bool(r);
+}
 
 // Ordering of two numbers or two strings: <0, 0, >0.
 int order(const Value& a, const Value& b) {
@@ -52,7 +69,8 @@ int order(const Value& a, const Value& b) {
     int c = a.sv().compare(b.sv());
     return c < 0 ? -1 : c > 0;
   }
-  raise(Err::typecheck, std::string("can only compare two numbers or two strings, got ") + typeWord(a) + " and " + typeWord(b));
+  raise(Err::typecheck,
+        std::string("can only compare two numbers or two strings, got ") + typeWord(a) + " and " + typeWord(b));
 }
 
 template <bool (*P)(int)>
@@ -70,32 +88,46 @@ bool pLt(int c) { return c < 0; }
 bool pLe(int c) { return c <= 0; }
 
 void sameKind(const Value& a, const Value& b) {
-  if (a.type != b.type) raise(Err::typecheck, std::string("needs two booleans or two integers, got ") + typeWord(a) + " and " + typeWord(b));
+  if (a.type != b.type)
+    raise(Err::typecheck,
+          std::string("needs two booleans or two integers, got ") + typeWord(a) + " and " + typeWord(b));
 }
 void op_and(Interp& I) {
   Value& a = I.top(1);
   const Value& b = I.top();
   sameKind(a, b);
-  if (a.type == T::Bool) a.b = a.b && b.b; else a.i &= b.i;
+  if (a.type == T::Bool)
+    a.b = a.b && b.b;
+  else
+    a.i &= b.i;
   I.pop();
 }
 void op_or(Interp& I) {
   Value& a = I.top(1);
   const Value& b = I.top();
   sameKind(a, b);
-  if (a.type == T::Bool) a.b = a.b || b.b; else a.i |= b.i;
+  if (a.type == T::Bool)
+    a.b = a.b || b.b;
+  else
+    a.i |= b.i;
   I.pop();
 }
 void op_xor(Interp& I) {
   Value& a = I.top(1);
   const Value& b = I.top();
   sameKind(a, b);
-  if (a.type == T::Bool) a.b = a.b != b.b; else a.i ^= b.i;
+  if (a.type == T::Bool)
+    a.b = a.b != b.b;
+  else
+    a.i ^= b.i;
   I.pop();
 }
 void op_not(Interp& I) {
   Value& a = I.top();
-  if (a.type == T::Bool) a.b = !a.b; else a.i = ~a.i;
+  if (a.type == T::Bool)
+    a.b = !a.b;
+  else
+    a.i = ~a.i;
 }
 void op_bitshift(Interp& I) {
   int64_t x = I.top(1).i, s = I.top().i;
@@ -110,20 +142,40 @@ void op_false(Interp& I) { I.push(Value::Bool(false)); }
 
 }  // namespace
 
-GML_TABLE(logicOps, "comparison and logic",
-  {"eq", "a b → bool", "Equal: numbers by value, strings and names by text, vectors by components, others by identity.", op_eq, 2, 1, {tm::ANY, tm::ANY}, Inl::Eq},
-  {"ne", "a b → bool", "Not equal.", op_ne, 2, 1, {tm::ANY, tm::ANY}, Inl::Ne},
-  {"gt", "a b → bool", "Greater than, for two numbers or two strings.", compare<pGt>, 2, 1, {tm::NUM | tm::STR, tm::NUM | tm::STR}, Inl::Gt},
-  {"ge", "a b → bool", "Greater than or equal.", compare<pGe>, 2, 1, {tm::NUM | tm::STR, tm::NUM | tm::STR}, Inl::Ge},
-  {"lt", "a b → bool", "Less than.", compare<pLt>, 2, 1, {tm::NUM | tm::STR, tm::NUM | tm::STR}, Inl::Lt},
-  {"le", "a b → bool", "Less than or equal.", compare<pLe>, 2, 1, {tm::NUM | tm::STR, tm::NUM | tm::STR}, Inl::Le},
-  {"and", "a b → a&b", "Logical and of booleans, bitwise and of integers.", op_and, 2, 1, {tm::BOOLINT, tm::BOOLINT}},
-  {"or", "a b → a|b", "Logical or of booleans, bitwise or of integers.", op_or, 2, 1, {tm::BOOLINT, tm::BOOLINT}},
-  {"xor", "a b → a^b", "Exclusive or of booleans or integers.", op_xor, 2, 1, {tm::BOOLINT, tm::BOOLINT}},
-  {"not", "a → ~a", "Logical not of a boolean, bitwise complement of an integer.", op_not, 1, 1, {tm::BOOLINT}},
-  {"bitshift", "int shift → int'", "Shifts left by shift bits, or right when shift is negative.", op_bitshift, 2, 1, {tm::INT, tm::INT}},
-  {"true", "→ true", "Pushes the boolean true.", op_true, 0, 1, {}},
-  {"false", "→ false", "Pushes the boolean false.", op_false, 0, 1, {}},
-);
+GML_TABLE(
+    logicOps, "comparison and logic",
+    {"eq",
+     "a b → bool",
+     "Equal: numbers by value, strings and names by text, vectors by components, others by identity.",
+     op_eq,
+     2,
+     1,
+     {tm::ANY, tm::ANY},
+     Inl::Eq},
+    {"ne", "a b → bool", "Not equal.", op_ne, 2, 1, {tm::ANY, tm::ANY}, Inl::Ne},
+    {"gt",
+     "a b → bool",
+     "Greater than, for two numbers or two strings.",
+     compare<pGt>,
+     2,
+     1,
+     {tm::NUM | tm::STR, tm::NUM | tm::STR},
+     Inl::Gt},
+    {"ge", "a b → bool", "Greater than or equal.", compare<pGe>, 2, 1, {tm::NUM | tm::STR, tm::NUM | tm::STR}, Inl::Ge},
+    {"lt", "a b → bool", "Less than.", compare<pLt>, 2, 1, {tm::NUM | tm::STR, tm::NUM | tm::STR}, Inl::Lt},
+    {"le", "a b → bool", "Less than or equal.", compare<pLe>, 2, 1, {tm::NUM | tm::STR, tm::NUM | tm::STR}, Inl::Le},
+    {"and", "a b → a&b", "Logical and of booleans, bitwise and of integers.", op_and, 2, 1, {tm::BOOLINT, tm::BOOLINT}},
+    {"or", "a b → a|b", "Logical or of booleans, bitwise or of integers.", op_or, 2, 1, {tm::BOOLINT, tm::BOOLINT}},
+    {"xor", "a b → a^b", "Exclusive or of booleans or integers.", op_xor, 2, 1, {tm::BOOLINT, tm::BOOLINT}},
+    {"not", "a → ~a", "Logical not of a boolean, bitwise complement of an integer.", op_not, 1, 1, {tm::BOOLINT}},
+    {"bitshift",
+     "int shift → int'",
+     "Shifts left by shift bits, or right when shift is negative.",
+     op_bitshift,
+     2,
+     1,
+     {tm::INT, tm::INT}},
+    {"true", "→ true", "Pushes the boolean true.", op_true, 0, 1, {}},
+    {"false", "→ false", "Pushes the boolean false.", op_false, 0, 1, {}}, );
 
 }  // namespace gml

@@ -11,10 +11,14 @@ enum class Ar { Add, Sub, Mul, Div };
 
 double apply(Ar o, double a, double b) {
   switch (o) {
-    case Ar::Add: return a + b;
-    case Ar::Sub: return a - b;
-    case Ar::Mul: return a * b;
-    case Ar::Div: return a / b;
+    case Ar::Add:
+      return a + b;
+    case Ar::Sub:
+      return a - b;
+    case Ar::Mul:
+      return a * b;
+    case Ar::Div:
+      return a / b;
   }
   return 0;
 }
@@ -25,9 +29,9 @@ void arith(Interp& I, Ar o) {
   const Value& b = I.top(0);
   if (a.type == T::Int && b.type == T::Int && o != Ar::Div) {
     int64_t r;
-    bool over = o == Ar::Add ? __builtin_add_overflow(a.i, b.i, &r)
-              : o == Ar::Sub ? __builtin_sub_overflow(a.i, b.i, &r)
-                             : __builtin_mul_overflow(a.i, b.i, &r);
+    bool over = o == Ar::Add   ? __builtin_add_overflow(a.i, b.i, &r)
+                : o == Ar::Sub ? __builtin_sub_overflow(a.i, b.i, &r)
+                               : __builtin_mul_overflow(a.i, b.i, &r);
     a = over ? Value::Real(apply(o, double(a.i), double(b.i))) : Value::Int(r);
     I.pop();
     return;
@@ -41,7 +45,8 @@ void arith(Interp& I, Ar o) {
     return;
   }
   if (a.isVec() && b.isVec()) {
-    if (a.type != b.type) raise(Err::typecheck, std::string("cannot combine a ") + typeWord(a) + " with a " + typeWord(b));
+    if (a.type != b.type)
+      raise(Err::typecheck, std::string("cannot combine a ") + typeWord(a) + " with a " + typeWord(b));
     int n = vdim(a);
     if (o == Ar::Mul) {
       double d = 0;
@@ -79,7 +84,8 @@ void op_div(Interp& I) { arith(I, Ar::Div); }
 void op_idiv(Interp& I) {
   int64_t a = I.top(1).i, b = I.top().i;
   if (b == 0) raise(Err::undefinedresult, "division by zero");
-  if (a == std::numeric_limits<int64_t>::min() && b == -1) raise(Err::undefinedresult, "the quotient does not fit in an integer");
+  if (a == std::numeric_limits<int64_t>::min() && b == -1)
+    raise(Err::undefinedresult, "the quotient does not fit in an integer");
   I.top(1) = Value::Int(a / b);
   I.pop();
 }
@@ -94,8 +100,10 @@ void op_mod(Interp& I) {
 void op_abs(Interp& I) {
   Value& a = I.top();
   if (a.type == T::Int) {
-    if (a.i == std::numeric_limits<int64_t>::min()) a = Value::Real(-double(a.i));
-    else if (a.i < 0) a.i = -a.i;
+    if (a.i == std::numeric_limits<int64_t>::min())
+      a = Value::Real(-double(a.i));
+    else if (a.i < 0)
+      a.i = -a.i;
   } else if (a.type == T::Real) {
     a.r = std::fabs(a.r);
   } else {
@@ -108,8 +116,10 @@ void op_abs(Interp& I) {
 void op_neg(Interp& I) {
   Value& a = I.top();
   if (a.type == T::Int) {
-    if (a.i == std::numeric_limits<int64_t>::min()) a = Value::Real(-double(a.i));
-    else a.i = -a.i;
+    if (a.i == std::numeric_limits<int64_t>::min())
+      a = Value::Real(-double(a.i));
+    else
+      a.i = -a.i;
   } else if (a.type == T::Real) {
     a.r = -a.r;
   } else {
@@ -214,9 +224,13 @@ Value numberOf(Interp& I, const Value& s) {
 void op_cvi(Interp& I) {
   Value v = I.top();
   if (v.type == T::String) v = numberOf(I, v);
-  if (v.type == T::Int) { I.top() = v; return; }
+  if (v.type == T::Int) {
+    I.top() = v;
+    return;
+  }
   double t = std::trunc(v.r);
-  if (!(t >= -9.2233720368547758e18 && t < 9.2233720368547758e18)) raise(Err::rangecheck, "the number is too large for an integer");
+  if (!(t >= -9.2233720368547758e18 && t < 9.2233720368547758e18))
+    raise(Err::rangecheck, "the number is too large for an integer");
   I.top() = Value::Int(int64_t(t));
 }
 
@@ -241,33 +255,78 @@ void op_max(Interp& I) {
 
 }  // namespace
 
-GML_TABLE(mathOps, "math",
-  {"add", "a b → a+b", "Adds numbers, or vectors component-wise; a scalar broadcasts over a vector.", op_add, 2, 1, {tm::NUMVEC, tm::NUMVEC}, Inl::Add},
-  {"sub", "a b → a-b", "Subtracts, with the same broadcasting as add.", op_sub, 2, 1, {tm::NUMVEC, tm::NUMVEC}, Inl::Sub},
-  {"mul", "a b → a*b", "Multiplies; a vector times a scalar scales it, two vectors give their dot product.", op_mul, 2, 1, {tm::NUMVEC, tm::NUMVEC}, Inl::Mul},
-  {"div", "a b → a/b", "Divides, always giving a real; a vector divided by a scalar is scaled.", op_div, 2, 1, {tm::NUMVEC, tm::NUMVEC}},
-  {"idiv", "int1 int2 → quotient", "Integer division, truncating toward zero.", op_idiv, 2, 1, {tm::INT, tm::INT}},
-  {"mod", "int1 int2 → remainder", "Remainder of integer division; it has the sign of int1.", op_mod, 2, 1, {tm::INT, tm::INT}},
-  {"abs", "num → |num| | vec → length", "Absolute value of a number, or the length of a vector.", op_abs, 1, 1, {tm::NUMVEC}},
-  {"neg", "a → -a", "Negates a number or a vector.", op_neg, 1, 1, {tm::NUMVEC}},
-  {"ceiling", "num → num'", "Rounds up to an integral value of the same type.", op_ceiling, 1, 1, {tm::NUM}},
-  {"floor", "num → num'", "Rounds down to an integral value of the same type.", op_floor, 1, 1, {tm::NUM}},
-  {"round", "num → num'", "Rounds to the nearest integral value, halves up.", op_round, 1, 1, {tm::NUM}},
-  {"truncate", "num → num'", "Rounds toward zero to an integral value.", op_truncate, 1, 1, {tm::NUM}},
-  {"sqrt", "num → real", "Square root.", op_sqrt, 1, 1, {tm::NUM}},
-  {"exp", "base exponent → real", "Raises base to the power exponent.", op_exp, 2, 1, {tm::NUM, tm::NUM}},
-  {"ln", "num → real", "Natural logarithm.", op_ln, 1, 1, {tm::NUM}},
-  {"log", "num → real", "Base-10 logarithm.", op_log, 1, 1, {tm::NUM}},
-  {"sin", "degrees → real", "Sine of an angle in degrees.", op_sin, 1, 1, {tm::NUM}},
-  {"cos", "degrees → real", "Cosine of an angle in degrees.", op_cos, 1, 1, {tm::NUM}},
-  {"atan", "num den → degrees", "Angle of the vector (den, num) in degrees, from 0 up to 360.", op_atan, 2, 1, {tm::NUM, tm::NUM}},
-  {"rand", "→ int", "A pseudo-random integer from 0 to 2^31-2 (Park-Miller, as Ghostscript).", op_rand, 0, 1, {}},
-  {"srand", "int →", "Seeds the random generator.", op_srand, 1, 0, {tm::INT}},
-  {"rrand", "→ int", "The random generator's current state.", op_rrand, 0, 1, {}},
-  {"cvi", "num|string → int", "Converts to an integer, truncating.", op_cvi, 1, 1, {tm::NUM | tm::STR}},
-  {"cvr", "num|string → real", "Converts to a real.", op_cvr, 1, 1, {tm::NUM | tm::STR}},
-  {"min", "a b → min", "The smaller of two numbers.", op_min, 2, 1, {tm::NUM, tm::NUM}},
-  {"max", "a b → max", "The larger of two numbers.", op_max, 2, 1, {tm::NUM, tm::NUM}},
-);
+GML_TABLE(
+    mathOps, "math",
+    {"add",
+     "a b → a+b",
+     "Adds numbers, or vectors component-wise; a scalar broadcasts over a vector.",
+     op_add,
+     2,
+     1,
+     {tm::NUMVEC, tm::NUMVEC},
+     Inl::Add},
+    {"sub",
+     "a b → a-b",
+     "Subtracts, with the same broadcasting as add.",
+     op_sub,
+     2,
+     1,
+     {tm::NUMVEC, tm::NUMVEC},
+     Inl::Sub},
+    {"mul",
+     "a b → a*b",
+     "Multiplies; a vector times a scalar scales it, two vectors give their dot product.",
+     op_mul,
+     2,
+     1,
+     {tm::NUMVEC, tm::NUMVEC},
+     Inl::Mul},
+    {"div",
+     "a b → a/b",
+     "Divides, always giving a real; a vector divided by a scalar is scaled.",
+     op_div,
+     2,
+     1,
+     {tm::NUMVEC, tm::NUMVEC}},
+    {"idiv", "int1 int2 → quotient", "Integer division, truncating toward zero.", op_idiv, 2, 1, {tm::INT, tm::INT}},
+    {"mod",
+     "int1 int2 → remainder",
+     "Remainder of integer division; it has the sign of int1.",
+     op_mod,
+     2,
+     1,
+     {tm::INT, tm::INT}},
+    {"abs",
+     "num → |num| | vec → length",
+     "Absolute value of a number, or the length of a vector.",
+     op_abs,
+     1,
+     1,
+     {tm::NUMVEC}},
+    {"neg", "a → -a", "Negates a number or a vector.", op_neg, 1, 1, {tm::NUMVEC}},
+    {"ceiling", "num → num'", "Rounds up to an integral value of the same type.", op_ceiling, 1, 1, {tm::NUM}},
+    {"floor", "num → num'", "Rounds down to an integral value of the same type.", op_floor, 1, 1, {tm::NUM}},
+    {"round", "num → num'", "Rounds to the nearest integral value, halves up.", op_round, 1, 1, {tm::NUM}},
+    {"truncate", "num → num'", "Rounds toward zero to an integral value.", op_truncate, 1, 1, {tm::NUM}},
+    {"sqrt", "num → real", "Square root.", op_sqrt, 1, 1, {tm::NUM}},
+    {"exp", "base exponent → real", "Raises base to the power exponent.", op_exp, 2, 1, {tm::NUM, tm::NUM}},
+    {"ln", "num → real", "Natural logarithm.", op_ln, 1, 1, {tm::NUM}},
+    {"log", "num → real", "Base-10 logarithm.", op_log, 1, 1, {tm::NUM}},
+    {"sin", "degrees → real", "Sine of an angle in degrees.", op_sin, 1, 1, {tm::NUM}},
+    {"cos", "degrees → real", "Cosine of an angle in degrees.", op_cos, 1, 1, {tm::NUM}},
+    {"atan",
+     "num den → degrees",
+     "Angle of the vector (den, num) in degrees, from 0 up to 360.",
+     op_atan,
+     2,
+     1,
+     {tm::NUM, tm::NUM}},
+    {"rand", "→ int", "A pseudo-random integer from 0 to 2^31-2 (Park-Miller, as Ghostscript).", op_rand, 0, 1, {}},
+    {"srand", "int →", "Seeds the random generator.", op_srand, 1, 0, {tm::INT}},
+    {"rrand", "→ int", "The random generator's current state.", op_rrand, 0, 1, {}},
+    {"cvi", "num|string → int", "Converts to an integer, truncating.", op_cvi, 1, 1, {tm::NUM | tm::STR}},
+    {"cvr", "num|string → real", "Converts to a real.", op_cvr, 1, 1, {tm::NUM | tm::STR}},
+    {"min", "a b → min", "The smaller of two numbers.", op_min, 2, 1, {tm::NUM, tm::NUM}},
+    {"max", "a b → max", "The larger of two numbers.", op_max, 2, 1, {tm::NUM, tm::NUM}}, );
 
 }  // namespace gml

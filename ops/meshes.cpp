@@ -11,9 +11,7 @@
 
 namespace gml {
 
-std::string RayObj::describe() const {
-  return "-ray:" + repr(fromV3(ray.origin)) + "->" + repr(fromV3(ray.dir)) + "-";
-}
+std::string RayObj::describe() const { return "-ray:" + repr(fromV3(ray.origin)) + "->" + repr(fromV3(ray.dir)) + "-"; }
 std::string PlaneObj::describe() const {
   return "-plane:" + repr(fromV3(plane.point)) + " n" + repr(fromV3(plane.normal)) + "-";
 }
@@ -86,19 +84,22 @@ void op_meshfrom(Interp& I) {
   m.V.reserve(vs.len);
   for (uint32_t k = 0; k < vs.len; k++) {
     const Value& p = vs.elems()[k];
-    if (p.type != T::Vec3) raise(Err::typecheck, "vertex " + std::to_string(k) + " must be a 3D vector, got " + typeWord(p));
+    if (p.type != T::Vec3)
+      raise(Err::typecheck, "vertex " + std::to_string(k) + " must be a 3D vector, got " + typeWord(p));
     m.V.push_back(toV3(p));
   }
   m.F.reserve(fs.len);
   for (uint32_t k = 0; k < fs.len; k++) {
     const Value& f = fs.elems()[k];
-    if (f.type != T::Array || f.len != 3) raise(Err::typecheck, "face " + std::to_string(k) + " must be an array of 3 indices");
+    if (f.type != T::Array || f.len != 3)
+      raise(Err::typecheck, "face " + std::to_string(k) + " must be an array of 3 indices");
     std::array<uint32_t, 3> t{};
     for (int c = 0; c < 3; c++) {
       const Value& ix = f.elems()[c];
       if (ix.type != T::Int) raise(Err::typecheck, "face " + std::to_string(k) + " has a non-integer index");
       if (ix.i < 0 || ix.i >= int64_t(m.V.size()))
-        raise(Err::rangecheck, "face " + std::to_string(k) + " refers to vertex " + std::to_string(ix.i) + " of " + std::to_string(m.V.size()));
+        raise(Err::rangecheck, "face " + std::to_string(k) + " refers to vertex " + std::to_string(ix.i) + " of " +
+                                   std::to_string(m.V.size()));
       t[c] = uint32_t(ix.i);
     }
     m.F.push_back(t);
@@ -119,12 +120,16 @@ void op_merge(Interp& I) {
 gk::Box boxOf(const Value& v) {
   if (v.type == T::Mesh) return meshOf(v)->mesh.bbox();
   gk::Box b;
-  for (auto& s : linesOf(v)->lines) { b.add(s.a); b.add(s.b); }
+  for (auto& s : linesOf(v)->lines) {
+    b.add(s.a);
+    b.add(s.b);
+  }
   return b;
 }
 
 void op_bbox(Interp& I) {
-  gk::tick(I.top().type == T::Mesh ? meshOf(I.top())->mesh.V.size() : 2 * linesOf(I.top())->lines.size());  // points bounded
+  gk::tick(I.top().type == T::Mesh ? meshOf(I.top())->mesh.V.size()
+                                   : 2 * linesOf(I.top())->lines.size());  // points bounded
   gk::Box b = boxOf(I.top());
   if (b.empty()) raise(Err::rangecheck, "the bounding box of an empty set");
   I.push(fromV3(b.max));
@@ -135,15 +140,18 @@ void op_translate(Interp& I) {
   gk::V3 d = toV3(I.top());
   Value& x = I.top(1);
   gk::tick(x.type == T::Mesh ? meshOf(x)->mesh.V.size() : linesOf(x)->lines.size());
-  if (x.type == T::Mesh) x = newMesh(I, gk::translate(meshOf(x)->mesh, d));
-  else x = newLines(I, gk::translate(linesOf(x)->lines, d));
+  if (x.type == T::Mesh)
+    x = newMesh(I, gk::translate(meshOf(x)->mesh, d));
+  else
+    x = newLines(I, gk::translate(linesOf(x)->lines, d));
   I.pop();
 }
 
 void op_scale(Interp& I) {
   const Value& f = I.top();
   gk::V3 s = f.isNum() ? gk::V3(f.num(), f.num(), f.num()) : toV3(f);
-  if (!(s.x > 0 && s.y > 0 && s.z > 0) || !std::isfinite(s.x + s.y + s.z)) raise(Err::rangecheck, "scale factors must be positive");
+  if (!(s.x > 0 && s.y > 0 && s.z > 0) || !std::isfinite(s.x + s.y + s.z))
+    raise(Err::rangecheck, "scale factors must be positive");
   Value& x = I.top(1);
   gk::tick(x.type == T::Mesh ? meshOf(x)->mesh.V.size() : linesOf(x)->lines.size());
   if (x.type == T::Mesh) {
@@ -219,26 +227,116 @@ void op_mindistance(Interp& I) {
 }
 
 // Builds the mesh's Embree scene now rather than at its first query, so it can be timed.
-void op_meshscene(Interp& I) {
-  sceneOf(I, I.top());
-}
+void op_meshscene(Interp& I) { sceneOf(I, I.top()); }
 
 }  // namespace
 
 GML_TABLE(meshOps, "meshes",
-  {"loadmesh", "path → mesh", "Reads OBJ, STL, PLY, OFF, glTF or GLB (glTF in metres, into mm), welding coincident vertices; refuses unusable files.", op_loadmesh, 1, 1, {tm::STR}, Cost::Test},
-  {"savemesh", "mesh path →", "Writes STL (binary), OBJ, PLY, OFF, glTF, GLB or 3MF by extension, via a temporary file.", op_savemesh, 2, 0, {tm::MESH, tm::STR}, Cost::Item},
-  {"savescene", "[[name mesh color]...] path →", "Writes a glTF/GLB scene with one named node per part, in metres (a root node scales the mm by 0.001), or a 3MF of named, coloured objects in mm.", op_savescene, 2, 0, {tm::ARR, tm::STR}, Cost::Item},
-  {"meshfrom", "vertices faces → mesh", "A mesh from an array of (x,y,z) and an array of [i j k] triangles.", op_meshfrom, 2, 1, {tm::ARR, tm::ARR}, Cost::Item},
-  {"merge", "mesh1 mesh2 → mesh", "Both meshes as one (their triangles together; no boolean union).", op_merge, 2, 1, {tm::MESH, tm::MESH}, Cost::Test},
-  {"bbox", "mesh|lines → min max", "The axis-aligned bounding box.", op_bbox, 1, 2, {tm::MESH | tm::LINES}, Cost::Item},
-  {"translate", "mesh|lines vec → mesh|lines", "Moves by a vector.", op_translate, 2, 1, {tm::MESH | tm::LINES, tm::VEC}, Cost::Test},
-  {"scale", "mesh|lines s|vec → mesh|lines", "Scales about the origin, uniformly or per axis.", op_scale, 2, 1, {tm::MESH | tm::LINES, tm::NUMVEC}, Cost::Test},
-  {"scaleunits", "mesh unit → mesh", "Scales a mesh given in mm, cm, m or in to millimetres.", op_units, 2, 1, {tm::MESH, tm::STRNAME}, Cost::Test},
-  {"volume", "mesh → real", "Signed enclosed volume (exact for a closed, outward mesh).", op_volume, 1, 1, {tm::MESH}, Cost::Probe},
- {"mindistance", "part artefact → real", "Smallest distance from part's surface (vertices, edge midpoints, face centres) to the artefact.", op_mindistance, 2, 1, {tm::MESH, tm::MESH}, Cost::Probe},
-  {"meshscene", "mesh → mesh", "Builds the mesh's ray-casting scene (Embree BVH) now; carve, erode and cast reuse it.", op_meshscene, 1, 1, {tm::MESH}, Cost::Item},
-  {"meshinfo", "mesh → dict", "Counts and invariants: triangles, boundary_edges, components, closed, volume...", op_meshinfo, 1, 1, {tm::MESH}, Cost::Walk},
-);
+          {"loadmesh",
+           "path → mesh",
+           "Reads OBJ, STL, PLY, OFF, glTF or GLB (glTF in metres, into mm), welding coincident vertices; refuses "
+           "unusable files.",
+           op_loadmesh,
+           1,
+           1,
+           {tm::STR},
+           Cost::Test},
+          {"savemesh",
+           "mesh path →",
+           "Writes STL (binary), OBJ, PLY, OFF, glTF, GLB or 3MF by extension, via a temporary file.",
+           op_savemesh,
+           2,
+           0,
+           {tm::MESH, tm::STR},
+           Cost::Item},
+          {"savescene",
+           "[[name mesh color]...] path →",
+           "Writes a glTF/GLB scene with one named node per part, in metres (a root node scales the mm by 0.001), or a "
+           "3MF of named, coloured objects in mm.",
+           op_savescene,
+           2,
+           0,
+           {tm::ARR, tm::STR},
+           Cost::Item},
+          {"meshfrom",
+           "vertices faces → mesh",
+           "A mesh from an array of (x,y,z) and an array of [i j k] triangles.",
+           op_meshfrom,
+           2,
+           1,
+           {tm::ARR, tm::ARR},
+           Cost::Item},
+          {"merge",
+           "mesh1 mesh2 → mesh",
+           "Both meshes as one (their triangles together; no boolean union).",
+           op_merge,
+           2,
+           1,
+           {tm::MESH, tm::MESH},
+           Cost::Test},
+          {"bbox",
+           "mesh|lines → min max",
+           "The axis-aligned bounding box.",
+           op_bbox,
+           1,
+           2,
+           {tm::MESH | tm::LINES},
+           Cost::Item},
+          {"translate",
+           "mesh|lines vec → mesh|lines",
+           "Moves by a vector.",
+           op_translate,
+           2,
+           1,
+           {tm::MESH | tm::LINES, tm::VEC},
+           Cost::Test},
+          {"scale",
+           "mesh|lines s|vec → mesh|lines",
+           "Scales about the origin, uniformly or per axis.",
+           op_scale,
+           2,
+           1,
+           {tm::MESH | tm::LINES, tm::NUMVEC},
+           Cost::Test},
+          {"scaleunits",
+           "mesh unit → mesh",
+           "Scales a mesh given in mm, cm, m or in to millimetres.",
+           op_units,
+           2,
+           1,
+           {tm::MESH, tm::STRNAME},
+           Cost::Test},
+          {"volume",
+           "mesh → real",
+           "Signed enclosed volume (exact for a closed, outward mesh).",
+           op_volume,
+           1,
+           1,
+           {tm::MESH},
+           Cost::Probe},
+          {"mindistance",
+           "part artefact → real",
+           "Smallest distance from part's surface (vertices, edge midpoints, face centres) to the artefact.",
+           op_mindistance,
+           2,
+           1,
+           {tm::MESH, tm::MESH},
+           Cost::Probe},
+          {"meshscene",
+           "mesh → mesh",
+           "Builds the mesh's ray-casting scene (Embree BVH) now; carve, erode and cast reuse it.",
+           op_meshscene,
+           1,
+           1,
+           {tm::MESH},
+           Cost::Item},
+          {"meshinfo",
+           "mesh → dict",
+           "Counts and invariants: triangles, boundary_edges, components, closed, volume...",
+           op_meshinfo,
+           1,
+           1,
+           {tm::MESH},
+           Cost::Walk}, );
 
 }  // namespace gml

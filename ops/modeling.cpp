@@ -14,11 +14,13 @@ std::vector<gk::V3> polygonArg(const Value& a) {
 }
 
 void checkPolygon(const std::vector<gk::V3>& pts) {
-  if (pts.size() < 3) raise(Err::rangecheck, "the polygon has " + std::to_string(pts.size()) + " points; it needs at least 3");
+  if (pts.size() < 3)
+    raise(Err::rangecheck, "the polygon has " + std::to_string(pts.size()) + " points; it needs at least 3");
   for (size_t i = 0; i < pts.size(); i++)
     for (size_t j = i + 1; j < pts.size(); j++)
       if (pts[i].x == pts[j].x && pts[i].y == pts[j].y && pts[i].z == pts[j].z)
-        raise(Err::rangecheck, "points " + std::to_string(i) + " and " + std::to_string(j) + " of the polygon are the same");
+        raise(Err::rangecheck,
+              "points " + std::to_string(i) + " and " + std::to_string(j) + " of the polygon are the same");
 }
 
 // [p0 .. pn-1] mode → e: a face on each side of the polygon; e is on the one the points run
@@ -84,7 +86,8 @@ void op_bridgerings(Interp& I) {
   if (!b.isBaseface(e1) || !b.isBaseface(e2)) raise(Err::rangecheck, "an edge is on a ring, not a face");
   if (b.faceTable()[f1].nextRing >= 0 || b.faceTable()[f2].nextRing >= 0) raise(Err::rangecheck, "a face has rings");
   int d1 = b.faceDegree(e1), d2 = b.faceDegree(e2);
-  if (d1 != d2) raise(Err::rangecheck, "the faces have " + std::to_string(d1) + " and " + std::to_string(d2) + " edges");
+  if (d1 != d2)
+    raise(Err::rangecheck, "the faces have " + std::to_string(d1) + " and " + std::to_string(d2) + " edges");
   for (int i = 0; i < d1; i++) chargeMake(I);
   int eb = kernel(Err::rangecheck, [&] {
     b.killFmakeRH(e1, e2);
@@ -166,14 +169,72 @@ void op_decimate(Interp& I) {
 }  // namespace
 
 GML_TABLE(modelOps, "B-rep modelling",
-  {"poly2doubleface", "[p] mode → e", "A polygon (3 or more distinct points) as a new shell of two faces back to back in the current B-rep; e starts at p0 on the face whose normal is the polygon's (right-handed). mode is GML's sharpness mode, 0 to 7 (sharpness does not change the shape here).", op_poly2doubleface, 2, 1, {tm::ARR, tm::NUM}, Cost::Probe},
-  {"extrude-simple", "e dist sharp → e'", "Extrudes e's face by dist along its normal: a new face per edge round it; e' is on the moved face.", op_extrude, 3, 1, {tm::EDGE, tm::NUM, tm::NUM | tm::BOOL}, Cost::Probe},
-  {"bridgerings-simple", "e1 e2 sharp → e", "Joins two faces of equal degree by a tube: e1's face becomes a ring of e2's, joined to it by a face per edge, e1's vertex to e2's.", op_bridgerings, 3, 1, {tm::EDGE, tm::EDGE, tm::NUM | tm::BOOL}, Cost::Probe},
-  {"catmullclark", "brep|edge n → brep'", "A new B-rep: n steps (0 to 6) of Catmull-Clark subdivision by OpenMesh, of a closed B-rep without rings.", op_catmullclark, 2, 1, {tm::BREP | tm::EDGE, tm::INT}, Cost::Node},
-  {"decimate", "mesh n → mesh'", "OpenMesh's quadric decimater: the mesh simplified to about n triangles (it must be manifold).", op_decimate, 2, 1, {tm::MESH, tm::INT}, Cost::Heavy},
-  {"project_ptline", "p p0 p1 → q", "The point of the line through p0 and p1 nearest p.", op_project_ptline, 3, 1, {tm::VEC, tm::VEC, tm::VEC}, Cost::Call},
-  {"project_ptplane", "p dir n d → q", "Where the line from p along dir meets the plane n·x + d = 0.", op_project_ptplane, 4, 1, {tm::VEC, tm::VEC, tm::VEC, tm::NUM}, Cost::Call},
-  {"project_polyplane", "[p] dir n d → [q]", "project_ptplane for every point of a polygon.", op_project_polyplane, 4, 1, {tm::ARR, tm::VEC, tm::VEC, tm::NUM}, Cost::Test},
-);
+          {"poly2doubleface",
+           "[p] mode → e",
+           "A polygon (3 or more distinct points) as a new shell of two faces back to back in the current B-rep; e "
+           "starts at p0 on the face whose normal is the polygon's (right-handed). mode is GML's sharpness mode, 0 to "
+           "7 (sharpness does not change the shape here).",
+           op_poly2doubleface,
+           2,
+           1,
+           {tm::ARR, tm::NUM},
+           Cost::Probe},
+          {"extrude-simple",
+           "e dist sharp → e'",
+           "Extrudes e's face by dist along its normal: a new face per edge round it; e' is on the moved face.",
+           op_extrude,
+           3,
+           1,
+           {tm::EDGE, tm::NUM, tm::NUM | tm::BOOL},
+           Cost::Probe},
+          {"bridgerings-simple",
+           "e1 e2 sharp → e",
+           "Joins two faces of equal degree by a tube: e1's face becomes a ring of e2's, joined to it by a face per "
+           "edge, e1's vertex to e2's.",
+           op_bridgerings,
+           3,
+           1,
+           {tm::EDGE, tm::EDGE, tm::NUM | tm::BOOL},
+           Cost::Probe},
+          {"catmullclark",
+           "brep|edge n → brep'",
+           "A new B-rep: n steps (0 to 6) of Catmull-Clark subdivision by OpenMesh, of a closed B-rep without rings.",
+           op_catmullclark,
+           2,
+           1,
+           {tm::BREP | tm::EDGE, tm::INT},
+           Cost::Node},
+          {"decimate",
+           "mesh n → mesh'",
+           "OpenMesh's quadric decimater: the mesh simplified to about n triangles (it must be manifold).",
+           op_decimate,
+           2,
+           1,
+           {tm::MESH, tm::INT},
+           Cost::Heavy},
+          {"project_ptline",
+           "p p0 p1 → q",
+           "The point of the line through p0 and p1 nearest p.",
+           op_project_ptline,
+           3,
+           1,
+           {tm::VEC, tm::VEC, tm::VEC},
+           Cost::Call},
+          {"project_ptplane",
+           "p dir n d → q",
+           "Where the line from p along dir meets the plane n·x + d = 0.",
+           op_project_ptplane,
+           4,
+           1,
+           {tm::VEC, tm::VEC, tm::VEC, tm::NUM},
+           Cost::Call},
+          {"project_polyplane",
+           "[p] dir n d → [q]",
+           "project_ptplane for every point of a polygon.",
+           op_project_polyplane,
+           4,
+           1,
+           {tm::ARR, tm::VEC, tm::VEC, tm::NUM},
+           Cost::Test}, );
 
 }  // namespace gml

@@ -11,9 +11,9 @@
 
 namespace gml {
 
-#define GML_TABLE(var, family, ...)                        \
-  static OpDef var##_defs[] = {__VA_ARGS__};  /* family is filled in */ \
-  extern const OpTable var;                                \
+#define GML_TABLE(var, family, ...)                                    \
+  static OpDef var##_defs[] = {__VA_ARGS__}; /* family is filled in */ \
+  extern const OpTable var;                                            \
   const OpTable var = {family, var##_defs, sizeof(var##_defs) / sizeof(OpDef)}
 
 // A finite real result, or undefinedresult (PostScript's word for overflow and 0/0).

@@ -15,7 +15,8 @@ namespace {
 const Value& need(const Value& d, const char* key, uint32_t types, const char* what) {
   const Value* v = d.dict()->findName(intern(key));
   if (!v) raise(Err::undefined, std::string(what) + ": the options have no /" + key);
-  if (!(typeBit(*v) & types)) raise(Err::typecheck, std::string(what) + ": /" + key + " has the wrong type: " + typeWord(*v));
+  if (!(typeBit(*v) & types))
+    raise(Err::typecheck, std::string(what) + ": /" + key + " has the wrong type: " + typeWord(*v));
   return *v;
 }
 double num(const Value& d, const char* key, const char* what) { return need(d, key, tm::NUM, what).num(); }
@@ -85,9 +86,8 @@ void op_pinsites(Interp& I) {
   const gk::Scene& sc = sceneOf(I, I.top(1));
   const gk::Lines &below = linesOf(I.top(3))->lines, &above = linesOf(I.top(2))->lines;
   gk::tick(Cost::Walk, below.size() + above.size());
-  std::vector<gk::PinSite> s = kernel(Err::rangecheck, [&] {
-    return gk::pinSites(below, above, sc, static_cast<PlaneObj*>(pl.ref.obj)->plane, opt);
-  });
+  std::vector<gk::PinSite> s = kernel(
+      Err::rangecheck, [&] { return gk::pinSites(below, above, sc, static_cast<PlaneObj*>(pl.ref.obj)->plane, opt); });
   Value out = I.newArray(s.size());
   for (size_t k = 0; k < s.size(); k++) {
     Value e = I.newArray(4);
@@ -114,7 +114,10 @@ void op_padclear(Interp& I) {
   }
   const gk::Lines& l = linesOf(I.top(2))->lines;
   gk::Box b;
-  for (auto& s : l) { b.add(s.a); b.add(s.b); }
+  for (auto& s : l) {
+    b.add(s.a);
+    b.add(s.b);
+  }
   const double tol = b.empty() ? 0 : 1e-6 * std::max(1.0, gk::norm(b.max - b.min));
   gk::tick(Cost::Probe, gk::units(double(l.size()) * double(pads.size() + 1)));
   Value out = newLines(I, gk::clearOfPads(l, pads, gap, tol));
@@ -134,8 +137,8 @@ void op_addpin(Interp& I) {
   gk::tick(Cost::Walk, half.F.size());
   gk::Mesh m = kernel(Err::rangecheck, [&] {
     return gk::addPin(half, vec(o, "point", what), vec(o, "out", what), vec(o, "axis", what), vec(o, "centre", what),
-                      num(o, "apothem", what), num(o, "height", what), num(o, "chamfer", what), int(num(o, "sides", what)),
-                      socket, num(o, "margin", what), &st);
+                      num(o, "apothem", what), num(o, "height", what), num(o, "chamfer", what),
+                      int(num(o, "sides", what)), socket, num(o, "margin", what), &st);
   });
   Value info = I.newDict(6);
   putNum(info, "volume_mm3", st.volume);
@@ -152,7 +155,10 @@ void op_nodeson(Interp& I) {
   const gk::Lines& l = linesOf(I.top(1))->lines;
   const Value& pts = I.top();
   gk::Box b;
-  for (auto& s : l) { b.add(s.a); b.add(s.b); }
+  for (auto& s : l) {
+    b.add(s.a);
+    b.add(s.b);
+  }
   const double tol = b.empty() ? 0 : 1e-6 * std::max(1.0, gk::norm(b.max - b.min));
   gk::tick(Cost::Probe, gk::units(double(l.size()) * double(pts.len)));
   Value out = I.newArray(pts.len);
@@ -222,8 +228,10 @@ void op_coveragebands(Interp& I) {
   std::vector<std::unordered_map<uint32_t, uint32_t>> maps(bands.size());
   for (size_t f = 0; f < m.F.size(); f++) {
     size_t b = 0;
-    if (cv.faceDistance[f] < 0) b = limits.size() + 1;
-    else while (b < limits.size() && cv.faceDistance[f] > limits[b]) b++;
+    if (cv.faceDistance[f] < 0)
+      b = limits.size() + 1;
+    else
+      while (b < limits.size() && cv.faceDistance[f] > limits[b]) b++;
     std::array<uint32_t, 3> t{};
     for (int c = 0; c < 3; c++) {
       auto [it, fresh] = maps[b].try_emplace(m.F[f][c], uint32_t(bands[b].V.size()));
@@ -322,19 +330,111 @@ void op_bedsize(Interp& I) {
 
 }  // namespace
 
-GML_TABLE(packOps, "packaging",
-  {"turnmesh", "mesh up → mesh", "Turns the mesh so that its axis up (x, y, z, -x, -y or -z) points along +z (a proper rotation about the origin).", op_turnmesh, 2, 1, {tm::MESH, tm::STRNAME}, Cost::Item},
-  {"turnof", "up → [row row row]", "The rotation turnmesh applies for up, as three rows.", op_turnof, 1, 1, {tm::STRNAME}, Cost::Call},
-  {"footprint", "mesh band → mm2", "Area of the convex hull (in xy) of the vertices within band mm of the lowest z: what the mesh stands on.", op_footprint, 2, 1, {tm::MESH, tm::NUM}, Cost::Item},
-  {"pinsites", "below above artefact options → [[q below above blocker] ...]", "Registration pin places on the parting plane (options /plane /lo /hi /step /keep /minrun /minpin /count /block /pad /pin, /pull for a bed's cut), keyed, and the summit's blocking pads: no turn of the summit seats but one.", op_pinsites, 4, 1, {tm::LINES, tm::LINES, tm::MESH, tm::DICT}, Cost::Walk},
-  {"nodeson", "lines [p ...] → [bool ...]", "Which points lie on a segment of the lines (within 1e-6 of their extent): which lattice nodes a half still has.", op_nodeson, 2, 1, {tm::LINES, tm::ARR}, Cost::Probe},
-  {"coverage", "lines mesh options → dict", "How the struts cover the mesh (options /reach /cap, /solid to leave out faces looking into it): /share of the outer area within reach of a centre line, /max_mm the largest distance (capped), /worst where.", op_coverage, 3, 1, {tm::LINES, tm::MESH, tm::DICT}, Cost::Walk},
-  {"coveragebands", "lines mesh options → [mesh ...]", "The mesh's triangles in bands by the distance from their centre to the nearest centre line (options /limits [l ...], /solid): up to each limit, past them all, inner faces.", op_coveragebands, 3, 1, {tm::LINES, tm::MESH, tm::DICT}, Cost::Walk},
-  {"unsupported", "lines mesh options → [p ...]", "Centres of outer faces farther than /limit from every centre line, farthest first, thinned to limit/2 apart, at most /most (options, /solid as coverage).", op_unsupported, 3, 1, {tm::LINES, tm::MESH, tm::DICT}, Cost::Walk},
-  {"feelers", "lines artefact [p ...] options → lines info", "Extra struts from the half's nodes towards unsupported points, stopping radius + clearance off the artefact, clear of other struts (options /lo /hi /step /keep /radius /reach /within, /pull [solid dir d] to end them where demould would cut them).", op_feelers, 4, 2, {tm::LINES, tm::MESH, tm::ARR, tm::DICT}, Cost::Heavy},
-  {"bedsize", "string → [x y z]", "A printer's bed given as 250x210x210 (mm): three positive sizes.", op_bedsize, 1, 1, {tm::STR}, Cost::Call},
-  {"padclear", "lines [pad ...] gap → lines", "Cuts out of the lines what comes nearer a pad (a lines value) than its radius, their own and gap, but for lines that join the pad at one of its ends.", op_padclear, 3, 1, {tm::LINES, tm::ARR, tm::NUM}, Cost::Probe},
-  {"addpin", "half options → half info", "Builds a pin (or with /socket true a socket) into a half's flat face in the plane; options /point /out /axis /centre /apothem /height /chamfer /sides /margin.", op_addpin, 2, 2, {tm::MESH, tm::DICT}, Cost::Walk},
-);
+GML_TABLE(
+    packOps, "packaging",
+    {"turnmesh",
+     "mesh up → mesh",
+     "Turns the mesh so that its axis up (x, y, z, -x, -y or -z) points along +z (a proper rotation about the origin).",
+     op_turnmesh,
+     2,
+     1,
+     {tm::MESH, tm::STRNAME},
+     Cost::Item},
+    {"turnof",
+     "up → [row row row]",
+     "The rotation turnmesh applies for up, as three rows.",
+     op_turnof,
+     1,
+     1,
+     {tm::STRNAME},
+     Cost::Call},
+    {"footprint",
+     "mesh band → mm2",
+     "Area of the convex hull (in xy) of the vertices within band mm of the lowest z: what the mesh stands on.",
+     op_footprint,
+     2,
+     1,
+     {tm::MESH, tm::NUM},
+     Cost::Item},
+    {"pinsites",
+     "below above artefact options → [[q below above blocker] ...]",
+     "Registration pin places on the parting plane (options /plane /lo /hi /step /keep /minrun /minpin /count /block "
+     "/pad /pin, /pull for a bed's cut), keyed, and the summit's blocking pads: no turn of the summit seats but one.",
+     op_pinsites,
+     4,
+     1,
+     {tm::LINES, tm::LINES, tm::MESH, tm::DICT},
+     Cost::Walk},
+    {"nodeson",
+     "lines [p ...] → [bool ...]",
+     "Which points lie on a segment of the lines (within 1e-6 of their extent): which lattice nodes a half still has.",
+     op_nodeson,
+     2,
+     1,
+     {tm::LINES, tm::ARR},
+     Cost::Probe},
+    {"coverage",
+     "lines mesh options → dict",
+     "How the struts cover the mesh (options /reach /cap, /solid to leave out faces looking into it): /share of the "
+     "outer area within reach of a centre line, /max_mm the largest distance (capped), /worst where.",
+     op_coverage,
+     3,
+     1,
+     {tm::LINES, tm::MESH, tm::DICT},
+     Cost::Walk},
+    {"coveragebands",
+     "lines mesh options → [mesh ...]",
+     "The mesh's triangles in bands by the distance from their centre to the nearest centre line (options /limits [l "
+     "...], /solid): up to each limit, past them all, inner faces.",
+     op_coveragebands,
+     3,
+     1,
+     {tm::LINES, tm::MESH, tm::DICT},
+     Cost::Walk},
+    {"unsupported",
+     "lines mesh options → [p ...]",
+     "Centres of outer faces farther than /limit from every centre line, farthest first, thinned to limit/2 apart, at "
+     "most /most (options, /solid as coverage).",
+     op_unsupported,
+     3,
+     1,
+     {tm::LINES, tm::MESH, tm::DICT},
+     Cost::Walk},
+    {"feelers",
+     "lines artefact [p ...] options → lines info",
+     "Extra struts from the half's nodes towards unsupported points, stopping radius + clearance off the artefact, "
+     "clear of other struts (options /lo /hi /step /keep /radius /reach /within, /pull [solid dir d] to end them where "
+     "demould would cut them).",
+     op_feelers,
+     4,
+     2,
+     {tm::LINES, tm::MESH, tm::ARR, tm::DICT},
+     Cost::Heavy},
+    {"bedsize",
+     "string → [x y z]",
+     "A printer's bed given as 250x210x210 (mm): three positive sizes.",
+     op_bedsize,
+     1,
+     1,
+     {tm::STR},
+     Cost::Call},
+    {"padclear",
+     "lines [pad ...] gap → lines",
+     "Cuts out of the lines what comes nearer a pad (a lines value) than its radius, their own and gap, but for lines "
+     "that join the pad at one of its ends.",
+     op_padclear,
+     3,
+     1,
+     {tm::LINES, tm::ARR, tm::NUM},
+     Cost::Probe},
+    {"addpin",
+     "half options → half info",
+     "Builds a pin (or with /socket true a socket) into a half's flat face in the plane; options /point /out /axis "
+     "/centre /apothem /height /chamfer /sides /margin.",
+     op_addpin,
+     2,
+     2,
+     {tm::MESH, tm::DICT},
+     Cost::Walk}, );
 
 }  // namespace gml

@@ -9,12 +9,14 @@ namespace gml {
 namespace {
 
 // Colours for parts given without one, in turn: ivory, orange, blue, green.
-constexpr std::array<float, 3> kPalette[] = {{0.9f, 0.9f, 0.85f}, {0.85f, 0.55f, 0.2f}, {0.2f, 0.5f, 0.85f}, {0.3f, 0.7f, 0.35f}};
+constexpr std::array<float, 3> kPalette[] = {
+    {0.9f, 0.9f, 0.85f}, {0.85f, 0.55f, 0.2f}, {0.2f, 0.5f, 0.85f}, {0.3f, 0.7f, 0.35f}};
 
 gk::V3 camVec(const Value& cam, const char* key, gk::V3 dflt) {
   const Value* v = cam.dict()->findName(intern(key));
   if (!v) return dflt;
-  if (v->type != T::Vec3) raise(Err::typecheck, std::string("the camera's /") + key + " must be a 3D vector, got " + typeWord(*v));
+  if (v->type != T::Vec3)
+    raise(Err::typecheck, std::string("the camera's /") + key + " must be a 3D vector, got " + typeWord(*v));
   return toV3(*v);
 }
 
@@ -26,7 +28,8 @@ gk::Camera cameraOf(const Value& v) {
   c.dir = camVec(v, "dir", c.dir);
   c.up = camVec(v, "up", c.up);
   if (const Value* f = v.dict()->findName(intern("fov"))) {
-    if (!f->isNum()) raise(Err::typecheck, std::string("the camera's /fov must be a number of degrees, got ") + typeWord(*f));
+    if (!f->isNum())
+      raise(Err::typecheck, std::string("the camera's /fov must be a number of degrees, got ") + typeWord(*f));
     c.fovDeg = f->num();
   }
   return c;
@@ -35,8 +38,10 @@ gk::Camera cameraOf(const Value& v) {
 // width, or [width height]; a width alone gives a 4:3 picture.
 void sizeOf(const Value& v, int& w, int& h) {
   auto side = [](const Value& x) {
-    if (x.type != T::Int) raise(Err::typecheck, std::string("a picture size is an integer width or [width height], got ") + typeWord(x));
-    if (x.i < 16 || x.i > 4096) raise(Err::rangecheck, "a picture side must be 16 to 4096 pixels, not " + std::to_string(x.i));
+    if (x.type != T::Int)
+      raise(Err::typecheck, std::string("a picture size is an integer width or [width height], got ") + typeWord(x));
+    if (x.i < 16 || x.i > 4096)
+      raise(Err::rangecheck, "a picture side must be 16 to 4096 pixels, not " + std::to_string(x.i));
     return int(x.i);
   };
   if (v.type == T::Int) {
@@ -95,7 +100,8 @@ void op_render(Interp& I) {
       for (const auto& p : iparts) tris += double(p.mesh->F.size());
     }
   std::string path(I.top().sv());
-  if (path.size() < 4 || !(path.compare(path.size() - 4, 4, ".png") == 0 || path.compare(path.size() - 4, 4, ".PNG") == 0))
+  if (path.size() < 4 ||
+      !(path.compare(path.size() - 4, 4, ".png") == 0 || path.compare(path.size() - 4, 4, ".PNG") == 0))
     raise(Err::ioerror, "cannot write '" + path + "': a picture is written as .png");
   gk::OutputPlace place = sandbox().openWrite(path);
   // Paid before: the BVH an item a triangle, as a scene's; a pixel (two rays and the shading).
@@ -110,7 +116,8 @@ void op_render(Interp& I) {
       for (int x = -2; x < iw + 2; x++) {
         uint8_t* px = &img.rgb[size_t(3) * (size_t(y0 + y) * size_t(w) + size_t(x0 + x))];
         const bool edge = x < 0 || y < 0 || x >= iw || y >= ih;
-        for (int c = 0; c < 3; c++) px[c] = edge ? 40 : in.rgb[size_t(3) * (size_t(y) * size_t(iw) + size_t(x)) + size_t(c)];
+        for (int c = 0; c < 3; c++)
+          px[c] = edge ? 40 : in.rgb[size_t(3) * (size_t(y) * size_t(iw) + size_t(x)) + size_t(c)];
       }
   }
   kernel(Err::ioerror, [&] { gk::savePng(img, path, &place); });
@@ -120,7 +127,8 @@ void op_render(Interp& I) {
 // step done progress: the progress line, when stderr is a terminal and not --quiet.
 void op_progress(Interp& I) {
   const double done = I.top().num();
-  if (!(done >= 0) || !std::isfinite(done)) raise(Err::rangecheck, "progress: the share done must be a number from 0 to 1");
+  if (!(done >= 0) || !std::isfinite(done))
+    raise(Err::rangecheck, "progress: the share done must be a number from 0 to 1");
   if (gk::progressShown()) {
     I.out.flush();
     gk::progress(I.top(1).type == T::String ? I.top(1).sv() : std::string_view(nameStr(I.top(1).name)), done);
@@ -131,12 +139,23 @@ void op_progress(Interp& I) {
 }  // namespace
 
 GML_TABLE(renderOps, "preview and progress",
-  {"render", "mesh|[[name mesh color]...] camera|null size path →",
-   "Draws a PNG by ray casting: camera << /eye /target /dir /up /fov >> (any left out, or null: a 3/4 view fitted to the box; /inset [parts camera [w h]] adds a close-up in the corner), size width or [w h].",
-   op_render, 4, 0, {tm::MESH | tm::ARR, tm::DICT | bit(T::Null), tm::INT | tm::ARR, tm::STR}, Cost::Walk},
-  {"progress", "step done →",
-   "Shows 'gmlrun: step  45% done, about 3 s left' on stderr when it is a terminal (not with --quiet); done >= 1 clears it.",
-   op_progress, 2, 0, {tm::STRNAME, tm::NUM}, Cost::Call},
-);
+          {"render",
+           "mesh|[[name mesh color]...] camera|null size path →",
+           "Draws a PNG by ray casting: camera << /eye /target /dir /up /fov >> (any left out, or null: a 3/4 view "
+           "fitted to the box; /inset [parts camera [w h]] adds a close-up in the corner), size width or [w h].",
+           op_render,
+           4,
+           0,
+           {tm::MESH | tm::ARR, tm::DICT | bit(T::Null), tm::INT | tm::ARR, tm::STR},
+           Cost::Walk},
+          {"progress",
+           "step done →",
+           "Shows 'gmlrun: step  45% done, about 3 s left' on stderr when it is a terminal (not with --quiet); done >= "
+           "1 clears it.",
+           op_progress,
+           2,
+           0,
+           {tm::STRNAME, tm::NUM},
+           Cost::Call}, );
 
 }  // namespace gml

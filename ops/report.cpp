@@ -20,12 +20,18 @@ nlohmann::json jsonReal(double d) { return gk::jsonNumber(d, 10); }
 nlohmann::json toJson(const Value& v, int depth) {
   if (depth > 64) raise(Err::limitcheck, "JSON nesting deeper than 64");
   switch (v.type) {
-    case T::Null: return nullptr;
-    case T::Bool: return v.b;
-    case T::Int: return v.i;
-    case T::Real: return jsonReal(v.r);
-    case T::String: return std::string(v.sv());
-    case T::Name: return std::string(nameStr(v.name));
+    case T::Null:
+      return nullptr;
+    case T::Bool:
+      return v.b;
+    case T::Int:
+      return v.i;
+    case T::Real:
+      return jsonReal(v.r);
+    case T::String:
+      return std::string(v.sv());
+    case T::Name:
+      return std::string(nameStr(v.name));
     case T::Vec2:
     case T::Vec3: {
       nlohmann::json a = nlohmann::json::array();
@@ -43,7 +49,8 @@ nlohmann::json toJson(const Value& v, int depth) {
         if (s.key.type != T::Null) o[text(s.key)] = toJson(s.val, depth + 1);
       return o;
     }
-    default: return text(v);
+    default:
+      return text(v);
   }
 }
 
@@ -84,12 +91,26 @@ void op_warn(Interp& I) {
 
 std::string jsonText(const Value& v) { return gk::jsonDump(toJson(v, 0), 2) + '\n'; }
 
-GML_TABLE(reportOps, "reports",
-  {"writejson", "dict|array path →", "Writes a value as JSON (keys sorted, vectors as lists) via a temporary file.", op_writejson, 2, 0, {tm::DICT | tm::ARR, tm::STR}, Cost::Test},
-  {"fixed", "num n → string", "The number as text with n decimals.", op_fixed, 2, 1, {tm::NUM, tm::INT}, Cost::Call},
-  {"pathstem", "path → string", "The file name without folder and extension.", op_pathstem, 1, 1, {tm::STR}, Cost::Call},
-  {"realtime", "→ ms", "Milliseconds on a monotonic clock, for timing.", op_realtime, 0, 1, {}, Cost::Call},
-  {"warn", "string →", "Prints a warning line on standard error.", op_warn, 1, 0, {tm::STR}, Cost::Call},
-);
+GML_TABLE(
+    reportOps, "reports",
+    {"writejson",
+     "dict|array path →",
+     "Writes a value as JSON (keys sorted, vectors as lists) via a temporary file.",
+     op_writejson,
+     2,
+     0,
+     {tm::DICT | tm::ARR, tm::STR},
+     Cost::Test},
+    {"fixed", "num n → string", "The number as text with n decimals.", op_fixed, 2, 1, {tm::NUM, tm::INT}, Cost::Call},
+    {"pathstem",
+     "path → string",
+     "The file name without folder and extension.",
+     op_pathstem,
+     1,
+     1,
+     {tm::STR},
+     Cost::Call},
+    {"realtime", "→ ms", "Milliseconds on a monotonic clock, for timing.", op_realtime, 0, 1, {}, Cost::Call},
+    {"warn", "string →", "Prints a warning line on standard error.", op_warn, 1, 0, {tm::STR}, Cost::Call}, );
 
 }  // namespace gml

@@ -6,30 +6,53 @@ namespace {
 
 const char* typeName(const Value& v) {
   switch (v.type) {
-    case T::Null: return "nulltype";
-    case T::Int: return "integertype";
-    case T::Real: return "realtype";
-    case T::Bool: return "booleantype";
-    case T::Mark: return "marktype";
-    case T::Name: return "nametype";
-    case T::Op: return "operatortype";
-    case T::Vec2: return "vec2type";
-    case T::Vec3: return "vec3type";
-    case T::String: return "stringtype";
-    case T::Array: return "arraytype";
-    case T::Dict: return "dicttype";
+    case T::Null:
+      return "nulltype";
+    case T::Int:
+      return "integertype";
+    case T::Real:
+      return "realtype";
+    case T::Bool:
+      return "booleantype";
+    case T::Mark:
+      return "marktype";
+    case T::Name:
+      return "nametype";
+    case T::Op:
+      return "operatortype";
+    case T::Vec2:
+      return "vec2type";
+    case T::Vec3:
+      return "vec3type";
+    case T::String:
+      return "stringtype";
+    case T::Array:
+      return "arraytype";
+    case T::Dict:
+      return "dicttype";
     case T::RegLoad:
-    case T::RegStore: return "registertype";
-    case T::Path: return "pathtype";
-    case T::Mesh: return "meshtype";
-    case T::Lines: return "linestype";
-    case T::Balls: return "ballstype";
-    case T::Points: return "pointstype";
-    case T::Ray: return "raytype";
-    case T::Plane: return "planetype";
-    case T::Brep: return "breptype";
-    case T::Edge: return "edgetype";
-    default: return "unknowntype";
+    case T::RegStore:
+      return "registertype";
+    case T::Path:
+      return "pathtype";
+    case T::Mesh:
+      return "meshtype";
+    case T::Lines:
+      return "linestype";
+    case T::Balls:
+      return "ballstype";
+    case T::Points:
+      return "pointstype";
+    case T::Ray:
+      return "raytype";
+    case T::Plane:
+      return "planetype";
+    case T::Brep:
+      return "breptype";
+    case T::Edge:
+      return "edgetype";
+    default:
+      return "unknowntype";
   }
 }
 
@@ -47,7 +70,9 @@ void op_cvn(Interp& I) {
 void op_cvs(Interp& I) {
   Value& dst = I.top();
   std::string t = text(I.top(1));
-  if (t.size() > dst.len) raise(Err::rangecheck, "the text needs " + std::to_string(t.size()) + " characters, the string has " + std::to_string(dst.len));
+  if (t.size() > dst.len)
+    raise(Err::rangecheck,
+          "the text needs " + std::to_string(t.size()) + " characters, the string has " + std::to_string(dst.len));
   std::memcpy(dst.chars(), t.data(), t.size());
   Value r = dst;
   r.len = uint32_t(t.size());
@@ -59,13 +84,26 @@ void op_length(Interp& I) {
   Value& v = I.top();
   int64_t n;
   switch (v.type) {
-    case T::Dict: n = v.dict()->count; break;
-    case T::Name: n = int64_t(nameStr(v.name).size()); break;
-    case T::Lines: n = int64_t(linesOf(v)->lines.size()); break;
-    case T::Balls: n = int64_t(ballsOf(v).size()); break;
-    case T::Points: n = int64_t(pointsOf(v).size()); break;
-    case T::Mesh: n = int64_t(meshOf(v)->mesh.F.size()); break;
-    default: n = v.len;
+    case T::Dict:
+      n = v.dict()->count;
+      break;
+    case T::Name:
+      n = int64_t(nameStr(v.name).size());
+      break;
+    case T::Lines:
+      n = int64_t(linesOf(v)->lines.size());
+      break;
+    case T::Balls:
+      n = int64_t(ballsOf(v).size());
+      break;
+    case T::Points:
+      n = int64_t(pointsOf(v).size());
+      break;
+    case T::Mesh:
+      n = int64_t(meshOf(v)->mesh.F.size());
+      break;
+    default:
+      n = v.len;
   }
   v = Value::Int(n);
 }
@@ -75,14 +113,37 @@ void op_null(Interp& I) { I.push(Value::Null()); }
 }  // namespace
 
 GML_TABLE(typeOps, "types",
-  {"type", "any → name", "The type of a value as a name: integertype, realtype, vec3type, meshtype...", op_type, 1, 1, {tm::ANY}},
-  {"cvlit", "any → any", "Makes a value literal: a procedure becomes an array, a name becomes /name.", op_cvlit, 1, 1, {tm::ANY}},
-  {"cvx", "any → any", "Makes a value executable: an array becomes a procedure.", op_cvx, 1, 1, {tm::ANY}},
-  {"xcheck", "any → bool", "Whether a value is executable.", op_xcheck, 1, 1, {tm::ANY}},
-  {"cvn", "string → name", "Converts a string to a name.", op_cvn, 1, 1, {tm::STR}},
-  {"cvs", "any string → substring", "Writes the text form of any into string; returns the part used.", op_cvs, 2, 1, {tm::ANY, tm::STR}},
-  {"length", "array|string|dict|name|lines|balls|points|mesh → int", "Number of elements, characters, entries, segments, balls, points or triangles.", op_length, 1, 1, {tm::ARR | tm::STR | tm::DICT | tm::NAME | tm::LINES | tm::BALLS | tm::POINTS | tm::MESH}},
-  {"null", "→ null", "Pushes the null object.", op_null, 0, 1, {}},
-);
+          {"type",
+           "any → name",
+           "The type of a value as a name: integertype, realtype, vec3type, meshtype...",
+           op_type,
+           1,
+           1,
+           {tm::ANY}},
+          {"cvlit",
+           "any → any",
+           "Makes a value literal: a procedure becomes an array, a name becomes /name.",
+           op_cvlit,
+           1,
+           1,
+           {tm::ANY}},
+          {"cvx", "any → any", "Makes a value executable: an array becomes a procedure.", op_cvx, 1, 1, {tm::ANY}},
+          {"xcheck", "any → bool", "Whether a value is executable.", op_xcheck, 1, 1, {tm::ANY}},
+          {"cvn", "string → name", "Converts a string to a name.", op_cvn, 1, 1, {tm::STR}},
+          {"cvs",
+           "any string → substring",
+           "Writes the text form of any into string; returns the part used.",
+           op_cvs,
+           2,
+           1,
+           {tm::ANY, tm::STR}},
+          {"length",
+           "array|string|dict|name|lines|balls|points|mesh → int",
+           "Number of elements, characters, entries, segments, balls, points or triangles.",
+           op_length,
+           1,
+           1,
+           {tm::ARR | tm::STR | tm::DICT | tm::NAME | tm::LINES | tm::BALLS | tm::POINTS | tm::MESH}},
+          {"null", "→ null", "Pushes the null object.", op_null, 0, 1, {}}, );
 
 }  // namespace gml

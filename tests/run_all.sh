@@ -14,7 +14,7 @@ cd "$(dirname "$0")/.."
 
 packages=(cmake ninja-build g++ pkg-config python3 libembree-dev libopenmesh-dev libtinygltf-dev
           doctest-dev libreadline-dev ghostscript tmux prusa-slicer python3-open3d
-          clang libclang-rt-14-dev nlohmann-json3-dev nodejs chromium libpng-dev lib3mf-dev libtbb-dev ccache)
+          clang libclang-rt-14-dev nlohmann-json3-dev nodejs chromium libpng-dev lib3mf-dev libtbb-dev ccache clang-format)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -50,6 +50,11 @@ fi
 
 jobs=$(nproc 2>/dev/null || echo 2)
 status=0
+
+# The house style (.clang-format): a C++ file clang-format would change fails the run.
+echo "== format (clang-format --dry-run)"
+if [ -d .git ]; then sources=$(git ls-files '*.cpp' '*.h'); else sources=$(find interpreter ops tests bench -name '*.cpp' -o -name '*.h' | grep -v node_modules); fi
+clang-format --dry-run --Werror $sources || { echo "== format: run clang-format -i on the files above"; status=1; }
 
 echo "== Release build"
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release > /dev/null

@@ -19,7 +19,8 @@ namespace io {
 AtomicFile::AtomicFile(const std::string& path, OutputPlace* given) : path_(path) {
   place_ = given ? std::move(*given) : outputPlaceOf(path);
   const std::string& name = place_.name;
-  if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos) failWrite(path, "not a file name");
+  if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos)
+    failWrite(path, "not a file name");
   beforeCreatingIn(place_.dir.get());
   static const char* kAlnum = "0123456789abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ";
   std::string stem = ".";  // appended, not "." + ...: GCC 12's -Wrestrict misreads that insert (PR 105329)
@@ -28,8 +29,10 @@ AtomicFile::AtomicFile(const std::string& path, OutputPlace* given) : path_(path
     unsigned char r[12];
     if (::getrandom(r, sizeof r, 0) != ssize_t(sizeof r)) {
       static std::atomic<uint64_t> serial{0};
-      uint64_t x = (uint64_t(::getpid()) << 32) ^ serial++ ^ uint64_t(std::chrono::steady_clock::now().time_since_epoch().count());
-      for (auto& b : r) b = static_cast<unsigned char>(x >> 56), x = x * 6364136223846793005ull + 1442695040888963407ull;
+      uint64_t x = (uint64_t(::getpid()) << 32) ^ serial++ ^
+                   uint64_t(std::chrono::steady_clock::now().time_since_epoch().count());
+      for (auto& b : r)
+        b = static_cast<unsigned char>(x >> 56), x = x * 6364136223846793005ull + 1442695040888963407ull;
     }
     tmp_ = stem;
     for (unsigned char b : r) tmp_ += kAlnum[b % 62];
@@ -70,7 +73,8 @@ void AtomicFile::commit() {
   struct stat st;
   if (::fstatat(place_.dir.get(), place_.name.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0 && isProtectedFileId(idOf(st)))
     failWrite(path_, "it is the input artefact (or a link to it), which is never overwritten");
-  if (::renameat(place_.dir.get(), tmp_.c_str(), place_.dir.get(), place_.name.c_str()) != 0) failWrite(path_, std::strerror(errno));
+  if (::renameat(place_.dir.get(), tmp_.c_str(), place_.dir.get(), place_.name.c_str()) != 0)
+    failWrite(path_, std::strerror(errno));
   committed_ = true;
 }
 

@@ -186,7 +186,8 @@ void Brep::makeFkillRH(int er) {
 void Brep::killVEFS(int e) {
   check(e);
   int m = e ^ 1;
-  if (he_[e].next != m || he_[m].next != e) fail("killVEFS: the edge is not a lone edge with its two vertices and face");
+  if (he_[e].next != m || he_[m].next != e)
+    fail("killVEFS: the edge is not a lone edge with its two vertices and face");
   int f = he_[e].face;
   if (fs_[f].nextRing >= 0) fail("killVEFS: the face has rings");
   if (!isBase(f)) fail("killVEFS: the edge is on a ring of another face");
@@ -238,7 +239,7 @@ void Brep::killEF(int e) {
     he_[p1].next = n2;
     he_[p2].next = n1;
   }
-  const int keep = fs_[f2].base;  // f2 itself, or the face f2 is a ring of
+  const int keep = fs_[f2].base;   // f2 itself, or the face f2 is a ring of
   while (fs_[f1].nextRing >= 0) {  // rings of the killed face go to the one kept
     int r = fs_[f1].nextRing;
     fs_[f1].nextRing = fs_[r].nextRing;
@@ -285,7 +286,10 @@ void Brep::killFmakeRH(int eface, int ebase) {
   addRing(f, b);
 }
 
-void Brep::moveV(int e, V3 p) { check(e); vs_[he_[e].vert].pos = p; }
+void Brep::moveV(int e, V3 p) {
+  check(e);
+  vs_[he_[e].vert].pos = p;
+}
 
 void Brep::moveE(int e, V3 d) {
   check(e);

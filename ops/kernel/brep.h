@@ -23,53 +23,90 @@ namespace gk {
 
 class Brep {
  public:
-  struct HalfEdge { int vert = -1, face = -1, next = -1; bool alive = false, sharp = false; };
-  struct Vertex { V3 pos; int edge = -1; bool alive = false; };
-  struct Face { int edge = -1, base = -1, nextRing = -1; bool alive = false; };
+  struct HalfEdge {
+    int vert = -1, face = -1, next = -1;
+    bool alive = false, sharp = false;
+  };
+  struct Vertex {
+    V3 pos;
+    int edge = -1;
+    bool alive = false;
+  };
+  struct Face {
+    int edge = -1, base = -1, nextRing = -1;
+    bool alive = false;
+  };
 
   // ---- Euler operators (GML's names and stack effects; edges are half-edge indices)
-  int makeVEFS(V3 p0, V3 p1);           // → half-edge from p1's vertex to p0's
-  int makeEVone(int e, V3 p);           // spike at e's vertex; → half-edge from the new vertex
-  int makeEV(int e0, int e1, V3 p);     // splits the vertex of e0, e1; → half-edge from the new vertex
-  int makeEF(int e0, int e1);           // e0, e1 on one loop; → half-edge of the new face
-  int makeEkillR(int ering, int eface); // joins a ring to its face; → the new half-edge
-  void makeFkillRH(int ering);          // the ring becomes a face of its own
+  int makeVEFS(V3 p0, V3 p1);            // → half-edge from p1's vertex to p0's
+  int makeEVone(int e, V3 p);            // spike at e's vertex; → half-edge from the new vertex
+  int makeEV(int e0, int e1, V3 p);      // splits the vertex of e0, e1; → half-edge from the new vertex
+  int makeEF(int e0, int e1);            // e0, e1 on one loop; → half-edge of the new face
+  int makeEkillR(int ering, int eface);  // joins a ring to its face; → the new half-edge
+  void makeFkillRH(int ering);           // the ring becomes a face of its own
   void killVEFS(int e);
-  void killEV(int e);                   // removes e's vertex, joining it to e's other end
-  void killEF(int e);                   // removes e's face, joining it to its mate's
-  int killEmakeR(int e);                // splits e's loop into it and a ring; → half-edge of the ring
+  void killEV(int e);                      // removes e's vertex, joining it to e's other end
+  void killEF(int e);                      // removes e's face, joining it to its mate's
+  int killEmakeR(int e);                   // splits e's loop into it and a ring; → half-edge of the ring
   void killFmakeRH(int eface, int ebase);  // face of eface becomes a ring of ebase's face
   void moveV(int e, V3 p);
   void moveE(int e, V3 d);
   void moveF(int e, V3 d);
 
   // ---- navigation (checked)
-  int mate(int e) const { check(e); return e ^ 1; }
-  int faceCCW(int e) const { check(e); return he_[e].next; }
-  int faceCW(int e) const { check(e); return prev(e); }
-  int vertexCW(int e) const { check(e); return he_[e ^ 1].next; }
-  int vertexCCW(int e) const { check(e); return prev(e) ^ 1; }
+  int mate(int e) const {
+    check(e);
+    return e ^ 1;
+  }
+  int faceCCW(int e) const {
+    check(e);
+    return he_[e].next;
+  }
+  int faceCW(int e) const {
+    check(e);
+    return prev(e);
+  }
+  int vertexCW(int e) const {
+    check(e);
+    return he_[e ^ 1].next;
+  }
+  int vertexCCW(int e) const {
+    check(e);
+    return prev(e) ^ 1;
+  }
   int baseface(int e) const;  // a half-edge of the base face of e's loop
   int nextring(int e) const;  // the next ring of e's base face, or back to the base face
-  bool isBaseface(int e) const { check(e); return isBase(he_[e].face); }
+  bool isBaseface(int e) const {
+    check(e);
+    return isBase(he_[e].face);
+  }
   // ---- queries
-  V3 vertexPos(int e) const { check(e); return vs_[he_[e].vert].pos; }
+  V3 vertexPos(int e) const {
+    check(e);
+    return vs_[he_[e].vert].pos;
+  }
   int valence(int e) const;
   int faceDegree(int e) const;
-  V3 faceNormal(int e) const;    // unit Newell normal; throws for a degenerate loop
+  V3 faceNormal(int e) const;  // unit Newell normal; throws for a degenerate loop
   V3 faceMidpoint(int e) const;
   std::vector<int> faceLoop(int e) const;
   bool alive(int e) const { return e >= 0 && size_t(e) < he_.size() && he_[e].alive; }
-  void check(int e) const;       // throws unless e is a live half-edge
-  void setSharp(int e, bool s) { check(e); he_[e].sharp = he_[e ^ 1].sharp = s; }
-  bool sharp(int e) const { check(e); return he_[e].sharp; }
+  void check(int e) const;  // throws unless e is a live half-edge
+  void setSharp(int e, bool s) {
+    check(e);
+    he_[e].sharp = he_[e ^ 1].sharp = s;
+  }
+  bool sharp(int e) const {
+    check(e);
+    return he_[e].sharp;
+  }
 
   // ---- whole shape
   size_t vertices() const { return nV_; }
-  size_t edges() const { return nE_; }        // mate pairs
-  size_t faces() const { return nF_; }        // base faces
+  size_t edges() const { return nE_; }  // mate pairs
+  size_t faces() const { return nF_; }  // base faces
   size_t rings() const { return nR_; }
-  size_t shells() const;                      // connected components (a ring joins its face)
+  size_t shells() const;  // connected components (a ring joins its face)
   long eulerChar() const { return long(nV_) - long(nE_) + long(nF_) - long(nR_); }
   long genus() const { return long(shells()) - eulerChar() / 2; }  // V-E+F-R = 2(S-H)
   // Full consistency check; on failure, why says what is wrong.
@@ -83,7 +120,11 @@ class Brep {
   size_t slots() const { return he_.size() + vs_.size() + fs_.size(); }
   // Half-edges stepped over by walks round loops and vertices since the last call (so a word
   // on a face of a million edges is charged for it under --max-steps).
-  size_t takeWalked() const { size_t w = walked_; walked_ = 0; return w; }
+  size_t takeWalked() const {
+    size_t w = walked_;
+    walked_ = 0;
+    return w;
+  }
   const std::vector<HalfEdge>& halfedges() const { return he_; }
   const std::vector<Vertex>& verts() const { return vs_; }
   const std::vector<Face>& faceTable() const { return fs_; }

@@ -31,12 +31,14 @@ bool Brep::valid(std::string* why) const {
     perVert[x.vert]++;
   }
   for (int h = 0; h < H; h++)
-    if (he_[h].alive && incoming[h] != 1) return bad("edge " + std::to_string(h) + " follows " + std::to_string(incoming[h]) + " edges");
+    if (he_[h].alive && incoming[h] != 1)
+      return bad("edge " + std::to_string(h) + " follows " + std::to_string(incoming[h]) + " edges");
   for (size_t f = 0; f < fs_.size(); f++) {
     const Face& F = fs_[f];
     if (!F.alive) continue;
     std::string at = "face " + std::to_string(f) + ": ";
-    if (F.edge < 0 || F.edge >= H || !he_[F.edge].alive || he_[F.edge].face != int(f)) return bad(at + "its edge is not on it");
+    if (F.edge < 0 || F.edge >= H || !he_[F.edge].alive || he_[F.edge].face != int(f))
+      return bad(at + "its edge is not on it");
     int n = 0;
     for (int e = F.edge;;) {
       n++;
@@ -44,11 +46,13 @@ bool Brep::valid(std::string* why) const {
       if (e == F.edge) break;
       if (n > H) return bad(at + "loop does not close");
     }
-    if (n != perFace[f]) return bad(at + "loop of " + std::to_string(n) + " edges, but " + std::to_string(perFace[f]) + " name it");
+    if (n != perFace[f])
+      return bad(at + "loop of " + std::to_string(n) + " edges, but " + std::to_string(perFace[f]) + " name it");
     if (F.base == int(f)) {
       nf++;
       for (int r = F.nextRing, k = 0; r >= 0; r = fs_[r].nextRing, k++) {
-        if (size_t(r) >= fs_.size() || !fs_[r].alive || fs_[r].base != int(f) || r == int(f)) return bad(at + "bad ring list");
+        if (size_t(r) >= fs_.size() || !fs_[r].alive || fs_[r].base != int(f) || r == int(f))
+          return bad(at + "bad ring list");
         if (k > int(fs_.size())) return bad(at + "ring list does not end");
         nr++;
       }
@@ -72,7 +76,8 @@ bool Brep::valid(std::string* why) const {
       if (e == e0) break;
       if (n > H) return bad(at + "cycle does not close");
     }
-    if (n != perVert[v]) return bad(at + "cycle of " + std::to_string(n) + " edges, but " + std::to_string(perVert[v]) + " start there");
+    if (n != perVert[v])
+      return bad(at + "cycle of " + std::to_string(n) + " edges, but " + std::to_string(perVert[v]) + " start there");
   }
   if (nv != nV_ || nh != 2 * nE_ || nf != nF_ || nr != nR_) return bad("the element counts are off");
   // Euler-Poincaré per shell: V - E + F - R = 2(1 - H) with genus H >= 0.
@@ -103,7 +108,10 @@ bool Brep::valid(std::string* why) const {
 
 namespace {
 
-struct P2 { double x, y; int id; };
+struct P2 {
+  double x, y;
+  int id;
+};
 
 double cross2(const P2& a, const P2& b, const P2& c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); }
 
@@ -136,7 +144,8 @@ void earClip(std::vector<P2> poly, std::vector<std::array<uint32_t, 3>>& out) {
     out.push_back({uint32_t(poly[(cut + n - 1) % n].id), uint32_t(poly[cut].id), uint32_t(poly[(cut + 1) % n].id)});
     poly.erase(poly.begin() + long(cut));
   }
-  for (size_t i = 1; i + 1 < poly.size(); i++) out.push_back({uint32_t(poly[0].id), uint32_t(poly[i].id), uint32_t(poly[i + 1].id)});
+  for (size_t i = 1; i + 1 < poly.size(); i++)
+    out.push_back({uint32_t(poly[0].id), uint32_t(poly[i].id), uint32_t(poly[i + 1].id)});
 }
 
 }  // namespace
@@ -176,27 +185,39 @@ Mesh Brep::toMesh() const {
     }
     // Bridge each hole from its rightmost point to the nearest polygon point it can see.
     std::sort(holes.begin(), holes.end(), [](const std::vector<P2>& a, const std::vector<P2>& b) {
-      auto mx = [](const std::vector<P2>& h) { double x = -1e300; for (auto& p : h) x = std::max(x, p.x); return x; };
+      auto mx = [](const std::vector<P2>& h) {
+        double x = -1e300;
+        for (auto& p : h) x = std::max(x, p.x);
+        return x;
+      };
       return mx(a) > mx(b);
     });
     for (size_t k = 0; k < holes.size(); k++) {
       const std::vector<P2>& h = holes[k];
       size_t mi = 0;
-      for (size_t i = 1; i < h.size(); i++) if (h[i].x > h[mi].x) mi = i;
+      for (size_t i = 1; i < h.size(); i++)
+        if (h[i].x > h[mi].x) mi = i;
       const P2& M = h[mi];
       std::vector<size_t> order(poly.size());
       std::iota(order.begin(), order.end(), 0);
-      auto d2 = [&](size_t i) { double dx = poly[i].x - M.x, dy = poly[i].y - M.y; return dx * dx + dy * dy; };
+      auto d2 = [&](size_t i) {
+        double dx = poly[i].x - M.x, dy = poly[i].y - M.y;
+        return dx * dx + dy * dy;
+      };
       std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return d2(a) < d2(b); });
       size_t pick = order.empty() ? 0 : order[0];
       for (size_t i : order) {
         const P2& P = poly[i];
         bool clear = true;
-        for (size_t j = 0; j < poly.size() && clear; j++) clear = !segsCross(M, P, poly[j], poly[(j + 1) % poly.size()]);
+        for (size_t j = 0; j < poly.size() && clear; j++)
+          clear = !segsCross(M, P, poly[j], poly[(j + 1) % poly.size()]);
         for (size_t q = k; q < holes.size() && clear; q++)
           for (size_t j = 0; j < holes[q].size() && clear; j++)
             clear = !segsCross(M, P, holes[q][j], holes[q][(j + 1) % holes[q].size()]);
-        if (clear) { pick = i; break; }
+        if (clear) {
+          pick = i;
+          break;
+        }
       }
       std::vector<P2> merged(poly.begin(), poly.begin() + long(pick) + 1);
       for (size_t i = 0; i <= h.size(); i++) merged.push_back(h[(mi + i) % h.size()]);

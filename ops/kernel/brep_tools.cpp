@@ -26,8 +26,11 @@ const om::Api& openmesh() {
     void* h = dlopen((dir + "libgmlopenmesh.so").c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!h) h = dlopen("libgmlopenmesh.so", RTLD_NOW | RTLD_LOCAL);
     auto entry = h ? reinterpret_cast<const om::Api* (*)()>(dlsym(h, "gml_openmesh_api")) : nullptr;
-    if (entry) api = entry();
-    else error = std::string("OpenMesh's tools are not available: cannot load libgmlopenmesh.so beside the executable (") + (h ? "no entry point" : dlerror()) + ")";
+    if (entry)
+      api = entry();
+    else
+      error = std::string("OpenMesh's tools are not available: cannot load libgmlopenmesh.so beside the executable (") +
+              (h ? "no entry point" : dlerror()) + ")";
   }
   if (!api) throw GeomError(error);
   return *api;
@@ -45,7 +48,9 @@ std::vector<std::vector<int>> checkedOrder(const std::vector<std::vector<int>>& 
       for (size_t j = i + 1; j < l.size(); j++)
         if (l[i] == l[j]) throw GeomError(std::string(what) + ": a face meets one vertex twice");
       int u = l[i], v = l[(i + 1) % l.size()];
-      if (directed[{u, v}]++) throw GeomError(std::string(what) + ": two faces run the same way along an edge (or two edges join the same vertices)");
+      if (directed[{u, v}]++)
+        throw GeomError(std::string(what) +
+                        ": two faces run the same way along an edge (or two edges join the same vertices)");
       auto& on = byEdge[{std::min(u, v), std::max(u, v)}];
       on.push_back(int(f));
       if (on.size() > 2) throw GeomError(std::string(what) + ": an edge has more than two faces");
@@ -81,7 +86,8 @@ Brep Brep::fromPolygons(const std::vector<V3>& points, const std::vector<std::ve
     int f = b.newFace(-1), first = -1, last = -1;
     for (size_t i = 0; i < loop.size(); i++) {
       int u = loop[i], v = loop[(i + 1) % loop.size()];
-      if (u < 0 || size_t(u) >= points.size() || v < 0 || size_t(v) >= points.size() || u == v) fail("a face with a bad vertex index");
+      if (u < 0 || size_t(u) >= points.size() || v < 0 || size_t(v) >= points.size() || u == v)
+        fail("a face with a bad vertex index");
       if (byEnds.count({u, v})) fail("an edge is used twice in one direction (not an oriented manifold)");
       int h;
       auto m = byEnds.find({v, u});
@@ -95,15 +101,18 @@ Brep Brep::fromPolygons(const std::vector<V3>& points, const std::vector<std::ve
       b.he_[h].vert = u;
       b.he_[h].face = f;
       b.vs_[u].edge = h;
-      if (last >= 0) b.he_[last].next = h;
-      else first = h;
+      if (last >= 0)
+        b.he_[last].next = h;
+      else
+        first = h;
       last = h;
     }
     b.he_[last].next = first;
     b.fs_[f].edge = first;
   }
   for (const auto& [ends, h] : byEnds)
-    if (!byEnds.count({ends.second, ends.first})) fail("the surface is not closed (an edge has a face on one side only)");
+    if (!byEnds.count({ends.second, ends.first}))
+      fail("the surface is not closed (an edge has a face on one side only)");
   for (size_t v = 0; v < b.vs_.size(); v++)
     if (b.vs_[v].edge < 0) fail("a vertex on no face");
   std::string why;
@@ -138,11 +147,13 @@ Brep catmullClark(const Brep& b, int steps) {
 
 Mesh decimate(const Mesh& m, size_t targetTriangles) {
   for (const auto& t : m.F)
-    if (t[0] >= m.V.size() || t[1] >= m.V.size() || t[2] >= m.V.size()) throw GeomError("a triangle names a vertex the mesh lacks");
+    if (t[0] >= m.V.size() || t[1] >= m.V.size() || t[2] >= m.V.size())
+      throw GeomError("a triangle names a vertex the mesh lacks");
   MeshStats st = analyze(m);
   if (st.degenerate || st.nonmanifold_edges || st.nonmanifold_vertices || !st.oriented)
-    throw GeomError("the mesh must be manifold and oriented, without degenerate triangles (it has " + std::to_string(st.nonmanifold_edges) +
-                    " non-manifold edges, " + std::to_string(st.nonmanifold_vertices) + " non-manifold vertices, " +
+    throw GeomError("the mesh must be manifold and oriented, without degenerate triangles (it has " +
+                    std::to_string(st.nonmanifold_edges) + " non-manifold edges, " +
+                    std::to_string(st.nonmanifold_vertices) + " non-manifold vertices, " +
                     std::to_string(st.degenerate) + " degenerate triangles)");
   std::vector<std::vector<int>> tris;
   for (const auto& t : m.F) tris.push_back({int(t[0]), int(t[1]), int(t[2])});

@@ -86,7 +86,10 @@ Lines cutBalls(const Lines& segs, const Lines& balls, double extra, double* work
       cuts.push_back({std::max(0.0, t0), std::min(1.0, t1)});
     }
     tick(units(tested - before));  // this segment's ball tests, as it goes (--max-steps)
-    if (cuts.empty()) { out.push_back(g); continue; }
+    if (cuts.empty()) {
+      out.push_back(g);
+      continue;
+    }
     std::sort(cuts.begin(), cuts.end());
     double t = 0;
     auto emit = [&](double u0, double u1) {
@@ -94,7 +97,10 @@ Lines cutBalls(const Lines& segs, const Lines& balls, double extra, double* work
       Seg p = g;
       p.a = g.a + d * u0;
       p.b = g.a + d * u1;
-      if (g.ra > 0 || g.rb > 0) { p.ra = g.ra + (g.rb - g.ra) * u0; p.rb = g.ra + (g.rb - g.ra) * u1; }
+      if (g.ra > 0 || g.rb > 0) {
+        p.ra = g.ra + (g.rb - g.ra) * u0;
+        p.rb = g.ra + (g.rb - g.ra) * u1;
+      }
       out.push_back(p);
     };
     for (const auto& c : cuts) {
@@ -111,13 +117,20 @@ Lines cutBalls(const Lines& segs, const Lines& balls, double extra, double* work
 // certified clearance
 
 ClearanceCert certifyClearance(const Mesh& part, const Scene& scene, double clearance, int depth) {
-  struct Acc { double lb = INFINITY, meas = INFINITY; std::vector<V3> failing; size_t q = 0; };
+  struct Acc {
+    double lb = INFINITY, meas = INFINITY;
+    std::vector<V3> failing;
+    size_t q = 0;
+  };
   const unsigned nt = std::max(1u, maxThreads());
   std::vector<Acc> acc(nt);
   const size_t nv = part.V.size();
   parallelFor(part.F.size(), 4000, [&](size_t b, size_t e, unsigned w) {
     Acc& A = acc[w];
-    struct T { V3 a, b, c; int level; };
+    struct T {
+      V3 a, b, c;
+      int level;
+    };
     std::vector<T> stack;
     for (size_t k = b; k < e; k++) {
       const auto& f = part.F[k];
@@ -144,7 +157,10 @@ ClearanceCert certifyClearance(const Mesh& part, const Scene& scene, double clea
         A.meas = std::min(A.meas, fhi);  // unchanged when bounded: then fhi >= flo >= meas
         // flo >= need (the query's cap included) means every point of t clears; compared on
         // flo itself so that rounding in flo - R cannot turn a capped answer into a miss.
-        if (flo >= need) { A.lb = std::min(A.lb, std::max(clearance, flo - R)); continue; }
+        if (flo >= need) {
+          A.lb = std::min(A.lb, std::max(clearance, flo - R));
+          continue;
+        }
         // fhi <= clearance: a real shortfall (m itself is too near); else refine, down to depth
         // levels (the leaves' reach halves each level: 16 levels take a 100 mm sleeve
         // triangle to 2 um)
@@ -188,7 +204,10 @@ Lines ballsHolding(const Lines& balls, const std::vector<V3>& points) {
   for (const Seg& b : balls) {
     double R = std::max(b.ra, b.rb);
     for (V3 p : points)
-      if (norm(p - b.a) <= R) { out.push_back(b); break; }
+      if (norm(p - b.a) <= R) {
+        out.push_back(b);
+        break;
+      }
   }
   return out;
 }

@@ -20,7 +20,10 @@ double segDist(V3 p, const Seg& s) {
 SegmentGrid::SegmentGrid(const Lines& segs, double cell) : segs_(segs), g_(cell) {
   if (!(g_ > 0)) throw GeomError("coverage: the grid cell must be positive");
   Box b;
-  for (auto& s : segs) { b.add(s.a); b.add(s.b); }
+  for (auto& s : segs) {
+    b.add(s.a);
+    b.add(s.b);
+  }
   if (b.empty()) return;
   lo_ = b.min;
   V3 sz = b.max - b.min;
@@ -35,7 +38,8 @@ SegmentGrid::SegmentGrid(const Lines& segs, double cell) : segs_(segs), g_(cell)
     long last = -1;
     for (int t = 0; t <= steps; t++) {
       V3 p = s.a + (s.b - s.a) * (double(t) / steps) - lo_;
-      int i = std::clamp(int(p.x / g_), 0, nx_ - 1), j = std::clamp(int(p.y / g_), 0, ny_ - 1), kk = std::clamp(int(p.z / g_), 0, nz_ - 1);
+      int i = std::clamp(int(p.x / g_), 0, nx_ - 1), j = std::clamp(int(p.y / g_), 0, ny_ - 1),
+          kk = std::clamp(int(p.z / g_), 0, nz_ - 1);
       long c = cellOf(i, j, kk);
       if (c != last) pairs.push_back({uint32_t(c), k});
       last = c;
@@ -78,7 +82,10 @@ double SegmentGrid::distance(V3 p, double maxDist) const {
 Coverage coverage(const Lines& segs, const Mesh& mesh, double reach, double cap, const Scene* solid, double offset) {
   Coverage cv;
   Box b;
-  for (auto& s : segs) { b.add(s.a); b.add(s.b); }
+  for (auto& s : segs) {
+    b.add(s.a);
+    b.add(s.b);
+  }
   const double cell = b.empty() ? 1.0 : std::max(0.5, std::min(reach, norm(b.max - b.min) / 50));
   SegmentGrid grid(segs, cell);
   cv.faceDistance.resize(mesh.F.size());
@@ -104,12 +111,18 @@ Coverage coverage(const Lines& segs, const Mesh& mesh, double reach, double cap,
     cv.faceDistance[f] = d;
     cv.area += a;
     if (d <= reach) cv.coveredArea += a;
-    if (d > cv.maxDistance) { cv.maxDistance = d; cv.worst = c; }
+    if (d > cv.maxDistance) {
+      cv.maxDistance = d;
+      cv.worst = c;
+    }
   }
   for (size_t v = 0; v < mesh.V.size(); v++) {
     if (!outer[v]) continue;
     const double d = grid.distance(mesh.V[v], cap);
-    if (d > cv.maxDistance) { cv.maxDistance = d; cv.worst = mesh.V[v]; }
+    if (d > cv.maxDistance) {
+      cv.maxDistance = d;
+      cv.worst = mesh.V[v];
+    }
   }
   return cv;
 }
@@ -185,7 +198,10 @@ Lines feelers(const Lines& segs, const Scene& art, const std::vector<V3>& points
           if (grid.distance(q, 2 * tol) > tol) continue;
           cand.push_back({dq, q});
         }
-    if (cand.empty()) { S.noNode++; continue; }
+    if (cand.empty()) {
+      S.noNode++;
+      continue;
+    }
     std::sort(cand.begin(), cand.end(), [](auto& a, auto& b) { return a.first < b.first; });
     bool made = false, undercut = false;
     // the point itself, and with a pull, places beside it half a reach across the pull: a point
@@ -204,7 +220,8 @@ Lines feelers(const Lines& segs, const Scene& art, const std::vector<V3>& points
         if (!(L > 0)) continue;
         // walk towards the target while the axis keeps its distance from the artefact
         double t = 0;
-        while (t + 0.25 <= L && art.distance(q + (T - q) * ((t + 0.25) / L), opt.keep + 1) >= opt.keep + 0.05) t += 0.25;
+        while (t + 0.25 <= L && art.distance(q + (T - q) * ((t + 0.25) / L), opt.keep + 1) >= opt.keep + 0.05)
+          t += 0.25;
         if (t < 4 * opt.radius) continue;
         if (norm(q + (T - q) * (t / L) - pt) > opt.reach) continue;
         if (opt.pull) {
@@ -215,7 +232,10 @@ Lines feelers(const Lines& segs, const Scene& art, const std::vector<V3>& points
           while (w + step <= t && !opt.pull->blocked(q + (T - q) * ((w + step) / L))) w += step;
           if (w < t) {
             w = std::max(0.0, w - 2 * step);
-            if (w < 4 * opt.radius || norm(q + (T - q) * (w / L) - pt) > opt.reach) { undercut = true; continue; }
+            if (w < 4 * opt.radius || norm(q + (T - q) * (w / L) - pt) > opt.reach) {
+              undercut = true;
+              continue;
+            }
             t = w;
           }
         }

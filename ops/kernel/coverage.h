@@ -27,12 +27,12 @@ class SegmentGrid {
 };
 
 struct Coverage {
-  double area = 0;          // the outer surface's area, mm2 (faces not looking into the solid)
-  double innerArea = 0;     // faces whose outside lies inside the solid (a vessel's inside,
-                            // behind a capped hole): no strut can reach them, they count nowhere
-  double coveredArea = 0;   // of which, faces whose centre is within reach of a strut
-  double maxDistance = 0;   // the largest distance from a vertex or face centre to a strut's axis
-  V3 worst;                 // where it is
+  double area = 0;                   // the outer surface's area, mm2 (faces not looking into the solid)
+  double innerArea = 0;              // faces whose outside lies inside the solid (a vessel's inside,
+                                     // behind a capped hole): no strut can reach them, they count nowhere
+  double coveredArea = 0;            // of which, faces whose centre is within reach of a strut
+  double maxDistance = 0;            // the largest distance from a vertex or face centre to a strut's axis
+  V3 worst;                          // where it is
   std::vector<double> faceDistance;  // per face: the distance from its centre (-1: inner)
 };
 
@@ -46,35 +46,36 @@ Coverage coverage(const Lines& segs, const Mesh& mesh, double reach, double cap,
                   double offset = 0);
 
 struct FeelerOptions {
-  Box box;            // the lattice's grid: box.min + h * (i, j, k)
-  double h = 0;       // its step
-  double keep = 0;    // radius + clearance: how near the artefact a centre line may come
-  double radius = 0;  // strut radius (the clash test keeps 2 radius + 0.2 mm between axes)
-  double reach = 0;   // a feeler must end within this of its point (it then supports it)
-  double within = 0;  // look for nodes within this of the point
+  Box box;                             // the lattice's grid: box.min + h * (i, j, k)
+  double h = 0;                        // its step
+  double keep = 0;                     // radius + clearance: how near the artefact a centre line may come
+  double radius = 0;                   // strut radius (the clash test keeps 2 radius + 0.2 mm between axes)
+  double reach = 0;                    // a feeler must end within this of its point (it then supports it)
+  double within = 0;                   // look for nodes within this of the point
   const class Shadow* pull = nullptr;  // when set, the half's demoulding shadow (see demould): a
-                      // feeler ends before the first place the artefact's way out sweeps through
+                                       // feeler ends before the first place the artefact's way out sweeps through
 };
 
 struct FeelerStats {
-  size_t points = 0;     // points asked for
-  size_t added = 0;      // feelers made
-  size_t noNode = 0;     // points with no node of the half near enough
-  size_t blocked = 0;    // points every candidate feeler of which met the artefact, ended too far, or clashed
-  size_t undercut = 0;   // of those, points that a candidate would have reached but for the half's
-                         // way off (the demoulding shadow): an undercut for that half
+  size_t points = 0;    // points asked for
+  size_t added = 0;     // feelers made
+  size_t noNode = 0;    // points with no node of the half near enough
+  size_t blocked = 0;   // points every candidate feeler of which met the artefact, ended too far, or clashed
+  size_t undercut = 0;  // of those, points that a candidate would have reached but for the half's
+                        // way off (the demoulding shadow): an undercut for that half
 };
 
 // Extra struts for points of the artefact far from any strut ("feelers"): for each point, from
 // the nearest node of segs (a grid point on a segment) whose straight way towards the point
 // stays keep from the artefact up to within reach of the point, and passes no other strut
 // nearer than 2 radius + 0.2 mm beyond 4 radius from the node (so no shells overlap). Each is
-// cut where it would come nearer than keep, and with opt.pull where demoulding would cut it. Returns the feelers only (segments at opt.radius).
+// cut where it would come nearer than keep, and with opt.pull where demoulding would cut it. Returns the feelers only
+// (segments at opt.radius).
 Lines feelers(const Lines& segs, const Scene& artefact, const std::vector<V3>& points, const FeelerOptions& opt,
               FeelerStats* stats = nullptr);
 
-// The points of the mesh (centres and corners of outer faces, see coverage) farther than limit from every segment, thinned so that
-// no two lie within spacing of each other, farthest first, at most `most`.
+// The points of the mesh (centres and corners of outer faces, see coverage) farther than limit from every segment,
+// thinned so that no two lie within spacing of each other, farthest first, at most `most`.
 std::vector<V3> unsupportedPoints(const Lines& segs, const Mesh& mesh, double limit, double spacing, size_t most,
                                   const Scene* solid = nullptr, double offset = 0);
 

@@ -22,15 +22,15 @@ namespace gk {
 // shell with a wide mouth): then the cap decides what is "inside". capHoles reports the
 // figures so the caller can warn.
 struct HoleInfo {
-  size_t loops = 0;            // boundary loops capped
-  size_t boundaryEdges = 0;    // edges used by one triangle
+  size_t loops = 0;          // boundary loops capped
+  size_t boundaryEdges = 0;  // edges used by one triangle
   size_t capTriangles = 0;
-  size_t cracks = 0;           // loops enclosing next to no area (seams), left uncapped
-  size_t openChains = 0;       // boundary walks that did not close (left uncapped)
-  double surfaceArea = 0;      // of the scan
-  double capArea = 0;          // of all caps
+  size_t cracks = 0;       // loops enclosing next to no area (seams), left uncapped
+  size_t openChains = 0;   // boundary walks that did not close (left uncapped)
+  double surfaceArea = 0;  // of the scan
+  double capArea = 0;      // of all caps
   double largestCapArea = 0;
-  double capFlatness = 0;      // largest distance of a loop vertex from its cap's best plane, mm
+  double capFlatness = 0;  // largest distance of a loop vertex from its cap's best plane, mm
   // caps are "large" when capArea > 0.25 x surfaceArea: the solid is then a guess
   bool ambiguous() const { return capArea > 0.25 * surfaceArea; }
 };
@@ -107,8 +107,8 @@ Lines cutBalls(const Lines& segs, const Lines& balls, double extra, double* work
 // part's surface to the scene, by the distance's Lipschitz bound: for a triangle with centroid
 // m and circumradius-like reach R_t (farthest vertex from m), every point x of it has
 // distance(x) >= distance(m) - R_t. Triangles that do not clear `clearance` this way are split in
-// four, down to `depth` levels, or until a centroid itself is too near. Also the smallest distance seen at any sample (an upper bound
-// on the true minimum, and within the leaves' R_t of it).
+// four, down to `depth` levels, or until a centroid itself is too near. Also the smallest distance seen at any sample
+// (an upper bound on the true minimum, and within the leaves' R_t of it).
 struct ClearanceCert {
   double lowerBound = INFINITY;  // min over leaves of distance(m) - R_t: <= the true minimum
   double measured = INFINITY;    // min distance at any centroid or vertex sampled: >= the true minimum
@@ -129,9 +129,9 @@ Lines ballsHolding(const Lines& balls, const std::vector<V3>& points);
 // here; the caller evaluates the best candidates fully.
 struct PartingCandidate {
   int axis = 2;
-  double at = 0.5;      // fraction of the artefact's extent
+  double at = 0.5;  // fraction of the artefact's extent
   Plane plane;
-  double support = 0;   // estimated, mm of centre line
+  double support = 0;  // estimated, mm of centre line
 };
 // shadow(axis, up) gives the demoulding shadow for the plane normal to that axis: up = false
 // for the base (direction -axis), true for the summit (+axis), all with the same distance d.

@@ -13,7 +13,8 @@ namespace gk::fitdetail {
 constexpr double kMaxPieces = 1e9;
 inline std::string tooManyPieces(double L, double piece) {
   char b[200];
-  std::snprintf(b, sizeof b, "a segment %.6g mm long would be cut into %.3g pieces of %.3g mm, over the limit of 1e9", L, L / piece, piece);
+  std::snprintf(b, sizeof b, "a segment %.6g mm long would be cut into %.3g pieces of %.3g mm, over the limit of 1e9",
+                L, L / piece, piece);
   return b;
 }
 

@@ -27,7 +27,10 @@ inline V3 operator/(V3 a, double s) { return {a.x / s, a.y / s, a.z / s}; }
 inline double dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 inline V3 cross(V3 a, V3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 inline double norm(V3 a) { return std::sqrt(dot(a, a)); }
-inline V3 normalized(V3 a) { double n = norm(a); return n > 0 ? a / n : a; }
+inline V3 normalized(V3 a) {
+  double n = norm(a);
+  return n > 0 ? a / n : a;
+}
 inline V3 vmin(V3 a, V3 b) { return {std::fmin(a.x, b.x), std::fmin(a.y, b.y), std::fmin(a.z, b.z)}; }
 inline V3 vmax(V3 a, V3 b) { return {std::fmax(a.x, b.x), std::fmax(a.y, b.y), std::fmax(a.z, b.z)}; }
 
@@ -36,8 +39,10 @@ inline V3 vmax(V3 a, V3 b) { return {std::fmax(a.x, b.x), std::fmax(a.y, b.y), s
 inline void perpendicularFrame(V3 w, V3& u, V3& v) {
   int k = 0;
   double ax = std::fabs(w.x), ay = std::fabs(w.y), az = std::fabs(w.z);
-  if (ay < ax && ay <= az) k = 1;
-  else if (az < ax && az < ay) k = 2;
+  if (ay < ax && ay <= az)
+    k = 1;
+  else if (az < ax && az < ay)
+    k = 2;
   V3 e{0, 0, 0};
   e[k] = 1;
   u = normalized(cross(w, e));
@@ -64,7 +69,10 @@ inline bool slab(V3 o, V3 d, V3 lo, V3 hi, double& s0, double& s1) {
 struct Box {
   V3 min{INFINITY, INFINITY, INFINITY}, max{-INFINITY, -INFINITY, -INFINITY};
   bool empty() const { return !(min.x <= max.x && min.y <= max.y && min.z <= max.z); }
-  void add(V3 p) { min = vmin(min, p); max = vmax(max, p); }
+  void add(V3 p) {
+    min = vmin(min, p);
+    max = vmax(max, p);
+  }
   V3 size() const { return max - min; }
 };
 
@@ -73,24 +81,41 @@ struct Mesh {
   std::vector<V3> V;
   std::vector<std::array<uint32_t, 3>> F;
   size_t triangles() const { return F.size(); }
-  Box bbox() const { Box b; for (auto& p : V) b.add(p); return b; }
+  Box bbox() const {
+    Box b;
+    for (auto& p : V) b.add(p);
+    return b;
+  }
 };
 
 // A half-line.
-struct Ray { V3 origin, dir; };
+struct Ray {
+  V3 origin, dir;
+};
 
 // A plane through point with normal n (not necessarily unit).
-struct Plane { V3 point, normal; };
+struct Plane {
+  V3 point, normal;
+};
 
 // One segment of a `lines` set, with a radius at each end (0 = unset).
-struct Seg { V3 a, b; double ra = 0, rb = 0; };
+struct Seg {
+  V3 a, b;
+  double ra = 0, rb = 0;
+};
 using Lines = std::vector<Seg>;
 
 // Error raised by kernels for bad input (bad file, bad parameter). The message is for users.
-struct GeomError : std::runtime_error { using std::runtime_error::runtime_error; };
+struct GeomError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 // A GeomError for work refused because it would pass a memory budget it was given.
-struct MemoryLimitError : GeomError { using GeomError::GeomError; };
+struct MemoryLimitError : GeomError {
+  using GeomError::GeomError;
+};
 // A GeomError for work stopped because it passed a work limit it was given (--max-steps).
-struct WorkLimitError : GeomError { using GeomError::GeomError; };
+struct WorkLimitError : GeomError {
+  using GeomError::GeomError;
+};
 
 }  // namespace gk

@@ -50,7 +50,9 @@ bool capHolesInto(const Mesh& mesh, Mesh& out, HoleInfo* info) {
   constexpr uint32_t kDown = 0x80000000u, kIndex = 0x7FFFFFFFu;
   std::vector<uint32_t> other(at[nv]);
   eachEdge([&](uint32_t a, uint32_t b) { other[at[std::min(a, b)]++] = a < b ? b : (a | kDown); });
-  struct E { uint32_t a, b; };  // a boundary edge, in its triangle's direction
+  struct E {
+    uint32_t a, b;
+  };  // a boundary edge, in its triangle's direction
   std::vector<E> boundary;
   for (size_t v = 0, b = 0; v < nv; v++) {
     const size_t e = at[v];  // the fill moved each start to the next vertex's
@@ -70,14 +72,20 @@ bool capHolesInto(const Mesh& mesh, Mesh& out, HoleInfo* info) {
   if (!boundary.empty()) {
     // Incidence lists of boundary edges per vertex (CSR).
     std::vector<uint32_t> start(nv + 1, 0), inc(boundary.size() * 2);
-    for (const E& e : boundary) { start[e.a + 1]++; start[e.b + 1]++; }
+    for (const E& e : boundary) {
+      start[e.a + 1]++;
+      start[e.b + 1]++;
+    }
     for (size_t v = 0; v < nv; v++) start[v + 1] += start[v];
     std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-    for (uint32_t k = 0; k < boundary.size(); k++) { inc[fill[boundary[k].a]++] = k; inc[fill[boundary[k].b]++] = k; }
+    for (uint32_t k = 0; k < boundary.size(); k++) {
+      inc[fill[boundary[k].a]++] = k;
+      inc[fill[boundary[k].b]++] = k;
+    }
     std::vector<char> used(boundary.size(), 0);
-    std::vector<int> pos(nv, -1);      // index of a vertex in the current walk, or -1
+    std::vector<int> pos(nv, -1);  // index of a vertex in the current walk, or -1
     std::vector<uint32_t> walk;
-    std::vector<int> dirs;             // +1 when walk edge i runs in its triangle's direction
+    std::vector<int> dirs;  // +1 when walk edge i runs in its triangle's direction
     // Caps one simple loop (a closed walk that visits no vertex twice).
     auto capLoop = [&](const uint32_t* loop, const int* dir, size_t n) {
       if (n < 3) return;
@@ -96,17 +104,23 @@ bool capHolesInto(const Mesh& mesh, Mesh& out, HoleInfo* info) {
       // A loop that encloses next to no area is a crack (both sides of a seam that was never
       // stitched, as in an unwelded scan with T-junctions): its sides already meet, and a fan
       // across it would cut through the solid, so it is left as it is.
-      if (0.5 * norm(nrm) < 0.2 * fan) { hi.cracks++; return; }
+      if (0.5 * norm(nrm) < 0.2 * fan) {
+        hi.cracks++;
+        return;
+      }
       nrm = normalized(nrm);
-      for (size_t i = 0; i < n; i++) hi.capFlatness = std::max(hi.capFlatness, std::fabs(dot(mesh.V[loop[i]] - c, nrm)));
+      for (size_t i = 0; i < n; i++)
+        hi.capFlatness = std::max(hi.capFlatness, std::fabs(dot(mesh.V[loop[i]] - c, nrm)));
       if (!copied) out = mesh, copied = true;
       uint32_t ci = static_cast<uint32_t>(out.V.size());
       out.V.push_back(c);
       for (size_t i = 0; i < n; i++) {
         uint32_t p = loop[i], q = loop[(i + 1) % n];
         // The loop's edges run along their triangles' boundary direction; the cap runs against it.
-        if (along >= 0) out.F.push_back({ci, q, p});
-        else out.F.push_back({ci, p, q});
+        if (along >= 0)
+          out.F.push_back({ci, q, p});
+        else
+          out.F.push_back({ci, p, q});
       }
       hi.capTriangles += n;
       hi.capArea += fan;

@@ -17,12 +17,23 @@ std::string htmlEscape(const std::string& s) {
   o.reserve(s.size());
   for (char c : s) {
     switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      case '\'': o += "&#39;"; break;
-      default: o += c;
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      case '\'':
+        o += "&#39;";
+        break;
+      default:
+        o += c;
     }
   }
   return o;
@@ -103,20 +114,21 @@ std::string histogramSvg(const HtmlHistogram& h) {
   double top = 1;
   for (double c : h.counts) top = std::max(top, c);
   const size_t n = h.counts.size();
-  std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"hist\" viewBox=\"0 0 " + num(W, 0) + " " + num(H, 0) +
-                  "\" width=\"" + num(W, 0) + "\" height=\"" + num(H, 0) + "\" role=\"img\">";
+  std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"hist\" viewBox=\"0 0 " + num(W, 0) + " " +
+                  num(H, 0) + "\" width=\"" + num(W, 0) + "\" height=\"" + num(H, 0) + "\" role=\"img\">";
   s += "<rect x=\"0\" y=\"0\" width=\"" + num(W, 0) + "\" height=\"" + num(H, 0) + "\" fill=\"#fff\"/>";
   const double pw = W - L - R, ph = H - T - B;
   for (size_t i = 0; i < n; ++i) {
     const double x = L + pw * double(i) / double(n), w = pw / double(n);
     const double hh = ph * h.counts[i] / top;
     s += "<rect x=\"" + num(x, 2) + "\" y=\"" + num(T + ph - hh, 2) + "\" width=\"" + num(std::max(w - 1, 0.5), 2) +
-         "\" height=\"" + num(hh, 2) + "\" fill=\"#4a78b5\"><title>" + num(h.lo + (h.hi - h.lo) * double(i) / double(n), 2) +
-         "-" + num(h.lo + (h.hi - h.lo) * double(i + 1) / double(n), 2) + " mm: " + num(h.counts[i], 0) + "</title></rect>";
+         "\" height=\"" + num(hh, 2) + "\" fill=\"#4a78b5\"><title>" +
+         num(h.lo + (h.hi - h.lo) * double(i) / double(n), 2) + "-" +
+         num(h.lo + (h.hi - h.lo) * double(i + 1) / double(n), 2) + " mm: " + num(h.counts[i], 0) + "</title></rect>";
   }
   // axes, ticks in mm
-  s += "<line x1=\"" + num(L, 0) + "\" y1=\"" + num(T + ph, 0) + "\" x2=\"" + num(L + pw, 0) + "\" y2=\"" + num(T + ph, 0) +
-       "\" stroke=\"#333\"/>";
+  s += "<line x1=\"" + num(L, 0) + "\" y1=\"" + num(T + ph, 0) + "\" x2=\"" + num(L + pw, 0) + "\" y2=\"" +
+       num(T + ph, 0) + "\" stroke=\"#333\"/>";
   for (int k = 0; k <= 5; ++k) {
     const double x = L + pw * k / 5.0;
     s += "<text x=\"" + num(x, 1) + "\" y=\"" + num(T + ph + 16, 0) + "\" font-size=\"11\" text-anchor=\"middle\">" +
@@ -124,9 +136,11 @@ std::string histogramSvg(const HtmlHistogram& h) {
   }
   s += "<text x=\"" + num(L + pw / 2, 0) + "\" y=\"" + num(H - 6, 0) +
        "\" font-size=\"12\" text-anchor=\"middle\">distance from the frame's surface to the artefact, mm</text>";
-  s += "<text x=\"14\" y=\"" + num(T + ph / 2, 0) + "\" font-size=\"12\" text-anchor=\"middle\" transform=\"rotate(-90 14 " +
-       num(T + ph / 2, 0) + ")\">samples</text>";
-  s += "<text x=\"" + num(L - 4, 0) + "\" y=\"" + num(T + 10, 0) + "\" font-size=\"11\" text-anchor=\"end\">" + num(top, 0) + "</text>";
+  s += "<text x=\"14\" y=\"" + num(T + ph / 2, 0) +
+       "\" font-size=\"12\" text-anchor=\"middle\" transform=\"rotate(-90 14 " + num(T + ph / 2, 0) +
+       ")\">samples</text>";
+  s += "<text x=\"" + num(L - 4, 0) + "\" y=\"" + num(T + 10, 0) + "\" font-size=\"11\" text-anchor=\"end\">" +
+       num(top, 0) + "</text>";
   if (h.marker >= h.lo && h.marker <= h.hi) {
     const double x = L + pw * (h.marker - h.lo) / (h.hi - h.lo);
     s += "<line x1=\"" + num(x, 2) + "\" y1=\"" + num(T, 0) + "\" x2=\"" + num(x, 2) + "\" y2=\"" + num(T + ph, 0) +
@@ -143,8 +157,10 @@ std::string scriptSafe(const std::string& json) {
   std::string o;
   o.reserve(json.size());
   for (char c : json) {
-    if (c == '<') o += "\\u003c";
-    else o += c;
+    if (c == '<')
+      o += "\\u003c";
+    else
+      o += c;
   }
   return o;
 }
@@ -285,7 +301,8 @@ std::string htmlReport(const HtmlReportInput& in) {
   std::string h;
   h.reserve(in.threeJs.size() + in.orbitJs.size() + (1 << 20));
   h += "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<meta name=\"viewport\" "
-       "content=\"width=device-width,initial-scale=1\">\n<title>" + htmlEscape(in.title) + "</title>\n<style>";
+       "content=\"width=device-width,initial-scale=1\">\n<title>" +
+       htmlEscape(in.title) + "</title>\n<style>";
   h += kStyle;
   h += "</style></head>\n<body><main>\n<h1>" + htmlEscape(in.title) + "</h1>\n";
   h += "<p class=\"note\">Written by gmlrun. Everything on this page is in this one file.</p>\n";
@@ -307,7 +324,8 @@ std::string htmlReport(const HtmlReportInput& in) {
   const bool viewer = !in.threeJs.empty() && !in.orbitJs.empty() && !in.parts.empty();
   if (viewer) {
     h += "<p class=\"note\">Drag to turn, scroll to zoom, right-drag to pan.</p>\n<div id=\"controls\"><label>open the "
-         "frame <input id=\"open\" type=\"range\" min=\"0\" max=\"80\" value=\"35\"></label></div>\n<div id=\"view\"></div>\n";
+         "frame <input id=\"open\" type=\"range\" min=\"0\" max=\"80\" value=\"35\"></label></div>\n<div "
+         "id=\"view\"></div>\n";
   } else {
     h += "<p class=\"note\">No 3D view: three.js was not installed with gmlrun (the build installs it with npm).</p>\n";
   }
@@ -319,8 +337,8 @@ std::string htmlReport(const HtmlReportInput& in) {
   if (!in.images.empty()) {
     h += "<h2>Pictures</h2>\n<div class=\"grid\">";
     for (const auto& [caption, png] : in.images)
-      h += "<figure><img alt=\"" + htmlEscape(caption) + "\" src=\"data:image/png;base64," + base64(png.data(), png.size()) +
-           "\"><figcaption>" + htmlEscape(caption) + "</figcaption></figure>";
+      h += "<figure><img alt=\"" + htmlEscape(caption) + "\" src=\"data:image/png;base64," +
+           base64(png.data(), png.size()) + "\"><figcaption>" + htmlEscape(caption) + "</figcaption></figure>";
     h += "</div>\n";
   }
   if (!in.histograms.empty()) {
@@ -333,9 +351,9 @@ std::string htmlReport(const HtmlReportInput& in) {
   h += scriptSafe(in.reportJson);
   h += "</script>\n";
   if (viewer) {
-    h += "<script>\n" + in.threeJs + "\n</script>\n<script>\n" + in.orbitJs + "\n</script>\n<script>\nvar PARTS = " +
-         partsJs(in.parts, in.maxTriangles) + ";\nvar PULL = [" + num(in.pull.x, 6) + "," + num(in.pull.y, 6) + "," +
-         num(in.pull.z, 6) + "];\n" + kViewer + "</script>\n";
+    h += "<script>\n" + in.threeJs + "\n</script>\n<script>\n" + in.orbitJs +
+         "\n</script>\n<script>\nvar PARTS = " + partsJs(in.parts, in.maxTriangles) + ";\nvar PULL = [" +
+         num(in.pull.x, 6) + "," + num(in.pull.y, 6) + "," + num(in.pull.z, 6) + "];\n" + kViewer + "</script>\n";
   }
   h += "</main></body></html>\n";
   return h;

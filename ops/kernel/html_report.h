@@ -14,8 +14,8 @@ struct HtmlPart {
   V3 color{0.8, 0.8, 0.8};  // 0..1
   const Mesh* mesh = nullptr;
   const Lines* lines = nullptr;
-  double radius = 1;          // cylinder radius where a segment's ra/rb is 0
-  bool lifts = false;         // moved along the pull direction by the page's "open" slider
+  double radius = 1;   // cylinder radius where a segment's ra/rb is 0
+  bool lifts = false;  // moved along the pull direction by the page's "open" slider
 };
 
 struct HtmlHistogram {
@@ -26,21 +26,21 @@ struct HtmlHistogram {
   std::string caption;
 };
 
-struct HtmlSection {          // a titled table of key/value rows, or a free HTML snippet
+struct HtmlSection {  // a titled table of key/value rows, or a free HTML snippet
   std::string title;
   std::vector<std::pair<std::string, std::string>> rows;  // already escaped
 };
 
 struct HtmlReportInput {
   std::string title;
-  std::vector<HtmlSection> sections;                 // shown in order
-  std::vector<std::string> tableHead;                // the parts table
+  std::vector<HtmlSection> sections;   // shown in order
+  std::vector<std::string> tableHead;  // the parts table
   std::vector<std::vector<std::string>> tableRows;
   std::vector<std::pair<std::string, std::string>> images;  // caption, PNG bytes
   std::vector<HtmlHistogram> histograms;
   std::vector<HtmlPart> parts;
-  V3 pull{0, 0, 1};           // the direction the summit lifts off
-  std::string reportJson;     // embedded as data, for anyone who wants the numbers
+  V3 pull{0, 0, 1};              // the direction the summit lifts off
+  std::string reportJson;        // embedded as data, for anyone who wants the numbers
   std::string threeJs, orbitJs;  // the viewer's sources; empty: no 3D view, a note instead
   size_t maxTriangles = 150000;  // meshes above this are simplified for the view
 };

@@ -30,7 +30,7 @@ struct HullWorkspace {
   std::vector<uint32_t> next;       // conflict list links, per point
   std::vector<uint32_t> startFace;  // per point: new face whose horizon edge starts there
   std::vector<uint32_t> stack, visible, horizon, orphans, freeFaces;
-  std::vector<uint32_t> mark;       // per face: stamp of the last visibility search
+  std::vector<uint32_t> mark;  // per face: stamp of the last visibility search
   uint32_t stamp = 0;
 };
 

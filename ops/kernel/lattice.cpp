@@ -60,7 +60,8 @@ Lines clip(const Lines& segs, V3 lo, V3 hi) {
 
 std::pair<Lines, Lines> split(const Lines& segs, const Plane& plane) {
   const double nn = norm(plane.normal);
-  if (!(nn > 0) || !std::isfinite(nn) || !finite(plane.point)) throw GeomError("split: the plane needs a finite, non-zero normal");
+  if (!(nn > 0) || !std::isfinite(nn) || !finite(plane.point))
+    throw GeomError("split: the plane needs a finite, non-zero normal");
   const V3 n = plane.normal / nn;
   Box bb = bounds(segs);
   double sc = bb.empty() ? 1.0 : norm(bb.size()) + std::max(norm(bb.min), norm(bb.max));

@@ -132,7 +132,7 @@ double minSurfaceDistance(const Mesh& part, const Scene& scene);
 void setLatticeThreads(unsigned n);
 
 // --- helpers
-Box bounds(const Lines& segs);             // of the end points (radii not included)
+Box bounds(const Lines& segs);  // of the end points (radii not included)
 double totalLength(const Lines& segs);
 Lines translate(const Lines& segs, V3 offset);
 // Scales about `center`; radii scale by |s|.

@@ -22,7 +22,9 @@ struct Key {
 struct KeyHash {  // the one hash (hash.h); the tables are only looked up, never walked, so no output depends on it
   size_t operator()(const Key& k) const { return size_t(hashWords(uint64_t(k.x), uint64_t(k.y), uint64_t(k.z))); }
 };
-Key keyOf(V3 p, double q) { return {int64_t(std::llround(p.x / q)), int64_t(std::llround(p.y / q)), int64_t(std::llround(p.z / q))}; }
+Key keyOf(V3 p, double q) {
+  return {int64_t(std::llround(p.x / q)), int64_t(std::llround(p.y / q)), int64_t(std::llround(p.z / q))};
+}
 
 struct PairKey {
   Key a, b;

@@ -52,8 +52,10 @@ Lines erode(const Lines& segs, const Scene& scene, double d, double resolution, 
     thread_local std::vector<std::pair<double, double>> kept;
     kept.clear();
     auto keep = [&](double a, double b) {
-      if (!kept.empty() && a <= kept.back().second) kept.back().second = std::max(kept.back().second, b);
-      else kept.emplace_back(a, b);
+      if (!kept.empty() && a <= kept.back().second)
+        kept.back().second = std::max(kept.back().second, b);
+      else
+        kept.emplace_back(a, b);
     };
     if (lo > 0) keep(0, lo);
     // Sphere trace [lo, hi] with F(t) = distance - d, 1-Lipschitz. A sample's ball
@@ -128,15 +130,15 @@ Lines erode(const Lines& segs, const Scene& scene, double d, double resolution, 
 double minSurfaceDistance(const Mesh& part, const Scene& scene) {
   const size_t nv = part.V.size(), nf = part.F.size(), n = nv + nf;
   for (const auto& f : part.F)
-    if (f[0] >= nv || f[1] >= nv || f[2] >= nv) throw GeomError("minSurfaceDistance: a triangle refers to a missing vertex");
+    if (f[0] >= nv || f[1] >= nv || f[2] >= nv)
+      throw GeomError("minSurfaceDistance: a triangle refers to a missing vertex");
   // Every query is capped at the best distance so far (shared between the threads): a sample
   // farther than that costs little, and a closer one is found exactly. Threads as for erode:
   // a part has hundreds of thousands of samples, enough to pay for starting them.
   std::atomic<double> best{kInf};
   auto lower = [&](double d) {
     double b = best.load(std::memory_order_relaxed);
-    while (d < b && !best.compare_exchange_weak(b, d, std::memory_order_relaxed)) {
-    }
+    while (d < b && !best.compare_exchange_weak(b, d, std::memory_order_relaxed)) {}
   };
   auto work = [&](size_t lo, size_t hi) {
     double mine = best.load(std::memory_order_relaxed);

@@ -40,7 +40,9 @@ struct Grid {
     for (int k = 0; k < 3; ++k) c[k] = std::clamp<int64_t>(int64_t(std::floor((p[k] - o[k]) / h)), 0, nd[k] - 1);
     return uint32_t(c[0] + nd[0] * (c[1] + nd[1] * c[2]));
   }
-  int64_t coord(double x, int k) const { return std::clamp<int64_t>(int64_t(std::floor((x - o[k]) / h)), 0, nd[k] - 1); }
+  int64_t coord(double x, int k) const {
+    return std::clamp<int64_t>(int64_t(std::floor((x - o[k]) / h)), 0, nd[k] - 1);
+  }
 };
 
 // Sorts 64-bit keys by their upper 32 bits, stably (LSD radix, two 16-bit passes).
@@ -225,8 +227,10 @@ LatticeGraph buildLatticeGraph(const Lines& segs, double tolerance, double maxWo
       tB = std::min(tB, 1.0);
       if (tA > tB) continue;
       const V3 pA = a + d * tA, pB = a + d * tB;
-      const int64_t a1 = grid.coord(std::min(pA[j1], pB[j1]) - tol, j1), b1 = grid.coord(std::max(pA[j1], pB[j1]) + tol, j1);
-      const int64_t a2 = grid.coord(std::min(pA[j2], pB[j2]) - tol, j2), b2 = grid.coord(std::max(pA[j2], pB[j2]) + tol, j2);
+      const int64_t a1 = grid.coord(std::min(pA[j1], pB[j1]) - tol, j1),
+                    b1 = grid.coord(std::max(pA[j1], pB[j1]) + tol, j1);
+      const int64_t a2 = grid.coord(std::min(pA[j2], pB[j2]) - tol, j2),
+                    b2 = grid.coord(std::max(pA[j2], pB[j2]) + tol, j2);
       for (int64_t c2 = a2; c2 <= b2; ++c2)
         for (int64_t c1 = a1; c1 <= b1; ++c1) {
           int64_t c[3];
@@ -268,8 +272,10 @@ LatticeGraph buildLatticeGraph(const Lines& segs, double tolerance, double maxWo
         if (denom > 1e-12 * a * e) {
           double s = std::clamp((b * f - c * e) / denom, 0.0, 1.0);
           double t = (b * s + f) / e;
-          if (t < 0) t = 0, s = std::clamp(-c / a, 0.0, 1.0);
-          else if (t > 1) t = 1, s = std::clamp((b - c) / a, 0.0, 1.0);
+          if (t < 0)
+            t = 0, s = std::clamp(-c / a, 0.0, 1.0);
+          else if (t > 1)
+            t = 1, s = std::clamp((b - c) / a, 0.0, 1.0);
           const V3 pi = P[i] + D[i] * s, pj = P[j] + D[j] * t;
           const V3 dd = pi - pj;
           if (dot(dd, dd) > tol2) continue;
@@ -278,8 +284,10 @@ LatticeGraph buildLatticeGraph(const Lines& segs, double tolerance, double maxWo
           const V3 m = (pi + pj) * 0.5;
           if (grid.cellOf(m) != cell) continue;
           Contact ct{m, {i, j}, {s, t}, 0, kNone};
-          if (!ii) ct.seg[0] = j, ct.t[0] = t, ct.n = 1;
-          else ct.n = ij ? 2 : 1;
+          if (!ii)
+            ct.seg[0] = j, ct.t[0] = t, ct.n = 1;
+          else
+            ct.n = ij ? 2 : 1;
           contacts.push_back(ct);
         } else {
           // Parallel: each end of one that lies within tol of the other's interior splits it.

@@ -14,20 +14,20 @@ namespace gk {
 // consecutive distinct nodes along it.
 struct LatticeGraph {
   struct Strut {
-    uint32_t a, b;    // end nodes (a != b), in the direction of the input segment
-    uint32_t seg;     // index of the input segment it is a piece of
-    double t0, t1;    // where it starts and ends along that segment, 0..1, t0 < t1
+    uint32_t a, b;  // end nodes (a != b), in the direction of the input segment
+    uint32_t seg;   // index of the input segment it is a piece of
+    double t0, t1;  // where it starts and ends along that segment, 0..1, t0 < t1
   };
-  std::vector<V3> nodes;        // node positions (an input end point where there is one), in
-                                // Morton order (near in space, near in memory)
-  std::vector<Strut> struts;    // ordered by their lower node index
+  std::vector<V3> nodes;      // node positions (an input end point where there is one), in
+                              // Morton order (near in space, near in memory)
+  std::vector<Strut> struts;  // ordered by their lower node index
   // Incident strut ends, CSR: node i has adj[adjStart[i] .. adjStart[i+1]), each entry
   // 2 * strut + end (end 0: the node is the strut's a, 1: its b).
   std::vector<uint32_t> adjStart, adj;
-  size_t crossings = 0;      // nodes that are a crossing or T-junction (not an input end)
-  size_t duplicates = 0;     // struts dropped because another strut joined the same two nodes
-  size_t droppedSegments = 0;// input segments shorter than the tolerance or not finite
-  double tolerance = 0;      // the tolerance actually used
+  size_t crossings = 0;        // nodes that are a crossing or T-junction (not an input end)
+  size_t duplicates = 0;       // struts dropped because another strut joined the same two nodes
+  size_t droppedSegments = 0;  // input segments shorter than the tolerance or not finite
+  double tolerance = 0;        // the tolerance actually used
 
   size_t valence(uint32_t node) const { return adjStart[node + 1] - adjStart[node]; }
 };
@@ -45,7 +45,8 @@ struct LatticeGraph {
 // maxWork > 0: throws WorkLimitError once more than that many candidate pairs were tested (a
 // star of 10,000 segments through one cell tests 50 M pairs; solidify passes its limit);
 // *pairsTested, when given, receives how many were.
-LatticeGraph buildLatticeGraph(const Lines& segs, double tolerance = 0, double maxWork = 0, double* pairsTested = nullptr);
+LatticeGraph buildLatticeGraph(const Lines& segs, double tolerance = 0, double maxWork = 0,
+                               double* pairsTested = nullptr);
 
 // Connected components of the graph: comp[node] in 0..count-1, numbered in order of their
 // first node (0xFFFFFFFF for a node without struts). Returns count.

@@ -47,7 +47,7 @@ UnionVolumeInfo unionVolume(const Lines& segs, double radius, int sides, double 
   planes.reserve(segs.size() * (n + 2));
   std::vector<V3> w(2 * n), q(2 * n);
   std::vector<VPlane> faces, sideFaces;
-  double area = 0;  // sum of the footprints, for the automatic spacing
+  double area = 0;              // sum of the footprints, for the automatic spacing
   V3 bn{0, 0, 0}, bp{0, 0, 0};  // the half-space kept (h <= 0), unit normal
   if (below) {
     if (!(norm(below->normal) > 0)) throw GeomError("unionvolume: the plane needs a non-zero normal");
@@ -61,7 +61,11 @@ UnionVolumeInfo unionVolume(const Lines& segs, double radius, int sides, double 
     bool crosses = false;
     if (below) {
       double hmin = kInf, hmax = -kInf;
-      for (int k = 0; k < 2 * n; ++k) { const double hk = dot(w[k] - bp, bn); hmin = std::min(hmin, hk); hmax = std::max(hmax, hk); }
+      for (int k = 0; k < 2 * n; ++k) {
+        const double hk = dot(w[k] - bp, bn);
+        hmin = std::min(hmin, hk);
+        hmax = std::max(hmax, hk);
+      }
       if (hmin >= 0) continue;
       crosses = hmax > 0;
     }
@@ -96,7 +100,7 @@ UnionVolumeInfo unionVolume(const Lines& segs, double radius, int sides, double 
     for (int k = 0; k < n; ++k) addFace(q[k], q[(k + 1) % n], q[n + (k + 1) % n]);
     addFace(q[n], q[n + 1], q[n + 2]);  // cap at b
     addFace(q[0], q[2], q[1]);          // cap at a
-    if (crosses) {  // the plane, outward along its normal, through bp
+    if (crosses) {                      // the plane, outward along its normal, through bp
       const V3 nr{dot(bn, X), dot(bn, Y), dot(bn, Z)}, a{dot(bp, X), dot(bp, Y), dot(bp, Z)};
       if (std::fabs(nr.z) <= 1e-9 * norm(nr)) {
         sideFaces.push_back({nr.x, nr.y, dot(nr, a)});
@@ -152,8 +156,10 @@ UnionVolumeInfo unionVolume(const Lines& segs, double radius, int sides, double 
   h = std::max({h, std::max(maxX - minX, maxY - minY) / 1e6, std::sqrt(area / 4e9)});
   // Coordinates near the double range overflow the extents (inf - inf): nothing to integrate
   // on (UBSan found the NaN reaching an int below, in fuzz_eval's corpus).
-  if (!std::isfinite(maxX - minX) || !std::isfinite(maxY - minY) || !std::isfinite(area) || !(h > 0) || !std::isfinite(h))
-    throw GeomError("unionvolume: the prisms are too large or too far out to integrate (coordinates near the double range)");
+  if (!std::isfinite(maxX - minX) || !std::isfinite(maxY - minY) || !std::isfinite(area) || !(h > 0) ||
+      !std::isfinite(h))
+    throw GeomError(
+        "unionvolume: the prisms are too large or too far out to integrate (coordinates near the double range)");
   info.spacing = h;
   info.work = area / (h * h);
   const double x0 = minX, y0 = minY;
@@ -235,9 +241,12 @@ UnionVolumeInfo unionVolume(const Lines& segs, double radius, int sides, double 
         for (uint32_t k = p.nenter + p.nexit; k < p.nenter + p.nexit + p.nside; ++k) {
           const VPlane& f = pl[k];  // f.a x + f.b y <= f.c
           const double rhs = f.c - f.b * y;
-          if (f.a > 0) xhi = std::min(xhi, rhs / f.a);
-          else if (f.a < 0) xlo = std::max(xlo, rhs / f.a);
-          else if (rhs < 0) xhi = -kInf;
+          if (f.a > 0)
+            xhi = std::min(xhi, rhs / f.a);
+          else if (f.a < 0)
+            xlo = std::max(xlo, rhs / f.a);
+          else if (rhs < 0)
+            xhi = -kInf;
         }
         if (!(xlo <= xhi)) continue;
         const int c0 = std::max(0, int(std::ceil((xlo - x0) / h - 0.5)));
@@ -272,8 +281,10 @@ UnionVolumeInfo unionVolume(const Lines& segs, double radius, int sides, double 
           double t0 = -kInf, t1 = kInf;
           for (uint32_t k = 0; k < p.nenter; ++k) t0 = std::max(t0, bs[2 * k] + bs[2 * k + 1] * x);
           for (uint32_t k = p.nenter; k < p.nenter + p.nexit; ++k) t1 = std::min(t1, bs[2 * k] + bs[2 * k + 1] * x);
-          if (t1 > t0) S.cur.push_back({t0, t1, si});
-          else S.idle.push_back(si);
+          if (t1 > t0)
+            S.cur.push_back({t0, t1, si});
+          else
+            S.idle.push_back(si);
         }
         // Insertion sort by entry (nearly sorted already).
         for (size_t i = 1; i < S.cur.size(); ++i) {

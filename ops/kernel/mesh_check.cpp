@@ -20,7 +20,10 @@ struct UnionFind {
   std::vector<uint32_t> parent;
   explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
   uint32_t find(uint32_t x) {
-    while (parent[x] != x) { parent[x] = parent[parent[x]]; x = parent[x]; }
+    while (parent[x] != x) {
+      parent[x] = parent[parent[x]];
+      x = parent[x];
+    }
     return x;
   }
   void unite(uint32_t a, uint32_t b) {
@@ -61,7 +64,10 @@ MeshStats analyze(const Mesh& m) {
   uses.reserve(3 * nf);
   for (size_t t = 0; t < nf; ++t) {
     const auto& f = m.F[t];
-    if (topologicallyDegenerate(f, nv)) { ++s.degenerate; continue; }
+    if (topologicallyDegenerate(f, nv)) {
+      ++s.degenerate;
+      continue;
+    }
     const V3 a = m.V[f[0]], b = m.V[f[1]], c = m.V[f[2]];
     const double twiceArea = norm(cross(b - a, c - a));
     s.area += 0.5 * twiceArea;
@@ -121,8 +127,10 @@ MeshStats analyze(const Mesh& m) {
     if (!used[t]) continue;
     for (int k = 0; k < 3; ++k) {
       const uint32_t v = m.F[t][k], r = corners.find(uint32_t(3 * t + k));
-      if (firstFan[v] == kNone) firstFan[v] = r;
-      else if (firstFan[v] != r) bad[v] = 1;
+      if (firstFan[v] == kNone)
+        firstFan[v] = r;
+      else if (firstFan[v] != r)
+        bad[v] = 1;
     }
   }
   for (char b : bad) s.nonmanifold_vertices += b != 0;

@@ -39,7 +39,8 @@ inline std::string lowerExtension(const std::string& path) {
 // A printable, bounded rendering of some bytes for messages.
 inline std::string excerpt(std::string_view s, size_t max = 24) {
   std::string out;
-  for (char c : s.substr(0, max)) out += (static_cast<unsigned char>(c) >= 0x20 && static_cast<unsigned char>(c) < 0x7f) ? c : '?';
+  for (char c : s.substr(0, max))
+    out += (static_cast<unsigned char>(c) >= 0x20 && static_cast<unsigned char>(c) < 0x7f) ? c : '?';
   if (s.size() > max) out += "...";
   return out;
 }
@@ -74,8 +75,9 @@ inline void checkCoordinate(const Ctx& c, size_t i, double x) {
 // Refuses a load that would take more than the memory it may (--max-memory), before allocating.
 inline void checkMemory(const Ctx& c, double bytes, const std::string& what) {
   if (!c.maxBytes || bytes <= double(c.maxBytes)) return;
-  throw MemoryLimitError("cannot read '" + c.path + "': " + what + " would take " + std::to_string(uint64_t(bytes / 1048576)) +
-                         " MB, past --max-memory (" + std::to_string(c.maxBytes >> 20) + " MB left)");
+  throw MemoryLimitError("cannot read '" + c.path + "': " + what + " would take " +
+                         std::to_string(uint64_t(bytes / 1048576)) + " MB, past --max-memory (" +
+                         std::to_string(c.maxBytes >> 20) + " MB left)");
 }
 
 // Size of the opened regular file (checked when it was opened), or a GeomError when it is empty.
@@ -116,7 +118,8 @@ inline FileBytes readWholeFile(const Ctx& c) {
   checkMemory(c, 2.0 * double(size), "the file");
   FileBytes d;
   d.bytes.reset(new char[static_cast<size_t>(size)]);
-  if (::lseek(c.in->fd.get(), 0, SEEK_SET) < 0 || !readAll(c.in->fd.get(), d.bytes.get(), static_cast<size_t>(size), d.size))
+  if (::lseek(c.in->fd.get(), 0, SEEK_SET) < 0 ||
+      !readAll(c.in->fd.get(), d.bytes.get(), static_cast<size_t>(size), d.size))
     c.fail(std::string("read error: ") + std::strerror(errno));
   if (d.size == 0) c.fail("empty file");
   return d;
@@ -140,9 +143,18 @@ constexpr bool kHostLittle = std::endian::native == std::endian::little;
 
 inline bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
 inline bool isSpace(char c) { return isBlank(c) || c == '\n'; }
-inline const char* skipBlank(const char* p, const char* e) { while (p < e && isBlank(*p)) ++p; return p; }
-inline const char* skipSpace(const char* p, const char* e) { while (p < e && isSpace(*p)) ++p; return p; }
-inline const char* tokenEnd(const char* p, const char* e) { while (p < e && !isSpace(*p)) ++p; return p; }
+inline const char* skipBlank(const char* p, const char* e) {
+  while (p < e && isBlank(*p)) ++p;
+  return p;
+}
+inline const char* skipSpace(const char* p, const char* e) {
+  while (p < e && isSpace(*p)) ++p;
+  return p;
+}
+inline const char* tokenEnd(const char* p, const char* e) {
+  while (p < e && !isSpace(*p)) ++p;
+  return p;
+}
 
 inline size_t lineOf(const char* begin, const char* p) { return 1 + static_cast<size_t>(std::count(begin, p, '\n')); }
 
@@ -187,7 +199,9 @@ inline void addFan(std::vector<Tri>& F, const std::vector<uint32_t>& poly) {
   for (size_t k = 1; k + 1 < poly.size(); ++k) F.push_back({poly[0], poly[k], poly[k + 1]});
 }
 
-inline std::string plural(size_t n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); }
+inline std::string plural(size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
 
 // ---------------------------------------------------------------- the formats (read_*.cpp)
 

@@ -89,8 +89,15 @@ std::vector<uint32_t> exactRepresentatives(const std::vector<V3>& V) {
     uint64_t s = slot[i];
     for (;;) {
       const uint32_t t = table[s];
-      if (t == kEmpty) { table[s] = static_cast<uint32_t>(i); rep[i] = static_cast<uint32_t>(i); break; }
-      if (samePoint(V[t], V[i])) { rep[i] = t; break; }
+      if (t == kEmpty) {
+        table[s] = static_cast<uint32_t>(i);
+        rep[i] = static_cast<uint32_t>(i);
+        break;
+      }
+      if (samePoint(V[t], V[i])) {
+        rep[i] = t;
+        break;
+      }
       s = (s + 1) & mask;
     }
   }
@@ -133,13 +140,22 @@ std::vector<uint32_t> toleranceRepresentatives(const std::vector<V3>& V, double 
           for (uint32_t r = it->second; r != kNone; r = next[r]) {
             const V3 d = V[r] - p;
             const double d2 = dot(d, d);
-            if (d2 <= bestD && (best == kNone || d2 < bestD || r < best)) { best = r; bestD = d2; }
+            if (d2 <= bestD && (best == kNone || d2 < bestD || r < best)) {
+              best = r;
+              bestD = d2;
+            }
           }
         }
-    if (best != kNone) { rep[i] = best; continue; }
+    if (best != kNone) {
+      rep[i] = best;
+      continue;
+    }
     rep[i] = static_cast<uint32_t>(i);
     auto [it, inserted] = head.try_emplace(c, static_cast<uint32_t>(i));
-    if (!inserted) { next[i] = it->second; it->second = static_cast<uint32_t>(i); }
+    if (!inserted) {
+      next[i] = it->second;
+      it->second = static_cast<uint32_t>(i);
+    }
   }
   return rep;
 }
@@ -147,8 +163,7 @@ std::vector<uint32_t> toleranceRepresentatives(const std::vector<V3>& V, double 
 }  // namespace
 
 Mesh weld(Mesh m, double tolerance, WeldStats* stats) {
-  if (!(tolerance >= 0) || !std::isfinite(tolerance))
-    throw GeomError("weld: tolerance must be finite and >= 0");
+  if (!(tolerance >= 0) || !std::isfinite(tolerance)) throw GeomError("weld: tolerance must be finite and >= 0");
   if (m.V.size() > std::numeric_limits<uint32_t>::max() - 1)
     throw GeomError("weld: too many vertices (" + std::to_string(m.V.size()) + ")");
   if (!indicesValid(m)) throw GeomError("weld: a triangle refers to a vertex that does not exist");
@@ -169,7 +184,10 @@ Mesh weld(Mesh m, double tolerance, WeldStats* stats) {
   for (size_t t = 0; t < m.F.size(); ++t) {
     auto f = m.F[t];
     for (auto& i : f) i = rep[i];
-    if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2]) { ++st.degenerate; continue; }
+    if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2]) {
+      ++st.degenerate;
+      continue;
+    }
     for (auto i : f) newIndex[i] = 0;
     m.F[kept++] = f;
   }

@@ -9,12 +9,27 @@
 namespace gk {
 
 // ---------------------------------------------------------------- boxes
-inline Box boxUnion(Box a, const Box& b) { if (!b.empty()) { a.add(b.min); a.add(b.max); } return a; }
+inline Box boxUnion(Box a, const Box& b) {
+  if (!b.empty()) {
+    a.add(b.min);
+    a.add(b.max);
+  }
+  return a;
+}
 inline V3 boxCenter(const Box& b) { return (b.min + b.max) * 0.5; }
 inline double boxDiagonal(const Box& b) { return b.empty() ? 0.0 : norm(b.size()); }
-inline double boxVolume(const Box& b) { if (b.empty()) return 0.0; V3 s = b.size(); return s.x * s.y * s.z; }
+inline double boxVolume(const Box& b) {
+  if (b.empty()) return 0.0;
+  V3 s = b.size();
+  return s.x * s.y * s.z;
+}
 // The box grown by d on every side (shrunk when d < 0; may become empty).
-inline Box boxInflate(Box b, double d) { if (b.empty()) return b; b.min = b.min - V3(d, d, d); b.max = b.max + V3(d, d, d); return b; }
+inline Box boxInflate(Box b, double d) {
+  if (b.empty()) return b;
+  b.min = b.min - V3(d, d, d);
+  b.max = b.max + V3(d, d, d);
+  return b;
+}
 
 // ---------------------------------------------------------------- transforms
 // m moved by d.

@@ -34,11 +34,16 @@ Mesh readAny(const Ctx& c) {
   const FileBytes file = readWholeFile(c);
   const std::string_view data = file.view();
   Mesh m;
-  if (ext == ".stl") m = readStl(c, data);
-  else if (ext == ".obj") m = readObj(c, data);
-  else if (ext == ".ply") m = readPly(c, data);
-  else if (ext == ".off") m = readOff(c, data);
-  else m = readGltf(c, data, ext == ".glb");
+  if (ext == ".stl")
+    m = readStl(c, data);
+  else if (ext == ".obj")
+    m = readObj(c, data);
+  else if (ext == ".ply")
+    m = readPly(c, data);
+  else if (ext == ".off")
+    m = readOff(c, data);
+  else
+    m = readGltf(c, data, ext == ".glb");
   if (!indicesValid(m)) c.fail("a triangle refers to a vertex that does not exist");  // parsers check; belt and braces
   checkCoordinates(c, m);
   if (m.F.empty()) c.fail("no triangles in the file");
@@ -66,8 +71,11 @@ Mesh loadMesh(InputFile& in, const std::string& path, std::string* warnings, siz
   if (lowerExtension(path) == ".stl") {
     FastStlResult r;
     if (loadBinaryStlWelded(c, r)) {
-      if (r.mesh.F.empty()) c.fail(r.dropped ? "all " + plural(r.dropped, "triangle is", "triangles are") + " degenerate" : "no triangles in the file");
-      if (r.dropped) c.warn("dropped " + plural(r.dropped, "degenerate triangle", "degenerate triangles") + " (repeated corner)");
+      if (r.mesh.F.empty())
+        c.fail(r.dropped ? "all " + plural(r.dropped, "triangle is", "triangles are") + " degenerate"
+                         : "no triangles in the file");
+      if (r.dropped)
+        c.warn("dropped " + plural(r.dropped, "degenerate triangle", "degenerate triangles") + " (repeated corner)");
       r.mesh.V.shrink_to_fit();
       return std::move(r.mesh);
     }

@@ -12,7 +12,8 @@ namespace io {
 void checkWritable(const Mesh& m, const std::string& path) {
   if (!indicesValid(m)) failWrite(path, "the mesh has a triangle that refers to a missing vertex");
   for (const auto& p : m.V)
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) failWrite(path, "the mesh has a non-finite coordinate");
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      failWrite(path, "the mesh has a non-finite coordinate");
 }
 
 namespace {
@@ -22,16 +23,35 @@ class TextOut {
  public:
   explicit TextOut(AtomicFile& f) : f_(f) { buf_.reserve(kChunk + 256); }
   ~TextOut() = default;
-  void put(std::string_view s) { buf_ += s; maybeFlush(); }
+  void put(std::string_view s) {
+    buf_ += s;
+    maybeFlush();
+  }
   void put(char ch) { buf_ += ch; }
-  void num(double d) { char t[32]; auto r = std::to_chars(t, t + sizeof t, d); buf_.append(t, r.ptr); }
-  void num(uint64_t n) { char t[24]; auto r = std::to_chars(t, t + sizeof t, n); buf_.append(t, r.ptr); }
-  void endLine() { buf_ += '\n'; maybeFlush(); }
-  void flush() { f_.write(buf_); buf_.clear(); }
+  void num(double d) {
+    char t[32];
+    auto r = std::to_chars(t, t + sizeof t, d);
+    buf_.append(t, r.ptr);
+  }
+  void num(uint64_t n) {
+    char t[24];
+    auto r = std::to_chars(t, t + sizeof t, n);
+    buf_.append(t, r.ptr);
+  }
+  void endLine() {
+    buf_ += '\n';
+    maybeFlush();
+  }
+  void flush() {
+    f_.write(buf_);
+    buf_.clear();
+  }
 
  private:
   static constexpr size_t kChunk = 1 << 20;
-  void maybeFlush() { if (buf_.size() >= kChunk) flush(); }
+  void maybeFlush() {
+    if (buf_.size() >= kChunk) flush();
+  }
   AtomicFile& f_;
   std::string buf_;
 };
@@ -66,7 +86,10 @@ void writeStl(const Mesh& m, AtomicFile& f) {
     if constexpr (!kHostLittle)
       for (int k = 0; k < 12; ++k) std::reverse(r + 4 * k, r + 4 * k + 4);
     buf.insert(buf.end(), r, r + 50);
-    if (buf.size() >= kBatch * 50) { f.write(buf.data(), buf.size()); buf.clear(); }
+    if (buf.size() >= kBatch * 50) {
+      f.write(buf.data(), buf.size());
+      buf.clear();
+    }
   }
   f.write(buf.data(), buf.size());
 }
@@ -80,10 +103,21 @@ void writeObj(const Mesh& m, AtomicFile& f) {
   o.put(" triangles");
   o.endLine();
   for (const auto& p : m.V) {
-    o.put("v "); o.num(p.x); o.put(' '); o.num(p.y); o.put(' '); o.num(p.z); o.endLine();
+    o.put("v ");
+    o.num(p.x);
+    o.put(' ');
+    o.num(p.y);
+    o.put(' ');
+    o.num(p.z);
+    o.endLine();
   }
   for (const auto& t : m.F) {
-    o.put("f "); o.num(uint64_t(t[0]) + 1); o.put(' '); o.num(uint64_t(t[1]) + 1); o.put(' '); o.num(uint64_t(t[2]) + 1);
+    o.put("f ");
+    o.num(uint64_t(t[0]) + 1);
+    o.put(' ');
+    o.num(uint64_t(t[1]) + 1);
+    o.put(' ');
+    o.num(uint64_t(t[2]) + 1);
     o.endLine();
   }
   o.flush();
@@ -92,20 +126,35 @@ void writeObj(const Mesh& m, AtomicFile& f) {
 void writeOff(const Mesh& m, AtomicFile& f) {
   TextOut o(f);
   o.put("OFF\n");
-  o.num(uint64_t(m.V.size())); o.put(' '); o.num(uint64_t(m.F.size())); o.put(" 0"); o.endLine();
+  o.num(uint64_t(m.V.size()));
+  o.put(' ');
+  o.num(uint64_t(m.F.size()));
+  o.put(" 0");
+  o.endLine();
   for (const auto& p : m.V) {
-    o.num(p.x); o.put(' '); o.num(p.y); o.put(' '); o.num(p.z); o.endLine();
+    o.num(p.x);
+    o.put(' ');
+    o.num(p.y);
+    o.put(' ');
+    o.num(p.z);
+    o.endLine();
   }
   for (const auto& t : m.F) {
-    o.put("3 "); o.num(uint64_t(t[0])); o.put(' '); o.num(uint64_t(t[1])); o.put(' '); o.num(uint64_t(t[2])); o.endLine();
+    o.put("3 ");
+    o.num(uint64_t(t[0]));
+    o.put(' ');
+    o.num(uint64_t(t[1]));
+    o.put(' ');
+    o.num(uint64_t(t[2]));
+    o.endLine();
   }
   o.flush();
 }
 
 void writePly(const Mesh& m, AtomicFile& f) {
-  std::string h = "ply\nformat binary_little_endian 1.0\ncomment written by gmlrun\nelement vertex " + std::to_string(m.V.size()) +
-                  "\nproperty float x\nproperty float y\nproperty float z\nelement face " + std::to_string(m.F.size()) +
-                  "\nproperty list uchar int vertex_indices\nend_header\n";
+  std::string h = "ply\nformat binary_little_endian 1.0\ncomment written by gmlrun\nelement vertex " +
+                  std::to_string(m.V.size()) + "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
+                  std::to_string(m.F.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
   f.write(h);
   std::vector<unsigned char> buf;
   constexpr size_t kBatch = 1 << 20;
@@ -116,7 +165,12 @@ void writePly(const Mesh& m, AtomicFile& f) {
     if constexpr (!kHostLittle) std::reverse(b, b + 4);
     buf.insert(buf.end(), b, b + 4);
   };
-  auto flushIfFull = [&] { if (buf.size() >= kBatch) { f.write(buf.data(), buf.size()); buf.clear(); } };
+  auto flushIfFull = [&] {
+    if (buf.size() >= kBatch) {
+      f.write(buf.data(), buf.size());
+      buf.clear();
+    }
+  };
   for (const auto& p : m.V) {
     const float xyz[3] = {float(p.x), float(p.y), float(p.z)};
     for (const float& x : xyz) put32(&x);
@@ -124,7 +178,10 @@ void writePly(const Mesh& m, AtomicFile& f) {
   }
   for (const auto& t : m.F) {
     buf.push_back(3);
-    for (uint32_t i : t) { const int32_t s = static_cast<int32_t>(i); put32(&s); }
+    for (uint32_t i : t) {
+      const int32_t s = static_cast<int32_t>(i);
+      put32(&s);
+    }
     flushIfFull();
   }
   f.write(buf.data(), buf.size());
@@ -160,10 +217,14 @@ void saveMesh(const Mesh& m, const std::string& path, OutputPlace* place) {
   if (ext == ".stl" && m.F.size() > std::numeric_limits<uint32_t>::max()) failWrite(path, "too many triangles for STL");
   AtomicFile f(path, place);
   try {
-    if (ext == ".stl") writeStl(m, f);
-    else if (ext == ".obj") writeObj(m, f);
-    else if (ext == ".ply") writePly(m, f);
-    else writeOff(m, f);
+    if (ext == ".stl")
+      writeStl(m, f);
+    else if (ext == ".obj")
+      writeObj(m, f);
+    else if (ext == ".ply")
+      writePly(m, f);
+    else
+      writeOff(m, f);
   } catch (const GeomError&) {
     throw;
   } catch (const std::exception& ex) {

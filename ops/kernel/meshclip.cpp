@@ -28,11 +28,18 @@ struct UnitPlane {
     if (!(len > 0) || !std::isfinite(len)) throw GeomError("a plane needs a non-zero, finite normal");
     n = pl.normal / len;
     for (int k = 0; k < 3; ++k)
-      if (n[(k + 1) % 3] == 0 && n[(k + 2) % 3] == 0) { axis = k; n = V3{0, 0, 0}; n[k] = pl.normal[k] > 0 ? 1 : -1; }
+      if (n[(k + 1) % 3] == 0 && n[(k + 2) % 3] == 0) {
+        axis = k;
+        n = V3{0, 0, 0};
+        n[k] = pl.normal[k] > 0 ? 1 : -1;
+      }
   }
   double h(V3 p) const { return axis >= 0 ? (p[axis] - p0[axis]) * n[axis] : dot(p - p0, n); }
   V3 onto(V3 p) const {
-    if (axis >= 0) { p[axis] = p0[axis]; return p; }
+    if (axis >= 0) {
+      p[axis] = p0[axis];
+      return p;
+    }
     return p - n * dot(p - p0, n);
   }
 };
@@ -61,7 +68,10 @@ Mesh clipBelow(const Mesh& m, const Plane& plane, double tol, ClipStats* stats) 
   }
   for (auto& f : m.F)
     for (uint32_t v : f) anyPast |= d[v] < 0;
-  if (!anyPast) { st.unchanged = true; return m; }
+  if (!anyPast) {
+    st.unchanged = true;
+    return m;
+  }
 
   std::vector<uint32_t> parent(nv);
   std::iota(parent.begin(), parent.end(), 0u);
@@ -73,8 +83,8 @@ Mesh clipBelow(const Mesh& m, const Plane& plane, double tol, ClipStats* stats) 
 
   Mesh out;
   std::vector<uint32_t> remap(nv, kNone);
-  std::vector<uint8_t> onPlane;     // per output vertex
-  std::vector<uint32_t> shell;      // per output vertex: its input shell (root vertex)
+  std::vector<uint8_t> onPlane;  // per output vertex
+  std::vector<uint32_t> shell;   // per output vertex: its input shell (root vertex)
   auto vertexOf = [&](uint32_t i) {
     if (remap[i] == kNone) {
       remap[i] = uint32_t(out.V.size());
@@ -101,8 +111,14 @@ Mesh clipBelow(const Mesh& m, const Plane& plane, double tol, ClipStats* stats) 
   out.F.reserve(m.F.size());
   for (auto& f : m.F) {
     int pos = 0, neg = 0;
-    for (uint32_t v : f) { pos += d[v] > 0; neg += d[v] < 0; }
-    if (pos == 0) { st.dropped++; continue; }
+    for (uint32_t v : f) {
+      pos += d[v] > 0;
+      neg += d[v] < 0;
+    }
+    if (pos == 0) {
+      st.dropped++;
+      continue;
+    }
     if (neg == 0) {
       out.F.push_back({vertexOf(f[0]), vertexOf(f[1]), vertexOf(f[2])});
       st.kept++;
@@ -161,10 +177,14 @@ Mesh clipBelow(const Mesh& m, const Plane& plane, double tol, ClipStats* stats) 
       }
       return localOf[g];
     };
-    for (size_t e = s0; e < s1; ++e) { local(capEdges[e].first); local(capEdges[e].second); }
+    for (size_t e = s0; e < s1; ++e) {
+      local(capEdges[e].first);
+      local(capEdges[e].second);
+    }
     auto firstFrom = [&](uint32_t g) {
       return size_t(std::lower_bound(capEdges.begin() + s0, capEdges.begin() + s1, std::make_pair(g, 0u),
-                                     [](auto& a, auto& b) { return a.first < b.first; }) - capEdges.begin());
+                                     [](auto& a, auto& b) { return a.first < b.first; }) -
+                    capEdges.begin());
     };
     for (size_t e0 = s0; e0 < s1; ++e0) {
       if (used[e0]) continue;
@@ -174,7 +194,10 @@ Mesh clipBelow(const Mesh& m, const Plane& plane, double tol, ClipStats* stats) 
       uint32_t prev = start, cur = capEdges[e0].second;
       bool closed = false;
       while (true) {
-        if (cur == start) { closed = true; break; }
+        if (cur == start) {
+          closed = true;
+          break;
+        }
         loop.push_back(local(cur));
         // the unused edges out of cur; at a pinch, the one turning most to the left
         size_t pick = s1;
@@ -186,15 +209,20 @@ Mesh clipBelow(const Mesh& m, const Plane& plane, double tol, ClipStats* stats) 
           const double ox = pn.x - pc.x, oy = pn.y - pc.y, bx = pp.x - pc.x, by = pp.y - pc.y;
           double a = std::atan2(ox * by - oy * bx, ox * bx + oy * by);
           if (a <= 0) a += 2 * std::numbers::pi;
-          if (a < best) { best = a; pick = e; }
+          if (a < best) {
+            best = a;
+            pick = e;
+          }
         }
         if (pick == s1) break;
         used[pick] = 1;
         prev = cur;
         cur = capEdges[pick].second;
       }
-      if (closed && loop.size() >= 3) loops.push_back(std::move(loop));
-      else st.openEdges += loop.size();
+      if (closed && loop.size() >= 3)
+        loops.push_back(std::move(loop));
+      else
+        st.openEdges += loop.size();
     }
     FillStats fs;
     tris.clear();
@@ -218,7 +246,10 @@ PastPlane pastPlane(const Mesh& m, const Plane& plane) {
   std::vector<double> h(m.V.size());
   for (size_t i = 0; i < m.V.size(); ++i) {
     h[i] = pl.h(m.V[i]);
-    if (h[i] > 0) { r.vertices++; r.distance = std::max(r.distance, h[i]); }
+    if (h[i] > 0) {
+      r.vertices++;
+      r.distance = std::max(r.distance, h[i]);
+    }
   }
   // the polygon of each triangle where h >= 0, fanned; tetrahedra with their apex at p0
   double vol = 0;

@@ -8,18 +8,18 @@
 namespace gk {
 
 struct ClipStats {
-  size_t kept = 0;          // input triangles kept whole
-  size_t cut = 0;           // input triangles cut by the plane
-  size_t dropped = 0;       // input triangles on the far side or lying in the plane
-  size_t snapped = 0;       // vertices within the tolerance moved onto the plane
-  size_t capLoops = 0;      // boundary loops of the cut, in the plane
-  size_t capHoles = 0;      // of those, holes inside another loop
+  size_t kept = 0;      // input triangles kept whole
+  size_t cut = 0;       // input triangles cut by the plane
+  size_t dropped = 0;   // input triangles on the far side or lying in the plane
+  size_t snapped = 0;   // vertices within the tolerance moved onto the plane
+  size_t capLoops = 0;  // boundary loops of the cut, in the plane
+  size_t capHoles = 0;  // of those, holes inside another loop
   size_t capTriangles = 0;
-  size_t capDropped = 0;    // loops left unfilled (zero area, or a hole in no outer loop)
-  size_t capForced = 0;     // ears cut without a clean test (see FillStats::forced)
-  size_t capTests = 0;      // the fill's work (see FillStats::tests)
-  size_t openEdges = 0;     // cut edges that chained into no loop (an open or non-manifold input)
-  bool unchanged = false;   // nothing lay past the tolerance: the input is returned as it is
+  size_t capDropped = 0;   // loops left unfilled (zero area, or a hole in no outer loop)
+  size_t capForced = 0;    // ears cut without a clean test (see FillStats::forced)
+  size_t capTests = 0;     // the fill's work (see FillStats::tests)
+  size_t openEdges = 0;    // cut edges that chained into no loop (an open or non-manifold input)
+  bool unchanged = false;  // nothing lay past the tolerance: the input is returned as it is
 };
 
 // The part of m on the side of the plane opposite its normal (h(p) = (p - point).n <= 0), closed

@@ -27,7 +27,10 @@ std::vector<PartingCandidate> partingCandidates(const Lines& eroded, const Scene
   for (int axis = 0; axis < 3; axis++)
     if (axisMask & (1u << axis)) cell = std::min({cell, shadow(axis, false).cell(), shadow(axis, true).cell()});
   if (!std::isfinite(cell)) return {};
-  struct Piece { V3 mid; double len; };
+  struct Piece {
+    V3 mid;
+    double len;
+  };
   std::vector<std::vector<Piece>> per(eroded.size());
   parallelFor(eroded.size(), 64, [&](size_t b, size_t e, unsigned) {
     for (size_t k = b; k < e; k++)
@@ -42,7 +45,9 @@ std::vector<PartingCandidate> partingCandidates(const Lines& eroded, const Scene
     n[axis] = 1;
     const Shadow& base = shadow(axis, false);
     const Shadow& summit = shadow(axis, true);
-    struct P { double pos, kb, ks; };
+    struct P {
+      double pos, kb, ks;
+    };
     std::vector<P> ps(pieces.size());
     parallelFor(pieces.size(), 4000, [&](size_t b, size_t e, unsigned) {
       for (size_t k = b; k < e; k++) {
@@ -57,7 +62,8 @@ std::vector<PartingCandidate> partingCandidates(const Lines& eroded, const Scene
     for (int step = 5; step <= 95; step++) {
       double f = step / 100.0;
       double h = lo[axis] + f * (hi[axis] - lo[axis]);
-      size_t idx = std::lower_bound(ps.begin(), ps.end(), h, [](const P& a, double x) { return a.pos < x; }) - ps.begin();
+      size_t idx =
+          std::lower_bound(ps.begin(), ps.end(), h, [](const P& a, double x) { return a.pos < x; }) - ps.begin();
       PartingCandidate c;
       c.axis = axis;
       c.at = f;

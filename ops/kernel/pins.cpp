@@ -15,7 +15,8 @@ namespace {
 int axisOf(V3 n) {
   V3 a{std::fabs(n.x), std::fabs(n.y), std::fabs(n.z)};
   int k = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
-  if (std::fabs(a[k] - norm(n)) > 1e-12 * norm(n)) throw GeomError("pins need a parting plane whose normal is a coordinate axis");
+  if (std::fabs(a[k] - norm(n)) > 1e-12 * norm(n))
+    throw GeomError("pins need a parting plane whose normal is a coordinate axis");
   return k;
 }
 
@@ -49,7 +50,11 @@ bool pinsSymmetric(const std::vector<V3>& sites, V3 c, int a, double tol) {
     bool all = true;
     for (const V3& s : sites) {
       double x = s[b] - c[b], y = s[d] - c[d], rx = x, ry = y;
-      for (int k = 0; k < turn; k++) { double t = rx; rx = -ry; ry = t; }
+      for (int k = 0; k < turn; k++) {
+        double t = rx;
+        rx = -ry;
+        ry = t;
+      }
       V3 r = s;
       r[b] = c[b] + rx;
       r[d] = c[d] + ry;
@@ -84,19 +89,35 @@ Lines clearOfPads(const Lines& segs, const std::vector<Lines>& pads, double gap,
         double lo = 0, hi = 1;
         for (int k = 0; k < 80; k++) {
           double m1 = lo + (hi - lo) * 0.382, m2 = lo + (hi - lo) * 0.618;
-          if (distAt(g, m1, p) < distAt(g, m2, p)) hi = m2; else lo = m1;
+          if (distAt(g, m1, p) < distAt(g, m2, p))
+            hi = m2;
+          else
+            lo = m1;
         }
         const double tm = 0.5 * (lo + hi);
         if (distAt(g, tm, p) >= D) continue;
         double a0 = 0, a1 = tm, b0 = tm, b1 = 1;
-        if (distAt(g, 0, p) < D) a1 = 0;
-        else for (int k = 0; k < 60; k++) { double m = 0.5 * (a0 + a1); (distAt(g, m, p) < D ? a1 : a0) = m; }
-        if (distAt(g, 1, p) < D) b0 = 1;
-        else for (int k = 0; k < 60; k++) { double m = 0.5 * (b0 + b1); (distAt(g, m, p) < D ? b0 : b1) = m; }
+        if (distAt(g, 0, p) < D)
+          a1 = 0;
+        else
+          for (int k = 0; k < 60; k++) {
+            double m = 0.5 * (a0 + a1);
+            (distAt(g, m, p) < D ? a1 : a0) = m;
+          }
+        if (distAt(g, 1, p) < D)
+          b0 = 1;
+        else
+          for (int k = 0; k < 60; k++) {
+            double m = 0.5 * (b0 + b1);
+            (distAt(g, m, p) < D ? b0 : b1) = m;
+          }
         cuts.push_back({a0, b1});
       }
     }
-    if (cuts.empty()) { out.push_back(g); continue; }
+    if (cuts.empty()) {
+      out.push_back(g);
+      continue;
+    }
     std::sort(cuts.begin(), cuts.end());
     double t = 0;
     auto keep = [&](double t0, double t1) {
@@ -117,8 +138,8 @@ Lines clearOfPads(const Lines& segs, const std::vector<Lines>& pads, double gap,
   return out;
 }
 
-static std::vector<PinSite> pinSitesOmitting(const Lines& below, const Lines& above, const Scene& art, const Plane& plane,
-                                      const PinSiteOptions& opt, int omit);
+static std::vector<PinSite> pinSitesOmitting(const Lines& below, const Lines& above, const Scene& art,
+                                             const Plane& plane, const PinSiteOptions& opt, int omit);
 
 std::vector<PinSite> pinSites(const Lines& below, const Lines& above, const Scene& art, const Plane& plane,
                               const PinSiteOptions& opt) {
@@ -138,8 +159,8 @@ std::vector<PinSite> pinSites(const Lines& below, const Lines& above, const Scen
   throw GeomError(last);
 }
 
-static std::vector<PinSite> pinSitesOmitting(const Lines& below, const Lines& above, const Scene& art, const Plane& plane,
-                                      const PinSiteOptions& opt, int omit) {
+static std::vector<PinSite> pinSitesOmitting(const Lines& below, const Lines& above, const Scene& art,
+                                             const Plane& plane, const PinSiteOptions& opt, int omit) {
   const int a = axisOf(plane.normal), b = (a + 1) % 3, d = (a + 2) % 3;
   const V3 n = normalized(plane.normal);
   const V3 lo = opt.box.min, hi = opt.box.max;
@@ -152,7 +173,11 @@ static std::vector<PinSite> pinSitesOmitting(const Lines& below, const Lines& ab
   const double cd[] = {lo[d] + inset, lo[d] + inset, hi[d] - inset, hi[d] - inset};
   double tb[6], td[6];
   for (int k = 0, m = 0; k < 4; k++)
-    if (k != omit) { tb[m] = cb[k]; td[m] = cd[k]; m++; }
+    if (k != omit) {
+      tb[m] = cb[k];
+      td[m] = cd[k];
+      m++;
+    }
   // the middles of the sides, the one nearest the left-out corner last
   tb[3] = mb, td[3] = omit < 2 ? hi[d] - inset : lo[d] + inset;
   tb[4] = omit % 2 ? lo[b] + inset : hi[b] - inset, td[4] = md;
@@ -169,7 +194,10 @@ static std::vector<PinSite> pinSitesOmitting(const Lines& below, const Lines& ab
     V3 bot = q, top = q;
     bot[a] = lo[a];
     top[a] = hi[a];
-    if (lineClearance(art, bot, top, 0.5) < opt.keep) { why = "it would come nearer the artefact than the pad's keep"; return false; }
+    if (lineClearance(art, bot, top, 0.5) < opt.keep) {
+      why = "it would come nearer the artefact than the pad's keep";
+      return false;
+    }
     // a pad across a bed cut lies along the cut's normal: the lines along the pull through it,
     // across the whole frame, must keep clear too, or the pad would stand in the artefact's way
     if (opt.pullAxis >= 0)
@@ -177,7 +205,10 @@ static std::vector<PinSite> pinSitesOmitting(const Lines& below, const Lines& ab
         V3 x = q + n * t, x0 = x, x1 = x;
         x0[opt.pullAxis] = opt.pullLo;
         x1[opt.pullAxis] = opt.pullHi;
-        if (lineClearance(art, x0, x1, 0.5) < opt.keep) { why = "it would stand in the artefact's way out"; return false; }
+        if (lineClearance(art, x0, x1, 0.5) < opt.keep) {
+          why = "it would stand in the artefact's way out";
+          return false;
+        }
       }
     // a lattice line along the column (a cubic lattice's) would run inside the pad
     if (onLines(q + n * (0.5 * opt.h), above, tol) || onLines(q - n * (0.5 * opt.h), below, tol)) {
@@ -196,9 +227,15 @@ static std::vector<PinSite> pinSitesOmitting(const Lines& below, const Lines& ab
       g[a] = lo[a] + kk * opt.h;
       const double hh = dot(g - plane.point, n);
       if (wantBelow && hh <= -opt.minPin && hh >= -opt.minPin - 2 * opt.h && hh > hb && onLines(g, below, tol)) {
-        s.below = g; hb = hh; okb = true;
+        s.below = g;
+        hb = hh;
+        okb = true;
       }
-      if (hh >= needAbove && hh <= needAbove + 2 * opt.h && hh < ha && onLines(g, above, tol)) { s.above = g; ha = hh; oka = true; }
+      if (hh >= needAbove && hh <= needAbove + 2 * opt.h && hh < ha && onLines(g, above, tol)) {
+        s.above = g;
+        ha = hh;
+        oka = true;
+      }
     }
     return okb && oka;
   };
@@ -218,7 +255,10 @@ static std::vector<PinSite> pinSitesOmitting(const Lines& below, const Lines& ab
       if (!apart) continue;
       tried++;
       PinSite s;
-      if (column(q, true, s)) { out.push_back(s); found = true; }
+      if (column(q, true, s)) {
+        out.push_back(s);
+        found = true;
+      }
     }
     if (!found)
       throw GeomError("no room for pin " + std::to_string(t + 1) + " of " + std::to_string(opt.count) +
@@ -240,7 +280,11 @@ static std::vector<PinSite> pinSitesOmitting(const Lines& below, const Lines& ab
   const size_t npins = out.size();
   auto turned = [&](V3 q, int quarter) {
     double x = q[b] - c[b], y = q[d] - c[d];
-    for (int k = 0; k < quarter; k++) { double t = x; x = -y; y = t; }
+    for (int k = 0; k < quarter; k++) {
+      double t = x;
+      x = -y;
+      y = t;
+    }
     V3 r = q;
     r[b] = c[b] + x;
     r[d] = c[d] + y;
@@ -250,7 +294,7 @@ static std::vector<PinSite> pinSitesOmitting(const Lines& below, const Lines& ab
     for (const PinSite& f : out) {
       const double dq = norm(f.q - x);
       if (!f.blocker && dq < 0.5 * opt.h) return false;  // its socket: the pin goes in
-      if (dq < opt.pad + opt.pin) return true;              // the pad's face, off its socket
+      if (dq < opt.pad + opt.pin) return true;           // the pad's face, off its socket
     }
     for (const Seg& g : above)
       if (segDistance(x, g) <= opt.block) return true;
@@ -278,8 +322,8 @@ static std::vector<PinSite> pinSitesOmitting(const Lines& below, const Lines& ab
   return out;
 }
 
-Mesh addPin(const Mesh& half, V3 point, V3 out, V3 axis, V3 c, double apothem, double height, double chamfer,
-            int sides, bool socket, double margin, PinStats* stats) {
+Mesh addPin(const Mesh& half, V3 point, V3 out, V3 axis, V3 c, double apothem, double height, double chamfer, int sides,
+            bool socket, double margin, PinStats* stats) {
   if (sides < 3 || sides > 256 || !(apothem > 0) || !(height > 0)) throw GeomError("pin: bad size");
   const V3 o = normalized(out);
   V3 u, v;
@@ -293,7 +337,8 @@ Mesh addPin(const Mesh& half, V3 point, V3 out, V3 axis, V3 c, double apothem, d
   std::vector<char> cap(half.F.size(), 0);
   for (size_t f = 0; f < half.F.size(); f++) {
     const V3 &A = half.V[half.F[f][0]], &B = half.V[half.F[f][1]], &C = half.V[half.F[f][2]];
-    if (std::fabs(h(A)) <= tol && std::fabs(h(B)) <= tol && std::fabs(h(C)) <= tol && dot(cross(B - A, C - A), o) > 0) cap[f] = 1;
+    if (std::fabs(h(A)) <= tol && std::fabs(h(B)) <= tol && std::fabs(h(C)) <= tol && dot(cross(B - A, C - A), o) > 0)
+      cap[f] = 1;
   }
   // the one holding c
   long seed = -1;
@@ -308,7 +353,8 @@ Mesh addPin(const Mesh& half, V3 point, V3 out, V3 axis, V3 c, double apothem, d
     }
     if (in) seed = long(f);
   }
-  if (seed < 0) throw GeomError("no flat cut face under the pin's place on the parting plane (was its pad cut for clearance?)");
+  if (seed < 0)
+    throw GeomError("no flat cut face under the pin's place on the parting plane (was its pad cut for clearance?)");
   // the face region around it: cap faces joined through shared edges
   std::map<std::pair<uint32_t, uint32_t>, std::vector<uint32_t>> edges;
   for (size_t f = 0; f < half.F.size(); f++)
@@ -336,7 +382,10 @@ Mesh addPin(const Mesh& half, V3 point, V3 out, V3 axis, V3 c, double apothem, d
         const auto& l = edges[{std::min(i, j), std::max(i, j)}];
         if (l.size() != 2) continue;
         for (uint32_t g : l)
-          if (!in[g] && keep(g)) { in[g] = 1; stack.push_back(g); }
+          if (!in[g] && keep(g)) {
+            in[g] = 1;
+            stack.push_back(g);
+          }
       }
     }
     next.clear();
@@ -358,8 +407,8 @@ Mesh addPin(const Mesh& half, V3 point, V3 out, V3 axis, V3 c, double apothem, d
     room = std::min(room, std::hypot(A.x + t * dx, A.y + t * dy));
   }
   if (room < R + margin)
-    throw GeomError("the flat face at the pin's place is too small: " + std::to_string(room).substr(0, 5) + " mm from its centre to its edge, " +
-                    std::to_string(R + margin).substr(0, 5) + " mm needed");
+    throw GeomError("the flat face at the pin's place is too small: " + std::to_string(room).substr(0, 5) +
+                    " mm from its centre to its edge, " + std::to_string(R + margin).substr(0, 5) + " mm needed");
   // Only the face's triangles near the polygon are filled again: a large face (struts lying in
   // the plane, joined at their nodes) may touch itself at vertices, and its outline would then
   // not come apart into simple loops. Those meeting the disc of radius R + margin, reached from
@@ -401,7 +450,8 @@ Mesh addPin(const Mesh& half, V3 point, V3 out, V3 axis, V3 c, double apothem, d
     while (cur != start) {
       loop.push_back(L(cur));
       auto nx = next.find(cur);
-      if (nx == next.end() || ++guard > half.V.size()) throw GeomError("the flat face at the pin's place has an open boundary");
+      if (nx == next.end() || ++guard > half.V.size())
+        throw GeomError("the flat face at the pin's place has an open boundary");
       cur = nx->second;
       next.erase(nx);
     }
@@ -433,7 +483,8 @@ Mesh addPin(const Mesh& half, V3 point, V3 out, V3 axis, V3 c, double apothem, d
   std::vector<std::array<uint32_t, 3>> tris;
   FillStats fs;
   fillPolygons(pts, loops, tris, &fs);
-  if (fs.dropped || fs.forced) throw GeomError("the flat face at the pin's place could not be filled again around the pin");
+  if (fs.dropped || fs.forced)
+    throw GeomError("the flat face at the pin's place could not be filled again around the pin");
   auto addTri = [&](uint32_t i, uint32_t j, uint32_t k, V3 want) {
     V3 nrm = cross(m.V[j] - m.V[i], m.V[k] - m.V[i]);
     if (dot(nrm, want) < 0) std::swap(j, k);
@@ -443,8 +494,10 @@ Mesh addPin(const Mesh& half, V3 point, V3 out, V3 axis, V3 c, double apothem, d
   // the walls, ring by ring, and the end
   std::vector<std::pair<double, double>> rings;  // (apothem, height)
   const double ch = socket ? 0 : std::clamp(chamfer, 0.0, std::min(0.5 * height, 0.5 * apothem));
-  if (ch > 0) rings = {{apothem, height - ch}, {apothem - ch, height}};
-  else rings = {{apothem, height}};
+  if (ch > 0)
+    rings = {{apothem, height - ch}, {apothem - ch, height}};
+  else
+    rings = {{apothem, height}};
   std::vector<uint32_t> prev = ring0;
   for (auto& [ap, t] : rings) {
     std::vector<uint32_t> cur(sides);

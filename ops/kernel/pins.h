@@ -15,23 +15,26 @@ class Scene;
 // struts carrying the pin and the socket) run. A blocker is a pad of the summit alone (below = q),
 // with no socket, where a pin would come if the summit were put on turned and no strut of the
 // summit is in its way already.
-struct PinSite { V3 q, below, above; bool blocker = false; };
+struct PinSite {
+  V3 q, below, above;
+  bool blocker = false;
+};
 
 struct PinSiteOptions {
-  Box box;             // the lattice's box; its grid points are box.min + h * (i, j, k)
-  double h = 0;        // the node grid's step
-  double keep = 0;     // the least distance from the pad's line (its whole run across the box)
-                       // to the artefact: pad radius + clearance, and the hull's bulge
-  double minRun = 0;   // the least length of a socket's pad (the summit's, over the plane)
-  double minPin = 0;   // the least length of a pin's pad (the base's) and of a blocker
-  int count = 3;       // pins wanted (3 or more)
-  double block = 0;    // a summit strut whose axis comes this near a place (pin radius + strut
-                       // radius) stops a pin there: no blocker is needed
-  double pad = 0;      // a pad's radius, and a pin's: a pin this near a pad off its socket stops
+  Box box;            // the lattice's box; its grid points are box.min + h * (i, j, k)
+  double h = 0;       // the node grid's step
+  double keep = 0;    // the least distance from the pad's line (its whole run across the box)
+                      // to the artefact: pad radius + clearance, and the hull's bulge
+  double minRun = 0;  // the least length of a socket's pad (the summit's, over the plane)
+  double minPin = 0;  // the least length of a pin's pad (the base's) and of a blocker
+  int count = 3;      // pins wanted (3 or more)
+  double block = 0;   // a summit strut whose axis comes this near a place (pin radius + strut
+                      // radius) stops a pin there: no blocker is needed
+  double pad = 0;     // a pad's radius, and a pin's: a pin this near a pad off its socket stops
   double pin = 0;
-  int pullAxis = -1;   // for a cut across the frame (a bed's): the parting normal's axis; the
+  int pullAxis = -1;                           // for a cut across the frame (a bed's): the parting normal's axis; the
   double pullLo = 0, pullHi = 0, pullRun = 0;  // lines along it from pullLo to pullHi through
-                       // the pad (pullRun each side of the plane) must keep opt.keep too
+                                               // the pad (pullRun each side of the plane) must keep opt.keep too
 };
 
 // Chooses opt.count pin sites on the plane (normal along a coordinate axis): the first three
@@ -41,7 +44,8 @@ struct PinSiteOptions {
 // of `below` under the plane and of `above` over it, the nearest at least minRun (the socket's)
 // or minPin (the pin's, a blocker's) away; the nodes a pad passes are cleared (clearOfPads). The sites form a
 // triangle (or polygon) that no turn of the summit about the normal maps onto itself, so the
-// summit seats one way only; blockers follow the pins (see PinSite). Throws GeomError, saying why, when there are not enough sites.
+// summit seats one way only; blockers follow the pins (see PinSite). Throws GeomError, saying why, when there are not
+// enough sites.
 std::vector<PinSite> pinSites(const Lines& below, const Lines& above, const Scene& artefact, const Plane& plane,
                               const PinSiteOptions& opt);
 
@@ -76,7 +80,7 @@ struct PinStats {
 // (height, its top edge chamfered by `chamfer`) or a socket goes into the half (depth `height`,
 // flat ceiling). The half stays closed and manifold. Throws GeomError when c is not on such a
 // face or the polygon does not fit it with `margin` to spare.
-Mesh addPin(const Mesh& half, V3 point, V3 out, V3 axis, V3 c, double apothem, double height, double chamfer,
-            int sides, bool socket, double margin, PinStats* stats = nullptr);
+Mesh addPin(const Mesh& half, V3 point, V3 out, V3 axis, V3 c, double apothem, double height, double chamfer, int sides,
+            bool socket, double margin, PinStats* stats = nullptr);
 
 }  // namespace gk

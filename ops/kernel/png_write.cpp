@@ -20,7 +20,10 @@ void noFlush(png_structp) {}
 // (the output string and the row pointers live in the caller). Returns false on failure.
 bool encode(const Image& img, std::string& out, const std::vector<png_bytep>& rows, std::string& why) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  if (!png) { why = "libpng: out of memory"; return false; }
+  if (!png) {
+    why = "libpng: out of memory";
+    return false;
+  }
   png_infop info = png_create_info_struct(png);
   if (!info || setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);

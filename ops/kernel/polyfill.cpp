@@ -54,7 +54,11 @@ struct Grid {
       xmin = std::min({xmin, x0, x1});
       xmax = std::max({xmax, x0, x1});
     }
-    if (!(xmin <= xmax)) { c0 = 1; c1 = 0; return; }
+    if (!(xmin <= xmax)) {
+      c0 = 1;
+      c1 = 0;
+      return;
+    }
     c0 = cx(xmin);
     c1 = cx(xmax);
   }
@@ -68,14 +72,17 @@ struct Grid {
 };
 
 struct Node {
-  uint32_t v;      // index into pts
-  uint32_t tag;    // ring it came from: 0 outer, k + 1 hole k
+  uint32_t v;    // index into pts
+  uint32_t tag;  // ring it came from: 0 outer, k + 1 hole k
   int32_t prev, next;
-  int32_t copy;    // next node at the same vertex (a bridge's duplicate), or -1
+  int32_t copy;  // next node at the same vertex (a bridge's duplicate), or -1
   bool removed;
 };
 
-struct Edge { P2 a, b; uint32_t na, nb, tag; };  // a ring edge, a -> b (nodes at insertion)
+struct Edge {
+  P2 a, b;
+  uint32_t na, nb, tag;
+};  // a ring edge, a -> b (nodes at insertion)
 
 struct Filler {
   const std::vector<P2>& pts;
@@ -150,7 +157,10 @@ struct Filler {
         // edges running down (-y): the interior lies on their +x side, so the ray leaves it there
         if (!(e.a.y >= h.y && h.y >= e.b.y && e.a.y != e.b.y)) continue;
         const double x = e.a.x + (h.y - e.a.y) * (e.b.x - e.a.x) / (e.b.y - e.a.y);
-        if (x <= h.x && x > best) { best = x; hit = &e; }
+        if (x <= h.x && x > best) {
+          best = x;
+          hit = &e;
+        }
       }
       if (hit && best >= eg.left(c)) break;
     }
@@ -160,8 +170,13 @@ struct Filler {
     // smaller angle from the ray: the nearest such vertex to the ray is visible from h
     P2 p = hit->a.x < hit->b.x ? hit->a : hit->b;
     uint32_t pv = hit->a.x < hit->b.x ? nodes[hit->na].v : nodes[hit->nb].v;
-    if (same(I, hit->a)) { p = hit->a; pv = nodes[hit->na].v; }
-    else if (same(I, hit->b)) { p = hit->b; pv = nodes[hit->nb].v; }
+    if (same(I, hit->a)) {
+      p = hit->a;
+      pv = nodes[hit->na].v;
+    } else if (same(I, hit->b)) {
+      p = hit->b;
+      pv = nodes[hit->nb].v;
+    }
     if (!same(I, p)) {
       const double s = orient(h, I, p) >= 0 ? 1 : -1;
       const int x1 = ng.cx(std::min(p.x, I.x)), x2 = ng.cx(h.x);
@@ -199,10 +214,14 @@ struct Filler {
   void bridge(int32_t a, int32_t b) {
     const int32_t an = nodes[a].next, bp = nodes[b].prev;
     const int32_t a2 = addNode(nodes[a].v, 0), b2 = addNode(nodes[b].v, 0);
-    nodes[a].next = b;   nodes[b].prev = a;
-    nodes[bp].next = b2; nodes[b2].prev = bp;
-    nodes[b2].next = a2; nodes[a2].prev = b2;
-    nodes[a2].next = an; nodes[an].prev = a2;
+    nodes[a].next = b;
+    nodes[b].prev = a;
+    nodes[bp].next = b2;
+    nodes[b2].prev = bp;
+    nodes[b2].next = a2;
+    nodes[a2].prev = b2;
+    nodes[a2].next = an;
+    nodes[an].prev = a2;
     ng.addPoint(at(a2), uint32_t(a2));
     ng.addPoint(at(b2), uint32_t(b2));
     addEdge(a, b);
@@ -245,7 +264,10 @@ struct Filler {
       // no clean ear in a whole turn (touching loops, rounding): cut the first convex corner
       int32_t pick = ear;
       for (size_t k = 0; k < count; ++k, ear = nodes[ear].next)
-        if (orient(at(nodes[ear].prev), at(ear), at(nodes[ear].next)) > 0) { pick = ear; break; }
+        if (orient(at(nodes[ear].prev), at(ear), at(nodes[ear].next)) > 0) {
+          pick = ear;
+          break;
+        }
       ear = nodes[pick].next;
       cut(pick);
       --count;
@@ -264,8 +286,10 @@ struct Filler {
     double minx = INFINITY, miny = INFINITY, maxx = -INFINITY, maxy = -INFINITY;
     size_t total = outer.size();
     for (uint32_t v : outer) {
-      minx = std::min(minx, pts[v].x); maxx = std::max(maxx, pts[v].x);
-      miny = std::min(miny, pts[v].y); maxy = std::max(maxy, pts[v].y);
+      minx = std::min(minx, pts[v].x);
+      maxx = std::max(maxx, pts[v].x);
+      miny = std::min(miny, pts[v].y);
+      maxy = std::max(maxy, pts[v].y);
     }
     for (auto* h : holes) total += h->size() + 2;
     nodes.reserve(total);
@@ -294,7 +318,11 @@ struct Filler {
     for (auto [m, tag] : lefts) {
       const int32_t p = findBridge(m);
       if (p < 0) {  // not inside after all: left unfilled
-        for (int32_t q = m;;) { nodes[q].removed = true; q = nodes[q].next; if (q == m) break; }
+        for (int32_t q = m;;) {
+          nodes[q].removed = true;
+          q = nodes[q].next;
+          if (q == m) break;
+        }
         st.dropped++;
         continue;
       }
@@ -328,7 +356,11 @@ void fillPolygons(const std::vector<P2>& pts, const std::vector<std::vector<uint
                   std::vector<std::array<uint32_t, 3>>& tris, FillStats* stats) {
   FillStats local;
   FillStats& st = stats ? *stats : local;
-  struct Outer { uint32_t loop; double area; double minx, miny, maxx, maxy; };
+  struct Outer {
+    uint32_t loop;
+    double area;
+    double minx, miny, maxx, maxy;
+  };
   std::vector<Outer> outers;
   std::vector<uint32_t> holes;
   for (uint32_t i = 0; i < loops.size(); ++i) {
@@ -336,8 +368,10 @@ void fillPolygons(const std::vector<P2>& pts, const std::vector<std::vector<uint
     if (a > 0) {
       Outer o{i, a, INFINITY, INFINITY, -INFINITY, -INFINITY};
       for (uint32_t v : loops[i]) {
-        o.minx = std::min(o.minx, pts[v].x); o.maxx = std::max(o.maxx, pts[v].x);
-        o.miny = std::min(o.miny, pts[v].y); o.maxy = std::max(o.maxy, pts[v].y);
+        o.minx = std::min(o.minx, pts[v].x);
+        o.maxx = std::max(o.maxx, pts[v].x);
+        o.miny = std::min(o.miny, pts[v].y);
+        o.maxy = std::max(o.maxy, pts[v].y);
       }
       outers.push_back(o);
     } else if (a < 0) {
@@ -352,16 +386,24 @@ void fillPolygons(const std::vector<P2>& pts, const std::vector<std::vector<uint
   for (uint32_t h : holes) {
     // a vertex of the hole as its test point; a hole only touches its outer loop at vertices
     P2 p = pts[loops[h][0]];
-    for (uint32_t v : loops[h]) if (pts[v].x < p.x) p = pts[v];
+    for (uint32_t v : loops[h])
+      if (pts[v].x < p.x) p = pts[v];
     size_t owner = outers.size();
-    if (outers.size() == 1) owner = 0;
+    if (outers.size() == 1)
+      owner = 0;
     else
       for (size_t o = 0; o < outers.size(); ++o) {
         const Outer& b = outers[o];
         if (p.x < b.minx || p.x > b.maxx || p.y < b.miny || p.y > b.maxy) continue;
-        if (insideLoop(pts, loops[b.loop], p)) { owner = o; break; }
+        if (insideLoop(pts, loops[b.loop], p)) {
+          owner = o;
+          break;
+        }
       }
-    if (owner == outers.size()) { st.dropped++; continue; }
+    if (owner == outers.size()) {
+      st.dropped++;
+      continue;
+    }
     holesOf[owner].push_back(&loops[h]);
     st.holes++;
   }

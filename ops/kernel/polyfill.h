@@ -8,17 +8,19 @@
 
 namespace gk {
 
-struct P2 { double x = 0, y = 0; };
+struct P2 {
+  double x = 0, y = 0;
+};
 
 struct FillStats {
-  size_t outers = 0;      // loops with positive area (outer boundaries)
-  size_t holes = 0;       // loops with negative area, each bridged into its outer loop
+  size_t outers = 0;  // loops with positive area (outer boundaries)
+  size_t holes = 0;   // loops with negative area, each bridged into its outer loop
   size_t triangles = 0;
-  size_t dropped = 0;     // loops left unfilled: zero area, or a hole inside no outer loop
-  size_t forced = 0;      // ears cut without a clean test (no clean ear was left): the fill may
-                          // overlap itself there
-  size_t tests = 0;       // edges and points looked at by bridge searches and ear tests (the
-                          // work: about proportional to the vertices when the grid does its job)
+  size_t dropped = 0;  // loops left unfilled: zero area, or a hole inside no outer loop
+  size_t forced = 0;   // ears cut without a clean test (no clean ear was left): the fill may
+                       // overlap itself there
+  size_t tests = 0;    // edges and points looked at by bridge searches and ear tests (the
+                       // work: about proportional to the vertices when the grid does its job)
 };
 
 // Triangulates the region bounded by loops (indices into pts). Outer loops run counter-clockwise

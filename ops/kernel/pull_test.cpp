@@ -28,21 +28,25 @@ size_t blockedVertices(const Mesh& part, const Mesh& artefact, V3 dir, double* w
   // u, w, d: an orthonormal frame; a point's shadow is (p.u, p.w), its height p.d.
   const V3 helper = std::fabs(d.x) < 0.6 ? V3{1, 0, 0} : V3{0, 1, 0};
   const V3 u = normalized(cross(d, helper)), w = cross(d, u);
-  struct P { double x, y, h; };
+  struct P {
+    double x, y, h;
+  };
   std::vector<P> pv(nv);
   double umin = INFINITY, wmin = INFINITY, umax = -INFINITY, wmax = -INFINITY;
   for (size_t k = 0; k < nv; k++) {
     const V3& v = artefact.V[k];
     pv[k] = {dot(v, u), dot(v, w), dot(v, d)};
     if (!std::isfinite(pv[k].x + pv[k].y + pv[k].h)) continue;
-    umin = std::min(umin, pv[k].x), umax = std::max(umax, pv[k].x), wmin = std::min(wmin, pv[k].y), wmax = std::max(wmax, pv[k].y);
+    umin = std::min(umin, pv[k].x), umax = std::max(umax, pv[k].x), wmin = std::min(wmin, pv[k].y),
+    wmax = std::max(wmax, pv[k].y);
   }
   if (!(umin <= umax && wmin <= wmax)) return 0;
   // About two vertices a cell, at most 4096 cells a side.
   const double area = std::max((umax - umin) * (wmax - wmin), 1e-300);
   double cs = std::sqrt(2 * area / double(nv));
   cs = std::max({cs, (umax - umin) / 4096, (wmax - wmin) / 4096, 1e-12 * std::max(umax - umin, wmax - wmin), 1e-300});
-  const int gx = std::max(1, int(std::floor((umax - umin) / cs)) + 1), gy = std::max(1, int(std::floor((wmax - wmin) / cs)) + 1);
+  const int gx = std::max(1, int(std::floor((umax - umin) / cs)) + 1),
+            gy = std::max(1, int(std::floor((wmax - wmin) / cs)) + 1);
   auto cellX = [&](double x) { return std::clamp(int(std::floor((x - umin) / cs)), 0, gx - 1); };
   auto cellY = [&](double y) { return std::clamp(int(std::floor((y - wmin) / cs)), 0, gy - 1); };
   // Counting sort of the vertices by cell.
@@ -100,7 +104,8 @@ size_t blockedVertices(const Mesh& part, const Mesh& artefact, V3 dir, double* w
       const int i0 = cellX(tx0), i1 = cellX(tx1), j0 = cellY(ty0), j1 = cellY(ty1);
       bool reaches = false;  // is some block under the triangle's box lower than its top?
       for (int bj = j0 / kBlock; bj <= j1 / kBlock && !reaches; bj++)
-        for (int bi = i0 / kBlock; bi <= i1 / kBlock && !reaches; bi++) reaches = hmax >= blockLowest[size_t(bj) * bgx + bi];
+        for (int bi = i0 / kBlock; bi <= i1 / kBlock && !reaches; bi++)
+          reaches = hmax >= blockLowest[size_t(bj) * bgx + bi];
       if (!reaches) continue;
       const double sgn = area2 > 0 ? 1 : -1;
       const double ex[3] = {ax, bx, cx}, ey[3] = {ay, by, cy};

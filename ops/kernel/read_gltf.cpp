@@ -42,10 +42,22 @@ M4 localMatrix(const tinygltf::Node& n) {
     double x = n.rotation[0], y = n.rotation[1], z = n.rotation[2], w = n.rotation[3];
     const double len = std::sqrt(x * x + y * y + z * z + w * w);
     if (len > 0) x /= len, y /= len, z /= len, w /= len;
-    r = {1 - 2 * (y * y + z * z), 2 * (x * y + z * w),     2 * (x * z - y * w),     0,
-         2 * (x * y - z * w),     1 - 2 * (x * x + z * z), 2 * (y * z + x * w),     0,
-         2 * (x * z + y * w),     2 * (y * z - x * w),     1 - 2 * (x * x + y * y), 0,
-         0, 0, 0, 1};
+    r = {1 - 2 * (y * y + z * z),
+         2 * (x * y + z * w),
+         2 * (x * z - y * w),
+         0,
+         2 * (x * y - z * w),
+         1 - 2 * (x * x + z * z),
+         2 * (y * z + x * w),
+         0,
+         2 * (x * z + y * w),
+         2 * (y * z - x * w),
+         1 - 2 * (x * x + y * y),
+         0,
+         0,
+         0,
+         0,
+         1};
   }
   if (n.scale.size() == 3) s[0] = n.scale[0], s[5] = n.scale[1], s[10] = n.scale[2];
   return mul(t, mul(r, s));
@@ -68,10 +80,14 @@ struct AccessorView {
   double get(size_t i, int k) const {
     const unsigned char* p = base + i * stride;
     switch (componentType) {
-      case TINYGLTF_COMPONENT_TYPE_FLOAT: return loadScalar<float>(p + 4 * k, !kHostLittle);
-      case TINYGLTF_COMPONENT_TYPE_DOUBLE: return loadScalar<double>(p + 8 * k, !kHostLittle);
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return loadScalar<uint32_t>(p + 4 * k, !kHostLittle);
-      case TINYGLTF_COMPONENT_TYPE_INT: return loadScalar<int32_t>(p + 4 * k, !kHostLittle);
+      case TINYGLTF_COMPONENT_TYPE_FLOAT:
+        return loadScalar<float>(p + 4 * k, !kHostLittle);
+      case TINYGLTF_COMPONENT_TYPE_DOUBLE:
+        return loadScalar<double>(p + 8 * k, !kHostLittle);
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+        return loadScalar<uint32_t>(p + 4 * k, !kHostLittle);
+      case TINYGLTF_COMPONENT_TYPE_INT:
+        return loadScalar<int32_t>(p + 4 * k, !kHostLittle);
       case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
         const double v = loadScalar<uint16_t>(p + 2 * k, !kHostLittle);
         return normalized ? v / 65535.0 : v;
@@ -80,7 +96,8 @@ struct AccessorView {
         const double v = loadScalar<int16_t>(p + 2 * k, !kHostLittle);
         return normalized ? std::max(v / 32767.0, -1.0) : v;
       }
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? p[k] / 255.0 : p[k];
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        return normalized ? p[k] / 255.0 : p[k];
       case TINYGLTF_COMPONENT_TYPE_BYTE: {
         const double v = static_cast<int8_t>(p[k]);
         return normalized ? std::max(v / 127.0, -1.0) : v;
@@ -95,14 +112,17 @@ AccessorView viewAccessor(const Ctx& c, const tinygltf::Model& model, int index,
   if (index < 0 || static_cast<size_t>(index) >= model.accessors.size()) c.fail(name + " does not exist");
   const tinygltf::Accessor& a = model.accessors[static_cast<size_t>(index)];
   if (a.sparse.isSparse) c.fail(name + " is sparse (not supported)");
-  if (a.bufferView < 0 || static_cast<size_t>(a.bufferView) >= model.bufferViews.size()) c.fail(name + " has no buffer view");
+  if (a.bufferView < 0 || static_cast<size_t>(a.bufferView) >= model.bufferViews.size())
+    c.fail(name + " has no buffer view");
   const tinygltf::BufferView& bv = model.bufferViews[static_cast<size_t>(a.bufferView)];
-  if (bv.buffer < 0 || static_cast<size_t>(bv.buffer) >= model.buffers.size()) c.fail(name + ": buffer view refers to a missing buffer");
+  if (bv.buffer < 0 || static_cast<size_t>(bv.buffer) >= model.buffers.size())
+    c.fail(name + ": buffer view refers to a missing buffer");
   const tinygltf::Buffer& buf = model.buffers[static_cast<size_t>(bv.buffer)];
   const int csize = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(a.componentType));
   const int ncomp = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type));
   if (csize <= 0 || ncomp <= 0) c.fail(name + " has an unknown component type or element type");
-  if (ncomp != wantComponents) c.fail(name + " has " + std::to_string(ncomp) + " components, expected " + std::to_string(wantComponents));
+  if (ncomp != wantComponents)
+    c.fail(name + " has " + std::to_string(ncomp) + " components, expected " + std::to_string(wantComponents));
   const size_t elem = size_t(csize) * size_t(ncomp);
   const size_t stride = bv.byteStride ? bv.byteStride : elem;
   if (stride < elem) c.fail(name + ": byte stride smaller than an element");
@@ -130,7 +150,8 @@ bool requiredExtensionOk(const std::string& ext) {
          ext == "KHR_lights_punctual";
 }
 
-bool noImageLoader(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+bool noImageLoader(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
+                   void*) {
   return true;  // images are not needed; never decode them
 }
 
@@ -138,11 +159,11 @@ bool noImageLoader(tinygltf::Image*, const int, std::string*, std::string*, int,
 // folder (after resolving `..` and symlinks), so "uri": "../../etc/hostname" reads nothing. The
 // first refused path is kept for the message. No `~` or $VAR expansion of URIs either.
 struct GltfFolder {
-  fs::path base;         // resolved folder of the .gltf / .glb
-  std::string escaped;   // the first path refused
-  int dir = -1;          // the folder's handle: buffers are opened below it, following no symlink
-  size_t maxBytes = 0;   // the memory a buffer may take (0: no limit)
-  std::string refused;   // why the first buffer that could not be read was refused
+  fs::path base;        // resolved folder of the .gltf / .glb
+  std::string escaped;  // the first path refused
+  int dir = -1;         // the folder's handle: buffers are opened below it, following no symlink
+  size_t maxBytes = 0;  // the memory a buffer may take (0: no limit)
+  std::string refused;  // why the first buffer that could not be read was refused
 };
 
 bool insideGltfFolder(const std::string& path, void* user) {
@@ -183,8 +204,8 @@ bool gltfReadFile(std::vector<unsigned char>* out, std::string* err, const std::
   const std::string why = notRegular(fd.get(), &st);
   if (!why.empty()) return refuse(why);
   if (g->maxBytes && uint64_t(st.st_size) > g->maxBytes)
-    throw MemoryLimitError("cannot read buffer '" + excerpt(path, 200) + "': its " + std::to_string(uint64_t(st.st_size) >> 20) +
-                           " MB would pass --max-memory");
+    throw MemoryLimitError("cannot read buffer '" + excerpt(path, 200) + "': its " +
+                           std::to_string(uint64_t(st.st_size) >> 20) + " MB would pass --max-memory");
   out->resize(size_t(st.st_size));
   size_t got = 0;
   if (!readAll(fd.get(), reinterpret_cast<char*>(out->data()), out->size(), got)) return refuse(std::strerror(errno));
@@ -204,8 +225,8 @@ std::string firstLine(std::string s) {
   return excerpt(s, 200);
 }
 
-void addPrimitive(const Ctx& c, const tinygltf::Model& model, const tinygltf::Primitive& prim, const M4& world, Mesh& out,
-                  size_t& skipped) {
+void addPrimitive(const Ctx& c, const tinygltf::Model& model, const tinygltf::Primitive& prim, const M4& world,
+                  Mesh& out, size_t& skipped) {
   int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
   if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
     ++skipped;
@@ -213,7 +234,10 @@ void addPrimitive(const Ctx& c, const tinygltf::Model& model, const tinygltf::Pr
   }
   if (prim.extensions.count("KHR_draco_mesh_compression")) c.fail("Draco-compressed primitives are not supported");
   auto pos = prim.attributes.find("POSITION");
-  if (pos == prim.attributes.end()) { ++skipped; return; }
+  if (pos == prim.attributes.end()) {
+    ++skipped;
+    return;
+  }
   const AccessorView P = viewAccessor(c, model, pos->second, 3, "POSITION");
   if (P.count == 0) return;
   if (out.V.size() + P.count > std::numeric_limits<uint32_t>::max()) c.fail("too many vertices");
@@ -229,8 +253,8 @@ void addPrimitive(const Ctx& c, const tinygltf::Model& model, const tinygltf::Pr
     for (size_t i = 0; i < I.count; ++i) {
       const double v = I.get(i, 0);
       if (v < 0 || v >= static_cast<double>(P.count))
-        c.fail("index accessor " + std::to_string(prim.indices) + " refers to vertex " + std::to_string(static_cast<long long>(v)) +
-               " of " + std::to_string(P.count));
+        c.fail("index accessor " + std::to_string(prim.indices) + " refers to vertex " +
+               std::to_string(static_cast<long long>(v)) + " of " + std::to_string(P.count));
       idx.push_back(static_cast<uint32_t>(v));
     }
   } else {
@@ -246,8 +270,10 @@ void addPrimitive(const Ctx& c, const tinygltf::Model& model, const tinygltf::Pr
     for (size_t i = 0; i + 2 < idx.size(); i += 3) emit(idx[i], idx[i + 1], idx[i + 2]);
   } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
     for (size_t i = 0; i + 2 < idx.size(); ++i)
-      if (i & 1) emit(idx[i + 1], idx[i], idx[i + 2]);
-      else emit(idx[i], idx[i + 1], idx[i + 2]);
+      if (i & 1)
+        emit(idx[i + 1], idx[i], idx[i + 2]);
+      else
+        emit(idx[i], idx[i + 1], idx[i + 2]);
   } else {
     for (size_t i = 1; i + 1 < idx.size(); ++i) emit(idx[0], idx[i], idx[i + 1]);
   }
@@ -266,7 +292,8 @@ Mesh readGltf(const Ctx& c, std::string_view data, bool binary) {
     const uint32_t jsonType = loadScalar<uint32_t>(u + 16, !kHostLittle);
     if (version != 2) c.fail("GLB version " + std::to_string(version) + " is not supported (only glTF 2.0)");
     if (length > data.size())
-      c.fail("truncated GLB (header says " + std::to_string(length) + " bytes, file holds " + std::to_string(data.size()) + ")");
+      c.fail("truncated GLB (header says " + std::to_string(length) + " bytes, file holds " +
+             std::to_string(data.size()) + ")");
     if (jsonType != 0x4E4F534Au || uint64_t(jsonLen) + 20 > length) c.fail("malformed GLB (bad JSON chunk)");
     if (uint64_t(jsonLen) + 20 + 8 <= length) {
       const uint32_t binLen = loadScalar<uint32_t>(u + 20 + jsonLen, !kHostLittle);
@@ -280,13 +307,15 @@ Mesh readGltf(const Ctx& c, std::string_view data, bool binary) {
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(noImageLoader, nullptr);
   const std::string baseDir = fs::path(c.path).parent_path().string();
-  GltfFolder folder{resolvePath(baseDir.empty() ? fs::path(".") : fs::path(baseDir)), {}, c.in->dir.get(), c.maxBytes, {}};
+  GltfFolder folder{
+      resolvePath(baseDir.empty() ? fs::path(".") : fs::path(baseDir)), {}, c.in->dir.get(), c.maxBytes, {}};
   // URIs are relative to the folder of the path as given; when that is not the folder the file
   // was opened in (the path is a symlink to a file elsewhere), that folder is opened now.
   Fd ownDir;
   {
     struct stat a, b;
-    if (folder.dir < 0 || ::fstat(folder.dir, &a) != 0 || ::stat(folder.base.c_str(), &b) != 0 || !(idOf(a) == idOf(b))) {
+    if (folder.dir < 0 || ::fstat(folder.dir, &a) != 0 || ::stat(folder.base.c_str(), &b) != 0 ||
+        !(idOf(a) == idOf(b))) {
       ownDir = Fd(::open(folder.base.c_str(), O_PATH | O_DIRECTORY | O_CLOEXEC));
       folder.dir = ownDir.get();
     }
@@ -298,7 +327,8 @@ Mesh readGltf(const Ctx& c, std::string_view data, bool binary) {
   try {
     ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(data.data()),
                                               static_cast<unsigned int>(data.size()), baseDir)
-                : loader.LoadASCIIFromString(&model, &err, &warn, data.data(), static_cast<unsigned int>(data.size()), baseDir);
+                : loader.LoadASCIIFromString(&model, &err, &warn, data.data(), static_cast<unsigned int>(data.size()),
+                                             baseDir);
   } catch (const GeomError&) {
     throw;
   } catch (const std::exception& ex) {
@@ -306,11 +336,13 @@ Mesh readGltf(const Ctx& c, std::string_view data, bool binary) {
   }
   if (!folder.refused.empty()) c.fail(folder.refused);
   if (!folder.escaped.empty() && fs::exists(folder.escaped))  // tinygltf also looks for a missing file in ./
-    c.fail("refers to '" + excerpt(folder.escaped, 200) + "', outside the glTF file's folder (external files must be beside it or below)");
+    c.fail("refers to '" + excerpt(folder.escaped, 200) +
+           "', outside the glTF file's folder (external files must be beside it or below)");
   if (!ok && err.find("Failed to decode 'uri'") != std::string::npos)
     c.fail("malformed glTF: a buffer's data URI is not valid base64 or does not hold its byteLength bytes");
   if (const size_t nf = err.find("File not found : "); !ok && nf != std::string::npos)
-    c.fail("refers to '" + excerpt(firstLine(err.substr(nf + 17)), 200) + "', which is missing (no such file in the glTF file's folder)");
+    c.fail("refers to '" + excerpt(firstLine(err.substr(nf + 17)), 200) +
+           "', which is missing (no such file in the glTF file's folder)");
   if (!ok) c.fail("malformed glTF: " + (err.empty() ? std::string("unknown error") : firstLine(err)));
   for (const auto& ext : model.extensionsRequired)
     if (!requiredExtensionOk(ext)) c.fail("requires glTF extension " + excerpt(ext, 60) + ", which is not supported");
@@ -318,14 +350,18 @@ Mesh readGltf(const Ctx& c, std::string_view data, bool binary) {
   Mesh out;
   size_t skipped = 0;
   std::vector<char> visited(model.nodes.size(), 0);
-  struct Item { int node; M4 world; };
+  struct Item {
+    int node;
+    M4 world;
+  };
   std::vector<Item> stack;
   auto pushRoots = [&](const std::vector<int>& roots) {
     for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.push_back({*it, kGltfToMm});
   };
   if (!model.scenes.empty()) {
     const size_t s = model.defaultScene >= 0 && static_cast<size_t>(model.defaultScene) < model.scenes.size()
-                         ? static_cast<size_t>(model.defaultScene) : 0;
+                         ? static_cast<size_t>(model.defaultScene)
+                         : 0;
     pushRoots(model.scenes[s].nodes);
   } else if (!model.nodes.empty()) {
     std::vector<char> isChild(model.nodes.size(), 0);
@@ -343,18 +379,23 @@ Mesh readGltf(const Ctx& c, std::string_view data, bool binary) {
   while (!stack.empty()) {
     const Item it = stack.back();
     stack.pop_back();
-    if (it.node < 0 || static_cast<size_t>(it.node) >= model.nodes.size()) c.fail("a scene refers to node " + std::to_string(it.node) + ", which does not exist");
+    if (it.node < 0 || static_cast<size_t>(it.node) >= model.nodes.size())
+      c.fail("a scene refers to node " + std::to_string(it.node) + ", which does not exist");
     if (visited[static_cast<size_t>(it.node)]) continue;  // a node used twice (or a cycle) is read once
     visited[static_cast<size_t>(it.node)] = 1;
     const tinygltf::Node& n = model.nodes[static_cast<size_t>(it.node)];
     const M4 world = mul(it.world, localMatrix(n));
     if (n.mesh >= 0) {
-      if (static_cast<size_t>(n.mesh) >= model.meshes.size()) c.fail("node " + std::to_string(it.node) + " refers to a missing mesh");
-      for (const auto& prim : model.meshes[static_cast<size_t>(n.mesh)].primitives) addPrimitive(c, model, prim, world, out, skipped);
+      if (static_cast<size_t>(n.mesh) >= model.meshes.size())
+        c.fail("node " + std::to_string(it.node) + " refers to a missing mesh");
+      for (const auto& prim : model.meshes[static_cast<size_t>(n.mesh)].primitives)
+        addPrimitive(c, model, prim, world, out, skipped);
     }
     for (auto ch = n.children.rbegin(); ch != n.children.rend(); ++ch) stack.push_back({*ch, world});
   }
-  if (skipped) c.warn("skipped " + plural(skipped, "primitive", "primitives") + " without triangles (points, lines or no POSITION)");
+  if (skipped)
+    c.warn("skipped " + plural(skipped, "primitive", "primitives") +
+           " without triangles (points, lines or no POSITION)");
   return out;
 }
 

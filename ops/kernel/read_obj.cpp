@@ -52,14 +52,19 @@ Mesh readObj(const Ctx& c, std::string_view data) {
         if (q == le || *q == '#') break;
         const char* tok = q;
         long long idx;
-        if (!parseInt(q, le, idx)) failAt(line, "bad face index '" + excerpt(std::string_view(tok, tokenEnd(tok, le) - tok)) + "'");
+        if (!parseInt(q, le, idx))
+          failAt(line, "bad face index '" + excerpt(std::string_view(tok, tokenEnd(tok, le) - tok)) + "'");
         if (q < le && !isBlank(*q) && *q != '/')
           failAt(line, "bad face index '" + excerpt(std::string_view(tok, tokenEnd(tok, le) - tok)) + "'");
         while (q < le && !isBlank(*q)) ++q;  // the /vt/vn part
         if (idx == 0) failAt(line, "face index 0 (OBJ indices start at 1)");
         if (idx > 0) {
-          if (uint64_t(idx) > std::numeric_limits<uint32_t>::max()) failAt(line, "face index " + std::to_string(idx) + " is too large");
-          if (uint64_t(idx) > maxIndex) { maxIndex = uint64_t(idx); maxIndexAt = line; }
+          if (uint64_t(idx) > std::numeric_limits<uint32_t>::max())
+            failAt(line, "face index " + std::to_string(idx) + " is too large");
+          if (uint64_t(idx) > maxIndex) {
+            maxIndex = uint64_t(idx);
+            maxIndexAt = line;
+          }
           poly.push_back(static_cast<uint32_t>(idx - 1));
         } else {
           if (-idx > static_cast<long long>(m.V.size()))
@@ -68,8 +73,10 @@ Mesh readObj(const Ctx& c, std::string_view data) {
           poly.push_back(static_cast<uint32_t>(static_cast<long long>(m.V.size()) + idx));
         }
       }
-      if (poly.size() < 3) ++shortFaces;
-      else addFan(m.F, poly);
+      if (poly.size() < 3)
+        ++shortFaces;
+      else
+        addFan(m.F, poly);
     }
     // vt, vn, vp, g, o, s, usemtl, mtllib, l, p, ...: not geometry we need
   }

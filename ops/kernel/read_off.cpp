@@ -54,12 +54,14 @@ Mesh readOff(const Ctx& c, std::string_view data) {
   const size_t rest = static_cast<size_t>(e - p);
   if (static_cast<unsigned long long>(nv) > rest / 6 + 1 || static_cast<unsigned long long>(nf) > rest / 2 + 1)
     c.fail("truncated OFF (header says " + plural(static_cast<size_t>(nv), "vertex", "vertices") + " and " +
-           plural(static_cast<size_t>(nf), "face", "faces") + ", the file is only " + std::to_string(data.size()) + " bytes)");
+           plural(static_cast<size_t>(nf), "face", "faces") + ", the file is only " + std::to_string(data.size()) +
+           " bytes)");
   Mesh m;
   m.V.reserve(static_cast<size_t>(nv));
   m.F.reserve(static_cast<size_t>(nf));
   for (long long i = 0; i < nv; ++i) {
-    if (!nextLine()) c.fail("truncated OFF (header says " + std::to_string(nv) + " vertices, file holds " + std::to_string(i) + ")");
+    if (!nextLine())
+      c.fail("truncated OFF (header says " + std::to_string(nv) + " vertices, file holds " + std::to_string(i) + ")");
     double xyz[3];
     q = ls;
     for (double& x : xyz) {
@@ -71,7 +73,8 @@ Mesh readOff(const Ctx& c, std::string_view data) {
   std::vector<uint32_t> poly;
   size_t shortFaces = 0;
   for (long long i = 0; i < nf; ++i) {
-    if (!nextLine()) c.fail("truncated OFF (header says " + std::to_string(nf) + " faces, file holds " + std::to_string(i) + ")");
+    if (!nextLine())
+      c.fail("truncated OFF (header says " + std::to_string(nf) + " faces, file holds " + std::to_string(i) + ")");
     q = ls;
     long long n;
     if (!parseInt(q, le, n) || n < 0) failAt(ls, "a face must start with its vertex count");
@@ -81,11 +84,14 @@ Mesh readOff(const Ctx& c, std::string_view data) {
       q = skipBlank(q, le);
       if (!parseInt(q, le, idx)) failAt(ls, "face has fewer indices than its count says");
       if (idx < 0 || idx >= nv)
-        failAt(ls, "face index " + std::to_string(idx) + " out of range (" + plural(static_cast<size_t>(nv), "vertex", "vertices") + ")");
+        failAt(ls, "face index " + std::to_string(idx) + " out of range (" +
+                       plural(static_cast<size_t>(nv), "vertex", "vertices") + ")");
       poly.push_back(static_cast<uint32_t>(idx));
     }
-    if (poly.size() < 3) ++shortFaces;
-    else addFan(m.F, poly);
+    if (poly.size() < 3)
+      ++shortFaces;
+    else
+      addFan(m.F, poly);
   }
   if (shortFaces) c.warn("skipped " + plural(shortFaces, "face", "faces") + " with fewer than 3 vertices");
   return m;

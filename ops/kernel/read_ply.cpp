@@ -9,21 +9,32 @@ enum class PlyType { I8, U8, I16, U16, I32, U32, F32, F64 };
 
 bool plyTypeOf(std::string_view s, PlyType& t) {
   static const std::pair<const char*, PlyType> names[] = {
-      {"char", PlyType::I8},     {"int8", PlyType::I8},    {"uchar", PlyType::U8},   {"uint8", PlyType::U8},
-      {"short", PlyType::I16},   {"int16", PlyType::I16},  {"ushort", PlyType::U16}, {"uint16", PlyType::U16},
-      {"int", PlyType::I32},     {"int32", PlyType::I32},  {"uint", PlyType::U32},   {"uint32", PlyType::U32},
-      {"float", PlyType::F32},   {"float32", PlyType::F32}, {"double", PlyType::F64}, {"float64", PlyType::F64}};
+      {"char", PlyType::I8},   {"int8", PlyType::I8},     {"uchar", PlyType::U8},   {"uint8", PlyType::U8},
+      {"short", PlyType::I16}, {"int16", PlyType::I16},   {"ushort", PlyType::U16}, {"uint16", PlyType::U16},
+      {"int", PlyType::I32},   {"int32", PlyType::I32},   {"uint", PlyType::U32},   {"uint32", PlyType::U32},
+      {"float", PlyType::F32}, {"float32", PlyType::F32}, {"double", PlyType::F64}, {"float64", PlyType::F64}};
   for (auto& [n, ty] : names)
-    if (s == n) { t = ty; return true; }
+    if (s == n) {
+      t = ty;
+      return true;
+    }
   return false;
 }
 
 size_t plySize(PlyType t) {
   switch (t) {
-    case PlyType::I8: case PlyType::U8: return 1;
-    case PlyType::I16: case PlyType::U16: return 2;
-    case PlyType::I32: case PlyType::U32: case PlyType::F32: return 4;
-    case PlyType::F64: return 8;
+    case PlyType::I8:
+    case PlyType::U8:
+      return 1;
+    case PlyType::I16:
+    case PlyType::U16:
+      return 2;
+    case PlyType::I32:
+    case PlyType::U32:
+    case PlyType::F32:
+      return 4;
+    case PlyType::F64:
+      return 8;
   }
   return 1;
 }
@@ -59,14 +70,30 @@ struct PlyBinary {
     if (remaining() < n) c.fail("truncated PLY (the file ends inside element '" + *where + "')");
     double v = 0;
     switch (t) {
-      case PlyType::I8: v = static_cast<int8_t>(*p); break;
-      case PlyType::U8: v = *p; break;
-      case PlyType::I16: v = loadScalar<int16_t>(p, swap); break;
-      case PlyType::U16: v = loadScalar<uint16_t>(p, swap); break;
-      case PlyType::I32: v = loadScalar<int32_t>(p, swap); break;
-      case PlyType::U32: v = loadScalar<uint32_t>(p, swap); break;
-      case PlyType::F32: v = loadScalar<float>(p, swap); break;
-      case PlyType::F64: v = loadScalar<double>(p, swap); break;
+      case PlyType::I8:
+        v = static_cast<int8_t>(*p);
+        break;
+      case PlyType::U8:
+        v = *p;
+        break;
+      case PlyType::I16:
+        v = loadScalar<int16_t>(p, swap);
+        break;
+      case PlyType::U16:
+        v = loadScalar<uint16_t>(p, swap);
+        break;
+      case PlyType::I32:
+        v = loadScalar<int32_t>(p, swap);
+        break;
+      case PlyType::U32:
+        v = loadScalar<uint32_t>(p, swap);
+        break;
+      case PlyType::F32:
+        v = loadScalar<float>(p, swap);
+        break;
+      case PlyType::F64:
+        v = loadScalar<double>(p, swap);
+        break;
     }
     p += n;
     return v;
@@ -74,8 +101,7 @@ struct PlyBinary {
   // Fails fast when a list claims more items than the file can hold.
   void needItems(double count, PlyType item) {
     if (count > static_cast<double>(remaining() / plySize(item)))
-      c.fail("truncated PLY (a list in element '" + *where + "' claims " + countText(count) +
-             " items)");
+      c.fail("truncated PLY (a list in element '" + *where + "' claims " + countText(count) + " items)");
   }
 };
 
@@ -97,8 +123,7 @@ struct PlyAscii {
   }
   void needItems(double count, PlyType) {
     if (count > static_cast<double>(remaining()))
-      c.fail("truncated PLY (a list in element '" + *where + "' claims " + countText(count) +
-             " items)");
+      c.fail("truncated PLY (a list in element '" + *where + "' claims " + countText(count) + " items)");
   }
 };
 
@@ -142,10 +167,14 @@ PlyHeader readPlyHeader(const Ctx& c, std::string_view data) {
     }
     if (w[0] == "format") {
       if (w.size() < 2) bad(line, "'format' needs a format name");
-      if (w[1] == "ascii") h.format = PlyHeader::Ascii;
-      else if (w[1] == "binary_little_endian") h.format = PlyHeader::BinaryLE;
-      else if (w[1] == "binary_big_endian") h.format = PlyHeader::BinaryBE;
-      else bad(line, "unknown format '" + excerpt(w[1]) + "'");
+      if (w[1] == "ascii")
+        h.format = PlyHeader::Ascii;
+      else if (w[1] == "binary_little_endian")
+        h.format = PlyHeader::BinaryLE;
+      else if (w[1] == "binary_big_endian")
+        h.format = PlyHeader::BinaryBE;
+      else
+        bad(line, "unknown format '" + excerpt(w[1]) + "'");
       haveFormat = true;
     } else if (w[0] == "element") {
       if (w.size() != 3) bad(line, "'element' needs a name and a count");
@@ -163,7 +192,8 @@ PlyHeader readPlyHeader(const Ctx& c, std::string_view data) {
       if (w.size() == 5 && w[1] == "list") {
         pr.list = true;
         if (!plyTypeOf(w[2], pr.countType) || !plyTypeOf(w[3], pr.type)) bad(line, "unknown property type");
-        if (pr.countType == PlyType::F32 || pr.countType == PlyType::F64) bad(line, "a list count must be an integer type");
+        if (pr.countType == PlyType::F32 || pr.countType == PlyType::F64)
+          bad(line, "a list count must be an integer type");
         pr.name = std::string(w[4]);
       } else if (w.size() == 3) {
         if (!plyTypeOf(w[1], pr.type)) bad(line, "unknown property type '" + excerpt(w[1]) + "'");
@@ -203,11 +233,14 @@ Mesh readPlyBody(const Ctx& c, const PlyHeader& h, Src& src, size_t minBytesPerV
     if (el.props.empty() || el.count == 0) continue;
     // Plausibility: each element needs at least this many bytes.
     size_t minBytes = 0;
-    for (const auto& pr : el.props) minBytes += minBytesPerValue ? minBytesPerValue : plySize(pr.list ? pr.countType : pr.type);
+    for (const auto& pr : el.props)
+      minBytes += minBytesPerValue ? minBytesPerValue : plySize(pr.list ? pr.countType : pr.type);
     if (el.count > src.remaining() / std::max<size_t>(minBytes, 1) + 1)
       c.fail("truncated PLY (header says " + std::to_string(el.count) + " elements '" + el.name +
-             "', the rest of the file has room for at most " + std::to_string(src.remaining() / std::max<size_t>(minBytes, 1)) + ")");
-    const size_t reserve = static_cast<size_t>(std::min<uint64_t>(el.count, src.remaining() / std::max<size_t>(minBytes, 1) + 1));
+             "', the rest of the file has room for at most " +
+             std::to_string(src.remaining() / std::max<size_t>(minBytes, 1)) + ")");
+    const size_t reserve =
+        static_cast<size_t>(std::min<uint64_t>(el.count, src.remaining() / std::max<size_t>(minBytes, 1) + 1));
 
     if (el.name == "vertex") {
       if (haveVertices) c.fail("PLY has two 'vertex' elements");
@@ -216,9 +249,12 @@ Mesh readPlyBody(const Ctx& c, const PlyHeader& h, Src& src, size_t minBytesPerV
       for (int k = 0; k < static_cast<int>(el.props.size()); ++k) {
         const auto& pr = el.props[k];
         if (pr.list) continue;
-        if (pr.name == "x") ix = k;
-        else if (pr.name == "y") iy = k;
-        else if (pr.name == "z") iz = k;
+        if (pr.name == "x")
+          ix = k;
+        else if (pr.name == "y")
+          iy = k;
+        else if (pr.name == "z")
+          iz = k;
       }
       if (ix < 0 || iy < 0 || iz < 0) c.fail("PLY 'vertex' element has no x, y and z properties");
       if (el.count > std::numeric_limits<uint32_t>::max()) c.fail("PLY has too many vertices");
@@ -235,9 +271,12 @@ Mesh readPlyBody(const Ctx& c, const PlyHeader& h, Src& src, size_t minBytesPerV
             continue;
           }
           const double x = src.read(pr.type);
-          if (k == ix) v.x = x;
-          else if (k == iy) v.y = x;
-          else if (k == iz) v.z = x;
+          if (k == ix)
+            v.x = x;
+          else if (k == iy)
+            v.y = x;
+          else if (k == iz)
+            v.z = x;
         }
         m.V.push_back(v);
       }
@@ -251,11 +290,17 @@ Mesh readPlyBody(const Ctx& c, const PlyHeader& h, Src& src, size_t minBytesPerV
       for (uint64_t i = 0; i < el.count; ++i) {
         for (int k = 0; k < static_cast<int>(el.props.size()); ++k) {
           const auto& pr = el.props[k];
-          if (!pr.list) { src.read(pr.type); continue; }
+          if (!pr.list) {
+            src.read(pr.type);
+            continue;
+          }
           const double n = src.read(pr.countType);
           if (n < 0) c.fail("PLY element '" + el.name + "' has a negative list count");
           src.needItems(n, pr.type);
-          if (k != ii) { for (double j = 0; j < n; ++j) src.read(pr.type); continue; }
+          if (k != ii) {
+            for (double j = 0; j < n; ++j) src.read(pr.type);
+            continue;
+          }
           if (!strips) {
             poly.clear();
             for (double j = 0; j < n; ++j) {
@@ -265,8 +310,10 @@ Mesh readPlyBody(const Ctx& c, const PlyHeader& h, Src& src, size_t minBytesPerV
               anyIndex = true;
               poly.push_back(static_cast<uint32_t>(idx));
             }
-            if (poly.size() < 3) ++shortFaces;
-            else addFan(m.F, poly);
+            if (poly.size() < 3)
+              ++shortFaces;
+            else
+              addFan(m.F, poly);
           } else {
             // A strip: -1 restarts; triangle k of a run is (s[k], s[k+1], s[k+2]), odd ones reversed.
             strip.clear();
@@ -282,7 +329,10 @@ Mesh readPlyBody(const Ctx& c, const PlyHeader& h, Src& src, size_t minBytesPerV
             };
             for (double j = 0; j < n; ++j) {
               const long long idx = toIndex(src.read(pr.type), el.name);
-              if (idx == -1 || idx == 4294967295LL) { flush(); continue; }  // -1, also as uint32
+              if (idx == -1 || idx == 4294967295LL) {
+                flush();
+                continue;
+              }  // -1, also as uint32
               if (idx < 0) c.fail("PLY tristrip has a negative vertex index (" + std::to_string(idx) + ")");
               maxIndex = std::max<uint64_t>(maxIndex, static_cast<uint64_t>(idx));
               anyIndex = true;
@@ -295,7 +345,10 @@ Mesh readPlyBody(const Ctx& c, const PlyHeader& h, Src& src, size_t minBytesPerV
     } else {
       for (uint64_t i = 0; i < el.count; ++i)
         for (const auto& pr : el.props) {
-          if (!pr.list) { src.read(pr.type); continue; }
+          if (!pr.list) {
+            src.read(pr.type);
+            continue;
+          }
           const double n = src.read(pr.countType);
           if (n < 0) c.fail("PLY element '" + el.name + "' has a negative list count");
           src.needItems(n, pr.type);

@@ -20,7 +20,9 @@ namespace {
 // Owns the scene and releases it however render() leaves.
 struct SceneHandle {
   RTCScene s = nullptr;
-  ~SceneHandle() { if (s) rtcReleaseScene(s); }
+  ~SceneHandle() {
+    if (s) rtcReleaseScene(s);
+  }
 };
 
 void addPart(RTCDevice dev, RTCScene scene, const Mesh& m, unsigned id) {
@@ -30,8 +32,10 @@ void addPart(RTCDevice dev, RTCScene scene, const Mesh& m, unsigned id) {
       if (i >= m.V.size()) throw GeomError("render: a part has a triangle that refers to a missing vertex");
   RTCGeometry g = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_TRIANGLE);
   // float3 with a 16-byte stride, so Embree's 16-byte loads stay inside the buffer.
-  auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 16, m.V.size()));
-  auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 12, m.F.size()));
+  auto* vb =
+      static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 16, m.V.size()));
+  auto* ib =
+      static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 12, m.F.size()));
   if (!vb || !ib) {
     rtcReleaseGeometry(g);
     throw GeomError("Embree: cannot allocate the render buffers");
@@ -66,7 +70,9 @@ inline uint8_t toSrgb(double lin) {
 bool finite(V3 p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 // The camera's right, up and back (towards the eye) unit vectors.
-struct Frame { V3 right, up, back; };
+struct Frame {
+  V3 right, up, back;
+};
 Frame cameraFrame(const Camera& c) {
   const V3 back = normalized(c.eye - c.target);
   const V3 right = normalized(cross(c.up, back));
@@ -80,7 +86,8 @@ Camera fitCamera(Camera cam, const Box& box, double aspect) {
   if (box.empty()) throw GeomError("render: nothing to draw (no triangles)");
   if (!(norm(cam.up) > 0) || !finite(cam.up)) cam.up = {0, 0, 1};
   cam.up = normalized(cam.up);
-  if (!(cam.fovDeg > 1 && cam.fovDeg < 170)) throw GeomError("render: the field of view must lie between 1 and 170 degrees");
+  if (!(cam.fovDeg > 1 && cam.fovDeg < 170))
+    throw GeomError("render: the field of view must lie between 1 and 170 degrees");
   const V3 centre = (box.min + box.max) * 0.5;
   if (!finite(cam.target)) cam.target = centre;
   if (finite(cam.eye)) return cam;
@@ -92,7 +99,8 @@ Camera fitCamera(Camera cam, const Box& box, double aspect) {
     front = normalized(front - cam.up * dot(front, cam.up));
     const V3 side = cross(cam.up, front);  // to the right of a viewer looking along -front
     const double az = 35 * M_PI / 180, el = 25 * M_PI / 180;
-    const V3 toEye = front * (std::cos(el) * std::cos(az)) + side * (std::cos(el) * std::sin(az)) + cam.up * std::sin(el);
+    const V3 toEye =
+        front * (std::cos(el) * std::cos(az)) + side * (std::cos(el) * std::sin(az)) + cam.up * std::sin(el);
     dir = -toEye;
   }
   cam.dir = normalized(dir);
@@ -115,7 +123,8 @@ Camera fitCamera(Camera cam, const Box& box, double aspect) {
 
 Image render(const std::vector<RenderPart>& parts, const Camera& camIn, int width, int height) {
   if (width < 16 || height < 16 || width > 4096 || height > 4096)
-    throw GeomError("render: the picture must be 16 to 4096 pixels a side, not " + std::to_string(width) + "x" + std::to_string(height));
+    throw GeomError("render: the picture must be 16 to 4096 pixels a side, not " + std::to_string(width) + "x" +
+                    std::to_string(height));
   Box box;
   for (const RenderPart& p : parts) {
     if (!p.mesh) throw GeomError("render: a part has no mesh");
@@ -136,7 +145,10 @@ Image render(const std::vector<RenderPart>& parts, const Camera& camIn, int widt
   rtcSetSceneBuildQuality(sh.s, RTC_BUILD_QUALITY_LOW);
   rtcSetSceneFlags(sh.s, RTC_SCENE_FLAG_COMPACT);
   for (size_t k = 0; k < parts.size(); ++k) addPart(dev, sh.s, *parts[k].mesh, unsigned(k));
-  { FpTrapsOff fpOff; rtcCommitScene(sh.s); }
+  {
+    FpTrapsOff fpOff;
+    rtcCommitScene(sh.s);
+  }
   if (rtcGetDeviceError(dev) != RTC_ERROR_NONE) throw GeomError("Embree: cannot build the render scene");
 
   // Lights in the camera's frame: a key from the upper left behind the viewer (it casts the
@@ -175,7 +187,10 @@ Image render(const std::vector<RenderPart>& parts, const Camera& camIn, int widt
           rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID, rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
         }
         rtcInitIntersectContext(&ctx);
-        { FpTrapsOff fpOff; rtcIntersect8(valid, sh.s, &ctx, &rh); }
+        {
+          FpTrapsOff fpOff;
+          rtcIntersect8(valid, sh.s, &ctx, &rh);
+        }
         for (int k = 0; k < 8; ++k) {
           svalid[k] = 0;
           if (!valid[k] || rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
@@ -187,10 +202,14 @@ Image render(const std::vector<RenderPart>& parts, const Camera& camIn, int widt
           svalid[k] = -1;
           sr.org_x[k] = float(o.x), sr.org_y[k] = float(o.y), sr.org_z[k] = float(o.z);
           sr.dir_x[k] = float(key.x), sr.dir_y[k] = float(key.y), sr.dir_z[k] = float(key.z);
-          sr.tnear[k] = 0, sr.tfar[k] = INFINITY, sr.time[k] = 0, sr.mask[k] = 0xFFFFFFFFu, sr.id[k] = 0, sr.flags[k] = 0;
+          sr.tnear[k] = 0, sr.tfar[k] = INFINITY, sr.time[k] = 0, sr.mask[k] = 0xFFFFFFFFu, sr.id[k] = 0,
+          sr.flags[k] = 0;
         }
         rtcInitIntersectContext(&ctx);
-        { FpTrapsOff fpOff; rtcOccluded8(svalid, sh.s, &ctx, &sr); }
+        {
+          FpTrapsOff fpOff;
+          rtcOccluded8(svalid, sh.s, &ctx, &sr);
+        }
         for (int k = 0; k < 8; ++k) {
           if (!valid[k]) continue;
           const size_t x = 4 * bx + size_t(k & 3), y = 2 * yy + size_t(k >> 2), px = y * W + x;
@@ -225,7 +244,8 @@ Image render(const std::vector<RenderPart>& parts, const Camera& camIn, int widt
         const size_t px = y * W + x;
         const float t = depth[px];
         const int id = ids[px];
-        const size_t nb[4] = {x > 0 ? px - 1 : px, x + 1 < W ? px + 1 : px, y > 0 ? px - W : px, y + 1 < H ? px + W : px};
+        const size_t nb[4] = {x > 0 ? px - 1 : px, x + 1 < W ? px + 1 : px, y > 0 ? px - W : px,
+                              y + 1 < H ? px + W : px};
         for (size_t q : nb) {
           if (ids[q] < 0) continue;
           if (id < 0 || (ids[q] != id && depth[q] < t) || t - depth[q] > jump) {

@@ -94,7 +94,7 @@ struct QueryState {
   double best;
   uint32_t tri;
   V3 point;
-  double keep = 1;  // the search radius is keep * best (distanceBounds' tolerance)
+  double keep = 1;      // the search radius is keep * best (distanceBounds' tolerance)
   uint64_t tested = 0;  // triangles the callback saw (Scene::work)
 };
 
@@ -162,7 +162,9 @@ Scene::Scene(const Mesh& mesh, Quality quality) : mesh_(mesh) {
   std::vector<uint8_t> used(nv, 0);
   for (const auto& f : mesh_.F)
     for (uint32_t i : f) {
-      if (i >= nv) throw GeomError("mesh has a vertex index " + std::to_string(i) + " but only " + std::to_string(nv) + " vertices");
+      if (i >= nv)
+        throw GeomError("mesh has a vertex index " + std::to_string(i) + " but only " + std::to_string(nv) +
+                        " vertices");
       used[i] = 1;
     }
   V3 lo{kInf, kInf, kInf}, hi{-kInf, -kInf, -kInf};
@@ -216,7 +218,10 @@ Scene::Scene(const Mesh& mesh, Quality quality) : mesh_(mesh) {
       rtcAttachGeometry(scene_, g);
       rtcReleaseGeometry(g);
     }
-    { FpTrapsOff fpOff; rtcCommitScene(scene_); }
+    {
+      FpTrapsOff fpOff;
+      rtcCommitScene(scene_);
+    }
     checkDevice(device_, "building the scene");
   } catch (...) {
     release();
@@ -295,7 +300,10 @@ void Scene::hits(V3 origin, V3 dir, double tmin, double tmax, std::vector<double
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  { FpTrapsOff fpOff; rtcIntersect1(scene_, &hc.ctx, &rh); }
+  {
+    FpTrapsOff fpOff;
+    rtcIntersect1(scene_, &hc.ctx, &rh);
+  }
   addWork(16 + raw.size());
 
   // Recompute each distance in double from the double triangle; keep Embree's float value
@@ -344,7 +352,10 @@ bool Scene::occluded(V3 origin, V3 dir, double tmax) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRay r = floatRay(o, u, (t1 - t0) + pad);
-  { FpTrapsOff fpOff; rtcOccluded1(scene_, &ctx, &r); }
+  {
+    FpTrapsOff fpOff;
+    rtcOccluded1(scene_, &ctx, &r);
+  }
   addWork(16);
   return r.tfar == -INFINITY;  // Embree marks an occluded ray so
 }
@@ -366,7 +377,10 @@ void Scene::pointQuery(V3 p, double maxDist, double keep, Nearest& r) const {
   q.radius = roundUp((maxDist + st.slack) * (1 + 1e-6));
   RTCPointQueryContext ctx;
   rtcInitPointQueryContext(&ctx);
-  { FpTrapsOff fpOff; rtcPointQuery(scene_, &q, &ctx, pointQueryCallback, &st); }
+  {
+    FpTrapsOff fpOff;
+    rtcPointQuery(scene_, &q, &ctx, pointQueryCallback, &st);
+  }
   addWork(16 + st.tested);
   if (st.best < maxDist) {
     r.found = true;

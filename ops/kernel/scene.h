@@ -63,12 +63,14 @@ class Scene {
   // stops shrinking at (1 - tol) of the best distance found, so it opens few leaves (support
   // and clearance ask with tol 0.1: a bound decides them). When nothing lies within maxDist,
   // hi is +inf and lo is maxDist.
-  struct Bounds { double lo, hi; };
+  struct Bounds {
+    double lo, hi;
+  };
   Bounds distanceBounds(V3 p, double maxDist, double tol) const;
 
   struct Nearest {
-    bool found = false;   // false when no triangle lies within maxDist
-    V3 point;             // the closest point on the surface
+    bool found = false;  // false when no triangle lies within maxDist
+    V3 point;            // the closest point on the surface
     double distance = std::numeric_limits<double>::infinity();
     uint32_t triangle = 0;  // index into mesh().F
   };
@@ -104,7 +106,9 @@ class Scene {
   RTCScene scene_ = nullptr;
   // One counter per cache line, threads spread over them, so two threads querying at once do
   // not contend for one line on every query.
-  struct alignas(64) WorkSlot { std::atomic<uint64_t> n{0}; };
+  struct alignas(64) WorkSlot {
+    std::atomic<uint64_t> n{0};
+  };
   mutable WorkSlot work_[4];
   void addWork(uint64_t n) const;
   void release();

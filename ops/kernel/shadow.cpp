@@ -50,13 +50,18 @@ void rowMax(const float* a, int n, int h, std::vector<float>& ext, std::vector<f
 // Clips the convex polygon in (n points of u, v, w) to lo <= p[ax] <= hi into out (tmp is
 // scratch); returns the count. A triangle clipped by two slabs has at most 7 points.
 int clipSlab(const double (*in)[3], int n, int ax, double lo, double hi, double (*out)[3], double (*tmp)[3]) {
-  auto clip = [ax](const double (*src)[3], int m, double lim, double sign, double (*dst)[3]) {
+  auto clip = [ax](const double(*src)[3], int m, double lim, double sign, double(*dst)[3]) {
     int k = 0;
     for (int i = 0; i < m; i++) {
       const double* P = src[i];
       const double* Q = src[(i + 1) % m];
       double fp = sign * (P[ax] - lim), fq = sign * (Q[ax] - lim);
-      if (fp >= 0) { dst[k][0] = P[0]; dst[k][1] = P[1]; dst[k][2] = P[2]; k++; }
+      if (fp >= 0) {
+        dst[k][0] = P[0];
+        dst[k][1] = P[1];
+        dst[k][2] = P[2];
+        k++;
+      }
       if ((fp >= 0) != (fq >= 0)) {
         double t = fp / (fp - fq);
         for (int c = 0; c < 3; c++) dst[k][c] = P[c] + (Q[c] - P[c]) * t;
@@ -84,10 +89,15 @@ Shadow::Shadow(const Mesh& mesh, V3 dir, double radius, double cell, Shadow* opp
   for (const V3& p : mesh.V) {
     double pu = dot(p, u_), pv = dot(p, v_);
     if (!std::isfinite(pu) || !std::isfinite(pv)) continue;
-    umin = std::min(umin, pu); umax = std::max(umax, pu);
-    vmin_ = std::min(vmin_, pv); vmax_ = std::max(vmax_, pv);
+    umin = std::min(umin, pu);
+    umax = std::max(umax, pu);
+    vmin_ = std::min(vmin_, pv);
+    vmax_ = std::max(vmax_, pv);
   }
-  if (!(umin <= umax)) { nu_ = nv_ = 0; return; }
+  if (!(umin <= umax)) {
+    nu_ = nv_ = 0;
+    return;
+  }
   // The default cell: radius / 8, but no finer than 1/1500 of the extent (about 2 M cells), so a
   // 2.7 m statue (demosthenes in metres) costs what a 30 cm one does instead of a hundred times
   // the cells; the over-removal it allows (about 2.8 cells) stays small against its cells.
@@ -99,8 +109,10 @@ Shadow::Shadow(const Mesh& mesh, V3 dir, double radius, double cell, Shadow* opp
     double pad = reach_ + 2 * cell_;
     double nu = std::ceil((umax - umin + 2 * pad) / cell_), nv = std::ceil((vmax_ - vmin_ + 2 * pad) / cell_);
     if (nu * nv <= 16e6) {
-      u0_ = umin - pad; v0_ = vmin_ - pad;
-      nu_ = static_cast<int>(nu); nv_ = static_cast<int>(nv);
+      u0_ = umin - pad;
+      v0_ = vmin_ - pad;
+      nu_ = static_cast<int>(nu);
+      nv_ = static_cast<int>(nv);
       break;
     }
     cell_ *= 1.5;
@@ -116,64 +128,72 @@ Shadow::Shadow(const Mesh& mesh, V3 dir, double radius, double cell, Shadow* opp
   std::vector<float> top(ncell, kNone), top2, bot(both ? ncell : 0, kNone), bot2;
   const size_t nvtx = mesh.V.size();
   auto raster = [&](size_t f0, size_t f1, std::vector<float>& top, std::vector<float>& bot) {
-  for (size_t fi = f0; fi < f1; fi++) {
-    const auto& f = mesh.F[fi];
-    if (f[0] >= nvtx || f[1] >= nvtx || f[2] >= nvtx) continue;
-    double pu[3], pv[3], pw[3];
-    bool ok = true;
-    for (int k = 0; k < 3; k++) {
-      const V3& p = mesh.V[f[k]];
-      pu[k] = (dot(p, u_) - u0_) / cell_; pv[k] = (dot(p, v_) - v0_) / cell_; pw[k] = dot(p, w_);
-      ok = ok && std::isfinite(pu[k]) && std::isfinite(pv[k]) && std::isfinite(pw[k]);
-    }
-    if (!ok) continue;
-    double maxW = std::max({pw[0], pw[1], pw[2]});
-    int i0 = std::max(0, static_cast<int>(std::floor(std::min({pu[0], pu[1], pu[2]}))));
-    int i1 = std::min(nu_ - 1, static_cast<int>(std::floor(std::max({pu[0], pu[1], pu[2]}))));
-    int j0 = std::max(0, static_cast<int>(std::floor(std::min({pv[0], pv[1], pv[2]}))));
-    int j1 = std::min(nv_ - 1, static_cast<int>(std::floor(std::max({pv[0], pv[1], pv[2]}))));
-    double minW = std::min({pw[0], pw[1], pw[2]});
-    float single = roundUp(maxW);
-    if (i0 == i1 && j0 == j1) {
-      float& t = top[size_t(j0) * nu_ + i0];
-      t = std::max(t, single);
-      if (both) bot[size_t(j0) * nu_ + i0] = std::max(bot[size_t(j0) * nu_ + i0], roundUp(-minW));
-      continue;
-    }
-    // Larger triangles: per cell, the largest w over the part of the triangle inside the cell's
-    // prism, found by clipping the triangle (in u, v, w) to the prism: first to each row's slab,
-    // then the row's strip to each cell. Exact whatever the triangle's slope; the clip planes
-    // are pushed out by a hair so rounding only adds cells. (Row strips first: each row's strip
-    // is clipped once for all its cells, and the empty cells of the bounding box are never visited.)
-    double tri[3][3] = {{pu[0], pv[0], pw[0]}, {pu[1], pv[1], pw[1]}, {pu[2], pv[2], pw[2]}};
-    double strip[8][3], piece[8][3], tmp[8][3];
-    for (int j = j0; j <= j1; j++) {
-      int ns = clipSlab(tri, 3, 1, j - 1e-7, j + 1 + 1e-7, strip, tmp);
-      if (ns == 0) continue;
-      double smin = INFINITY, smax = -INFINITY, sw = -INFINITY, swl = INFINITY;
-      for (int k = 0; k < ns; k++) {
-        smin = std::min(smin, strip[k][0]); smax = std::max(smax, strip[k][0]);
-        sw = std::max(sw, strip[k][2]); swl = std::min(swl, strip[k][2]);
+    for (size_t fi = f0; fi < f1; fi++) {
+      const auto& f = mesh.F[fi];
+      if (f[0] >= nvtx || f[1] >= nvtx || f[2] >= nvtx) continue;
+      double pu[3], pv[3], pw[3];
+      bool ok = true;
+      for (int k = 0; k < 3; k++) {
+        const V3& p = mesh.V[f[k]];
+        pu[k] = (dot(p, u_) - u0_) / cell_;
+        pv[k] = (dot(p, v_) - v0_) / cell_;
+        pw[k] = dot(p, w_);
+        ok = ok && std::isfinite(pu[k]) && std::isfinite(pv[k]) && std::isfinite(pw[k]);
       }
-      int a0 = std::max(i0, static_cast<int>(std::floor(smin))), a1 = std::min(i1, static_cast<int>(std::floor(smax)));
-      float* row = &top[size_t(j) * nu_];
-      float* brow = both ? &bot[size_t(j) * nu_] : nullptr;
-      const double eps = 1e-9 * std::max(std::fabs(maxW), std::fabs(minW));
-      if (a0 == a1) {
-        row[a0] = std::max(row[a0], roundUp(std::min(maxW, sw) + eps));
-        if (both) brow[a0] = std::max(brow[a0], roundUp(-std::max(minW, swl) + eps));
+      if (!ok) continue;
+      double maxW = std::max({pw[0], pw[1], pw[2]});
+      int i0 = std::max(0, static_cast<int>(std::floor(std::min({pu[0], pu[1], pu[2]}))));
+      int i1 = std::min(nu_ - 1, static_cast<int>(std::floor(std::max({pu[0], pu[1], pu[2]}))));
+      int j0 = std::max(0, static_cast<int>(std::floor(std::min({pv[0], pv[1], pv[2]}))));
+      int j1 = std::min(nv_ - 1, static_cast<int>(std::floor(std::max({pv[0], pv[1], pv[2]}))));
+      double minW = std::min({pw[0], pw[1], pw[2]});
+      float single = roundUp(maxW);
+      if (i0 == i1 && j0 == j1) {
+        float& t = top[size_t(j0) * nu_ + i0];
+        t = std::max(t, single);
+        if (both) bot[size_t(j0) * nu_ + i0] = std::max(bot[size_t(j0) * nu_ + i0], roundUp(-minW));
         continue;
       }
-      for (int i = a0; i <= a1; i++) {
-        int np = clipSlab(strip, ns, 0, i - 1e-7, i + 1 + 1e-7, piece, tmp);
-        if (np == 0) continue;
-        double hiW = -INFINITY, loW = INFINITY;
-        for (int k = 0; k < np; k++) { hiW = std::max(hiW, piece[k][2]); loW = std::min(loW, piece[k][2]); }
-        row[i] = std::max(row[i], roundUp(std::min(maxW, hiW) + eps));
-        if (both) brow[i] = std::max(brow[i], roundUp(-std::max(minW, loW) + eps));
+      // Larger triangles: per cell, the largest w over the part of the triangle inside the cell's
+      // prism, found by clipping the triangle (in u, v, w) to the prism: first to each row's slab,
+      // then the row's strip to each cell. Exact whatever the triangle's slope; the clip planes
+      // are pushed out by a hair so rounding only adds cells. (Row strips first: each row's strip
+      // is clipped once for all its cells, and the empty cells of the bounding box are never visited.)
+      double tri[3][3] = {{pu[0], pv[0], pw[0]}, {pu[1], pv[1], pw[1]}, {pu[2], pv[2], pw[2]}};
+      double strip[8][3], piece[8][3], tmp[8][3];
+      for (int j = j0; j <= j1; j++) {
+        int ns = clipSlab(tri, 3, 1, j - 1e-7, j + 1 + 1e-7, strip, tmp);
+        if (ns == 0) continue;
+        double smin = INFINITY, smax = -INFINITY, sw = -INFINITY, swl = INFINITY;
+        for (int k = 0; k < ns; k++) {
+          smin = std::min(smin, strip[k][0]);
+          smax = std::max(smax, strip[k][0]);
+          sw = std::max(sw, strip[k][2]);
+          swl = std::min(swl, strip[k][2]);
+        }
+        int a0 = std::max(i0, static_cast<int>(std::floor(smin))),
+            a1 = std::min(i1, static_cast<int>(std::floor(smax)));
+        float* row = &top[size_t(j) * nu_];
+        float* brow = both ? &bot[size_t(j) * nu_] : nullptr;
+        const double eps = 1e-9 * std::max(std::fabs(maxW), std::fabs(minW));
+        if (a0 == a1) {
+          row[a0] = std::max(row[a0], roundUp(std::min(maxW, sw) + eps));
+          if (both) brow[a0] = std::max(brow[a0], roundUp(-std::max(minW, swl) + eps));
+          continue;
+        }
+        for (int i = a0; i <= a1; i++) {
+          int np = clipSlab(strip, ns, 0, i - 1e-7, i + 1 + 1e-7, piece, tmp);
+          if (np == 0) continue;
+          double hiW = -INFINITY, loW = INFINITY;
+          for (int k = 0; k < np; k++) {
+            hiW = std::max(hiW, piece[k][2]);
+            loW = std::min(loW, piece[k][2]);
+          }
+          row[i] = std::max(row[i], roundUp(std::min(maxW, hiW) + eps));
+          if (both) brow[i] = std::max(brow[i], roundUp(-std::max(minW, loW) + eps));
+        }
       }
     }
-  }
   };
   const size_t nf = mesh.F.size();
   if (nf > 20000 && maxThreads() > 1) {
@@ -200,44 +220,50 @@ Shadow::Shadow(const Mesh& mesh, V3 dir, double radius, double cell, Shadow* opp
     half[dj] = s < 0 ? -1 : static_cast<int>(std::floor(std::sqrt(s)));
   }
   auto dilateInto = [&](const std::vector<float>& top, std::vector<float>& top_) {
-  top_.assign(ncell, kNone);
-  // Output rows [j0, j1): each source row within K of them is dilated once per distinct
-  // half-width and max-ed into the output rows it reaches.
-  auto dilate = [&](int j0, int j1) {
-    std::vector<float> ext, pre, suf, tmp(nu_);
-    for (int r = std::max(0, j0 - K); r < std::min(nv_, j1 + K); r++) {
-      const float* row = &top[size_t(r) * nu_];
-      bool any = false;
-      for (int i = 0; i < nu_ && !any; i++) any = row[i] != kNone;
-      if (!any) continue;
-      for (int dj = 0; dj <= K; dj++) {
-        int h = half[dj];
-        if (h < 0) continue;
-        bool lo = r - dj >= j0 && r - dj < j1, hi = dj > 0 && r + dj >= j0 && r + dj < j1;
-        if (!lo && !hi) continue;
-        std::fill(tmp.begin(), tmp.end(), kNone);
-        rowMax(row, nu_, h, ext, pre, suf, tmp.data());
-        for (int side = 0; side < 2; side++) {
-          if (!(side == 0 ? lo : hi)) continue;
-          float* out = &top_[size_t(side == 0 ? r - dj : r + dj) * nu_];
-          for (int i = 0; i < nu_; i++) out[i] = std::max(out[i], tmp[i]);
+    top_.assign(ncell, kNone);
+    // Output rows [j0, j1): each source row within K of them is dilated once per distinct
+    // half-width and max-ed into the output rows it reaches.
+    auto dilate = [&](int j0, int j1) {
+      std::vector<float> ext, pre, suf, tmp(nu_);
+      for (int r = std::max(0, j0 - K); r < std::min(nv_, j1 + K); r++) {
+        const float* row = &top[size_t(r) * nu_];
+        bool any = false;
+        for (int i = 0; i < nu_ && !any; i++) any = row[i] != kNone;
+        if (!any) continue;
+        for (int dj = 0; dj <= K; dj++) {
+          int h = half[dj];
+          if (h < 0) continue;
+          bool lo = r - dj >= j0 && r - dj<j1, hi = dj> 0 && r + dj >= j0 && r + dj < j1;
+          if (!lo && !hi) continue;
+          std::fill(tmp.begin(), tmp.end(), kNone);
+          rowMax(row, nu_, h, ext, pre, suf, tmp.data());
+          for (int side = 0; side < 2; side++) {
+            if (!(side == 0 ? lo : hi)) continue;
+            float* out = &top_[size_t(side == 0 ? r - dj : r + dj) * nu_];
+            for (int i = 0; i < nu_; i++) out[i] = std::max(out[i], tmp[i]);
+          }
         }
       }
+    };
+    if (ncell > 50000) {
+      parallelFor(2, 2, [&](size_t b, size_t e, unsigned) {
+        for (size_t h = b; h < e; h++) h == 0 ? dilate(0, nv_ / 2) : dilate(nv_ / 2, nv_);
+      });
+    } else {
+      dilate(0, nv_);
     }
-  };
-  if (ncell > 50000) {
-    parallelFor(2, 2, [&](size_t b, size_t e, unsigned) {
-      for (size_t h = b; h < e; h++) h == 0 ? dilate(0, nv_ / 2) : dilate(nv_ / 2, nv_);
-    });
-  } else {
-    dilate(0, nv_);
-  }
   };
   dilateInto(top, top_);
   if (both) {
-    opposite->u_ = u_; opposite->v_ = v_; opposite->w_ = -w_;
-    opposite->u0_ = u0_; opposite->v0_ = v0_; opposite->cell_ = cell_; opposite->reach_ = reach_;
-    opposite->nu_ = nu_; opposite->nv_ = nv_;
+    opposite->u_ = u_;
+    opposite->v_ = v_;
+    opposite->w_ = -w_;
+    opposite->u0_ = u0_;
+    opposite->v0_ = v0_;
+    opposite->cell_ = cell_;
+    opposite->reach_ = reach_;
+    opposite->nu_ = nu_;
+    opposite->nv_ = nv_;
     dilateInto(bot, opposite->top_);
   }
 }
@@ -274,10 +300,16 @@ Lines demould(const Lines& segs, const Shadow& shadow, DemouldStats* stats) {
         blk[i] = shadow.blocked(g.a + d * (double(i) / n));
         anyBlocked = anyBlocked || blk[i];
       }
-      if (!anyBlocked) { parts[k].push_back(g); continue; }
+      if (!anyBlocked) {
+        parts[k].push_back(g);
+        continue;
+      }
       double keptLen = 0;
       for (int i = 0; i <= n;) {
-        if (blk[i]) { i++; continue; }
+        if (blk[i]) {
+          i++;
+          continue;
+        }
         int j = i;
         while (j + 1 <= n && !blk[j + 1]) j++;
         double t0 = i == 0 ? 0.0 : (i - 0.5) / n, t1 = j == n ? 1.0 : (j + 0.5) / n;

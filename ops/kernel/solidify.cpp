@@ -169,7 +169,8 @@ void Solidifier::run(const Lines& segs) {
     if (st.detachedStruts) {  // a cluster left with no strut (all detached) has no hull
       bool live = false;
       for (size_t q = mstart[r]; q < mstart[r + 1] && !live; ++q)
-        for (uint32_t x = g.adjStart[members[q]]; x < g.adjStart[members[q] + 1] && !live; ++x) live = !detached[g.adj[x] >> 1];
+        for (uint32_t x = g.adjStart[members[q]]; x < g.adjStart[members[q] + 1] && !live; ++x)
+          live = !detached[g.adj[x] >> 1];
       if (!live) continue;
     }
     if (sz == 1 && g.valence(r) == 1 && isCap(g.adj[g.adjStart[r]])) {
@@ -285,7 +286,8 @@ void Solidifier::joinTouchingEnds(std::vector<uint8_t>& dirty) {
       for (int64_t z = cz - 1; z <= cz + 1; ++z)
         for (int64_t y = cy - 1; y <= cy + 1; ++y)
           for (int64_t x = cx - 1; x <= cx + 1; ++x) {
-            auto r = std::lower_bound(coarse.cells.begin(), coarse.cells.end(), std::make_pair(key(x, y, z), uint32_t(0)));
+            auto r =
+                std::lower_bound(coarse.cells.begin(), coarse.cells.end(), std::make_pair(key(x, y, z), uint32_t(0)));
             auto q = std::lower_bound(r, coarse.cells.end(), std::make_pair(key(x, y, z) + 1, uint32_t(0)));
             around += size_t(q - r);
           }
@@ -330,8 +332,10 @@ void Solidifier::joinTouchingEnds(std::vector<uint8_t>& dirty) {
             }
           }
         }
-    if (joined) ++st.joinedEnds;
-    else if (far) ++st.clashes;
+    if (joined)
+      ++st.joinedEnds;
+    else if (far)
+      ++st.clashes;
   }
 }
 

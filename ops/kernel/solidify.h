@@ -10,16 +10,15 @@
 namespace gk {
 
 struct SolidifyOptions {
-  double radius = 0;             // strut radius (mm) wherever a segment's ra/rb is 0 (unset)
-  int sides = 8;                 // sides of each strut's polygon, 3..64
-  double nodeTolerance = 0;      // points closer than this are one node; <= 0: 1e-6 x the diagonal
+  double radius = 0;                  // strut radius (mm) wherever a segment's ra/rb is 0 (unset)
+  int sides = 8;                      // sides of each strut's polygon, 3..64
+  double nodeTolerance = 0;           // points closer than this are one node; <= 0: 1e-6 x the diagonal
   const Plane* flushPlane = nullptr;  // ends on this plane (within nodeTolerance) end flat on it
-  double minFlushAngle = 15;     // degrees: a strut closer than this to the plane is not cut flat
-  double ringMargin = 0.02;      // gap kept between neighbouring rings at a node, x the radius
-  double maxWork = 0;            // > 0: stop with WorkLimitError once SolidifyStats::work passes
-                                 // it (polled while working, for --max-steps)
+  double minFlushAngle = 15;          // degrees: a strut closer than this to the plane is not cut flat
+  double ringMargin = 0.02;           // gap kept between neighbouring rings at a node, x the radius
+  double maxWork = 0;                 // > 0: stop with WorkLimitError once SolidifyStats::work passes
+                                      // it (polled while working, for --max-steps)
 };
-
 
 // A ball that holds one piece of the solid that is not a sleeve or a cap: a node hull (of one
 // node, or of several nodes merged across short struts or joined dangling ends).
@@ -29,29 +28,29 @@ struct NodeBound {
 };
 
 struct SolidifyStats {
-  size_t nodes = 0;          // junctions: nodes where two or more struts meet
-  size_t ends = 0;           // dangling ends (one strut), each capped
-  size_t flushEnds = 0;      // dangling ends cut flat on the flush plane (counted in ends too)
-  size_t flushNodes = 0;     // junctions on the flush plane whose hull ends flat on it
-  size_t struts = 0;         // node-to-node pieces, after splitting at crossings
-  size_t crossings = 0;      // nodes made by splitting segments where they cross or touch
-  size_t mergedNodes = 0;    // nodes (junctions and ends) hulled together with a neighbour
-                             // because the strut between them was too short for two rings
-  size_t fallbackNodes = 0;  // hulls that could not join every strut cleanly: those struts
-                             // are closed by their own cap there (closed, but overlapping)
-  size_t joinedEnds = 0;     // dangling ends that touched another strut near one of its nodes,
-                             // hulled together with that node (see solidify)
-  size_t detachedStruts = 0;  // struts too short for rings between two clusters too big to
-                              // merge (over 8 junctions together): each is its own closed
-                              // prism, overlapping the hulls at its ends (closed, overlapping)
-  size_t clashes = 0;        // dangling ends touching a strut far from its nodes: left as they
-                             // are, so those shells overlap there
-  size_t pieces = 0;         // connected pieces of the frame = closed shells in the mesh (plus
-                             // one shell per detached strut)
-  size_t hulls = 0;          // convex hulls computed
-  size_t hullsReused = 0;    // node hulls copied from an identical node (same strut layout)
-  double work = 0;           // inner steps in node offsets and hulls, ~ns each (for --max-steps)
-  double tolerance = 0;      // node tolerance used
+  size_t nodes = 0;                   // junctions: nodes where two or more struts meet
+  size_t ends = 0;                    // dangling ends (one strut), each capped
+  size_t flushEnds = 0;               // dangling ends cut flat on the flush plane (counted in ends too)
+  size_t flushNodes = 0;              // junctions on the flush plane whose hull ends flat on it
+  size_t struts = 0;                  // node-to-node pieces, after splitting at crossings
+  size_t crossings = 0;               // nodes made by splitting segments where they cross or touch
+  size_t mergedNodes = 0;             // nodes (junctions and ends) hulled together with a neighbour
+                                      // because the strut between them was too short for two rings
+  size_t fallbackNodes = 0;           // hulls that could not join every strut cleanly: those struts
+                                      // are closed by their own cap there (closed, but overlapping)
+  size_t joinedEnds = 0;              // dangling ends that touched another strut near one of its nodes,
+                                      // hulled together with that node (see solidify)
+  size_t detachedStruts = 0;          // struts too short for rings between two clusters too big to
+                                      // merge (over 8 junctions together): each is its own closed
+                                      // prism, overlapping the hulls at its ends (closed, overlapping)
+  size_t clashes = 0;                 // dangling ends touching a strut far from its nodes: left as they
+                                      // are, so those shells overlap there
+  size_t pieces = 0;                  // connected pieces of the frame = closed shells in the mesh (plus
+                                      // one shell per detached strut)
+  size_t hulls = 0;                   // convex hulls computed
+  size_t hullsReused = 0;             // node hulls copied from an identical node (same strut layout)
+  double work = 0;                    // inner steps in node offsets and hulls, ~ns each (for --max-steps)
+  double tolerance = 0;               // node tolerance used
   std::vector<NodeBound> nodeBounds;  // one per emitted node hull (see solidify's guarantee)
 };
 

@@ -65,18 +65,18 @@ struct CircleSrc {
 // reuse, since the hull is a function of that input.
 struct NodeCache {
   struct Entry {
-    std::vector<int64_t> key;   // per ring, in canonical order: direction (quantized), end, radius
-    std::vector<double> off;    // ring offsets, canonical order
+    std::vector<int64_t> key;  // per ring, in canonical order: direction (quantized), end, radius
+    std::vector<double> off;   // ring offsets, canonical order
     bool hasHull = false;
-    double res = 0;             // grid step of the snapped points
-    std::vector<uint32_t> used;  // hull input points the surface uses: rings, then others
-    std::vector<IP3> usedPts;    // their snapped coordinates
+    double res = 0;                             // grid step of the snapped points
+    std::vector<uint32_t> used;                 // hull input points the surface uses: rings, then others
+    std::vector<IP3> usedPts;                   // their snapped coordinates
     std::vector<std::array<uint32_t, 3>> kept;  // hull triangles that stay (ring faces removed)
-    std::vector<uint8_t> bad;   // rings that did not come out as faces
+    std::vector<uint8_t> bad;                   // rings that did not come out as faces
   };
   static constexpr size_t kMaxEntries = 4096;
   std::vector<Entry> entries;
-  std::vector<uint32_t> chain;                 // next entry with the same hash bucket
+  std::vector<uint32_t> chain;                  // next entry with the same hash bucket
   std::unordered_map<uint64_t, uint32_t> head;  // hash -> first entry
   uint32_t find(const std::vector<int64_t>& key, uint64_t h) const {
     auto it = head.find(h);
@@ -112,17 +112,17 @@ struct Solidifier {
   std::vector<uint32_t> parent;    // clusters: union-find over nodes
   std::vector<uint32_t> ringBase;  // per strut end: first of its ring's n vertices in the mesh
   bool hasPlane = false;
-  bool wantBounds = false;         // fill st.nodeBounds
-  V3 pn, p0;                       // flush plane: unit normal, point
-  double sigma = 0;                // the frame's side of it: sigma * h >= 0 is kept
+  bool wantBounds = false;  // fill st.nodeBounds
+  V3 pn, p0;                // flush plane: unit normal, point
+  double sigma = 0;         // the frame's side of it: sigma * h >= 0 is kept
   double sinFlush = 0;
   Mesh out;
 
   // Scratch for one cluster (kept between clusters: no allocation per node).
   std::vector<RingSrc> rings;
-  std::vector<CircleSrc> circles;   // node polygons that are circles (perpendicular)
-  std::vector<uint32_t> cutEnds;    // strut ends whose node polygon is clipped by the plane
-  std::vector<V3> cutPts;           // their clipped corners
+  std::vector<CircleSrc> circles;  // node polygons that are circles (perpendicular)
+  std::vector<uint32_t> cutEnds;   // strut ends whose node polygon is clipped by the plane
+  std::vector<V3> cutPts;          // their clipped corners
   std::vector<V3> pts;
   std::vector<IP3> ipts;
   std::vector<uint32_t> localToGlobal;

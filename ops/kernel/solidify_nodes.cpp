@@ -104,14 +104,15 @@ void Solidifier::gather(uint32_t root, const std::vector<uint32_t>& members, siz
   }
 }
 
-
 // A ring with its own flat cap (a dangling end, or a fallback end). Returns its first vertex.
 uint32_t Solidifier::emitRing(uint32_t end) {
   const uint32_t base = uint32_t(out.V.size());
   for (int k = 0; k < n; ++k) out.V.push_back(endPoint(end, k));
   for (uint32_t k = 1; k + 1 < uint32_t(n); ++k) {
-    if (end & 1) out.F.push_back({base, base + k, base + k + 1});  // outward +d at b
-    else out.F.push_back({base, base + k + 1, base + k});          // outward -d at a
+    if (end & 1)
+      out.F.push_back({base, base + k, base + k + 1});  // outward +d at b
+    else
+      out.F.push_back({base, base + k + 1, base + k});  // outward -d at a
   }
   return base;
 }

@@ -25,11 +25,14 @@ struct CostUnit {
 inline constexpr CostUnit kCostUnits[] = {
     {"", 0, ""},  // Unset: a core operator, which charges its own counts (a step per element)
     {"call", 0, "nothing beyond the call's one step: a fixed, small amount of work"},
-    {"test", 1, "1/64 step (~15 ns): a pair of segments, or a ball and a point, tested; a ray-prism interval; a byte written"},
-    {"probe", 4, "1/16 step (~60 ns): a shadow cell or a piece looked up; a triangle summed; a share of a ray or distance query"},
+    {"test", 1,
+     "1/64 step (~15 ns): a pair of segments, or a ball and a point, tested; a ray-prism interval; a byte written"},
+    {"probe", 4,
+     "1/16 step (~60 ns): a shadow cell or a piece looked up; a triangle summed; a share of a ray or distance query"},
     {"item", 16, "1/4 step (~250 ns): a point bounded; a vertex or triangle read, classified, copied or indexed"},
     {"walk", 64, "1 step (~1 us): a triangle's edges sorted and matched; a strut solidified; a pixel shaded"},
-    {"node", 256, "4 steps (~4 us): a segment merged into the lattice graph; a cap triangle's ear tests; a face subdivided"},
+    {"node", 256,
+     "4 steps (~4 us): a segment merged into the lattice graph; a cap triangle's ear tests; a face subdivided"},
     {"heavy", 2048, "32 steps (~30 us): a triangle decimated (its quadrics and heap)"},
 };
 static_assert(sizeof(kCostUnits) / sizeof(kCostUnits[0]) == size_t(Cost::Count), "one row per Cost");

@@ -17,7 +17,9 @@ namespace {
 
 using namespace NMR;
 
-[[noreturn]] void fail(const std::string& path, const std::string& why) { throw GeomError("cannot write '" + path + "': " + why); }
+[[noreturn]] void fail(const std::string& path, const std::string& why) {
+  throw GeomError("cannot write '" + path + "': " + why);
+}
 
 // A UUID from the content (RFC 9562's version 8, for names made by the writer): lib3mf would draw
 // random ones, and a 3MF of the same frame then differed from run to run in those bytes alone.
@@ -31,7 +33,8 @@ std::string contentUuid(uint64_t h) {
 }
 
 // The hash of a part: its name, vertices (as written, float) and triangles.
-uint64_t partHash(const std::string& name, const std::vector<MODELMESHVERTEX>& v, const std::vector<MODELMESHTRIANGLE>& t) {
+uint64_t partHash(const std::string& name, const std::vector<MODELMESHVERTEX>& v,
+                  const std::vector<MODELMESHTRIANGLE>& t) {
   uint64_t h = hashMix(name.size() + 1);
   for (unsigned char c : name) h = hashCombine(h, c);
   for (const auto& x : v) {
@@ -50,7 +53,9 @@ uint64_t partHash(const std::string& name, const std::vector<MODELMESHVERTEX>& v
 // Releases a lib3mf handle at scope exit.
 struct Handle {
   PLib3MFBase* p = nullptr;
-  ~Handle() { if (p) lib3mf_release(p); }
+  ~Handle() {
+    if (p) lib3mf_release(p);
+  }
 };
 
 std::string lastError(PLib3MFBase* obj, const std::string& what) {
@@ -97,13 +102,15 @@ void save3mf(const std::vector<ScenePart>& parts, const std::string& path, Outpu
       for (uint32_t i : f)
         if (i >= m.V.size()) fail(path, "the mesh has a triangle that refers to a missing vertex");
     for (const auto& p : m.V)
-      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) fail(path, "the mesh has a non-finite coordinate");
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+        fail(path, "the mesh has a non-finite coordinate");
   }
   Handle model;
   if (lib3mf_createmodel(&model.p) != LIB3MF_OK) fail(path, "lib3mf could not create a model");
   if (lib3mf_model_setunit(model.p, MODELUNIT_MILLIMETER) != LIB3MF_OK) fail(path, lastError(model.p, "set the unit"));
   Handle materials;
-  if (lib3mf_model_addbasematerialgroup(model.p, &materials.p) != LIB3MF_OK) fail(path, lastError(model.p, "add materials"));
+  if (lib3mf_model_addbasematerialgroup(model.p, &materials.p) != LIB3MF_OK)
+    fail(path, lastError(model.p, "add materials"));
   DWORD groupId = 0;
   lib3mf_basematerial_getresourceid(materials.p, &groupId);
   std::vector<MODELMESHVERTEX> verts;
@@ -113,36 +120,39 @@ void save3mf(const std::vector<ScenePart>& parts, const std::string& path, Outpu
     const Mesh& m = *part.mesh;
     if (m.F.empty()) continue;
     DWORD matIndex = 0;
-    if (lib3mf_basematerial_addmaterialutf8(materials.p, part.name.c_str(), srgbByte(part.color[0]), srgbByte(part.color[1]),
-                                            srgbByte(part.color[2]), &matIndex) != LIB3MF_OK)
+    if (lib3mf_basematerial_addmaterialutf8(materials.p, part.name.c_str(), srgbByte(part.color[0]),
+                                            srgbByte(part.color[1]), srgbByte(part.color[2]), &matIndex) != LIB3MF_OK)
       fail(path, lastError(materials.p, "add a material"));
     Handle mesh;
     if (lib3mf_model_addmeshobject(model.p, &mesh.p) != LIB3MF_OK) fail(path, lastError(model.p, "add an object"));
     lib3mf_object_setnameutf8(mesh.p, part.name.c_str());
     verts.resize(m.V.size());
-    for (size_t i = 0; i < m.V.size(); ++i)
-      verts[i] = {{float(m.V[i].x), float(m.V[i].y), float(m.V[i].z)}};
+    for (size_t i = 0; i < m.V.size(); ++i) verts[i] = {{float(m.V[i].x), float(m.V[i].y), float(m.V[i].z)}};
     tris.resize(m.F.size());
     for (size_t i = 0; i < m.F.size(); ++i) tris[i] = {{m.F[i][0], m.F[i][1], m.F[i][2]}};
-    if (lib3mf_meshobject_setgeometry(mesh.p, verts.data(), DWORD(verts.size()), tris.data(), DWORD(tris.size())) != LIB3MF_OK)
+    if (lib3mf_meshobject_setgeometry(mesh.p, verts.data(), DWORD(verts.size()), tris.data(), DWORD(tris.size())) !=
+        LIB3MF_OK)
       fail(path, lastError(mesh.p, "store the mesh of '" + part.name + "'"));
     Handle props;
     if (lib3mf_object_createdefaultpropertyhandler(mesh.p, &props.p) != LIB3MF_OK ||
         lib3mf_defaultpropertyhandler_setbasematerial(props.p, groupId, matIndex) != LIB3MF_OK)
       fail(path, lastError(mesh.p, "colour '" + part.name + "'"));
     Handle item;
-    if (lib3mf_model_addbuilditem(model.p, mesh.p, nullptr, &item.p) != LIB3MF_OK) fail(path, lastError(model.p, "add a build item"));
+    if (lib3mf_model_addbuilditem(model.p, mesh.p, nullptr, &item.p) != LIB3MF_OK)
+      fail(path, lastError(model.p, "add a build item"));
     const uint64_t h = hashCombine(partHash(part.name, verts, tris), ++index);
     build = hashCombine(build, h);
     if (lib3mf_object_setuuidutf8(mesh.p, contentUuid(h).c_str()) != LIB3MF_OK ||
         lib3mf_builditem_setuuidutf8(item.p, contentUuid(hashCombine(h, 3)).c_str()) != LIB3MF_OK)
       fail(path, lastError(model.p, "name '" + part.name + "'"));
   }
-  if (lib3mf_model_setbuilduuidutf8(model.p, contentUuid(build).c_str()) != LIB3MF_OK) fail(path, lastError(model.p, "name the build"));
+  if (lib3mf_model_setbuilduuidutf8(model.p, contentUuid(build).c_str()) != LIB3MF_OK)
+    fail(path, lastError(model.p, "name the build"));
   Handle writer;
   if (lib3mf_model_querywriter(model.p, "3mf", &writer.p) != LIB3MF_OK) fail(path, lastError(model.p, "make a writer"));
   Sink sink;
-  if (lib3mf_writer_writetocallback(writer.p, reinterpret_cast<void*>(&sinkWrite), reinterpret_cast<void*>(&sinkSeek), &sink) != LIB3MF_OK)
+  if (lib3mf_writer_writetocallback(writer.p, reinterpret_cast<void*>(&sinkWrite), reinterpret_cast<void*>(&sinkSeek),
+                                    &sink) != LIB3MF_OK)
     fail(path, lastError(writer.p, "write the package"));
   writeFileAtomic(path, sink.bytes, place);
 }
@@ -153,7 +163,8 @@ std::vector<Object3mf> read3mf(const std::string& path) {
   if (lib3mf_createmodel(&model.p) != LIB3MF_OK) throw bad("lib3mf could not create a model");
   Handle reader;
   if (lib3mf_model_queryreader(model.p, "3mf", &reader.p) != LIB3MF_OK) throw bad(lastError(model.p, "make a reader"));
-  if (lib3mf_reader_readfromfileutf8(reader.p, path.c_str()) != LIB3MF_OK) throw bad(lastError(reader.p, "read the file"));
+  if (lib3mf_reader_readfromfileutf8(reader.p, path.c_str()) != LIB3MF_OK)
+    throw bad(lastError(reader.p, "read the file"));
   Handle it;
   if (lib3mf_model_getmeshobjects(model.p, &it.p) != LIB3MF_OK) throw bad(lastError(model.p, "list the objects"));
   std::vector<Object3mf> out;
@@ -184,7 +195,8 @@ std::vector<Object3mf> read3mf(const std::string& path) {
       Handle mat;
       if (lib3mf_model_getbasematerialbyid(model.p, group, &mat.p) == LIB3MF_OK) {
         BYTE r = 0, g = 0, b = 0, a = 0;
-        if (lib3mf_basematerial_getdisplaycolor(mat.p, index, &r, &g, &b, &a) == LIB3MF_OK) o.rgb[0] = r, o.rgb[1] = g, o.rgb[2] = b;
+        if (lib3mf_basematerial_getdisplaycolor(mat.p, index, &r, &g, &b, &a) == LIB3MF_OK)
+          o.rgb[0] = r, o.rgb[1] = g, o.rgb[2] = b;
       }
     }
     out.push_back(std::move(o));

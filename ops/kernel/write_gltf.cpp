@@ -74,25 +74,33 @@ std::string sceneJson(const std::vector<ScenePart>& parts, const std::string& ur
     views.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", posBytes}, {"target", 34962}});
     views.push_back({{"buffer", 0}, {"byteOffset", offset + posBytes}, {"byteLength", idxBytes}, {"target", 34963}});
     offset += posBytes + idxBytes;
-    accessors.push_back({{"bufferView", a0}, {"componentType", 5126}, {"type", "VEC3"}, {"count", m.V.size()},
+    accessors.push_back({{"bufferView", a0},
+                         {"componentType", 5126},
+                         {"type", "VEC3"},
+                         {"count", m.V.size()},
                          {"min", {jsonNumber(lo[0]), jsonNumber(lo[1]), jsonNumber(lo[2])}},
                          {"max", {jsonNumber(hi[0]), jsonNumber(hi[1]), jsonNumber(hi[2])}}});
     accessors.push_back({{"bufferView", a1}, {"componentType", 5125}, {"type", "SCALAR"}, {"count", 3 * m.F.size()}});
     double rgba[4];
-    for (int i = 0; i < 4; ++i) rgba[i] = std::isfinite(part.color[i]) ? std::clamp<double>(part.color[i], 0.0, 1.0) : 1.0;
-    Json material = {{"name", part.name},
-                     {"pbrMetallicRoughness",
-                      {{"baseColorFactor", {jsonNumber(rgba[0]), jsonNumber(rgba[1]), jsonNumber(rgba[2]), jsonNumber(rgba[3])}},
-                       {"metallicFactor", 0},
-                       {"roughnessFactor", jsonNumber(0.8)}}},
-                     {"doubleSided", true}};
+    for (int i = 0; i < 4; ++i)
+      rgba[i] = std::isfinite(part.color[i]) ? std::clamp<double>(part.color[i], 0.0, 1.0) : 1.0;
+    Json material = {
+        {"name", part.name},
+        {"pbrMetallicRoughness",
+         {{"baseColorFactor", {jsonNumber(rgba[0]), jsonNumber(rgba[1]), jsonNumber(rgba[2]), jsonNumber(rgba[3])}},
+          {"metallicFactor", 0},
+          {"roughnessFactor", jsonNumber(0.8)}}},
+        {"doubleSided", true}};
     if (rgba[3] < 1.0) material["alphaMode"] = "BLEND";
     materials.push_back(std::move(material));
-    meshes.push_back({{"name", part.name},
-                      {"primitives", Json::array({{{"attributes", {{"POSITION", a0}}}, {"indices", a1}, {"material", mi}, {"mode", 4}}})}});
+    meshes.push_back(
+        {{"name", part.name},
+         {"primitives",
+          Json::array({{{"attributes", {{"POSITION", a0}}}, {"indices", a1}, {"material", mi}, {"mode", 4}}})}});
     nmesh++;
   }
-  Json root = {{"name", "mm"}, {"scale", {jsonNumber(kGltfRootScale), jsonNumber(kGltfRootScale), jsonNumber(kGltfRootScale)}}};
+  Json root = {{"name", "mm"},
+               {"scale", {jsonNumber(kGltfRootScale), jsonNumber(kGltfRootScale), jsonNumber(kGltfRootScale)}}};
   if (!list.empty()) root["children"] = std::move(list);
   nodes.push_back(std::move(root));
   Json j = {{"asset", {{"version", "2.0"}, {"generator", "gmlrun"}}},
@@ -128,8 +136,7 @@ void streamSceneBuffer(const std::vector<ScenePart>& parts, Put&& put) {
         for (int k = 0; k < 3; ++k) buf[3 * (i - b) + k] = static_cast<float>(m.V[i][k]);
       put(buf.data(), buf.size() * sizeof(float));
     }
-    for (size_t b = 0; b < m.F.size(); b += kBatch)
-      put(m.F.data() + b, (std::min(m.F.size(), b + kBatch) - b) * 12);
+    for (size_t b = 0; b < m.F.size(); b += kBatch) put(m.F.data() + b, (std::min(m.F.size(), b + kBatch) - b) * 12);
   }
 }
 

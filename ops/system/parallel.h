@@ -37,8 +37,7 @@ void parallelFor(size_t n, size_t minParallel, F&& body) {
   using Body = std::remove_reference_t<F>;
   const size_t block = std::max<size_t>(1, n / (size_t(T) * 16));
   detail::parallelBlocks(
-      n, block, T,
-      [](void* f, size_t b, size_t e, unsigned w) { (*static_cast<Body*>(f))(b, e, w); },
+      n, block, T, [](void* f, size_t b, size_t e, unsigned w) { (*static_cast<Body*>(f))(b, e, w); },
       const_cast<void*>(static_cast<const void*>(&body)));
 }
 

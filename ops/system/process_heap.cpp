@@ -32,7 +32,8 @@ void setUpProcessHeap() {
   char* hi = static_cast<char*>(sbrk(0));
   mallopt(M_TOP_PAD, int(kHuge));  // later growth (past the reserve) in 2 MB steps
   auto start = reinterpret_cast<uintptr_t>(lo + kHuge - 1) & ~(kHuge - 1);
-  if (hi > reinterpret_cast<char*>(start)) madvise(reinterpret_cast<void*>(start), size_t(hi - reinterpret_cast<char*>(start)), MADV_HUGEPAGE);
+  if (hi > reinterpret_cast<char*>(start))
+    madvise(reinterpret_cast<void*>(start), size_t(hi - reinterpret_cast<char*>(start)), MADV_HUGEPAGE);
 }
 
 }  // namespace gk

@@ -141,7 +141,8 @@ InputFile openInput(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
   if (fd < 0) {
     const int err = errno;
-    throw GeomError("cannot read '" + path + "': " + (err == ENOENT ? std::string("no such file") : std::strerror(err)));
+    throw GeomError("cannot read '" + path +
+                    "': " + (err == ENOENT ? std::string("no such file") : std::strerror(err)));
   }
   in.fd = Fd(fd);
   checkInput(in, path);
@@ -181,10 +182,10 @@ namespace {
 
 std::mutex gMu;
 std::vector<FileId> gProtected;
-int gLockDir = -1;            // the -o folder's handle (not owned: the sandbox keeps it open)
+int gLockDir = -1;  // the -o folder's handle (not owned: the sandbox keeps it open)
 std::string gLockPath;
 bool gLocked = false;
-std::vector<FileId> gSwept;   // folders whose stale temporaries were removed
+std::vector<FileId> gSwept;  // folders whose stale temporaries were removed
 
 bool pidAlive(long pid) { return pid > 0 && (::kill(pid_t(pid), 0) == 0 || errno == EPERM); }
 
@@ -243,12 +244,14 @@ void beforeCreatingIn(int dir) {
     int rc = ::flock(gLockDir, LOCK_EX | LOCK_NB);
     if (rc != 0 && errno == EWOULDBLOCK) {
       // Said on a terminal only: scripted callers (and tests) see the same stderr either way.
-      if (::isatty(2)) std::fprintf(stderr, "gmlrun: waiting for another run writing into '%s' to finish\n", gLockPath.c_str());
-      while ((rc = ::flock(gLockDir, LOCK_EX)) != 0 && errno == EINTR) {
-      }
+      if (::isatty(2))
+        std::fprintf(stderr, "gmlrun: waiting for another run writing into '%s' to finish\n", gLockPath.c_str());
+      while ((rc = ::flock(gLockDir, LOCK_EX)) != 0 && errno == EINTR) {}
     }
-    if (rc != 0 && errno == EBADF) gLockDir = -1;  // a write-only folder, opened O_PATH: no lock
-    else if (rc != 0) throw GeomError("cannot lock the output folder '" + gLockPath + "': " + std::strerror(errno));
+    if (rc != 0 && errno == EBADF)
+      gLockDir = -1;  // a write-only folder, opened O_PATH: no lock
+    else if (rc != 0)
+      throw GeomError("cannot lock the output folder '" + gLockPath + "': " + std::strerror(errno));
     gLocked = gLockDir >= 0;
   }
   struct stat st;

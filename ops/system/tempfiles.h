@@ -10,8 +10,8 @@
 
 namespace gk {
 
-inline constexpr size_t kMaxTempFiles = 64;    // live at once; more are written but not covered
-inline constexpr size_t kMaxTempPath = 4096;   // longer paths are not covered either
+inline constexpr size_t kMaxTempFiles = 64;   // live at once; more are written but not covered
+inline constexpr size_t kMaxTempPath = 4096;  // longer paths are not covered either
 
 // Returns a slot number, or -1 when the table is full or the path too long. `dir` is the folder
 // handle the name is relative to (AT_FDCWD for a plain path); it must stay open while registered.

@@ -1,6 +1,6 @@
 // fuzz_eval.cpp: the evaluator on arbitrary scripts. Each input runs with Interp::runSource in a
-// machine in its initial state (see reset below), under the limits a shared script would get: at most 100 000 steps, 64 MB of
-// heap, 1000 execution frames and 100 dictionaries.
+// machine in its initial state (see reset below), under the limits a shared script would get: at most 100 000 steps, 64
+// MB of heap, 1000 execution frames and 100 dictionaries.
 //
 // File access is cut off: the operators that read or write files (run loadmesh savemesh
 // savescene writejson) are replaced in systemdict by one that raises invalidfileaccess, so no
@@ -35,10 +35,8 @@ void op_denied(gml::Interp&) { gml::raise(gml::Err::invalidfileaccess, "file acc
 
 // Same names as the real operators, so messages still say "in 'savemesh'"; no operand checks.
 gml::OpDef gDenied[] = {
-    {"run", "", "", op_denied, 0, -1, {}},
-    {"loadmesh", "", "", op_denied, 0, -1, {}},
-    {"savemesh", "", "", op_denied, 0, -1, {}},
-    {"savescene", "", "", op_denied, 0, -1, {}},
+    {"run", "", "", op_denied, 0, -1, {}},       {"loadmesh", "", "", op_denied, 0, -1, {}},
+    {"savemesh", "", "", op_denied, 0, -1, {}},  {"savescene", "", "", op_denied, 0, -1, {}},
     {"writejson", "", "", op_denied, 0, -1, {}},
 };
 
@@ -46,8 +44,10 @@ gml::OpDef gDenied[] = {
 // counter), older ones read limits.maxSteps directly. Use whichever this tree has.
 template <class M>
 void setStepLimit(M& I, uint64_t n) {
-  if constexpr (requires { I.setMaxSteps(n); }) I.setMaxSteps(n);
-  else I.limits.maxSteps = n;
+  if constexpr (requires { I.setMaxSteps(n); })
+    I.setMaxSteps(n);
+  else
+    I.limits.maxSteps = n;
 }
 
 [[noreturn]] void finding(const char* what, const char* detail = "") {
@@ -112,7 +112,10 @@ void reset(gml::Interp* I) {
 gml::Interp* machine(bool fresh) {
   using namespace gml;
   static Interp* I = nullptr;
-  if (fresh && I) { delete I; I = nullptr; }
+  if (fresh && I) {
+    delete I;
+    I = nullptr;
+  }
   if (!I) {
     I = new Interp();
     for (const OpDef& d : gDenied) I->systemdict->put(Value::Name(intern(d.name)), Value::Op(&d));

@@ -56,7 +56,8 @@ void checkContract(const gk::Mesh& m) {
     if (!used[i]) finding("unreferenced vertex:", std::to_string(i));
     for (int k = 0; k < 3; k++) {
       double x = m.V[i][k];
-      if (!std::isfinite(x) || std::fabs(x) > gk::kMaxCoordinate) finding("bad coordinate in vertex", std::to_string(i));
+      if (!std::isfinite(x) || std::fabs(x) > gk::kMaxCoordinate)
+        finding("bad coordinate in vertex", std::to_string(i));
     }
   }
 }

@@ -60,9 +60,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const solidcheck::Topology t = solidcheck::topology(m);
     const std::string counts = std::to_string(t.boundaryEdges) + " boundary edges, " + std::to_string(t.overusedEdges) +
                                " overused edges, " + std::to_string(t.fanVertices) + " pinched vertices, " +
-                               std::to_string(t.sameWayEdges) + " same-way edges, " + std::to_string(t.inwardShells) + " inward shells";
-    if (!t.closed() || !t.manifold() || !t.oriented()) finding("a mesh solidify reports clean is not a closed oriented 2-manifold:", counts);
-    if (t.shells != st.pieces) finding("shells and solidify's pieces differ:", std::to_string(t.shells) + " vs " + std::to_string(st.pieces));
+                               std::to_string(t.sameWayEdges) + " same-way edges, " + std::to_string(t.inwardShells) +
+                               " inward shells";
+    if (!t.closed() || !t.manifold() || !t.oriented())
+      finding("a mesh solidify reports clean is not a closed oriented 2-manifold:", counts);
+    if (t.shells != st.pieces)
+      finding("shells and solidify's pieces differ:", std::to_string(t.shells) + " vs " + std::to_string(st.pieces));
   } catch (const gk::GeomError&) {
     // refused, or stopped by the work limit
   } catch (const std::exception& e) {

@@ -25,8 +25,13 @@ uint64_t edgeKey(uint32_t a, uint32_t b) { return (uint64_t(std::min(a, b)) << 3
 
 struct UnionFind {
   std::vector<uint32_t> p;
-  explicit UnionFind(size_t n) : p(n) { for (size_t i = 0; i < n; i++) p[i] = uint32_t(i); }
-  uint32_t find(uint32_t x) { while (p[x] != x) x = p[x] = p[p[x]]; return x; }
+  explicit UnionFind(size_t n) : p(n) {
+    for (size_t i = 0; i < n; i++) p[i] = uint32_t(i);
+  }
+  uint32_t find(uint32_t x) {
+    while (p[x] != x) x = p[x] = p[p[x]];
+    return x;
+  }
   void join(uint32_t a, uint32_t b) { p[find(a)] = find(b); }
 };
 
@@ -38,7 +43,11 @@ bool projection(const V3* t, int& i, int& j) {
   std::sort(order, order + 3, [&](int a, int b) { return std::fabs(n[a]) > std::fabs(n[b]); });
   for (int k : order) {
     const int a = (k + 1) % 3, b = (k + 2) % 3;
-    if (exact::orient2d(t[0], t[1], t[2], a, b) != 0) { i = a; j = b; return true; }
+    if (exact::orient2d(t[0], t[1], t[2], a, b) != 0) {
+      i = a;
+      j = b;
+      return true;
+    }
   }
   return false;
 }
@@ -108,17 +117,22 @@ Topology topology(const gk::Mesh& m) {
     for (int k = 0; k < 3; k++) {
       const uint32_t a = f[k], b = f[(k + 1) % 3];
       auto it = edges.find(edgeKey(a, b));
-      if (it == edges.end()) it = edges.emplace(edgeKey(a, b), std::array<uint32_t, 3>{0, 0, uint32_t(t)}).first;
-      else uf.join(uint32_t(t), it->second[2]);
+      if (it == edges.end())
+        it = edges.emplace(edgeKey(a, b), std::array<uint32_t, 3>{0, 0, uint32_t(t)}).first;
+      else
+        uf.join(uint32_t(t), it->second[2]);
       it->second[a < b ? 0 : 1]++;
       link[f[k]].push_back({b, f[(k + 2) % 3]});
     }
   }
   for (const auto& [key, e] : edges) {
     const uint32_t n = e[0] + e[1];
-    if (n == 1) r.boundaryEdges++;
-    else if (n > 2) r.overusedEdges++;
-    else if (e[0] != 1) r.sameWayEdges++;
+    if (n == 1)
+      r.boundaryEdges++;
+    else if (n > 2)
+      r.overusedEdges++;
+    else if (e[0] != 1)
+      r.sameWayEdges++;
   }
   // Around a vertex the link edges (b -> c of each triangle v b c) must form one cycle.
   for (size_t v = 0; v < nv; v++) {
@@ -132,7 +146,10 @@ Topology topology(const gk::Mesh& m) {
       uint32_t cur = l[0].first;
       do {
         auto it = std::lower_bound(l.begin(), l.end(), std::make_pair(cur, 0u));
-        if (it == l.end() || it->first != cur) { bad = true; break; }
+        if (it == l.end() || it->first != cur) {
+          bad = true;
+          break;
+        }
         cur = it->second;
         steps++;
       } while (cur != l[0].first && steps <= l.size());
@@ -160,7 +177,11 @@ bool trianglesClash(const V3* p, const uint32_t* ip, const V3* q, const uint32_t
   int shared = 0, sp[3], sq[3];
   for (int a = 0; a < 3; a++)
     for (int b = 0; b < 3; b++)
-      if (ip[a] == iq[b]) { sp[shared] = a; sq[shared] = b; shared++; }
+      if (ip[a] == iq[b]) {
+        sp[shared] = a;
+        sq[shared] = b;
+        shared++;
+      }
   if (shared == 3) return true;
   if (shared == 2) {
     const V3 &u = p[sp[0]], &w = p[sp[1]], &a = p[3 - sp[0] - sp[1]], &b = q[3 - sq[0] - sq[1]];
@@ -192,7 +213,10 @@ Intersections selfIntersections(const gk::Mesh& m) {
     if (f[0] >= m.V.size() || f[1] >= m.V.size() || f[2] >= m.V.size()) continue;
     const V3 c[3] = {m.V[f[0]], m.V[f[1]], m.V[f[2]]};
     int i, j;
-    if (!projection(c, i, j)) { r.degenerate++; continue; }
+    if (!projection(c, i, j)) {
+      r.degenerate++;
+      continue;
+    }
     for (const V3& x : c) box[t].add(x);
     order.push_back(uint32_t(t));
   }
@@ -208,7 +232,10 @@ Intersections selfIntersections(const gk::Mesh& m) {
       const auto &fs = m.F[s], &ft = m.F[t];
       const V3 p[3] = {m.V[fs[0]], m.V[fs[1]], m.V[fs[2]]}, q[3] = {m.V[ft[0]], m.V[ft[1]], m.V[ft[2]]};
       if (trianglesClash(p, fs.data(), q, ft.data())) {
-        if (r.pairs++ == 0) { r.firstA = long(std::min(s, t)); r.firstB = long(std::max(s, t)); }
+        if (r.pairs++ == 0) {
+          r.firstA = long(std::min(s, t));
+          r.firstB = long(std::max(s, t));
+        }
       }
     }
   }
@@ -243,7 +270,10 @@ Reach surfaceReach(const gk::Mesh& m, const gk::Lines& struts, const std::vector
   for (const V3& p : m.V) {
     const double x = reachOf(p, struts);
     if (x > r.vertexWorst) r.vertexWorst = x;
-    if (x > r.sampleWorst) { r.sampleWorst = x; r.where = p; }
+    if (x > r.sampleWorst) {
+      r.sampleWorst = x;
+      r.where = p;
+    }
     bounded(p, x);
   }
   // Inside each triangle: the points of a barycentric grid of k steps (k = 5 for a small one,
@@ -260,7 +290,10 @@ Reach surfaceReach(const gk::Mesh& m, const gk::Lines& struts, const std::vector
         const double u = double(i) / k, v = double(j) / k;
         const V3 p = a * (1 - u - v) + b * u + c * v;
         const double x = reachOf(p, struts);
-        if (x > r.sampleWorst) { r.sampleWorst = x; r.where = p; }
+        if (x > r.sampleWorst) {
+          r.sampleWorst = x;
+          r.where = p;
+        }
         bounded(p, x);
       }
   }
@@ -339,10 +372,24 @@ size_t axisPointsOutside(const gk::Mesh& m, const gk::Lines& struts, V3* first) 
 
 std::string selfTest() {
   std::string bad;
-  auto need = [&](bool ok, const char* what) { if (!ok) bad += std::string(bad.empty() ? "" : "; ") + what; };
+  auto need = [&](bool ok, const char* what) {
+    if (!ok) bad += std::string(bad.empty() ? "" : "; ") + what;
+  };
   // A closed cube, the same with a face missing, and one with a face flipped.
   const std::vector<V3> cv = {{0, 0, 0}, {2, 0, 0}, {0, 2, 0}, {2, 2, 0}, {0, 0, 2}, {2, 0, 2}, {0, 2, 2}, {2, 2, 2}};
-  gk::Mesh cube{cv, {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4}, {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}}};
+  gk::Mesh cube{cv,
+                {{0, 2, 3},
+                 {0, 3, 1},
+                 {4, 5, 7},
+                 {4, 7, 6},
+                 {0, 1, 5},
+                 {0, 5, 4},
+                 {2, 6, 7},
+                 {2, 7, 3},
+                 {0, 4, 6},
+                 {0, 6, 2},
+                 {1, 3, 7},
+                 {1, 7, 5}}};
   const Topology t = topology(cube);
   need(t.closed() && t.manifold() && t.oriented() && t.shells == 1 && std::fabs(t.volume - 8) < 1e-12, "a closed cube");
   gk::Mesh open = cube;
@@ -351,16 +398,20 @@ std::string selfTest() {
   gk::Mesh flipped = cube;
   std::swap(flipped.F[0][1], flipped.F[0][2]);
   need(!topology(flipped).oriented(), "a cube with a face flipped");
-  need(std::fabs(winding(cube, {1, 1, 1}) - 1) < 1e-9 && std::fabs(winding(cube, {3, 1, 1})) < 1e-9, "winding about a cube");
+  need(std::fabs(winding(cube, {1, 1, 1}) - 1) < 1e-9 && std::fabs(winding(cube, {3, 1, 1})) < 1e-9,
+       "winding about a cube");
   need(selfIntersections(cube).pairs == 0, "a cube's own triangles");
   // A triangle dipping one ulp through another, one ulp short of it, touching it at a corner
   // under another index, and sharing that corner's index.
   const V3 a{0.1, 0.2, 0.3}, b{1.7, 0.3, 0.3}, c{0.4, 2.9, 0.3};
-  auto pair = [&](V3 d, V3 e, V3 f) { return selfIntersections(gk::Mesh{{a, b, c, d, e, f}, {{0, 1, 2}, {3, 4, 5}}}).pairs; };
+  auto pair = [&](V3 d, V3 e, V3 f) {
+    return selfIntersections(gk::Mesh{{a, b, c, d, e, f}, {{0, 1, 2}, {3, 4, 5}}}).pairs;
+  };
   need(pair({0.6, 0.7, std::nextafter(0.3, 0.0)}, {0.6, 0.9, 2}, {0.8, 0.7, 2}) == 1, "triangles crossing by one ulp");
   need(pair({0.6, 0.7, std::nextafter(0.3, 1.0)}, {0.6, 0.9, 2}, {0.8, 0.7, 2}) == 0, "triangles one ulp apart");
   need(pair(b, {2, 1, 2}, {2, 0, 2}) == 1, "triangles touching at a corner under two indices");
-  need(selfIntersections(gk::Mesh{{a, b, c, {2, 1, 2}, {2, 0, 2}}, {{0, 1, 2}, {1, 3, 4}}}).pairs == 0, "triangles sharing a corner");
+  need(selfIntersections(gk::Mesh{{a, b, c, {2, 1, 2}, {2, 0, 2}}, {{0, 1, 2}, {1, 3, 4}}}).pairs == 0,
+       "triangles sharing a corner");
   return bad;
 }
 
@@ -390,7 +441,7 @@ double rayUnionVolume(const gk::Lines& struts, int sides, double h) {
   const V3 r2 = cross(r0, r1);
   auto rot = [&](const V3& p) { return V3{dot(p, r1), dot(p, r2), dot(p, r0)}; };
   struct Shape {
-    std::vector<std::pair<V3, double>> planes;  // n.x <= d
+    std::vector<std::pair<V3, double>> planes;       // n.x <= d
     std::vector<std::pair<double, double>> outline;  // the projected corners' hull, in (x, y)
     double x0, x1, y0, y1;
   };
@@ -416,8 +467,10 @@ double rayUnionVolume(const gk::Lines& struts, int sides, double h) {
     sh.x0 = sh.y0 = INFINITY;
     sh.x1 = sh.y1 = -INFINITY;
     for (const V3& p : c) {
-      sh.x0 = std::min(sh.x0, p.x); sh.x1 = std::max(sh.x1, p.x);
-      sh.y0 = std::min(sh.y0, p.y); sh.y1 = std::max(sh.y1, p.y);
+      sh.x0 = std::min(sh.x0, p.x);
+      sh.x1 = std::max(sh.x1, p.x);
+      sh.y0 = std::min(sh.y0, p.y);
+      sh.y1 = std::max(sh.y1, p.y);
     }
     std::vector<std::pair<double, double>> pts;
     for (const V3& p : c) pts.push_back({p.x, p.y});
@@ -440,15 +493,24 @@ double rayUnionVolume(const gk::Lines& struts, int sides, double h) {
   // Chords per ray (ray (i, j) at X0 + (i + 0.5) h, Y0 + (j + 0.5) h), each shape visiting
   // only the rays inside its outline (the hull of its projected corners, widened by a pitch).
   double X1 = -INFINITY, Y1 = -INFINITY;
-  for (const Shape& sh : shapes) { X1 = std::max(X1, sh.x1); Y1 = std::max(Y1, sh.y1); }
+  for (const Shape& sh : shapes) {
+    X1 = std::max(X1, sh.x1);
+    Y1 = std::max(Y1, sh.y1);
+  }
   if (shapes.empty()) return 0;
   const long nx = long((X1 - X0) / h) + 1, ny = long((Y1 - Y0) / h) + 1;
-  struct Chord { uint32_t ray; float pad; double lo, hi; };
+  struct Chord {
+    uint32_t ray;
+    float pad;
+    double lo, hi;
+  };
   std::vector<Chord> chords;
   double sumOfChords = 0;
   for (const Shape& sh : shapes) {
-    const long i0 = std::max(0L, long(std::floor((sh.x0 - X0) / h))), i1 = std::min(nx - 1, long(std::floor((sh.x1 - X0) / h)));
-    const long j0 = std::max(0L, long(std::floor((sh.y0 - Y0) / h))), j1 = std::min(ny - 1, long(std::floor((sh.y1 - Y0) / h)));
+    const long i0 = std::max(0L, long(std::floor((sh.x0 - X0) / h))),
+               i1 = std::min(nx - 1, long(std::floor((sh.x1 - X0) / h)));
+    const long j0 = std::max(0L, long(std::floor((sh.y0 - Y0) / h))),
+               j1 = std::min(ny - 1, long(std::floor((sh.y1 - Y0) / h)));
     for (long i = i0; i <= i1; i++) {
       const double x = X0 + (double(i) + 0.5) * h;
       // The column's rays inside the outline (a convex polygon): its y range at x.
@@ -457,22 +519,29 @@ double rayUnionVolume(const gk::Lines& struts, int sides, double h) {
         const auto& p = sh.outline[e];
         const auto& q = sh.outline[(e + 1) % sh.outline.size()];
         if ((p.first - x) * (q.first - x) > 0) continue;
-        const double y = p.first == q.first ? std::min(p.second, q.second) : p.second + (q.second - p.second) * (x - p.first) / (q.first - p.first);
+        const double y = p.first == q.first ? std::min(p.second, q.second)
+                                            : p.second + (q.second - p.second) * (x - p.first) / (q.first - p.first);
         const double y2 = p.first == q.first ? std::max(p.second, q.second) : y;
         ylo = std::min(ylo, y);
         yhi = std::max(yhi, y2);
       }
       if (!(ylo <= yhi)) continue;
       const double slack = 1e-9 * (1 + std::fabs(ylo) + std::fabs(yhi));
-      const long ja = std::max(j0, long(std::floor((ylo - slack - Y0) / h - 0.5))), jb = std::min(j1, long(std::ceil((yhi + slack - Y0) / h - 0.5)));
+      const long ja = std::max(j0, long(std::floor((ylo - slack - Y0) / h - 0.5))),
+                 jb = std::min(j1, long(std::ceil((yhi + slack - Y0) / h - 0.5)));
       for (long j = ja; j <= jb; j++) {
         const double y = Y0 + (double(j) + 0.5) * h;
         double lo = -INFINITY, hi = INFINITY;
         for (const auto& [nrm, d] : sh.planes) {
           const double rhs = d - nrm.x * x - nrm.y * y;
-          if (nrm.z > 0) hi = std::min(hi, rhs / nrm.z);
-          else if (nrm.z < 0) lo = std::max(lo, rhs / nrm.z);
-          else if (rhs < 0) { lo = INFINITY; break; }
+          if (nrm.z > 0)
+            hi = std::min(hi, rhs / nrm.z);
+          else if (nrm.z < 0)
+            lo = std::max(lo, rhs / nrm.z);
+          else if (rhs < 0) {
+            lo = INFINITY;
+            break;
+          }
           if (!(lo < hi)) break;
         }
         if (lo < hi) {
@@ -484,13 +553,17 @@ double rayUnionVolume(const gk::Lines& struts, int sides, double h) {
   }
   // The union's chords, and (a control variate) the sum of the shapes' own chords: the shapes'
   // volumes are known exactly, so only the overlaps are left to the rays' discretisation.
-  std::sort(chords.begin(), chords.end(), [](const Chord& a, const Chord& b) { return a.ray != b.ray ? a.ray < b.ray : a.lo < b.lo; });
+  std::sort(chords.begin(), chords.end(),
+            [](const Chord& a, const Chord& b) { return a.ray != b.ray ? a.ray < b.ray : a.lo < b.lo; });
   double length = 0;
   for (size_t k = 0; k < chords.size();) {
     double lo = chords[k].lo, hi = chords[k].hi;
     size_t e = k + 1;
     for (; e < chords.size() && chords[e].ray == chords[k].ray; e++) {
-      if (chords[e].lo > hi) { length += hi - lo; lo = chords[e].lo; }
+      if (chords[e].lo > hi) {
+        length += hi - lo;
+        lo = chords[e].lo;
+      }
       hi = std::max(hi, chords[e].hi);
     }
     length += hi - lo;
@@ -508,7 +581,10 @@ double rayUnionVolume(const gk::Lines& struts, int sides, double h) {
 bool unionVolumes(const std::vector<gk::Lines>& graphs, int sides, UnionAnswer& out, std::string& why) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::path(GML_SOURCE_DIR) / "tests" / "node";
-  if (std::system("node --version >/dev/null 2>&1") != 0) { why = "node is not installed"; return false; }
+  if (std::system("node --version >/dev/null 2>&1") != 0) {
+    why = "node is not installed";
+    return false;
+  }
   if (!fs::is_directory(dir / "node_modules" / "manifold-3d")) {
     why = "tests/node/node_modules/manifold-3d is not installed (npm ci --prefix tests/node)";
     return false;
@@ -519,13 +595,20 @@ bool unionVolumes(const std::vector<gk::Lines>& graphs, int sides, UnionAnswer& 
     nlohmann::json shapes = nlohmann::json::array();
     for (const gk::Seg& s : g) {
       nlohmann::json flat = nlohmann::json::array();
-      for (const V3& p : strutCorners(s, sides)) { flat.push_back(p.x); flat.push_back(p.y); flat.push_back(p.z); }
+      for (const V3& p : strutCorners(s, sides)) {
+        flat.push_back(p.x);
+        flat.push_back(p.y);
+        flat.push_back(p.z);
+      }
       if (!flat.empty()) shapes.push_back(flat);
     }
     req["graphs"].push_back(shapes);
   }
   const fs::path in = fs::temp_directory_path() / ("gml-union-" + std::to_string(getpid()) + ".json");
-  { std::ofstream f(in); f << req.dump(); }
+  {
+    std::ofstream f(in);
+    f << req.dump();
+  }
   const std::string cmd = "node '" + (dir / "union_oracle.mjs").string() + "' < '" + in.string() + "'";
   FILE* p = popen(cmd.c_str(), "r");
   std::string text;
@@ -537,18 +620,27 @@ bool unionVolumes(const std::vector<gk::Lines>& graphs, int sides, UnionAnswer& 
   const int rc = p ? pclose(p) : -1;
   std::error_code ec;
   fs::remove(in, ec);
-  if (rc != 0) { why = "union_oracle.mjs failed (status " + std::to_string(rc) + ")"; return false; }
+  if (rc != 0) {
+    why = "union_oracle.mjs failed (status " + std::to_string(rc) + ")";
+    return false;
+  }
   try {
     const auto ans = nlohmann::json::parse(text);
     out.controls = ans["controls"]["report"].get<std::string>();
-    if (!ans["controls"]["ok"].get<bool>()) { why = "union oracle control failed: " + out.controls; return false; }
+    if (!ans["controls"]["ok"].get<bool>()) {
+      why = "union oracle control failed: " + out.controls;
+      return false;
+    }
     out.volumes.clear();
     for (const auto& v : ans["volumes"]) out.volumes.push_back(v.is_number() ? v.get<double>() : NAN);
   } catch (const std::exception& e) {
     why = std::string("union_oracle.mjs answered badly: ") + e.what();
     return false;
   }
-  if (out.volumes.size() != graphs.size()) { why = "union_oracle.mjs answered for the wrong number of graphs"; return false; }
+  if (out.volumes.size() != graphs.size()) {
+    why = "union_oracle.mjs answered for the wrong number of graphs";
+    return false;
+  }
   return true;
 }
 

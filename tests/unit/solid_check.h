@@ -14,14 +14,14 @@
 namespace solidcheck {
 
 struct Topology {
-  size_t badTriangles = 0;    // an index out of range or repeated in one triangle
-  size_t boundaryEdges = 0;   // undirected edges used by one triangle
-  size_t overusedEdges = 0;   // undirected edges used by more than two triangles
-  size_t sameWayEdges = 0;    // edges used twice in the same direction (inconsistent orientation)
-  size_t fanVertices = 0;     // vertices whose triangles form more than one fan (or an open one)
-  size_t shells = 0;          // edge-connected components of triangles
-  size_t inwardShells = 0;    // shells with signed volume <= 0
-  double volume = 0;          // signed volume of the whole mesh
+  size_t badTriangles = 0;   // an index out of range or repeated in one triangle
+  size_t boundaryEdges = 0;  // undirected edges used by one triangle
+  size_t overusedEdges = 0;  // undirected edges used by more than two triangles
+  size_t sameWayEdges = 0;   // edges used twice in the same direction (inconsistent orientation)
+  size_t fanVertices = 0;    // vertices whose triangles form more than one fan (or an open one)
+  size_t shells = 0;         // edge-connected components of triangles
+  size_t inwardShells = 0;   // shells with signed volume <= 0
+  double volume = 0;         // signed volume of the whole mesh
   bool closed() const { return boundaryEdges == 0 && badTriangles == 0; }
   bool manifold() const { return badTriangles == 0 && overusedEdges == 0 && fanVertices == 0; }
   bool oriented() const { return sameWayEdges == 0 && inwardShells == 0; }
@@ -29,9 +29,9 @@ struct Topology {
 Topology topology(const gk::Mesh& m);
 
 struct Intersections {
-  size_t degenerate = 0;  // triangles whose corners are exactly collinear (skipped below)
-  size_t pairs = 0;       // triangle pairs that intersect beyond what they share by index
-  size_t tested = 0;      // pairs whose boxes overlap (tested exactly)
+  size_t degenerate = 0;          // triangles whose corners are exactly collinear (skipped below)
+  size_t pairs = 0;               // triangle pairs that intersect beyond what they share by index
+  size_t tested = 0;              // pairs whose boxes overlap (tested exactly)
   long firstA = -1, firstB = -1;  // the first intersecting pair found
 };
 // Exact: two triangles may meet only in the vertex or edge they share by index; any other
@@ -91,8 +91,8 @@ double rayUnionVolume(const gk::Lines& struts, int sides, double h);
 // false with why set when node or manifold-3d is missing or the oracle failed (a control
 // included).
 struct UnionAnswer {
-  std::vector<double> volumes;   // per graph
-  std::string controls;          // the controls' report line
+  std::vector<double> volumes;  // per graph
+  std::string controls;         // the controls' report line
 };
 bool unionVolumes(const std::vector<gk::Lines>& graphs, int sides, UnionAnswer& out, std::string& why);
 

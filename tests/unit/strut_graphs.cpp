@@ -53,17 +53,24 @@ bool pickDir(Rng& r, std::vector<V3>& used, V3& d) {
     const V3 o = normalized(used[r.below(int(used.size()))]);
     V3 u, v;
     gk::perpendicularFrame(o, u, v);
-    const double t = r.uniform(kMinAngle, kMinAngle + 1) * std::numbers::pi / 180, a = r.uniform(0, 2 * std::numbers::pi);
+    const double t = r.uniform(kMinAngle, kMinAngle + 1) * std::numbers::pi / 180,
+                 a = r.uniform(0, 2 * std::numbers::pi);
     d = o * std::cos(t) + (u * std::cos(a) + v * std::sin(a)) * std::sin(t);
     bool ok = true;
     for (const V3& w : used) ok &= angleDeg(d, w) >= kMinAngle;
-    if (ok) { used.push_back(d); return true; }
+    if (ok) {
+      used.push_back(d);
+      return true;
+    }
   }
   for (int tries = 0; tries < 30; tries++) {
     d = randomDir(r);
     bool ok = true;
     for (const V3& w : used) ok &= angleDeg(d, w) >= kMinAngle;
-    if (ok) { used.push_back(d); return true; }
+    if (ok) {
+      used.push_back(d);
+      return true;
+    }
   }
   return false;
 }
@@ -81,10 +88,10 @@ double length(Rng& r, double rm) {
 struct Builder {
   Rng& r;
   std::vector<V3> nodes;
-  std::vector<double> nodeR;              // the radius struts use at a node (or per end, below)
-  std::vector<std::vector<V3>> dirs;      // directions used at each node
+  std::vector<double> nodeR;          // the radius struts use at a node (or per end, below)
+  std::vector<std::vector<V3>> dirs;  // directions used at each node
   gk::Lines segs;
-  bool perEnd;                            // a random radius per strut end, not per node
+  bool perEnd;  // a random radius per strut end, not per node
   double endR(int node) { return perEnd ? radius(r) : nodeR[size_t(node)]; }
   int addNode(V3 p) {
     nodes.push_back(p);
@@ -97,7 +104,7 @@ struct Builder {
     V3 d;
     if (collinearOk && !dirs[size_t(a)].empty() && r.chance(0.15)) {
       d = dirs[size_t(a)][size_t(r.below(int(dirs[size_t(a)].size())))];  // overlapping, collinear
-      if (r.chance(0.5)) d = -d;                                        // or straight through
+      if (r.chance(0.5)) d = -d;                                          // or straight through
       dirs[size_t(a)].push_back(d);
     } else if (!pickDir(r, dirs[size_t(a)], d)) {
       return -1;
@@ -114,8 +121,10 @@ struct Builder {
   void link(int a, int b) {
     const V3 d = nodes[size_t(b)] - nodes[size_t(a)];
     if (!(norm(d) > 0)) return;
-    for (const V3& w : dirs[size_t(a)]) if (angleDeg(d, w) < kMinAngle) return;
-    for (const V3& w : dirs[size_t(b)]) if (angleDeg(-d, w) < kMinAngle) return;
+    for (const V3& w : dirs[size_t(a)])
+      if (angleDeg(d, w) < kMinAngle) return;
+    for (const V3& w : dirs[size_t(b)])
+      if (angleDeg(-d, w) < kMinAngle) return;
     dirs[size_t(a)].push_back(d);
     dirs[size_t(b)].push_back(-d);
     segs.push_back({nodes[size_t(a)], nodes[size_t(b)], endR(a), endR(b)});
@@ -135,13 +144,15 @@ gk::Lines randomGraph(uint64_t seed, std::string* kind) {
   if (family == 0) {  // star: one node of valence 2..26, plus a few struts further out
     const int k = 2 + (r.chance(0.3) ? r.below(25) : r.below(6));
     for (int i = 0; i < k; i++) b.grow(0, true);
-    for (int i = 0, extra = r.below(3); i < extra && b.nodes.size() < 8; i++) b.grow(1 + r.below(int(b.nodes.size()) - 1), true);
+    for (int i = 0, extra = r.below(3); i < extra && b.nodes.size() < 8; i++)
+      b.grow(1 + r.below(int(b.nodes.size()) - 1), true);
   } else if (family == 1) {  // tree of 2..8 nodes with a few extra struts (cycles)
     const int n = 2 + r.below(7);
     while (int(b.nodes.size()) < n) {
       if (b.grow(r.below(int(b.nodes.size())), true) < 0) break;
     }
-    for (int i = 0, extra = r.below(3); i < extra; i++) b.link(r.below(int(b.nodes.size())), r.below(int(b.nodes.size())));
+    for (int i = 0, extra = r.below(3); i < extra; i++)
+      b.link(r.below(int(b.nodes.size())), r.below(int(b.nodes.size())));
   } else if (family == 2) {  // pair: two struts at a chosen angle, 10 to 180 degrees
     const double t = (r.chance(0.3) ? r.uniform(kMinAngle, 20) : r.uniform(kMinAngle, 180)) * std::numbers::pi / 180;
     const V3 d0 = randomDir(r);
@@ -180,11 +191,16 @@ gk::Lines randomGraph(uint64_t seed, std::string* kind) {
   }
   if (r.chance(0.5)) {  // away from the origin: coordinates that are not round
     const V3 t{r.uniform(-60, 60), r.uniform(-60, 60), r.uniform(-60, 60)};
-    for (auto& s : b.segs) { s.a = s.a + t; s.b = s.b + t; }
+    for (auto& s : b.segs) {
+      s.a = s.a + t;
+      s.b = s.b + t;
+    }
   }
   bool any = false;  // at least one strut of positive length (else there is no solid to check)
   for (const auto& s : b.segs) any |= norm(s.b - s.a) > 0;
-  if (!any) b.segs.push_back({b.segs.empty() ? V3{0, 0, 0} : b.segs[0].a, (b.segs.empty() ? V3{0, 0, 0} : b.segs[0].a) + V3{0, 0, 3}, 1, 1});
+  if (!any)
+    b.segs.push_back(
+        {b.segs.empty() ? V3{0, 0, 0} : b.segs[0].a, (b.segs.empty() ? V3{0, 0, 0} : b.segs[0].a) + V3{0, 0, 3}, 1, 1});
   if (kind) *kind = kFamilies[family];
   return b.segs;
 }

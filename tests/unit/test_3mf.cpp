@@ -23,8 +23,14 @@ extern "C" const char* __lsan_default_suppressions() { return "leak:libzip.so\n"
 namespace {
 struct Dir {
   fs::path dir = fs::temp_directory_path() / ("gmlrun_test_3mf_" + std::to_string(::getpid()));
-  Dir() { fs::remove_all(dir); fs::create_directories(dir); }
-  ~Dir() { std::error_code ec; fs::remove_all(dir, ec); }
+  Dir() {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  ~Dir() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
   std::string operator/(const std::string& n) const { return (dir / n).string(); }
   size_t files() const {
     size_t n = 0;
@@ -36,10 +42,11 @@ struct Dir {
 
 TEST_CASE("3mf: a scene's parts come back as named, coloured objects with their volumes") {
   Dir tmp;
-  const Mesh base = testmesh::cube({0, 0, 0}, {20, 10, 5});                  // 1000 mm3
+  const Mesh base = testmesh::cube({0, 0, 0}, {20, 10, 5});  // 1000 mm3
   const Mesh summit = testmesh::icosphere(7.5, 3, {10, 5, 40});
   const Mesh empty;
-  const std::vector<ScenePart> parts{{"base", &base, {0.85f, 0.55f, 0.2f, 1}}, {"nothing", &empty, {1, 1, 1, 1}},
+  const std::vector<ScenePart> parts{{"base", &base, {0.85f, 0.55f, 0.2f, 1}},
+                                     {"nothing", &empty, {1, 1, 1, 1}},
                                      {"summit", &summit, {0.2f, 0.5f, 0.85f, 1}}};
   const std::string path = tmp / "frame.3mf";
   saveScene(parts, path);

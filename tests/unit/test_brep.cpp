@@ -38,7 +38,12 @@ std::string signature(const Brep& b) {
 struct Counts {
   long v, e, f, r, s, h;
   explicit Counts(const Brep& b)
-      : v(long(b.vertices())), e(long(b.edges())), f(long(b.faces())), r(long(b.rings())), s(long(b.shells())), h(b.genus()) {}
+      : v(long(b.vertices())),
+        e(long(b.edges())),
+        f(long(b.faces())),
+        r(long(b.rings())),
+        s(long(b.shells())),
+        h(b.genus()) {}
 };
 
 int randomEdge(const Brep& b, std::mt19937& rng) {
@@ -135,9 +140,21 @@ TEST_CASE("brep: random Euler sequences keep the B-rep valid, and each kill undo
             undo = [er, base](Brep& x) { x.killFmakeRH(er, base); };
             break;
           }
-          case 6: name = "killEV"; b.killEV(e); dv = -1, de = -1; break;
-          case 7: name = "killEF"; b.killEF(e); de = -1, df = -1; break;
-          case 8: name = "killEmakeR"; b.killEmakeR(e); de = -1, dr = 1; break;
+          case 6:
+            name = "killEV";
+            b.killEV(e);
+            dv = -1, de = -1;
+            break;
+          case 7:
+            name = "killEF";
+            b.killEF(e);
+            de = -1, df = -1;
+            break;
+          case 8:
+            name = "killEmakeR";
+            b.killEmakeR(e);
+            de = -1, dr = 1;
+            break;
           case 9: {
             name = "killFmakeRH";
             b.killFmakeRH(e, randomEdge(b, rng));
@@ -187,7 +204,8 @@ TEST_CASE("brep: random Euler sequences keep the B-rep valid, and each kill undo
       (void)before;
     }
   }
-  MESSAGE("sequences " << kSequences << ", steps applied " << steps << ", refused " << refused << ", kills checked as undoing " << undone);
+  MESSAGE("sequences " << kSequences << ", steps applied " << steps << ", refused " << refused
+                       << ", kills checked as undoing " << undone);
   for (auto& [n, k] : ran) MESSAGE(n << " " << k);
   CHECK(steps > 100000);
   for (const char* n : {"makeVEFS", "makeEVone", "makeEV", "makeEF", "makeEkillR", "makeFkillRH", "killEV", "killEF",
@@ -245,7 +263,7 @@ TEST_CASE("brep: fromPolygons rebuilds a closed surface and refuses an open one;
   CHECK(t.faces() == 4);
   CHECK(t.edges() == 6);
   CHECK(t.genus() == 0);
-  CHECK_THROWS_AS(Brep::fromPolygons(p, {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}}), GeomError);   // open
+  CHECK_THROWS_AS(Brep::fromPolygons(p, {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}}), GeomError);             // open
   CHECK_THROWS_AS(Brep::fromPolygons(p, {{0, 1, 2}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}}), GeomError);  // 0→1 twice
   Brep s = catmullClark(t, 2);  // each triangle gives 3 quads, then each quad 4
   CHECK(s.valid());

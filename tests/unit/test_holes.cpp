@@ -59,7 +59,7 @@ TEST_CASE("capHoles splits loops that touch at a vertex and calls a wide mouth a
   Mesh a = testmesh::cube({0, 0, 0}, {1, 1, 1});
   a.F.erase(a.F.begin() + 2, a.F.begin() + 4);  // top of a open (z = 1, corner (1,1,1) is vertex 7)
   Mesh b = testmesh::cube({1, 1, 1}, {2, 2, 2});
-  b.F.erase(b.F.begin(), b.F.begin() + 2);      // bottom of b open (z = 1, corner (1,1,1) is vertex 0)
+  b.F.erase(b.F.begin(), b.F.begin() + 2);  // bottom of b open (z = 1, corner (1,1,1) is vertex 0)
   Mesh both = testmesh::concat(a, b);
   // weld b's vertex 0 onto a's vertex 7
   for (auto& f : both.F)

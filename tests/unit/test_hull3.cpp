@@ -51,4 +51,3 @@ TEST_CASE("solidify: exact hull of random and degenerate point sets") {
   REQUIRE(convexHull(cube.data(), cube.size(), ws, tris));
   CHECK(tris.size() == 12);
 }
-

@@ -28,9 +28,9 @@ TEST_CASE("lattice: clip rays keeps exactly the chord inside the box") {
     rays.push_back({c - d * 20, d * 2.5});  // through the centre, from outside
     expected += 2 * std::min({hs.x / std::fabs(d.x), hs.y / std::fabs(d.y), hs.z / std::fabs(d.z)});
   }
-  rays.push_back({{10, 10, 10}, {1, 0, 0}});   // misses
-  rays.push_back({c, {0, 0, 0}});              // no direction
-  rays.push_back({c, {1, 0, 0}});              // starts inside: to the exit
+  rays.push_back({{10, 10, 10}, {1, 0, 0}});  // misses
+  rays.push_back({c, {0, 0, 0}});             // no direction
+  rays.push_back({c, {1, 0, 0}});             // starts inside: to the exit
   expected += hs.x;
   rays.push_back({{-5, 2, 0.5}, {1, 0, 0}});  // in a face plane: kept (closed box)
   expected += 4;
@@ -47,9 +47,9 @@ TEST_CASE("lattice: clip rays keeps exactly the chord inside the box") {
 }
 
 TEST_CASE("lattice: clip segments keeps the inside part and interpolates radii") {
-  Lines in = {{{-1, 0.5, 0.5}, {3, 0.5, 0.5}, 1, 5},  // crosses x in [0, 1]: radii 2 .. 3
-              {{0.2, 0.2, 0.2}, {0.4, 0.4, 0.4}, 0, 0},  // inside
-              {{2, 2, 2}, {3, 3, 3}, 0, 0},              // outside
+  Lines in = {{{-1, 0.5, 0.5}, {3, 0.5, 0.5}, 1, 5},      // crosses x in [0, 1]: radii 2 .. 3
+              {{0.2, 0.2, 0.2}, {0.4, 0.4, 0.4}, 0, 0},   // inside
+              {{2, 2, 2}, {3, 3, 3}, 0, 0},               // outside
               {{0.5, 0.5, 0.5}, {0.5, 0.5, 0.5}, 0, 0}};  // degenerate
   Lines out = clip(in, {0, 0, 0}, {1, 1, 1});
   REQUIRE(out.size() == 2);
@@ -88,7 +88,8 @@ TEST_CASE("lattice: split puts pieces on their sides and cut ends exactly on the
     }
   // In-plane segments go above; touching ones to their other end's side.
   Plane z0{{0, 0, 0}, {0, 0, 1}};
-  auto [b2, a2] = split(Lines{{{0, 0, 0}, {1, 1, 0}, 0, 0}, {{0, 0, 0}, {0, 0, -1}, 0, 0}, {{0, 0, 0}, {0, 0, 1}, 0, 0}}, z0);
+  auto [b2, a2] =
+      split(Lines{{{0, 0, 0}, {1, 1, 0}, 0, 0}, {{0, 0, 0}, {0, 0, -1}, 0, 0}, {{0, 0, 0}, {0, 0, 1}, 0, 0}}, z0);
   CHECK(b2.size() == 1);
   CHECK(a2.size() == 2);
   CHECK_THROWS_AS(split(in, Plane{{0, 0, 0}, {0, 0, 0}}), GeomError);

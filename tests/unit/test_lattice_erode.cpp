@@ -210,7 +210,8 @@ TEST_CASE("lattice: minSurfaceDistance is the smallest sampled distance, on any 
   for (const V3& p : part.V) want = std::min(want, scene.distance(p));
   for (const auto& f : part.F) {
     const V3 a = part.V[f[0]], b = part.V[f[1]], c = part.V[f[2]];
-    for (V3 q : {(a + b + c) / 3.0, (a + b) * 0.5, (b + c) * 0.5, (c + a) * 0.5}) want = std::min(want, scene.distance(q));
+    for (V3 q : {(a + b + c) / 3.0, (a + b) * 0.5, (b + c) * 0.5, (c + a) * 0.5})
+      want = std::min(want, scene.distance(q));
   }
   REQUIRE(std::isfinite(want));
   for (unsigned t : {1u, 2u, 3u}) {

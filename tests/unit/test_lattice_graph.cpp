@@ -15,10 +15,11 @@ using namespace gk;
 using namespace testmesh;
 
 TEST_CASE("solidify: node finding splits crossings, merges shared ends, drops duplicates") {
-  Lines ls = {{{-10, 0, 0}, {10, 0, 0}}, {{0, -10, 0}, {0, 10, 0}},  // a crossing
-              {{10, 0, 0}, {20, 0, 0}},                            // collinear, end to end
-              {{5, 0, 0}, {5, 5, 0}},                              // T on the first
-              {{12, 0, 0}, {15, 0, 0}}};                           // overlaps the third
+  Lines ls = {{{-10, 0, 0}, {10, 0, 0}},
+              {{0, -10, 0}, {0, 10, 0}},  // a crossing
+              {{10, 0, 0}, {20, 0, 0}},   // collinear, end to end
+              {{5, 0, 0}, {5, 5, 0}},     // T on the first
+              {{12, 0, 0}, {15, 0, 0}}};  // overlaps the third
   LatticeGraph g = buildLatticeGraph(ls);
   // nodes: the ends, the crossing (0,0,0), (5,0,0) split point, 12 and 15 on the third
   std::vector<uint32_t> comp;

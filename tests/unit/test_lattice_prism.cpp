@@ -17,11 +17,11 @@ using namespace testlines;
 // ---------------------------------------------------------------------------- prism
 
 TEST_CASE("lattice: prism builds one closed outward prism per segment") {
-  Lines in = {{{0, 0, 0}, {0, 0, 5}, 0, 0},          // along z
-              {{1, 0, 0}, {4, 0, 0}, 0, 0},          // along x
-              {{0, 3, 0}, {0, -2, 0}, 0.5, 0.5},     // along -y, own radius
-              {{2, 2, 2}, {5, 1, 7}, 0.3, 0.6},      // tapered
-              {{9, 9, 9}, {9, 9, 9}, 0, 0}};         // degenerate: skipped
+  Lines in = {{{0, 0, 0}, {0, 0, 5}, 0, 0},       // along z
+              {{1, 0, 0}, {4, 0, 0}, 0, 0},       // along x
+              {{0, 3, 0}, {0, -2, 0}, 0.5, 0.5},  // along -y, own radius
+              {{2, 2, 2}, {5, 1, 7}, 0.3, 0.6},   // tapered
+              {{9, 9, 9}, {9, 9, 9}, 0, 0}};      // degenerate: skipped
   for (int n : {3, 4, 7, 16, 64}) {
     CAPTURE(n);
     Mesh m = prism(in, 0.25, n);
@@ -39,7 +39,8 @@ TEST_CASE("lattice: prism builds one closed outward prism per segment") {
     CHECK(st.volume == doctest::Approx(expect).epsilon(1e-9));
     // Each single prism on its own: positive volume = n-gon area x length.
     Mesh one = prism(Lines{in[1]}, 0.25, n);
-    CHECK(signedVolume(one) == doctest::Approx(0.5 * n * 0.25 * 0.25 * std::sin(2 * std::numbers::pi / n) * 3).epsilon(1e-9));
+    CHECK(signedVolume(one) ==
+          doctest::Approx(0.5 * n * 0.25 * 0.25 * std::sin(2 * std::numbers::pi / n) * 3).epsilon(1e-9));
   }
   CHECK_THROWS_AS(prism(in, 0.25, 2), GeomError);
   CHECK_THROWS_AS(prism(in, 0.25, 65), GeomError);

@@ -113,10 +113,10 @@ TEST_CASE("mesh analyze: two cubes touching at a corner give a non-manifold vert
 
 TEST_CASE("mesh analyze: degenerate and empty input") {
   Mesh m = unitCube();
-  m.F.push_back({0, 0, 1});         // repeated corner
-  m.V.emplace_back(0.5, 0, 0);      // on the edge 0-1
-  m.F.push_back({0, 1, 8});         // zero area, distinct corners
-  m.F.push_back({0, 1, 99});        // missing vertex: ignored, not a crash
+  m.F.push_back({0, 0, 1});     // repeated corner
+  m.V.emplace_back(0.5, 0, 0);  // on the edge 0-1
+  m.F.push_back({0, 1, 8});     // zero area, distinct corners
+  m.F.push_back({0, 1, 99});    // missing vertex: ignored, not a crash
   const MeshStats s = analyze(m);
   CHECK(s.degenerate == 3);
   const MeshStats e = analyze(Mesh{});

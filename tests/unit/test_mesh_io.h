@@ -87,8 +87,14 @@ inline std::string geomErrorOf(const std::function<void()>& f) {
   return "";
 }
 
-inline void put32(std::string& s, uint32_t v) { for (int k = 0; k < 4; ++k) s += static_cast<char>((v >> (8 * k)) & 0xff); }
-inline void putF(std::string& s, float f) { uint32_t v; std::memcpy(&v, &f, 4); put32(s, v); }
+inline void put32(std::string& s, uint32_t v) {
+  for (int k = 0; k < 4; ++k) s += static_cast<char>((v >> (8 * k)) & 0xff);
+}
+inline void putF(std::string& s, float f) {
+  uint32_t v;
+  std::memcpy(&v, &f, 4);
+  put32(s, v);
+}
 
 // A binary STL of m (one record per triangle, unwelded), with the given 80-byte header text.
 inline std::string binaryStl(const Mesh& m, const std::string& header, uint32_t claimed = UINT32_MAX) {

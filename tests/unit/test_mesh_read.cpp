@@ -7,43 +7,72 @@ TEST_CASE("mesh io: malformed input throws GeomError naming the file") {
   std::mt19937 rng(12345);
   std::string garbage(4096, '\0');
   for (auto& ch : garbage) ch = static_cast<char>(rng() & 0xff);
-  std::string bigPlyVertices = "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\nproperty float x\n"
-                               "property float y\nproperty float z\nend_header\n" + std::string(36, '\0');
-  std::string hugeList = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                         "property float z\nelement face 1\nproperty list uint int vertex_indices\nend_header\n" +
-                         std::string(36, '\0');
+  std::string bigPlyVertices =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\nproperty float x\n"
+      "property float y\nproperty float z\nend_header\n" +
+      std::string(36, '\0');
+  std::string hugeList =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uint int vertex_indices\nend_header\n" +
+      std::string(36, '\0');
   put32(hugeList, 0xfffffff0u);
-  std::string negPly = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-                       "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n";
-  std::string glbTruncated = gltfBytes([] {
-    tinygltf::Model m;
-    m.asset.version = "2.0";
-    m.buffers.emplace_back();
-    const float tri[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
-    tinygltf::Primitive p;
-    p.attributes["POSITION"] = addAccessor(m, tri, sizeof tri, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3);
-    tinygltf::Mesh gm;
-    gm.primitives.push_back(p);
-    m.meshes.push_back(gm);
-    return m;
-  }(), true);
+  std::string negPly =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n";
+  std::string glbTruncated = gltfBytes(
+      [] {
+        tinygltf::Model m;
+        m.asset.version = "2.0";
+        m.buffers.emplace_back();
+        const float tri[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+        tinygltf::Primitive p;
+        p.attributes["POSITION"] =
+            addAccessor(m, tri, sizeof tri, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3);
+        tinygltf::Mesh gm;
+        gm.primitives.push_back(p);
+        m.meshes.push_back(gm);
+        return m;
+      }(),
+      true);
   glbTruncated.resize(glbTruncated.size() - 10);
-  const std::string gltfHead = R"({"asset":{"version":"2.0"},"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],)";
+  const std::string gltfHead =
+      R"({"asset":{"version":"2.0"},"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],)";
 
   const std::vector<std::tuple<std::string, std::string, std::string>> cases = {
       // name, content, a word the message must contain
       {"empty.stl", "", "empty"},
       {"truncated.stl", binaryStl(unitCube(), "binary", 1000), "header says 1000 triangles, file holds 12"},
       {"garbage.stl", garbage, "binary STL"},
-      {"nan_binary.stl", [] { Mesh c = unitCube(); c.V[3].y = NAN; return binaryStl(c, "binary"); }(), "non-finite"},
-      {"huge_binary.stl", [] { Mesh c = unitCube(); c.V[3].y = 3e20; return binaryStl(c, "binary"); }(), "too large"},
-      {"degenerate.stl", [] { Mesh c = unitCube(); for (auto& f : c.F) f[1] = f[0]; return binaryStl(c, "binary"); }(), "all 12 triangles are degenerate"},
+      {"nan_binary.stl",
+       [] {
+         Mesh c = unitCube();
+         c.V[3].y = NAN;
+         return binaryStl(c, "binary");
+       }(),
+       "non-finite"},
+      {"huge_binary.stl",
+       [] {
+         Mesh c = unitCube();
+         c.V[3].y = 3e20;
+         return binaryStl(c, "binary");
+       }(),
+       "too large"},
+      {"degenerate.stl",
+       [] {
+         Mesh c = unitCube();
+         for (auto& f : c.F) f[1] = f[0];
+         return binaryStl(c, "binary");
+       }(),
+       "all 12 triangles are degenerate"},
       {"zero.stl", binaryStl(Mesh{}, "binary"), "no triangles"},
       {"tiny.stl", std::string("\x01\x02\x03", 3), "STL"},
       {"text.stl", "hello, this is not a mesh\n", "solid"},
       {"cut.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n", "truncated"},
       {"badvertex.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 zero 0\n", "line 4"},
-      {"nan.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex nan 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid\n", "non-finite"},
+      {"nan.stl",
+       "solid x\nfacet normal 0 0 1\nouter loop\nvertex nan 0 0\nvertex 1 0 0\nvertex 0 1 "
+       "0\nendloop\nendfacet\nendsolid\n",
+       "non-finite"},
       {"zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", "index 0"},
       {"range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", "vertex 4"},
       {"negrange.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -4\n", "-4"},
@@ -63,17 +92,29 @@ TEST_CASE("mesh io: malformed input throws GeomError naming the file") {
       {"count.ply", bigPlyVertices, "truncated"},
       {"hugelist.ply", hugeList, "truncated"},
       {"neg.ply", negPly, "negative"},
-      {"asciicut.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n1 0\n", "truncated"},
+      {"asciicut.ply",
+       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 "
+       "0\n1 0\n",
+       "truncated"},
       {"noxyz.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float u\nend_header\n1\n", "x, y and z"},
-      {"range.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", "vertex 3"},
+      {"range.ply",
+       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face "
+       "1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n",
+       "vertex 3"},
       {"cut.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n", "truncated"},
       {"range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n", "out of range"},
       {"counts.off", "OFF\n99999999 99999999 0\n0 0 0\n", "truncated"},
       {"notoff.off", "PLY\n", "OFF"},
       {"binary.off", "OFF BINARY\n", "binary OFF"},
       {"json.gltf", "{ this is not json", "glTF"},
-      {"nobuffer.gltf", gltfHead + R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"}],"bufferViews":[{"buffer":0,"byteLength":36}],"buffers":[{"byteLength":36,"uri":"missing.bin"}]})", "glTF"},
-      {"short.gltf", gltfHead + R"("accessors":[{"bufferView":0,"componentType":5126,"count":300,"type":"VEC3"}],"bufferViews":[{"buffer":0,"byteLength":36}],"buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}]})", "do not fit"},
+      {"nobuffer.gltf",
+       gltfHead +
+           R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"}],"bufferViews":[{"buffer":0,"byteLength":36}],"buffers":[{"byteLength":36,"uri":"missing.bin"}]})",
+       "glTF"},
+      {"short.gltf",
+       gltfHead +
+           R"("accessors":[{"bufferView":0,"componentType":5126,"count":300,"type":"VEC3"}],"bufferViews":[{"buffer":0,"byteLength":36}],"buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}]})",
+       "do not fit"},
       {"badacc.gltf", gltfHead + R"("accessors":[]})", "accessor"},
       {"points.gltf", R"({"asset":{"version":"2.0"}})", "no triangles"},
       {"garbage.glb", garbage, "GLB"},
@@ -111,9 +152,12 @@ TEST_CASE("mesh io: random corruption of valid files never crashes") {
     for (int trial = 0; trial < 60; ++trial) {
       std::string bad = bytes;
       const int mode = trial % 3;
-      if (mode == 0) bad.resize(rng() % bad.size());                       // truncate
-      else if (mode == 1) for (int k = 0; k < 8; ++k) bad[rng() % bad.size()] = static_cast<char>(rng());  // flip bytes
-      else bad.insert(rng() % bad.size(), std::string(1 + rng() % 9, static_cast<char>(rng())));  // insert
+      if (mode == 0)
+        bad.resize(rng() % bad.size());  // truncate
+      else if (mode == 1)
+        for (int k = 0; k < 8; ++k) bad[rng() % bad.size()] = static_cast<char>(rng());  // flip bytes
+      else
+        bad.insert(rng() % bad.size(), std::string(1 + rng() % 9, static_cast<char>(rng())));  // insert
       const std::string path = tmp / ("bad" + ext);
       writeBytes(path, bad);
       try {
@@ -161,16 +205,18 @@ TEST_CASE("mesh io: shared artefacts load with their catalogued triangle counts"
     Mesh m;
     REQUIRE_NOTHROW(m = loadMesh(file.string(), &warnings));
     const MeshStats s = analyze(m);
-    MESSAGE(cols[0] << ": " << m.F.size() << " tris (catalogue " << expected << "), " << m.V.size() << " verts, boundary "
-                    << s.boundary_edges << ", non-manifold e/v " << s.nonmanifold_edges << "/" << s.nonmanifold_vertices
-                    << ", components " << s.components << std::string(warnings.empty() ? "" : "; ") << warnings);
+    MESSAGE(cols[0] << ": " << m.F.size() << " tris (catalogue " << expected << "), " << m.V.size()
+                    << " verts, boundary " << s.boundary_edges << ", non-manifold e/v " << s.nonmanifold_edges << "/"
+                    << s.nonmanifold_vertices << ", components " << s.components
+                    << std::string(warnings.empty() ? "" : "; ") << warnings);
     CHECK(std::fabs(double(m.F.size()) - double(expected)) <= 0.03 * double(expected) + 2);
     // "watertight (boundary e / non-man e / non-man v)" column, e.g. "no (67/0/0)": analyze() must agree.
     if (wattColumn >= 0 && static_cast<size_t>(wattColumn) < cols.size()) {
       unsigned long be = 0, ne = 0, nv = 0;
       const std::string& w = cols[static_cast<size_t>(wattColumn)];
       const auto open = w.find('(');
-      const bool parsed = open != std::string::npos && std::sscanf(w.c_str() + open, "(%lu/%lu/%lu)", &be, &ne, &nv) == 3;
+      const bool parsed =
+          open != std::string::npos && std::sscanf(w.c_str() + open, "(%lu/%lu/%lu)", &be, &ne, &nv) == 3;
       CHECK_MESSAGE(parsed, "cannot read the watertight column: " << w);
       if (parsed) {
         CHECK(s.boundary_edges == be);

@@ -64,7 +64,7 @@ Mesh lShape() {
   // wound inward here (counter-clockwise in (x, z) faces -y); flipped below by the volume's sign
   const uint32_t fan[4][3] = {{3, 4, 5}, {3, 5, 0}, {3, 0, 1}, {3, 1, 2}};
   for (auto& t : fan) {
-    m.F.push_back({t[0], t[2], t[1]});          // y = 0 face, outward -y
+    m.F.push_back({t[0], t[2], t[1]});              // y = 0 face, outward -y
     m.F.push_back({t[0] + 6, t[1] + 6, t[2] + 6});  // y = 1 face, outward +y
   }
   for (uint32_t i = 0; i < 6; ++i) {
@@ -114,7 +114,8 @@ TEST_CASE("meshclip: faces lying in the plane and vertices exactly on it") {
   CHECK(st.capLoops == 1);
   // vertices within the tolerance are moved onto the plane, the rest stays
   Mesh nudged = l;
-  for (auto& p : nudged.V) if (p.z == 1) p.z += 1e-12;
+  for (auto& p : nudged.V)
+    if (p.z == 1) p.z += 1e-12;
   const Mesh nb = clipBelow(nudged, Plane{{0, 0, 1}, {0, 0, 1}}, 1e-9, &st);
   CHECK(st.snapped == 4);
   CHECK(analyze(nb).closed());
@@ -180,8 +181,10 @@ TEST_CASE("meshclip: a strut grid lying in the plane gives a cap with many holes
   // grows ~1.5 times: ear clipping leaves some long diagonals)
   ClipStats small;
   clipBelow(strutGrid(n / 2), Plane{{0, 0, 0}, {0, 0, 1}}, 0, &small);
-  const double per = double(st.capTests) / double(st.capTriangles), perSmall = double(small.capTests) / double(small.capTriangles);
-  MESSAGE("fill tests per cap triangle: " << perSmall << " at " << small.capHoles << " holes, " << per << " at " << st.capHoles);
+  const double per = double(st.capTests) / double(st.capTriangles),
+               perSmall = double(small.capTests) / double(small.capTriangles);
+  MESSAGE("fill tests per cap triangle: " << perSmall << " at " << small.capHoles << " holes, " << per << " at "
+                                          << st.capHoles);
   CHECK(per < 3 * perSmall);
   CHECK(per < 200);
 }
@@ -230,11 +233,11 @@ TEST_CASE("polyfill: polygons with holes are covered exactly once, every loop ed
     }
     loops.push_back(l);
   };
-  ring(0, 0, 100, 400, true);               // outer
+  ring(0, 0, 100, 400, true);  // outer
   for (int i = -4; i <= 4; ++i)
     for (int j = -4; j <= 4; ++j)
       if (i * i + j * j <= 16) ring(12.0 * i, 12.0 * j, 4, 12, false);  // holes
-  ring(0, 0, 2, 5, true);                   // an island inside the centre hole
+  ring(0, 0, 2, 5, true);                                               // an island inside the centre hole
   double expect = 0;
   for (auto& l : loops) expect += loopArea2(pts, l);
   std::vector<std::array<uint32_t, 3>> tris;
@@ -246,7 +249,8 @@ TEST_CASE("polyfill: polygons with holes are covered exactly once, every loop ed
   double area = 0;
   std::map<std::pair<uint32_t, uint32_t>, int> uses;
   for (auto& t : tris) {
-    const double a = (pts[t[1]].x - pts[t[0]].x) * (pts[t[2]].y - pts[t[0]].y) - (pts[t[1]].y - pts[t[0]].y) * (pts[t[2]].x - pts[t[0]].x);
+    const double a = (pts[t[1]].x - pts[t[0]].x) * (pts[t[2]].y - pts[t[0]].y) -
+                     (pts[t[1]].y - pts[t[0]].y) * (pts[t[2]].x - pts[t[0]].x);
     CHECK(a > 0);
     area += a;
     for (int e = 0; e < 3; ++e) uses[{t[e], t[(e + 1) % 3]}]++;

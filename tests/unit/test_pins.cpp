@@ -26,10 +26,10 @@ TEST_CASE("clearOfPads cuts what passes a pad, keeps what joins it at its node")
   // a pad from (0,0,0) on the plane down to its node (0,0,-10), thick (2) then thin (0.75)
   Lines pad{{{0, 0, 0}, {0, 0, -4}, 2, 2}, {{0, 0, -4}, {0, 0, -10}, 0.75, 0.75}};
   Lines segs{
-      {{-10, 1, -2}, {10, 1, -2}, 0.75, 0.75},     // passes the thick part 1 mm off its axis
-      {{0, 0, -10}, {5, 0, -5}, 0.75, 0.75},       // the node's own strut, 45 degrees up
-      {{20, 20, 0}, {30, 20, 0}, 0.75, 0.75},      // far away
-      {{0.5, 0, -1}, {1.5, 0, -2}, 0.75, 0.75},    // a stub beside the pad, wholly inside its reach
+      {{-10, 1, -2}, {10, 1, -2}, 0.75, 0.75},   // passes the thick part 1 mm off its axis
+      {{0, 0, -10}, {5, 0, -5}, 0.75, 0.75},     // the node's own strut, 45 degrees up
+      {{20, 20, 0}, {30, 20, 0}, 0.75, 0.75},    // far away
+      {{0.5, 0, -1}, {1.5, 0, -2}, 0.75, 0.75},  // a stub beside the pad, wholly inside its reach
   };
   const double gap = 0.5;
   Lines out = clearOfPads(segs, {pad}, gap, 1e-6);
@@ -41,7 +41,10 @@ TEST_CASE("clearOfPads cuts what passes a pad, keeps what joins it at its node")
       CHECK(minDist(s, {0, 0, 0}, {0, 0, -4}) >= 2 + 0.75 + gap - 1e-6);
       CHECK(minDist(s, {0, 0, 0}, {0, 0, -4}) <= 2 + 0.75 + gap + 1e-3);
     }
-    if (s.a.x == 0 && s.a.z == -10) { own++; CHECK(s.b.x == 5); }
+    if (s.a.x == 0 && s.a.z == -10) {
+      own++;
+      CHECK(s.b.x == 5);
+    }
     if (s.a.x == 20) far++;
   }
   CHECK(passing == 2);

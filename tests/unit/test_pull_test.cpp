@@ -27,7 +27,8 @@ TEST_CASE("blockedVertices sees a part in the way and not one beside it") {
   // A chip a hair above the lowest vertex, under nothing else: only vertices that low are
   // blocked, so the shortcuts on the lowest vertex must not skip it.
   V3 low = art.V[0];
-  for (const V3& v : art.V) if (v.z < low.z) low = v;
+  for (const V3& v : art.V)
+    if (v.z < low.z) low = v;
   Mesh chip = testmesh::cube(low + V3{-0.05, -0.05, 1e-3}, low + V3{0.05, 0.05, 2e-3});
   CHECK(blockedVertices(chip, art, {0, 0, 1}) >= 1);
   CHECK(blockedVertices(chip, art, {0, 0, 1}) < 4);
@@ -37,7 +38,9 @@ TEST_CASE("blockedVertices sees a part in the way and not one beside it") {
 // occlusion of each vertex's ray; counts the directions where some (nonzero) and where some but
 // not all (partial) vertices were blocked, so a caller can make sure the check could fail.
 namespace {
-struct RayAgreement { int nonzero = 0, partial = 0; };
+struct RayAgreement {
+  int nonzero = 0, partial = 0;
+};
 RayAgreement checkAgainstRays(const Mesh& part, const Mesh& art, int dirs, std::mt19937& rng) {
   Scene ps(part);
   std::normal_distribution<double> g;

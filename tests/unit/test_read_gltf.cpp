@@ -12,7 +12,8 @@ TEST_CASE("mesh io: glTF node transforms, mirrored nodes, u16 indices, strips, f
   std::vector<uint16_t> idx;
   for (auto& f : cube.F) idx.insert(idx.end(), {uint16_t(f[0]), uint16_t(f[1]), uint16_t(f[2])});
   const int pa = addAccessor(model, pos.data(), pos.size() * 4, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 8);
-  const int ia = addAccessor(model, idx.data(), idx.size() * 2, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_SCALAR, 36);
+  const int ia =
+      addAccessor(model, idx.data(), idx.size() * 2, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_SCALAR, 36);
   tinygltf::Primitive prim;
   prim.attributes["POSITION"] = pa;
   prim.indices = ia;
@@ -30,7 +31,8 @@ TEST_CASE("mesh io: glTF node transforms, mirrored nodes, u16 indices, strips, f
   p1.attributes["POSITION"] = addAccessor(model, tri, sizeof tri, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3);
   p1.mode = TINYGLTF_MODE_TRIANGLES;
   tinygltf::Primitive p2;
-  p2.attributes["POSITION"] = addAccessor(model, quad, sizeof quad, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 4);
+  p2.attributes["POSITION"] =
+      addAccessor(model, quad, sizeof quad, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 4);
   p2.mode = TINYGLTF_MODE_TRIANGLE_STRIP;
   tinygltf::Primitive p3;
   p3.attributes["POSITION"] = addAccessor(model, fan, sizeof fan, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 4);
@@ -77,7 +79,8 @@ TEST_CASE("mesh io: glTF node transforms, mirrored nodes, u16 indices, strips, f
     // Both cubes outward (the mirrored one had its winding corrected): the flat parts add no volume
     // about an origin in their plane, so keep only the cubes.
     Mesh cubes = m;
-    cubes.F.erase(std::remove_if(cubes.F.begin(), cubes.F.end(), [&](auto& f) { return m.V[f[0]].z > 40000; }), cubes.F.end());
+    cubes.F.erase(std::remove_if(cubes.F.begin(), cubes.F.end(), [&](auto& f) { return m.V[f[0]].z > 40000; }),
+                  cubes.F.end());
     const MeshStats s = analyze(cubes);
     CHECK(s.components == 2);
     CHECK(s.closed());

@@ -6,7 +6,8 @@ TEST_CASE("mesh io: OFF with comments, colours and polygons") {
   const std::string path = tmp / "cube.off";
   std::string s = "COFF\n# comment line\n\n8 6 12\n";
   for (int i = 0; i < 8; ++i)
-    s += std::to_string(i & 1) + " " + std::to_string((i >> 1) & 1) + " " + std::to_string((i >> 2) & 1) + " 255 0 0 255\n";
+    s += std::to_string(i & 1) + " " + std::to_string((i >> 1) & 1) + " " + std::to_string((i >> 2) & 1) +
+         " 255 0 0 255\n";
   s += "4 0 2 3 1 1 0 0\n4 4 5 7 6\n4 0 1 5 4  # trailing comment\n4 2 6 7 3\n4 0 4 6 2\n4 1 3 7 5\n";
   writeBytes(path, s);
   const Mesh m = loadMesh(path);

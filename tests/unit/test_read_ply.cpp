@@ -8,7 +8,9 @@ TEST_CASE("mesh io: ASCII PLY with vertex colours and quads") {
       "ply\r\nformat ascii 1.0\r\ncomment coloured cube\r\nelement vertex 8\r\nproperty float x\r\nproperty float y\r\n"
       "property float z\r\nproperty uchar red\r\nproperty uchar green\r\nproperty uchar blue\r\n"
       "element face 6\r\nproperty list uchar int vertex_indices\r\nend_header\r\n";
-  for (int i = 0; i < 8; ++i) s += std::to_string(i & 1) + " " + std::to_string((i >> 1) & 1) + " " + std::to_string((i >> 2) & 1) + " 255 128 0\r\n";
+  for (int i = 0; i < 8; ++i)
+    s += std::to_string(i & 1) + " " + std::to_string((i >> 1) & 1) + " " + std::to_string((i >> 2) & 1) +
+         " 255 128 0\r\n";
   s += "4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 0 4 6 2\n4 1 3 7 5\n";
   writeBytes(path, s);
   checkClosedSolid(loadMesh(path), 12, 8, 1.0);
@@ -63,8 +65,9 @@ TEST_CASE("mesh io: binary PLY, little and big endian") {
 TEST_CASE("mesh io: PLY tristrips with restarts and alternating winding") {
   TempDir tmp("mesh_strip");
   // A 4 x 2 grid of vertices in the z=0 plane: row 0 is y=0, row 1 is y=1, x = 0..3.
-  std::string head = "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\nproperty float z\n"
-                     "element tristrips 1\nproperty list int int vertex_indices\nend_header\n";
+  std::string head =
+      "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\nproperty float z\n"
+      "element tristrips 1\nproperty list int int vertex_indices\nend_header\n";
   std::string verts;
   for (int i = 0; i < 8; ++i) verts += std::to_string(i % 4) + " " + std::to_string(i / 4) + " 0\n";
   // Strip 1 covers columns 0..2 (4 triangles), restart, strip 2 covers column 2..3 (2 triangles).
@@ -83,8 +86,9 @@ TEST_CASE("mesh io: PLY tristrips with restarts and alternating winding") {
   CHECK(s.area == doctest::Approx(3.0));
 
   // The same strips in binary, uint indices with 0xffffffff as the restart marker.
-  std::string bin = "ply\nformat binary_little_endian 1.0\nelement vertex 8\nproperty float x\nproperty float y\n"
-                    "property float z\nelement tristrips 1\nproperty list int uint vertex_indices\nend_header\n";
+  std::string bin =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 8\nproperty float x\nproperty float y\n"
+      "property float z\nelement tristrips 1\nproperty list int uint vertex_indices\nend_header\n";
   for (int i = 0; i < 8; ++i) putF(bin, float(i % 4)), putF(bin, float(i / 4)), putF(bin, 0.f);
   put32(bin, 11);
   for (uint32_t i : {0u, 4u, 1u, 5u, 2u, 6u, 0xffffffffu, 2u, 6u, 3u, 7u}) put32(bin, i);

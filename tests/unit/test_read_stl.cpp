@@ -27,17 +27,18 @@ TEST_CASE("mesh io: binary STL has unit facet normals, also for degenerate trian
 TEST_CASE("mesh io: ASCII STL, several solids, upper case keywords, odd normals") {
   TempDir tmp("mesh_astl");
   const std::string path = tmp / "tet.stl";
-  writeBytes(path,
-             "solid tetra\n"
-             "  facet normal 0 0 -1\n    outer loop\n      vertex 0 0 0\n      vertex 0 1 0\n      vertex 1 0 0\n"
-             "    endloop\n  endfacet\n"
-             "  facet normal nan nan nan\n    outer loop\n      vertex 0 0 0\n      vertex 1 0 0\n      vertex 0 0 1\n"
-             "    endloop\n  endfacet\n"
-             "endsolid tetra\n"
-             "SOLID second\r\n"
-             "FACET NORMAL 0 0 0\r\nOUTER LOOP\r\nVERTEX 0 0 0\r\nVERTEX 0 0 1\r\nVERTEX 0 1 0\r\nENDLOOP\r\nENDFACET\r\n"
-             "facet normal 1 1 1\nouter loop\nvertex 1e0 0 0\nvertex +0 1 0\nvertex 0 0 1.0\nendloop\nendfacet\n"
-             "endsolid second\n");
+  writeBytes(
+      path,
+      "solid tetra\n"
+      "  facet normal 0 0 -1\n    outer loop\n      vertex 0 0 0\n      vertex 0 1 0\n      vertex 1 0 0\n"
+      "    endloop\n  endfacet\n"
+      "  facet normal nan nan nan\n    outer loop\n      vertex 0 0 0\n      vertex 1 0 0\n      vertex 0 0 1\n"
+      "    endloop\n  endfacet\n"
+      "endsolid tetra\n"
+      "SOLID second\r\n"
+      "FACET NORMAL 0 0 0\r\nOUTER LOOP\r\nVERTEX 0 0 0\r\nVERTEX 0 0 1\r\nVERTEX 0 1 0\r\nENDLOOP\r\nENDFACET\r\n"
+      "facet normal 1 1 1\nouter loop\nvertex 1e0 0 0\nvertex +0 1 0\nvertex 0 0 1.0\nendloop\nendfacet\n"
+      "endsolid second\n");
   checkClosedSolid(loadMesh(path), 4, 4, 1.0 / 6);
 }
 

@@ -17,7 +17,9 @@ namespace fs = std::filesystem;
 namespace {
 
 // The pixel's colour, and whether it is nearer red (part 0) or blue (part 1) or neither.
-struct Px { int r, g, b; };
+struct Px {
+  int r, g, b;
+};
 Px at(const Image& im, int x, int y) {
   const size_t i = 3 * (size_t(y) * size_t(im.width) + size_t(x));
   return {im.rgb[i], im.rgb[i + 1], im.rgb[i + 2]};

@@ -95,8 +95,7 @@ TEST_CASE("the sandbox opens below its folder handles, so a folder swapped for a
   gk::OutputPlace place;
   try {
     place = sb.openWrite((t.root / "out" / "x.json").string());
-  } catch (const gml::Error&) {
-  }
+  } catch (const gml::Error&) {}
   if (place.dir) gk::writeFileAtomic((t.root / "out" / "x.json").string(), "{}\n", &place);
   CHECK_FALSE(fs::exists(t.root / "other" / "x.json"));
   sb.clear();

@@ -28,7 +28,10 @@ std::vector<V3> surfaceSamples(const Mesh& m, int perTriangle) {
     out.push_back((a + b + c) / 3.0);
     for (int k = 0; k < perTriangle; k++) {
       double s = u(rng), t = u(rng);
-      if (s + t > 1) { s = 1 - s; t = 1 - t; }
+      if (s + t > 1) {
+        s = 1 - s;
+        t = 1 - t;
+      }
       out.push_back(a + (b - a) * s + (c - a) * t);
     }
   }

@@ -21,8 +21,13 @@ namespace {
 // Sign of det[a-d; b-d; c-d] for integer coordinates (|x| < 2^26), exactly in 128 bits.
 int orientInt(const long long* a, const long long* b, const long long* c, const long long* d) {
   __int128 m[3][3];
-  for (int k = 0; k < 3; k++) { m[0][k] = a[k] - d[k]; m[1][k] = b[k] - d[k]; m[2][k] = c[k] - d[k]; }
-  const __int128 det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+  for (int k = 0; k < 3; k++) {
+    m[0][k] = a[k] - d[k];
+    m[1][k] = b[k] - d[k];
+    m[2][k] = c[k] - d[k];
+  }
+  const __int128 det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                       m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
                        m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
   return det > 0 ? 1 : det < 0 ? -1 : 0;
 }
@@ -42,7 +47,8 @@ TEST_CASE("exact predicates: orient3d and orient2d against 128-bit integers on n
       for (int k = 0; k < 3; k++) p[i][k] = (long long)(r.next() % (1u << 26)) - (1 << 25);
     // d on the plane of a, b, c (integer combination), then nudged by -1, 0 or 1 per coordinate.
     const long long s = r.below(5) - 2, u = r.below(5) - 2;
-    for (int k = 0; k < 3; k++) p[3][k] = p[0][k] + s * (p[1][k] - p[0][k]) + u * (p[2][k] - p[0][k]) + (r.below(3) - 1);
+    for (int k = 0; k < 3; k++)
+      p[3][k] = p[0][k] + s * (p[1][k] - p[0][k]) + u * (p[2][k] - p[0][k]) + (r.below(3) - 1);
     V3 q[4];
     for (int i = 0; i < 4; i++) q[i] = V3(double(p[i][0]), double(p[i][1]), double(p[i][2]));
     const int want = orientInt(p[0], p[1], p[2], p[3]);
@@ -52,12 +58,13 @@ TEST_CASE("exact predicates: orient3d and orient2d against 128-bit integers on n
     const double naive = dot(ad, cross(bd, cd));
     naiveWrong += (naive > 0 ? 1 : naive < 0 ? -1 : 0) != want;
     // orient2d on the (x, y) projection: (a-c) x (b-c).
-    const __int128 o2 = (__int128)(p[0][0] - p[2][0]) * (p[1][1] - p[2][1]) - (__int128)(p[0][1] - p[2][1]) * (p[1][0] - p[2][0]);
+    const __int128 o2 =
+        (__int128)(p[0][0] - p[2][0]) * (p[1][1] - p[2][1]) - (__int128)(p[0][1] - p[2][1]) * (p[1][0] - p[2][0]);
     CHECK(exact::orient2d(q[0], q[1], q[2], 0, 1) == (o2 > 0 ? 1 : o2 < 0 ? -1 : 0));
   }
   CHECK(agree == n);
-  CHECK(zeros > n / 50);         // many exactly coplanar cases
-  CHECK(naiveWrong > 0);         // where plain doubles get the sign wrong
+  CHECK(zeros > n / 50);                      // many exactly coplanar cases
+  CHECK(naiveWrong > 0);                      // where plain doubles get the sign wrong
   CHECK(exact::exactEvaluations() > before);  // and the exact path decided them
   // Points off round numbers: a point a hair (one ulp of z) above and below a tilted plane.
   const V3 a{0.1, 0.2, 0.3}, b{1.7, 0.3, 0.3}, c{0.4, 2.9, 0.3};
@@ -88,9 +95,13 @@ TEST_CASE("solid checks: closed, open, flipped and pinched meshes") {
   Mesh two = testmesh::concat(cube, testmesh::cube({2, 2, 2}, {3, 3, 3}));
   const uint32_t shared = uint32_t(cube.V.size());
   uint32_t corner = 0, other = 0;
-  for (uint32_t i = 0; i < cube.V.size(); i++) if (cube.V[i].x == 2 && cube.V[i].y == 2 && cube.V[i].z == 2) corner = i;
-  for (uint32_t i = shared; i < two.V.size(); i++) if (two.V[i].x == 2 && two.V[i].y == 2 && two.V[i].z == 2) other = i;
-  for (auto& f : two.F) for (auto& v : f) if (v == other) v = corner;
+  for (uint32_t i = 0; i < cube.V.size(); i++)
+    if (cube.V[i].x == 2 && cube.V[i].y == 2 && cube.V[i].z == 2) corner = i;
+  for (uint32_t i = shared; i < two.V.size(); i++)
+    if (two.V[i].x == 2 && two.V[i].y == 2 && two.V[i].z == 2) other = i;
+  for (auto& f : two.F)
+    for (auto& v : f)
+      if (v == other) v = corner;
   const Topology tt = topology(two);
   CHECK(tt.closed());
   CHECK(tt.fanVertices == 1);

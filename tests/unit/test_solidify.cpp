@@ -37,7 +37,8 @@ bool segmentHitsTriangle(V3 p, V3 q, V3 a, V3 b, V3 c) {
   const double dp = dot(nrm, p - a), dq = dot(nrm, q - a);
   if (!((dp > eps && dq < -eps) || (dp < -eps && dq > eps))) return false;
   const V3 x = p + (q - p) * (dp / (dp - dq));
-  const double w0 = dot(cross(b - a, x - a), nrm), w1 = dot(cross(c - b, x - b), nrm), w2 = dot(cross(a - c, x - c), nrm);
+  const double w0 = dot(cross(b - a, x - a), nrm), w1 = dot(cross(c - b, x - b), nrm),
+               w2 = dot(cross(a - c, x - c), nrm);
   const double e2 = 1e-9 * area2 * area2;
   return w0 > e2 && w1 > e2 && w2 > e2;
 }
@@ -58,12 +59,12 @@ size_t intersectingPairs(const Mesh& m) {
     const size_t i = order[x];
     for (size_t y = x + 1; y < T && bb[order[y]].min.x <= bb[i].max.x; ++y) {
       const size_t j = order[y];
-      if (bb[j].min.y > bb[i].max.y || bb[j].max.y < bb[i].min.y || bb[j].min.z > bb[i].max.z || bb[j].max.z < bb[i].min.z)
+      if (bb[j].min.y > bb[i].max.y || bb[j].max.y < bb[i].min.y || bb[j].min.z > bb[i].max.z ||
+          bb[j].max.z < bb[i].min.z)
         continue;
       bool share = false;
       for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b)
-          share |= m.F[i][a] == m.F[j][b] || same(m.V[m.F[i][a]], m.V[m.F[j][b]]);
+        for (int b = 0; b < 3; ++b) share |= m.F[i][a] == m.F[j][b] || same(m.V[m.F[i][a]], m.V[m.F[j][b]]);
       if (share) continue;
       const V3 A[3] = {m.V[m.F[i][0]], m.V[m.F[i][1]], m.V[m.F[i][2]]};
       const V3 B[3] = {m.V[m.F[j][0]], m.V[m.F[j][1]], m.V[m.F[j][2]]};
@@ -99,7 +100,8 @@ double reachPastPrisms(const Mesh& m, const Lines& ls, double radius) {
 
 // The invariants every solidify result must have; with segments, also that no vertex lies
 // outside the prisms (beyond snapping).
-void checkSolid(const Mesh& m, size_t components, bool bruteForce = true, const Lines* ls = nullptr, double radius = 0) {
+void checkSolid(const Mesh& m, size_t components, bool bruteForce = true, const Lines* ls = nullptr,
+                double radius = 0) {
   const MeshStats s = analyze(m);
   CHECK(s.boundary_edges == 0);
   CHECK(s.nonmanifold_edges == 0);
@@ -263,7 +265,8 @@ TEST_CASE("solidify: a randomly jittered octet lattice") {
     CHECK(st.fallbackNodes == 0);
     const UnionVolumeInfo uv = unionVolume(ls, 0.6, 6);
     CHECK(relDiff(signedVolume(m), uv.volume) < 0.06);
-    MESSAGE("jittered octet: struts ", st.struts, " nodes ", st.nodes, " volume ", signedVolume(m), " union ", uv.volume);
+    MESSAGE("jittered octet: struts ", st.struts, " nodes ", st.nodes, " volume ", signedVolume(m), " union ",
+            uv.volume);
   }
 }
 
@@ -339,8 +342,11 @@ TEST_CASE("solidify: a junction on the flush plane with a short stub stays on it
   // and a dangling end 0.05 below the plane.
   const Plane pl{{0, 0, 0}, {0, 0, 1}};
   const double s = std::sqrt(0.5);
-  Lines ls = {{{0, 0, 0}, {-10 * s, 0, -10 * s}}, {{0, 0, 0}, {0, 10 * s, -10 * s}}, {{0, 0, 0}, {0, -10 * s, -10 * s}},
-              {{0, 0, 0}, {0.1 * s, 0, -0.1 * s}}, {{0, -10 * s, -10 * s}, {-10 * s + 0.05, -10 * s, -0.05}}};
+  Lines ls = {{{0, 0, 0}, {-10 * s, 0, -10 * s}},
+              {{0, 0, 0}, {0, 10 * s, -10 * s}},
+              {{0, 0, 0}, {0, -10 * s, -10 * s}},
+              {{0, 0, 0}, {0.1 * s, 0, -0.1 * s}},
+              {{0, -10 * s, -10 * s}, {-10 * s + 0.05, -10 * s, -0.05}}};
   SolidifyStats st;
   const Mesh m = solidify(ls, {.radius = 0.75, .sides = 8, .flushPlane = &pl}, &st);
   checkSolid(m, 1, true, &ls, 0.75);
@@ -377,8 +383,10 @@ TEST_CASE("solidify: a frame carved and eroded around a sphere, split, loose pie
     CHECK(st.pieces == 1);
     CHECK(st.fallbackNodes == 0);
     CHECK(st.clashes == 0);
-    if (half == &below) CHECK(m.bbox().max.z <= 1.3 + 1e-9);
-    else CHECK(m.bbox().min.z >= 1.3 - 1e-9);
+    if (half == &below)
+      CHECK(m.bbox().max.z <= 1.3 + 1e-9);
+    else
+      CHECK(m.bbox().min.z >= 1.3 - 1e-9);
     // the solid keeps the prisms' clearance from the artefact
     double clear = INFINITY;
     for (const V3& p : m.V) clear = std::min(clear, scene.distance(p));
@@ -527,7 +535,8 @@ TEST_CASE("solidify: node bounds hold every hull that bulges past the struts") {
       eroded.push_back({d * 0.1, d * 12});
       eroded.push_back({d * -0.3, d * -12});
     }
-    const Lines graded = {{{0, 0, 0}, {20, 0, 0}, 2, 0.5}, {{0, 0, 0}, {0, 20, 0}, 2, 1}, {{0, 0, 0}, {-14, -14, 3}, 0.7, 0}};
+    const Lines graded = {
+        {{0, 0, 0}, {20, 0, 0}, 2, 0.5}, {{0, 0, 0}, {0, 20, 0}, 2, 1}, {{0, 0, 0}, {-14, -14, 3}, 0.7, 0}};
     for (const Lines* ls : {&zig, static_cast<const Lines*>(&eroded), &graded}) {
       SolidifyStats st;
       const Mesh m = solidify(*ls, {.radius = 1, .sides = 8}, &st);
@@ -595,7 +604,8 @@ TEST_CASE("solidify: merged hulls stay local with struts a few radii long") {
     double worst = 0;
     for (const NodeBound& nb : st.nodeBounds) worst = std::max(worst, nb.R);
     CHECK(worst < 1.5 * cell);
-    MESSAGE("struts ", st.struts, ", merged nodes ", st.mergedNodes, ", detached ", st.detachedStruts, ", largest hull ball ", worst);
+    MESSAGE("struts ", st.struts, ", merged nodes ", st.mergedNodes, ", detached ", st.detachedStruts,
+            ", largest hull ball ", worst);
   }
 }
 

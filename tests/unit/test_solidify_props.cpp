@@ -78,16 +78,43 @@ constexpr double kSnap = 1e-4;
 
 // GMLRUN_PROP_VERBOSE=1 prints each failing graph (to rerun or draw it).
 void dump(uint64_t seed, const gk::Lines& g, const gk::SolidifyStats& st) {
-  std::printf("seed %llu: %zu segments; solidify: %zu nodes, %zu ends, %zu merged, %zu fallback, %zu detached, %zu clashes, %zu joined ends\n",
-              (unsigned long long)seed, g.size(), st.nodes, st.ends, st.mergedNodes, st.fallbackNodes, st.detachedStruts, st.clashes, st.joinedEnds);
+  std::printf(
+      "seed %llu: %zu segments; solidify: %zu nodes, %zu ends, %zu merged, %zu fallback, %zu detached, %zu clashes, "
+      "%zu joined ends\n",
+      (unsigned long long)seed, g.size(), st.nodes, st.ends, st.mergedNodes, st.fallbackNodes, st.detachedStruts,
+      st.clashes, st.joinedEnds);
   for (const gk::Seg& s : g)
-    std::printf("  %.17g %.17g %.17g  %.17g %.17g %.17g  ra %.17g rb %.17g\n", s.a.x, s.a.y, s.a.z, s.b.x, s.b.y, s.b.z, s.ra, s.rb);
+    std::printf("  %.17g %.17g %.17g  %.17g %.17g %.17g  ra %.17g rb %.17g\n", s.a.x, s.a.y, s.a.z, s.b.x, s.b.y, s.b.z,
+                s.ra, s.rb);
 }
 
-enum Prop { kRefused, kClosed, kManifold, kOriented, kShells, kDegenerate, kSelfX, kSurface, kVertex, kBounds, kInside, kVolume, kProps };
-const char* kNames[kProps] = {"refused (threw)", "closed", "manifold", "oriented", "one shell", "no degenerate triangle",
-                              "no self-intersection", "surface within r(1+2%)", "vertices within r(1+1e-4)", "clearance: in r or node bounds",
-                              "axis points inside", "volume within 1% of union"};
+enum Prop {
+  kRefused,
+  kClosed,
+  kManifold,
+  kOriented,
+  kShells,
+  kDegenerate,
+  kSelfX,
+  kSurface,
+  kVertex,
+  kBounds,
+  kInside,
+  kVolume,
+  kProps
+};
+const char* kNames[kProps] = {"refused (threw)",
+                              "closed",
+                              "manifold",
+                              "oriented",
+                              "one shell",
+                              "no degenerate triangle",
+                              "no self-intersection",
+                              "surface within r(1+2%)",
+                              "vertices within r(1+1e-4)",
+                              "clearance: in r or node bounds",
+                              "axis points inside",
+                              "volume within 1% of union"};
 
 std::string fmt(const char* f, double a, double b = 0) {
   char buf[160];
@@ -118,7 +145,11 @@ constexpr double kCoarse = 6, kFine = 14;
 // surface samples or volume); else every graph against every property.
 SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
   SweepResult R;
-  for (int p = 0; p < kProps; p++) { Tally t; t.name = kNames[p]; R.t.push_back(t); }
+  for (int p = 0; p < kProps; p++) {
+    Tally t;
+    t.name = kNames[p];
+    R.t.push_back(t);
+  }
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<gk::Lines> unionGraphs;
   std::vector<double> meshVolumes;
@@ -131,39 +162,65 @@ SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
     const uint64_t seed = seed0 + k;
     std::string kind;
     const gk::Lines g = strutgen::randomGraph(seed, &kind);
-    const int family = int(std::find(strutgen::kFamilies, strutgen::kFamilies + strutgen::kFamilyCount, kind) - strutgen::kFamilies);
+    const int family =
+        int(std::find(strutgen::kFamilies, strutgen::kFamilies + strutgen::kFamilyCount, kind) - strutgen::kFamilies);
     R.graphs++;
     families[k] = family;
     const int shortest = shortestBucket(g);
     shortests[k] = shortest;
-    auto fail = [&](Prop p, const std::string& what) { R.t[p].fail(seed, family, shortest, what); failed[k] = 1; };
-    if (!onlyFamily.empty() && kind != onlyFamily) { R.skipped++; continue; }
+    auto fail = [&](Prop p, const std::string& what) {
+      R.t[p].fail(seed, family, shortest, what);
+      failed[k] = 1;
+    };
+    if (!onlyFamily.empty() && kind != onlyFamily) {
+      R.skipped++;
+      continue;
+    }
     // solidify.h promises no intersections only where struts meet at nodes.
-    if (clean && kind == "offnode") { R.skipped++; continue; }
+    if (clean && kind == "offnode") {
+      R.skipped++;
+      continue;
+    }
     gk::SolidifyStats st;
     gk::Mesh m;
     try {
       m = gk::solidify(g, opt, &st);
     } catch (const gk::GeomError& e) {
-      if (clean) { R.skipped++; continue; }
+      if (clean) {
+        R.skipped++;
+        continue;
+      }
       fail(kRefused, e.what());
       continue;
     }
-    if (clean && (st.fallbackNodes || st.detachedStruts || st.clashes)) { R.skipped++; continue; }
+    if (clean && (st.fallbackNodes || st.detachedStruts || st.clashes)) {
+      R.skipped++;
+      continue;
+    }
     R.checked++;
     R.perFamily[family]++;
     R.perShortest[shortest]++;
     const Topology top = topology(m);
-    if (!top.closed()) fail(kClosed, fmt("%.0f boundary edges, %.0f bad triangles", double(top.boundaryEdges), double(top.badTriangles)));
-    if (!top.manifold()) fail(kManifold, fmt("%.0f edges used > 2 times, %.0f non-manifold vertices", double(top.overusedEdges), double(top.fanVertices)));
-    if (!top.oriented()) fail(kOriented, fmt("%.0f edges used twice the same way, %.0f inward shells", double(top.sameWayEdges), double(top.inwardShells)));
-    if (top.shells != 1) fail(kShells, fmt("%.0f shells (solidify: %.0f pieces)", double(top.shells), double(st.pieces)));
+    if (!top.closed())
+      fail(kClosed,
+           fmt("%.0f boundary edges, %.0f bad triangles", double(top.boundaryEdges), double(top.badTriangles)));
+    if (!top.manifold())
+      fail(kManifold, fmt("%.0f edges used > 2 times, %.0f non-manifold vertices", double(top.overusedEdges),
+                          double(top.fanVertices)));
+    if (!top.oriented())
+      fail(kOriented, fmt("%.0f edges used twice the same way, %.0f inward shells", double(top.sameWayEdges),
+                          double(top.inwardShells)));
+    if (top.shells != 1)
+      fail(kShells, fmt("%.0f shells (solidify: %.0f pieces)", double(top.shells), double(st.pieces)));
     const Intersections x = selfIntersections(m);
     if (x.degenerate) fail(kDegenerate, fmt("%.0f triangles with collinear corners", double(x.degenerate)));
-    if (x.pairs) fail(kSelfX, fmt("%.0f intersecting triangle pairs, first %.0f", double(x.pairs), double(x.firstA)) + fmt(" x %.0f", double(x.firstB)));
+    if (x.pairs)
+      fail(kSelfX, fmt("%.0f intersecting triangle pairs, first %.0f", double(x.pairs), double(x.firstA)) +
+                       fmt(" x %.0f", double(x.firstB)));
     const Reach reach = surfaceReach(m, g, &st.nodeBounds, kSnap);
     if (reach.unbounded)
-      fail(kBounds, fmt("%.0f surface points beyond the radius and every node bound, first at x=%.6f", double(reach.unbounded), reach.unboundedAt.x) +
+      fail(kBounds, fmt("%.0f surface points beyond the radius and every node bound, first at x=%.6f",
+                        double(reach.unbounded), reach.unboundedAt.x) +
                         fmt(" y=%.6f z=%.6f", reach.unboundedAt.y, reach.unboundedAt.z));
     R.worstVertex = std::max(R.worstVertex, reach.vertexWorst);
     if (reach.vertexWorst > 1 + kSnap) fail(kVertex, fmt("a vertex at %.9f x the radius", reach.vertexWorst));
@@ -176,7 +233,8 @@ SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
       // solidify.h does not promise today that the axes are inside (issue 17 asks it).
     } else if (top.closed() && m.F.size()) {
       const size_t out = axisPointsOutside(m, g, &where);
-      if (out) fail(kInside, fmt("%.0f axis points outside, first at x=%.6f", double(out), where.x) +
+      if (out)
+        fail(kInside, fmt("%.0f axis points outside, first at x=%.6f", double(out), where.x) +
                           fmt(" y=%.6f z=%.6f", where.y, where.z) + fmt(" (winding %.6f)", winding(m, where)));
     } else if (!m.F.size()) {
       fail(kInside, "empty mesh");
@@ -197,7 +255,8 @@ SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
     const auto t1 = std::chrono::steady_clock::now();
     const size_t nu = unionGraphs.size();
     std::vector<double> coarse(nu), fine(nu, NAN);
-    for (size_t i = 0; i < nu; i++) coarse[i] = rayUnionVolume(unionGraphs[i], opt.sides, rayPitch(unionGraphs[i], kCoarse));
+    for (size_t i = 0; i < nu; i++)
+      coarse[i] = rayUnionVolume(unionGraphs[i], opt.sides, rayPitch(unionGraphs[i], kCoarse));
     const double tCoarse = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     const size_t nm = std::min(nu, size_t(envLong("GMLRUN_PROP_MANIFOLD_N", 150)));
     UnionAnswer ans;
@@ -213,14 +272,22 @@ SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
       coarseError = 0;
       size_t unanswered = 0;  // Manifold could not build the union (a null volume)
       for (size_t i = 0; i < nm; i++) {
-        if (!std::isfinite(ans.volumes[i]) || !(ans.volumes[i] > 0)) { unanswered++; continue; }
+        if (!std::isfinite(ans.volumes[i]) || !(ans.volumes[i] > 0)) {
+          unanswered++;
+          continue;
+        }
         coarseError = std::max(coarseError, std::fabs(coarse[i] - ans.volumes[i]) / ans.volumes[i]);
         fine[i] = rayUnionVolume(unionGraphs[i], opt.sides, rayPitch(unionGraphs[i], kFine));
         const double e = std::fabs(fine[i] - ans.volumes[i]) / ans.volumes[i];
-        if (!(e <= R.rayError)) { R.rayError = e; worst = unionSeeds[i]; }
+        if (!(e <= R.rayError)) {
+          R.rayError = e;
+          worst = unionSeeds[i];
+        }
       }
-      R.oracle = "Manifold's controls: " + ans.controls + fmt("; ray union (fine) within %.4f %% of Manifold on %.0f graphs", 100 * R.rayError, double(nm)) +
-                 fmt(" (worst: seed %.0f)", double(worst)) + fmt(", coarse within %.4f %%", 100 * coarseError) + fmt(" on %.0f", double(nm));
+      R.oracle = "Manifold's controls: " + ans.controls +
+                 fmt("; ray union (fine) within %.4f %% of Manifold on %.0f graphs", 100 * R.rayError, double(nm)) +
+                 fmt(" (worst: seed %.0f)", double(worst)) + fmt(", coarse within %.4f %%", 100 * coarseError) +
+                 fmt(" on %.0f", double(nm));
       if (unanswered) R.oracle += fmt("; Manifold gave no volume for %.0f graphs", double(unanswered));
       R.rayProved = nm > 0 && unanswered == 0 && R.rayError <= 0.002;
     }
@@ -236,12 +303,19 @@ SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
       const uint64_t seed = unionSeeds[i];
       R.volumeChecked++;
       const double rel = u > 0 ? std::fabs(v - u) / u : INFINITY;
-      if (rel > R.worstVolume) { R.worstVolume = rel; R.worstVolumeSeed = seed; }
-      if (!(rel <= 0.01)) { R.t[kVolume].fail(seed, families[seed - seed0], shortests[seed - seed0], fmt("volume %.6g, union %.6g", v, u)); failed[seed - seed0] = 1; }
+      if (rel > R.worstVolume) {
+        R.worstVolume = rel;
+        R.worstVolumeSeed = seed;
+      }
+      if (!(rel <= 0.01)) {
+        R.t[kVolume].fail(seed, families[seed - seed0], shortests[seed - seed0], fmt("volume %.6g, union %.6g", v, u));
+        failed[seed - seed0] = 1;
+      }
     }
     R.oracle += fmt("; %.0f graphs decided by the fine pitch", double(refined));
     R.oracle += fmt("; %.1f s coarse rays, %.1f s Manifold", tCoarse, tManifold) +
-                fmt(", %.1f s fine rays", std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() - tCoarse - tManifold);
+                fmt(", %.1f s fine rays",
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() - tCoarse - tManifold);
     R.oracleSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   }
   for (char f : failed) R.failedGraphs += f;
@@ -251,15 +325,20 @@ SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
 void print(const SweepResult& R, const char* title) {
   std::printf("%s: %zu graphs, %zu checked (%zu skipped), %.1f s checks + %.1f s union oracle\n", title, R.graphs,
               R.checked, R.skipped, R.seconds, R.oracleSeconds);
-  std::printf("  %zu graphs fail a property; worst vertex reach %.4f r, worst surface reach %.4f r, worst volume error %.3f %% (seed %llu) over %zu graphs\n",
-              R.failedGraphs, R.worstVertex, R.worstSample, 100 * R.worstVolume, (unsigned long long)R.worstVolumeSeed, R.volumeChecked);
+  std::printf(
+      "  %zu graphs fail a property; worst vertex reach %.4f r, worst surface reach %.4f r, worst volume error %.3f %% "
+      "(seed %llu) over %zu graphs\n",
+      R.failedGraphs, R.worstVertex, R.worstSample, 100 * R.worstVolume, (unsigned long long)R.worstVolumeSeed,
+      R.volumeChecked);
   if (!R.oracle.empty()) std::printf("  %s\n", R.oracle.c_str());
   for (const Tally& t : R.t) {
     if (!t.fails) continue;
-    std::printf("  %-28s %6zu fail (%.2f %%); first seeds:", t.name, t.fails, 100.0 * double(t.fails) / double(std::max<size_t>(R.checked, 1)));
+    std::printf("  %-28s %6zu fail (%.2f %%); first seeds:", t.name, t.fails,
+                100.0 * double(t.fails) / double(std::max<size_t>(R.checked, 1)));
     for (uint64_t s : t.seeds) std::printf(" %llu", (unsigned long long)s);
     std::printf("; first: %s\n    by family:", t.first.c_str());
-    for (int f = 0; f < strutgen::kFamilyCount; f++) std::printf(" %s %zu/%zu", strutgen::kFamilies[f], t.byFamily[f], R.perFamily[f]);
+    for (int f = 0; f < strutgen::kFamilyCount; f++)
+      std::printf(" %s %zu/%zu", strutgen::kFamilies[f], t.byFamily[f], R.perFamily[f]);
     static const char* const bucket[4] = {"<1", "1-2", "2-4", ">=4"};
     std::printf("; by shortest strut length/radius:");
     for (int b = 0; b < 4; b++) std::printf(" %s %zu/%zu", bucket[b], t.byShortest[b], R.perShortest[b]);

@@ -6,7 +6,8 @@ TEST_CASE("mesh io: saveScene writes named nodes with their own materials") {
   const Mesh a = unitCube();
   const Mesh b = testmesh::icosphere(2.0, 2, V3(10, 0, 0));
   const Mesh empty;
-  const std::vector<ScenePart> parts{{"base", &a, {1, 0, 0, 1}}, {"summit", &b, {0, 0, 1, 0.5f}}, {"nothing", &empty, {1, 1, 1, 1}}};
+  const std::vector<ScenePart> parts{
+      {"base", &a, {1, 0, 0, 1}}, {"summit", &b, {0, 0, 1, 0.5f}}, {"nothing", &empty, {1, 1, 1, 1}}};
   for (const std::string ext : {".glb", ".gltf"}) {
     CAPTURE(ext);
     const std::string path = tmp / ("frame" + ext);
