@@ -125,32 +125,24 @@ void op_dictend(Interp& I) {
 
 }  // namespace
 
-GML_TABLE(
-    dictOps, "dictionaries",
-    {"dict",
-     "n → dict",
-     "A new empty dictionary with room for n entries (it grows as needed).",
-     op_dict,
-     1,
-     1,
-     {tm::INT}},
-    {"begin", "dict →", "Pushes dict on the dictionary stack.", op_begin, 1, 0, {tm::DICT}},
-    {"end", "→", "Pops the dictionary stack.", op_end, 0, 0, {}},
-    {"def", "key value →", "Defines key in the current dictionary.", op_def, 2, 0, {tm::ANY, tm::ANY}},
-    {"load", "key → value", "Looks key up through the dictionary stack.", op_load, 1, 1, {tm::ANY}},
-    {"store",
-     "key value →",
-     "Replaces key where it is defined, else defines it in the current dictionary.",
-     op_store,
-     2,
-     0,
-     {tm::ANY, tm::ANY}},
-    {"known", "dict key → bool", "Whether key is in dict.", op_known, 2, 1, {tm::DICT, tm::ANY}},
-    {"undef", "dict key →", "Removes key from dict.", op_undef, 2, 0, {tm::DICT, tm::ANY}},
-    {"where", "key → dict true | false", "Finds the dictionary that defines key.", op_where, 1, -1, {tm::ANY}},
-    {"currentdict", "→ dict", "The dictionary on top of the dictionary stack.", op_currentdict, 0, 1, {}},
-    {"countdictstack", "→ n", "The depth of the dictionary stack.", op_countdictstack, 0, 1, {}},
-    {"<<", "→ mark", "Starts a dictionary (pushes a mark).", op_dictstart, 0, 1, {}},
-    {">>", "mark k1 v1 .. kn vn → dict", "Makes a dictionary of the pairs above the mark.", op_dictend, 0, -1, {}}, );
+// The table as rows, one an operator (clang-format would give each field a line).
+// clang-format off
+GML_TABLE(dictOps, "dictionaries",
+  {"dict", "n → dict", "A new empty dictionary with room for n entries (it grows as needed).", op_dict, 1, 1, {tm::INT}},
+  {"begin", "dict →", "Pushes dict on the dictionary stack.", op_begin, 1, 0, {tm::DICT}},
+  {"end", "→", "Pops the dictionary stack.", op_end, 0, 0, {}},
+  {"def", "key value →", "Defines key in the current dictionary.", op_def, 2, 0, {tm::ANY, tm::ANY}},
+  {"load", "key → value", "Looks key up through the dictionary stack.", op_load, 1, 1, {tm::ANY}},
+  {"store", "key value →", "Replaces key where it is defined, else defines it in the current dictionary.", op_store, 2,
+   0, {tm::ANY, tm::ANY}},
+  {"known", "dict key → bool", "Whether key is in dict.", op_known, 2, 1, {tm::DICT, tm::ANY}},
+  {"undef", "dict key →", "Removes key from dict.", op_undef, 2, 0, {tm::DICT, tm::ANY}},
+  {"where", "key → dict true | false", "Finds the dictionary that defines key.", op_where, 1, -1, {tm::ANY}},
+  {"currentdict", "→ dict", "The dictionary on top of the dictionary stack.", op_currentdict, 0, 1, {}},
+  {"countdictstack", "→ n", "The depth of the dictionary stack.", op_countdictstack, 0, 1, {}},
+  {"<<", "→ mark", "Starts a dictionary (pushes a mark).", op_dictstart, 0, 1, {}},
+  {">>", "mark k1 v1 .. kn vn → dict", "Makes a dictionary of the pairs above the mark.", op_dictend, 0, -1, {}},
+);
+// clang-format on
 
 }  // namespace gml

@@ -214,61 +214,36 @@ void op_refuse(Interp& I) {
 
 }  // namespace
 
-GML_TABLE(
-    gmlOps, "GML",
-    {"usereg",
-     "→",
-     "Opens a frame of registers for this run of the procedure: !x stores into x, :x pushes (or runs) it, ;x pushes "
-     "it; procedures made inside keep the frame.",
-     op_usereg,
-     0,
-     0,
-     {}},
-    {"default",
-     "/name value →",
-     "Defines name as value unless -D name=... set it on the command line; a -D value of another type than the default "
+// The table as rows, one an operator (clang-format would give each field a line).
+// clang-format off
+GML_TABLE(gmlOps, "GML",
+  {"usereg", "→",
+   "Opens a frame of registers for this run of the procedure: !x stores into x, :x pushes (or runs) it, ;x pushes it; "
+     "procedures made inside keep the frame.",
+   op_usereg, 0, 0, {}},
+  {"default", "/name value →",
+   "Defines name as value unless -D name=... set it on the command line; a -D value of another type than the default "
      "(a word for a number) is refused at once, exit status 2.",
-     op_default,
-     2,
-     0,
-     {tm::NAME, tm::ANY}},
-    {"defaultor",
-     "/name value words →",
-     "As default, and -D name= may also give one of the strings in words (e.g. 0.5 [\"auto\"] for a fraction or auto).",
-     op_defaultor,
-     3,
-     0,
-     {tm::NAME, tm::ANY, tm::ARR}},
-    {"refuseparam",
-     "/name message →",
-     "Refuses a parameter (exit status 2) with one line: -D name=VALUE as given, the message (what it accepts), and "
-     "the declared default.",
-     op_refuseparam,
-     2,
-     -1,
-     {tm::NAME, tm::STR}},
-    {"run",
-     "path →",
-     "Runs another script; a relative path is looked for in the running script's folder, then the -I folders, then the "
+   op_default, 2, 0, {tm::NAME, tm::ANY}},
+  {"defaultor", "/name value words →",
+   "As default, and -D name= may also give one of the strings in words (e.g. 0.5 [\"auto\"] for a fraction or auto).",
+   op_defaultor, 3, 0, {tm::NAME, tm::ANY, tm::ARR}},
+  {"refuseparam", "/name message →",
+   "Refuses a parameter (exit status 2) with one line: -D name=VALUE as given, the message (what it accepts), and the "
+     "declared default.",
+   op_refuseparam, 2, -1, {tm::NAME, tm::STR}},
+  {"run", "path →",
+   "Runs another script; a relative path is looked for in the running script's folder, then the -I folders, then the "
      "installed scripts folder.",
-     op_run,
-     1,
-     0,
-     {tm::STR}},
-    {"refuse",
-     "message →",
-     "Stops with rangecheck and that message; uncaught, gmlrun exits with status 2 (a bad parameter or input).",
-     op_refuse,
-     1,
-     -1,
-     {tm::STR}},
-    {"help",
-     "/name → | help NAME",
-     "Prints an operator's stack effect and doc, or what a name is defined as; without a name or string on the stack "
-     "it takes the next name of the running script (help clip), and with none lists the operators.",
-     op_help,
-     0,
-     -1,
-     {}}, );
+   op_run, 1, 0, {tm::STR}},
+  {"refuse", "message →",
+   "Stops with rangecheck and that message; uncaught, gmlrun exits with status 2 (a bad parameter or input).", op_refuse,
+   1, -1, {tm::STR}},
+  {"help", "/name → | help NAME",
+   "Prints an operator's stack effect and doc, or what a name is defined as; without a name or string on the stack it "
+     "takes the next name of the running script (help clip), and with none lists the operators.",
+   op_help, 0, -1, {}},
+);
+// clang-format on
 
 }  // namespace gml

@@ -268,25 +268,19 @@ void op_distancehist(Interp& I) {
 
 }  // namespace
 
+// The table as rows, one an operator (clang-format would give each field a line).
+// clang-format off
 GML_TABLE(htmlOps, "HTML reports",
-          {"htmlreport",
-           "dict path →",
-           "Writes one self-contained HTML page: the report's tables (/report), pictures (/images [[caption png]...]), "
-           "histograms (/histograms), a 3D view of /scene [[name mesh|lines (r,g,b)]...] with the /lift parts lifting "
-           "along /pull.",
-           op_htmlreport,
-           2,
-           0,
-           {tm::DICT, tm::STR},
-           Cost::Test},
-          {"distancehist",
-           "part artefact bins hi → dict",
-           "Histogram of the distance from the part's vertices (up to 20000) to the artefact, in bins on [0, hi] mm: "
-           "/counts /beyond /samples /min.",
-           op_distancehist,
-           4,
-           1,
-           {tm::MESH, tm::MESH, tm::INT, tm::NUM},
-           Cost::Probe}, );
+  {"htmlreport", "dict path →",
+   "Writes one self-contained HTML page: the report's tables (/report), pictures (/images [[caption png]...]), "
+     "histograms (/histograms), a 3D view of /scene [[name mesh|lines (r,g,b)]...] with the /lift parts lifting along "
+     "/pull.",
+   op_htmlreport, 2, 0, {tm::DICT, tm::STR}, Cost::Test},
+  {"distancehist", "part artefact bins hi → dict",
+   "Histogram of the distance from the part's vertices (up to 20000) to the artefact, in bins on [0, hi] mm: /counts "
+     "/beyond /samples /min.",
+   op_distancehist, 4, 1, {tm::MESH, tm::MESH, tm::INT, tm::NUM}, Cost::Probe},
+);
+// clang-format on
 
 }  // namespace gml

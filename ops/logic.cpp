@@ -142,40 +142,26 @@ void op_false(Interp& I) { I.push(Value::Bool(false)); }
 
 }  // namespace
 
-GML_TABLE(
-    logicOps, "comparison and logic",
-    {"eq",
-     "a b → bool",
-     "Equal: numbers by value, strings and names by text, vectors by components, others by identity.",
-     op_eq,
-     2,
-     1,
-     {tm::ANY, tm::ANY},
-     Inl::Eq},
-    {"ne", "a b → bool", "Not equal.", op_ne, 2, 1, {tm::ANY, tm::ANY}, Inl::Ne},
-    {"gt",
-     "a b → bool",
-     "Greater than, for two numbers or two strings.",
-     compare<pGt>,
-     2,
-     1,
-     {tm::NUM | tm::STR, tm::NUM | tm::STR},
-     Inl::Gt},
-    {"ge", "a b → bool", "Greater than or equal.", compare<pGe>, 2, 1, {tm::NUM | tm::STR, tm::NUM | tm::STR}, Inl::Ge},
-    {"lt", "a b → bool", "Less than.", compare<pLt>, 2, 1, {tm::NUM | tm::STR, tm::NUM | tm::STR}, Inl::Lt},
-    {"le", "a b → bool", "Less than or equal.", compare<pLe>, 2, 1, {tm::NUM | tm::STR, tm::NUM | tm::STR}, Inl::Le},
-    {"and", "a b → a&b", "Logical and of booleans, bitwise and of integers.", op_and, 2, 1, {tm::BOOLINT, tm::BOOLINT}},
-    {"or", "a b → a|b", "Logical or of booleans, bitwise or of integers.", op_or, 2, 1, {tm::BOOLINT, tm::BOOLINT}},
-    {"xor", "a b → a^b", "Exclusive or of booleans or integers.", op_xor, 2, 1, {tm::BOOLINT, tm::BOOLINT}},
-    {"not", "a → ~a", "Logical not of a boolean, bitwise complement of an integer.", op_not, 1, 1, {tm::BOOLINT}},
-    {"bitshift",
-     "int shift → int'",
-     "Shifts left by shift bits, or right when shift is negative.",
-     op_bitshift,
-     2,
-     1,
-     {tm::INT, tm::INT}},
-    {"true", "→ true", "Pushes the boolean true.", op_true, 0, 1, {}},
-    {"false", "→ false", "Pushes the boolean false.", op_false, 0, 1, {}}, );
+// The table as rows, one an operator (clang-format would give each field a line).
+// clang-format off
+GML_TABLE(logicOps, "comparison and logic",
+  {"eq", "a b → bool", "Equal: numbers by value, strings and names by text, vectors by components, others by identity.",
+   op_eq, 2, 1, {tm::ANY, tm::ANY}, Inl::Eq},
+  {"ne", "a b → bool", "Not equal.", op_ne, 2, 1, {tm::ANY, tm::ANY}, Inl::Ne},
+  {"gt", "a b → bool", "Greater than, for two numbers or two strings.", compare<pGt>, 2, 1,
+   {tm::NUM | tm::STR, tm::NUM | tm::STR}, Inl::Gt},
+  {"ge", "a b → bool", "Greater than or equal.", compare<pGe>, 2, 1, {tm::NUM | tm::STR, tm::NUM | tm::STR}, Inl::Ge},
+  {"lt", "a b → bool", "Less than.", compare<pLt>, 2, 1, {tm::NUM | tm::STR, tm::NUM | tm::STR}, Inl::Lt},
+  {"le", "a b → bool", "Less than or equal.", compare<pLe>, 2, 1, {tm::NUM | tm::STR, tm::NUM | tm::STR}, Inl::Le},
+  {"and", "a b → a&b", "Logical and of booleans, bitwise and of integers.", op_and, 2, 1, {tm::BOOLINT, tm::BOOLINT}},
+  {"or", "a b → a|b", "Logical or of booleans, bitwise or of integers.", op_or, 2, 1, {tm::BOOLINT, tm::BOOLINT}},
+  {"xor", "a b → a^b", "Exclusive or of booleans or integers.", op_xor, 2, 1, {tm::BOOLINT, tm::BOOLINT}},
+  {"not", "a → ~a", "Logical not of a boolean, bitwise complement of an integer.", op_not, 1, 1, {tm::BOOLINT}},
+  {"bitshift", "int shift → int'", "Shifts left by shift bits, or right when shift is negative.", op_bitshift, 2, 1,
+   {tm::INT, tm::INT}},
+  {"true", "→ true", "Pushes the boolean true.", op_true, 0, 1, {}},
+  {"false", "→ false", "Pushes the boolean false.", op_false, 0, 1, {}},
+);
+// clang-format on
 
 }  // namespace gml

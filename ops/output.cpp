@@ -46,18 +46,16 @@ void op_flush(Interp& I) { I.out.flush(); }
 
 }  // namespace
 
+// The table as rows, one an operator (clang-format would give each field a line).
+// clang-format off
 GML_TABLE(printOps, "printing",
-          {"=",
-           "any →",
-           "Prints the text form of any and a newline (--nostringval-- for composites).",
-           op_eq1,
-           1,
-           0,
-           {tm::ANY}},
-          {"==", "any →", "Prints any in the form that reads back, and a newline.", op_eqeq, 1, 0, {tm::ANY}},
-          {"print", "string →", "Prints a string as it is.", op_print, 1, 0, {tm::STR}},
-          {"pstack", "→", "Prints the whole stack with ==, top first, leaving it as it is.", op_pstack, 0, 0, {}},
-          {"stack", "→", "Prints the whole stack with =, top first, leaving it as it is.", op_stack, 0, 0, {}},
-          {"flush", "→", "Flushes standard output.", op_flush, 0, 0, {}}, );
+  {"=", "any →", "Prints the text form of any and a newline (--nostringval-- for composites).", op_eq1, 1, 0, {tm::ANY}},
+  {"==", "any →", "Prints any in the form that reads back, and a newline.", op_eqeq, 1, 0, {tm::ANY}},
+  {"print", "string →", "Prints a string as it is.", op_print, 1, 0, {tm::STR}},
+  {"pstack", "→", "Prints the whole stack with ==, top first, leaving it as it is.", op_pstack, 0, 0, {}},
+  {"stack", "→", "Prints the whole stack with =, top first, leaving it as it is.", op_stack, 0, 0, {}},
+  {"flush", "→", "Flushes standard output.", op_flush, 0, 0, {}},
+);
+// clang-format on
 
 }  // namespace gml

@@ -138,24 +138,16 @@ void op_progress(Interp& I) {
 
 }  // namespace
 
+// The table as rows, one an operator (clang-format would give each field a line).
+// clang-format off
 GML_TABLE(renderOps, "preview and progress",
-          {"render",
-           "mesh|[[name mesh color]...] camera|null size path →",
-           "Draws a PNG by ray casting: camera << /eye /target /dir /up /fov >> (any left out, or null: a 3/4 view "
-           "fitted to the box; /inset [parts camera [w h]] adds a close-up in the corner), size width or [w h].",
-           op_render,
-           4,
-           0,
-           {tm::MESH | tm::ARR, tm::DICT | bit(T::Null), tm::INT | tm::ARR, tm::STR},
-           Cost::Walk},
-          {"progress",
-           "step done →",
-           "Shows 'gmlrun: step  45% done, about 3 s left' on stderr when it is a terminal (not with --quiet); done >= "
-           "1 clears it.",
-           op_progress,
-           2,
-           0,
-           {tm::STRNAME, tm::NUM},
-           Cost::Call}, );
+  {"render", "mesh|[[name mesh color]...] camera|null size path →",
+   "Draws a PNG by ray casting: camera << /eye /target /dir /up /fov >> (any left out, or null: a 3/4 view fitted to the box; /inset [parts camera [w h]] adds a close-up in the corner), size width or [w h].",
+   op_render, 4, 0, {tm::MESH | tm::ARR, tm::DICT | bit(T::Null), tm::INT | tm::ARR, tm::STR}, Cost::Walk},
+  {"progress", "step done →",
+   "Shows 'gmlrun: step  45% done, about 3 s left' on stderr when it is a terminal (not with --quiet); done >= 1 clears it.",
+   op_progress, 2, 0, {tm::STRNAME, tm::NUM}, Cost::Call},
+);
+// clang-format on
 
 }  // namespace gml

@@ -91,26 +91,16 @@ void op_warn(Interp& I) {
 
 std::string jsonText(const Value& v) { return gk::jsonDump(toJson(v, 0), 2) + '\n'; }
 
-GML_TABLE(
-    reportOps, "reports",
-    {"writejson",
-     "dict|array path →",
-     "Writes a value as JSON (keys sorted, vectors as lists) via a temporary file.",
-     op_writejson,
-     2,
-     0,
-     {tm::DICT | tm::ARR, tm::STR},
-     Cost::Test},
-    {"fixed", "num n → string", "The number as text with n decimals.", op_fixed, 2, 1, {tm::NUM, tm::INT}, Cost::Call},
-    {"pathstem",
-     "path → string",
-     "The file name without folder and extension.",
-     op_pathstem,
-     1,
-     1,
-     {tm::STR},
-     Cost::Call},
-    {"realtime", "→ ms", "Milliseconds on a monotonic clock, for timing.", op_realtime, 0, 1, {}, Cost::Call},
-    {"warn", "string →", "Prints a warning line on standard error.", op_warn, 1, 0, {tm::STR}, Cost::Call}, );
+// The table as rows, one an operator (clang-format would give each field a line).
+// clang-format off
+GML_TABLE(reportOps, "reports",
+  {"writejson", "dict|array path →", "Writes a value as JSON (keys sorted, vectors as lists) via a temporary file.",
+   op_writejson, 2, 0, {tm::DICT | tm::ARR, tm::STR}, Cost::Test},
+  {"fixed", "num n → string", "The number as text with n decimals.", op_fixed, 2, 1, {tm::NUM, tm::INT}, Cost::Call},
+  {"pathstem", "path → string", "The file name without folder and extension.", op_pathstem, 1, 1, {tm::STR}, Cost::Call},
+  {"realtime", "→ ms", "Milliseconds on a monotonic clock, for timing.", op_realtime, 0, 1, {}, Cost::Call},
+  {"warn", "string →", "Prints a warning line on standard error.", op_warn, 1, 0, {tm::STR}, Cost::Call},
+);
+// clang-format on
 
 }  // namespace gml

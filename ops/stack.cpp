@@ -104,36 +104,23 @@ void op_counttomark(Interp& I) { I.push(Value::Int(int64_t(findMark(I)))); }
 
 }  // namespace
 
-GML_TABLE(
-    stackOps, "stack", {"pop", "any →", "Discards the top value.", op_pop, 1, 0, {tm::ANY}, Inl::Pop},
-    {"exch", "a b → b a", "Swaps the top two values.", op_exch, 2, 2, {tm::ANY, tm::ANY}, Inl::Exch},
-    {"dup", "a → a a", "Duplicates the top value.", op_dup, 1, 2, {tm::ANY}, Inl::Dup},
-    {"copy",
-     "a1..an n → a1..an a1..an | src dst → dst'",
-     "Copies the top n values, or an array, string or dictionary into another.",
-     op_copy,
-     1,
-     -1,
-     {tm::ANY}},
-    {"index",
-     "an..a0 n → an..a0 an",
-     "Pushes a copy of the value n below the top.",
-     op_index,
-     1,
-     -1,
-     {tm::INT},
-     Inl::Index},
-    {"roll", "a(n-1)..a0 n j → ...", "Rotates the top n values up by j places.", op_roll, 2, -1, {tm::INT, tm::INT}},
-    {"clear", "a1..an →", "Empties the operand stack.", op_clear, 0, -1, {}},
-    {"count", "a1..an → a1..an n", "Pushes the number of values on the stack.", op_count, 0, 1, {}},
-    {"mark", "→ mark", "Pushes a mark.", op_mark, 0, 1, {}},
-    {"cleartomark", "mark a1..an →", "Pops values down to and including the topmost mark.", op_cleartomark, 0, -1, {}},
-    {"counttomark",
-     "mark a1..an → mark a1..an n",
-     "Counts the values above the topmost mark.",
-     op_counttomark,
-     0,
-     -1,
-     {}}, );
+// The table as rows, one an operator (clang-format would give each field a line).
+// clang-format off
+GML_TABLE(stackOps, "stack",
+  {"pop", "any →", "Discards the top value.", op_pop, 1, 0, {tm::ANY}, Inl::Pop},
+  {"exch", "a b → b a", "Swaps the top two values.", op_exch, 2, 2, {tm::ANY, tm::ANY}, Inl::Exch},
+  {"dup", "a → a a", "Duplicates the top value.", op_dup, 1, 2, {tm::ANY}, Inl::Dup},
+  {"copy", "a1..an n → a1..an a1..an | src dst → dst'",
+   "Copies the top n values, or an array, string or dictionary into another.", op_copy, 1, -1, {tm::ANY}},
+  {"index", "an..a0 n → an..a0 an", "Pushes a copy of the value n below the top.", op_index, 1, -1, {tm::INT},
+   Inl::Index},
+  {"roll", "a(n-1)..a0 n j → ...", "Rotates the top n values up by j places.", op_roll, 2, -1, {tm::INT, tm::INT}},
+  {"clear", "a1..an →", "Empties the operand stack.", op_clear, 0, -1, {}},
+  {"count", "a1..an → a1..an n", "Pushes the number of values on the stack.", op_count, 0, 1, {}},
+  {"mark", "→ mark", "Pushes a mark.", op_mark, 0, 1, {}},
+  {"cleartomark", "mark a1..an →", "Pops values down to and including the topmost mark.", op_cleartomark, 0, -1, {}},
+  {"counttomark", "mark a1..an → mark a1..an n", "Counts the values above the topmost mark.", op_counttomark, 0, -1, {}},
+);
+// clang-format on
 
 }  // namespace gml

@@ -112,38 +112,23 @@ void op_null(Interp& I) { I.push(Value::Null()); }
 
 }  // namespace
 
+// The table as rows, one an operator (clang-format would give each field a line).
+// clang-format off
 GML_TABLE(typeOps, "types",
-          {"type",
-           "any → name",
-           "The type of a value as a name: integertype, realtype, vec3type, meshtype...",
-           op_type,
-           1,
-           1,
-           {tm::ANY}},
-          {"cvlit",
-           "any → any",
-           "Makes a value literal: a procedure becomes an array, a name becomes /name.",
-           op_cvlit,
-           1,
-           1,
-           {tm::ANY}},
-          {"cvx", "any → any", "Makes a value executable: an array becomes a procedure.", op_cvx, 1, 1, {tm::ANY}},
-          {"xcheck", "any → bool", "Whether a value is executable.", op_xcheck, 1, 1, {tm::ANY}},
-          {"cvn", "string → name", "Converts a string to a name.", op_cvn, 1, 1, {tm::STR}},
-          {"cvs",
-           "any string → substring",
-           "Writes the text form of any into string; returns the part used.",
-           op_cvs,
-           2,
-           1,
-           {tm::ANY, tm::STR}},
-          {"length",
-           "array|string|dict|name|lines|balls|points|mesh → int",
-           "Number of elements, characters, entries, segments, balls, points or triangles.",
-           op_length,
-           1,
-           1,
-           {tm::ARR | tm::STR | tm::DICT | tm::NAME | tm::LINES | tm::BALLS | tm::POINTS | tm::MESH}},
-          {"null", "→ null", "Pushes the null object.", op_null, 0, 1, {}}, );
+  {"type", "any → name", "The type of a value as a name: integertype, realtype, vec3type, meshtype...", op_type, 1, 1,
+   {tm::ANY}},
+  {"cvlit", "any → any", "Makes a value literal: a procedure becomes an array, a name becomes /name.", op_cvlit, 1, 1,
+   {tm::ANY}},
+  {"cvx", "any → any", "Makes a value executable: an array becomes a procedure.", op_cvx, 1, 1, {tm::ANY}},
+  {"xcheck", "any → bool", "Whether a value is executable.", op_xcheck, 1, 1, {tm::ANY}},
+  {"cvn", "string → name", "Converts a string to a name.", op_cvn, 1, 1, {tm::STR}},
+  {"cvs", "any string → substring", "Writes the text form of any into string; returns the part used.", op_cvs, 2, 1,
+   {tm::ANY, tm::STR}},
+  {"length", "array|string|dict|name|lines|balls|points|mesh → int",
+   "Number of elements, characters, entries, segments, balls, points or triangles.", op_length, 1, 1,
+   {tm::ARR | tm::STR | tm::DICT | tm::NAME | tm::LINES | tm::BALLS | tm::POINTS | tm::MESH}},
+  {"null", "→ null", "Pushes the null object.", op_null, 0, 1, {}},
+);
+// clang-format on
 
 }  // namespace gml

@@ -68,18 +68,22 @@ void op_vector3(Interp& I) {
 
 }  // namespace
 
+// The table as rows, one an operator (clang-format would give each field a line).
+// clang-format off
 GML_TABLE(vectorOps, "vectors",
-          {"dot", "v1 v2 → real", "Dot product of two vectors of one size.", op_dot, 2, 1, {tm::VEC, tm::VEC}},
-          {"cross", "v1 v2 → v3", "Cross product of two 3D vectors.", op_cross, 2, 1, {tm::VEC3, tm::VEC3}},
-          {"normalize", "v → v'", "The vector scaled to length 1.", op_normalize, 1, 1, {tm::VEC}},
-          {"dist", "v1 v2 → real", "Distance between two points.", op_dist, 2, 1, {tm::VEC, tm::VEC}},
-          {"getX", "v → x", "The x component.", op_get<0>, 1, 1, {tm::VEC}},
-          {"getY", "v → y", "The y component.", op_get<1>, 1, 1, {tm::VEC}},
-          {"getZ", "v → z", "The z component of a 3D vector.", op_get<2>, 1, 1, {tm::VEC3}},
-          {"putX", "v x → v'", "The vector with its x component replaced.", op_put<0>, 2, 1, {tm::VEC, tm::NUM}},
-          {"putY", "v y → v'", "The vector with its y component replaced.", op_put<1>, 2, 1, {tm::VEC, tm::NUM}},
-          {"putZ", "v z → v'", "The 3D vector with its z component replaced.", op_put<2>, 2, 1, {tm::VEC3, tm::NUM}},
-          {"vector2", "x y → (x,y)", "Makes a 2D vector.", op_vector2, 2, 1, {tm::NUM, tm::NUM}},
-          {"vector3", "x y z → (x,y,z)", "Makes a 3D vector.", op_vector3, 3, 1, {tm::NUM, tm::NUM, tm::NUM}}, );
+  {"dot", "v1 v2 → real", "Dot product of two vectors of one size.", op_dot, 2, 1, {tm::VEC, tm::VEC}},
+  {"cross", "v1 v2 → v3", "Cross product of two 3D vectors.", op_cross, 2, 1, {tm::VEC3, tm::VEC3}},
+  {"normalize", "v → v'", "The vector scaled to length 1.", op_normalize, 1, 1, {tm::VEC}},
+  {"dist", "v1 v2 → real", "Distance between two points.", op_dist, 2, 1, {tm::VEC, tm::VEC}},
+  {"getX", "v → x", "The x component.", op_get<0>, 1, 1, {tm::VEC}},
+  {"getY", "v → y", "The y component.", op_get<1>, 1, 1, {tm::VEC}},
+  {"getZ", "v → z", "The z component of a 3D vector.", op_get<2>, 1, 1, {tm::VEC3}},
+  {"putX", "v x → v'", "The vector with its x component replaced.", op_put<0>, 2, 1, {tm::VEC, tm::NUM}},
+  {"putY", "v y → v'", "The vector with its y component replaced.", op_put<1>, 2, 1, {tm::VEC, tm::NUM}},
+  {"putZ", "v z → v'", "The 3D vector with its z component replaced.", op_put<2>, 2, 1, {tm::VEC3, tm::NUM}},
+  {"vector2", "x y → (x,y)", "Makes a 2D vector.", op_vector2, 2, 1, {tm::NUM, tm::NUM}},
+  {"vector3", "x y z → (x,y,z)", "Makes a 3D vector.", op_vector3, 3, 1, {tm::NUM, tm::NUM, tm::NUM}},
+);
+// clang-format on
 
 }  // namespace gml
