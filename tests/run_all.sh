@@ -52,20 +52,20 @@ jobs=$(nproc 2>/dev/null || echo 2)
 status=0
 
 # The house style (.clang-format): a C++ file clang-format would change fails the run.
-echo "== format (clang-format --dry-run)"
+echo "== format (clang-format --dry-run)  [$(date -u +%T)]"
 if [ -d .git ]; then sources=$(git ls-files '*.cpp' '*.h'); else sources=$(find interpreter ops tests bench -name '*.cpp' -o -name '*.h' | grep -v node_modules); fi
 clang-format --dry-run --Werror $sources || { echo "== format: run clang-format -i on the files above"; status=1; }
 
-echo "== Release build"
+echo "== Release build  [$(date -u +%T)]"
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release > /dev/null
 cmake --build build -j "$jobs"
-echo "== Release tests"
+echo "== Release tests  [$(date -u +%T)]"
 (cd build && ctest -j "$jobs" --output-on-failure --timeout 300) || status=1
 
-echo "== sanitizer build (address + undefined, with libstdc++ assertions)"
+echo "== sanitizer build (address + undefined, with libstdc++ assertions)  [$(date -u +%T)]"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGMLRUN_SANITIZE=ON -DGMLRUN_ASSERTIONS=ON > /dev/null
 cmake --build build-asan -j "$jobs"
-echo "== sanitizer tests"
+echo "== sanitizer tests  [$(date -u +%T)]"
 # The shared scans are framed in the Release pass; under the sanitizers the amphora is enough,
 # and of the catalogue's frames three that take every lattice kernel (rays: octet; a tiled cell:
 # kelvin; seeded points and the Gabriel graph: foam); the goldens run every operator.
@@ -77,10 +77,11 @@ echo "== sanitizer tests"
 # 8 x 30 s / 2 = 2 min); longer runs are for tests/fuzz/run.sh by hand.
 fuzz_seconds=${GMLRUN_FUZZ_SECONDS:-30}
 if [ "$fuzz_seconds" -gt 0 ]; then
-  echo "== fuzzing: every target ${fuzz_seconds}s on its seed corpus, 2 at a time (tests/fuzz/run.sh)"
+  echo "== fuzzing: every target ${fuzz_seconds}s on its seed corpus, 2 at a time (tests/fuzz/run.sh)  [$(date -u +%T)]"
   GMLFUZZ_BUILD="$PWD/build-fuzz" GMLFUZZ_SAVE="$PWD/build-fuzz/crashes" \
     bash tests/fuzz/run.sh -j 2 "$fuzz_seconds" || status=1
 fi
 
+echo "== done  [$(date -u +%T)]"
 if [ $status -eq 0 ]; then echo "== all tests passed (Release, sanitizers + assertions, fuzzing)"; else echo "== some tests FAILED"; fi
 exit $status
