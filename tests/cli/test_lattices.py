@@ -1,5 +1,7 @@
 # test_lattices.py: each lattice of the catalogue (scripts/lattice.gml -D lattice=NAME) frames the
-# built-in amphora and three shared scans (skipped where ../shared/artefacts is absent), checked as
+# built-in amphora and one of three shared scans, in turn down the catalogue so that the catalogue
+# covers all three (GMLRUN_LATTICE_SCANS=all frames all three with each lattice, 2x the time; the
+# scans are skipped where ../shared/artefacts is absent), checked as
 # the main job is (test_octet.job: PrusaSlicer finds each half manifold and one part, clearance
 # certified and measured by Open3D >= the set value, removable by the report and by the ray
 # caster, the halves' intersection 0 by Manifold, each oracle proved on its control first). The
@@ -39,7 +41,11 @@ def main(lattice):
         sys.exit("test_lattices.py: no lattice %r (see --list)" % lattice)
     todo = [("amphora", None, "mm", [])]
     # octet is octet_truss.gml, which cli/test_octet frames every shared scan with
-    for scan, extra in ({} if lattice == "octet" else SCANS).items():
+    scans = list(SCANS.items())
+    if os.environ.get("GMLRUN_LATTICE_SCANS") != "all":
+        turn = [l for l in LATTICES if l != "octet"].index(lattice) if lattice != "octet" else 0
+        scans = [scans[turn % len(scans)]]
+    for scan, extra in ([] if lattice == "octet" else scans):
         t = test_octet.shared_job(scan)
         if t:
             todo.append((t[0], t[1], t[2], extra))
