@@ -52,6 +52,7 @@ endif()
 add_library(gmlkernel_fuzz STATIC ${KERNEL_SOURCES})
 target_include_directories(gmlkernel_fuzz PUBLIC ${PROJECT_SOURCE_DIR}/ops/kernel ${PROJECT_SOURCE_DIR}/ops/system)
 target_link_libraries(gmlkernel_fuzz PUBLIC embree OpenMeshCore ${GMLFUZZ_GLTF} PNG::PNG ${LIB3MF_LIBRARY} Threads::Threads ${CMAKE_DL_LIBS} nlohmann_json::nlohmann_json)
+target_link_libraries(gmlkernel_fuzz PRIVATE TBB::tbb)  # parallel.cpp, as gmlkernel
 target_include_directories(gmlkernel_fuzz SYSTEM PRIVATE ${LIB3MF_INCLUDE_DIRS})
 target_compile_options(gmlkernel_fuzz PRIVATE ${GMLFUZZ_LIB_FLAGS})
 target_compile_definitions(gmlkernel_fuzz PUBLIC _USE_MATH_DEFINES ${GMLFUZZ_DEFS})
