@@ -5,9 +5,7 @@
 #include "geomvalues.h"
 #include "lattice.h"
 #include "lattice_ops.h"
-#include "meshclip.h"
 #include "parallel.h"
-#include "solidify.h"
 
 namespace gml {
 namespace {

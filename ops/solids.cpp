@@ -4,7 +4,6 @@
 #include "lattice.h"
 #include "lattice_ops.h"
 #include "meshclip.h"
-#include "parallel.h"
 #include "solidify.h"
 
 namespace gml {

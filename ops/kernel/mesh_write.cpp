@@ -38,6 +38,16 @@ class TextOut {
     auto r = std::to_chars(t, t + sizeof t, n);
     buf_.append(t, r.ptr);
   }
+  // Three numbers apart by spaces, then the line's end (a vertex's or a face's numbers).
+  template <class N>
+  void triple(N a, N b, N c) {
+    num(a);
+    put(' ');
+    num(b);
+    put(' ');
+    num(c);
+    endLine();
+  }
   void endLine() {
     buf_ += '\n';
     maybeFlush();
@@ -104,21 +114,11 @@ void writeObj(const Mesh& m, AtomicFile& f) {
   o.endLine();
   for (const auto& p : m.V) {
     o.put("v ");
-    o.num(p.x);
-    o.put(' ');
-    o.num(p.y);
-    o.put(' ');
-    o.num(p.z);
-    o.endLine();
+    o.triple(p.x, p.y, p.z);
   }
   for (const auto& t : m.F) {
     o.put("f ");
-    o.num(uint64_t(t[0]) + 1);
-    o.put(' ');
-    o.num(uint64_t(t[1]) + 1);
-    o.put(' ');
-    o.num(uint64_t(t[2]) + 1);
-    o.endLine();
+    o.triple(uint64_t(t[0]) + 1, uint64_t(t[1]) + 1, uint64_t(t[2]) + 1);
   }
   o.flush();
 }
@@ -131,22 +131,10 @@ void writeOff(const Mesh& m, AtomicFile& f) {
   o.num(uint64_t(m.F.size()));
   o.put(" 0");
   o.endLine();
-  for (const auto& p : m.V) {
-    o.num(p.x);
-    o.put(' ');
-    o.num(p.y);
-    o.put(' ');
-    o.num(p.z);
-    o.endLine();
-  }
+  for (const auto& p : m.V) o.triple(p.x, p.y, p.z);
   for (const auto& t : m.F) {
     o.put("3 ");
-    o.num(uint64_t(t[0]));
-    o.put(' ');
-    o.num(uint64_t(t[1]));
-    o.put(' ');
-    o.num(uint64_t(t[2]));
-    o.endLine();
+    o.triple(uint64_t(t[0]), uint64_t(t[1]), uint64_t(t[2]));
   }
   o.flush();
 }
