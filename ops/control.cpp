@@ -129,19 +129,28 @@ void op_bind(Interp& I) {
 
 }  // namespace
 
+// The table as rows, one an operator (clang-format would give each field a line).
+// clang-format off
 GML_TABLE(controlOps, "control",
-  {"exec", "any →", "Executes a value: a procedure runs, a name is looked up and run, others are pushed.", op_exec, 1, -1, {tm::ANY}},
+  {"exec", "any →", "Executes a value: a procedure runs, a name is looked up and run, others are pushed.", op_exec, 1,
+   -1, {tm::ANY}},
   {"if", "bool proc →", "Runs proc when bool is true.", op_if, 2, 0, {tm::BOOL, tm::PROC}, Inl::If},
-  {"ifelse", "bool proc1 proc2 →", "Runs proc1 when bool is true, else proc2.", op_ifelse, 3, 0, {tm::BOOL, tm::PROC, tm::PROC}, Inl::IfElse},
-  {"for", "init inc limit proc →", "Runs proc with a counter from init by inc while it has not passed limit.", op_for, 4, 0, {tm::NUM, tm::NUM, tm::NUM, tm::PROC}},
+  {"ifelse", "bool proc1 proc2 →", "Runs proc1 when bool is true, else proc2.", op_ifelse, 3, 0,
+   {tm::BOOL, tm::PROC, tm::PROC}, Inl::IfElse},
+  {"for", "init inc limit proc →", "Runs proc with a counter from init by inc while it has not passed limit.", op_for, 4,
+   0, {tm::NUM, tm::NUM, tm::NUM, tm::PROC}},
   {"repeat", "n proc →", "Runs proc n times.", op_repeat, 2, 0, {tm::INT, tm::PROC}},
   {"loop", "proc →", "Runs proc until it calls exit.", op_loop, 1, 0, {tm::PROC}},
   {"exit", "→", "Leaves the innermost for, repeat, loop or forall.", op_exit, 0, -1, {}},
-  {"forall", "array|string|dict proc →", "Runs proc on each element (a dictionary gives key and value).", op_forall, 2, 0, {tm::ARR | tm::STR | tm::DICT, tm::PROC}},
+  {"forall", "array|string|dict proc →", "Runs proc on each element (a dictionary gives key and value).", op_forall, 2,
+   0, {tm::ARR | tm::STR | tm::DICT, tm::PROC}},
   {"stop", "→", "Leaves the innermost stopped, which then pushes true.", op_stop, 0, -1, {}},
-  {"stopped", "any → bool", "Executes any; pushes true if it was ended by stop or an error, else false.", op_stopped, 1, -1, {tm::ANY}},
+  {"stopped", "any → bool", "Executes any; pushes true if it was ended by stop or an error, else false.", op_stopped, 1,
+   -1, {tm::ANY}},
   {"quit", "→", "Ends the program.", op_quit, 0, -1, {}},
-  {"bind", "proc → proc", "Replaces names of operators in proc (and procedures inside) by the operators.", op_bind, 1, 1, {tm::PROC}},
+  {"bind", "proc → proc", "Replaces names of operators in proc (and procedures inside) by the operators.", op_bind, 1, 1,
+   {tm::PROC}},
 );
+// clang-format on
 
 }  // namespace gml

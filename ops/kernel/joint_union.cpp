@@ -26,8 +26,8 @@ double unionField(const std::vector<ConvexPiece>& pieces, V3 p) {
   return f;
 }
 
-bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<UnionCut>& cuts, double h,
-                   double maxCells, Mesh& out, UnionResult& res) {
+bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<UnionCut>& cuts, double h, double maxCells,
+                   Mesh& out, UnionResult& res) {
   if (pieces.empty() || !(h > 0)) return false;
   Box bb;
   for (const ConvexPiece& p : pieces) bb.add(p.box.min), bb.add(p.box.max);
@@ -65,7 +65,9 @@ bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<Uni
   Mesh m;
   std::unordered_map<uint64_t, uint32_t> edgeVert;
   edgeVert.reserve(1 << 12);
-  auto corner = [&](uint64_t g0, int c) { return g0 + uint64_t((c & 1) + nx * (((c >> 1) & 1) + ny * ((c >> 2) & 1))); };
+  auto corner = [&](uint64_t g0, int c) {
+    return g0 + uint64_t((c & 1) + nx * (((c >> 1) & 1) + ny * ((c >> 2) & 1)));
+  };
   auto pos = [&](uint64_t g) {
     const int64_t i = int64_t(g % uint64_t(nx)), j = int64_t((g / uint64_t(nx)) % uint64_t(ny)),
                   k = int64_t(g / uint64_t(nx * ny));

@@ -40,8 +40,8 @@ struct UnionResult {
 // plane are split there). Appends to out and returns true when every cut leaves exactly one
 // simple boundary loop made of its own vertices; returns false (out unchanged) otherwise, or
 // when the grid would hold more than maxCells points.
-bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<UnionCut>& cuts, double h,
-                   double maxCells, Mesh& out, UnionResult& res);
+bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<UnionCut>& cuts, double h, double maxCells,
+                   Mesh& out, UnionResult& res);
 
 // f above at p (the signed distance, exact inside and a lower bound outside the union).
 double unionField(const std::vector<ConvexPiece>& pieces, V3 p);

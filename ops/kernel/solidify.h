@@ -10,19 +10,18 @@
 namespace gk {
 
 struct SolidifyOptions {
-  double radius = 0;             // strut radius (mm) wherever a segment's ra/rb is 0 (unset)
-  int sides = 8;                 // sides of each strut's polygon, 3..64
-  double nodeTolerance = 0;      // points closer than this are one node; <= 0: 1e-6 x the diagonal
+  double radius = 0;                  // strut radius (mm) wherever a segment's ra/rb is 0 (unset)
+  int sides = 8;                      // sides of each strut's polygon, 3..64
+  double nodeTolerance = 0;           // points closer than this are one node; <= 0: 1e-6 x the diagonal
   const Plane* flushPlane = nullptr;  // ends on this plane (within nodeTolerance) end flat on it
-  double minFlushAngle = 15;     // degrees: a strut closer than this to the plane is not cut flat
-  double ringMargin = 0.02;      // gap kept between neighbouring rings at a node, x the radius
-  bool hullClusters = true;      // nodes joined across short struts are one hull, as before,
-                                 // where no such cluster passes 4 junctions; false: always the
-                                 // union of the cluster's pieces (see solidify)
-  double maxWork = 0;            // > 0: stop with WorkLimitError once SolidifyStats::work passes
-                                 // it (polled while working, for --max-steps)
+  double minFlushAngle = 15;          // degrees: a strut closer than this to the plane is not cut flat
+  double ringMargin = 0.02;           // gap kept between neighbouring rings at a node, x the radius
+  bool hullClusters = true;           // nodes joined across short struts are one hull, as before,
+                                      // where no such cluster passes 4 junctions; false: always the
+                                      // union of the cluster's pieces (see solidify)
+  double maxWork = 0;                 // > 0: stop with WorkLimitError once SolidifyStats::work passes
+                                      // it (polled while working, for --max-steps)
 };
-
 
 // A ball that holds one piece of the solid that is not a sleeve or a cap: a node hull (of one
 // node, or of several nodes merged across short struts or joined dangling ends).
@@ -32,32 +31,32 @@ struct NodeBound {
 };
 
 struct SolidifyStats {
-  size_t nodes = 0;          // junctions: nodes where two or more struts meet
-  size_t ends = 0;           // dangling ends (one strut), each capped
-  size_t flushEnds = 0;      // dangling ends cut flat on the flush plane (counted in ends too)
-  size_t flushNodes = 0;     // junctions on the flush plane whose hull ends flat on it
-  size_t struts = 0;         // node-to-node pieces, after splitting at crossings
-  size_t crossings = 0;      // nodes made by splitting segments where they cross or touch
-  size_t mergedNodes = 0;    // nodes (junctions and ends) hulled together with a neighbour
-                             // because the strut between them was too short for two rings
-  size_t fallbackNodes = 0;  // hulls that could not join every strut cleanly: those struts
-                             // are closed by their own cap there (closed, but overlapping)
-  size_t joinedEnds = 0;     // dangling ends that touched another strut near one of its nodes,
-                             // hulled together with that node (see solidify)
-  size_t detachedStruts = 0;  // struts too short for rings between two clusters too big to
-                              // merge (over 8 junctions together): each is its own closed
-                              // prism, overlapping the hulls at its ends (closed, overlapping)
-  size_t clashes = 0;        // dangling ends touching a strut far from its nodes: left as they
-                             // are, so those shells overlap there
-  size_t pieces = 0;         // connected pieces of the frame = closed shells in the mesh (plus
-                             // one shell per detached strut)
-  size_t unionClusters = 0;  // clusters of several nodes joined by the union of their pieces
-                             // (node hulls, struts), meshed on a grid (joint_union.h)
-  size_t unionTriangles = 0; // triangles of those unions
-  size_t hulls = 0;          // convex hulls computed
-  size_t hullsReused = 0;    // node hulls copied from an identical node (same strut layout)
-  double work = 0;           // inner steps in node offsets and hulls, ~ns each (for --max-steps)
-  double tolerance = 0;      // node tolerance used
+  size_t nodes = 0;                   // junctions: nodes where two or more struts meet
+  size_t ends = 0;                    // dangling ends (one strut), each capped
+  size_t flushEnds = 0;               // dangling ends cut flat on the flush plane (counted in ends too)
+  size_t flushNodes = 0;              // junctions on the flush plane whose hull ends flat on it
+  size_t struts = 0;                  // node-to-node pieces, after splitting at crossings
+  size_t crossings = 0;               // nodes made by splitting segments where they cross or touch
+  size_t mergedNodes = 0;             // nodes (junctions and ends) hulled together with a neighbour
+                                      // because the strut between them was too short for two rings
+  size_t fallbackNodes = 0;           // hulls that could not join every strut cleanly: those struts
+                                      // are closed by their own cap there (closed, but overlapping)
+  size_t joinedEnds = 0;              // dangling ends that touched another strut near one of its nodes,
+                                      // hulled together with that node (see solidify)
+  size_t detachedStruts = 0;          // struts too short for rings between two clusters too big to
+                                      // merge (over 8 junctions together): each is its own closed
+                                      // prism, overlapping the hulls at its ends (closed, overlapping)
+  size_t clashes = 0;                 // dangling ends touching a strut far from its nodes: left as they
+                                      // are, so those shells overlap there
+  size_t pieces = 0;                  // connected pieces of the frame = closed shells in the mesh (plus
+                                      // one shell per detached strut)
+  size_t unionClusters = 0;           // clusters of several nodes joined by the union of their pieces
+                                      // (node hulls, struts), meshed on a grid (joint_union.h)
+  size_t unionTriangles = 0;          // triangles of those unions
+  size_t hulls = 0;                   // convex hulls computed
+  size_t hullsReused = 0;             // node hulls copied from an identical node (same strut layout)
+  double work = 0;                    // inner steps in node offsets and hulls, ~ns each (for --max-steps)
+  double tolerance = 0;               // node tolerance used
   std::vector<NodeBound> nodeBounds;  // one per emitted node hull (see solidify's guarantee)
 };
 
@@ -106,10 +105,10 @@ struct SolidifyStats {
 // inside one of the balls B(c, R) in stats->nodeBounds, one per node hull emitted (single
 // nodes, merged and joined clusters, fallback nodes; a flat hull is not emitted, so it has
 // none) and one per union (about its box centre through its farthest vertex; its loops are
-// pulled in to the strut radius, so the sleeves lofted onto them stay within the struts). A hull is convex, so its ball is the one about c through its farthest vertex. So the
-// solid keeps a clearance d from a surface when the centre lines do (distance >= radius + d)
-// and every ball does (distance from c >= R + d).
-// Throws GeomError unless 3 <= sides <= 64, or when an end radius would be <= 0.
+// pulled in to the strut radius, so the sleeves lofted onto them stay within the struts). A hull is convex, so its ball
+// is the one about c through its farthest vertex. So the solid keeps a clearance d from a surface when the centre lines
+// do (distance >= radius + d) and every ball does (distance from c >= R + d). Throws GeomError unless 3 <= sides <= 64,
+// or when an end radius would be <= 0.
 Mesh solidify(const Lines& segs, const SolidifyOptions& opt, SolidifyStats* stats = nullptr);
 
 // One connected piece of a frame (connected through shared ends and crossings).

@@ -69,18 +69,18 @@ struct CircleSrc {
 // reuse, since the hull is a function of that input.
 struct NodeCache {
   struct Entry {
-    std::vector<int64_t> key;   // per ring, in canonical order: direction (quantized), end, radius
-    std::vector<double> off;    // ring offsets, canonical order
+    std::vector<int64_t> key;  // per ring, in canonical order: direction (quantized), end, radius
+    std::vector<double> off;   // ring offsets, canonical order
     bool hasHull = false;
-    double res = 0;             // grid step of the snapped points
-    std::vector<uint32_t> used;  // hull input points the surface uses: rings, then others
-    std::vector<IP3> usedPts;    // their snapped coordinates
+    double res = 0;                             // grid step of the snapped points
+    std::vector<uint32_t> used;                 // hull input points the surface uses: rings, then others
+    std::vector<IP3> usedPts;                   // their snapped coordinates
     std::vector<std::array<uint32_t, 3>> kept;  // hull triangles that stay (ring faces removed)
-    std::vector<uint8_t> bad;   // rings that did not come out as faces
+    std::vector<uint8_t> bad;                   // rings that did not come out as faces
   };
   static constexpr size_t kMaxEntries = 4096;
   std::vector<Entry> entries;
-  std::vector<uint32_t> chain;                 // next entry with the same hash bucket
+  std::vector<uint32_t> chain;                  // next entry with the same hash bucket
   std::unordered_map<uint64_t, uint32_t> head;  // hash -> first entry
   uint32_t find(const std::vector<int64_t>& key, uint64_t h) const {
     auto it = head.find(h);
@@ -105,37 +105,37 @@ struct Solidifier {
   const SolidifyOptions& opt;
   SolidifyStats st;
   int n = 0;
-  std::vector<double> cs, sn;      // cos, sin of the ring angles
-  std::vector<StrutGeo> sg;        // per strut
-  std::vector<double> off;         // per strut end: ring offset from its node
-  std::vector<uint8_t> cut;        // per strut end: its polygon at the node crosses the flush
-                                   // plane, so the hull uses the strut clipped to the kept side
-  std::vector<uint32_t> csize;     // per cluster root: number of nodes
-  std::vector<uint32_t> jsize;     // per cluster root: number of junctions (valence >= 2)
-  std::vector<uint8_t> detached;   // per strut: its own closed prism, in no cluster (see run)
-  std::vector<uint32_t> parent;    // clusters: union-find over nodes
-  std::vector<uint32_t> ringBase;  // per strut end: first of its ring's n vertices in the mesh
-  std::vector<uint8_t> unionRoot;  // per cluster root: joined by the union of its pieces
-                                   // (solidify_union.cpp), not by one hull
-  std::vector<uint8_t> hullOnly;   // per cluster root: the union's offsets did not settle, so
-                                   // the cluster is one hull as before (bounded, may detach)
-  std::vector<double> offBase;     // per strut end: its node's own ring offset (the node alone)
-  std::vector<uint32_t> loopOf;    // per strut end: its loop in loops (a union's cut), or kNone
+  std::vector<double> cs, sn;                // cos, sin of the ring angles
+  std::vector<StrutGeo> sg;                  // per strut
+  std::vector<double> off;                   // per strut end: ring offset from its node
+  std::vector<uint8_t> cut;                  // per strut end: its polygon at the node crosses the flush
+                                             // plane, so the hull uses the strut clipped to the kept side
+  std::vector<uint32_t> csize;               // per cluster root: number of nodes
+  std::vector<uint32_t> jsize;               // per cluster root: number of junctions (valence >= 2)
+  std::vector<uint8_t> detached;             // per strut: its own closed prism, in no cluster (see run)
+  std::vector<uint32_t> parent;              // clusters: union-find over nodes
+  std::vector<uint32_t> ringBase;            // per strut end: first of its ring's n vertices in the mesh
+  std::vector<uint8_t> unionRoot;            // per cluster root: joined by the union of its pieces
+                                             // (solidify_union.cpp), not by one hull
+  std::vector<uint8_t> hullOnly;             // per cluster root: the union's offsets did not settle, so
+                                             // the cluster is one hull as before (bounded, may detach)
+  std::vector<double> offBase;               // per strut end: its node's own ring offset (the node alone)
+  std::vector<uint32_t> loopOf;              // per strut end: its loop in loops (a union's cut), or kNone
   std::vector<std::vector<uint32_t>> loops;  // union cuts' loops, by angle about the strut
   bool hasPlane = false;
-  bool wantBounds = false;         // fill st.nodeBounds
-  bool alone = false;              // gather(): one node of union cluster aloneRoot, its struts
-  uint32_t aloneRoot = 0;          // out of the cluster outgoing (baseOffsets)
-  V3 pn, p0;                       // flush plane: unit normal, point
-  double sigma = 0;                // the frame's side of it: sigma * h >= 0 is kept
+  bool wantBounds = false;  // fill st.nodeBounds
+  bool alone = false;       // gather(): one node of union cluster aloneRoot, its struts
+  uint32_t aloneRoot = 0;   // out of the cluster outgoing (baseOffsets)
+  V3 pn, p0;                // flush plane: unit normal, point
+  double sigma = 0;         // the frame's side of it: sigma * h >= 0 is kept
   double sinFlush = 0;
   Mesh out;
 
   // Scratch for one cluster (kept between clusters: no allocation per node).
   std::vector<RingSrc> rings;
-  std::vector<CircleSrc> circles;   // node polygons that are circles (perpendicular)
-  std::vector<uint32_t> cutEnds;    // strut ends whose node polygon is clipped by the plane
-  std::vector<V3> cutPts;           // their clipped corners
+  std::vector<CircleSrc> circles;  // node polygons that are circles (perpendicular)
+  std::vector<uint32_t> cutEnds;   // strut ends whose node polygon is clipped by the plane
+  std::vector<V3> cutPts;          // their clipped corners
   std::vector<V3> pts;
   std::vector<IP3> ipts;
   std::vector<uint32_t> localToGlobal;
@@ -271,7 +271,7 @@ struct Solidifier {
   uint32_t emitRing(uint32_t end);
 
   // --- clusters joined by the union of their pieces (solidify_union.cpp)
-  struct UPiece {   // a piece's capsule (segment a-b, radius R) and the circles it is the hull of
+  struct UPiece {  // a piece's capsule (segment a-b, radius R) and the circles it is the hull of
     V3 a, b;
     double R;
     uint32_t c0, c1;  // range in uCircles
@@ -279,7 +279,7 @@ struct Solidifier {
   };
   std::vector<CircleSrc> uCircles;
   std::vector<UPiece> uPieces;
-  std::vector<uint32_t> uRings;     // outgoing strut ends of the cluster
+  std::vector<uint32_t> uRings;  // outgoing strut ends of the cluster
   std::vector<ConvexPiece> uConvex;
   std::vector<UnionCut> uCuts;
   void baseOffsets(uint32_t v, uint32_t root);

@@ -43,8 +43,10 @@ double segDistance(V3 p0, V3 p1, V3 q0, V3 q1, V3& cp, V3& cq) {
       const double b = dot(d1, d2), den = a * e - b * b;
       s = den > 0 ? std::clamp((b * f - c * e) / den, 0.0, 1.0) : 0.0;
       t = (b * s + f) / e;
-      if (t < 0) t = 0, s = std::clamp(-c / a, 0.0, 1.0);
-      else if (t > 1) t = 1, s = std::clamp((b - c) / a, 0.0, 1.0);
+      if (t < 0)
+        t = 0, s = std::clamp(-c / a, 0.0, 1.0);
+      else if (t > 1)
+        t = 1, s = std::clamp((b - c) / a, 0.0, 1.0);
     }
   }
   cp = p0 + d1 * s, cq = q0 + d2 * t;
@@ -252,7 +254,8 @@ bool Solidifier::nodePiece(uint32_t v, ConvexPiece& p) {
     const uint32_t end = g.adj[x];
     if (detached[end >> 1]) continue;
     ++ends;
-    if (cut[end]) clippedNodePoints(end, pts);
+    if (cut[end])
+      clippedNodePoints(end, pts);
     else
       for (int k = 0; k < n; ++k) pts.push_back(nodePoint(end, k));
   }
@@ -338,12 +341,16 @@ bool Solidifier::emitUnion(uint32_t root, const std::vector<uint32_t>& members, 
       // makes the surface cross the ring's plane cleanly) clipped behind every other ring whose
       // sleeve it comes near, so that it never crosses theirs.
       const double x0 = std::min(off[end], s.L), x = std::min(off[end] + kExtension * hs, s.L);
-      if (end & 1) frustumPiece(i, s.L - x0, s.L, cut[end], piece);
-      else frustumPiece(i, 0, x0, cut[end], piece);
+      if (end & 1)
+        frustumPiece(i, s.L - x0, s.L, cut[end], piece);
+      else
+        frustumPiece(i, 0, x0, cut[end], piece);
       uConvex.push_back(piece);
       const double xm = std::max(0.0, x0 - 0.5 * hs);
-      if (end & 1) frustumPiece(i, s.L - x, s.L - xm, cut[end], piece);
-      else frustumPiece(i, xm, x, cut[end], piece);
+      if (end & 1)
+        frustumPiece(i, s.L - x, s.L - xm, cut[end], piece);
+      else
+        frustumPiece(i, xm, x, cut[end], piece);
       const V3 dd = (end & 1) ? -s.d : s.d, nd = g.nodes[nodeOf(end)];
       for (uint32_t other : uRings) {
         if (other == end) continue;
@@ -356,7 +363,8 @@ bool Solidifier::emitUnion(uint32_t root, const std::vector<uint32_t>& members, 
         piece.planes.push_back({d.x, d.y, d.z, dot(d, c)});
       }
       uConvex.push_back(piece);
-      uCuts.push_back({g.nodes[nodeOf(end)] + ((end & 1) ? -s.d : s.d) * off[end], (end & 1) ? -s.d : s.d, kCutRadius * s.R});
+      uCuts.push_back(
+          {g.nodes[nodeOf(end)] + ((end & 1) ? -s.d : s.d) * off[end], (end & 1) ? -s.d : s.d, kCutRadius * s.R});
     }
     const size_t v0 = out.V.size(), f0 = out.F.size(), l0 = loops.size();
     UnionResult ur;
@@ -403,7 +411,8 @@ bool Solidifier::emitUnion(uint32_t root, const std::vector<uint32_t>& members, 
       const V3 c = (b.min + b.max) * 0.5;
       double r2 = 0;
       for (size_t v = v0; v < out.V.size(); ++v) r2 = std::max(r2, dot(out.V[v] - c, out.V[v] - c));
-      st.nodeBounds.push_back({c, std::sqrt(r2) * (1 + 1e-9) + 1e-12 * (std::fabs(c.x) + std::fabs(c.y) + std::fabs(c.z))});
+      st.nodeBounds.push_back(
+          {c, std::sqrt(r2) * (1 + 1e-9) + 1e-12 * (std::fabs(c.x) + std::fabs(c.y) + std::fabs(c.z))});
     }
     return true;
   }

@@ -37,7 +37,8 @@ bool segmentHitsTriangle(V3 p, V3 q, V3 a, V3 b, V3 c) {
   const double dp = dot(nrm, p - a), dq = dot(nrm, q - a);
   if (!((dp > eps && dq < -eps) || (dp < -eps && dq > eps))) return false;
   const V3 x = p + (q - p) * (dp / (dp - dq));
-  const double w0 = dot(cross(b - a, x - a), nrm), w1 = dot(cross(c - b, x - b), nrm), w2 = dot(cross(a - c, x - c), nrm);
+  const double w0 = dot(cross(b - a, x - a), nrm), w1 = dot(cross(c - b, x - b), nrm),
+               w2 = dot(cross(a - c, x - c), nrm);
   const double e2 = 1e-9 * area2 * area2;
   return w0 > e2 && w1 > e2 && w2 > e2;
 }
@@ -58,12 +59,12 @@ size_t intersectingPairs(const Mesh& m) {
     const size_t i = order[x];
     for (size_t y = x + 1; y < T && bb[order[y]].min.x <= bb[i].max.x; ++y) {
       const size_t j = order[y];
-      if (bb[j].min.y > bb[i].max.y || bb[j].max.y < bb[i].min.y || bb[j].min.z > bb[i].max.z || bb[j].max.z < bb[i].min.z)
+      if (bb[j].min.y > bb[i].max.y || bb[j].max.y < bb[i].min.y || bb[j].min.z > bb[i].max.z ||
+          bb[j].max.z < bb[i].min.z)
         continue;
       bool share = false;
       for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b)
-          share |= m.F[i][a] == m.F[j][b] || same(m.V[m.F[i][a]], m.V[m.F[j][b]]);
+        for (int b = 0; b < 3; ++b) share |= m.F[i][a] == m.F[j][b] || same(m.V[m.F[i][a]], m.V[m.F[j][b]]);
       if (share) continue;
       const V3 A[3] = {m.V[m.F[i][0]], m.V[m.F[i][1]], m.V[m.F[i][2]]};
       const V3 B[3] = {m.V[m.F[j][0]], m.V[m.F[j][1]], m.V[m.F[j][2]]};
@@ -265,7 +266,8 @@ TEST_CASE("solidify: a randomly jittered octet lattice") {
     CHECK(st.fallbackNodes == 0);
     const UnionVolumeInfo uv = unionVolume(ls, 0.6, 6);
     CHECK(relDiff(signedVolume(m), uv.volume) < 0.06);
-    MESSAGE("jittered octet: struts ", st.struts, " nodes ", st.nodes, " volume ", signedVolume(m), " union ", uv.volume);
+    MESSAGE("jittered octet: struts ", st.struts, " nodes ", st.nodes, " volume ", signedVolume(m), " union ",
+            uv.volume);
   }
 }
 
@@ -341,8 +343,11 @@ TEST_CASE("solidify: a junction on the flush plane with a short stub stays on it
   // and a dangling end 0.05 below the plane.
   const Plane pl{{0, 0, 0}, {0, 0, 1}};
   const double s = std::sqrt(0.5);
-  Lines ls = {{{0, 0, 0}, {-10 * s, 0, -10 * s}}, {{0, 0, 0}, {0, 10 * s, -10 * s}}, {{0, 0, 0}, {0, -10 * s, -10 * s}},
-              {{0, 0, 0}, {0.1 * s, 0, -0.1 * s}}, {{0, -10 * s, -10 * s}, {-10 * s + 0.05, -10 * s, -0.05}}};
+  Lines ls = {{{0, 0, 0}, {-10 * s, 0, -10 * s}},
+              {{0, 0, 0}, {0, 10 * s, -10 * s}},
+              {{0, 0, 0}, {0, -10 * s, -10 * s}},
+              {{0, 0, 0}, {0.1 * s, 0, -0.1 * s}},
+              {{0, -10 * s, -10 * s}, {-10 * s + 0.05, -10 * s, -0.05}}};
   SolidifyStats st;
   const Mesh m = solidify(ls, {.radius = 0.75, .sides = 8, .flushPlane = &pl}, &st);
   checkSolid(m, 1, true, &ls, 0.75);
@@ -379,8 +384,10 @@ TEST_CASE("solidify: a frame carved and eroded around a sphere, split, loose pie
     CHECK(st.pieces == 1);
     CHECK(st.fallbackNodes == 0);
     CHECK(st.clashes == 0);
-    if (half == &below) CHECK(m.bbox().max.z <= 1.3 + 1e-9);
-    else CHECK(m.bbox().min.z >= 1.3 - 1e-9);
+    if (half == &below)
+      CHECK(m.bbox().max.z <= 1.3 + 1e-9);
+    else
+      CHECK(m.bbox().min.z >= 1.3 - 1e-9);
     // the solid keeps the prisms' clearance from the artefact
     double clear = INFINITY;
     for (const V3& p : m.V) clear = std::min(clear, scene.distance(p));
@@ -530,7 +537,8 @@ TEST_CASE("solidify: node bounds hold every hull that bulges past the struts") {
       eroded.push_back({d * 0.1, d * 12});
       eroded.push_back({d * -0.3, d * -12});
     }
-    const Lines graded = {{{0, 0, 0}, {20, 0, 0}, 2, 0.5}, {{0, 0, 0}, {0, 20, 0}, 2, 1}, {{0, 0, 0}, {-14, -14, 3}, 0.7, 0}};
+    const Lines graded = {
+        {{0, 0, 0}, {20, 0, 0}, 2, 0.5}, {{0, 0, 0}, {0, 20, 0}, 2, 1}, {{0, 0, 0}, {-14, -14, 3}, 0.7, 0}};
     for (const Lines* ls : {&zig, static_cast<const Lines*>(&eroded), &graded}) {
       SolidifyStats st;
       const Mesh m = solidify(*ls, {.radius = 1, .sides = 8}, &st);
@@ -598,7 +606,8 @@ TEST_CASE("solidify: merged hulls stay local with struts a few radii long") {
     double worst = 0;
     for (const NodeBound& nb : st.nodeBounds) worst = std::max(worst, nb.R);
     CHECK(worst < 1.5 * cell);
-    MESSAGE("struts ", st.struts, ", merged nodes ", st.mergedNodes, ", detached ", st.detachedStruts, ", largest hull ball ", worst);
+    MESSAGE("struts ", st.struts, ", merged nodes ", st.mergedNodes, ", detached ", st.detachedStruts,
+            ", largest hull ball ", worst);
   }
 }
 
@@ -648,7 +657,8 @@ SolidifyStats checkUnion(const Lines& ls, double r, int sides, size_t wantUnions
   size_t outside = 0;
   checkNodeBounds(m, ls, r, st, outside);
   CHECK(outside == 0);
-  MESSAGE("triangles ", m.F.size(), ", unions ", st.unionClusters, ", volume ", signedVolume(m), " vs union ", uv.volume);
+  MESSAGE("triangles ", m.F.size(), ", unions ", st.unionClusters, ", volume ", signedVolume(m), " vs union ",
+          uv.volume);
   return st;
 }
 
@@ -663,14 +673,18 @@ TEST_CASE("solidify: unions join short struts, stubs, tapers, 26 struts, shallow
     for (double len : {0.3, 0.001, 0.0}) {
       CAPTURE(len);
       Lines ls;
-      for (V3 d : {V3{1, 0, 0}, V3{-1, 0, 0}, V3{0, 1, 0}, V3{0, -1, 0}, V3{0, 0, 1}}) ls.push_back({{0, 0, 0}, d * 15});
+      for (V3 d : {V3{1, 0, 0}, V3{-1, 0, 0}, V3{0, 1, 0}, V3{0, -1, 0}, V3{0, 0, 1}})
+        ls.push_back({{0, 0, 0}, d * 15});
       ls.push_back({{0, 0, 0}, {0, 0, -len}});  // length 0: dropped, the node is a plain hull
       checkUnion(ls, 1, 6, len > 0 ? 1 : 0);
     }
   }
   SUBCASE("tapered struts, a radius per end") {
     const V3 A{0, 0, 0}, B{0.8, 0, 0};
-    checkUnion({{A, B, 1.0, 0.6}, {A, {-10, 8, 0}, 1.0, 0.5}, {A, {-10, -8, 1}, 1.0, 1.2}, {B, {10, 8, 0}, 0.6, 0.6},
+    checkUnion({{A, B, 1.0, 0.6},
+                {A, {-10, 8, 0}, 1.0, 0.5},
+                {A, {-10, -8, 1}, 1.0, 1.2},
+                {B, {10, 8, 0}, 0.6, 0.6},
                 {B, {10, -8, -1}, 0.6, 0.9}},
                1, 8);
   }
@@ -684,7 +698,8 @@ TEST_CASE("solidify: unions join short struts, stubs, tapers, 26 struts, shallow
   }
   SUBCASE("struts 10 degrees apart") {
     const double t = 10 * std::numbers::pi / 180;
-    checkUnion({{{0, 0, 0}, {6, 0, 0}}, {{0, 0, 0}, {6 * std::cos(t), 6 * std::sin(t), 0}}, {{0, 0, 0}, {-6, 0, 0}}}, 1, 8);
+    checkUnion({{{0, 0, 0}, {6, 0, 0}}, {{0, 0, 0}, {6 * std::cos(t), 6 * std::sin(t), 0}}, {{0, 0, 0}, {-6, 0, 0}}}, 1,
+               8);
   }
   SUBCASE("parallel struts overlapping along their length") {
     checkUnion({{{0, 0, 0}, {6, 0, 0}}, {{0.5, 0.3, 0}, {9, 0.3, 0}}}, 1, 8);
@@ -706,7 +721,8 @@ TEST_CASE("solidify: union clusters do not cascade through an octet of short str
   Lines ls = octetStruts(4, 4, 0, 5);
   std::mt19937 rng(3);
   std::normal_distribution<double> gn;
-  for (size_t i = 0; i < ls.size(); i += 97) ls.push_back({ls[i].a, ls[i].a + normalized(V3{gn(rng), gn(rng), gn(rng)}) * 0.4});
+  for (size_t i = 0; i < ls.size(); i += 97)
+    ls.push_back({ls[i].a, ls[i].a + normalized(V3{gn(rng), gn(rng), gn(rng)}) * 0.4});
   SolidifyStats st;
   const Mesh m = solidify(ls, {.radius = 0.75, .sides = 8, .hullClusters = false}, &st);
   const MeshStats s = analyze(m);
@@ -724,6 +740,6 @@ TEST_CASE("solidify: union clusters do not cascade through an octet of short str
   // radii long (the same frame with hull clusters is within 0.5 % of this one).
   const UnionVolumeInfo uv = unionVolume(ls, 0.75, 8);
   CHECK(relDiff(signedVolume(m), uv.volume) < 0.15);
-  MESSAGE("struts ", st.struts, ", unions ", st.unionClusters, ", merged nodes ", st.mergedNodes, ", largest ball ", worst,
-          ", triangles ", m.F.size());
+  MESSAGE("struts ", st.struts, ", unions ", st.unionClusters, ", merged nodes ", st.mergedNodes, ", largest ball ",
+          worst, ", triangles ", m.F.size());
 }
