@@ -121,68 +121,56 @@ void Solidifier::run(const Lines& segs) {
       clusterOffsets(r, single, 0, 1, failed[r]);
     }
   }
-  // Nodes joined across a strut too short for two rings make a cluster joined by the union of
-  // its pieces (solidify_union.cpp), whose rings only clear the pieces near their own strut: so
-  // a cluster grows only where its struts are short or its pieces come near a strut, never by
-  // its own size. (One hull over the cluster, as before, needed rings clearing the whole
-  // cluster, which made more struts too short: at 4 mm struts, radius 0.75, one hull of 2500
-  // nodes on Nefertiti.) A cluster whose union offsets do not settle (struts overlapping along
-  // their length) is one hull as before, bounded by kMaxJunctions junctions; past that a
-  // too-short strut is detached: its own closed prism, overlapping the hulls at its ends.
-  // Today's merging first: one hull over the cluster, rings clearing all of it, kMaxJunctions
-  // junctions a hull, past that detached struts. Where it stays small (no detached strut, at
-  // most kLegacyJunctions junctions a cluster) it is kept, and the frame comes out as before;
-  // otherwise it is undone and the clusters are made again as unions (below).
+  // Nodes joined across a strut too short for two rings make a cluster. While a cluster stays
+  // within kMaxJunctions junctions it is one hull, its rings clearing all of it, as before (so
+  // a frame where that serves comes out as before, at its speed). A join that would pass that
+  // makes the cluster the union of its pieces instead (solidify_union.cpp), whose rings only
+  // clear the pieces near their own strut: so a union grows only where its struts are short or
+  // its pieces come near a strut, never by its own size (one hull over the cluster needed rings
+  // clearing the whole cluster, which made more struts too short: at 4 mm cells, radius 0.75,
+  // one hull of 2500 nodes on Nefertiti). With opt.hullClusters off every cluster is a union.
+  // A union whose offsets do not settle (struts overlapping along their length) is one hull as
+  // before (hullOnly), bounded by kMaxJunctions junctions; past that a too-short strut is
+  // detached: its own closed prism, overlapping the hulls at its ends.
+  // Where a hull would pass kMaxJunctions, the nodes of the two clusters are marked (uzone) and
+  // the clusters are made again from the start: marked nodes join as unions only (joining a
+  // union to a hull first would let it swallow the hull, rings and all, and grow across the
+  // frame: 53 mm on the Nefertiti test).
   const std::vector<uint32_t> parent0 = parent, csize0 = csize, jsize0 = jsize;
   const std::vector<double> off0 = off;
   const std::vector<uint8_t> failed0 = failed, dirty0 = dirty;
   const SolidifyStats st0 = st;
-  bool legacy = opt.hullClusters;
-  for (int round = 0; round < 1000 && legacy; ++round) {
-    bool merged = false;
-    for (uint32_t i = 0; i < NS && legacy; ++i) {
-      if (detached[i]) continue;
-      const uint32_t A = find(g.struts[i].a), B = find(g.struts[i].b);
-      if (A == B) continue;
-      if (endX(2 * i + 1) - endX(2 * i) >= 0.05 * sg[i].R) continue;  // room for a sleeve
-      if (jsize[A] + jsize[B] > kLegacyJunctions)
-        legacy = false;
-      else
-        join(A, B, dirty);
-      merged = true;
-    }
-    if (!merged || !legacy) break;
-    groupMembers();
+  std::vector<uint8_t> uzone(NN, !opt.hullClusters), uz(NN);
+  offBase.assign(2 * size_t(NS), 0);
+  // Offsets of the clusters changed since the last call: unions where they settle.
+  auto settle = [&]() {
     for (uint32_t r = 0; r < NN; ++r) {
       if (!dirty[r] || find(r) != r) continue;
       dirty[r] = 0;
+      if (unionRoot[r] && unionOffsets(r, members, mstart[r], mstart[r + 1])) {
+        failed[r] = 0;
+        continue;
+      }
+      if (unionRoot[r]) unionRoot[r] = 0, hullOnly[r] = 1;
       clusterOffsets(r, members, mstart[r], mstart[r + 1], failed[r]);
     }
-  }
-  unionRoot.assign(NN, 0);
-  hullOnly.assign(NN, 0);
-  if (!legacy) {
-    parent = parent0, csize = csize0, jsize = jsize0, off = off0, failed = failed0, dirty = dirty0;
-    st = st0;
-    groupMembers();
-    offBase.assign(2 * size_t(NS), 0);
-    // Offsets of the clusters changed since the last call: unions where they settle.
-    auto settle = [&]() {
-      for (uint32_t r = 0; r < NN; ++r) {
-        if (!dirty[r] || find(r) != r) continue;
-        dirty[r] = 0;
-        if (unionRoot[r] && unionOffsets(r, members, mstart[r], mstart[r + 1])) {
-          failed[r] = 0;
-          continue;
-        }
-        if (unionRoot[r]) unionRoot[r] = 0, hullOnly[r] = 1;
-        clusterOffsets(r, members, mstart[r], mstart[r + 1], failed[r]);
-      }
-    };
-    // Ends joined to a node they touch (joinTouchingEnds) are unions too.
-    for (uint32_t r = 0; r < NN; ++r)
-      if (find(r) == r && csize[r] > 1) unionRoot[r] = dirty[r] = 1;
-    settle();
+  };
+  for (int pass = 0;; ++pass) {
+    unionRoot.assign(NN, 0);
+    hullOnly.assign(NN, 0);
+    if (pass > 0) {
+      parent = parent0, csize = csize0, jsize = jsize0, off = off0, failed = failed0, dirty = dirty0;
+      st = st0;
+      std::fill(detached.begin(), detached.end(), 0);
+      groupMembers();
+    }
+    for (uint32_t v = 0; v < NN; ++v) uz[v] = 0;
+    for (uint32_t v = 0; v < NN; ++v) uz[find(v)] |= uzone[v];
+    bool any = false;
+    for (uint32_t r = 0; r < NN; ++r)  // ends joined to a marked node they touch: unions too
+      if (find(r) == r && csize[r] > 1 && uz[r]) unionRoot[r] = dirty[r] = 1, any = true;
+    if (any) settle();
+    bool again = false;
     for (int round = 0; round < 100000; ++round) {
       bool merged = false;
       for (uint32_t i = 0; i < NS; ++i) {
@@ -190,22 +178,35 @@ void Solidifier::run(const Lines& segs) {
         const uint32_t A = find(g.struts[i].a), B = find(g.struts[i].b);
         if (A == B) continue;
         if (endX(2 * i + 1) - endX(2 * i) >= 0.05 * sg[i].R) continue;  // room for a sleeve
+        const bool over = jsize[A] + jsize[B] > kMaxJunctions;
         const bool hull = hullOnly[A] || hullOnly[B];
-        if (hull && jsize[A] + jsize[B] > kMaxJunctions) {
+        if (hull && over) {
           detached[i] = 1;
           dirty[A] = dirty[B] = 1;
           ++st.detachedStruts;
+        } else if (!hull && (uz[A] != 1 || uz[B] != 1) && (over || uz[A] || uz[B])) {
+          // A hull past kMaxJunctions, or a hull meeting a marked cluster: marked, made again.
+          if (uz[A] != 1) uz[A] = 2;
+          if (uz[B] != 1) uz[B] = 2;
+          again = true;
+        } else if (again) {
+          continue;
         } else {
+          const bool uni = !hull && (uz[A] == 1 || uz[B] == 1);
           join(A, B, dirty);
-          unionRoot[find(A)] = !hull;
+          unionRoot[find(A)] = uni;
           hullOnly[find(A)] = hull;
+          uz[find(A)] = uz[A] | uz[B];
         }
         merged = true;
       }
-      if (!merged) break;
+      if (!merged || again) break;
       groupMembers();
       settle();
     }
+    if (!again) break;
+    for (uint32_t v = 0; v < NN; ++v)
+      if (uz[find(v)] == 2 || pass + 2 >= kMaxZonePasses) uzone[v] = 1;
   }
   groupMembers();
 

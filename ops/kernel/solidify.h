@@ -17,8 +17,8 @@ struct SolidifyOptions {
   double minFlushAngle = 15;          // degrees: a strut closer than this to the plane is not cut flat
   double ringMargin = 0.02;           // gap kept between neighbouring rings at a node, x the radius
   bool hullClusters = true;           // nodes joined across short struts are one hull, as before,
-                                      // where no such cluster passes 4 junctions; false: always the
-                                      // union of the cluster's pieces (see solidify)
+                                      // while the cluster holds at most 8 junctions; false: always
+                                      // the union of the cluster's pieces (see solidify)
   double maxWork = 0;                 // > 0: stop with WorkLimitError once SolidifyStats::work passes
                                       // it (polled while working, for --max-steps)
 };
@@ -81,8 +81,8 @@ struct SolidifyStats {
 //   - a dangling end is capped flat;
 //   - a strut too short for the rings at its two ends joins its nodes into a cluster (and a
 //     dangling end that comes closer to another strut's axis than the sum of their radii joins
-//     that strut's nearer node). Where no cluster passes 4 junctions (opt.hullClusters), a
-//     cluster is one hull, as before. Otherwise every cluster is the union of its pieces (node
+//     that strut's nearer node). While a cluster holds at most 8 junctions (opt.hullClusters)
+//     it is one hull, as before. A cluster that would pass that is the union of its pieces (node
 //     fillers, its struts whole, its outgoing struts to their rings), meshed by joint_union.h
 //     on a grid of radius/4 (then /8, /12) with its vertices on the exact union, cut open at
 //     each ring, where the sleeve is lofted onto the cut's loop; a union's rings clear only the

@@ -19,9 +19,10 @@ constexpr uint32_t kNone = 0xFFFFFFFFu;
 constexpr double kHuge = 1e30;
 // Junctions (valence >= 2) a merged hull may hold; see Solidifier::run and joinTouchingEnds.
 constexpr uint32_t kMaxJunctions = 8;
-// Junctions a merged hull may hold before solidify makes the frame's clusters as unions instead
-// (see Solidifier::run).
-constexpr uint32_t kLegacyJunctions = 4;
+// Times solidify makes the clusters, marking more nodes as unions each time (see
+// Solidifier::run); the last time every node is marked (each pass grows the marks by about a
+// layer of hulls, so a frame of short struts throughout would take many).
+constexpr int kMaxZonePasses = 3;
 // Nodes a hull may gather by joining touching ends (joinTouchingEnds). Dangling ends do not
 // count as junctions, so without this a block of parallel struts closer than their radii
 // joined end to end into one hull: 1100 struts took 5.3 s in the offsets (quadratic in the
@@ -281,6 +282,9 @@ struct Solidifier {
   std::vector<UPiece> uPieces;
   std::vector<uint32_t> uRings;  // outgoing strut ends of the cluster
   std::vector<ConvexPiece> uConvex;
+  std::vector<uint32_t> uCand, uCandStart;  // per ring, the pieces that may come near it
+  std::vector<Box> uBoxes;
+  void unionCandidates();
   std::vector<UnionCut> uCuts;
   void baseOffsets(uint32_t v, uint32_t root);
   void unionGather(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me);

@@ -162,6 +162,85 @@ bool Solidifier::nearAxis(const UPiece& p, uint32_t end) const {
   return false;
 }
 
+// For each ring of the cluster, the pieces that may come near its strut (uCand, from
+// uCandStart[ring]): those whose box, over every place of their ring along its strut, meets the
+// box of the ring's strut grown by the reach nearAxis uses; found on a grid of boxes when the
+// cluster is large (a cluster of hundreds of nodes spent minutes testing every piece against
+// every ring, each sweep).
+void Solidifier::unionCandidates() {
+  const size_t nr = uRings.size(), np = uPieces.size();
+  uCandStart.assign(nr + 1, 0);
+  uCand.clear();
+  auto pieceBox = [&](const UPiece& p) {
+    Box b;
+    b.add(p.a), b.add(p.b);
+    if (p.ring >= 0) {
+      const uint32_t end = uRings[size_t(p.ring)];
+      const StrutGeo& s = sg[end >> 1];
+      b.add(g.nodes[nodeOf(end)] + ((end & 1) ? -s.d : s.d) * s.L);
+    }
+    const V3 e{p.R, p.R, p.R};
+    b.min = b.min - e, b.max = b.max + e;
+    return b;
+  };
+  auto ringBox = [&](uint32_t end) {
+    const StrutGeo& s = sg[end >> 1];
+    Box b;
+    const V3 node = g.nodes[nodeOf(end)];
+    b.add(node), b.add(node + ((end & 1) ? -s.d : s.d) * s.L);
+    const double r = (kCutRadius + opt.ringMargin) * s.R * (1 + 1e-9);
+    b.min = b.min - V3{r, r, r}, b.max = b.max + V3{r, r, r};
+    return b;
+  };
+  auto meet = [](const Box& a, const Box& b) {
+    return !(a.min.x > b.max.x || b.min.x > a.max.x || a.min.y > b.max.y || b.min.y > a.max.y || a.min.z > b.max.z ||
+             b.min.z > a.max.z);
+  };
+  uBoxes.resize(np);
+  for (size_t q = 0; q < np; ++q) uBoxes[q] = pieceBox(uPieces[q]);
+  if (nr * np <= 4096) {
+    for (size_t i = 0; i < nr; ++i) {
+      const Box rb = ringBox(uRings[i]);
+      for (size_t q = 0; q < np; ++q)
+        if (meet(rb, uBoxes[q])) uCand.push_back(uint32_t(q));
+      uCandStart[i + 1] = uint32_t(uCand.size());
+    }
+    return;
+  }
+  double cell = 0;
+  for (uint32_t end : uRings) cell = std::max(cell, 4 * sg[end >> 1].R);
+  Box all;
+  for (const Box& b : uBoxes) all.add(b.min), all.add(b.max);
+  auto ci = [&](double x, double lo) { return int64_t(std::floor((x - lo) / cell)); };
+  auto key = [](int64_t x, int64_t y, int64_t z) {
+    return uint64_t(x & 0x1FFFFF) | (uint64_t(y & 0x1FFFFF) << 21) | (uint64_t(z & 0x1FFFFF) << 42);
+  };
+  std::unordered_map<uint64_t, std::vector<uint32_t>> grid;
+  for (size_t q = 0; q < np; ++q) {
+    const Box& b = uBoxes[q];
+    for (int64_t z = ci(b.min.z, all.min.z); z <= ci(b.max.z, all.min.z); ++z)
+      for (int64_t y = ci(b.min.y, all.min.y); y <= ci(b.max.y, all.min.y); ++y)
+        for (int64_t x = ci(b.min.x, all.min.x); x <= ci(b.max.x, all.min.x); ++x)
+          grid[key(x, y, z)].push_back(uint32_t(q));
+  }
+  std::vector<uint32_t> stamp(np, kNone);
+  for (size_t i = 0; i < nr; ++i) {
+    const Box rb = ringBox(uRings[i]);
+    const Box c{{std::max(rb.min.x, all.min.x), std::max(rb.min.y, all.min.y), std::max(rb.min.z, all.min.z)},
+                {std::min(rb.max.x, all.max.x), std::min(rb.max.y, all.max.y), std::min(rb.max.z, all.max.z)}};
+    if (c.min.x <= c.max.x && c.min.y <= c.max.y && c.min.z <= c.max.z)
+      for (int64_t z = ci(c.min.z, all.min.z); z <= ci(c.max.z, all.min.z); ++z)
+        for (int64_t y = ci(c.min.y, all.min.y); y <= ci(c.max.y, all.min.y); ++y)
+          for (int64_t x = ci(c.min.x, all.min.x); x <= ci(c.max.x, all.min.x); ++x) {
+            auto it = grid.find(key(x, y, z));
+            if (it == grid.end()) continue;
+            for (uint32_t q : it->second)
+              if (stamp[q] != uint32_t(i) && meet(rb, uBoxes[q])) stamp[q] = uint32_t(i), uCand.push_back(q);
+          }
+    uCandStart[i + 1] = uint32_t(uCand.size());
+  }
+}
+
 // Ring offsets of a union cluster: every ring starts at its node's own offset and moves out until
 // every piece of the cluster that comes near its strut lies behind its plane by the margin (the
 // cluster's far pieces do not count: that is what keeps a cluster from spreading). False when
@@ -182,17 +261,19 @@ bool Solidifier::unionOffsets(uint32_t root, const std::vector<uint32_t>& member
   };
   for (UPiece& p : uPieces)
     if (p.ring >= 0) p.b = placeRing(p);
+  unionCandidates();
   for (int sweep = 0; sweep < 100; ++sweep) {
     bool moved = false;
-    poll(double(uRings.size()) * double(uPieces.size()));
-    st.work += double(uRings.size()) * double(uPieces.size());
+    poll(double(uCand.size()));
+    st.work += double(uCand.size());
     for (size_t i = 0; i < uRings.size(); ++i) {
       const uint32_t end = uRings[i];
       const StrutGeo& s = sg[end >> 1];
       const V3 node = g.nodes[nodeOf(end)], d = (end & 1) ? -s.d : s.d;
       const double m = std::max(opt.ringMargin, kUnionMargin) * s.R;
       double best = off[end];
-      for (const UPiece& p : uPieces) {
+      for (uint32_t ci = uCandStart[i]; ci < uCandStart[i + 1]; ++ci) {
+        const UPiece& p = uPieces[uCand[ci]];
         if (p.ring == int(i) || !nearAxis(p, end)) continue;
         for (uint32_t c = p.c0; c < p.c1; ++c) {
           const CircleSrc& C = uCircles[c];

@@ -157,7 +157,8 @@ SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
   std::vector<char> failed(n, 0);
   std::vector<int> families(n, 0), shortests(n, 0);
   const std::string onlyFamily = std::getenv("GMLRUN_PROP_FAMILY") ? std::getenv("GMLRUN_PROP_FAMILY") : "";
-  const gk::SolidifyOptions opt;
+  gk::SolidifyOptions opt;
+  opt.hullClusters = envLong("GMLRUN_PROP_HULLS", 1) != 0;  // 0: every cluster a union
   for (size_t k = 0; k < n; k++) {
     const uint64_t seed = seed0 + k;
     std::string kind;
