@@ -130,15 +130,18 @@ if(NOT Python3_FOUND)
 endif()
 if(Python3_FOUND)
 
-# Golden scripts: one ctest case per file, checked by tests/run_golden.py.
-file(GLOB_RECURSE GOLDEN_SCRIPTS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/tests/scripts
-     ${PROJECT_SOURCE_DIR}/tests/scripts/*.gml)
-foreach(script ${GOLDEN_SCRIPTS})
-  string(REGEX REPLACE "\\.gml$" "" case ${script})
-  add_test(NAME golden/${case}
-           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/run_golden.py
-                   $<TARGET_FILE:gmlrun> ${PROJECT_SOURCE_DIR}/tests/scripts/${script})
-endforeach()
+# One ctest case per .gml file below dir, named family/<path without .gml>, run by the Python
+# script runner with gmlrun and the file.
+function(add_gml_cases family runner dir)
+  file(GLOB_RECURSE scripts CONFIGURE_DEPENDS RELATIVE ${dir} ${dir}/*.gml)
+  foreach(script ${scripts})
+    string(REGEX REPLACE "\\.gml$" "" case ${script})
+    add_test(NAME ${family}/${case} COMMAND ${Python3_EXECUTABLE} ${runner} $<TARGET_FILE:gmlrun> ${dir}/${script})
+  endforeach()
+endfunction()
+
+# Golden scripts, checked by tests/run_golden.py.
+add_gml_cases(golden ${PROJECT_SOURCE_DIR}/tests/run_golden.py ${PROJECT_SOURCE_DIR}/tests/scripts)
 
 # Every operator and every error name has a golden case (run_golden.py --coverage).
 add_test(NAME golden/coverage
@@ -147,13 +150,7 @@ add_test(NAME golden/coverage
 
 # Differential tests against Ghostscript: one case per program.
 find_program(GHOSTSCRIPT gs)
-file(GLOB DIFF_PROGRAMS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/tests/diff ${PROJECT_SOURCE_DIR}/tests/diff/*.gml)
-foreach(prog ${DIFF_PROGRAMS})
-  string(REGEX REPLACE "\\.gml$" "" case ${prog})
-  add_test(NAME diff/${case}
-           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/run_diff.py
-                   $<TARGET_FILE:gmlrun> ${PROJECT_SOURCE_DIR}/tests/diff/${prog})
-endforeach()
+add_gml_cases(diff ${PROJECT_SOURCE_DIR}/tests/run_diff.py ${PROJECT_SOURCE_DIR}/tests/diff)
 
 # Other whole-program tests (CLI, REPL, docs, scripts/), each a file tests/cli/*.py. They run
 # under Debian's own python3 when there is one, since python3-open3d is installed for it.

@@ -18,6 +18,15 @@
 
 namespace {
 
+// What the reader may set on a handle of type H beyond positions and faces, dropped: its colours
+// and status (BaseImporter declares each of them pure virtual).
+#define GML_DROP_COLOURS_AND_STATUS(H)                   \
+  void set_color(H, const OpenMesh::Vec3uc&) override {} \
+  void set_color(H, const OpenMesh::Vec4uc&) override {} \
+  void set_color(H, const OpenMesh::Vec3f&) override {}  \
+  void set_color(H, const OpenMesh::Vec4f&) override {}  \
+  void set_status(H, const OpenMesh::Attributes::StatusInfo&) override {}
+
 // Collects whatever OpenMesh reads as plain vertices and fan-triangulated faces.
 class SoupImporter : public OpenMesh::IO::BaseImporter {
  public:
@@ -43,12 +52,7 @@ class SoupImporter : public OpenMesh::IO::BaseImporter {
   void set_halfedge(OpenMesh::VertexHandle, OpenMesh::HalfedgeHandle) override {}
   void set_normal(OpenMesh::VertexHandle, const OpenMesh::Vec3f&) override {}
   void set_normal(OpenMesh::VertexHandle, const OpenMesh::Vec3d&) override {}
-  void set_color(OpenMesh::VertexHandle, const OpenMesh::Vec3uc&) override {}
-  void set_color(OpenMesh::VertexHandle, const OpenMesh::Vec4uc&) override {}
-  void set_color(OpenMesh::VertexHandle, const OpenMesh::Vec3f&) override {}
-  void set_color(OpenMesh::VertexHandle, const OpenMesh::Vec4f&) override {}
   void set_texcoord(OpenMesh::VertexHandle, const OpenMesh::Vec2f&) override {}
-  void set_status(OpenMesh::VertexHandle, const OpenMesh::Attributes::StatusInfo&) override {}
   void set_next(OpenMesh::HalfedgeHandle, OpenMesh::HalfedgeHandle) override {}
   void set_face(OpenMesh::HalfedgeHandle, OpenMesh::FaceHandle) override {}
   void request_face_texcoords2D() override {}
@@ -56,23 +60,17 @@ class SoupImporter : public OpenMesh::IO::BaseImporter {
   void set_texcoord(OpenMesh::VertexHandle, const OpenMesh::Vec3f&) override {}
   void set_texcoord(OpenMesh::HalfedgeHandle, const OpenMesh::Vec3f&) override {}
   void set_status(OpenMesh::HalfedgeHandle, const OpenMesh::Attributes::StatusInfo&) override {}
-  void set_color(OpenMesh::EdgeHandle, const OpenMesh::Vec3uc&) override {}
-  void set_color(OpenMesh::EdgeHandle, const OpenMesh::Vec4uc&) override {}
-  void set_color(OpenMesh::EdgeHandle, const OpenMesh::Vec3f&) override {}
-  void set_color(OpenMesh::EdgeHandle, const OpenMesh::Vec4f&) override {}
-  void set_status(OpenMesh::EdgeHandle, const OpenMesh::Attributes::StatusInfo&) override {}
   void set_normal(OpenMesh::FaceHandle, const OpenMesh::Vec3f&) override {}
   void set_normal(OpenMesh::FaceHandle, const OpenMesh::Vec3d&) override {}
-  void set_color(OpenMesh::FaceHandle, const OpenMesh::Vec3uc&) override {}
-  void set_color(OpenMesh::FaceHandle, const OpenMesh::Vec4uc&) override {}
-  void set_color(OpenMesh::FaceHandle, const OpenMesh::Vec3f&) override {}
-  void set_color(OpenMesh::FaceHandle, const OpenMesh::Vec4f&) override {}
-  void set_status(OpenMesh::FaceHandle, const OpenMesh::Attributes::StatusInfo&) override {}
+  GML_DROP_COLOURS_AND_STATUS(OpenMesh::VertexHandle)
+  GML_DROP_COLOURS_AND_STATUS(OpenMesh::EdgeHandle)
+  GML_DROP_COLOURS_AND_STATUS(OpenMesh::FaceHandle)
   void add_texture_information(int, std::string) override {}
   size_t n_vertices() const override { return V.size(); }
   size_t n_faces() const override { return F.size(); }
   size_t n_edges() const override { return 0; }
 };
+#undef GML_DROP_COLOURS_AND_STATUS
 
 // A closed torus with n x 2n quads split in two: 4 n^2 triangles.
 gk::Mesh torus(int n) {

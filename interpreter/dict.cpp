@@ -59,9 +59,12 @@ uint64_t hashKey(const Value& k) {
   }
 }
 
-static bool keyEq(const Value& a, const Value& b) {
+bool sameValue(const Value& a, const Value& b) {
   if (a.type != b.type) return false;
   switch (a.type) {
+    case T::Null:
+    case T::Mark:
+      return true;
     case T::Name:
       return a.name == b.name;
     case T::Int:
@@ -75,8 +78,9 @@ static bool keyEq(const Value& a, const Value& b) {
       return a.v[0] == b.v[0] && a.v[1] == b.v[1] && a.v[2] == b.v[2];
     case T::Op:
       return a.op == b.op;
-    case T::Mark:
-      return true;
+    case T::RegLoad:
+    case T::RegStore:
+      return a.name == b.name && a.aux == b.aux;  // aux: ;x or :x
     default:
       return a.ref.obj == b.ref.obj && a.ref.off == b.ref.off && a.len == b.len;
   }
@@ -90,7 +94,7 @@ Value* DictObj::find(const Value& key) {
     Slot& s = slots[h];
     if (s.key.type == T::Null) {
       if (s.key.aux == 0) return nullptr;
-    } else if (keyEq(s.key, key)) {
+    } else if (sameValue(s.key, key)) {
       return &s.val;
     }
     h = (h + 1) & mask;

@@ -30,15 +30,21 @@ static inline void setBool(Value* a, bool x) {
 // it grows (the measured effect is in the commit messages).
 [[gnu::aligned(64)]] void Interp::loop() {
   Frame* fp;
+  // Counts a step. Every run sits on a Barrier frame, which ends this loop; quit and --max-steps
+  // make stepsLeft_ reach zero, so one decrement covers both. `before` writes back what the
+  // limit's report may look at.
+#define COUNT_STEP(before)                        \
+  do {                                            \
+    if (__builtin_expect(--stepsLeft_ == 0, 0)) { \
+      before;                                     \
+      curOp_ = nullptr;                           \
+      stepLimit();                                \
+      if (quitting_) return;                      \
+    }                                             \
+  } while (0)
   for (;;) {
-    // Every run sits on a Barrier frame, which ends this loop; quit and --max-steps make
-    // stepsLeft_ reach zero, so one decrement covers both.
     if (heap.pending) collectGarbage();
-    if (__builtin_expect(--stepsLeft_ == 0, 0)) {
-      curOp_ = nullptr;
-      stepLimit();
-      if (quitting_) return;
-    }
+    COUNT_STEP();
     fp = &estack.back();
     switch (fp->kind) {
       case FK::Proc:
@@ -58,12 +64,7 @@ static inline void setBool(Value* a, bool x) {
 #define ENTER_(procv, nameid, opdef, checkEnv)                               \
   do {                                                                       \
     const Value& pv_ = (procv);                                              \
-    if (__builtin_expect(--stepsLeft_ == 0, 0)) {                            \
-      SAVE();                                                                \
-      curOp_ = nullptr;                                                      \
-      stepLimit();                                                           \
-      if (quitting_) return;                                                 \
-    }                                                                        \
+    COUNT_STEP(SAVE());                                                      \
     if ((checkEnv) && __builtin_expect(pv_.flags & F_CLOSURE, 0) &&          \
         pv_.ref.env != env_) { /* a closure of another frame */              \
       SAVE();                                                                \
@@ -333,11 +334,7 @@ static inline void setBool(Value* a, bool x) {
       general:  // something was called: the operand stack, the frames or the heap may have changed
         sp = osp_;
         if (heap.pending) collectGarbage();
-        if (__builtin_expect(--stepsLeft_ == 0, 0)) {
-          curOp_ = nullptr;
-          stepLimit();
-          if (quitting_) return;
-        }
+        COUNT_STEP();
         fp = &estack.back();
         if (fp->kind != FK::Proc) break;  // a loop, a source or the barrier: the frame switch
         ip = fp->ip;
@@ -353,6 +350,7 @@ static inline void setBool(Value* a, bool x) {
 #undef ENTER_PLAIN
 #undef ENTER_
 #undef SAVE
+#undef COUNT_STEP
       }
       case FK::Source: {
         SourceObj* s = static_cast<SourceObj*>(fp->owner);

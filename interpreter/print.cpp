@@ -1,5 +1,6 @@
 // print.cpp: how values print. `==` writes a value so that it reads back (repr); `=` and `cvs`
 // write text, with --nostringval-- for composites as Ghostscript does.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -57,27 +58,13 @@ static void writeVec(std::string& out, const Value& v) {
 static void writeQuoted(std::string& out, std::string_view s) {
   out += '"';
   for (char c : s) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      case '\0':
-        out += "\\0";
-        break;
-      default:
-        out += c;
+    const auto* e = std::find_if(std::begin(kStringEscapes), std::end(kStringEscapes),
+                                 [c](const StringEscape& k) { return k.c == c; });
+    if (e == std::end(kStringEscapes)) {
+      out += c;
+    } else {
+      out += '\\';
+      out += e->letter;
     }
   }
   out += '"';

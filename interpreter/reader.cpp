@@ -1,6 +1,7 @@
 // reader.cpp: the lexer and reader. It turns source text into values: numbers, "strings",
 // (x,y,z) vectors, names, /literals, //immediates, !x :x ;x registers, .a.b paths and whole
 // {procedures}, which are read iteratively so that deep nesting cannot overflow the C++ stack.
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -186,30 +187,12 @@ bool Interp::readObject(SourceObj& src, Value& out, SrcPos& pos) {
           if (L.atEnd()) fail(at, "unterminated string");
           char x = L.peek();
           L.adv();
-          switch (x) {
-            case 'n':
-              s.push_back('\n');
-              break;
-            case 't':
-              s.push_back('\t');
-              break;
-            case 'r':
-              s.push_back('\r');
-              break;
-            case '"':
-              s.push_back('"');
-              break;
-            case '\\':
-              s.push_back('\\');
-              break;
-            case '0':
-              s.push_back('\0');
-              break;
-            case '\n':
-              break;  // line continuation
-            default:
-              fail(L.here(), std::string("unknown escape '\\") + x + "' in string (use \\n \\t \\\" \\\\)");
-          }
+          if (x == '\n') continue;  // a line continuation
+          const auto* e = std::find_if(std::begin(kStringEscapes), std::end(kStringEscapes),
+                                       [x](const StringEscape& k) { return k.letter == x; });
+          if (e == std::end(kStringEscapes))
+            fail(L.here(), std::string("unknown escape '\\") + x + "' in string (use \\n \\t \\\" \\\\)");
+          s.push_back(e->c);
           continue;
         }
         s.push_back(d);

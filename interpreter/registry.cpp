@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <unordered_map>
 
+#include "escape.h"
 #include "interp.h"
 
 namespace gml {
@@ -94,57 +95,25 @@ const OpDef* findOp(std::string_view name) {
   return it == index.end() ? nullptr : it->second;
 }
 
-const char* typeWord(T t) {
-  switch (t) {
-    case T::Null:
-      return "null";
-    case T::Int:
-      return "integer";
-    case T::Real:
-      return "real";
-    case T::Bool:
-      return "boolean";
-    case T::Mark:
-      return "mark";
-    case T::Name:
-      return "name";
-    case T::Op:
-      return "operator";
-    case T::Vec2:
-      return "vec2";
-    case T::Vec3:
-      return "vec3";
-    case T::String:
-      return "string";
-    case T::Array:
-      return "array";
-    case T::Dict:
-      return "dictionary";
-    case T::RegLoad:
-    case T::RegStore:
-      return "register";
-    case T::Path:
-      return "path";
-    case T::Mesh:
-      return "mesh";
-    case T::Lines:
-      return "lines";
-    case T::Ray:
-      return "ray";
-    case T::Plane:
-      return "plane";
-    case T::Brep:
-      return "brep";
-    case T::Edge:
-      return "edge";
-    case T::Balls:
-      return "balls";
-    case T::Points:
-      return "points";
-    default:
-      return "?";
-  }
-}
+namespace {
+// Each type's word in messages and its name as the type operator returns it, in T's order.
+struct TypeNames {
+  const char *word, *name;
+};
+constexpr TypeNames kTypeNames[] = {
+    {"null", "nulltype"},         {"integer", "integertype"},   {"real", "realtype"},
+    {"boolean", "booleantype"},   {"mark", "marktype"},         {"name", "nametype"},
+    {"operator", "operatortype"}, {"vec2", "vec2type"},         {"vec3", "vec3type"},
+    {"string", "stringtype"},     {"array", "arraytype"},       {"dictionary", "dicttype"},
+    {"register", "registertype"}, {"register", "registertype"}, {"path", "pathtype"},
+    {"mesh", "meshtype"},         {"lines", "linestype"},       {"ray", "raytype"},
+    {"plane", "planetype"},       {"brep", "breptype"},         {"edge", "edgetype"},
+    {"balls", "ballstype"},       {"points", "pointstype"}};
+static_assert(std::size(kTypeNames) == size_t(T::Count), "a row for every type, in T's order");
+}  // namespace
+
+const char* typeWord(T t) { return size_t(t) < size_t(T::Count) ? kTypeNames[size_t(t)].word : "?"; }
+const char* typeName(T t) { return size_t(t) < size_t(T::Count) ? kTypeNames[size_t(t)].name : "unknowntype"; }
 
 const char* typeWord(const Value& v) {
   if (v.type == T::Array && v.exec()) return "procedure";
@@ -193,49 +162,42 @@ std::string maskPhrase(uint32_t mask) {
   return s;
 }
 
-std::string opsText() {
+// The reference, table by table: `heading` gives a family's heading, `row` an operator's line.
+template <class Heading, class Row>
+static std::string reference(Heading heading, Row row) {
   std::string s;
-  for (auto& t : allOpTables()) {
-    s += "\n";
-    s += t.family;
-    s += "\n";
-    for (size_t i = 0; i < t.count; i++) {
-      const OpDef& o = t.ops[i];
-      std::string head = std::string("  ") + o.name;
-      head.resize(std::max<size_t>(head.size() + 1, 16), ' ');
-      head += o.effect;
-      head.resize(std::max<size_t>(head.size() + 2, 52), ' ');
-      s += head + o.doc + "\n";
-    }
+  for (const OpTable& t : allOpTables()) {
+    s += heading(t);
+    for (const OpDef& o : t) s += row(t, o);
   }
   return s;
 }
 
-static std::string mdEscape(std::string_view in) {
-  std::string s;
-  for (char c : in) {
-    if (c == '|')
-      s += "\\|";
-    else
-      s += c;
-  }
-  return s;
+std::string opsText() {
+  return reference([](const OpTable& t) { return std::string("\n") + t.family + "\n"; },
+                   [](const OpTable&, const OpDef& o) {
+                     std::string head = std::string("  ") + o.name;
+                     head.resize(std::max<size_t>(head.size() + 1, 16), ' ');
+                     head += o.effect;
+                     head.resize(std::max<size_t>(head.size() + 2, 52), ' ');
+                     return head + o.doc + "\n";
+                   });
 }
+
+static std::string mdEscape(std::string_view in) { return gk::escaped(in, {{'|', "\\|"}}); }
 
 std::string opsMarkdown() {
-  std::string s;
-  for (auto& t : allOpTables()) {
-    s += "\n### ";
-    s += t.family;
-    s += t.geometry ? "\n\n| operator | stack effect | what it does | cost unit |\n|---|---|---|---|\n"
-                    : "\n\n| operator | stack effect | what it does |\n|---|---|---|\n";
-    for (size_t i = 0; i < t.count; i++) {
-      const OpDef& o = t.ops[i];
-      s += "| `" + mdEscape(o.name) + "` | `" + mdEscape(o.effect) + "` | " + mdEscape(o.doc) + " |";
-      if (t.geometry) s += std::string(" ") + gk::kCostUnits[size_t(o.traits.cost)].name + " |";
-      s += "\n";
-    }
-  }
+  std::string s = reference(
+      [](const OpTable& t) {
+        return std::string("\n### ") + t.family +
+               (t.geometry ? "\n\n| operator | stack effect | what it does | cost unit |\n|---|---|---|---|\n"
+                           : "\n\n| operator | stack effect | what it does |\n|---|---|---|\n");
+      },
+      [](const OpTable& t, const OpDef& o) {
+        std::string r = "| `" + mdEscape(o.name) + "` | `" + mdEscape(o.effect) + "` | " + mdEscape(o.doc) + " |";
+        if (t.geometry) r += std::string(" ") + gk::kCostUnits[size_t(o.traits.cost)].name + " |";
+        return r + "\n";
+      });
   s += "\n### cost units\n\nWhat a unit of a geometry operator's work costs against `--max-steps` (its row's last "
        "column);"
        " its kernels count the units as they work.\n\n| unit | what one costs |\n|---|---|\n";

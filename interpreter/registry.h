@@ -114,6 +114,8 @@ struct OpTable {
   const OpDef* ops;
   size_t count;
   bool geometry = false;  // set at registration: its rows must declare a cost unit, and are metered
+  const OpDef* begin() const { return ops; }
+  const OpDef* end() const { return ops + count; }
 };
 
 // All operator tables, in the order they are documented (the one list is in registry.cpp).
@@ -124,6 +126,8 @@ const OpDef* findOp(std::string_view name);
 std::string maskPhrase(uint32_t mask);
 const char* typeWord(const Value& v);
 const char* typeWord(T t);
+// The type operator's answer: "integertype".
+const char* typeName(T t);
 
 // The generated reference: plain text for --ops, Markdown for the README.
 std::string opsText();

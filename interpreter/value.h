@@ -194,7 +194,18 @@ inline void ArrayObj::trace(std::vector<Obj*>& work) {
   for (const Value& e : v) pushChild(work, e);
 }
 
+// A string's escapes: a character and the letter after the backslash that stands for it (the
+// reader reads them, `==` writes them).
+struct StringEscape {
+  char c, letter;
+};
+inline constexpr StringEscape kStringEscapes[] = {{'\n', 'n'}, {'\t', 't'},  {'\r', 'r'},
+                                                  {'"', '"'},  {'\\', '\\'}, {'\0', '0'}};
+
 // Identity/equality as PostScript's eq defines it.
 bool valuesEqual(const Value& a, const Value& b);
+// The same type and the same contents of the value itself: numbers of one type by value, names
+// by id, composites by identity (a dictionary's key match, and eq once its own cases are done).
+bool sameValue(const Value& a, const Value& b);
 
 }  // namespace gml

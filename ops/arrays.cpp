@@ -138,10 +138,7 @@ void op_astore(Interp& I) {
 void op_arraystart(Interp& I) { I.push(Value::Mark()); }
 
 void op_arrayend(Interp& I) {
-  size_t n = 0;
-  while (n < I.depth() && I.top(n).type != T::Mark) n++;
-  I.chargeSteps(n);  // the scan and the copy, as counttomark
-  if (n == I.depth()) raise(Err::unmatchedmark, "']' has no matching '['");
+  const size_t n = findMark(I, "']' has no matching '['");  // the scan charges the copy's steps too
   Value a = I.newArray(n);
   std::copy(I.stackBase() + I.depth() - n, I.stackBase() + I.depth(), a.elems());
   I.pop(n + 1);

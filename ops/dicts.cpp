@@ -107,10 +107,7 @@ void op_countdictstack(Interp& I) { I.push(Value::Int(int64_t(I.dstack.size())))
 void op_dictstart(Interp& I) { I.push(Value::Mark()); }
 
 void op_dictend(Interp& I) {
-  size_t n = 0;
-  while (n < I.depth() && I.top(n).type != T::Mark) n++;
-  I.chargeSteps(n);  // the scan and the copy, as counttomark
-  if (n == I.depth()) raise(Err::unmatchedmark, "'>>' has no matching '<<'");
+  const size_t n = findMark(I, "'>>' has no matching '<<'");  // the scan charges the copy's steps too
   if (n % 2) raise(Err::rangecheck, "'<< >>' needs key value pairs, got an odd count of " + std::to_string(n));
   Value* base = I.stackBase() + I.depth() - n;
   for (size_t k = 0; k < n; k += 2) keyOf(I, base[k]);

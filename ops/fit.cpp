@@ -24,17 +24,17 @@ void op_closeholes(Interp& I) {
   gk::tick(meshOf(I.top())->mesh.F.size());  // edges matched and loops walked, as meshinfo
   gk::Mesh m;
   const bool capped = gk::capHolesInto(meshOf(I.top())->mesh, m, &hi);
-  Value d = I.newDict(12);
-  putInt(d, "loops", hi.loops);
-  putInt(d, "boundary_edges", hi.boundaryEdges);
-  putInt(d, "cap_triangles", hi.capTriangles);
-  putInt(d, "open_chains", hi.openChains);
-  putInt(d, "cracks", hi.cracks);
-  putNum(d, "surface_area_mm2", hi.surfaceArea);
-  putNum(d, "cap_area_mm2", hi.capArea);
-  putNum(d, "largest_cap_area_mm2", hi.largestCapArea);
-  putNum(d, "cap_flatness_mm", hi.capFlatness);
-  d.dict()->put(Value::Name(intern("ambiguous")), Value::Bool(hi.ambiguous()));
+  Value d = newReport(I, 12,
+                      {{"loops", hi.loops},
+                       {"boundary_edges", hi.boundaryEdges},
+                       {"cap_triangles", hi.capTriangles},
+                       {"open_chains", hi.openChains},
+                       {"cracks", hi.cracks},
+                       {"surface_area_mm2", hi.surfaceArea},
+                       {"cap_area_mm2", hi.capArea},
+                       {"largest_cap_area_mm2", hi.largestCapArea},
+                       {"cap_flatness_mm", hi.capFlatness},
+                       {"ambiguous", hi.ambiguous()}});
   if (capped) I.top() = newMesh(I, std::move(m));  // else the mesh is its own solid (meshes never change)
   I.push(d);
 }
@@ -49,11 +49,11 @@ void op_demould(Interp& I) {
   const gk::Lines& in = linesOf(I.top(3))->lines;
   gk::tick(gk::units(gk::pieceCount(in, sh.cell())));  // a shadow test a piece, known before
   gk::Lines out = kernel(Err::rangecheck, [&] { return gk::demould(in, sh, &st); });
-  Value info = I.newDict(6);
-  putInt(info, "segments", st.segments);
-  putInt(info, "trimmed", st.trimmed);
-  putInt(info, "removed", st.removed);
-  putNum(info, "length_removed_mm", st.lengthRemoved);
+  Value info = newReport(I, 6,
+                         {{"segments", st.segments},
+                          {"trimmed", st.trimmed},
+                          {"removed", st.removed},
+                          {"length_removed_mm", st.lengthRemoved}});
   Value l = newLines(I, std::move(out));
   I.pop(2);
   I.top(1) = l;
@@ -105,11 +105,11 @@ void op_partingplanes(Interp& I) {
   static const char* names[] = {"x", "y", "z"};
   for (size_t k = 0; k < cs.size(); k++) {
     Value c = I.newDict(6);
-    c.dict()->put(Value::Name(intern("axis")), I.newString(names[cs[k].axis]));
-    putNum(c, "at", cs[k].at);
-    c.dict()->put(Value::Name(intern("point")), fromV3(cs[k].plane.point));
-    c.dict()->put(Value::Name(intern("normal")), fromV3(cs[k].plane.normal));
-    putNum(c, "support", cs[k].support);
+    putAll(c, {{"axis", I.newString(names[cs[k].axis])},
+               {"at", cs[k].at},
+               {"point", fromV3(cs[k].plane.point)},
+               {"normal", fromV3(cs[k].plane.normal)},
+               {"support", cs[k].support}});
     out.elems()[k] = c;
   }
   I.pop(3);
@@ -143,12 +143,12 @@ void op_clearanceof(Interp& I) {
   double c = distanceArg(I.top(), "the clearance");
   const gk::Scene& sc = sceneOf(I, I.top(1));
   gk::ClearanceCert cert = kernel(Err::rangecheck, [&] { return gk::certifyClearance(meshOf(I.top(2))->mesh, sc, c); });
-  Value d = I.newDict(8);
-  putNum(d, "lower_bound_mm", cert.lowerBound);
-  putNum(d, "measured_mm", cert.measured);
-  d.dict()->put(Value::Name(intern("certified")), Value::Bool(cert.certified));
-  putInt(d, "queries", cert.queries);
-  d.dict()->put(Value::Name(intern("failing")), newPoints(I, std::move(cert.failing)));
+  Value d = newReport(I, 8,
+                      {{"lower_bound_mm", cert.lowerBound},
+                       {"measured_mm", cert.measured},
+                       {"certified", cert.certified},
+                       {"queries", cert.queries}});
+  putAll(d, {{"failing", newPoints(I, std::move(cert.failing))}});  // after the dict, as it allocates
   I.pop(2);
   I.top() = d;
 }

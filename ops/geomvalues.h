@@ -107,9 +107,27 @@ inline Value newMesh(Interp& I, gk::Mesh m) {
   const size_t bytes = m.V.size() * sizeof(gk::V3) + m.F.size() * 12;
   return newGeomValue(I, T::Mesh, &MeshObj::mesh, std::move(m), bytes);
 }
-// A count or a measure put into a report dictionary under key k.
-inline void putInt(Value& d, const char* k, size_t v) { d.dict()->put(Value::Name(intern(k)), Value::Int(int64_t(v))); }
-inline void putNum(Value& d, const char* k, double v) { d.dict()->put(Value::Name(intern(k)), Value::Real(v)); }
+// One entry of a report dictionary (a kernel's figures): a count becomes an integer, a measure a
+// real, a yes or no a boolean; any other value goes in as it is.
+struct Entry {
+  const char* key;
+  Value v;
+  template <std::integral N>
+  requires(!std::same_as<N, bool>) Entry(const char* k, N n) : key(k), v(Value::Int(int64_t(n))) {}
+  Entry(const char* k, double x) : key(k), v(Value::Real(x)) {}
+  Entry(const char* k, bool b) : key(k), v(Value::Bool(b)) {}
+  Entry(const char* k, Value x) : key(k), v(x) {}
+};
+// The entries put into d in order (the order names are interned and slots taken in).
+inline void putAll(Value& d, std::initializer_list<Entry> entries) {
+  for (const Entry& e : entries) d.dict()->put(Value::Name(intern(e.key)), e.v);
+}
+// A new report dictionary holding the entries; capacity as maxlength reports it.
+inline Value newReport(Interp& I, uint32_t capacity, std::initializer_list<Entry> entries) {
+  Value d = I.newDict(capacity);
+  putAll(d, entries);
+  return d;
+}
 
 inline Value newLines(Interp& I, gk::Lines l) {
   const size_t bytes = l.size() * sizeof(gk::Seg);

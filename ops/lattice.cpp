@@ -311,12 +311,12 @@ void unionVolumeOp(Interp& I, int extra, const gk::Plane* plane) {
       Err::rangecheck, [&] { return gk::unionVolume(linesOf(I.top(2 + extra))->lines, r, int(sides), 0, plane); });
   // The kernel ticked its ray-prism intervals (each ~30 ns) before its sweep: up to ~0.3 s a
   // call, so a loop of unionvolume ran minutes within 100 000 steps (fuzz_eval) uncounted.
-  Value d = I.newDict(8);
-  putNum(d, "volume", info.volume);
-  putNum(d, "sum", info.sumVolume);
-  putNum(d, "overlap", info.overlap);
-  putNum(d, "spacing", info.spacing);
-  putNum(d, "error", info.errorEstimate);
+  Value d = newReport(I, 8,
+                      {{"volume", info.volume},
+                       {"sum", info.sumVolume},
+                       {"overlap", info.overlap},
+                       {"spacing", info.spacing},
+                       {"error", info.errorEstimate}});
   I.pop(2 + extra);
   I.top() = d;
 }

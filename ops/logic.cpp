@@ -1,4 +1,6 @@
 // logic.cpp: comparison and logic: eq ne gt ge lt le and or xor not bitshift true false.
+#include <functional>
+
 #include "opkit.h"
 
 namespace gml {
@@ -15,26 +17,7 @@ bool valuesEqual(const Value& a, const Value& b) {
     std::string_view y = b.type == T::String ? b.sv() : nameStr(b.name);
     return x == y;
   }
-  if (a.type != b.type) return false;
-  switch (a.type) {
-    case T::Null:
-    case T::Mark:
-      return true;
-    case T::Bool:
-      return a.b == b.b;
-    case T::Op:
-      return a.op == b.op;
-    case T::Vec2:
-    case T::Vec3:
-      return a.v[0] == b.v[0] && a.v[1] == b.v[1] && a.v[2] == b.v[2];
-    case T::RegLoad:
-    case T::RegStore:
-      return a.name == b.name && a.aux == b.aux;  // aux: ;x or :x
-    case T::Dict:
-      return a.ref.obj == b.ref.obj;
-    default:
-      return a.ref.obj == b.ref.obj && a.ref.off == b.ref.off && a.len == b.len;
-  }
+  return sameValue(a, b);
 }
 
 namespace {
@@ -92,36 +75,21 @@ void sameKind(const Value& a, const Value& b) {
     raise(Err::typecheck,
           std::string("needs two booleans or two integers, got ") + typeWord(a) + " and " + typeWord(b));
 }
-void op_and(Interp& I) {
+// and, or, xor: booleans logically, integers bit by bit.
+template <class OnBools, class OnInts>
+void logical(Interp& I) {
   Value& a = I.top(1);
   const Value& b = I.top();
   sameKind(a, b);
   if (a.type == T::Bool)
-    a.b = a.b && b.b;
+    a.b = OnBools()(a.b, b.b);
   else
-    a.i &= b.i;
+    a.i = OnInts()(a.i, b.i);
   I.pop();
 }
-void op_or(Interp& I) {
-  Value& a = I.top(1);
-  const Value& b = I.top();
-  sameKind(a, b);
-  if (a.type == T::Bool)
-    a.b = a.b || b.b;
-  else
-    a.i |= b.i;
-  I.pop();
-}
-void op_xor(Interp& I) {
-  Value& a = I.top(1);
-  const Value& b = I.top();
-  sameKind(a, b);
-  if (a.type == T::Bool)
-    a.b = a.b != b.b;
-  else
-    a.i ^= b.i;
-  I.pop();
-}
+void op_and(Interp& I) { logical<std::logical_and<>, std::bit_and<>>(I); }
+void op_or(Interp& I) { logical<std::logical_or<>, std::bit_or<>>(I); }
+void op_xor(Interp& I) { logical<std::not_equal_to<>, std::bit_xor<>>(I); }
 void op_not(Interp& I) {
   Value& a = I.top();
   if (a.type == T::Bool)

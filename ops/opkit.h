@@ -33,4 +33,7 @@ inline void checkWritable(Interp& I, DictObj* d) {
   if (d == I.systemdict) raise(Err::invalidaccess, "systemdict is read-only; define names in userdict");
 }
 
+// How many values lie above the topmost mark; unmatchedmark with that message when none does.
+size_t findMark(Interp& I, const char* noMark = "no mark on the stack");
+
 }  // namespace gml

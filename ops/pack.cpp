@@ -140,11 +140,11 @@ void op_addpin(Interp& I) {
                       num(o, "apothem", what), num(o, "height", what), num(o, "chamfer", what),
                       int(num(o, "sides", what)), socket, num(o, "margin", what), &st);
   });
-  Value info = I.newDict(6);
-  putNum(info, "volume_mm3", st.volume);
-  putNum(info, "room_mm", st.room);
-  putInt(info, "cap_triangles", st.capTriangles);
-  putInt(info, "fill_triangles", st.fillTriangles);
+  Value info = newReport(I, 6,
+                         {{"volume_mm3", st.volume},
+                          {"room_mm", st.room},
+                          {"cap_triangles", st.capTriangles},
+                          {"fill_triangles", st.fillTriangles}});
   I.top(1) = newMesh(I, std::move(m));
   I.top() = info;
 }
@@ -297,12 +297,12 @@ void op_feelers(Interp& I) {
   gk::tick(Cost::Heavy, 2 * pts.size());
   gk::FeelerStats st;
   gk::Lines f = kernel(Err::rangecheck, [&] { return gk::feelers(l, sc, pts, opt, &st); });
-  Value info = I.newDict(4);
-  putInt(info, "points", st.points);
-  putInt(info, "added", st.added);
-  putInt(info, "no_node", st.noNode);
-  putInt(info, "blocked", st.blocked);
-  putInt(info, "undercut", st.undercut);
+  Value info = newReport(I, 4,
+                         {{"points", st.points},
+                          {"added", st.added},
+                          {"no_node", st.noNode},
+                          {"blocked", st.blocked},
+                          {"undercut", st.undercut}});
   I.pop(2);
   I.top(1) = newLines(I, std::move(f));
   I.top() = info;

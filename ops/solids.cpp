@@ -9,19 +9,19 @@
 namespace gml {
 namespace {
 Value solidifyStats(Interp& I, const gk::SolidifyStats& st, const gk::Mesh& m) {
-  Value d = I.newDict(16);
-  putInt(d, "nodes", st.nodes);
-  putInt(d, "ends", st.ends);
-  putInt(d, "flush_ends", st.flushEnds);
-  putInt(d, "struts", st.struts);
-  putInt(d, "crossings", st.crossings);
-  putInt(d, "merged_nodes", st.mergedNodes);
-  putInt(d, "fallback_nodes", st.fallbackNodes);
-  putInt(d, "joined_ends", st.joinedEnds);
-  putInt(d, "clashes", st.clashes);
-  putInt(d, "detached_struts", st.detachedStruts);
-  putInt(d, "pieces", st.pieces);
-  putInt(d, "vertices", m.V.size());  // with the part's triangles: the solid's size in memory
+  Value d = newReport(I, 16,
+                      {{"nodes", st.nodes},
+                       {"ends", st.ends},
+                       {"flush_ends", st.flushEnds},
+                       {"struts", st.struts},
+                       {"crossings", st.crossings},
+                       {"merged_nodes", st.mergedNodes},
+                       {"fallback_nodes", st.fallbackNodes},
+                       {"joined_ends", st.joinedEnds},
+                       {"clashes", st.clashes},
+                       {"detached_struts", st.detachedStruts},
+                       {"pieces", st.pieces},
+                       {"vertices", m.V.size()}});  // with the part's triangles: the solid's size in memory
   // node_bounds: a ball B(c, R) per node hull, which the hull lies inside; the rest of the solid
   // is within radius of the centre lines.
   gk::Lines nb;
@@ -126,18 +126,18 @@ void op_clipmesh(Interp& I) {
   const gk::Plane plane = static_cast<PlaneObj*>(I.top().ref.obj)->plane;
   gk::ClipStats st;
   gk::Mesh out = kernel(Err::rangecheck, [&] { return gk::clipBelow(m, plane, 0, &st); });
-  Value info = I.newDict(12);
-  putInt(info, "kept", st.kept);
-  putInt(info, "cut", st.cut);
-  putInt(info, "dropped", st.dropped);
-  putInt(info, "snapped", st.snapped);
-  putInt(info, "cap_loops", st.capLoops);
-  putInt(info, "cap_holes", st.capHoles);
-  putInt(info, "cap_triangles", st.capTriangles);
-  putInt(info, "cap_dropped", st.capDropped);
-  putInt(info, "cap_forced", st.capForced);
-  putInt(info, "open_edges", st.openEdges);
-  info.dict()->put(Value::Name(intern("unchanged")), Value::Bool(st.unchanged));
+  Value info = newReport(I, 12,
+                         {{"kept", st.kept},
+                          {"cut", st.cut},
+                          {"dropped", st.dropped},
+                          {"snapped", st.snapped},
+                          {"cap_loops", st.capLoops},
+                          {"cap_holes", st.capHoles},
+                          {"cap_triangles", st.capTriangles},
+                          {"cap_dropped", st.capDropped},
+                          {"cap_forced", st.capForced},
+                          {"open_edges", st.openEdges},
+                          {"unchanged", st.unchanged}});
   if (!st.unchanged) I.top(1) = newMesh(I, std::move(out));  // else the mesh as it was (meshes never change)
   I.top() = info;
 }
@@ -148,10 +148,7 @@ void op_pastplane(Interp& I) {
   gk::tick(m.F.size());
   const gk::Plane plane = static_cast<PlaneObj*>(I.top().ref.obj)->plane;
   const gk::PastPlane r = kernel(Err::rangecheck, [&] { return gk::pastPlane(m, plane); });
-  Value d = I.newDict(4);
-  d.dict()->put(Value::Name(intern("distance_mm")), Value::Real(r.distance));
-  d.dict()->put(Value::Name(intern("volume_mm3")), Value::Real(r.volume));
-  d.dict()->put(Value::Name(intern("vertices")), Value::Int(int64_t(r.vertices)));
+  Value d = newReport(I, 4, {{"distance_mm", r.distance}, {"volume_mm3", r.volume}, {"vertices", r.vertices}});
   I.pop();
   I.top() = d;
 }

@@ -87,22 +87,22 @@ void op_clear(Interp& I) { I.truncate(0); }
 void op_count(Interp& I) { I.push(Value::Int(int64_t(I.depth()))); }
 void op_mark(Interp& I) { I.push(Value::Mark()); }
 
+void op_cleartomark(Interp& I) { I.pop(findMark(I) + 1); }
+void op_counttomark(Interp& I) { I.push(Value::Int(int64_t(findMark(I)))); }
+
+}  // namespace
+
 // The scan charges a step per value passed (Interp::chargeSteps): counttomark in a loop that
 // grows the stack was quadratic within --max-steps (fuzz_eval: 14 s for 100 000 steps).
-size_t findMark(Interp& I) {
+size_t findMark(Interp& I, const char* noMark) {
   for (size_t k = 0; k < I.depth(); k++)
     if (I.top(k).type == T::Mark) {
       I.chargeSteps(k);
       return k;
     }
   I.chargeSteps(I.depth());
-  raise(Err::unmatchedmark, "no mark on the stack");
+  raise(Err::unmatchedmark, noMark);
 }
-
-void op_cleartomark(Interp& I) { I.pop(findMark(I) + 1); }
-void op_counttomark(Interp& I) { I.push(Value::Int(int64_t(findMark(I)))); }
-
-}  // namespace
 
 // The table as rows, one an operator (clang-format would give each field a line).
 // clang-format off

@@ -4,59 +4,7 @@
 namespace gml {
 namespace {
 
-const char* typeName(const Value& v) {
-  switch (v.type) {
-    case T::Null:
-      return "nulltype";
-    case T::Int:
-      return "integertype";
-    case T::Real:
-      return "realtype";
-    case T::Bool:
-      return "booleantype";
-    case T::Mark:
-      return "marktype";
-    case T::Name:
-      return "nametype";
-    case T::Op:
-      return "operatortype";
-    case T::Vec2:
-      return "vec2type";
-    case T::Vec3:
-      return "vec3type";
-    case T::String:
-      return "stringtype";
-    case T::Array:
-      return "arraytype";
-    case T::Dict:
-      return "dicttype";
-    case T::RegLoad:
-    case T::RegStore:
-      return "registertype";
-    case T::Path:
-      return "pathtype";
-    case T::Mesh:
-      return "meshtype";
-    case T::Lines:
-      return "linestype";
-    case T::Balls:
-      return "ballstype";
-    case T::Points:
-      return "pointstype";
-    case T::Ray:
-      return "raytype";
-    case T::Plane:
-      return "planetype";
-    case T::Brep:
-      return "breptype";
-    case T::Edge:
-      return "edgetype";
-    default:
-      return "unknowntype";
-  }
-}
-
-void op_type(Interp& I) { I.top() = Value::Name(intern(typeName(I.top())), true); }
+void op_type(Interp& I) { I.top() = Value::Name(intern(typeName(I.top().type)), true); }
 void op_cvlit(Interp& I) { I.top().flags &= uint8_t(~F_EXEC); }
 void op_cvx(Interp& I) { I.top().flags |= F_EXEC; }
 void op_xcheck(Interp& I) { I.top() = Value::Bool(I.top().exec()); }

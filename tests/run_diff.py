@@ -128,62 +128,60 @@ PS_ESCAPES = {'n': '\n', 'r': '\r', 't': '\t', 'b': '\b', 'f': '\f',
 WORD_STOP = set(' \t\r\n\f\v()[]{}"')
 
 
+def string_chars(line, j, escapes, octal=False):
+    """Yields (character, whether it was escaped, the index after it) of line from j on, each
+    backslash escape read through escapes (and \\ddd octal when octal); (None, True, j) for a
+    backslash that ends the line."""
+    while j < len(line):
+        c = line[j]
+        if c != '\\':
+            yield c, False, j + 1
+            j += 1
+            continue
+        if j + 1 >= len(line):
+            yield None, True, j
+            return
+        x = line[j + 1]
+        k = j + 2
+        if octal and x in '01234567':
+            k = j + 1
+            while k < len(line) and k < j + 4 and line[k] in '01234567':
+                k += 1
+            x = chr(int(line[j + 1:k], 8) & 0xFF)
+        else:
+            x = escapes.get(x, x)
+        yield x, True, k
+        j = k
+
+
 def lex_ps_string(line, i):
     """Parses a (...) string starting at line[i]; returns (content, next index) or None."""
     depth = 0
     out = []
-    j = i
-    while j < len(line):
-        c = line[j]
-        if c == '\\':
-            if j + 1 >= len(line):
-                return None
-            x = line[j + 1]
-            if x in PS_ESCAPES:
-                out.append(PS_ESCAPES[x])
-                j += 2
-            elif x in '01234567':
-                k = j + 1
-                while k < len(line) and k < j + 4 and line[k] in '01234567':
-                    k += 1
-                out.append(chr(int(line[j + 1:k], 8) & 0xFF))
-                j = k
-            else:
-                out.append(x)
-                j += 2
-            continue
-        if c == '(':
+    for c, escaped, after in string_chars(line, i, PS_ESCAPES, octal=True):
+        if c is None:
+            return None
+        if not escaped and c == '(':
             depth += 1
-            if depth > 1:
-                out.append(c)
-        elif c == ')':
+            if depth == 1:
+                continue
+        elif not escaped and c == ')':
             depth -= 1
             if depth == 0:
-                return ''.join(out), j + 1
-            out.append(c)
-        else:
-            out.append(c)
-        j += 1
+                return ''.join(out), after
+        out.append(c)
     return None
 
 
 def lex_gml_string(line, i):
     """Parses a "..." string starting at line[i]; returns (content, next index) or None."""
     out = []
-    j = i + 1
-    while j < len(line):
-        c = line[j]
-        if c == '\\':
-            if j + 1 >= len(line):
-                return None
-            x = line[j + 1]
-            out.append(GML_ESCAPES.get(x, x))
-            j += 2
-            continue
-        if c == '"':
-            return ''.join(out), j + 1
+    for c, escaped, after in string_chars(line, i + 1, GML_ESCAPES):
+        if c is None:
+            return None
+        if not escaped and c == '"':
+            return ''.join(out), after
         out.append(c)
-        j += 1
     return None
 
 

@@ -86,28 +86,7 @@ Lines cutBalls(const Lines& segs, const Lines& balls, double extra, double* work
       cuts.push_back({std::max(0.0, t0), std::min(1.0, t1)});
     }
     tick(units(tested - before));  // this segment's ball tests, as it goes (--max-steps)
-    if (cuts.empty()) {
-      out.push_back(g);
-      continue;
-    }
-    std::sort(cuts.begin(), cuts.end());
-    double t = 0;
-    auto emit = [&](double u0, double u1) {
-      if ((u1 - u0) * std::sqrt(L2) <= 1e-9 * std::max(1.0, std::sqrt(L2))) return;
-      Seg p = g;
-      p.a = g.a + d * u0;
-      p.b = g.a + d * u1;
-      if (g.ra > 0 || g.rb > 0) {
-        p.ra = g.ra + (g.rb - g.ra) * u0;
-        p.rb = g.ra + (g.rb - g.ra) * u1;
-      }
-      out.push_back(p);
-    };
-    for (const auto& c : cuts) {
-      if (c.first > t) emit(t, c.first);
-      t = std::max(t, c.second);
-    }
-    if (t < 1) emit(t, 1);
+    keepUncut(g, cuts, 1e-9 * std::max(1.0, std::sqrt(L2)), out);
   }
   if (work) *work = tested;
   return out;

@@ -105,6 +105,39 @@ struct Seg {
 };
 using Lines = std::vector<Seg>;
 
+// The piece of g from parameter t0 to t1 (0 at a, 1 at b), its radii interpolated when set.
+inline Seg segPiece(const Seg& g, double t0, double t1) {
+  Seg p = g;
+  const V3 d = g.b - g.a;
+  p.a = g.a + d * t0;
+  p.b = g.a + d * t1;
+  if (g.ra > 0 || g.rb > 0) {
+    p.ra = g.ra + (g.rb - g.ra) * t0;
+    p.rb = g.ra + (g.rb - g.ra) * t1;
+  }
+  return p;
+}
+
+// Appends to out what of g lies outside the cut intervals of its parameter (sorted here): the
+// pieces longer than minLength mm, or g whole when nothing is cut.
+inline void keepUncut(const Seg& g, std::vector<std::pair<double, double>>& cuts, double minLength, Lines& out) {
+  if (cuts.empty()) {
+    out.push_back(g);
+    return;
+  }
+  std::sort(cuts.begin(), cuts.end());
+  const double L = norm(g.b - g.a);
+  double t = 0;
+  auto keep = [&](double t0, double t1) {
+    if ((t1 - t0) * L > minLength) out.push_back(segPiece(g, t0, t1));
+  };
+  for (const auto& [c0, c1] : cuts) {
+    if (c0 > t) keep(t, c0);
+    t = std::max(t, c1);
+  }
+  if (t < 1) keep(t, 1);
+}
+
 // Error raised by kernels for bad input (bad file, bad parameter). The message is for users.
 struct GeomError : std::runtime_error {
   using std::runtime_error::runtime_error;

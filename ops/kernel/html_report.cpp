@@ -3,6 +3,7 @@
 // can be mailed to a registrar or opened from a USB stick with no network.
 #include "html_report.h"
 #include "json_out.h"
+#include "escape.h"
 
 #include <cmath>
 #include <cstdio>
@@ -13,30 +14,7 @@
 namespace gk {
 
 std::string htmlEscape(const std::string& s) {
-  std::string o;
-  o.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        o += "&amp;";
-        break;
-      case '<':
-        o += "&lt;";
-        break;
-      case '>':
-        o += "&gt;";
-        break;
-      case '"':
-        o += "&quot;";
-        break;
-      case '\'':
-        o += "&#39;";
-        break;
-      default:
-        o += c;
-    }
-  }
-  return o;
+  return escaped(s, {{'&', "&amp;"}, {'<', "&lt;"}, {'>', "&gt;"}, {'"', "&quot;"}, {'\'', "&#39;"}});
 }
 
 std::string base64(const void* data, size_t n) {
@@ -153,17 +131,7 @@ std::string histogramSvg(const HtmlHistogram& h) {
 
 // JSON inside a <script> element: "</script>" cannot appear in it, so every '<' is written as
 // \u003c (the same character to JSON and to JavaScript).
-std::string scriptSafe(const std::string& json) {
-  std::string o;
-  o.reserve(json.size());
-  for (char c : json) {
-    if (c == '<')
-      o += "\\u003c";
-    else
-      o += c;
-  }
-  return o;
-}
+std::string scriptSafe(const std::string& json) { return escaped(json, {{'<', "\\u003c"}}); }
 
 // Geometry for the page: each part as base64 Float32/Uint32 arrays, members in the order the
 // viewer reads them (ordered_json).

@@ -104,40 +104,38 @@ void writeStl(const Mesh& m, AtomicFile& f) {
   f.write(buf.data(), buf.size());
 }
 
-void writeObj(const Mesh& m, AtomicFile& f) {
+// OBJ and OFF: a header line with the two counts, then a line a vertex and a line a triangle.
+struct TextFormat {
+  const char *head, *between, *tail;  // around the vertex and triangle counts
+  const char *vertex, *face;          // the start of a vertex's and of a triangle's line
+  uint64_t firstIndex;                // what the first vertex is called
+};
+
+void writeText(const Mesh& m, AtomicFile& f, const TextFormat& fmt) {
   TextOut o(f);
-  o.put("# written by gmlrun: ");
+  o.put(fmt.head);
   o.num(uint64_t(m.V.size()));
-  o.put(" vertices, ");
+  o.put(fmt.between);
   o.num(uint64_t(m.F.size()));
-  o.put(" triangles");
+  o.put(fmt.tail);
   o.endLine();
   for (const auto& p : m.V) {
-    o.put("v ");
+    o.put(fmt.vertex);
     o.triple(p.x, p.y, p.z);
   }
+  const uint64_t i0 = fmt.firstIndex;
   for (const auto& t : m.F) {
-    o.put("f ");
-    o.triple(uint64_t(t[0]) + 1, uint64_t(t[1]) + 1, uint64_t(t[2]) + 1);
+    o.put(fmt.face);
+    o.triple(uint64_t(t[0]) + i0, uint64_t(t[1]) + i0, uint64_t(t[2]) + i0);
   }
   o.flush();
 }
 
-void writeOff(const Mesh& m, AtomicFile& f) {
-  TextOut o(f);
-  o.put("OFF\n");
-  o.num(uint64_t(m.V.size()));
-  o.put(' ');
-  o.num(uint64_t(m.F.size()));
-  o.put(" 0");
-  o.endLine();
-  for (const auto& p : m.V) o.triple(p.x, p.y, p.z);
-  for (const auto& t : m.F) {
-    o.put("3 ");
-    o.triple(uint64_t(t[0]), uint64_t(t[1]), uint64_t(t[2]));
-  }
-  o.flush();
+void writeObj(const Mesh& m, AtomicFile& f) {
+  writeText(m, f, {"# written by gmlrun: ", " vertices, ", " triangles", "v ", "f ", 1});
 }
+
+void writeOff(const Mesh& m, AtomicFile& f) { writeText(m, f, {"OFF\n", " ", " 0", "", "3 ", 0}); }
 
 void writePly(const Mesh& m, AtomicFile& f) {
   std::string h = "ply\nformat binary_little_endian 1.0\ncomment written by gmlrun\nelement vertex " +

@@ -36,6 +36,21 @@ double lineClearance(const Scene& art, V3 a, V3 b, double step) {
   return best;
 }
 
+// q turned by `quarter` quarter turns about the axis through c along the third axis (b, d the
+// other two).
+V3 quarterTurn(V3 q, V3 c, int b, int d, int quarter) {
+  double x = q[b] - c[b], y = q[d] - c[d];
+  for (int k = 0; k < quarter; k++) {
+    double t = x;
+    x = -y;
+    y = t;
+  }
+  V3 r = q;
+  r[b] = c[b] + x;
+  r[d] = c[d] + y;
+  return r;
+}
+
 }  // namespace
 
 bool onLines(V3 p, const Lines& l, double tol) {
@@ -49,15 +64,7 @@ bool pinsSymmetric(const std::vector<V3>& sites, V3 c, int a, double tol) {
   for (int turn = 1; turn < 4; turn++) {
     bool all = true;
     for (const V3& s : sites) {
-      double x = s[b] - c[b], y = s[d] - c[d], rx = x, ry = y;
-      for (int k = 0; k < turn; k++) {
-        double t = rx;
-        rx = -ry;
-        ry = t;
-      }
-      V3 r = s;
-      r[b] = c[b] + rx;
-      r[d] = c[d] + ry;
+      const V3 r = quarterTurn(s, c, b, d, turn);
       bool hit = false;
       for (const V3& o : sites) hit = hit || norm(o - r) <= tol;
       all = all && hit;
@@ -77,7 +84,7 @@ double distAt(const Seg& g, double t, const Seg& p) { return segDistance(g.a + (
 Lines clearOfPads(const Lines& segs, const std::vector<Lines>& pads, double gap, double tol) {
   Lines out;
   for (const Seg& g : segs) {
-    const double rg = std::max(g.ra, g.rb), L = norm(g.b - g.a);
+    const double rg = std::max(g.ra, g.rb);
     // the parameter intervals of g to cut out
     std::vector<std::pair<double, double>> cuts;
     for (const Lines& pad : pads) {
@@ -96,44 +103,25 @@ Lines clearOfPads(const Lines& segs, const std::vector<Lines>& pads, double gap,
         }
         const double tm = 0.5 * (lo + hi);
         if (distAt(g, tm, p) >= D) continue;
+        // Towards each end (outside starts there, inside at tm): that end when it is below D
+        // too, else where the distance crosses D, by bisection.
+        auto crossing = [&](double& inside, double& outside) {
+          if (distAt(g, outside, p) < D) {
+            inside = outside;
+            return;
+          }
+          for (int k = 0; k < 60; k++) {
+            double m = 0.5 * (outside + inside);
+            (distAt(g, m, p) < D ? inside : outside) = m;
+          }
+        };
         double a0 = 0, a1 = tm, b0 = tm, b1 = 1;
-        if (distAt(g, 0, p) < D)
-          a1 = 0;
-        else
-          for (int k = 0; k < 60; k++) {
-            double m = 0.5 * (a0 + a1);
-            (distAt(g, m, p) < D ? a1 : a0) = m;
-          }
-        if (distAt(g, 1, p) < D)
-          b0 = 1;
-        else
-          for (int k = 0; k < 60; k++) {
-            double m = 0.5 * (b0 + b1);
-            (distAt(g, m, p) < D ? b0 : b1) = m;
-          }
+        crossing(a1, a0);
+        crossing(b0, b1);
         cuts.push_back({a0, b1});
       }
     }
-    if (cuts.empty()) {
-      out.push_back(g);
-      continue;
-    }
-    std::sort(cuts.begin(), cuts.end());
-    double t = 0;
-    auto keep = [&](double t0, double t1) {
-      if ((t1 - t0) * L <= tol) return;
-      Seg s = g;
-      s.a = g.a + (g.b - g.a) * t0;
-      s.b = g.a + (g.b - g.a) * t1;
-      s.ra = g.ra + (g.rb - g.ra) * t0;
-      s.rb = g.ra + (g.rb - g.ra) * t1;
-      out.push_back(s);
-    };
-    for (auto& [c0, c1] : cuts) {
-      if (c0 > t) keep(t, c0);
-      t = std::max(t, c1);
-    }
-    if (t < 1) keep(t, 1);
+    keepUncut(g, cuts, tol, out);
   }
   return out;
 }
@@ -278,18 +266,7 @@ static std::vector<PinSite> pinSitesOmitting(const Lines& below, const Lines& ab
   // (no socket) is added there for the first pin whose place has room for one.
   const bool square = std::fabs((hi[b] - lo[b]) - (hi[d] - lo[d])) < 0.5 * opt.h;
   const size_t npins = out.size();
-  auto turned = [&](V3 q, int quarter) {
-    double x = q[b] - c[b], y = q[d] - c[d];
-    for (int k = 0; k < quarter; k++) {
-      double t = x;
-      x = -y;
-      y = t;
-    }
-    V3 r = q;
-    r[b] = c[b] + x;
-    r[d] = c[d] + y;
-    return r;
-  };
+  auto turned = [&](V3 q, int quarter) { return quarterTurn(q, c, b, d, quarter); };
   auto stops = [&](V3 x) {
     for (const PinSite& f : out) {
       const double dq = norm(f.q - x);

@@ -21,23 +21,21 @@ bool plyTypeOf(std::string_view s, PlyType& t) {
   return false;
 }
 
-size_t plySize(PlyType t) {
-  switch (t) {
-    case PlyType::I8:
-    case PlyType::U8:
-      return 1;
-    case PlyType::I16:
-    case PlyType::U16:
-      return 2;
-    case PlyType::I32:
-    case PlyType::U32:
-    case PlyType::F32:
-      return 4;
-    case PlyType::F64:
-      return 8;
-  }
-  return 1;
+// Indexed by PlyType: each type's size in a binary body and its loader.
+template <class S>
+double loadAs(const unsigned char* p, bool swap) {
+  return static_cast<double>(loadScalar<S>(p, swap));
 }
+struct PlyTypeInfo {
+  size_t size;
+  double (*load)(const unsigned char*, bool swap);
+};
+constexpr PlyTypeInfo kPlyTypes[] = {{1, loadAs<int8_t>},   {1, loadAs<uint8_t>}, {2, loadAs<int16_t>},
+                                     {2, loadAs<uint16_t>}, {4, loadAs<int32_t>}, {4, loadAs<uint32_t>},
+                                     {4, loadAs<float>},    {8, loadAs<double>}};
+static_assert(std::size(kPlyTypes) == static_cast<size_t>(PlyType::F64) + 1);
+const PlyTypeInfo& plyInfo(PlyType t) { return kPlyTypes[static_cast<size_t>(t)]; }
+size_t plySize(PlyType t) { return plyInfo(t).size; }
 
 struct PlyProp {
   std::string name;
@@ -68,33 +66,7 @@ struct PlyBinary {
   double read(PlyType t) {
     const size_t n = plySize(t);
     if (remaining() < n) c.fail("truncated PLY (the file ends inside element '" + *where + "')");
-    double v = 0;
-    switch (t) {
-      case PlyType::I8:
-        v = static_cast<int8_t>(*p);
-        break;
-      case PlyType::U8:
-        v = *p;
-        break;
-      case PlyType::I16:
-        v = loadScalar<int16_t>(p, swap);
-        break;
-      case PlyType::U16:
-        v = loadScalar<uint16_t>(p, swap);
-        break;
-      case PlyType::I32:
-        v = loadScalar<int32_t>(p, swap);
-        break;
-      case PlyType::U32:
-        v = loadScalar<uint32_t>(p, swap);
-        break;
-      case PlyType::F32:
-        v = loadScalar<float>(p, swap);
-        break;
-      case PlyType::F64:
-        v = loadScalar<double>(p, swap);
-        break;
-    }
+    const double v = plyInfo(t).load(p, swap);
     p += n;
     return v;
   }
@@ -227,6 +199,22 @@ Mesh readPlyBody(const Ctx& c, const PlyHeader& h, Src& src, size_t minBytesPerV
     if (v != std::floor(v) || std::fabs(v) > 4294967295.0) c.fail("PLY element '" + el + "' has a bad vertex index");
     return static_cast<long long>(v);
   };
+  // Reads a list's count, checked against what the rest of the file can hold.
+  auto listCount = [&](const PlyProp& pr, const std::string& el) {
+    const double n = src.read(pr.countType);
+    if (n < 0) c.fail("PLY element '" + el + "' has a negative list count");
+    src.needItems(n, pr.type);
+    return n;
+  };
+  // Reads past one property: a value, or a list and its items.
+  auto skip = [&](const PlyProp& pr, const std::string& el) {
+    if (!pr.list) {
+      src.read(pr.type);
+      return;
+    }
+    const double n = listCount(pr, el);
+    for (double j = 0; j < n; ++j) src.read(pr.type);
+  };
 
   for (const PlyElem& el : h.elems) {
     src.where = &el.name;
@@ -264,10 +252,7 @@ Mesh readPlyBody(const Ctx& c, const PlyHeader& h, Src& src, size_t minBytesPerV
         for (int k = 0; k < static_cast<int>(el.props.size()); ++k) {
           const auto& pr = el.props[k];
           if (pr.list) {
-            const double n = src.read(pr.countType);
-            if (n < 0) c.fail("PLY element 'vertex' has a negative list count");
-            src.needItems(n, pr.type);
-            for (double j = 0; j < n; ++j) src.read(pr.type);
+            skip(pr, el.name);
             continue;
           }
           const double x = src.read(pr.type);
@@ -290,17 +275,11 @@ Mesh readPlyBody(const Ctx& c, const PlyHeader& h, Src& src, size_t minBytesPerV
       for (uint64_t i = 0; i < el.count; ++i) {
         for (int k = 0; k < static_cast<int>(el.props.size()); ++k) {
           const auto& pr = el.props[k];
-          if (!pr.list) {
-            src.read(pr.type);
+          if (!pr.list || k != ii) {
+            skip(pr, el.name);
             continue;
           }
-          const double n = src.read(pr.countType);
-          if (n < 0) c.fail("PLY element '" + el.name + "' has a negative list count");
-          src.needItems(n, pr.type);
-          if (k != ii) {
-            for (double j = 0; j < n; ++j) src.read(pr.type);
-            continue;
-          }
+          const double n = listCount(pr, el.name);
           if (!strips) {
             poly.clear();
             for (double j = 0; j < n; ++j) {
@@ -344,16 +323,7 @@ Mesh readPlyBody(const Ctx& c, const PlyHeader& h, Src& src, size_t minBytesPerV
       }
     } else {
       for (uint64_t i = 0; i < el.count; ++i)
-        for (const auto& pr : el.props) {
-          if (!pr.list) {
-            src.read(pr.type);
-            continue;
-          }
-          const double n = src.read(pr.countType);
-          if (n < 0) c.fail("PLY element '" + el.name + "' has a negative list count");
-          src.needItems(n, pr.type);
-          for (double j = 0; j < n; ++j) src.read(pr.type);
-        }
+        for (const auto& pr : el.props) skip(pr, el.name);
     }
   }
   if (anyIndex && maxIndex >= m.V.size())

@@ -314,14 +314,7 @@ Lines demould(const Lines& segs, const Shadow& shadow, DemouldStats* stats) {
         while (j + 1 <= n && !blk[j + 1]) j++;
         double t0 = i == 0 ? 0.0 : (i - 0.5) / n, t1 = j == n ? 1.0 : (j + 0.5) / n;
         if ((t1 - t0) * L > 1e-9 * std::max(1.0, L)) {
-          Seg p = g;
-          p.a = g.a + d * t0;
-          p.b = g.a + d * t1;
-          if (g.ra > 0 || g.rb > 0) {
-            p.ra = g.ra + (g.rb - g.ra) * t0;
-            p.rb = g.ra + (g.rb - g.ra) * t1;
-          }
-          parts[k].push_back(p);
+          parts[k].push_back(segPiece(g, t0, t1));
           keptLen += (t1 - t0) * L;
         }
         i = j + 1;

@@ -20,6 +20,7 @@
 
 #include "mesh_check.h"
 #include "mesh_io.h"
+#include "refusals.h"
 
 #ifndef GMLFUZZ_EXT
 #error "GMLFUZZ_EXT must be the file extension, e.g. \".stl\""
@@ -95,18 +96,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (size && std::fwrite(data, 1, size, f) != size) finding("short write", gPath);
     std::fclose(f);
   }
-  try {
-    std::string warnings;
-    gk::Mesh m = gk::loadMesh(gPath, &warnings);
-    checkContract(m);
-    gk::MeshStats st = gk::analyze(m);  // what meshinfo and the report compute on every artefact
-    if (st.triangles != m.F.size()) finding("analyze counted a different number of triangles");
-  } catch (const gk::GeomError&) {
-    // refused with a message: the expected outcome for most inputs
-  } catch (const std::exception& e) {
-    finding("exception other than GeomError escaped loadMesh:", e.what());
-  } catch (...) {
-    finding("non-std exception escaped loadMesh");
-  }
+  refusalsOnly(
+      "loadMesh",
+      [&] {
+        std::string warnings;
+        gk::Mesh m = gk::loadMesh(gPath, &warnings);
+        checkContract(m);
+        gk::MeshStats st = gk::analyze(m);  // what meshinfo and the report compute on every artefact
+        if (st.triangles != m.F.size()) finding("analyze counted a different number of triangles");
+      },
+      finding);
   return 0;
 }

@@ -13,6 +13,7 @@
 #include <exception>
 #include <string>
 
+#include "refusals.h"
 #include "solid_check.h"
 #include "solidify.h"
 
@@ -53,25 +54,23 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     segs.push_back(s);
   }
   if (segs.empty()) return 0;
-  try {
-    gk::SolidifyStats st;
-    const gk::Mesh m = gk::solidify(segs, opt, &st);
-    if (st.fallbackNodes || st.detachedStruts || st.clashes) return 0;
-    const solidcheck::Topology t = solidcheck::topology(m);
-    const std::string counts = std::to_string(t.boundaryEdges) + " boundary edges, " + std::to_string(t.overusedEdges) +
-                               " overused edges, " + std::to_string(t.fanVertices) + " pinched vertices, " +
-                               std::to_string(t.sameWayEdges) + " same-way edges, " + std::to_string(t.inwardShells) +
-                               " inward shells";
-    if (!t.closed() || !t.manifold() || !t.oriented())
-      finding("a mesh solidify reports clean is not a closed oriented 2-manifold:", counts);
-    if (t.shells != st.pieces)
-      finding("shells and solidify's pieces differ:", std::to_string(t.shells) + " vs " + std::to_string(st.pieces));
-  } catch (const gk::GeomError&) {
-    // refused, or stopped by the work limit
-  } catch (const std::exception& e) {
-    finding("exception other than GeomError escaped solidify:", e.what());
-  } catch (...) {
-    finding("non-std exception escaped solidify");
-  }
+  refusalsOnly(
+      "solidify",
+      [&] {
+        gk::SolidifyStats st;
+        const gk::Mesh m = gk::solidify(segs, opt, &st);
+        if (st.fallbackNodes || st.detachedStruts || st.clashes) return;
+        const solidcheck::Topology t = solidcheck::topology(m);
+        const std::string counts =
+            std::to_string(t.boundaryEdges) + " boundary edges, " + std::to_string(t.overusedEdges) +
+            " overused edges, " + std::to_string(t.fanVertices) + " pinched vertices, " +
+            std::to_string(t.sameWayEdges) + " same-way edges, " + std::to_string(t.inwardShells) + " inward shells";
+        if (!t.closed() || !t.manifold() || !t.oriented())
+          finding("a mesh solidify reports clean is not a closed oriented 2-manifold:", counts);
+        if (t.shells != st.pieces)
+          finding("shells and solidify's pieces differ:",
+                  std::to_string(t.shells) + " vs " + std::to_string(st.pieces));
+      },
+      finding);
   return 0;
 }
