@@ -1,5 +1,5 @@
-// test_mesh_check.cpp: analyze() invariants on small built meshes, and the mesh_ops transforms
-// (translate, scale, flip, merge, weld) checked through those invariants.
+// test_mesh_check.cpp: analyze() invariants on small built meshes (the mesh_ops transforms are
+// tested in test_mesh_ops.cpp).
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -14,18 +14,6 @@ namespace {
 
 // The unit cube [0,1]^3, 8 vertices, 12 outward counter-clockwise triangles.
 Mesh unitCube() { return testmesh::cube({0, 0, 0}, {1, 1, 1}); }
-
-// The same cube with every triangle owning its three corners (as an STL stores it).
-Mesh unweldedCube() {
-  const Mesh c = unitCube();
-  Mesh m;
-  for (const auto& f : c.F) {
-    const uint32_t b = static_cast<uint32_t>(m.V.size());
-    for (uint32_t i : f) m.V.push_back(c.V[i]);
-    m.F.push_back({b, b + 1, b + 2});
-  }
-  return m;
-}
 
 }  // namespace
 
@@ -124,81 +112,4 @@ TEST_CASE("mesh analyze: degenerate and empty input") {
   CHECK(e.components == 0);
   CHECK(e.volume == 0);
   CHECK(e.closed());
-}
-
-TEST_CASE("mesh weld: an unwelded cube becomes the closed 8-vertex cube") {
-  const Mesh soup = unweldedCube();
-  CHECK(analyze(soup).boundary_edges == 36);
-  WeldStats st;
-  const Mesh m = weld(soup, 0.0, &st);
-  CHECK(m.V.size() == 8);
-  CHECK(m.F.size() == 12);
-  CHECK(st.merged == 28);
-  CHECK(st.degenerate == 0);
-  const MeshStats s = analyze(m);
-  CHECK(s.closed());
-  CHECK(s.oriented);
-  CHECK(s.volume == doctest::Approx(1.0));
-}
-
-TEST_CASE("mesh weld: -0 equals +0, degenerate triangles and unreferenced vertices are dropped") {
-  Mesh m;
-  m.V = {{0, 0, 0}, {-0.0, 0, -0.0}, {1, 0, 0}, {0, 1, 0}, {5, 5, 5}};
-  m.F = {{0, 2, 3}, {1, 2, 0}};
-  WeldStats st;
-  const Mesh w = weld(m, 0.0, &st);
-  CHECK(w.V.size() == 3);
-  CHECK(w.F.size() == 1);
-  CHECK(st.degenerate == 1);
-  CHECK(st.unreferenced == 1);
-  Mesh bad;
-  bad.V.emplace_back(0, 0, 0);
-  bad.F.push_back({0, 1, 2});
-  CHECK_THROWS_AS(weld(bad), GeomError);
-}
-
-TEST_CASE("mesh weld with tolerance merges near vertices only") {
-  Mesh soup = unweldedCube();
-  for (size_t i = 0; i < soup.V.size(); ++i) soup.V[i] = soup.V[i] + V3(1e-7 * double(i % 5), 0, -1e-7 * double(i % 3));
-  CHECK(weld(soup).V.size() > 8);  // exact weld leaves the jittered copies apart
-  const Mesh w = weld(soup, 1e-5);
-  CHECK(w.V.size() == 8);
-  const MeshStats s = analyze(w);
-  CHECK(s.closed());
-  CHECK(s.volume == doctest::Approx(1.0).epsilon(1e-5));
-  // A tolerance smaller than the cube's edge keeps its corners apart.
-  CHECK(weld(unitCube(), 0.5).V.size() == 8);
-  // A tolerance larger than the cube collapses it entirely.
-  CHECK(weld(unitCube(), 2.0).F.empty());
-}
-
-TEST_CASE("mesh scale and translate keep invariants") {
-  const Mesh c = unitCube();
-  const Mesh s = scale(c, 2.0);
-  CHECK(signedVolume(s) == doctest::Approx(8.0));
-  const Mesh a = scale(c, V3(1, 2, 3));
-  CHECK(signedVolume(a) == doctest::Approx(6.0));
-  const Mesh mirrored = scale(c, V3(-1, 1, 1));
-  CHECK(signedVolume(mirrored) == doctest::Approx(1.0));  // winding reversed with the mirror
-  CHECK(analyze(mirrored).oriented);
-  const Box b = translate(c, V3(10, 20, 30)).bbox();
-  CHECK(b.min.x == doctest::Approx(10));
-  CHECK(b.max.z == doctest::Approx(31));
-  CHECK_THROWS_AS(scale(c, 0.0), GeomError);
-  CHECK_THROWS_AS(scale(c, V3(1, NAN, 1)), GeomError);
-}
-
-TEST_CASE("mesh box helpers") {
-  Box a = unitCube().bbox();
-  Box b = translate(unitCube(), V3(2, 0, 0)).bbox();
-  const Box u = boxUnion(a, b);
-  CHECK(u.max.x == doctest::Approx(3));
-  CHECK(boxVolume(u) == doctest::Approx(3));
-  CHECK(boxCenter(u).x == doctest::Approx(1.5));
-  CHECK(boxDiagonal(a) == doctest::Approx(std::sqrt(3.0)));
-  CHECK(boxInflate(a, 1).min.y == doctest::Approx(-1));
-  CHECK(boxUnion(Box{}, a).max.z == doctest::Approx(1));
-  CHECK(boxUnion(a, Box{}).min.x == doctest::Approx(0));
-  CHECK(boxVolume(Box{}) == 0);
-  CHECK(merge(std::vector<const Mesh*>{}).V.empty());
 }
