@@ -1,7 +1,8 @@
 // test_brep.cpp: the half-edge B-rep (ops/kernel/brep.h). A property test runs random sequences
 // of make and kill operators, checking after every step the full consistency check, the change
 // each operator must make to (V, E, F, R, shells, genus), that a refused call changes nothing,
-// and that each kill undoes its make; then the cube GML's authors state the counts of.
+// and that each kill undoes its make (the consistency check and the triangulation are tested in
+// test_brep_check.cpp, the rebuild from polygons and OpenMesh's tools in test_brep_tools.cpp).
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -10,7 +11,6 @@
 #include <random>
 
 #include "brep.h"
-#include "mesh_check.h"
 
 using namespace gk;
 
@@ -222,56 +222,4 @@ TEST_CASE("brep: a wrong handle is refused, never followed") {
   b.killVEFS(e);
   CHECK_THROWS_AS(b.faceCCW(e), GeomError);  // killed
   CHECK(b.valid());
-}
-
-// The cube of Factor's extra/gml examples, step by step as its script does; its authors state
-// 9 faces, 9 vertices, 32 half-edges and genus 0 (a cube with a pyramid on its top face).
-TEST_CASE("brep: a closed box by Euler operators triangulates closed and manifold") {
-  Brep b;
-  V3 v[8] = {{1, 1, 1}, {1, 0, 1}, {0, 0, 1}, {0, 1, 1}, {1, 1, 0}, {1, 0, 0}, {0, 0, 0}, {0, 1, 0}};
-  int e = b.makeVEFS(v[0], v[1]);
-  int e3 = b.makeEVone(b.makeEVone(e, v[2]), v[3]);
-  int a = b.makeEF(b.mate(e), e3);
-  int x = b.makeEVone(a, v[7]);
-  int c = b.faceCCW(b.faceCCW(x));
-  for (int k = 4; k < 7; k++) {
-    int n = b.makeEVone(c, v[k]);
-    x = b.vertexCW(b.makeEF(x, n));
-    c = b.faceCCW(b.faceCCW(x));
-    REQUIRE(b.valid());
-  }
-  b.makeEF(x, b.faceCCW(c));
-  REQUIRE(b.valid());
-  CHECK(b.faces() == 6);
-  CHECK(b.vertices() == 8);
-  CHECK(b.edges() == 12);
-  CHECK(b.genus() == 0);
-  Mesh m = b.toMesh();
-  CHECK(m.F.size() == 12);
-  MeshStats r = analyze(m);
-  CHECK(r.boundary_edges == 0);
-  CHECK(r.nonmanifold_edges == 0);
-  CHECK(r.nonmanifold_vertices == 0);
-  CHECK(r.oriented);
-  CHECK(std::fabs(std::fabs(r.volume) - 1.0) < 1e-9);
-}
-
-TEST_CASE("brep: fromPolygons rebuilds a closed surface and refuses an open one; Catmull-Clark keeps the genus") {
-  std::vector<V3> p = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  Brep t = Brep::fromPolygons(p, {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}});
-  CHECK(t.valid());
-  CHECK(t.faces() == 4);
-  CHECK(t.edges() == 6);
-  CHECK(t.genus() == 0);
-  CHECK_THROWS_AS(Brep::fromPolygons(p, {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}}), GeomError);             // open
-  CHECK_THROWS_AS(Brep::fromPolygons(p, {{0, 1, 2}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}}), GeomError);  // 0→1 twice
-  Brep s = catmullClark(t, 2);  // each triangle gives 3 quads, then each quad 4
-  CHECK(s.valid());
-  CHECK(s.faces() == 4 * 3 * 4);
-  CHECK(s.genus() == 0);
-  MeshStats r = analyze(s.toMesh());
-  CHECK(r.boundary_edges == 0);
-  CHECK(r.oriented);
-  CHECK(r.volume > 0);
-  CHECK(r.volume < std::fabs(analyze(t.toMesh()).volume));  // the limit surface lies inside
 }

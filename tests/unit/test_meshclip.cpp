@@ -1,17 +1,16 @@
-// test_meshclip.cpp: unit tests of clipBelow (a closed mesh cut by a plane and capped), its
-// polygon fill, and pastPlane; checked through invariants: closed, manifold, one shell per piece,
-// both sides' volumes adding up to the whole, every vertex on its side.
+// test_meshclip.cpp: unit tests of clipBelow (a closed mesh cut by a plane and capped) and
+// pastPlane, checked through invariants: closed, manifold, one shell per piece, both sides'
+// volumes adding up to the whole, every vertex on its side (the caps' polygon fill is tested in
+// test_polyfill.cpp).
 #include <doctest/doctest.h>
 
 #include <chrono>
 #include <cmath>
-#include <map>
 #include <random>
 
 #include "lattice.h"
 #include "mesh_check.h"
 #include "meshclip.h"
-#include "polyfill.h"
 #include "solidify.h"
 #include "test_meshes.h"
 
@@ -217,55 +216,4 @@ TEST_CASE("meshclip: octet struts cut at a node layer, solidified and as prisms"
   CHECK(ps.closed());
   CHECK(ps.nonmanifold_vertices == 0);
   CHECK(st.capForced == 0);
-}
-
-TEST_CASE("polyfill: polygons with holes are covered exactly once, every loop edge used once") {
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u(0, 1);
-  std::vector<P2> pts;
-  std::vector<std::vector<uint32_t>> loops;
-  auto ring = [&](double cx, double cy, double r, int n, bool ccw) {
-    std::vector<uint32_t> l;
-    for (int i = 0; i < n; ++i) {
-      const double a = 2 * M_PI * (ccw ? i : n - i) / n, rr = r * (0.7 + 0.3 * u(rng));
-      l.push_back(uint32_t(pts.size()));
-      pts.push_back({cx + rr * std::cos(a), cy + rr * std::sin(a)});
-    }
-    loops.push_back(l);
-  };
-  ring(0, 0, 100, 400, true);  // outer
-  for (int i = -4; i <= 4; ++i)
-    for (int j = -4; j <= 4; ++j)
-      if (i * i + j * j <= 16) ring(12.0 * i, 12.0 * j, 4, 12, false);  // holes
-  ring(0, 0, 2, 5, true);                                               // an island inside the centre hole
-  double expect = 0;
-  for (auto& l : loops) expect += loopArea2(pts, l);
-  std::vector<std::array<uint32_t, 3>> tris;
-  FillStats st;
-  fillPolygons(pts, loops, tris, &st);
-  CHECK(st.forced == 0);
-  CHECK(st.dropped == 0);
-  CHECK(st.outers == 2);
-  double area = 0;
-  std::map<std::pair<uint32_t, uint32_t>, int> uses;
-  for (auto& t : tris) {
-    const double a = (pts[t[1]].x - pts[t[0]].x) * (pts[t[2]].y - pts[t[0]].y) -
-                     (pts[t[1]].y - pts[t[0]].y) * (pts[t[2]].x - pts[t[0]].x);
-    CHECK(a > 0);
-    area += a;
-    for (int e = 0; e < 3; ++e) uses[{t[e], t[(e + 1) % 3]}]++;
-  }
-  CHECK(area == doctest::Approx(expect).epsilon(1e-12));
-  size_t loopEdges = 0;
-  for (auto& l : loops)
-    for (size_t i = 0; i < l.size(); ++i) {
-      ++loopEdges;
-      CHECK(uses[{l[i], l[(i + 1) % l.size()]}] == 1);
-    }
-  // inner edges are used once each way
-  for (auto& [e, k] : uses) {
-    CHECK(k == 1);
-    if (!uses.count({e.second, e.first})) --loopEdges;
-  }
-  CHECK(loopEdges == 0);
 }
