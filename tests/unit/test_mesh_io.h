@@ -40,6 +40,12 @@ struct TempDir {
     fs::remove_all(dir, ec);
   }
   std::string operator/(const std::string& name) const { return (dir / name).string(); }
+  // How many regular files the folder holds (a failed write must leave none behind).
+  size_t files() const {
+    size_t n = 0;
+    for (const auto& e : fs::directory_iterator(dir)) n += e.is_regular_file() ? 1 : 0;
+    return n;
+  }
 };
 
 inline void writeBytes(const std::string& path, const std::string& bytes) {

@@ -1,47 +1,17 @@
-// test_3mf.cpp: 3MF written through saveScene/saveMesh and read back with lib3mf: the objects,
+// test_write_3mf.cpp: 3MF written through saveScene/saveMesh and read back with lib3mf: the objects,
 // their names, triangle counts, volumes (millimetres: no unit change) and colours.
 #include <doctest/doctest.h>
 
-#include <unistd.h>
-
-#include <filesystem>
-
-#include "mesh_check.h"
-#include "mesh_io.h"
-#include "mesh_ops.h"
-#include "test_meshes.h"
+#include "test_mesh_io.h"
 #include "write_3mf.h"
-
-using namespace gk;
-namespace fs = std::filesystem;
 
 // lib3mf 1.8's reader leaks libzip's handles (160 bytes, 3 a read, also in a five-line program
 // that only opens a file and releases everything): not ours, so LeakSanitizer skips them in the
 // sanitizer build. The hook is only called when the binary runs under LeakSanitizer.
 extern "C" const char* __lsan_default_suppressions() { return "leak:libzip.so\n"; }
 
-namespace {
-struct Dir {
-  fs::path dir = fs::temp_directory_path() / ("gmlrun_test_3mf_" + std::to_string(::getpid()));
-  Dir() {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~Dir() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-  std::string operator/(const std::string& n) const { return (dir / n).string(); }
-  size_t files() const {
-    size_t n = 0;
-    for (const auto& e : fs::directory_iterator(dir)) n += e.is_regular_file() ? 1 : 0;
-    return n;
-  }
-};
-}  // namespace
-
 TEST_CASE("3mf: a scene's parts come back as named, coloured objects with their volumes") {
-  Dir tmp;
+  TempDir tmp("3mf");
   const Mesh base = testmesh::cube({0, 0, 0}, {20, 10, 5});  // 1000 mm3
   const Mesh summit = testmesh::icosphere(7.5, 3, {10, 5, 40});
   const Mesh empty;
@@ -83,4 +53,40 @@ TEST_CASE("3mf: a scene's parts come back as named, coloured objects with their 
   CHECK(read3mf(path).size() == 2);
   CHECK(tmp.files() == 2);
   CHECK_THROWS_AS(read3mf(tmp / "absent.3mf"), GeomError);
+}
+
+TEST_CASE("3mf: save3mf keeps each part's shape and turns linear colour into sRGB, monotonically") {
+  TempDir tmp("3mf_direct");
+  std::vector<Mesh> meshes;
+  for (int k = 0; k < 5; ++k) meshes.push_back(testmesh::icosphere(2 + k, 2, {12.0 * k, 0, 0}));
+  std::vector<ScenePart> parts;
+  const float grey[5] = {0.0f, 0.05f, 0.2f, 0.6f, 1.0f};
+  for (int k = 0; k < 5; ++k)
+    parts.push_back({"part" + std::to_string(k), &meshes[size_t(k)], {grey[k], grey[k], grey[k], 1}});
+  const std::string path = tmp / "five.3mf";
+  save3mf(parts, path);
+  const auto objs = read3mf(path);
+  REQUIRE(objs.size() == 5);
+  for (int k = 0; k < 5; ++k) {
+    CAPTURE(k);
+    CHECK(objs[size_t(k)].name == parts[size_t(k)].name);
+    checkSameShape(objs[size_t(k)].mesh, meshes[size_t(k)], 1e-6);
+    CHECK(analyze(objs[size_t(k)].mesh).closed());
+    CHECK(objs[size_t(k)].rgb[0] == objs[size_t(k)].rgb[2]);  // grey stays grey
+    if (k) CHECK(objs[size_t(k)].rgb[0] > objs[size_t(k - 1)].rgb[0]);
+    // sRGB lifts the dark greys: linear 0.2 is brighter than 0.2 of 255
+    if (grey[k] > 0 && grey[k] < 1) CHECK(objs[size_t(k)].rgb[0] > int(grey[k] * 255));
+  }
+  CHECK(objs[0].rgb[0] == 0);
+  CHECK(objs[4].rgb[0] == 255);
+  // a non-finite coordinate is refused and the file already there stays
+  Mesh nan = meshes[0];
+  {
+    gk::FpTrapsOff off;
+    nan.V[0].x = std::numeric_limits<double>::quiet_NaN();
+  }
+  const std::vector<ScenePart> bad{{"bad", &nan, {1, 1, 1, 1}}};
+  CHECK_THROWS_WITH_AS(save3mf(bad, path), doctest::Contains(path.c_str()), GeomError);
+  CHECK(read3mf(path).size() == 5);
+  CHECK(tmp.files() == 1);
 }
