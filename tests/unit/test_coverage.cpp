@@ -1,0 +1,186 @@
+// test_coverage.cpp: how well struts cover an artefact (coverage.cpp). The segment grid's
+// distances against brute force and against points at known distances (the cap as a control:
+// a point beyond it gets the cap, not its distance); coverage() of a cube about one axis, whose
+// face distances are known in closed form, and of a vessel whose inner wall counts nowhere; the
+// unsupported points (farther than the limit, thinned, farthest first); and feelers (from a node
+// of the struts towards a point, never nearer the artefact than keep).
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "coverage.h"
+#include "mesh_ops.h"
+#include "scene.h"
+#include "test_meshes.h"
+
+using namespace gk;
+
+namespace {
+
+double segDistance(V3 p, const Seg& s) {
+  const V3 d = s.b - s.a;
+  const double L2 = dot(d, d), t = L2 > 0 ? std::clamp(dot(p - s.a, d) / L2, 0.0, 1.0) : 0.0;
+  return norm(p - (s.a + d * t));
+}
+
+double bruteDistance(V3 p, const Lines& segs, double cap) {
+  double best = cap;
+  for (const Seg& s : segs) best = std::min(best, segDistance(p, s));
+  return best;
+}
+
+V3 centroid(const Mesh& m, size_t f) { return (m.V[m.F[f][0]] + m.V[m.F[f][1]] + m.V[m.F[f][2]]) / 3.0; }
+
+double faceArea(const Mesh& m, size_t f) {
+  return 0.5 * norm(cross(m.V[m.F[f][1]] - m.V[m.F[f][0]], m.V[m.F[f][2]] - m.V[m.F[f][0]]));
+}
+
+const Lines kAxis{{{0, 0, -20}, {0, 0, 20}, 1, 1}};  // the z axis through a cube or a ball
+
+}  // namespace
+
+TEST_CASE("coverage: a point at a known distance from a segment gets that distance, capped beyond the cap") {
+  const Lines one{{{0, 0, 0}, {10, 0, 0}, 1, 1}};
+  const SegmentGrid g(one, 1.0);
+  CHECK(g.distance({5, 3, 4}, 100) == doctest::Approx(5));    // beside the middle
+  CHECK(g.distance({13, 4, 0}, 100) == doctest::Approx(5));   // beyond the end: to the end point
+  CHECK(g.distance({-3, 0, -4}, 100) == doctest::Approx(5));  // before the start
+  CHECK(g.distance({7, 0, 0}, 100) == doctest::Approx(0));    // on it
+  // the control: nothing is nearer than the cap, so the cap comes back, not 5
+  CHECK(g.distance({5, 3, 4}, 4) == doctest::Approx(4));
+  CHECK(SegmentGrid(Lines{}, 1).distance({0, 0, 0}, 7) == 7);
+  CHECK(SegmentGrid(Lines{}, 1).empty());
+  CHECK_THROWS_AS(SegmentGrid(one, 0), GeomError);
+}
+
+TEST_CASE("coverage: the segment grid's distances are the brute-force distances") {
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> u(-30, 30), len(0, 12);
+  Lines segs;
+  for (int k = 0; k < 300; ++k) {
+    const V3 a{u(rng), u(rng), u(rng)};
+    segs.push_back({a, a + normalized(V3(u(rng), u(rng), u(rng))) * len(rng), 1, 1});
+  }
+  segs.push_back({{1, 1, 1}, {1, 1, 1}, 1, 1});  // a point
+  for (double cell : {0.5, 2.0, 7.0}) {
+    CAPTURE(cell);
+    const SegmentGrid g(segs, cell);
+    size_t wrong = 0;
+    for (int q = 0; q < 2000; ++q) {
+      const V3 p{1.5 * u(rng), 1.5 * u(rng), 1.5 * u(rng)};  // inside and around the segments' box
+      for (double cap : {1.0, 5.0, 1e9}) wrong += std::fabs(g.distance(p, cap) - bruteDistance(p, segs, cap)) > 1e-12;
+    }
+    CHECK(wrong == 0);
+  }
+}
+
+TEST_CASE("coverage: a cube about its axis: face distances in closed form, area, reach and the worst corner") {
+  const Mesh cube = testmesh::cube({-5, -5, -5}, {5, 5, 5});
+  const double reach = 4;
+  const Coverage c = coverage(kAxis, cube, reach, 100);
+  REQUIRE(c.faceDistance.size() == cube.F.size());
+  double covered = 0;
+  for (size_t f = 0; f < cube.F.size(); ++f) {
+    const V3 g = centroid(cube, f);
+    CHECK(c.faceDistance[f] == doctest::Approx(std::hypot(g.x, g.y)));
+    if (std::hypot(g.x, g.y) <= reach) covered += faceArea(cube, f);
+  }
+  CHECK(c.area == doctest::Approx(600));
+  CHECK(c.innerArea == 0);
+  CHECK(c.coveredArea == doctest::Approx(covered));
+  CHECK(covered > 0);                                        // the top and bottom faces' centres are near the axis ...
+  CHECK(covered < 600);                                      // ... the sides' are not
+  CHECK(c.maxDistance == doctest::Approx(std::sqrt(50.0)));  // a vertical edge
+  CHECK(std::fabs(c.worst.x) == doctest::Approx(5));
+  CHECK(std::fabs(c.worst.y) == doctest::Approx(5));
+  // capped: no distance above the cap
+  const Coverage capped = coverage(kAxis, cube, reach, 3);
+  CHECK(capped.maxDistance == doctest::Approx(3));
+  CHECK(*std::max_element(capped.faceDistance.begin(), capped.faceDistance.end()) <= 3);
+}
+
+TEST_CASE("coverage: a vessel's inner wall lies inside the capped solid and counts nowhere") {
+  // a 10 mm box with a 6 mm cavity whose walls face into it; the solid is the box with the
+  // cavity filled (the hole capped)
+  const Mesh outer = testmesh::cube({-5, -5, -5}, {5, 5, 5});
+  const Mesh vessel = merge(outer, flip(testmesh::cube({-3, -3, -3}, {3, 3, 3})));
+  const Scene solid(outer);
+  const Coverage c = coverage(kAxis, vessel, 4, 100, &solid, 0.01);
+  CHECK(c.area == doctest::Approx(600));
+  CHECK(c.innerArea == doctest::Approx(216));
+  for (size_t f = 0; f < vessel.F.size(); ++f) CHECK((c.faceDistance[f] < 0) == (f >= outer.F.size()));
+  // without the solid every face counts
+  CHECK(coverage(kAxis, vessel, 4, 100).area == doctest::Approx(816));
+}
+
+TEST_CASE("coverage: unsupported points are beyond the limit, apart by the spacing, farthest first") {
+  const Mesh ball = testmesh::icosphere(10, 3);
+  const double limit = 6, spacing = 3;
+  const std::vector<V3> pts = unsupportedPoints(kAxis, ball, limit, spacing, 10000);
+  REQUIRE(pts.size() > 10);
+  for (size_t i = 0; i < pts.size(); ++i) {
+    CHECK(bruteDistance(pts[i], kAxis, 1e9) > limit);
+    if (i) CHECK(bruteDistance(pts[i], kAxis, 1e9) <= bruteDistance(pts[i - 1], kAxis, 1e9) + 1e-12);
+    for (size_t j = 0; j < i; ++j) CHECK(norm(pts[i] - pts[j]) >= spacing);
+  }
+  // every far vertex and face centre is within the spacing of a chosen point (the thinning drops
+  // only what a nearer chosen point stands for)
+  std::vector<V3> far;
+  for (const V3& v : ball.V)
+    if (bruteDistance(v, kAxis, 1e9) > limit) far.push_back(v);
+  for (size_t f = 0; f < ball.F.size(); ++f)
+    if (bruteDistance(centroid(ball, f), kAxis, 1e9) > limit) far.push_back(centroid(ball, f));
+  size_t lost = 0;
+  for (const V3& p : far) {
+    double nearest = INFINITY;
+    for (const V3& q : pts) nearest = std::min(nearest, norm(p - q));
+    lost += nearest >= spacing;
+  }
+  CHECK(lost == 0);
+  // at most `most`, the farthest first
+  const std::vector<V3> five = unsupportedPoints(kAxis, ball, limit, spacing, 5);
+  REQUIRE(five.size() == 5);
+  CHECK(bruteDistance(five[0], kAxis, 1e9) == doctest::Approx(bruteDistance(pts[0], kAxis, 1e9)));
+  // struts everywhere near: nothing is unsupported
+  CHECK(unsupportedPoints(testmesh::grid({-12, -12, -12}, {12, 12, 12}, 4), ball, limit, spacing, 100).empty());
+}
+
+TEST_CASE("coverage: feelers run from a node of the struts towards the point, keeping clear of the artefact") {
+  const Mesh ball = testmesh::icosphere(10, 3);
+  const Scene art(ball);
+  const Lines below{{{-20, 0, -20}, {20, 0, -20}, 0.5, 0.5}};  // one strut under the ball
+  FeelerOptions opt;
+  opt.box = Box{};
+  opt.box.add({-20, -20, -20});
+  opt.box.add({20, 20, 20});
+  opt.h = 5;
+  opt.keep = 2;
+  opt.radius = 0.5;
+  opt.reach = 3;
+  opt.within = 15;
+  const std::vector<V3> points{{0, 0, -10}, {0, 0, 10}};  // the ball's bottom, and its top (no node near)
+  FeelerStats st;
+  const Lines f = feelers(below, art, points, opt, &st);
+  CHECK(st.points == 2);
+  CHECK(st.added == 1);
+  CHECK(st.noNode == 1);
+  CHECK(st.blocked == 0);
+  REQUIRE(f.size() == 1);
+  const Seg& s = f[0];
+  CHECK(s.ra == opt.radius);
+  CHECK(s.rb == opt.radius);
+  CHECK(segDistance(s.a, below[0]) < 1e-9);  // it starts on the strut ...
+  const V3 g = (s.a - opt.box.min) / opt.h;  // ... at a node of the grid
+  CHECK(norm(g - V3(std::round(g.x), std::round(g.y), std::round(g.z))) < 1e-9);
+  CHECK(norm(s.b - points[0]) <= opt.reach);  // it ends within reach of its point
+  for (int k = 0; k <= 100; ++k) CHECK(art.distance(s.a + (s.b - s.a) * (k / 100.0)) >= opt.keep);
+  // with keep so large that no way comes near enough, the point is blocked, nothing is made
+  FeelerOptions far = opt;
+  far.keep = 9;
+  FeelerStats st2;
+  CHECK(feelers(below, art, {points[0]}, far, &st2).empty());
+  CHECK(st2.blocked == 1);
+  CHECK(st2.added + st2.noNode + st2.blocked == st2.points);
+}
