@@ -24,19 +24,24 @@ std::string stackAfter(Interp& I, const std::string& code, RunResult* res = null
   return s;
 }
 
+// Each program run on an empty stack leaves the stack given (as == text, bottom first).
+void checkStacks(Interp& I, std::initializer_list<std::pair<const char*, const char*>> cases) {
+  for (const auto& [code, stack] : cases) {
+    CAPTURE(code);
+    I.truncate(0);
+    CHECK(stackAfter(I, code) == stack);
+  }
+}
+
 }  // namespace
 
 TEST_CASE("interp: arithmetic, vectors and registers") {
   Interp I;
-  CHECK(stackAfter(I, "1 2 add 2.5 mul") == "7.5");
-  I.truncate(0);
-  CHECK(stackAfter(I, "(1,2,3) (1,1,1) add 2 mul") == "(4,6,8)");
-  I.truncate(0);
-  CHECK(stackAfter(I, "(1,2,3) (4,5,6) mul") == "32.0");
-  I.truncate(0);
-  CHECK(stackAfter(I, "{usereg 5 !x {:x 1 add !x} 7 !x exec :x} exec") == "8");
-  I.truncate(0);
-  CHECK(stackAfter(I, "9223372036854775807 1 add type") == "realtype");
+  checkStacks(I, {{"1 2 add 2.5 mul", "7.5"},
+                  {"(1,2,3) (1,1,1) add 2 mul", "(4,6,8)"},
+                  {"(1,2,3) (4,5,6) mul", "32.0"},
+                  {"{usereg 5 !x {:x 1 add !x} 7 !x exec :x} exec", "8"},
+                  {"9223372036854775807 1 add type", "realtype"}});
 }
 
 TEST_CASE("interp: the reader keeps positions and rejects ( strings") {
@@ -145,9 +150,7 @@ TEST_CASE("interp: the collector frees garbage and keeps what is reachable") {
 
 TEST_CASE("interp: stopped catches errors and $error names them") {
   Interp I;
-  CHECK(stackAfter(I, "{1 \"a\" add} stopped $error /errorname get") == "1 \"a\" true /typecheck");
-  I.truncate(0);
-  CHECK(stackAfter(I, "{1 2 3 stop 4} stopped") == "1 2 3 true");
-  I.truncate(0);
-  CHECK(stackAfter(I, "1 1 10 {dup 3 eq {exit} if} for") == "1 2 3");
+  checkStacks(I, {{"{1 \"a\" add} stopped $error /errorname get", "1 \"a\" true /typecheck"},
+                  {"{1 2 3 stop 4} stopped", "1 2 3 true"},
+                  {"1 1 10 {dup 3 eq {exit} if} for", "1 2 3"}});
 }

@@ -16,9 +16,14 @@ TEST_CASE("mesh io: malformed input throws GeomError naming the file") {
       "property float z\nelement face 1\nproperty list uint int vertex_indices\nend_header\n" +
       std::string(36, '\0');
   put32(hugeList, 0xfffffff0u);
+  // The header of an ASCII PLY of three vertices, and OBJs of one triangle: with a face line of
+  // their own, or with the corner (0, 0, z) written as z.
+  const std::string plyXyz3 =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+  auto objTriangle = [](const std::string& face) { return "v 0 0 0\nv 1 0 0\nv 0 1 0\n" + face + "\n"; };
+  auto objCorner = [](const std::string& z) { return "v 0 0 " + z + "\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"; };
   std::string negPly =
-      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n";
+      plyXyz3 + "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n";
   std::string glbTruncated = gltfBytes(
       [] {
         tinygltf::Model m;
@@ -73,15 +78,15 @@ TEST_CASE("mesh io: malformed input throws GeomError naming the file") {
        "solid x\nfacet normal 0 0 1\nouter loop\nvertex nan 0 0\nvertex 1 0 0\nvertex 0 1 "
        "0\nendloop\nendfacet\nendsolid\n",
        "non-finite"},
-      {"zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", "index 0"},
-      {"range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", "vertex 4"},
-      {"negrange.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -4\n", "-4"},
-      {"letters.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf a b c\n", "line 4"},
+      {"zero.obj", objTriangle("f 0 1 2"), "index 0"},
+      {"range.obj", objTriangle("f 1 2 4"), "vertex 4"},
+      {"negrange.obj", objTriangle("f -1 -2 -4"), "-4"},
+      {"letters.obj", objTriangle("f a b c"), "line 4"},
       {"short.obj", "v 0 0\n", "three numbers"},
-      {"nan.obj", "v 0 0 nan\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "non-finite"},
-      {"inf.obj", "v 0 0 inf\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "non-finite"},
-      {"overflow.obj", "v 0 0 1e400\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "non-finite"},
-      {"huge.obj", "v 0 0 1e300\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "too large"},
+      {"nan.obj", objCorner("nan"), "non-finite"},
+      {"inf.obj", objCorner("inf"), "non-finite"},
+      {"overflow.obj", objCorner("1e400"), "non-finite"},
+      {"huge.obj", objCorner("1e300"), "too large"},
       {"nofaces.obj", "v 0 0 0\nv 1 0 0\n", "no triangles"},
       {"degenerate.obj", "v 0 0 0\nv 1 0 0\nv 0 0 0\nf 1 2 3\nf 1 1 2\n", "degenerate"},
       {"bigindex.obj", "v 0 0 0\nf 1 2 99999999999999999999\n", "line 2"},
@@ -92,14 +97,10 @@ TEST_CASE("mesh io: malformed input throws GeomError naming the file") {
       {"count.ply", bigPlyVertices, "truncated"},
       {"hugelist.ply", hugeList, "truncated"},
       {"neg.ply", negPly, "negative"},
-      {"asciicut.ply",
-       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 "
-       "0\n1 0\n",
-       "truncated"},
+      {"asciicut.ply", plyXyz3 + "end_header\n0 0 0\n1 0\n", "truncated"},
       {"noxyz.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float u\nend_header\n1\n", "x, y and z"},
       {"range.ply",
-       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face "
-       "1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n",
+       plyXyz3 + "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n",
        "vertex 3"},
       {"cut.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n", "truncated"},
       {"range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n", "out of range"},
