@@ -170,17 +170,22 @@ foreach(t ${CLI_TESTS})
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli/${case} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
-# The main job on the amphora and each shared scan, one case each (so ctest -j runs them side by
-# side), checked by PrusaSlicer and the outside oracles (tests/cli/oracle.py). A scan that is
-# absent, or every scan under GMLRUN_SKIP_SCANS, is a skipped case.
+# The main job on the amphora and each shared scan, checked by PrusaSlicer and the outside
+# oracles (tests/cli/oracle.py). Per job, the frame is made once (a fixture, kept in
+# test_results/octet/JOB), each behaviour is checked on it in a case of its own
+# (cli/test_octet/JOB/CHECK; they run side by side under ctest -j), and the fit table's row is
+# printed as the frame is removed (its cleanup). A scan that is absent, or every scan under
+# GMLRUN_SKIP_SCANS, makes skipped cases.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/cli/test_octet.py
              ${PROJECT_SOURCE_DIR}/tests/cli/test_lattices.py)
-execute_process(COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/cli/test_octet.py --list
-                OUTPUT_VARIABLE OCTET_JOBS OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE octet_list_rc)
-if(NOT octet_list_rc EQUAL 0)
-  message(FATAL_ERROR "tests/cli/test_octet.py --list failed")
-endif()
-string(REPLACE "\n" ";" OCTET_JOBS "${OCTET_JOBS}")
+foreach(what list checks)
+  execute_process(COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/cli/test_octet.py --${what}
+                  OUTPUT_VARIABLE octet_${what} OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE octet_list_rc)
+  if(NOT octet_list_rc EQUAL 0)
+    message(FATAL_ERROR "tests/cli/test_octet.py --${what} failed")
+  endif()
+  string(REPLACE "\n" ";" octet_${what} "${octet_${what}}")
+endforeach()
 # The outside oracles prove themselves on their controls once per ctest run, before the frame
 # cases that use them (a fixture), and the record goes at the end.
 set(ORACLES_PROVEN ${PROJECT_BINARY_DIR}/oracles_proven.json)
@@ -191,13 +196,24 @@ add_test(NAME cli/oracles_forget
          COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/cli/test_octet.py $<TARGET_FILE:gmlrun> --forget ${ORACLES_PROVEN})
 set_tests_properties(cli/oracles PROPERTIES FIXTURES_SETUP oracles)
 set_tests_properties(cli/oracles_forget PROPERTIES FIXTURES_CLEANUP oracles)
-foreach(job ${OCTET_JOBS})
-  add_test(NAME cli/test_octet/${job}
-           COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/cli/test_octet.py $<TARGET_FILE:gmlrun> ${job}
+foreach(job ${octet_list})
+  set(octet_cmd ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/cli/test_octet.py $<TARGET_FILE:gmlrun>)
+  set(octet_dir ${PROJECT_BINARY_DIR}/test_results/octet/${job})
+  add_test(NAME cli/test_octet/${job}/frame COMMAND ${octet_cmd} --frame ${job} ${octet_dir}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(cli/test_octet/${job} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1800
-                       FIXTURES_SETUP halves FIXTURES_REQUIRED oracles
-                       ENVIRONMENT "GMLRUN_OVERLAP_DEFERRED=1;GMLRUN_ORACLES_PROVEN=${ORACLES_PROVEN}")
+  set_tests_properties(cli/test_octet/${job}/frame PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1800
+                       FIXTURES_SETUP octet_${job} ENVIRONMENT GMLRUN_OVERLAP_DEFERRED=1)
+  foreach(check ${octet_checks})
+    add_test(NAME cli/test_octet/${job}/${check} COMMAND ${octet_cmd} --check ${check} ${job} ${octet_dir}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(cli/test_octet/${job}/${check} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1800
+                         FIXTURES_REQUIRED "oracles;octet_${job}"
+                         ENVIRONMENT "GMLRUN_OVERLAP_DEFERRED=1;GMLRUN_ORACLES_PROVEN=${ORACLES_PROVEN}")
+  endforeach()
+  # the halves' overlap is measured by the Manifold case (see cli/test_overlap below)
+  set_tests_properties(cli/test_octet/${job}/manifold PROPERTIES FIXTURES_SETUP halves)
+  add_test(NAME cli/test_octet/${job}/table COMMAND ${octet_cmd} --table ${job} ${octet_dir})
+  set_tests_properties(cli/test_octet/${job}/table PROPERTIES FIXTURES_CLEANUP octet_${job})
 endforeach()
 # The catalogue of lattices, one case each (amphora and three shared scans, the same checks).
 execute_process(COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/cli/test_lattices.py --list
