@@ -187,10 +187,12 @@ def check_sending(f, oracles, row):
               "%s: the HTML report names the artefact, has its histogram and pictures, and loads nothing from outside" % name)
 
 
-def oracle_artefact(f):
-    """The artefact as the oracles see it (vertices, triangles, the Open3D mesh), or None (a failed
-    check) when it is not the one framed: an empty or mis-scaled mesh would make every distance
-    infinite and every ray miss."""
+def oracle_artefact(f, oracles):
+    """The artefact as the oracles see it (vertices, triangles, the Open3D mesh); None when the
+    ray caster or Open3D failed its control, or (a failed check) when it is not the one framed:
+    an empty or mis-scaled mesh would make every distance infinite and every ray miss."""
+    if not (oracles["rays"] and oracles["distance"]):
+        return None
     with tempfile.TemporaryDirectory() as scratch:  # its own: the checks run side by side on one frame
         src = f.artefact
         if not src:  # the built-in amphora, written by its own script
@@ -226,9 +228,7 @@ def check_clearance(f, oracles, row):
         check(rep["clearance_guaranteed"] is True and all(p["solid"]["clearance_guaranteed"] for p in parts),
               "%s: the clearance is certified on both written solids (the report's guarantee)" % name,
               str([p["solid"].get("nodes_cut_for_clearance") for p in parts]))
-    if not (oracles["rays"] and oracles["distance"]):
-        return
-    a = oracle_artefact(f)
+    a = oracle_artefact(f, oracles)
     if a is None:
         return
     scene = o3d.t.geometry.RaycastingScene()
@@ -243,9 +243,7 @@ def check_clearance(f, oracles, row):
 def check_inside(f, oracles, row):
     """No point of a half is inside a closed artefact (the winding number both ways along the
     axis), the ray caster first proved on points just under this artefact's surface."""
-    if not (oracles["rays"] and oracles["distance"]):
-        return
-    a = oracle_artefact(f)
+    a = oracle_artefact(f, oracles)
     if a is None:
         return
     av, af, _ = a
@@ -279,9 +277,7 @@ def check_removal(f, oracles, row):
           and parts[0]["artefact_moves"] == n and parts[1]["artefact_moves"] == [-x for x in n],
           "%s: the report finds both halves removable (base: artefact along +n, summit: along -n)" % name,
           str([(p["name"], p["removable"], p["blocked_vertices"], p["artefact_moves"]) for p in parts]))
-    if not (oracles["rays"] and oracles["distance"]):
-        return
-    a = oracle_artefact(f)
+    a = oracle_artefact(f, oracles)
     if a is None:
         return
     av, af, _ = a
