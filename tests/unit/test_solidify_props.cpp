@@ -9,6 +9,7 @@
 //   "solidify props: sweep" (skipped unless asked: --no-skip, ctest label props) checks every
 //     graph against issue 17; GMLRUN_PROP_N graphs (default 10000) from GMLRUN_PROP_SEED (0);
 //     GMLRUN_PROP_FAMILY=star (tree, pair, chain, offnode) checks that family's graphs only.
+//     GMLRUN_PROP_HULLS=0 solidifies every cluster as a union (SolidifyOptions::hullClusters off).
 // A failing graph is named by its seed; GMLRUN_PROP_SEED=S GMLRUN_PROP_N=1 reruns just it.
 #include <doctest/doctest.h>
 
