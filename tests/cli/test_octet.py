@@ -78,10 +78,31 @@ from pngread import preview_classes, read_png  # noqa: E402
 
 FACTOR = {"mm": 1.0, "cm": 10.0, "m": 1000.0, "in": 25.4}
 CLEARANCE = 1.0
-try:
-    import open3d as o3d
-except Exception:  # Debian's python3-open3d is for /usr/bin/python3
-    o3d = None
+_O3D = []
+
+
+def open3d():
+    """python3-open3d, imported on first use (~1.5 s, which the checks that need none skip), or
+    None when it cannot be imported."""
+    if not _O3D:
+        try:
+            import open3d as o3d
+        except Exception:  # Debian's python3-open3d is for /usr/bin/python3
+            o3d = None
+        _O3D.append(o3d)
+    return _O3D[0]
+
+
+def cached(path, make):
+    """The arrays saved in path (.npz), made by make() and saved first when absent. The frame
+    step makes them, so the checks that run side by side on one frame share one artefact and one
+    sample of each half, as when one process ran them all."""
+    if not os.path.isfile(path):
+        part = "%s.%d.npz" % (path, os.getpid())
+        np.savez(part, **make())
+        os.replace(part, path)
+    with np.load(path) as z:
+        return {k: z[k] for k in z.files}
 
 
 def prusa_info(path):
@@ -92,6 +113,7 @@ def prusa_info(path):
 def load_artefact(artefact_path, factor, out):
     """The artefact in millimetres, vertices and triangles (welded on exact coordinates), read by
     Open3D (gmlrun converts what Open3D cannot read, e.g. an OBJ with polygons, to STL first)."""
+    o3d = open3d()
     art = o3d.io.read_triangle_mesh(artefact_path)
     if len(art.triangles) == 0:
         conv = os.path.join(out, "artefact_for_open3d.stl")
@@ -188,35 +210,49 @@ def check_sending(f, oracles, row):
 
 
 def oracle_artefact(f, oracles):
-    """The artefact as the oracles see it (vertices, triangles, the Open3D mesh); None when the
-    ray caster or Open3D failed its control, or (a failed check) when it is not the one framed:
-    an empty or mis-scaled mesh would make every distance infinite and every ray miss."""
+    """The artefact as the oracles see it (vertices, triangles); None when the ray caster or
+    Open3D failed its control, or (a failed check) when it is not the one framed: an empty or
+    mis-scaled mesh would make every distance infinite and every ray miss."""
     if not (oracles["rays"] and oracles["distance"]):
         return None
-    with tempfile.TemporaryDirectory() as scratch:  # its own: the checks run side by side on one frame
-        src = f.artefact
-        if not src:  # the built-in amphora, written by its own script
-            run(["scripts/examples/amphora.gml", "-o", scratch], cwd=ROOT)
-            src = os.path.join(scratch, "amphora.stl")
-        art = load_artefact(src, FACTOR[f.units], scratch)
-    av, af = np.asarray(art.vertices), np.asarray(art.triangles)
+    a = artefact_arrays(f)
+    av, af = a["v"], a["f"]
     lo, hi = np.asarray(f.rep["artefact"]["bbox_mm"], float)
     same = len(af) > 0 and np.allclose(av.min(axis=0), lo, atol=1e-3 * np.max(hi - lo) + 1e-3) \
         and np.allclose(av.max(axis=0), hi, atol=1e-3 * np.max(hi - lo) + 1e-3)
     if not check(same, "%s: the oracles' artefact (%d triangles) has the report's bounding box" % (f.name, len(af)),
                  "%s vs %s" % ((av.min(axis=0), av.max(axis=0)) if len(av) else "empty", (lo, hi))):
         return None
-    return av, af, art
+    return av, af
+
+
+def artefact_arrays(f):
+    """The artefact read by Open3D in millimetres (load_artefact), cached in the frame's folder."""
+    def make():
+        with tempfile.TemporaryDirectory() as scratch:  # its own: checks may run side by side
+            src = f.artefact
+            if not src:  # the built-in amphora, written by its own script
+                run(["scripts/examples/amphora.gml", "-o", scratch], cwd=ROOT)
+                src = os.path.join(scratch, "amphora.stl")
+            art = load_artefact(src, FACTOR[f.units], scratch)
+        return {"v": np.asarray(art.vertices), "f": np.asarray(art.triangles)}
+    return cached(os.path.join(f.out, "oracle_artefact.npz"), make)
 
 
 def half_points(path):
     """A half's vertices and faces, its points for the distance (vertices, face centres, 200k
     uniform samples) and for the ray checks (every vertex of the artefact but a sample of the
-    half's points, up to 400k: the vertices evenly thinned, and the uniform samples)."""
-    pv, pf = oracle.read_stl(path)
-    mesh = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(pv), o3d.utility.Vector3iVector(pf))
-    dense = np.asarray(mesh.sample_points_uniformly(number_of_points=200000).points)
-    return pv, pf, np.concatenate([pv, pv[pf].mean(axis=1), dense]), np.concatenate([pv[::max(1, len(pv) // 200000)], dense])
+    half's points, up to 400k: the vertices evenly thinned, and the uniform samples); cached
+    beside the half."""
+    def make():
+        o3d = open3d()
+        pv, pf = oracle.read_stl(path)
+        mesh = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(pv), o3d.utility.Vector3iVector(pf))
+        dense = np.asarray(mesh.sample_points_uniformly(number_of_points=200000).points)
+        return {"pv": pv, "pf": pf, "dist": np.concatenate([pv, pv[pf].mean(axis=1), dense]),
+                "rays": np.concatenate([pv[::max(1, len(pv) // 200000)], dense])}
+    h = cached(path + ".points.npz", make)
+    return h["pv"], h["pf"], h["dist"], h["rays"]
 
 
 def check_clearance(f, oracles, row):
@@ -231,8 +267,10 @@ def check_clearance(f, oracles, row):
     a = oracle_artefact(f, oracles)
     if a is None:
         return
+    o3d = open3d()
+    art = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(a[0]), o3d.utility.Vector3iVector(a[1]))
     scene = o3d.t.geometry.RaycastingScene()
-    scene.add_triangles(o3d.t.geometry.TriangleMesh.from_legacy(a[2]))
+    scene.add_triangles(o3d.t.geometry.TriangleMesh.from_legacy(art))
     for path in f.files[:2]:
         pts = half_points(path)[2]
         c = float(scene.compute_distance(o3d.core.Tensor(pts.astype(np.float32))).numpy().min())
@@ -246,7 +284,7 @@ def check_inside(f, oracles, row):
     a = oracle_artefact(f, oracles)
     if a is None:
         return
-    av, af, _ = a
+    av, af = a
     row["inside"] = "open scan"
     if not oracle.closed(af):
         return
@@ -280,7 +318,7 @@ def check_removal(f, oracles, row):
     a = oracle_artefact(f, oracles)
     if a is None:
         return
-    av, af, _ = a
+    av, af = a
     for path, part in zip(f.files[:2], parts):
         stl = os.path.basename(path)
         pv, pf, _, few = half_points(path)
@@ -362,8 +400,8 @@ def prove_oracles():
     check(o["prusa"] is None, "oracle: PrusaSlicer is installed", o["prusa"] or "")
     o["prusa3mf"] = o["prusa"] is None and oracle.prove_prusa(check, run)
     o["rays"] = oracle.prove_rays(check)
-    o["distance"] = check(o3d is not None, "oracle: python3-open3d is importable by %s" % sys.executable) \
-        and oracle.prove_distance(check, o3d)
+    o["distance"] = check(open3d() is not None, "oracle: python3-open3d is importable by %s" % sys.executable) \
+        and oracle.prove_distance(check, open3d())
     why = oracle.manifold_missing()
     o["manifold"] = check(why is None, "oracle: Manifold is installed (tests/run_all.sh runs npm ci)", why or "") \
         and oracle.prove_manifold(check)
@@ -421,7 +459,15 @@ def frame_once(name, out):
     if not t:
         sys.exit(77)
     os.makedirs(out)
-    frame(*t, out)
+    f = frame(*t, out)
+    if f and open3d():
+        # what the oracle checks share, made once here (see cached); a failure here is theirs
+        try:
+            artefact_arrays(f)
+            for path in f.files[:2]:
+                half_points(path)
+        except Exception as e:
+            print("the oracles' inputs were not prepared (the checks will try again): %s" % e)
     finish()
 
 
