@@ -16,10 +16,12 @@ TEST_CASE("mesh io: malformed input throws GeomError naming the file") {
       "property float z\nelement face 1\nproperty list uint int vertex_indices\nend_header\n" +
       std::string(36, '\0');
   put32(hugeList, 0xfffffff0u);
-  // The header of an ASCII PLY of three vertices, and OBJs of one triangle: with a face line of
-  // their own, or with the corner (0, 0, z) written as z.
-  const std::string plyXyz3 =
-      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+  // ASCII PLYs and OFFs by what follows their first lines, the header of an ASCII PLY of three
+  // vertices, and OBJs of one triangle: with a face line of their own, or with the corner
+  // (0, 0, z) written as z.
+  auto plyAscii = [](const std::string& rest) { return "ply\nformat ascii 1.0\n" + rest; };
+  auto off = [](const std::string& rest) { return "OFF\n" + rest; };
+  const std::string plyXyz3 = plyAscii("element vertex 3\nproperty float x\nproperty float y\nproperty float z\n");
   auto objTriangle = [](const std::string& face) { return "v 0 0 0\nv 1 0 0\nv 0 1 0\n" + face + "\n"; };
   auto objCorner = [](const std::string& z) { return "v 0 0 " + z + "\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"; };
   std::string negPly =
@@ -90,21 +92,21 @@ TEST_CASE("mesh io: malformed input throws GeomError naming the file") {
       {"nofaces.obj", "v 0 0 0\nv 1 0 0\n", "no triangles"},
       {"degenerate.obj", "v 0 0 0\nv 1 0 0\nv 0 0 0\nf 1 2 3\nf 1 1 2\n", "degenerate"},
       {"bigindex.obj", "v 0 0 0\nf 1 2 99999999999999999999\n", "line 2"},
-      {"noend.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n", "end_header"},
+      {"noend.ply", plyAscii("element vertex 3\nproperty float x\n"), "end_header"},
       {"notply.ply", "plx\nformat ascii 1.0\n", "PLY"},
       {"format.ply", "ply\nformat binary_middle_endian 1.0\nend_header\n", "format"},
-      {"badtype.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty quad x\nend_header\n", "type"},
+      {"badtype.ply", plyAscii("element vertex 3\nproperty quad x\nend_header\n"), "type"},
       {"count.ply", bigPlyVertices, "truncated"},
       {"hugelist.ply", hugeList, "truncated"},
       {"neg.ply", negPly, "negative"},
       {"asciicut.ply", plyXyz3 + "end_header\n0 0 0\n1 0\n", "truncated"},
-      {"noxyz.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float u\nend_header\n1\n", "x, y and z"},
+      {"noxyz.ply", plyAscii("element vertex 1\nproperty float u\nend_header\n1\n"), "x, y and z"},
       {"range.ply",
        plyXyz3 + "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n",
        "vertex 3"},
-      {"cut.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n", "truncated"},
-      {"range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n", "out of range"},
-      {"counts.off", "OFF\n99999999 99999999 0\n0 0 0\n", "truncated"},
+      {"cut.off", off("4 2 0\n0 0 0\n1 0 0\n"), "truncated"},
+      {"range.off", off("3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"), "out of range"},
+      {"counts.off", off("99999999 99999999 0\n0 0 0\n"), "truncated"},
       {"notoff.off", "PLY\n", "OFF"},
       {"binary.off", "OFF BINARY\n", "binary OFF"},
       {"json.gltf", "{ this is not json", "glTF"},
