@@ -267,7 +267,7 @@ void op_unsupported(Interp& I) {
 }
 
 // lines artefact [p ...] options feelers → lines info: struts from the half's nodes towards the
-// points (options /lo /hi /step /keep /radius /reach /within); see gk::feelers.
+// points (options /lo /hi /step /keep /radius /reach /within, /goal /pull); see gk::feelers.
 void op_feelers(Interp& I) {
   const Value& o = I.top();
   const char* what = "feelers";
@@ -276,6 +276,7 @@ void op_feelers(Interp& I) {
   opt.radius = num(o, "radius", what);
   opt.reach = num(o, "reach", what);
   opt.within = num(o, "within", what);
+  if (o.dict()->findName(intern("goal"))) opt.goal = num(o, "goal", what);
   std::vector<gk::V3> pts;
   const Value& pv = I.top(1);
   for (uint32_t k = 0; k < pv.len; k++) {
@@ -290,6 +291,7 @@ void op_feelers(Interp& I) {
     const double d = pu->elems()[2].num();
     if (!(d > 0) || !std::isfinite(d)) raise(Err::rangecheck, "feelers: /pull's d must be a positive number of mm");
     opt.pull = &shadowOf(I, pu->elems()[0], gk::normalized(toV3(pu->elems()[1])), d);
+    opt.other = &shadowOf(I, pu->elems()[0], -gk::normalized(toV3(pu->elems()[1])), d);
   }
   const gk::Scene& sc = sceneOf(I, I.top(2));
   const gk::Lines& l = linesOf(I.top(3))->lines;
@@ -297,12 +299,15 @@ void op_feelers(Interp& I) {
   gk::tick(Cost::Heavy, 2 * pts.size());
   gk::FeelerStats st;
   gk::Lines f = kernel(Err::rangecheck, [&] { return gk::feelers(l, sc, pts, opt, &st); });
-  Value info = I.newDict(4);
+  Value info = I.newDict(8);
   putInt(info, "points", st.points);
   putInt(info, "added", st.added);
+  putInt(info, "near", st.near);
   putInt(info, "no_node", st.noNode);
   putInt(info, "blocked", st.blocked);
   putInt(info, "undercut", st.undercut);
+  putInt(info, "across", st.across);
+  putInt(info, "enclosed", st.enclosed);
   I.pop(2);
   I.top(1) = newLines(I, std::move(f));
   I.top() = info;
@@ -362,8 +367,8 @@ GML_TABLE(packOps, "packaging",
    op_unsupported, 3, 1, {tm::LINES, tm::MESH, tm::DICT}, Cost::Walk},
   {"feelers", "lines artefact [p ...] options → lines info",
    "Extra struts from the half's nodes towards unsupported points, stopping radius + clearance off the artefact, "
-     "clear of other struts (options /lo /hi /step /keep /radius /reach /within, /pull [solid dir d] to end them where "
-     "demould would cut them).",
+     "clear of other struts (options /lo /hi /step /keep /radius /reach /within, /goal: failing one within reach, one "
+     "whose axis comes within goal of the point; /pull [solid dir d] to end them where demould would cut them).",
    op_feelers, 4, 2, {tm::LINES, tm::MESH, tm::ARR, tm::DICT}, Cost::Heavy},
   {"bedsize", "string → [x y z]", "A printer's bed given as 250x210x210 (mm): three positive sizes.", op_bedsize, 1, 1,
    {tm::STR}, Cost::Call},

@@ -79,6 +79,23 @@ double SegmentGrid::distance(V3 p, double maxDist) const {
   return best;
 }
 
+void SegmentGrid::near(V3 p, double r, std::vector<uint32_t>& out) const {
+  out.clear();
+  if (segs_.empty()) return;
+  V3 q = p - lo_;
+  const int R = int(std::ceil(r / g_)) + 1;
+  const int ci = int(std::floor(q.x / g_)), cj = int(std::floor(q.y / g_)), ck = int(std::floor(q.z / g_));
+  for (int k = std::max(0, ck - R); k <= std::min(nz_ - 1, ck + R); k++)
+    for (int j = std::max(0, cj - R); j <= std::min(ny_ - 1, cj + R); j++)
+      for (int i = std::max(0, ci - R); i <= std::min(nx_ - 1, ci + R); i++) {
+        const long c = cellOf(i, j, k);
+        for (uint32_t s = start_[c]; s < start_[c + 1]; s++)
+          if (segDist(p, segs_[items_[s]]) <= r) out.push_back(items_[s]);
+      }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+}
+
 Coverage coverage(const Lines& segs, const Mesh& mesh, double reach, double cap, const Scene* solid, double offset) {
   Coverage cv;
   Box b;
@@ -168,86 +185,154 @@ Lines feelers(const Lines& segs, const Scene& art, const std::vector<V3>& points
   if (!(opt.h > 0) || segs.empty()) return out;
   SegmentGrid grid(segs, std::max(opt.h, 1e-3));
   const double tol = 1e-6 * std::max(1.0, norm(opt.box.max - opt.box.min));
-  const double apart = 2 * opt.radius + 0.2;
+  const double apart = 2 * opt.radius + 0.2, stub = 4 * opt.radius;
+  // beyond stub from its start, a feeler passes no strut and no other feeler (not even one from
+  // the same start: two at a shallow angle would make one long node hull) nearer than apart
   auto clashFree = [&](V3 a, V3 b) {
     const double L = norm(b - a);
-    for (double t = 4 * opt.radius; t <= L; t += 0.25) {
+    for (double t = stub; t <= L; t += 0.25) {
       V3 x = a + (b - a) * (t / L);
       if (grid.distance(x, apart) < apart) return false;
-      for (const Seg& f : out) {
-        V3 d = f.b - f.a;
-        double L2 = dot(d, d), u = L2 > 0 ? std::clamp(dot(x - f.a, d) / L2, 0.0, 1.0) : 0.0;
-        if (norm(x - (f.a + d * u)) < apart && norm(f.a - a) > tol) return false;
-      }
+      for (const Seg& f : out)
+        if (segDist(x, f) < apart) return false;
     }
     return true;
   };
+  const double limit = opt.goal > 0 ? opt.goal : opt.reach;
+  // the places nearest pt within lim (keep off the artefact, one on each of 200 directions)
+  // from which shadow's half could come off, nearest first
+  auto freePlaces = [&](V3 pt, const Shadow& sh, double lim) {
+    std::vector<std::pair<double, V3>> f;
+    constexpr int kDirs = 200;
+    for (int a = 0; a < kDirs; a++) {
+      const double z = 1 - 2 * (a + 0.5) / kDirs, rr = std::sqrt(1 - z * z), phi = a * 2.399963229728653;
+      const V3 dir(rr * std::cos(phi), rr * std::sin(phi), z);  // a Fibonacci spiral on the sphere
+      for (double R = opt.keep + 0.05; R <= lim; R += 0.25) {
+        const V3 x = pt + dir * R;
+        if (art.distance(x, opt.keep + 1) < opt.keep + 0.05 || sh.blocked(x)) continue;
+        f.push_back({R, x});
+        break;
+      }
+    }
+    std::sort(f.begin(), f.end(), [](auto& a, auto& b) { return a.first < b.first; });
+    return f;
+  };
+  std::vector<uint32_t> near;
   for (const V3& pt : points) {
     S.points++;
-    // the grid nodes within reach of the point that lie on the half's segments, nearest first
+    // where a feeler may start, nearest first: the grid nodes within reach of the point that lie
+    // on the half's segments, and places on the segments themselves (the foot of the point on
+    // each, and either side of it) at least stub from their ends: a T-junction, which solidify
+    // joins as a crossing
     std::vector<std::pair<double, V3>> cand;
     const int r = int(std::ceil(opt.within / opt.h));
     V3 g = (pt - opt.box.min) / opt.h;
     const int ci = int(std::lround(g.x)), cj = int(std::lround(g.y)), ck = int(std::lround(g.z));
+    auto consider = [&](V3 q) {
+      const double dq = norm(q - pt);
+      if (dq <= opt.within && dq >= opt.keep) cand.push_back({dq, q});
+    };
     for (int i = ci - r; i <= ci + r; i++)
       for (int j = cj - r; j <= cj + r; j++)
         for (int k = ck - r; k <= ck + r; k++) {
           V3 q = opt.box.min + V3(i, j, k) * opt.h;
-          double dq = norm(q - pt);
-          if (dq > opt.within || dq < opt.keep) continue;
-          if (grid.distance(q, 2 * tol) > tol) continue;
-          cand.push_back({dq, q});
+          if (norm(q - pt) <= opt.within && grid.distance(q, 2 * tol) <= tol) consider(q);
         }
+    grid.near(pt, opt.within, near);
+    for (uint32_t si : near) {
+      const Seg& sg = segs[si];
+      const V3 d = sg.b - sg.a;
+      const double L = norm(d);
+      if (!(L > 2 * stub)) continue;
+      const double foot = std::clamp(dot(pt - sg.a, d) / L, stub, L - stub);
+      for (double off : {0.0, -0.5 * opt.h, 0.5 * opt.h})
+        if (foot + off >= stub && foot + off <= L - stub) consider(sg.a + d * ((foot + off) / L));
+    }
     if (cand.empty()) {
       S.noNode++;
       continue;
     }
     std::sort(cand.begin(), cand.end(), [](auto& a, auto& b) { return a.first < b.first; });
-    bool made = false, undercut = false;
-    // the point itself, and with a pull, places beside it half a reach across the pull: a point
-    // under an overhang is reached from beside the overhang's shadow, not from under it
+    bool undercut = false, made = false, have = false;
+    Seg best{};
+    double bestD = opt.goal;  // failing one within reach: the feeler that comes nearest the point, within goal
+    // towards targets from the nearest starts, until one ends within reach
+    auto tryTargets = [&](const std::vector<V3>& targets) {
+      for (size_t c = 0; c < cand.size() && c < 32 && !made; c++) {
+        const V3 q = cand[c].second;
+        for (size_t k = 0; k < targets.size() && !made; k++) {
+          const V3 T = targets[k];
+          const double L = norm(T - q);
+          if (!(L > 0)) continue;
+          // walk towards the target while the axis keeps its distance from the artefact
+          double t = 0;
+          while (t + 0.25 <= L && art.distance(q + (T - q) * ((t + 0.25) / L), opt.keep + 1) >= opt.keep + 0.05)
+            t += 0.25;
+          if (t < stub) continue;
+          if (opt.pull) {
+            // and while the half can still come off it: demoulding would cut the rest (sampled at
+            // half the shadow's cell, one cell kept back)
+            const double step = 0.5 * opt.pull->cell();
+            double w = 0;
+            while (w + step <= t && !opt.pull->blocked(q + (T - q) * ((w + step) / L))) w += step;
+            if (w < t) {
+              w = std::max(0.0, w - 2 * step);
+              if (w < stub || norm(q + (T - q) * (w / L) - pt) > opt.reach) undercut = true;
+              if (w < stub) continue;
+              t = w;
+            }
+          }
+          const V3 e = q + (T - q) * (t / L);
+          const bool reaches = norm(e - pt) <= opt.reach;
+          const double de = segDist(pt, {q, e, 0, 0});
+          if (!reaches && !(de < bestD)) continue;
+          if (!clashFree(q, e)) continue;
+          best = {q, e, opt.radius, opt.radius};
+          have = true;
+          made = reaches;
+          bestD = de;
+        }
+      }
+    };
+    // the point itself, and with a pull, places beside it half a reach and a reach across the
+    // pull: a point under an overhang is reached from beside the overhang's shadow, not from under it
     std::vector<V3> targets{pt};
     if (opt.pull) {
       V3 u, v;
       perpendicularFrame(opt.pull->dir(), u, v);
-      for (V3 w : {u, -u, v, -v}) targets.push_back(pt + w * (0.5 * opt.reach));
+      for (double f : {0.5, 1.0})
+        for (V3 w : {u, -u, v, -v}) targets.push_back(pt + w * (f * opt.reach));
     }
-    for (size_t c = 0; c < cand.size() && c < 24 && !made; c++) {
-      const V3 q = cand[c].second;
-      for (size_t k = 0; k < targets.size() && !made; k++) {
-        const V3 T = targets[k];
-        const double L = norm(T - q);
-        if (!(L > 0)) continue;
-        // walk towards the target while the axis keeps its distance from the artefact
-        double t = 0;
-        while (t + 0.25 <= L && art.distance(q + (T - q) * ((t + 0.25) / L), opt.keep + 1) >= opt.keep + 0.05)
-          t += 0.25;
-        if (t < 4 * opt.radius) continue;
-        if (norm(q + (T - q) * (t / L) - pt) > opt.reach) continue;
-        if (opt.pull) {
-          // and while the half can still come off it: demoulding would cut the rest (sampled at
-          // half the shadow's cell, one cell kept back)
-          const double step = 0.5 * opt.pull->cell();
-          double w = 0;
-          while (w + step <= t && !opt.pull->blocked(q + (T - q) * ((w + step) / L))) w += step;
-          if (w < t) {
-            w = std::max(0.0, w - 2 * step);
-            if (w < 4 * opt.radius || norm(q + (T - q) * (w / L) - pt) > opt.reach) {
-              undercut = true;
-              continue;
-            }
-            t = w;
-          }
-        }
-        const V3 e = q + (T - q) * (t / L);
-        if (!clashFree(q, e)) continue;
-        out.push_back({q, e, opt.radius, opt.radius});
-        made = true;
-        S.added++;
+    tryTargets(targets);
+    std::vector<std::pair<double, V3>> own;
+    if (!made && opt.pull) {
+      // then the nearest places from which the half could still come off (a few, apart)
+      own = freePlaces(pt, *opt.pull, limit);
+      targets.clear();
+      for (auto& [R, x] : own) {
+        bool apartAll = true;
+        for (const V3& y : targets) apartAll = apartAll && norm(x - y) > 2;
+        if (apartAll) targets.push_back(x);
+        if (targets.size() >= 6) break;
       }
+      tryTargets(targets);
     }
-    if (!made) S.blocked++;
-    if (!made && undercut) S.undercut++;
+    if (have) {
+      out.push_back(best);
+      S.added++;
+      if (!made) S.near++;
+      continue;
+    }
+    S.blocked++;
+    if (undercut) S.undercut++;
+    if (opt.pull && opt.other && own.empty()) {
+      // no place within the limit lets this half come off: one may let the other (across the
+      // plane from the point), or none (enclosed)
+      if (freePlaces(pt, *opt.other, limit).empty())
+        S.enclosed++;
+      else
+        S.across++;
+    }
   }
   return out;
 }

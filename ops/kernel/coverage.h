@@ -15,6 +15,8 @@ class SegmentGrid {
   SegmentGrid(const Lines& segs, double cell);
   // The distance from p to the nearest segment's centre line; maxDist when none is nearer.
   double distance(V3 p, double maxDist) const;
+  // The indices of the segments within r of p, in order.
+  void near(V3 p, double r, std::vector<uint32_t>& out) const;
   bool empty() const { return segs_.empty(); }
 
  private:
@@ -52,25 +54,34 @@ struct FeelerOptions {
   double radius = 0;                   // strut radius (the clash test keeps 2 radius + 0.2 mm between axes)
   double reach = 0;                    // a feeler must end within this of its point (it then supports it)
   double within = 0;                   // look for nodes within this of the point
+  double goal = 0;                     // when no feeler ends within reach: one whose axis comes within goal of the
+                                       // point (the nearest such) will do
   const class Shadow* pull = nullptr;  // when set, the half's demoulding shadow (see demould): a
                                        // feeler ends before the first place the artefact's way out sweeps through
+  const class Shadow* other = nullptr;  // with pull, the other half's (the opposite way), to say why a point is left
 };
 
 struct FeelerStats {
   size_t points = 0;    // points asked for
   size_t added = 0;     // feelers made
+  size_t near = 0;      // of those, feelers that end farther than reach but come within goal of their point
   size_t noNode = 0;    // points with no node of the half near enough
   size_t blocked = 0;   // points every candidate feeler of which met the artefact, ended too far, or clashed
   size_t undercut = 0;  // of those, points that a candidate would have reached but for the half's
                         // way off (the demoulding shadow): an undercut for that half
+  // with opt.other, of the blocked points those with no place within goal (keep off the
+  // artefact) from which this half could come off, but one from which the other could: it could
+  // hold them were they on its side of the parting plane (across); and those with neither (enclosed)
+  size_t across = 0, enclosed = 0;
 };
 
 // Extra struts for points of the artefact far from any strut ("feelers"): for each point, from
-// the nearest node of segs (a grid point on a segment) whose straight way towards the point
-// stays keep from the artefact up to within reach of the point, and passes no other strut
-// nearer than 2 radius + 0.2 mm beyond 4 radius from the node (so no shells overlap). Each is
-// cut where it would come nearer than keep, and with opt.pull where demoulding would cut it. Returns the feelers only
-// (segments at opt.radius).
+// the nearest start (a grid node on segs, or a place on a segment, a T-junction) whose straight
+// way towards the point stays keep from the artefact up to within reach of the point, and passes
+// no strut and no other feeler nearer than 2 radius + 0.2 mm beyond 4 radius from its start (so
+// no shells overlap). Each is cut where it would come nearer than keep, and with opt.pull where
+// demoulding would cut it. Failing one within reach, the feeler whose axis comes nearest the
+// point, if within opt.goal. Returns the feelers only (segments at opt.radius).
 Lines feelers(const Lines& segs, const Scene& artefact, const std::vector<V3>& points, const FeelerOptions& opt,
               FeelerStats* stats = nullptr);
 

@@ -330,8 +330,8 @@
      /both :below :above joinlines :mesh :copt coverage >> !before
   radius clearance add !d
   % each half's feelers end where its way off would cut them (demould, as after them)
-  << /lo :lo /hi :hi /step :h /keep :d /radius radius /reach :reach /within :c 2 mul /pull [ :solid :n neg :d ] >> !bopt
-  << /lo :lo /hi :hi /step :h /keep :d /radius radius /reach :reach /within :c 2 mul /pull [ :solid :n :d ] >> !aopt
+  << /lo :lo /hi :hi /step :h /keep :d /radius radius /reach :reach /within :c 2 mul /goal :c /pull [ :solid :n neg :d ] >> !bopt
+  << /lo :lo /hi :hi /step :h /keep :d /radius radius /reach :reach /within :c 2 mul /goal :c /pull [ :solid :n :d ] >> !aopt
   [ ] !rounds  0 !added
   0 1 2 { pop
     % face centres a little nearer than a cell too: a vertex of theirs may lie past it
@@ -349,19 +349,26 @@
   } for
   << /base :below :mesh :copt coverage /summit :above :mesh :copt coverage
      /both :below :above joinlines :mesh :copt coverage >> !after
-  % the places still farther than a cell, and of them those that are undercuts: a feeler would
-  % reach them but for the half's way off the artefact
+  % the places still farther than a cell, and why: undercuts (a feeler would reach them but for
+  % the half's way off the artefact); of the places left, those where a strut end beside them
+  % would let only the other half come off (across the plane from it) or neither half (enclosed)
   :below :above joinlines :mesh << /limit :c /most 64 /solid :solid >> unsupported !left
-  [ :left { dup :p sub :n dot 0 lt { } { pop } ifelse } forall ] :below :mesh 3 -1 roll :bopt feelers exch pop /undercut get
-  [ :left { dup :p sub :n dot 0 lt { pop } if } forall ] :above :mesh 3 -1 roll :aopt feelers exch pop /undercut get add !under
+  [ :left { dup :p sub :n dot 0 lt { } { pop } ifelse } forall ] :below :mesh 3 -1 roll :bopt feelers exch pop !bl
+  [ :left { dup :p sub :n dot 0 lt { pop } if } forall ] :above :mesh 3 -1 roll :aopt feelers exch pop !al
+  :bl /undercut get :al /undercut get add !under
+  :bl /across get :al /across get add !across
+  :bl /enclosed get :al /enclosed get add !enclosed
   :after /both get /max_mm get :c le { null } {
     "after " :rounds length 0 fixed concat " rounds of feelers, " concat :after /both get /max_mm get 1 fixed concat
-    " mm of the artefact's surface lie farther than a cell from every strut, at " concat :left length 0 fixed concat " places; " concat
-    :under 0 fixed concat " of them are undercuts: a strut there would stand in the way as the half comes off (the parting plane's side of them must lift across them), the others have no node of the half with a straight way to them that keeps the clearance and stays clear of other struts (a deep hollow)" concat
+    " mm of the artefact's surface lie farther than a cell from every strut, at " concat :left length 0 fixed concat
+    " places (at most 64 are counted); " concat
+    :enclosed 0 fixed concat " of them are enclosed: a strut beside them would stand in the way of both halves coming off (a hollow's inside or a part's side facing another part, seen along the split); " concat
+    :across 0 fixed concat " could be held by the other half, but lie on this half's side of the parting plane (another plane may reach them: -D split_at=auto); " concat
+    "the others have no strut or node of the half with a straight way to them that keeps the clearance, lets the half come off and stays clear of other struts" concat
   } ifelse !why
   :below :above
   << /reach_mm :reach /cell_mm :c /rule "distance from the artefact's vertices and face centres to the nearest strut's centre line; share: the area of faces whose centre is within reach_mm"
-     /before :before /after :after /feelers_added :added /rounds :rounds /places_left :left length /undercuts :under /why :why >>
+     /before :before /after :after /feelers_added :added /rounds :rounds /places_left :left length /undercuts :under /across :across /enclosed :enclosed /why :why >>
 } def
 
 % below above mesh solid reach c pack_bands -> parts...: the artefact for the GLB in four parts
