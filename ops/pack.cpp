@@ -267,7 +267,7 @@ void op_unsupported(Interp& I) {
 }
 
 // lines artefact [p ...] options feelers → lines info: struts from the half's nodes towards the
-// points (options /lo /hi /step /keep /radius /reach /within, /goal /pull); see gk::feelers.
+// points (options /lo /hi /step /keep /radius /reach /within, /goal /pull /side); see gk::feelers.
 void op_feelers(Interp& I) {
   const Value& o = I.top();
   const char* what = "feelers";
@@ -292,6 +292,17 @@ void op_feelers(Interp& I) {
     if (!(d > 0) || !std::isfinite(d)) raise(Err::rangecheck, "feelers: /pull's d must be a positive number of mm");
     opt.pull = &shadowOf(I, pu->elems()[0], gk::normalized(toV3(pu->elems()[1])), d);
     opt.other = &shadowOf(I, pu->elems()[0], -gk::normalized(toV3(pu->elems()[1])), d);
+  }
+  if (const Value* sd = o.dict()->findName(intern("side"))) {
+    // [point normal]: the half lies where dot(x - point, normal) <= 0
+    if (sd->type != T::Array || sd->len != 2 || sd->elems()[0].type != T::Vec3 || sd->elems()[1].type != T::Vec3)
+      raise(Err::typecheck, "feelers: /side must be [point normal]");
+    opt.sided = true;
+    opt.sidePoint = toV3(sd->elems()[0]);
+    opt.sideNormal = toV3(sd->elems()[1]);
+    if (!(gk::norm(opt.sideNormal) > 0) || !std::isfinite(gk::norm(opt.sideNormal)))
+      raise(Err::rangecheck, "feelers: /side's normal must be a non-zero vector");
+    opt.sideNormal = gk::normalized(opt.sideNormal);
   }
   const gk::Scene& sc = sceneOf(I, I.top(2));
   const gk::Lines& l = linesOf(I.top(3))->lines;
@@ -368,7 +379,8 @@ GML_TABLE(packOps, "packaging",
   {"feelers", "lines artefact [p ...] options → lines info",
    "Extra struts from the half's nodes towards unsupported points, stopping radius + clearance off the artefact, "
      "clear of other struts (options /lo /hi /step /keep /radius /reach /within, /goal: failing one within reach, one "
-     "whose axis comes within goal of the point; /pull [solid dir d] to end them where demould would cut them).",
+     "whose axis comes within goal of the point; /pull [solid dir d] to end them where demould would cut them; /side "
+     "[point normal] to keep them where dot(x - point, normal) <= 0).",
    op_feelers, 4, 2, {tm::LINES, tm::MESH, tm::ARR, tm::DICT}, Cost::Heavy},
   {"bedsize", "string → [x y z]", "A printer's bed given as 250x210x210 (mm): three positive sizes.", op_bedsize, 1, 1,
    {tm::STR}, Cost::Call},

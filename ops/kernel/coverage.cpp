@@ -199,9 +199,12 @@ Lines feelers(const Lines& segs, const Scene& art, const std::vector<V3>& points
     return true;
   };
   const double limit = opt.goal > 0 ? opt.goal : opt.reach;
+  auto side = [&](V3 x) { return opt.sided ? dot(x - opt.sidePoint, opt.sideNormal) : -1e300; };
+  const double sideKeep = opt.radius + 0.05;
   // the places nearest pt within lim (keep off the artefact, one on each of 200 directions)
-  // from which shadow's half could come off, nearest first
-  auto freePlaces = [&](V3 pt, const Shadow& sh, double lim) {
+  // from which shadow's half could come off, nearest first: on the half's side of the plane
+  // (sgn -1), or on the other side (+1)
+  auto freePlaces = [&](V3 pt, const Shadow& sh, double lim, int sgn) {
     std::vector<std::pair<double, V3>> f;
     constexpr int kDirs = 200;
     for (int a = 0; a < kDirs; a++) {
@@ -209,7 +212,7 @@ Lines feelers(const Lines& segs, const Scene& art, const std::vector<V3>& points
       const V3 dir(rr * std::cos(phi), rr * std::sin(phi), z);  // a Fibonacci spiral on the sphere
       for (double R = opt.keep + 0.05; R <= lim; R += 0.25) {
         const V3 x = pt + dir * R;
-        if (art.distance(x, opt.keep + 1) < opt.keep + 0.05 || sh.blocked(x)) continue;
+        if (sgn * side(x) < sideKeep || art.distance(x, opt.keep + 1) < opt.keep + 0.05 || sh.blocked(x)) continue;
         f.push_back({R, x});
         break;
       }
@@ -217,7 +220,7 @@ Lines feelers(const Lines& segs, const Scene& art, const std::vector<V3>& points
     std::sort(f.begin(), f.end(), [](auto& a, auto& b) { return a.first < b.first; });
     return f;
   };
-  std::vector<uint32_t> near;
+  std::vector<uint32_t> near, around;
   for (const V3& pt : points) {
     S.points++;
     // where a feeler may start, nearest first: the grid nodes within reach of the point that lie
@@ -228,9 +231,19 @@ Lines feelers(const Lines& segs, const Scene& art, const std::vector<V3>& points
     const int r = int(std::ceil(opt.within / opt.h));
     V3 g = (pt - opt.box.min) / opt.h;
     const int ci = int(std::lround(g.x)), cj = int(std::lround(g.y)), ck = int(std::lround(g.z));
-    auto consider = [&](V3 q) {
+    // a start keeps stub from other feelers' starts but for the same one, and a T-junction as far
+    // from any other strut: nearer, solidify hulls the junctions into one, and chains of them
+    // grew 11 to 14 mm hulls (the mug stood up, T-junctions 0.06 to 1.8 mm from other struts)
+    auto consider = [&](V3 q, long host = -1) {
       const double dq = norm(q - pt);
-      if (dq <= opt.within && dq >= opt.keep) cand.push_back({dq, q});
+      if (dq > opt.within || dq < opt.keep) return;
+      for (const Seg& f : out)
+        if (norm(f.a - q) > tol && norm(f.a - q) < stub) return;
+      if (host >= 0) {
+        grid.near(q, stub, around);
+        if (around.size() != 1 || long(around[0]) != host) return;
+      }
+      cand.push_back({dq, q});
     };
     for (int i = ci - r; i <= ci + r; i++)
       for (int j = cj - r; j <= cj + r; j++)
@@ -245,8 +258,8 @@ Lines feelers(const Lines& segs, const Scene& art, const std::vector<V3>& points
       const double L = norm(d);
       if (!(L > 2 * stub)) continue;
       const double foot = std::clamp(dot(pt - sg.a, d) / L, stub, L - stub);
-      for (double off : {0.0, -0.5 * opt.h, 0.5 * opt.h})
-        if (foot + off >= stub && foot + off <= L - stub) consider(sg.a + d * ((foot + off) / L));
+      for (double off : {0.0, -0.25 * opt.h, 0.25 * opt.h, -0.5 * opt.h, 0.5 * opt.h, -opt.h, opt.h})
+        if (foot + off >= stub && foot + off <= L - stub) consider(sg.a + d * ((foot + off) / L), long(si));
     }
     if (cand.empty()) {
       S.noNode++;
@@ -266,7 +279,8 @@ Lines feelers(const Lines& segs, const Scene& art, const std::vector<V3>& points
           if (!(L > 0)) continue;
           // walk towards the target while the axis keeps its distance from the artefact
           double t = 0;
-          while (t + 0.25 <= L && art.distance(q + (T - q) * ((t + 0.25) / L), opt.keep + 1) >= opt.keep + 0.05)
+          while (t + 0.25 <= L && art.distance(q + (T - q) * ((t + 0.25) / L), opt.keep + 1) >= opt.keep + 0.05 &&
+                 side(q + (T - q) * ((t + 0.25) / L)) <= -sideKeep)
             t += 0.25;
           if (t < stub) continue;
           if (opt.pull) {
@@ -307,7 +321,7 @@ Lines feelers(const Lines& segs, const Scene& art, const std::vector<V3>& points
     std::vector<std::pair<double, V3>> own;
     if (!made && opt.pull) {
       // then the nearest places from which the half could still come off (a few, apart)
-      own = freePlaces(pt, *opt.pull, limit);
+      own = freePlaces(pt, *opt.pull, limit, -1);
       targets.clear();
       for (auto& [R, x] : own) {
         bool apartAll = true;
@@ -325,13 +339,16 @@ Lines feelers(const Lines& segs, const Scene& art, const std::vector<V3>& points
     }
     S.blocked++;
     if (undercut) S.undercut++;
-    if (opt.pull && opt.other && own.empty()) {
-      // no place within the limit lets this half come off: one may let the other (across the
-      // plane from the point), or none (enclosed)
-      if (freePlaces(pt, *opt.other, limit).empty())
-        S.enclosed++;
-      else
-        S.across++;
+    if (opt.pull && opt.other) {
+      // no feeler: is there a place within the limit from which this half could come off, on its
+      // side of the plane, or the other half, on the other side (across: either half, on the
+      // wrong side), or none (enclosed)?
+      const bool here = !own.empty() || !freePlaces(pt, *opt.other, limit, 1).empty();
+      const bool there =
+          !here && opt.sided &&
+          (!freePlaces(pt, *opt.pull, limit, 1).empty() || !freePlaces(pt, *opt.other, limit, -1).empty());
+      if (!here && there) S.across++;
+      if (!here && !there) S.enclosed++;
     }
   }
   return out;

@@ -48,17 +48,20 @@ Coverage coverage(const Lines& segs, const Mesh& mesh, double reach, double cap,
                   double offset = 0);
 
 struct FeelerOptions {
-  Box box;                             // the lattice's grid: box.min + h * (i, j, k)
-  double h = 0;                        // its step
-  double keep = 0;                     // radius + clearance: how near the artefact a centre line may come
-  double radius = 0;                   // strut radius (the clash test keeps 2 radius + 0.2 mm between axes)
-  double reach = 0;                    // a feeler must end within this of its point (it then supports it)
-  double within = 0;                   // look for nodes within this of the point
-  double goal = 0;                     // when no feeler ends within reach: one whose axis comes within goal of the
-                                       // point (the nearest such) will do
-  const class Shadow* pull = nullptr;  // when set, the half's demoulding shadow (see demould): a
-                                       // feeler ends before the first place the artefact's way out sweeps through
+  Box box;                              // the lattice's grid: box.min + h * (i, j, k)
+  double h = 0;                         // its step
+  double keep = 0;                      // radius + clearance: how near the artefact a centre line may come
+  double radius = 0;                    // strut radius (the clash test keeps 2 radius + 0.2 mm between axes)
+  double reach = 0;                     // a feeler must end within this of its point (it then supports it)
+  double within = 0;                    // look for nodes within this of the point
+  double goal = 0;                      // when no feeler ends within reach: one whose axis comes within goal of the
+                                        // point (the nearest such) will do
+  const class Shadow* pull = nullptr;   // when set, the half's demoulding shadow (see demould): a
+                                        // feeler ends before the first place the artefact's way out sweeps through
   const class Shadow* other = nullptr;  // with pull, the other half's (the opposite way), to say why a point is left
+  bool sided = false;                   // when set, the half lies where dot(x - sidePoint, sideNormal) <= 0 (the
+  V3 sidePoint, sideNormal;             // parting plane): feelers keep radius + 0.05 off it, free places count
+                                        // for this half on that side only, for the other half on the other
 };
 
 struct FeelerStats {
@@ -69,9 +72,10 @@ struct FeelerStats {
   size_t blocked = 0;   // points every candidate feeler of which met the artefact, ended too far, or clashed
   size_t undercut = 0;  // of those, points that a candidate would have reached but for the half's
                         // way off (the demoulding shadow): an undercut for that half
-  // with opt.other, of the blocked points those with no place within goal (keep off the
-  // artefact) from which this half could come off, but one from which the other could: it could
-  // hold them were they on its side of the parting plane (across); and those with neither (enclosed)
+  // with opt.other, of the blocked points: those with no place within goal (keep off the
+  // artefact, on the half's side) from which either half could come off (enclosed), and those
+  // with such places only on the wrong side of the parting plane for their half (across: another
+  // plane may let a half hold them); the rest have a place but no straight way to it
   size_t across = 0, enclosed = 0;
 };
 

@@ -320,38 +320,52 @@
 % below above mesh solid p n lo hi h c reach pack_support -> below' above' info: the coverage of
 % the artefact's surface by each half's struts (the share within reach, the largest distance to
 % a strut's axis), then, while some of it lies farther than a cell from every strut of both
-% halves, feelers: struts from the nearest nodes towards those places (at most three rounds of
-% up to 64 places each), demoulded as the halves were and kept only where they stay joined to
-% the frame. The report says how far it got, and why not further.
+% halves, feelers: struts from the nearest nodes or struts towards those places (at most three
+% rounds of up to 64 places each, first from the half on the place's side of the plane, then
+% from the other), demoulded as the halves were and kept only where they stay joined to the
+% frame. The report says how far it got, and why not further.
 /pack_support {
   usereg !reach !c !h !hi !lo !n !p !solid !mesh !above !below
   << /reach :reach /cap :c 4 mul /solid :solid >> !copt
   << /base :below :mesh :copt coverage /summit :above :mesh :copt coverage
      /both :below :above joinlines :mesh :copt coverage >> !before
   radius clearance add !d
-  % each half's feelers end where its way off would cut them (demould, as after them)
-  << /lo :lo /hi :hi /step :h /keep :d /radius radius /reach :reach /within :c 2 mul /goal :c /pull [ :solid :n neg :d ] >> !bopt
-  << /lo :lo /hi :hi /step :h /keep :d /radius radius /reach :reach /within :c 2 mul /goal :c /pull [ :solid :n :d ] >> !aopt
-  [ ] !rounds  0 !added
-  0 1 2 { pop
-    % face centres a little nearer than a cell too: a vertex of theirs may lie past it
-    :below :above joinlines :mesh << /limit :c 0.9 mul /most 64 /solid :solid >> unsupported !pts
-    :pts length 0 eq { exit } if
-    [ :pts { dup :p sub :n dot 0 lt { } { pop } ifelse } forall ] !bpts
-    [ :pts { dup :p sub :n dot 0 lt { pop } if } forall ] !apts
+  % each half's feelers end where its way off would cut them (demould, as after them), and stay
+  % on its side of the parting plane
+  << /lo :lo /hi :hi /step :h /keep :d /radius radius /reach :reach /within :c 2 mul /goal :c /pull [ :solid :n neg :d ]
+     /side [ :p :n ] >> !bopt
+  << /lo :lo /hi :hi /step :h /keep :d /radius radius /reach :reach /within :c 2 mul /goal :c /pull [ :solid :n :d ]
+     /side [ :p :n neg ] >> !aopt
+  % pts swap feel -> info: feelers towards the places, each from the half on its side of the plane
+  % (with swap from the other half: a place its own half cannot hold), demoulded as the halves
+  % were and kept where they stay joined to the frame
+  { !swap !pts
+    [ :pts { dup :p sub :n dot 0 lt :swap xor { } { pop } ifelse } forall ] !bpts
+    [ :pts { dup :p sub :n dot 0 lt :swap xor { pop } if } forall ] !apts
     :below :mesh :bpts :bopt feelers !binfo :solid :n neg :d demould pop !bf
     :above :mesh :apts :aopt feelers !ainfo :solid :n :d demould pop !af
     :below :bf joinlines :lo :hi keepconnected pop pop !below
     :above :af joinlines :lo :hi keepconnected pop pop !above
-    :rounds [ << /places :pts length /base :binfo /summit :ainfo /kept :bf length :af length add >> ] concat !rounds
     :added :bf length :af length add add !added
-    :bf length :af length add 0 eq { exit } if
+    << /places :pts length /base :binfo /summit :ainfo /kept :bf length :af length add >>
+  } !feel
+  % face centres a little nearer than a cell too: a vertex of theirs may lie past it
+  { :below :above joinlines :mesh << /limit :c 0.9 mul /most 64 /solid :solid >> unsupported } !far
+  [ ] !rounds  0 !added
+  0 1 2 { pop
+    :far !pts
+    :pts length 0 eq { exit } if
+    :pts false :feel !own
+    :far true :feel !other
+    :rounds [ :own dup /other :other put ] concat !rounds
+    :own /kept get :other /kept get add 0 eq { exit } if
   } for
   << /base :below :mesh :copt coverage /summit :above :mesh :copt coverage
      /both :below :above joinlines :mesh :copt coverage >> !after
   % the places still farther than a cell, and why: undercuts (a feeler would reach them but for
-  % the half's way off the artefact); of the places left, those where a strut end beside them
-  % would let only the other half come off (across the plane from it) or neither half (enclosed)
+  % the half's way off the artefact); enclosed (no place within a cell, off the artefact, from
+  % which either half could come off) and across (such places only on the other side of the
+  % parting plane from the half that could come off there)
   :below :above joinlines :mesh << /limit :c /most 64 /solid :solid >> unsupported !left
   [ :left { dup :p sub :n dot 0 lt { } { pop } ifelse } forall ] :below :mesh 3 -1 roll :bopt feelers exch pop !bl
   [ :left { dup :p sub :n dot 0 lt { pop } if } forall ] :above :mesh 3 -1 roll :aopt feelers exch pop !al
@@ -362,9 +376,9 @@
     "after " :rounds length 0 fixed concat " rounds of feelers, " concat :after /both get /max_mm get 1 fixed concat
     " mm of the artefact's surface lie farther than a cell from every strut, at " concat :left length 0 fixed concat
     " places (at most 64 are counted); " concat
-    :enclosed 0 fixed concat " of them are enclosed: a strut beside them would stand in the way of both halves coming off (a hollow's inside or a part's side facing another part, seen along the split); " concat
-    :across 0 fixed concat " could be held by the other half, but lie on this half's side of the parting plane (another plane may reach them: -D split_at=auto); " concat
-    "the others have no strut or node of the half with a straight way to them that keeps the clearance, lets the half come off and stays clear of other struts" concat
+    :enclosed 0 fixed concat " of them are enclosed: no place within a cell of them, clear of the artefact, would let either half come off past a strut there (a hollow's inside, or a side facing another part, seen along the split); " concat
+    :across 0 fixed concat " could be held only from places across the parting plane from the half that could come off past them (another plane may reach them: -D split_at=auto); " concat
+    "the others have a place a half could hold them from, but no straight feeler from its nodes or struts to it that keeps the clearance and stays clear of other struts" concat
   } ifelse !why
   :below :above
   << /reach_mm :reach /cell_mm :c /rule "distance from the artefact's vertices and face centres to the nearest strut's centre line; share: the area of faces whose centre is within reach_mm"
