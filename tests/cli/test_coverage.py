@@ -1,12 +1,18 @@
-# test_coverage.py: the report's support coverage (issue 21.4) on the amphora, against an outside
-# oracle. Open3D measures, from the place the report names as the worst, the distance to the
-# nearer written half; each strut's surface lies within its radius of its centre line (its
-# polygon's flats within the apothem, r cos(pi/sides)), so that distance plus the apothem can be
-# no more than the report's largest distance to a centre line (max_mm). The oracle proves on its
-# control first that it fails when the report would understate: the same place moved 40 mm off.
-# The report's figures hang together: shares in [0, 1], feelers never make the largest distance
-# larger, and coverage/why is given exactly when the largest distance after them is over a cell
-# (with the places left and the undercuts among them).
+# test_coverage.py: the report's support coverage (issue 21.4) on the amphora, and on the mug
+# when the shared scans are present, against an outside oracle. Open3D measures, from the place
+# the report names as the worst, the distance to the nearer written half; each strut's surface
+# lies within its radius of its centre line (its polygon's flats within the apothem,
+# r cos(pi/sides)), so that distance plus the apothem can be no more than the report's largest
+# distance to a centre line (max_mm). The oracle proves on its control first that it fails when
+# the report would understate: the same place moved 40 mm off.
+# Feelers make it better: on the amphora, whose farthest place lies more than a cell from every
+# strut before them, they bring every place within a cell, and Open3D finds the place that was
+# the farthest before them within a cell of a written half. The report's
+# figures hang together: shares in [0, 1], feelers never make the largest distance larger, and
+# coverage/why is given exactly when the largest distance after them is over a cell (with the
+# places left, and the undercuts, the enclosed places and those across the plane among them).
+# The mug lies on its side: the inner floor of its cup is enclosed (no strut near it would let a
+# half come off), so there the report must say why, and Open3D checks that it does not understate.
 import json
 import os
 import sys
@@ -23,40 +29,94 @@ except Exception:
     o3d = None
 
 dist_ok = check(o3d is not None, "oracle: python3-open3d is importable by %s" % sys.executable) and oracle.prove_distance(check, o3d)
+MUG = os.path.join(ROOT, "..", "shared", "artefacts", "mug.obj")
 
-with tempfile.TemporaryDirectory() as d:
-    rc, so, se = run(["scripts/octet_truss.gml", "-o", d, "-q"], cwd=ROOT, timeout=1200)
-    check(rc == 0, "the amphora frames", so + se)
-    if rc != 0:
-        finish()
-    rep = json.load(open(os.path.join(d, "amphora_report.json")))
+
+def frame(name, args, d):
+    rc, so, se = run(["scripts/octet_truss.gml"] + args + ["-o", d, "-q"], cwd=ROOT, timeout=1200)
+    check(rc == 0, "%s frames" % name, so + se)
+    return json.load(open(os.path.join(d, "%s_report.json" % name))) if rc == 0 else None
+
+
+def halves_scene(d, name):
+    scene = o3d.t.geometry.RaycastingScene()
+    for h in ("base", "summit"):
+        pv, pf = oracle.read_stl(os.path.join(d, "%s_%s.stl" % (name, h)))
+        scene.add_triangles(o3d.core.Tensor(np.asarray(pv, np.float32)), o3d.core.Tensor(np.asarray(pf, np.uint32)))
+    return scene
+
+
+def distance(scene, p):
+    return float(scene.compute_distance(o3d.core.Tensor(np.asarray([p], np.float32))).numpy()[0])
+
+
+def figures(name, rep):
     cov = rep["coverage"]
     cell = cov["cell_mm"]
     for when in ("before", "after"):
         for h in ("base", "summit", "both"):
             c = cov[when][h]
-            check(0 <= c["share"] <= 1 and c["max_mm"] >= 0, "%s feelers, %s: share %.4f, largest distance %.2f mm" % (when, h, c["share"], c["max_mm"]))
+            check(0 <= c["share"] <= 1 and c["max_mm"] >= 0, "%s, %s feelers, %s: share %.4f, largest distance %.2f mm" % (name, when, h, c["share"], c["max_mm"]))
     check(cov["after"]["both"]["max_mm"] <= cov["before"]["both"]["max_mm"] + 1e-9,
-          "feelers do not make the largest distance larger (%.2f -> %.2f mm)" % (cov["before"]["both"]["max_mm"], cov["after"]["both"]["max_mm"]))
+          "%s: feelers do not make the largest distance larger (%.2f -> %.2f mm)" % (name, cov["before"]["both"]["max_mm"], cov["after"]["both"]["max_mm"]))
     over = cov["after"]["both"]["max_mm"] > cell
-    check((cov["why"] is not None) == over and (not over or 0 <= cov["undercuts"] <= cov["places_left"]),
-          "coverage/why is given exactly when the largest distance (%.2f mm) is over a cell (%g mm): %s"
-          % (cov["after"]["both"]["max_mm"], cell, cov["why"]))
+    left = cov["places_left"]
+    check((cov["why"] is not None) == over and (not over or (0 <= cov["undercuts"] <= left and cov["enclosed"] >= 0 and cov["across"] >= 0
+                                                             and cov["enclosed"] + cov["across"] <= left)),
+          "%s: coverage/why is given exactly when the largest distance (%.2f mm) is over a cell (%g mm), with %d places left, %d undercuts, %d enclosed, %d across: %s"
+          % (name, cov["after"]["both"]["max_mm"], cell, left, cov["undercuts"], cov["enclosed"], cov["across"], cov["why"]))
+    return cov, cell
+
+
+def worst_place(name, rep, d, scene):
+    # the place the report names as the worst: Open3D's distance from it to the nearer half is
+    # no more than the report's largest distance (each centre line lies in its solid; past a
+    # feeler's capped end the apothem cannot be taken off), and no less than it, with the
+    # apothem, by more than the largest pad or node hull reaches past a strut (a cell)
+    cov = rep["coverage"]
+    cell = cov["cell_mm"]
+    r = rep["parameters"]["radius"] * np.cos(np.pi / rep["parameters"]["sides"])
+    top = cov["after"]["both"]["max_mm"]
+    worst = np.asarray(cov["after"]["both"]["worst"], np.float32)
+    near = distance(scene, worst)
+    moved = distance(scene, worst + np.float32(40))
+    if check(moved > top + 1, "%s: oracle control: the worst place moved 40 mm off lies %.2f mm from the halves, more than the report's %.2f" % (name, moved, top)):
+        check(top - cell <= near + r and near <= top + 1e-3,
+              "%s, Open3D: the report's worst place lies %.2f mm from a half's surface, no more than its %.2f mm, less by under a cell with the apothem (%.2f)" % (name, near, top, r))
+
+
+
+with tempfile.TemporaryDirectory() as d:
+    rep = frame("amphora", [], d)
+    if rep is None:
+        finish()
+    cov, cell = figures("amphora", rep)
+    before, after = cov["before"]["both"]["max_mm"], cov["after"]["both"]["max_mm"]
+    # the improvement: the amphora's farthest place lies past a cell before feelers, within one after
+    check(before > cell, "amphora: before feelers its farthest place lies past a cell (%.2f > %g mm), so feelers have work" % (before, cell))
+    check(after <= cell and cov["feelers_added"] > 0 and cov["places_left"] == 0,
+          "amphora: %d feelers bring every place within a cell (%.2f -> %.2f mm, %d places left)" % (cov["feelers_added"], before, after, cov["places_left"]))
+    check(cov["after"]["both"]["share"] >= cov["before"]["both"]["share"] - 1e-9,
+          "amphora: feelers do not lower the share within reach (%.4f -> %.4f)" % (cov["before"]["both"]["share"], cov["after"]["both"]["share"]))
     if dist_ok:
-        # the place the report names as the worst: Open3D's distance from it to the nearer half,
-        # plus the strut's apothem, is no more than the report's largest distance (each strut's
-        # surface lies within its radius of its centre line), and no less than it by more than
-        # the largest pad or node hull reaches past a strut (a cell)
-        scene = o3d.t.geometry.RaycastingScene()
-        for h in ("base", "summit"):
-            pv, pf = oracle.read_stl(os.path.join(d, "amphora_%s.stl" % h))
-            scene.add_triangles(o3d.core.Tensor(np.asarray(pv, np.float32)), o3d.core.Tensor(np.asarray(pf, np.uint32)))
-        r = rep["parameters"]["radius"] * np.cos(np.pi / rep["parameters"]["sides"])
-        top = cov["after"]["both"]["max_mm"]
-        worst = np.asarray([cov["after"]["both"]["worst"]], np.float32)
-        near = float(scene.compute_distance(o3d.core.Tensor(worst)).numpy()[0]) + r
-        moved = float(scene.compute_distance(o3d.core.Tensor(worst + np.float32(40))).numpy()[0]) + r
-        if check(moved > top + 1, "oracle control: the worst place moved 40 mm off lies %.2f mm from the halves, more than the report's %.2f" % (moved, top)):
-            check(top - cell <= near <= top + 1e-3,
-                  "Open3D: the report's worst place lies %.2f mm from a half's surface + radius, within a cell below its %.2f mm" % (near, top))
+        scene = halves_scene(d, "amphora")
+        worst_place("amphora", rep, d, scene)
+        # the place that was the farthest before feelers: now within a cell of a written half
+        # (Open3D), as it must be when it lies within a cell of a strut's centre line
+        was = np.asarray(cov["before"]["both"]["worst"], np.float32)
+        near = distance(scene, was)
+        check(near <= cell + 1e-3, "amphora, Open3D: the place farthest before feelers (%.2f mm) now lies %.2f mm from a half's surface, within a cell" % (before, near))
+
+if os.path.exists(MUG):
+    with tempfile.TemporaryDirectory() as d:
+        rep = frame("mug", [MUG, "-D", "units=cm"], d)
+        if rep is not None:
+            cov, cell = figures("mug", rep)
+            if cov["after"]["both"]["max_mm"] > cell:
+                check(cov["enclosed"] + cov["across"] > 0 and "enclosed" in cov["why"],
+                      "mug: the places left past a cell are said to be enclosed or across the plane (%d, %d of %d)" % (cov["enclosed"], cov["across"], cov["places_left"]))
+            if dist_ok:
+                worst_place("mug", rep, d, halves_scene(d, "mug"))
+else:
+    print("skip: the mug (../shared/artefacts/mug.obj) is absent")
 finish()
