@@ -130,15 +130,18 @@ if(NOT Python3_FOUND)
 endif()
 if(Python3_FOUND)
 
-# Golden scripts: one ctest case per file, checked by tests/run_golden.py.
-file(GLOB_RECURSE GOLDEN_SCRIPTS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/tests/scripts
-     ${PROJECT_SOURCE_DIR}/tests/scripts/*.gml)
-foreach(script ${GOLDEN_SCRIPTS})
-  string(REGEX REPLACE "\\.gml$" "" case ${script})
-  add_test(NAME golden/${case}
-           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/run_golden.py
-                   $<TARGET_FILE:gmlrun> ${PROJECT_SOURCE_DIR}/tests/scripts/${script})
-endforeach()
+# One ctest case per .gml file below dir, named family/<path without .gml>, run by the Python
+# script runner with gmlrun and the file.
+function(add_gml_cases family runner dir)
+  file(GLOB_RECURSE scripts CONFIGURE_DEPENDS RELATIVE ${dir} ${dir}/*.gml)
+  foreach(script ${scripts})
+    string(REGEX REPLACE "\\.gml$" "" case ${script})
+    add_test(NAME ${family}/${case} COMMAND ${Python3_EXECUTABLE} ${runner} $<TARGET_FILE:gmlrun> ${dir}/${script})
+  endforeach()
+endfunction()
+
+# Golden scripts, checked by tests/run_golden.py.
+add_gml_cases(golden ${PROJECT_SOURCE_DIR}/tests/run_golden.py ${PROJECT_SOURCE_DIR}/tests/scripts)
 
 # Every operator and every error name has a golden case (run_golden.py --coverage).
 add_test(NAME golden/coverage
@@ -147,13 +150,7 @@ add_test(NAME golden/coverage
 
 # Differential tests against Ghostscript: one case per program.
 find_program(GHOSTSCRIPT gs)
-file(GLOB DIFF_PROGRAMS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/tests/diff ${PROJECT_SOURCE_DIR}/tests/diff/*.gml)
-foreach(prog ${DIFF_PROGRAMS})
-  string(REGEX REPLACE "\\.gml$" "" case ${prog})
-  add_test(NAME diff/${case}
-           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/run_diff.py
-                   $<TARGET_FILE:gmlrun> ${PROJECT_SOURCE_DIR}/tests/diff/${prog})
-endforeach()
+add_gml_cases(diff ${PROJECT_SOURCE_DIR}/tests/run_diff.py ${PROJECT_SOURCE_DIR}/tests/diff)
 
 # Other whole-program tests (CLI, REPL, docs, scripts/), each a file tests/cli/*.py. They run
 # under Debian's own python3 when there is one, since python3-open3d is installed for it.
@@ -170,17 +167,22 @@ foreach(t ${CLI_TESTS})
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli/${case} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
-# The main job on the amphora and each shared scan, one case each (so ctest -j runs them side by
-# side), checked by PrusaSlicer and the outside oracles (tests/cli/oracle.py). A scan that is
-# absent, or every scan under GMLRUN_SKIP_SCANS, is a skipped case.
+# The main job on the amphora and each shared scan, checked by PrusaSlicer and the outside
+# oracles (tests/cli/oracle.py). Per job, the frame is made once (a fixture, kept in
+# test_results/octet/JOB), each behaviour is checked on it in a case of its own
+# (cli/test_octet/JOB/CHECK; they run side by side under ctest -j), and the fit table's row is
+# printed as the frame is removed (its cleanup). A scan that is absent, or every scan under
+# GMLRUN_SKIP_SCANS, makes skipped cases.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/cli/test_octet.py
              ${PROJECT_SOURCE_DIR}/tests/cli/test_lattices.py)
-execute_process(COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/cli/test_octet.py --list
-                OUTPUT_VARIABLE OCTET_JOBS OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE octet_list_rc)
-if(NOT octet_list_rc EQUAL 0)
-  message(FATAL_ERROR "tests/cli/test_octet.py --list failed")
-endif()
-string(REPLACE "\n" ";" OCTET_JOBS "${OCTET_JOBS}")
+foreach(what list checks)
+  execute_process(COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/cli/test_octet.py --${what}
+                  OUTPUT_VARIABLE octet_${what} OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE octet_list_rc)
+  if(NOT octet_list_rc EQUAL 0)
+    message(FATAL_ERROR "tests/cli/test_octet.py --${what} failed")
+  endif()
+  string(REPLACE "\n" ";" octet_${what} "${octet_${what}}")
+endforeach()
 # The outside oracles prove themselves on their controls once per ctest run, before the frame
 # cases that use them (a fixture), and the record goes at the end.
 set(ORACLES_PROVEN ${PROJECT_BINARY_DIR}/oracles_proven.json)
@@ -191,13 +193,24 @@ add_test(NAME cli/oracles_forget
          COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/cli/test_octet.py $<TARGET_FILE:gmlrun> --forget ${ORACLES_PROVEN})
 set_tests_properties(cli/oracles PROPERTIES FIXTURES_SETUP oracles)
 set_tests_properties(cli/oracles_forget PROPERTIES FIXTURES_CLEANUP oracles)
-foreach(job ${OCTET_JOBS})
-  add_test(NAME cli/test_octet/${job}
-           COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/cli/test_octet.py $<TARGET_FILE:gmlrun> ${job}
+foreach(job ${octet_list})
+  set(octet_cmd ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/cli/test_octet.py $<TARGET_FILE:gmlrun>)
+  set(octet_dir ${PROJECT_BINARY_DIR}/test_results/octet/${job})
+  add_test(NAME cli/test_octet/${job}/frame COMMAND ${octet_cmd} --frame ${job} ${octet_dir}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(cli/test_octet/${job} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1800
-                       FIXTURES_SETUP halves FIXTURES_REQUIRED oracles
-                       ENVIRONMENT "GMLRUN_OVERLAP_DEFERRED=1;GMLRUN_ORACLES_PROVEN=${ORACLES_PROVEN}")
+  set_tests_properties(cli/test_octet/${job}/frame PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1800
+                       FIXTURES_SETUP octet_${job} ENVIRONMENT GMLRUN_OVERLAP_DEFERRED=1)
+  foreach(check ${octet_checks})
+    add_test(NAME cli/test_octet/${job}/${check} COMMAND ${octet_cmd} --check ${check} ${job} ${octet_dir}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(cli/test_octet/${job}/${check} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1800
+                         FIXTURES_REQUIRED "oracles;octet_${job}"
+                         ENVIRONMENT "GMLRUN_OVERLAP_DEFERRED=1;GMLRUN_ORACLES_PROVEN=${ORACLES_PROVEN}")
+  endforeach()
+  # the halves' overlap is measured by the Manifold case (see cli/test_overlap below)
+  set_tests_properties(cli/test_octet/${job}/manifold PROPERTIES FIXTURES_SETUP halves)
+  add_test(NAME cli/test_octet/${job}/table COMMAND ${octet_cmd} --table ${job} ${octet_dir})
+  set_tests_properties(cli/test_octet/${job}/table PROPERTIES FIXTURES_CLEANUP octet_${job})
 endforeach()
 # The catalogue of lattices, one case each (amphora and three shared scans, the same checks).
 execute_process(COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/cli/test_lattices.py --list
