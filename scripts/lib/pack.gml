@@ -373,7 +373,7 @@
   :bl /across get :al /across get add !across
   :bl /enclosed get :al /enclosed get add !enclosed
   :after /both get /max_mm get :c le { null } {
-    "after " :rounds length 0 fixed concat " rounds of feelers, " concat :after /both get /max_mm get 1 fixed concat
+    "after " :rounds length 0 fixed concat :rounds length 1 eq { " round" } { " rounds" } ifelse concat " of feelers, " concat :after /both get /max_mm get 1 fixed concat
     " mm of the artefact's surface lie farther than a cell from every strut, at " concat :left length 0 fixed concat
     " places (at most 64 are counted); " concat
     :enclosed 0 fixed concat " of them are enclosed: no place within a cell of them, clear of the artefact, would let either half come off past a strut there (a hollow's inside, or a side facing another part, seen along the split); " concat
