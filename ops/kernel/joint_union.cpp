@@ -37,56 +37,61 @@ bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<Uni
   const V3 ext = bb.size();
   const int64_t nx = int64_t(std::ceil(ext.x / h)) + 5, ny = int64_t(std::ceil(ext.y / h)) + 5,
                 nz = int64_t(std::ceil(ext.z / h)) + 5;
-  if (double(nx) * double(ny) * double(nz) > maxCells) return false;
-  res.cells = size_t(nx * ny * nz);
-  auto gi = [&](int64_t i, int64_t j, int64_t k) { return uint64_t(i + nx * (j + ny * k)); };
-  std::vector<double> F(size_t(nx * ny * nz), 1e30);
-  for (const ConvexPiece& p : pieces) {
-    const int64_t i0 = std::max<int64_t>(0, int64_t(std::floor((p.box.min.x - o.x) / h)) - 1),
-                  i1 = std::min<int64_t>(nx - 1, int64_t(std::ceil((p.box.max.x - o.x) / h)) + 1),
-                  j0 = std::max<int64_t>(0, int64_t(std::floor((p.box.min.y - o.y) / h)) - 1),
-                  j1 = std::min<int64_t>(ny - 1, int64_t(std::ceil((p.box.max.y - o.y) / h)) + 1),
-                  k0 = std::max<int64_t>(0, int64_t(std::floor((p.box.min.z - o.z) / h)) - 1),
-                  k1 = std::min<int64_t>(nz - 1, int64_t(std::ceil((p.box.max.z - o.z) / h)) + 1);
-    for (int64_t k = k0; k <= k1; ++k)
-      for (int64_t j = j0; j <= j1; ++j)
-        for (int64_t i = i0; i <= i1; ++i) {
-          double& dst = F[gi(i, j, k)];
-          dst = std::min(dst, pieceValue(p, o + V3{double(i), double(j), double(k)} * h));
-        }
+  // The grid is walked in blocks of kBlock cubes a side, each with the pieces whose box meets
+  // it: only blocks some piece reaches are evaluated, so time and memory follow the pieces, not
+  // the box around them (a lattice's box is mostly empty between its struts).
+  constexpr int64_t kBlock = 16, kPts = kBlock + 1;
+  const int64_t bx = (nx - 2) / kBlock + 1, by = (ny - 2) / kBlock + 1, bz = (nz - 2) / kBlock + 1;
+  struct Range {
+    int64_t lo[3], hi[3];
+  };
+  std::vector<Range> pr(pieces.size());
+  std::unordered_map<uint64_t, std::vector<uint32_t>> blocks;
+  const int64_t n3[3] = {nx, ny, nz}, b3[3] = {bx, by, bz};
+  for (size_t q = 0; q < pieces.size(); ++q) {
+    const ConvexPiece& p = pieces[q];
+    Range& r = pr[q];
+    for (int k = 0; k < 3; ++k) {
+      r.lo[k] = std::max<int64_t>(0, int64_t(std::floor((p.box.min[k] - o[k]) / h)) - 1);
+      r.hi[k] = std::min<int64_t>(n3[k] - 1, int64_t(std::ceil((p.box.max[k] - o[k]) / h)) + 1);
+    }
+    int64_t c0[3], c1[3];
+    for (int k = 0; k < 3; ++k)
+      c0[k] = std::max<int64_t>(0, (r.lo[k] - 1) / kBlock), c1[k] = std::min<int64_t>(b3[k] - 1, r.hi[k] / kBlock);
+    for (int64_t z = c0[2]; z <= c1[2]; ++z)
+      for (int64_t y = c0[1]; y <= c1[1]; ++y)
+        for (int64_t x = c0[0]; x <= c1[0]; ++x) blocks[uint64_t(x + bx * (y + by * z))].push_back(uint32_t(q));
   }
-  // No grid value exactly 0: then every surface vertex lies inside a grid edge and the zero set
-  // of the interpolant is a 2-manifold.
+  if (double(blocks.size()) * double(kPts * kPts * kPts) > maxCells) return false;
+  res.cells = blocks.size() * size_t(kPts * kPts * kPts);
+  std::vector<uint64_t> order;
+  order.reserve(blocks.size());
+  for (const auto& kv : blocks) order.push_back(kv.first);
+  std::sort(order.begin(), order.end());
+  auto gi = [&](int64_t i, int64_t j, int64_t k) { return uint64_t(i + nx * (j + ny * k)); };
+  std::vector<double> F(size_t(kPts * kPts * kPts));
   const double eps = 1e-7 * h;
-  for (double& f : F)
-    if (std::fabs(f) < eps) f = f < 0 ? -eps : eps;
-  // --- marching tetrahedra: every edge of the six tetrahedra goes from a corner to one whose
-  // offset bits are a superset, so neighbouring cubes share edges (and vertices).
   Mesh m;
   std::unordered_map<uint64_t, uint32_t> edgeVert;
   edgeVert.reserve(1 << 12);
-  auto corner = [&](uint64_t g0, int c) {
-    return g0 + uint64_t((c & 1) + nx * (((c >> 1) & 1) + ny * ((c >> 2) & 1)));
-  };
-  auto pos = [&](uint64_t g) {
-    const int64_t i = int64_t(g % uint64_t(nx)), j = int64_t((g / uint64_t(nx)) % uint64_t(ny)),
-                  k = int64_t(g / uint64_t(nx * ny));
-    return o + V3{double(i), double(j), double(k)} * h;
+  std::vector<std::pair<double, double>> iv;
+  const std::vector<uint32_t>* here = nullptr;
+  int64_t B0[3] = {0, 0, 0};
+  auto local = [&](int64_t i, int64_t j, int64_t k) {
+    return size_t((i - B0[0]) + kPts * ((j - B0[1]) + kPts * (k - B0[2])));
   };
   // The vertex on edge a-b: where the edge leaves the union, going from its inside end: each
   // piece meets the edge in one interval (clipped against its planes); the vertex is the end of
   // the run of overlapping intervals that starts at the inside end. Exact, and strictly inside
-  // the edge.
-  std::vector<std::pair<double, double>> iv;
-  auto root = [&](uint64_t a, uint64_t b) {
-    V3 pa = pos(a), pb = pos(b);
-    const bool flip = !(F[a] < 0);
-    if (flip) std::swap(pa, pb);
+  // the edge. (The block's pieces hold every piece whose box meets the edge.)
+  auto root = [&](V3 pa, V3 pb, bool aInside) {
+    if (!aInside) std::swap(pa, pb);
     Box eb;
     eb.add(pa), eb.add(pb);
     iv.clear();
     const V3 d = pb - pa;
-    for (const ConvexPiece& p : pieces) {
+    for (uint32_t q : *here) {
+      const ConvexPiece& p = pieces[q];
       if (p.box.min.x > eb.max.x || p.box.max.x < eb.min.x || p.box.min.y > eb.max.y || p.box.max.y < eb.min.y ||
           p.box.min.z > eb.max.z || p.box.max.z < eb.min.z)
         continue;
@@ -114,56 +119,84 @@ bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<Uni
     t = std::clamp(t, 1e-6, 1 - 1e-6);
     return pa + d * t;
   };
-  auto vert = [&](uint64_t g0, int ca, int cb) {  // ca's bits are a subset of cb's
-    const uint64_t a = corner(g0, ca), b = corner(g0, cb);
-    const uint64_t key = a * 8 + uint64_t(ca ^ cb);
-    auto [it, fresh] = edgeVert.try_emplace(key, uint32_t(m.V.size()));
-    if (fresh) m.V.push_back(root(a, b));
-    return it->second;
-  };
   static const int perm[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
   auto emit = [&](uint32_t a, uint32_t b, uint32_t c, V3 ref) {
     if (dot(cross(m.V[b] - m.V[a], m.V[c] - m.V[a]), ref) < 0) std::swap(b, c);
     m.F.push_back({a, b, c});
   };
-  for (int64_t k = 0; k + 1 < nz; ++k)
-    for (int64_t j = 0; j + 1 < ny; ++j)
-      for (int64_t i = 0; i + 1 < nx; ++i) {
-        const uint64_t g0 = gi(i, j, k);
-        int in = 0;
-        for (int c = 0; c < 8; ++c) in += F[corner(g0, c)] < 0;
-        if (in == 0 || in == 8) continue;
-        for (const auto& p : perm) {
-          const int tv[4] = {0, 1 << p[0], (1 << p[0]) | (1 << p[1]), 7};
-          bool inside[4];
-          int ni = 0;
-          V3 cin{0, 0, 0}, cout{0, 0, 0};
-          for (int q = 0; q < 4; ++q) {
-            inside[q] = F[corner(g0, tv[q])] < 0;
-            ni += inside[q];
-            (inside[q] ? cin : cout) = (inside[q] ? cin : cout) + pos(corner(g0, tv[q]));
+  for (uint64_t key : order) {
+    here = &blocks[key];
+    const int64_t bi = int64_t(key % uint64_t(bx)), bj = int64_t((key / uint64_t(bx)) % uint64_t(by)),
+                  bk = int64_t(key / uint64_t(bx * by));
+    B0[0] = bi * kBlock, B0[1] = bj * kBlock, B0[2] = bk * kBlock;
+    int64_t E[3];  // the block's last grid point, inclusive
+    for (int k = 0; k < 3; ++k) E[k] = std::min(B0[k] + kBlock, n3[k] - 1);
+    std::fill(F.begin(), F.end(), 1e30);
+    for (uint32_t q : *here) {
+      const Range& r = pr[q];
+      for (int64_t k = std::max(r.lo[2], B0[2]); k <= std::min(r.hi[2], E[2]); ++k)
+        for (int64_t j = std::max(r.lo[1], B0[1]); j <= std::min(r.hi[1], E[1]); ++j)
+          for (int64_t i = std::max(r.lo[0], B0[0]); i <= std::min(r.hi[0], E[0]); ++i) {
+            double& dst = F[local(i, j, k)];
+            dst = std::min(dst, pieceValue(pieces[q], o + V3{double(i), double(j), double(k)} * h));
           }
-          if (ni == 0 || ni == 4) continue;
-          const V3 ref = cout / double(4 - ni) - cin / double(ni);
-          auto V = [&](int q, int r) { return q < r ? vert(g0, tv[q], tv[r]) : vert(g0, tv[r], tv[q]); };
-          if (ni == 1 || ni == 3) {
-            int odd = 0;
-            for (int q = 0; q < 4; ++q)
-              if (inside[q] == (ni == 1)) odd = q;
-            int others[3], w = 0;
-            for (int q = 0; q < 4; ++q)
-              if (q != odd) others[w++] = q;
-            emit(V(odd, others[0]), V(odd, others[1]), V(odd, others[2]), ref);
-          } else {
-            int ins[2], outs[2], a = 0, b = 0;
-            for (int q = 0; q < 4; ++q) (inside[q] ? ins[a++] : outs[b++]) = q;
-            const uint32_t e0 = V(ins[0], outs[0]), e1 = V(ins[0], outs[1]), e2 = V(ins[1], outs[1]),
-                           e3 = V(ins[1], outs[0]);
-            emit(e0, e1, e2, ref);
-            emit(e0, e2, e3, ref);
+    }
+    // No grid value exactly 0: then every surface vertex lies inside a grid edge and the zero
+    // set of the interpolant is a 2-manifold.
+    for (double& f : F)
+      if (std::fabs(f) < eps) f = f < 0 ? -eps : eps;
+    // --- marching tetrahedra: every edge of the six tetrahedra goes from a corner to one whose
+    // offset bits are a superset, so neighbouring cubes (and blocks) share edges and vertices.
+    for (int64_t k = B0[2]; k < E[2]; ++k)
+      for (int64_t j = B0[1]; j < E[1]; ++j)
+        for (int64_t i = B0[0]; i < E[0]; ++i) {
+          auto cf = [&](int c) { return F[local(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1))]; };
+          auto cpos = [&](int c) {
+            return o + V3{double(i + (c & 1)), double(j + ((c >> 1) & 1)), double(k + ((c >> 2) & 1))} * h;
+          };
+          int in = 0;
+          for (int c = 0; c < 8; ++c) in += cf(c) < 0;
+          if (in == 0 || in == 8) continue;
+          const uint64_t g0 = gi(i, j, k);
+          auto vert = [&](int ca, int cb) {  // ca's bits are a subset of cb's
+            const uint64_t a = g0 + uint64_t((ca & 1) + nx * (((ca >> 1) & 1) + ny * ((ca >> 2) & 1)));
+            const uint64_t key2 = a * 8 + uint64_t(ca ^ cb);
+            auto [it, fresh] = edgeVert.try_emplace(key2, uint32_t(m.V.size()));
+            if (fresh) m.V.push_back(root(cpos(ca), cpos(cb), cf(ca) < 0));
+            return it->second;
+          };
+          for (const auto& p : perm) {
+            const int tv[4] = {0, 1 << p[0], (1 << p[0]) | (1 << p[1]), 7};
+            bool inside[4];
+            int ni = 0;
+            V3 cin{0, 0, 0}, cout{0, 0, 0};
+            for (int q = 0; q < 4; ++q) {
+              inside[q] = cf(tv[q]) < 0;
+              ni += inside[q];
+              (inside[q] ? cin : cout) = (inside[q] ? cin : cout) + cpos(tv[q]);
+            }
+            if (ni == 0 || ni == 4) continue;
+            const V3 ref = cout / double(4 - ni) - cin / double(ni);
+            auto V = [&](int q, int r) { return q < r ? vert(tv[q], tv[r]) : vert(tv[r], tv[q]); };
+            if (ni == 1 || ni == 3) {
+              int odd = 0;
+              for (int q = 0; q < 4; ++q)
+                if (inside[q] == (ni == 1)) odd = q;
+              int others[3], w = 0;
+              for (int q = 0; q < 4; ++q)
+                if (q != odd) others[w++] = q;
+              emit(V(odd, others[0]), V(odd, others[1]), V(odd, others[2]), ref);
+            } else {
+              int ins[2], outs[2], a = 0, b = 0;
+              for (int q = 0; q < 4; ++q) (inside[q] ? ins[a++] : outs[b++]) = q;
+              const uint32_t e0 = V(ins[0], outs[0]), e1 = V(ins[0], outs[1]), e2 = V(ins[1], outs[1]),
+                             e3 = V(ins[1], outs[0]);
+              emit(e0, e1, e2, ref);
+              emit(e0, e2, e3, ref);
+            }
           }
         }
-      }
+  }
   // --- cuts: drop what lies beyond each cut's plane within its radius, splitting the triangles
   // that cross the plane (a new vertex per crossed edge, shared by both its triangles).
   std::vector<int> cutOf(m.V.size(), -1);

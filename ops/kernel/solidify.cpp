@@ -234,6 +234,20 @@ void Solidifier::run(const Lines& segs) {
     }
     if (sz > 1) st.mergedNodes += sz;
     if (unionRoot[r] && emitUnion(r, members, mstart[r], mstart[r + 1])) continue;
+    // A union past what one hull may join does not collapse into one (its bound would take the
+    // clearance of the whole lattice): refused, with what to change.
+    if (unionRoot[r] && sz > kMaxJunctions + 1) {
+      Box b;
+      for (size_t q = mstart[r]; q < mstart[r + 1]; ++q) b.add(g.nodes[members[q]]);
+      const V3 e = b.size();
+      char msg[400];
+      std::snprintf(msg, sizeof msg,
+                    "solidify: %zu nodes joined by struts too short for a sleeve (a cluster of %.0f x %.0f x %.0f) "
+                    "could not be meshed as one union within its grid limit; use a larger cell or a smaller "
+                    "strut radius",
+                    sz, e.x, e.y, e.z);
+      throw GeomError(msg);
+    }
     const bool clean = emitCluster(r, members, mstart[r], mstart[r + 1]);
     if (failed[r] || !clean) ++st.fallbackNodes;
   }

@@ -104,9 +104,11 @@ struct SolidifyStats {
 // ends: the radius at that point, ra..rb interpolated, within the hulls' snapping) or lies
 // inside one of the balls B(c, R) in stats->nodeBounds, one per node hull emitted (single
 // nodes, merged and joined clusters, fallback nodes; a flat hull is not emitted, so it has
-// none) and one per union (about its box centre through its farthest vertex; its loops are
-// pulled in to the strut radius, so the sleeves lofted onto them stay within the struts). A hull is convex, so its ball
-// is the one about c through its farthest vertex. So the solid keeps a clearance d from a surface when the centre lines
+// none) and one per convex piece of a union (about the piece's box centre, half its diagonal
+// plus the grid cube's: every vertex lies on a piece and every triangle, like the solid's part
+// of every grid tetrahedron, within one cube; a union's loops are pulled in to the strut
+// radius, so the sleeves lofted onto them stay within the struts). A hull is convex, so its
+// ball is the one about c through its farthest vertex. So the solid keeps a clearance d from a surface when the centre lines
 // do (distance >= radius + d) and every ball does (distance from c >= R + d). Throws GeomError unless 3 <= sides <= 64,
 // or when an end radius would be <= 0.
 Mesh solidify(const Lines& segs, const SolidifyOptions& opt, SolidifyStats* stats = nullptr);

@@ -15,7 +15,7 @@ constexpr double kStepsPerRadius = 4;
 // How far (grid steps) an outgoing strut's piece runs past its ring, where it is cut open.
 constexpr double kExtension = 1.5;
 // Grid points a union may use (8 bytes each).
-constexpr double kMaxUnionCells = 4e6;
+constexpr double kMaxUnionCells = 6e7;
 // The cut disc's radius, x the strut radius: just over the strut's own surface.
 constexpr double kCutRadius = 1 + 1e-3;
 // Gap kept between a union's ring and the other pieces near it, x the radius: a cut's loop
@@ -485,15 +485,15 @@ bool Solidifier::emitUnion(uint32_t root, const std::vector<uint32_t>& members, 
     ++st.unionClusters;
     st.unionTriangles += out.F.size() - f0;
     if (wantBounds && out.V.size() > v0) {
-      // A ball about the union's box centre through its farthest vertex holds the union (the
-      // hull of its vertices); the loops' sleeves are within the struts' radius of their axes.
-      Box b;
-      for (size_t v = v0; v < out.V.size(); ++v) b.add(out.V[v]);
-      const V3 c = (b.min + b.max) * 0.5;
-      double r2 = 0;
-      for (size_t v = v0; v < out.V.size(); ++v) r2 = std::max(r2, dot(out.V[v] - c, out.V[v] - c));
-      st.nodeBounds.push_back(
-          {c, std::sqrt(r2) * (1 + 1e-9) + 1e-12 * (std::fabs(c.x) + std::fabs(c.y) + std::fabs(c.z))});
+      // Every vertex lies on the surface of the pieces' union and every triangle within one
+      // grid cube, so a ball about each piece's box grown by the cube's diagonal holds the
+      // union (one ball about the whole union would take the clearance of the whole cluster);
+      // the loops' sleeves are within the struts' radius of their axes.
+      for (const ConvexPiece& p : uConvex) {
+        const V3 c = (p.box.min + p.box.max) * 0.5;
+        st.nodeBounds.push_back({c, (norm(p.box.max - c) + std::sqrt(3.0) * hs) * (1 + 1e-9) +
+                                        1e-12 * (std::fabs(c.x) + std::fabs(c.y) + std::fabs(c.z))});
+      }
     }
     return true;
   }
