@@ -245,6 +245,12 @@ void Solidifier::unionCandidates() {
 // every piece of the cluster that comes near its strut lies behind its plane by the margin (the
 // cluster's far pieces do not count: that is what keeps a cluster from spreading). False when
 // that does not settle (the struts overlap along their length).
+// Too conservative still: a near piece counts with the whole extent of its circles along the
+// strut, so an internal strut 60 degrees off an outgoing one pushes that ring to its own far
+// circle (2.75 radii out on a 3.77-radius octet strut, where the two cylinders only meet within
+// 1.73): the ring finds no room, the far node joins, and at 4 mm cells with 0.75 mm struts the
+// whole lattice joins one union. Bounding only the part of each piece within reach of the
+// strut's axis would keep such unions local.
 bool Solidifier::unionOffsets(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me) {
   for (size_t q = mb; q < me; ++q) baseOffsets(members[q], root);
   unionGather(root, members, mb, me);
