@@ -116,7 +116,10 @@ bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<Uni
       for (const auto& [lo, hi] : iv)
         if (lo <= t && hi > t) t = hi, grew = true;
     }
-    t = std::clamp(t, 1e-6, 1 - 1e-6);
+    // Kept 2e-4 of a step from the edge's ends: vertices near a grid point on the surface stay
+    // apart in a float32 STL (1e-6 of a step, 2e-7 mm at 0.19 mm steps, collapsed there into
+    // degenerate facets); the vertex moves along its own edge only, so the mesh stays embedded.
+    t = std::clamp(t, 2e-4, 1 - 2e-4);
     return pa + d * t;
   };
   static const int perm[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
