@@ -108,9 +108,10 @@ struct SolidifyStats {
 // plus the grid cube's: every vertex lies on a piece and every triangle, like the solid's part
 // of every grid tetrahedron, within one cube; a union's loops are pulled in to the strut
 // radius, so the sleeves lofted onto them stay within the struts). A hull is convex, so its
-// ball is the one about c through its farthest vertex. So the solid keeps a clearance d from a surface when the centre lines
-// do (distance >= radius + d) and every ball does (distance from c >= R + d). Throws GeomError unless 3 <= sides <= 64,
-// or when an end radius would be <= 0.
+// ball is the one about c through its farthest vertex. So the solid keeps a clearance d from a
+// surface when the centre lines do (distance >= radius + d) and every ball does (distance from
+// c >= R + d). Throws GeomError unless 3 <= sides <= 64, or when an end radius would be <= 0,
+// or when a union cluster past one hull's size cannot be meshed within its grid limit.
 Mesh solidify(const Lines& segs, const SolidifyOptions& opt, SolidifyStats* stats = nullptr);
 
 // One connected piece of a frame (connected through shared ends and crossings).
