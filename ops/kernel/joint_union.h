@@ -39,7 +39,9 @@ struct UnionResult {
 // the surface of the exact union. Then the mesh is cut open at every cut (triangles crossing the
 // plane are split there). Appends to out and returns true when every cut leaves exactly one
 // simple boundary loop made of its own vertices; returns false (out unchanged) otherwise, or
-// when the grid would hold more than maxCells points.
+// when the grid would evaluate more than maxCells points. The grid is walked in blocks of 16
+// cubes a side, only those some piece's box reaches, so its cost follows the pieces, not
+// their box.
 bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<UnionCut>& cuts, double h, double maxCells,
                    Mesh& out, UnionResult& res);
 
