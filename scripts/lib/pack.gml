@@ -120,6 +120,7 @@
            /socket_apothem_mm :sz /pin get pin_tolerance add /tolerance_mm pin_tolerance
            /pin_height_mm :sz /height get /socket_depth_mm :sz /depth get /pad_apothem_mm :sz /pad get
            /sides 32 /keyed true /box [ :lo :hi ] >>
+        dup /count get 0 eq { dup /why "no place for a pin was found" put } if
       } ifelse
     } ifelse
   } ifelse
@@ -173,6 +174,7 @@
     } forall
     :info /pins_volume_mm3 :pv put  :info /sockets_volume_mm3 :sv put  :info /pins_left_out :failed put
     :info /count :info /count get :failed sub put
+    :info /count get 0 eq { :info /why "each pin was left out (the warnings say why)" put } if
   } if
   :base :summit :info
 } def
