@@ -117,6 +117,14 @@ void checkSolid(const Mesh& m, size_t components, bool bruteForce = true, const 
   if (ls) CHECK(reachPastPrisms(m, *ls, radius) < 1e-6 * norm(m.bbox().size()));
 }
 
+// Solidifies ls (radius 1) into one solid, checked as above, and returns how far its volume is
+// from the union of the same prisms (relative).
+double unionVolumeError(const Lines& ls, int sides, SolidifyStats& st) {
+  const Mesh m = solidify(ls, {.radius = 1, .sides = sides}, &st);
+  checkSolid(m, 1);
+  return relDiff(signedVolume(m), unionVolume(ls, 1, sides).volume);
+}
+
 // Struts between the FCC nodes (cell a, n cells per axis, from the origin) that are nearest
 // neighbours, each node jittered by up to `jitter` per axis.
 Lines octetStruts(int cells, double a, double jitter, unsigned seed) {
@@ -206,11 +214,8 @@ TEST_CASE("solidify: struts shorter than their radius") {
     const V3 A{0, 0, 0}, B{0.5, 0, 0};
     const Lines ls = {{A, B}, {A, {-10, 8, 0}}, {A, {-10, -8, 1}}, {B, {10, 8, 0}}, {B, {10, -8, -1}}};
     SolidifyStats st;
-    const Mesh m = solidify(ls, {.radius = 1, .sides = 8}, &st);
-    checkSolid(m, 1);
+    CHECK(unionVolumeError(ls, 8, st) < 0.06);
     CHECK(st.mergedNodes == 2);
-    const UnionVolumeInfo uv = unionVolume(ls, 1, 8);
-    CHECK(relDiff(signedVolume(m), uv.volume) < 0.06);
   }
   SUBCASE("a stub at a node") {
     // A strut carved to a stub 0.3 long next to a 6-valent node.
@@ -232,11 +237,8 @@ TEST_CASE("solidify: radius varying per end") {
   // A node joining a thin and a thick end, and a graded chain.
   const Lines ls = {{{0, 0, 0}, {20, 0, 0}, 2, 0.5}, {{0, 0, 0}, {0, 20, 0}, 2, 1}, {{0, 0, 0}, {-14, -14, 3}, 0.7, 0}};
   SolidifyStats st;
-  const Mesh m = solidify(ls, {.radius = 1, .sides = 8}, &st);
-  checkSolid(m, 1);
+  CHECK(unionVolumeError(ls, 8, st) < 0.08);
   CHECK(st.fallbackNodes == 0);
-  const UnionVolumeInfo uv = unionVolume(ls, 1, 8);
-  CHECK(relDiff(signedVolume(m), uv.volume) < 0.08);
 }
 
 TEST_CASE("solidify: a crossing of two segments in their middles") {
