@@ -6,6 +6,7 @@
 
 #include "coverage.h"
 #include "geomvalues.h"
+#include "lattice.h"
 #include "orient.h"
 #include "pins.h"
 
@@ -101,6 +102,12 @@ void op_pinsites(Interp& I) {
   I.top() = out;
 }
 
+// 1e-6 of the lines' extent (at least of 1 mm): how near a point or pad counts as on them.
+double extentTolerance(const gk::Lines& l) {
+  const gk::Box b = gk::bounds(l);
+  return b.empty() ? 0 : 1e-6 * std::max(1.0, gk::norm(b.max - b.min));
+}
+
 // lines [pad ...] gap padclear → lines: the lines with what comes nearer a pad than its radius,
 // their own and gap cut out, but for lines that join the pad at one of its ends (gk::clearOfPads).
 void op_padclear(Interp& I) {
@@ -113,12 +120,7 @@ void op_padclear(Interp& I) {
     pads.push_back(linesOf(pv.elems()[k])->lines);
   }
   const gk::Lines& l = linesOf(I.top(2))->lines;
-  gk::Box b;
-  for (auto& s : l) {
-    b.add(s.a);
-    b.add(s.b);
-  }
-  const double tol = b.empty() ? 0 : 1e-6 * std::max(1.0, gk::norm(b.max - b.min));
+  const double tol = extentTolerance(l);
   gk::tick(Cost::Probe, gk::units(double(l.size()) * double(pads.size() + 1)));
   Value out = newLines(I, gk::clearOfPads(l, pads, gap, tol));
   I.pop(2);
@@ -154,12 +156,7 @@ void op_addpin(Interp& I) {
 void op_nodeson(Interp& I) {
   const gk::Lines& l = linesOf(I.top(1))->lines;
   const Value& pts = I.top();
-  gk::Box b;
-  for (auto& s : l) {
-    b.add(s.a);
-    b.add(s.b);
-  }
-  const double tol = b.empty() ? 0 : 1e-6 * std::max(1.0, gk::norm(b.max - b.min));
+  const double tol = extentTolerance(l);
   gk::tick(Cost::Probe, gk::units(double(l.size()) * double(pts.len)));
   Value out = I.newArray(pts.len);
   for (uint32_t k = 0; k < pts.len; k++) {
