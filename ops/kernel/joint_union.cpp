@@ -63,6 +63,67 @@ bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<Uni
         for (int64_t x = c0[0]; x <= c1[0]; ++x) blocks[uint64_t(x + bx * (y + by * z))].push_back(uint32_t(q));
   }
   if (double(blocks.size()) * double(kPts * kPts * kPts) > maxCells) return false;
+  // Each cut's cylinder in the blocks its box meets (it only takes away, so it makes no block).
+  std::unordered_map<uint64_t, std::vector<uint32_t>> blockCuts;
+  for (size_t c = 0; c < cuts.size(); ++c) {
+    const UnionCut& C = cuts[c];
+    int64_t c0[3], c1[3];
+    for (int k = 0; k < 3; ++k) {
+      const double e = C.R * std::sqrt(std::max(0.0, 1 - C.d[k] * C.d[k])) + h;
+      const double lo = std::min(C.c[k], C.c[k] + C.d[k] * C.len) - e,
+                   hi = std::max(C.c[k], C.c[k] + C.d[k] * C.len) + e;
+      c0[k] = std::max<int64_t>(0, (int64_t(std::floor((lo - o[k]) / h)) - 1) / kBlock);
+      c1[k] = std::min<int64_t>(b3[k] - 1, std::max<int64_t>(0, int64_t(std::ceil((hi - o[k]) / h)) + 1) / kBlock);
+    }
+    for (int64_t z = c0[2]; z <= c1[2]; ++z)
+      for (int64_t y = c0[1]; y <= c1[1]; ++y)
+        for (int64_t x = c0[0]; x <= c1[0]; ++x) {
+          const uint64_t key = uint64_t(x + bx * (y + by * z));
+          if (blocks.count(key)) blockCuts[key].push_back(uint32_t(c));
+        }
+  }
+  const std::vector<uint32_t> noCuts;
+  const std::vector<uint32_t>* hereCuts = &noCuts;
+  // Where segment pa + D t (t in [0, 1]) lies in cut C's cylinder: (lo, hi), empty when lo >= hi.
+  auto cutSpan = [&](const UnionCut& C, V3 pa, V3 D, double& lo, double& hi) {
+    const V3 w = pa - C.c;
+    const double a0 = dot(w, C.d), ad = dot(D, C.d);
+    const V3 q0 = w - C.d * a0, qd = D - C.d * ad;
+    lo = 0, hi = 1;
+    if (ad == 0) {
+      if (!(a0 > 0 && a0 < C.len)) hi = -1;
+    } else {
+      double u0 = -a0 / ad, u1 = (C.len - a0) / ad;
+      if (u0 > u1) std::swap(u0, u1);
+      lo = std::max(lo, u0), hi = std::min(hi, u1);
+    }
+    if (lo >= hi) return;
+    const double A = dot(qd, qd), B = 2 * dot(q0, qd), Cc = dot(q0, q0) - C.R * C.R;
+    if (A <= 0) {
+      if (!(Cc < 0)) hi = -1;
+      return;
+    }
+    const double disc = B * B - 4 * A * Cc;
+    if (!(disc > 0)) {
+      hi = -1;
+      return;
+    }
+    const double sq = std::sqrt(disc);
+    lo = std::max(lo, (-B - sq) / (2 * A)), hi = std::min(hi, (-B + sq) / (2 * A));
+  };
+  auto inCut = [&](V3 p) {
+    for (uint32_t c : *hereCuts) {
+      const UnionCut& C = cuts[c];
+      const V3 w = p - C.c;
+      const double a = dot(w, C.d);
+      if (!(a > 0 && a < C.len)) continue;
+      const V3 q = w - C.d * a;
+      if (dot(q, q) < C.R * C.R) return true;
+    }
+    return false;
+  };
+  int lastCut = -1;        // the cut whose cylinder root()'s last vertex lies on, or -1
+  std::vector<int> cutOf;  // per vertex
   res.cells = blocks.size() * size_t(kPts * kPts * kPts);
   std::vector<uint64_t> order;
   order.reserve(blocks.size());
@@ -116,6 +177,13 @@ bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<Uni
       for (const auto& [lo, hi] : iv)
         if (lo <= t && hi > t) t = hi, grew = true;
     }
+    // The solid leaves the edge earlier where the edge enters a cut's cylinder.
+    lastCut = -1;
+    for (uint32_t c : *hereCuts) {
+      double lo, hi;
+      cutSpan(cuts[c], pa, d, lo, hi);
+      if (lo < hi && hi > 0 && lo < t) t = std::max(lo, 0.0), lastCut = int(c);
+    }
     // Kept 2e-4 of a step from the edge's ends: vertices near a grid point on the surface stay
     // apart in a float32 STL (1e-6 of a step, 2e-7 mm at 0.19 mm steps, collapsed there into
     // degenerate facets); the vertex moves along its own edge only, so the mesh stays embedded.
@@ -129,6 +197,10 @@ bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<Uni
   };
   for (uint64_t key : order) {
     here = &blocks[key];
+    {
+      auto it = blockCuts.find(key);
+      hereCuts = it == blockCuts.end() ? &noCuts : &it->second;
+    }
     const int64_t bi = int64_t(key % uint64_t(bx)), bj = int64_t((key / uint64_t(bx)) % uint64_t(by)),
                   bk = int64_t(key / uint64_t(bx * by));
     B0[0] = bi * kBlock, B0[1] = bj * kBlock, B0[2] = bk * kBlock;
@@ -144,6 +216,14 @@ bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<Uni
             dst = std::min(dst, pieceValue(pieces[q], o + V3{double(i), double(j), double(k)} * h));
           }
     }
+    // Points in a cut's cylinder are outside.
+    if (!hereCuts->empty())
+      for (int64_t k = B0[2]; k <= E[2]; ++k)
+        for (int64_t j = B0[1]; j <= E[1]; ++j)
+          for (int64_t i = B0[0]; i <= E[0]; ++i) {
+            double& f = F[local(i, j, k)];
+            if (f < 0 && inCut(o + V3{double(i), double(j), double(k)} * h)) f = 1;
+          }
     // No grid value exactly 0: then every surface vertex lies inside a grid edge and the zero
     // set of the interpolant is a 2-manifold.
     for (double& f : F)
@@ -165,7 +245,7 @@ bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<Uni
             const uint64_t a = g0 + uint64_t((ca & 1) + nx * (((ca >> 1) & 1) + ny * ((ca >> 2) & 1)));
             const uint64_t key2 = a * 8 + uint64_t(ca ^ cb);
             auto [it, fresh] = edgeVert.try_emplace(key2, uint32_t(m.V.size()));
-            if (fresh) m.V.push_back(root(cpos(ca), cpos(cb), cf(ca) < 0));
+            if (fresh) m.V.push_back(root(cpos(ca), cpos(cb), cf(ca) < 0)), cutOf.push_back(lastCut);
             return it->second;
           };
           for (const auto& p : perm) {
@@ -200,91 +280,73 @@ bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<Uni
           }
         }
   }
-  // --- cuts: drop what lies beyond each cut's plane within its radius, splitting the triangles
-  // that cross the plane (a new vertex per crossed edge, shared by both its triangles).
-  std::vector<int> cutOf(m.V.size(), -1);
-  for (size_t c = 0; c < cuts.size(); ++c) {
-    const UnionCut& C = cuts[c];
-    const size_t nv = m.V.size();
-    std::vector<double> ax(nv);
-    std::vector<uint8_t> beyond(nv);
-    for (size_t v = 0; v < nv; ++v) {
-      const V3 q = m.V[v] - C.c;
-      double a = dot(q, C.d);
-      const double rad = norm(q - C.d * a);
-      if (std::fabs(a) < 1e-9 * h) a = -1e-9 * h;  // on the plane: kept
-      ax[v] = a;
-      beyond[v] = a > 0 && rad < C.R;
-    }
-    std::unordered_map<uint64_t, uint32_t> split;
-    bool bad = false;
-    auto cutVert = [&](uint32_t a, uint32_t b) {  // a kept, b beyond
-      auto [it, fresh] = split.try_emplace(uint64_t(std::min(a, b)) << 32 | std::max(a, b), uint32_t(m.V.size()));
-      if (fresh) {
-        if (!(ax[a] < 0)) bad = true;
-        const double t = ax[a] / (ax[a] - ax[b]);
-        m.V.push_back(m.V[a] + (m.V[b] - m.V[a]) * t);
-        cutOf.push_back(int(c));
-      }
-      return it->second;
-    };
-    std::vector<std::array<uint32_t, 3>> nf;
-    nf.reserve(m.F.size());
-    for (const auto& t : m.F) {
-      const int nb = beyond[t[0]] + beyond[t[1]] + beyond[t[2]];
-      if (nb == 0) {
-        nf.push_back(t);
-      } else if (nb == 1) {
-        int r = 0;
-        while (!beyond[t[r]]) ++r;
-        const uint32_t B = t[r], K1 = t[(r + 1) % 3], K2 = t[(r + 2) % 3];
-        const uint32_t p = cutVert(K1, B), q = cutVert(K2, B);
-        nf.push_back({K1, K2, q});
-        nf.push_back({K1, q, p});
-      } else if (nb == 2) {
-        int r = 0;
-        while (beyond[t[r]]) ++r;
-        const uint32_t K = t[r], B1 = t[(r + 1) % 3], B2 = t[(r + 2) % 3];
-        nf.push_back({K, cutVert(K, B1), cutVert(K, B2)});
-      }
-    }
-    if (bad) return false;
-    m.F.swap(nf);
-  }
-  // --- the boundary: one simple loop a cut, made of that cut's vertices only
+  // --- cuts: each cut's face (the triangles whose corners all lie on its cylinder) removed,
+  // which leaves one loop a cut on its plane, clockwise about its d. Where the loop would touch
+  // itself, or a cut would leave several loops, the vertices there are pinned (their face
+  // triangles stay, flat on the plane) and the loops are found again.
+  std::vector<std::array<uint32_t, 3>> all;
+  all.swap(m.F);
+  std::vector<uint8_t> pinned(m.V.size(), 0);
   std::unordered_map<uint64_t, uint32_t> next;  // boundary half-edge a -> b, keyed by a
-  {
-    std::unordered_map<uint64_t, uint8_t> edges;
-    edges.reserve(m.F.size() * 3);
-    for (const auto& t : m.F)
-      for (int e = 0; e < 3; ++e)
-        if (!edges.try_emplace(uint64_t(t[e]) << 32 | t[(e + 1) % 3], 1).second) return false;
-    for (const auto& t : m.F)
-      for (int e = 0; e < 3; ++e) {
-        const uint32_t a = t[e], b = t[(e + 1) % 3];
-        if (edges.count(uint64_t(b) << 32 | a)) continue;
-        if (cutOf[a] < 0 || cutOf[a] != cutOf[b]) return false;
-        if (!next.try_emplace(a, b).second) return false;
-      }
-  }
   std::vector<std::vector<uint32_t>> lp(cuts.size());
-  for (const auto& [a0, b0] : next) {
-    std::vector<uint32_t>& L = lp[size_t(cutOf[a0])];
-    if (!L.empty()) continue;
-    uint32_t a = uint32_t(a0);
-    do {
-      L.push_back(a);
-      auto it = next.find(a);
-      if (it == next.end() || L.size() > next.size()) return false;
-      a = it->second;
-    } while (a != a0);
+  constexpr int kMaxPinRounds = 32;
+  for (int round = 0;; ++round) {
+    m.F.clear();
+    for (const auto& t : all) {
+      const int c = cutOf[t[0]];
+      if (c < 0 || c != cutOf[t[1]] || c != cutOf[t[2]] || pinned[t[0]] || pinned[t[1]] || pinned[t[2]])
+        m.F.push_back(t);
+    }
+    // --- the boundary: one simple loop a cut, made of that cut's vertices only
+    next.clear();
+    bool pinch = false;
+    {
+      std::unordered_map<uint64_t, uint8_t> edges;
+      edges.reserve(m.F.size() * 3);
+      for (const auto& t : m.F)
+        for (int e = 0; e < 3; ++e)
+          if (!edges.try_emplace(uint64_t(t[e]) << 32 | t[(e + 1) % 3], 1).second) return false;
+      for (const auto& t : m.F)
+        for (int e = 0; e < 3; ++e) {
+          const uint32_t a = t[e], b = t[(e + 1) % 3];
+          if (edges.count(uint64_t(b) << 32 | a)) continue;
+          if (cutOf[a] < 0 || cutOf[a] != cutOf[b]) return false;
+          if (!next.try_emplace(a, b).second) pinned[a] = 1, pinch = true;  // the loop touches itself
+        }
+    }
+    if (pinch) {
+      if (round + 1 >= kMaxPinRounds) return false;
+      continue;
+    }
+    // Every loop traced; a cut's loops but its longest have their vertices pinned (their part of
+    // the face stays), and the loops are found again.
+    for (auto& L : lp) L.clear();
+    std::unordered_map<uint32_t, uint8_t> seen;
+    bool extra = false;
+    for (const auto& [a0, b0] : next) {
+      if (seen.count(a0)) continue;
+      std::vector<uint32_t> L;
+      uint32_t a = uint32_t(a0);
+      do {
+        L.push_back(a);
+        seen[a] = 1;
+        auto it = next.find(a);
+        if (it == next.end() || L.size() > next.size()) return false;
+        a = it->second;
+      } while (a != a0);
+      std::vector<uint32_t>& K = lp[size_t(cutOf[a0])];
+      if (!K.empty()) extra = true;
+      if (L.size() > K.size()) K.swap(L);
+      for (uint32_t v : L) pinned[v] = 1;
+    }
+    if (extra) {
+      if (round + 1 >= kMaxPinRounds) return false;
+      continue;
+    }
+    for (const auto& L : lp)
+      if (L.size() < 3) return false;
+    break;
   }
-  size_t onLoops = 0;
-  for (const auto& L : lp) {
-    if (L.size() < 3) return false;
-    onLoops += L.size();
-  }
-  if (onLoops != next.size()) return false;  // a cut with two loops
   // --- islands: the grid can sample a thin sliver of the union apart from the rest (a closed
   // shell of a few triangles); only the shells that carry a cut (or, with no cuts, the
   // largest) are kept.
@@ -332,6 +394,80 @@ bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<Uni
   for (size_t c = 0; c < cuts.size(); ++c)
     for (uint32_t v : lp[c]) res.loops[c].push_back(remap[v]);
   return true;
+}
+
+// Ear clipping of the polygon outer (counter-clockwise) with the hole (clockwise) inside it,
+// joined by a bridge from the hole's vertex farthest from the origin to the nearest outer vertex
+// it sees. Corners are numbered outer first, then the hole.
+bool triangulateAnnulus(const std::vector<std::array<double, 2>>& outer, const std::vector<std::array<double, 2>>& hole,
+                        std::vector<std::array<uint32_t, 3>>& tris) {
+  const size_t n = outer.size(), m = hole.size();
+  if (n < 3 || m < 3) return false;
+  std::vector<std::array<double, 2>> P(outer);
+  P.insert(P.end(), hole.begin(), hole.end());
+  auto cross = [&](uint32_t a, uint32_t b, uint32_t c) {
+    return (P[b][0] - P[a][0]) * (P[c][1] - P[a][1]) - (P[b][1] - P[a][1]) * (P[c][0] - P[a][0]);
+  };
+  // Counter-clockwise and not a sliver (mesh_check's zero area within rounding, with margin).
+  auto fat = [&](uint32_t a, uint32_t b, uint32_t c) {
+    auto d2 = [&](uint32_t p, uint32_t q) {
+      return (P[p][0] - P[q][0]) * (P[p][0] - P[q][0]) + (P[p][1] - P[q][1]) * (P[p][1] - P[q][1]);
+    };
+    return cross(a, b, c) > 1e-9 * std::max({d2(a, b), d2(b, c), d2(c, a)});
+  };
+  // Proper crossing of segments a-b and c-d (sharing no corner).
+  auto crosses = [&](uint32_t a, uint32_t b, uint32_t c, uint32_t d) {
+    if (a == c || a == d || b == c || b == d) return false;
+    const double d1 = cross(a, b, c), d2 = cross(a, b, d), d3 = cross(c, d, a), d4 = cross(c, d, b);
+    return ((d1 > 0) != (d2 > 0) || d1 == 0 || d2 == 0) && ((d3 > 0) != (d4 > 0) || d3 == 0 || d4 == 0);
+  };
+  size_t hi = 0;
+  for (size_t i = 1; i < m; ++i)
+    if (std::hypot(hole[i][0], hole[i][1]) > std::hypot(hole[hi][0], hole[hi][1])) hi = i;
+  const uint32_t h0 = uint32_t(n + hi);
+  std::vector<uint32_t> byDist(n);
+  for (uint32_t j = 0; j < n; ++j) byDist[j] = j;
+  std::sort(byDist.begin(), byDist.end(), [&](uint32_t a, uint32_t b) {
+    return std::hypot(P[a][0] - P[h0][0], P[a][1] - P[h0][1]) < std::hypot(P[b][0] - P[h0][0], P[b][1] - P[h0][1]);
+  });
+  uint32_t o0 = kNone;
+  for (uint32_t j : byDist) {
+    bool seen = true;
+    for (uint32_t k = 0; k < n && seen; ++k) seen = !crosses(h0, j, k, uint32_t((k + 1) % n));
+    for (uint32_t k = 0; k < m && seen; ++k) seen = !crosses(h0, j, uint32_t(n + k), uint32_t(n + (k + 1) % m));
+    if (seen) {
+      o0 = j;
+      break;
+    }
+  }
+  if (o0 == kNone) return false;
+  std::vector<uint32_t> poly;
+  for (uint32_t j = 0; j <= o0; ++j) poly.push_back(j);
+  for (size_t k = 0; k <= m; ++k) poly.push_back(uint32_t(n + (hi + k) % m));
+  for (uint32_t j = o0; j < n; ++j) poly.push_back(j);
+  tris.clear();
+  while (poly.size() > 3) {
+    const size_t N = poly.size();
+    bool cut = false;
+    for (size_t i = 0; i < N && !cut; ++i) {
+      const uint32_t a = poly[(i + N - 1) % N], b = poly[i], c = poly[(i + 1) % N];
+      if (!fat(a, b, c)) continue;
+      bool empty = true;
+      for (size_t k = 0; k < N && empty; ++k) {
+        const uint32_t q = poly[k];
+        if (q == a || q == b || q == c) continue;
+        empty = !(cross(a, b, q) >= 0 && cross(b, c, q) >= 0 && cross(c, a, q) >= 0);
+      }
+      if (!empty) continue;
+      tris.push_back({a, b, c});
+      poly.erase(poly.begin() + std::ptrdiff_t(i));
+      cut = true;
+    }
+    if (!cut) return false;
+  }
+  if (!fat(poly[0], poly[1], poly[2])) return false;
+  tris.push_back({poly[0], poly[1], poly[2]});
+  return tris.size() == n + m;
 }
 
 }  // namespace gk

@@ -53,6 +53,63 @@ double segDistance(V3 p0, V3 p1, V3 q0, V3 q1, V3& cp, V3& cq) {
   return norm(cp - cq);
 }
 
+// An upper bound on how far along unit d (from N) the hull of circles cb[0..nc) reaches within
+// distance rho of the line through N along d, found by duality: for any b perpendicular to d,
+// max over the hull within the cylinder of d . (p - N) <= h(d - b) + rho |b|, where h is the
+// hull's support function (h(w) = max over circles of w . (c - N) + R |w across the circle's
+// axis|) and rho |b| the cylinder's; the least such bound is the exact reach (convex in b, so
+// golden sections over b's two coordinates find it). Every value tried is a valid bound, so
+// the search's accuracy only decides how tight it is. Stops early once a bound falls to `enough`
+// (the caller needs no less); returns -kHuge when the bound falls past every circle's reach
+// (the hull is clear of the cylinder).
+double cylinderReach(V3 N, V3 d, double rho, const CircleSrc* cb, uint32_t nc, double enough) {
+  auto h = [&](V3 w) {
+    double m = -kHuge;
+    const double ww = dot(w, w);
+    for (uint32_t c = 0; c < nc; ++c) {
+      const double wa = dot(w, cb[c].a);
+      m = std::max(m, dot(w, cb[c].c - N) + cb[c].R * std::sqrt(std::max(0.0, ww - wa * wa)));
+    }
+    return m;
+  };
+  double best = h(d);  // b = 0: the hull's whole extent along d
+  if (best <= enough) return best;
+  // b's frame: e1 toward the hull's first circle across d, e2 = d x e1.
+  V3 e1 = cb[0].c - N;
+  e1 = e1 - d * dot(e1, d);
+  if (!(norm(e1) > 1e-12 * (rho + cb[0].R))) {
+    V3 t;
+    perpendicularFrame(d, e1, t);
+  }
+  e1 = normalized(e1);
+  const V3 e2 = cross(d, e1);
+  double low = kHuge;  // the lowest the circles' centres sit: past it the hull is clear
+  for (uint32_t c = 0; c < nc; ++c) low = std::min(low, dot(cb[c].c - N, d) - cb[c].R);
+  bool done = false;
+  auto U = [&](double b1, double b2) {
+    if (done) return best;
+    const V3 b = e1 * b1 + e2 * b2;
+    const double u = h(d - b) + rho * std::sqrt(b1 * b1 + b2 * b2);
+    if (u < best) best = u;
+    if (best <= enough || best < low) done = true;
+    return u;
+  };
+  constexpr double kG = 0.6180339887498949, kB = 16;
+  constexpr int kIters = 32;
+  auto golden = [&](auto f, double lo, double hi) {
+    double a = hi - kG * (hi - lo), b = lo + kG * (hi - lo), fa = f(a), fb = f(b);
+    for (int k = 0; k < kIters && !done; ++k) {
+      if (fa < fb)
+        hi = b, b = a, fb = fa, a = hi - kG * (hi - lo), fa = f(a);
+      else
+        lo = a, a = b, fa = fb, b = lo + kG * (hi - lo), fb = f(b);
+    }
+    return std::min(fa, fb);
+  };
+  golden([&](double b1) { return golden([&](double b2) { return U(b1, b2); }, -kB, kB); }, -kB, kB);
+  return best < low ? -kHuge : best;
+}
+
 }  // namespace
 
 // Node v's own ring offsets in offBase: its struts that leave the cluster `root` against each
@@ -242,15 +299,13 @@ void Solidifier::unionCandidates() {
 }
 
 // Ring offsets of a union cluster: every ring starts at its node's own offset and moves out until
-// every piece of the cluster that comes near its strut lies behind its plane by the margin (the
-// cluster's far pieces do not count: that is what keeps a cluster from spreading). False when
-// that does not settle (the struts overlap along their length).
-// Too conservative still: a near piece counts with the whole extent of its circles along the
-// strut, so an internal strut 60 degrees off an outgoing one pushes that ring to its own far
-// circle (2.75 radii out on a 3.77-radius octet strut, where the two cylinders only meet within
-// 1.73): the ring finds no room, the far node joins, and at 4 mm cells with 0.75 mm struts the
-// whole lattice joins one union. Bounding only the part of each piece within reach of the
-// strut's axis would keep such unions local.
+// the part of every piece of the cluster within reach of its strut's axis lies behind its plane
+// by the margin (cylinderReach: a strut 60 degrees off only counts where the two cylinders meet,
+// 1.73 radii out, not to its far circle, 2.75 radii, which joined the whole lattice into one
+// union at 4 mm cells with 0.75 mm struts); the other rings of the same node count whole (their
+// runs past their rings lie next to this one's). The cluster's far pieces do not count: that is
+// what keeps a cluster from spreading. False when that does not settle (the struts overlap along
+// their length).
 bool Solidifier::unionOffsets(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me) {
   for (size_t q = mb; q < me; ++q) baseOffsets(members[q], root);
   unionGather(root, members, mb, me);
@@ -277,16 +332,14 @@ bool Solidifier::unionOffsets(uint32_t root, const std::vector<uint32_t>& member
       const StrutGeo& s = sg[end >> 1];
       const V3 node = g.nodes[nodeOf(end)], d = (end & 1) ? -s.d : s.d;
       const double m = std::max(opt.ringMargin, kUnionMargin) * s.R;
+      const double reach = (kCutRadius + opt.ringMargin) * s.R;
       double best = off[end];
       for (uint32_t ci = uCandStart[i]; ci < uCandStart[i + 1]; ++ci) {
         const UPiece& p = uPieces[uCand[ci]];
         if (p.ring == int(i) || !nearAxis(p, end)) continue;
-        for (uint32_t c = p.c0; c < p.c1; ++c) {
-          const CircleSrc& C = uCircles[c];
-          const double ea = dot(d, C.a);
-          const double rr = dot(C.c - node, d) + C.R * std::sqrt(std::max(0.0, 1 - ea * ea)) + m;
-          best = std::max(best, rr);
-        }
+        // Only its part within reach of the strut's axis must lie behind the ring.
+        const double ext = cylinderReach(node, d, reach, &uCircles[p.c0], p.c1 - p.c0, best - m);
+        if (ext > -kHuge) best = std::max(best, ext + m);
       }
       if (best > off[end]) {
         // No room within the strut: the ring sits at its far end, so the strut is too short
@@ -395,9 +448,10 @@ bool Solidifier::loopAngles(uint32_t end, std::vector<uint32_t>& ids, std::vecto
 }
 
 // A union cluster's mesh: node fillers, internal struts whole, outgoing struts to a little past
-// their rings (clipped behind the other rings they come near, so that only the strut itself
-// crosses its ring's plane), cut open at each ring. Tries grids of radius/4, /8 and /12.
-// Returns false (nothing emitted) when none gives one clean loop a ring.
+// their rings, less each ring's cut cylinder, whose face on the ring's plane is removed; a flat
+// collar joins each loop to a ring of n vertices on the strut's polygon, where the sleeve starts
+// as at a node hull. Tries grids of radius/4, /8 and /12. Returns false (nothing emitted) when
+// none gives one clean loop a ring.
 bool Solidifier::emitUnion(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me) {
   unionGather(root, members, mb, me);
   double Rmin = kHuge;
@@ -424,69 +478,58 @@ bool Solidifier::emitUnion(uint32_t root, const std::vector<uint32_t>& members, 
         uConvex.push_back(piece);
         continue;
       }
-      // The stub to its ring, then its run past the ring (cut away again by its own cut, it only
-      // makes the surface cross the ring's plane cleanly) clipped behind every other ring whose
-      // sleeve it comes near, so that it never crosses theirs.
-      const double x0 = std::min(off[end], s.L), x = std::min(off[end] + kExtension * hs, s.L);
+      // The stub to a little past its ring: its cut's cylinder takes the run past the ring away
+      // again, leaving the strut's exact cross-section on the ring's plane as the face removed.
+      const double x = std::min(off[end] + kExtension * hs, s.L);
       if (end & 1)
-        frustumPiece(i, s.L - x0, s.L, cut[end], piece);
+        frustumPiece(i, s.L - x, s.L, cut[end], piece);
       else
-        frustumPiece(i, 0, x0, cut[end], piece);
+        frustumPiece(i, 0, x, cut[end], piece);
       uConvex.push_back(piece);
-      const double xm = std::max(0.0, x0 - 0.5 * hs);
-      if (end & 1)
-        frustumPiece(i, s.L - x, s.L - xm, cut[end], piece);
-      else
-        frustumPiece(i, xm, x, cut[end], piece);
-      const V3 dd = (end & 1) ? -s.d : s.d, nd = g.nodes[nodeOf(end)];
-      for (uint32_t other : uRings) {
-        if (other == end) continue;
-        const StrutGeo& so = sg[other >> 1];
-        const V3 d = (other & 1) ? -so.d : so.d, c = g.nodes[nodeOf(other)] + d * off[other];
-        V3 cp, cq;
-        if (segDistance(nd + dd * xm, nd + dd * x, c, g.nodes[nodeOf(other)] + d * so.L, cp, cq) >=
-            s.R + so.R * (kCutRadius + 2 * opt.ringMargin) + 2 * hs)
-          continue;
-        piece.planes.push_back({d.x, d.y, d.z, dot(d, c)});
-      }
-      uConvex.push_back(piece);
-      uCuts.push_back(
-          {g.nodes[nodeOf(end)] + ((end & 1) ? -s.d : s.d) * off[end], (end & 1) ? -s.d : s.d, kCutRadius * s.R});
+      const V3 dd = (end & 1) ? -s.d : s.d;
+      uCuts.push_back({g.nodes[nodeOf(end)] + dd * off[end], dd, kCutRadius * s.R, x - off[end] + hs});
     }
-    const size_t v0 = out.V.size(), f0 = out.F.size(), l0 = loops.size();
+    const size_t v0 = out.V.size(), f0 = out.F.size();
     UnionResult ur;
     poll(double(uConvex.size()) * 1e4);
     if (!unionOfPieces(uConvex, uCuts, hs, kMaxUnionCells, out, ur)) continue;
     st.work += double(ur.cells) * double(uConvex.size());
+    // Each cut's loop lies on its ring's plane inside the strut's polygon there: a ring of n
+    // vertices on that polygon starts the strut's sleeve, as at a node hull, and a flat collar
+    // fills the plane between the loop and the ring.
     bool ok = true;
+    std::vector<std::array<double, 2>> outer(static_cast<size_t>(n)), hole;
+    std::vector<std::array<uint32_t, 3>> ctris;
     for (size_t k = 0; k < uRings.size() && ok; ++k) {
-      // The union lies behind the cut, so its boundary runs clockwise about the outgoing
-      // direction: about the strut's d at its a end, counter-clockwise at its b end.
+      const uint32_t end = uRings[k];
+      const StrutGeo& s = sg[end >> 1];
+      const V3 cc = s.a + s.d * endX(end);
+      auto flat = [&](V3 p) { return std::array<double, 2>{dot(p - cc, s.u), dot(p - cc, s.v)}; };
+      const uint32_t base = uint32_t(out.V.size());
+      for (int j = 0; j < n; ++j) out.V.push_back(endPoint(end, j)), outer[size_t(j)] = flat(out.V.back());
+      ringBase[end] = base;
+      // The loop runs clockwise about the outgoing direction: about the strut's d at its b end,
+      // counter-clockwise at its a end; the hole goes clockwise about d.
       std::vector<uint32_t> ids = ur.loops[k];
-      if (!(uRings[k] & 1)) std::reverse(ids.begin(), ids.end());
-      ok = loopAngles(uRings[k], ids, ang);
-      loopOf[uRings[k]] = uint32_t(loops.size());
-      loops.push_back(std::move(ids));
+      if (end & 1) std::reverse(ids.begin(), ids.end());
+      hole.resize(ids.size());
+      for (size_t j = 0; j < ids.size(); ++j) hole[j] = flat(out.V[ids[j]]);
+      ok = triangulateAnnulus(outer, hole, ctris);
+      for (const auto& t : ctris) {
+        uint32_t w[3];
+        for (int c = 0; c < 3; ++c) w[c] = t[c] < uint32_t(n) ? base + t[c] : ids[t[c] - uint32_t(n)];
+        // Facing back into the cluster at the a end (the sleeve goes on along d), along d at b.
+        if (end & 1)
+          out.F.push_back({w[0], w[1], w[2]});
+        else
+          out.F.push_back({w[0], w[2], w[1]});
+      }
     }
     if (!ok) {
       out.V.resize(v0);
       out.F.resize(f0);
-      for (uint32_t end : uRings) loopOf[end] = kNone;
-      loops.resize(l0);
+      for (uint32_t end : uRings) ringBase[end] = kNone;
       continue;
-    }
-    // A loop vertex lies on a chord of the union's surface, which may pass a hair outside the
-    // strut where pieces meet: it is pulled in to the strut's radius, so the sleeve lofted
-    // onto it stays within the strut (the clearance guarantee).
-    for (uint32_t end : uRings) {
-      const StrutGeo& s = sg[end >> 1];
-      for (uint32_t v : loops[loopOf[end]]) {
-        const V3 q = out.V[v] - s.a;
-        const double x = dot(q, s.d);
-        const V3 radial = q - s.d * x;
-        const double rad = norm(radial), r = s.radiusAt(std::clamp(x, 0.0, s.L));
-        if (rad > r) out.V[v] = s.a + s.d * x + radial * (r / rad);
-      }
     }
     ++st.unionClusters;
     st.unionTriangles += out.F.size() - f0;
