@@ -212,7 +212,6 @@ void Solidifier::run(const Lines& segs) {
 
   // --- emit: cluster hulls and caps, then the sleeves
   ringBase.assign(2 * size_t(NS), kNone);
-  loopOf.assign(2 * size_t(NS), kNone);
   out.V.reserve(size_t(NS) * 3 * n);
   out.F.reserve(size_t(NS) * 5 * n);
   adviseHugePages(out.V);
@@ -265,9 +264,13 @@ void Solidifier::run(const Lines& segs) {
         out.F.push_back({B, B + k, B + k + 1});
       }
     }
-    if (A == kNone && loopOf[2 * i] == kNone) A = emitRing(2 * i);  // a fallback end: its own cap
-    if (B == kNone && loopOf[2 * i + 1] == kNone) B = emitRing(2 * i + 1);
-    emitSleeve(i, A, B);
+    if (A == kNone) A = emitRing(2 * i);  // a fallback end: its own cap
+    if (B == kNone) B = emitRing(2 * i + 1);
+    for (uint32_t k = 0; k < uint32_t(n); ++k) {
+      const uint32_t k1 = (k + 1) % uint32_t(n);
+      out.F.push_back({A + k, A + k1, B + k1});
+      out.F.push_back({A + k, B + k1, B + k});
+    }
   }
   // Pieces: connected through struts and through shared hulls (joined ends join pieces).
   for (uint32_t i = 0; i < NS; ++i) {

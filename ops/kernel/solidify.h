@@ -106,8 +106,8 @@ struct SolidifyStats {
 // nodes, merged and joined clusters, fallback nodes; a flat hull is not emitted, so it has
 // none) and one per convex piece of a union (about the piece's box centre, half its diagonal
 // plus the grid cube's: every vertex lies on a piece and every triangle, like the solid's part
-// of every grid tetrahedron, within one cube; a union's loops are pulled in to the strut
-// radius, so the sleeves lofted onto them stay within the struts). A hull is convex, so its
+// of every grid tetrahedron, within one cube; a union's cut loops lie on their rings' planes
+// inside the struts' polygons, joined to the sleeves' rings by flat collars within them). A hull is convex, so its
 // ball is the one about c through its farthest vertex. So the solid keeps a clearance d from a
 // surface when the centre lines do (distance >= radius + d) and every ball does (distance from
 // c >= R + d). Throws GeomError unless 3 <= sides <= 64, or when an end radius would be <= 0,

@@ -106,23 +106,21 @@ struct Solidifier {
   const SolidifyOptions& opt;
   SolidifyStats st;
   int n = 0;
-  std::vector<double> cs, sn;                // cos, sin of the ring angles
-  std::vector<StrutGeo> sg;                  // per strut
-  std::vector<double> off;                   // per strut end: ring offset from its node
-  std::vector<uint8_t> cut;                  // per strut end: its polygon at the node crosses the flush
-                                             // plane, so the hull uses the strut clipped to the kept side
-  std::vector<uint32_t> csize;               // per cluster root: number of nodes
-  std::vector<uint32_t> jsize;               // per cluster root: number of junctions (valence >= 2)
-  std::vector<uint8_t> detached;             // per strut: its own closed prism, in no cluster (see run)
-  std::vector<uint32_t> parent;              // clusters: union-find over nodes
-  std::vector<uint32_t> ringBase;            // per strut end: first of its ring's n vertices in the mesh
-  std::vector<uint8_t> unionRoot;            // per cluster root: joined by the union of its pieces
-                                             // (solidify_union.cpp), not by one hull
-  std::vector<uint8_t> hullOnly;             // per cluster root: the union's offsets did not settle, so
-                                             // the cluster is one hull as before (bounded, may detach)
-  std::vector<double> offBase;               // per strut end: its node's own ring offset (the node alone)
-  std::vector<uint32_t> loopOf;              // per strut end: its loop in loops (a union's cut), or kNone
-  std::vector<std::vector<uint32_t>> loops;  // union cuts' loops, by angle about the strut
+  std::vector<double> cs, sn;      // cos, sin of the ring angles
+  std::vector<StrutGeo> sg;        // per strut
+  std::vector<double> off;         // per strut end: ring offset from its node
+  std::vector<uint8_t> cut;        // per strut end: its polygon at the node crosses the flush
+                                   // plane, so the hull uses the strut clipped to the kept side
+  std::vector<uint32_t> csize;     // per cluster root: number of nodes
+  std::vector<uint32_t> jsize;     // per cluster root: number of junctions (valence >= 2)
+  std::vector<uint8_t> detached;   // per strut: its own closed prism, in no cluster (see run)
+  std::vector<uint32_t> parent;    // clusters: union-find over nodes
+  std::vector<uint32_t> ringBase;  // per strut end: first of its ring's n vertices in the mesh
+  std::vector<uint8_t> unionRoot;  // per cluster root: joined by the union of its pieces
+                                   // (solidify_union.cpp), not by one hull
+  std::vector<uint8_t> hullOnly;   // per cluster root: the union's offsets did not settle, so
+                                   // the cluster is one hull as before (bounded, may detach)
+  std::vector<double> offBase;     // per strut end: its node's own ring offset (the node alone)
   bool hasPlane = false;
   bool wantBounds = false;  // fill st.nodeBounds
   bool alone = false;       // gather(): one node of union cluster aloneRoot, its struts
@@ -293,8 +291,6 @@ struct Solidifier {
   bool emitUnion(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me);
   void frustumPiece(uint32_t strut, double x0, double x1, bool flush, ConvexPiece& p) const;
   bool nodePiece(uint32_t v, ConvexPiece& p);
-  bool loopAngles(uint32_t end, std::vector<uint32_t>& ids, std::vector<double>& ang) const;
-  void emitSleeve(uint32_t strut, uint32_t A, uint32_t B);
 };
 
 }  // namespace gk::solidify_detail

@@ -10,8 +10,10 @@ namespace gk::solidify_detail {
 
 namespace {
 
-// Grid steps per (smallest) strut radius of a union; a second try halves the step.
-constexpr double kStepsPerRadius = 4;
+// Grid steps per (smallest) strut radius of a union (radius/2: the struts are polygons of 8 sides
+// by default, 7.6 % inside their circle; radius/4 made the unions 3/4 of a 4 mm frame's
+// triangles); the next tries take 2 and 3 times as many.
+constexpr double kStepsPerRadius = 2;
 // How far (grid steps) an outgoing strut's piece runs past its ring, where it is cut open.
 constexpr double kExtension = 1.5;
 // Grid points a union may use (8 bytes each).
@@ -425,28 +427,6 @@ bool Solidifier::nodePiece(uint32_t v, ConvexPiece& p) {
   return true;
 }
 
-// A loop's vertices (ids, rotated to start at the smallest angle) and their angles about strut
-// end's axis in the strut's (u, v) frame; false unless the angles strictly increase (the loop
-// is star-shaped about the axis, counter-clockwise about d).
-bool Solidifier::loopAngles(uint32_t end, std::vector<uint32_t>& ids, std::vector<double>& ang) const {
-  const StrutGeo& s = sg[end >> 1];
-  const size_t m = ids.size();
-  ang.resize(m);
-  size_t first = 0;
-  for (size_t i = 0; i < m; ++i) {
-    const V3 q = out.V[ids[i]] - s.a;
-    double t = std::atan2(dot(q, s.v), dot(q, s.u));
-    if (t < 0) t += 2 * std::numbers::pi;
-    ang[i] = t;
-    if (t < ang[first]) first = i;
-  }
-  std::rotate(ids.begin(), ids.begin() + first, ids.end());
-  std::rotate(ang.begin(), ang.begin() + first, ang.end());
-  for (size_t i = 1; i < m; ++i)
-    if (!(ang[i] > ang[i - 1])) return false;
-  return true;
-}
-
 // A union cluster's mesh: node fillers, internal struts whole, outgoing struts to a little past
 // their rings, less each ring's cut cylinder, whose face on the ring's plane is removed; a flat
 // collar joins each loop to a ring of n vertices on the strut's polygon, where the sleeve starts
@@ -461,7 +441,6 @@ bool Solidifier::emitUnion(uint32_t root, const std::vector<uint32_t>& members, 
     Rmin = std::min(Rmin, s.radiusAt(std::clamp((end & 1) ? s.L - off[end] : off[end], 0.0, s.L)));
   }
   if (!(Rmin < kHuge) || !(Rmin > 0)) return false;
-  std::vector<double> ang;
   for (int attempt = 0; attempt < 3; ++attempt) {
     const double hs = Rmin / (kStepsPerRadius * (attempt + 1));
     uConvex.clear();
@@ -537,7 +516,7 @@ bool Solidifier::emitUnion(uint32_t root, const std::vector<uint32_t>& members, 
       // Every vertex lies on the surface of the pieces' union and every triangle within one
       // grid cube, so a ball about each piece's box grown by the cube's diagonal holds the
       // union (one ball about the whole union would take the clearance of the whole cluster);
-      // the loops' sleeves are within the struts' radius of their axes.
+      // the collars and sleeves are within the struts' radius of their axes.
       for (const ConvexPiece& p : uConvex) {
         const V3 c = (p.box.min + p.box.max) * 0.5;
         st.nodeBounds.push_back({c, (norm(p.box.max - c) + std::sqrt(3.0) * hs) * (1 + 1e-9) +
@@ -547,49 +526,6 @@ bool Solidifier::emitUnion(uint32_t root, const std::vector<uint32_t>& members, 
     return true;
   }
   return false;
-}
-
-// Strut i's sleeve between its two ends, each a ring (n vertices from A or B) or a union's loop:
-// the two merged by angle about the axis.
-void Solidifier::emitSleeve(uint32_t i, uint32_t A, uint32_t B) {
-  const uint32_t un = uint32_t(n);
-  if (loopOf[2 * i] == kNone && loopOf[2 * i + 1] == kNone) {
-    for (uint32_t k = 0; k < un; ++k) {
-      const uint32_t k1 = (k + 1) % un;
-      out.F.push_back({A + k, A + k1, B + k1});
-      out.F.push_back({A + k, B + k1, B + k});
-    }
-    return;
-  }
-  std::vector<uint32_t> P, Q;
-  std::vector<double> pa, qa;
-  auto side = [&](uint32_t end, uint32_t base, std::vector<uint32_t>& ids, std::vector<double>& ang) {
-    if (loopOf[end] != kNone) {
-      ids = loops[loopOf[end]];
-      loopAngles(end, ids, ang);
-      return;
-    }
-    ids.resize(un);
-    ang.resize(un);
-    for (uint32_t k = 0; k < un; ++k) ids[k] = base + k, ang[k] = 2 * std::numbers::pi * k / n;
-  };
-  side(2 * i, A, P, pa);
-  side(2 * i + 1, B, Q, qa);
-  const size_t np = P.size(), nq = Q.size();
-  auto angleAt = [](const std::vector<double>& ang, size_t k) {
-    return k < ang.size() ? ang[k] : ang[k - ang.size()] + 2 * std::numbers::pi;
-  };
-  size_t a = 0, b = 0;
-  while (a < np || b < nq) {
-    const bool stepP = b >= nq || (a < np && angleAt(pa, a + 1) <= angleAt(qa, b + 1));
-    if (stepP) {
-      out.F.push_back({P[a % np], P[(a + 1) % np], Q[b % nq]});
-      ++a;
-    } else {
-      out.F.push_back({P[a % np], Q[(b + 1) % nq], Q[b % nq]});
-      ++b;
-    }
-  }
 }
 
 }  // namespace gk::solidify_detail
