@@ -1,8 +1,11 @@
-// polyfill.cpp: ear clipping of polygons with holes. Holes are bridged to the outer loop in order
-// of their leftmost vertex (a ray to -x finds the first boundary it meets; the vertex seen best
-// from the hole is taken, as in Eberly's method), then ears are cut. Both searches use a uniform
-// grid, so a cap with thousands of holes (a lattice's struts lying in the cutting plane) costs
-// about the same per vertex as a single loop.
+// polyfill.cpp: ear clipping of polygons with holes. Where loops touch (two or more ring nodes at
+// one point) the rings are first relinked there so that each corner of the region at that point
+// is one ring corner: a hole touching its outer loop joins it, two touching holes become one, a
+// hole touching at two points splits the region in two. The rings left holes are bridged to the
+// outer rings in order of their leftmost vertex (a ray to -x finds the first boundary it meets;
+// the vertex seen best from the hole is taken, as in Eberly's method), then ears are cut. Both
+// searches use a uniform grid, so a cap with thousands of holes (a lattice's struts lying in the
+// cutting plane) costs about the same per vertex as a single loop.
 #include "polyfill.h"
 
 #include <algorithm>
@@ -73,11 +76,23 @@ struct Grid {
 
 struct Node {
   uint32_t v;    // index into pts
-  uint32_t tag;  // ring it came from: 0 outer, k + 1 hole k
+  uint32_t tag;  // ring it lies on after relinking (see Filler::merged)
   int32_t prev, next;
-  int32_t copy;  // next node at the same vertex (a bridge's duplicate), or -1
+  int32_t copy;  // next node at the same point (a circle: the node itself when alone)
   bool removed;
 };
+
+// Whether the counter-clockwise angle from direction r to u, in (0, 2 pi], is less than from r to
+// v (a direction along r counts as 2 pi).
+bool ccwLess(P2 r, P2 u, P2 v) {
+  auto half = [&](P2 d) {
+    const double c = r.x * d.y - r.y * d.x, dot = r.x * d.x + r.y * d.y;
+    return c > 0 || (c == 0 && dot < 0) ? 0 : 1;
+  };
+  const int hu = half(u), hv = half(v);
+  if (hu != hv) return hu < hv;
+  return u.x * v.y - u.y * v.x > 0;
+}
 
 struct Edge {
   P2 a, b;
@@ -90,20 +105,22 @@ struct Filler {
   FillStats& st;
   std::vector<Node> nodes;
   std::vector<Edge> edges;
-  std::vector<int32_t> firstCopy;  // per pts index: first node there, or -1
-  std::vector<uint8_t> merged;     // per ring tag: part of the outer ring now
-  Grid ng, eg;                     // nodes; edges
-  mutable size_t tests = 0;        // for FillStats::tests
+  std::vector<uint8_t> merged;  // per ring tag: an outer ring, or a hole bridged into one
+  Grid ng, eg;                  // nodes; edges
+  mutable size_t tests = 0;     // for FillStats::tests
 
-  Filler(const std::vector<P2>& p, std::vector<std::array<uint32_t, 3>>& t, FillStats& s)
-      : pts(p), tris(t), st(s), firstCopy(p.size(), -1) {}
+  Filler(const std::vector<P2>& p, std::vector<std::array<uint32_t, 3>>& t, FillStats& s) : pts(p), tris(t), st(s) {}
 
   P2 at(int32_t n) const { return pts[nodes[n].v]; }
 
-  int32_t addNode(uint32_t v, uint32_t tag) {
+  // A node at vertex v, in the copy circle of node like (or alone).
+  int32_t addNode(uint32_t v, uint32_t tag, int32_t like = -1) {
     const int32_t id = int32_t(nodes.size());
-    nodes.push_back({v, tag, -1, -1, firstCopy[v], false});
-    firstCopy[v] = id;
+    nodes.push_back({v, tag, -1, -1, id, false});
+    if (like >= 0) {
+      nodes[id].copy = nodes[like].copy;
+      nodes[like].copy = id;
+    }
     return id;
   }
   int32_t addRing(const std::vector<uint32_t>& loop, uint32_t tag) {
@@ -169,13 +186,13 @@ struct Filler {
     // the farther end of the hit edge, then any vertex inside triangle (h, I, p) seen at a
     // smaller angle from the ray: the nearest such vertex to the ray is visible from h
     P2 p = hit->a.x < hit->b.x ? hit->a : hit->b;
-    uint32_t pv = hit->a.x < hit->b.x ? nodes[hit->na].v : nodes[hit->nb].v;
+    int32_t pn = int32_t(hit->a.x < hit->b.x ? hit->na : hit->nb);
     if (same(I, hit->a)) {
       p = hit->a;
-      pv = nodes[hit->na].v;
+      pn = int32_t(hit->na);
     } else if (same(I, hit->b)) {
       p = hit->b;
-      pv = nodes[hit->nb].v;
+      pn = int32_t(hit->nb);
     }
     if (!same(I, p)) {
       const double s = orient(h, I, p) >= 0 ? 1 : -1;
@@ -189,18 +206,27 @@ struct Filler {
         if ((t < tanBest || (t == tanBest && h.x - Q.x < dBest)) && wedgeHolds(int32_t(q), h)) {
           tanBest = t;
           dBest = h.x - Q.x;
-          pv = nodes[q].v;
+          pn = int32_t(q);
         }
         return true;
       });
     }
-    // the copy of that vertex whose interior wedge faces h
-    int32_t any = -1;
-    for (int32_t q = firstCopy[pv]; q >= 0; q = nodes[q].copy) {
-      if (nodes[q].removed || !merged[nodes[q].tag]) continue;
-      if (any < 0) any = q;
-      if (wedgeHolds(q, h)) return q;
-    }
+    // the copy of that point whose interior wedge faces h
+    return copyFacing(pn, h, [&](int32_t q) { return merged[nodes[q].tag] != 0; });
+  }
+
+  // The live node at n's point, accepted by ok, whose interior wedge holds m; else any such node,
+  // or -1.
+  template <class F>
+  int32_t copyFacing(int32_t n, P2 m, F&& ok) const {
+    int32_t any = -1, q = n;
+    do {
+      if (!nodes[q].removed && ok(q)) {
+        if (any < 0) any = q;
+        if (wedgeHolds(q, m)) return q;
+      }
+      q = nodes[q].copy;
+    } while (q != n);
     return any;
   }
 
@@ -213,7 +239,7 @@ struct Filler {
   // Joins hole node b to ring node a: a -> b ... around the hole ... b' -> a' -> (a's next).
   void bridge(int32_t a, int32_t b) {
     const int32_t an = nodes[a].next, bp = nodes[b].prev;
-    const int32_t a2 = addNode(nodes[a].v, 0), b2 = addNode(nodes[b].v, 0);
+    const int32_t a2 = addNode(nodes[a].v, nodes[a].tag, a), b2 = addNode(nodes[b].v, nodes[a].tag, b);
     nodes[a].next = b;
     nodes[b].prev = a;
     nodes[bp].next = b2;
@@ -277,12 +303,57 @@ struct Filler {
     if (count == 3) cut(ear);
   }
 
+  // Relinks the ring nodes at one point (g, two or more) so that each node's incoming edge is
+  // followed by the first outgoing edge clockwise from it: each corner of the region there is then
+  // one ring corner. Left alone when an edge there has no length or the edges do not alternate in
+  // and out around the point (crossing or wrongly turned loops).
+  void relink(const std::vector<int32_t>& g) {
+    const P2 V = at(g[0]);
+    auto dir = [&](int32_t n) { return P2{at(n).x - V.x, at(n).y - V.y}; };
+    for (int32_t n : g)
+      if (same(at(nodes[n].prev), V) || same(at(nodes[n].next), V)) return;
+    std::vector<int32_t> to(g.size());
+    std::vector<uint8_t> taken(g.size(), 0);
+    for (size_t i = 0; i < g.size(); ++i) {
+      const P2 r = dir(nodes[g[i]].prev);
+      size_t best = 0;
+      for (size_t j = 1; j < g.size(); ++j)
+        if (ccwLess(r, dir(nodes[g[best]].next), dir(nodes[g[j]].next))) best = j;
+      const P2 b = dir(nodes[g[best]].next);
+      if (taken[best] || (r.x * b.y - r.y * b.x == 0 && r.x * b.x + r.y * b.y > 0)) return;
+      taken[best] = 1;
+      to[i] = nodes[g[best]].next;
+    }
+    for (size_t i = 0; i < g.size(); ++i) {
+      nodes[g[i]].next = to[i];
+      nodes[to[i]].prev = g[i];
+    }
+  }
+
+  // Puts the nodes at one point into copy circles and relinks the rings where they touch.
+  void linkTouches() {
+    std::vector<int32_t> order(nodes.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = int32_t(i);
+    std::sort(order.begin(), order.end(), [&](int32_t a, int32_t b) {
+      const P2 p = at(a), q = at(b);
+      return p.x < q.x || (p.x == q.x && p.y < q.y);
+    });
+    std::vector<int32_t> g;
+    for (size_t i = 0; i < order.size();) {
+      size_t k = i + 1;
+      while (k < order.size() && same(at(order[k]), at(order[i]))) ++k;
+      if (k - i > 1) {
+        g.assign(order.begin() + i, order.begin() + k);
+        for (size_t j = 0; j < g.size(); ++j) nodes[g[j]].copy = g[(j + 1) % g.size()];
+        relink(g);
+      }
+      i = k;
+    }
+  }
+
   void fillOne(const std::vector<uint32_t>& outer, const std::vector<const std::vector<uint32_t>*>& holes) {
-    for (auto& n : nodes) firstCopy[n.v] = -1;
     nodes.clear();
     edges.clear();
-    merged.assign(holes.size() + 1, 0);
-    merged[0] = 1;
     double minx = INFINITY, miny = INFINITY, maxx = -INFINITY, maxy = -INFINITY;
     size_t total = outer.size();
     for (uint32_t v : outer) {
@@ -293,29 +364,50 @@ struct Filler {
     }
     for (auto* h : holes) total += h->size() + 2;
     nodes.reserve(total);
-    const int32_t start = addRing(outer, 0);
-    std::vector<std::pair<int32_t, uint32_t>> lefts;  // leftmost node of each hole, its tag
-    for (size_t k = 0; k < holes.size(); ++k) {
-      const int32_t first = addRing(*holes[k], uint32_t(k + 1));
-      int32_t left = first;
-      for (int32_t i = first; i < first + int32_t(holes[k]->size()); ++i) {
-        const P2 p = at(i), l = at(left);
-        if (p.x < l.x || (p.x == l.x && p.y < l.y)) left = i;
-      }
-      lefts.push_back({left, uint32_t(k + 1)});
+    addRing(outer, 0);
+    for (size_t k = 0; k < holes.size(); ++k) addRing(*holes[k], uint32_t(k + 1));
+    linkTouches();
+    // the rings now: counter-clockwise ones are filled, each clockwise one is a hole bridged to
+    // them from its leftmost node
+    struct Ring {
+      int32_t first, left;
+      double area2;
+    };
+    std::vector<Ring> rings;
+    const int32_t loopNodes = int32_t(nodes.size());
+    for (auto& n : nodes) n.tag = UINT32_MAX;
+    for (int32_t i = 0; i < loopNodes; ++i) {
+      if (nodes[i].tag != UINT32_MAX) continue;
+      Ring r{i, i, 0};
+      int32_t q = i;
+      do {
+        nodes[q].tag = uint32_t(rings.size());
+        const P2 a = at(q), b = at(nodes[q].next), l = at(r.left);
+        r.area2 += (a.x - b.x) * (a.y + b.y);
+        if (a.x < l.x || (a.x == l.x && a.y < l.y)) r.left = q;
+        q = nodes[q].next;
+      } while (q != i);
+      rings.push_back(r);
     }
+    merged.assign(rings.size(), 0);
+    std::vector<int32_t> lefts;  // leftmost node of each hole ring
+    for (const Ring& r : rings)
+      if (r.area2 > 0)
+        merged[nodes[r.first].tag] = 1;
+      else if (r.area2 < 0)
+        lefts.push_back(r.left);
     ng.init(minx, miny, maxx, maxy, total);
     eg.init(minx, miny, maxx, maxy, total);
-    for (int32_t i = 0; i < int32_t(nodes.size()); ++i) {
+    for (int32_t i = 0; i < loopNodes; ++i) {
       ng.addPoint(at(i), uint32_t(i));
       addEdge(i, nodes[i].next);
     }
-    std::sort(lefts.begin(), lefts.end(), [&](auto& p, auto& q) {
-      const P2 a = at(p.first), b = at(q.first);
+    std::sort(lefts.begin(), lefts.end(), [&](int32_t p, int32_t q) {
+      const P2 a = at(p), b = at(q);
       return a.x < b.x || (a.x == b.x && a.y < b.y);
     });
-    size_t count = outer.size();
-    for (auto [m, tag] : lefts) {
+    for (int32_t m : lefts) {
+      const uint32_t tag = nodes[m].tag;
       const int32_t p = findBridge(m);
       if (p < 0) {  // not inside after all: left unfilled
         for (int32_t q = m;;) {
@@ -326,11 +418,21 @@ struct Filler {
         st.dropped++;
         continue;
       }
-      count += holes[tag - 1]->size() + 2;
+      // the hole ring may pass its leftmost point twice (two holes touching there)
+      const int32_t b = copyFacing(m, at(p), [&](int32_t q) { return nodes[q].tag == tag; });
       merged[tag] = 1;
-      bridge(p, m);
+      bridge(p, b);
     }
-    clipEars(start, count);
+    for (const Ring& r : rings) {
+      if (!(r.area2 > 0)) continue;
+      size_t count = 0;
+      int32_t q = r.first;
+      do {
+        ++count;
+        q = nodes[q].next;
+      } while (q != r.first);
+      clipEars(r.first, count);
+    }
   }
 };
 
@@ -384,10 +486,10 @@ void fillPolygons(const std::vector<P2>& pts, const std::vector<std::vector<uint
   std::sort(outers.begin(), outers.end(), [](const Outer& a, const Outer& b) { return a.area < b.area; });
   std::vector<std::vector<const std::vector<uint32_t>*>> holesOf(outers.size());
   for (uint32_t h : holes) {
-    // a vertex of the hole as its test point; a hole only touches its outer loop at vertices
-    P2 p = pts[loops[h][0]];
-    for (uint32_t v : loops[h])
-      if (pts[v].x < p.x) p = pts[v];
+    // the middle of an edge of the hole as its test point: a hole may touch its outer loop at
+    // vertices, not along edges
+    const P2 a = pts[loops[h][0]], b = pts[loops[h][1]];
+    const P2 p{(a.x + b.x) / 2, (a.y + b.y) / 2};
     size_t owner = outers.size();
     if (outers.size() == 1)
       owner = 0;
