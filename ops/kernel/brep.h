@@ -111,7 +111,7 @@ class Brep {
   long genus() const { return long(shells()) - eulerChar() / 2; }  // V-E+F-R = 2(S-H)
   // Full consistency check; on failure, why says what is wrong.
   bool valid(std::string* why = nullptr) const;
-  // Triangulates every base face with its rings (ear clipping in the face's plane); loops of
+  // Triangulates every base face with its rings (fillPolygons in the face's plane); loops of
   // fewer than three vertices give no triangles.
   Mesh toMesh() const;
   // A closed, oriented polygon surface as a B-rep (brep_tools.cpp); throws unless every edge

@@ -1,9 +1,11 @@
 // brep_check.cpp: the B-rep's consistency check (every pointer, loop, vertex cycle, ring list and
-// count, and Euler-Poincaré per shell) and its triangulation into the project's mesh.
-#include <algorithm>
+// count, and Euler-Poincaré per shell) and its triangulation into the project's mesh (each face by
+// fillPolygons).
+#include <cmath>
 #include <numeric>
 
 #include "brep.h"
+#include "polyfill.h"
 
 namespace gk {
 
@@ -106,50 +108,6 @@ bool Brep::valid(std::string* why) const {
   return true;
 }
 
-namespace {
-
-struct P2 {
-  double x, y;
-  int id;
-};
-
-double cross2(const P2& a, const P2& b, const P2& c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); }
-
-bool inTri(const P2& p, const P2& a, const P2& b, const P2& c) {
-  return cross2(a, b, p) >= 0 && cross2(b, c, p) >= 0 && cross2(c, a, p) >= 0;
-}
-
-bool segsCross(const P2& a, const P2& b, const P2& c, const P2& d) {
-  double d1 = cross2(a, b, c), d2 = cross2(a, b, d), d3 = cross2(c, d, a), d4 = cross2(c, d, b);
-  return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
-}
-
-// Ear clipping of a counter-clockwise, weakly simple polygon (holes already bridged in, so a
-// vertex id may appear twice); what it cannot clip is fanned.
-void earClip(std::vector<P2> poly, std::vector<std::array<uint32_t, 3>>& out) {
-  while (poly.size() > 3) {
-    size_t n = poly.size(), cut = n;
-    for (size_t i = 0; i < n && cut == n; i++) {
-      const P2 &a = poly[(i + n - 1) % n], &b = poly[i], &c = poly[(i + 1) % n];
-      if (cross2(a, b, c) <= 0) continue;
-      bool ear = true;
-      for (size_t j = 0; j < n && ear; j++) {
-        const P2& p = poly[j];
-        if (p.id == a.id || p.id == b.id || p.id == c.id) continue;
-        if (inTri(p, a, b, c)) ear = false;
-      }
-      if (ear) cut = i;
-    }
-    if (cut == n) break;
-    out.push_back({uint32_t(poly[(cut + n - 1) % n].id), uint32_t(poly[cut].id), uint32_t(poly[(cut + 1) % n].id)});
-    poly.erase(poly.begin() + long(cut));
-  }
-  for (size_t i = 1; i + 1 < poly.size(); i++)
-    out.push_back({uint32_t(poly[0].id), uint32_t(poly[i].id), uint32_t(poly[i + 1].id)});
-}
-
-}  // namespace
-
 Mesh Brep::toMesh() const {
   Mesh m;
   std::vector<int> index(vs_.size(), -1);
@@ -158,6 +116,10 @@ Mesh Brep::toMesh() const {
       index[v] = int(m.V.size());
       m.V.push_back(vs_[v].pos);
     }
+  std::vector<P2> pts;
+  std::vector<uint32_t> ids;  // per point of pts: its mesh vertex
+  std::vector<std::vector<uint32_t>> loops;
+  std::vector<std::array<uint32_t, 3>> tris;
   for (size_t f = 0; f < fs_.size(); f++) {
     if (!fs_[f].alive || fs_[f].base != int(f)) continue;
     std::vector<int> outer = faceLoop(fs_[f].edge);
@@ -170,61 +132,28 @@ Mesh Brep::toMesh() const {
     }
     V3 u = std::fabs(n.x) < 0.9 ? cross(n, V3(1, 0, 0)) : cross(n, V3(0, 1, 0));
     u = u / std::sqrt(dot(u, u));
-    V3 w = cross(n, u);
-    auto proj = [&](int e) {
-      V3 p = vs_[he_[e].vert].pos;
-      return P2{dot(p, u), dot(p, w), index[he_[e].vert]};
-    };
-    std::vector<P2> poly;
-    for (int e : outer) poly.push_back(proj(e));
-    std::vector<std::vector<P2>> holes;
-    for (int r = fs_[f].nextRing; r >= 0; r = fs_[r].nextRing) {
-      std::vector<P2> h;
-      for (int e : faceLoop(fs_[r].edge)) h.push_back(proj(e));
-      if (h.size() >= 3) holes.push_back(std::move(h));
-    }
-    // Bridge each hole from its rightmost point to the nearest polygon point it can see.
-    std::sort(holes.begin(), holes.end(), [](const std::vector<P2>& a, const std::vector<P2>& b) {
-      auto mx = [](const std::vector<P2>& h) {
-        double x = -1e300;
-        for (auto& p : h) x = std::max(x, p.x);
-        return x;
-      };
-      return mx(a) > mx(b);
-    });
-    for (size_t k = 0; k < holes.size(); k++) {
-      const std::vector<P2>& h = holes[k];
-      size_t mi = 0;
-      for (size_t i = 1; i < h.size(); i++)
-        if (h[i].x > h[mi].x) mi = i;
-      const P2& M = h[mi];
-      std::vector<size_t> order(poly.size());
-      std::iota(order.begin(), order.end(), 0);
-      auto d2 = [&](size_t i) {
-        double dx = poly[i].x - M.x, dy = poly[i].y - M.y;
-        return dx * dx + dy * dy;
-      };
-      std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return d2(a) < d2(b); });
-      size_t pick = order.empty() ? 0 : order[0];
-      for (size_t i : order) {
-        const P2& P = poly[i];
-        bool clear = true;
-        for (size_t j = 0; j < poly.size() && clear; j++)
-          clear = !segsCross(M, P, poly[j], poly[(j + 1) % poly.size()]);
-        for (size_t q = k; q < holes.size() && clear; q++)
-          for (size_t j = 0; j < holes[q].size() && clear; j++)
-            clear = !segsCross(M, P, holes[q][j], holes[q][(j + 1) % holes[q].size()]);
-        if (clear) {
-          pick = i;
-          break;
-        }
+    const V3 w = cross(n, u);
+    // the face in its plane, (u, w, n) right-handed: the outer loop counter-clockwise, its rings
+    // clockwise; loops may touch at vertices
+    pts.clear();
+    ids.clear();
+    loops.assign(1, {});
+    auto add = [&](const std::vector<int>& loop, std::vector<uint32_t>& into) {
+      for (int e : loop) {
+        const V3 p = vs_[he_[e].vert].pos;
+        into.push_back(uint32_t(pts.size()));
+        pts.push_back({dot(p, u), dot(p, w)});
+        ids.push_back(uint32_t(index[he_[e].vert]));
       }
-      std::vector<P2> merged(poly.begin(), poly.begin() + long(pick) + 1);
-      for (size_t i = 0; i <= h.size(); i++) merged.push_back(h[(mi + i) % h.size()]);
-      merged.insert(merged.end(), poly.begin() + long(pick), poly.end());
-      poly = std::move(merged);
+    };
+    add(outer, loops[0]);
+    for (int r = fs_[f].nextRing; r >= 0; r = fs_[r].nextRing) {
+      loops.emplace_back();
+      add(faceLoop(fs_[r].edge), loops.back());
     }
-    earClip(std::move(poly), m.F);
+    tris.clear();
+    fillPolygons(pts, loops, tris);
+    for (const auto& t : tris) m.F.push_back({ids[t[0]], ids[t[1]], ids[t[2]]});
   }
   return m;
 }

@@ -95,6 +95,72 @@ TEST_CASE("brep check: a face with a ring triangulates round its hole") {
   checkSolidMesh(b.toMesh(), 12, 0.0, (100 - 16) + 100 + 16);
 }
 
+TEST_CASE("brep check: faces with many rings, and loops touching themselves at a vertex") {
+  // A 10 x 10 lamina with plugs (laminae whose downward faces become rings of its upward face). A
+  // touching plug is joined to the outer loop by an edge from its first corner (makeEkillR), then
+  // that edge is killed (killEV), so the face's loop passes the outer corner twice. A face of c
+  // loop corners takes c - 2 + 2b triangles, b the rings left to bridge.
+  struct Plug {
+    std::array<V3, 4> p;
+    bool touches;  // p[0] is a corner of the outer loop
+  };
+  struct Case {
+    std::string name;
+    std::vector<Plug> plugs;
+    size_t holedTriangles;
+    double plugArea;
+  };
+  auto same = [](V3 a, V3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; };
+  std::vector<Plug> grid;
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) {
+      const double x = 2 + 3 * i, y = 2 + 3 * j;
+      grid.push_back({{V3(x, y, 0), V3(x + 1, y, 0), V3(x + 1, y + 1, 0), V3(x, y + 1, 0)}, false});
+    }
+  const std::vector<Case> cases{
+      {"a 3 x 3 grid of rings", grid, 4 + 36 - 2 + 2 * 9, 9},
+      {"a loop through two outer corners twice, beside a ring",
+       {{{V3(0, 0, 0), V3(2, 1, 0), V3(2, 2, 0), V3(1, 2, 0)}, true},
+        {{V3(10, 10, 0), V3(8, 9, 0), V3(8, 8, 0), V3(9, 8, 0)}, true},
+        {{V3(4, 4, 0), V3(6, 4, 0), V3(6, 6, 0), V3(4, 6, 0)}, false}},
+       16 - 2 + 2 * 1,
+       2 + 2 + 4},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.name);
+    Brep b;
+    const int top = lamina(b, {{0, 0, 0}, {10, 0, 0}, {10, 10, 0}, {0, 10, 0}}, true);
+    size_t rings = 0;
+    for (const Plug& pl : c.plugs) {
+      const V3 mid = (pl.p[0] + pl.p[2]) * 0.5, first = pl.touches ? (pl.p[0] + mid) * 0.5 : pl.p[0];
+      const int down = lamina(b, {first, pl.p[1], pl.p[2], pl.p[3]}, false);
+      b.killFmakeRH(down, top);
+      if (!pl.touches) {
+        rings++;
+        continue;
+      }
+      // the ring's half-edge from its first corner, the face's from the outer corner
+      int er = -1, ef = -1;
+      const auto& he = b.halfedges();
+      for (int h = 0; h < int(he.size()); h++) {
+        if (!he[h].alive) continue;
+        const V3 at = b.verts()[he[h].vert].pos;
+        if (he[h].face == he[down].face && same(at, first)) er = h;
+        if (he[h].face == he[top].face && same(at, pl.p[0])) ef = h;
+      }
+      REQUIRE(er >= 0);
+      REQUIRE(ef >= 0);
+      b.killEV(b.makeEkillR(er, ef));
+    }
+    std::string why;
+    REQUIRE_MESSAGE(b.valid(&why), why);
+    CHECK(b.rings() == rings);
+    CHECK(b.shells() == 1);
+    // the holed face, the full face under it, and each plug's upward face (2 triangles each)
+    checkSolidMesh(b.toMesh(), c.holedTriangles + 2 + 2 * c.plugs.size(), 0.0, (100 - c.plugArea) + 100 + c.plugArea);
+  }
+}
+
 TEST_CASE("brep check: valid() refuses each kind of corruption and names it") {
   const Brep box = eulerBox();
   REQUIRE(box.valid());
