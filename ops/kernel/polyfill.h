@@ -27,7 +27,8 @@ struct FillStats {
 // (positive area), holes clockwise; a hole belongs to the smallest outer loop that holds it, so
 // islands inside holes work. Loops may touch at vertices (the same index, or the same point), but
 // must not cross. Every loop vertex is used and every loop edge is an edge of exactly one
-// triangle, so the fill stitches to the loops' surroundings without T-junctions. Triangles are
+// triangle, so the fill stitches to the loops' surroundings without T-junctions (where loops touch
+// through different indices of one point, a triangle's corner there may take either). Triangles are
 // counter-clockwise, appended to tris. Near-linear in the vertices: bridges and ear tests look
 // only at a grid cell neighbourhood.
 void fillPolygons(const std::vector<P2>& pts, const std::vector<std::vector<uint32_t>>& loops,
