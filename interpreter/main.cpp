@@ -16,6 +16,7 @@
 #include "cli.h"
 #include "interp.h"
 #include "names.h"
+#include "pending_writes.h"
 #include "sandbox.h"
 #include "process_heap.h"
 #include "progress.h"
@@ -248,7 +249,23 @@ struct ProfilePrinter {
   }
 };
 
-int main(int argc, char** argv) {
+namespace {
+
+// A 3MF still being written (pending_writes.h) is waited for before the run ends or the REPL
+// starts; its error fails the run (exit status 2) unless the run had failed already.
+int finishWrites(int status) {
+  try {
+    gk::waitWrite();
+  } catch (const gk::GeomError& e) {
+    gk::progress("", 1);
+    std::fflush(stdout);
+    std::fprintf(stderr, "gmlrun: ioerror in 'savescene': %s\n", e.what());
+    return status ? status : 2;
+  }
+  return status;
+}
+
+int run(int argc, char** argv) {
   gk::setUpProcessHeap();  // huge pages, freed memory kept (process_heap.h)
   Options o = parseArgs(argc, argv);
   // Several artefacts: one run each (batch.h), as many at once as there are cores.
@@ -294,7 +311,9 @@ int main(int argc, char** argv) {
     if (!std::filesystem::is_directory(o.outdir, ec)) usageError("cannot use output directory '" + o.outdir + "'");
   }
   setUpSandbox(o, script, artefact);
-  I.libraryPath = o.includes;  // for run: after the script's folder (ops/gml.cpp)
+  const bool repl = o.interactive || (script.empty() && o.code.empty());
+  gk::allowBackgroundWrites(!repl);  // in the REPL a file is there when its line returns
+  I.libraryPath = o.includes;        // for run: after the script's folder (ops/gml.cpp)
   for (auto& d : scriptsDirs()) {
     std::string r = resolvePath(d).string();  // two candidates are often the same folder
     if (std::find(I.libraryPath.begin(), I.libraryPath.end(), r) == I.libraryPath.end()) I.libraryPath.push_back(r);
@@ -344,6 +363,14 @@ int main(int argc, char** argv) {
     if (pstatus) return pstatus;
   }
   I.out.flush();
-  if (o.interactive || (script.empty() && o.code.empty())) return runRepl(I);
+  if (repl) {
+    finishWrites(0);
+    gk::allowBackgroundWrites(false);
+    return runRepl(I);
+  }
   return 0;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return finishWrites(run(argc, argv)); }

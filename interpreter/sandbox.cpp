@@ -11,6 +11,7 @@
 
 #include "errors.h"
 #include "geom.h"
+#include "pending_writes.h"
 
 namespace fs = std::filesystem;
 
@@ -108,7 +109,21 @@ void Sandbox::protect(const fs::path& file) {
 std::string Sandbox::describeRead() const { return list(readDirs, readFiles); }
 std::string Sandbox::describeWrite() const { return list(writeDirs, {}); }
 
+namespace {
+// A file written in the background (pending_writes.h) is waited for before it is read or written
+// again; its error is raised here.
+void waitForWrite(const std::string& path) {
+  if (!gk::writePending()) return;
+  try {
+    gk::waitWrite(resolvePath(path).string());
+  } catch (const gk::GeomError& e) {
+    raise(Err::ioerror, e.what());
+  }
+}
+}  // namespace
+
 void Sandbox::checkRead(const std::string& path) const {
+  waitForWrite(path);
   if (!active) return;
   const fs::path r = resolvePath(path);
   for (auto& f : readFiles)
@@ -123,6 +138,7 @@ void Sandbox::checkRead(const std::string& path) const {
 }
 
 void Sandbox::checkWrite(const std::string& path) const {
+  waitForWrite(path);
   const fs::path r = resolvePath(path);
   const gk::FileId rid = statId(r);
   bool prot = rid.ino && std::find(protectedIds.begin(), protectedIds.end(), rid) != protectedIds.end();

@@ -1,5 +1,6 @@
 // meshes.cpp: the mesh operators: loadmesh savemesh savescene meshfrom merge bbox translate
 // scale scaleunits volume mindistance meshscene meshinfo. Kernels live in ops/kernel/; bodies pop, call and push.
+#include <algorithm>
 #include <filesystem>
 
 #include "geomvalues.h"
@@ -7,7 +8,9 @@
 #include "mesh_check.h"
 #include "mesh_io.h"
 #include "mesh_ops.h"
+#include "pending_writes.h"
 #include "sandbox.h"
+#include "write_3mf.h"
 
 namespace gml {
 
@@ -72,7 +75,14 @@ void op_savescene(Interp& I) {
   }
   std::string path(I.top().sv());
   gk::OutputPlace place = sandbox().openWrite(path);
-  kernel(Err::ioerror, [&] { gk::saveScene(sp, path, &place); });
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  if (ext == ".3mf" && gk::backgroundWritesAllowed()) {
+    // the parts are copied now; the zipping, most of the time, goes on while the script does
+    kernel(Err::ioerror, [&] { gk::startWrite(resolvePath(path).string(), gk::prepare3mf(sp, path, &place)); });
+  } else {
+    kernel(Err::ioerror, [&] { gk::saveScene(sp, path, &place); });
+  }
   I.pop(2);
 }
 
@@ -242,7 +252,8 @@ GML_TABLE(meshOps, "meshes",
    op_savemesh, 2, 0, {tm::MESH, tm::STR}, Cost::Item},
   {"savescene", "[[name mesh color]...] path →",
    "Writes a glTF/GLB scene with one named node per part, in metres (a root node scales the mm by 0.001), or a 3MF of "
-     "named, coloured objects in mm.",
+     "named, coloured objects in mm. In a script run a 3MF is zipped on a second thread while the script goes on: "
+     "reading or writing that file waits for it, and its error (ioerror) comes there or at the end of the run.",
    op_savescene, 2, 0, {tm::ARR, tm::STR}, Cost::Item},
   {"meshfrom", "vertices faces → mesh", "A mesh from an array of (x,y,z) and an array of [i j k] triangles.",
    op_meshfrom, 2, 1, {tm::ARR, tm::ARR}, Cost::Item},

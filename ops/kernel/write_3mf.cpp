@@ -1,5 +1,6 @@
-// write_3mf.cpp: 3MF through lib3mf's v1 C interface. The package is built in memory (lib3mf's
-// callback writer, which seeks while it zips) and then written by writeFileAtomic.
+// write_3mf.cpp: 3MF through lib3mf's v1 C interface. The parts are copied into a lib3mf model
+// (prepare3mf); the package is then built in memory (lib3mf's callback writer, which seeks while it
+// zips: most of the time) and written by writeFileAtomic.
 #include "write_3mf.h"
 
 #include <Model/COM/NMR_DLLInterfaces.h>
@@ -11,6 +12,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <memory>
 
 namespace gk {
 namespace {
@@ -92,7 +94,7 @@ uint32_t sinkSeek(uint64_t to, void* user) {
 
 }  // namespace
 
-void save3mf(const std::vector<ScenePart>& parts, const std::string& path, OutputPlace* place) {
+std::function<void()> prepare3mf(const std::vector<ScenePart>& parts, const std::string& path, OutputPlace* place) {
   for (const ScenePart& part : parts) {
     if (!part.mesh) fail(path, "part '" + part.name + "' has no mesh");
     const Mesh& m = *part.mesh;
@@ -105,7 +107,8 @@ void save3mf(const std::vector<ScenePart>& parts, const std::string& path, Outpu
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
         fail(path, "the mesh has a non-finite coordinate");
   }
-  Handle model;
+  auto held = std::make_shared<Handle>();
+  Handle& model = *held;
   if (lib3mf_createmodel(&model.p) != LIB3MF_OK) fail(path, "lib3mf could not create a model");
   if (lib3mf_model_setunit(model.p, MODELUNIT_MILLIMETER) != LIB3MF_OK) fail(path, lastError(model.p, "set the unit"));
   Handle materials;
@@ -148,13 +151,21 @@ void save3mf(const std::vector<ScenePart>& parts, const std::string& path, Outpu
   }
   if (lib3mf_model_setbuilduuidutf8(model.p, contentUuid(build).c_str()) != LIB3MF_OK)
     fail(path, lastError(model.p, "name the build"));
-  Handle writer;
-  if (lib3mf_model_querywriter(model.p, "3mf", &writer.p) != LIB3MF_OK) fail(path, lastError(model.p, "make a writer"));
-  Sink sink;
-  if (lib3mf_writer_writetocallback(writer.p, reinterpret_cast<void*>(&sinkWrite), reinterpret_cast<void*>(&sinkSeek),
-                                    &sink) != LIB3MF_OK)
-    fail(path, lastError(writer.p, "write the package"));
-  writeFileAtomic(path, sink.bytes, place);
+  auto where = std::make_shared<OutputPlace>(place ? std::move(*place) : outputPlaceOf(path));
+  return [held, where, path] {
+    Handle writer;
+    if (lib3mf_model_querywriter(held->p, "3mf", &writer.p) != LIB3MF_OK)
+      fail(path, lastError(held->p, "make a writer"));
+    Sink sink;
+    if (lib3mf_writer_writetocallback(writer.p, reinterpret_cast<void*>(&sinkWrite), reinterpret_cast<void*>(&sinkSeek),
+                                      &sink) != LIB3MF_OK)
+      fail(path, lastError(writer.p, "write the package"));
+    writeFileAtomic(path, sink.bytes, where.get());
+  };
+}
+
+void save3mf(const std::vector<ScenePart>& parts, const std::string& path, OutputPlace* place) {
+  prepare3mf(parts, path, place)();
 }
 
 std::vector<Object3mf> read3mf(const std::string& path) {

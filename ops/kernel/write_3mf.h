@@ -1,6 +1,7 @@
 // write_3mf.h: 3MF files (lib3mf, 3MF core spec) for print services and slicers: one named mesh
 // object and build item per part, in millimetres, each with its colour as a base material.
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,11 @@ namespace gk {
 // writeFileAtomic. Parts without triangles are left out (3MF has no empty objects). Throws
 // GeomError "cannot write 'PATH': WHY" (invalid mesh, lib3mf error, I/O); then nothing changed.
 void save3mf(const std::vector<ScenePart>& parts, const std::string& path, OutputPlace* place = nullptr);
+// save3mf in two steps: checks the parts and copies them into a 3MF model now (throwing as
+// save3mf does), and returns the rest, which zips the package and writes it. The rest holds no
+// reference to the parts, so it may run on another thread while they change or go.
+std::function<void()> prepare3mf(const std::vector<ScenePart>& parts, const std::string& path,
+                                 OutputPlace* place = nullptr);
 
 // One object read back from a 3MF: its name, its mesh (welded as stored) and its colour (sRGB
 // bytes, -1 when it has none).

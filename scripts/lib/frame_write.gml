@@ -5,7 +5,6 @@
 % STEM_preview.png, STEM_report.json and STEM_report.html in outdir; /parts, /report, /prefix.
 /frame_write {
   usereg !F
-  "write" 0.25 progress
   :F /t0 get !t0  :F /stem get !stem  :F /path get !path  :F /mesh get !mesh  :F /solid get !solid
   :F /holes get !holes  :F /amin get !amin  :F /amax get !amax
   :F /base get !base  :F /summit get !summit  :F /below get !below  :F /above get !above
@@ -24,6 +23,10 @@
   outdir "/" concat :stem concat !prefix
   [ [ "base" :base :below :bstats :bpieces :bstruts :bclear :bblocked :n :hinfo /base_demould get ]
     [ "summit" :summit :above :astats :apieces :astruts :aclear :ablocked :n neg :hinfo /summit_demould get ] ] !halves
+  % for a print service: both halves as named, coloured objects in millimetres, first: savescene
+  % zips a 3MF on a second thread while the other files are written
+  "write 3mf" 0.25 progress
+  [ [ "base" :base (0.85,0.55,0.2) ] [ "summit" :summit (0.2,0.5,0.85) ] ] :prefix "_frame.3mf" concat savescene
   [ :halves { aload pop !dm !pull !blocked !hclear !lstruts !lpieces !stats !segs !m !name
       :prefix "_" concat :name concat ".stl" concat !file
       "write " :name concat :name "base" eq { 0.25 } { 0.27 } ifelse progress
@@ -62,9 +65,6 @@
   % the artefact coloured by how far it lies from the nearest strut (pack_bands)
   [ [ "base" :base (0.85,0.55,0.2) ] [ "summit" :summit (0.2,0.5,0.85) ] :below :above :mesh :solid :reach :c pack_bands ]
     :prefix "_frame.glb" concat savescene
-  "write 3mf" 0.30 progress
-  % for a print service: both halves as named, coloured objects in millimetres
-  [ [ "base" :base (0.85,0.55,0.2) ] [ "summit" :summit (0.2,0.5,0.85) ] ] :prefix "_frame.3mf" concat savescene
   "preview" 0.78 progress
   % the preview: the summit lifted off along its pull direction +n by 0.6 of the box's height
   % along n, seen with n up, so the cavity, the artefact in it and both halves show apart

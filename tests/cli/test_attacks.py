@@ -3,7 +3,8 @@
 S1 symlinks planted at the temporary names, S2 a hard link to the artefact there, S3 a folder
 inside -o switched to a symlink out while a script writes, S4 a mesh path switched while a script
 loads it; FIFOs given to `run` and as a glTF buffer; memory bombs under --max-memory (peak RSS
-measured); solidify and every geometry family under --max-steps; SIGXFSZ; temporaries of a KILLed run; two runs into one -o.
+measured); solidify and every geometry family under --max-steps; SIGXFSZ; a 3MF failing in the background;
+temporaries of a KILLed run; two runs into one -o.
 Every race loop is bounded in time and in count.
 
 Usage: test_attacks.py GMLRUN [ONLY...] (ONLY: names of parts to run, e.g. s1 fifo)."""
@@ -19,6 +20,7 @@ import sys
 import tempfile
 import threading
 import time
+import zipfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from common import GMLRUN, check, finish, run  # noqa: E402
@@ -378,6 +380,32 @@ if part("xfsz"):
     check(p.returncode == 2 and "big.stl" in p.stderr and left == [],
           "a write past ulimit -f ends with exit 2 naming the file and leaves nothing",
           "exit %d %r left %r" % (p.returncode, p.stderr, left))
+
+# ---- a 3MF is zipped in the background while the script goes on (savescene): one that fails
+# (past ulimit -f) still ends the run in exit 2 naming it, leaving no part of it, though the
+# script wrote its next file meanwhile; and a second write to the same path waits for the first
+if part("bg3mf"):
+    d = os.path.join(top, "bg3mf")
+    os.makedirs(d)
+    struts = '[ 0 1 3999 { usereg !k [ :k 100 mod :k 100 idiv 0 vector3 dup (0,0,1) add ] } for ] lines 0.3 32 prism'
+    after = '<< /a 1 >> outdir "/after.json" concat writejson'
+
+    def limit_fsize():
+        resource.setrlimit(resource.RLIMIT_FSIZE, (1 * MB, 1 * MB))
+
+    p = subprocess.run([GMLRUN, "-o", d, "-e", '[ [ "struts" %s ] ] outdir "/big.3mf" concat savescene %s' % (struts, after)],
+                       capture_output=True, text=True, timeout=120, preexec_fn=limit_fsize)
+    left = sorted(os.listdir(d))
+    check(p.returncode == 2 and "big.3mf" in p.stderr and "ioerror" in p.stderr and left == ["after.json"],
+          "bg3mf: a 3MF failing past ulimit -f ends in exit 2 naming it, nothing of it left, the script's next file written",
+          "exit %d %r left %r" % (p.returncode, p.stderr, left))
+    two = ('[ [ "first" %s ] ] outdir "/same.3mf" concat savescene [ [ "second" %s ] ] outdir "/same.3mf" concat savescene'
+           % (CUBE, CUBE))
+    rc, so, se = run(["-o", d, "-e", two])
+    model = zipfile.ZipFile(os.path.join(d, "same.3mf")).read("3D/3dmodel.model").decode()
+    check(rc == 0 and 'name="second"' in model and 'name="first"' not in model and
+          not [f for f in os.listdir(d) if ".tmp-" in f],
+          "bg3mf: two 3MFs to one path end with the second, no temporary left", "exit %d %s" % (rc, se))
 
 # ---- temporaries of a KILLed run are removed by the next run into the folder
 if part("stale"):
