@@ -131,12 +131,12 @@ endif()
 if(Python3_FOUND)
 
 # One ctest case per .gml file below dir, named family/<path without .gml>, run by the Python
-# script runner with gmlrun and the file.
+# script runner with gmlrun and the file (and any further arguments, before them).
 function(add_gml_cases family runner dir)
   file(GLOB_RECURSE scripts CONFIGURE_DEPENDS RELATIVE ${dir} ${dir}/*.gml)
   foreach(script ${scripts})
     string(REGEX REPLACE "\\.gml$" "" case ${script})
-    add_test(NAME ${family}/${case} COMMAND ${Python3_EXECUTABLE} ${runner} $<TARGET_FILE:gmlrun> ${dir}/${script})
+    add_test(NAME ${family}/${case} COMMAND ${Python3_EXECUTABLE} ${runner} ${ARGN} $<TARGET_FILE:gmlrun> ${dir}/${script})
   endforeach()
 endfunction()
 
@@ -148,9 +148,10 @@ add_test(NAME golden/coverage
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/run_golden.py --coverage
                  $<TARGET_FILE:gmlrun> ${PROJECT_SOURCE_DIR}/tests/scripts)
 
-# Differential tests against Ghostscript: one case per program.
+# Differential tests against Ghostscript: one case per program, run with the gs found here (a
+# gs not found fails them, naming it).
 find_program(GHOSTSCRIPT gs)
-add_gml_cases(diff ${PROJECT_SOURCE_DIR}/tests/run_diff.py ${PROJECT_SOURCE_DIR}/tests/diff)
+add_gml_cases(diff ${PROJECT_SOURCE_DIR}/tests/run_diff.py ${PROJECT_SOURCE_DIR}/tests/diff --gs=${GHOSTSCRIPT})
 
 # Other whole-program tests (CLI, REPL, docs, scripts/), each a file tests/cli/*.py. They run
 # under Debian's own python3 when there is one, since python3-open3d is installed for it.

@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """Differential test of gmlrun against Ghostscript.
 
-usage: run_diff.py GMLRUN PROGRAM.gml [--keep] [--show-ps]
+usage: run_diff.py GMLRUN PROGRAM.gml [--keep] [--show-ps] [--gs=PATH]
+
+--gs=PATH runs that Ghostscript (CMake passes the one it found, GHOSTSCRIPT); without it, the
+gs on PATH.
 
 PROGRAM.gml is written in the common subset of GML and PostScript, in GML syntax. The only
 syntactic difference handled here is string literals: GML writes "like this" (escapes \\n \\t
@@ -274,14 +277,16 @@ def run(cmd, cwd):
 
 def main(argv):
     args = [a for a in argv[1:] if not a.startswith('--')]
-    flags = {a for a in argv[1:] if a.startswith('--')}
-    if len(args) != 2:
+    flags = {a for a in argv[1:] if a.startswith('--') and not a.startswith('--gs=')}
+    given = [a[len('--gs='):] for a in argv[1:] if a.startswith('--gs=')]
+    if len(args) != 2 or len(given) > 1:
         print(__doc__)
         return 2
     gmlrun, prog = args
-    gs = shutil.which('gs')
-    if gs is None:
-        print('ghostscript (gs) is not installed: apt-get install ghostscript')
+    gs = given[0] if given else shutil.which('gs')
+    if gs is None or not (os.path.isfile(gs) and os.access(gs, os.X_OK)):
+        print('ghostscript (gs) is not installed (%s): apt-get install ghostscript, then run cmake again'
+              % (gs or 'none on PATH'))
         return 2
     if not os.path.exists(gmlrun):
         print('gmlrun not found: %s' % gmlrun)
