@@ -160,7 +160,7 @@ if(NOT SYSTEM_PYTHON3)
   set(SYSTEM_PYTHON3 ${Python3_EXECUTABLE})
 endif()
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/tests/cli ${PROJECT_SOURCE_DIR}/tests/cli/test_*.py)
-list(REMOVE_ITEM CLI_TESTS test_octet.py test_lattices.py)
+list(REMOVE_ITEM CLI_TESTS test_octet.py test_lattices.py test_overlap.py)
 foreach(t ${CLI_TESTS})
   string(REGEX REPLACE "\\.py$" "" case ${t})
   add_test(NAME cli/${case}
@@ -176,7 +176,7 @@ endforeach()
 # GMLRUN_SKIP_SCANS, makes skipped cases.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/cli/test_octet.py
              ${PROJECT_SOURCE_DIR}/tests/cli/test_lattices.py)
-foreach(what list checks)
+foreach(what list checks overlaps)
   execute_process(COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/cli/test_octet.py --${what}
                   OUTPUT_VARIABLE octet_${what} OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE octet_list_rc)
   if(NOT octet_list_rc EQUAL 0)
@@ -208,8 +208,14 @@ foreach(job ${octet_list})
                          FIXTURES_REQUIRED "oracles;octet_${job}"
                          ENVIRONMENT "GMLRUN_OVERLAP_DEFERRED=1;GMLRUN_ORACLES_PROVEN=${ORACLES_PROVEN}")
   endforeach()
-  # the halves' overlap is measured by the Manifold case (see cli/test_overlap below)
-  set_tests_properties(cli/test_octet/${job}/manifold PROPERTIES FIXTURES_SETUP halves)
+  # the halves' overlap is measured by the Manifold case and asserted by cli/test_overlap/JOB
+  if(job IN_LIST octet_overlaps)
+    set_tests_properties(cli/test_octet/${job}/manifold PROPERTIES FIXTURES_SETUP halves_${job})
+    add_test(NAME cli/test_overlap/${job}
+             COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/cli/test_overlap.py $<TARGET_FILE:gmlrun> test_octet ${job}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(cli/test_overlap/${job} PROPERTIES SKIP_RETURN_CODE 77 FIXTURES_REQUIRED halves_${job})
+  endif()
   add_test(NAME cli/test_octet/${job}/table COMMAND ${octet_cmd} --table ${job} ${octet_dir})
   set_tests_properties(cli/test_octet/${job}/table PROPERTIES FIXTURES_CLEANUP octet_${job})
 endforeach()
@@ -224,12 +230,16 @@ foreach(job ${LATTICE_JOBS})
   set_tests_properties(cli/test_lattices/${job} PROPERTIES TIMEOUT 1800 FIXTURES_REQUIRED oracles
                        ENVIRONMENT GMLRUN_ORACLES_PROVEN=${ORACLES_PROVEN})
 endforeach()
-# The halves' overlap (issue 15), measured by test_octet and test_fit and asserted in one case
-# of its own, after them (a fixture: ctest -R test_overlap runs them too).
-set_tests_properties(cli/test_fit PROPERTIES FIXTURES_SETUP halves ENVIRONMENT GMLRUN_OVERLAP_DEFERRED=1)
+# The halves' overlap (issue 15), measured by test_octet and test_fit and asserted in cases of
+# their own after them, one per frame job (above) and one for test_fit's frames, each with its own
+# fixture: ctest -R 'test_overlap/amphora$' makes the amphora's frame alone.
+set_tests_properties(cli/test_fit PROPERTIES FIXTURES_SETUP halves_fit ENVIRONMENT GMLRUN_OVERLAP_DEFERRED=1)
+add_test(NAME cli/test_overlap/fit
+         COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/cli/test_overlap.py $<TARGET_FILE:gmlrun> test_fit
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli/test_overlap/fit PROPERTIES FIXTURES_REQUIRED halves_fit)
 # the bust on a printer's bed (pack): a 400 mm frame cut into pieces, past the default 300 s
 set_tests_properties(cli/test_bed_bust PROPERTIES TIMEOUT 1800)
-set_tests_properties(cli/test_overlap PROPERTIES FIXTURES_REQUIRED halves)
 endif()  # Python3_FOUND
 
 # Benchmarks: each bench/*.cpp is a program linked against the core.

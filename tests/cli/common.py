@@ -9,6 +9,26 @@ GMLRUN = os.path.abspath(sys.argv[1]) if len(sys.argv) > 1 else "build/gmlrun"
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 failures = []
 
+# The shared scans (../shared/artefacts beside the project), with units that make each a
+# plausible size (the files store none).
+SHARED = os.path.join(os.path.dirname(ROOT), "shared", "artefacts")
+SHARED_UNITS = {
+    "nefertiti_lowres.obj": "mm", "demosthenes_lowres.obj": "m", "laurana50k.ply": "mm",
+    "greek_helmet.obj": "in", "mug.obj": "cm", "teapot.obj": "in", "stanford_bunny.obj": "m",
+    "pig.stl": "mm", "many_small_holes.ply": "m", "non_manif_hole.ply": "m", "bad-stl-wing.stl": "mm",
+}
+
+
+def skip_reason(name):
+    """Why a frame of the shared scan name is skipped (the scan is absent, or GMLRUN_SKIP_SCANS
+    skips them all), or None (also for a name that is no shared scan, such as the amphora)."""
+    if name not in SHARED_UNITS:
+        return None
+    if os.environ.get("GMLRUN_SKIP_SCANS"):
+        return "GMLRUN_SKIP_SCANS is set (the sanitizer pass runs the amphora only)"
+    path = os.path.join(SHARED, name)
+    return None if os.path.exists(path) else "%s is absent" % path
+
 
 def run(args, stdin=None, cwd=None, env=None, timeout=60):
     e = dict(os.environ)
@@ -38,9 +58,9 @@ def finish():
 
 
 # The halves' overlap (issue 15): test_octet and test_fit measure base ∩ summit with Manifold and
-# record each figure here; cli/test_overlap asserts them all in one case (ctest sets
-# GMLRUN_OVERLAP_DEFERRED), so an overlap fails that case alone and the figures are printed
-# together. Run by hand, without the variable, the recording test asserts it too.
+# record each figure here; cli/test_overlap/JOB (one per test_octet job, and /fit) asserts them
+# (ctest sets GMLRUN_OVERLAP_DEFERRED), so an overlap fails that case alone and the figures are
+# printed together. Run by hand, without the variable, the recording test asserts it too.
 OVERLAP_DIR = os.path.join(os.path.dirname(GMLRUN), "test_results", "overlap")
 
 

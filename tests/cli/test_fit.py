@@ -9,7 +9,7 @@
 #   cap's overhang would stop it lifting off, so demoulding removes them; both halves removable
 #   (checked by axis-aligned rays both ways; pulled the wrong way, each half must be blocked).
 # Every frame's halves are valid manifolds by Manifold, and their overlap is recorded for
-# cli/test_overlap. Each oracle (tests/cli/oracle.py) proves itself on its control first.
+# cli/test_overlap/fit. Each oracle (tests/cli/oracle.py) proves itself on its control first.
 import json
 import math
 import os

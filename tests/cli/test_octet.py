@@ -9,12 +9,13 @@
 #        test_octet.py GMLRUN --frame JOB DIR         frame the job into DIR (kept for the checks)
 #        test_octet.py GMLRUN --check CHECK JOB DIR   one behaviour checked on the frame in DIR
 #        test_octet.py GMLRUN --table JOB DIR         the fit table's row, then DIR removed
-#        test_octet.py --list | --checks              the jobs, the checks (one a line)
+#        test_octet.py --list | --checks | --overlaps  the jobs, the checks, the jobs whose halves'
+#                                                       overlap is measured (one a line)
 # CMake registers, per job, the frame as a fixture, one case per check requiring it, and the
 # table as its cleanup: each behaviour fails alone, and the frame is made once.
 # Exit 77 (skip) when every job asked for is a shared scan that is absent or GMLRUN_SKIP_SCANS
 # is set. The halves' overlap is measured here; with GMLRUN_OVERLAP_DEFERRED set (ctest) it is
-# only recorded, and cli/test_overlap asserts it, so an overlap fails that case alone.
+# only recorded, and cli/test_overlap/JOB asserts it, so an overlap fails that case alone.
 import json
 import re
 import os
@@ -23,12 +24,9 @@ import subprocess
 import sys
 import tempfile
 
-# Units that make each shared scan a plausible size (the files store none).
-SHARED_UNITS = {
-    "nefertiti_lowres.obj": "mm", "demosthenes_lowres.obj": "m", "laurana50k.ply": "mm",
-    "greek_helmet.obj": "in", "mug.obj": "cm", "teapot.obj": "in", "stanford_bunny.obj": "m",
-    "pig.stl": "mm", "many_small_holes.ply": "m", "non_manif_hole.ply": "m", "bad-stl-wing.stl": "mm",
-}
+from common import (GMLRUN, ROOT, SHARED, SHARED_UNITS, check, failures, finish, forget_overlap, record_overlap, run,
+                    skip_reason)
+
 # Large scans get 8 cells along their longest side, the two largest frames at the default cell
 # (2-5 M triangles, two of the suite's three slowest cases) 12; the others the default 10 mm cell.
 BIG = ("nefertiti_lowres.obj", "demosthenes_lowres.obj", "laurana50k.ply")
@@ -37,27 +35,14 @@ MEDIUM = ("greek_helmet.obj", "stanford_bunny.obj")
 # mid-plane (the report gives both): an open scan, an unwelded one and one with undercuts. Auto
 # builds up to 5 planes in full, so the others keep the mid-plane and CI stays under 20 minutes.
 AUTO_SPLIT = ("greek_helmet.obj", "bad-stl-wing.stl", "nefertiti_lowres.obj")
-JOBS = ["amphora", "amphora-prisms"] + sorted(SHARED_UNITS)
+PRISMS = ["amphora-prisms"]  # joints=prism: overlapping prisms, so no overlap measured
+JOBS = ["amphora"] + PRISMS + sorted(SHARED_UNITS)
 # The behaviours checked on each frame, one ctest case each (see CHECKS below).
 CHECK_NAMES = ["report", "prusa", "sending", "clearance", "inside", "removal", "manifold"]
-if len(sys.argv) > 1 and sys.argv[1] in ("--list", "--checks"):
-    print("\n".join(JOBS if sys.argv[1] == "--list" else CHECK_NAMES))
+if len(sys.argv) > 1 and sys.argv[1] in ("--list", "--checks", "--overlaps"):
+    print("\n".join({"--list": JOBS, "--checks": CHECK_NAMES,
+                     "--overlaps": [j for j in JOBS if j not in PRISMS]}[sys.argv[1]]))
     sys.exit(0)
-
-from common import GMLRUN, ROOT, run, check, failures, finish, forget_overlap, record_overlap  # noqa: E402
-
-SHARED = os.path.join(os.path.dirname(ROOT), "shared", "artefacts")
-
-
-def skip_reason(name):
-    """Why a job is skipped (a shared scan that is absent, or every scan under GMLRUN_SKIP_SCANS),
-    or None."""
-    if name not in SHARED_UNITS:
-        return None
-    if os.environ.get("GMLRUN_SKIP_SCANS"):
-        return "GMLRUN_SKIP_SCANS is set (the sanitizer pass runs the amphora only)"
-    path = os.path.join(SHARED, name)
-    return None if os.path.exists(path) else "%s is absent" % path
 
 
 # A skipped job's frame and check cases end here, before numpy and Open3D are loaded (~1.5 s);
@@ -340,7 +325,7 @@ def check_removal(f, oracles, row):
 
 def check_manifold(f, oracles, row):
     """Manifold: each half valid with the report's volume; the intersection of base and summit,
-    recorded (and asserted unless deferred to cli/test_overlap). Not for prisms (they overlap)."""
+    recorded (and asserted unless deferred to cli/test_overlap/JOB). Not for prisms (they overlap)."""
     if not oracles["manifold"] or f.prisms:
         return
     name, files, parts = f.name, f.files[:2], f.parts
@@ -439,7 +424,7 @@ def job_args(name):
         sys.exit("test_octet.py: no job %r (see --list)" % name)
     if name in SHARED_UNITS:
         return shared_job(name)
-    return (name, None, "mm", ["-D", "joints=prism"] if name == "amphora-prisms" else [])
+    return (name, None, "mm", ["-D", "joints=prism"] if name in PRISMS else [])
 
 
 def main(names):
