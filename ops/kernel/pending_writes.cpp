@@ -5,6 +5,8 @@
 #include <memory>
 #include <thread>
 
+#include "geom.h"
+
 namespace gk {
 namespace {
 
@@ -46,8 +48,12 @@ void startWrite(const std::string& key, std::function<void()> job) {
   p->thread = std::thread([raw, job = std::move(job)] {
     try {
       job();
-    } catch (...) {
+    } catch (const GeomError&) {
       raw->error = std::current_exception();
+    } catch (const std::exception& e) {  // std::bad_alloc, mostly: said as the writers say errors
+      raw->error = std::make_exception_ptr(GeomError("cannot write '" + raw->key + "': " + e.what()));
+    } catch (...) {
+      raw->error = std::make_exception_ptr(GeomError("cannot write '" + raw->key + "': an unknown error"));
     }
   });
   gSlot.p = std::move(p);

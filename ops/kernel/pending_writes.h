@@ -21,7 +21,7 @@ void startWrite(const std::string& key, std::function<void()> job);
 // Whether a write is under way (not yet waited for).
 bool writePending();
 // Waits for the write under way when it is key's (any when key is empty); rethrows its error
-// (GeomError "cannot write 'PATH': WHY", as the writer threw it).
+// (GeomError "cannot write 'PATH': WHY", as the writer threw it; any other exception becomes one).
 void waitWrite(const std::string& key = "");
 
 }  // namespace gk

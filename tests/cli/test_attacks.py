@@ -399,6 +399,14 @@ if part("bg3mf"):
     check(p.returncode == 2 and "big.3mf" in p.stderr and "ioerror" in p.stderr and left == ["after.json"],
           "bg3mf: a 3MF failing past ulimit -f ends in exit 2 naming it, nothing of it left, the script's next file written",
           "exit %d %r left %r" % (p.returncode, p.stderr, left))
+    os.remove(os.path.join(d, "after.json"))
+    p = subprocess.run([GMLRUN, "-o", d, "-e", '[ [ "struts" %s ] ] outdir "/big.3mf" concat savescene '
+                        'outdir "/big.3mf" concat run' % struts],
+                       capture_output=True, text=True, timeout=120, preexec_fn=limit_fsize)
+    check(p.returncode == 2 and p.stderr.startswith("-e:1:") and "cannot write" in p.stderr and "big.3mf" in p.stderr
+          and os.listdir(d) == [],
+          "bg3mf: reading the 3MF back waits for it, and its write error is raised there, in the script",
+          "exit %d %r left %r" % (p.returncode, p.stderr, os.listdir(d)))
     two = ('[ [ "first" %s ] ] outdir "/same.3mf" concat savescene [ [ "second" %s ] ] outdir "/same.3mf" concat savescene'
            % (CUBE, CUBE))
     rc, so, se = run(["-o", d, "-e", two])
