@@ -1,18 +1,21 @@
-// write_3mf.cpp: 3MF through lib3mf's v1 C interface. The parts are copied into a lib3mf model
-// (prepare3mf); the package is then built in memory (lib3mf's callback writer, which seeks while it
-// zips: most of the time) and written by writeFileAtomic.
+// write_3mf.cpp: 3MF files. The writer makes the package itself: the model's XML (3MF core spec,
+// with base materials for the colours) deflated into a ZIP as it is formatted (zip_write.h), with
+// the OPC content types and relationship; the parts are copied first (prepare3mf), so the rest may
+// run on another thread. The reader, for tests and checks, is lib3mf's (v1 C interface).
 #include "write_3mf.h"
 
 #include <Model/COM/NMR_DLLInterfaces.h>
 
-#include "hash.h"
-
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <limits>
 #include <memory>
+
+#include "escape.h"
+#include "zip_write.h"
 
 namespace gk {
 namespace {
@@ -23,34 +26,128 @@ using namespace NMR;
   throw GeomError("cannot write '" + path + "': " + why);
 }
 
-// A UUID from the content (RFC 9562's version 8, for names made by the writer): lib3mf would draw
-// random ones, and a 3MF of the same frame then differed from run to run in those bytes alone.
-std::string contentUuid(uint64_t h) {
-  const uint64_t hi = hashCombine(h, 1), lo = hashCombine(h, 2);
-  char b[40];
-  std::snprintf(b, sizeof b, "%08x-%04x-%04x-%04x-%012llx", unsigned(hi >> 32), unsigned(hi >> 16) & 0xFFFFu,
-                (unsigned(hi) & 0x0FFFu) | 0x8000u, (unsigned(lo >> 48) & 0x3FFFu) | 0x8000u,
-                static_cast<unsigned long long>(lo & 0xFFFFFFFFFFFFull));
-  return b;
+uint8_t srgbByte(float lin) {
+  double x = std::isfinite(lin) ? std::clamp(double(lin), 0.0, 1.0) : 1.0;
+  x = x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1 / 2.4) - 0.055;
+  return uint8_t(std::lround(255 * x));
 }
 
-// The hash of a part: its name, vertices (as written, float) and triangles.
-uint64_t partHash(const std::string& name, const std::vector<MODELMESHVERTEX>& v,
-                  const std::vector<MODELMESHTRIANGLE>& t) {
-  uint64_t h = hashMix(name.size() + 1);
-  for (unsigned char c : name) h = hashCombine(h, c);
-  for (const auto& x : v) {
-    uint32_t w[3];
-    std::memcpy(w, x.m_fPosition, sizeof w);
-    h = hashCombine(h, uint64_t(w[0]) | uint64_t(w[1]) << 32);
-    h = hashCombine(h, w[2]);
-  }
-  for (const auto& x : t) {
-    h = hashCombine(h, uint64_t(x.m_nIndices[0]) | uint64_t(x.m_nIndices[1]) << 32);
-    h = hashCombine(h, x.m_nIndices[2]);
-  }
-  return h;
+// A part as the package stores it: float coordinates, its colour as sRGB bytes.
+struct Part3mf {
+  std::string name;
+  std::vector<float> xyz;
+  std::vector<uint32_t> tri;
+  uint8_t rgb[3];
+};
+
+std::string attr(const std::string& s) {
+  return escaped(s, {{'&', "&amp;"}, {'<', "&lt;"}, {'>', "&gt;"}, {'"', "&quot;"}, {'\'', "&apos;"}});
 }
+
+// The model's XML, deflated into the zip a piece (about 1 MB) at a time.
+void writeModel(const std::vector<Part3mf>& parts, ZipWriter& zip) {
+  std::string x;
+  x.reserve(1 << 20);
+  auto flush = [&](bool always) {
+    if (always || x.size() >= (1 << 20) - 256) {
+      zip.write(x);
+      x.clear();
+    }
+  };
+  auto num = [&](auto v) {
+    char b[32];
+    const auto r = std::to_chars(b, b + sizeof b, v);
+    x.append(b, r.ptr);
+  };
+  // one element a vertex or triangle: <tag k0="v" k1="v" k2="v"/>
+  static const char* const kVertex[3] = {" x=\"", " y=\"", " z=\""};
+  static const char* const kTriangle[3] = {" v1=\"", " v2=\"", " v3=\""};
+  auto rows = [&](const auto& v, const char* tag, const char* const* keys) {
+    for (size_t i = 0; i < v.size(); i += 3) {
+      x += tag;
+      for (int c = 0; c < 3; ++c) {
+        x += keys[c];
+        num(v[i + c]);
+        x += '"';
+      }
+      x += "/>\n";
+      flush(false);
+    }
+  };
+  x += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<model unit=\"millimeter\" xml:lang=\"en-US\" "
+       "xmlns=\"http://schemas.microsoft.com/3dmanufacturing/core/2015/02\">\n<resources>\n<basematerials id=\"1\">\n";
+  for (const Part3mf& p : parts) {
+    char c[8];
+    std::snprintf(c, sizeof c, "%02X%02X%02X", p.rgb[0], p.rgb[1], p.rgb[2]);
+    x += "<base name=\"" + attr(p.name) + "\" displaycolor=\"#" + c + "\"/>\n";
+  }
+  x += "</basematerials>\n";
+  for (size_t k = 0; k < parts.size(); ++k) {
+    const Part3mf& p = parts[k];
+    x += "<object id=\"" + std::to_string(k + 2) + "\" name=\"" + attr(p.name) +
+         "\" type=\"model\" pid=\"1\" pindex=\"" + std::to_string(k) + "\">\n<mesh>\n<vertices>\n";
+    rows(p.xyz, "<vertex", kVertex);
+    x += "</vertices>\n<triangles>\n";
+    rows(p.tri, "<triangle", kTriangle);
+    x += "</triangles>\n</mesh>\n</object>\n";
+  }
+  x += "</resources>\n<build>\n";
+  for (size_t k = 0; k < parts.size(); ++k) x += "<item objectid=\"" + std::to_string(k + 2) + "\"/>\n";
+  x += "</build>\n</model>\n";
+  flush(true);
+}
+
+}  // namespace
+
+std::function<void()> prepare3mf(const std::vector<ScenePart>& parts, const std::string& path, OutputPlace* place) {
+  auto held = std::make_shared<std::vector<Part3mf>>();
+  for (const ScenePart& part : parts) {
+    if (!part.mesh) fail(path, "part '" + part.name + "' has no mesh");
+    const Mesh& m = *part.mesh;
+    if (m.V.size() > std::numeric_limits<uint32_t>::max() / 3 || m.F.size() > std::numeric_limits<uint32_t>::max())
+      fail(path, "part '" + part.name + "' is too large for 3MF");
+    for (const auto& f : m.F)
+      for (uint32_t i : f)
+        if (i >= m.V.size()) fail(path, "the mesh has a triangle that refers to a missing vertex");
+    for (const auto& p : m.V)
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+        fail(path, "the mesh has a non-finite coordinate");
+    if (m.F.empty()) continue;  // 3MF has no empty objects
+    Part3mf& q = held->emplace_back();
+    q.name = part.name;
+    q.xyz.reserve(3 * m.V.size());
+    for (const auto& p : m.V) q.xyz.insert(q.xyz.end(), {float(p.x), float(p.y), float(p.z)});
+    q.tri.reserve(3 * m.F.size());
+    for (const auto& f : m.F) q.tri.insert(q.tri.end(), f.begin(), f.end());
+    for (int c = 0; c < 3; ++c) q.rgb[c] = srgbByte(part.color[c]);
+  }
+  auto where = std::make_shared<OutputPlace>(place ? std::move(*place) : outputPlaceOf(path));
+  return [held, where, path] {
+    ZipWriter zip("cannot write '" + path + "'", 1);  // level 1: lib3mf's, and the fastest
+    zip.begin("[Content_Types].xml");
+    zip.write(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+        "<Types xmlns=\"http://schemas.openxmlformats.org/package/2006/content-types\">\n"
+        "<Default Extension=\"rels\" ContentType=\"application/vnd.openxmlformats-package.relationships+xml\"/>\n"
+        "<Default Extension=\"model\" ContentType=\"application/vnd.ms-package.3dmanufacturing-3dmodel+xml\"/>\n"
+        "</Types>\n");
+    zip.begin("_rels/.rels");
+    zip.write(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+        "<Relationships xmlns=\"http://schemas.openxmlformats.org/package/2006/relationships\">\n"
+        "<Relationship Type=\"http://schemas.microsoft.com/3dmanufacturing/2013/01/3dmodel\" "
+        "Target=\"/3D/3dmodel.model\" Id=\"rel0\"/>\n</Relationships>\n");
+    zip.begin("3D/3dmodel.model");
+    writeModel(*held, zip);
+    writeFileAtomic(path, zip.finish(), where.get());
+  };
+}
+
+void save3mf(const std::vector<ScenePart>& parts, const std::string& path, OutputPlace* place) {
+  prepare3mf(parts, path, place)();
+}
+
+namespace {
 
 // Releases a lib3mf handle at scope exit.
 struct Handle {
@@ -68,105 +165,7 @@ std::string lastError(PLib3MFBase* obj, const std::string& what) {
   return s;
 }
 
-uint8_t srgbByte(float lin) {
-  double x = std::isfinite(lin) ? std::clamp(double(lin), 0.0, 1.0) : 1.0;
-  x = x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1 / 2.4) - 0.055;
-  return uint8_t(std::lround(255 * x));
-}
-
-struct Sink {
-  std::string bytes;
-  size_t pos = 0;
-};
-uint32_t sinkWrite(uint8_t* data, uint32_t n, void* user) {
-  auto* s = static_cast<Sink*>(user);
-  if (s->pos + n > s->bytes.size()) s->bytes.resize(s->pos + n);
-  std::memcpy(s->bytes.data() + s->pos, data, n);
-  s->pos += n;
-  return 0;
-}
-uint32_t sinkSeek(uint64_t to, void* user) {
-  auto* s = static_cast<Sink*>(user);
-  if (to > s->bytes.size()) s->bytes.resize(to);
-  s->pos = size_t(to);
-  return 0;
-}
-
 }  // namespace
-
-std::function<void()> prepare3mf(const std::vector<ScenePart>& parts, const std::string& path, OutputPlace* place) {
-  for (const ScenePart& part : parts) {
-    if (!part.mesh) fail(path, "part '" + part.name + "' has no mesh");
-    const Mesh& m = *part.mesh;
-    if (m.V.size() > std::numeric_limits<DWORD>::max() || m.F.size() > std::numeric_limits<DWORD>::max())
-      fail(path, "part '" + part.name + "' is too large for 3MF");
-    for (const auto& f : m.F)
-      for (uint32_t i : f)
-        if (i >= m.V.size()) fail(path, "the mesh has a triangle that refers to a missing vertex");
-    for (const auto& p : m.V)
-      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-        fail(path, "the mesh has a non-finite coordinate");
-  }
-  auto held = std::make_shared<Handle>();
-  Handle& model = *held;
-  if (lib3mf_createmodel(&model.p) != LIB3MF_OK) fail(path, "lib3mf could not create a model");
-  if (lib3mf_model_setunit(model.p, MODELUNIT_MILLIMETER) != LIB3MF_OK) fail(path, lastError(model.p, "set the unit"));
-  Handle materials;
-  if (lib3mf_model_addbasematerialgroup(model.p, &materials.p) != LIB3MF_OK)
-    fail(path, lastError(model.p, "add materials"));
-  DWORD groupId = 0;
-  lib3mf_basematerial_getresourceid(materials.p, &groupId);
-  std::vector<MODELMESHVERTEX> verts;
-  std::vector<MODELMESHTRIANGLE> tris;
-  uint64_t build = 0, index = 0;
-  for (const ScenePart& part : parts) {
-    const Mesh& m = *part.mesh;
-    if (m.F.empty()) continue;
-    DWORD matIndex = 0;
-    if (lib3mf_basematerial_addmaterialutf8(materials.p, part.name.c_str(), srgbByte(part.color[0]),
-                                            srgbByte(part.color[1]), srgbByte(part.color[2]), &matIndex) != LIB3MF_OK)
-      fail(path, lastError(materials.p, "add a material"));
-    Handle mesh;
-    if (lib3mf_model_addmeshobject(model.p, &mesh.p) != LIB3MF_OK) fail(path, lastError(model.p, "add an object"));
-    lib3mf_object_setnameutf8(mesh.p, part.name.c_str());
-    verts.resize(m.V.size());
-    for (size_t i = 0; i < m.V.size(); ++i) verts[i] = {{float(m.V[i].x), float(m.V[i].y), float(m.V[i].z)}};
-    tris.resize(m.F.size());
-    for (size_t i = 0; i < m.F.size(); ++i) tris[i] = {{m.F[i][0], m.F[i][1], m.F[i][2]}};
-    if (lib3mf_meshobject_setgeometry(mesh.p, verts.data(), DWORD(verts.size()), tris.data(), DWORD(tris.size())) !=
-        LIB3MF_OK)
-      fail(path, lastError(mesh.p, "store the mesh of '" + part.name + "'"));
-    Handle props;
-    if (lib3mf_object_createdefaultpropertyhandler(mesh.p, &props.p) != LIB3MF_OK ||
-        lib3mf_defaultpropertyhandler_setbasematerial(props.p, groupId, matIndex) != LIB3MF_OK)
-      fail(path, lastError(mesh.p, "colour '" + part.name + "'"));
-    Handle item;
-    if (lib3mf_model_addbuilditem(model.p, mesh.p, nullptr, &item.p) != LIB3MF_OK)
-      fail(path, lastError(model.p, "add a build item"));
-    const uint64_t h = hashCombine(partHash(part.name, verts, tris), ++index);
-    build = hashCombine(build, h);
-    if (lib3mf_object_setuuidutf8(mesh.p, contentUuid(h).c_str()) != LIB3MF_OK ||
-        lib3mf_builditem_setuuidutf8(item.p, contentUuid(hashCombine(h, 3)).c_str()) != LIB3MF_OK)
-      fail(path, lastError(model.p, "name '" + part.name + "'"));
-  }
-  if (lib3mf_model_setbuilduuidutf8(model.p, contentUuid(build).c_str()) != LIB3MF_OK)
-    fail(path, lastError(model.p, "name the build"));
-  auto where = std::make_shared<OutputPlace>(place ? std::move(*place) : outputPlaceOf(path));
-  return [held, where, path] {
-    Handle writer;
-    if (lib3mf_model_querywriter(held->p, "3mf", &writer.p) != LIB3MF_OK)
-      fail(path, lastError(held->p, "make a writer"));
-    Sink sink;
-    if (lib3mf_writer_writetocallback(writer.p, reinterpret_cast<void*>(&sinkWrite), reinterpret_cast<void*>(&sinkSeek),
-                                      &sink) != LIB3MF_OK)
-      fail(path, lastError(writer.p, "write the package"));
-    writeFileAtomic(path, sink.bytes, where.get());
-  };
-}
-
-void save3mf(const std::vector<ScenePart>& parts, const std::string& path, OutputPlace* place) {
-  prepare3mf(parts, path, place)();
-}
 
 std::vector<Object3mf> read3mf(const std::string& path) {
   auto bad = [&](const std::string& why) -> GeomError { return GeomError("cannot read '" + path + "': " + why); };
@@ -207,7 +206,7 @@ std::vector<Object3mf> read3mf(const std::string& path) {
       if (lib3mf_model_getbasematerialbyid(model.p, group, &mat.p) == LIB3MF_OK) {
         BYTE r = 0, g = 0, b = 0, a = 0;
         if (lib3mf_basematerial_getdisplaycolor(mat.p, index, &r, &g, &b, &a) == LIB3MF_OK)
-          o.rgb[0] = r, o.rgb[1] = g, o.rgb[2] = b;
+          o.rgb[0] = r, o.rgb[1] = g, o.rgb[2] = b, o.alpha = a;
       }
     }
     out.push_back(std::move(o));

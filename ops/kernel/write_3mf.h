@@ -1,5 +1,6 @@
-// write_3mf.h: 3MF files (lib3mf, 3MF core spec) for print services and slicers: one named mesh
-// object and build item per part, in millimetres, each with its colour as a base material.
+// write_3mf.h: 3MF files (3MF core spec; written here, read by lib3mf) for print services and
+// slicers: one named mesh object and build item per part, in millimetres, each with its colour
+// as a base material.
 #pragma once
 #include <functional>
 #include <string>
@@ -25,6 +26,7 @@ struct Object3mf {
   std::string name;
   Mesh mesh;
   int rgb[3] = {-1, -1, -1};
+  int alpha = -1;  // 255 opaque
 };
 // Reads every mesh object of a 3MF with lib3mf, for tests and checks. Throws GeomError.
 std::vector<Object3mf> read3mf(const std::string& path);

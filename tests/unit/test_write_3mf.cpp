@@ -1,5 +1,6 @@
-// test_write_3mf.cpp: 3MF written through saveScene/saveMesh and read back with lib3mf: the objects,
-// their names, triangle counts, volumes (millimetres: no unit change) and colours.
+// test_write_3mf.cpp: 3MF written through saveScene/saveMesh (the project's own writer) and read
+// back with lib3mf: the objects, their names, triangle counts, volumes (millimetres: no unit
+// change), colours (opaque) and the same bytes for the same parts.
 #include <doctest/doctest.h>
 
 #include "test_mesh_io.h"
@@ -36,6 +37,8 @@ TEST_CASE("3mf: a scene's parts come back as named, coloured objects with their 
   CHECK(objs[0].rgb[1] == 196);
   CHECK(objs[0].rgb[2] == 124);
   CHECK(objs[1].rgb[2] > objs[1].rgb[0]);
+  CHECK(objs[0].alpha == 255);  // opaque (lib3mf's own writer stored alpha 0: see-through colours)
+  CHECK(objs[1].alpha == 255);
 
   // saveMesh takes .3mf too: one object named by the file's stem.
   saveMesh(summit, tmp / "half.3mf");
@@ -44,6 +47,10 @@ TEST_CASE("3mf: a scene's parts come back as named, coloured objects with their 
   CHECK(one[0].name == "half");
   CHECK(one[0].mesh.F.size() == summit.F.size());
   CHECK(tmp.files() == 2);
+  // the same parts give the same bytes (no time, no random names in the package)
+  saveScene(parts, tmp / "again.3mf");
+  CHECK(mio::readBytes(tmp / "again.3mf") == mio::readBytes(path));
+  std::filesystem::remove(tmp / "again.3mf");
 
   // Failures leave nothing: a missing folder, a broken mesh; an existing file stays as it was.
   CHECK_THROWS_AS(saveScene(parts, tmp / "no/such/f.3mf"), GeomError);

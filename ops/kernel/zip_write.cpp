@@ -1,0 +1,141 @@
+// zip_write.cpp: ZipWriter (zip_write.h).
+#include "zip_write.h"
+
+#include <zlib.h>
+
+#include <cstring>
+#include <limits>
+
+#include "geom.h"
+
+namespace gk {
+
+struct ZipWriter::Z {
+  z_stream s{};
+};
+
+namespace {
+
+void put16(std::string& o, uint32_t v) {
+  o += char(v & 0xFF);
+  o += char((v >> 8) & 0xFF);
+}
+void put32(std::string& o, uint32_t v) {
+  put16(o, v & 0xFFFF);
+  put16(o, v >> 16);
+}
+void set32(std::string& o, size_t at, uint32_t v) {
+  for (int k = 0; k < 4; ++k) o[at + k] = char((v >> (8 * k)) & 0xFF);
+}
+
+constexpr uint32_t kDate = (1 << 5) | 1;  // 1980-01-01, MS-DOS format; time 00:00
+constexpr uint64_t kMax = std::numeric_limits<uint32_t>::max();
+
+}  // namespace
+
+ZipWriter::ZipWriter(std::string where, int level) : where_(std::move(where)), z_(new Z), level_(level) {}
+
+ZipWriter::~ZipWriter() {
+  if (open_) deflateEnd(&z_->s);
+}
+
+void ZipWriter::fail(const std::string& why) const { throw GeomError(where_ + ": " + why); }
+
+void ZipWriter::begin(const std::string& name) {
+  if (open_) end();
+  z_->s = z_stream{};
+  if (deflateInit2(&z_->s, level_, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK) fail("zlib could not start");
+  open_ = true;
+  entries_.push_back({name, 0, 0, 0, out_.size()});
+  // the local header; crc and sizes are filled in at end()
+  put32(out_, 0x04034b50);
+  put16(out_, 20);  // version needed: 2.0 (deflate)
+  put16(out_, 0);   // flags
+  put16(out_, 8);   // deflated
+  put16(out_, 0);
+  put16(out_, kDate);
+  put32(out_, 0);
+  put32(out_, 0);
+  put32(out_, 0);
+  put16(out_, uint32_t(name.size()));
+  put16(out_, 0);
+  out_ += name;
+}
+
+void ZipWriter::deflateSome(std::string_view in, bool last) {
+  z_stream& s = z_->s;
+  s.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data()));
+  s.avail_in = uInt(in.size());
+  char buf[1 << 16];
+  int rc;
+  do {
+    s.next_out = reinterpret_cast<Bytef*>(buf);
+    s.avail_out = sizeof buf;
+    rc = deflate(&s, last ? Z_FINISH : Z_NO_FLUSH);
+    if (rc == Z_STREAM_ERROR) fail("zlib could not deflate");
+    out_.append(buf, sizeof buf - s.avail_out);
+  } while (s.avail_out == 0 || (last && rc != Z_STREAM_END));
+}
+
+void ZipWriter::write(std::string_view bytes) {
+  Entry& e = entries_.back();
+  // zlib counts in uInt: large pieces go in parts
+  for (size_t at = 0; at < bytes.size(); at += 1u << 30) {
+    const std::string_view part = bytes.substr(at, 1u << 30);
+    e.crc = uint32_t(crc32_z(e.crc, reinterpret_cast<const Bytef*>(part.data()), part.size()));
+    deflateSome(part, false);
+  }
+  e.size += bytes.size();
+  if (e.size >= kMax || out_.size() >= kMax) fail("the archive would pass ZIP's 4 GiB");
+}
+
+void ZipWriter::end() {
+  if (!open_) return;
+  deflateSome({}, true);
+  deflateEnd(&z_->s);
+  open_ = false;
+  Entry& e = entries_.back();
+  e.packed = out_.size() - e.offset - 30 - e.name.size();
+  if (out_.size() >= kMax) fail("the archive would pass ZIP's 4 GiB");
+  set32(out_, e.offset + 14, e.crc);
+  set32(out_, e.offset + 18, uint32_t(e.packed));
+  set32(out_, e.offset + 22, uint32_t(e.size));
+}
+
+std::string ZipWriter::finish() {
+  end();
+  const uint64_t dir = out_.size();
+  for (const Entry& e : entries_) {
+    put32(out_, 0x02014b50);
+    put16(out_, 20);  // made by: 2.0, MS-DOS attributes
+    put16(out_, 20);
+    put16(out_, 0);
+    put16(out_, 8);
+    put16(out_, 0);
+    put16(out_, kDate);
+    put32(out_, e.crc);
+    put32(out_, uint32_t(e.packed));
+    put32(out_, uint32_t(e.size));
+    put16(out_, uint32_t(e.name.size()));
+    put16(out_, 0);  // extra
+    put16(out_, 0);  // comment
+    put16(out_, 0);  // disk
+    put16(out_, 0);  // internal attributes
+    put32(out_, 0);  // external attributes
+    put32(out_, uint32_t(e.offset));
+    out_ += e.name;
+  }
+  const uint64_t dirSize = out_.size() - dir;
+  if (out_.size() >= kMax || entries_.size() >= 0xFFFF) fail("the archive would pass ZIP's 4 GiB");
+  put32(out_, 0x06054b50);
+  put16(out_, 0);
+  put16(out_, 0);
+  put16(out_, uint32_t(entries_.size()));
+  put16(out_, uint32_t(entries_.size()));
+  put32(out_, uint32_t(dirSize));
+  put32(out_, uint32_t(dir));
+  put16(out_, 0);
+  return std::move(out_);
+}
+
+}  // namespace gk
