@@ -37,12 +37,10 @@ struct Grid {
   int64_t nd[3];
   uint32_t cellOf(V3 p) const {
     int64_t c[3];
-    for (int k = 0; k < 3; ++k) c[k] = std::clamp<int64_t>(int64_t(std::floor((p[k] - o[k]) / h)), 0, nd[k] - 1);
+    for (int k = 0; k < 3; ++k) c[k] = std::clamp<int64_t>(floorInt((p[k] - o[k]) / h), 0, nd[k] - 1);
     return uint32_t(c[0] + nd[0] * (c[1] + nd[1] * c[2]));
   }
-  int64_t coord(double x, int k) const {
-    return std::clamp<int64_t>(int64_t(std::floor((x - o[k]) / h)), 0, nd[k] - 1);
-  }
+  int64_t coord(double x, int k) const { return std::clamp<int64_t>(floorInt((x - o[k]) / h), 0, nd[k] - 1); }
 };
 
 // Sorts 64-bit keys by their upper 32 bits, stably (LSD radix, two 16-bit passes).
@@ -78,7 +76,7 @@ class PointMerger {
     int64_t c[3], lo[3], hi[3];
     for (int k = 0; k < 3; ++k) {
       const double f = (p[k] - lo_[k]) / cs_ + 2;
-      c[k] = int64_t(std::floor(f));
+      c[k] = floorInt(f);
       const double fr = (f - double(c[k])) * cs_;
       lo[k] = fr < tol_ ? c[k] - 1 : c[k];
       hi[k] = cs_ - fr < tol_ ? c[k] + 1 : c[k];
@@ -128,7 +126,7 @@ class PointMerger {
     // Re-insert every node into its cell (chains rebuilt in id order).
     for (uint32_t id = 0; id < nodes.size(); ++id) {
       int64_t c[3];
-      for (int k = 0; k < 3; ++k) c[k] = int64_t(std::floor((nodes[id][k] - lo_[k]) / cs_ + 2));
+      for (int k = 0; k < 3; ++k) c[k] = floorInt((nodes[id][k] - lo_[k]) / cs_ + 2);
       const uint64_t k = key(c[0], c[1], c[2]);
       const size_t slot = find(k);
       if (keys_[slot] == kEmpty) keys_[slot] = k, ++used_;
@@ -270,6 +268,12 @@ LatticeGraph buildLatticeGraph(const Lines& segs, double tolerance, double maxWo
         const double c = dot(D[i], r), b = dot(D[i], D[j]);
         const double denom = a * e - b * b;
         if (denom > 1e-12 * a * e) {
+          // The lines' distance bounds the segments' from below: most pairs in a cell pass
+          // farther apart than 2 tol (tested where the angle is over about 1e-3, so that the
+          // cross product is accurate), and need no closest points.
+          const V3 nrm = cross(D[i], D[j]);
+          const double nn = dot(nrm, nrm), rn = dot(r, nrm);
+          if (nn > 1e-6 * a * e && rn * rn > 4 * tol2 * nn) continue;
           double s = std::clamp((b * f - c * e) / denom, 0.0, 1.0);
           double t = (b * s + f) / e;
           if (t < 0)

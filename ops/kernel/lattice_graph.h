@@ -9,6 +9,13 @@
 
 namespace gk {
 
+// int64_t(std::floor(x)) for |x| < 2^63, inline (without SSE4.1 std::floor is a library call,
+// and the grid lookups here and in solidify take several per point).
+inline int64_t floorInt(double x) {
+  const int64_t i = int64_t(x);
+  return i - int64_t(double(i) > x);
+}
+
 // The graph of a frame. A node is a point where segments end, meet or cross (all points within
 // tolerance of each other are one node); a strut is a piece of one input segment between two
 // consecutive distinct nodes along it.

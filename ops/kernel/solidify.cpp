@@ -241,16 +241,35 @@ void Solidifier::joinTouchingEnds(std::vector<uint8_t>& dirty) {
   Box bb;
   for (const V3& p : g.nodes) bb.add(p);
   auto key = [](int64_t x, int64_t y, int64_t z) { return uint64_t(x) | (uint64_t(y) << 21) | (uint64_t(z) << 42); };
+  // Per node, in the grid's order: its position, its reach (no strut of it comes closer to a
+  // point than that point's distance from the node less the reach: the longest L + R of its
+  // struts) and its valence, so most nodes are passed over without touching their struts.
+  struct NodeAt {
+    V3 p;
+    double reach;
+    uint32_t deg;
+  };
   struct Grid {
     double c;
     std::vector<std::pair<uint64_t, uint32_t>> cells;
+    std::vector<NodeAt> at;
   };
-  auto cellOf = [&](const Grid& G, V3 p, int k) { return int64_t(std::floor((p[k] - bb.min[k]) / G.c)) + 1; };
+  std::vector<double> reach(NN, 0);
+  for (uint32_t i = 0; i < NS; ++i) {
+    const double r = sg[i].L + sg[i].R;
+    reach[g.struts[i].a] = std::max(reach[g.struts[i].a], r);
+    reach[g.struts[i].b] = std::max(reach[g.struts[i].b], r);
+  }
+  auto cellOf = [&](const Grid& G, V3 p, int k) { return floorInt((p[k] - bb.min[k]) / G.c) + 1; };
   auto makeGrid = [&](double cell) {
-    Grid G{cell, std::vector<std::pair<uint64_t, uint32_t>>(NN)};
+    Grid G{cell, std::vector<std::pair<uint64_t, uint32_t>>(NN), std::vector<NodeAt>(NN)};
     for (uint32_t v = 0; v < NN; ++v)
       G.cells[v] = {key(cellOf(G, g.nodes[v], 0), cellOf(G, g.nodes[v], 1), cellOf(G, g.nodes[v], 2)), v};
     std::sort(G.cells.begin(), G.cells.end());
+    for (uint32_t i = 0; i < NN; ++i) {
+      const uint32_t v = G.cells[i].second;
+      G.at[i] = {g.nodes[v], reach[v], uint32_t(g.valence(v))};
+    }
     return G;
   };
   const Grid coarse = makeGrid(c);
@@ -265,12 +284,6 @@ void Solidifier::joinTouchingEnds(std::vector<uint8_t>& dirty) {
   }
   const bool twoGrids = cf < c && 27 * fullest > kDenseNodes;
   if (twoGrids) fine = makeGrid(cf);
-  auto cellRange = [&](const Grid& G, uint64_t k) {
-    auto lo = std::lower_bound(G.cells.begin(), G.cells.end(), std::make_pair(k, uint32_t(0)));
-    auto hi = lo;
-    while (hi != G.cells.end() && hi->first == k) ++hi;
-    return std::make_pair(lo, hi);
-  };
   std::vector<uint32_t> seen(NS, kNone);
   for (uint32_t e = 0; e < NN; ++e) {
     if ((e & 1023) == 0) poll();
@@ -295,43 +308,51 @@ void Solidifier::joinTouchingEnds(std::vector<uint8_t>& dirty) {
       if (around > kDenseNodes) G = &fine;
     }
     const int64_t cx = cellOf(*G, E, 0), cy = cellOf(*G, E, 1), cz = cellOf(*G, E, 2);
+    // The cells x - 1 .. x + 1 of a row have consecutive keys: one search a row.
     for (int64_t z = cz - 1; z <= cz + 1; ++z)
-      for (int64_t y = cy - 1; y <= cy + 1; ++y)
-        for (int64_t x = cx - 1; x <= cx + 1; ++x) {
-          const uint64_t k = key(x, y, z);
-          auto range = cellRange(*G, k);
-          auto it = range.first;
-          for (; it != range.second; ++it) {
-            const uint32_t v = it->second;
-            st.work += 2 + (g.adjStart[v + 1] - g.adjStart[v]);
-            for (uint32_t q = g.adjStart[v]; q < g.adjStart[v + 1]; ++q) {
-              const uint32_t si = g.adj[q] >> 1;
-              if (si == own || seen[si] == e) continue;
-              seen[si] = e;
-              const StrutGeo& s = sg[si];
-              const double t = std::clamp(dot(E - s.a, s.d), 0.0, s.L);
-              const double dist = norm(s.a + s.d * t - E);
-              if (dist >= RE + s.radiusAt(t)) continue;
-              // The nearer end node of s: joined if the contact is within reach of it.
-              const uint32_t Y = t < 0.5 * s.L ? g.struts[si].a : g.struts[si].b;
-              const double dy = norm(g.nodes[Y] - E);
-              if (dy > 2 * (RE + s.R)) {
-                far = true;
-                continue;
-              }
-              // Chains of touching ends would join one hull across the frame (Nefertiti at 24
-              // cells, 2 mm struts: 2318 nodes, and the offsets never finished): past
-              // kMaxJunctions (or kMaxClusterNodes) the contact is left as a clash (overlapping caps).
-              if (jsize[find(e)] + jsize[find(Y)] > kMaxJunctions ||
-                  (find(e) != find(Y) && csize[find(e)] + csize[find(Y)] > kMaxClusterNodes)) {
-                far = true;
-                continue;
-              }
-              join(e, Y, dirty);
-              joined = true;
+      for (int64_t y = cy - 1; y <= cy + 1; ++y) {
+        const uint64_t k0 = key(cx - 1, y, z), k1 = key(cx + 1, y, z);
+        const size_t i0 = size_t(std::lower_bound(G->cells.begin(), G->cells.end(), std::make_pair(k0, uint32_t(0))) -
+                                 G->cells.begin());
+        for (size_t i = i0; i < G->cells.size() && G->cells[i].first <= k1; ++i) {
+          const NodeAt& na = G->at[i];
+          st.work += 2 + na.deg;
+          // No strut of this node comes within RE + R of E (a relative 1e-9 to spare).
+          const V3 dv = na.p - E;
+          const double lim = (RE + na.reach) * (1 + 1e-9);
+          if (dot(dv, dv) > lim * lim) continue;
+          const uint32_t v = G->cells[i].second;
+          for (uint32_t q = g.adjStart[v]; q < g.adjStart[v + 1]; ++q) {
+            const uint32_t si = g.adj[q] >> 1;
+            if (si == own || seen[si] == e) continue;
+            seen[si] = e;
+            const StrutGeo& s = sg[si];
+            const double t = std::clamp(dot(E - s.a, s.d), 0.0, s.L);
+            const V3 w = s.a + s.d * t - E;
+            const double dmax = (RE + s.R) * (1 + 1e-9);  // radiusAt(t) <= R: most stop here
+            if (dot(w, w) > dmax * dmax) continue;
+            const double dist = norm(w);
+            if (dist >= RE + s.radiusAt(t)) continue;
+            // The nearer end node of s: joined if the contact is within reach of it.
+            const uint32_t Y = t < 0.5 * s.L ? g.struts[si].a : g.struts[si].b;
+            const double dy = norm(g.nodes[Y] - E);
+            if (dy > 2 * (RE + s.R)) {
+              far = true;
+              continue;
             }
+            // Chains of touching ends would join one hull across the frame (Nefertiti at 24
+            // cells, 2 mm struts: 2318 nodes, and the offsets never finished): past
+            // kMaxJunctions (or kMaxClusterNodes) the contact is left as a clash (overlapping caps).
+            if (jsize[find(e)] + jsize[find(Y)] > kMaxJunctions ||
+                (find(e) != find(Y) && csize[find(e)] + csize[find(Y)] > kMaxClusterNodes)) {
+              far = true;
+              continue;
+            }
+            join(e, Y, dirty);
+            joined = true;
           }
         }
+      }
     if (joined)
       ++st.joinedEnds;
     else if (far)

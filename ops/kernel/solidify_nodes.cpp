@@ -7,6 +7,18 @@
 
 namespace gk::solidify_detail {
 
+namespace {
+
+// The n corners of strut s's polygon at axial position x, each exactly as ringPoint gives it
+// (its centre and radius found once).
+void polygonAt(const StrutGeo& s, double x, const double* cs, const double* sn, int n, V3* dst) {
+  const V3 c = s.a + s.d * x;
+  const double r = s.radiusAt(x);
+  for (int k = 0; k < n; ++k) dst[k] = c + (s.u * cs[k] + s.v * sn[k]) * r;
+}
+
+}  // namespace
+
 // The offset ring i needs so that every other part of its cluster is behind its plane by the
 // margin: the farthest reach along d_i of the other rings and of all node polygons, plus the
 // margin. A circle (c, a, R) reaches dot(c, e) + R sqrt(1 - (e.a)^2) along a unit e.
@@ -249,7 +261,8 @@ bool Solidifier::emitCluster(uint32_t root, const std::vector<uint32_t>& members
   // The grid's origin: the root node, or its projection onto the flush plane when the hull
   // has corners on it, so those stay exactly on an axis-aligned plane.
   const V3 o = cutPts.empty() ? g.nodes[root] : g.nodes[root] - pn * h(g.nodes[root]);
-  auto rnd = [](double x) { return int64_t(x < 0 ? x - 0.5 : x + 0.5); };
+  // Half away from zero, without a branch (x - 0.5 and x + (-0.5) are the same number).
+  auto rnd = [](double x) { return int64_t(x + std::copysign(0.5, x)); };
   auto snap = [&](V3 p, double inv) {
     const V3 q = (p - o) * inv;
     return IP3{rnd(q.x), rnd(q.y), rnd(q.z)};
@@ -266,11 +279,24 @@ bool Solidifier::emitCluster(uint32_t root, const std::vector<uint32_t>& members
     res = ce->res;
     const double inv = 1 / res;
     hit = true;
-    for (size_t j = 0; j < ce->used.size() && hit; ++j) {
+    auto same = [&](uint32_t i, size_t j) {
+      const IP3 &a = ipts[i], &b = ce->usedPts[j];
+      return a.x == b.x && a.y == b.y && a.z == b.z;
+    };
+    // Every ring point is used, so the first R n used points are the ring points in order.
+    pts.resize(un);
+    for (size_t r = 0; r < R && hit; ++r) {
+      polygonAt(sg[rings[r].end >> 1], endX(rings[r].end), cs.data(), sn.data(), n, pts.data());
+      for (uint32_t k = 0; k < un && hit; ++k) {
+        const uint32_t i = uint32_t(r) * un + k;
+        ipts[i] = snap(pts[k], inv);
+        hit = same(i, i);
+      }
+    }
+    for (size_t j = R * un; j < ce->used.size() && hit; ++j) {
       const uint32_t i = ce->used[j];
       ipts[i] = snap(localPoint(i), inv);
-      const IP3 &a = ipts[i], &b = ce->usedPts[j];
-      hit = a.x == b.x && a.y == b.y && a.z == b.z;
+      hit = same(i, j);
     }
   }
   if (hit) {
@@ -281,11 +307,17 @@ bool Solidifier::emitCluster(uint32_t root, const std::vector<uint32_t>& members
     // --- snap every point to the hull's integer grid: origin at the root node, a power-of-two
     // step giving 2^23..2^24 steps over the extent (so identical nodes snap identically).
     pts.resize(np);
-    double E = 0;
-    for (size_t i = 0; i < np; ++i) {
-      pts[i] = localPoint(i);
-      E = std::max({E, std::fabs(pts[i].x - o.x), std::fabs(pts[i].y - o.y), std::fabs(pts[i].z - o.z)});
+    for (size_t r = 0; r < R; ++r)
+      polygonAt(sg[rings[r].end >> 1], endX(rings[r].end), cs.data(), sn.data(), n, &pts[r * un]);
+    for (size_t c = 0; c < circles.size(); ++c) {
+      const uint32_t end = circles[c].end;
+      const StrutGeo& s = sg[end >> 1];
+      polygonAt(s, (end & 1) ? s.L : 0.0, cs.data(), sn.data(), n, &pts[(R + c) * un]);
     }
+    std::copy(cutPts.begin(), cutPts.end(), pts.begin() + (R + circles.size()) * un);
+    double E = 0;
+    for (size_t i = 0; i < np; ++i)
+      E = std::max({E, std::fabs(pts[i].x - o.x), std::fabs(pts[i].y - o.y), std::fabs(pts[i].z - o.z)});
     res = E > 0 ? std::ldexp(1.0, std::ilogb(E) + 1 - 24) : 1;
     for (size_t i = 0; i < np; ++i) ipts[i] = snap(pts[i], 1 / res);
     if (!hullRings(bad)) return false;  // flat: nothing to hull; every strut end gets its own cap
@@ -316,17 +348,19 @@ bool Solidifier::emitCluster(uint32_t root, const std::vector<uint32_t>& members
       out.V.push_back(snapped(i * un + k));
     }
   }
-  for (const auto& t : *use) {
-    std::array<uint32_t, 3> f;
-    for (int e = 0; e < 3; ++e) {
-      uint32_t& gi = localToGlobal[t[e]];
-      if (gi == kNone) {
-        gi = uint32_t(out.V.size());
-        out.V.push_back(snapped(t[e]));
-      }
-      f[e] = gi;
+  auto global = [&](uint32_t i) {
+    uint32_t& gi = localToGlobal[i];
+    if (gi == kNone) {
+      gi = uint32_t(out.V.size());
+      out.V.push_back(snapped(i));
     }
-    out.F.push_back(f);
+    return gi;
+  };
+  for (const auto& t : *use) {
+    // Three scalars, not an array filled by index: storing its elements one by one and copying
+    // it whole stalled store-to-load forwarding (a fifth of this function's time).
+    const uint32_t a = global(t[0]), b = global(t[1]), c = global(t[2]);
+    out.F.push_back({a, b, c});
   }
   if (wantBounds && out.V.size() > firstV) {
     // The hull's ball: about the node (the merged hull's box centre), through its farthest
