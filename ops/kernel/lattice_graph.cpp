@@ -197,11 +197,12 @@ LatticeGraph buildLatticeGraph(const Lines& segs, double tolerance, double maxWo
   G.adjStart.assign(1, 0);
   if (N == 0) return G;
   std::vector<V3> P(N), D(N);
-  std::vector<double> len(N);
+  std::vector<double> len(N), len2(N);
   for (uint32_t i = 0; i < N; ++i) {
     P[i] = segs[keep[i]].a;
     D[i] = segs[keep[i]].b - P[i];
-    len[i] = norm(D[i]);
+    len2[i] = dot(D[i], D[i]);
+    len[i] = std::sqrt(len2[i]);
   }
 
   // --- candidate pairs: (cell, segment) incidences, slab by slab along each segment's
@@ -245,6 +246,7 @@ LatticeGraph buildLatticeGraph(const Lines& segs, double tolerance, double maxWo
   std::vector<Split> splits;
   std::vector<V3> crossPts;
   std::vector<Contact> contacts;
+  std::vector<uint32_t> splitPt(N, kNone);
   const double tol2 = tol * tol;
   auto interior = [&](uint32_t i, double t) { return t * len[i] > tol && (1 - t) * len[i] > tol; };
   double pairsTested = 0;
@@ -264,16 +266,10 @@ LatticeGraph buildLatticeGraph(const Lines& segs, double tolerance, double maxWo
       for (size_t y = x + 1; y < r1; ++y) {
         const uint32_t j = uint32_t(inc[y]);  // i < j: incidences are sorted by segment in a cell
         const V3 r = P[i] - P[j];
-        const double a = dot(D[i], D[i]), e = dot(D[j], D[j]), f = dot(D[j], r);
+        const double a = len2[i], e = len2[j], f = dot(D[j], r);
         const double c = dot(D[i], r), b = dot(D[i], D[j]);
         const double denom = a * e - b * b;
         if (denom > 1e-12 * a * e) {
-          // The lines' distance bounds the segments' from below: most pairs in a cell pass
-          // farther apart than 2 tol (tested where the angle is over about 1e-3, so that the
-          // cross product is accurate), and need no closest points.
-          const V3 nrm = cross(D[i], D[j]);
-          const double nn = dot(nrm, nrm), rn = dot(r, nrm);
-          if (nn > 1e-6 * a * e && rn * rn > 4 * tol2 * nn) continue;
           double s = std::clamp((b * f - c * e) / denom, 0.0, 1.0);
           double t = (b * s + f) / e;
           if (t < 0)
@@ -310,12 +306,12 @@ LatticeGraph buildLatticeGraph(const Lines& segs, double tolerance, double maxWo
         }
       }
     }
-    // Cluster this cell's contacts and emit one point and one split per segment per cluster.
+    // Cluster this cell's contacts and emit one point and one split per segment per cluster
+    // (splitPt: the cluster a segment's last split is in).
     for (size_t q = 0; q < contacts.size(); ++q) {
       if (contacts[q].cluster != kNone) continue;
       const uint32_t pt = uint32_t(crossPts.size());
       crossPts.push_back(contacts[q].m);
-      const size_t firstSplit = splits.size();
       for (size_t w = q; w < contacts.size(); ++w) {
         Contact& cw = contacts[w];
         if (cw.cluster != kNone) continue;
@@ -323,9 +319,9 @@ LatticeGraph buildLatticeGraph(const Lines& segs, double tolerance, double maxWo
         if (w != q && dot(dm, dm) > tol2) continue;
         cw.cluster = pt;
         for (int z = 0; z < cw.n; ++z) {
-          bool dup = false;
-          for (size_t u = firstSplit; u < splits.size(); ++u) dup |= splits[u].seg == cw.seg[z];
-          if (!dup) splits.push_back({cw.seg[z], pt, cw.t[z]});
+          if (splitPt[cw.seg[z]] == pt) continue;
+          splitPt[cw.seg[z]] = pt;
+          splits.push_back({cw.seg[z], pt, cw.t[z]});
         }
       }
     }
@@ -423,21 +419,20 @@ LatticeGraph buildLatticeGraph(const Lines& segs, double tolerance, double maxWo
     }
   };
   buildCSR();
+  // A node's strut ends are in strut order, so of the struts to one other node the first is
+  // kept and the later ones are dead (seenAt[other]: the last node that reached it, plus one).
   std::vector<uint8_t> dead;
+  std::vector<uint32_t> seenAt(NN, 0);
   for (uint32_t v = 0; v < NN; ++v) {
-    const uint32_t b = G.adjStart[v], e = G.adjStart[v + 1];
-    for (uint32_t x = b; x < e; ++x) {
+    for (uint32_t x = G.adjStart[v]; x < G.adjStart[v + 1]; ++x) {
       const auto& sx = G.struts[G.adj[x] >> 1];
       const uint32_t ox = (G.adj[x] & 1) ? sx.a : sx.b;
-      for (uint32_t y = x + 1; y < e; ++y) {
-        const uint32_t sy = G.adj[y] >> 1;
-        const auto& syy = G.struts[sy];
-        const uint32_t oy = (G.adj[y] & 1) ? syy.a : syy.b;
-        if (ox == oy && (G.adj[x] >> 1) != sy) {
-          if (dead.empty()) dead.assign(G.struts.size(), 0);
-          dead[std::max(G.adj[x] >> 1, sy)] = 1;
-        }
+      if (seenAt[ox] != v + 1) {
+        seenAt[ox] = v + 1;
+        continue;
       }
+      if (dead.empty()) dead.assign(G.struts.size(), 0);
+      dead[G.adj[x] >> 1] = 1;
     }
   }
   if (!dead.empty()) {

@@ -17,6 +17,13 @@ void polygonAt(const StrutGeo& s, double x, const double* cs, const double* sn, 
   for (int k = 0; k < n; ++k) dst[k] = c + (s.u * cs[k] + s.v * sn[k]) * r;
 }
 
+// std::llround(x) for |x| < 2^62, inline (x - trunc(x) is exact).
+int64_t llroundInline(double x) {
+  const int64_t t = int64_t(x);
+  const double f = x - double(t);
+  return t + int64_t(f >= 0.5) - int64_t(f <= -0.5);
+}
+
 }  // namespace
 
 // The offset ring i needs so that every other part of its cluster is behind its plane by the
@@ -148,20 +155,28 @@ uint32_t Solidifier::canonical(size_t members) {
     const V3 d = rings[i].d;
     int64_t rbits;
     std::memcpy(&rbits, &s.R, sizeof rbits);
-    desc[i] = {std::llround(d.x * 1048576.0), std::llround(d.y * 1048576.0), std::llround(d.z * 1048576.0),
+    desc[i] = {llroundInline(d.x * 1048576.0), llroundInline(d.y * 1048576.0), llroundInline(d.z * 1048576.0),
                int64_t(rings[i].end & 1), rbits};
   }
   perm.resize(k);
   std::iota(perm.begin(), perm.end(), 0u);
-  std::sort(perm.begin(), perm.end(), [&](uint32_t x, uint32_t y) { return desc[x] < desc[y]; });
+  // Lexicographic, as desc[x] < desc[y] (written out: the synthesized comparison was slower).
+  std::sort(perm.begin(), perm.end(), [&](uint32_t x, uint32_t y) {
+    const auto &a = desc[x], &b = desc[y];
+    for (int q = 0; q < 5; ++q)
+      if (a[q] != b[q]) return a[q] < b[q];
+    return false;
+  });
   ringTmp.assign(rings.begin(), rings.end());
   circleTmp.assign(circles.begin(), circles.end());
   uint64_t hsh = 0x9E3779B97F4A7C15ull ^ k;
+  key.resize(5 * k);
   for (size_t i = 0; i < k; ++i) {
     rings[i] = ringTmp[perm[i]];
     circles[i] = circleTmp[perm[i]];
-    for (int64_t v : desc[perm[i]]) {
-      key.push_back(v);
+    for (int q = 0; q < 5; ++q) {
+      const int64_t v = desc[perm[i]][q];
+      key[5 * i + q] = v;
       hsh = (hsh ^ uint64_t(v)) * 0x100000001B3ull;
       hsh ^= hsh >> 29;
     }
