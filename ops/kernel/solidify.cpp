@@ -83,6 +83,8 @@ void Solidifier::run(const Lines& segs) {
         const StrutGeo& s = sg[i];
         if (!flushable(s) || sigma * h(s.a + s.d * (0.5 * s.L)) <= 0) continue;
         for (uint32_t e = 0; e < 2; ++e) {
+          // A polygon whose centre is farther than its radius on the kept side is not cut.
+          if (sigma * h(e ? s.a + s.d * s.L : s.a) > 1.000001 * (e ? s.rb : s.ra)) continue;
           double lowest = kHuge;
           for (int k = 0; k < n; ++k) lowest = std::min(lowest, sigma * h(nodePoint(2 * i + e, k)));
           if (lowest >= -g.tolerance) continue;
@@ -253,6 +255,8 @@ void Solidifier::joinTouchingEnds(std::vector<uint8_t>& dirty) {
     double c;
     std::vector<std::pair<uint64_t, uint32_t>> cells;
     std::vector<NodeAt> at;
+    int64_t dims[3] = {0, 0, 0};  // with start: cells per axis (coordinates 0 .. dims - 1)
+    std::vector<uint32_t> start;  // when the box has few cells: first entry of each, in key order
   };
   std::vector<double> reach(NN, 0);
   for (uint32_t i = 0; i < NS; ++i) {
@@ -270,7 +274,27 @@ void Solidifier::joinTouchingEnds(std::vector<uint8_t>& dirty) {
       const uint32_t v = G.cells[i].second;
       G.at[i] = {g.nodes[v], reach[v], uint32_t(g.valence(v))};
     }
+    // Cell coordinates run from 1 to floor(extent / c) + 1, and a neighbour one further.
+    double cells = 1;
+    for (int k = 0; k < 3; ++k) {
+      G.dims[k] = floorInt((bb.max[k] - bb.min[k]) / cell) + 3;
+      cells *= double(G.dims[k]);
+    }
+    if (G.dims[0] < (int64_t(1) << 21) && G.dims[1] < (int64_t(1) << 21) && cells <= 4.0 * NN + 65536) {
+      G.start.assign(size_t(cells) + 1, 0);
+      for (const auto& kv : G.cells) {
+        const uint64_t x = kv.first & 0x1FFFFF, y = (kv.first >> 21) & 0x1FFFFF, z = kv.first >> 42;
+        ++G.start[x + uint64_t(G.dims[0]) * (y + uint64_t(G.dims[1]) * z) + 1];
+      }
+      for (size_t i = 1; i < G.start.size(); ++i) G.start[i] += G.start[i - 1];
+    }
     return G;
+  };
+  // The first entry of G at or after cell (x, y, z) in key order.
+  auto firstAt = [&](const Grid& G, int64_t x, int64_t y, int64_t z) {
+    if (!G.start.empty()) return size_t(G.start[size_t(x + G.dims[0] * (y + G.dims[1] * z))]);
+    return size_t(std::lower_bound(G.cells.begin(), G.cells.end(), std::make_pair(key(x, y, z), uint32_t(0))) -
+                  G.cells.begin());
   };
   const Grid coarse = makeGrid(c);
   Grid fine;
@@ -311,9 +335,8 @@ void Solidifier::joinTouchingEnds(std::vector<uint8_t>& dirty) {
     // The cells x - 1 .. x + 1 of a row have consecutive keys: one search a row.
     for (int64_t z = cz - 1; z <= cz + 1; ++z)
       for (int64_t y = cy - 1; y <= cy + 1; ++y) {
-        const uint64_t k0 = key(cx - 1, y, z), k1 = key(cx + 1, y, z);
-        const size_t i0 = size_t(std::lower_bound(G->cells.begin(), G->cells.end(), std::make_pair(k0, uint32_t(0))) -
-                                 G->cells.begin());
+        const uint64_t k1 = key(cx + 1, y, z);
+        const size_t i0 = firstAt(*G, cx - 1, y, z);
         for (size_t i = i0; i < G->cells.size() && G->cells[i].first <= k1; ++i) {
           const NodeAt& na = G->at[i];
           st.work += 2 + na.deg;
