@@ -137,6 +137,9 @@ struct Solidifier {
   std::vector<RingSrc> ringTmp;
   std::vector<CircleSrc> circleTmp;
   NodeCache cache;
+  std::vector<uint32_t> memoEntry;  // per node: its cache entry when clusterOffsets last saw it
+                                    // alone and cacheable, else kNone (see emitCluster)
+  std::vector<uint32_t> memoEnds;   // per node, from adjStart: its ring ends in canonical order
   std::vector<std::array<int64_t, 5>> desc;
   uint64_t keyHash = 0;
 
@@ -254,6 +257,7 @@ struct Solidifier {
     if (opt.maxWork > 0 && st.work + extra > opt.maxWork) throw WorkLimitError("solidify: over its work limit");
   }
   V3 localPoint(size_t i);
+  bool memoRings(uint32_t v, uint32_t& entry);
   void emitCap(uint32_t end);
   uint32_t emitRing(uint32_t end);
 };

@@ -189,19 +189,61 @@ uint32_t Solidifier::canonical(size_t members) {
 void Solidifier::clusterOffsets(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me,
                                 uint8_t& failed) {
   gather(root, members, mb, me);
-  const uint32_t e = canonical(me - mb);
+  uint32_t e = canonical(me - mb);
   if (e != kNone) {
     for (size_t i = 0; i < rings.size(); ++i) rings[i].off = cache.entries[e].off[i];
     failed = 0;
   } else {
     failed = !offsets();
     if (!key.empty() && !failed) {
-      const uint32_t id = cache.insert(key, keyHash);
-      if (id != kNone)
-        for (const RingSrc& r : rings) cache.entries[id].off.push_back(r.off);
+      e = cache.insert(key, keyHash);
+      if (e != kNone)
+        for (const RingSrc& r : rings) cache.entries[e].off.push_back(r.off);
     }
   }
   for (const RingSrc& r : rings) off[r.end] = r.off;
+  // A node alone: its entry and canonical ring order, so that its emission needs neither
+  // gather nor canonical again (those were a tenth of the carved frame's time).
+  if (me - mb == 1) {
+    const uint32_t v = members[mb];
+    if (memoEntry.size() != g.nodes.size()) {
+      memoEntry.assign(g.nodes.size(), kNone);
+      memoEnds.assign(g.adj.size(), kNone);
+    }
+    memoEntry[v] = e;
+    if (e != kNone) {
+      const uint32_t b = g.adjStart[v], valence = g.adjStart[v + 1] - b;
+      for (uint32_t i = 0; i < valence; ++i) memoEnds[b + i] = i < rings.size() ? rings[i].end : kNone;
+    }
+  }
+}
+
+// The rings and node circles of node v alone in canonical order, as gather and canonical give
+// them, from what clusterOffsets kept (memoEntry, memoEnds); false when it kept nothing or its
+// strut ends changed since (then gather and canonical run as usual).
+bool Solidifier::memoRings(uint32_t v, uint32_t& entry) {
+  if (memoEntry.empty() || memoEntry[v] == kNone) return false;
+  const uint32_t b = g.adjStart[v], valence = g.adjStart[v + 1] - b;
+  uint32_t live = 0, k = 0;
+  for (uint32_t x = b; x < b + valence; ++x) live += !detached[g.adj[x] >> 1];
+  while (k < valence && memoEnds[b + k] != kNone) {
+    if (detached[memoEnds[b + k] >> 1] || cut[memoEnds[b + k]]) return false;
+    ++k;
+  }
+  if (k != live) return false;  // the same ends: the kept ones are distinct ends of v
+  rings.clear();
+  circles.clear();
+  cutEnds.clear();
+  cutPts.clear();
+  for (uint32_t i = 0; i < k; ++i) {
+    const uint32_t end = memoEnds[b + i];
+    const StrutGeo& s = sg[end >> 1];
+    circles.push_back({end, (end & 1) ? s.a + s.d * s.L : s.a, s.d, (end & 1) ? s.rb : s.ra});
+    const double offMin = std::max(0.25 * s.R, opt.ringMargin * s.R);  // not cut: as gather
+    rings.push_back({end, g.nodes[v], (end & 1) ? -s.d : s.d, s.R, 0, std::min(offMin, kHuge)});
+  }
+  entry = memoEntry[v];
+  return true;
 }
 
 // The hull of ipts, and which rings came out as faces: a ring is a face when exactly n - 2
@@ -266,8 +308,11 @@ V3 Solidifier::localPoint(size_t i) {
 // are). Returns false when some ring did not come out as a face (that strut end gets its own
 // cap), or the hull was flat.
 bool Solidifier::emitCluster(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me) {
-  gather(root, members, mb, me);
-  const uint32_t entry = canonical(me - mb);
+  uint32_t entry = kNone;
+  if (me - mb != 1 || !memoRings(root, entry)) {
+    gather(root, members, mb, me);
+    entry = canonical(me - mb);
+  }
   for (RingSrc& r : rings) r.off = off[r.end];  // settled already
   const uint32_t un = uint32_t(n);
   const size_t R = rings.size();
