@@ -323,6 +323,8 @@ bool Solidifier::emitCluster(uint32_t root, const std::vector<uint32_t>& members
   const V3 o = cutPts.empty() ? g.nodes[root] : g.nodes[root] - pn * h(g.nodes[root]);
   // Half away from zero, without a branch (x - 0.5 and x + (-0.5) are the same number).
   auto rnd = [](double x) { return int64_t(x + std::copysign(0.5, x)); };
+  // endX of a ring's end: a ring of a hull is never a cap (run emits those), so its offset.
+  auto ringX = [&](const RingSrc& r) { return (r.end & 1) ? sg[r.end >> 1].L - r.off : r.off; };
   auto snap = [&](V3 p, double inv) {
     const V3 q = (p - o) * inv;
     return IP3{rnd(q.x), rnd(q.y), rnd(q.z)};
@@ -346,7 +348,7 @@ bool Solidifier::emitCluster(uint32_t root, const std::vector<uint32_t>& members
     // Every ring point is used, so the first R n used points are the ring points in order.
     pts.resize(un);
     for (size_t r = 0; r < R && hit; ++r) {
-      polygonAt(sg[rings[r].end >> 1], endX(rings[r].end), cs.data(), sn.data(), n, pts.data());
+      polygonAt(sg[rings[r].end >> 1], ringX(rings[r]), cs.data(), sn.data(), n, pts.data());
       for (uint32_t k = 0; k < un && hit; ++k) {
         const uint32_t i = uint32_t(r) * un + k;
         ipts[i] = snap(pts[k], inv);
@@ -368,7 +370,7 @@ bool Solidifier::emitCluster(uint32_t root, const std::vector<uint32_t>& members
     // step giving 2^23..2^24 steps over the extent (so identical nodes snap identically).
     pts.resize(np);
     for (size_t r = 0; r < R; ++r)
-      polygonAt(sg[rings[r].end >> 1], endX(rings[r].end), cs.data(), sn.data(), n, &pts[r * un]);
+      polygonAt(sg[rings[r].end >> 1], ringX(rings[r]), cs.data(), sn.data(), n, &pts[r * un]);
     for (size_t c = 0; c < circles.size(); ++c) {
       const uint32_t end = circles[c].end;
       const StrutGeo& s = sg[end >> 1];
