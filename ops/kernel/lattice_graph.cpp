@@ -112,7 +112,9 @@ class PointMerger {
     return uint64_t(x & 0x1FFFFF) | (uint64_t(y & 0x1FFFFF) << 21) | (uint64_t(z & 0x1FFFFF) << 42);
   }
   size_t find(uint64_t k) const {
-    size_t i = size_t((k * kHashSpread) >> 17) & mask_;  // Fibonacci hashing (hash.h)
+    // Mixed (hash.h), then the low bits: bits 17 up of k * kHashSpread ignored the key's z
+    // (bits 42 up), so every column of cells probed one run, a fifth of node finding's time.
+    size_t i = size_t(hashMix(k)) & mask_;
     while (keys_[i] != kEmpty && keys_[i] != k) i = (i + 1) & mask_;
     return i;
   }
