@@ -37,12 +37,10 @@ struct Grid {
   int64_t nd[3];
   uint32_t cellOf(V3 p) const {
     int64_t c[3];
-    for (int k = 0; k < 3; ++k) c[k] = std::clamp<int64_t>(int64_t(std::floor((p[k] - o[k]) / h)), 0, nd[k] - 1);
+    for (int k = 0; k < 3; ++k) c[k] = std::clamp<int64_t>(floorInt((p[k] - o[k]) / h), 0, nd[k] - 1);
     return uint32_t(c[0] + nd[0] * (c[1] + nd[1] * c[2]));
   }
-  int64_t coord(double x, int k) const {
-    return std::clamp<int64_t>(int64_t(std::floor((x - o[k]) / h)), 0, nd[k] - 1);
-  }
+  int64_t coord(double x, int k) const { return std::clamp<int64_t>(floorInt((x - o[k]) / h), 0, nd[k] - 1); }
 };
 
 // Sorts 64-bit keys by their upper 32 bits, stably (LSD radix, two 16-bit passes).
@@ -78,7 +76,7 @@ class PointMerger {
     int64_t c[3], lo[3], hi[3];
     for (int k = 0; k < 3; ++k) {
       const double f = (p[k] - lo_[k]) / cs_ + 2;
-      c[k] = int64_t(std::floor(f));
+      c[k] = floorInt(f);
       const double fr = (f - double(c[k])) * cs_;
       lo[k] = fr < tol_ ? c[k] - 1 : c[k];
       hi[k] = cs_ - fr < tol_ ? c[k] + 1 : c[k];
@@ -114,7 +112,9 @@ class PointMerger {
     return uint64_t(x & 0x1FFFFF) | (uint64_t(y & 0x1FFFFF) << 21) | (uint64_t(z & 0x1FFFFF) << 42);
   }
   size_t find(uint64_t k) const {
-    size_t i = size_t((k * kHashSpread) >> 17) & mask_;  // Fibonacci hashing (hash.h)
+    // Mixed (hash.h), then the low bits: bits 17 up of k * kHashSpread ignored the key's z
+    // (bits 42 up), so every column of cells probed one run, a fifth of node finding's time.
+    size_t i = size_t(hashMix(k)) & mask_;
     while (keys_[i] != kEmpty && keys_[i] != k) i = (i + 1) & mask_;
     return i;
   }
@@ -128,7 +128,7 @@ class PointMerger {
     // Re-insert every node into its cell (chains rebuilt in id order).
     for (uint32_t id = 0; id < nodes.size(); ++id) {
       int64_t c[3];
-      for (int k = 0; k < 3; ++k) c[k] = int64_t(std::floor((nodes[id][k] - lo_[k]) / cs_ + 2));
+      for (int k = 0; k < 3; ++k) c[k] = floorInt((nodes[id][k] - lo_[k]) / cs_ + 2);
       const uint64_t k = key(c[0], c[1], c[2]);
       const size_t slot = find(k);
       if (keys_[slot] == kEmpty) keys_[slot] = k, ++used_;
@@ -199,11 +199,12 @@ LatticeGraph buildLatticeGraph(const Lines& segs, double tolerance, double maxWo
   G.adjStart.assign(1, 0);
   if (N == 0) return G;
   std::vector<V3> P(N), D(N);
-  std::vector<double> len(N);
+  std::vector<double> len(N), len2(N);
   for (uint32_t i = 0; i < N; ++i) {
     P[i] = segs[keep[i]].a;
     D[i] = segs[keep[i]].b - P[i];
-    len[i] = norm(D[i]);
+    len2[i] = dot(D[i], D[i]);
+    len[i] = std::sqrt(len2[i]);
   }
 
   // --- candidate pairs: (cell, segment) incidences, slab by slab along each segment's
@@ -247,6 +248,7 @@ LatticeGraph buildLatticeGraph(const Lines& segs, double tolerance, double maxWo
   std::vector<Split> splits;
   std::vector<V3> crossPts;
   std::vector<Contact> contacts;
+  std::vector<uint32_t> splitPt(N, kNone);
   const double tol2 = tol * tol;
   auto interior = [&](uint32_t i, double t) { return t * len[i] > tol && (1 - t) * len[i] > tol; };
   double pairsTested = 0;
@@ -266,7 +268,7 @@ LatticeGraph buildLatticeGraph(const Lines& segs, double tolerance, double maxWo
       for (size_t y = x + 1; y < r1; ++y) {
         const uint32_t j = uint32_t(inc[y]);  // i < j: incidences are sorted by segment in a cell
         const V3 r = P[i] - P[j];
-        const double a = dot(D[i], D[i]), e = dot(D[j], D[j]), f = dot(D[j], r);
+        const double a = len2[i], e = len2[j], f = dot(D[j], r);
         const double c = dot(D[i], r), b = dot(D[i], D[j]);
         const double denom = a * e - b * b;
         if (denom > 1e-12 * a * e) {
@@ -306,12 +308,12 @@ LatticeGraph buildLatticeGraph(const Lines& segs, double tolerance, double maxWo
         }
       }
     }
-    // Cluster this cell's contacts and emit one point and one split per segment per cluster.
+    // Cluster this cell's contacts and emit one point and one split per segment per cluster
+    // (splitPt: the cluster a segment's last split is in).
     for (size_t q = 0; q < contacts.size(); ++q) {
       if (contacts[q].cluster != kNone) continue;
       const uint32_t pt = uint32_t(crossPts.size());
       crossPts.push_back(contacts[q].m);
-      const size_t firstSplit = splits.size();
       for (size_t w = q; w < contacts.size(); ++w) {
         Contact& cw = contacts[w];
         if (cw.cluster != kNone) continue;
@@ -319,9 +321,9 @@ LatticeGraph buildLatticeGraph(const Lines& segs, double tolerance, double maxWo
         if (w != q && dot(dm, dm) > tol2) continue;
         cw.cluster = pt;
         for (int z = 0; z < cw.n; ++z) {
-          bool dup = false;
-          for (size_t u = firstSplit; u < splits.size(); ++u) dup |= splits[u].seg == cw.seg[z];
-          if (!dup) splits.push_back({cw.seg[z], pt, cw.t[z]});
+          if (splitPt[cw.seg[z]] == pt) continue;
+          splitPt[cw.seg[z]] = pt;
+          splits.push_back({cw.seg[z], pt, cw.t[z]});
         }
       }
     }
@@ -419,21 +421,20 @@ LatticeGraph buildLatticeGraph(const Lines& segs, double tolerance, double maxWo
     }
   };
   buildCSR();
+  // A node's strut ends are in strut order, so of the struts to one other node the first is
+  // kept and the later ones are dead (seenAt[other]: the last node that reached it, plus one).
   std::vector<uint8_t> dead;
+  std::vector<uint32_t> seenAt(NN, 0);
   for (uint32_t v = 0; v < NN; ++v) {
-    const uint32_t b = G.adjStart[v], e = G.adjStart[v + 1];
-    for (uint32_t x = b; x < e; ++x) {
+    for (uint32_t x = G.adjStart[v]; x < G.adjStart[v + 1]; ++x) {
       const auto& sx = G.struts[G.adj[x] >> 1];
       const uint32_t ox = (G.adj[x] & 1) ? sx.a : sx.b;
-      for (uint32_t y = x + 1; y < e; ++y) {
-        const uint32_t sy = G.adj[y] >> 1;
-        const auto& syy = G.struts[sy];
-        const uint32_t oy = (G.adj[y] & 1) ? syy.a : syy.b;
-        if (ox == oy && (G.adj[x] >> 1) != sy) {
-          if (dead.empty()) dead.assign(G.struts.size(), 0);
-          dead[std::max(G.adj[x] >> 1, sy)] = 1;
-        }
+      if (seenAt[ox] != v + 1) {
+        seenAt[ox] = v + 1;
+        continue;
       }
+      if (dead.empty()) dead.assign(G.struts.size(), 0);
+      dead[G.adj[x] >> 1] = 1;
     }
   }
   if (!dead.empty()) {

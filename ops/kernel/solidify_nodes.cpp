@@ -7,6 +7,25 @@
 
 namespace gk::solidify_detail {
 
+namespace {
+
+// The n corners of strut s's polygon at axial position x, each exactly as ringPoint gives it
+// (its centre and radius found once).
+void polygonAt(const StrutGeo& s, double x, const double* cs, const double* sn, int n, V3* dst) {
+  const V3 c = s.a + s.d * x;
+  const double r = s.radiusAt(x);
+  for (int k = 0; k < n; ++k) dst[k] = c + (s.u * cs[k] + s.v * sn[k]) * r;
+}
+
+// std::llround(x) for |x| < 2^62, inline (x - trunc(x) is exact).
+int64_t llroundInline(double x) {
+  const int64_t t = int64_t(x);
+  const double f = x - double(t);
+  return t + int64_t(f >= 0.5) - int64_t(f <= -0.5);
+}
+
+}  // namespace
+
 // The offset ring i needs so that every other part of its cluster is behind its plane by the
 // margin: the farthest reach along d_i of the other rings and of all node polygons, plus the
 // margin. A circle (c, a, R) reaches dot(c, e) + R sqrt(1 - (e.a)^2) along a unit e.
@@ -136,20 +155,28 @@ uint32_t Solidifier::canonical(size_t members) {
     const V3 d = rings[i].d;
     int64_t rbits;
     std::memcpy(&rbits, &s.R, sizeof rbits);
-    desc[i] = {std::llround(d.x * 1048576.0), std::llround(d.y * 1048576.0), std::llround(d.z * 1048576.0),
+    desc[i] = {llroundInline(d.x * 1048576.0), llroundInline(d.y * 1048576.0), llroundInline(d.z * 1048576.0),
                int64_t(rings[i].end & 1), rbits};
   }
   perm.resize(k);
   std::iota(perm.begin(), perm.end(), 0u);
-  std::sort(perm.begin(), perm.end(), [&](uint32_t x, uint32_t y) { return desc[x] < desc[y]; });
+  // Lexicographic, as desc[x] < desc[y] (written out: the synthesized comparison was slower).
+  std::sort(perm.begin(), perm.end(), [&](uint32_t x, uint32_t y) {
+    const auto &a = desc[x], &b = desc[y];
+    for (int q = 0; q < 5; ++q)
+      if (a[q] != b[q]) return a[q] < b[q];
+    return false;
+  });
   ringTmp.assign(rings.begin(), rings.end());
   circleTmp.assign(circles.begin(), circles.end());
   uint64_t hsh = 0x9E3779B97F4A7C15ull ^ k;
+  key.resize(5 * k);
   for (size_t i = 0; i < k; ++i) {
     rings[i] = ringTmp[perm[i]];
     circles[i] = circleTmp[perm[i]];
-    for (int64_t v : desc[perm[i]]) {
-      key.push_back(v);
+    for (int q = 0; q < 5; ++q) {
+      const int64_t v = desc[perm[i]][q];
+      key[5 * i + q] = v;
       hsh = (hsh ^ uint64_t(v)) * 0x100000001B3ull;
       hsh ^= hsh >> 29;
     }
@@ -162,19 +189,61 @@ uint32_t Solidifier::canonical(size_t members) {
 void Solidifier::clusterOffsets(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me,
                                 uint8_t& failed) {
   gather(root, members, mb, me);
-  const uint32_t e = canonical(me - mb);
+  uint32_t e = canonical(me - mb);
   if (e != kNone) {
     for (size_t i = 0; i < rings.size(); ++i) rings[i].off = cache.entries[e].off[i];
     failed = 0;
   } else {
     failed = !offsets();
     if (!key.empty() && !failed) {
-      const uint32_t id = cache.insert(key, keyHash);
-      if (id != kNone)
-        for (const RingSrc& r : rings) cache.entries[id].off.push_back(r.off);
+      e = cache.insert(key, keyHash);
+      if (e != kNone)
+        for (const RingSrc& r : rings) cache.entries[e].off.push_back(r.off);
     }
   }
   for (const RingSrc& r : rings) off[r.end] = r.off;
+  // A node alone: its entry and canonical ring order, so that its emission needs neither
+  // gather nor canonical again (those were a tenth of the carved frame's time).
+  if (me - mb == 1) {
+    const uint32_t v = members[mb];
+    if (memoEntry.size() != g.nodes.size()) {
+      memoEntry.assign(g.nodes.size(), kNone);
+      memoEnds.assign(g.adj.size(), kNone);
+    }
+    memoEntry[v] = e;
+    if (e != kNone) {
+      const uint32_t b = g.adjStart[v], valence = g.adjStart[v + 1] - b;
+      for (uint32_t i = 0; i < valence; ++i) memoEnds[b + i] = i < rings.size() ? rings[i].end : kNone;
+    }
+  }
+}
+
+// The rings and node circles of node v alone in canonical order, as gather and canonical give
+// them, from what clusterOffsets kept (memoEntry, memoEnds); false when it kept nothing or its
+// strut ends changed since (then gather and canonical run as usual).
+bool Solidifier::memoRings(uint32_t v, uint32_t& entry) {
+  if (memoEntry.empty() || memoEntry[v] == kNone) return false;
+  const uint32_t b = g.adjStart[v], valence = g.adjStart[v + 1] - b;
+  uint32_t live = 0, k = 0;
+  for (uint32_t x = b; x < b + valence; ++x) live += !detached[g.adj[x] >> 1];
+  while (k < valence && memoEnds[b + k] != kNone) {
+    if (detached[memoEnds[b + k] >> 1] || cut[memoEnds[b + k]]) return false;
+    ++k;
+  }
+  if (k != live) return false;  // the same ends: the kept ones are distinct ends of v
+  rings.clear();
+  circles.clear();
+  cutEnds.clear();
+  cutPts.clear();
+  for (uint32_t i = 0; i < k; ++i) {
+    const uint32_t end = memoEnds[b + i];
+    const StrutGeo& s = sg[end >> 1];
+    circles.push_back({end, (end & 1) ? s.a + s.d * s.L : s.a, s.d, (end & 1) ? s.rb : s.ra});
+    const double offMin = std::max(0.25 * s.R, opt.ringMargin * s.R);  // not cut: as gather
+    rings.push_back({end, g.nodes[v], (end & 1) ? -s.d : s.d, s.R, 0, std::min(offMin, kHuge)});
+  }
+  entry = memoEntry[v];
+  return true;
 }
 
 // The hull of ipts, and which rings came out as faces: a ring is a face when exactly n - 2
@@ -239,8 +308,11 @@ V3 Solidifier::localPoint(size_t i) {
 // are). Returns false when some ring did not come out as a face (that strut end gets its own
 // cap), or the hull was flat.
 bool Solidifier::emitCluster(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me) {
-  gather(root, members, mb, me);
-  const uint32_t entry = canonical(me - mb);
+  uint32_t entry = kNone;
+  if (me - mb != 1 || !memoRings(root, entry)) {
+    gather(root, members, mb, me);
+    entry = canonical(me - mb);
+  }
   for (RingSrc& r : rings) r.off = off[r.end];  // settled already
   const uint32_t un = uint32_t(n);
   const size_t R = rings.size();
@@ -249,7 +321,10 @@ bool Solidifier::emitCluster(uint32_t root, const std::vector<uint32_t>& members
   // The grid's origin: the root node, or its projection onto the flush plane when the hull
   // has corners on it, so those stay exactly on an axis-aligned plane.
   const V3 o = cutPts.empty() ? g.nodes[root] : g.nodes[root] - pn * h(g.nodes[root]);
-  auto rnd = [](double x) { return int64_t(x < 0 ? x - 0.5 : x + 0.5); };
+  // Half away from zero, without a branch (x - 0.5 and x + (-0.5) are the same number).
+  auto rnd = [](double x) { return int64_t(x + std::copysign(0.5, x)); };
+  // endX of a ring's end: a ring of a hull is never a cap (run emits those), so its offset.
+  auto ringX = [&](const RingSrc& r) { return (r.end & 1) ? sg[r.end >> 1].L - r.off : r.off; };
   auto snap = [&](V3 p, double inv) {
     const V3 q = (p - o) * inv;
     return IP3{rnd(q.x), rnd(q.y), rnd(q.z)};
@@ -266,11 +341,24 @@ bool Solidifier::emitCluster(uint32_t root, const std::vector<uint32_t>& members
     res = ce->res;
     const double inv = 1 / res;
     hit = true;
-    for (size_t j = 0; j < ce->used.size() && hit; ++j) {
+    auto same = [&](uint32_t i, size_t j) {
+      const IP3 &a = ipts[i], &b = ce->usedPts[j];
+      return a.x == b.x && a.y == b.y && a.z == b.z;
+    };
+    // Every ring point is used, so the first R n used points are the ring points in order.
+    pts.resize(un);
+    for (size_t r = 0; r < R && hit; ++r) {
+      polygonAt(sg[rings[r].end >> 1], ringX(rings[r]), cs.data(), sn.data(), n, pts.data());
+      for (uint32_t k = 0; k < un && hit; ++k) {
+        const uint32_t i = uint32_t(r) * un + k;
+        ipts[i] = snap(pts[k], inv);
+        hit = same(i, i);
+      }
+    }
+    for (size_t j = R * un; j < ce->used.size() && hit; ++j) {
       const uint32_t i = ce->used[j];
       ipts[i] = snap(localPoint(i), inv);
-      const IP3 &a = ipts[i], &b = ce->usedPts[j];
-      hit = a.x == b.x && a.y == b.y && a.z == b.z;
+      hit = same(i, j);
     }
   }
   if (hit) {
@@ -281,11 +369,17 @@ bool Solidifier::emitCluster(uint32_t root, const std::vector<uint32_t>& members
     // --- snap every point to the hull's integer grid: origin at the root node, a power-of-two
     // step giving 2^23..2^24 steps over the extent (so identical nodes snap identically).
     pts.resize(np);
-    double E = 0;
-    for (size_t i = 0; i < np; ++i) {
-      pts[i] = localPoint(i);
-      E = std::max({E, std::fabs(pts[i].x - o.x), std::fabs(pts[i].y - o.y), std::fabs(pts[i].z - o.z)});
+    for (size_t r = 0; r < R; ++r)
+      polygonAt(sg[rings[r].end >> 1], ringX(rings[r]), cs.data(), sn.data(), n, &pts[r * un]);
+    for (size_t c = 0; c < circles.size(); ++c) {
+      const uint32_t end = circles[c].end;
+      const StrutGeo& s = sg[end >> 1];
+      polygonAt(s, (end & 1) ? s.L : 0.0, cs.data(), sn.data(), n, &pts[(R + c) * un]);
     }
+    std::copy(cutPts.begin(), cutPts.end(), pts.begin() + (R + circles.size()) * un);
+    double E = 0;
+    for (size_t i = 0; i < np; ++i)
+      E = std::max({E, std::fabs(pts[i].x - o.x), std::fabs(pts[i].y - o.y), std::fabs(pts[i].z - o.z)});
     res = E > 0 ? std::ldexp(1.0, std::ilogb(E) + 1 - 24) : 1;
     for (size_t i = 0; i < np; ++i) ipts[i] = snap(pts[i], 1 / res);
     if (!hullRings(bad)) return false;  // flat: nothing to hull; every strut end gets its own cap
@@ -316,17 +410,19 @@ bool Solidifier::emitCluster(uint32_t root, const std::vector<uint32_t>& members
       out.V.push_back(snapped(i * un + k));
     }
   }
-  for (const auto& t : *use) {
-    std::array<uint32_t, 3> f;
-    for (int e = 0; e < 3; ++e) {
-      uint32_t& gi = localToGlobal[t[e]];
-      if (gi == kNone) {
-        gi = uint32_t(out.V.size());
-        out.V.push_back(snapped(t[e]));
-      }
-      f[e] = gi;
+  auto global = [&](uint32_t i) {
+    uint32_t& gi = localToGlobal[i];
+    if (gi == kNone) {
+      gi = uint32_t(out.V.size());
+      out.V.push_back(snapped(i));
     }
-    out.F.push_back(f);
+    return gi;
+  };
+  for (const auto& t : *use) {
+    // Three scalars, not an array filled by index: storing its elements one by one and copying
+    // it whole stalled store-to-load forwarding (a fifth of this function's time).
+    const uint32_t a = global(t[0]), b = global(t[1]), c = global(t[2]);
+    out.F.push_back({a, b, c});
   }
   if (wantBounds && out.V.size() > firstV) {
     // The hull's ball: about the node (the merged hull's box centre), through its farthest
