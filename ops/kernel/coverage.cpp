@@ -54,29 +54,66 @@ SegmentGrid::SegmentGrid(const Lines& segs, double cell) : segs_(segs), g_(cell)
   for (size_t q = 0; q < pairs.size(); q++) items_[q] = pairs[q].second;  // sorted by cell already
 }
 
-double SegmentGrid::distance(V3 p, double maxDist) const {
+double SegmentGrid::distance(V3 p, double maxDist, uint32_t* hint) const {
   if (segs_.empty()) return maxDist;
   V3 q = p - lo_;
   const int ci = int(std::floor(q.x / g_)), cj = int(std::floor(q.y / g_)), ck = int(std::floor(q.z / g_));
-  double best = maxDist;
-  const int rmax = int(std::ceil(maxDist / g_)) + 2;
-  for (int r = 0; r <= rmax; r++) {
-    // every segment point lies within g/4 of a sample; a sample in ring r is at least (r-1) g away
-    if ((r - 1) * g_ - 0.25 * g_ > best) break;
-    for (int k = ck - r; k <= ck + r; k++) {
-      if (k < 0 || k >= nz_) continue;
-      for (int j = cj - r; j <= cj + r; j++) {
-        if (j < 0 || j >= ny_) continue;
+  // squared distances while searching (the root of the nearest at the end: the same number
+  // segDist gives); a hint, the segment nearest the previous point, sets a bound from the start,
+  // and a cell farther than the bound (with the samples' g/4) is skipped
+  double best2 = maxDist * maxDist, reach2 = 0;
+  uint32_t arg = UINT32_MAX;
+  auto bound = [&] { reach2 = (std::sqrt(best2) + 0.25 * g_) * (std::sqrt(best2) + 0.25 * g_); };
+  // each segment once per query (a long one lies in many of the cells searched)
+  thread_local std::vector<uint32_t> seen;
+  thread_local uint32_t query = 0;
+  if (seen.size() < segs_.size()) seen.resize(segs_.size(), query);
+  if (++query == 0) std::fill(seen.begin(), seen.end(), query++);
+  auto visit = [&](uint32_t s) {
+    if (seen[s] == query) return;
+    seen[s] = query;
+    const Seg& sg = segs_[s];
+    const V3 d = sg.b - sg.a;
+    const double L2 = dot(d, d), t = L2 > 0 ? std::clamp(dot(p - sg.a, d) / L2, 0.0, 1.0) : 0.0;
+    const V3 e = p - (sg.a + d * t);
+    const double e2 = dot(e, e);
+    if (e2 < best2) best2 = e2, arg = s, bound();
+  };
+  bound();
+  if (hint && *hint < segs_.size()) visit(*hint);
+  auto gap = [&](double x, int c) { return std::max({0.0, c * g_ - x, x - (c + 1) * g_}); };
+  auto at = [&](double x) { return int(std::clamp(std::floor(x / g_), -1.0, double(nx_))); };
+  // ring r's cells (the cube's shell r cells out from p's) within reach of p, row by row, the
+  // reach shrinking as nearer segments turn up
+  auto ring = [&](int r) {
+    for (int k = std::max(0, ck - r); k <= std::min(nz_ - 1, ck + r); k++) {
+      const double gz = gap(q.z, k), gz2 = gz * gz;
+      if (gz2 > reach2) continue;
+      for (int j = std::max(0, cj - r); j <= std::min(ny_ - 1, cj + r); j++) {
+        const double gy = gap(q.y, j), gyz2 = gy * gy + gz2;
+        if (gyz2 > reach2) continue;
+        const double w = std::sqrt(reach2 - gyz2);  // the row's cells within reach: |gap in x| <= w
+        const int i0 = std::max({0, ci - r, at(q.x - w)}), i1 = std::min({nx_ - 1, ci + r, at(q.x + w)});
         const bool edge = k == ck - r || k == ck + r || j == cj - r || j == cj + r;
-        for (int i = ci - r; i <= ci + r; i += (edge ? 1 : std::max(1, 2 * r))) {
-          if (i < 0 || i >= nx_) continue;
+        for (int i = i0; i <= i1; i++) {
+          if (!edge && i != ci - r && i != ci + r) {
+            if (i < ci + r) i = ci + r - 1;  // the ring's inside was searched already
+            continue;
+          }
+          if (gap(q.x, i) * gap(q.x, i) + gyz2 > reach2) continue;
           const long c = cellOf(i, j, k);
-          for (uint32_t s = start_[c]; s < start_[c + 1]; s++) best = std::min(best, segDist(p, segs_[items_[s]]));
+          for (uint32_t s = start_[c]; s < start_[c + 1]; s++) visit(items_[s]);
         }
       }
     }
-  }
-  return best;
+  };
+  // every segment point lies within g/4 of a sample; a sample in ring r is at least (r-1) g
+  // away, and one in a cell at least that cell's distance from p
+  const int rmax = int(std::ceil(maxDist / g_)) + 2;
+  for (int r = 0; r <= rmax && (r - 1) * g_ <= std::sqrt(best2) + 0.25 * g_; r++) ring(r);
+  if (arg == UINT32_MAX) return maxDist;
+  if (hint) *hint = arg;
+  return std::sqrt(best2);
 }
 
 void SegmentGrid::near(V3 p, double r, std::vector<uint32_t>& out) const {
@@ -96,6 +133,68 @@ void SegmentGrid::near(V3 p, double r, std::vector<uint32_t>& out) const {
   out.erase(std::unique(out.begin(), out.end()), out.end());
 }
 
+namespace {
+
+// The distances of a mesh's outer face centres and their vertices from a set of segments,
+// capped (-1: an inner face, a vertex on no outer face). A frame asks for the same ones several
+// times (each half and both before feelers, the places far from them, the same after feelers,
+// the places left, the GLB's bands: when no feeler is added all of them on two sets of segments),
+// so the last few are kept, found by the segments', the mesh's and the solid's identity.
+struct Distances {
+  uint64_t segsKey = 0, meshKey = 0;
+  const Scene* solid = nullptr;
+  double offset = 0, cap = 0;
+  std::vector<double> face, vertex;
+};
+
+uint64_t fnv(const void* p, size_t n, uint64_t h = 1469598103934665603ull) {
+  const unsigned char* c = static_cast<const unsigned char*>(p);
+  for (size_t k = 0; k < n; k++) h = (h ^ c[k]) * 1099511628211ull;
+  return h;
+}
+
+const Distances& distances(const Lines& segs, const Mesh& mesh, double cell, double cap, const Scene* solid,
+                           double offset) {
+  thread_local std::vector<Distances> kept;  // the most recent last
+  uint64_t sk = fnv(segs.data(), segs.size() * sizeof(Seg), segs.size());
+  uint64_t mk = fnv(mesh.F.data(), mesh.F.size() * sizeof(mesh.F[0]), fnv(mesh.V.data(), mesh.V.size() * sizeof(V3)));
+  for (size_t k = 0; k < kept.size(); k++)
+    if (kept[k].segsKey == sk && kept[k].meshKey == mk && kept[k].solid == solid && kept[k].offset == offset &&
+        kept[k].cap >= cap) {
+      std::rotate(kept.begin() + long(k), kept.begin() + long(k) + 1, kept.end());
+      return kept.back();
+    }
+  if (kept.size() >= 4) kept.erase(kept.begin());
+  Distances D;
+  D.segsKey = sk, D.meshKey = mk, D.solid = solid, D.offset = offset;
+  // a larger cap than asked for, so that a later call with a slightly larger one finds these (a
+  // distance capped at it and then at the smaller cap is the one capped at the smaller cap)
+  D.cap = 1.5 * cap;
+  SegmentGrid grid(segs, cell);
+  D.face.assign(mesh.F.size(), -1);
+  D.vertex.assign(mesh.V.size(), -1);
+  std::vector<char> outer(mesh.V.size(), 0);
+  std::vector<double> t;
+  uint32_t hint = UINT32_MAX;                       // neighbouring faces and vertices mostly share their nearest strut
+  const V3 ray = normalized(V3(0.31, 0.47, 0.83));  // off the axes: rarely along a scan's edges
+  for (size_t f = 0; f < mesh.F.size(); f++) {
+    const V3 &A = mesh.V[mesh.F[f][0]], &B = mesh.V[mesh.F[f][1]], &C = mesh.V[mesh.F[f][2]];
+    const V3 nrm = cross(B - A, C - A);
+    if (solid && norm(nrm) > 0) {
+      solid->hits((A + B + C) / 3.0 + normalized(nrm) * offset, ray, 0, INFINITY, t);
+      if (t.size() % 2 == 1) continue;
+    }
+    for (int k = 0; k < 3; k++) outer[mesh.F[f][k]] = 1;
+    D.face[f] = grid.distance((A + B + C) / 3.0, D.cap, &hint);
+  }
+  for (size_t v = 0; v < mesh.V.size(); v++)
+    if (outer[v]) D.vertex[v] = grid.distance(mesh.V[v], D.cap, &hint);
+  kept.push_back(std::move(D));
+  return kept.back();
+}
+
+}  // namespace
+
 Coverage coverage(const Lines& segs, const Mesh& mesh, double reach, double cap, const Scene* solid, double offset) {
   Coverage cv;
   Box b;
@@ -103,39 +202,28 @@ Coverage coverage(const Lines& segs, const Mesh& mesh, double reach, double cap,
     b.add(s.a);
     b.add(s.b);
   }
-  const double cell = b.empty() ? 1.0 : std::max(0.5, std::min(reach, norm(b.max - b.min) / 50));
-  SegmentGrid grid(segs, cell);
+  const Distances& D = distances(segs, mesh, b.empty() ? 1.0 : std::max(0.5, reach), cap, solid, offset);
   cv.faceDistance.resize(mesh.F.size());
+  cv.vertexDistance.resize(mesh.V.size());
   cv.maxDistance = 0;
-  std::vector<char> outer(mesh.V.size(), 0);
-  std::vector<double> t;
-  const V3 ray = normalized(V3(0.31, 0.47, 0.83));  // off the axes: rarely along a scan's edges
   for (size_t f = 0; f < mesh.F.size(); f++) {
     const V3 &A = mesh.V[mesh.F[f][0]], &B = mesh.V[mesh.F[f][1]], &C = mesh.V[mesh.F[f][2]];
-    const V3 nrm = cross(B - A, C - A);
-    const double a = 0.5 * norm(nrm);
-    const V3 c = (A + B + C) / 3.0;
-    if (solid && a > 0) {
-      solid->hits(c + normalized(nrm) * offset, ray, 0, INFINITY, t);
-      if (t.size() % 2 == 1) {
-        cv.innerArea += a;
-        cv.faceDistance[f] = -1;
-        continue;
-      }
+    const double a = 0.5 * norm(cross(B - A, C - A));
+    if (D.face[f] < 0) {
+      cv.innerArea += a;
+      cv.faceDistance[f] = -1;
+      continue;
     }
-    for (int k = 0; k < 3; k++) outer[mesh.F[f][k]] = 1;
-    const double d = grid.distance(c, cap);
-    cv.faceDistance[f] = d;
+    const double d = cv.faceDistance[f] = std::min(D.face[f], cap);
     cv.area += a;
     if (d <= reach) cv.coveredArea += a;
     if (d > cv.maxDistance) {
       cv.maxDistance = d;
-      cv.worst = c;
+      cv.worst = (A + B + C) / 3.0;
     }
   }
   for (size_t v = 0; v < mesh.V.size(); v++) {
-    if (!outer[v]) continue;
-    const double d = grid.distance(mesh.V[v], cap);
+    const double d = cv.vertexDistance[v] = D.vertex[v] < 0 ? -1 : std::min(D.vertex[v], cap);
     if (d > cv.maxDistance) {
       cv.maxDistance = d;
       cv.worst = mesh.V[v];
@@ -153,19 +241,9 @@ std::vector<V3> unsupportedPoints(const Lines& segs, const Mesh& mesh, double li
       const V3 c = (mesh.V[mesh.F[f][0]] + mesh.V[mesh.F[f][1]] + mesh.V[mesh.F[f][2]]) / 3.0;
       far.push_back({cv.faceDistance[f], c});
     }
-  {
-    // the outer faces' vertices too (a long face's corner may lie farther than its centre)
-    SegmentGrid grid(segs, std::max(0.5, limit));
-    std::vector<char> outer(mesh.V.size(), 0);
-    for (size_t f = 0; f < mesh.F.size(); f++)
-      if (cv.faceDistance[f] >= 0)
-        for (int k = 0; k < 3; k++) outer[mesh.F[f][k]] = 1;
-    for (size_t v = 0; v < mesh.V.size(); v++)
-      if (outer[v]) {
-        const double d = grid.distance(mesh.V[v], 4 * limit + 1);
-        if (d > limit) far.push_back({d, mesh.V[v]});
-      }
-  }
+  // the outer faces' vertices too (a long face's corner may lie farther than its centre)
+  for (size_t v = 0; v < mesh.V.size(); v++)
+    if (cv.vertexDistance[v] > limit) far.push_back({cv.vertexDistance[v], mesh.V[v]});
   std::sort(far.begin(), far.end(), [](auto& a, auto& b) { return a.first > b.first; });
   std::vector<V3> out;
   for (auto& [d, p] : far) {

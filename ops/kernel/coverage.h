@@ -13,8 +13,10 @@ namespace gk {
 class SegmentGrid {
  public:
   SegmentGrid(const Lines& segs, double cell);
-  // The distance from p to the nearest segment's centre line; maxDist when none is nearer.
-  double distance(V3 p, double maxDist) const;
+  // The distance from p to the nearest segment's centre line; maxDist when none is nearer. With
+  // hint (a segment index, or any larger number for none), that segment is tried first, and the
+  // nearest one found is left there for the next point: a bound from the start.
+  double distance(V3 p, double maxDist, uint32_t* hint = nullptr) const;
   // The indices of the segments within r of p, in order.
   void near(V3 p, double r, std::vector<uint32_t>& out) const;
   bool empty() const { return segs_.empty(); }
@@ -29,13 +31,14 @@ class SegmentGrid {
 };
 
 struct Coverage {
-  double area = 0;                   // the outer surface's area, mm2 (faces not looking into the solid)
-  double innerArea = 0;              // faces whose outside lies inside the solid (a vessel's inside,
-                                     // behind a capped hole): no strut can reach them, they count nowhere
-  double coveredArea = 0;            // of which, faces whose centre is within reach of a strut
-  double maxDistance = 0;            // the largest distance from a vertex or face centre to a strut's axis
-  V3 worst;                          // where it is
-  std::vector<double> faceDistance;  // per face: the distance from its centre (-1: inner)
+  double area = 0;                     // the outer surface's area, mm2 (faces not looking into the solid)
+  double innerArea = 0;                // faces whose outside lies inside the solid (a vessel's inside,
+                                       // behind a capped hole): no strut can reach them, they count nowhere
+  double coveredArea = 0;              // of which, faces whose centre is within reach of a strut
+  double maxDistance = 0;              // the largest distance from a vertex or face centre to a strut's axis
+  V3 worst;                            // where it is
+  std::vector<double> faceDistance;    // per face: the distance from its centre (-1: inner)
+  std::vector<double> vertexDistance;  // per vertex: its distance (-1: on no outer face)
 };
 
 class Scene;

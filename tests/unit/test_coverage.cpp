@@ -67,12 +67,20 @@ TEST_CASE("coverage: the segment grid's distances are the brute-force distances"
   for (double cell : {0.5, 2.0, 7.0}) {
     CAPTURE(cell);
     const SegmentGrid g(segs, cell);
-    size_t wrong = 0;
+    size_t wrong = 0, hinted = 0;
+    uint32_t hint = UINT32_MAX;  // carried from point to point, as coverage() does
     for (int q = 0; q < 2000; ++q) {
       const V3 p{1.5 * u(rng), 1.5 * u(rng), 1.5 * u(rng)};  // inside and around the segments' box
-      for (double cap : {1.0, 5.0, 1e9}) wrong += std::fabs(g.distance(p, cap) - bruteDistance(p, segs, cap)) > 1e-12;
+      for (double cap : {1.0, 5.0, 1e9}) {
+        const double want = bruteDistance(p, segs, cap);
+        wrong += std::fabs(g.distance(p, cap) - want) > 1e-12;
+        // with a hint, good (the last nearest) or bad (any segment, far off): the same answer
+        uint32_t any = uint32_t(q % segs.size());
+        hinted += g.distance(p, cap, &hint) != want || g.distance(p, cap, &any) != want;
+      }
     }
     CHECK(wrong == 0);
+    CHECK(hinted == 0);
   }
 }
 
@@ -99,6 +107,30 @@ TEST_CASE("coverage: a cube about its axis: face distances in closed form, area,
   const Coverage capped = coverage(kAxis, cube, reach, 3);
   CHECK(capped.maxDistance == doctest::Approx(3));
   CHECK(*std::max_element(capped.faceDistance.begin(), capped.faceDistance.end()) <= 3);
+}
+
+TEST_CASE(
+    "coverage: asked again, with other struts, another cap or a changed mesh, the distances are those of a fresh "
+    "count") {
+  // coverage() keeps the last few sets of distances; each answer must still be the brute-force one
+  Mesh cube = testmesh::cube({-5, -5, -5}, {5, 5, 5});
+  const Lines moved{{{2, 0, -20}, {2, 0, 20}, 1, 1}};
+  auto exact = [&](const Lines& segs, const Mesh& m, double cap, const Coverage& c) {
+    size_t wrong = 0;
+    for (size_t f = 0; f < m.F.size(); ++f)
+      wrong += std::fabs(c.faceDistance[f] - bruteDistance(centroid(m, f), segs, cap)) > 1e-12;
+    for (size_t v = 0; v < m.V.size(); ++v)
+      wrong += std::fabs(c.vertexDistance[v] - bruteDistance(m.V[v], segs, cap)) > 1e-12;
+    return wrong;
+  };
+  for (int round = 0; round < 2; ++round) {  // the second round finds the first's distances kept
+    CHECK(exact(kAxis, cube, 100, coverage(kAxis, cube, 4, 100)) == 0);
+    CHECK(exact(moved, cube, 100, coverage(moved, cube, 4, 100)) == 0);
+    CHECK(exact(kAxis, cube, 3, coverage(kAxis, cube, 4, 3)) == 0);      // a smaller cap
+    CHECK(exact(kAxis, cube, 500, coverage(kAxis, cube, 4, 500)) == 0);  // a larger one
+  }
+  for (V3& v : cube.V) v = v * 2.0;  // the same mesh object, changed
+  CHECK(exact(kAxis, cube, 100, coverage(kAxis, cube, 4, 100)) == 0);
 }
 
 TEST_CASE("coverage: a vessel's inner wall lies inside the capped solid and counts nowhere") {
