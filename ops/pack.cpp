@@ -243,8 +243,9 @@ void op_coveragebands(Interp& I) {
   I.top() = out;
 }
 
-// lines mesh << /limit /most (/solid) >> unsupported → [p ...]: centres of outer faces farther
-// than limit from every segment, farthest first, no two within limit/2, at most most.
+// lines mesh << /limit /most (/solid /mm) >> unsupported → [p ...]: centres of outer faces farther
+// than limit from every segment, farthest first, no two within limit/2, at most most; with
+// /mm true each is [p d], d its distance from the nearest segment.
 void op_unsupported(Interp& I) {
   const Value& o = I.top();
   const double limit = num(o, "limit", "unsupported"), most = num(o, "most", "unsupported");
@@ -254,11 +255,24 @@ void op_unsupported(Interp& I) {
   const gk::Scene* solid = solidOpt(I, o);
   gk::tick(Cost::Walk, m.F.size() + m.V.size());
   gk::tick(Cost::Item, l.size());
+  const Value* mm = o.dict()->findName(intern("mm"));
+  if (mm && mm->type != T::Bool) raise(Err::typecheck, "unsupported: /mm must be true or false");
+  const bool withMm = mm && mm->b;
+  std::vector<double> dist;
   std::vector<gk::V3> pts = kernel(Err::rangecheck, [&] {
-    return gk::unsupportedPoints(l, m, limit, 0.5 * limit, size_t(most), solid, kInnerOffset);
+    return gk::unsupportedPoints(l, m, limit, 0.5 * limit, size_t(most), solid, kInnerOffset, &dist);
   });
   Value out = I.newArray(pts.size());
-  for (size_t k = 0; k < pts.size(); k++) out.elems()[k] = fromV3(pts[k]);
+  for (size_t k = 0; k < pts.size(); k++) {
+    if (!withMm) {
+      out.elems()[k] = fromV3(pts[k]);
+      continue;
+    }
+    Value pair = I.newArray(2);  // with /mm true: [p d]
+    pair.elems()[0] = fromV3(pts[k]);
+    pair.elems()[1] = Value::Real(dist[k]);
+    out.elems()[k] = pair;
+  }
   I.pop(2);
   I.top() = out;
 }
@@ -316,6 +330,12 @@ void op_feelers(Interp& I) {
                           {"undercut", st.undercut},
                           {"across", st.across},
                           {"enclosed", st.enclosed}});
+  // per point, what came of it
+  static const char* const kOutcome[] = {"reached",  "near",   "no start", "no straight feeler",
+                                         "undercut", "across", "enclosed"};
+  Value why = I.newArray(st.outcome.size());
+  for (size_t k = 0; k < st.outcome.size(); k++) why.elems()[k] = I.newString(kOutcome[st.outcome[k]]);
+  info.dict()->put(Value::Name(intern("outcomes")), why);
   I.pop(2);
   I.top(1) = newLines(I, std::move(f));
   I.top() = info;
@@ -371,7 +391,7 @@ GML_TABLE(packOps, "packaging",
    op_coveragebands, 3, 1, {tm::LINES, tm::MESH, tm::DICT}, Cost::Walk},
   {"unsupported", "lines mesh options → [p ...]",
    "Centres of outer faces farther than /limit from every centre line, farthest first, thinned to limit/2 apart, at "
-     "most /most (options, /solid as coverage).",
+     "most /most (options, /solid as coverage; /mm true: each [p d], with its distance).",
    op_unsupported, 3, 1, {tm::LINES, tm::MESH, tm::DICT}, Cost::Walk},
   {"feelers", "lines artefact [p ...] options → lines info",
    "Extra struts from the half's nodes towards unsupported points, stopping radius + clearance off the artefact, "

@@ -233,7 +233,7 @@ Coverage coverage(const Lines& segs, const Mesh& mesh, double reach, double cap,
 }
 
 std::vector<V3> unsupportedPoints(const Lines& segs, const Mesh& mesh, double limit, double spacing, size_t most,
-                                  const Scene* solid, double offset) {
+                                  const Scene* solid, double offset, std::vector<double>* dist) {
   Coverage cv = coverage(segs, mesh, limit, 4 * limit + 1, solid, offset);
   std::vector<std::pair<double, V3>> far;
   for (size_t f = 0; f < mesh.F.size(); f++)
@@ -246,10 +246,14 @@ std::vector<V3> unsupportedPoints(const Lines& segs, const Mesh& mesh, double li
     if (cv.vertexDistance[v] > limit) far.push_back({cv.vertexDistance[v], mesh.V[v]});
   std::sort(far.begin(), far.end(), [](auto& a, auto& b) { return a.first > b.first; });
   std::vector<V3> out;
+  if (dist) dist->clear();
   for (auto& [d, p] : far) {
     bool nearOne = false;
     for (const V3& q : out) nearOne = nearOne || norm(q - p) < spacing;
-    if (!nearOne) out.push_back(p);
+    if (!nearOne) {
+      out.push_back(p);
+      if (dist) dist->push_back(d);
+    }
     if (out.size() >= most) break;
   }
   return out;
@@ -260,7 +264,10 @@ Lines feelers(const Lines& segs, const Scene& art, const std::vector<V3>& points
   FeelerStats local;
   FeelerStats& S = st ? *st : local;
   Lines out;
-  if (!(opt.h > 0) || segs.empty()) return out;
+  if (!(opt.h > 0) || segs.empty()) {
+    S.outcome.assign(points.size(), FeelerStats::kNoStart);
+    return out;
+  }
   SegmentGrid grid(segs, std::max(opt.h, 1e-3));
   const double tol = 1e-6 * std::max(1.0, norm(opt.box.max - opt.box.min));
   const double apart = 2 * opt.radius + 0.2, stub = 4 * opt.radius;
@@ -341,6 +348,7 @@ Lines feelers(const Lines& segs, const Scene& art, const std::vector<V3>& points
     }
     if (cand.empty()) {
       S.noNode++;
+      S.outcome.push_back(FeelerStats::kNoStart);
       continue;
     }
     std::sort(cand.begin(), cand.end(), [](auto& a, auto& b) { return a.first < b.first; });
@@ -413,10 +421,12 @@ Lines feelers(const Lines& segs, const Scene& art, const std::vector<V3>& points
       out.push_back(best);
       S.added++;
       if (!made) S.near++;
+      S.outcome.push_back(made ? FeelerStats::kMade : FeelerStats::kNear);
       continue;
     }
     S.blocked++;
     if (undercut) S.undercut++;
+    S.outcome.push_back(undercut ? FeelerStats::kUndercut : FeelerStats::kNoStraight);
     if (opt.pull && opt.other) {
       // no feeler: is there a place within the limit from which this half could come off, on its
       // side of the plane, or the other half, on the other side (across: either half, on the
@@ -425,8 +435,8 @@ Lines feelers(const Lines& segs, const Scene& art, const std::vector<V3>& points
       const bool there =
           !here && opt.sided &&
           (!freePlaces(pt, *opt.pull, limit, 1).empty() || !freePlaces(pt, *opt.other, limit, -1).empty());
-      if (!here && there) S.across++;
-      if (!here && !there) S.enclosed++;
+      if (!here && there) S.across++, S.outcome.back() = FeelerStats::kAcross;
+      if (!here && !there) S.enclosed++, S.outcome.back() = FeelerStats::kEnclosed;
     }
   }
   return out;

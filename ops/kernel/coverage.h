@@ -80,6 +80,10 @@ struct FeelerStats {
   // with such places only on the wrong side of the parting plane for their half (across: another
   // plane may let a half hold them); the rest have a place but no straight way to it
   size_t across = 0, enclosed = 0;
+  // per point, in order, what came of it (for a blocked point the first reason that holds, in
+  // the order enclosed, across, undercut, no straight feeler)
+  enum Outcome : uint8_t { kMade, kNear, kNoStart, kNoStraight, kUndercut, kAcross, kEnclosed };
+  std::vector<Outcome> outcome;
 };
 
 // Extra struts for points of the artefact far from any strut ("feelers"): for each point, from
@@ -94,7 +98,8 @@ Lines feelers(const Lines& segs, const Scene& artefact, const std::vector<V3>& p
 
 // The points of the mesh (centres and corners of outer faces, see coverage) farther than limit from every segment,
 // thinned so that no two lie within spacing of each other, farthest first, at most `most`.
+// With dist, each point's distance from the nearest segment goes there (capped at 4 limit + 1).
 std::vector<V3> unsupportedPoints(const Lines& segs, const Mesh& mesh, double limit, double spacing, size_t most,
-                                  const Scene* solid = nullptr, double offset = 0);
+                                  const Scene* solid = nullptr, double offset = 0, std::vector<double>* dist = nullptr);
 
 }  // namespace gk

@@ -368,9 +368,19 @@
   % the half's way off the artefact); enclosed (no place within a cell, off the artefact, from
   % which either half could come off) and across (such places only on the other side of the
   % parting plane from the half that could come off there)
-  :below :above joinlines :mesh << /limit :c /most 64 /solid :solid >> unsupported !left
-  [ :left { dup :p sub :n dot 0 lt { } { pop } ifelse } forall ] :below :mesh 3 -1 roll :bopt feelers exch pop !bl
-  [ :left { dup :p sub :n dot 0 lt { pop } if } forall ] :above :mesh 3 -1 roll :aopt feelers exch pop !al
+  :below :above joinlines :mesh << /limit :c /most 64 /solid :solid /mm true >> unsupported !left
+  [ :left { dup 0 get :p sub :n dot 0 lt { } { pop } ifelse } forall ] !bleft
+  [ :left { dup 0 get :p sub :n dot 0 lt { pop } if } forall ] !aleft
+  [ :bleft { 0 get } forall ] :below :mesh 3 -1 roll :bopt feelers exch pop !bl
+  [ :aleft { 0 get } forall ] :above :mesh 3 -1 roll :aopt feelers exch pop !al
+  % per place left: where, how far from every strut, the half on its side, and why that half
+  % holds it not (the feelers' outcome for it: enclosed, across, undercut, no straight feeler,
+  % no start; reached: a feeler would reach it now, the rounds ran out)
+  [ [ [ :bleft "base" :bl ] [ :aleft "summit" :al ] ] { aload pop !inf !half !pl
+    0 1 :pl length 1 sub { !k
+      << /at :pl :k get 0 get /mm :pl :k get 1 get /half :half /why :inf /outcomes get :k get >>
+    } for
+  } forall ] !places
   :bl /undercut get :al /undercut get add !under
   :bl /across get :al /across get add !across
   :bl /enclosed get :al /enclosed get add !enclosed
@@ -384,7 +394,7 @@
   } ifelse !why
   :below :above
   << /reach_mm :reach /cell_mm :c /rule "distance from the artefact's vertices and face centres to the nearest strut's centre line; share: the area of faces whose centre is within reach_mm"
-     /before :before /after :after /feelers_added :added /rounds :rounds /places_left :left length /undercuts :under /across :across /enclosed :enclosed /why :why >>
+     /before :before /after :after /feelers_added :added /rounds :rounds /places_left :left length /places :places /undercuts :under /across :across /enclosed :enclosed /why :why >>
 } def
 
 % below above mesh solid reach c pack_bands -> parts...: the artefact for the GLB in four parts

@@ -12,7 +12,9 @@
 # coverage/why is given exactly when the largest distance after them is over a cell (with the
 # places left, and the undercuts, the enclosed places and those across the plane among them).
 # The mug lies on its side: the inner floor of its cup is enclosed (no strut near it would let a
-# half come off), so there the report must say why, and Open3D checks that it does not understate.
+# half come off), so there the report must say why, place by place (coverage/places: where, how
+# far, the half, the reason; the reasons add up to the counts), and Open3D checks that it does not
+# understate.
 import json
 import os
 import sys
@@ -65,6 +67,17 @@ def figures(name, rep):
                                                              and cov["enclosed"] + cov["across"] <= left)),
           "%s: coverage/why is given exactly when the largest distance (%.2f mm) is over a cell (%g mm), with %d places left, %d undercuts, %d enclosed, %d across: %s"
           % (name, cov["after"]["both"]["max_mm"], cell, left, cov["undercuts"], cov["enclosed"], cov["across"], cov["why"]))
+    # the places left, one by one: where, how far (past a cell, the farthest the largest
+    # distance), the half on its side and why it holds it not; the reasons add up to the counts
+    places = cov["places"]
+    whys = [p["why"] for p in places]
+    reasons = ("enclosed", "across", "undercut", "no straight feeler", "no start", "reached")
+    check(len(places) == left and all(p["mm"] > cell and p["half"] in ("base", "summit") and p["why"] in reasons for p in places)
+          and (not places or abs(max(p["mm"] for p in places) - cov["after"]["both"]["max_mm"]) < 1e-6)
+          and whys.count("enclosed") == cov["enclosed"] and whys.count("across") == cov["across"]
+          and whys.count("enclosed") + whys.count("across") + whys.count("undercut") <= cov["undercuts"] + cov["enclosed"] + cov["across"],
+          "%s: each of the %d places left is listed past a cell with its half and a reason (%s)"
+          % (name, left, ", ".join("%d %s" % (whys.count(w), w) for w in reasons if w in whys) or "none"))
     return cov, cell
 
 
@@ -115,6 +128,11 @@ if os.path.exists(MUG):
             if cov["after"]["both"]["max_mm"] > cell:
                 check(cov["enclosed"] + cov["across"] > 0 and "enclosed" in cov["why"],
                       "mug: the places left past a cell are said to be enclosed or across the plane (%d, %d of %d)" % (cov["enclosed"], cov["across"], cov["places_left"]))
+                # the farthest place (on the cup's inner floor, as far as the worst) is listed
+                # as enclosed or across
+                far = max(cov["places"], key=lambda p: p["mm"])
+                check(far["why"] in ("enclosed", "across") and abs(far["mm"] - cov["after"]["both"]["max_mm"]) < 1e-6,
+                      "mug: its farthest place (%.2f mm, the %s's) is listed as %s" % (far["mm"], far["half"], far["why"]))
             if dist_ok:
                 worst_place("mug", rep, d, halves_scene(d, "mug"))
 else:

@@ -199,6 +199,8 @@ TEST_CASE("coverage: feelers run from a node of the struts towards the point, ke
   CHECK(st.added == 1);
   CHECK(st.noNode == 1);
   CHECK(st.blocked == 0);
+  // what came of each point, in order: the bottom reached, the top with no start near it
+  CHECK(st.outcome == std::vector<FeelerStats::Outcome>{FeelerStats::kMade, FeelerStats::kNoStart});
   REQUIRE(f.size() == 1);
   const Seg& s = f[0];
   CHECK(s.ra == opt.radius);
@@ -214,5 +216,6 @@ TEST_CASE("coverage: feelers run from a node of the struts towards the point, ke
   FeelerStats st2;
   CHECK(feelers(below, art, {points[0]}, far, &st2).empty());
   CHECK(st2.blocked == 1);
+  CHECK(st2.outcome == std::vector<FeelerStats::Outcome>{FeelerStats::kNoStraight});
   CHECK(st2.added + st2.noNode + st2.blocked == st2.points);
 }
