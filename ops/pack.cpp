@@ -278,7 +278,7 @@ void op_unsupported(Interp& I) {
 }
 
 // lines artefact [p ...] options feelers → lines info: struts from the half's nodes towards the
-// points (options /lo /hi /step /keep /radius /reach /within, /goal /pull /side); see gk::feelers.
+// points (options /lo /hi /step /keep /radius /reach /within, /goal /pull /side /bends); see gk::feelers.
 void op_feelers(Interp& I) {
   const Value& o = I.top();
   const char* what = "feelers";
@@ -288,6 +288,7 @@ void op_feelers(Interp& I) {
   opt.reach = num(o, "reach", what);
   opt.within = num(o, "within", what);
   if (o.dict()->findName(intern("goal"))) opt.goal = num(o, "goal", what);
+  if (o.dict()->findName(intern("bends"))) opt.bends = need(o, "bends", tm::BOOL, what).b;
   std::vector<gk::V3> pts;
   const Value& pv = I.top(1);
   for (uint32_t k = 0; k < pv.len; k++) {
@@ -321,10 +322,11 @@ void op_feelers(Interp& I) {
   gk::tick(Cost::Heavy, 2 * pts.size());
   gk::FeelerStats st;
   gk::Lines f = kernel(Err::rangecheck, [&] { return gk::feelers(l, sc, pts, opt, &st); });
-  Value info = newReport(I, 8,
+  Value info = newReport(I, 10,
                          {{"points", st.points},
                           {"added", st.added},
                           {"near", st.near},
+                          {"bent", st.bent},
                           {"no_node", st.noNode},
                           {"blocked", st.blocked},
                           {"undercut", st.undercut},
@@ -397,7 +399,8 @@ GML_TABLE(packOps, "packaging",
    "Extra struts from the half's nodes towards unsupported points, stopping radius + clearance off the artefact, "
      "clear of other struts (options /lo /hi /step /keep /radius /reach /within, /goal: failing one within reach, one "
      "whose axis comes within goal of the point; /pull [solid dir d] to end them where demould would cut them; /side "
-     "[point normal] to keep them where dot(x - point, normal) <= 0).",
+     "[point normal] to keep them where dot(x - point, normal) <= 0; with /pull, where no straight one holds a point, one "
+     "with a bend may, /bends false for none).",
    op_feelers, 4, 2, {tm::LINES, tm::MESH, tm::ARR, tm::DICT}, Cost::Heavy},
   {"bedsize", "string → [x y z]", "A printer's bed given as 250x210x210 (mm): three positive sizes.", op_bedsize, 1, 1,
    {tm::STR}, Cost::Call},

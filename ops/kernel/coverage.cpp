@@ -273,9 +273,9 @@ Lines feelers(const Lines& segs, const Scene& art, const std::vector<V3>& points
   const double apart = 2 * opt.radius + 0.2, stub = 4 * opt.radius;
   // beyond stub from its start, a feeler passes no strut and no other feeler (not even one from
   // the same start: two at a shallow angle would make one long node hull) nearer than apart
-  auto clashFree = [&](V3 a, V3 b) {
+  auto clashFree = [&](V3 a, V3 b, double from) {
     const double L = norm(b - a);
-    for (double t = stub; t <= L; t += 0.25) {
+    for (double t = from; t <= L; t += 0.25) {
       V3 x = a + (b - a) * (t / L);
       if (grid.distance(x, apart) < apart) return false;
       for (const Seg& f : out)
@@ -304,6 +304,43 @@ Lines feelers(const Lines& segs, const Scene& art, const std::vector<V3>& points
     }
     std::sort(f.begin(), f.end(), [](auto& a, auto& b) { return a.first < b.first; });
     return f;
+  };
+  // the whole of a -> b (past a itself) keeps the clearance, the half's side and its way off
+  auto legClear = [&](V3 a, V3 b) {
+    const int n = std::max(1, int(std::ceil(norm(b - a) / std::min(0.25, 0.5 * opt.pull->cell()))));
+    for (int i = 1; i <= n; i++) {
+      const V3 x = a + (b - a) * (double(i) / n);
+      if (art.distance(x, opt.keep + 1) < opt.keep + 0.05 || side(x) > -sideKeep || opt.pull->blocked(x)) return false;
+    }
+    return true;
+  };
+  // a feeler with one bend, for a point no straight one holds: its second leg ends at one of
+  // the places the half could come off from (targets), coming from a bend a quarter to a whole
+  // goal off it (64 directions) that the first leg reaches straight from one of the 16 nearest
+  // starts, turning by at most 120 degrees; both legs whole, clear of the artefact, of the
+  // half's way off and of other struts
+  auto bend = [&](V3 pt, const std::vector<std::pair<double, V3>>& starts, const std::vector<V3>& targets) {
+    constexpr int kDirs = 64;
+    for (size_t k = 0; k < targets.size() && k < 6; k++) {
+      const V3 T = targets[k];
+      if (!(segDist(pt, {T, T, 0, 0}) <= limit)) continue;
+      for (double R : {0.25 * limit, 0.5 * limit, 0.75 * limit, limit})
+        for (int a = 0; a < kDirs; a++) {
+          const double z = 1 - 2 * (a + 0.5) / kDirs, rr = std::sqrt(1 - z * z), phi = a * 2.399963229728653;
+          const V3 V = T + V3(rr * std::cos(phi), rr * std::sin(phi), z) * R;
+          if (side(V) > -sideKeep || art.distance(V, opt.keep + 1) < opt.keep + 0.05 || opt.pull->blocked(V)) continue;
+          if (!legClear(V, T) || !clashFree(V, T, 0)) continue;
+          for (size_t c = 0; c < starts.size() && c < 16; c++) {
+            const V3 q = starts[c].second;
+            if (norm(V - q) < stub || dot(normalized(V - q), normalized(T - V)) < -0.5) continue;
+            if (!legClear(q, V) || !clashFree(q, V, stub)) continue;
+            out.push_back({q, V, opt.radius, opt.radius});
+            out.push_back({V, T, opt.radius, opt.radius});
+            return true;
+          }
+        }
+    }
+    return false;
   };
   std::vector<uint32_t> near, around;
   for (const V3& pt : points) {
@@ -386,7 +423,7 @@ Lines feelers(const Lines& segs, const Scene& art, const std::vector<V3>& points
           const bool reaches = norm(e - pt) <= opt.reach;
           const double de = segDist(pt, {q, e, 0, 0});
           if (!reaches && !(de < bestD)) continue;
-          if (!clashFree(q, e)) continue;
+          if (!clashFree(q, e, stub)) continue;
           best = {q, e, opt.radius, opt.radius};
           have = true;
           made = reaches;
@@ -416,6 +453,13 @@ Lines feelers(const Lines& segs, const Scene& art, const std::vector<V3>& points
         if (targets.size() >= 6) break;
       }
       tryTargets(targets);
+    }
+    if (!have && opt.pull && opt.bends && !targets.empty() && bend(pt, cand, targets)) {
+      S.added++, S.bent++;
+      const bool within = norm(out.back().b - pt) <= opt.reach;
+      if (!within) S.near++;
+      S.outcome.push_back(within ? FeelerStats::kMade : FeelerStats::kNear);
+      continue;
     }
     if (have) {
       out.push_back(best);

@@ -62,6 +62,7 @@ struct FeelerOptions {
   const class Shadow* pull = nullptr;   // when set, the half's demoulding shadow (see demould): a
                                         // feeler ends before the first place the artefact's way out sweeps through
   const class Shadow* other = nullptr;  // with pull, the other half's (the opposite way), to say why a point is left
+  bool bends = true;                    // with pull: where no straight feeler holds a point, one with a bend may
   bool sided = false;                   // when set, the half lies where dot(x - sidePoint, sideNormal) <= 0 (the
   V3 sidePoint, sideNormal;             // parting plane): feelers keep radius + 0.05 off it, free places count
                                         // for this half on that side only, for the other half on the other
@@ -71,6 +72,7 @@ struct FeelerStats {
   size_t points = 0;    // points asked for
   size_t added = 0;     // feelers made
   size_t near = 0;      // of those, feelers that end farther than reach but come within goal of their point
+  size_t bent = 0;      // of those, feelers with a bend (two segments)
   size_t noNode = 0;    // points with no node of the half near enough
   size_t blocked = 0;   // points every candidate feeler of which met the artefact, ended too far, or clashed
   size_t undercut = 0;  // of those, points that a candidate would have reached but for the half's
@@ -92,7 +94,9 @@ struct FeelerStats {
 // no strut and no other feeler nearer than 2 radius + 0.2 mm beyond 4 radius from its start (so
 // no shells overlap). Each is cut where it would come nearer than keep, and with opt.pull where
 // demoulding would cut it. Failing one within reach, the feeler whose axis comes nearest the
-// point, if within opt.goal. Returns the feelers only (segments at opt.radius).
+// point, if within opt.goal; failing that (with opt.pull and opt.bends), one with a bend whose
+// second leg ends at a place the half could come off from (two segments joined at the bend).
+// Returns the feelers only (segments at opt.radius).
 Lines feelers(const Lines& segs, const Scene& artefact, const std::vector<V3>& points, const FeelerOptions& opt,
               FeelerStats* stats = nullptr);
 

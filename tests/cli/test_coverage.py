@@ -32,6 +32,7 @@ except Exception:
 
 dist_ok = check(o3d is not None, "oracle: python3-open3d is importable by %s" % sys.executable) and oracle.prove_distance(check, o3d)
 MUG = os.path.join(ROOT, "..", "shared", "artefacts", "mug.obj")
+HELMET = os.path.join(ROOT, "..", "shared", "artefacts", "greek_helmet.obj")
 
 
 def frame(name, args, d):
@@ -137,4 +138,26 @@ if os.path.exists(MUG):
                 worst_place("mug", rep, d, halves_scene(d, "mug"))
 else:
     print("skip: the mug (../shared/artefacts/mug.obj) is absent")
+
+# The greek helmet: two places under its rim lie past a cell before feelers; its base cannot hold
+# them (undercuts) and no straight feeler of the summit reaches the places it could hold them
+# from, but feelers with a bend do: every place within a cell after them, and Open3D finds the
+# place farthest before them within a cell of a written half.
+if os.path.exists(HELMET):
+    with tempfile.TemporaryDirectory() as d:
+        rep = frame("greek_helmet", [HELMET, "-D", "units=in"], d)
+        if rep is not None:
+            cov, cell = figures("greek helmet", rep)
+            before, after = cov["before"]["both"]["max_mm"], cov["after"]["both"]["max_mm"]
+            bent = sum(x[h]["bent"] for r in cov["rounds"] for x in (r, r["other"]) for h in ("base", "summit"))
+            check(before > cell and after <= cell and bent > 0 and cov["places_left"] == 0,
+                  "greek helmet: %d feelers, %d of them bent, bring every place within a cell (%.2f -> %.2f mm, %d left)"
+                  % (cov["feelers_added"], bent, before, after, cov["places_left"]))
+            if dist_ok:
+                scene = halves_scene(d, "greek_helmet")
+                worst_place("greek helmet", rep, d, scene)
+                near = distance(scene, np.asarray(cov["before"]["both"]["worst"], np.float32))
+                check(near <= cell + 1e-3, "greek helmet, Open3D: the place farthest before feelers (%.2f mm) now lies %.2f mm from a half's surface, within a cell" % (before, near))
+else:
+    print("skip: the greek helmet (../shared/artefacts/greek_helmet.obj) is absent")
 finish()

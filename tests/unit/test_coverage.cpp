@@ -11,6 +11,7 @@
 #include <random>
 
 #include "coverage.h"
+#include "fit.h"
 #include "mesh_ops.h"
 #include "scene.h"
 #include "test_meshes.h"
@@ -218,4 +219,47 @@ TEST_CASE("coverage: feelers run from a node of the struts towards the point, ke
   CHECK(st2.blocked == 1);
   CHECK(st2.outcome == std::vector<FeelerStats::Outcome>{FeelerStats::kNoStraight});
   CHECK(st2.added + st2.noNode + st2.blocked == st2.points);
+}
+
+TEST_CASE("coverage: a point behind a wall that no straight feeler reaches is held by one with a bend round it") {
+  // a ball, and a wall between it and the only strut; the half comes off along z, past both
+  const Mesh body = merge(testmesh::icosphere(5, 3), testmesh::cube({9, -3, -3}, {10, 3, 3}));
+  const Scene art(body);
+  const Shadow pull(body, {0, 0, 1}, 1.0);
+  const Lines strut{{{20, -30, 0}, {20, 30, 0}, 0.4, 0.4}};
+  FeelerOptions opt;
+  opt.box = Box{};
+  opt.box.add({-30, -30, -30});
+  opt.box.add({30, 30, 30});
+  opt.h = 2;
+  opt.keep = 1.5;
+  opt.radius = 0.4;
+  opt.reach = 2;
+  opt.within = 16;
+  opt.goal = 5;  // a straight feeler stopped by the wall ends 6.5 mm off the point
+  opt.pull = &pull;
+  const std::vector<V3> pt{{5, 0, 0}};  // the ball's side facing the wall
+  // the control: straight feelers only, none gets there
+  FeelerOptions straight = opt;
+  straight.bends = false;
+  FeelerStats s0;
+  CHECK(feelers(strut, art, pt, straight, &s0).empty());
+  CHECK(s0.blocked == 1);
+  // with bends: two legs joined at the bend, from the strut, ending within a cell (goal) of the
+  // point, each clear of the artefact by keep and outside its way off
+  FeelerStats s1;
+  const Lines f = feelers(strut, art, pt, opt, &s1);
+  CHECK(s1.added == 1);
+  CHECK(s1.bent == 1);
+  REQUIRE(f.size() == 2);
+  CHECK(norm(f[0].b - f[1].a) == 0);
+  CHECK(segDistance(f[0].a, strut[0]) < 1e-9);
+  CHECK(segDistance(pt[0], f[1]) <= opt.goal);
+  size_t near = 0;
+  for (const Seg& s : f)
+    for (int k = 1; k <= 100; ++k) {
+      const V3 x = s.a + (s.b - s.a) * (k / 100.0);
+      near += art.distance(x) < opt.keep || pull.blocked(x);
+    }
+  CHECK(near == 0);
 }
