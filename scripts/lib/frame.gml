@@ -240,13 +240,17 @@
 % /below and /above, demoulded (the base loses what would stop the artefact lifting out along
 % +n, the summit what would stop it lifting off along +n) and rid of loose pieces. The plane is
 % split_axis at split_at (a fraction of the artefact's extent), or chosen for the most support
-% near the artefact: strut length within reach = erosion distance + cell/2 of its surface.
+% near the artefact: strut length within reach = erosion distance + cell/2 of its surface; of
+% several planes, the one with the most support whose feelers bring every place of the artefact
+% within a cell of a strut goes first (/coverage_mm, the largest distance after them, on the
+% planes looked at, the most support first, up to the first within a cell).
 /frame_split {
   usereg !F
   "split" 0.03 progress
   :F /kept get !kept  :F /solid get !solid  :F /d get !d
   :F /amin get !amin  :F /asize get !asize  :F /lo get !lo  :F /hi get !hi
   :d :F /cell get 0.5 mul add !reach
+  :F /cell get !c  /lattice_step where { pop :c lattice_step mul } { :c } ifelse !h
   split_axis "auto" eq { [ 0 1 2 ] } { [ << /x 0 /y 1 /z 2 >> split_axis cvn get ] } ifelse !axes
   split_at "auto" eq { 0.5 } { split_at } ifelse !at0
   % the planes to build in full: the reference plane (at0) on each allowed axis, and with
@@ -270,8 +274,24 @@
       :best null eq { true } { :sup1 :best /support_mm get gt } ifelse {
         :try !best :below1 !below :above1 !above :info1 !hinfo
       } if
-      :try
-  } forall ] !tried
+      [ :try :below1 :above1 :info1 ]
+  } forall ] !built
+  [ :built { 0 get } forall ] !tried
+  % with several planes, their coverage after feelers (pack_support, without the pins' pads),
+  % the most support first: the first that brings every place within a cell is taken, else the
+  % one with the most support
+  :tries length 1 gt {
+    [ :built { dup 0 get /support_mm get 0 ge { } { pop } ifelse } forall ] !left
+    { :left length 0 eq { exit } if
+      0 !m
+      0 1 :left length 1 sub { !k :left :k get 0 get /support_mm get :left :m get 0 get /support_mm get gt { :k !m } if } for
+      :left :m get aload pop !info1 !above1 !below1 !try
+      [ 0 1 :left length 1 sub { !k :k :m ne { :left :k get } if } for ] !left
+      :below1 :above1 :F /mesh get :solid :try /point get :try /normal get :lo :hi :h :c :reach pack_support !cov1 pop pop
+      :try /coverage_mm :cov1 /after get /both get /max_mm get put
+      :try /coverage_mm get :c le { :try !best :below1 !below :above1 !above :info1 !hinfo exit } if
+    } loop
+  } if
   :best /support_mm get 0 ge
     "the parting plane leaves a half with no struts connected to the frame; move it (-D split_at=..., -D split_axis=...)" frame_need
   % loose pieces are removed inside frame_halves, so their time is in split's (loose reads 0)

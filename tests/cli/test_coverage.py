@@ -142,7 +142,8 @@ else:
 # The greek helmet: two places under its rim lie past a cell before feelers; its base cannot hold
 # them (undercuts) and no straight feeler of the summit reaches the places it could hold them
 # from, but feelers with a bend do: every place within a cell after them, and Open3D finds the
-# place farthest before them within a cell of a written half.
+# place farthest before them within a cell of a written half. With split_at=auto the plane is
+# chosen by coverage after feelers: the planes with more support leave places past a cell.
 if os.path.exists(HELMET):
     with tempfile.TemporaryDirectory() as d:
         rep = frame("greek_helmet", [HELMET, "-D", "units=in"], d)
@@ -158,6 +159,22 @@ if os.path.exists(HELMET):
                 worst_place("greek helmet", rep, d, scene)
                 near = distance(scene, np.asarray(cov["before"]["both"]["worst"], np.float32))
                 check(near <= cell + 1e-3, "greek helmet, Open3D: the place farthest before feelers (%.2f mm) now lies %.2f mm from a half's surface, within a cell" % (before, near))
+    # split_at=auto: the plane with the most support (0.46) leaves a place past a cell; the auto
+    # plane is the one with the most support of those whose feelers bring every place within one
+    with tempfile.TemporaryDirectory() as d:
+        rep = frame("greek_helmet", [HELMET, "-D", "units=in", "-D", "split_at=auto"], d)
+        if rep is not None:
+            cov, cell = figures("greek helmet, split_at=auto", rep)
+            tried = rep["support"]["tried"]
+            used = rep["support"]["support_mm"]
+            more = [t for t in tried if t["support_mm"] > used]
+            looked = [t for t in tried if "coverage_mm" in t]
+            check(cov["after"]["both"]["max_mm"] <= cell and more and all(t.get("coverage_mm", 0) > cell for t in more)
+                  and all(t["support_mm"] <= used or t["coverage_mm"] > cell for t in looked),
+                  "greek helmet, split_at=auto: the plane at %.2f (%.0f mm of support) brings every place within a cell (%.2f mm); "
+                  "the %d planes with more support leave places past one (%s)"
+                  % (rep["split"]["at"], used, cov["after"]["both"]["max_mm"], len(more),
+                     ", ".join("%.2f: %.2f mm" % (t["at"], t["coverage_mm"]) for t in more if "coverage_mm" in t)))
 else:
     print("skip: the greek helmet (../shared/artefacts/greek_helmet.obj) is absent")
 finish()

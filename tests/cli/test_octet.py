@@ -34,8 +34,9 @@ SHARED_UNITS = {
 BIG = ("nefertiti_lowres.obj", "demosthenes_lowres.obj", "laurana50k.ply")
 MEDIUM = ("greek_helmet.obj", "stanford_bunny.obj")
 # Three scans run with an automatic parting height, which must support at least as much as the
-# mid-plane (the report gives both): an open scan, an unwelded one and one with undercuts. Auto
-# builds up to 5 planes in full, so the others keep the mid-plane and CI stays under 20 minutes.
+# mid-plane (the report gives both), or bring every place within a cell where it did not: an
+# open scan, an unwelded one and one with undercuts. Auto builds up to 5 planes in full, so the
+# others keep the mid-plane and CI stays under 20 minutes.
 AUTO_SPLIT = ("greek_helmet.obj", "bad-stl-wing.stl", "nefertiti_lowres.obj")
 JOBS = ["amphora", "amphora-prisms"] + sorted(SHARED_UNITS)
 # The behaviours checked on each frame, one ctest case each (see CHECKS below).
@@ -167,8 +168,13 @@ def check_report(f, oracles, row):
     check(all(0 < p["fill_fraction"] < 1 and p["volume_mm3"] > 0 and abs(p["mass_g"] - p["volume_mm3"] * 1.3e-3) < 1e-6 * p["mass_g"] + 1e-9
               for p in parts), "%s: volume, fill and mass are consistent" % name, str(parts))
     sup = rep["support"]
-    check(sup["support_mm"] > 0 and sup["support_mm"] >= sup["reference_plane_mm"],
-          "%s: support %.0f mm at the plane used >= %.0f mm at the reference plane" % (name, sup["support_mm"], sup["reference_plane_mm"]))
+    # the plane used supports at least as much as the reference plane, unless the reference
+    # plane's feelers leave places past a cell and the plane used brings every place within one
+    cell, ref, used = rep["coverage"]["cell_mm"], sup["tried"][0].get("coverage_mm"), rep["coverage"]["after"]["both"]["max_mm"]
+    covers = ref is not None and ref > cell and used <= cell
+    check(sup["support_mm"] > 0 and (sup["support_mm"] >= sup["reference_plane_mm"] or covers),
+          "%s: support %.0f mm at the plane used >= %.0f mm at the reference plane%s" % (name, sup["support_mm"], sup["reference_plane_mm"],
+                                                                                    ", or it covers where that one did not (%.2f -> %.2f mm)" % (ref, used) if covers else ""))
 
 
 def check_prusa(f, oracles, row):
