@@ -40,6 +40,20 @@ double faceArea(const Mesh& m, size_t f) {
 
 const Lines kAxis{{{0, 0, -20}, {0, 0, 20}, 1, 1}};  // the z axis through a cube or a ball
 
+// Feelers' options on the grid of step h over the box [-half, half]^3.
+FeelerOptions feelerOptions(double half, double h, double keep, double radius, double reach, double within) {
+  FeelerOptions opt;
+  opt.box = Box{};
+  opt.box.add({-half, -half, -half});
+  opt.box.add({half, half, half});
+  opt.h = h;
+  opt.keep = keep;
+  opt.radius = radius;
+  opt.reach = reach;
+  opt.within = within;
+  return opt;
+}
+
 }  // namespace
 
 TEST_CASE("coverage: a point at a known distance from a segment gets that distance, capped beyond the cap") {
@@ -184,15 +198,7 @@ TEST_CASE("coverage: feelers run from a node of the struts towards the point, ke
   const Mesh ball = testmesh::icosphere(10, 3);
   const Scene art(ball);
   const Lines below{{{-20, 0, -20}, {20, 0, -20}, 0.5, 0.5}};  // one strut under the ball
-  FeelerOptions opt;
-  opt.box = Box{};
-  opt.box.add({-20, -20, -20});
-  opt.box.add({20, 20, 20});
-  opt.h = 5;
-  opt.keep = 2;
-  opt.radius = 0.5;
-  opt.reach = 3;
-  opt.within = 15;
+  FeelerOptions opt = feelerOptions(20, 5, 2, 0.5, 3, 15);
   const std::vector<V3> points{{0, 0, -10}, {0, 0, 10}};  // the ball's bottom, and its top (no node near)
   FeelerStats st;
   const Lines f = feelers(below, art, points, opt, &st);
@@ -227,15 +233,7 @@ TEST_CASE("coverage: a point behind a wall that no straight feeler reaches is he
   const Scene art(body);
   const Shadow pull(body, {0, 0, 1}, 1.0);
   const Lines strut{{{20, -30, 0}, {20, 30, 0}, 0.4, 0.4}};
-  FeelerOptions opt;
-  opt.box = Box{};
-  opt.box.add({-30, -30, -30});
-  opt.box.add({30, 30, 30});
-  opt.h = 2;
-  opt.keep = 1.5;
-  opt.radius = 0.4;
-  opt.reach = 2;
-  opt.within = 16;
+  FeelerOptions opt = feelerOptions(30, 2, 1.5, 0.4, 2, 16);
   opt.goal = 5;  // a straight feeler stopped by the wall ends 6.5 mm off the point
   opt.pull = &pull;
   const std::vector<V3> pt{{5, 0, 0}};  // the ball's side facing the wall
