@@ -1,11 +1,14 @@
 # test_joints.py: joints for thick struts in small cells (issue 17). Two small shared scans framed
 # at 4 mm cells with 0.75 mm struts, where solidify joins many nodes across struts too short for
 # rings: the run must go through (it was refused as "too thick for the cell"), each half must be
-# one manifold part in PrusaSlicer, the clearance certified, the halves not overlapping (Manifold).
+# one manifold part in PrusaSlicer and a valid manifold of the report's volume in Manifold, the
+# clearance certified, the halves on their sides of the split plane and (Manifold, where the pair
+# fits one process) not overlapping.
 # A strut thinner than min_radius is refused in one line, exit status 2.
 # Usage: test_joints.py GMLRUN. Exit 77 (skip) when ../shared/artefacts is absent.
 import json
 import os
+import struct
 import sys
 import tempfile
 
@@ -14,6 +17,25 @@ from common import GMLRUN, ROOT, run, check, finish
 
 SHARED = os.path.join(os.path.dirname(ROOT), "shared", "artefacts")
 SCANS = [("mug.obj", "cm"), ("pig.stl", "mm")]
+# Triangles of both halves Manifold (WASM, 4 GB) intersects in one process: the pig's pair, 6.5 M,
+# took 43 s; the mug's, 14.3 M, did not finish in 15 minutes.
+MANIFOLD_PAIR_TRIANGLES = 8000000
+
+
+def stl_side_range(path, normal, point):
+    """Least and largest signed distance of a binary STL's vertices from the plane (normal, point)."""
+    n = [float(c) for c in normal]
+    ln = sum(c * c for c in n) ** 0.5
+    n = [c / ln for c in n]
+    w = sum(a * b for a, b in zip(n, point))
+    lo, hi = float("inf"), float("-inf")
+    with open(path, "rb") as f:
+        data = f.read()
+    for rec in struct.iter_unpack("<12x9f2x", memoryview(data)[84:84 + 50 * struct.unpack_from("<I", data, 80)[0]]):
+        for k in (0, 3, 6):
+            h = n[0] * rec[k] + n[1] * rec[k + 1] + n[2] * rec[k + 2] - w
+            lo, hi = min(lo, h), max(hi, h)
+    return lo, hi
 
 
 def frame(d, name, units):
@@ -62,15 +84,29 @@ def main():
                     objs = oracle.prusa_objects(stl)
                     check(len(objs) == 1 and objs[0].get("manifold") == "yes" and objs[0].get("number_of_parts") == "1",
                           "%s %s: PrusaSlicer reads one manifold part" % (name, part["name"]), json.dumps(objs)[:800])
+            if len(files) == 2:
+                # The halves lie on their sides of the split plane: every vertex of the base at or
+                # below it, of the summit at or above (read from the STLs, so the halves cannot overlap).
+                sp = rep["split"]
+                sides = [stl_side_range(f, sp["normal"], sp["point"]) for f in files]
+                check(sides[0][1] <= 1e-4 and sides[1][0] >= -1e-4,
+                      "%s: the halves lie on their sides of the split plane (base up to %.2g mm past it, "
+                      "summit from %.2g mm)" % (name, sides[0][1], sides[1][0]))
             if mani and len(files) == 2:
-                ans = oracle.manifold([{"volume": files[0]}, {"volume": files[1]}, {"intersect": files}])
-                for a, part in zip(ans[:2], rep["parts"][:2]):
+                # One Manifold process a half: both halves of 4 mm cells in one ran past WASM's 4 GB.
+                ans = [oracle.manifold([{"volume": f}])[0] for f in files]
+                for a, part in zip(ans, rep["parts"][:2]):
                     check(a["status"] == "NoError" and abs(a["volume"] - part["volume_mm3"]) <= 1e-3 * part["volume_mm3"],
                           "%s %s: Manifold finds a valid manifold of the report's volume (%s, %.1f vs %.1f mm3)"
                           % (name, part["name"], a["status"], a["volume"] or 0, part["volume_mm3"]))
-                x = ans[2]
-                check(x["status"] == "NoError" and abs(x["volume"] or 0) < 1e-3,
-                      "%s: the halves do not overlap (intersection %s mm3)" % (name, x["volume"]))
+                tris = sum(a.get("triangles") or 0 for a in ans)
+                if tris <= MANIFOLD_PAIR_TRIANGLES:
+                    x = oracle.manifold([{"intersect": files}])[0]
+                    check(x["status"] == "NoError" and abs(x["volume"] or 0) < 1e-3,
+                          "%s: the halves do not overlap (Manifold intersection %s mm3)" % (name, x["volume"]))
+                else:
+                    print("note: %s: %d triangles, past %d for one Manifold pair: its intersection is left to the "
+                          "split-plane check" % (name, tris, MANIFOLD_PAIR_TRIANGLES))
     finish()
 
 
