@@ -116,3 +116,30 @@ TEST_CASE("solidify: union clusters do not cascade through an octet of short str
   MESSAGE("struts ", st.struts, ", unions ", st.unionClusters, ", merged nodes ", st.mergedNodes, ", largest ball ",
           worst, ", triangles ", m.F.size());
 }
+
+TEST_CASE("solidify: a frame of 4 mm cells and 0.75 mm struts carved around a sphere joins in local unions") {
+  // Carving and eroding leave short stubs that touch their neighbours everywhere near the
+  // sphere, so many nodes join unions; with rings bounded by the whole extent of nearby pieces
+  // they cascaded into one union of the whole lattice (or a refusal past the grid limit).
+  const double r = 0.75;
+  const Mesh ball = sphereBall();
+  Scene scene(ball);
+  const Plane pl = kSphereFramePlane;
+  const Lines ls = erode(carve(translate(octetLines(8, 4), {-16, -16, -16}), scene), scene, r + 1);
+  auto [below, above] = split(ls, pl);
+  for (const Lines* half : {&below, &above}) {
+    SolidifyStats st;
+    const Mesh m = solidify(*half, {.radius = r, .sides = 8, .flushPlane = &pl}, &st);
+    const MeshStats ms = analyze(m);
+    CHECK(ms.closed());
+    CHECK(ms.oriented);
+    CHECK(ms.components == 1);
+    CHECK(st.pieces == 1);
+    CHECK(st.unionClusters >= 10);
+    CHECK(st.fallbackNodes == 0);
+    CHECK(st.detachedStruts == 0);
+    CHECK(st.mergedNodes < 40 * st.unionClusters);  // many small unions, not one over the lattice
+    MESSAGE("struts ", st.struts, ", unions ", st.unionClusters, ", merged nodes ", st.mergedNodes,
+            ", union triangles ", st.unionTriangles, " of ", m.F.size());
+  }
+}
