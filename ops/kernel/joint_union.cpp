@@ -281,72 +281,50 @@ bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<Uni
         }
   }
   // --- cuts: each cut's face (the triangles whose corners all lie on its cylinder) removed,
-  // which leaves one loop a cut on its plane, clockwise about its d. Where the loop would touch
-  // itself, or a cut would leave several loops, the vertices there are pinned (their face
-  // triangles stay, flat on the plane) and the loops are found again.
-  std::vector<std::array<uint32_t, 3>> all;
-  all.swap(m.F);
-  std::vector<uint8_t> pinned(m.V.size(), 0);
-  std::unordered_map<uint64_t, uint32_t> next;  // boundary half-edge a -> b, keyed by a
-  std::vector<std::vector<uint32_t>> lp(cuts.size());
-  constexpr int kMaxPinRounds = 32;
-  for (int round = 0;; ++round) {
-    m.F.clear();
-    for (const auto& t : all) {
+  // which leaves one loop a cut on its plane, clockwise about its d.
+  {
+    std::vector<std::array<uint32_t, 3>> kept;
+    kept.reserve(m.F.size());
+    for (const auto& t : m.F) {
       const int c = cutOf[t[0]];
-      if (c < 0 || c != cutOf[t[1]] || c != cutOf[t[2]] || pinned[t[0]] || pinned[t[1]] || pinned[t[2]])
-        m.F.push_back(t);
+      if (c < 0 || c != cutOf[t[1]] || c != cutOf[t[2]]) kept.push_back(t);
     }
-    // --- the boundary: one simple loop a cut, made of that cut's vertices only
-    next.clear();
-    bool pinch = false;
-    {
-      std::unordered_map<uint64_t, uint8_t> edges;
-      edges.reserve(m.F.size() * 3);
-      for (const auto& t : m.F)
-        for (int e = 0; e < 3; ++e)
-          if (!edges.try_emplace(uint64_t(t[e]) << 32 | t[(e + 1) % 3], 1).second) return false;
-      for (const auto& t : m.F)
-        for (int e = 0; e < 3; ++e) {
-          const uint32_t a = t[e], b = t[(e + 1) % 3];
-          if (edges.count(uint64_t(b) << 32 | a)) continue;
-          if (cutOf[a] < 0 || cutOf[a] != cutOf[b]) return false;
-          if (!next.try_emplace(a, b).second) pinned[a] = 1, pinch = true;  // the loop touches itself
-        }
-    }
-    if (pinch) {
-      if (round + 1 >= kMaxPinRounds) return false;
-      continue;
-    }
-    // Every loop traced; a cut's loops but its longest have their vertices pinned (their part of
-    // the face stays), and the loops are found again.
-    for (auto& L : lp) L.clear();
-    std::unordered_map<uint32_t, uint8_t> seen;
-    bool extra = false;
-    for (const auto& [a0, b0] : next) {
-      if (seen.count(a0)) continue;
-      std::vector<uint32_t> L;
-      uint32_t a = uint32_t(a0);
-      do {
-        L.push_back(a);
-        seen[a] = 1;
-        auto it = next.find(a);
-        if (it == next.end() || L.size() > next.size()) return false;
-        a = it->second;
-      } while (a != a0);
-      std::vector<uint32_t>& K = lp[size_t(cutOf[a0])];
-      if (!K.empty()) extra = true;
-      if (L.size() > K.size()) K.swap(L);
-      for (uint32_t v : L) pinned[v] = 1;
-    }
-    if (extra) {
-      if (round + 1 >= kMaxPinRounds) return false;
-      continue;
-    }
-    for (const auto& L : lp)
-      if (L.size() < 3) return false;
-    break;
+    m.F.swap(kept);
   }
+  // --- the boundary: one simple loop a cut, made of that cut's vertices only
+  std::unordered_map<uint64_t, uint32_t> next;  // boundary half-edge a -> b, keyed by a
+  {
+    std::unordered_map<uint64_t, uint8_t> edges;
+    edges.reserve(m.F.size() * 3);
+    for (const auto& t : m.F)
+      for (int e = 0; e < 3; ++e)
+        if (!edges.try_emplace(uint64_t(t[e]) << 32 | t[(e + 1) % 3], 1).second) return false;
+    for (const auto& t : m.F)
+      for (int e = 0; e < 3; ++e) {
+        const uint32_t a = t[e], b = t[(e + 1) % 3];
+        if (edges.count(uint64_t(b) << 32 | a)) continue;
+        if (cutOf[a] < 0 || cutOf[a] != cutOf[b]) return false;
+        if (!next.try_emplace(a, b).second) return false;  // the loop touches itself
+      }
+  }
+  std::vector<std::vector<uint32_t>> lp(cuts.size());
+  for (const auto& [a0, b0] : next) {
+    std::vector<uint32_t>& L = lp[size_t(cutOf[a0])];
+    if (!L.empty()) continue;
+    uint32_t a = uint32_t(a0);
+    do {
+      L.push_back(a);
+      auto it = next.find(a);
+      if (it == next.end() || L.size() > next.size()) return false;
+      a = it->second;
+    } while (a != a0);
+  }
+  size_t onLoops = 0;
+  for (const auto& L : lp) {
+    if (L.size() < 3) return false;
+    onLoops += L.size();
+  }
+  if (onLoops != next.size()) return false;  // a cut with two loops
   // --- islands: the grid can sample a thin sliver of the union apart from the rest (a closed
   // shell of a few triangles); only the shells that carry a cut (or, with no cuts, the
   // largest) are kept.
