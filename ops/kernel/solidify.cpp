@@ -244,8 +244,8 @@ void Solidifier::run(const Lines& segs) {
       char msg[400];
       std::snprintf(msg, sizeof msg,
                     "solidify: %zu nodes joined by struts too short for a sleeve (a cluster of %.0f x %.0f x %.0f) "
-                    "could not be meshed as one union within its grid limit; use a larger cell or a smaller "
-                    "strut radius",
+                    "could not be meshed as one union (no grid within its limit gave one clean loop at each ring); "
+                    "use a larger cell or a smaller strut radius",
                     sz, e.x, e.y, e.z);
       throw GeomError(msg);
     }

@@ -111,7 +111,8 @@ struct SolidifyStats {
 // ball is the one about c through its farthest vertex. So the solid keeps a clearance d from a
 // surface when the centre lines do (distance >= radius + d) and every ball does (distance from
 // c >= R + d). Throws GeomError unless 3 <= sides <= 64, or when an end radius would be <= 0,
-// or when a union cluster past one hull's size cannot be meshed within its grid limit.
+// or when a union cluster past one hull's size cannot be meshed (no grid within its limit
+// gives one clean loop at each ring).
 Mesh solidify(const Lines& segs, const SolidifyOptions& opt, SolidifyStats* stats = nullptr);
 
 // One connected piece of a frame (connected through shared ends and crossings).
