@@ -43,16 +43,18 @@ struct Grid {
   int64_t coord(double x, int k) const { return std::clamp<int64_t>(floorInt((x - o[k]) / h), 0, nd[k] - 1); }
 };
 
-// Sorts 64-bit keys by their upper 32 bits, stably (LSD radix, two 16-bit passes).
+// Sorts 64-bit keys by their upper 32 bits, stably (LSD radix, 11-bit digits, as many passes
+// as the largest key needs: two up to 2^22 cells; a digit's counts fit in L1).
 void sortByHigh32(std::vector<uint64_t>& v) {
+  uint64_t top = 0;
+  for (uint64_t x : v) top = std::max(top, x >> 32);
   std::vector<uint64_t> tmp(v.size());
-  std::vector<uint32_t> count(65537);
-  for (int pass = 0; pass < 2; ++pass) {
-    const int shift = 32 + 16 * pass;
+  std::vector<uint32_t> count(2049);
+  for (int shift = 32; shift < 64 && (shift == 32 || (top >> (shift - 32)) != 0); shift += 11) {
     std::fill(count.begin(), count.end(), 0);
-    for (uint64_t x : v) ++count[((x >> shift) & 0xFFFF) + 1];
+    for (uint64_t x : v) ++count[((x >> shift) & 0x7FF) + 1];
     for (size_t i = 1; i < count.size(); ++i) count[i] += count[i - 1];
-    for (uint64_t x : v) tmp[count[(x >> shift) & 0xFFFF]++] = x;
+    for (uint64_t x : v) tmp[count[(x >> shift) & 0x7FF]++] = x;
     v.swap(tmp);
   }
 }
