@@ -13,8 +13,10 @@ namespace gk {
 class SegmentGrid {
  public:
   SegmentGrid(const Lines& segs, double cell);
-  // The distance from p to the nearest segment's centre line; maxDist when none is nearer.
-  double distance(V3 p, double maxDist) const;
+  // The distance from p to the nearest segment's centre line; maxDist when none is nearer. With
+  // hint (a segment index, or any larger number for none), that segment is tried first, and the
+  // nearest one found is left there for the next point: a bound from the start.
+  double distance(V3 p, double maxDist, uint32_t* hint = nullptr) const;
   // The indices of the segments within r of p, in order.
   void near(V3 p, double r, std::vector<uint32_t>& out) const;
   bool empty() const { return segs_.empty(); }
@@ -29,13 +31,14 @@ class SegmentGrid {
 };
 
 struct Coverage {
-  double area = 0;                   // the outer surface's area, mm2 (faces not looking into the solid)
-  double innerArea = 0;              // faces whose outside lies inside the solid (a vessel's inside,
-                                     // behind a capped hole): no strut can reach them, they count nowhere
-  double coveredArea = 0;            // of which, faces whose centre is within reach of a strut
-  double maxDistance = 0;            // the largest distance from a vertex or face centre to a strut's axis
-  V3 worst;                          // where it is
-  std::vector<double> faceDistance;  // per face: the distance from its centre (-1: inner)
+  double area = 0;                     // the outer surface's area, mm2 (faces not looking into the solid)
+  double innerArea = 0;                // faces whose outside lies inside the solid (a vessel's inside,
+                                       // behind a capped hole): no strut can reach them, they count nowhere
+  double coveredArea = 0;              // of which, faces whose centre is within reach of a strut
+  double maxDistance = 0;              // the largest distance from a vertex or face centre to a strut's axis
+  V3 worst;                            // where it is
+  std::vector<double> faceDistance;    // per face: the distance from its centre (-1: inner)
+  std::vector<double> vertexDistance;  // per vertex: its distance (-1: on no outer face)
 };
 
 class Scene;
@@ -59,6 +62,7 @@ struct FeelerOptions {
   const class Shadow* pull = nullptr;   // when set, the half's demoulding shadow (see demould): a
                                         // feeler ends before the first place the artefact's way out sweeps through
   const class Shadow* other = nullptr;  // with pull, the other half's (the opposite way), to say why a point is left
+  bool bends = true;                    // with pull: where no straight feeler holds a point, one with a bend may
   bool sided = false;                   // when set, the half lies where dot(x - sidePoint, sideNormal) <= 0 (the
   V3 sidePoint, sideNormal;             // parting plane): feelers keep radius + 0.05 off it, free places count
                                         // for this half on that side only, for the other half on the other
@@ -68,6 +72,7 @@ struct FeelerStats {
   size_t points = 0;    // points asked for
   size_t added = 0;     // feelers made
   size_t near = 0;      // of those, feelers that end farther than reach but come within goal of their point
+  size_t bent = 0;      // of those, feelers with a bend (two segments)
   size_t noNode = 0;    // points with no node of the half near enough
   size_t blocked = 0;   // points every candidate feeler of which met the artefact, ended too far, or clashed
   size_t undercut = 0;  // of those, points that a candidate would have reached but for the half's
@@ -77,6 +82,10 @@ struct FeelerStats {
   // with such places only on the wrong side of the parting plane for their half (across: another
   // plane may let a half hold them); the rest have a place but no straight way to it
   size_t across = 0, enclosed = 0;
+  // per point, in order, what came of it (for a blocked point the first reason that holds, in
+  // the order enclosed, across, undercut, no straight feeler)
+  enum Outcome : uint8_t { kMade, kNear, kNoStart, kNoStraight, kUndercut, kAcross, kEnclosed };
+  std::vector<Outcome> outcome;
 };
 
 // Extra struts for points of the artefact far from any strut ("feelers"): for each point, from
@@ -85,13 +94,16 @@ struct FeelerStats {
 // no strut and no other feeler nearer than 2 radius + 0.2 mm beyond 4 radius from its start (so
 // no shells overlap). Each is cut where it would come nearer than keep, and with opt.pull where
 // demoulding would cut it. Failing one within reach, the feeler whose axis comes nearest the
-// point, if within opt.goal. Returns the feelers only (segments at opt.radius).
+// point, if within opt.goal; failing that (with opt.pull and opt.bends), one with a bend whose
+// second leg ends at a place the half could come off from (two segments joined at the bend).
+// Returns the feelers only (segments at opt.radius).
 Lines feelers(const Lines& segs, const Scene& artefact, const std::vector<V3>& points, const FeelerOptions& opt,
               FeelerStats* stats = nullptr);
 
 // The points of the mesh (centres and corners of outer faces, see coverage) farther than limit from every segment,
 // thinned so that no two lie within spacing of each other, farthest first, at most `most`.
+// With dist, each point's distance from the nearest segment goes there (capped at 4 limit + 1).
 std::vector<V3> unsupportedPoints(const Lines& segs, const Mesh& mesh, double limit, double spacing, size_t most,
-                                  const Scene* solid = nullptr, double offset = 0);
+                                  const Scene* solid = nullptr, double offset = 0, std::vector<double>* dist = nullptr);
 
 }  // namespace gk

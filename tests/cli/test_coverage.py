@@ -12,7 +12,9 @@
 # coverage/why is given exactly when the largest distance after them is over a cell (with the
 # places left, and the undercuts, the enclosed places and those across the plane among them).
 # The mug lies on its side: the inner floor of its cup is enclosed (no strut near it would let a
-# half come off), so there the report must say why, and Open3D checks that it does not understate.
+# half come off), so there the report must say why, place by place (coverage/places: where, how
+# far, the half, the reason; the reasons add up to the counts), and Open3D checks that it does not
+# understate.
 import json
 import os
 import sys
@@ -30,6 +32,7 @@ except Exception:
 
 dist_ok = check(o3d is not None, "oracle: python3-open3d is importable by %s" % sys.executable) and oracle.prove_distance(check, o3d)
 MUG = os.path.join(ROOT, "..", "shared", "artefacts", "mug.obj")
+HELMET = os.path.join(ROOT, "..", "shared", "artefacts", "greek_helmet.obj")
 
 
 def frame(name, args, d):
@@ -65,6 +68,17 @@ def figures(name, rep):
                                                              and cov["enclosed"] + cov["across"] <= left)),
           "%s: coverage/why is given exactly when the largest distance (%.2f mm) is over a cell (%g mm), with %d places left, %d undercuts, %d enclosed, %d across: %s"
           % (name, cov["after"]["both"]["max_mm"], cell, left, cov["undercuts"], cov["enclosed"], cov["across"], cov["why"]))
+    # the places left, one by one: where, how far (past a cell, the farthest the largest
+    # distance), the half on its side and why it holds it not; the reasons add up to the counts
+    places = cov["places"]
+    whys = [p["why"] for p in places]
+    reasons = ("enclosed", "across", "undercut", "no straight feeler", "no start", "reached")
+    check(len(places) == left and all(p["mm"] > cell and p["half"] in ("base", "summit") and p["why"] in reasons for p in places)
+          and (not places or abs(max(p["mm"] for p in places) - cov["after"]["both"]["max_mm"]) < 1e-6)
+          and whys.count("enclosed") == cov["enclosed"] and whys.count("across") == cov["across"]
+          and whys.count("enclosed") + whys.count("across") + whys.count("undercut") <= cov["undercuts"] + cov["enclosed"] + cov["across"],
+          "%s: each of the %d places left is listed past a cell with its half and a reason (%s)"
+          % (name, left, ", ".join("%d %s" % (whys.count(w), w) for w in reasons if w in whys) or "none"))
     return cov, cell
 
 
@@ -115,8 +129,52 @@ if os.path.exists(MUG):
             if cov["after"]["both"]["max_mm"] > cell:
                 check(cov["enclosed"] + cov["across"] > 0 and "enclosed" in cov["why"],
                       "mug: the places left past a cell are said to be enclosed or across the plane (%d, %d of %d)" % (cov["enclosed"], cov["across"], cov["places_left"]))
+                # the farthest place (on the cup's inner floor, as far as the worst) is listed
+                # as enclosed or across
+                far = max(cov["places"], key=lambda p: p["mm"])
+                check(far["why"] in ("enclosed", "across") and abs(far["mm"] - cov["after"]["both"]["max_mm"]) < 1e-6,
+                      "mug: its farthest place (%.2f mm, the %s's) is listed as %s" % (far["mm"], far["half"], far["why"]))
             if dist_ok:
                 worst_place("mug", rep, d, halves_scene(d, "mug"))
 else:
     print("skip: the mug (../shared/artefacts/mug.obj) is absent")
+
+# The greek helmet: two places under its rim lie past a cell before feelers; its base cannot hold
+# them (undercuts) and no straight feeler of the summit reaches the places it could hold them
+# from, but feelers with a bend do: every place within a cell after them, and Open3D finds the
+# place farthest before them within a cell of a written half. With split_at=auto the plane is
+# chosen by coverage after feelers: the planes with more support leave places past a cell.
+if os.path.exists(HELMET):
+    with tempfile.TemporaryDirectory() as d:
+        rep = frame("greek_helmet", [HELMET, "-D", "units=in"], d)
+        if rep is not None:
+            cov, cell = figures("greek helmet", rep)
+            before, after = cov["before"]["both"]["max_mm"], cov["after"]["both"]["max_mm"]
+            bent = sum(x[h]["bent"] for r in cov["rounds"] for x in (r, r["other"]) for h in ("base", "summit"))
+            check(before > cell and after <= cell and bent > 0 and cov["places_left"] == 0,
+                  "greek helmet: %d feelers, %d of them bent, bring every place within a cell (%.2f -> %.2f mm, %d left)"
+                  % (cov["feelers_added"], bent, before, after, cov["places_left"]))
+            if dist_ok:
+                scene = halves_scene(d, "greek_helmet")
+                worst_place("greek helmet", rep, d, scene)
+                near = distance(scene, np.asarray(cov["before"]["both"]["worst"], np.float32))
+                check(near <= cell + 1e-3, "greek helmet, Open3D: the place farthest before feelers (%.2f mm) now lies %.2f mm from a half's surface, within a cell" % (before, near))
+    # split_at=auto: the plane with the most support (0.46) leaves a place past a cell; the auto
+    # plane is the one with the most support of those whose feelers bring every place within one
+    with tempfile.TemporaryDirectory() as d:
+        rep = frame("greek_helmet", [HELMET, "-D", "units=in", "-D", "split_at=auto"], d)
+        if rep is not None:
+            cov, cell = figures("greek helmet, split_at=auto", rep)
+            tried = rep["support"]["tried"]
+            used = rep["support"]["support_mm"]
+            more = [t for t in tried if t["support_mm"] > used]
+            looked = [t for t in tried if "coverage_mm" in t]
+            check(cov["after"]["both"]["max_mm"] <= cell and more and all(t.get("coverage_mm", 0) > cell for t in more)
+                  and all(t["support_mm"] <= used or t["coverage_mm"] > cell for t in looked),
+                  "greek helmet, split_at=auto: the plane at %.2f (%.0f mm of support) brings every place within a cell (%.2f mm); "
+                  "the %d planes with more support leave places past one (%s)"
+                  % (rep["split"]["at"], used, cov["after"]["both"]["max_mm"], len(more),
+                     ", ".join("%.2f: %.2f mm" % (t["at"], t["coverage_mm"]) for t in more if "coverage_mm" in t)))
+else:
+    print("skip: the greek helmet (../shared/artefacts/greek_helmet.obj) is absent")
 finish()

@@ -9,12 +9,13 @@
 #        test_octet.py GMLRUN --frame JOB DIR         frame the job into DIR (kept for the checks)
 #        test_octet.py GMLRUN --check CHECK JOB DIR   one behaviour checked on the frame in DIR
 #        test_octet.py GMLRUN --table JOB DIR         the fit table's row, then DIR removed
-#        test_octet.py --list | --checks              the jobs, the checks (one a line)
+#        test_octet.py --list | --checks | --overlaps  the jobs, the checks, the jobs whose halves'
+#                                                       overlap is measured (one a line)
 # CMake registers, per job, the frame as a fixture, one case per check requiring it, and the
 # table as its cleanup: each behaviour fails alone, and the frame is made once.
 # Exit 77 (skip) when every job asked for is a shared scan that is absent or GMLRUN_SKIP_SCANS
 # is set. The halves' overlap is measured here; with GMLRUN_OVERLAP_DEFERRED set (ctest) it is
-# only recorded, and cli/test_overlap asserts it, so an overlap fails that case alone.
+# only recorded, and cli/test_overlap/JOB asserts it, so an overlap fails that case alone.
 import json
 import re
 import os
@@ -23,41 +24,26 @@ import subprocess
 import sys
 import tempfile
 
-# Units that make each shared scan a plausible size (the files store none).
-SHARED_UNITS = {
-    "nefertiti_lowres.obj": "mm", "demosthenes_lowres.obj": "m", "laurana50k.ply": "mm",
-    "greek_helmet.obj": "in", "mug.obj": "cm", "teapot.obj": "in", "stanford_bunny.obj": "m",
-    "pig.stl": "mm", "many_small_holes.ply": "m", "non_manif_hole.ply": "m", "bad-stl-wing.stl": "mm",
-}
+from common import (GMLRUN, ROOT, SHARED, SHARED_UNITS, check, failures, finish, forget_overlap, record_overlap, run,
+                    skip_reason)
+
 # Large scans get 8 cells along their longest side, the two largest frames at the default cell
 # (2-5 M triangles, two of the suite's three slowest cases) 12; the others the default 10 mm cell.
 BIG = ("nefertiti_lowres.obj", "demosthenes_lowres.obj", "laurana50k.ply")
 MEDIUM = ("greek_helmet.obj", "stanford_bunny.obj")
 # Three scans run with an automatic parting height, which must support at least as much as the
-# mid-plane (the report gives both): an open scan, an unwelded one and one with undercuts. Auto
-# builds up to 5 planes in full, so the others keep the mid-plane and CI stays under 20 minutes.
+# mid-plane (the report gives both), or bring every place within a cell where it did not: an
+# open scan, an unwelded one and one with undercuts. Auto builds up to 5 planes in full, so the
+# others keep the mid-plane and CI stays under 20 minutes.
 AUTO_SPLIT = ("greek_helmet.obj", "bad-stl-wing.stl", "nefertiti_lowres.obj")
-JOBS = ["amphora", "amphora-prisms"] + sorted(SHARED_UNITS)
+PRISMS = ["amphora-prisms"]  # joints=prism: overlapping prisms, so no overlap measured
+JOBS = ["amphora"] + PRISMS + sorted(SHARED_UNITS)
 # The behaviours checked on each frame, one ctest case each (see CHECKS below).
 CHECK_NAMES = ["report", "prusa", "sending", "clearance", "inside", "removal", "manifold"]
-if len(sys.argv) > 1 and sys.argv[1] in ("--list", "--checks"):
-    print("\n".join(JOBS if sys.argv[1] == "--list" else CHECK_NAMES))
+if len(sys.argv) > 1 and sys.argv[1] in ("--list", "--checks", "--overlaps"):
+    print("\n".join({"--list": JOBS, "--checks": CHECK_NAMES,
+                     "--overlaps": [j for j in JOBS if j not in PRISMS]}[sys.argv[1]]))
     sys.exit(0)
-
-from common import GMLRUN, ROOT, run, check, failures, finish, forget_overlap, record_overlap  # noqa: E402
-
-SHARED = os.path.join(os.path.dirname(ROOT), "shared", "artefacts")
-
-
-def skip_reason(name):
-    """Why a job is skipped (a shared scan that is absent, or every scan under GMLRUN_SKIP_SCANS),
-    or None."""
-    if name not in SHARED_UNITS:
-        return None
-    if os.environ.get("GMLRUN_SKIP_SCANS"):
-        return "GMLRUN_SKIP_SCANS is set (the sanitizer pass runs the amphora only)"
-    path = os.path.join(SHARED, name)
-    return None if os.path.exists(path) else "%s is absent" % path
 
 
 # A skipped job's frame and check cases end here, before numpy and Open3D are loaded (~1.5 s);
@@ -167,8 +153,13 @@ def check_report(f, oracles, row):
     check(all(0 < p["fill_fraction"] < 1 and p["volume_mm3"] > 0 and abs(p["mass_g"] - p["volume_mm3"] * 1.3e-3) < 1e-6 * p["mass_g"] + 1e-9
               for p in parts), "%s: volume, fill and mass are consistent" % name, str(parts))
     sup = rep["support"]
-    check(sup["support_mm"] > 0 and sup["support_mm"] >= sup["reference_plane_mm"],
-          "%s: support %.0f mm at the plane used >= %.0f mm at the reference plane" % (name, sup["support_mm"], sup["reference_plane_mm"]))
+    # the plane used supports at least as much as the reference plane, unless the reference
+    # plane's feelers leave places past a cell and the plane used brings every place within one
+    cell, ref, used = rep["coverage"]["cell_mm"], sup["tried"][0].get("coverage_mm"), rep["coverage"]["after"]["both"]["max_mm"]
+    covers = ref is not None and ref > cell and used <= cell
+    check(sup["support_mm"] > 0 and (sup["support_mm"] >= sup["reference_plane_mm"] or covers),
+          "%s: support %.0f mm at the plane used >= %.0f mm at the reference plane%s" % (name, sup["support_mm"], sup["reference_plane_mm"],
+                                                                                    ", or it covers where that one did not (%.2f -> %.2f mm)" % (ref, used) if covers else ""))
 
 
 def check_prusa(f, oracles, row):
@@ -340,7 +331,7 @@ def check_removal(f, oracles, row):
 
 def check_manifold(f, oracles, row):
     """Manifold: each half valid with the report's volume; the intersection of base and summit,
-    recorded (and asserted unless deferred to cli/test_overlap). Not for prisms (they overlap)."""
+    recorded (and asserted unless deferred to cli/test_overlap/JOB). Not for prisms (they overlap)."""
     if not oracles["manifold"] or f.prisms:
         return
     name, files, parts = f.name, f.files[:2], f.parts
@@ -439,7 +430,7 @@ def job_args(name):
         sys.exit("test_octet.py: no job %r (see --list)" % name)
     if name in SHARED_UNITS:
         return shared_job(name)
-    return (name, None, "mm", ["-D", "joints=prism"] if name == "amphora-prisms" else [])
+    return (name, None, "mm", ["-D", "joints=prism"] if name in PRISMS else [])
 
 
 def main(names):

@@ -11,6 +11,7 @@
 #include <random>
 
 #include "coverage.h"
+#include "fit.h"
 #include "mesh_ops.h"
 #include "scene.h"
 #include "test_meshes.h"
@@ -38,6 +39,20 @@ double faceArea(const Mesh& m, size_t f) {
 }
 
 const Lines kAxis{{{0, 0, -20}, {0, 0, 20}, 1, 1}};  // the z axis through a cube or a ball
+
+// Feelers' options on the grid of step h over the box [-half, half]^3.
+FeelerOptions feelerOptions(double half, double h, double keep, double radius, double reach, double within) {
+  FeelerOptions opt;
+  opt.box = Box{};
+  opt.box.add({-half, -half, -half});
+  opt.box.add({half, half, half});
+  opt.h = h;
+  opt.keep = keep;
+  opt.radius = radius;
+  opt.reach = reach;
+  opt.within = within;
+  return opt;
+}
 
 }  // namespace
 
@@ -67,12 +82,20 @@ TEST_CASE("coverage: the segment grid's distances are the brute-force distances"
   for (double cell : {0.5, 2.0, 7.0}) {
     CAPTURE(cell);
     const SegmentGrid g(segs, cell);
-    size_t wrong = 0;
+    size_t wrong = 0, hinted = 0;
+    uint32_t hint = UINT32_MAX;  // carried from point to point, as coverage() does
     for (int q = 0; q < 2000; ++q) {
       const V3 p{1.5 * u(rng), 1.5 * u(rng), 1.5 * u(rng)};  // inside and around the segments' box
-      for (double cap : {1.0, 5.0, 1e9}) wrong += std::fabs(g.distance(p, cap) - bruteDistance(p, segs, cap)) > 1e-12;
+      for (double cap : {1.0, 5.0, 1e9}) {
+        const double want = bruteDistance(p, segs, cap);
+        wrong += std::fabs(g.distance(p, cap) - want) > 1e-12;
+        // with a hint, good (the last nearest) or bad (any segment, far off): the same answer
+        uint32_t any = uint32_t(q % segs.size());
+        hinted += g.distance(p, cap, &hint) != want || g.distance(p, cap, &any) != want;
+      }
     }
     CHECK(wrong == 0);
+    CHECK(hinted == 0);
   }
 }
 
@@ -99,6 +122,30 @@ TEST_CASE("coverage: a cube about its axis: face distances in closed form, area,
   const Coverage capped = coverage(kAxis, cube, reach, 3);
   CHECK(capped.maxDistance == doctest::Approx(3));
   CHECK(*std::max_element(capped.faceDistance.begin(), capped.faceDistance.end()) <= 3);
+}
+
+TEST_CASE(
+    "coverage: asked again, with other struts, another cap or a changed mesh, the distances are those of a fresh "
+    "count") {
+  // coverage() keeps the last few sets of distances; each answer must still be the brute-force one
+  Mesh cube = testmesh::cube({-5, -5, -5}, {5, 5, 5});
+  const Lines moved{{{2, 0, -20}, {2, 0, 20}, 1, 1}};
+  auto exact = [&](const Lines& segs, const Mesh& m, double cap, const Coverage& c) {
+    size_t wrong = 0;
+    for (size_t f = 0; f < m.F.size(); ++f)
+      wrong += std::fabs(c.faceDistance[f] - bruteDistance(centroid(m, f), segs, cap)) > 1e-12;
+    for (size_t v = 0; v < m.V.size(); ++v)
+      wrong += std::fabs(c.vertexDistance[v] - bruteDistance(m.V[v], segs, cap)) > 1e-12;
+    return wrong;
+  };
+  for (int round = 0; round < 2; ++round) {  // the second round finds the first's distances kept
+    CHECK(exact(kAxis, cube, 100, coverage(kAxis, cube, 4, 100)) == 0);
+    CHECK(exact(moved, cube, 100, coverage(moved, cube, 4, 100)) == 0);
+    CHECK(exact(kAxis, cube, 3, coverage(kAxis, cube, 4, 3)) == 0);      // a smaller cap
+    CHECK(exact(kAxis, cube, 500, coverage(kAxis, cube, 4, 500)) == 0);  // a larger one
+  }
+  for (V3& v : cube.V) v = v * 2.0;  // the same mesh object, changed
+  CHECK(exact(kAxis, cube, 100, coverage(kAxis, cube, 4, 100)) == 0);
 }
 
 TEST_CASE("coverage: a vessel's inner wall lies inside the capped solid and counts nowhere") {
@@ -151,15 +198,7 @@ TEST_CASE("coverage: feelers run from a node of the struts towards the point, ke
   const Mesh ball = testmesh::icosphere(10, 3);
   const Scene art(ball);
   const Lines below{{{-20, 0, -20}, {20, 0, -20}, 0.5, 0.5}};  // one strut under the ball
-  FeelerOptions opt;
-  opt.box = Box{};
-  opt.box.add({-20, -20, -20});
-  opt.box.add({20, 20, 20});
-  opt.h = 5;
-  opt.keep = 2;
-  opt.radius = 0.5;
-  opt.reach = 3;
-  opt.within = 15;
+  FeelerOptions opt = feelerOptions(20, 5, 2, 0.5, 3, 15);
   const std::vector<V3> points{{0, 0, -10}, {0, 0, 10}};  // the ball's bottom, and its top (no node near)
   FeelerStats st;
   const Lines f = feelers(below, art, points, opt, &st);
@@ -167,6 +206,8 @@ TEST_CASE("coverage: feelers run from a node of the struts towards the point, ke
   CHECK(st.added == 1);
   CHECK(st.noNode == 1);
   CHECK(st.blocked == 0);
+  // what came of each point, in order: the bottom reached, the top with no start near it
+  CHECK(st.outcome == std::vector<FeelerStats::Outcome>{FeelerStats::kMade, FeelerStats::kNoStart});
   REQUIRE(f.size() == 1);
   const Seg& s = f[0];
   CHECK(s.ra == opt.radius);
@@ -182,5 +223,41 @@ TEST_CASE("coverage: feelers run from a node of the struts towards the point, ke
   FeelerStats st2;
   CHECK(feelers(below, art, {points[0]}, far, &st2).empty());
   CHECK(st2.blocked == 1);
+  CHECK(st2.outcome == std::vector<FeelerStats::Outcome>{FeelerStats::kNoStraight});
   CHECK(st2.added + st2.noNode + st2.blocked == st2.points);
+}
+
+TEST_CASE("coverage: a point behind a wall that no straight feeler reaches is held by one with a bend round it") {
+  // a ball, and a wall between it and the only strut; the half comes off along z, past both
+  const Mesh body = merge(testmesh::icosphere(5, 3), testmesh::cube({9, -3, -3}, {10, 3, 3}));
+  const Scene art(body);
+  const Shadow pull(body, {0, 0, 1}, 1.0);
+  const Lines strut{{{20, -30, 0}, {20, 30, 0}, 0.4, 0.4}};
+  FeelerOptions opt = feelerOptions(30, 2, 1.5, 0.4, 2, 16);
+  opt.goal = 5;  // a straight feeler stopped by the wall ends 6.5 mm off the point
+  opt.pull = &pull;
+  const std::vector<V3> pt{{5, 0, 0}};  // the ball's side facing the wall
+  // the control: straight feelers only, none gets there
+  FeelerOptions straight = opt;
+  straight.bends = false;
+  FeelerStats s0;
+  CHECK(feelers(strut, art, pt, straight, &s0).empty());
+  CHECK(s0.blocked == 1);
+  // with bends: two legs joined at the bend, from the strut, ending within a cell (goal) of the
+  // point, each clear of the artefact by keep and outside its way off
+  FeelerStats s1;
+  const Lines f = feelers(strut, art, pt, opt, &s1);
+  CHECK(s1.added == 1);
+  CHECK(s1.bent == 1);
+  REQUIRE(f.size() == 2);
+  CHECK(norm(f[0].b - f[1].a) == 0);
+  CHECK(segDistance(f[0].a, strut[0]) < 1e-9);
+  CHECK(segDistance(pt[0], f[1]) <= opt.goal);
+  size_t near = 0;
+  for (const Seg& s : f)
+    for (int k = 1; k <= 100; ++k) {
+      const V3 x = s.a + (s.b - s.a) * (k / 100.0);
+      near += art.distance(x) < opt.keep || pull.blocked(x);
+    }
+  CHECK(near == 0);
 }
