@@ -59,6 +59,24 @@ void sortByHigh32(std::vector<uint64_t>& v) {
   }
 }
 
+}  // namespace
+
+void sortByKey(std::vector<std::pair<uint64_t, uint32_t>>& v) {
+  uint64_t top = 0;
+  for (const auto& x : v) top |= x.first;
+  std::vector<std::pair<uint64_t, uint32_t>> tmp(v.size());
+  std::vector<uint32_t> count(2049);
+  for (int shift = 0; shift < 64 && (shift == 0 || (top >> shift) != 0); shift += 11) {
+    std::fill(count.begin(), count.end(), 0);
+    for (const auto& x : v) ++count[((x.first >> shift) & 0x7FF) + 1];
+    for (size_t i = 1; i < count.size(); ++i) count[i] += count[i - 1];
+    for (const auto& x : v) tmp[count[(x.first >> shift) & 0x7FF]++] = x;
+    v.swap(tmp);
+  }
+}
+
+namespace {
+
 // Merges points closer than tol into nodes, with a hash of cells of size cs >= 2 tol: a point
 // looks in its own cell and in the neighbours it is within tol of (at most 8 cells).
 class PointMerger {
@@ -396,7 +414,7 @@ LatticeGraph buildLatticeGraph(const Lines& segs, double tolerance, double maxWo
       }
       order[v] = {code, v};
     }
-    std::sort(order.begin(), order.end());
+    sortByKey(order);
     std::vector<uint32_t> rename(NN);
     std::vector<V3> sorted(NN);
     for (uint32_t i = 0; i < NN; ++i) rename[order[i].second] = i, sorted[i] = G.nodes[order[i].second];

@@ -3,6 +3,7 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "geom.h"
@@ -15,6 +16,10 @@ inline int64_t floorInt(double x) {
   const int64_t i = int64_t(x);
   return i - int64_t(double(i) > x);
 }
+
+// Sorts (key, index) pairs as std::sort does (by key, then index) when they come in index
+// order: a stable LSD radix sort on the key, 11-bit digits, as many as the largest key needs.
+void sortByKey(std::vector<std::pair<uint64_t, uint32_t>>& v);
 
 // The graph of a frame. A node is a point where segments end, meet or cross (all points within
 // tolerance of each other are one node); a strut is a piece of one input segment between two

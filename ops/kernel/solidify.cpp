@@ -56,14 +56,15 @@ void Solidifier::run(const Lines& segs) {
   }
 
   // --- strut geometry and radii
-  sg.resize(NS);
+  sg.clear();
+  sg.reserve(NS);  // filled in order, not zeroed first (6 MB at 100k struts)
   for (uint32_t i = 0; i < NS; ++i) {
     const auto& s = g.struts[i];
     const Seg& in = segs[s.seg];
     const double ra = in.ra > 0 ? in.ra : opt.radius, rb = in.rb > 0 ? in.rb : opt.radius;
     if (!(ra > 0) || !(rb > 0) || !std::isfinite(ra) || !std::isfinite(rb))
       throw GeomError("solidify: strut radius must be positive (segment " + std::to_string(s.seg) + ")");
-    sg[i] = strutGeo(g.nodes[s.a], g.nodes[s.b], ra + (rb - ra) * s.t0, ra + (rb - ra) * s.t1);
+    sg.push_back(strutGeo(g.nodes[s.a], g.nodes[s.b], ra + (rb - ra) * s.t0, ra + (rb - ra) * s.t1));
   }
   off.assign(2 * size_t(NS), 0);
   cut.assign(2 * size_t(NS), 0);
@@ -269,7 +270,7 @@ void Solidifier::joinTouchingEnds(std::vector<uint8_t>& dirty) {
     Grid G{cell, std::vector<std::pair<uint64_t, uint32_t>>(NN), std::vector<NodeAt>(NN)};
     for (uint32_t v = 0; v < NN; ++v)
       G.cells[v] = {key(cellOf(G, g.nodes[v], 0), cellOf(G, g.nodes[v], 1), cellOf(G, g.nodes[v], 2)), v};
-    std::sort(G.cells.begin(), G.cells.end());
+    sortByKey(G.cells);
     for (uint32_t i = 0; i < NN; ++i) {
       const uint32_t v = G.cells[i].second;
       G.at[i] = {g.nodes[v], reach[v], uint32_t(g.valence(v))};
