@@ -6,7 +6,8 @@
 //   --runs N    runs per measurement; the median is printed (default 5)
 //   --sides N   polygon sides (default 8)   --radius R  strut radius, cell 10 mm (default 0.75)
 // Next to the times it prints struts, nodes, triangles and the closedness check, so a result can
-// be checked. Node finding alone (buildLatticeGraph) is timed too.
+// be checked. Node finding alone (buildLatticeGraph) is timed too, and solidify's thread CPU
+// time beside its wall time (on a shared host the difference is time spent waiting for a core).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -61,7 +62,9 @@ void measure(const char* name, const Lines& ls, const SolidifyOptions& o, int ru
   SolidifyStats st;
   Mesh m;
   const double tg = median(runs, [&] { (void)buildLatticeGraph(ls, o.nodeTolerance); });
-  const double ts = median(runs, [&] { m = solidify(ls, o, &st); });
+  double tc = 0;
+  const double ts = median(
+      runs, [&] { m = solidify(ls, o, &st); }, &tc);
   const MeshStats ms = analyze(m);
   std::printf("%-22s segments %7zu  struts %7zu  nodes %6zu  ends %6zu  merged %4zu  fallback %zu  pieces %zu\n", name,
               ls.size(), st.struts, st.nodes, st.ends, st.mergedNodes, st.fallbackNodes, st.pieces);
@@ -71,6 +74,8 @@ void measure(const char* name, const Lines& ls, const SolidifyOptions& o, int ru
               ms.components, ms.volume);
   std::printf("%-22s node finding %7.1f ms   solidify %7.1f ms   %6.2f M struts/s  (target 1.00 M struts/s, %.0f%%)\n",
               "", tg * 1e3, ts * 1e3, double(st.struts) / ts / 1e6, 100 * double(st.struts) / ts / 1e6);
+  std::printf("%-22s solidify's thread CPU time %7.1f ms   %6.2f M struts/s (wall time less the waits for a core)\n",
+              "", tc * 1e3, double(st.struts) / tc / 1e6);
 }
 
 }  // namespace
