@@ -95,15 +95,24 @@ bool convexHull(const IP3* p, size_t n, HullWorkspace& ws, std::vector<std::arra
   HullWorkspace::Face base{};
   base.v[0] = i0, base.v[1] = i1, base.v[2] = i2;
   faceGeometry(base, p);
-  uint32_t i3 = kNone;
-  double bestH = 0;
+  // The first point whose |h| as a double is the largest: found as the largest exact |h| (no
+  // conversion, a library call for 128 bits), then the first point whose |h| rounds to the
+  // same double, converting only those within 2^-50 of it (the rest round lower).
+  unsigned __int128 top = 0;
   for (uint32_t i = 0; i < n; ++i) {
-    __int128 h = above(base, p[i]);
-    if (h == 0) continue;
-    double d = std::fabs(double(h));
-    if (d > bestH) bestH = d, i3 = i;
+    const __int128 h = above(base, p[i]);
+    const unsigned __int128 a = h < 0 ? (unsigned __int128)(-h) : (unsigned __int128)h;
+    if (a > top) top = a;
   }
-  if (i3 == kNone) return false;
+  if (top == 0) return false;
+  const double topD = double(top);
+  const unsigned __int128 nearTop = top - (top >> 50);
+  uint32_t i3 = kNone;
+  for (uint32_t i = 0; i < n && i3 == kNone; ++i) {
+    const __int128 h = above(base, p[i]);
+    const unsigned __int128 a = h < 0 ? (unsigned __int128)(-h) : (unsigned __int128)h;
+    if (a >= nearTop && double(a) == topD) i3 = i;
+  }
   if (above(base, p[i3]) > 0) std::swap(i1, i2);  // i3 below the base: base faces outward
   // Faces of the tetrahedron, all outward: base (i0,i1,i2), sides meeting at i3.
   const uint32_t f0 = newFace(ws, i0, i1, i2, p);
