@@ -1,6 +1,8 @@
 // solidify.cpp (bench_solidify): solidify throughput in struts per second on one core, for octet
 // frames of about 100k struts (plain, and carved around a sphere and split), against 1 M/s.
 //
+// To compare two builds, run them in turn: bench/run --solidify-only --solidify-baseline
+// OTHER/build/bench_solidify (medians of both and the ratio of the pairs).
 // usage: bench_solidify [--cells N] [--runs N] [--sides N] [--radius R]
 //   --cells N   octet cells per axis (default 16: about 100k struts)
 //   --runs N    runs per measurement; the median is printed (default 5)
