@@ -388,7 +388,7 @@
     "after " :rounds length 0 fixed concat :rounds length 1 eq { " round" } { " rounds" } ifelse concat " of feelers, " concat :after /both get /max_mm get 1 fixed concat
     " mm of the artefact's surface lie farther than a cell from every strut, at " concat :left length 0 fixed concat
     " places (at most 64 are counted); " concat
-    :enclosed 0 fixed concat " of them are enclosed: no place within a cell of them, clear of the artefact, would let either half come off past a strut there (a hollow's inside, or a side facing another part, seen along the split); " concat
+    :enclosed 0 fixed concat " of them are enclosed: no place within a cell of them, clear of the artefact, would let either half come off past a strut there (a hollow's inside, or a side facing another part, seen along the split; another axis may open them: -D split_axis=auto -D split_at=auto); " concat
     :across 0 fixed concat " could be held only from places across the parting plane from the half that could come off past them (another plane may reach them: -D split_at=auto); " concat
     "the others have a place a half could hold them from, but no straight feeler from its nodes or struts to it that keeps the clearance and stays clear of other struts" concat
   } ifelse !why
