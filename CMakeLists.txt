@@ -241,6 +241,7 @@ add_test(NAME cli/test_overlap/fit
 set_tests_properties(cli/test_overlap/fit PROPERTIES FIXTURES_REQUIRED halves_fit)
 # the bust on a printer's bed (pack): a 400 mm frame cut into pieces, past the default 300 s
 set_tests_properties(cli/test_bed_bust PROPERTIES TIMEOUT 1800)
+set_tests_properties(cli/test_joints PROPERTIES TIMEOUT 1800)  # two 4 mm-cell frames: ~3.5 min, more on a loaded host
 endif()  # Python3_FOUND
 
 # Benchmarks: each bench/*.cpp is a program linked against the core.

@@ -5,7 +5,7 @@
 # clearance certified, the halves on their sides of the split plane and (Manifold, where the pair
 # fits one process) not overlapping.
 # A strut thinner than min_radius is refused in one line, exit status 2.
-# Usage: test_joints.py GMLRUN. Exit 77 (skip) when ../shared/artefacts is absent.
+# Usage: test_joints.py GMLRUN. Exit 77 (skip) when a scan is absent or GMLRUN_SKIP_SCANS is set.
 import json
 import os
 import struct
@@ -13,7 +13,7 @@ import sys
 import tempfile
 
 import oracle
-from common import GMLRUN, ROOT, run, check, finish
+from common import GMLRUN, ROOT, run, check, finish, skip_reason
 
 SHARED = os.path.join(os.path.dirname(ROOT), "shared", "artefacts")
 SCANS = [("mug.obj", "cm"), ("pig.stl", "mm")]
@@ -49,8 +49,9 @@ def frame(d, name, units):
 
 
 def main():
-    if not all(os.path.exists(os.path.join(SHARED, n)) for n, _ in SCANS):
-        print("skip: %s is absent" % SHARED)
+    why_skip = next((skip_reason(n) for n, _ in SCANS if skip_reason(n)), None)
+    if why_skip:
+        print("skip: " + why_skip)
         sys.exit(77)
     with tempfile.TemporaryDirectory() as d:
         # The refusal first (cheap): a strut thinner than min_radius.
