@@ -3,6 +3,7 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <cstring>
 #include <limits>
 
@@ -24,16 +25,25 @@ void put32(std::string& o, uint32_t v) {
   put16(o, v & 0xFFFF);
   put16(o, v >> 16);
 }
+void put64(std::string& o, uint64_t v) {
+  put32(o, uint32_t(v));
+  put32(o, uint32_t(v >> 32));
+}
 void set32(std::string& o, size_t at, uint32_t v) {
   for (int k = 0; k < 4; ++k) o[at + k] = char((v >> (8 * k)) & 0xFF);
 }
+void set16(std::string& o, size_t at, uint32_t v) {
+  for (int k = 0; k < 2; ++k) o[at + k] = char((v >> (8 * k)) & 0xFF);
+}
 
-constexpr uint32_t kDate = (1 << 5) | 1;  // 1980-01-01, MS-DOS format; time 00:00
-constexpr uint64_t kMax = std::numeric_limits<uint32_t>::max();
+constexpr uint32_t kDate = (1 << 5) | 1;                          // 1980-01-01, MS-DOS format; time 00:00
+constexpr uint32_t kFull = std::numeric_limits<uint32_t>::max();  // "see the ZIP64 record"
+constexpr uint32_t kVersion = 20, kVersion64 = 45;                // 2.0: deflate; 4.5: ZIP64
 
 }  // namespace
 
-ZipWriter::ZipWriter(std::string where, int level) : where_(std::move(where)), z_(new Z), level_(level) {}
+ZipWriter::ZipWriter(std::string where, int level, uint64_t zip64At)
+    : where_(std::move(where)), z_(new Z), level_(level), zip64At_(std::min<uint64_t>(zip64At, kFull)) {}
 
 ZipWriter::~ZipWriter() {
   if (open_) deflateEnd(&z_->s);
@@ -86,7 +96,6 @@ void ZipWriter::write(std::string_view bytes) {
     deflateSome(part, false);
   }
   e.size += bytes.size();
-  if (e.size >= kMax || out_.size() >= kMax) fail("the archive would pass ZIP's 4 GiB");
 }
 
 void ZipWriter::end() {
@@ -95,45 +104,94 @@ void ZipWriter::end() {
   deflateEnd(&z_->s);
   open_ = false;
   Entry& e = entries_.back();
-  e.packed = out_.size() - e.offset - 30 - e.name.size();
-  if (out_.size() >= kMax) fail("the archive would pass ZIP's 4 GiB");
+  const size_t head = e.offset + 30 + e.name.size();  // where the extra field (or the data) starts
+  e.packed = out_.size() - head;
   set32(out_, e.offset + 14, e.crc);
-  set32(out_, e.offset + 18, uint32_t(e.packed));
-  set32(out_, e.offset + 22, uint32_t(e.size));
+  if (e.size >= zip64At_ || e.packed >= zip64At_) {
+    // The sizes go into a ZIP64 extra field in front of the data (the data moves by 20 bytes;
+    // no later entry is written yet).
+    std::string extra;
+    put16(extra, 1);  // ZIP64 extended information
+    put16(extra, 16);
+    put64(extra, e.size);
+    put64(extra, e.packed);
+    out_.insert(head, extra);
+    set16(out_, e.offset + 4, kVersion64);
+    set32(out_, e.offset + 18, kFull);
+    set32(out_, e.offset + 22, kFull);
+    set16(out_, e.offset + 28, uint32_t(extra.size()));
+    e.local64 = true;
+  } else {
+    set32(out_, e.offset + 18, uint32_t(e.packed));
+    set32(out_, e.offset + 22, uint32_t(e.size));
+  }
 }
 
 std::string ZipWriter::finish() {
   end();
   const uint64_t dir = out_.size();
   for (const Entry& e : entries_) {
+    // ZIP64 fields in their order (sizes, then offset), for those that do not fit
+    std::string extra;
+    const bool big = e.local64 || e.size >= zip64At_ || e.packed >= zip64At_;
+    const bool far = e.offset >= zip64At_;
+    if (big || far) {
+      put16(extra, 1);
+      put16(extra, (big ? 16 : 0) + (far ? 8 : 0));
+      if (big) {
+        put64(extra, e.size);
+        put64(extra, e.packed);
+      }
+      if (far) put64(extra, e.offset);
+    }
+    const uint32_t version = extra.empty() ? kVersion : kVersion64;
     put32(out_, 0x02014b50);
-    put16(out_, 20);  // made by: 2.0, MS-DOS attributes
-    put16(out_, 20);
+    put16(out_, version);  // made by: MS-DOS attributes
+    put16(out_, version);
     put16(out_, 0);
     put16(out_, 8);
     put16(out_, 0);
     put16(out_, kDate);
     put32(out_, e.crc);
-    put32(out_, uint32_t(e.packed));
-    put32(out_, uint32_t(e.size));
+    put32(out_, big ? kFull : uint32_t(e.packed));
+    put32(out_, big ? kFull : uint32_t(e.size));
     put16(out_, uint32_t(e.name.size()));
-    put16(out_, 0);  // extra
+    put16(out_, uint32_t(extra.size()));
     put16(out_, 0);  // comment
     put16(out_, 0);  // disk
     put16(out_, 0);  // internal attributes
     put32(out_, 0);  // external attributes
-    put32(out_, uint32_t(e.offset));
+    put32(out_, far ? kFull : uint32_t(e.offset));
     out_ += e.name;
+    out_ += extra;
   }
   const uint64_t dirSize = out_.size() - dir;
-  if (out_.size() >= kMax || entries_.size() >= 0xFFFF) fail("the archive would pass ZIP's 4 GiB");
+  const uint64_t count = entries_.size();
+  const bool many = count >= 0xFFFF, bigDir = dirSize >= zip64At_, farDir = dir >= zip64At_;
+  if (many || bigDir || farDir) {
+    const uint64_t record = out_.size();
+    put32(out_, 0x06064b50);  // ZIP64 end of central directory record
+    put64(out_, 44);          // its size past this field
+    put16(out_, kVersion64);
+    put16(out_, kVersion64);
+    put32(out_, 0);  // this disk
+    put32(out_, 0);  // the directory's disk
+    put64(out_, count);
+    put64(out_, count);
+    put64(out_, dirSize);
+    put64(out_, dir);
+    put32(out_, 0x07064b50);  // its locator
+    put32(out_, 0);
+    put64(out_, record);
+    put32(out_, 1);  // disks
+  }
   put32(out_, 0x06054b50);
   put16(out_, 0);
   put16(out_, 0);
-  put16(out_, uint32_t(entries_.size()));
-  put16(out_, uint32_t(entries_.size()));
-  put32(out_, uint32_t(dirSize));
-  put32(out_, uint32_t(dir));
+  put16(out_, many ? 0xFFFF : uint32_t(count));
+  put16(out_, many ? 0xFFFF : uint32_t(count));
+  put32(out_, bigDir ? kFull : uint32_t(dirSize));
+  put32(out_, farDir ? kFull : uint32_t(dir));
   put16(out_, 0);
   return std::move(out_);
 }

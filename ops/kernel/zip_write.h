@@ -1,7 +1,7 @@
 // zip_write.h: a ZIP archive built in memory (PKWARE APPNOTE: local headers, central directory,
-// end record; no ZIP64), its entries deflated by zlib as they are written: the container of a
-// 3MF (write_3mf.cpp). Entries carry no time (1980-01-01), so the same content gives the same
-// bytes.
+// end record, and ZIP64's records where a size or offset passes 32 bits), its entries deflated by
+// zlib as they are written: the container of a 3MF (write_3mf.cpp). Entries carry no time
+// (1980-01-01), so the same content gives the same bytes.
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -13,9 +13,10 @@ namespace gk {
 
 class ZipWriter {
  public:
-  // level: zlib's, 1 (fastest) to 9. Throws GeomError "WHERE: WHY" on a zlib failure or an
-  // archive past ZIP's 4 GiB.
-  ZipWriter(std::string where, int level);
+  // level: zlib's, 1 (fastest) to 9. Throws GeomError "WHERE: WHY" on a zlib failure.
+  // A size or offset at or past zip64At (ZIP's own 0xFFFFFFFF unless a test asks for less) is
+  // written in ZIP64's records; an archive that needs none is plain ZIP.
+  ZipWriter(std::string where, int level, uint64_t zip64At = 0xFFFFFFFFull);
   ~ZipWriter();
   ZipWriter(const ZipWriter&) = delete;
   ZipWriter& operator=(const ZipWriter&) = delete;
@@ -29,6 +30,7 @@ class ZipWriter {
     std::string name;
     uint32_t crc = 0;
     uint64_t size = 0, packed = 0, offset = 0;
+    bool local64 = false;  // its local header carries ZIP64 sizes
   };
   void deflateSome(std::string_view in, bool last);
   void fail(const std::string& why) const;
@@ -37,6 +39,7 @@ class ZipWriter {
   struct Z;
   std::unique_ptr<Z> z_;
   int level_;
+  uint64_t zip64At_;
   bool open_ = false;
 };
 
