@@ -165,10 +165,16 @@ with tempfile.TemporaryDirectory() as out:
         check(all(p["removable"] and p["blocked_vertices"] == 0 for p in rep["parts"]), "mushroom: both halves removable")
         if RAYS:
             pulls("mushroom", np.array(v, float), np.array(f), halves, rep["parts"])
-    # --- struts too fat for their cell: solidify would merge the nodes into a blob; refused
-    blob_out = os.path.join(out, "blob")
-    os.mkdir(blob_out)
-    rc, so, se = run(["scripts/octet_truss.gml", mush, "-o", blob_out, "-D", "cell=6", "-D", "split_at=0.4"], cwd=ROOT, timeout=300)
-    check(rc == 2 and "too thick for the cell" in se and os.listdir(blob_out) == [],
-          "fat struts in small cells: refused with exit 2, the fix named, nothing written", "rc %d\n%s" % (rc, se))
+    # --- struts fat for their cell (6 mm cells, 0.75 mm struts): solidify once merged these nodes
+    # into a blob and refused the run; now the clusters are joined by unions: it frames, each half
+    # (Manifold, in frame) a valid manifold, clearance certified, no fallback node or detached strut
+    fat = os.path.join(out, "mushroom_fat.obj")
+    write_obj(fat, v, f)
+    rc, so, se, rep, halves = frame(fat, out, ["-D", "cell=6", "-D", "split_at=0.4"])
+    check(rc == 0 and rep is not None and "too thick" not in se, "fat struts in small cells: the job runs", "rc %d\n%s" % (rc, se))
+    if rep:
+        sols = [p["solid"] for p in rep["parts"][:2]]
+        check(all(s["clearance_guaranteed"] and s.get("fallback_nodes", 0) == 0 and s.get("detached_struts", 0) == 0
+                  for s in sols), "fat struts in small cells: clearance certified, no fallback node, no detached strut",
+              json.dumps(sols)[:800])
 finish()
