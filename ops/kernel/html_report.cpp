@@ -13,9 +13,7 @@
 
 namespace gk {
 
-std::string htmlEscape(const std::string& s) {
-  return escaped(s, {{'&', "&amp;"}, {'<', "&lt;"}, {'>', "&gt;"}, {'"', "&quot;"}, {'\'', "&#39;"}});
-}
+std::string htmlEscape(const std::string& s) { return markupEscaped(s); }
 
 std::string base64(const void* data, size_t n) {
   static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";

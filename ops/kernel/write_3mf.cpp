@@ -40,10 +40,6 @@ struct Part3mf {
   uint8_t rgb[3];
 };
 
-std::string attr(const std::string& s) {
-  return escaped(s, {{'&', "&amp;"}, {'<', "&lt;"}, {'>', "&gt;"}, {'"', "&quot;"}, {'\'', "&apos;"}});
-}
-
 // The model's XML, deflated into the zip a piece (about 1 MB) at a time.
 void writeModel(const std::vector<Part3mf>& parts, ZipWriter& zip) {
   std::string x;
@@ -79,12 +75,12 @@ void writeModel(const std::vector<Part3mf>& parts, ZipWriter& zip) {
   for (const Part3mf& p : parts) {
     char c[8];
     std::snprintf(c, sizeof c, "%02X%02X%02X", p.rgb[0], p.rgb[1], p.rgb[2]);
-    x += "<base name=\"" + attr(p.name) + "\" displaycolor=\"#" + c + "\"/>\n";
+    x += "<base name=\"" + markupEscaped(p.name) + "\" displaycolor=\"#" + c + "\"/>\n";
   }
   x += "</basematerials>\n";
   for (size_t k = 0; k < parts.size(); ++k) {
     const Part3mf& p = parts[k];
-    x += "<object id=\"" + std::to_string(k + 2) + "\" name=\"" + attr(p.name) +
+    x += "<object id=\"" + std::to_string(k + 2) + "\" name=\"" + markupEscaped(p.name) +
          "\" type=\"model\" pid=\"1\" pindex=\"" + std::to_string(k) + "\">\n<mesh>\n<vertices>\n";
     rows(p.xyz, "<vertex", kVertex);
     x += "</vertices>\n<triangles>\n";

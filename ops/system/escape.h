@@ -27,4 +27,9 @@ inline std::string escaped(std::string_view s, std::initializer_list<Escape> tab
   return o;
 }
 
+// Text or an attribute value in HTML or XML (the report page, the 3MF model).
+inline std::string markupEscaped(std::string_view s) {
+  return escaped(s, {{'&', "&amp;"}, {'<', "&lt;"}, {'>', "&gt;"}, {'"', "&quot;"}, {'\'', "&#39;"}});
+}
+
 }  // namespace gk
