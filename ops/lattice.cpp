@@ -399,6 +399,11 @@ GML_TABLE(latticeOps, "lattice",
   {"clipmesh", "mesh plane → mesh info",
    "The part of a closed mesh below the plane (opposite its normal), capped in the plane: closed and manifold again.",
    op_clipmesh, 2, 2, {tm::MESH, tm::PLANE}, Cost::Item},
+  {"clipmeshkeep", "mesh plane lines → mesh info",
+   "As clipmesh, but the struts of the lines (radius at each end) are kept past the plane, uncut: the across feelers' "
+     "(info kept_past: their vertices; keep_failed: another strut's surface met them there, so the mesh was cut as "
+     "clipmesh cuts it).",
+   op_clipmeshkeep, 3, 2, {tm::MESH, tm::PLANE, tm::LINES}, Cost::Item},
   {"pastplane", "mesh plane → dict",
    "How far (distance_mm) and how much (volume_mm3) of the mesh lies past the plane, on its normal's side.",
    op_pastplane, 2, 1, {tm::MESH, tm::PLANE}, Cost::Probe},

@@ -14,5 +14,6 @@ void op_solidifyat(Interp& I);
 void op_keepconnected(Interp& I);
 void op_keeplargest(Interp& I);
 void op_clipmesh(Interp& I);
+void op_clipmeshkeep(Interp& I);
 void op_pastplane(Interp& I);
 }  // namespace gml

@@ -316,6 +316,21 @@ void op_feelers(Interp& I) {
       raise(Err::rangecheck, "feelers: /side's normal must be a non-zero vector");
     opt.sideNormal = gk::normalized(opt.sideNormal);
   }
+  if (const Value* ac = o.dict()->findName(intern("across"))) {
+    // [[p ...] r]: across the plane, keeping r off each p seen along the normal
+    if (!opt.sided) raise(Err::rangecheck, "feelers: /across needs /side (the parting plane they may cross)");
+    if (ac->type != T::Array || ac->len != 2 || ac->elems()[0].type != T::Array || !ac->elems()[1].isNum())
+      raise(Err::typecheck, "feelers: /across must be [[p ...] r] (the pins' sites and the distance to keep from them)");
+    opt.across = true;
+    opt.avoidRadius = ac->elems()[1].num();
+    if (!(opt.avoidRadius >= 0) || !std::isfinite(opt.avoidRadius))
+      raise(Err::rangecheck, "feelers: /across's r must be 0 or more mm");
+    const Value& av = ac->elems()[0];
+    for (uint32_t k = 0; k < av.len; k++) {
+      if (av.elems()[k].type != T::Vec3) raise(Err::typecheck, "feelers: /across's points must be 3D vectors");
+      opt.avoid.push_back(toV3(av.elems()[k]));
+    }
+  }
   const gk::Scene& sc = sceneOf(I, I.top(2));
   const gk::Lines& l = linesOf(I.top(3))->lines;
   gk::tick(Cost::Item, l.size());
@@ -400,7 +415,8 @@ GML_TABLE(packOps, "packaging",
      "clear of other struts (options /lo /hi /step /keep /radius /reach /within, /goal: failing one within reach, one "
      "whose axis comes within goal of the point; /pull [solid dir d] to end them where demould would cut them; /side "
      "[point normal] to keep them where dot(x - point, normal) <= 0; with /pull, where no straight one holds a point, one "
-     "with a bend may, /bends false for none).",
+     "with a bend may, /bends false for none; /across [[p ...] r] with /side: they may reach past the plane, from starts "
+     "2 radius + 0.05 on its side, passing no p nearer than r seen along the normal).",
    op_feelers, 4, 2, {tm::LINES, tm::MESH, tm::ARR, tm::DICT}, Cost::Heavy},
   {"bedsize", "string → [x y z]", "A printer's bed given as 250x210x210 (mm): three positive sizes.", op_bedsize, 1, 1,
    {tm::STR}, Cost::Call},

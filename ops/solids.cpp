@@ -121,14 +121,16 @@ static void pieceFilterOp(Interp& I, bool largest) {
 void op_keepconnected(Interp& I) { pieceFilterOp(I, false); }
 void op_keeplargest(Interp& I) { pieceFilterOp(I, true); }
 
-// mesh plane clipmesh → mesh info: the part of a closed mesh below the plane, capped in it.
-void op_clipmesh(Interp& I) {
-  const gk::Mesh& m = meshOf(I.top(1))->mesh;
+// mesh plane [lines] clipmesh(keep) → mesh info: the part of a closed mesh below the plane, capped
+// in it; with keep, the struts of keep's lines kept past it (gk::clipBelow).
+namespace {
+void clipOp(Interp& I, const gk::Lines* keep, int meshAt) {
+  const gk::Mesh& m = meshOf(I.top(meshAt))->mesh;
   gk::tick(m.F.size());  // sides classified, cut edges hashed
-  const gk::Plane plane = static_cast<PlaneObj*>(I.top().ref.obj)->plane;
+  const gk::Plane plane = static_cast<PlaneObj*>(I.top(meshAt - 1).ref.obj)->plane;
   gk::ClipStats st;
-  gk::Mesh out = kernel(Err::rangecheck, [&] { return gk::clipBelow(m, plane, 0, &st); });
-  Value info = newReport(I, 12,
+  gk::Mesh out = kernel(Err::rangecheck, [&] { return gk::clipBelow(m, plane, 0, &st, keep); });
+  Value info = newReport(I, 14,
                          {{"kept", st.kept},
                           {"cut", st.cut},
                           {"dropped", st.dropped},
@@ -140,8 +142,21 @@ void op_clipmesh(Interp& I) {
                           {"cap_forced", st.capForced},
                           {"open_edges", st.openEdges},
                           {"unchanged", st.unchanged}});
-  if (!st.unchanged) I.top(1) = newMesh(I, std::move(out));  // else the mesh as it was (meshes never change)
+  if (keep) {
+    info.dict()->put(Value::Name(intern("kept_past")), Value::Int(int64_t(st.keptPast)));
+    info.dict()->put(Value::Name(intern("keep_failed")), Value::Bool(st.keepFailed));
+  }
+  if (!st.unchanged) I.top(meshAt) = newMesh(I, std::move(out));  // else the mesh as it was (meshes never change)
+  if (keep) I.pop();
   I.top() = info;
+}
+}  // namespace
+void op_clipmesh(Interp& I) { clipOp(I, nullptr, 1); }
+void op_clipmeshkeep(Interp& I) {
+  const gk::Lines& keep = linesOf(I.top())->lines;
+  for (const gk::Seg& g : keep)
+    if (!(g.ra > 0 && g.rb > 0)) raise(Err::rangecheck, "clipmeshkeep: every kept strut needs its radius at both ends");
+  clipOp(I, &keep, 2);
 }
 
 // mesh plane pastplane → dict: how far, and how much of, the mesh lies on the normal's side.

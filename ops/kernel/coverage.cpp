@@ -9,13 +9,6 @@
 
 namespace gk {
 
-namespace {
-double segDist(V3 p, const Seg& s) {
-  V3 d = s.b - s.a;
-  double L2 = dot(d, d), t = L2 > 0 ? std::clamp(dot(p - s.a, d) / L2, 0.0, 1.0) : 0.0;
-  return norm(p - (s.a + d * t));
-}
-}  // namespace
 
 SegmentGrid::SegmentGrid(const Lines& segs, double cell) : segs_(segs), g_(cell) {
   if (!(g_ > 0)) throw GeomError("coverage: the grid cell must be positive");
@@ -127,7 +120,7 @@ void SegmentGrid::near(V3 p, double r, std::vector<uint32_t>& out) const {
       for (int i = std::max(0, ci - R); i <= std::min(nx_ - 1, ci + R); i++) {
         const long c = cellOf(i, j, k);
         for (uint32_t s = start_[c]; s < start_[c + 1]; s++)
-          if (segDist(p, segs_[items_[s]]) <= r) out.push_back(items_[s]);
+          if (segmentDistance(p, segs_[items_[s]]) <= r) out.push_back(items_[s]);
       }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
@@ -273,18 +266,26 @@ Lines feelers(const Lines& segs, const Scene& art, const std::vector<V3>& points
   const double apart = 2 * opt.radius + 0.2, stub = 4 * opt.radius;
   // beyond stub from its start, a feeler passes no strut and no other feeler (not even one from
   // the same start: two at a shallow angle would make one long node hull) nearer than apart
+  // dot(x - sidePoint, sideNormal): > 0 past the plane
+  auto past = [&](V3 x) { return opt.sided ? dot(x - opt.sidePoint, opt.sideNormal) : -1e300; };
   auto clashFree = [&](V3 a, V3 b, double from) {
     const double L = norm(b - a);
     for (double t = from; t <= L; t += 0.25) {
       V3 x = a + (b - a) * (t / L);
       if (grid.distance(x, apart) < apart) return false;
+      // an across feeler's swept path keeps off the pins (seen along the normal)
+      const double h = past(x);
+      if (opt.across && h > -opt.radius)
+        for (const V3& s : opt.avoid)
+          if (norm(x - opt.sideNormal * h - s) < opt.avoidRadius) return false;
       for (const Seg& f : out)
-        if (segDist(x, f) < apart) return false;
+        if (segmentDistance(x, f) < apart) return false;
     }
     return true;
   };
   const double limit = opt.goal > 0 ? opt.goal : opt.reach;
-  auto side = [&](V3 x) { return opt.sided ? dot(x - opt.sidePoint, opt.sideNormal) : -1e300; };
+  // the side the feelers keep to (across: none)
+  auto side = [&](V3 x) { return opt.across ? -1e300 : past(x); };
   const double sideKeep = opt.radius + 0.05;
   // the places nearest pt within lim (keep off the artefact, one on each of 200 directions)
   // from which shadow's half could come off, nearest first: on the half's side of the plane
@@ -323,7 +324,7 @@ Lines feelers(const Lines& segs, const Scene& art, const std::vector<V3>& points
     constexpr int kDirs = 64;
     for (size_t k = 0; k < targets.size() && k < 6; k++) {
       const V3 T = targets[k];
-      if (!(segDist(pt, {T, T, 0, 0}) <= limit)) continue;
+      if (!(segmentDistance(pt, {T, T, 0, 0}) <= limit)) continue;
       for (double R : {0.25 * limit, 0.5 * limit, 0.75 * limit, limit})
         for (int a = 0; a < kDirs; a++) {
           const double z = 1 - 2 * (a + 0.5) / kDirs, rr = std::sqrt(1 - z * z), phi = a * 2.399963229728653;
@@ -359,6 +360,7 @@ Lines feelers(const Lines& segs, const Scene& art, const std::vector<V3>& points
     auto consider = [&](V3 q, long host = -1) {
       const double dq = norm(q - pt);
       if (dq > opt.within || dq < opt.keep) return;
+      if (opt.across && past(q) > -(2 * opt.radius + 0.05)) return;
       for (const Seg& f : out)
         if (norm(f.a - q) > tol && norm(f.a - q) < stub) return;
       if (host >= 0) {
@@ -421,7 +423,7 @@ Lines feelers(const Lines& segs, const Scene& art, const std::vector<V3>& points
           }
           const V3 e = q + (T - q) * (t / L);
           const bool reaches = norm(e - pt) <= opt.reach;
-          const double de = segDist(pt, {q, e, 0, 0});
+          const double de = segmentDistance(pt, {q, e, 0, 0});
           if (!reaches && !(de < bestD)) continue;
           if (!clashFree(q, e, stub)) continue;
           best = {q, e, opt.radius, opt.radius};

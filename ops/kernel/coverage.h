@@ -66,6 +66,13 @@ struct FeelerOptions {
   bool sided = false;                   // when set, the half lies where dot(x - sidePoint, sideNormal) <= 0 (the
   V3 sidePoint, sideNormal;             // parting plane): feelers keep radius + 0.05 off it, free places count
                                         // for this half on that side only, for the other half on the other
+  // with sided, "across" feelers: they may reach past the plane into the other half's side (its
+  // struts are then cut back out of their swept path, see pack_support) from starts at least
+  // 2 radius + 0.05 on the half's side, so solidify's tube crosses the plane alone; none passes,
+  // seen along the plane's normal, within avoidRadius of an avoid point (the pins' sites)
+  bool across = false;
+  std::vector<V3> avoid;
+  double avoidRadius = 0;
 };
 
 struct FeelerStats {

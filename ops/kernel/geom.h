@@ -105,6 +105,13 @@ struct Seg {
 };
 using Lines = std::vector<Seg>;
 
+// The distance from p to the segment's centre line.
+inline double segmentDistance(V3 p, const Seg& s) {
+  const V3 d = s.b - s.a;
+  const double L2 = dot(d, d), t = L2 > 0 ? std::clamp(dot(p - s.a, d) / L2, 0.0, 1.0) : 0.0;
+  return norm(p - (s.a + d * t));
+}
+
 // The piece of g from parameter t0 to t1 (0 at a, 1 at b), its radii interpolated when set.
 inline Seg segPiece(const Seg& g, double t0, double t1) {
   Seg p = g;

@@ -51,7 +51,7 @@ uint32_t findRoot(std::vector<uint32_t>& parent, uint32_t x) {
 
 }  // namespace
 
-Mesh clipBelow(const Mesh& m, const Plane& plane, double tol, ClipStats* stats) {
+Mesh clipBelow(const Mesh& m, const Plane& plane, double tol, ClipStats* stats, const Lines* keep) {
   ClipStats local;
   ClipStats& st = stats ? *stats : local;
   st = ClipStats{};
@@ -65,6 +65,30 @@ Mesh clipBelow(const Mesh& m, const Plane& plane, double tol, ClipStats* stats) 
     double s = -pl.h(m.V[i]);
     if (std::fabs(s) <= tol) s = 0;
     d[i] = s;
+  }
+  if (keep && !keep->empty()) {
+    // past the plane, within a kept strut: kept as if on this side (d > 0, not moved)
+    std::vector<uint8_t> zone(nv, 0);
+    for (size_t i = 0; i < nv; ++i)
+      if (d[i] < 0)
+        for (const Seg& g : *keep)
+          if (segmentDistance(m.V[i], g) <= std::max(g.ra, g.rb) + 0.15) {
+            zone[i] = 1;
+            break;
+          }
+    // a face with a vertex in the zone and one past the plane outside it: the zone does not hold
+    // the strut alone
+    for (auto& f : m.F) {
+      bool in = false, out = false;
+      for (uint32_t v : f) in |= zone[v], out |= d[v] < 0 && !zone[v];
+      if (in && out) {
+        Mesh plain = clipBelow(m, plane, tol, stats);
+        st.keepFailed = true;
+        return plain;
+      }
+    }
+    for (size_t i = 0; i < nv; ++i)
+      if (zone[i]) d[i] = -d[i], st.keptPast++;
   }
   for (auto& f : m.F)
     for (uint32_t v : f) anyPast |= d[v] < 0;

@@ -20,6 +20,9 @@ struct ClipStats {
   size_t capTests = 0;     // the fill's work (see FillStats::tests)
   size_t openEdges = 0;    // cut edges that chained into no loop (an open or non-manifold input)
   bool unchanged = false;  // nothing lay past the tolerance: the input is returned as it is
+  size_t keptPast = 0;     // with keep: vertices past the plane kept, within a kept strut
+  bool keepFailed = false;  // with keep: the surface left a kept strut past the plane (a piece of another
+                            // strut met it there), so the mesh was cut at the plane as without keep
 };
 
 // The part of m on the side of the plane opposite its normal (h(p) = (p - point).n <= 0), closed
@@ -31,7 +34,12 @@ struct ClipStats {
 // connected shell of m is capped on its own, so overlapping shells (the paper's prisms) stay
 // separate closed shells. Faces lying in the plane are replaced by the cap. When no vertex lies
 // more than tol past the plane, m is returned unchanged. Throws GeomError for a zero normal.
-Mesh clipBelow(const Mesh& m, const Plane& plane, double tol = 0, ClipStats* stats = nullptr);
+// With keep, what lies past the plane within 0.15 mm past the radius of a keep segment's centre
+// line (a strut an "across" feeler put there, see feelers) is kept and not cut: the strut's tube
+// runs through the plane uncut, the rest is capped as without it. Where the mesh leaves that zone
+// past the plane (another strut's surface in it), nothing is kept (stats->keepFailed).
+Mesh clipBelow(const Mesh& m, const Plane& plane, double tol = 0, ClipStats* stats = nullptr,
+               const Lines* keep = nullptr);
 
 struct PastPlane {
   double distance = 0;  // the largest h over the vertices, 0 when none is past the plane

@@ -20,12 +20,6 @@ int axisOf(V3 n) {
   return k;
 }
 
-double segDistance(V3 p, const Seg& s) {
-  V3 d = s.b - s.a;
-  double L2 = dot(d, d), t = L2 > 0 ? std::clamp(dot(p - s.a, d) / L2, 0.0, 1.0) : 0.0;
-  return norm(p - (s.a + d * t));
-}
-
 // The least distance from the line segment [a, b] to the artefact, sampled every `step` (each
 // sample's distance less half a step bounds the segment's).
 double lineClearance(const Scene& art, V3 a, V3 b, double step) {
@@ -55,7 +49,7 @@ V3 quarterTurn(V3 q, V3 c, int b, int d, int quarter) {
 
 bool onLines(V3 p, const Lines& l, double tol) {
   for (const Seg& s : l)
-    if (segDistance(p, s) <= tol) return true;
+    if (segmentDistance(p, s) <= tol) return true;
   return false;
 }
 
@@ -77,7 +71,7 @@ bool pinsSymmetric(const std::vector<V3>& sites, V3 c, int a, double tol) {
 namespace {
 
 // The least distance between a point of segment [a, b] at parameter t and segment s's axis.
-double distAt(const Seg& g, double t, const Seg& p) { return segDistance(g.a + (g.b - g.a) * t, p); }
+double distAt(const Seg& g, double t, const Seg& p) { return segmentDistance(g.a + (g.b - g.a) * t, p); }
 
 }  // namespace
 
@@ -88,7 +82,7 @@ Lines clearOfPads(const Lines& segs, const std::vector<Lines>& pads, double gap,
     // the parameter intervals of g to cut out
     std::vector<std::pair<double, double>> cuts;
     for (const Lines& pad : pads) {
-      if (pad.empty() || segDistance(pad.back().b, g) <= tol) continue;
+      if (pad.empty() || segmentDistance(pad.back().b, g) <= tol) continue;
       for (const Seg& p : pad) {
         const double D = std::max(p.ra, p.rb) + rg + gap;
         // the distance along g to a segment is convex in t: its minimum by golden section,
@@ -274,7 +268,7 @@ static std::vector<PinSite> pinSitesOmitting(const Lines& below, const Lines& ab
       if (dq < opt.pad + opt.pin) return true;           // the pad's face, off its socket
     }
     for (const Seg& g : above)
-      if (segDistance(x, g) <= opt.block) return true;
+      if (segmentDistance(x, g) <= opt.block) return true;
     return false;
   };
   for (int turn = 1; turn < 4; turn++) {

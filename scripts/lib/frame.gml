@@ -289,7 +289,7 @@
       0 1 :left length 1 sub { !k :left :k get 0 get /support_mm get :left :m get 0 get /support_mm get gt { :k !m } if } for
       :left :m get aload pop !info1 !above1 !below1 !try
       [ 0 1 :left length 1 sub { !k :k :m ne { :left :k get } if } for ] !left
-      :below1 :above1 :F /mesh get :solid :try /point get :try /normal get :lo :hi :h :c :reach pack_support !cov1 pop pop
+      :below1 :above1 :F /mesh get :solid :try /point get :try /normal get :lo :hi :h :c :reach null pack_support !cov1 pop pop
       :try /coverage_mm :cov1 /after get /both get /max_mm get put
       :try /coverage_mm get :c le { :try !best :below1 !below :above1 !above :info1 !hinfo exit } if
     } loop
@@ -312,10 +312,11 @@
   :F /lo get !lo  :F /hi get !hi  :F /cell get !c  :F /reach get !reach
   /lattice_step where { pop :c lattice_step mul } { :c } ifelse !h
   :below :above :solid :p :n :lo :hi :h :c pack_pads !pininfo !above !below
-  :below :above :F /mesh get :solid :p :n :lo :hi :h :c :reach pack_support !coverage !above !below
+  :below :above :F /mesh get :solid :p :n :lo :hi :h :c :reach :pininfo pack_support !coverage !above !below
+  :coverage /across_lines get aload pop !aacross !bacross  :coverage /across_lines undef
   :below :lo :hi :h :p :n true pack_label !blabel !below  :above :lo :hi :h :p :n false pack_label !alabel !above
   :below :solid :lo :hi :h :c :p :n true pack_bedcuts !bcuts !below  :above :solid :lo :hi :h :c :p :n false pack_bedcuts !acuts !above
-  :F << /below :below /above :above /pininfo :pininfo /coverage :coverage /blabel :blabel /alabel :alabel
+  :F << /below :below /above :above /pininfo :pininfo /coverage :coverage /bacross :bacross /aacross :aacross /blabel :blabel /alabel :alabel
         /bcuts :bcuts /acuts :acuts >> { put :F } forall pop
 } def
 
@@ -327,8 +328,8 @@
   "struts" 0.09 progress
   :F /p get !p  :F /n get !n  :F /solid get !solid
   joints "solidify" eq {
-    :F /below get :p :n :n :solid :F /lo get :F /hi get :F /cell get frame_solid !bcert !bstats !base !below
-    :F /above get :p :n :n neg :solid :F /lo get :F /hi get :F /cell get frame_solid !acert !astats !summit !above
+    :F /below get :p :n :n :solid :F /lo get :F /hi get :F /cell get :F /bacross get frame_solid !bcert !bstats !base !below
+    :F /above get :p :n :n neg :solid :F /lo get :F /hi get :F /cell get :F /aacross get frame_solid !acert !astats !summit !above
   } {
     % each prism cut at the plane on its own (clipmesh caps each shell apart)
     :F /below get dup !below radius sides prism :p :n plane clipmesh !bclip !base
@@ -405,17 +406,17 @@
 % "-D cell=0: cell must be a positive number of mm (default 10)" (refuseparam).
 /frame_param { 3 -1 roll { pop pop } { refuseparam } ifelse } def
 
-% segs p n out solid lo hi cell frame_solid -> segs mesh stats cert: the struts joined into one
+% segs p n out solid lo hi cell across frame_solid -> segs mesh stats cert: the struts joined into one
 % solid, ends on the plane (p, n) flat, then cut at it (clipmesh keeps the side opposite out,
 % the normal towards the other half: struts lying in the plane keep their half on this side, and
-% nothing reaches past the plane), with the clearance certified on the solid itself (clearanceof:
+% nothing reaches past the plane but the across feelers, lines: clipmeshkeep), with the clearance certified on the solid itself (clearanceof:
 % every surface triangle clears the artefact by the distance's Lipschitz bound, refined where
 % needed). The sleeves and caps are within each strut's radius of centre lines that keep it
 % plus clearance; only node hulls can bulge nearer. Where a triangle cannot be certified, the
 % node hulls holding those points (each lies in a ball B(c, R) that solidifyat reports) are cut
 % out - their struts end apart, capped - and the half is rebuilt, at most four times.
 /frame_solid {
-  usereg !c !hi !lo !solid !out !n !p !segs
+  usereg !across !c !hi !lo !solid !out !n !p !segs
   0 !cut 0 !rounds 0 !lpieces 0 !lstruts
   :segs maxradius radius max !rmax
   % What cannot be printed is refused: a strut thinner than min_radius (an unset end has radius).
@@ -425,7 +426,7 @@
     " mm), the thinnest that prints; use a larger radius or set -D min_radius=..." concat frame_need
   {
     :segs radius sides :p :n plane solidifyat !stats !m
-    :m :p :out plane clipmesh !clip !m
+    :across length 0 gt { :m :p :out plane :across clipmeshkeep } { :m :p :out plane clipmesh } ifelse !clip !m
     :rounds 1 add !rounds
     :m :solid clearance clearanceof !cert
     :cert /certified get :rounds 4 ge or { exit } if

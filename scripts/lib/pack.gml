@@ -325,9 +325,15 @@
 % halves, feelers: struts from the nearest nodes or struts towards those places (at most three
 % rounds of up to 64 places each, first from the half on the place's side of the plane, then
 % from the other), demoulded as the halves were and kept only where they stay joined to the
-% frame. The report says how far it got, and why not further.
+% frame. Then, for the places still past a cell, "across" feelers: struts of one half reaching past
+% the plane into the other's side (the summit's down, the base's up) from starts 2 radius + 0.05 on
+% its own side, kept clear of the pins' pads (pins: pack_pads' info, or null) seen along the
+% normal; the other half's struts are cut back out of their swept path (demould against their
+% prisms along the other half's way off, by 2 radius + clearance) and rid of loose pieces. The
+% report says how far it got, and why not further; info's /across_lines [base summit] are the
+% across feelers each half keeps (frame_solid keeps them past the plane).
 /pack_support {
-  usereg !reach !c !h !hi !lo !n !p !solid !mesh !above !below
+  usereg !pins !reach !c !h !hi !lo !n !p !solid !mesh !above !below
   << /reach :reach /cap :c 4 mul /solid :solid >> !copt
   << /base :below :mesh :copt coverage /summit :above :mesh :copt coverage
      /both :below :above joinlines :mesh :copt coverage >> !before
@@ -362,6 +368,29 @@
     :rounds [ :own dup /other :other put ] concat !rounds
     :own /kept get :other /kept get add 0 eq { exit } if
   } for
+  % across feelers (see above): the summit's first, then the base's, each towards the places then
+  % still past a cell
+  :pins null eq { [ ] 0 } {
+    :pins /places get :pins /blockers get concat
+    :pins /count get 0 gt { :pins /pad_apothem_mm get } { 0 } ifelse :h add radius 2 mul add clearance add } ifelse !avoidr !avoid
+  radius 2 mul clearance add !sweep
+  [ ] !bacross [ ] !aacross  << /base 0 /summit 0 >> !xinfo
+  [ [ "summit" :n ] [ "base" :n neg ] ] { aload pop !out !half
+    :far !pts
+    :pts length 0 gt {
+      :half "base" eq { :below } { :above } ifelse !own  :half "base" eq { :above } { :below } ifelse !oth
+      << /lo :lo /hi :hi /step :h /keep :d /radius radius /reach :reach /within :c 5 mul /goal :c /pull [ :solid :out :d ]
+         /side [ :p :out neg ] /across [ :avoid :avoidr ] >> !xopt
+      :own :mesh :pts :xopt feelers pop :solid :out :d demould pop !xf
+      :xf length 0 gt {
+        :oth :xf radius sides prism :out neg :sweep demould pop :lo :hi keepconnected pop pop !oth
+        :own :xf joinlines :lo :hi keepconnected pop pop !own
+        :half "base" eq { :own !below :oth !above :xf !bacross } { :own !above :oth !below :xf !aacross } ifelse
+        :xinfo :half cvn :xf length put
+        :added :xf length add !added
+      } if
+    } if
+  } forall
   << /base :below :mesh :copt coverage /summit :above :mesh :copt coverage
      /both :below :above joinlines :mesh :copt coverage >> !after
   % the places still farther than a cell, and why: undercuts (a feeler would reach them but for
@@ -389,12 +418,13 @@
     " mm of the artefact's surface lie farther than a cell from every strut, at " concat :left length 0 fixed concat
     " places (at most 64 are counted); " concat
     :enclosed 0 fixed concat " of them are enclosed: no place within a cell of them, clear of the artefact, would let either half come off past a strut there (a hollow's inside, or a side facing another part, seen along the split; another axis may open them: -D split_axis=auto -D split_at=auto); " concat
-    :across 0 fixed concat " could be held only from places across the parting plane from the half that could come off past them (another plane may reach them: -D split_at=auto); " concat
+    :across 0 fixed concat " could be held only from places across the parting plane from the half that could come off past them, and no across feeler (a strut of one half reaching past the plane) reaches them clear of the artefact, of the halves' ways off, of other struts and of the pins (another plane may reach them: -D split_at=auto); " concat
     "the others have a place a half could hold them from, but no straight feeler from its nodes or struts to it that keeps the clearance and stays clear of other struts" concat
   } ifelse !why
   :below :above
   << /reach_mm :reach /cell_mm :c /rule "distance from the artefact's vertices and face centres to the nearest strut's centre line; share: the area of faces whose centre is within reach_mm"
-     /before :before /after :after /feelers_added :added /rounds :rounds /places_left :left length /places :places /undercuts :under /across :across /enclosed :enclosed /why :why >>
+     /before :before /after :after /feelers_added :added /rounds :rounds /places_left :left length /places :places /undercuts :under /across :across /enclosed :enclosed /why :why
+     /across_feelers :xinfo /across_lines [ :bacross :aacross ] >>
 } def
 
 % below above mesh solid reach c pack_bands -> parts...: the artefact for the GLB in four parts
