@@ -320,7 +320,8 @@ void op_feelers(Interp& I) {
     // [[p ...] r]: across the plane, keeping r off each p seen along the normal
     if (!opt.sided) raise(Err::rangecheck, "feelers: /across needs /side (the parting plane they may cross)");
     if (ac->type != T::Array || ac->len != 2 || ac->elems()[0].type != T::Array || !ac->elems()[1].isNum())
-      raise(Err::typecheck, "feelers: /across must be [[p ...] r] (the pins' sites and the distance to keep from them)");
+      raise(Err::typecheck,
+            "feelers: /across must be [[p ...] r] (the pins' sites and the distance to keep from them)");
     opt.across = true;
     opt.avoidRadius = ac->elems()[1].num();
     if (!(opt.avoidRadius >= 0) || !std::isfinite(opt.avoidRadius))

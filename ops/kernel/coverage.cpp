@@ -9,7 +9,6 @@
 
 namespace gk {
 
-
 SegmentGrid::SegmentGrid(const Lines& segs, double cell) : segs_(segs), g_(cell) {
   if (!(g_ > 0)) throw GeomError("coverage: the grid cell must be positive");
   Box b;

@@ -15,12 +15,12 @@ struct ClipStats {
   size_t capLoops = 0;  // boundary loops of the cut, in the plane
   size_t capHoles = 0;  // of those, holes inside another loop
   size_t capTriangles = 0;
-  size_t capDropped = 0;   // loops left unfilled (zero area, or a hole in no outer loop)
-  size_t capForced = 0;    // ears cut without a clean test (see FillStats::forced)
-  size_t capTests = 0;     // the fill's work (see FillStats::tests)
-  size_t openEdges = 0;    // cut edges that chained into no loop (an open or non-manifold input)
-  bool unchanged = false;  // nothing lay past the tolerance: the input is returned as it is
-  size_t keptPast = 0;     // with keep: vertices past the plane kept, within a kept strut
+  size_t capDropped = 0;    // loops left unfilled (zero area, or a hole in no outer loop)
+  size_t capForced = 0;     // ears cut without a clean test (see FillStats::forced)
+  size_t capTests = 0;      // the fill's work (see FillStats::tests)
+  size_t openEdges = 0;     // cut edges that chained into no loop (an open or non-manifold input)
+  bool unchanged = false;   // nothing lay past the tolerance: the input is returned as it is
+  size_t keptPast = 0;      // with keep: vertices past the plane kept, within a kept strut
   bool keepFailed = false;  // with keep: the surface left a kept strut past the plane (a piece of another
                             // strut met it there), so the mesh was cut at the plane as without keep
 };

@@ -21,13 +21,13 @@
   :F /t_carve get !t_carve  :F /t_erode get !t_erode  :F /t_split get !t_split  :F /t_loose get !t_loose
   :F /t_struts get !t_struts  :F /t_measure get !t_measure
   outdir "/" concat :stem concat !prefix
-  [ [ "base" :base :below :bstats :bpieces :bstruts :bclear :bblocked :n :hinfo /base_demould get ]
-    [ "summit" :summit :above :astats :apieces :astruts :aclear :ablocked :n neg :hinfo /summit_demould get ] ] !halves
+  [ [ "base" :base :below :bstats :bpieces :bstruts :bclear :bblocked :n :hinfo /base_demould get :F /bacross get :summit ]
+    [ "summit" :summit :above :astats :apieces :astruts :aclear :ablocked :n neg :hinfo /summit_demould get :F /aacross get :base ] ] !halves
   % for a print service: both halves as named, coloured objects in millimetres, first: savescene
   % zips a 3MF on a second thread while the other files are written
   "write 3mf" 0.25 progress
   [ [ "base" :base (0.85,0.55,0.2) ] [ "summit" :summit (0.2,0.5,0.85) ] ] :prefix "_frame.3mf" concat savescene
-  [ :halves { aload pop !dm !pull !blocked !hclear !lstruts !lpieces !stats !segs !m !name
+  [ :halves { aload pop !other !xl !dm !pull !blocked !hclear !lstruts !lpieces !stats !segs !m !name
       :prefix "_" concat :name concat ".stl" concat !file
       "write " :name concat :name "base" eq { 0.25 } { 0.27 } ifelse progress
       realtime !t_ws :m :file savemesh realtime !t_w0
@@ -41,6 +41,12 @@
       } ifelse
       realtime !t_w1
       :name :m pack_unpinned :p :pull plane pastplane !past
+      % the across feelers past the plane, and how far the other half keeps from them (their prisms)
+      :xl length 0 gt {
+        :xl radius sides prism :other clearance clearanceof !xc
+        << /struts :xl length /past_plane_mm :past /distance_mm get /past_plane_mm3 :past /volume_mm3 get
+           /other_half_clearance_mm :xc /measured_mm get /other_half_clearance_guaranteed :xc /certified get >>
+      } { null } ifelse !xinfo
       :m bbox exch sub dup getX exch dup getY exch getZ mul mul !boxvol
       :vol density mul 1000 div !mass
       << /name :name /file :file /triangles :m length /volume_mm3 :vol
@@ -50,7 +56,7 @@
          /fallback_nodes :stats /fallback_nodes known { :stats /fallback_nodes get } { 0 } ifelse
          /solid :stats
          /min_clearance_mm :hclear
-         /past_plane_mm :past /distance_mm get /past_plane_mm3 :past /volume_mm3 get
+         /past_plane_mm :past /distance_mm get /past_plane_mm3 :past /volume_mm3 get /across :xinfo
          /removable :blocked 0 eq /blocked_vertices :blocked /artefact_moves :pull
          /demould << /struts_trimmed :dm /trimmed get /struts_removed :dm /removed get /length_removed_mm :dm /length_removed_mm get >>
          /timings_ms << /write :t_w0 :t_ws sub /volume :t_w1 :t_w0 sub >> >>
@@ -80,7 +86,8 @@
      /parts :parts
      /struts :below length :above length add
      /min_clearance_mm :clear
-     /halves_overlap_mm3 0 :parts { /past_plane_mm3 get add } forall
+     % what lies past the plane but the across feelers (clipmeshkeep keeps nothing else there)
+     /halves_overlap_mm3 0 :parts { dup /across get null eq { /past_plane_mm3 get } { pop 0 } ifelse add } forall
      /clearance_guaranteed :bcert /certified get :acert /certified get and
      /clearance_lower_bound_mm :bcert /lower_bound_mm get :acert /lower_bound_mm get min
      /erosion_mm :d
@@ -142,6 +149,10 @@
     "  HALVES OVERLAP up to " print :report /halves_overlap_mm3 get 1 fixed print " mm3 past the plane: base reaches " print
     :parts 0 get /past_plane_mm get 3 fixed print " mm past it, summit " print :parts 1 get /past_plane_mm get 3 fixed print " mm\n" print
   } if
+  :parts { dup /across get null eq { pop } { /across get !x
+      "  across feelers: " print :x /struts get 0 fixed print " struts reach up to " print :x /past_plane_mm get 2 fixed print
+      " mm past the plane, " print :x /other_half_clearance_mm get 3 fixed print " mm from the other half\n" print
+  } ifelse } forall
   :F /orient get :F /pininfo get pack_table
   /lattice_field where { pop
     :report /lattice get !lat

@@ -20,15 +20,9 @@ using namespace gk;
 
 namespace {
 
-double segDistance(V3 p, const Seg& s) {
-  const V3 d = s.b - s.a;
-  const double L2 = dot(d, d), t = L2 > 0 ? std::clamp(dot(p - s.a, d) / L2, 0.0, 1.0) : 0.0;
-  return norm(p - (s.a + d * t));
-}
-
 double bruteDistance(V3 p, const Lines& segs, double cap) {
   double best = cap;
-  for (const Seg& s : segs) best = std::min(best, segDistance(p, s));
+  for (const Seg& s : segs) best = std::min(best, segmentDistance(p, s));
   return best;
 }
 
@@ -212,8 +206,8 @@ TEST_CASE("coverage: feelers run from a node of the struts towards the point, ke
   const Seg& s = f[0];
   CHECK(s.ra == opt.radius);
   CHECK(s.rb == opt.radius);
-  CHECK(segDistance(s.a, below[0]) < 1e-9);  // it starts on the strut ...
-  const V3 g = (s.a - opt.box.min) / opt.h;  // ... at a node of the grid
+  CHECK(segmentDistance(s.a, below[0]) < 1e-9);  // it starts on the strut ...
+  const V3 g = (s.a - opt.box.min) / opt.h;      // ... at a node of the grid
   CHECK(norm(g - V3(std::round(g.x), std::round(g.y), std::round(g.z))) < 1e-9);
   CHECK(norm(s.b - points[0]) <= opt.reach);  // it ends within reach of its point
   for (int k = 0; k <= 100; ++k) CHECK(art.distance(s.a + (s.b - s.a) * (k / 100.0)) >= opt.keep);
@@ -251,8 +245,8 @@ TEST_CASE("coverage: a point behind a wall that no straight feeler reaches is he
   CHECK(s1.bent == 1);
   REQUIRE(f.size() == 2);
   CHECK(norm(f[0].b - f[1].a) == 0);
-  CHECK(segDistance(f[0].a, strut[0]) < 1e-9);
-  CHECK(segDistance(pt[0], f[1]) <= opt.goal);
+  CHECK(segmentDistance(f[0].a, strut[0]) < 1e-9);
+  CHECK(segmentDistance(pt[0], f[1]) <= opt.goal);
   size_t near = 0;
   for (const Seg& s : f)
     for (int k = 1; k <= 100; ++k) {
@@ -260,4 +254,52 @@ TEST_CASE("coverage: a point behind a wall that no straight feeler reaches is he
       near += art.distance(x) < opt.keep || pull.blocked(x);
     }
   CHECK(near == 0);
+}
+
+TEST_CASE(
+    "coverage: a cup's floor below the plane is held by an across feeler of the summit, down through its opening") {
+  // a cup open upwards (+z), its cavity [-10, 10]^2 x [-12, 12], its floor below the plane z = 0;
+  // the summit lies above the plane and comes off along +z, the base below it along -z
+  const Mesh cup =
+      merge(merge(merge(testmesh::cube({-12, -12, -20}, {12, 12, -12}), testmesh::cube({-12, -12, -12}, {-10, 12, 12})),
+                  merge(testmesh::cube({10, -12, -12}, {12, 12, 12}), testmesh::cube({-10, -12, -12}, {10, -10, 12}))),
+            testmesh::cube({-10, 10, -12}, {10, 12, 12}));
+  const Scene art(cup);
+  const Shadow up(cup, {0, 0, 1}, 1.75), down(cup, {0, 0, -1}, 1.75);
+  const Lines summit{{{-6, 0, 6}, {6, 0, 6}, 0.75, 0.75}};  // a summit strut inside the cup
+  FeelerOptions opt = feelerOptions(30, 3, 1.75, 0.75, 3.25, 24);
+  opt.goal = 6;
+  opt.pull = &up;
+  opt.other = &down;
+  opt.sided = true;
+  opt.sidePoint = {0, 0, 0};
+  opt.sideNormal = {0, 0, -1};  // the summit's side: dot(x - p, -z) <= 0
+  const std::vector<V3> floor{{0, 0, -12}};
+  // the control: kept to its side, no summit feeler gets within a cell (goal) of the floor, and
+  // the base cannot come off from inside the cup: across
+  FeelerStats s0;
+  CHECK(feelers(summit, art, floor, opt, &s0).empty());
+  CHECK(s0.outcome == std::vector<FeelerStats::Outcome>{FeelerStats::kAcross});
+  // across: one feeler from a start 2 radius + 0.05 above the plane, down past it to the floor,
+  // clear of the cup by keep and of the summit's way off all along
+  FeelerOptions across = opt;
+  across.across = true;
+  FeelerStats s1;
+  const Lines f = feelers(summit, art, floor, across, &s1);
+  CHECK(s1.outcome == std::vector<FeelerStats::Outcome>{FeelerStats::kMade});
+  REQUIRE(f.size() == 1);
+  CHECK(f[0].a.z >= 2 * opt.radius + 0.05);
+  CHECK(f[0].b.z < -8);  // well past the plane
+  CHECK(norm(f[0].b - floor[0]) <= opt.reach);
+  size_t bad = 0;
+  for (int k = 0; k <= 200; ++k) {
+    const V3 x = f[0].a + (f[0].b - f[0].a) * (k / 200.0);
+    bad += art.distance(x) < opt.keep || up.blocked(x);
+  }
+  CHECK(bad == 0);
+  // a pin's site on the plane in the way (seen along z): none is made
+  across.avoid = {{0, 0, 0}};
+  across.avoidRadius = 9;
+  FeelerStats s2;
+  CHECK(feelers(summit, art, floor, across, &s2).empty());
 }

@@ -217,3 +217,48 @@ TEST_CASE("meshclip: octet struts cut at a node layer, solidified and as prisms"
   CHECK(ps.nonmanifold_vertices == 0);
   CHECK(st.capForced == 0);
 }
+
+TEST_CASE("meshclip: with keep, an across strut runs through the plane uncut and the rest is capped") {
+  // a square of struts 2 mm above the plane z = 0, the half kept above it (normal -z); from one
+  // corner a strut down to z = -8 (kept: an across feeler), from another one to z = -3 (cut)
+  const Lines segs{{{0, 0, 2}, {20, 0, 2}},   {{0, 0, 2}, {0, 20, 2}}, {{20, 0, 2}, {20, 20, 2}},
+                   {{0, 20, 2}, {20, 20, 2}}, {{0, 0, 2}, {0, 0, -8}}, {{20, 20, 2}, {20, 20, -3}}};
+  SolidifyOptions opt;
+  opt.radius = 0.75;
+  const Mesh solid = solidify(segs, opt);
+  REQUIRE(analyze(solid).closed());
+  const Plane pl{{0, 0, 0}, {0, 0, -1}};
+  const Lines keep{{{0, 0, 2}, {0, 0, -8}, 0.75, 0.75}};
+  ClipStats sk, s0;
+  const Mesh kept = clipBelow(solid, pl, 0, &sk, &keep);
+  const Mesh plain = clipBelow(solid, pl, 0, &s0);
+  for (const Mesh* m : {&kept, &plain}) {
+    const MeshStats st = analyze(*m);
+    CHECK(st.closed());
+    CHECK(st.manifold());
+    CHECK(st.oriented);
+    CHECK(st.components == 1);
+  }
+  CHECK_FALSE(sk.keepFailed);
+  CHECK(sk.keptPast > 0);
+  CHECK(sk.capLoops == s0.capLoops - 1);  // the kept strut needs no cap, the other one does
+  // the control: without keep nothing lies past the plane; with it, the kept strut (down to
+  // -8, its end capped flat) and only it, within its radius of its axis
+  CHECK(reach(plain, pl) <= 1e-12);
+  CHECK(reach(kept, pl) > 8 - 1e-9);
+  size_t stray = 0;
+  for (const V3& v : kept.V) stray += v.z < 0 && segmentDistance(v, keep[0]) > 0.75 + 1e-9;
+  CHECK(stray == 0);
+  // the volume kept past the plane: the strut's 8 mm, an octagon of circumradius r
+  const double extra = analyze(kept).volume - analyze(plain).volume, octagon = 2 * std::sqrt(2.0) * 0.75 * 0.75;
+  CHECK(extra > 8 * octagon * 0.99);
+  CHECK(extra < 8 * octagon * 1.01);
+  // a zone that holds a corner of the other strut's end but not its neighbours: the surface leaves
+  // it past the plane, so nothing is kept and the mesh is cut as without keep
+  const Lines partial{{{20.75, 20, -3}, {20.75, 20, -3.01}, 0.1, 0.1}};
+  ClipStats sp;
+  const Mesh cut = clipBelow(solid, pl, 0, &sp, &partial);
+  CHECK(sp.keepFailed);
+  CHECK(cut.F.size() == plain.F.size());
+  CHECK(analyze(cut).volume == doctest::Approx(analyze(plain).volume));
+}
