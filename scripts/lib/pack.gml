@@ -369,7 +369,8 @@
     :own /kept get :other /kept get add 0 eq { exit } if
   } for
   % across feelers (see above): the summit's first, then the base's, each towards the places then
-  % still past a cell
+  % still past a cell (a whole cell: a frame within one keeps its halves as they were)
+  { :below :above joinlines :mesh << /limit :c /most 64 /solid :solid >> unsupported } !far
   :pins null eq { [ ] 0 } {
     :pins /places get :pins /blockers get concat
     :pins /count get 0 gt { :pins /pad_apothem_mm get } { 0 } ifelse :h add radius 2 mul add clearance add } ifelse !avoidr !avoid
