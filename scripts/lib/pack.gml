@@ -371,9 +371,9 @@
   % across feelers (see above): the summit's first, then the base's, each towards the places then
   % still past a cell (a whole cell: a frame within one keeps its halves as they were)
   { :below :above joinlines :mesh << /limit :c /most 64 /solid :solid >> unsupported } !far
-  :pins null eq { [ ] 0 } {
+  :pins null eq { false } { :pins /places known } ifelse not { [ ] 0 } {
     :pins /places get :pins /blockers get concat
-    :pins /count get 0 gt { :pins /pad_apothem_mm get } { 0 } ifelse :h add radius 2 mul add clearance add } ifelse !avoidr !avoid
+    :pins /pad_apothem_mm get :h add radius 2 mul add clearance add } ifelse !avoidr !avoid
   radius 2 mul clearance add !sweep
   [ ] !bacross [ ] !aacross  << /base 0 /summit 0 >> !xinfo
   [ [ "summit" :n ] [ "base" :n neg ] ] { aload pop !out !half

@@ -12,7 +12,14 @@ import struct
 import sys
 import tempfile
 
+import numpy as np
+
 import oracle
+
+try:
+    import open3d as o3d
+except Exception:  # Debian's python3-open3d is for /usr/bin/python3
+    o3d = None
 from common import GMLRUN, ROOT, run, check, finish, skip_reason
 
 SHARED = os.path.join(os.path.dirname(ROOT), "shared", "artefacts")
@@ -87,12 +94,34 @@ def main():
                           "%s %s: PrusaSlicer reads one manifold part" % (name, part["name"]), json.dumps(objs)[:800])
             if len(files) == 2:
                 # The halves lie on their sides of the split plane: every vertex of the base at or
-                # below it, of the summit at or above (read from the STLs, so the halves cannot overlap).
+                # below it, of the summit at or above (read from the STLs, so the halves cannot
+                # overlap), but for a half's across struts (issue 21.4), which reach past it as far
+                # as the report says, their vertices outside the other half and a clearance from it
+                # (Open3D, its occupancy proved on points just inside that half)
                 sp = rep["split"]
                 sides = [stl_side_range(f, sp["normal"], sp["point"]) for f in files]
-                check(sides[0][1] <= 1e-4 and sides[1][0] >= -1e-4,
+                across = [part.get("across") or {"past_plane_mm": 0} for part in rep["parts"][:2]]
+                check(sides[0][1] <= across[0]["past_plane_mm"] + 1e-4 and sides[1][0] >= -across[1]["past_plane_mm"] - 1e-4,
                       "%s: the halves lie on their sides of the split plane (base up to %.2g mm past it, "
-                      "summit from %.2g mm)" % (name, sides[0][1], sides[1][0]))
+                      "summit from %.2g mm; across struts %s mm, %s mm)"
+                      % (name, sides[0][1], sides[1][0], across[0]["past_plane_mm"], across[1]["past_plane_mm"]))
+                for k in (0, 1):
+                    if across[k]["past_plane_mm"] > 0 and o3d is not None:
+                        pv, _ = oracle.read_stl(files[k])
+                        h = (pv - np.asarray(sp["point"])) @ np.asarray(sp["normal"]) * (1 if k == 0 else -1)
+                        ov, of = oracle.read_stl(files[1 - k])
+                        scene = o3d.t.geometry.RaycastingScene()
+                        scene.add_triangles(o3d.core.Tensor(ov.astype(np.float32)), o3d.core.Tensor(of.astype(np.uint32)))
+                        past = pv[h > 1e-4].astype(np.float32)
+                        ctl = oracle.inward_points(ov, of, 0.05)[:2000].astype(np.float32)
+                        occ = scene.compute_occupancy(o3d.core.Tensor(np.vstack([past, ctl]))).numpy()
+                        near = float(scene.compute_distance(o3d.core.Tensor(past)).numpy().min()) if len(past) else 0
+                        other = rep["parts"][1 - k]["name"]
+                        if check(occ[len(past):].mean() > 0.99, "%s: oracle control: Open3D finds %.1f%% of points just inside "
+                                 "the %s inside it" % (name, 100 * occ[len(past):].mean(), other)):
+                            check(len(past) > 0 and not occ[:len(past)].any() and near >= rep["parameters"]["clearance"],
+                                  "%s: the %s's %d vertices past the plane (its across struts) lie outside the %s, %.2f mm "
+                                  "from it at least (Open3D)" % (name, rep["parts"][k]["name"], len(past), other, near))
             if mani and len(files) == 2:
                 # One Manifold process a half: both halves of 4 mm cells in one ran past WASM's 4 GB.
                 ans = [oracle.manifold([{"volume": f}])[0] for f in files]
