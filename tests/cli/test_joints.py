@@ -96,8 +96,8 @@ def main():
                 # The halves lie on their sides of the split plane: every vertex of the base at or
                 # below it, of the summit at or above (read from the STLs, so the halves cannot
                 # overlap), but for a half's across struts (issue 21.4), which reach past it as far
-                # as the report says, their vertices outside the other half and a clearance from it
-                # (Open3D, its occupancy proved on points just inside that half)
+                # as the report says, their vertices outside the other half (the ray caster proved
+                # on points just inside it) and at least the clearance from it (Open3D)
                 sp = rep["split"]
                 sides = [stl_side_range(f, sp["normal"], sp["point"]) for f in files]
                 across = [part.get("across") or {"past_plane_mm": 0} for part in rep["parts"][:2]]
@@ -106,22 +106,29 @@ def main():
                       "summit from %.2g mm; across struts %s mm, %s mm)"
                       % (name, sides[0][1], sides[1][0], across[0]["past_plane_mm"], across[1]["past_plane_mm"]))
                 for k in (0, 1):
-                    if across[k]["past_plane_mm"] > 0 and o3d is not None:
+                    if across[k]["past_plane_mm"] > 0:
                         pv, _ = oracle.read_stl(files[k])
                         h = (pv - np.asarray(sp["point"])) @ np.asarray(sp["normal"]) * (1 if k == 0 else -1)
                         ov, of = oracle.read_stl(files[1 - k])
-                        scene = o3d.t.geometry.RaycastingScene()
-                        scene.add_triangles(o3d.core.Tensor(ov.astype(np.float32)), o3d.core.Tensor(of.astype(np.uint32)))
-                        past = pv[h > 1e-4].astype(np.float32)
-                        ctl = oracle.inward_points(ov, of, 0.05)[:2000].astype(np.float32)
-                        occ = scene.compute_occupancy(o3d.core.Tensor(np.vstack([past, ctl]))).numpy()
-                        near = float(scene.compute_distance(o3d.core.Tensor(past)).numpy().min()) if len(past) else 0
+                        past, ctl = pv[h > 1e-4], oracle.inward_points(ov, of, 0.05)[:2000]
+                        # inside: the winding number both ways along z not 0 (a ray through a
+                        # vertex or edge exactly can miscount one way; see test_octet's check_inside)
+                        rays = oracle.AxisRays(ov, of, 2)
+                        q = np.vstack([past, ctl])
+                        inn = (rays.crossings(q, +1, signed=True) != 0) & (rays.crossings(q, -1, signed=True) != 0)
                         other = rep["parts"][1 - k]["name"]
-                        if check(occ[len(past):].mean() > 0.99, "%s: oracle control: Open3D finds %.1f%% of points just inside "
-                                 "the %s inside it" % (name, 100 * occ[len(past):].mean(), other)):
-                            check(len(past) > 0 and not occ[:len(past)].any() and near >= rep["parameters"]["clearance"],
-                                  "%s: the %s's %d vertices past the plane (its across struts) lie outside the %s, %.2f mm "
-                                  "from it at least (Open3D)" % (name, rep["parts"][k]["name"], len(past), other, near))
+                        if check(inn[len(past):].mean() > 0.99, "%s: oracle control: %.1f%% of points just inside the %s "
+                                 "are found inside it" % (name, 100 * inn[len(past):].mean(), other)):
+                            check(len(past) > 0 and not inn[:len(past)].any(),
+                                  "%s: the %s's %d vertices past the plane (its across struts) lie outside the %s"
+                                  % (name, rep["parts"][k]["name"], len(past), other))
+                        if o3d is not None and len(past):
+                            scene = o3d.t.geometry.RaycastingScene()
+                            scene.add_triangles(o3d.core.Tensor(ov.astype(np.float32)), o3d.core.Tensor(of.astype(np.uint32)))
+                            near = float(scene.compute_distance(o3d.core.Tensor(past.astype(np.float32))).numpy().min())
+                            check(near >= rep["parameters"]["clearance"],
+                                  "%s: Open3D: those vertices lie %.2f mm from the %s at least (the clearance %.1f)"
+                                  % (name, near, other, rep["parameters"]["clearance"]))
             if mani and len(files) == 2:
                 # One Manifold process a half: both halves of 4 mm cells in one ran past WASM's 4 GB.
                 ans = [oracle.manifold([{"volume": f}])[0] for f in files]
