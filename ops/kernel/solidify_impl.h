@@ -20,9 +20,12 @@ constexpr double kHuge = 1e30;
 // Junctions (valence >= 2) a merged hull may hold; see Solidifier::run and joinTouchingEnds.
 constexpr uint32_t kMaxJunctions = 8;
 // Times solidify makes the clusters, marking more nodes as unions each time (see
-// Solidifier::run); the last time every node is marked (each pass grows the marks by about a
-// layer of hulls, so a frame of short struts throughout would take many).
-constexpr int kMaxZonePasses = 3;
+// Solidifier::run); the last time every node is marked. Each pass grows the marks by about a
+// layer of hulls: the 10 mm frames with 1.5 mm struts settle within 8 passes, the mug at 4 mm
+// cells within 13. Marking every node turns every merged hull of the half into a union, far
+// from where hulls failed too: a pin's pad, whose flat face on the parting plane the union's
+// grid then leaves too small for its socket (at 3 passes the amphora lost its pins so).
+constexpr int kMaxZonePasses = 16;
 // Nodes a hull may gather by joining touching ends (joinTouchingEnds). Dangling ends do not
 // count as junctions, so without this a block of parallel struts closer than their radii
 // joined end to end into one hull: 1100 struts took 5.3 s in the offsets (quadratic in the

@@ -7,7 +7,8 @@
 #   - the summit seats one way only: turned by a half turn (and a quarter when the box is square)
 #     about the plane's normal it meets the base's pins (∩ > 0), while without pins the same
 #     turned summit sits down (∩ = 0: the control that shows the check can fail);
-#   - -D pins=0 leaves them out (nothing past the plane), bad values exit 2 with one line.
+#   - -D pins=0 leaves them out (nothing past the plane), bad values exit 2 with one line;
+#   - with the paper's 3 mm struts (-D radius=1.5) all three pins are still built.
 import json
 import os
 import sys
@@ -55,7 +56,8 @@ with tempfile.TemporaryDirectory() as d:
 
     results = {}
     # pins are on by default (three); -D pins=0 leaves them out
-    for tag, extra in (("pins", []), ("tol35", ["-D", "pin_tolerance=0.35"]), ("nopins", ["-D", "pins=0"])):
+    for tag, extra in (("pins", []), ("tol35", ["-D", "pin_tolerance=0.35"]), ("nopins", ["-D", "pins=0"]),
+                       ("thick", ["-D", "radius=1.5"])):
         out = os.path.join(d, tag)
         rep = frame(out, *extra)
         if rep is None:
@@ -130,6 +132,24 @@ with tempfile.TemporaryDirectory() as d:
             info = (oracle.prusa_objects(f) or [{}])[0]
             check(info.get("manifold") == "yes" and info.get("number_of_parts") == "1",
                   "prusa-slicer: %s is one manifold part" % os.path.basename(f), repr(info))
+
+    # The paper's 3 mm struts: solidify joins many of them as unions (struts too short for two
+    # rings); the pads stay hulls, so their faces on the plane hold the pins (solidify once made
+    # every merged node of the half a union there, and all three pins were left out).
+    out3, rep3 = results["thick"]
+    pins3 = rep3["pins"]
+    b3, s3 = (os.path.join(out3, "amphora_%s.stl" % h) for h in ("base", "summit"))
+    v3, _ = oracle.read_stl(b3)
+    h3 = (np.array(v3) - np.array(p)) @ np.array(n)
+    unions3 = sum(q["solid"]["union_clusters"] for q in rep3["parts"][:2])
+    check(pins3["count"] == 3 and pins3.get("pins_left_out") == 0 and abs(h3.max() - pins3["pin_height_mm"]) < 1e-3 and unions3 > 0,
+          "-D radius=1.5: all 3 pins built, standing %.1f mm past the plane (%d unions in the halves)"
+          % (pins3.get("pin_height_mm", 0), unions3), "%s %.4f" % (json.dumps(pins3)[:400], h3.max()))
+    if man_ok:
+        a3 = oracle.manifold([{"volume": b3}, {"volume": s3}, {"intersect": [b3, s3]}])
+        check(all(x["status"] == "NoError" for x in a3) and (a3[2]["volume"] or 0) <= 1e-3,
+              "-D radius=1.5: Manifold finds both halves valid, base ∩ summit = %.4f mm3 (pins in their sockets)"
+              % (a3[2]["volume"] if a3[2]["volume"] is not None else -1), json.dumps(a3))
 
     out0, rep0 = results["nopins"]
     v0, _ = oracle.read_stl(os.path.join(out0, "amphora_base.stl"))
