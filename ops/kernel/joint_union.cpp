@@ -35,6 +35,12 @@ bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<Uni
   // piece, and grid points on the surface give vertices a hair apart (degenerate triangles).
   const V3 o = bb.min - V3{2.3183 * h, 2.2718 * h, 2.1414 * h};
   const V3 ext = bb.size();
+  // 4 float32 steps at the box's largest coordinate: vertices kept that far from their edge's
+  // ends stay apart in a float32 STL wherever the scan lies (a scan 1.6 m from the origin has
+  // steps of 1.2e-4 mm, more than 2e-4 of a 0.19 mm grid step).
+  const double far = std::max({std::fabs(bb.min.x), std::fabs(bb.min.y), std::fabs(bb.min.z), std::fabs(bb.max.x),
+                               std::fabs(bb.max.y), std::fabs(bb.max.z), 1.0});
+  const double apart = 4 * std::ldexp(1.0, std::ilogb(far) - 23);
   const int64_t nx = int64_t(std::ceil(ext.x / h)) + 5, ny = int64_t(std::ceil(ext.y / h)) + 5,
                 nz = int64_t(std::ceil(ext.z / h)) + 5;
   // The grid is walked in blocks of kBlock cubes a side, each with the pieces whose box meets
@@ -184,10 +190,12 @@ bool unionOfPieces(const std::vector<ConvexPiece>& pieces, const std::vector<Uni
       cutSpan(cuts[c], pa, d, lo, hi);
       if (lo < hi && hi > 0 && lo < t) t = std::max(lo, 0.0), lastCut = int(c);
     }
-    // Kept 2e-4 of a step from the edge's ends: vertices near a grid point on the surface stay
-    // apart in a float32 STL (1e-6 of a step, 2e-7 mm at 0.19 mm steps, collapsed there into
-    // degenerate facets); the vertex moves along its own edge only, so the mesh stays embedded.
-    t = std::clamp(t, 2e-4, 1 - 2e-4);
+    // Kept 2e-4 of a step, and apart, from the edge's ends: vertices near a grid point on the
+    // surface stay apart in a float32 STL (1e-6 of a step, 2e-7 mm at 0.19 mm steps, collapsed
+    // there into degenerate facets); the vertex moves along its own edge only, so the mesh stays
+    // embedded.
+    const double keep = std::min(std::max(2e-4, apart / norm(d)), 0.05);
+    t = std::clamp(t, keep, 1 - keep);
     return pa + d * t;
   };
   static const int perm[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};

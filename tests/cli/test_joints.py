@@ -17,6 +17,7 @@ from common import GMLRUN, ROOT, run, check, finish, skip_reason
 
 SHARED = os.path.join(os.path.dirname(ROOT), "shared", "artefacts")
 SCANS = [("mug.obj", "cm"), ("pig.stl", "mm")]
+FAR = ("non_manif_hole.ply", "m")  # 32 mm across, 1.6 m from the origin
 # Triangles of both halves Manifold (WASM, 4 GB) intersects in one process: the pig's pair, 6.5 M,
 # took 43 s; the mug's, 14.3 M, did not finish in 15 minutes.
 MANIFOLD_PAIR_TRIANGLES = 8000000
@@ -38,6 +39,27 @@ def stl_side_range(path, normal, point):
     return lo, hi
 
 
+def float32_closed(path):
+    """(degenerate facets, closed and oriented) of a binary STL welded on its float32 corners: a
+    facet with two corners on one float32 point is degenerate; closed and oriented when, without
+    those, every directed edge is used once and its reverse once."""
+    import numpy as np
+    with open(path, "rb") as f:
+        data = f.read()
+    n = struct.unpack_from("<I", data, 80)[0]
+    rec = np.frombuffer(data, dtype=np.dtype([("n", "<f4", 3), ("v", "<f4", (3, 3)), ("a", "<u2")]), count=n, offset=84)
+    corners = np.ascontiguousarray(rec["v"].reshape(-1, 3)) + np.float32(0)  # -0 welded to +0
+    _, ids = np.unique(corners.view(np.dtype((np.void, 12))).ravel(), return_inverse=True)
+    t = ids.reshape(-1, 3).astype(np.int64)
+    deg = (t[:, 0] == t[:, 1]) | (t[:, 1] == t[:, 2]) | (t[:, 0] == t[:, 2])
+    t = t[~deg]
+    m = int(ids.max()) + 1 if len(ids) else 1
+    e = np.concatenate([t[:, [0, 1]], t[:, [1, 2]], t[:, [2, 0]]])
+    fwd, back = e[:, 0] * m + e[:, 1], e[:, 1] * m + e[:, 0]
+    u, c = np.unique(fwd, return_counts=True)
+    return int(deg.sum()), bool(len(t) and (c == 1).all() and np.isin(back, u).all())
+
+
 def frame(d, name, units):
     out = os.path.join(d, name.split(".")[0])
     rc, so, se = run(["scripts/octet_truss.gml", os.path.join(SHARED, name), "-o", out, "-D", "units=" + units,
@@ -49,7 +71,7 @@ def frame(d, name, units):
 
 
 def main():
-    why_skip = next((skip_reason(n) for n, _ in SCANS if skip_reason(n)), None)
+    why_skip = next((skip_reason(n) for n, _ in SCANS + [FAR] if skip_reason(n)), None)
     if why_skip:
         print("skip: " + why_skip)
         sys.exit(77)
@@ -65,6 +87,27 @@ def main():
         mani = why is None and oracle.prove_manifold(check)
         if why:
             print("note: no Manifold oracle: %s" % why)
+        # A small scan lying 1.6 m from the origin (metres): float32 steps there are 1.2e-4 mm,
+        # and union vertices kept closer than that to each other collapsed in the STL into
+        # degenerate facets (46 in the base). Control: a box with one facet's corner moved by
+        # 1e-5 mm onto another at that distance, and an open box, are flagged.
+        ctl = os.path.join(d, "ctl")
+        os.makedirs(ctl)
+        bv, bf = oracle.box((0, 0, 1640), (10, 10, 1650))
+        good, opened, squashed = (os.path.join(ctl, x + ".stl") for x in ("good", "open", "squashed"))
+        oracle.write_stl(good, bv, bf)
+        oracle.write_stl(opened, bv, bf[:-1])
+        oracle.write_stl(squashed, list(bv) + [(bv[0][0], bv[0][1], bv[0][2] + 1e-5)], list(bf) + [[0, len(bv), 1]])
+        check(float32_closed(good) == (0, True) and not float32_closed(opened)[1] and float32_closed(squashed)[0] == 1,
+              "control: the float32 weld finds a box 1.64 m out closed, an open one not, a facet 1e-5 mm wide degenerate",
+              str((float32_closed(good), float32_closed(opened), float32_closed(squashed))))
+        r = frame(d, FAR[0], FAR[1])
+        if r:
+            for part in r[1]["parts"][:2]:
+                stl = part["file"] if os.path.isabs(part["file"]) else os.path.join(ROOT, part["file"])
+                deg, closed = float32_closed(stl)
+                check(deg == 0 and closed, "%s %s (4 mm cells, 1.6 m from the origin): no facet degenerate in float32, "
+                      "closed and oriented (%d degenerate of %d)" % (FAR[0], part["name"], deg, part["triangles"]))
         for name, units in SCANS:
             r = frame(d, name, units)
             if not r:
