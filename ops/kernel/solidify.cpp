@@ -8,6 +8,7 @@
 #include <string>
 
 #include "solidify_impl.h"
+#include "solidify_exact.h"
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -456,6 +457,7 @@ void Solidifier::joinTouchingEnds(std::vector<uint8_t>& dirty) {
 Mesh solidify(const Lines& segs, const SolidifyOptions& opt, SolidifyStats* stats) {
   if (opt.sides < 3 || opt.sides > 64)
     throw GeomError("solidify: sides must be between 3 and 64, got " + std::to_string(opt.sides));
+  if (opt.exactUnion) return solidifyExactUnion(segs, opt, stats);
   double pairs = 0;
   const LatticeGraph g = buildLatticeGraph(segs, opt.nodeTolerance, opt.maxWork, &pairs);
   SolidifyOptions o = opt;  // the graph's work counts against the limit too

@@ -19,6 +19,8 @@ struct SolidifyOptions {
   bool hullClusters = true;           // nodes joined across short struts are one hull, as before,
                                       // while the cluster holds at most 8 junctions; false: always
                                       // the union of the cluster's pieces (see solidify)
+  bool exactUnion = false;            // the whole graph as the exact union of its segments' frustums
+                                      // (convex_union.h; for small graphs): no nodes, no bounds needed
   double maxWork = 0;                 // > 0: stop with WorkLimitError once SolidifyStats::work passes
                                       // it (polled while working, for --max-steps)
 };
@@ -53,6 +55,8 @@ struct SolidifyStats {
   size_t unionClusters = 0;           // clusters of several nodes joined by the union of their pieces
                                       // (node hulls, struts), meshed on a grid (joint_union.h)
   size_t unionTriangles = 0;          // triangles of those unions
+  size_t exactContacts = 0;           // exactUnion: edges and vertices where frustums only touch
+                                      // (non-manifold; reported, not repaired)
   size_t hulls = 0;                   // convex hulls computed
   size_t hullsReused = 0;             // node hulls copied from an identical node (same strut layout)
   double work = 0;                    // inner steps in node offsets and hulls, ~ns each (for --max-steps)

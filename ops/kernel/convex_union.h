@@ -1,0 +1,58 @@
+// convex_union.h: the exact union of convex polytopes as one closed, oriented triangle mesh of its
+// boundary, by plane-based geometry: every plane is quantized to integers in a local frame, a
+// vertex is a triple of planes and every predicate (a vertex against a plane) is the sign of an
+// exact determinant, so the union's topology never depends on rounding. Used by solidify's exact
+// union mode (SolidifyOptions::exactUnion).
+#pragma once
+#include <cstddef>
+#include <vector>
+
+#include "geom.h"
+
+namespace gk {
+
+// A bounding plane: the polytope lies on the side n . (x - p) <= 0; n need not be unit. A plane
+// through a point that several polytopes share (a node) should be given that point as p: the
+// quantized plane then passes through the quantized point exactly; with strict set it passes a
+// few quantization units (~1e-8 of the extent) beyond it instead, so that p (a strut's end on its
+// axis) is strictly inside the polytope, never on the union's surface by a rounding.
+struct UnionPlane {
+  V3 n, p;
+  bool strict = false;
+};
+
+// A convex polytope: the points behind every plane; box must hold it.
+struct UnionPolytope {
+  std::vector<UnionPlane> planes;
+  Box box;
+};
+
+struct ConvexUnionStats {
+  size_t pieces = 0;               // polytopes with an interior (after quantization)
+  size_t planes = 0;               // distinct planes after snapping
+  size_t snapped = 0;              // input planes found equal (or opposite) to an earlier one
+  size_t polygons = 0;             // convex boundary polygons of the union
+  size_t vertices = 0;             // distinct vertices
+  size_t tJunctions = 0;           // vertices inserted on other polygons' edges
+  size_t boundaryEdges = 0;        // edges used once (0 when the union was computed right)
+  size_t nonManifoldEdges = 0;     // edges used by more than two triangles: pieces touching along an edge
+  size_t nonManifoldVertices = 0;  // vertices whose triangles form several fans: pieces touching at a point
+};
+
+// The frustum solidify's struts are: regular n-gons of radius ra about a and rb about b, in the
+// frame gk::perpendicularFrame((b - a) / |b - a|), corner k at angle 2 pi k / sides, and their
+// convex hull (caps through a and b, one plane per side). Empty (no planes) when a == b.
+UnionPolytope frustumPolytope(V3 a, V3 b, double ra, double rb, int sides);
+
+// The union of the polytopes. Planes whose unit normals agree within 1e-7 and whose points lie
+// within 1e-7 of the polytopes' extent of each other are taken as one plane (or one plane and its
+// opposite), so faces meant to be coplanar are. Faces shared by two polytopes facing the same way
+// are kept once, facing each other are removed. Returns a mesh whose vertices are the exact
+// vertices rounded to doubles (each distinct exact vertex once), its triangles oriented outward,
+// with no degenerate triangle and no T-junction; it is a closed 2-manifold unless polytopes touch
+// only along an edge or at a point (counted in stats: such contacts are reported, not repaired).
+// Returns true when the mesh is a closed 2-manifold. Throws GeomError when the polytopes' extent
+// is not finite or a polytope has more planes than it can handle (1 << 16).
+bool convexUnion(const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnionStats* stats = nullptr);
+
+}  // namespace gk

@@ -1,0 +1,73 @@
+// convex_union_detail.h: convex_union's plane-based geometry, shared by its two sources.
+// Planes a x + b y + c z <= d in integer units of a local frame, |a|, |b|, |c| <= 2^21 and
+// |d| < 3 * 2^21 * 2^31 < 2^54 (points within 2^31 units). A vertex, three planes, is the
+// homogeneous point (X, Y, Z, W) by Cramer's rule: |W| <= 6 * 2^63 < 2^66,
+// |X| <= 6 * 2^42 * 2^54 < 2^99. A vertex against a plane is the sign of a X + b Y + c Z - d W,
+// at most 3 * 2^21 * 2^99 + 2^54 * 2^66 < 2^123: exact in __int128.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "convex_union.h"
+
+namespace gk::cu {
+
+using i128 = __int128;
+
+constexpr double kNormalScale = double(1 << 21);  // a unit normal's components, times this
+constexpr double kHalf = double(1 << 30);         // the polytopes' box reaches this far (units)
+constexpr int64_t kM = int64_t(1) << 31;          // the box planes (starting polygons)
+
+struct IPlane {
+  int64_t a, b, c, d;
+};
+// Plane references: P[2k] and P[2k + 1] are one plane facing both ways (ref ^ 1 flips a plane);
+// refs 0..11 are the box planes, -x, +x, -y, +y, -z, +z <= kM.
+
+struct HV {
+  i128 X, Y, Z, W;  // W > 0
+};
+
+// A convex polygon on plane S (outward S's normal): the points of S behind every edge plane,
+// corner k between E[k - 1] and E[k], counter-clockwise seen from outside.
+struct Poly {
+  int S = 0;
+  std::vector<int> E;
+  int piece = 0;
+};
+
+struct Frame {
+  V3 origin;
+  double unit = 1;  // mm per integer unit
+};
+
+HV vertexOf(const std::vector<IPlane>& P, int s, int e1, int e2);
+
+inline int orient(const std::vector<IPlane>& P, const HV& v, int q) {
+  const IPlane& p = P[size_t(q)];
+  const i128 t = i128(p.a) * v.X + i128(p.b) * v.Y + i128(p.c) * v.Z - i128(p.d) * v.W;
+  return (t > 0) - (t < 0);
+}
+
+// The square of the box planes on plane s, the two axes its normal leans on least.
+inline Poly boxQuad(const std::vector<IPlane>& P, int s) {
+  const IPlane& p = P[size_t(s)];
+  const int64_t n[3] = {p.a, p.b, p.c};
+  int k = 0;
+  for (int t = 1; t < 3; t++)
+    if ((n[t] < 0 ? -n[t] : n[t]) > (n[k] < 0 ? -n[k] : n[k])) k = t;
+  const int i = (k + 1) % 3, j = (k + 2) % 3;
+  Poly q;
+  q.S = s;
+  q.E = {4 * i + 2, 4 * j + 2, 4 * i, 4 * j};
+  if (n[k] < 0) std::swap(q.E[1], q.E[3]);
+  return q;
+}
+
+// The polygons' mesh: their corners merged where equal, every vertex on another polygon's edge
+// inserted there, each polygon triangulated; then its edges and fans counted into st. True when
+// the mesh is a closed 2-manifold.
+bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vector<Poly>& polys, Mesh& out,
+                  ConvexUnionStats& st);
+
+}  // namespace gk::cu

@@ -1,0 +1,221 @@
+// convex_union_mesh.cpp: convex_union's polygons as one triangle mesh: equal corners merged by
+// exact tests, T-junctions split, each polygon triangulated by ear clipping that never clips a
+// point that is not a corner of what is left and never leaves what is left flat.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <unordered_map>
+
+#include "convex_union_detail.h"
+
+namespace gk::cu {
+
+namespace {
+
+struct Inst {
+  HV v;
+  long double x, y, z;  // the vertex, approximately (units)
+  int pl[3];            // the planes that define it
+};
+
+Inst makeInst(const std::vector<IPlane>& P, int s, int e1, int e2) {
+  Inst in;
+  in.v = vertexOf(P, s, e1, e2);
+  const long double w = (long double)in.v.W;
+  in.x = (long double)in.v.X / w;
+  in.y = (long double)in.v.Y / w;
+  in.z = (long double)in.v.Z / w;
+  in.pl[0] = s, in.pl[1] = e1, in.pl[2] = e2;
+  return in;
+}
+
+bool onPlane(const std::vector<IPlane>& P, const HV& v, int q) { return orient(P, v, q) == 0; }
+
+bool same(const std::vector<IPlane>& P, const Inst& a, const Inst& b) {
+  return onPlane(P, a.v, b.pl[0]) && onPlane(P, a.v, b.pl[1]) && onPlane(P, a.v, b.pl[2]);
+}
+
+int64_t cellKey(int64_t x, int64_t y, int64_t z) {
+  return int64_t((uint64_t(x) * 2000003u + uint64_t(y)) * 2000003u + uint64_t(z));
+}
+
+using Labels = std::array<int, 2>;  // the edge lines (polygon edge indices) a boundary point lies on
+
+bool has(const Labels& l, int e) { return e >= 0 && (l[0] == e || l[1] == e); }
+
+// Triangulates the convex polygon whose boundary points are ids (in order, labelled by the edge
+// lines they lie on): three points are collinear exactly when they share a line.
+bool earClip(std::vector<uint32_t> ids, std::vector<Labels> lab, std::vector<std::array<uint32_t, 3>>& tris) {
+  auto share3 = [&](size_t a, size_t b, size_t c) {
+    for (int e : lab[a])
+      if (e >= 0 && has(lab[b], e) && has(lab[c], e)) return true;
+    return false;
+  };
+  auto restFlat = [&](size_t skip) {
+    const size_t n = ids.size(), r0 = (skip + 1) % n;
+    for (int e : lab[r0]) {
+      if (e < 0) continue;
+      bool all = true;
+      for (size_t j = 0; j < n && all; j++)
+        if (j != skip && !has(lab[j], e)) all = false;
+      if (all) return true;
+    }
+    return false;
+  };
+  size_t start = 0;
+  while (ids.size() > 3) {
+    const size_t n = ids.size();
+    bool found = false;
+    for (size_t t = 0; t < n && !found; t++) {
+      const size_t i = (start + t) % n, prev = (i + n - 1) % n, next = (i + 1) % n;
+      if (share3(prev, i, next) || restFlat(i)) continue;
+      tris.push_back({ids[prev], ids[i], ids[next]});
+      ids.erase(ids.begin() + long(i));
+      lab.erase(lab.begin() + long(i));
+      start = i % ids.size();
+      found = true;
+    }
+    if (!found) return false;
+  }
+  if (ids.size() == 3 && !share3(0, 1, 2)) tris.push_back({ids[0], ids[1], ids[2]});
+  return ids.size() == 3;
+}
+
+}  // namespace
+
+bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vector<Poly>& polys, Mesh& out,
+                  ConvexUnionStats& st) {
+  // Corners, merged where equal (a hash of their approximations, confirmed exactly).
+  std::vector<Inst> inst;
+  std::vector<size_t> first(polys.size() + 1, 0);
+  for (size_t p = 0; p < polys.size(); p++) {
+    const Poly& g = polys[p];
+    const size_t n = g.E.size();
+    first[p] = inst.size();
+    for (size_t k = 0; k < n; k++) inst.push_back(makeInst(P, g.S, g.E[(k + n - 1) % n], g.E[k]));
+  }
+  first[polys.size()] = inst.size();
+  const long double tol = 1e-3L;
+  std::unordered_map<int64_t, std::vector<uint32_t>> cells;
+  std::vector<uint32_t> id(inst.size()), rep;
+  for (size_t i = 0; i < inst.size(); i++) {
+    const Inst& a = inst[i];
+    uint32_t found = 0xFFFFFFFFu;
+    const int64_t x0 = int64_t(std::floor(a.x - tol)), x1 = int64_t(std::floor(a.x + tol));
+    const int64_t y0 = int64_t(std::floor(a.y - tol)), y1 = int64_t(std::floor(a.y + tol));
+    const int64_t z0 = int64_t(std::floor(a.z - tol)), z1 = int64_t(std::floor(a.z + tol));
+    for (int64_t x = x0; x <= x1 && found == 0xFFFFFFFFu; x++)
+      for (int64_t y = y0; y <= y1 && found == 0xFFFFFFFFu; y++)
+        for (int64_t z = z0; z <= z1 && found == 0xFFFFFFFFu; z++) {
+          auto it = cells.find(cellKey(x, y, z));
+          if (it == cells.end()) continue;
+          for (uint32_t r : it->second)
+            if (same(P, a, inst[rep[r]])) {
+              found = r;
+              break;
+            }
+        }
+    if (found == 0xFFFFFFFFu) {
+      found = uint32_t(rep.size());
+      rep.push_back(uint32_t(i));
+      cells[cellKey(int64_t(std::floor(a.x)), int64_t(std::floor(a.y)), int64_t(std::floor(a.z)))].push_back(found);
+    }
+    id[i] = found;
+  }
+  st.vertices = rep.size();
+  // The vertices by x, for the T-junction search.
+  std::vector<uint32_t> byX(rep.size());
+  for (uint32_t r = 0; r < rep.size(); r++) byX[r] = r;
+  std::sort(byX.begin(), byX.end(), [&](uint32_t a, uint32_t b) { return inst[rep[a]].x < inst[rep[b]].x; });
+  std::vector<long double> xs(rep.size());
+  for (size_t k = 0; k < byX.size(); k++) xs[k] = inst[rep[byX[k]]].x;
+  const uint32_t base = uint32_t(out.V.size());
+  for (uint32_t r : rep) {
+    const Inst& a = inst[r];
+    out.V.push_back(V3{double(fr.origin.x + a.x * fr.unit), double(fr.origin.y + a.y * fr.unit),
+                       double(fr.origin.z + a.z * fr.unit)});
+  }
+  const size_t f0 = out.F.size();
+  std::vector<uint32_t> ids;
+  std::vector<Labels> lab;
+  std::vector<std::pair<long double, uint32_t>> onEdge;
+  std::vector<std::array<uint32_t, 3>> tris;
+  size_t failed = 0;
+  for (size_t p = 0; p < polys.size(); p++) {
+    const Poly& g = polys[p];
+    const int n = int(g.E.size());
+    ids.clear();
+    lab.clear();
+    for (int k = 0; k < n; k++) {
+      const Inst& u = inst[first[p] + size_t(k)];
+      const Inst& v = inst[first[p] + size_t((k + 1) % n)];
+      ids.push_back(id[first[p] + size_t(k)]);
+      lab.push_back({(k + n - 1) % n, k});
+      // Vertices strictly inside edge k: on its line, strictly behind its neighbours' planes.
+      const int e = g.E[size_t(k)], ep = g.E[size_t((k + n - 1) % n)], en = g.E[size_t((k + 1) % n)];
+      const long double lx = std::min(u.x, v.x) - tol, hx = std::max(u.x, v.x) + tol;
+      const long double ly = std::min(u.y, v.y) - tol, hy = std::max(u.y, v.y) + tol;
+      const long double lz = std::min(u.z, v.z) - tol, hz = std::max(u.z, v.z) + tol;
+      onEdge.clear();
+      for (size_t q = size_t(std::lower_bound(xs.begin(), xs.end(), lx) - xs.begin()); q < xs.size() && xs[q] <= hx;
+           q++) {
+        const uint32_t w = byX[q];
+        const Inst& c = inst[rep[w]];
+        if (c.y < ly || c.y > hy || c.z < lz || c.z > hz) continue;
+        if (w == ids.back() || w == id[first[p] + size_t((k + 1) % n)]) continue;
+        if (!onPlane(P, c.v, g.S) || !onPlane(P, c.v, e) || orient(P, c.v, ep) >= 0 || orient(P, c.v, en) >= 0)
+          continue;
+        const long double t = (c.x - u.x) * (v.x - u.x) + (c.y - u.y) * (v.y - u.y) + (c.z - u.z) * (v.z - u.z);
+        onEdge.push_back({t, w});
+      }
+      std::sort(onEdge.begin(), onEdge.end());
+      for (const auto& [t, w] : onEdge) {
+        ids.push_back(w);
+        lab.push_back({k, -1});
+      }
+      st.tJunctions += onEdge.size();
+    }
+    tris.clear();
+    if (!earClip(ids, lab, tris)) failed++;
+    for (const auto& t : tris) out.F.push_back({base + t[0], base + t[1], base + t[2]});
+  }
+  // Edges and fans.
+  std::unordered_map<uint64_t, uint32_t> edges;
+  edges.reserve(3 * (out.F.size() - f0));
+  for (size_t f = f0; f < out.F.size(); f++)
+    for (int k = 0; k < 3; k++) {
+      const uint32_t a = out.F[f][size_t(k)], b = out.F[f][size_t((k + 1) % 3)];
+      edges[uint64_t(std::min(a, b)) << 32 | std::max(a, b)]++;
+    }
+  for (const auto& [e, c] : edges) {
+    st.boundaryEdges += c == 1;
+    st.nonManifoldEdges += c > 2;
+  }
+  std::vector<std::array<uint32_t, 3>> link;  // (vertex, next, prev) around each triangle corner
+  link.reserve(3 * (out.F.size() - f0));
+  for (size_t f = f0; f < out.F.size(); f++)
+    for (int k = 0; k < 3; k++)
+      link.push_back({out.F[f][size_t(k)], out.F[f][size_t((k + 1) % 3)], out.F[f][size_t((k + 2) % 3)]});
+  std::sort(link.begin(), link.end());
+  for (size_t i = 0; i < link.size();) {
+    size_t j = i;
+    while (j < link.size() && link[j][0] == link[i][0]) j++;
+    // One fan: following next -> prev from the first corner comes back after all j - i corners.
+    size_t steps = 0;
+    uint32_t at = link[i][1];
+    const uint32_t stop = at;
+    do {
+      auto it =
+          std::lower_bound(link.begin() + long(i), link.begin() + long(j), std::array<uint32_t, 3>{link[i][0], at, 0});
+      if (it == link.begin() + long(j) || (*it)[1] != at) break;
+      at = (*it)[2];
+      steps++;
+    } while (at != stop && steps <= j - i);
+    st.nonManifoldVertices += !(at == stop && steps == j - i);
+    i = j;
+  }
+  if (failed) st.boundaryEdges += failed;  // an untriangulated polygon leaves a hole
+  return st.boundaryEdges == 0 && st.nonManifoldEdges == 0 && st.nonManifoldVertices == 0;
+}
+
+}  // namespace gk::cu
