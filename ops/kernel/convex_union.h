@@ -34,6 +34,7 @@ struct ConvexUnionStats {
   size_t polygons = 0;             // convex boundary polygons of the union
   size_t vertices = 0;             // distinct vertices
   size_t tJunctions = 0;           // vertices inserted on other polygons' edges
+  size_t welded = 0;               // vertices merged with one that rounds to within 1e-3 quantization units
   size_t boundaryEdges = 0;        // edges used once (0 when the union was computed right)
   size_t nonManifoldEdges = 0;     // edges used by more than two triangles: pieces touching along an edge
   size_t nonManifoldVertices = 0;  // vertices whose triangles form several fans: pieces touching at a point

@@ -81,6 +81,82 @@ bool earClip(std::vector<uint32_t> ids, std::vector<Labels> lab, std::vector<std
   return ids.size() == 3;
 }
 
+// Welds the vertices from base on that lie within tau of each other (quantization leaves features
+// a few units wide where four planes that meet at a point in the input no longer do, and
+// distinct exact vertices may round to one double): each cluster becomes its first vertex, the
+// triangles from f0 that lose a corner go, and so do pairs of triangles on the same corners facing
+// opposite ways. Returns the vertices welded.
+size_t weld(Mesh& m, uint32_t base, size_t f0, double tau) {
+  const uint32_t nv = uint32_t(m.V.size()) - base;
+  std::vector<uint32_t> up(nv);
+  for (uint32_t i = 0; i < nv; i++) up[i] = i;
+  auto find = [&](uint32_t a) {
+    while (up[a] != a) a = up[a] = up[up[a]];
+    return a;
+  };
+  std::unordered_map<int64_t, std::vector<uint32_t>> cells;
+  auto cell = [&](double x) { return int64_t(std::floor(x / tau)); };
+  size_t welded = 0;
+  for (uint32_t i = 0; i < nv; i++) {
+    const V3& p = m.V[base + i];
+    const int64_t cx = cell(p.x), cy = cell(p.y), cz = cell(p.z);
+    for (int64_t x = cx - 1; x <= cx + 1; x++)
+      for (int64_t y = cy - 1; y <= cy + 1; y++)
+        for (int64_t z = cz - 1; z <= cz + 1; z++) {
+          auto it = cells.find(cellKey(x, y, z));
+          if (it == cells.end()) continue;
+          for (uint32_t j : it->second)
+            if (norm(m.V[base + j] - p) <= tau && find(i) != find(j)) {
+              const uint32_t a = find(i), b = find(j);
+              up[std::max(a, b)] = std::min(a, b);
+              welded++;
+            }
+        }
+    cells[cellKey(cx, cy, cz)].push_back(i);
+  }
+  if (!welded) return 0;
+  std::vector<std::array<uint32_t, 3>> F(m.F.begin() + long(f0), m.F.end());
+  m.F.resize(f0);
+  std::vector<std::pair<std::array<uint32_t, 3>, size_t>> keyed;  // sorted corners, triangle
+  std::vector<std::array<uint32_t, 3>> kept;
+  for (auto t : F) {
+    for (auto& c : t) c = base + find(c - base);
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
+    std::array<uint32_t, 3> k = t;
+    std::sort(k.begin(), k.end());
+    keyed.push_back({k, kept.size()});
+    kept.push_back(t);
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<char> drop(kept.size(), 0);
+  auto parity = [](const std::array<uint32_t, 3>& t) {  // the rotation that starts at the least corner
+    const int m0 = t[0] < t[1] ? (t[0] < t[2] ? 0 : 2) : (t[1] < t[2] ? 1 : 2);
+    return t[size_t((m0 + 1) % 3)] < t[size_t((m0 + 2) % 3)];
+  };
+  for (size_t i = 0; i + 1 < keyed.size(); i++)
+    if (keyed[i].first == keyed[i + 1].first) {
+      const size_t a = keyed[i].second, b = keyed[i + 1].second;
+      if (!drop[a] && !drop[b] && parity(kept[a]) != parity(kept[b])) drop[a] = drop[b] = 1, i++;
+    }
+  for (size_t i = 0; i < kept.size(); i++)
+    if (!drop[i]) m.F.push_back(kept[i]);
+  // The vertices left: those still used, in order.
+  std::vector<uint32_t> to(nv, 0xFFFFFFFFu);
+  for (size_t f = f0; f < m.F.size(); f++)
+    for (uint32_t c : m.F[f]) to[c - base] = 0;
+  uint32_t n = 0;
+  for (uint32_t i = 0; i < nv; i++)
+    if (to[i] == 0) {
+      to[i] = n;
+      m.V[base + n] = m.V[base + i];
+      n++;
+    }
+  m.V.resize(base + n);
+  for (size_t f = f0; f < m.F.size(); f++)
+    for (uint32_t& c : m.F[f]) c = base + to[c - base];
+  return welded;
+}
+
 }  // namespace
 
 bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vector<Poly>& polys, Mesh& out,
@@ -179,6 +255,7 @@ bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vect
     if (!earClip(ids, lab, tris)) failed++;
     for (const auto& t : tris) out.F.push_back({base + t[0], base + t[1], base + t[2]});
   }
+  st.welded = weld(out, base, f0, 1e-3 * fr.unit);
   // Edges and fans.
   std::unordered_map<uint64_t, uint32_t> edges;
   edges.reserve(3 * (out.F.size() - f0));

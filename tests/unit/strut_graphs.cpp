@@ -169,14 +169,19 @@ gk::Lines randomGraph(uint64_t seed, std::string* kind) {
     b.segs.push_back({b.nodes[0], b.nodes[0] + d0 * L0, r0, b.perEnd ? radius(r) : r0});
     V3 u, v;
     gk::perpendicularFrame(d0, u, v);
-    const double a = r.uniform(0, 2 * std::numbers::pi), gap = (r0 + r1) * r.uniform(0.3, 1.0);
+    const double a = r.uniform(0, 2 * std::numbers::pi), f = r.uniform(0.3, 1.0);
     const V3 side = u * std::cos(a) + v * std::sin(a);
-    const V3 c = b.nodes[0] + d0 * (L0 * r.uniform(0.2, 0.8)) + side * gap;
+    const double t0 = r.uniform(0.2, 0.8);
     std::vector<V3> used = {d0, -d0, side, -side};  // not parallel to the first, nor towards its axis
     V3 d1;
     if (!pickDir(r, used, d1)) d1 = cross(d0, side);
-    const double h0 = r1 * r.uniform(1, 3), h1 = r1 * r.uniform(1, 3);
-    b.segs.push_back({c - d1 * h0, c + d1 * h1, r1, b.perEnd ? radius(r) : r1});
+    const double h0 = r1 * r.uniform(1, 3), h1 = r1 * r.uniform(1, 3), rb1 = b.perEnd ? radius(r) : r1;
+    // The axes pass within 0.24..0.8 of the sum of the (tapered) radii where they pass: their
+    // polygons (inradius r cos(pi / sides) >= 0.92 r at 8 sides) overlap there.
+    const double t1 = h0 / (h0 + h1);
+    const double gap = f * 0.8 * (r0 + t0 * (b.segs[0].rb - r0) + r1 + t1 * (rb1 - r1));
+    const V3 c = b.nodes[0] + d0 * (L0 * t0) + side * gap;
+    b.segs.push_back({c - d1 * h0, c + d1 * h1, r1, rb1});
   } else {  // chain: collinear struts end to end, tapering, some short
     const V3 d = randomDir(r);
     V3 p = b.nodes[0];
