@@ -189,10 +189,10 @@ bool convexUnion(const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnio
     q.c = std::llround(n.z * kNormalScale);
     const V3 l = (p - fr.origin) / fr.unit;
     const int64_t px = std::llround(l.x), py = std::llround(l.y), pz = std::llround(l.z);
-    const int64_t lim = int64_t(1) << 31;
+    const int64_t lim = (int64_t(1) << 26) + 1024;
     if (std::llabs(px) > lim || std::llabs(py) > lim || std::llabs(pz) > lim)
       throw GeomError("convexUnion: a plane's point lies outside its polytopes' box");
-    q.d = q.a * px + q.b * py + q.c * pz;          // |d| < 2^54 (see convex_union_detail.h)
+    q.d = q.a * px + q.b * py + q.c * pz;          // |d| < 2^52 (see convex_union_detail.h)
     if (strict) q.d += 4 * int64_t(kNormalScale);  // ~4 units out
     const int ref = addPlane(q);
     canon.push_back({n, p, ref});

@@ -35,6 +35,7 @@ struct ConvexUnionStats {
   size_t vertices = 0;             // distinct vertices
   size_t tJunctions = 0;           // vertices inserted on other polygons' edges
   size_t welded = 0;               // vertices merged with one that rounds to within 1e-3 quantization units
+  size_t voids = 0;                // cavities of the union (inward shells), filled: their shells dropped
   size_t boundaryEdges = 0;        // edges used once (0 when the union was computed right)
   size_t nonManifoldEdges = 0;     // edges used by more than two triangles: pieces touching along an edge
   size_t nonManifoldVertices = 0;  // vertices whose triangles form several fans: pieces touching at a point
@@ -52,8 +53,8 @@ UnionPolytope frustumPolytope(V3 a, V3 b, double ra, double rb, int sides);
 // vertices rounded to doubles (each distinct exact vertex once), its triangles oriented outward,
 // with no degenerate triangle and no T-junction; it is a closed 2-manifold unless polytopes touch
 // only along an edge or at a point (counted in stats: such contacts are reported, not repaired).
-// Returns true when the mesh is a closed 2-manifold. Throws GeomError when the polytopes' extent
-// is not finite or a polytope has more planes than it can handle (1 << 16).
+// Cavities (closed inward shells) are filled. Returns true when the mesh is a closed 2-manifold. Throws GeomError when
+// the polytopes' extent is not finite or a polytope has more planes than it can handle (1 << 16).
 bool convexUnion(const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnionStats* stats = nullptr);
 
 }  // namespace gk

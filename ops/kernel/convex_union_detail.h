@@ -1,9 +1,9 @@
 // convex_union_detail.h: convex_union's plane-based geometry, shared by its two sources.
-// Planes a x + b y + c z <= d in integer units of a local frame, |a|, |b|, |c| <= 2^21 and
-// |d| < 3 * 2^21 * 2^31 < 2^54 (points within 2^31 units). A vertex, three planes, is the
-// homogeneous point (X, Y, Z, W) by Cramer's rule: |W| <= 6 * 2^63 < 2^66,
-// |X| <= 6 * 2^42 * 2^54 < 2^99. A vertex against a plane is the sign of a X + b Y + c Z - d W,
-// at most 3 * 2^21 * 2^99 + 2^54 * 2^66 < 2^123: exact in __int128.
+// Planes a x + b y + c z <= d in integer units of a local frame, |a|, |b|, |c| <= 2^23 and
+// |d| <= 3 * 2^23 * (2^26 + 2^10) < 2^52 (points within 2^26 units). A vertex, three planes, is
+// the homogeneous point (X, Y, Z, W) by Cramer's rule: |W| <= 6 * 2^69 < 2^72,
+// |X| <= 6 * 2^46 * 2^52 < 2^101. A vertex against a plane is the sign of a X + b Y + c Z - d W,
+// at most 3 * 2^23 * 2^101 + 2^52 * 2^72 < 2^126: exact in __int128.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -14,9 +14,9 @@ namespace gk::cu {
 
 using i128 = __int128;
 
-constexpr double kNormalScale = double(1 << 21);  // a unit normal's components, times this
-constexpr double kHalf = double(1 << 30);         // the polytopes' box reaches this far (units)
-constexpr int64_t kM = int64_t(1) << 31;          // the box planes (starting polygons)
+constexpr double kNormalScale = double(1 << 23);  // a unit normal's components, times this
+constexpr double kHalf = double(1 << 26);         // the polytopes' box reaches this far (units)
+constexpr int64_t kM = int64_t(1) << 27;          // the box planes (starting polygons)
 
 struct IPlane {
   int64_t a, b, c, d;

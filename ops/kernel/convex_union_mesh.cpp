@@ -81,6 +81,25 @@ bool earClip(std::vector<uint32_t> ids, std::vector<Labels> lab, std::vector<std
   return ids.size() == 3;
 }
 
+// Drops the vertices from base on that no triangle from f0 uses, keeping their order.
+void compact(Mesh& m, uint32_t base, size_t f0) {
+  const uint32_t nv = uint32_t(m.V.size()) - base;
+  // The vertices left: those still used, in order.
+  std::vector<uint32_t> to(nv, 0xFFFFFFFFu);
+  for (size_t f = f0; f < m.F.size(); f++)
+    for (uint32_t c : m.F[f]) to[c - base] = 0;
+  uint32_t n = 0;
+  for (uint32_t i = 0; i < nv; i++)
+    if (to[i] == 0) {
+      to[i] = n;
+      m.V[base + n] = m.V[base + i];
+      n++;
+    }
+  m.V.resize(base + n);
+  for (size_t f = f0; f < m.F.size(); f++)
+    for (uint32_t& c : m.F[f]) c = base + to[c - base];
+}
+
 // Welds the vertices from base on that lie within tau of each other (quantization leaves features
 // a few units wide where four planes that meet at a point in the input no longer do, and
 // distinct exact vertices may round to one double): each cluster becomes its first vertex, the
@@ -140,21 +159,41 @@ size_t weld(Mesh& m, uint32_t base, size_t f0, double tau) {
     }
   for (size_t i = 0; i < kept.size(); i++)
     if (!drop[i]) m.F.push_back(kept[i]);
-  // The vertices left: those still used, in order.
-  std::vector<uint32_t> to(nv, 0xFFFFFFFFu);
-  for (size_t f = f0; f < m.F.size(); f++)
-    for (uint32_t c : m.F[f]) to[c - base] = 0;
-  uint32_t n = 0;
-  for (uint32_t i = 0; i < nv; i++)
-    if (to[i] == 0) {
-      to[i] = n;
-      m.V[base + n] = m.V[base + i];
-      n++;
-    }
-  m.V.resize(base + n);
-  for (size_t f = f0; f < m.F.size(); f++)
-    for (uint32_t& c : m.F[f]) c = base + to[c - base];
+  compact(m, base, f0);
   return welded;
+}
+
+// Drops the closed shells (triangles from f0 joined through vertices) whose signed volume is not
+// positive, cavities of the union, while an outward shell remains. Returns the shells dropped.
+size_t fillVoids(Mesh& m, uint32_t base, size_t f0) {
+  const uint32_t nv = uint32_t(m.V.size()) - base;
+  std::vector<uint32_t> up(nv);
+  for (uint32_t i = 0; i < nv; i++) up[i] = i;
+  auto find = [&](uint32_t a) {
+    while (up[a] != a) a = up[a] = up[up[a]];
+    return a;
+  };
+  for (size_t f = f0; f < m.F.size(); f++)
+    for (int k = 1; k < 3; k++) {
+      const uint32_t a = find(m.F[f][0] - base), b = find(m.F[f][size_t(k)] - base);
+      if (a != b) up[std::max(a, b)] = std::min(a, b);
+    }
+  if (nv == 0) return 0;
+  const V3 o = m.V[base];
+  std::unordered_map<uint32_t, double> vol;
+  for (size_t f = f0; f < m.F.size(); f++) {
+    const V3 a = m.V[m.F[f][0]] - o, b = m.V[m.F[f][1]] - o, c = m.V[m.F[f][2]] - o;
+    vol[find(m.F[f][0] - base)] += dot(a, cross(b, c));
+  }
+  size_t voids = 0, outward = 0;
+  for (const auto& [s, v] : vol) (v > 0 ? outward : voids)++;
+  if (!voids || !outward) return 0;
+  size_t w = f0;
+  for (size_t f = f0; f < m.F.size(); f++)
+    if (vol[find(m.F[f][0] - base)] > 0) m.F[w++] = m.F[f];
+  m.F.resize(w);
+  compact(m, base, f0);
+  return voids;
 }
 
 }  // namespace
@@ -256,6 +295,7 @@ bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vect
     for (const auto& t : tris) out.F.push_back({base + t[0], base + t[1], base + t[2]});
   }
   st.welded = weld(out, base, f0, 1e-3 * fr.unit);
+  st.voids = fillVoids(out, base, f0);
   // Edges and fans.
   std::unordered_map<uint64_t, uint32_t> edges;
   edges.reserve(3 * (out.F.size() - f0));
