@@ -45,7 +45,11 @@ bool has(const Labels& l, int e) { return e >= 0 && (l[0] == e || l[1] == e); }
 
 // Triangulates the convex polygon whose boundary points are ids (in order, labelled by the edge
 // lines they lie on): three points are collinear exactly when they share a line.
-bool earClip(std::vector<uint32_t> ids, std::vector<Labels> lab, std::vector<std::array<uint32_t, 3>>& tris) {
+// Of the ears it may clip, it clips the one with the shortest chord first, so that a short edge
+// goes into a small triangle: a long sliver over a short edge has its plane poorly kept once its
+// corners are rounded to doubles (pos, the rounded vertices).
+bool earClip(std::vector<uint32_t> ids, std::vector<Labels> lab, const V3* pos,
+             std::vector<std::array<uint32_t, 3>>& tris) {
   auto share3 = [&](size_t a, size_t b, size_t c) {
     for (int e : lab[a])
       if (e >= 0 && has(lab[b], e) && has(lab[c], e)) return true;
@@ -62,20 +66,23 @@ bool earClip(std::vector<uint32_t> ids, std::vector<Labels> lab, std::vector<std
     }
     return false;
   };
-  size_t start = 0;
   while (ids.size() > 3) {
     const size_t n = ids.size();
-    bool found = false;
-    for (size_t t = 0; t < n && !found; t++) {
-      const size_t i = (start + t) % n, prev = (i + n - 1) % n, next = (i + 1) % n;
-      if (share3(prev, i, next) || restFlat(i)) continue;
-      tris.push_back({ids[prev], ids[i], ids[next]});
-      ids.erase(ids.begin() + long(i));
-      lab.erase(lab.begin() + long(i));
-      start = i % ids.size();
-      found = true;
+    size_t best = n;
+    double bestLen = INFINITY;
+    for (size_t i = 0; i < n; i++) {
+      const size_t prev = (i + n - 1) % n, next = (i + 1) % n;
+      const V3 c = pos[ids[next]] - pos[ids[prev]];
+      const double len = dot(c, c);
+      if (len >= bestLen || share3(prev, i, next) || restFlat(i)) continue;
+      best = i;
+      bestLen = len;
     }
-    if (!found) return false;
+    if (best == n) return false;
+    const size_t i = best;
+    tris.push_back({ids[(i + n - 1) % n], ids[i], ids[(i + 1) % n]});
+    ids.erase(ids.begin() + long(i));
+    lab.erase(lab.begin() + long(i));
   }
   if (ids.size() == 3 && !share3(0, 1, 2)) tris.push_back({ids[0], ids[1], ids[2]});
   return ids.size() == 3;
@@ -291,7 +298,7 @@ bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vect
       st.tJunctions += onEdge.size();
     }
     tris.clear();
-    if (!earClip(ids, lab, tris)) failed++;
+    if (!earClip(ids, lab, out.V.data() + base, tris)) failed++;
     for (const auto& t : tris) out.F.push_back({base + t[0], base + t[1], base + t[2]});
   }
   st.welded = weld(out, base, f0, 1e-3 * fr.unit);
