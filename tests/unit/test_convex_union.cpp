@@ -1,0 +1,179 @@
+// test_convex_union.cpp: the exact union of convex polytopes (convex_union.h) and solidify's
+// exact union mode on hand cases: boxes sharing coplanar faces (both ways), collinear frustums end
+// to end, 26 struts at a node, struts at 10 degrees, a stub of length 0, pieces touching only
+// along an edge. Each is checked by topology, the exact self-intersection check and its volume
+// against a closed form, the ray union and (when node and manifold-3d are there) Manifold.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "convex_union.h"
+#include "solid_check.h"
+#include "solidify.h"
+
+using gk::V3;
+using namespace solidcheck;
+
+namespace {
+
+gk::UnionPolytope box(V3 lo, V3 hi) {
+  gk::UnionPolytope u;
+  for (int k = 0; k < 3; k++) {
+    V3 n{0, 0, 0};
+    n[k] = 1;
+    u.planes.push_back({n, hi, false});
+    u.planes.push_back({-n, lo, false});
+  }
+  u.box.add(lo);
+  u.box.add(hi);
+  return u;
+}
+
+// A closed, oriented, one-shell 2-manifold without degenerate or intersecting triangles.
+void checkSolid(const gk::Mesh& m) {
+  const Topology t = topology(m);
+  CHECK(t.closed());
+  CHECK(t.manifold());
+  CHECK(t.oriented());
+  CHECK(t.shells == 1);
+  const Intersections x = selfIntersections(m);
+  CHECK(x.degenerate == 0);
+  CHECK(x.pairs == 0);
+}
+
+// The volume of a regular n-gon frustum of radii ra, rb and length L.
+double frustumVolume(double ra, double rb, double L, int n) {
+  const double k = 0.5 * n * std::sin(2 * std::numbers::pi / n), A = k * ra * ra, B = k * rb * rb;
+  return L / 3 * (A + B + std::sqrt(A * B));
+}
+
+gk::Mesh exact(const gk::Lines& g, gk::SolidifyStats* st = nullptr) {
+  gk::SolidifyOptions o;
+  o.exactUnion = true;
+  return gk::solidify(g, o, st);
+}
+
+// Every surface point within the radius of an axis (up to the planes' quantization), every axis
+// point inside, the volume within rel of the ray union at a fine pitch.
+void checkStruts(const gk::Lines& g, double rel) {
+  const gk::Mesh m = exact(g);
+  checkSolid(m);
+  const Reach r = surfaceReach(m, g, nullptr, 1e-4);
+  CHECK(r.sampleWorst <= 1 + 1e-4);
+  CHECK(axisPointsOutside(m, g) == 0);
+  double rmin = INFINITY;
+  for (const gk::Seg& s : g) rmin = std::min({rmin, s.ra, s.rb});
+  const double ray = rayUnionVolume(g, 8, rmin / 20);
+  CHECK(std::fabs(topology(m).volume - ray) <= rel * ray);
+}
+
+gk::Lines star26(double L, double r) {
+  gk::Lines g;
+  for (int x = -1; x <= 1; x++)
+    for (int y = -1; y <= 1; y++)
+      for (int z = -1; z <= 1; z++)
+        if (x || y || z) g.push_back({{0, 0, 0}, normalized(V3{double(x), double(y), double(z)}) * L, r, r});
+  return g;
+}
+
+}  // namespace
+
+TEST_CASE("convex union: crossing boxes sharing coplanar faces, boxes face to face, boxes on an edge") {
+  REQUIRE(selfTest() == "");
+  gk::ConvexUnionStats st;
+  {  // a cross: both boxes share their z faces (same way: kept once)
+    gk::Mesh m;
+    CHECK(gk::convexUnion({box({0, 0, 0}, {2, 1, 1}), box({0.5, -0.5, 0}, {1.5, 1.5, 1})}, m, &st));
+    checkSolid(m);
+    CHECK(topology(m).volume == doctest::Approx(3).epsilon(1e-7));
+    CHECK(st.pieces == 2);
+  }
+  {  // face to face (opposite: both removed): one 2 x 1 x 1 box, every vertex on its boundary
+    gk::Mesh m;
+    CHECK(gk::convexUnion({box({0, 0, 0}, {1, 1, 1}), box({1, 0, 0}, {2, 1, 1})}, m, &st));
+    checkSolid(m);
+    CHECK(topology(m).volume == doctest::Approx(2).epsilon(1e-7));
+    const double q = 1e-7;  // the planes' quantization, ~1e-8 of the extent
+    for (const V3& p : m.V) {
+      const bool onFace = std::fabs(p.x) < q || std::fabs(p.x - 2) < q || std::fabs(p.y) < q ||
+                          std::fabs(p.y - 1) < q || std::fabs(p.z) < q || std::fabs(p.z - 1) < q;
+      CHECK(onFace);
+    }
+    for (const auto& f : m.F) {  // the shared face is gone: no triangle on it
+      const bool inside =
+          std::fabs(m.V[f[0]].x - 1) < q && std::fabs(m.V[f[1]].x - 1) < q && std::fabs(m.V[f[2]].x - 1) < q;
+      CHECK_FALSE(inside);
+    }
+  }
+  {  // one box inside another, touching three of its faces: the outer box alone
+    gk::Mesh m;
+    CHECK(gk::convexUnion({box({0, 0, 0}, {3, 3, 3}), box({0, 0, 0}, {1, 1, 1})}, m, &st));
+    checkSolid(m);
+    CHECK(topology(m).volume == doctest::Approx(27).epsilon(1e-7));
+  }
+  {  // on an edge only: reported as a non-manifold contact, not repaired, no crash
+    gk::Mesh m;
+    CHECK_FALSE(gk::convexUnion({box({0, 0, 0}, {1, 1, 1}), box({1, 1, 0}, {2, 2, 1})}, m, &st));
+    CHECK(st.nonManifoldEdges + st.nonManifoldVertices > 0);
+    CHECK(topology(m).volume == doctest::Approx(2).epsilon(1e-7));
+  }
+}
+
+TEST_CASE("convex union: collinear frustums end to end, equal and unequal radii") {
+  const V3 d = normalized(V3{0.3, -0.7, 0.5});
+  const V3 o{12.25, -3.5, 7.75};
+  for (int unequal = 0; unequal < 2; unequal++) {
+    CAPTURE(unequal);
+    gk::Lines g;
+    double want = 0;
+    const double r[4] = {0.6, 0.5, unequal ? 0.8 : 0.5, 0.7}, L[3] = {2, 0.7, 3};
+    double at = 0;
+    for (int k = 0; k < 3; k++) {
+      const double ra = k == 1 ? r[2] : r[k], rb = k == 0 ? r[1] : r[k + 1];
+      g.push_back({o + d * at, o + d * (at + L[k]), ra, rb});
+      want += frustumVolume(ra, rb, L[k], 8);
+      at += L[k];
+    }
+    const gk::Mesh m = exact(g);
+    checkSolid(m);
+    // End to end they only share caps: the union's volume is the frustums' sum.
+    CHECK(topology(m).volume == doctest::Approx(want).epsilon(1e-6));
+    CHECK(axisPointsOutside(m, g) == 0);
+  }
+}
+
+TEST_CASE("convex union: 26 struts at a node, 10 degrees apart, and a stub of length 0") {
+  checkStruts(star26(3, 0.4), 0.003);
+  const V3 d0{1, 0, 0}, d1{std::cos(10 * std::numbers::pi / 180), std::sin(10 * std::numbers::pi / 180), 0};
+  const V3 c{-20.5, 3.25, 41};
+  checkStruts({{c, c + d0 * 5, 0.5, 0.5}, {c, c + d1 * 4, 0.5, 0.3}}, 0.003);
+  // A stub of length 0 has no shape: one frustum alone.
+  const gk::Lines stub = {{c, c, 0.5, 0.5}, {c, c + d1 * 4, 0.5, 0.3}};
+  gk::SolidifyStats st;
+  const gk::Mesh m = exact(stub, &st);
+  checkSolid(m);
+  CHECK(st.struts == 1);
+  CHECK(topology(m).volume == doctest::Approx(frustumVolume(0.5, 0.3, 4, 8)).epsilon(1e-6));
+}
+
+TEST_CASE("convex union: volumes against Manifold's union") {
+  const V3 c{5, 5, 5};
+  std::vector<gk::Lines> graphs = {
+      star26(2.5, 0.5),
+      {{c, c + V3{4, 0, 0}, 0.6, 0.6}, {c + V3{2, -2, 0.3}, c + V3{2, 2, 0.3}, 0.5, 0.5}},  // crossing off nodes
+      {{c, c + V3{3, 0, 0}, 0.5, 0.9}, {c, c + V3{-3, 0.01, 0}, 0.5, 0.2}},                 // nearly collinear
+  };
+  UnionAnswer ans;
+  std::string why;
+  if (!unionVolumes(graphs, 8, ans, why)) {
+    MESSAGE("Manifold's union not available, skipped: " << why);
+    return;
+  }
+  for (size_t i = 0; i < graphs.size(); i++) {
+    CAPTURE(i);
+    const gk::Mesh m = exact(graphs[i]);
+    checkSolid(m);
+    CHECK(topology(m).volume == doctest::Approx(ans.volumes[i]).epsilon(1e-6));
+  }
+}
