@@ -115,13 +115,16 @@ UnionPolytope frustumPolytope(V3 a, V3 b, double ra, double rb, int sides) {
     u.box.add(ca[size_t(k)]);
     u.box.add(cb[size_t(k)]);
   }
-  u.planes.push_back({-d / L, a, true});
-  u.planes.push_back({d / L, b, true});
+  u.planes.push_back({-d / L, a, true, {}});
+  u.planes.push_back({d / L, b, true, {}});
   for (int k = 0; k < sides; k++) {
     const size_t i = size_t(k), j = size_t((k + 1) % sides);
     V3 n = normalized(cross(dir[j] - dir[i], cb[i] - ca[i]));
     if (dot(n, dir[i] + dir[j]) < 0) n = -n;
-    u.planes.push_back({n, (ca[i] + ca[j] + cb[i] + cb[j]) / 4.0, false});
+    u.planes.push_back({n, (ca[i] + ca[j] + cb[i] + cb[j]) / 4.0, false, {}});
+    // A side nearly parallel to the caps (a short frustum of strong taper): its ring vertices
+    // move by the normal's rounding over the sine of that angle; fit the plane to its corners.
+    if (std::fabs(dot(n, d / L)) > 0.9) u.planes.back().fit = {ca[i], ca[j], cb[i], cb[j]};
   }
   return u;
 }
@@ -165,7 +168,7 @@ bool convexUnion(const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnio
   auto key = [](int64_t x, int64_t y, int64_t z) {
     return int64_t((uint64_t(x) * 4000037u + uint64_t(y)) * 4000037u + uint64_t(z));
   };
-  auto planeRef = [&](V3 n, V3 p, bool strict) {
+  auto planeRef = [&](V3 n, V3 p, bool strict, const std::vector<V3>& fit) {
     n = normalized(n);
     const int64_t ix = std::llround(n.x * kGrid), iy = std::llround(n.y * kGrid), iz = std::llround(n.z * kGrid);
     for (int sgn = 1; sgn >= -1; sgn -= 2)
@@ -192,8 +195,34 @@ bool convexUnion(const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnio
     const int64_t lim = (int64_t(1) << 26) + 1024;
     if (std::llabs(px) > lim || std::llabs(py) > lim || std::llabs(pz) > lim)
       throw GeomError("convexUnion: a plane's point lies outside its polytopes' box");
-    q.d = q.a * px + q.b * py + q.c * pz;          // |d| < 2^52 (see convex_union_detail.h)
-    if (strict) q.d += 4 * int64_t(kNormalScale);  // ~4 units out
+    q.d = q.a * px + q.b * py + q.c * pz;  // |d| < 2^52 (see convex_union_detail.h)
+    // strict: through the exact point's own offset (not its rounding, up to 0.87 units off) plus
+    // 0.05 units: a short frustum of strong taper grows along its sides by the shift over the
+    // tangent of their grazing angle, so the shift is kept small.
+    if (strict)
+      q.d = std::llround(double(q.a) * l.x + double(q.b) * l.y + double(q.c) * l.z) + int64_t(0.05 * kNormalScale);
+    if (!fit.empty()) {  // the integer normal within 3 of q's, and offset, closest to the corners
+      std::vector<V3> at;
+      for (const V3& c : fit) at.push_back((c - fr.origin) / fr.unit);
+      const int64_t cap = int64_t(kNormalScale);
+      double best = INFINITY;
+      IPlane b = q;
+      for (int64_t i = -3; i <= 3; i++)
+        for (int64_t j = -3; j <= 3; j++)
+          for (int64_t k = -3; k <= 3; k++) {
+            const IPlane t{q.a + i, q.b + j, q.c + k, 0};
+            if (std::llabs(t.a) > cap || std::llabs(t.b) > cap || std::llabs(t.c) > cap) continue;
+            double lo = INFINITY, hi = -INFINITY;
+            for (const V3& c : at) {
+              const double v = double(t.a) * c.x + double(t.b) * c.y + double(t.c) * c.z;
+              lo = std::min(lo, v);
+              hi = std::max(hi, v);
+            }
+            const double e = (hi - lo) / std::sqrt(double(t.a * t.a + t.b * t.b + t.c * t.c));
+            if (e < best) best = e, b = t, b.d = std::llround((lo + hi) / 2);
+          }
+      q = b;
+    }
     const int ref = addPlane(q);
     canon.push_back({n, p, ref});
     buckets[key(ix, iy, iz)].push_back(int(canon.size()) - 1);
@@ -207,7 +236,7 @@ bool convexUnion(const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnio
     std::vector<int> refs;
     for (const UnionPlane& pl : u.planes) {
       if (!(norm(pl.n) > 0)) throw GeomError("convexUnion: a plane without a normal");
-      refs.push_back(planeRef(pl.n, pl.p, pl.strict));
+      refs.push_back(planeRef(pl.n, pl.p, pl.strict, pl.fit));
     }
     std::sort(refs.begin(), refs.end());
     refs.erase(std::unique(refs.begin(), refs.end()), refs.end());
