@@ -5,6 +5,7 @@
 #include "convex_union.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -129,22 +130,12 @@ UnionPolytope frustumPolytope(V3 a, V3 b, double ra, double rb, int sides) {
   return u;
 }
 
-bool convexUnion(const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnionStats* stats) {
+namespace {
+
+// One try at the union in the local frame fr.
+bool unionIn(const std::vector<UnionPolytope>& pieces, const cu::Frame& fr, Mesh& out, ConvexUnionStats& st) {
   using namespace cu;
-  ConvexUnionStats st;
-  Box all;
-  for (const UnionPolytope& u : pieces)
-    if (!u.planes.empty()) all.add(u.box.min), all.add(u.box.max);
-  if (all.empty()) {
-    if (stats) *stats = st;
-    return true;
-  }
-  const V3 ext = all.size();
-  const double half = 0.5 * std::max({ext.x, ext.y, ext.z, 1e-300}) * (1 + 1e-6);
-  if (!std::isfinite(half)) throw GeomError("convexUnion: the polytopes' extent is not finite");
-  Frame fr;
-  fr.origin = (all.min + all.max) / 2.0;
-  fr.unit = half / kHalf;
+  const double half = fr.unit * kHalf;
   // Planes: the six box planes first, then each input plane snapped to an earlier one when equal.
   std::vector<IPlane> P;
   auto addPlane = [&](const IPlane& p) {
@@ -290,9 +281,55 @@ bool convexUnion(const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnio
     }
   }
   st.polygons = polys.size();
-  const bool ok = meshPolygons(P, fr, polys, out, st);
-  if (stats) *stats = st;
-  return ok;
+  return meshPolygons(P, fr, polys, out, st);
+}
+
+}  // namespace
+
+bool convexUnion(const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnionStats* stats) {
+  using namespace cu;
+  ConvexUnionStats st;
+  Box all;
+  for (const UnionPolytope& u : pieces)
+    if (!u.planes.empty()) all.add(u.box.min), all.add(u.box.max);
+  if (all.empty()) {
+    if (stats) *stats = st;
+    return true;
+  }
+  const V3 ext = all.size();
+  const double half = 0.5 * std::max({ext.x, ext.y, ext.z, 1e-300}) * (1 + 1e-6);
+  if (!std::isfinite(half)) throw GeomError("convexUnion: the polytopes' extent is not finite");
+  // Planes that meet at a point (or in a line) in the input rarely do once quantized: they leave
+  // features a few units wide, and rounding the vertices to doubles can make such a feature's
+  // triangles cross. The rounded mesh is checked exactly; where it fails, the union is computed
+  // again in a frame shifted and scaled by fractions of a unit (other roundings), up to kTries.
+  constexpr int kTries = 4;
+  Mesh best;
+  ConvexUnionStats bestSt;
+  bool bestOk = false;
+  size_t bestClashes = SIZE_MAX;
+  for (int k = 0; k < kTries && bestClashes; k++) {
+    Frame fr;
+    fr.unit = half / kHalf * (1 + 0.0173 * k);
+    fr.origin = (all.min + all.max) / 2.0 + V3{0.31, 0.57, 0.83} * (fr.unit * k);
+    fr.grid = outputGrid(all);
+    Mesh m;
+    ConvexUnionStats s;
+    const bool ok = unionIn(pieces, fr, m, s);
+    s.clashes = roundingClashes(m, 0, fr.grid);
+    s.tries = size_t(k) + 1;
+    if (s.clashes < bestClashes) {
+      bestClashes = s.clashes;
+      best = std::move(m);
+      bestSt = s;
+      bestOk = ok;
+    }
+  }
+  const uint32_t base = uint32_t(out.V.size());
+  out.V.insert(out.V.end(), best.V.begin(), best.V.end());
+  for (auto t : best.F) out.F.push_back({t[0] + base, t[1] + base, t[2] + base});
+  if (stats) *stats = bestSt;
+  return bestOk && bestClashes == 0;
 }
 
 }  // namespace gk

@@ -40,6 +40,8 @@ struct ConvexUnionStats {
   size_t tJunctions = 0;           // vertices inserted on other polygons' edges
   size_t welded = 0;               // vertices merged with one that rounds to within 1e-3 quantization units
   size_t voids = 0;                // cavities of the union (inward shells), filled: their shells dropped
+  size_t clashes = 0;              // triangle pairs crossing once rounded (exact check; 0 unless every try failed)
+  size_t tries = 0;                // frames tried (another when the rounded mesh had a clash)
   size_t boundaryEdges = 0;        // edges used once (0 when the union was computed right)
   size_t nonManifoldEdges = 0;     // edges used by more than two triangles: pieces touching along an edge
   size_t nonManifoldVertices = 0;  // vertices whose triangles form several fans: pieces touching at a point

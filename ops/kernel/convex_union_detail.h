@@ -39,6 +39,7 @@ struct Poly {
 struct Frame {
   V3 origin;
   double unit = 1;  // mm per integer unit
+  double grid = 0;  // > 0: output vertices rounded to multiples of this (outputGrid)
 };
 
 HV vertexOf(const std::vector<IPlane>& P, int s, int e1, int e2);
@@ -69,5 +70,13 @@ inline Poly boxQuad(const std::vector<IPlane>& P, int s) {
 // the mesh is a closed 2-manifold.
 bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vector<Poly>& polys, Mesh& out,
                   ConvexUnionStats& st);
+
+// The step of the grid the output vertices are rounded to: a power of two with every coordinate
+// of b under 2^39 steps, so the exact check below fits 128 bits.
+double outputGrid(const Box& b);
+
+// Triangle pairs from f0 on that meet beyond the corners they share, exactly on the grid (every
+// vertex a multiple of grid); only triangles near a feature under 1e-6 of the extent are tested.
+size_t roundingClashes(const Mesh& m, size_t f0, double grid);
 
 }  // namespace gk::cu

@@ -254,8 +254,11 @@ bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vect
   const uint32_t base = uint32_t(out.V.size());
   for (uint32_t r : rep) {
     const Inst& a = inst[r];
-    out.V.push_back(V3{double(fr.origin.x + a.x * fr.unit), double(fr.origin.y + a.y * fr.unit),
-                       double(fr.origin.z + a.z * fr.unit)});
+    V3 p{double(fr.origin.x + a.x * fr.unit), double(fr.origin.y + a.y * fr.unit), double(fr.origin.z + a.z * fr.unit)};
+    if (fr.grid > 0)
+      p = V3{std::nearbyint(p.x / fr.grid) * fr.grid, std::nearbyint(p.y / fr.grid) * fr.grid,
+             std::nearbyint(p.z / fr.grid) * fr.grid};
+    out.V.push_back(p);
   }
   const size_t f0 = out.F.size();
   std::vector<uint32_t> ids;

@@ -1,0 +1,129 @@
+// convex_union_check.cpp: convex_union's output vertices on a power-of-two grid, and an exact
+// check, in 128-bit integers on that grid, that rounding them there made no two triangles meet
+// beyond the vertices and edges they share (see convex_union_detail.h).
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "convex_union_detail.h"
+
+namespace gk::cu {
+
+double outputGrid(const Box& b) {
+  double m = 1e-300;
+  for (int k = 0; k < 3; k++) m = std::max({m, std::fabs(b.min[k]), std::fabs(b.max[k])});
+  // |coordinates| < 2^39 grid steps: differences < 2^40, orient3d < 6 * 2^120.
+  return std::ldexp(1.0, std::ilogb(m) + 1 - 39);
+}
+
+namespace {
+
+using P3 = std::array<int64_t, 3>;
+
+int sgn(i128 v) { return (v > 0) - (v < 0); }
+
+int orient3(const P3& a, const P3& b, const P3& c, const P3& d) {
+  const i128 b0 = b[0] - a[0], b1 = b[1] - a[1], b2 = b[2] - a[2];
+  const i128 c0 = c[0] - a[0], c1 = c[1] - a[1], c2 = c[2] - a[2];
+  const i128 d0 = d[0] - a[0], d1 = d[1] - a[1], d2 = d[2] - a[2];
+  return sgn(b0 * (c1 * d2 - c2 * d1) - b1 * (c0 * d2 - c2 * d0) + b2 * (c0 * d1 - c1 * d0));
+}
+
+int orient2(const P3& a, const P3& b, const P3& c, int i, int j) {
+  return sgn(i128(b[size_t(i)] - a[size_t(i)]) * (c[size_t(j)] - a[size_t(j)]) -
+             i128(b[size_t(j)] - a[size_t(j)]) * (c[size_t(i)] - a[size_t(i)]));
+}
+
+// p in the closed triangle abc of the plane (i, j).
+bool inTri2(const P3& p, const P3& a, const P3& b, const P3& c, int i, int j) {
+  const int s0 = orient2(a, b, p, i, j), s1 = orient2(b, c, p, i, j), s2 = orient2(c, a, p, i, j);
+  return (s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0);
+}
+
+// Segment pq (ps, qs: its ends are corners of the triangle too) against triangle t: true where
+// they meet anywhere but at those shared ends.
+bool segHits(const P3& p, const P3& q, bool ps, bool qs, const P3* t) {
+  const int s1 = orient3(t[0], t[1], t[2], p), s2 = orient3(t[0], t[1], t[2], q);
+  if (s1 * s2 > 0) return false;
+  if (s1 == 0 && s2 == 0) {  // coplanar: in the plane the triangle leans on least
+    const i128 ux = t[1][0] - t[0][0], uy = t[1][1] - t[0][1], uz = t[1][2] - t[0][2];
+    const i128 vx = t[2][0] - t[0][0], vy = t[2][1] - t[0][1], vz = t[2][2] - t[0][2];
+    const i128 n[3] = {uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx};
+    int k = 0;
+    for (int m = 1; m < 3; m++)
+      if ((n[m] < 0 ? -n[m] : n[m]) > (n[k] < 0 ? -n[k] : n[k])) k = m;
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    if (!ps && inTri2(p, t[0], t[1], t[2], i, j)) return true;
+    if (!qs && inTri2(q, t[0], t[1], t[2], i, j)) return true;
+    for (int e = 0; e < 3; e++) {  // proper crossings of pq with the triangle's edges
+      const P3 &a = t[e], &b = t[(e + 1) % 3];
+      if (orient2(p, q, a, i, j) * orient2(p, q, b, i, j) < 0 && orient2(a, b, p, i, j) * orient2(a, b, q, i, j) < 0)
+        return true;
+    }
+    return false;
+  }
+  if ((s1 == 0 && ps) || (s2 == 0 && qs)) return false;  // it touches the plane at a shared corner only
+  const int o0 = orient3(p, q, t[0], t[1]), o1 = orient3(p, q, t[1], t[2]), o2 = orient3(p, q, t[2], t[0]);
+  return (o0 >= 0 && o1 >= 0 && o2 >= 0) || (o0 <= 0 && o1 <= 0 && o2 <= 0);
+}
+
+bool clash(const P3* a, const uint32_t* ia, const P3* b, const uint32_t* ib) {
+  bool sa[3], sb[3];
+  int shared = 0;
+  for (int k = 0; k < 3; k++) {
+    sa[k] = ia[k] == ib[0] || ia[k] == ib[1] || ia[k] == ib[2];
+    sb[k] = ib[k] == ia[0] || ib[k] == ia[1] || ib[k] == ia[2];
+    shared += sa[k];
+  }
+  if (shared == 3) return true;
+  for (int k = 0; k < 3; k++) {
+    const int l = (k + 1) % 3;
+    if (!(sa[k] && sa[l]) && segHits(a[k], a[l], sa[k], sa[l], b)) return true;
+    if (!(sb[k] && sb[l]) && segHits(b[k], b[l], sb[k], sb[l], a)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+size_t roundingClashes(const Mesh& m, size_t f0, double grid) {
+  const size_t nf = m.F.size() - f0;
+  if (!nf) return 0;
+  Box all;
+  for (size_t f = f0; f < m.F.size(); f++)
+    for (uint32_t c : m.F[f]) all.add(m.V[c]);
+  const V3 ext = all.size();
+  const double span = std::max({ext.x, ext.y, ext.z}), thin = 1e-6 * span;
+  // Rounding moves a corner by at most half a grid step: only triangles near a feature far below
+  // the extent (a short edge, a small height) can cross another. Each is tested exactly against
+  // every triangle whose box comes within a few grid steps of its own.
+  std::vector<std::array<P3, 3>> P(nf);
+  std::vector<Box> box(nf);
+  std::vector<size_t> sus;
+  for (size_t f = 0; f < nf; f++) {
+    const auto& t = m.F[f0 + f];
+    for (int k = 0; k < 3; k++) {
+      const V3& v = m.V[t[size_t(k)]];
+      P[f][size_t(k)] = {std::llround(v.x / grid), std::llround(v.y / grid), std::llround(v.z / grid)};
+      box[f].add(v);
+    }
+    const V3 &a = m.V[t[0]], &b = m.V[t[1]], &c = m.V[t[2]];
+    const double l = std::max({norm(b - a), norm(c - b), norm(a - c)}),
+                 s = std::min({norm(b - a), norm(c - b), norm(a - c)});
+    if (s < thin || norm(cross(b - a, c - a)) < thin * l) sus.push_back(f);
+  }
+  const double pad = 4 * grid;
+  std::vector<std::pair<size_t, size_t>> hits;
+  for (size_t f : sus)
+    for (size_t g = 0; g < nf; g++) {
+      if (g == f) continue;
+      bool apart = false;
+      for (int k = 0; k < 3; k++) apart |= box[f].min[k] > box[g].max[k] + pad || box[g].min[k] > box[f].max[k] + pad;
+      if (apart || !clash(P[f].data(), m.F[f0 + f].data(), P[g].data(), m.F[f0 + g].data())) continue;
+      hits.push_back({std::min(f, g), std::max(f, g)});
+    }
+  std::sort(hits.begin(), hits.end());
+  return size_t(std::unique(hits.begin(), hits.end()) - hits.begin());
+}
+
+}  // namespace gk::cu
