@@ -254,6 +254,9 @@ endforeach()
 # OpenMesh is linked where it is used: the module above, and bench_mesh_io, which races the STL
 # reader against OpenMesh's.
 target_link_libraries(bench_mesh_io PRIVATE OpenMeshCore)
+# bench_convex_union hashes the unions of the property sweep's random graphs.
+target_sources(bench_convex_union PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/strut_graphs.cpp)
+target_include_directories(bench_convex_union PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
 
 # Fuzz targets (clang and libFuzzer): configure a separate build with
 #   CXX=clang++ cmake -S . -B build-fuzz -DGMLRUN_FUZZ=ON

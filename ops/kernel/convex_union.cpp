@@ -31,63 +31,111 @@ HV vertexOf(const std::vector<IPlane>& P, int s, int e1, int e2) {
   return v;
 }
 
+Corner cornerOf(const std::vector<IPlane>& P, int s, int e1, int e2) {
+  Corner c;
+  c.v = vertexOf(P, s, e1, e2);
+  const double w = double(c.v.W);
+  c.x = double(c.v.X) / w;
+  c.y = double(c.v.Y) / w;
+  c.z = double(c.v.Z) / w;
+  c.pl[0] = s, c.pl[1] = e1, c.pl[2] = e2;
+  return c;
+}
+
 namespace {
 
 enum Clip { kEmpty, kWhole, kCut, kFlat };
 
-// The part of p where plane q <= 0: kWhole (p itself), kEmpty (no area), kCut (in out), or kFlat
-// (p lies on q).
-Clip clip(const std::vector<IPlane>& P, const Poly& p, int q, Poly& out) {
+void fillCorners(const std::vector<IPlane>& P, Poly& p) {
   const size_t n = p.E.size();
-  thread_local std::vector<int> sgv;
-  sgv.resize(n);
-  int* sg = sgv.data();
-  bool neg = false, pos = false;
-  for (size_t k = 0; k < n; k++) {
-    sg[k] = orient(P, vertexOf(P, p.S, p.E[(k + n - 1) % n], p.E[k]), q);
-    neg |= sg[k] < 0;
-    pos |= sg[k] > 0;
+  p.C.resize(n);
+  for (size_t k = 0; k < n; k++) p.C[k] = cornerOf(P, p.S, p.E[(k + n - 1) % n], p.E[k]);
+}
+
+// The signs of p's corners against plane q (sg[k] for corner k); bit 1: one is negative, bit 2:
+// one is positive.
+int signs(const std::vector<IPlane>& P, const Poly& p, int q, int* sg) {
+  int m = 0;
+  for (size_t k = 0; k < p.E.size(); k++) {
+    sg[k] = orient(P, p.C[k], q);
+    m |= sg[k] < 0 ? 1 : sg[k] > 0 ? 2 : 0;
   }
-  if (!neg && !pos) return kFlat;
-  if (!pos) return kWhole;
-  if (!neg) return kEmpty;
+  return m;
+}
+
+// The part of p where plane q <= 0 (flip: where q >= 0, cut by q ^ 1), p's corners having the
+// signs sg against q and some on each side.
+void cut(const std::vector<IPlane>& P, const Poly& p, int q, const int* sg, bool flip, Poly& out) {
+  const size_t n = p.E.size();
+  const int f = flip ? -1 : 1;
+  if (flip) q ^= 1;
   out.S = p.S;
   out.piece = p.piece;
   out.E.clear();
+  out.C.clear();
+  // Corner k is kept where inside; the edges into and out of the outside run get new corners
+  // on q (the same exact vertex whichever order its planes come in).
   for (size_t k = 0; k < n; k++) {
-    const int s0 = sg[k], s1 = sg[(k + 1) % n];
+    const int s0 = f * sg[k], s1 = f * sg[(k + 1) % n];
     if (s0 < 0 || s1 < 0) {
       out.E.push_back(p.E[k]);
-      if (s1 >= 0) out.E.push_back(q);
+      out.C.push_back(s0 < 0 ? p.C[k] : cornerOf(P, p.S, q, p.E[k]));
+      if (s1 >= 0) {
+        out.E.push_back(q);
+        out.C.push_back(cornerOf(P, p.S, p.E[k], q));
+      }
     }
   }
+}
+
+// A buffer of signs for n corners.
+int* signBuffer(size_t n) {
+  thread_local std::vector<int> sgv;
+  if (sgv.size() < n) sgv.resize(n);
+  return sgv.data();
+}
+
+// The part of p where plane q <= 0: kWhole (p itself), kEmpty (no area), kCut (in out), or kFlat
+// (p lies on q).
+Clip clip(const std::vector<IPlane>& P, const Poly& p, int q, Poly& out) {
+  int* sg = signBuffer(p.E.size());
+  const int m = signs(P, p, q, sg);
+  if (!m) return kFlat;
+  if (!(m & 2)) return kWhole;
+  if (!(m & 1)) return kEmpty;
+  cut(P, p, q, sg, false, out);
   return kCut;
 }
 
 // f less the closed polytope Q (its planes; f's plane is none of them): the parts of f outside
-// Q, appended to out. f itself when they do not meet with positive area.
-void subtract(const std::vector<IPlane>& P, const Poly& f, const std::vector<int>& Q, std::vector<Poly>& out) {
-  Poly r = f, t;
-  for (int q : Q) {
-    const Clip c = clip(P, r, q, t);
-    if (c == kEmpty) {
-      out.push_back(f);
+// Q, appended to out. f itself when they do not meet with positive area: when f lies beyond
+// one of Q's planes (tested first, cheaply), or what is left of f once clipped to Q's planes in
+// turn has no area; else the parts cut off on the way.
+void subtract(const std::vector<IPlane>& P, Poly&& f, const std::vector<int>& Q, std::vector<Poly>& out) {
+  int* sg = signBuffer(f.E.size());
+  for (int q : Q)
+    if (signs(P, f, q, sg) == 2) {
+      out.push_back(std::move(f));
       return;
     }
-    if (c == kCut) std::swap(r, t);
-  }
+  thread_local std::vector<Poly> parts;
+  thread_local Poly r, t;
+  size_t np = 0;
   r = f;
   for (int q : Q) {
-    const Clip co = clip(P, r, q ^ 1, t);
-    if (co == kWhole) {  // cannot happen (r meets Q): keep it rather than lose it
-      out.push_back(r);
+    sg = signBuffer(r.E.size());
+    const int m = signs(P, r, q, sg);
+    if (m == 2) {  // nothing of f left inside Q
+      out.push_back(std::move(f));
       return;
     }
-    if (co == kCut) out.push_back(t);
-    const Clip ci = clip(P, r, q, t);
-    if (ci == kEmpty) return;
-    if (ci == kCut) std::swap(r, t);
+    if (m != 3) continue;  // r on q, or wholly inside it
+    if (parts.size() <= np) parts.resize(np + 1);
+    cut(P, r, q, sg, true, parts[np++]);
+    cut(P, r, q, sg, false, t);
+    std::swap(r, t);
   }
+  for (size_t k = 0; k < np; k++) out.push_back(parts[k]);
 }
 
 bool boxesMeet(const Box& a, const Box& b, double m) {
@@ -244,6 +292,7 @@ bool unionIn(const std::vector<UnionPolytope>& pieces, const cu::Frame& fr, Mesh
     for (int s : Q[i]) {
       Poly f = boxQuad(P, s), t;
       f.piece = int(i);
+      fillCorners(P, f);
       bool empty = false;
       for (int q : Q[i]) {
         if (q == s) continue;
@@ -274,7 +323,7 @@ bool unionIn(const std::vector<UnionPolytope>& pieces, const cu::Frame& fr, Mesh
           if (q != f.S && q != (f.S ^ 1)) Qj.push_back(q);
         (void)opposite;  // same or opposite: less j's face on the plane; else less j's interior
         next.clear();
-        for (const Poly& g : cur) subtract(P, g, Qj, next);
+        for (Poly& g : cur) subtract(P, std::move(g), Qj, next);
         std::swap(cur, next);
       }
       polys.insert(polys.end(), cur.begin(), cur.end());

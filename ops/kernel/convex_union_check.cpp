@@ -22,7 +22,23 @@ using P3 = std::array<int64_t, 3>;
 
 int sgn(i128 v) { return (v > 0) - (v < 0); }
 
+// The signs below in doubles where that settles them (the differences, under 2^40, are exact;
+// Shewchuk's bounds: orient3d within 7u (1 + 8u) of its permanent, orient2d within 3u (1 + 6u) of
+// its, u = 2^-53; the tests allow 16u and 8u), else in 128-bit integers.
 int orient3(const P3& a, const P3& b, const P3& c, const P3& d) {
+  {
+    const double b0 = double(b[0] - a[0]), b1 = double(b[1] - a[1]), b2 = double(b[2] - a[2]);
+    const double c0 = double(c[0] - a[0]), c1 = double(c[1] - a[1]), c2 = double(c[2] - a[2]);
+    const double d0 = double(d[0] - a[0]), d1 = double(d[1] - a[1]), d2 = double(d[2] - a[2]);
+    const double m0 = c1 * d2 - c2 * d1, m1 = c0 * d2 - c2 * d0, m2 = c0 * d1 - c1 * d0;
+    const double det = b0 * m0 - b1 * m1 + b2 * m2;
+    const double perm = std::fabs(b0) * (std::fabs(c1 * d2) + std::fabs(c2 * d1)) +
+                        std::fabs(b1) * (std::fabs(c0 * d2) + std::fabs(c2 * d0)) +
+                        std::fabs(b2) * (std::fabs(c0 * d1) + std::fabs(c1 * d0));
+    const double bound = perm * 0x1p-49;
+    if (det > bound) return 1;
+    if (det < -bound) return -1;
+  }
   const i128 b0 = b[0] - a[0], b1 = b[1] - a[1], b2 = b[2] - a[2];
   const i128 c0 = c[0] - a[0], c1 = c[1] - a[1], c2 = c[2] - a[2];
   const i128 d0 = d[0] - a[0], d1 = d[1] - a[1], d2 = d[2] - a[2];
@@ -30,6 +46,13 @@ int orient3(const P3& a, const P3& b, const P3& c, const P3& d) {
 }
 
 int orient2(const P3& a, const P3& b, const P3& c, int i, int j) {
+  {
+    const double l = double(b[size_t(i)] - a[size_t(i)]) * double(c[size_t(j)] - a[size_t(j)]);
+    const double r = double(b[size_t(j)] - a[size_t(j)]) * double(c[size_t(i)] - a[size_t(i)]);
+    const double det = l - r, bound = (std::fabs(l) + std::fabs(r)) * 0x1p-50;
+    if (det > bound) return 1;
+    if (det < -bound) return -1;
+  }
   return sgn(i128(b[size_t(i)] - a[size_t(i)]) * (c[size_t(j)] - a[size_t(j)]) -
              i128(b[size_t(j)] - a[size_t(j)]) * (c[size_t(i)] - a[size_t(i)]));
 }
@@ -114,8 +137,18 @@ size_t roundingClashes(const Mesh& m, size_t f0, double grid) {
   }
   const double pad = 4 * grid;
   std::vector<std::pair<size_t, size_t>> hits;
+  // The triangles by their boxes' least x: those that can come near f's box are a run of it.
+  std::vector<size_t> byX(nf);
+  for (size_t f = 0; f < nf; f++) byX[f] = f;
+  std::sort(byX.begin(), byX.end(), [&](size_t a, size_t b) { return box[a].min.x < box[b].min.x; });
+  double maxW = 0;  // the widest box in x
+  for (size_t f = 0; f < nf; f++) maxW = std::max(maxW, box[f].max.x - box[f].min.x);
+  std::vector<double> minX(nf);
+  for (size_t k = 0; k < nf; k++) minX[k] = box[byX[k]].min.x;
   for (size_t f : sus)
-    for (size_t g = 0; g < nf; g++) {
+    for (size_t q = size_t(std::lower_bound(minX.begin(), minX.end(), box[f].min.x - 2 * pad - maxW) - minX.begin());
+         q < nf && minX[q] <= box[f].max.x + pad; q++) {
+      const size_t g = byX[q];
       if (g == f) continue;
       bool apart = false;
       for (int k = 0; k < 3; k++) apart |= box[f].min[k] > box[g].max[k] + pad || box[g].min[k] > box[f].max[k] + pad;

@@ -5,6 +5,7 @@
 // |X| <= 6 * 2^46 * 2^52 < 2^101. A vertex against a plane is the sign of a X + b Y + c Z - d W,
 // at most 3 * 2^23 * 2^101 + 2^52 * 2^72 < 2^126: exact in __int128.
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -28,11 +29,20 @@ struct HV {
   i128 X, Y, Z, W;  // W > 0
 };
 
+// A polygon corner: the exact vertex of its three planes (pl), and it divided out in doubles
+// (x = X / W within 3 ulps: fl(fl(X) / fl(W))).
+struct Corner {
+  HV v;
+  double x, y, z;
+  int pl[3];
+};
+
 // A convex polygon on plane S (outward S's normal): the points of S behind every edge plane,
-// corner k between E[k - 1] and E[k], counter-clockwise seen from outside.
+// corner k between E[k - 1] and E[k] (C[k], when filled), counter-clockwise seen from outside.
 struct Poly {
   int S = 0;
   std::vector<int> E;
+  std::vector<Corner> C;
   int piece = 0;
 };
 
@@ -48,6 +58,24 @@ inline int orient(const std::vector<IPlane>& P, const HV& v, int q) {
   const IPlane& p = P[size_t(q)];
   const i128 t = i128(p.a) * v.X + i128(p.b) * v.Y + i128(p.c) * v.Z - i128(p.d) * v.W;
   return (t > 0) - (t < 0);
+}
+
+Corner cornerOf(const std::vector<IPlane>& P, int s, int e1, int e2);
+
+// orient of a corner, the same sign: 0 at once for one of its own planes, else a x + b y + c z - d
+// in doubles where that settles it, else exactly. Its error: x, y, z within 3u (u = 2^-53) of the
+// exact ratios, a, b, c, d exact (under 2^53), four products and three sums within 4u/(1 - 4u) of
+// the sum of their magnitudes S: under 7.1u S in all, and the test allows 32u S (S computed in
+// doubles, within 4u of its own value).
+inline int orient(const std::vector<IPlane>& P, const Corner& c, int q) {
+  if ((q | 1) == (c.pl[0] | 1) || (q | 1) == (c.pl[1] | 1) || (q | 1) == (c.pl[2] | 1)) return 0;
+  const IPlane& p = P[size_t(q)];
+  const double ax = double(p.a) * c.x, by = double(p.b) * c.y, cz = double(p.c) * c.z, d = double(p.d);
+  const double t = ax + by + cz - d;
+  const double bound = (std::fabs(ax) + std::fabs(by) + std::fabs(cz) + std::fabs(d)) * 0x1p-48;
+  if (t > bound) return 1;
+  if (t < -bound) return -1;
+  return orient(P, c.v, q);
 }
 
 // The square of the box planes on plane s, the two axes its normal leans on least.

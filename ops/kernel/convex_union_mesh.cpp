@@ -13,26 +13,24 @@ namespace gk::cu {
 namespace {
 
 struct Inst {
-  HV v;
+  Corner c;
   long double x, y, z;  // the vertex, approximately (units)
-  int pl[3];            // the planes that define it
 };
 
-Inst makeInst(const std::vector<IPlane>& P, int s, int e1, int e2) {
+Inst makeInst(const Corner& c) {
   Inst in;
-  in.v = vertexOf(P, s, e1, e2);
-  const long double w = (long double)in.v.W;
-  in.x = (long double)in.v.X / w;
-  in.y = (long double)in.v.Y / w;
-  in.z = (long double)in.v.Z / w;
-  in.pl[0] = s, in.pl[1] = e1, in.pl[2] = e2;
+  in.c = c;
+  const long double w = (long double)c.v.W;
+  in.x = (long double)c.v.X / w;
+  in.y = (long double)c.v.Y / w;
+  in.z = (long double)c.v.Z / w;
   return in;
 }
 
-bool onPlane(const std::vector<IPlane>& P, const HV& v, int q) { return orient(P, v, q) == 0; }
+bool onPlane(const std::vector<IPlane>& P, const Corner& c, int q) { return orient(P, c, q) == 0; }
 
 bool same(const std::vector<IPlane>& P, const Inst& a, const Inst& b) {
-  return onPlane(P, a.v, b.pl[0]) && onPlane(P, a.v, b.pl[1]) && onPlane(P, a.v, b.pl[2]);
+  return onPlane(P, a.c, b.c.pl[0]) && onPlane(P, a.c, b.c.pl[1]) && onPlane(P, a.c, b.c.pl[2]);
 }
 
 int64_t cellKey(int64_t x, int64_t y, int64_t z) {
@@ -214,18 +212,21 @@ bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vect
     const Poly& g = polys[p];
     const size_t n = g.E.size();
     first[p] = inst.size();
-    for (size_t k = 0; k < n; k++) inst.push_back(makeInst(P, g.S, g.E[(k + n - 1) % n], g.E[k]));
+    for (size_t k = 0; k < n; k++) inst.push_back(makeInst(g.C[k]));
   }
   first[polys.size()] = inst.size();
-  const long double tol = 1e-3L;
+  // The approximations only narrow the searches (within 1e-8 units of the exact points, far
+  // under tol): exact tests decide, so doubles serve and keep the x87 out of the loops.
+  const double tol = 1e-3;
   std::unordered_map<int64_t, std::vector<uint32_t>> cells;
   std::vector<uint32_t> id(inst.size()), rep;
   for (size_t i = 0; i < inst.size(); i++) {
     const Inst& a = inst[i];
+    const Corner& ac = a.c;
     uint32_t found = 0xFFFFFFFFu;
-    const int64_t x0 = int64_t(std::floor(a.x - tol)), x1 = int64_t(std::floor(a.x + tol));
-    const int64_t y0 = int64_t(std::floor(a.y - tol)), y1 = int64_t(std::floor(a.y + tol));
-    const int64_t z0 = int64_t(std::floor(a.z - tol)), z1 = int64_t(std::floor(a.z + tol));
+    const int64_t x0 = int64_t(std::floor(ac.x - tol)), x1 = int64_t(std::floor(ac.x + tol));
+    const int64_t y0 = int64_t(std::floor(ac.y - tol)), y1 = int64_t(std::floor(ac.y + tol));
+    const int64_t z0 = int64_t(std::floor(ac.z - tol)), z1 = int64_t(std::floor(ac.z + tol));
     for (int64_t x = x0; x <= x1 && found == 0xFFFFFFFFu; x++)
       for (int64_t y = y0; y <= y1 && found == 0xFFFFFFFFu; y++)
         for (int64_t z = z0; z <= z1 && found == 0xFFFFFFFFu; z++) {
@@ -240,7 +241,7 @@ bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vect
     if (found == 0xFFFFFFFFu) {
       found = uint32_t(rep.size());
       rep.push_back(uint32_t(i));
-      cells[cellKey(int64_t(std::floor(a.x)), int64_t(std::floor(a.y)), int64_t(std::floor(a.z)))].push_back(found);
+      cells[cellKey(int64_t(std::floor(ac.x)), int64_t(std::floor(ac.y)), int64_t(std::floor(ac.z)))].push_back(found);
     }
     id[i] = found;
   }
@@ -248,9 +249,9 @@ bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vect
   // The vertices by x, for the T-junction search.
   std::vector<uint32_t> byX(rep.size());
   for (uint32_t r = 0; r < rep.size(); r++) byX[r] = r;
-  std::sort(byX.begin(), byX.end(), [&](uint32_t a, uint32_t b) { return inst[rep[a]].x < inst[rep[b]].x; });
-  std::vector<long double> xs(rep.size());
-  for (size_t k = 0; k < byX.size(); k++) xs[k] = inst[rep[byX[k]]].x;
+  std::sort(byX.begin(), byX.end(), [&](uint32_t a, uint32_t b) { return inst[rep[a]].c.x < inst[rep[b]].c.x; });
+  std::vector<double> xs(rep.size());
+  for (size_t k = 0; k < byX.size(); k++) xs[k] = inst[rep[byX[k]]].c.x;
   const uint32_t base = uint32_t(out.V.size());
   for (uint32_t r : rep) {
     const Inst& a = inst[r];
@@ -265,12 +266,27 @@ bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vect
   std::vector<Labels> lab;
   std::vector<std::pair<long double, uint32_t>> onEdge;
   std::vector<std::array<uint32_t, 3>> tris;
+  std::vector<uint32_t> onS;  // the vertices on the polygon's plane, in its box
   size_t failed = 0;
   for (size_t p = 0; p < polys.size(); p++) {
     const Poly& g = polys[p];
     const int n = int(g.E.size());
     ids.clear();
     lab.clear();
+    double plx = INFINITY, phx = -INFINITY, ply = INFINITY, phy = -INFINITY, plz = INFINITY, phz = -INFINITY;
+    for (int k = 0; k < n; k++) {
+      const Corner& u = g.C[size_t(k)];
+      plx = std::min(plx, u.x), phx = std::max(phx, u.x);
+      ply = std::min(ply, u.y), phy = std::max(phy, u.y);
+      plz = std::min(plz, u.z), phz = std::max(phz, u.z);
+    }
+    onS.clear();
+    for (size_t q = size_t(std::lower_bound(xs.begin(), xs.end(), plx - tol) - xs.begin());
+         q < xs.size() && xs[q] <= phx + tol; q++) {
+      const Corner& c = inst[rep[byX[q]]].c;
+      if (c.y < ply - tol || c.y > phy + tol || c.z < plz - tol || c.z > phz + tol) continue;
+      if (onPlane(P, c, g.S)) onS.push_back(byX[q]);
+    }
     for (int k = 0; k < n; k++) {
       const Inst& u = inst[first[p] + size_t(k)];
       const Inst& v = inst[first[p] + size_t((k + 1) % n)];
@@ -278,18 +294,17 @@ bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vect
       lab.push_back({(k + n - 1) % n, k});
       // Vertices strictly inside edge k: on its line, strictly behind its neighbours' planes.
       const int e = g.E[size_t(k)], ep = g.E[size_t((k + n - 1) % n)], en = g.E[size_t((k + 1) % n)];
-      const long double lx = std::min(u.x, v.x) - tol, hx = std::max(u.x, v.x) + tol;
-      const long double ly = std::min(u.y, v.y) - tol, hy = std::max(u.y, v.y) + tol;
-      const long double lz = std::min(u.z, v.z) - tol, hz = std::max(u.z, v.z) + tol;
+      const Corner &uc = u.c, &vc = v.c;
+      const double lx = std::min(uc.x, vc.x) - tol, hx = std::max(uc.x, vc.x) + tol;
+      const double ly = std::min(uc.y, vc.y) - tol, hy = std::max(uc.y, vc.y) + tol;
+      const double lz = std::min(uc.z, vc.z) - tol, hz = std::max(uc.z, vc.z) + tol;
       onEdge.clear();
-      for (size_t q = size_t(std::lower_bound(xs.begin(), xs.end(), lx) - xs.begin()); q < xs.size() && xs[q] <= hx;
-           q++) {
-        const uint32_t w = byX[q];
+      for (uint32_t w : onS) {
         const Inst& c = inst[rep[w]];
-        if (c.y < ly || c.y > hy || c.z < lz || c.z > hz) continue;
+        const Corner& cc = c.c;
+        if (cc.x < lx || cc.x > hx || cc.y < ly || cc.y > hy || cc.z < lz || cc.z > hz) continue;
         if (w == ids.back() || w == id[first[p] + size_t((k + 1) % n)]) continue;
-        if (!onPlane(P, c.v, g.S) || !onPlane(P, c.v, e) || orient(P, c.v, ep) >= 0 || orient(P, c.v, en) >= 0)
-          continue;
+        if (!onPlane(P, cc, e) || orient(P, cc, ep) >= 0 || orient(P, cc, en) >= 0) continue;
         const long double t = (c.x - u.x) * (v.x - u.x) + (c.y - u.y) * (v.y - u.y) + (c.z - u.z) * (v.z - u.z);
         onEdge.push_back({t, w});
       }

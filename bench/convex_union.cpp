@@ -1,0 +1,197 @@
+// convex_union.cpp (bench_convex_union): the exact union kernel (convex_union.h) per call on the
+// node configurations a frame's joints are made of, beside solidify's hull joint of the same node
+// (hullClusters, the default path) in the same run, with the ratio of the two medians.
+//
+// Joints: the union of a node's strut stubs (8-sided frustums of radius 0.75 from the node, cut at
+// 2 radii as a ring plane would cut them): an octet node (12 struts at 60 and 90 degrees), the
+// same with one and with two short stubs (0.4 radii, shorter than the joint), a 26-strut star
+// (cube neighbours), a pair at 10 degrees (cut at 8 radii). The hull baseline solidifies the
+// node's whole struts (to neighbours 10 mm away, as in bench_solidify): hull, sleeves and caps.
+//
+// Each configuration's mesh is printed as counts, volume and a hash of its vertices' bits and
+// triangles, and --graphs N adds the union of each of the property sweep's first N random graphs
+// (tests/unit/strut_graphs.h) with one hash over all: two builds made the same meshes when these
+// lines agree (diff their output less the time columns).
+// usage: bench_convex_union [--runs N] [--graphs N] [--no-hull]
+//   --runs N    samples per configuration; the median is printed (default 7)
+//   --graphs N  random graphs for the hash and the sweep time (default 300; 0: none)
+//   --no-hull   skip the hull baseline (for profiling the union alone)
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "convex_union.h"
+#include "mesh_check.h"
+#include "solidify.h"
+#include "timing.h"
+#include "../tests/unit/strut_graphs.h"
+
+using namespace gk;
+
+namespace {
+
+constexpr double kRadius = 0.75;
+constexpr int kSides = 8;
+
+struct Config {
+  std::string name;
+  std::vector<V3> dirs;      // unit directions from the node
+  std::vector<double> stub;  // each stub's length (the joint's part of the strut)
+};
+
+std::vector<V3> octetDirs() {
+  std::vector<V3> d;
+  for (int i = 0; i < 3; i++)
+    for (int s = -1; s <= 1; s += 2)
+      for (int t = -1; t <= 1; t += 2) {
+        V3 v{0, 0, 0};
+        v[i] = s;
+        v[(i + 1) % 3] = t;
+        d.push_back(normalized(v));
+      }
+  return d;
+}
+
+std::vector<Config> configs() {
+  std::vector<Config> c;
+  const std::vector<V3> oct = octetDirs();
+  const double ring = 2 * kRadius, shortStub = 0.4 * kRadius;
+  c.push_back({"octet node (12)", oct, std::vector<double>(12, ring)});
+  Config one = c[0];
+  one.name = "octet, 1 short stub";
+  one.stub[3] = shortStub;
+  c.push_back(one);
+  Config two = one;
+  two.name = "octet, 2 short stubs";
+  two.stub[8] = shortStub;
+  c.push_back(two);
+  Config star{"26-strut star", {}, {}};
+  for (int x = -1; x <= 1; x++)
+    for (int y = -1; y <= 1; y++)
+      for (int z = -1; z <= 1; z++)
+        if (x || y || z)
+          star.dirs.push_back(normalized(V3{double(x), double(y), double(z)})), star.stub.push_back(ring);
+  c.push_back(star);
+  const double h = 5 * 3.14159265358979323846 / 180;
+  c.push_back({"pair at 10 degrees",
+               {{std::cos(h), std::sin(h), 0}, {std::cos(h), -std::sin(h), 0}},
+               {8 * kRadius, 8 * kRadius}});
+  return c;
+}
+
+const V3 kNode{1.25, -2.5, 3.75};  // off the origin, as a frame's nodes are
+
+std::vector<UnionPolytope> pieces(const Config& c) {
+  std::vector<UnionPolytope> p;
+  for (size_t k = 0; k < c.dirs.size(); k++)
+    p.push_back(frustumPolytope(kNode, kNode + c.dirs[k] * c.stub[k], kRadius, kRadius, kSides));
+  return p;
+}
+
+uint64_t fnv(uint64_t h, const void* data, size_t n) {
+  const auto* b = static_cast<const unsigned char*>(data);
+  for (size_t i = 0; i < n; i++) h = (h ^ b[i]) * 0x100000001b3ull;
+  return h;
+}
+
+uint64_t meshHash(const Mesh& m, uint64_t h = 0xcbf29ce484222325ull) {
+  for (const V3& v : m.V) h = fnv(h, &v, sizeof v);
+  for (const auto& f : m.F) h = fnv(h, f.data(), sizeof f);
+  return h;
+}
+
+// Median thread CPU seconds per call of f (the host is shared: wall time counts the waits for a
+// core) over `runs` samples of enough calls for ~20 ms each.
+double perCall(int runs, const std::function<void()>& f) {
+  int reps = 1;
+  while (true) {
+    const double t = benchutil::seconds([&] {
+      for (int i = 0; i < reps; i++) f();
+    });
+    if (t > 0.02 || reps >= (1 << 20)) break;
+    reps *= 2;
+  }
+  double cpu = 0;
+  (void)benchutil::median(
+      runs,
+      [&] {
+        for (int i = 0; i < reps; i++) f();
+      },
+      &cpu);
+  return cpu / reps;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int runs = 7, graphs = 300;
+  bool hulls = true;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--runs") && i + 1 < argc)
+      runs = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--no-hull"))
+      hulls = false;
+    else if (!std::strcmp(argv[i], "--graphs") && i + 1 < argc)
+      graphs = std::max(0, std::atoi(argv[++i]));
+    else {
+      std::fprintf(stderr, "usage: bench_convex_union [--runs N] [--graphs N] [--no-hull]\n");
+      return 2;
+    }
+  }
+  std::printf(
+      "bench_convex_union: radius %.2f, %d sides, one core, thread CPU time, median of %d; union = convexUnion of the "
+      "stubs, "
+      "hull = solidify's hull joint of the whole struts\n",
+      kRadius, kSides, runs);
+  std::printf("%-22s %8s %8s %10s %18s %12s %12s %8s\n", "configuration", "verts", "tris", "volume", "hash", "union us",
+              "hull us", "ratio");
+  for (const Config& c : configs()) {
+    const std::vector<UnionPolytope> p = pieces(c);
+    Mesh m;
+    ConvexUnionStats st;
+    const bool ok = convexUnion(p, m, &st);
+    const MeshStats ms = analyze(m);
+    const double tu = perCall(runs, [&] {
+      Mesh t;
+      convexUnion(p, t);
+    });
+    Lines whole;
+    for (const V3& d : c.dirs) whole.push_back({kNode, kNode + d * 10.0, 0, 0});
+    const SolidifyOptions o{.radius = kRadius, .sides = kSides};
+    const double th = hulls ? perCall(runs, [&] { (void)solidify(whole, o); }) : NAN;
+    std::printf("%-22s %8zu %8zu %10.6f %016llx %12.2f %12.2f %8.2f%s\n", c.name.c_str(), m.V.size(), m.F.size(),
+                ms.volume, (unsigned long long)meshHash(m), tu * 1e6, th * 1e6, tu / th,
+                ok && ms.closed() && ms.manifold() ? "" : "  NOT A CLOSED MANIFOLD");
+    std::printf("%-22s pieces %zu  planes %zu  polygons %zu  t-junctions %zu  welded %zu  tries %zu\n", "", st.pieces,
+                st.planes, st.polygons, st.tJunctions, st.welded, st.tries);
+  }
+  if (graphs > 0) {
+    uint64_t h = 0xcbf29ce484222325ull;
+    size_t tris = 0;
+    double vol = 0;
+    const double c0 = benchutil::threadSeconds();
+    (void)benchutil::seconds([&] {
+      for (int s = 0; s < graphs; s++) {
+        const Lines g = strutgen::randomGraph(uint64_t(s));
+        std::vector<UnionPolytope> p;
+        for (const Seg& e : g) {
+          UnionPolytope u = frustumPolytope(e.a, e.b, e.ra > 0 ? e.ra : 1, e.rb > 0 ? e.rb : 1, kSides);
+          if (!u.planes.empty()) p.push_back(std::move(u));
+        }
+        Mesh m;
+        convexUnion(p, m);
+        h = meshHash(m, h);
+        tris += m.F.size();
+        for (const auto& f : m.F) vol += dot(m.V[f[0]], cross(m.V[f[1]], m.V[f[2]])) / 6;
+      }
+    });
+    const double t = benchutil::threadSeconds() - c0;
+    std::printf("random graphs 0-%d: triangles %zu  volume %.9g  hash %016llx  time %.1f ms (%.1f us per graph)\n",
+                graphs - 1, tris, vol, (unsigned long long)h, t * 1e3, t / graphs * 1e6);
+  }
+  return 0;
+}
