@@ -12,10 +12,11 @@
 // triangles, and --graphs N adds the union of each of the property sweep's first N random graphs
 // (tests/unit/strut_graphs.h) with one hash over all: two builds made the same meshes when these
 // lines agree (diff their output less the time columns).
-// usage: bench_convex_union [--runs N] [--graphs N] [--no-hull]
+// usage: bench_convex_union [--runs N] [--graphs N] [--no-hull] [--config K]
 //   --runs N    samples per configuration; the median is printed (default 7)
 //   --graphs N  random graphs for the hash and the sweep time (default 300; 0: none)
 //   --no-hull   skip the hull baseline (for profiling the union alone)
+//   --config K  only the K-th configuration (from 0)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -130,15 +131,18 @@ double perCall(int runs, const std::function<void()>& f) {
 int main(int argc, char** argv) {
   int runs = 7, graphs = 300;
   bool hulls = true;
+  int only = -1;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--runs") && i + 1 < argc)
       runs = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--config") && i + 1 < argc)
+      only = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--no-hull"))
       hulls = false;
     else if (!std::strcmp(argv[i], "--graphs") && i + 1 < argc)
       graphs = std::max(0, std::atoi(argv[++i]));
     else {
-      std::fprintf(stderr, "usage: bench_convex_union [--runs N] [--graphs N] [--no-hull]\n");
+      std::fprintf(stderr, "usage: bench_convex_union [--runs N] [--graphs N] [--no-hull] [--config K]\n");
       return 2;
     }
   }
@@ -149,7 +153,10 @@ int main(int argc, char** argv) {
       kRadius, kSides, runs);
   std::printf("%-22s %8s %8s %10s %18s %12s %12s %8s\n", "configuration", "verts", "tris", "volume", "hash", "union us",
               "hull us", "ratio");
-  for (const Config& c : configs()) {
+  const std::vector<Config> all = configs();
+  for (size_t ci = 0; ci < all.size(); ci++) {
+    const Config& c = all[ci];
+    if (only >= 0 && size_t(only) != ci) continue;
     const std::vector<UnionPolytope> p = pieces(c);
     Mesh m;
     ConvexUnionStats st;

@@ -99,6 +99,22 @@ bool clash(const P3* a, const uint32_t* ia, const P3* b, const uint32_t* ib) {
     shared += sa[k];
   }
   if (shared == 3) return true;
+  // Two proper triangles whose other corners lie strictly on one side of the other's plane meet
+  // in the corners they share alone: the tests below say so too, only more slowly.
+  auto proper = [](const P3* t) {
+    return orient2(t[0], t[1], t[2], 0, 1) || orient2(t[0], t[1], t[2], 1, 2) || orient2(t[0], t[1], t[2], 2, 0);
+  };
+  auto oneSide = [](const P3* t, const P3* u, const bool* su) {
+    int seen = 0;
+    for (int k = 0; k < 3; k++) {
+      if (su[k]) continue;
+      const int o = orient3(t[0], t[1], t[2], u[k]);
+      if (o == 0 || (seen && o != seen)) return false;
+      seen = o;
+    }
+    return true;
+  };
+  if (proper(a) && proper(b) && (oneSide(a, b, sb) || oneSide(b, a, sa))) return false;
   for (int k = 0; k < 3; k++) {
     const int l = (k + 1) % 3;
     if (!(sa[k] && sa[l]) && segHits(a[k], a[l], sa[k], sa[l], b)) return true;
