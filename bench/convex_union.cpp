@@ -86,11 +86,17 @@ std::vector<Config> configs() {
 
 const V3 kNode{1.25, -2.5, 3.75};  // off the origin, as a frame's nodes are
 
-std::vector<UnionPolytope> pieces(const Config& c) {
+const V3 kNode2 = kNode + V3{30, -10, 20};  // another node of a 10 mm lattice
+
+std::vector<UnionPolytope> pieces(const Config& c, V3 node = kNode) {
   std::vector<UnionPolytope> p;
   for (size_t k = 0; k < c.dirs.size(); k++)
-    p.push_back(frustumPolytope(kNode, kNode + c.dirs[k] * c.stub[k], kRadius, kRadius, kSides));
+    p.push_back(frustumPolytope(node, node + c.dirs[k] * c.stub[k], kRadius, kRadius, kSides));
   return p;
+}
+
+bool sameMesh(const Mesh& a, const Mesh& b) {
+  return a.V.size() == b.V.size() && a.F == b.F && std::memcmp(a.V.data(), b.V.data(), a.V.size() * sizeof(V3)) == 0;
 }
 
 uint64_t fnv(uint64_t h, const void* data, size_t n) {
@@ -166,6 +172,18 @@ int main(int argc, char** argv) {
       Mesh t;
       convexUnion(p, t);
     });
+    // The cache: primed at one node, the same configuration about another is a copy.
+    const std::vector<UnionPolytope> p2 = pieces(c, kNode2);
+    ConvexUnionCache cache;
+    Mesh first, fresh, served;
+    convexUnionAt(kNode, p, first, nullptr, &cache);
+    convexUnionAt(kNode2, p2, fresh);
+    convexUnionAt(kNode2, p2, served, nullptr, &cache);
+    const bool hit = cache.hits == 1, same = sameMesh(fresh, served);
+    const double tc = perCall(runs, [&] {
+      Mesh t;
+      convexUnionAt(kNode2, p2, t, nullptr, &cache);
+    });
     Lines whole;
     for (const V3& d : c.dirs) whole.push_back({kNode, kNode + d * 10.0, 0, 0});
     const SolidifyOptions o{.radius = kRadius, .sides = kSides};
@@ -173,6 +191,8 @@ int main(int argc, char** argv) {
     std::printf("%-22s %8zu %8zu %10.6f %016llx %12.2f %12.2f %8.2f%s\n", c.name.c_str(), m.V.size(), m.F.size(),
                 ms.volume, (unsigned long long)meshHash(m), tu * 1e6, th * 1e6, tu / th,
                 ok && ms.closed() && ms.manifold() ? "" : "  NOT A CLOSED MANIFOLD");
+    std::printf("%-22s cached at another node: %s, %s; %.2f us (%.3f of the hull)\n", "", hit ? "a hit" : "NOT A HIT",
+                same ? "the same mesh as computed there" : "NOT THE MESH COMPUTED THERE", tc * 1e6, tc / th);
     std::printf("%-22s pieces %zu  planes %zu  polygons %zu  t-junctions %zu  welded %zu  tries %zu\n", "", st.pieces,
                 st.planes, st.polygons, st.tJunctions, st.welded, st.tries);
   }

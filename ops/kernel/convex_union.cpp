@@ -138,12 +138,6 @@ void subtract(const std::vector<IPlane>& P, Poly&& f, const std::vector<int>& Q,
   for (size_t k = 0; k < np; k++) out.push_back(parts[k]);
 }
 
-bool boxesMeet(const Box& a, const Box& b, double m) {
-  for (int k = 0; k < 3; k++)
-    if (a.min[k] > b.max[k] + m || b.min[k] > a.max[k] + m) return false;
-  return true;
-}
-
 }  // namespace
 }  // namespace cu
 
@@ -178,14 +172,15 @@ UnionPolytope frustumPolytope(V3 a, V3 b, double ra, double rb, int sides) {
   return u;
 }
 
-namespace {
+namespace cu {
 
-// One try at the union in the local frame fr.
-bool unionIn(const std::vector<UnionPolytope>& pieces, const cu::Frame& fr, Mesh& out, ConvexUnionStats& st) {
-  using namespace cu;
+void quantize(const std::vector<UnionPolytope>& pieces, const Frame& fr, Quantized& qz, ConvexUnionStats& st) {
   const double half = fr.unit * kHalf;
   // Planes: the six box planes first, then each input plane snapped to an earlier one when equal.
-  std::vector<IPlane> P;
+  std::vector<IPlane>& P = qz.P;
+  P.clear();
+  qz.Q.clear();
+  qz.qbox.clear();
   auto addPlane = [&](const IPlane& p) {
     P.push_back(p);
     P.push_back({-p.a, -p.b, -p.c, -p.d});
@@ -267,8 +262,8 @@ bool unionIn(const std::vector<UnionPolytope>& pieces, const cu::Frame& fr, Mesh
     buckets[key(ix, iy, iz)].push_back(int(canon.size()) - 1);
     return ref;
   };
-  std::vector<std::vector<int>> Q;  // per live piece: its plane refs
-  std::vector<Box> qbox;
+  std::vector<std::vector<int>>& Q = qz.Q;  // per live piece: its plane refs
+  std::vector<Box>& qbox = qz.qbox;
   for (const UnionPolytope& u : pieces) {
     if (u.planes.empty()) continue;
     if (u.planes.size() > (1u << 16)) throw GeomError("convexUnion: a polytope with too many planes");
@@ -286,6 +281,13 @@ bool unionIn(const std::vector<UnionPolytope>& pieces, const cu::Frame& fr, Mesh
     qbox.push_back(u.box);
   }
   st.planes = canon.size();
+}
+
+bool unionOf(const Quantized& qz, const Frame& fr, Mesh& out, ConvexUnionStats& st) {
+  const std::vector<IPlane>& P = qz.P;
+  const std::vector<std::vector<int>>& Q = qz.Q;
+  const std::vector<Box>& qbox = qz.qbox;
+  const double half = fr.unit * kHalf;
   // Each piece's faces.
   std::vector<std::vector<Poly>> faces(Q.size());
   for (size_t i = 0; i < Q.size(); i++)
@@ -333,38 +335,48 @@ bool unionIn(const std::vector<UnionPolytope>& pieces, const cu::Frame& fr, Mesh
   return meshPolygons(P, fr, polys, out, st);
 }
 
-}  // namespace
-
-bool convexUnion(const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnionStats* stats) {
-  using namespace cu;
-  ConvexUnionStats st;
+Box piecesBox(const std::vector<UnionPolytope>& pieces) {
   Box all;
   for (const UnionPolytope& u : pieces)
     if (!u.planes.empty()) all.add(u.box.min), all.add(u.box.max);
-  if (all.empty()) {
-    if (stats) *stats = st;
-    return true;
-  }
+  return all;
+}
+
+Frame frameOf(const Box& all) {
   const V3 ext = all.size();
   const double half = 0.5 * std::max({ext.x, ext.y, ext.z, 1e-300}) * (1 + 1e-6);
   if (!std::isfinite(half)) throw GeomError("convexUnion: the polytopes' extent is not finite");
+  Frame fr;
+  fr.unit = half / kHalf;
+  fr.origin = (all.min + all.max) / 2.0;
+  fr.grid = outputGrid(all);
+  return fr;
+}
+
+bool unionTries(const std::vector<UnionPolytope>& pieces, const Frame& base, const Quantized* first, Mesh& best,
+                ConvexUnionStats& bestSt) {
   // Planes that meet at a point (or in a line) in the input rarely do once quantized: they leave
   // features a few units wide, and rounding the vertices to doubles can make such a feature's
   // triangles cross. The rounded mesh is checked exactly; where it fails, the union is computed
   // again in a frame shifted and scaled by fractions of a unit (other roundings), up to kTries.
   constexpr int kTries = 4;
-  Mesh best;
-  ConvexUnionStats bestSt;
   bool bestOk = false;
   size_t bestClashes = SIZE_MAX;
+  Quantized qz;
   for (int k = 0; k < kTries && bestClashes; k++) {
     Frame fr;
-    fr.unit = half / kHalf * (1 + 0.0173 * k);
-    fr.origin = (all.min + all.max) / 2.0 + V3{0.31, 0.57, 0.83} * (fr.unit * k);
-    fr.grid = outputGrid(all);
+    fr.unit = base.unit * (1 + 0.0173 * k);
+    fr.origin = base.origin + V3{0.31, 0.57, 0.83} * (fr.unit * k);
+    fr.grid = base.grid;
     Mesh m;
     ConvexUnionStats s;
-    const bool ok = unionIn(pieces, fr, m, s);
+    if (k == 0 && first) {
+      s.planes = first->planes, s.snapped = first->snapped;
+    } else {
+      quantize(pieces, fr, qz, s);
+      qz.planes = s.planes, qz.snapped = s.snapped;
+    }
+    const bool ok = unionOf(k == 0 && first ? *first : qz, fr, m, s);
     s.clashes = roundingClashes(m, 0, fr.grid);
     s.tries = size_t(k) + 1;
     if (s.clashes < bestClashes) {
@@ -374,11 +386,26 @@ bool convexUnion(const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnio
       bestOk = ok;
     }
   }
+  return bestOk && bestClashes == 0;
+}
+
+}  // namespace cu
+
+bool convexUnion(const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnionStats* stats) {
+  using namespace cu;
+  ConvexUnionStats st;
+  const Box all = piecesBox(pieces);
+  if (all.empty()) {
+    if (stats) *stats = st;
+    return true;
+  }
+  Mesh best;
+  const bool ok = unionTries(pieces, frameOf(all), nullptr, best, st);
   const uint32_t base = uint32_t(out.V.size());
   out.V.insert(out.V.end(), best.V.begin(), best.V.end());
   for (auto t : best.F) out.F.push_back({t[0] + base, t[1] + base, t[2] + base});
-  if (stats) *stats = bestSt;
-  return bestOk && bestClashes == 0;
+  if (stats) *stats = st;
+  return ok;
 }
 
 }  // namespace gk

@@ -5,6 +5,8 @@
 // union mode (SolidifyOptions::exactUnion).
 #pragma once
 #include <cstddef>
+#include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "geom.h"
@@ -62,5 +64,37 @@ UnionPolytope frustumPolytope(V3 a, V3 b, double ra, double rb, int sides);
 // Cavities (closed inward shells) are filled. Returns true when the mesh is a closed 2-manifold. Throws GeomError when
 // the polytopes' extent is not finite or a polytope has more planes than it can handle (1 << 16).
 bool convexUnion(const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnionStats* stats = nullptr);
+
+// Unions met before, by their quantized planes (see convexUnionAt). Not thread-safe: one per thread.
+class ConvexUnionCache {
+ public:
+  explicit ConvexUnionCache(size_t maxEntries = 4096) : maxEntries_(maxEntries) {}
+  size_t hits = 0, misses = 0;  // calls served by a copy, and computed
+  size_t size() const { return entries_.size(); }
+
+ private:
+  struct Entry {
+    std::vector<int64_t> key;
+    Mesh mesh;  // about the point
+    bool ok = false;
+    ConvexUnionStats stats;
+  };
+  size_t maxEntries_;
+  std::unordered_map<uint64_t, std::vector<size_t>> index_;  // key hash -> entries
+  std::vector<Entry> entries_;
+  friend bool convexUnionAt(V3, const std::vector<UnionPolytope>&, Mesh&, ConvexUnionStats*, ConvexUnionCache*);
+};
+
+// The union of pieces about a point o (a node; pieces in the same coordinates as o), appended to
+// out: their union computed about o in a frame of its own (origin o, a power-of-two unit, plane
+// points on multiples of 1/16 unit and normals on 2^-40 of their largest component: moved by
+// under 1e-9 of the extent), then moved by o rounded to the output grid (exactly: the vertices
+// are on the grid; the whole lies within half a grid step, ~1e-12 of the extent, of where it
+// would be). So the same struts about another point (a regular lattice's nodes) are the same
+// numbers once snapped, but where one falls within a rounding of a half-step: with a cache the
+// union is then a copy of the first one's, moved (cache->hits), the same mesh as computing it
+// there. Returns as convexUnion does.
+bool convexUnionAt(V3 o, const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnionStats* stats = nullptr,
+                   ConvexUnionCache* cache = nullptr);
 
 }  // namespace gk

@@ -93,6 +93,37 @@ inline Poly boxQuad(const std::vector<IPlane>& P, int s) {
   return q;
 }
 
+// The pieces' planes in a frame: P (box planes, then the distinct input planes, each both ways),
+// per piece with an interior its sorted plane refs Q and its box.
+struct Quantized {
+  std::vector<IPlane> P;
+  std::vector<std::vector<int>> Q;
+  std::vector<Box> qbox;
+  size_t planes = 0, snapped = 0;  // ConvexUnionStats' counts
+};
+
+void quantize(const std::vector<UnionPolytope>& pieces, const Frame& fr, Quantized& qz, ConvexUnionStats& st);
+
+// One try at the union of the quantized pieces in frame fr.
+bool unionOf(const Quantized& qz, const Frame& fr, Mesh& out, ConvexUnionStats& st);
+
+inline bool boxesMeet(const Box& a, const Box& b, double m) {
+  for (int k = 0; k < 3; k++)
+    if (a.min[k] > b.max[k] + m || b.min[k] > a.max[k] + m) return false;
+  return true;
+}
+
+Box piecesBox(const std::vector<UnionPolytope>& pieces);
+
+// convexUnion's frame for pieces in box all: centred, a unit of 2^-26 of half the extent.
+Frame frameOf(const Box& all);
+
+// convexUnion's tries, until the rounded mesh has no clash, into best (a new mesh): try k < 4 in
+// base with its unit scaled by 1 + 0.0173 k and its origin moved by (0.31, 0.57, 0.83) k units;
+// first: try 0's planes, when quantized already. True when best is a closed 2-manifold.
+bool unionTries(const std::vector<UnionPolytope>& pieces, const Frame& base, const Quantized* first, Mesh& best,
+                ConvexUnionStats& st);
+
 // The polygons' mesh: their corners merged where equal, every vertex on another polygon's edge
 // inserted there, each polygon triangulated; then its edges and fans counted into st. True when
 // the mesh is a closed 2-manifold.
