@@ -153,24 +153,58 @@ size_t roundingClashes(const Mesh& m, size_t f0, double grid) {
   }
   const double pad = 4 * grid;
   std::vector<std::pair<size_t, size_t>> hits;
-  // The triangles by their boxes' least x: those that can come near f's box are a run of it.
-  std::vector<size_t> byX(nf);
-  for (size_t f = 0; f < nf; f++) byX[f] = f;
-  std::sort(byX.begin(), byX.end(), [&](size_t a, size_t b) { return box[a].min.x < box[b].min.x; });
-  double maxW = 0;  // the widest box in x
-  for (size_t f = 0; f < nf; f++) maxW = std::max(maxW, box[f].max.x - box[f].min.x);
-  std::vector<double> minX(nf);
-  for (size_t k = 0; k < nf; k++) minX[k] = box[byX[k]].min.x;
-  for (size_t f : sus)
-    for (size_t q = size_t(std::lower_bound(minX.begin(), minX.end(), box[f].min.x - 2 * pad - maxW) - minX.begin());
-         q < nf && minX[q] <= box[f].max.x + pad; q++) {
-      const size_t g = byX[q];
-      if (g == f) continue;
-      bool apart = false;
-      for (int k = 0; k < 3; k++) apart |= box[f].min[k] > box[g].max[k] + pad || box[g].min[k] > box[f].max[k] + pad;
-      if (apart || !clash(P[f].data(), m.F[f0 + f].data(), P[g].data(), m.F[f0 + g].data())) continue;
-      hits.push_back({std::min(f, g), std::max(f, g)});
+  // The triangles in a grid of cells over the mesh's box, each in the cells its box (grown by
+  // pad) meets: those that can come near f's box share a cell with it. Cells of an eighth of the
+  // extent, in x, y and z; each sus triangle's candidates are the triangles of its cells.
+  constexpr int kCells = 8;
+  const V3 lo = all.min;
+  const double cs = std::max(span, 1e-300) / kCells;
+  auto cellOf = [&](double x, int k) { return std::clamp(int(std::floor((x - lo[k]) / cs)), 0, kCells - 1); };
+  auto range = [&](const Box& b, double g, int* c0, int* c1) {
+    for (int k = 0; k < 3; k++) c0[k] = cellOf(b.min[k] - g, k), c1[k] = cellOf(b.max[k] + g, k);
+  };
+  std::vector<uint32_t> start(kCells * kCells * kCells + 1, 0), items;
+  for (int pass = 0; pass < 2; pass++) {
+    std::vector<uint32_t> fill;
+    if (pass) {
+      for (size_t c = 1; c < start.size(); c++) start[c] += start[c - 1];
+      items.resize(start.back());
+      fill.assign(start.begin(), start.end() - 1);
     }
+    for (size_t g = 0; g < nf; g++) {
+      int c0[3], c1[3];
+      range(box[g], pad, c0, c1);
+      for (int x = c0[0]; x <= c1[0]; x++)
+        for (int y = c0[1]; y <= c1[1]; y++)
+          for (int z = c0[2]; z <= c1[2]; z++) {
+            const size_t c = size_t((x * kCells + y) * kCells + z);
+            if (pass)
+              items[fill[c]++] = uint32_t(g);
+            else
+              start[c + 1]++;
+          }
+    }
+  }
+  std::vector<uint32_t> seen(nf, 0xFFFFFFFFu);
+  for (size_t f : sus) {
+    int c0[3], c1[3];
+    range(box[f], 0, c0, c1);
+    for (int x = c0[0]; x <= c1[0]; x++)
+      for (int y = c0[1]; y <= c1[1]; y++)
+        for (int z = c0[2]; z <= c1[2]; z++) {
+          const size_t c = size_t((x * kCells + y) * kCells + z);
+          for (uint32_t i = start[c]; i < start[c + 1]; i++) {
+            const size_t g = items[i];
+            if (g == f || seen[g] == f) continue;
+            seen[g] = uint32_t(f);
+            bool apart = false;
+            for (int k = 0; k < 3; k++)
+              apart |= box[f].min[k] > box[g].max[k] + pad || box[g].min[k] > box[f].max[k] + pad;
+            if (apart || !clash(P[f].data(), m.F[f0 + f].data(), P[g].data(), m.F[f0 + g].data())) continue;
+            hits.push_back({std::min(f, g), std::max(f, g)});
+          }
+        }
+  }
   std::sort(hits.begin(), hits.end());
   return size_t(std::unique(hits.begin(), hits.end()) - hits.begin());
 }
