@@ -111,18 +111,62 @@ Clip clip(const std::vector<IPlane>& P, const Poly& p, int q, Poly& out) {
 // Q, appended to out. f itself when they do not meet with positive area: when f lies beyond
 // one of Q's planes (tested first, cheaply), or what is left of f once clipped to Q's planes in
 // turn has no area; else the parts cut off on the way.
+// A ball about a polygon's corners, in units: centre c and a radius that holds the exact corners
+// (the double ones' farthest, grown by 1e-12 of it and of the coordinates: far over their 3 ulps).
+struct Ball {
+  double x, y, z, r;
+};
+
+Ball ballOf(const Poly& p) {
+  Ball b{0, 0, 0, 0};
+  const double n = double(p.C.size());
+  for (const Corner& c : p.C) b.x += c.x, b.y += c.y, b.z += c.z;
+  b.x /= n, b.y /= n, b.z /= n;
+  double r2 = 0, m = 0;
+  for (const Corner& c : p.C) {
+    const double dx = c.x - b.x, dy = c.y - b.y, dz = c.z - b.z;
+    r2 = std::max(r2, dx * dx + dy * dy + dz * dz);
+    m = std::max({m, std::fabs(c.x), std::fabs(c.y), std::fabs(c.z)});
+  }
+  b.r = std::sqrt(r2) * (1 + 1e-12) + 1e-12 * m;
+  return b;
+}
+
+// The signs of a polygon in ball b against plane q as signs() would give them where the ball
+// settles it: 2 (every corner strictly beyond q), 1 (strictly behind), else 0 (not settled). The
+// centre's value within 2^-48 of its terms' magnitudes (4 products, 3 sums), the corners within
+// |n| r of it (|n| exact but for its square root's rounding, grown by 2^-40).
+int ballSide(const std::vector<IPlane>& P, const Ball& b, int q) {
+  const IPlane& p = P[size_t(q)];
+  const double a = double(p.a), bb = double(p.b), c = double(p.c), d = double(p.d);
+  const double ax = a * b.x, by = bb * b.y, cz = c * b.z;
+  const double t = ax + by + cz - d;
+  const double e = (std::fabs(ax) + std::fabs(by) + std::fabs(cz) + std::fabs(d)) * 0x1p-48 +
+                   std::sqrt(a * a + bb * bb + c * c) * (1 + 0x1p-40) * b.r;
+  return t > e ? 2 : t < -e ? 1 : 0;
+}
+
 void subtract(const std::vector<IPlane>& P, Poly&& f, const std::vector<int>& Q, std::vector<Poly>& out) {
   int* sg = signBuffer(f.E.size());
-  for (int q : Q)
-    if (signs(P, f, q, sg) == 2) {
+  Ball b = ballOf(f);
+  for (int q : Q) {
+    const int side = ballSide(P, b, q);
+    if (side == 2 || (side == 0 && signs(P, f, q, sg) == 2)) {
       out.push_back(std::move(f));
       return;
     }
+  }
   thread_local std::vector<Poly> parts;
   thread_local Poly r, t;
   size_t np = 0;
   r = f;
   for (int q : Q) {
+    const int side = ballSide(P, b, q);
+    if (side == 1) continue;  // r wholly inside q
+    if (side == 2) {
+      out.push_back(std::move(f));
+      return;
+    }
     sg = signBuffer(r.E.size());
     const int m = signs(P, r, q, sg);
     if (m == 2) {  // nothing of f left inside Q
@@ -134,6 +178,7 @@ void subtract(const std::vector<IPlane>& P, Poly&& f, const std::vector<int>& Q,
     cut(P, r, q, sg, true, parts[np++]);
     cut(P, r, q, sg, false, t);
     std::swap(r, t);
+    b = ballOf(r);
   }
   for (size_t k = 0; k < np; k++) out.push_back(parts[k]);
 }
