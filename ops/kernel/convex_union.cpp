@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cmath>
+#include <iterator>
 #include <numbers>
 #include <string>
 #include <unordered_map>
@@ -18,15 +19,17 @@ namespace gk {
 namespace cu {
 
 HV vertexOf(const std::vector<IPlane>& P, int s, int e1, int e2) {
+  // Cramer's rule by the 2 x 2 minors of the last two rows, M(u, v) = q.u r.v - r.u q.v: those of
+  // a, b, c under 2^47 (int64), those with d under 2^77; every product exact in 128 bits.
   const IPlane &p = P[size_t(s)], &q = P[size_t(e1)], &r = P[size_t(e2)];
-  auto det = [](i128 a1, i128 b1, i128 c1, i128 a2, i128 b2, i128 c2, i128 a3, i128 b3, i128 c3) {
-    return a1 * (b2 * c3 - b3 * c2) - b1 * (a2 * c3 - a3 * c2) + c1 * (a2 * b3 - a3 * b2);
-  };
+  const int64_t mbc = q.b * r.c - r.b * q.c, mac = q.a * r.c - r.a * q.c, mab = q.a * r.b - r.a * q.b;
+  const i128 mdc = i128(q.d) * r.c - i128(r.d) * q.c, mdb = i128(q.d) * r.b - i128(r.d) * q.b,
+             mda = i128(q.d) * r.a - i128(r.d) * q.a;
   HV v;
-  v.W = det(p.a, p.b, p.c, q.a, q.b, q.c, r.a, r.b, r.c);
-  v.X = det(p.d, p.b, p.c, q.d, q.b, q.c, r.d, r.b, r.c);
-  v.Y = det(p.a, p.d, p.c, q.a, q.d, q.c, r.a, r.d, r.c);
-  v.Z = det(p.a, p.b, p.d, q.a, q.b, q.d, r.a, r.b, r.d);
+  v.W = i128(p.a) * mbc - i128(p.b) * mac + i128(p.c) * mab;
+  v.X = i128(p.d) * mbc - p.b * mdc + p.c * mdb;
+  v.Y = p.a * mdc - i128(p.d) * mac - p.c * mda;   // M(a, d) = -M(d, a)
+  v.Z = -p.a * mdb + p.b * mda + i128(p.d) * mab;  // M(b, d) = -M(d, b)
   if (v.W < 0) v.X = -v.X, v.Y = -v.Y, v.Z = -v.Z, v.W = -v.W;
   return v;
 }
@@ -350,7 +353,7 @@ bool unionOf(const Quantized& qz, const Frame& fr, Mesh& out, ConvexUnionStats& 
         }
         if (c == kCut) std::swap(f, t);
       }
-      if (!empty) faces[i].push_back(f);
+      if (!empty) faces[i].push_back(std::move(f));
     }
   // Each face less the other pieces.
   const double margin = 1e-9 * half;
@@ -358,22 +361,24 @@ bool unionOf(const Quantized& qz, const Frame& fr, Mesh& out, ConvexUnionStats& 
   std::vector<int> Qj;
   for (size_t i = 0; i < Q.size(); i++) {
     if (!faces[i].empty()) st.pieces++;
-    for (const Poly& f : faces[i]) {
-      cur.assign(1, f);
+    for (Poly& f : faces[i]) {
+      const int S = f.S;
+      cur.clear();
+      cur.push_back(std::move(f));  // faces[i] stays as long (faces[j].empty() below)
       for (size_t j = 0; j < Q.size() && !cur.empty(); j++) {
         if (j == i || faces[j].empty() || !boxesMeet(qbox[i], qbox[j], margin)) continue;
-        const bool same = std::binary_search(Q[j].begin(), Q[j].end(), f.S);
-        const bool opposite = std::binary_search(Q[j].begin(), Q[j].end(), f.S ^ 1);
+        const bool same = std::binary_search(Q[j].begin(), Q[j].end(), S);
+        const bool opposite = std::binary_search(Q[j].begin(), Q[j].end(), S ^ 1);
         if (same && j > i) continue;  // the lower piece keeps a shared face
         Qj.clear();
         for (int q : Q[j])
-          if (q != f.S && q != (f.S ^ 1)) Qj.push_back(q);
+          if (q != S && q != (S ^ 1)) Qj.push_back(q);
         (void)opposite;  // same or opposite: less j's face on the plane; else less j's interior
         next.clear();
         for (Poly& g : cur) subtract(P, std::move(g), Qj, next);
         std::swap(cur, next);
       }
-      polys.insert(polys.end(), cur.begin(), cur.end());
+      polys.insert(polys.end(), std::make_move_iterator(cur.begin()), std::make_move_iterator(cur.end()));
     }
   }
   st.polygons = polys.size();
