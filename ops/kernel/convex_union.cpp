@@ -34,13 +34,24 @@ HV vertexOf(const std::vector<IPlane>& P, int s, int e1, int e2) {
   return v;
 }
 
+namespace {
+
+// v in doubles within 2u (u = 2^-53) of it: exactly rounded while it fits 64 bits, else its high
+// word (under 2^53 here: exact) times 2^64 plus its low word (rounded: under 2^11 off, u of v).
+double toDouble(i128 v) {
+  if (v == i128(int64_t(v))) return double(int64_t(v));
+  return std::ldexp(double(int64_t(v >> 64)), 64) + double(uint64_t(v));
+}
+
+}  // namespace
+
 Corner cornerOf(const std::vector<IPlane>& P, int s, int e1, int e2) {
   Corner c;
   c.v = vertexOf(P, s, e1, e2);
-  const double w = double(c.v.W);
-  c.x = double(c.v.X) / w;
-  c.y = double(c.v.Y) / w;
-  c.z = double(c.v.Z) / w;
+  const double w = 1 / toDouble(c.v.W);
+  c.x = toDouble(c.v.X) * w;
+  c.y = toDouble(c.v.Y) * w;
+  c.z = toDouble(c.v.Z) * w;
   c.pl[0] = s, c.pl[1] = e1, c.pl[2] = e2;
   return c;
 }

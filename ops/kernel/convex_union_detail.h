@@ -30,7 +30,7 @@ struct HV {
 };
 
 // A polygon corner: the exact vertex of its three planes (pl), and it divided out in doubles
-// (x = X / W within 3 ulps: fl(fl(X) / fl(W))).
+// (x = X / W within 6u, u = 2^-53: X and W each within 2u, 1 / W and the product rounded).
 struct Corner {
   HV v;
   double x, y, z;
@@ -63,9 +63,9 @@ inline int orient(const std::vector<IPlane>& P, const HV& v, int q) {
 Corner cornerOf(const std::vector<IPlane>& P, int s, int e1, int e2);
 
 // orient of a corner, the same sign: 0 at once for one of its own planes, else a x + b y + c z - d
-// in doubles where that settles it, else exactly. Its error: x, y, z within 3u (u = 2^-53) of the
+// in doubles where that settles it, else exactly. Its error: x, y, z within 6u (u = 2^-53) of the
 // exact ratios, a, b, c, d exact (under 2^53), four products and three sums within 4u/(1 - 4u) of
-// the sum of their magnitudes S: under 7.1u S in all, and the test allows 32u S (S computed in
+// the sum of their magnitudes S: under 10.1u S in all, and the test allows 32u S (S computed in
 // doubles, within 4u of its own value).
 inline int orient(const std::vector<IPlane>& P, const Corner& c, int q) {
   if ((q | 1) == (c.pl[0] | 1) || (q | 1) == (c.pl[1] | 1) || (q | 1) == (c.pl[2] | 1)) return 0;

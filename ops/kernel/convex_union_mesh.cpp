@@ -218,8 +218,11 @@ bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vect
   // The approximations only narrow the searches (within 1e-8 units of the exact points, far
   // under tol): exact tests decide, so doubles serve and keep the x87 out of the loops.
   const double tol = 1e-3;
-  std::unordered_map<int64_t, std::vector<uint32_t>> cells;
-  std::vector<uint32_t> id(inst.size()), rep;
+  // The vertices by unit cell: the cell's last one, and each one's predecessor in its cell.
+  constexpr uint32_t kNo = 0xFFFFFFFFu;
+  std::unordered_map<int64_t, uint32_t> cells;
+  cells.reserve(inst.size());
+  std::vector<uint32_t> id(inst.size()), rep, prevInCell;
   for (size_t i = 0; i < inst.size(); i++) {
     const Inst& a = inst[i];
     const Corner& ac = a.c;
@@ -232,7 +235,7 @@ bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vect
         for (int64_t z = z0; z <= z1 && found == 0xFFFFFFFFu; z++) {
           auto it = cells.find(cellKey(x, y, z));
           if (it == cells.end()) continue;
-          for (uint32_t r : it->second)
+          for (uint32_t r = it->second; r != kNo; r = prevInCell[r])
             if (same(P, a, inst[rep[r]])) {
               found = r;
               break;
@@ -241,7 +244,10 @@ bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vect
     if (found == 0xFFFFFFFFu) {
       found = uint32_t(rep.size());
       rep.push_back(uint32_t(i));
-      cells[cellKey(int64_t(std::floor(ac.x)), int64_t(std::floor(ac.y)), int64_t(std::floor(ac.z)))].push_back(found);
+      auto [it, fresh] = cells.try_emplace(
+          cellKey(int64_t(std::floor(ac.x)), int64_t(std::floor(ac.y)), int64_t(std::floor(ac.z))), found);
+      prevInCell.push_back(fresh ? kNo : it->second);
+      it->second = found;
     }
     id[i] = found;
   }
