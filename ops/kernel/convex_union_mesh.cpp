@@ -7,6 +7,8 @@
 #include <unordered_map>
 
 #include "convex_union_detail.h"
+#include "mesh_check.h"
+#include "union_find.h"
 
 namespace gk::cu {
 
@@ -39,15 +41,28 @@ int64_t cellKey(int64_t x, int64_t y, int64_t z) {
   return int64_t((uint64_t(x) * 2000003u + uint64_t(y)) * 2000003u + uint64_t(z));
 }
 
+// The cosine of triangle abc's largest angle (-1 for a flat one).
+double cosLargestAngle(const V3& a, const V3& b, const V3& c) {
+  const V3* p[3] = {&a, &b, &c};
+  double m = 1;
+  for (int k = 0; k < 3; k++) {
+    const V3 u = *p[(k + 1) % 3] - *p[k], v = *p[(k + 2) % 3] - *p[k];
+    const double l = norm(u) * norm(v);
+    m = std::min(m, l > 0 ? dot(u, v) / l : -1.0);
+  }
+  return m;
+}
+
 using Labels = std::array<int, 2>;  // the edge lines (polygon edge indices) a boundary point lies on
 
 bool has(const Labels& l, int e) { return e >= 0 && (l[0] == e || l[1] == e); }
 
 // Triangulates the convex polygon whose boundary points are ids (in order, labelled by the edge
 // lines they lie on): three points are collinear exactly when they share a line.
-// Of the ears it may clip, it clips the one with the shortest chord first, so that a short edge
-// goes into a small triangle: a long sliver over a short edge has its plane poorly kept once its
-// corners are rounded to doubles (pos, the rounded vertices).
+// Of the ears it may clip, it clips the one whose largest angle is smallest first: a triangle
+// whose corner lies nearly on its opposite edge (an angle near 180 degrees, as when a point on an
+// edge lies a hair from a corner) can fold over once its corners are rounded (pos, the rounded
+// vertices), while one with a short edge and its apex well off that edge's line keeps its shape.
 bool earClip(std::vector<uint32_t> ids, std::vector<Labels> lab, const V3* pos,
              std::vector<std::array<uint32_t, 3>>& tris) {
   auto share3 = [&](size_t a, size_t b, size_t c) {
@@ -69,14 +84,13 @@ bool earClip(std::vector<uint32_t> ids, std::vector<Labels> lab, const V3* pos,
   while (ids.size() > 3) {
     const size_t n = ids.size();
     size_t best = n;
-    double bestLen = INFINITY;
+    double bestScore = -INFINITY;
     for (size_t i = 0; i < n; i++) {
       const size_t prev = (i + n - 1) % n, next = (i + 1) % n;
-      const V3 c = pos[ids[next]] - pos[ids[prev]];
-      const double len = dot(c, c);
-      if (len >= bestLen || share3(prev, i, next) || restFlat(i)) continue;
+      const double score = 1 + cosLargestAngle(pos[ids[prev]], pos[ids[i]], pos[ids[next]]);
+      if (score <= bestScore || share3(prev, i, next) || restFlat(i)) continue;
       best = i;
-      bestLen = len;
+      bestScore = score;
     }
     if (best == n) return false;
     const size_t i = best;
@@ -114,12 +128,7 @@ void compact(Mesh& m, uint32_t base, size_t f0) {
 // opposite ways. Returns the vertices welded.
 size_t weld(Mesh& m, uint32_t base, size_t f0, double tau) {
   const uint32_t nv = uint32_t(m.V.size()) - base;
-  std::vector<uint32_t> up(nv);
-  for (uint32_t i = 0; i < nv; i++) up[i] = i;
-  auto find = [&](uint32_t a) {
-    while (up[a] != a) a = up[a] = up[up[a]];
-    return a;
-  };
+  UnionFind uf(nv);
   std::unordered_map<int64_t, std::vector<uint32_t>> cells;
   auto cell = [&](double x) { return int64_t(std::floor(x / tau)); };
   size_t welded = 0;
@@ -132,9 +141,8 @@ size_t weld(Mesh& m, uint32_t base, size_t f0, double tau) {
           auto it = cells.find(cellKey(x, y, z));
           if (it == cells.end()) continue;
           for (uint32_t j : it->second)
-            if (norm(m.V[base + j] - p) <= tau && find(i) != find(j)) {
-              const uint32_t a = find(i), b = find(j);
-              up[std::max(a, b)] = std::min(a, b);
+            if (norm(m.V[base + j] - p) <= tau && uf.find(i) != uf.find(j)) {
+              uf.unite(i, j);
               welded++;
             }
         }
@@ -146,7 +154,7 @@ size_t weld(Mesh& m, uint32_t base, size_t f0, double tau) {
   std::vector<std::pair<std::array<uint32_t, 3>, size_t>> keyed;  // sorted corners, triangle
   std::vector<std::array<uint32_t, 3>> kept;
   for (auto t : F) {
-    for (auto& c : t) c = base + find(c - base);
+    for (auto& c : t) c = base + uf.find(c - base);
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
     std::array<uint32_t, 3> k = t;
     std::sort(k.begin(), k.end());
@@ -174,30 +182,22 @@ size_t weld(Mesh& m, uint32_t base, size_t f0, double tau) {
 // positive, cavities of the union, while an outward shell remains. Returns the shells dropped.
 size_t fillVoids(Mesh& m, uint32_t base, size_t f0) {
   const uint32_t nv = uint32_t(m.V.size()) - base;
-  std::vector<uint32_t> up(nv);
-  for (uint32_t i = 0; i < nv; i++) up[i] = i;
-  auto find = [&](uint32_t a) {
-    while (up[a] != a) a = up[a] = up[up[a]];
-    return a;
-  };
+  UnionFind uf(nv);
   for (size_t f = f0; f < m.F.size(); f++)
-    for (int k = 1; k < 3; k++) {
-      const uint32_t a = find(m.F[f][0] - base), b = find(m.F[f][size_t(k)] - base);
-      if (a != b) up[std::max(a, b)] = std::min(a, b);
-    }
+    for (int k = 1; k < 3; k++) uf.unite(m.F[f][0] - base, m.F[f][size_t(k)] - base);
   if (nv == 0) return 0;
   const V3 o = m.V[base];
   std::unordered_map<uint32_t, double> vol;
   for (size_t f = f0; f < m.F.size(); f++) {
     const V3 a = m.V[m.F[f][0]] - o, b = m.V[m.F[f][1]] - o, c = m.V[m.F[f][2]] - o;
-    vol[find(m.F[f][0] - base)] += dot(a, cross(b, c));
+    vol[uf.find(m.F[f][0] - base)] += dot(a, cross(b, c));
   }
   size_t voids = 0, outward = 0;
   for (const auto& [s, v] : vol) (v > 0 ? outward : voids)++;
   if (!voids || !outward) return 0;
   size_t w = f0;
   for (size_t f = f0; f < m.F.size(); f++)
-    if (vol[find(m.F[f][0] - base)] > 0) m.F[w++] = m.F[f];
+    if (vol[uf.find(m.F[f][0] - base)] > 0) m.F[w++] = m.F[f];
   m.F.resize(w);
   compact(m, base, f0);
   return voids;
@@ -306,41 +306,11 @@ bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vect
   }
   st.welded = weld(out, base, f0, 1e-3 * fr.unit);
   st.voids = fillVoids(out, base, f0);
-  // Edges and fans.
-  std::unordered_map<uint64_t, uint32_t> edges;
-  edges.reserve(3 * (out.F.size() - f0));
-  for (size_t f = f0; f < out.F.size(); f++)
-    for (int k = 0; k < 3; k++) {
-      const uint32_t a = out.F[f][size_t(k)], b = out.F[f][size_t((k + 1) % 3)];
-      edges[uint64_t(std::min(a, b)) << 32 | std::max(a, b)]++;
-    }
-  for (const auto& [e, c] : edges) {
-    st.boundaryEdges += c == 1;
-    st.nonManifoldEdges += c > 2;
-  }
-  std::vector<std::array<uint32_t, 3>> link;  // (vertex, next, prev) around each triangle corner
-  link.reserve(3 * (out.F.size() - f0));
-  for (size_t f = f0; f < out.F.size(); f++)
-    for (int k = 0; k < 3; k++)
-      link.push_back({out.F[f][size_t(k)], out.F[f][size_t((k + 1) % 3)], out.F[f][size_t((k + 2) % 3)]});
-  std::sort(link.begin(), link.end());
-  for (size_t i = 0; i < link.size();) {
-    size_t j = i;
-    while (j < link.size() && link[j][0] == link[i][0]) j++;
-    // One fan: following next -> prev from the first corner comes back after all j - i corners.
-    size_t steps = 0;
-    uint32_t at = link[i][1];
-    const uint32_t stop = at;
-    do {
-      auto it =
-          std::lower_bound(link.begin() + long(i), link.begin() + long(j), std::array<uint32_t, 3>{link[i][0], at, 0});
-      if (it == link.begin() + long(j) || (*it)[1] != at) break;
-      at = (*it)[2];
-      steps++;
-    } while (at != stop && steps <= j - i);
-    st.nonManifoldVertices += !(at == stop && steps == j - i);
-    i = j;
-  }
+  // Edges and fans (out holds this union alone).
+  const MeshStats ms = analyze(out);
+  st.boundaryEdges = ms.boundary_edges;
+  st.nonManifoldEdges = ms.nonmanifold_edges;
+  st.nonManifoldVertices = ms.nonmanifold_vertices;
   if (failed) st.boundaryEdges += failed;  // an untriangulated polygon leaves a hole
   return st.boundaryEdges == 0 && st.nonManifoldEdges == 0 && st.nonManifoldVertices == 0;
 }

@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "mesh_ops.h"
+#include "union_find.h"
 
 namespace gk {
 
@@ -15,22 +16,6 @@ namespace {
 inline bool topologicallyDegenerate(const std::array<uint32_t, 3>& f, size_t nv) {
   return f[0] >= nv || f[1] >= nv || f[2] >= nv || f[0] == f[1] || f[1] == f[2] || f[0] == f[2];
 }
-
-struct UnionFind {
-  std::vector<uint32_t> parent;
-  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
-  uint32_t find(uint32_t x) {
-    while (parent[x] != x) {
-      parent[x] = parent[parent[x]];
-      x = parent[x];
-    }
-    return x;
-  }
-  void unite(uint32_t a, uint32_t b) {
-    a = find(a), b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
 
 // One directed edge use: the undirected key (lo << 32 | hi), and (corner index << 1 | reversed).
 // The corner index 3*f+k names the edge from corner k to corner k+1 of triangle f.

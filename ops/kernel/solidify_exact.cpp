@@ -1,10 +1,10 @@
 // solidify_exact.cpp: solidify's exact union mode (see solidify_exact.h).
 #include "solidify_exact.h"
 
-#include <numeric>
 #include <string>
 
 #include "convex_union.h"
+#include "mesh_check.h"
 
 namespace gk {
 
@@ -25,17 +25,7 @@ Mesh solidifyExactUnion(const Lines& segs, const SolidifyOptions& opt, SolidifyS
     stats->struts = pieces.size();
     stats->unionTriangles = m.F.size();
     stats->exactContacts = cs.nonManifoldEdges + cs.nonManifoldVertices;
-    // Shells: triangles joined through shared vertices.
-    std::vector<uint32_t> up(m.V.size());
-    std::iota(up.begin(), up.end(), 0u);
-    auto find = [&](uint32_t a) {
-      while (up[a] != a) a = up[a] = up[up[a]];
-      return a;
-    };
-    for (const auto& f : m.F) up[find(f[1])] = find(f[0]), up[find(f[2])] = find(f[0]);
-    std::vector<char> root(m.V.size(), 0);
-    for (const auto& f : m.F) root[find(f[0])] = 1;
-    for (char r : root) stats->pieces += size_t(r);
+    stats->pieces = analyze(m).components;
   }
   return m;
 }
