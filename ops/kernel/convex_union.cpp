@@ -188,10 +188,12 @@ bool unionIn(const std::vector<UnionPolytope>& pieces, const cu::Frame& fr, Mesh
       throw GeomError("convexUnion: a plane's point lies outside its polytopes' box");
     q.d = q.a * px + q.b * py + q.c * pz;  // |d| < 2^52 (see convex_union_detail.h)
     // strict: through the exact point's own offset (not its rounding, up to 0.87 units off) plus
-    // 0.05 units: a short frustum of strong taper grows along its sides by the shift over the
-    // tangent of their grazing angle, so the shift is kept small.
+    // 3e-8 mm, within 0.5 to 8 units (a winding number decides inside 1e-9 mm off a surface): a
+    // short frustum of strong taper grows along its sides by the shift over the tangent of their
+    // grazing angle, so the shift is kept small.
     if (strict)
-      q.d = std::llround(double(q.a) * l.x + double(q.b) * l.y + double(q.c) * l.z) + int64_t(0.05 * kNormalScale);
+      q.d = std::llround(double(q.a) * l.x + double(q.b) * l.y + double(q.c) * l.z) +
+            int64_t(std::clamp(3e-8 / fr.unit, 0.5, 8.0) * kNormalScale);
     if (!fit.empty()) {  // the integer normal within 3 of q's, and offset, closest to the corners
       std::vector<V3> at;
       for (const V3& c : fit) at.push_back((c - fr.origin) / fr.unit);

@@ -1,6 +1,6 @@
-// convex_union_check.cpp: convex_union's output vertices on a power-of-two grid, and an exact
-// check, in 128-bit integers on that grid, that rounding them there made no two triangles meet
-// beyond the vertices and edges they share (see convex_union_detail.h).
+// convex_union_check.cpp: convex_union's output vertices on a power-of-two grid (the doubles' own
+// spacing at the largest coordinate), and an exact check, in integers on that grid, that rounding them there made no
+// two triangles meet beyond the vertices and edges they share (see convex_union_detail.h).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -12,8 +12,8 @@ namespace gk::cu {
 double outputGrid(const Box& b) {
   double m = 1e-300;
   for (int k = 0; k < 3; k++) m = std::max({m, std::fabs(b.min[k]), std::fabs(b.max[k])});
-  // |coordinates| < 2^39 grid steps: differences < 2^40, orient3d < 6 * 2^120.
-  return std::ldexp(1.0, std::ilogb(m) + 1 - 39);
+  // |coordinates| <= 2^52 steps: the doubles' own spacing at the largest coordinate.
+  return std::ldexp(1.0, std::ilogb(m) + 1 - 52);
 }
 
 namespace {
@@ -22,11 +22,47 @@ using P3 = std::array<int64_t, 3>;
 
 int sgn(i128 v) { return (v > 0) - (v < 0); }
 
+// A signed 256-bit integer (two's complement in two unsigned halves), for orient3d's sums.
+struct W256 {
+  unsigned __int128 hi = 0, lo = 0;
+};
+
+W256 add(W256 a, const W256& b) {
+  const unsigned __int128 lo = a.lo + b.lo;
+  a.hi += b.hi + (lo < a.lo);
+  a.lo = lo;
+  return a;
+}
+
+// a * b for |a| < 2^63, |b| < 2^126.
+W256 mul(int64_t a, i128 b) {
+  const bool neg = (a < 0) != (b < 0);
+  const unsigned __int128 ua = a < 0 ? -(unsigned __int128)a : (unsigned __int128)a;
+  const unsigned __int128 ub = b < 0 ? -(unsigned __int128)b : (unsigned __int128)b;
+  const unsigned __int128 p0 = ua * uint64_t(ub), p1 = ua * uint64_t(ub >> 64);
+  W256 r;
+  r.lo = p0 + (p1 << 64);
+  r.hi = (p1 >> 64) + (r.lo < p0);
+  if (neg) {  // two's complement
+    r.lo = ~r.lo;
+    r.hi = ~r.hi;
+    r = add(r, W256{0, 1});
+  }
+  return r;
+}
+
+int sign(const W256& w) {
+  if (w.hi >> 127) return -1;
+  return (w.hi | w.lo) ? 1 : 0;
+}
+
+// Coordinates within 2^52: differences within 2^53, 2x2 minors within 2^107, terms within 2^160.
 int orient3(const P3& a, const P3& b, const P3& c, const P3& d) {
-  const i128 b0 = b[0] - a[0], b1 = b[1] - a[1], b2 = b[2] - a[2];
+  const int64_t b0 = b[0] - a[0], b1 = b[1] - a[1], b2 = b[2] - a[2];
   const i128 c0 = c[0] - a[0], c1 = c[1] - a[1], c2 = c[2] - a[2];
   const i128 d0 = d[0] - a[0], d1 = d[1] - a[1], d2 = d[2] - a[2];
-  return sgn(b0 * (c1 * d2 - c2 * d1) - b1 * (c0 * d2 - c2 * d0) + b2 * (c0 * d1 - c1 * d0));
+  const W256 t = add(add(mul(b0, c1 * d2 - c2 * d1), mul(-b1, c0 * d2 - c2 * d0)), mul(b2, c0 * d1 - c1 * d0));
+  return sign(t);
 }
 
 int orient2(const P3& a, const P3& b, const P3& c, int i, int j) {

@@ -72,7 +72,8 @@ bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vect
                   ConvexUnionStats& st);
 
 // The step of the grid the output vertices are rounded to: a power of two with every coordinate
-// of b under 2^39 steps, so the exact check below fits 128 bits.
+// of b within 2^52 steps (the doubles' spacing at b's largest coordinate), so the exact check
+// below works on 53-bit integers.
 double outputGrid(const Box& b);
 
 // Triangle pairs from f0 on that meet beyond the corners they share, exactly on the grid (every
