@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "convex_union.h"
+#include "convex_union_detail.h"
 #include "solid_check.h"
 #include "solidify.h"
 
@@ -175,5 +176,35 @@ TEST_CASE("convex union: volumes against Manifold's union") {
     const gk::Mesh m = exact(graphs[i]);
     checkSolid(m);
     CHECK(topology(m).volume == doctest::Approx(ans.volumes[i]).epsilon(1e-6));
+  }
+}
+
+TEST_CASE("convex union: the rounding check finds a triangle through another by one grid step") {
+  // A big triangle and a tiny one (suspicious: under 1e-6 of the extent) far from the origin,
+  // the tiny one through the big one's plane by a grid step or just above it.
+  const V3 o{1000.25, -1000.5, 500.125};
+  gk::Box b;
+  b.add(o);
+  b.add(o + V3{1, 1, 1});
+  const double g = gk::cu::outputGrid(b);
+  CHECK(g == std::ldexp(1.0, 10 - 52));
+  for (int through = 0; through < 2; through++) {
+    CAPTURE(through);
+    gk::Mesh m;
+    const double z0 = through ? -g : g, t = 1e-9;
+    auto at = [&](double x, double y, double z) {
+      const V3 p = o + V3{x, y, z};
+      return V3{std::nearbyint(p.x / g) * g, std::nearbyint(p.y / g) * g, std::nearbyint(p.z / g) * g};
+    };
+    m.V = {at(0, 0, 0),
+           at(1, 0, 0),
+           at(0, 1, 0),
+           at(0.25, 0.25, z0),
+           at(0.25 + t, 0.25, 3 * g),
+           at(0.25, 0.25 + t, 3 * g)};
+    m.F = {{0, 1, 2}, {3, 4, 5}};
+    const size_t c = gk::cu::roundingClashes(m, 0, g);
+    CHECK(c == size_t(through));
+    CHECK(selfIntersections(m).pairs == size_t(through));  // the tests' own exact check agrees
   }
 }
