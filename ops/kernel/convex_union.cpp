@@ -187,11 +187,13 @@ bool unionIn(const std::vector<UnionPolytope>& pieces, const cu::Frame& fr, Mesh
     if (std::llabs(px) > lim || std::llabs(py) > lim || std::llabs(pz) > lim)
       throw GeomError("convexUnion: a plane's point lies outside its polytopes' box");
     q.d = q.a * px + q.b * py + q.c * pz;  // |d| < 2^52 (see convex_union_detail.h)
-    // strict: through the exact point itself (to 1e-7 units), not its rounding (up to 0.87 units
-    // off): p then lies on the polytope's surface within 1e-15 of the extent, inside the union or
-    // on its surface. (Moving the plane out instead grows a short frustum of strong taper along
-    // its grazing sides by the shift over their angle's tangent: 1e-4 of the radius for 8 units.)
-    if (strict) q.d = std::llround(double(q.a) * l.x + double(q.b) * l.y + double(q.c) * l.z);
+    // strict: through the exact point's own offset (not its rounding, up to 0.87 units off) plus
+    // 3e-8 mm, within 0.5 to 8 units (a winding number decides inside 1e-9 mm off a surface): a
+    // short frustum of strong taper grows along its sides by the shift over the tangent of their
+    // grazing angle, so the shift is kept small.
+    if (strict)
+      q.d = std::llround(double(q.a) * l.x + double(q.b) * l.y + double(q.c) * l.z) +
+            int64_t(std::clamp(3e-8 / fr.unit, 0.5, 8.0) * kNormalScale);
     if (!fit.empty()) {  // the integer normal within 3 of q's, and offset, closest to the corners
       std::vector<V3> at;
       for (const V3& c : fit) at.push_back((c - fr.origin) / fr.unit);

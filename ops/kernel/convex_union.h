@@ -14,8 +14,9 @@ namespace gk {
 // A bounding plane: the polytope lies on the side n . (x - p) <= 0; n need not be unit. A plane
 // through a point that several polytopes share (a node) should be given that point as p: the
 // quantized plane then passes through the quantized point exactly; with strict set it passes
-// through p itself instead (to ~1e-15 of the extent), so that p (a strut's end on its axis) is
-// never outside the union by more than the doubles' rounding.
+// 3e-8 mm (0.5 to 8 quantization units, ~1e-8 of the extent) beyond p itself instead, so that p
+// (a strut's end on its axis) is strictly inside the polytope, never outside the union by a
+// rounding.
 // fit (optional): points meant to lie on the plane (a face's corners): its integer normal is then
 // the one near n, and its offset the one, that keep them closest (for faces at a grazing angle to
 // their neighbours, whose shared vertices a normal's rounding would move far).
