@@ -118,6 +118,7 @@ UnionPolytope frustumPolytope(V3 a, V3 b, double ra, double rb, int sides) {
   }
   u.planes.push_back({-d / L, a, true, {}});
   u.planes.push_back({d / L, b, true, {}});
+  bool grazing = false;
   for (int k = 0; k < sides; k++) {
     const size_t i = size_t(k), j = size_t((k + 1) % sides);
     V3 n = normalized(cross(dir[j] - dir[i], cb[i] - ca[i]));
@@ -125,8 +126,18 @@ UnionPolytope frustumPolytope(V3 a, V3 b, double ra, double rb, int sides) {
     u.planes.push_back({n, (ca[i] + ca[j] + cb[i] + cb[j]) / 4.0, false, {}});
     // A side nearly parallel to the caps (a short frustum of strong taper): its ring vertices
     // move by the normal's rounding over the sine of that angle; fit the plane to its corners.
-    if (std::fabs(dot(n, d / L)) > 0.9) u.planes.back().fit = {ca[i], ca[j], cb[i], cb[j]};
+    if (std::fabs(dot(n, d / L)) > 0.9) {
+      u.planes.back().fit = {ca[i], ca[j], cb[i], cb[j]};
+      grazing = true;
+    }
   }
+  // Its caps moved out would grow it along those sides by the shift over the angle's tangent.
+  // Through a and b themselves then (a single fit point), not their rounding: that would grow it.
+  if (grazing)
+    for (int e = 0; e < 2; e++) {
+      u.planes[size_t(e)].strict = false;
+      u.planes[size_t(e)].fit = {e ? b : a};
+    }
   return u;
 }
 
@@ -200,20 +211,19 @@ bool unionIn(const std::vector<UnionPolytope>& pieces, const cu::Frame& fr, Mesh
       const int64_t cap = int64_t(kNormalScale);
       double best = INFINITY;
       IPlane b = q;
-      for (int64_t i = -3; i <= 3; i++)
-        for (int64_t j = -3; j <= 3; j++)
-          for (int64_t k = -3; k <= 3; k++) {
-            const IPlane t{q.a + i, q.b + j, q.c + k, 0};
-            if (std::llabs(t.a) > cap || std::llabs(t.b) > cap || std::llabs(t.c) > cap) continue;
-            double lo = INFINITY, hi = -INFINITY;
-            for (const V3& c : at) {
-              const double v = double(t.a) * c.x + double(t.b) * c.y + double(t.c) * c.z;
-              lo = std::min(lo, v);
-              hi = std::max(hi, v);
-            }
-            const double e = (hi - lo) / std::sqrt(double(t.a * t.a + t.b * t.b + t.c * t.c));
-            if (e < best) best = e, b = t, b.d = std::llround((lo + hi) / 2);
-          }
+      for (int64_t c = -1; c < 343; c++) {  // q's own normal first: it wins ties
+        const int64_t i = c < 0 ? 0 : c / 49 - 3, j = c < 0 ? 0 : c / 7 % 7 - 3, k = c < 0 ? 0 : c % 7 - 3;
+        const IPlane t{q.a + i, q.b + j, q.c + k, 0};
+        if (std::llabs(t.a) > cap || std::llabs(t.b) > cap || std::llabs(t.c) > cap) continue;
+        double lo = INFINITY, hi = -INFINITY;
+        for (const V3& x : at) {
+          const double v = double(t.a) * x.x + double(t.b) * x.y + double(t.c) * x.z;
+          lo = std::min(lo, v);
+          hi = std::max(hi, v);
+        }
+        const double e = (hi - lo) / std::sqrt(double(t.a * t.a + t.b * t.b + t.c * t.c));
+        if (e < best) best = e, b = t, b.d = std::llround((lo + hi) / 2);
+      }
       q = b;
     }
     const int ref = addPlane(q);
@@ -285,7 +295,6 @@ bool unionIn(const std::vector<UnionPolytope>& pieces, const cu::Frame& fr, Mesh
   st.polygons = polys.size();
   return meshPolygons(P, fr, polys, out, st);
 }
-
 }  // namespace
 
 bool convexUnion(const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnionStats* stats) {

@@ -19,7 +19,8 @@ namespace gk {
 // rounding.
 // fit (optional): points meant to lie on the plane (a face's corners): its integer normal is then
 // the one near n, and its offset the one, that keep them closest (for faces at a grazing angle to
-// their neighbours, whose shared vertices a normal's rounding would move far).
+// their neighbours, whose shared vertices a normal's rounding would move far). One fit point: the
+// plane passes through it (to 1e-7 units), not through its rounding.
 struct UnionPlane {
   V3 n, p;
   bool strict = false;
@@ -50,7 +51,8 @@ struct ConvexUnionStats {
 
 // The frustum solidify's struts are: regular n-gons of radius ra about a and rb about b, in the
 // frame gk::perpendicularFrame((b - a) / |b - a|), corner k at angle 2 pi k / sides, and their
-// convex hull (caps through a and b, one plane per side). Empty (no planes) when a == b.
+// convex hull (caps through a and b, strict unless its sides graze them, one plane per side).
+// Empty (no planes) when a == b.
 UnionPolytope frustumPolytope(V3 a, V3 b, double ra, double rb, int sides);
 
 // The union of the polytopes. Planes whose unit normals agree within 1e-7 and whose points lie
