@@ -116,28 +116,21 @@ UnionPolytope frustumPolytope(V3 a, V3 b, double ra, double rb, int sides) {
     u.box.add(ca[size_t(k)]);
     u.box.add(cb[size_t(k)]);
   }
-  u.planes.push_back({-d / L, a, true, {}});
-  u.planes.push_back({d / L, b, true, {}});
-  bool grazing = false;
+  // The caps' shift out, kept to a growth of 1e-6 of the radius along grazing sides.
+  auto shift = [&](double r) {
+    return std::min(3e-8, std::fabs(rb - ra) > 0 ? 1e-6 * r * L / std::fabs(rb - ra) : 1.0);
+  };
+  u.planes.push_back({-d / L, a, shift(ra), {}});
+  u.planes.push_back({d / L, b, shift(rb), {}});
   for (int k = 0; k < sides; k++) {
     const size_t i = size_t(k), j = size_t((k + 1) % sides);
     V3 n = normalized(cross(dir[j] - dir[i], cb[i] - ca[i]));
     if (dot(n, dir[i] + dir[j]) < 0) n = -n;
-    u.planes.push_back({n, (ca[i] + ca[j] + cb[i] + cb[j]) / 4.0, false, {}});
+    u.planes.push_back({n, (ca[i] + ca[j] + cb[i] + cb[j]) / 4.0, 0, {}});
     // A side nearly parallel to the caps (a short frustum of strong taper): its ring vertices
     // move by the normal's rounding over the sine of that angle; fit the plane to its corners.
-    if (std::fabs(dot(n, d / L)) > 0.9) {
-      u.planes.back().fit = {ca[i], ca[j], cb[i], cb[j]};
-      grazing = true;
-    }
+    if (std::fabs(dot(n, d / L)) > 0.9) u.planes.back().fit = {ca[i], ca[j], cb[i], cb[j]};
   }
-  // Its caps moved out would grow it along those sides by the shift over the angle's tangent.
-  // Through a and b themselves then (a single fit point), not their rounding: that would grow it.
-  if (grazing)
-    for (int e = 0; e < 2; e++) {
-      u.planes[size_t(e)].strict = false;
-      u.planes[size_t(e)].fit = {e ? b : a};
-    }
   return u;
 }
 
@@ -163,6 +156,7 @@ bool unionIn(const std::vector<UnionPolytope>& pieces, const cu::Frame& fr, Mesh
   struct Canon {
     V3 n, p;
     int ref;
+    bool beyond;  // moved out past p: never one plane with a plane through its p
   };
   std::vector<Canon> canon;
   std::unordered_map<int64_t, std::vector<int>> buckets;
@@ -170,7 +164,7 @@ bool unionIn(const std::vector<UnionPolytope>& pieces, const cu::Frame& fr, Mesh
   auto key = [](int64_t x, int64_t y, int64_t z) {
     return int64_t((uint64_t(x) * 4000037u + uint64_t(y)) * 4000037u + uint64_t(z));
   };
-  auto planeRef = [&](V3 n, V3 p, bool strict, const std::vector<V3>& fit) {
+  auto planeRef = [&](V3 n, V3 p, double beyond, const std::vector<V3>& fit) {
     n = normalized(n);
     const int64_t ix = std::llround(n.x * kGrid), iy = std::llround(n.y * kGrid), iz = std::llround(n.z * kGrid);
     for (int sgn = 1; sgn >= -1; sgn -= 2)
@@ -181,6 +175,7 @@ bool unionIn(const std::vector<UnionPolytope>& pieces, const cu::Frame& fr, Mesh
             if (it == buckets.end()) continue;
             for (int c : it->second) {
               const Canon& C = canon[size_t(c)];
+              if (C.beyond != (beyond > 0)) continue;
               const V3 m = n * double(sgn) - C.n;
               if (std::max({std::fabs(m.x), std::fabs(m.y), std::fabs(m.z)}) > tolN) continue;
               if (std::fabs(dot(C.n, p - C.p)) > tolD) continue;
@@ -198,13 +193,9 @@ bool unionIn(const std::vector<UnionPolytope>& pieces, const cu::Frame& fr, Mesh
     if (std::llabs(px) > lim || std::llabs(py) > lim || std::llabs(pz) > lim)
       throw GeomError("convexUnion: a plane's point lies outside its polytopes' box");
     q.d = q.a * px + q.b * py + q.c * pz;  // |d| < 2^52 (see convex_union_detail.h)
-    // strict: through the exact point's own offset (not its rounding, up to 0.87 units off) plus
-    // 3e-8 mm, within 0.5 to 8 units (a winding number decides inside 1e-9 mm off a surface): a
-    // short frustum of strong taper grows along its sides by the shift over the tangent of their
-    // grazing angle, so the shift is kept small.
-    if (strict)
-      q.d = std::llround(double(q.a) * l.x + double(q.b) * l.y + double(q.c) * l.z) +
-            int64_t(std::clamp(3e-8 / fr.unit, 0.5, 8.0) * kNormalScale);
+    // beyond: from p itself (to 1e-7 units), not its rounding (up to 0.87 units off).
+    if (beyond > 0)
+      q.d = std::llround(double(q.a) * l.x + double(q.b) * l.y + double(q.c) * l.z + beyond / fr.unit * kNormalScale);
     if (!fit.empty()) {  // the integer normal within 3 of q's, and offset, closest to the corners
       std::vector<V3> at;
       for (const V3& c : fit) at.push_back((c - fr.origin) / fr.unit);
@@ -227,7 +218,7 @@ bool unionIn(const std::vector<UnionPolytope>& pieces, const cu::Frame& fr, Mesh
       q = b;
     }
     const int ref = addPlane(q);
-    canon.push_back({n, p, ref});
+    canon.push_back({n, p, ref, beyond > 0});
     buckets[key(ix, iy, iz)].push_back(int(canon.size()) - 1);
     return ref;
   };
@@ -239,7 +230,7 @@ bool unionIn(const std::vector<UnionPolytope>& pieces, const cu::Frame& fr, Mesh
     std::vector<int> refs;
     for (const UnionPlane& pl : u.planes) {
       if (!(norm(pl.n) > 0)) throw GeomError("convexUnion: a plane without a normal");
-      refs.push_back(planeRef(pl.n, pl.p, pl.strict, pl.fit));
+      refs.push_back(planeRef(pl.n, pl.p, pl.beyond, pl.fit));
     }
     std::sort(refs.begin(), refs.end());
     refs.erase(std::unique(refs.begin(), refs.end()), refs.end());

@@ -13,17 +13,16 @@ namespace gk {
 
 // A bounding plane: the polytope lies on the side n . (x - p) <= 0; n need not be unit. A plane
 // through a point that several polytopes share (a node) should be given that point as p: the
-// quantized plane then passes through the quantized point exactly; with strict set it passes
-// 3e-8 mm (0.5 to 8 quantization units, ~1e-8 of the extent) beyond p itself instead, so that p
-// (a strut's end on its axis) is strictly inside the polytope, never outside the union by a
-// rounding.
-// fit (optional): points meant to lie on the plane (a face's corners): its integer normal is then
-// the one near n, and its offset the one, that keep them closest (for faces at a grazing angle to
-// their neighbours, whose shared vertices a normal's rounding would move far). One fit point: the
-// plane passes through it (to 1e-7 units), not through its rounding.
+// quantized plane then passes through the quantized point exactly. With beyond > 0 it passes
+// that far (mm) beyond p itself instead (not its rounding), so that p (a strut's end on its axis)
+// is strictly inside the polytope, never outside the union by a rounding; such a plane is never
+// taken as one with a plane without. fit (optional): points meant to lie on the plane (a face's
+// corners): its integer normal is then the one near n, and its offset the one, that keep them
+// closest (for faces at a grazing angle to their neighbours, whose shared vertices a normal's
+// rounding would move far).
 struct UnionPlane {
   V3 n, p;
-  bool strict = false;
+  double beyond = 0;
   std::vector<V3> fit;
 };
 
@@ -51,8 +50,9 @@ struct ConvexUnionStats {
 
 // The frustum solidify's struts are: regular n-gons of radius ra about a and rb about b, in the
 // frame gk::perpendicularFrame((b - a) / |b - a|), corner k at angle 2 pi k / sides, and their
-// convex hull (caps through a and b, strict unless its sides graze them, one plane per side).
-// Empty (no planes) when a == b.
+// convex hull (one plane per side; caps 3e-8 mm beyond a and b, less where its sides graze them:
+// moved out by t, a side at slope L / |rb - ra| grows the ring by t |rb - ra| / L, kept under
+// 1e-6 of its radius). Empty (no planes) when a == b.
 UnionPolytope frustumPolytope(V3 a, V3 b, double ra, double rb, int sides);
 
 // The union of the polytopes. Planes whose unit normals agree within 1e-7 and whose points lie

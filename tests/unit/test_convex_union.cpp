@@ -23,8 +23,8 @@ gk::UnionPolytope box(V3 lo, V3 hi) {
   for (int k = 0; k < 3; k++) {
     V3 n{0, 0, 0};
     n[k] = 1;
-    u.planes.push_back({n, hi, false});
-    u.planes.push_back({-n, lo, false});
+    u.planes.push_back({n, hi, 0, {}});
+    u.planes.push_back({-n, lo, 0, {}});
   }
   u.box.add(lo);
   u.box.add(hi);
