@@ -305,7 +305,7 @@ bool convexUnion(const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnio
   // features a few units wide, and rounding the vertices to doubles can make such a feature's
   // triangles cross. The rounded mesh is checked exactly; where it fails, the union is computed
   // again in a frame shifted and scaled by fractions of a unit (other roundings), up to kTries.
-  constexpr int kTries = 4;
+  constexpr int kTries = 8;
   Mesh best;
   ConvexUnionStats bestSt;
   bool bestOk = false;
