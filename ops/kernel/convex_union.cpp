@@ -137,7 +137,8 @@ UnionPolytope frustumPolytope(V3 a, V3 b, double ra, double rb, int sides) {
 namespace {
 
 // One try at the union in the local frame fr.
-bool unionIn(const std::vector<UnionPolytope>& pieces, const cu::Frame& fr, Mesh& out, ConvexUnionStats& st) {
+bool unionIn(const std::vector<UnionPolytope>& pieces, const cu::Frame& fr, Mesh& out, ConvexUnionStats& st,
+             cu::Loops& loops) {
   using namespace cu;
   const double half = fr.unit * kHalf;
   // Planes: the six box planes first, then each input plane snapped to an earlier one when equal.
@@ -222,6 +223,7 @@ bool unionIn(const std::vector<UnionPolytope>& pieces, const cu::Frame& fr, Mesh
     buckets[key(ix, iy, iz)].push_back(int(canon.size()) - 1);
     return ref;
   };
+  std::vector<int> openRefs;        // the open planes' refs, in the order first given
   std::vector<std::vector<int>> Q;  // per live piece: its plane refs
   std::vector<Box> qbox;
   for (const UnionPolytope& u : pieces) {
@@ -231,6 +233,8 @@ bool unionIn(const std::vector<UnionPolytope>& pieces, const cu::Frame& fr, Mesh
     for (const UnionPlane& pl : u.planes) {
       if (!(norm(pl.n) > 0)) throw GeomError("convexUnion: a plane without a normal");
       refs.push_back(planeRef(pl.n, pl.p, pl.beyond, pl.fit));
+      if (pl.open && std::find(openRefs.begin(), openRefs.end(), refs.back()) == openRefs.end())
+        openRefs.push_back(refs.back());
     }
     std::sort(refs.begin(), refs.end());
     refs.erase(std::unique(refs.begin(), refs.end()), refs.end());
@@ -280,20 +284,24 @@ bool unionIn(const std::vector<UnionPolytope>& pieces, const cu::Frame& fr, Mesh
         for (const Poly& g : cur) subtract(P, g, Qj, next);
         std::swap(cur, next);
       }
+      const int open = int(std::find(openRefs.begin(), openRefs.end(), f.S) - openRefs.begin());
+      for (Poly& g : cur) g.open = open < int(openRefs.size()) ? open : -1;
       polys.insert(polys.end(), cur.begin(), cur.end());
     }
   }
   st.polygons = polys.size();
-  return meshPolygons(P, fr, polys, out, st);
+  return meshPolygons(P, fr, polys, out, st, openRefs.size(), loops);
 }
 }  // namespace
 
-bool convexUnion(const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnionStats* stats) {
+bool convexUnion(const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnionStats* stats,
+                 std::vector<std::vector<uint32_t>>* loops) {
   using namespace cu;
   ConvexUnionStats st;
   Box all;
   for (const UnionPolytope& u : pieces)
     if (!u.planes.empty()) all.add(u.box.min), all.add(u.box.max);
+  if (loops) loops->clear();
   if (all.empty()) {
     if (stats) *stats = st;
     return true;
@@ -307,6 +315,7 @@ bool convexUnion(const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnio
   // again in a frame shifted and scaled by fractions of a unit (other roundings), up to kTries.
   constexpr int kTries = 8;
   Mesh best;
+  Loops bestLoops;
   ConvexUnionStats bestSt;
   bool bestOk = false;
   size_t bestClashes = SIZE_MAX;
@@ -317,12 +326,14 @@ bool convexUnion(const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnio
     fr.grid = outputGrid(all);
     Mesh m;
     ConvexUnionStats s;
-    const bool ok = unionIn(pieces, fr, m, s);
+    Loops l;
+    const bool ok = unionIn(pieces, fr, m, s, l);
     s.clashes = roundingClashes(m, 0, fr.grid);
     s.tries = size_t(k) + 1;
     if (s.clashes < bestClashes) {
       bestClashes = s.clashes;
       best = std::move(m);
+      bestLoops = std::move(l);
       bestSt = s;
       bestOk = ok;
     }
@@ -330,6 +341,11 @@ bool convexUnion(const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnio
   const uint32_t base = uint32_t(out.V.size());
   out.V.insert(out.V.end(), best.V.begin(), best.V.end());
   for (auto t : best.F) out.F.push_back({t[0] + base, t[1] + base, t[2] + base});
+  if (loops)
+    for (auto& l : bestLoops) {
+      for (uint32_t& c : l) c += base;
+      loops->push_back(std::move(l));
+    }
   if (stats) *stats = bestSt;
   return bestOk && bestClashes == 0;
 }

@@ -5,6 +5,7 @@
 // union mode (SolidifyOptions::exactUnion).
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "geom.h"
@@ -20,10 +21,13 @@ namespace gk {
 // corners): its integer normal is then the one near n, and its offset the one, that keep them
 // closest (for faces at a grazing angle to their neighbours, whose shared vertices a normal's
 // rounding would move far).
+// open: the union's boundary on this plane (facing this way) is left out; its outline comes back
+// as loops (a strut's ring plane where a sleeve goes on).
 struct UnionPlane {
   V3 n, p;
   double beyond = 0;
   std::vector<V3> fit;
+  bool open = false;
 };
 
 // A convex polytope: the points behind every plane; box must hold it.
@@ -64,6 +68,10 @@ UnionPolytope frustumPolytope(V3 a, V3 b, double ra, double rb, int sides);
 // only along an edge or at a point (counted in stats: such contacts are reported, not repaired).
 // Cavities (closed inward shells) are filled. Returns true when the mesh is a closed 2-manifold. Throws GeomError when
 // the polytopes' extent is not finite or a polytope has more planes than it can handle (1 << 16).
-bool convexUnion(const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnionStats* stats = nullptr);
+// loops (optional): the outlines of the boundary left open on open planes, each a cycle of vertex
+// indices into out running as the removed face did (counter-clockwise seen from outside, so the
+// mesh's boundary half-edges run the other way); the mesh is then closed but for them.
+bool convexUnion(const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnionStats* stats = nullptr,
+                 std::vector<std::vector<uint32_t>>* loops = nullptr);
 
 }  // namespace gk

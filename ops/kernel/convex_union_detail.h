@@ -34,7 +34,10 @@ struct Poly {
   int S = 0;
   std::vector<int> E;
   int piece = 0;
+  int open = -1;  // >= 0: on an open plane, this loop group's: left out, its outline a loop
 };
+
+using Loops = std::vector<std::vector<uint32_t>>;
 
 struct Frame {
   V3 origin;
@@ -66,10 +69,11 @@ inline Poly boxQuad(const std::vector<IPlane>& P, int s) {
 }
 
 // The polygons' mesh: their corners merged where equal, every vertex on another polygon's edge
-// inserted there, each polygon triangulated; then its edges and fans counted into st. True when
-// the mesh is a closed 2-manifold.
+// inserted there, each polygon triangulated but those on open planes, whose outlines (per group,
+// nOpen of them) go to loops instead; then its edges and fans counted into st. True when the mesh
+// is a 2-manifold closed but for the loops.
 bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vector<Poly>& polys, Mesh& out,
-                  ConvexUnionStats& st);
+                  ConvexUnionStats& st, size_t nOpen, Loops& loops);
 
 // The step of the grid the output vertices are rounded to: a power of two with every coordinate
 // of b within 2^52 steps (the doubles' spacing at b's largest coordinate), so the exact check

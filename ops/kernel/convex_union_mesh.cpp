@@ -103,7 +103,7 @@ bool earClip(std::vector<uint32_t> ids, std::vector<Labels> lab, const V3* pos,
 }
 
 // Drops the vertices from base on that no triangle from f0 uses, keeping their order.
-void compact(Mesh& m, uint32_t base, size_t f0) {
+void compact(Mesh& m, uint32_t base, size_t f0, Loops& loops) {
   const uint32_t nv = uint32_t(m.V.size()) - base;
   // The vertices left: those still used, in order.
   std::vector<uint32_t> to(nv, 0xFFFFFFFFu);
@@ -119,6 +119,8 @@ void compact(Mesh& m, uint32_t base, size_t f0) {
   m.V.resize(base + n);
   for (size_t f = f0; f < m.F.size(); f++)
     for (uint32_t& c : m.F[f]) c = base + to[c - base];
+  for (auto& l : loops)
+    for (uint32_t& c : l) c = base + to[c - base];
 }
 
 // Welds the vertices from base on that lie within tau of each other (quantization leaves features
@@ -126,7 +128,7 @@ void compact(Mesh& m, uint32_t base, size_t f0) {
 // distinct exact vertices may round to one double): each cluster becomes its first vertex, the
 // triangles from f0 that lose a corner go, and so do pairs of triangles on the same corners facing
 // opposite ways. Returns the vertices welded.
-size_t weld(Mesh& m, uint32_t base, size_t f0, double tau) {
+size_t weld(Mesh& m, uint32_t base, size_t f0, double tau, Loops& loops) {
   const uint32_t nv = uint32_t(m.V.size()) - base;
   UnionFind uf(nv);
   std::unordered_map<int64_t, std::vector<uint32_t>> cells;
@@ -149,6 +151,15 @@ size_t weld(Mesh& m, uint32_t base, size_t f0, double tau) {
     cells[cellKey(cx, cy, cz)].push_back(i);
   }
   if (!welded) return 0;
+  for (auto& l : loops) {  // a loop's corners welded into one are one
+    std::vector<uint32_t> w;
+    for (uint32_t c : l) {
+      const uint32_t r = base + uf.find(c - base);
+      if (w.empty() || w.back() != r) w.push_back(r);
+    }
+    while (w.size() > 1 && w.back() == w.front()) w.pop_back();
+    l.swap(w);
+  }
   std::vector<std::array<uint32_t, 3>> F(m.F.begin() + long(f0), m.F.end());
   m.F.resize(f0);
   std::vector<std::pair<std::array<uint32_t, 3>, size_t>> keyed;  // sorted corners, triangle
@@ -174,7 +185,7 @@ size_t weld(Mesh& m, uint32_t base, size_t f0, double tau) {
     }
   for (size_t i = 0; i < kept.size(); i++)
     if (!drop[i]) m.F.push_back(kept[i]);
-  compact(m, base, f0);
+  compact(m, base, f0, loops);
   return welded;
 }
 
@@ -199,14 +210,15 @@ size_t fillVoids(Mesh& m, uint32_t base, size_t f0) {
   for (size_t f = f0; f < m.F.size(); f++)
     if (vol[uf.find(m.F[f][0] - base)] > 0) m.F[w++] = m.F[f];
   m.F.resize(w);
-  compact(m, base, f0);
+  Loops none;
+  compact(m, base, f0, none);
   return voids;
 }
 
 }  // namespace
 
 bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vector<Poly>& polys, Mesh& out,
-                  ConvexUnionStats& st) {
+                  ConvexUnionStats& st, size_t nOpen, Loops& loops) {
   // Corners, merged where equal (a hash of their approximations, confirmed exactly).
   std::vector<Inst> inst;
   std::vector<size_t> first(polys.size() + 1, 0);
@@ -265,6 +277,7 @@ bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vect
   std::vector<Labels> lab;
   std::vector<std::pair<long double, uint32_t>> onEdge;
   std::vector<std::array<uint32_t, 3>> tris;
+  std::vector<std::vector<std::pair<uint32_t, uint32_t>>> openEdges(nOpen);
   size_t failed = 0;
   for (size_t p = 0; p < polys.size(); p++) {
     const Poly& g = polys[p];
@@ -300,18 +313,54 @@ bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vect
       }
       st.tJunctions += onEdge.size();
     }
+    if (g.open >= 0) {  // left open: its outline's edges, for the loops
+      for (size_t q = 0; q < ids.size(); q++)
+        openEdges[size_t(g.open)].push_back({base + ids[q], base + ids[(q + 1) % ids.size()]});
+      continue;
+    }
     tris.clear();
     if (!earClip(ids, lab, out.V.data() + base, tris)) failed++;
     for (const auto& t : tris) out.F.push_back({base + t[0], base + t[1], base + t[2]});
   }
-  st.welded = weld(out, base, f0, 1e-3 * fr.unit);
-  st.voids = fillVoids(out, base, f0);
+  // Each open group's loops: its polygons' edges less those two of them share (both ways),
+  // chained; they run as the removed face did, counter-clockwise about its outward normal.
+  loops.clear();
+  size_t loopEdges = 0, badLoops = 0;
+  for (auto& E : openEdges) {
+    std::sort(E.begin(), E.end());
+    std::vector<std::pair<uint32_t, uint32_t>> keep;
+    for (const auto& e : E)
+      if (!std::binary_search(E.begin(), E.end(), std::pair<uint32_t, uint32_t>{e.second, e.first})) keep.push_back(e);
+    loopEdges += keep.size();
+    std::vector<char> used(keep.size(), 0);
+    for (size_t s0 = 0; s0 < keep.size(); s0++) {
+      if (used[s0]) continue;
+      std::vector<uint32_t> l;
+      size_t at = s0, last = s0;
+      while (!used[at]) {
+        used[at] = 1;
+        last = at;
+        l.push_back(keep[at].first);
+        auto it = std::lower_bound(keep.begin(), keep.end(), std::pair<uint32_t, uint32_t>{keep[at].second, 0});
+        if (it == keep.end() || it->first != keep[at].second) break;
+        at = size_t(it - keep.begin());
+      }
+      badLoops += keep[last].second != l.front();  // it does not close
+      loops.push_back(l);
+    }
+  }
+  st.welded = weld(out, base, f0, 1e-3 * fr.unit, loops);
+  if (!nOpen) st.voids = fillVoids(out, base, f0);
+  loopEdges = 0;
+  for (const auto& l : loops) loopEdges += l.size();
   // Edges and fans (out holds this union alone).
   const MeshStats ms = analyze(out);
   st.boundaryEdges = ms.boundary_edges;
   st.nonManifoldEdges = ms.nonmanifold_edges;
   st.nonManifoldVertices = ms.nonmanifold_vertices;
   if (failed) st.boundaryEdges += failed;  // an untriangulated polygon leaves a hole
+  st.boundaryEdges = st.boundaryEdges >= loopEdges ? st.boundaryEdges - loopEdges : st.boundaryEdges;
+  st.boundaryEdges += badLoops;
   return st.boundaryEdges == 0 && st.nonManifoldEdges == 0 && st.nonManifoldVertices == 0;
 }
 

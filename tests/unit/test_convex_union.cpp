@@ -208,3 +208,48 @@ TEST_CASE("convex union: the rounding check finds a triangle through another by 
     CHECK(selfIntersections(m).pairs == size_t(through));  // the tests' own exact check agrees
   }
 }
+
+TEST_CASE("convex union: a node's stubs with their ring faces left open as loops") {
+  // Three stubs from a node, along x, y and a diagonal, their far caps open: one loop each, on
+  // its ring's plane, the strut's octagon there; capping each loop again gives the closed union.
+  const V3 c{3.5, -2.25, 1.125};
+  const V3 dirs[3] = {{1, 0, 0}, {0, 1, 0}, normalized(V3{-1, -1, 1})};
+  std::vector<gk::UnionPolytope> open, closed;
+  for (const V3& d : dirs) {
+    gk::UnionPolytope u = gk::frustumPolytope(c, c + d * 1.5, 0.5, 0.4, 8);
+    closed.push_back(u);
+    u.planes[1].open = true;  // the cap at b
+    open.push_back(u);
+  }
+  gk::Mesh m, whole;
+  std::vector<std::vector<uint32_t>> loops;
+  gk::ConvexUnionStats st;
+  const bool ok = gk::convexUnion(open, m, &st, &loops);
+  INFO("boundary " << st.boundaryEdges << " nm edges " << st.nonManifoldEdges << " nm vertices "
+                   << st.nonManifoldVertices << " clashes " << st.clashes);
+  CHECK(ok);
+  REQUIRE(loops.size() == 3);
+  CHECK(gk::convexUnion(closed, whole));
+  for (size_t k = 0; k < 3; k++) {
+    CAPTURE(k);
+    CHECK(loops[k].size() >= 8);  // the octagon, and points where sleeve faces were split
+    for (uint32_t v : loops[k]) CHECK(std::fabs(dot(m.V[v] - (c + dirs[k] * 1.5), dirs[k])) < 1e-7);
+  }
+  const Topology t = topology(m);
+  CHECK(t.boundaryEdges == loops[0].size() + loops[1].size() + loops[2].size());
+  CHECK(t.overusedEdges == 0);
+  CHECK(selfIntersections(m).pairs == 0);
+  // Each loop runs counter-clockwise about its outward normal: a fan over it closes the mesh.
+  for (const auto& l : loops) {
+    V3 mid{0, 0, 0};
+    for (uint32_t v : l) mid = mid + m.V[v] / double(l.size());
+    const uint32_t a = uint32_t(m.V.size());
+    m.V.push_back(mid);
+    for (size_t q = 0; q < l.size(); q++) m.F.push_back({a, l[q], l[(q + 1) % l.size()]});
+  }
+  const Topology tc = topology(m);
+  CHECK(tc.closed());
+  CHECK(tc.manifold());
+  CHECK(tc.oriented());
+  CHECK(tc.volume == doctest::Approx(topology(whole).volume).epsilon(1e-9));
+}
