@@ -84,9 +84,9 @@ std::vector<Config> configs() {
   return c;
 }
 
-const V3 kNode{1.25, -2.5, 3.75};  // off the origin, as a frame's nodes are
+const V3 kNode{40.25, -42.5, 43.75};  // off the origin, as a frame's nodes are
 
-const V3 kNode2 = kNode + V3{30, -10, 20};  // another node of a 10 mm lattice
+const V3 kNode2 = kNode + V3{10, -10, 0};  // another node of a 10 mm lattice (one output grid)
 
 std::vector<UnionPolytope> pieces(const Config& c, V3 node = kNode) {
   std::vector<UnionPolytope> p;

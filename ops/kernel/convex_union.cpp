@@ -217,13 +217,17 @@ UnionPolytope frustumPolytope(V3 a, V3 b, double ra, double rb, int sides) {
     u.box.add(ca[size_t(k)]);
     u.box.add(cb[size_t(k)]);
   }
-  u.planes.push_back({-d / L, a, true, {}});
-  u.planes.push_back({d / L, b, true, {}});
+  // The caps' shift out, kept to a growth of 1e-6 of the radius along grazing sides.
+  auto shift = [&](double r) {
+    return std::min(3e-8, std::fabs(rb - ra) > 0 ? 1e-6 * r * L / std::fabs(rb - ra) : 1.0);
+  };
+  u.planes.push_back({-d / L, a, shift(ra), {}});
+  u.planes.push_back({d / L, b, shift(rb), {}});
   for (int k = 0; k < sides; k++) {
     const size_t i = size_t(k), j = size_t((k + 1) % sides);
     V3 n = normalized(cross(dir[j] - dir[i], cb[i] - ca[i]));
     if (dot(n, dir[i] + dir[j]) < 0) n = -n;
-    u.planes.push_back({n, (ca[i] + ca[j] + cb[i] + cb[j]) / 4.0, false, {}});
+    u.planes.push_back({n, (ca[i] + ca[j] + cb[i] + cb[j]) / 4.0, 0, {}});
     // A side nearly parallel to the caps (a short frustum of strong taper): its ring vertices
     // move by the normal's rounding over the sine of that angle; fit the plane to its corners.
     if (std::fabs(dot(n, d / L)) > 0.9) u.planes.back().fit = {ca[i], ca[j], cb[i], cb[j]};
@@ -254,6 +258,7 @@ void quantize(const std::vector<UnionPolytope>& pieces, const Frame& fr, Quantiz
   struct Canon {
     V3 n, p;
     int ref;
+    bool beyond;  // moved out past p: never one plane with a plane through its p
   };
   std::vector<Canon> canon;
   std::unordered_map<int64_t, std::vector<int>> buckets;
@@ -261,7 +266,7 @@ void quantize(const std::vector<UnionPolytope>& pieces, const Frame& fr, Quantiz
   auto key = [](int64_t x, int64_t y, int64_t z) {
     return int64_t((uint64_t(x) * 4000037u + uint64_t(y)) * 4000037u + uint64_t(z));
   };
-  auto planeRef = [&](V3 n, V3 p, bool strict, const std::vector<V3>& fit) {
+  auto planeRef = [&](V3 n, V3 p, double beyond, const std::vector<V3>& fit) {
     n = normalized(n);
     const int64_t ix = std::llround(n.x * kGrid), iy = std::llround(n.y * kGrid), iz = std::llround(n.z * kGrid);
     for (int sgn = 1; sgn >= -1; sgn -= 2)
@@ -272,6 +277,7 @@ void quantize(const std::vector<UnionPolytope>& pieces, const Frame& fr, Quantiz
             if (it == buckets.end()) continue;
             for (int c : it->second) {
               const Canon& C = canon[size_t(c)];
+              if (C.beyond != (beyond > 0)) continue;
               const V3 m = n * double(sgn) - C.n;
               if (std::max({std::fabs(m.x), std::fabs(m.y), std::fabs(m.z)}) > tolN) continue;
               if (std::fabs(dot(C.n, p - C.p)) > tolD) continue;
@@ -289,38 +295,37 @@ void quantize(const std::vector<UnionPolytope>& pieces, const Frame& fr, Quantiz
     if (std::llabs(px) > lim || std::llabs(py) > lim || std::llabs(pz) > lim)
       throw GeomError("convexUnion: a plane's point lies outside its polytopes' box");
     q.d = q.a * px + q.b * py + q.c * pz;  // |d| < 2^52 (see convex_union_detail.h)
-    // strict: through the exact point's own offset (not its rounding, up to 0.87 units off) plus
-    // 0.05 units: a short frustum of strong taper grows along its sides by the shift over the
-    // tangent of their grazing angle, so the shift is kept small.
-    if (strict)
-      q.d = std::llround(double(q.a) * l.x + double(q.b) * l.y + double(q.c) * l.z) + int64_t(0.05 * kNormalScale);
+    // beyond: from p itself (to 1e-7 units), not its rounding (up to 0.87 units off).
+    if (beyond > 0)
+      q.d = std::llround(double(q.a) * l.x + double(q.b) * l.y + double(q.c) * l.z + beyond / fr.unit * kNormalScale);
     if (!fit.empty()) {  // the integer normal within 3 of q's, and offset, closest to the corners
       std::vector<V3> at;
       for (const V3& c : fit) at.push_back((c - fr.origin) / fr.unit);
       const int64_t cap = int64_t(kNormalScale);
       double best = INFINITY;
       IPlane b = q;
-      for (int64_t i = -3; i <= 3; i++)
-        for (int64_t j = -3; j <= 3; j++)
-          for (int64_t k = -3; k <= 3; k++) {
-            const IPlane t{q.a + i, q.b + j, q.c + k, 0};
-            if (std::llabs(t.a) > cap || std::llabs(t.b) > cap || std::llabs(t.c) > cap) continue;
-            double lo = INFINITY, hi = -INFINITY;
-            for (const V3& c : at) {
-              const double v = double(t.a) * c.x + double(t.b) * c.y + double(t.c) * c.z;
-              lo = std::min(lo, v);
-              hi = std::max(hi, v);
-            }
-            const double e = (hi - lo) / std::sqrt(double(t.a * t.a + t.b * t.b + t.c * t.c));
-            if (e < best) best = e, b = t, b.d = std::llround((lo + hi) / 2);
-          }
+      for (int64_t c = -1; c < 343; c++) {  // q's own normal first: it wins ties
+        const int64_t i = c < 0 ? 0 : c / 49 - 3, j = c < 0 ? 0 : c / 7 % 7 - 3, k = c < 0 ? 0 : c % 7 - 3;
+        const IPlane t{q.a + i, q.b + j, q.c + k, 0};
+        if (std::llabs(t.a) > cap || std::llabs(t.b) > cap || std::llabs(t.c) > cap) continue;
+        double lo = INFINITY, hi = -INFINITY;
+        for (const V3& x : at) {
+          const double v = double(t.a) * x.x + double(t.b) * x.y + double(t.c) * x.z;
+          lo = std::min(lo, v);
+          hi = std::max(hi, v);
+        }
+        const double e = (hi - lo) / std::sqrt(double(t.a * t.a + t.b * t.b + t.c * t.c));
+        if (e < best) best = e, b = t, b.d = std::llround((lo + hi) / 2);
+      }
       q = b;
     }
     const int ref = addPlane(q);
-    canon.push_back({n, p, ref});
+    canon.push_back({n, p, ref, beyond > 0});
     buckets[key(ix, iy, iz)].push_back(int(canon.size()) - 1);
     return ref;
   };
+  std::vector<int>& openRefs = qz.openRefs;  // the open planes' refs, in the order first given
+  openRefs.clear();
   std::vector<std::vector<int>>& Q = qz.Q;  // per live piece: its plane refs
   std::vector<Box>& qbox = qz.qbox;
   for (const UnionPolytope& u : pieces) {
@@ -329,7 +334,9 @@ void quantize(const std::vector<UnionPolytope>& pieces, const Frame& fr, Quantiz
     std::vector<int> refs;
     for (const UnionPlane& pl : u.planes) {
       if (!(norm(pl.n) > 0)) throw GeomError("convexUnion: a plane without a normal");
-      refs.push_back(planeRef(pl.n, pl.p, pl.strict, pl.fit));
+      refs.push_back(planeRef(pl.n, pl.p, pl.beyond, pl.fit));
+      if (pl.open && std::find(openRefs.begin(), openRefs.end(), refs.back()) == openRefs.end())
+        openRefs.push_back(refs.back());
     }
     std::sort(refs.begin(), refs.end());
     refs.erase(std::unique(refs.begin(), refs.end()), refs.end());
@@ -342,7 +349,7 @@ void quantize(const std::vector<UnionPolytope>& pieces, const Frame& fr, Quantiz
   st.planes = canon.size();
 }
 
-bool unionOf(const Quantized& qz, const Frame& fr, Mesh& out, ConvexUnionStats& st) {
+bool unionOf(const Quantized& qz, const Frame& fr, Mesh& out, ConvexUnionStats& st, Loops& loops) {
   const std::vector<IPlane>& P = qz.P;
   const std::vector<std::vector<int>>& Q = qz.Q;
   const std::vector<Box>& qbox = qz.qbox;
@@ -389,11 +396,13 @@ bool unionOf(const Quantized& qz, const Frame& fr, Mesh& out, ConvexUnionStats& 
         for (Poly& g : cur) subtract(P, std::move(g), Qj, next);
         std::swap(cur, next);
       }
+      const int open = int(std::find(qz.openRefs.begin(), qz.openRefs.end(), S) - qz.openRefs.begin());
+      for (Poly& g : cur) g.open = open < int(qz.openRefs.size()) ? open : -1;
       polys.insert(polys.end(), std::make_move_iterator(cur.begin()), std::make_move_iterator(cur.end()));
     }
   }
   st.polygons = polys.size();
-  return meshPolygons(P, fr, polys, out, st);
+  return meshPolygons(P, fr, polys, out, st, qz.openRefs.size(), loops);
 }
 
 Box piecesBox(const std::vector<UnionPolytope>& pieces) {
@@ -415,12 +424,12 @@ Frame frameOf(const Box& all) {
 }
 
 bool unionTries(const std::vector<UnionPolytope>& pieces, const Frame& base, const Quantized* first, Mesh& best,
-                ConvexUnionStats& bestSt) {
+                ConvexUnionStats& bestSt, Loops& bestLoops) {
   // Planes that meet at a point (or in a line) in the input rarely do once quantized: they leave
   // features a few units wide, and rounding the vertices to doubles can make such a feature's
   // triangles cross. The rounded mesh is checked exactly; where it fails, the union is computed
   // again in a frame shifted and scaled by fractions of a unit (other roundings), up to kTries.
-  constexpr int kTries = 4;
+  constexpr int kTries = 8;
   bool bestOk = false;
   size_t bestClashes = SIZE_MAX;
   Quantized qz;
@@ -431,18 +440,20 @@ bool unionTries(const std::vector<UnionPolytope>& pieces, const Frame& base, con
     fr.grid = base.grid;
     Mesh m;
     ConvexUnionStats s;
+    Loops l;
     if (k == 0 && first) {
       s.planes = first->planes, s.snapped = first->snapped;
     } else {
       quantize(pieces, fr, qz, s);
       qz.planes = s.planes, qz.snapped = s.snapped;
     }
-    const bool ok = unionOf(k == 0 && first ? *first : qz, fr, m, s);
+    const bool ok = unionOf(k == 0 && first ? *first : qz, fr, m, s, l);
     s.clashes = roundingClashes(m, 0, fr.grid);
     s.tries = size_t(k) + 1;
     if (s.clashes < bestClashes) {
       bestClashes = s.clashes;
       best = std::move(m);
+      bestLoops = std::move(l);
       bestSt = s;
       bestOk = ok;
     }
@@ -450,21 +461,33 @@ bool unionTries(const std::vector<UnionPolytope>& pieces, const Frame& base, con
   return bestOk && bestClashes == 0;
 }
 
+void appendLoops(const Mesh& m, const Loops& l, Mesh& out, Loops* loops, const V3* by) {
+  const uint32_t base = uint32_t(out.V.size());
+  for (const V3& v : m.V) out.V.push_back(by ? v + *by : v);
+  for (auto t : m.F) out.F.push_back({t[0] + base, t[1] + base, t[2] + base});
+  if (loops)
+    for (const auto& c : l) {
+      loops->push_back(c);
+      for (uint32_t& i : loops->back()) i += base;
+    }
+}
+
 }  // namespace cu
 
-bool convexUnion(const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnionStats* stats) {
+bool convexUnion(const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnionStats* stats,
+                 std::vector<std::vector<uint32_t>>* loops) {
   using namespace cu;
   ConvexUnionStats st;
   const Box all = piecesBox(pieces);
+  if (loops) loops->clear();
   if (all.empty()) {
     if (stats) *stats = st;
     return true;
   }
   Mesh best;
-  const bool ok = unionTries(pieces, frameOf(all), nullptr, best, st);
-  const uint32_t base = uint32_t(out.V.size());
-  out.V.insert(out.V.end(), best.V.begin(), best.V.end());
-  for (auto t : best.F) out.F.push_back({t[0] + base, t[1] + base, t[2] + base});
+  Loops bestLoops;
+  const bool ok = unionTries(pieces, frameOf(all), nullptr, best, st, bestLoops);
+  appendLoops(best, bestLoops, out, loops);
   if (stats) *stats = st;
   return ok;
 }

@@ -15,16 +15,20 @@ namespace gk {
 
 // A bounding plane: the polytope lies on the side n . (x - p) <= 0; n need not be unit. A plane
 // through a point that several polytopes share (a node) should be given that point as p: the
-// quantized plane then passes through the quantized point exactly; with strict set it passes
-// 0.05 quantization units (~1e-9 of the extent) beyond p itself instead, so that p (a strut's end
-// on its axis) is strictly inside the polytope, never outside the union by a rounding.
-// fit (optional): points meant to lie on the plane (a face's corners): its integer normal is then
-// the one near n, and its offset the one, that keep them closest (for faces at a grazing angle to
-// their neighbours, whose shared vertices a normal's rounding would move far).
+// quantized plane then passes through the quantized point exactly. With beyond > 0 it passes
+// that far (mm) beyond p itself instead (not its rounding), so that p (a strut's end on its axis)
+// is strictly inside the polytope, never outside the union by a rounding; such a plane is never
+// taken as one with a plane without. fit (optional): points meant to lie on the plane (a face's
+// corners): its integer normal is then the one near n, and its offset the one, that keep them
+// closest (for faces at a grazing angle to their neighbours, whose shared vertices a normal's
+// rounding would move far).
+// open: the union's boundary on this plane (facing this way) is left out; its outline comes back
+// as loops (a strut's ring plane where a sleeve goes on).
 struct UnionPlane {
   V3 n, p;
-  bool strict = false;
+  double beyond = 0;
   std::vector<V3> fit;
+  bool open = false;
 };
 
 // A convex polytope: the points behind every plane; box must hold it.
@@ -51,7 +55,9 @@ struct ConvexUnionStats {
 
 // The frustum solidify's struts are: regular n-gons of radius ra about a and rb about b, in the
 // frame gk::perpendicularFrame((b - a) / |b - a|), corner k at angle 2 pi k / sides, and their
-// convex hull (caps through a and b, one plane per side). Empty (no planes) when a == b.
+// convex hull (one plane per side; caps 3e-8 mm beyond a and b, less where its sides graze them:
+// moved out by t, a side at slope L / |rb - ra| grows the ring by t |rb - ra| / L, kept under
+// 1e-6 of its radius). Empty (no planes) when a == b.
 UnionPolytope frustumPolytope(V3 a, V3 b, double ra, double rb, int sides);
 
 // The union of the polytopes. Planes whose unit normals agree within 1e-7 and whose points lie
@@ -63,7 +69,11 @@ UnionPolytope frustumPolytope(V3 a, V3 b, double ra, double rb, int sides);
 // only along an edge or at a point (counted in stats: such contacts are reported, not repaired).
 // Cavities (closed inward shells) are filled. Returns true when the mesh is a closed 2-manifold. Throws GeomError when
 // the polytopes' extent is not finite or a polytope has more planes than it can handle (1 << 16).
-bool convexUnion(const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnionStats* stats = nullptr);
+// loops (optional): the outlines of the boundary left open on open planes, each a cycle of vertex
+// indices into out running as the removed face did (counter-clockwise seen from outside, so the
+// mesh's boundary half-edges run the other way); the mesh is then closed but for them.
+bool convexUnion(const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnionStats* stats = nullptr,
+                 std::vector<std::vector<uint32_t>>* loops = nullptr);
 
 // Unions met before, by their quantized planes (see convexUnionAt). Not thread-safe: one per thread.
 class ConvexUnionCache {
@@ -75,26 +85,28 @@ class ConvexUnionCache {
  private:
   struct Entry {
     std::vector<int64_t> key;
-    Mesh mesh;  // about the point
+    Mesh mesh;                                 // about the point
+    std::vector<std::vector<uint32_t>> loops;  // into mesh
     bool ok = false;
     ConvexUnionStats stats;
   };
   size_t maxEntries_;
   std::unordered_map<uint64_t, std::vector<size_t>> index_;  // key hash -> entries
   std::vector<Entry> entries_;
-  friend bool convexUnionAt(V3, const std::vector<UnionPolytope>&, Mesh&, ConvexUnionStats*, ConvexUnionCache*);
+  friend bool convexUnionAt(V3, const std::vector<UnionPolytope>&, Mesh&, ConvexUnionStats*, ConvexUnionCache*,
+                            std::vector<std::vector<uint32_t>>*);
 };
 
 // The union of pieces about a point o (a node; pieces in the same coordinates as o), appended to
 // out: their union computed about o in a frame of its own (origin o, a power-of-two unit, plane
 // points on multiples of 1/16 unit and normals on 2^-40 of their largest component: moved by
-// under 1e-9 of the extent), then moved by o rounded to the output grid (exactly: the vertices
-// are on the grid; the whole lies within half a grid step, ~1e-12 of the extent, of where it
+// under 1e-9 of the extent), then moved by o rounded to the output grid of the pieces where they
+// are (exactly: the vertices are on that grid; the whole lies within half a grid step of where it
 // would be). So the same struts about another point (a regular lattice's nodes) are the same
 // numbers once snapped, but where one falls within a rounding of a half-step: with a cache the
 // union is then a copy of the first one's, moved (cache->hits), the same mesh as computing it
-// there. Returns as convexUnion does.
+// there, when the two share an output grid (coordinates in the same power-of-two range). loops: as convexUnion's (open planes). Returns as convexUnion does.
 bool convexUnionAt(V3 o, const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnionStats* stats = nullptr,
-                   ConvexUnionCache* cache = nullptr);
+                   ConvexUnionCache* cache = nullptr, std::vector<std::vector<uint32_t>>* loops = nullptr);
 
 }  // namespace gk

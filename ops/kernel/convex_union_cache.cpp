@@ -17,7 +17,7 @@ uint64_t bitsOf(double x) {
   return b;
 }
 
-// The snapped pieces, bit for bit: all the union reads.
+// The snapped pieces, bit for bit: all the union reads but the output grid.
 std::vector<int64_t> keyOf(const std::vector<UnionPolytope>& rel) {
   std::vector<int64_t> k;
   auto add = [&](V3 v) {
@@ -28,7 +28,8 @@ std::vector<int64_t> keyOf(const std::vector<UnionPolytope>& rel) {
     add(u.box.min), add(u.box.max);
     for (const UnionPlane& pl : u.planes) {
       add(pl.n), add(pl.p);
-      k.push_back(int64_t(pl.fit.size()) * 2 + pl.strict);
+      k.push_back(int64_t(bitsOf(pl.beyond)));
+      k.push_back(int64_t(pl.fit.size()) * 2 + pl.open);
       for (const V3& f : pl.fit) add(f);
     }
   }
@@ -41,17 +42,12 @@ uint64_t hashOf(const std::vector<int64_t>& k) {
   return h;
 }
 
-void appendMoved(const Mesh& m, V3 by, Mesh& out) {
-  const uint32_t base = uint32_t(out.V.size());
-  for (const V3& v : m.V) out.V.push_back(v + by);
-  for (auto t : m.F) out.F.push_back({t[0] + base, t[1] + base, t[2] + base});
-}
-
 }  // namespace
 
 bool convexUnionAt(V3 o, const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnionStats* stats,
-                   ConvexUnionCache* cache) {
+                   ConvexUnionCache* cache, std::vector<std::vector<uint32_t>>* loops) {
   using namespace cu;
+  if (loops) loops->clear();
   const Box all0 = piecesBox(pieces);
   if (all0.empty()) {
     if (stats) *stats = ConvexUnionStats{};
@@ -92,17 +88,20 @@ bool convexUnionAt(V3 o, const std::vector<UnionPolytope>& pieces, Mesh& out, Co
       }
     }
   }
-  const Box all = piecesBox(rel);
-  base.grid = outputGrid(all);
+  // The output grid of the pieces where they are (not about o): the moved-back vertices, multiples
+  // of it within its 2^52 steps, are doubles.
+  base.grid = outputGrid(all0);
   // Moved back by o rounded to the grid: exactly, the vertices being on it too.
   const double g = base.grid;
   const V3 oq{std::nearbyint(o.x / g) * g, std::nearbyint(o.y / g) * g, std::nearbyint(o.z / g) * g};
   Mesh m;
+  Loops l;
   ConvexUnionStats st;
   std::vector<int64_t> key;
   uint64_t h = 0;
   if (cache) {
     key = keyOf(rel);
+    key.push_back(int64_t(bitsOf(base.grid)));
     h = hashOf(key);
     auto it = cache->index_.find(h);
     if (it != cache->index_.end())
@@ -110,18 +109,18 @@ bool convexUnionAt(V3 o, const std::vector<UnionPolytope>& pieces, Mesh& out, Co
         const ConvexUnionCache::Entry& E = cache->entries_[e];
         if (E.key != key) continue;
         cache->hits++;
-        appendMoved(E.mesh, oq, out);
+        appendLoops(E.mesh, E.loops, out, loops, &oq);
         if (stats) *stats = E.stats;
         return E.ok;
       }
     cache->misses++;
   }
-  const bool ok = unionTries(rel, base, nullptr, m, st);
-  appendMoved(m, oq, out);
+  const bool ok = unionTries(rel, base, nullptr, m, st, l);
+  appendLoops(m, l, out, loops, &oq);
   if (stats) *stats = st;
   if (cache && cache->entries_.size() < cache->maxEntries_) {
     cache->index_[h].push_back(cache->entries_.size());
-    cache->entries_.push_back({std::move(key), std::move(m), ok, st});
+    cache->entries_.push_back({std::move(key), std::move(m), std::move(l), ok, st});
   }
   return ok;
 }

@@ -44,7 +44,10 @@ struct Poly {
   std::vector<int> E;
   std::vector<Corner> C;
   int piece = 0;
+  int open = -1;  // >= 0: on an open plane, this loop group's: left out, its outline a loop
 };
+
+using Loops = std::vector<std::vector<uint32_t>>;
 
 struct Frame {
   V3 origin;
@@ -99,13 +102,14 @@ struct Quantized {
   std::vector<IPlane> P;
   std::vector<std::vector<int>> Q;
   std::vector<Box> qbox;
+  std::vector<int> openRefs;       // the open planes' refs, in the order first given
   size_t planes = 0, snapped = 0;  // ConvexUnionStats' counts
 };
 
 void quantize(const std::vector<UnionPolytope>& pieces, const Frame& fr, Quantized& qz, ConvexUnionStats& st);
 
-// One try at the union of the quantized pieces in frame fr.
-bool unionOf(const Quantized& qz, const Frame& fr, Mesh& out, ConvexUnionStats& st);
+// One try at the union of the quantized pieces in frame fr (loops: see meshPolygons).
+bool unionOf(const Quantized& qz, const Frame& fr, Mesh& out, ConvexUnionStats& st, Loops& loops);
 
 inline bool boxesMeet(const Box& a, const Box& b, double m) {
   for (int k = 0; k < 3; k++)
@@ -118,20 +122,26 @@ Box piecesBox(const std::vector<UnionPolytope>& pieces);
 // convexUnion's frame for pieces in box all: centred, a unit of 2^-26 of half the extent.
 Frame frameOf(const Box& all);
 
-// convexUnion's tries, until the rounded mesh has no clash, into best (a new mesh): try k < 4 in
-// base with its unit scaled by 1 + 0.0173 k and its origin moved by (0.31, 0.57, 0.83) k units;
-// first: try 0's planes, when quantized already. True when best is a closed 2-manifold.
+// convexUnion's tries, until the rounded mesh has no clash, into best (a new mesh) and its loops:
+// try k < 8 in base with its unit scaled by 1 + 0.0173 k and its origin moved by (0.31, 0.57,
+// 0.83) k units; first: try 0's planes, when quantized already. True when best is a closed
+// 2-manifold (but for the loops).
 bool unionTries(const std::vector<UnionPolytope>& pieces, const Frame& base, const Quantized* first, Mesh& best,
-                ConvexUnionStats& st);
+                ConvexUnionStats& st, Loops& loops);
+
+// m appended to out (moved by *by when given), l's vertex indices to loops (when given) as out's.
+void appendLoops(const Mesh& m, const Loops& l, Mesh& out, Loops* loops, const V3* by = nullptr);
 
 // The polygons' mesh: their corners merged where equal, every vertex on another polygon's edge
-// inserted there, each polygon triangulated; then its edges and fans counted into st. True when
-// the mesh is a closed 2-manifold.
+// inserted there, each polygon triangulated but those on open planes, whose outlines (per group,
+// nOpen of them) go to loops instead; then its edges and fans counted into st. True when the mesh
+// is a 2-manifold closed but for the loops.
 bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vector<Poly>& polys, Mesh& out,
-                  ConvexUnionStats& st);
+                  ConvexUnionStats& st, size_t nOpen, Loops& loops);
 
 // The step of the grid the output vertices are rounded to: a power of two with every coordinate
-// of b under 2^39 steps, so the exact check below fits 128 bits.
+// of b within 2^52 steps (the doubles' spacing at b's largest coordinate), so the exact check
+// below works on 53-bit integers.
 double outputGrid(const Box& b);
 
 // Triangle pairs from f0 on that meet beyond the corners they share, exactly on the grid (every

@@ -7,6 +7,8 @@
 #include <unordered_map>
 
 #include "convex_union_detail.h"
+#include "mesh_check.h"
+#include "union_find.h"
 
 namespace gk::cu {
 
@@ -37,15 +39,28 @@ int64_t cellKey(int64_t x, int64_t y, int64_t z) {
   return int64_t((uint64_t(x) * 2000003u + uint64_t(y)) * 2000003u + uint64_t(z));
 }
 
+// The cosine of triangle abc's largest angle (-1 for a flat one).
+double cosLargestAngle(const V3& a, const V3& b, const V3& c) {
+  const V3* p[3] = {&a, &b, &c};
+  double m = 1;
+  for (int k = 0; k < 3; k++) {
+    const V3 u = *p[(k + 1) % 3] - *p[k], v = *p[(k + 2) % 3] - *p[k];
+    const double l = norm(u) * norm(v);
+    m = std::min(m, l > 0 ? dot(u, v) / l : -1.0);
+  }
+  return m;
+}
+
 using Labels = std::array<int, 2>;  // the edge lines (polygon edge indices) a boundary point lies on
 
 bool has(const Labels& l, int e) { return e >= 0 && (l[0] == e || l[1] == e); }
 
 // Triangulates the convex polygon whose boundary points are ids (in order, labelled by the edge
 // lines they lie on): three points are collinear exactly when they share a line.
-// Of the ears it may clip, it clips the one with the shortest chord first, so that a short edge
-// goes into a small triangle: a long sliver over a short edge has its plane poorly kept once its
-// corners are rounded to doubles (pos, the rounded vertices).
+// Of the ears it may clip, it clips the one whose largest angle is smallest first: a triangle
+// whose corner lies nearly on its opposite edge (an angle near 180 degrees, as when a point on an
+// edge lies a hair from a corner) can fold over once its corners are rounded (pos, the rounded
+// vertices), while one with a short edge and its apex well off that edge's line keeps its shape.
 bool earClip(std::vector<uint32_t> ids, std::vector<Labels> lab, const V3* pos,
              std::vector<std::array<uint32_t, 3>>& tris) {
   auto share3 = [&](size_t a, size_t b, size_t c) {
@@ -67,14 +82,13 @@ bool earClip(std::vector<uint32_t> ids, std::vector<Labels> lab, const V3* pos,
   while (ids.size() > 3) {
     const size_t n = ids.size();
     size_t best = n;
-    double bestLen = INFINITY;
+    double bestScore = -INFINITY;
     for (size_t i = 0; i < n; i++) {
       const size_t prev = (i + n - 1) % n, next = (i + 1) % n;
-      const V3 c = pos[ids[next]] - pos[ids[prev]];
-      const double len = dot(c, c);
-      if (len >= bestLen || share3(prev, i, next) || restFlat(i)) continue;
+      const double score = 1 + cosLargestAngle(pos[ids[prev]], pos[ids[i]], pos[ids[next]]);
+      if (score <= bestScore || share3(prev, i, next) || restFlat(i)) continue;
       best = i;
-      bestLen = len;
+      bestScore = score;
     }
     if (best == n) return false;
     const size_t i = best;
@@ -87,7 +101,7 @@ bool earClip(std::vector<uint32_t> ids, std::vector<Labels> lab, const V3* pos,
 }
 
 // Drops the vertices from base on that no triangle from f0 uses, keeping their order.
-void compact(Mesh& m, uint32_t base, size_t f0) {
+void compact(Mesh& m, uint32_t base, size_t f0, Loops& loops) {
   const uint32_t nv = uint32_t(m.V.size()) - base;
   // The vertices left: those still used, in order.
   std::vector<uint32_t> to(nv, 0xFFFFFFFFu);
@@ -103,6 +117,8 @@ void compact(Mesh& m, uint32_t base, size_t f0) {
   m.V.resize(base + n);
   for (size_t f = f0; f < m.F.size(); f++)
     for (uint32_t& c : m.F[f]) c = base + to[c - base];
+  for (auto& l : loops)
+    for (uint32_t& c : l) c = base + to[c - base];
 }
 
 // Welds the vertices from base on that lie within tau of each other (quantization leaves features
@@ -110,14 +126,9 @@ void compact(Mesh& m, uint32_t base, size_t f0) {
 // distinct exact vertices may round to one double): each cluster becomes its first vertex, the
 // triangles from f0 that lose a corner go, and so do pairs of triangles on the same corners facing
 // opposite ways. Returns the vertices welded.
-size_t weld(Mesh& m, uint32_t base, size_t f0, double tau) {
+size_t weld(Mesh& m, uint32_t base, size_t f0, double tau, Loops& loops) {
   const uint32_t nv = uint32_t(m.V.size()) - base;
-  std::vector<uint32_t> up(nv);
-  for (uint32_t i = 0; i < nv; i++) up[i] = i;
-  auto find = [&](uint32_t a) {
-    while (up[a] != a) a = up[a] = up[up[a]];
-    return a;
-  };
+  UnionFind uf(nv);
   std::unordered_map<int64_t, std::vector<uint32_t>> cells;
   auto cell = [&](double x) { return int64_t(std::floor(x / tau)); };
   size_t welded = 0;
@@ -130,21 +141,29 @@ size_t weld(Mesh& m, uint32_t base, size_t f0, double tau) {
           auto it = cells.find(cellKey(x, y, z));
           if (it == cells.end()) continue;
           for (uint32_t j : it->second)
-            if (norm(m.V[base + j] - p) <= tau && find(i) != find(j)) {
-              const uint32_t a = find(i), b = find(j);
-              up[std::max(a, b)] = std::min(a, b);
+            if (norm(m.V[base + j] - p) <= tau && uf.find(i) != uf.find(j)) {
+              uf.unite(i, j);
               welded++;
             }
         }
     cells[cellKey(cx, cy, cz)].push_back(i);
   }
   if (!welded) return 0;
+  for (auto& l : loops) {  // a loop's corners welded into one are one
+    std::vector<uint32_t> w;
+    for (uint32_t c : l) {
+      const uint32_t r = base + uf.find(c - base);
+      if (w.empty() || w.back() != r) w.push_back(r);
+    }
+    while (w.size() > 1 && w.back() == w.front()) w.pop_back();
+    l.swap(w);
+  }
   std::vector<std::array<uint32_t, 3>> F(m.F.begin() + long(f0), m.F.end());
   m.F.resize(f0);
   std::vector<std::pair<std::array<uint32_t, 3>, size_t>> keyed;  // sorted corners, triangle
   std::vector<std::array<uint32_t, 3>> kept;
   for (auto t : F) {
-    for (auto& c : t) c = base + find(c - base);
+    for (auto& c : t) c = base + uf.find(c - base);
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
     std::array<uint32_t, 3> k = t;
     std::sort(k.begin(), k.end());
@@ -164,7 +183,7 @@ size_t weld(Mesh& m, uint32_t base, size_t f0, double tau) {
     }
   for (size_t i = 0; i < kept.size(); i++)
     if (!drop[i]) m.F.push_back(kept[i]);
-  compact(m, base, f0);
+  compact(m, base, f0, loops);
   return welded;
 }
 
@@ -172,39 +191,32 @@ size_t weld(Mesh& m, uint32_t base, size_t f0, double tau) {
 // positive, cavities of the union, while an outward shell remains. Returns the shells dropped.
 size_t fillVoids(Mesh& m, uint32_t base, size_t f0) {
   const uint32_t nv = uint32_t(m.V.size()) - base;
-  std::vector<uint32_t> up(nv);
-  for (uint32_t i = 0; i < nv; i++) up[i] = i;
-  auto find = [&](uint32_t a) {
-    while (up[a] != a) a = up[a] = up[up[a]];
-    return a;
-  };
+  UnionFind uf(nv);
   for (size_t f = f0; f < m.F.size(); f++)
-    for (int k = 1; k < 3; k++) {
-      const uint32_t a = find(m.F[f][0] - base), b = find(m.F[f][size_t(k)] - base);
-      if (a != b) up[std::max(a, b)] = std::min(a, b);
-    }
+    for (int k = 1; k < 3; k++) uf.unite(m.F[f][0] - base, m.F[f][size_t(k)] - base);
   if (nv == 0) return 0;
   const V3 o = m.V[base];
   std::unordered_map<uint32_t, double> vol;
   for (size_t f = f0; f < m.F.size(); f++) {
     const V3 a = m.V[m.F[f][0]] - o, b = m.V[m.F[f][1]] - o, c = m.V[m.F[f][2]] - o;
-    vol[find(m.F[f][0] - base)] += dot(a, cross(b, c));
+    vol[uf.find(m.F[f][0] - base)] += dot(a, cross(b, c));
   }
   size_t voids = 0, outward = 0;
   for (const auto& [s, v] : vol) (v > 0 ? outward : voids)++;
   if (!voids || !outward) return 0;
   size_t w = f0;
   for (size_t f = f0; f < m.F.size(); f++)
-    if (vol[find(m.F[f][0] - base)] > 0) m.F[w++] = m.F[f];
+    if (vol[uf.find(m.F[f][0] - base)] > 0) m.F[w++] = m.F[f];
   m.F.resize(w);
-  compact(m, base, f0);
+  Loops none;
+  compact(m, base, f0, none);
   return voids;
 }
 
 }  // namespace
 
 bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vector<Poly>& polys, Mesh& out,
-                  ConvexUnionStats& st) {
+                  ConvexUnionStats& st, size_t nOpen, Loops& loops) {
   // Corners, merged where equal (a hash of their approximations, confirmed exactly).
   std::vector<Inst> inst;
   std::vector<size_t> first(polys.size() + 1, 0);
@@ -273,6 +285,7 @@ bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vect
   std::vector<std::pair<long double, uint32_t>> onEdge;
   std::vector<std::array<uint32_t, 3>> tris;
   std::vector<uint32_t> onS;  // the vertices on the polygon's plane, in its box
+  std::vector<std::vector<std::pair<uint32_t, uint32_t>>> openEdges(nOpen);
   size_t failed = 0;
   for (size_t p = 0; p < polys.size(); p++) {
     const Poly& g = polys[p];
@@ -321,48 +334,54 @@ bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vect
       }
       st.tJunctions += onEdge.size();
     }
+    if (g.open >= 0) {  // left open: its outline's edges, for the loops
+      for (size_t q = 0; q < ids.size(); q++)
+        openEdges[size_t(g.open)].push_back({base + ids[q], base + ids[(q + 1) % ids.size()]});
+      continue;
+    }
     tris.clear();
     if (!earClip(ids, lab, out.V.data() + base, tris)) failed++;
     for (const auto& t : tris) out.F.push_back({base + t[0], base + t[1], base + t[2]});
   }
-  st.welded = weld(out, base, f0, 1e-3 * fr.unit);
-  st.voids = fillVoids(out, base, f0);
-  // Edges and fans.
-  std::unordered_map<uint64_t, uint32_t> edges;
-  edges.reserve(3 * (out.F.size() - f0));
-  for (size_t f = f0; f < out.F.size(); f++)
-    for (int k = 0; k < 3; k++) {
-      const uint32_t a = out.F[f][size_t(k)], b = out.F[f][size_t((k + 1) % 3)];
-      edges[uint64_t(std::min(a, b)) << 32 | std::max(a, b)]++;
+  // Each open group's loops: its polygons' edges less those two of them share (both ways),
+  // chained; they run as the removed face did, counter-clockwise about its outward normal.
+  loops.clear();
+  size_t loopEdges = 0, badLoops = 0;
+  for (auto& E : openEdges) {
+    std::sort(E.begin(), E.end());
+    std::vector<std::pair<uint32_t, uint32_t>> keep;
+    for (const auto& e : E)
+      if (!std::binary_search(E.begin(), E.end(), std::pair<uint32_t, uint32_t>{e.second, e.first})) keep.push_back(e);
+    loopEdges += keep.size();
+    std::vector<char> used(keep.size(), 0);
+    for (size_t s0 = 0; s0 < keep.size(); s0++) {
+      if (used[s0]) continue;
+      std::vector<uint32_t> l;
+      size_t at = s0, last = s0;
+      while (!used[at]) {
+        used[at] = 1;
+        last = at;
+        l.push_back(keep[at].first);
+        auto it = std::lower_bound(keep.begin(), keep.end(), std::pair<uint32_t, uint32_t>{keep[at].second, 0});
+        if (it == keep.end() || it->first != keep[at].second) break;
+        at = size_t(it - keep.begin());
+      }
+      badLoops += keep[last].second != l.front();  // it does not close
+      loops.push_back(l);
     }
-  for (const auto& [e, c] : edges) {
-    st.boundaryEdges += c == 1;
-    st.nonManifoldEdges += c > 2;
   }
-  std::vector<std::array<uint32_t, 3>> link;  // (vertex, next, prev) around each triangle corner
-  link.reserve(3 * (out.F.size() - f0));
-  for (size_t f = f0; f < out.F.size(); f++)
-    for (int k = 0; k < 3; k++)
-      link.push_back({out.F[f][size_t(k)], out.F[f][size_t((k + 1) % 3)], out.F[f][size_t((k + 2) % 3)]});
-  std::sort(link.begin(), link.end());
-  for (size_t i = 0; i < link.size();) {
-    size_t j = i;
-    while (j < link.size() && link[j][0] == link[i][0]) j++;
-    // One fan: following next -> prev from the first corner comes back after all j - i corners.
-    size_t steps = 0;
-    uint32_t at = link[i][1];
-    const uint32_t stop = at;
-    do {
-      auto it =
-          std::lower_bound(link.begin() + long(i), link.begin() + long(j), std::array<uint32_t, 3>{link[i][0], at, 0});
-      if (it == link.begin() + long(j) || (*it)[1] != at) break;
-      at = (*it)[2];
-      steps++;
-    } while (at != stop && steps <= j - i);
-    st.nonManifoldVertices += !(at == stop && steps == j - i);
-    i = j;
-  }
+  st.welded = weld(out, base, f0, 1e-3 * fr.unit, loops);
+  if (!nOpen) st.voids = fillVoids(out, base, f0);
+  loopEdges = 0;
+  for (const auto& l : loops) loopEdges += l.size();
+  // Edges and fans (out holds this union alone).
+  const MeshStats ms = analyze(out);
+  st.boundaryEdges = ms.boundary_edges;
+  st.nonManifoldEdges = ms.nonmanifold_edges;
+  st.nonManifoldVertices = ms.nonmanifold_vertices;
   if (failed) st.boundaryEdges += failed;  // an untriangulated polygon leaves a hole
+  st.boundaryEdges = st.boundaryEdges >= loopEdges ? st.boundaryEdges - loopEdges : st.boundaryEdges;
+  st.boundaryEdges += badLoops;
   return st.boundaryEdges == 0 && st.nonManifoldEdges == 0 && st.nonManifoldVertices == 0;
 }
 

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "convex_union.h"
+#include "convex_union_detail.h"
 #include "solid_check.h"
 #include "solidify.h"
 
@@ -22,8 +23,8 @@ gk::UnionPolytope box(V3 lo, V3 hi) {
   for (int k = 0; k < 3; k++) {
     V3 n{0, 0, 0};
     n[k] = 1;
-    u.planes.push_back({n, hi, false});
-    u.planes.push_back({-n, lo, false});
+    u.planes.push_back({n, hi, 0, {}});
+    u.planes.push_back({-n, lo, 0, {}});
   }
   u.box.add(lo);
   u.box.add(hi);
@@ -176,4 +177,79 @@ TEST_CASE("convex union: volumes against Manifold's union") {
     checkSolid(m);
     CHECK(topology(m).volume == doctest::Approx(ans.volumes[i]).epsilon(1e-6));
   }
+}
+
+TEST_CASE("convex union: the rounding check finds a triangle through another by one grid step") {
+  // A big triangle and a tiny one (suspicious: under 1e-6 of the extent) far from the origin,
+  // the tiny one through the big one's plane by a grid step or just above it.
+  const V3 o{1000.25, -1000.5, 500.125};
+  gk::Box b;
+  b.add(o);
+  b.add(o + V3{1, 1, 1});
+  const double g = gk::cu::outputGrid(b);
+  CHECK(g == std::ldexp(1.0, 10 - 52));
+  for (int through = 0; through < 2; through++) {
+    CAPTURE(through);
+    gk::Mesh m;
+    const double z0 = through ? -g : g, t = 1e-9;
+    auto at = [&](double x, double y, double z) {
+      const V3 p = o + V3{x, y, z};
+      return V3{std::nearbyint(p.x / g) * g, std::nearbyint(p.y / g) * g, std::nearbyint(p.z / g) * g};
+    };
+    m.V = {at(0, 0, 0),
+           at(1, 0, 0),
+           at(0, 1, 0),
+           at(0.25, 0.25, z0),
+           at(0.25 + t, 0.25, 3 * g),
+           at(0.25, 0.25 + t, 3 * g)};
+    m.F = {{0, 1, 2}, {3, 4, 5}};
+    const size_t c = gk::cu::roundingClashes(m, 0, g);
+    CHECK(c == size_t(through));
+    CHECK(selfIntersections(m).pairs == size_t(through));  // the tests' own exact check agrees
+  }
+}
+
+TEST_CASE("convex union: a node's stubs with their ring faces left open as loops") {
+  // Three stubs from a node, along x, y and a diagonal, their far caps open: one loop each, on
+  // its ring's plane, the strut's octagon there; capping each loop again gives the closed union.
+  const V3 c{3.5, -2.25, 1.125};
+  const V3 dirs[3] = {{1, 0, 0}, {0, 1, 0}, normalized(V3{-1, -1, 1})};
+  std::vector<gk::UnionPolytope> open, closed;
+  for (const V3& d : dirs) {
+    gk::UnionPolytope u = gk::frustumPolytope(c, c + d * 1.5, 0.5, 0.4, 8);
+    closed.push_back(u);
+    u.planes[1].open = true;  // the cap at b
+    open.push_back(u);
+  }
+  gk::Mesh m, whole;
+  std::vector<std::vector<uint32_t>> loops;
+  gk::ConvexUnionStats st;
+  const bool ok = gk::convexUnion(open, m, &st, &loops);
+  INFO("boundary " << st.boundaryEdges << " nm edges " << st.nonManifoldEdges << " nm vertices "
+                   << st.nonManifoldVertices << " clashes " << st.clashes);
+  CHECK(ok);
+  REQUIRE(loops.size() == 3);
+  CHECK(gk::convexUnion(closed, whole));
+  for (size_t k = 0; k < 3; k++) {
+    CAPTURE(k);
+    CHECK(loops[k].size() >= 8);  // the octagon, and points where sleeve faces were split
+    for (uint32_t v : loops[k]) CHECK(std::fabs(dot(m.V[v] - (c + dirs[k] * 1.5), dirs[k])) < 1e-7);
+  }
+  const Topology t = topology(m);
+  CHECK(t.boundaryEdges == loops[0].size() + loops[1].size() + loops[2].size());
+  CHECK(t.overusedEdges == 0);
+  CHECK(selfIntersections(m).pairs == 0);
+  // Each loop runs counter-clockwise about its outward normal: a fan over it closes the mesh.
+  for (const auto& l : loops) {
+    V3 mid{0, 0, 0};
+    for (uint32_t v : l) mid = mid + m.V[v] / double(l.size());
+    const uint32_t a = uint32_t(m.V.size());
+    m.V.push_back(mid);
+    for (size_t q = 0; q < l.size(); q++) m.F.push_back({a, l[q], l[(q + 1) % l.size()]});
+  }
+  const Topology tc = topology(m);
+  CHECK(tc.closed());
+  CHECK(tc.manifold());
+  CHECK(tc.oriented());
+  CHECK(tc.volume == doctest::Approx(topology(whole).volume).epsilon(1e-9));
 }

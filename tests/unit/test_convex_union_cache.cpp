@@ -1,5 +1,5 @@
 // test_convex_union_cache.cpp: convexUnionAt and ConvexUnionCache (convex_union.h): an octet
-// node's stubs about two nodes of a lattice are one cache entry, the copy served at the second
+// node's stubs about two nodes of a lattice (one output grid) are one cache entry, the copy served at the second
 // node is the mesh computed there and the first one's moved; another configuration is not served
 // the first one's union; the union about a node is the plain union's solid.
 #include <doctest/doctest.h>
@@ -39,7 +39,8 @@ double volume(const gk::Mesh& m) {
 }  // namespace
 
 TEST_CASE("convex union cache: a lattice's repeated node is served, the same mesh as computed there") {
-  const V3 a{1.25, -2.5, 3.75}, b = a + V3{30, -10, 20};
+  // Two nodes 10 mm apart with coordinates in the same power-of-two range (one output grid).
+  const V3 a{40.25, -42.5, 43.75}, b = a + V3{10, -10, 0};
   gk::ConvexUnionCache cache;
   gk::Mesh ma, mb, fresh, plain;
   CHECK(gk::convexUnionAt(a, octetStubs(a), ma, nullptr, &cache));
@@ -75,7 +76,7 @@ TEST_CASE("convex union cache: a lattice's repeated node is served, the same mes
 }
 
 TEST_CASE("convex union cache: another configuration is computed, not served") {
-  const V3 a{0.5, 0.25, -4}, b = a + V3{0, 10, 10};
+  const V3 a{40.5, 40.25, -44}, b = a + V3{0, 10, 10};
   gk::ConvexUnionCache cache;
   gk::Mesh ma, mb;
   CHECK(gk::convexUnionAt(a, octetStubs(a), ma, nullptr, &cache));
