@@ -40,7 +40,7 @@ namespace {
 // word (under 2^53 here: exact) times 2^64 plus its low word (rounded: under 2^11 off, u of v).
 double toDouble(i128 v) {
   if (v == i128(int64_t(v))) return double(int64_t(v));
-  return std::ldexp(double(int64_t(v >> 64)), 64) + double(uint64_t(v));
+  return double(int64_t(v >> 64)) * 0x1p64 + double(uint64_t(v));
 }
 
 }  // namespace
