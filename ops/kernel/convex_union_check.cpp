@@ -127,7 +127,13 @@ bool segHits(const P3& p, const P3& q, bool ps, bool qs, const P3* t) {
   return (o0 >= 0 && o1 >= 0 && o2 >= 0) || (o0 <= 0 && o1 <= 0 && o2 <= 0);
 }
 
-bool clash(const P3* a, const uint32_t* ia, const P3* b, const uint32_t* ib) {
+// Not collinear: some projection has area.
+bool proper(const P3* t) {
+  return orient2(t[0], t[1], t[2], 0, 1) || orient2(t[0], t[1], t[2], 1, 2) || orient2(t[0], t[1], t[2], 2, 0);
+}
+
+// pa, pb: proper(a), proper(b).
+bool clash(const P3* a, const uint32_t* ia, bool pa, const P3* b, const uint32_t* ib, bool pb) {
   bool sa[3], sb[3];
   int shared = 0;
   for (int k = 0; k < 3; k++) {
@@ -138,9 +144,6 @@ bool clash(const P3* a, const uint32_t* ia, const P3* b, const uint32_t* ib) {
   if (shared == 3) return true;
   // Two proper triangles whose other corners lie strictly on one side of the other's plane meet
   // in the corners they share alone: the tests below say so too, only more slowly.
-  auto proper = [](const P3* t) {
-    return orient2(t[0], t[1], t[2], 0, 1) || orient2(t[0], t[1], t[2], 1, 2) || orient2(t[0], t[1], t[2], 2, 0);
-  };
   auto oneSide = [](const P3* t, const P3* u, const bool* su) {
     int seen = 0;
     for (int k = 0; k < 3; k++) {
@@ -151,7 +154,7 @@ bool clash(const P3* a, const uint32_t* ia, const P3* b, const uint32_t* ib) {
     }
     return true;
   };
-  if (proper(a) && proper(b) && (oneSide(a, b, sb) || oneSide(b, a, sa))) return false;
+  if (pa && pb && (oneSide(a, b, sb) || oneSide(b, a, sa))) return false;
   for (int k = 0; k < 3; k++) {
     const int l = (k + 1) % 3;
     if (!(sa[k] && sa[l]) && segHits(a[k], a[l], sa[k], sa[l], b)) return true;
@@ -223,6 +226,11 @@ size_t roundingClashes(const Mesh& m, size_t f0, double grid) {
     }
   }
   std::vector<uint32_t> seen(nf, 0xFFFFFFFFu);
+  std::vector<int8_t> prop(nf, -1);  // proper(P[f]), once needed
+  auto isProper = [&](size_t f) {
+    if (prop[f] < 0) prop[f] = proper(P[f].data());
+    return prop[f] != 0;
+  };
   for (size_t f : sus) {
     int c0[3], c1[3];
     range(box[f], 0, c0, c1);
@@ -237,7 +245,9 @@ size_t roundingClashes(const Mesh& m, size_t f0, double grid) {
             bool apart = false;
             for (int k = 0; k < 3; k++)
               apart |= box[f].min[k] > box[g].max[k] + pad || box[g].min[k] > box[f].max[k] + pad;
-            if (apart || !clash(P[f].data(), m.F[f0 + f].data(), P[g].data(), m.F[f0 + g].data())) continue;
+            if (apart ||
+                !clash(P[f].data(), m.F[f0 + f].data(), isProper(f), P[g].data(), m.F[f0 + g].data(), isProper(g)))
+              continue;
             hits.push_back({std::min(f, g), std::max(f, g)});
           }
         }
