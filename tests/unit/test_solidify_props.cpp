@@ -299,7 +299,9 @@ SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
     for (size_t i = 0; i < nu; i++) {
       const double v = meshVolumes[i];
       double u = coarse[i];
-      if (std::fabs(std::fabs(v - u) / u - 0.01) <= 2 * coarseError) {  // too close to call coarse
+      // Too close to call coarse, or failing coarse (the coarse error on one graph can pass the
+      // controls' several times: seed 22721, 1.63 % against 0.17 % on the controls).
+      if (std::fabs(std::fabs(v - u) / u - 0.01) <= 2 * coarseError || !(std::fabs(v - u) <= 0.01 * u)) {
         if (std::isnan(fine[i])) fine[i] = rayUnionVolume(unionGraphs[i], opt.sides, rayPitch(unionGraphs[i], kFine));
         u = fine[i];
         refined++;
