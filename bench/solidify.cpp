@@ -7,6 +7,8 @@
 //   --cells N   octet cells per axis (default 16: about 100k struts)
 //   --runs N    runs per measurement; the median is printed (default 5)
 //   --sides N   polygon sides (default 8)   --radius R  strut radius, cell 10 mm (default 0.75)
+//   --exact-joints N  also each of the first N junctions as the exact union of its stubs, its
+//               ring caps open (convex_union.h), and its cost per node beside solidify's
 // Next to the times it prints struts, nodes, triangles and the closedness check, so a result can
 // be checked. Node finding alone (buildLatticeGraph) is timed too, and solidify's thread CPU
 // time beside its wall time (on a shared host the difference is time spent waiting for a core).
@@ -16,6 +18,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <numbers>
 #include <functional>
 #include <set>
 #include <tuple>
@@ -24,6 +27,7 @@
 #include "lattice.h"
 #include "timing.h"
 #include "lattice_graph.h"
+#include "convex_union.h"
 #include "mesh_check.h"
 #include "scene.h"
 #include "solidify.h"
@@ -60,7 +64,8 @@ Lines octetLines(V3 lo, int cells, double a) {
   return clip(rays, lo, lo + V3{L, L, L});
 }
 
-void measure(const char* name, const Lines& ls, const SolidifyOptions& o, int runs) {
+// Returns solidify's median time (s) per node.
+double measure(const char* name, const Lines& ls, const SolidifyOptions& o, int runs) {
   SolidifyStats st;
   Mesh m;
   const double tg = median(runs, [&] { (void)buildLatticeGraph(ls, o.nodeTolerance); });
@@ -78,13 +83,65 @@ void measure(const char* name, const Lines& ls, const SolidifyOptions& o, int ru
               "", tg * 1e3, ts * 1e3, double(st.struts) / ts / 1e6, 100 * double(st.struts) / ts / 1e6);
   std::printf("%-22s solidify's thread CPU time %7.1f ms   %6.2f M struts/s (wall time less the waits for a core)\n",
               "", tc * 1e3, double(st.struts) / tc / 1e6);
+  return ts / double(std::max<size_t>(st.nodes + st.ends, 1));
+}
+
+// Each of the first n junctions as the exact union of its struts' stubs (convex_union.h), from
+// the node to where the stubs separate (r / tan(t / 2) for the closest pair at angle t, plus 2 %),
+// their ring caps left open as loops: its cost per node beside solidify's (perNode).
+void measureExactJoints(const Lines& ls, double radius, int sides, int n, int runs, double perNode) {
+  const LatticeGraph g = buildLatticeGraph(ls, 0);
+  std::vector<std::vector<UnionPolytope>> joints;
+  std::vector<size_t> valence;
+  for (uint32_t i = 0; i < g.nodes.size() && joints.size() < size_t(n); ++i) {
+    std::vector<V3> d;
+    double len = INFINITY;
+    for (uint32_t k = g.adjStart[i]; k < g.adjStart[i + 1]; ++k) {
+      const auto& s = g.struts[g.adj[k] >> 1];
+      const V3 e = g.nodes[(g.adj[k] & 1) ? s.a : s.b] - g.nodes[i];
+      d.push_back(normalized(e));
+      len = std::min(len, norm(e));
+    }
+    if (d.size() < 2) continue;
+    double t = std::numbers::pi;
+    for (size_t a = 0; a < d.size(); ++a)
+      for (size_t b = a + 1; b < d.size(); ++b) t = std::min(t, std::acos(std::clamp(dot(d[a], d[b]), -1.0, 1.0)));
+    const double off = std::min(radius / std::tan(t / 2) * 1.02 + 0.02 * radius, 0.45 * len);
+    std::vector<UnionPolytope> j;
+    for (const V3& e : d) {
+      UnionPolytope u = frustumPolytope(g.nodes[i], g.nodes[i] + e * off, radius, radius, sides);
+      u.planes[1].open = true;
+      j.push_back(std::move(u));
+    }
+    joints.push_back(std::move(j));
+    valence.push_back(d.size());
+  }
+  size_t tris = 0, clean = 0, loopsRight = 0, retried = 0;
+  const double tj = median(runs, [&] {
+    tris = clean = loopsRight = retried = 0;
+    for (size_t k = 0; k < joints.size(); ++k) {
+      Mesh m;
+      ConvexUnionStats st;
+      std::vector<std::vector<uint32_t>> loops;
+      clean += convexUnion(joints[k], m, &st, &loops);
+      loopsRight += loops.size() == valence[k];
+      retried += st.tries > 1;
+      tris += m.F.size();
+    }
+  });
+  const double per = tj / double(std::max<size_t>(joints.size(), 1));
+  std::printf(
+      "%-22s %zu junctions: %.1f us a node (%.0f triangles), %.1fx solidify's %.1f us a node; clean %zu, "
+      "one loop a strut %zu, second frame %zu\n",
+      "exact joints", joints.size(), per * 1e6, double(tris) / double(std::max<size_t>(joints.size(), 1)),
+      per / perNode, perNode * 1e6, clean, loopsRight, retried);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   gk::setUpProcessHeap();  // as gmlrun runs them
-  int cells = 16, runs = 5, sides = 8;
+  int cells = 16, runs = 5, sides = 8, exactJoints = 0;
   double radius = 0.75;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--cells") && i + 1 < argc)
@@ -95,8 +152,11 @@ int main(int argc, char** argv) {
       sides = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--radius") && i + 1 < argc)
       radius = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--exact-joints") && i + 1 < argc)
+      exactJoints = std::max(0, std::atoi(argv[++i]));
     else {
-      std::fprintf(stderr, "usage: bench_solidify [--cells N] [--runs N] [--sides N] [--radius R]\n");
+      std::fprintf(stderr,
+                   "usage: bench_solidify [--cells N] [--runs N] [--sides N] [--radius R] [--exact-joints N]\n");
       return 2;
     }
   }
@@ -107,7 +167,8 @@ int main(int argc, char** argv) {
               cells, a, radius, sides, runs);
   const Lines plain = octetLines(lo, cells, a);
   SolidifyOptions o{.radius = radius, .sides = sides};
-  measure("plain lattice", plain, o, runs);
+  const double perNode = measure("plain lattice", plain, o, runs);
+  if (exactJoints) measureExactJoints(plain, radius, sides, exactJoints, runs, perNode);
 
   // The frame pipeline around a sphere of 0.35 L: carve, erode, split at z = 0.1 L.
   const Mesh ball = testmesh::icosphere(0.35 * L, 5);
