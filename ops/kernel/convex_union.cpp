@@ -44,7 +44,7 @@ Clip clip(const std::vector<IPlane>& P, const Poly& p, int q, Poly& out) {
   int* sg = sgv.data();
   bool neg = false, pos = false;
   for (size_t k = 0; k < n; k++) {
-    sg[k] = orient(P, vertexOf(P, p.S, p.E[(k + n - 1) % n], p.E[k]), q);
+    sg[k] = orient(P, p.V[k], q);
     neg |= sg[k] < 0;
     pos |= sg[k] > 0;
   }
@@ -54,11 +54,16 @@ Clip clip(const std::vector<IPlane>& P, const Poly& p, int q, Poly& out) {
   out.S = p.S;
   out.piece = p.piece;
   out.E.clear();
+  out.V.clear();
   for (size_t k = 0; k < n; k++) {
     const int s0 = sg[k], s1 = sg[(k + 1) % n];
-    if (s0 < 0 || s1 < 0) {
+    if (s0 < 0 || s1 < 0) {  // kept; after q (entering) when its start is not strictly inside
       out.E.push_back(p.E[k]);
-      if (s1 >= 0) out.E.push_back(q);
+      out.V.push_back(s0 < 0 ? p.V[k] : vertexOf(P, p.S, q, p.E[k]));
+      if (s1 >= 0) {  // leaving: q next
+        out.E.push_back(q);
+        out.V.push_back(vertexOf(P, p.S, p.E[k], q));
+      }
     }
   }
   return kCut;

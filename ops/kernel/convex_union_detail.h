@@ -33,6 +33,7 @@ struct HV {
 struct Poly {
   int S = 0;
   std::vector<int> E;
+  std::vector<HV> V;  // V[k]: corner k, S, E[k - 1] and E[k] met (kept with E)
   int piece = 0;
   int open = -1;  // >= 0: on an open plane, this loop group's: left out, its outline a loop
 };
@@ -65,6 +66,7 @@ inline Poly boxQuad(const std::vector<IPlane>& P, int s) {
   q.S = s;
   q.E = {4 * i + 2, 4 * j + 2, 4 * i, 4 * j};
   if (n[k] < 0) std::swap(q.E[1], q.E[3]);
+  for (size_t c = 0; c < 4; c++) q.V.push_back(vertexOf(P, s, q.E[(c + 3) % 4], q.E[c]));
   return q;
 }
 

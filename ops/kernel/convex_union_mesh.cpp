@@ -20,9 +20,9 @@ struct Inst {
   int pl[3];            // the planes that define it
 };
 
-Inst makeInst(const std::vector<IPlane>& P, int s, int e1, int e2) {
+Inst makeInst(const HV& v, int s, int e1, int e2) {
   Inst in;
-  in.v = vertexOf(P, s, e1, e2);
+  in.v = v;
   const long double w = (long double)in.v.W;
   in.x = (long double)in.v.X / w;
   in.y = (long double)in.v.Y / w;
@@ -226,7 +226,7 @@ bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vect
     const Poly& g = polys[p];
     const size_t n = g.E.size();
     first[p] = inst.size();
-    for (size_t k = 0; k < n; k++) inst.push_back(makeInst(P, g.S, g.E[(k + n - 1) % n], g.E[k]));
+    for (size_t k = 0; k < n; k++) inst.push_back(makeInst(g.V[k], g.S, g.E[(k + n - 1) % n], g.E[k]));
   }
   first[polys.size()] = inst.size();
   const long double tol = 1e-3L;
