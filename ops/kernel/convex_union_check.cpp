@@ -58,6 +58,16 @@ int sign(const W256& w) {
 
 // Coordinates within 2^52: differences within 2^53, 2x2 minors within 2^107, terms within 2^160.
 int orient3(const P3& a, const P3& b, const P3& c, const P3& d) {
+  {  // in doubles first (the differences are exact there): decided unless near zero
+    const double x0 = double(b[0] - a[0]), x1 = double(b[1] - a[1]), x2 = double(b[2] - a[2]);
+    const double y0 = double(c[0] - a[0]), y1 = double(c[1] - a[1]), y2 = double(c[2] - a[2]);
+    const double z0 = double(d[0] - a[0]), z1 = double(d[1] - a[1]), z2 = double(d[2] - a[2]);
+    const double det = x0 * (y1 * z2 - y2 * z1) - x1 * (y0 * z2 - y2 * z0) + x2 * (y0 * z1 - y1 * z0);
+    const double perm = std::fabs(x0) * (std::fabs(y1 * z2) + std::fabs(y2 * z1)) +
+                        std::fabs(x1) * (std::fabs(y0 * z2) + std::fabs(y2 * z0)) +
+                        std::fabs(x2) * (std::fabs(y0 * z1) + std::fabs(y1 * z0));
+    if (std::fabs(det) > 1e-14 * perm) return det > 0 ? 1 : -1;  // the error is under 8 ulp of perm
+  }
   const int64_t b0 = b[0] - a[0], b1 = b[1] - a[1], b2 = b[2] - a[2];
   const i128 c0 = c[0] - a[0], c1 = c[1] - a[1], c2 = c[2] - a[2];
   const i128 d0 = d[0] - a[0], d1 = d[1] - a[1], d2 = d[2] - a[2];

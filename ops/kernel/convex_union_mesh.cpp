@@ -16,17 +16,17 @@ namespace {
 
 struct Inst {
   HV v;
-  long double x, y, z;  // the vertex, approximately (units)
-  int pl[3];            // the planes that define it
+  double x, y, z;  // the vertex, approximately (units, to ~1e-8 of one)
+  int pl[3];       // the planes that define it
 };
 
 Inst makeInst(const HV& v, int s, int e1, int e2) {
   Inst in;
   in.v = v;
   const long double w = (long double)in.v.W;
-  in.x = (long double)in.v.X / w;
-  in.y = (long double)in.v.Y / w;
-  in.z = (long double)in.v.Z / w;
+  in.x = double((long double)in.v.X / w);
+  in.y = double((long double)in.v.Y / w);
+  in.z = double((long double)in.v.Z / w);
   in.pl[0] = s, in.pl[1] = e1, in.pl[2] = e2;
   return in;
 }
@@ -229,7 +229,7 @@ bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vect
     for (size_t k = 0; k < n; k++) inst.push_back(makeInst(g.V[k], g.S, g.E[(k + n - 1) % n], g.E[k]));
   }
   first[polys.size()] = inst.size();
-  const long double tol = 1e-3L;
+  const double tol = 1e-3;
   std::unordered_map<int64_t, std::vector<uint32_t>> cells;
   std::vector<uint32_t> id(inst.size()), rep;
   for (size_t i = 0; i < inst.size(); i++) {
@@ -261,7 +261,7 @@ bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vect
   std::vector<uint32_t> byX(rep.size());
   for (uint32_t r = 0; r < rep.size(); r++) byX[r] = r;
   std::sort(byX.begin(), byX.end(), [&](uint32_t a, uint32_t b) { return inst[rep[a]].x < inst[rep[b]].x; });
-  std::vector<long double> xs(rep.size());
+  std::vector<double> xs(rep.size());
   for (size_t k = 0; k < byX.size(); k++) xs[k] = inst[rep[byX[k]]].x;
   const uint32_t base = uint32_t(out.V.size());
   for (uint32_t r : rep) {
@@ -275,7 +275,7 @@ bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vect
   const size_t f0 = out.F.size();
   std::vector<uint32_t> ids;
   std::vector<Labels> lab;
-  std::vector<std::pair<long double, uint32_t>> onEdge;
+  std::vector<std::pair<double, uint32_t>> onEdge;
   std::vector<std::array<uint32_t, 3>> tris;
   std::vector<std::vector<std::pair<uint32_t, uint32_t>>> openEdges(nOpen);
   size_t failed = 0;
@@ -291,9 +291,9 @@ bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vect
       lab.push_back({(k + n - 1) % n, k});
       // Vertices strictly inside edge k: on its line, strictly behind its neighbours' planes.
       const int e = g.E[size_t(k)], ep = g.E[size_t((k + n - 1) % n)], en = g.E[size_t((k + 1) % n)];
-      const long double lx = std::min(u.x, v.x) - tol, hx = std::max(u.x, v.x) + tol;
-      const long double ly = std::min(u.y, v.y) - tol, hy = std::max(u.y, v.y) + tol;
-      const long double lz = std::min(u.z, v.z) - tol, hz = std::max(u.z, v.z) + tol;
+      const double lx = std::min(u.x, v.x) - tol, hx = std::max(u.x, v.x) + tol;
+      const double ly = std::min(u.y, v.y) - tol, hy = std::max(u.y, v.y) + tol;
+      const double lz = std::min(u.z, v.z) - tol, hz = std::max(u.z, v.z) + tol;
       onEdge.clear();
       for (size_t q = size_t(std::lower_bound(xs.begin(), xs.end(), lx) - xs.begin()); q < xs.size() && xs[q] <= hx;
            q++) {
@@ -303,7 +303,7 @@ bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vect
         if (w == ids.back() || w == id[first[p] + size_t((k + 1) % n)]) continue;
         if (!onPlane(P, c.v, g.S) || !onPlane(P, c.v, e) || orient(P, c.v, ep) >= 0 || orient(P, c.v, en) >= 0)
           continue;
-        const long double t = (c.x - u.x) * (v.x - u.x) + (c.y - u.y) * (v.y - u.y) + (c.z - u.z) * (v.z - u.z);
+        const double t = (c.x - u.x) * (v.x - u.x) + (c.y - u.y) * (v.y - u.y) + (c.z - u.z) * (v.z - u.z);
         onEdge.push_back({t, w});
       }
       std::sort(onEdge.begin(), onEdge.end());
