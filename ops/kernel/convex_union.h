@@ -105,7 +105,8 @@ class ConvexUnionCache {
 // would be). So the same struts about another point (a regular lattice's nodes) are the same
 // numbers once snapped, but where one falls within a rounding of a half-step: with a cache the
 // union is then a copy of the first one's, moved (cache->hits), the same mesh as computing it
-// there, when the two share an output grid (coordinates in the same power-of-two range). loops: as convexUnion's (open planes). Returns as convexUnion does.
+// there, when the two share an output grid (coordinates in the same power-of-two range). loops: as convexUnion's (open
+// planes). Returns as convexUnion does.
 bool convexUnionAt(V3 o, const std::vector<UnionPolytope>& pieces, Mesh& out, ConvexUnionStats* stats = nullptr,
                    ConvexUnionCache* cache = nullptr, std::vector<std::vector<uint32_t>>* loops = nullptr);
 

@@ -16,16 +16,16 @@ namespace {
 
 struct Inst {
   Corner c;
-  long double x, y, z;  // the vertex, approximately (units)
+  double x, y, z;  // the vertex, approximately (units, to ~1e-8 of one): the output's
 };
 
 Inst makeInst(const Corner& c) {
   Inst in;
   in.c = c;
   const long double w = (long double)c.v.W;
-  in.x = (long double)c.v.X / w;
-  in.y = (long double)c.v.Y / w;
-  in.z = (long double)c.v.Z / w;
+  in.x = double((long double)c.v.X / w);
+  in.y = double((long double)c.v.Y / w);
+  in.z = double((long double)c.v.Z / w);
   return in;
 }
 
@@ -282,7 +282,7 @@ bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vect
   const size_t f0 = out.F.size();
   std::vector<uint32_t> ids;
   std::vector<Labels> lab;
-  std::vector<std::pair<long double, uint32_t>> onEdge;
+  std::vector<std::pair<double, uint32_t>> onEdge;
   std::vector<std::array<uint32_t, 3>> tris;
   std::vector<uint32_t> onS;  // the vertices on the polygon's plane, in its box
   std::vector<std::vector<std::pair<uint32_t, uint32_t>>> openEdges(nOpen);
@@ -324,7 +324,7 @@ bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vect
         if (cc.x < lx || cc.x > hx || cc.y < ly || cc.y > hy || cc.z < lz || cc.z > hz) continue;
         if (w == ids.back() || w == id[first[p] + size_t((k + 1) % n)]) continue;
         if (!onPlane(P, cc, e) || orient(P, cc, ep) >= 0 || orient(P, cc, en) >= 0) continue;
-        const long double t = (c.x - u.x) * (v.x - u.x) + (c.y - u.y) * (v.y - u.y) + (c.z - u.z) * (v.z - u.z);
+        const double t = (c.x - u.x) * (v.x - u.x) + (c.y - u.y) * (v.y - u.y) + (c.z - u.z) * (v.z - u.z);
         onEdge.push_back({t, w});
       }
       std::sort(onEdge.begin(), onEdge.end());
