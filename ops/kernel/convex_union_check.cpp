@@ -144,11 +144,21 @@ bool clash(const P3* a, const uint32_t* ia, bool pa, const P3* b, const uint32_t
   if (shared == 3) return true;
   // Two proper triangles whose other corners lie strictly on one side of the other's plane meet
   // in the corners they share alone: the tests below say so too, only more slowly.
+  // orient3(t, u[k]) = (u[k] - t0) . ((t1 - t0) x (t2 - t0)): the cross product's terms once per
+  // triangle, then in doubles under the same bound as orient3's, else orient3 itself.
   auto oneSide = [](const P3* t, const P3* u, const bool* su) {
+    const double b0 = double(t[1][0] - t[0][0]), b1 = double(t[1][1] - t[0][1]), b2 = double(t[1][2] - t[0][2]);
+    const double c0 = double(t[2][0] - t[0][0]), c1 = double(t[2][1] - t[0][1]), c2 = double(t[2][2] - t[0][2]);
+    const double m0 = b1 * c2 - b2 * c1, m1 = b0 * c2 - b2 * c0, m2 = b0 * c1 - b1 * c0;
+    const double p0 = std::fabs(b1 * c2) + std::fabs(b2 * c1), p1 = std::fabs(b0 * c2) + std::fabs(b2 * c0),
+                 p2 = std::fabs(b0 * c1) + std::fabs(b1 * c0);
     int seen = 0;
     for (int k = 0; k < 3; k++) {
       if (su[k]) continue;
-      const int o = orient3(t[0], t[1], t[2], u[k]);
+      const double d0 = double(u[k][0] - t[0][0]), d1 = double(u[k][1] - t[0][1]), d2 = double(u[k][2] - t[0][2]);
+      const double det = d0 * m0 - d1 * m1 + d2 * m2;
+      const double bound = (std::fabs(d0) * p0 + std::fabs(d1) * p1 + std::fabs(d2) * p2) * 0x1p-49;
+      const int o = det > bound ? 1 : det < -bound ? -1 : orient3(t[0], t[1], t[2], u[k]);
       if (o == 0 || (seen && o != seen)) return false;
       seen = o;
     }
