@@ -65,19 +65,19 @@ inline int orient(const std::vector<IPlane>& P, const HV& v, int q) {
 
 Corner cornerOf(const std::vector<IPlane>& P, int s, int e1, int e2);
 
-// orient of a corner, the same sign: 0 at once for one of its own planes, else a x + b y + c z - d
-// in doubles where that settles it, else exactly. Its error: x, y, z within 6u (u = 2^-53) of the
+// orient of a corner, the same sign: a x + b y + c z - d in doubles where that settles it, else 0
+// at once for one of its own planes, else exactly. Its error: x, y, z within 6u (u = 2^-53) of the
 // exact ratios, a, b, c, d exact (under 2^53), four products and three sums within 4u/(1 - 4u) of
 // the sum of their magnitudes S: under 10.1u S in all, and the test allows 32u S (S computed in
 // doubles, within 4u of its own value).
 inline int orient(const std::vector<IPlane>& P, const Corner& c, int q) {
-  if ((q | 1) == (c.pl[0] | 1) || (q | 1) == (c.pl[1] | 1) || (q | 1) == (c.pl[2] | 1)) return 0;
   const IPlane& p = P[size_t(q)];
   const double ax = double(p.a) * c.x, by = double(p.b) * c.y, cz = double(p.c) * c.z, d = double(p.d);
   const double t = ax + by + cz - d;
   const double bound = (std::fabs(ax) + std::fabs(by) + std::fabs(cz) + std::fabs(d)) * 0x1p-48;
   if (t > bound) return 1;
   if (t < -bound) return -1;
+  if ((q | 1) == (c.pl[0] | 1) || (q | 1) == (c.pl[1] | 1) || (q | 1) == (c.pl[2] | 1)) return 0;
   return orient(P, c.v, q);
 }
 
