@@ -12,11 +12,13 @@
 // triangles, and --graphs N adds the union of each of the property sweep's first N random graphs
 // (tests/unit/strut_graphs.h) with one hash over all: two builds made the same meshes when these
 // lines agree (diff their output less the time columns).
-// usage: bench_convex_union [--runs N] [--graphs N] [--no-hull] [--config K]
+// usage: bench_convex_union [--runs N] [--graphs N] [--no-hull] [--config K] [--lattice C]
 //   --runs N    samples per configuration; the median is printed (default 7)
 //   --graphs N  random graphs for the hash and the sweep time (default 300; 0: none)
 //   --no-hull   skip the hull baseline (for profiling the union alone)
 //   --config K  only the K-th configuration (from 0)
+//   --lattice C an octet lattice of C cells, every junction with and without the cache (default
+//               4; 0: none)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -26,9 +28,11 @@
 #include <vector>
 
 #include "convex_union.h"
+#include "lattice_graph.h"
 #include "mesh_check.h"
 #include "solidify.h"
 #include "timing.h"
+#include "../tests/unit/octet_lines.h"
 #include "../tests/unit/strut_graphs.h"
 
 using namespace gk;
@@ -132,15 +136,60 @@ double perCall(int runs, const std::function<void()>& f) {
   return cpu / reps;
 }
 
+// Every junction of an octet lattice of `cells` 10 mm cells at (70, 70, 70) (coordinates in one
+// power-of-two range: one output grid) as the union of its stubs (radius 0.75, to 2 radii, the far
+// cap open as a ring's), about its node: without a cache and with one (boundary nodes differ,
+// interior ones repeat); the meshes must be the same.
+void lattice(int cells) {
+  Lines ls = testmesh::octetLines(cells, 10);
+  for (Seg& e : ls) e.a = e.a + V3{70, 70, 70}, e.b = e.b + V3{70, 70, 70};
+  const LatticeGraph g = buildLatticeGraph(ls, 0);
+  std::vector<std::pair<V3, std::vector<UnionPolytope>>> joints;
+  for (uint32_t i = 0; i < g.nodes.size(); ++i) {
+    std::vector<UnionPolytope> j;
+    for (uint32_t k = g.adjStart[i]; k < g.adjStart[i + 1]; ++k) {
+      const auto& st = g.struts[g.adj[k] >> 1];
+      const V3 e = normalized(g.nodes[(g.adj[k] & 1) ? st.a : st.b] - g.nodes[i]);
+      UnionPolytope u = frustumPolytope(g.nodes[i], g.nodes[i] + e * (2 * kRadius), kRadius, kRadius, kSides);
+      u.planes[1].open = true;
+      j.push_back(std::move(u));
+    }
+    if (j.size() >= 2) joints.push_back({g.nodes[i], std::move(j)});
+  }
+  uint64_t h0 = 0xcbf29ce484222325ull, h1 = h0;
+  ConvexUnionCache cache;
+  const double c0 = benchutil::threadSeconds();
+  for (const auto& [o, j] : joints) {
+    Mesh m;
+    convexUnionAt(o, j, m);
+    h0 = meshHash(m, h0);
+  }
+  const double c1 = benchutil::threadSeconds();
+  for (const auto& [o, j] : joints) {
+    Mesh m;
+    convexUnionAt(o, j, m, nullptr, &cache);
+    h1 = meshHash(m, h1);
+  }
+  const double c2 = benchutil::threadSeconds();
+  const double n = double(std::max<size_t>(joints.size(), 1));
+  std::printf(
+      "octet lattice, %d cells: %zu junctions; uncached %.1f us a node, cached %.1f us a node (%.1fx; %zu hits, "
+      "%zu computed); %s\n",
+      cells, joints.size(), (c1 - c0) / n * 1e6, (c2 - c1) / n * 1e6, (c1 - c0) / (c2 - c1), cache.hits, cache.misses,
+      h0 == h1 ? "the same meshes" : "NOT THE SAME MESHES");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int runs = 7, graphs = 300;
   bool hulls = true;
-  int only = -1;
+  int only = -1, cells = 4;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--runs") && i + 1 < argc)
       runs = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--lattice") && i + 1 < argc)
+      cells = std::max(0, std::atoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--config") && i + 1 < argc)
       only = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--no-hull"))
@@ -148,7 +197,8 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--graphs") && i + 1 < argc)
       graphs = std::max(0, std::atoi(argv[++i]));
     else {
-      std::fprintf(stderr, "usage: bench_convex_union [--runs N] [--graphs N] [--no-hull] [--config K]\n");
+      std::fprintf(stderr,
+                   "usage: bench_convex_union [--runs N] [--graphs N] [--no-hull] [--config K] [--lattice C]\n");
       return 2;
     }
   }
@@ -196,6 +246,7 @@ int main(int argc, char** argv) {
     std::printf("%-22s pieces %zu  planes %zu  polygons %zu  t-junctions %zu  welded %zu  tries %zu\n", "", st.pieces,
                 st.planes, st.polygons, st.tJunctions, st.welded, st.tries);
   }
+  if (cells > 0) lattice(cells);
   if (graphs > 0) {
     uint64_t h = 0xcbf29ce484222325ull;
     size_t tris = 0;
