@@ -463,6 +463,8 @@ bool unionTries(const std::vector<UnionPolytope>& pieces, const Frame& base, con
 
 void appendLoops(const Mesh& m, const Loops& l, Mesh& out, Loops* loops, const V3* by) {
   const uint32_t base = uint32_t(out.V.size());
+  out.V.reserve(out.V.size() + m.V.size());
+  out.F.reserve(out.F.size() + m.F.size());
   for (const V3& v : m.V) out.V.push_back(by ? v + *by : v);
   for (auto t : m.F) out.F.push_back({t[0] + base, t[1] + base, t[2] + base});
   if (loops)

@@ -17,23 +17,65 @@ uint64_t bitsOf(double x) {
   return b;
 }
 
-// The snapped pieces, bit for bit: all the union reads but the output grid.
-std::vector<int64_t> keyOf(const std::vector<UnionPolytope>& rel) {
-  std::vector<int64_t> k;
-  auto add = [&](V3 v) {
-    for (int c = 0; c < 3; c++) k.push_back(int64_t(bitsOf(v[c])));
+// nearbyint for |x| < 2^51 without a library call (adding and taking 1.5 * 2^52 rounds to an
+// integer, to even at a half, as nearbyint does in the default rounding).
+double nearest(double x) {
+  if (!(std::fabs(x) < 0x1p51)) return std::nearbyint(x);
+  return (x + 0x1.8p52) - 0x1.8p52;
+}
+
+// The power of two at or below x > 0 (2^ilogb(x)), from its exponent bits where x is normal.
+double pow2Below(double x) {
+  if (!(x >= 0x1p-1000)) return std::ldexp(1.0, std::ilogb(x));
+  const uint64_t b = bitsOf(x) & 0x7FF0000000000000ull;
+  double r;
+  std::memcpy(&r, &b, sizeof r);
+  return r;
+}
+
+// The pieces about o, snapped (see convexUnionAt): into rel and/or, bit for bit, into key (all
+// the union reads but the output grid; pieces without planes, which it skips, left out).
+void snapPieces(const std::vector<UnionPolytope>& pieces, V3 o, double snap, std::vector<UnionPolytope>* rel,
+                std::vector<int64_t>* key) {
+  auto onGrid = [&](V3 p, int out) {  // out: -1 / +1 a step down / up from the nearest
+    const V3 d = p - o;
+    return V3{(nearest(d.x / snap) + out) * snap, (nearest(d.y / snap) + out) * snap,
+              (nearest(d.z / snap) + out) * snap};
   };
-  for (const UnionPolytope& u : rel) {
-    k.push_back(int64_t(u.planes.size()));
-    add(u.box.min), add(u.box.max);
-    for (const UnionPlane& pl : u.planes) {
-      add(pl.n), add(pl.p);
-      k.push_back(int64_t(bitsOf(pl.beyond)));
-      k.push_back(int64_t(pl.fit.size()) * 2 + pl.open);
-      for (const V3& f : pl.fit) add(f);
+  auto add = [&](V3 v) {
+    for (int c = 0; c < 3; c++) key->push_back(int64_t(bitsOf(v[c])));
+  };
+  if (rel) *rel = pieces;
+  for (size_t i = 0; i < pieces.size(); i++) {
+    const UnionPolytope& u = pieces[i];
+    if (u.planes.empty()) continue;
+    // Boxes: a step out from the nearest (a rounding at a half-step, not at a whole one, where
+    // round figures such as a radius fall).
+    const Box b{onGrid(u.box.min, -1), onGrid(u.box.max, 1)};
+    if (rel) (*rel)[i].box = b;
+    if (key) key->push_back(int64_t(u.planes.size())), add(b.min), add(b.max);
+    for (size_t k = 0; k < u.planes.size(); k++) {
+      const UnionPlane& pl = u.planes[k];
+      V3 n = pl.n;
+      const double m = std::max({std::fabs(n.x), std::fabs(n.y), std::fabs(n.z)});
+      if (m > 0 && std::isfinite(m)) {
+        const double st = pow2Below(m) * 0x1p-40;
+        n = V3{nearest(n.x / st) * st, nearest(n.y / st) * st, nearest(n.z / st) * st};
+      }
+      const V3 p = onGrid(pl.p, 0);
+      if (rel) {
+        UnionPlane& r = (*rel)[i].planes[k];
+        r.n = n, r.p = p;
+        for (V3& f : r.fit) f = onGrid(f, 0);
+      }
+      if (key) {
+        add(n), add(p);
+        key->push_back(int64_t(bitsOf(pl.beyond)));
+        key->push_back(int64_t(pl.fit.size()) * 2 + pl.open);
+        for (const V3& f : pl.fit) add(onGrid(f, 0));
+      }
     }
   }
-  return k;
 }
 
 uint64_t hashOf(const std::vector<int64_t>& k) {
@@ -65,42 +107,17 @@ bool convexUnionAt(V3 o, const std::vector<UnionPolytope>& pieces, Mesh& out, Co
   // 2^-40 of their largest component. The same struts about another node (a rounding apart)
   // then are the same numbers, but where one falls within that rounding of a half-step.
   const double snap = base.unit / 16;
-  auto onGrid = [&](V3 p, double (*r)(double)) {
-    const V3 d = p - o;
-    return V3{r(d.x / snap) * snap, r(d.y / snap) * snap, r(d.z / snap) * snap};
-  };
-  auto near = [](double x) { return std::nearbyint(x); };
-  // Boxes: a step out from the nearest (a rounding at a half-step, not at a whole one, where
-  // round figures such as a radius fall).
-  auto down = [](double x) { return std::nearbyint(x) - 1; };
-  auto up = [](double x) { return std::nearbyint(x) + 1; };
-  std::vector<UnionPolytope> rel(pieces);
-  for (UnionPolytope& u : rel) {
-    if (u.planes.empty()) continue;
-    u.box = Box{onGrid(u.box.min, down), onGrid(u.box.max, up)};
-    for (UnionPlane& pl : u.planes) {
-      pl.p = onGrid(pl.p, near);
-      for (V3& f : pl.fit) f = onGrid(f, near);
-      const double m = std::max({std::fabs(pl.n.x), std::fabs(pl.n.y), std::fabs(pl.n.z)});
-      if (m > 0 && std::isfinite(m)) {
-        const double st = std::ldexp(1.0, std::ilogb(m) - 40);
-        pl.n = V3{std::nearbyint(pl.n.x / st) * st, std::nearbyint(pl.n.y / st) * st, std::nearbyint(pl.n.z / st) * st};
-      }
-    }
-  }
   // The output grid of the pieces where they are (not about o): the moved-back vertices, multiples
   // of it within its 2^52 steps, are doubles.
   base.grid = outputGrid(all0);
   // Moved back by o rounded to the grid: exactly, the vertices being on it too.
   const double g = base.grid;
   const V3 oq{std::nearbyint(o.x / g) * g, std::nearbyint(o.y / g) * g, std::nearbyint(o.z / g) * g};
-  Mesh m;
-  Loops l;
-  ConvexUnionStats st;
-  std::vector<int64_t> key;
+  thread_local std::vector<int64_t> key;
   uint64_t h = 0;
   if (cache) {
-    key = keyOf(rel);
+    key.clear();
+    snapPieces(pieces, o, snap, nullptr, &key);
     key.push_back(int64_t(bitsOf(base.grid)));
     h = hashOf(key);
     auto it = cache->index_.find(h);
@@ -115,12 +132,17 @@ bool convexUnionAt(V3 o, const std::vector<UnionPolytope>& pieces, Mesh& out, Co
       }
     cache->misses++;
   }
+  std::vector<UnionPolytope> rel;
+  snapPieces(pieces, o, snap, &rel, nullptr);
+  Mesh m;
+  Loops l;
+  ConvexUnionStats st;
   const bool ok = unionTries(rel, base, nullptr, m, st, l);
   appendLoops(m, l, out, loops, &oq);
   if (stats) *stats = st;
   if (cache && cache->entries_.size() < cache->maxEntries_) {
     cache->index_[h].push_back(cache->entries_.size());
-    cache->entries_.push_back({std::move(key), std::move(m), std::move(l), ok, st});
+    cache->entries_.push_back({key, std::move(m), std::move(l), ok, st});
   }
   return ok;
 }
