@@ -20,7 +20,8 @@ struct SolidifyOptions {
                                       // while the cluster holds at most 8 junctions; false: always
                                       // the union of the cluster's pieces (see solidify)
   bool exactUnion = false;            // the whole graph as the exact union of its segments' frustums
-                                      // (convex_union.h; for small graphs): no nodes, no bounds needed
+                                      // (solidify_exact.h; small graphs, ~2 ms for 5 struts): no nodes,
+                                      // no bounds needed; flushPlane, nodeTolerance, maxWork unused
   double maxWork = 0;                 // > 0: stop with WorkLimitError once SolidifyStats::work passes
                                       // it (polled while working, for --max-steps)
 };
