@@ -9,7 +9,8 @@
 //   "solidify props: sweep" (skipped unless asked: --no-skip, ctest label props) checks every
 //     graph against issue 17; GMLRUN_PROP_N graphs (default 10000) from GMLRUN_PROP_SEED (0);
 //     GMLRUN_PROP_FAMILY=star (tree, pair, chain, offnode) checks that family's graphs only.
-//     GMLRUN_PROP_HULLS=0 solidifies every cluster as a union (SolidifyOptions::hullClusters off).
+//     GMLRUN_PROP_HULLS=0 solidifies every cluster as a union (SolidifyOptions::hullClusters off);
+//     GMLRUN_PROP_EXACT=1 the whole graph as the exact union of its frustums (exactUnion).
 // A failing graph is named by its seed; GMLRUN_PROP_SEED=S GMLRUN_PROP_N=1 reruns just it.
 #include <doctest/doctest.h>
 
@@ -160,6 +161,7 @@ SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
   const std::string onlyFamily = std::getenv("GMLRUN_PROP_FAMILY") ? std::getenv("GMLRUN_PROP_FAMILY") : "";
   gk::SolidifyOptions opt;
   opt.hullClusters = envLong("GMLRUN_PROP_HULLS", 1) != 0;  // 0: every cluster a union
+  opt.exactUnion = envLong("GMLRUN_PROP_EXACT", 0) != 0;    // 1: the exact union of the frustums
   for (size_t k = 0; k < n; k++) {
     const uint64_t seed = seed0 + k;
     std::string kind;
@@ -297,7 +299,9 @@ SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
     for (size_t i = 0; i < nu; i++) {
       const double v = meshVolumes[i];
       double u = coarse[i];
-      if (std::fabs(std::fabs(v - u) / u - 0.01) <= 2 * coarseError) {  // too close to call coarse
+      // Too close to call coarse, or failing coarse (the coarse error on one graph can pass the
+      // controls' several times: seed 22721, 1.63 % against 0.17 % on the controls).
+      if (std::fabs(std::fabs(v - u) / u - 0.01) <= 2 * coarseError || !(std::fabs(v - u) <= 0.01 * u)) {
         if (std::isnan(fine[i])) fine[i] = rayUnionVolume(unionGraphs[i], opt.sides, rayPitch(unionGraphs[i], kFine));
         u = fine[i];
         refined++;

@@ -1,0 +1,269 @@
+// convex_union_check.cpp: convex_union's output vertices on a power-of-two grid (the doubles' own
+// spacing at the largest coordinate), and an exact check, in integers on that grid, that rounding them there made no
+// two triangles meet beyond the vertices and edges they share (see convex_union_detail.h).
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "convex_union_detail.h"
+
+namespace gk::cu {
+
+double outputGrid(const Box& b) {
+  double m = 1e-300;
+  for (int k = 0; k < 3; k++) m = std::max({m, std::fabs(b.min[k]), std::fabs(b.max[k])});
+  // |coordinates| <= 2^52 steps: the doubles' own spacing at the largest coordinate.
+  return std::ldexp(1.0, std::ilogb(m) + 1 - 52);
+}
+
+namespace {
+
+using P3 = std::array<int64_t, 3>;
+
+int sgn(i128 v) { return (v > 0) - (v < 0); }
+
+// A signed 256-bit integer (two's complement in two unsigned halves), for orient3d's sums.
+struct W256 {
+  unsigned __int128 hi = 0, lo = 0;
+};
+
+W256 add(W256 a, const W256& b) {
+  const unsigned __int128 lo = a.lo + b.lo;
+  a.hi += b.hi + (lo < a.lo);
+  a.lo = lo;
+  return a;
+}
+
+// a * b for |a| < 2^63, |b| < 2^126.
+W256 mul(int64_t a, i128 b) {
+  const bool neg = (a < 0) != (b < 0);
+  const unsigned __int128 ua = a < 0 ? -(unsigned __int128)a : (unsigned __int128)a;
+  const unsigned __int128 ub = b < 0 ? -(unsigned __int128)b : (unsigned __int128)b;
+  const unsigned __int128 p0 = ua * uint64_t(ub), p1 = ua * uint64_t(ub >> 64);
+  W256 r;
+  r.lo = p0 + (p1 << 64);
+  r.hi = (p1 >> 64) + (r.lo < p0);
+  if (neg) {  // two's complement
+    r.lo = ~r.lo;
+    r.hi = ~r.hi;
+    r = add(r, W256{0, 1});
+  }
+  return r;
+}
+
+int sign(const W256& w) {
+  if (w.hi >> 127) return -1;
+  return (w.hi | w.lo) ? 1 : 0;
+}
+
+// Coordinates within 2^52: differences within 2^53 (exact in doubles), 2x2 minors within
+// 2^107, terms within 2^160. First in doubles where that settles it (Shewchuk's bound: within
+// 7u (1 + 8u) of the permanent, u = 2^-53; the test allows 16u), else in 256 bits.
+int orient3(const P3& a, const P3& b, const P3& c, const P3& d) {
+  {
+    const double b0 = double(b[0] - a[0]), b1 = double(b[1] - a[1]), b2 = double(b[2] - a[2]);
+    const double c0 = double(c[0] - a[0]), c1 = double(c[1] - a[1]), c2 = double(c[2] - a[2]);
+    const double d0 = double(d[0] - a[0]), d1 = double(d[1] - a[1]), d2 = double(d[2] - a[2]);
+    const double m0 = c1 * d2 - c2 * d1, m1 = c0 * d2 - c2 * d0, m2 = c0 * d1 - c1 * d0;
+    const double det = b0 * m0 - b1 * m1 + b2 * m2;
+    const double perm = std::fabs(b0) * (std::fabs(c1 * d2) + std::fabs(c2 * d1)) +
+                        std::fabs(b1) * (std::fabs(c0 * d2) + std::fabs(c2 * d0)) +
+                        std::fabs(b2) * (std::fabs(c0 * d1) + std::fabs(c1 * d0));
+    const double bound = perm * 0x1p-49;
+    if (det > bound) return 1;
+    if (det < -bound) return -1;
+  }
+  const int64_t b0 = b[0] - a[0], b1 = b[1] - a[1], b2 = b[2] - a[2];
+  const i128 c0 = c[0] - a[0], c1 = c[1] - a[1], c2 = c[2] - a[2];
+  const i128 d0 = d[0] - a[0], d1 = d[1] - a[1], d2 = d[2] - a[2];
+  const W256 t = add(add(mul(b0, c1 * d2 - c2 * d1), mul(-b1, c0 * d2 - c2 * d0)), mul(b2, c0 * d1 - c1 * d0));
+  return sign(t);
+}
+
+// In doubles where that settles it (Shewchuk's bound: within 3u (1 + 6u) of the sum of the two
+// products' magnitudes; the test allows 8u), else in 128 bits.
+int orient2(const P3& a, const P3& b, const P3& c, int i, int j) {
+  {
+    const double l = double(b[size_t(i)] - a[size_t(i)]) * double(c[size_t(j)] - a[size_t(j)]);
+    const double r = double(b[size_t(j)] - a[size_t(j)]) * double(c[size_t(i)] - a[size_t(i)]);
+    const double det = l - r, bound = (std::fabs(l) + std::fabs(r)) * 0x1p-50;
+    if (det > bound) return 1;
+    if (det < -bound) return -1;
+  }
+  return sgn(i128(b[size_t(i)] - a[size_t(i)]) * (c[size_t(j)] - a[size_t(j)]) -
+             i128(b[size_t(j)] - a[size_t(j)]) * (c[size_t(i)] - a[size_t(i)]));
+}
+
+// p in the closed triangle abc of the plane (i, j).
+bool inTri2(const P3& p, const P3& a, const P3& b, const P3& c, int i, int j) {
+  const int s0 = orient2(a, b, p, i, j), s1 = orient2(b, c, p, i, j), s2 = orient2(c, a, p, i, j);
+  return (s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0);
+}
+
+// Segment pq (ps, qs: its ends are corners of the triangle too) against triangle t: true where
+// they meet anywhere but at those shared ends.
+bool segHits(const P3& p, const P3& q, bool ps, bool qs, const P3* t) {
+  const int s1 = orient3(t[0], t[1], t[2], p), s2 = orient3(t[0], t[1], t[2], q);
+  if (s1 * s2 > 0) return false;
+  if (s1 == 0 && s2 == 0) {  // coplanar: in the plane the triangle leans on least
+    const i128 ux = t[1][0] - t[0][0], uy = t[1][1] - t[0][1], uz = t[1][2] - t[0][2];
+    const i128 vx = t[2][0] - t[0][0], vy = t[2][1] - t[0][1], vz = t[2][2] - t[0][2];
+    const i128 n[3] = {uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx};
+    int k = 0;
+    for (int m = 1; m < 3; m++)
+      if ((n[m] < 0 ? -n[m] : n[m]) > (n[k] < 0 ? -n[k] : n[k])) k = m;
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    if (!ps && inTri2(p, t[0], t[1], t[2], i, j)) return true;
+    if (!qs && inTri2(q, t[0], t[1], t[2], i, j)) return true;
+    for (int e = 0; e < 3; e++) {  // proper crossings of pq with the triangle's edges
+      const P3 &a = t[e], &b = t[(e + 1) % 3];
+      if (orient2(p, q, a, i, j) * orient2(p, q, b, i, j) < 0 && orient2(a, b, p, i, j) * orient2(a, b, q, i, j) < 0)
+        return true;
+    }
+    return false;
+  }
+  if ((s1 == 0 && ps) || (s2 == 0 && qs)) return false;  // it touches the plane at a shared corner only
+  const int o0 = orient3(p, q, t[0], t[1]), o1 = orient3(p, q, t[1], t[2]), o2 = orient3(p, q, t[2], t[0]);
+  return (o0 >= 0 && o1 >= 0 && o2 >= 0) || (o0 <= 0 && o1 <= 0 && o2 <= 0);
+}
+
+// Not collinear: some projection has area.
+bool proper(const P3* t) {
+  return orient2(t[0], t[1], t[2], 0, 1) || orient2(t[0], t[1], t[2], 1, 2) || orient2(t[0], t[1], t[2], 2, 0);
+}
+
+// pa, pb: proper(a), proper(b).
+bool clash(const P3* a, const uint32_t* ia, bool pa, const P3* b, const uint32_t* ib, bool pb) {
+  bool sa[3], sb[3];
+  int shared = 0;
+  for (int k = 0; k < 3; k++) {
+    sa[k] = ia[k] == ib[0] || ia[k] == ib[1] || ia[k] == ib[2];
+    sb[k] = ib[k] == ia[0] || ib[k] == ia[1] || ib[k] == ia[2];
+    shared += sa[k];
+  }
+  if (shared == 3) return true;
+  // Two proper triangles whose other corners lie strictly on one side of the other's plane meet
+  // in the corners they share alone: the tests below say so too, only more slowly.
+  // orient3(t, u[k]) = (u[k] - t0) . ((t1 - t0) x (t2 - t0)): the cross product's terms once per
+  // triangle, then in doubles under the same bound as orient3's, else orient3 itself.
+  auto oneSide = [](const P3* t, const P3* u, const bool* su) {
+    const double b0 = double(t[1][0] - t[0][0]), b1 = double(t[1][1] - t[0][1]), b2 = double(t[1][2] - t[0][2]);
+    const double c0 = double(t[2][0] - t[0][0]), c1 = double(t[2][1] - t[0][1]), c2 = double(t[2][2] - t[0][2]);
+    const double m0 = b1 * c2 - b2 * c1, m1 = b0 * c2 - b2 * c0, m2 = b0 * c1 - b1 * c0;
+    const double p0 = std::fabs(b1 * c2) + std::fabs(b2 * c1), p1 = std::fabs(b0 * c2) + std::fabs(b2 * c0),
+                 p2 = std::fabs(b0 * c1) + std::fabs(b1 * c0);
+    int seen = 0;
+    for (int k = 0; k < 3; k++) {
+      if (su[k]) continue;
+      const double d0 = double(u[k][0] - t[0][0]), d1 = double(u[k][1] - t[0][1]), d2 = double(u[k][2] - t[0][2]);
+      const double det = d0 * m0 - d1 * m1 + d2 * m2;
+      const double bound = (std::fabs(d0) * p0 + std::fabs(d1) * p1 + std::fabs(d2) * p2) * 0x1p-49;
+      const int o = det > bound ? 1 : det < -bound ? -1 : orient3(t[0], t[1], t[2], u[k]);
+      if (o == 0 || (seen && o != seen)) return false;
+      seen = o;
+    }
+    return true;
+  };
+  if (pa && pb && (oneSide(a, b, sb) || oneSide(b, a, sa))) return false;
+  for (int k = 0; k < 3; k++) {
+    const int l = (k + 1) % 3;
+    if (!(sa[k] && sa[l]) && segHits(a[k], a[l], sa[k], sa[l], b)) return true;
+    if (!(sb[k] && sb[l]) && segHits(b[k], b[l], sb[k], sb[l], a)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+size_t roundingClashes(const Mesh& m, size_t f0, double grid) {
+  const size_t nf = m.F.size() - f0;
+  if (!nf) return 0;
+  Box all;
+  for (size_t f = f0; f < m.F.size(); f++)
+    for (uint32_t c : m.F[f]) all.add(m.V[c]);
+  const V3 ext = all.size();
+  const double span = std::max({ext.x, ext.y, ext.z}), thin = 1e-6 * span;
+  // Rounding moves a corner by at most half a grid step: only triangles near a feature far below
+  // the extent (a short edge, a small height) can cross another. Each is tested exactly against
+  // every triangle whose box comes within a few grid steps of its own.
+  std::vector<std::array<P3, 3>> P(nf);
+  std::vector<Box> box(nf);
+  std::vector<size_t> sus;
+  for (size_t f = 0; f < nf; f++) {
+    const auto& t = m.F[f0 + f];
+    for (int k = 0; k < 3; k++) {
+      const V3& v = m.V[t[size_t(k)]];
+      P[f][size_t(k)] = {std::llround(v.x / grid), std::llround(v.y / grid), std::llround(v.z / grid)};
+      box[f].add(v);
+    }
+    const V3 &a = m.V[t[0]], &b = m.V[t[1]], &c = m.V[t[2]];
+    const double l = std::max({norm(b - a), norm(c - b), norm(a - c)}),
+                 s = std::min({norm(b - a), norm(c - b), norm(a - c)});
+    if (s < thin || norm(cross(b - a, c - a)) < thin * l) sus.push_back(f);
+  }
+  const double pad = 4 * grid;
+  std::vector<std::pair<size_t, size_t>> hits;
+  // The triangles in a grid of cells over the mesh's box, each in the cells its box (grown by
+  // pad) meets: those that can come near f's box share a cell with it. Cells of an eighth of the
+  // extent, in x, y and z; each sus triangle's candidates are the triangles of its cells.
+  constexpr int kCells = 8;
+  const V3 lo = all.min;
+  const double cs = std::max(span, 1e-300) / kCells;
+  auto cellOf = [&](double x, int k) { return std::clamp(int(std::floor((x - lo[k]) / cs)), 0, kCells - 1); };
+  auto range = [&](const Box& b, double g, int* c0, int* c1) {
+    for (int k = 0; k < 3; k++) c0[k] = cellOf(b.min[k] - g, k), c1[k] = cellOf(b.max[k] + g, k);
+  };
+  std::vector<uint32_t> start(kCells * kCells * kCells + 1, 0), items;
+  for (int pass = 0; pass < 2; pass++) {
+    std::vector<uint32_t> fill;
+    if (pass) {
+      for (size_t c = 1; c < start.size(); c++) start[c] += start[c - 1];
+      items.resize(start.back());
+      fill.assign(start.begin(), start.end() - 1);
+    }
+    for (size_t g = 0; g < nf; g++) {
+      int c0[3], c1[3];
+      range(box[g], pad, c0, c1);
+      for (int x = c0[0]; x <= c1[0]; x++)
+        for (int y = c0[1]; y <= c1[1]; y++)
+          for (int z = c0[2]; z <= c1[2]; z++) {
+            const size_t c = size_t((x * kCells + y) * kCells + z);
+            if (pass)
+              items[fill[c]++] = uint32_t(g);
+            else
+              start[c + 1]++;
+          }
+    }
+  }
+  std::vector<uint32_t> seen(nf, 0xFFFFFFFFu);
+  std::vector<int8_t> prop(nf, -1);  // proper(P[f]), once needed
+  auto isProper = [&](size_t f) {
+    if (prop[f] < 0) prop[f] = proper(P[f].data());
+    return prop[f] != 0;
+  };
+  for (size_t f : sus) {
+    int c0[3], c1[3];
+    range(box[f], 0, c0, c1);
+    for (int x = c0[0]; x <= c1[0]; x++)
+      for (int y = c0[1]; y <= c1[1]; y++)
+        for (int z = c0[2]; z <= c1[2]; z++) {
+          const size_t c = size_t((x * kCells + y) * kCells + z);
+          for (uint32_t i = start[c]; i < start[c + 1]; i++) {
+            const size_t g = items[i];
+            if (g == f || seen[g] == f) continue;
+            seen[g] = uint32_t(f);
+            bool apart = false;
+            for (int k = 0; k < 3; k++)
+              apart |= box[f].min[k] > box[g].max[k] + pad || box[g].min[k] > box[f].max[k] + pad;
+            if (apart ||
+                !clash(P[f].data(), m.F[f0 + f].data(), isProper(f), P[g].data(), m.F[f0 + g].data(), isProper(g)))
+              continue;
+            hits.push_back({std::min(f, g), std::max(f, g)});
+          }
+        }
+  }
+  std::sort(hits.begin(), hits.end());
+  return size_t(std::unique(hits.begin(), hits.end()) - hits.begin());
+}
+
+}  // namespace gk::cu
