@@ -163,9 +163,12 @@ int ballSide(const std::vector<IPlane>& P, const Ball& b, int q) {
 void subtract(const std::vector<IPlane>& P, Poly&& f, const std::vector<int>& Q, std::vector<Poly>& out) {
   int* sg = signBuffer(f.E.size());
   Ball b = ballOf(f);
-  for (int q : Q) {
-    const int side = ballSide(P, b, q);
-    if (side == 2 || (side == 0 && signs(P, f, q, sg) == 2)) {
+  thread_local std::vector<int8_t> fm;  // per plane of Q: f's signs mask (1: wholly inside it)
+  fm.resize(Q.size());
+  for (size_t k = 0; k < Q.size(); k++) {
+    const int side = ballSide(P, b, Q[k]);
+    fm[k] = int8_t(side == 1 ? 1 : side == 2 ? 2 : signs(P, f, Q[k], sg));
+    if (fm[k] == 2) {
       out.push_back(std::move(f));
       return;
     }
@@ -174,15 +177,23 @@ void subtract(const std::vector<IPlane>& P, Poly&& f, const std::vector<int>& Q,
   thread_local Poly r, t;
   size_t np = 0;
   r = f;
-  for (int q : Q) {
-    const int side = ballSide(P, b, q);
-    if (side == 1) continue;  // r wholly inside q
-    if (side == 2) {
-      out.push_back(std::move(f));
-      return;
-    }
+  bool cutYet = false;  // r is f until the first cut: its masks are fm
+  for (size_t k = 0; k < Q.size(); k++) {
+    const int q = Q[k];
     sg = signBuffer(r.E.size());
-    const int m = signs(P, r, q, sg);
+    int m;
+    if (!cutYet) {
+      if (fm[k] != 3) continue;  // f on q, or wholly inside it
+      m = signs(P, r, q, sg);
+    } else {
+      const int side = ballSide(P, b, q);
+      if (side == 1) continue;  // r wholly inside q
+      if (side == 2) {
+        out.push_back(std::move(f));
+        return;
+      }
+      m = signs(P, r, q, sg);
+    }
     if (m == 2) {  // nothing of f left inside Q
       out.push_back(std::move(f));
       return;
@@ -193,6 +204,7 @@ void subtract(const std::vector<IPlane>& P, Poly&& f, const std::vector<int>& Q,
     cut(P, r, q, sg, false, t);
     std::swap(r, t);
     b = ballOf(r);
+    cutYet = true;
   }
   for (size_t k = 0; k < np; k++) out.push_back(parts[k]);
 }
