@@ -119,7 +119,7 @@ if(NOT GMLRUN_PROPS)
 endif()
 # The same sweep in solidify's exact union mode (SolidifyOptions::exactUnion), which passes it.
 add_test(NAME props/solidify_exact COMMAND unit_tests "--test-case=solidify props: sweep" --no-skip)
-set_tests_properties(props/solidify_exact PROPERTIES LABELS props TIMEOUT 1800 ENVIRONMENT "GMLRUN_PROP_EXACT=1")
+set_tests_properties(props/solidify_exact PROPERTIES LABELS props TIMEOUT 1800 COST 70 ENVIRONMENT "GMLRUN_PROP_EXACT=1")
 
 # The script-driven tests need Python 3; building gmlrun does not (tests/run_all.sh installs it).
 # Debian's own python3 first: python3-open3d is installed for it, and a version manager's shim

@@ -69,7 +69,9 @@ echo "== sanitizer tests  [$(date -u +%T)]"
 # The shared scans are framed in the Release pass; under the sanitizers the amphora is enough,
 # and of the catalogue's frames three that take every lattice kernel (rays: octet; a tiled cell:
 # kelvin; seeded points and the Gabriel graph: foam); the goldens run every operator.
-(cd build-asan && GMLRUN_SKIP_SCANS=1 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+# The solidify property sweeps (ctest -L props: 10,000 graphs each in the Release pass) take their
+# first 1000 graphs here (GMLRUN_ASAN_PROP_N): the sanitizers look for memory errors, not new seeds.
+(cd build-asan && GMLRUN_SKIP_SCANS=1 GMLRUN_PROP_N=${GMLRUN_ASAN_PROP_N:-1000} ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
    ctest -j "$jobs" --output-on-failure --timeout 600 \
      -E '^cli/test_lattices/(cubic|bcc|bccz|fcc|diamond|rhombic|graded_octet)$') || status=1
 
