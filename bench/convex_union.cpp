@@ -8,6 +8,14 @@
 // (cube neighbours), a pair at 10 degrees (cut at 8 radii). The hull baseline solidifies the
 // node's whole struts (to neighbours 10 mm away, as in bench_solidify): hull, sleeves and caps.
 //
+// Carved-frame joints, built as solidify's exact joints build them (each strut from the node to
+// its ring, 2 radii out, the ring's face an open plane; convexUnionAt about the node without a
+// cache: a miss, the cost in a carved frame): an octet node, the same with 1 to 4 dangling stubs
+// (struts cut short at random lengths, whole and closed), an octet node on the box boundary (the
+// struts leaving the box gone), one on an edge of the box, one near a split plane (every piece
+// clipped by a flat plane 0.3 mm from the node) and a 26-strut star (rings at 4 radii, where
+// neighbours 35 degrees apart no longer meet).
+//
 // Each configuration's mesh is printed as counts, volume and a hash of its vertices' bits and
 // triangles, and --graphs N adds the union of each of the property sweep's first N random graphs
 // (tests/unit/strut_graphs.h) with one hash over all: two builds made the same meshes when these
@@ -19,6 +27,8 @@
 //   --config K  only the K-th configuration (from 0)
 //   --lattice C an octet lattice of C cells, every junction with and without the cache (default
 //               4; 0: none)
+//   --calls N   only N unions of each configuration (convexUnionAt without a cache, or
+//               convexUnion for the first five), nothing timed: for callgrind's counts
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -88,6 +98,80 @@ std::vector<Config> configs() {
   return c;
 }
 
+// A carved frame's joint, as solidify's exact joints make it: each strut from the node out to
+// len (its ring where open: that face left open), each piece clipped by flat (a plane through
+// node + flatAt, facing flatN) where given.
+struct CarvedStrut {
+  V3 dir;
+  double len;
+  bool open;
+};
+
+struct Carved {
+  std::string name;
+  std::vector<CarvedStrut> s;
+  bool flat = false;
+  V3 flatN{0, 0, 0}, flatAt{0, 0, 0};
+};
+
+std::vector<Carved> carvedConfigs() {
+  std::vector<Carved> c;
+  const std::vector<V3> oct = octetDirs();
+  const double ring = 2 * kRadius;
+  Carved node{"octet node, open rings", {}};
+  for (const V3& d : oct) node.s.push_back({d, ring, true});
+  c.push_back(node);
+  // Dangling stubs: struts cut short at random lengths (0.1 to 1.9 radii), whole (closed).
+  uint64_t x = 0x9e3779b97f4a7c15ull;
+  auto next = [&] {
+    x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+    return double(x >> 11) * 0x1p-53;
+  };
+  for (int k = 1; k <= 4; k++) {
+    Carved d = node;
+    d.name = "octet, " + std::to_string(k) + " dangling stub" + (k > 1 ? "s" : "");
+    for (int j = 0; j < k; j++) {
+      size_t i;
+      do i = size_t(next() * 12);
+      while (!d.s[i].open);
+      d.s[i] = {d.s[i].dir, (0.1 + 1.8 * next()) * kRadius, false};
+    }
+    c.push_back(d);
+  }
+  Carved face{"box face node (8)", {}};
+  Carved edge{"box edge node (5)", {}};
+  for (const V3& d : oct) {
+    if (d.z <= 0) face.s.push_back({d, ring, true});
+    if (d.z <= 0 && d.x <= 0) edge.s.push_back({d, ring, true});
+  }
+  c.push_back(face);
+  c.push_back(edge);
+  Carved split = node;
+  split.name = "octet, split plane";
+  split.flat = true;
+  split.flatN = {0, 0, -1};
+  split.flatAt = {0, 0, -0.3};
+  c.push_back(split);
+  Carved star{"26-strut star, open", {}};
+  for (int i = -1; i <= 1; i++)
+    for (int j = -1; j <= 1; j++)
+      for (int k = -1; k <= 1; k++)
+        if (i || j || k) star.s.push_back({normalized(V3{double(i), double(j), double(k)}), 2 * ring, true});
+  c.push_back(star);
+  return c;
+}
+
+std::vector<UnionPolytope> carvedPieces(const Carved& c, V3 node) {
+  std::vector<UnionPolytope> p;
+  for (const CarvedStrut& s : c.s) {
+    UnionPolytope u = frustumPolytope(node, node + s.dir * s.len, kRadius, kRadius, kSides);
+    if (s.open) u.planes[1].open = true;
+    if (c.flat) u.planes.push_back({c.flatN, node + c.flatAt, 0, {}, false});
+    p.push_back(std::move(u));
+  }
+  return p;
+}
+
 const V3 kNode{40.25, -42.5, 43.75};  // off the origin, as a frame's nodes are
 
 const V3 kNode2 = kNode + V3{10, -10, 0};  // another node of a 10 mm lattice (one output grid)
@@ -115,9 +199,15 @@ uint64_t meshHash(const Mesh& m, uint64_t h = 0xcbf29ce484222325ull) {
   return h;
 }
 
+uint64_t loopsHash(const std::vector<std::vector<uint32_t>>& loops, uint64_t h) {
+  for (const auto& l : loops) h = fnv(fnv(h, l.data(), l.size() * sizeof(uint32_t)), "|", 1);
+  return h;
+}
+
 // Median thread CPU seconds per call of f (the host is shared: wall time counts the waits for a
-// core) over `runs` samples of enough calls for ~20 ms each.
-double perCall(int runs, const std::function<void()>& f) {
+// core) over `runs` samples of enough calls for ~20 ms each; *wall, when given, its median wall
+// seconds per call.
+double perCall(int runs, const std::function<void()>& f, double* wall = nullptr) {
   int reps = 1;
   while (true) {
     const double t = benchutil::seconds([&] {
@@ -127,13 +217,65 @@ double perCall(int runs, const std::function<void()>& f) {
     reps *= 2;
   }
   double cpu = 0;
-  (void)benchutil::median(
+  const double w = benchutil::median(
       runs,
       [&] {
         for (int i = 0; i < reps; i++) f();
       },
       &cpu);
+  if (wall) *wall = w / reps;
   return cpu / reps;
+}
+
+// The carved-frame joints (see the top): each one's mesh and loops (counts and a hash), and the
+// median time of a miss (convexUnionAt without a cache), thread CPU and wall.
+void carved(int runs, int only, size_t first) {
+  std::printf("%-26s %6s %6s %5s %18s %10s %10s %s\n", "carved joint (a miss)", "verts", "tris", "loops", "hash",
+              "cpu us", "wall us", "closed but for the loops");
+  const std::vector<Carved> all = carvedConfigs();
+  for (size_t ci = 0; ci < all.size(); ci++) {
+    if (only >= 0 && size_t(only) != first + ci) continue;
+    const std::vector<UnionPolytope> p = carvedPieces(all[ci], kNode);
+    Mesh m;
+    ConvexUnionStats st;
+    std::vector<std::vector<uint32_t>> loops;
+    const bool ok = convexUnionAt(kNode, p, m, &st, nullptr, &loops);
+    double wall = 0;
+    const double cpu = perCall(
+        runs,
+        [&] {
+          Mesh t;
+          std::vector<std::vector<uint32_t>> l;
+          convexUnionAt(kNode, p, t, nullptr, nullptr, &l);
+        },
+        &wall);
+    std::printf("%-26s %6zu %6zu %5zu %016llx %10.1f %10.1f %s\n", all[ci].name.c_str(), m.V.size(), m.F.size(),
+                loops.size(), (unsigned long long)loopsHash(loops, meshHash(m)), cpu * 1e6, wall * 1e6,
+                ok ? "yes" : "NO");
+    std::printf("%-26s pieces %zu  planes %zu  polygons %zu  t-junctions %zu  welded %zu  tries %zu\n", "", st.pieces,
+                st.planes, st.polygons, st.tJunctions, st.welded, st.tries);
+  }
+}
+
+// Only `calls` unions of each configuration, untimed (for callgrind).
+void callsOnly(int calls, int only) {
+  const std::vector<Config> all = configs();
+  const std::vector<Carved> cv = carvedConfigs();
+  for (size_t ci = 0; ci < all.size() + cv.size(); ci++) {
+    if (only >= 0 && size_t(only) != ci) continue;
+    const std::vector<UnionPolytope> p = ci < all.size() ? pieces(all[ci]) : carvedPieces(cv[ci - all.size()], kNode);
+    size_t tris = 0;
+    for (int k = 0; k < calls; k++) {
+      Mesh t;
+      std::vector<std::vector<uint32_t>> l;
+      if (ci < all.size())
+        convexUnion(p, t);
+      else
+        convexUnionAt(kNode, p, t, nullptr, nullptr, &l);
+      tris += t.F.size();
+    }
+    std::printf("configuration %zu: %d calls, %zu triangles\n", ci, calls, tris);
+  }
 }
 
 // Every junction of an octet lattice of `cells` 10 mm cells at (70, 70, 70) (coordinates in one
@@ -184,7 +326,7 @@ void lattice(int cells) {
 int main(int argc, char** argv) {
   int runs = 7, graphs = 300;
   bool hulls = true;
-  int only = -1, cells = 4;
+  int only = -1, cells = 4, calls = 0;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--runs") && i + 1 < argc)
       runs = std::max(1, std::atoi(argv[++i]));
@@ -192,15 +334,22 @@ int main(int argc, char** argv) {
       cells = std::max(0, std::atoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--config") && i + 1 < argc)
       only = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--calls") && i + 1 < argc)
+      calls = std::max(1, std::atoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--no-hull"))
       hulls = false;
     else if (!std::strcmp(argv[i], "--graphs") && i + 1 < argc)
       graphs = std::max(0, std::atoi(argv[++i]));
     else {
       std::fprintf(stderr,
-                   "usage: bench_convex_union [--runs N] [--graphs N] [--no-hull] [--config K] [--lattice C]\n");
+                   "usage: bench_convex_union [--runs N] [--graphs N] [--no-hull] [--config K] [--lattice C] "
+                   "[--calls N]\n");
       return 2;
     }
+  }
+  if (calls > 0) {
+    callsOnly(calls, only);
+    return 0;
   }
   std::printf(
       "bench_convex_union: radius %.2f, %d sides, one core, thread CPU time, median of %d; union = convexUnion of the "
@@ -246,6 +395,7 @@ int main(int argc, char** argv) {
     std::printf("%-22s pieces %zu  planes %zu  polygons %zu  t-junctions %zu  welded %zu  tries %zu\n", "", st.pieces,
                 st.planes, st.polygons, st.tJunctions, st.welded, st.tries);
   }
+  carved(runs, only, all.size());
   if (cells > 0) lattice(cells);
   if (graphs > 0) {
     uint64_t h = 0xcbf29ce484222325ull;
