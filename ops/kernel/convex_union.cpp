@@ -85,6 +85,7 @@ void cut(const std::vector<IPlane>& P, const Poly& p, int q, const int* sg, bool
   if (flip) q ^= 1;
   out.S = p.S;
   out.piece = p.piece;
+  out.balled = false;
   out.E.clear();
   out.C.clear();
   // Corner k is kept where inside; the edges into and out of the outside run get new corners
@@ -98,6 +99,45 @@ void cut(const std::vector<IPlane>& P, const Poly& p, int q, const int* sg, bool
         out.E.push_back(q);
         out.C.push_back(cornerOf(P, p.S, p.E[k], q));
       }
+    }
+  }
+}
+
+// Both parts of p cut by plane q, p's corners having the signs sg against q and some on each
+// side: in, where q <= 0, and beyond, where q >= 0 (cut by q ^ 1), as cut(.., false, in) and
+// cut(.., true, beyond) make them. Their new corners on edge k are all the one point of S, E[k]
+// and q, found once: the order of three planes, or a plane's flip, leaves the exact vertex as it
+// is (each term of Cramer's rule changes sign, and W > 0 is restored), but where they do not
+// meet in a point (W = 0; never for a corner a cut makes: then each is found anew).
+void cutBoth(const std::vector<IPlane>& P, const Poly& p, int q, const int* sg, Poly& in, Poly& beyond) {
+  const size_t n = p.E.size();
+  in.S = beyond.S = p.S;
+  in.piece = beyond.piece = p.piece;
+  in.balled = beyond.balled = false;
+  in.E.clear(), in.C.clear(), beyond.E.clear(), beyond.C.clear();
+  for (size_t k = 0; k < n; k++) {
+    const int s0 = sg[k], s1 = sg[(k + 1) % n], e = p.E[k];
+    if (s0 == s1) {  // no new corner on edge k
+      if (s0 < 0) in.E.push_back(e), in.C.push_back(p.C[k]);
+      if (s0 > 0) beyond.E.push_back(e), beyond.C.push_back(p.C[k]);
+      continue;
+    }
+    const Corner x = cornerOf(P, p.S, e, q);  // the point of S, E[k] and q
+    auto on = [&](int e1, int e2) {
+      if (x.v.W == 0) return cornerOf(P, p.S, e1, e2);
+      Corner c = x;
+      c.pl[1] = e1, c.pl[2] = e2;
+      return c;
+    };
+    if (s0 < 0 || s1 < 0) {
+      in.E.push_back(e);
+      in.C.push_back(s0 < 0 ? p.C[k] : on(q, e));
+      if (s1 >= 0) in.E.push_back(q), in.C.push_back(on(e, q));
+    }
+    if (s0 > 0 || s1 > 0) {
+      beyond.E.push_back(e);
+      beyond.C.push_back(s0 > 0 ? p.C[k] : on(q ^ 1, e));
+      if (s1 <= 0) beyond.E.push_back(q ^ 1), beyond.C.push_back(on(e, q ^ 1));
     }
   }
 }
@@ -150,23 +190,52 @@ Ball ballOf(const Poly& p) {
 // settles it: 2 (every corner strictly beyond q), 1 (strictly behind), else 0 (not settled). The
 // centre's value within 2^-48 of its terms' magnitudes (4 products, 3 sums), the corners within
 // |n| r of it (|n| exact but for its square root's rounding, grown by 2^-40).
-int ballSide(const std::vector<IPlane>& P, const Ball& b, int q) {
-  const IPlane& p = P[size_t(q)];
-  const double a = double(p.a), bb = double(p.b), c = double(p.c), d = double(p.d);
-  const double ax = a * b.x, by = bb * b.y, cz = c * b.z;
-  const double t = ax + by + cz - d;
-  const double e = (std::fabs(ax) + std::fabs(by) + std::fabs(cz) + std::fabs(d)) * 0x1p-48 +
-                   std::sqrt(a * a + bb * bb + c * c) * (1 + 0x1p-40) * b.r;
+// The planes in doubles (a, b, c, d and |(a, b, c)|), for ballSide.
+struct PlaneD {
+  double a, b, c, d, n;
+};
+
+void planesD(const std::vector<IPlane>& P, std::vector<PlaneD>& D) {
+  D.resize(P.size());
+  for (size_t k = 0; k < P.size(); k++) {
+    const double a = double(P[k].a), b = double(P[k].b), c = double(P[k].c);
+    D[k] = {a, b, c, double(P[k].d), std::sqrt(a * a + b * b + c * c)};
+  }
+}
+
+int ballSide(const std::vector<PlaneD>& D, const Ball& b, int q) {
+  const PlaneD& p = D[size_t(q)];
+  const double ax = p.a * b.x, by = p.b * b.y, cz = p.c * b.z;
+  const double t = ax + by + cz - p.d;
+  const double e =
+      (std::fabs(ax) + std::fabs(by) + std::fabs(cz) + std::fabs(p.d)) * 0x1p-48 + p.n * (1 + 0x1p-40) * b.r;
   return t > e ? 2 : t < -e ? 1 : 0;
 }
 
-void subtract(const std::vector<IPlane>& P, Poly&& f, const std::vector<int>& Q, std::vector<Poly>& out) {
+// f's ball, found once.
+Ball ballOfCached(Poly& f) {
+  if (!f.balled) {
+    const Ball b = ballOf(f);
+    f.ball[0] = b.x, f.ball[1] = b.y, f.ball[2] = b.z, f.ball[3] = b.r;
+    f.balled = true;
+  }
+  return Ball{f.ball[0], f.ball[1], f.ball[2], f.ball[3]};
+}
+
+// (f's plane S, or its flip, among Q: skipped, as planes f lies on.)
+void subtract(const std::vector<IPlane>& P, const std::vector<PlaneD>& D, Poly&& f, const std::vector<int>& Q,
+              std::vector<Poly>& out) {
   int* sg = signBuffer(f.E.size());
-  Ball b = ballOf(f);
+  Ball b = ballOfCached(f);
+  const int S1 = f.S | 1;
   thread_local std::vector<int8_t> fm;  // per plane of Q: f's signs mask (1: wholly inside it)
   fm.resize(Q.size());
   for (size_t k = 0; k < Q.size(); k++) {
-    const int side = ballSide(P, b, Q[k]);
+    if ((Q[k] | 1) == S1) {
+      fm[k] = 0;
+      continue;
+    }
+    const int side = ballSide(D, b, Q[k]);
     fm[k] = int8_t(side == 1 ? 1 : side == 2 ? 2 : signs(P, f, Q[k], sg));
     if (fm[k] == 2) {
       out.push_back(std::move(f));
@@ -180,13 +249,14 @@ void subtract(const std::vector<IPlane>& P, Poly&& f, const std::vector<int>& Q,
   bool cutYet = false;  // r is f until the first cut: its masks are fm
   for (size_t k = 0; k < Q.size(); k++) {
     const int q = Q[k];
+    if ((q | 1) == S1) continue;
     sg = signBuffer(r.E.size());
     int m;
     if (!cutYet) {
       if (fm[k] != 3) continue;  // f on q, or wholly inside it
       m = signs(P, r, q, sg);
     } else {
-      const int side = ballSide(P, b, q);
+      const int side = ballSide(D, b, q);
       if (side == 1) continue;  // r wholly inside q
       if (side == 2) {
         out.push_back(std::move(f));
@@ -200,8 +270,7 @@ void subtract(const std::vector<IPlane>& P, Poly&& f, const std::vector<int>& Q,
     }
     if (m != 3) continue;  // r on q, or wholly inside it
     if (parts.size() <= np) parts.resize(np + 1);
-    cut(P, r, q, sg, true, parts[np++]);
-    cut(P, r, q, sg, false, t);
+    cutBoth(P, r, q, sg, t, parts[np++]);
     std::swap(r, t);
     b = ballOf(r);
     cutYet = true;
@@ -388,7 +457,8 @@ bool unionOf(const Quantized& qz, const Frame& fr, Mesh& out, ConvexUnionStats& 
   // Each face less the other pieces.
   const double margin = 1e-9 * half;
   std::vector<Poly> polys, cur, next;
-  std::vector<int> Qj;
+  thread_local std::vector<PlaneD> D;
+  planesD(P, D);
   for (size_t i = 0; i < Q.size(); i++) {
     if (!faces[i].empty()) st.pieces++;
     for (Poly& f : faces[i]) {
@@ -400,12 +470,9 @@ bool unionOf(const Quantized& qz, const Frame& fr, Mesh& out, ConvexUnionStats& 
         const bool same = std::binary_search(Q[j].begin(), Q[j].end(), S);
         const bool opposite = std::binary_search(Q[j].begin(), Q[j].end(), S ^ 1);
         if (same && j > i) continue;  // the lower piece keeps a shared face
-        Qj.clear();
-        for (int q : Q[j])
-          if (q != S && q != (S ^ 1)) Qj.push_back(q);
-        (void)opposite;  // same or opposite: less j's face on the plane; else less j's interior
+        (void)opposite;               // same or opposite: less j's face on the plane; else less j's interior
         next.clear();
-        for (Poly& g : cur) subtract(P, std::move(g), Qj, next);
+        for (Poly& g : cur) subtract(P, D, std::move(g), Q[j], next);
         std::swap(cur, next);
       }
       const int open = int(std::find(qz.openRefs.begin(), qz.openRefs.end(), S) - qz.openRefs.begin());

@@ -44,7 +44,9 @@ struct Poly {
   std::vector<int> E;
   std::vector<Corner> C;
   int piece = 0;
-  int open = -1;  // >= 0: on an open plane, this loop group's: left out, its outline a loop
+  int open = -1;   // >= 0: on an open plane, this loop group's: left out, its outline a loop
+  double ball[4];  // a ball about the corners (centre, radius; units), once balled
+  bool balled = false;
 };
 
 using Loops = std::vector<std::vector<uint32_t>>;
