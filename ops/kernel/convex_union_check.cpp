@@ -102,8 +102,8 @@ bool inTri2(const P3& p, const P3& a, const P3& b, const P3& c, int i, int j) {
 
 // Segment pq (ps, qs: its ends are corners of the triangle too) against triangle t: true where
 // they meet anywhere but at those shared ends.
-bool segHits(const P3& p, const P3& q, bool ps, bool qs, const P3* t) {
-  const int s1 = orient3(t[0], t[1], t[2], p), s2 = orient3(t[0], t[1], t[2], q);
+// s1, s2: orient3(t[0], t[1], t[2], p) and (.., q).
+bool segHits(const P3& p, const P3& q, bool ps, bool qs, const P3* t, int s1, int s2) {
   if (s1 * s2 > 0) return false;
   if (s1 == 0 && s2 == 0) {  // coplanar: in the plane the triangle leans on least
     const i128 ux = t[1][0] - t[0][0], uy = t[1][1] - t[0][1], uz = t[1][2] - t[0][2];
@@ -145,30 +145,39 @@ bool clash(const P3* a, const uint32_t* ia, bool pa, const P3* b, const uint32_t
   // Two proper triangles whose other corners lie strictly on one side of the other's plane meet
   // in the corners they share alone: the tests below say so too, only more slowly.
   // orient3(t, u[k]) = (u[k] - t0) . ((t1 - t0) x (t2 - t0)): the cross product's terms once per
-  // triangle, then in doubles under the same bound as orient3's, else orient3 itself.
-  auto oneSide = [](const P3* t, const P3* u, const bool* su) {
+  // triangle, then in doubles under the same bound as orient3's, else orient3 itself; each
+  // corner's side of the other triangle found once (0 for the corners they share), for segHits too.
+  auto sides = [](const P3* t, const P3* u, const bool* su, int* o) {
     const double b0 = double(t[1][0] - t[0][0]), b1 = double(t[1][1] - t[0][1]), b2 = double(t[1][2] - t[0][2]);
     const double c0 = double(t[2][0] - t[0][0]), c1 = double(t[2][1] - t[0][1]), c2 = double(t[2][2] - t[0][2]);
     const double m0 = b1 * c2 - b2 * c1, m1 = b0 * c2 - b2 * c0, m2 = b0 * c1 - b1 * c0;
     const double p0 = std::fabs(b1 * c2) + std::fabs(b2 * c1), p1 = std::fabs(b0 * c2) + std::fabs(b2 * c0),
                  p2 = std::fabs(b0 * c1) + std::fabs(b1 * c0);
     int seen = 0;
+    bool one = true;  // the corners not shared strictly on one side
     for (int k = 0; k < 3; k++) {
-      if (su[k]) continue;
+      if (su[k]) {
+        o[k] = 0;
+        continue;
+      }
       const double d0 = double(u[k][0] - t[0][0]), d1 = double(u[k][1] - t[0][1]), d2 = double(u[k][2] - t[0][2]);
       const double det = d0 * m0 - d1 * m1 + d2 * m2;
       const double bound = (std::fabs(d0) * p0 + std::fabs(d1) * p1 + std::fabs(d2) * p2) * 0x1p-49;
-      const int o = det > bound ? 1 : det < -bound ? -1 : orient3(t[0], t[1], t[2], u[k]);
-      if (o == 0 || (seen && o != seen)) return false;
-      seen = o;
+      o[k] = det > bound ? 1 : det < -bound ? -1 : orient3(t[0], t[1], t[2], u[k]);
+      if (o[k] == 0 || (seen && o[k] != seen)) one = false;
+      seen = o[k];
     }
-    return true;
+    return one;
   };
-  if (pa && pb && (oneSide(a, b, sb) || oneSide(b, a, sa))) return false;
+  int ob[3], oa[3];  // b's corners against a's plane, a's against b's
+  const bool sepB = sides(a, b, sb, ob);
+  if (pa && pb && sepB) return false;
+  const bool sepA = sides(b, a, sa, oa);
+  if (pa && pb && sepA) return false;
   for (int k = 0; k < 3; k++) {
     const int l = (k + 1) % 3;
-    if (!(sa[k] && sa[l]) && segHits(a[k], a[l], sa[k], sa[l], b)) return true;
-    if (!(sb[k] && sb[l]) && segHits(b[k], b[l], sb[k], sb[l], a)) return true;
+    if (!(sa[k] && sa[l]) && segHits(a[k], a[l], sa[k], sa[l], b, oa[k], oa[l])) return true;
+    if (!(sb[k] && sb[l]) && segHits(b[k], b[l], sb[k], sb[l], a, ob[k], ob[l])) return true;
   }
   return false;
 }

@@ -126,7 +126,20 @@ void compact(Mesh& m, uint32_t base, size_t f0, Loops& loops) {
 // distinct exact vertices may round to one double): each cluster becomes its first vertex, the
 // triangles from f0 that lose a corner go, and so do pairs of triangles on the same corners facing
 // opposite ways. Returns the vertices welded.
+// Whether two of the vertices from base on lie within tau of each other (weld's test), by x.
+bool anyNear(const Mesh& m, uint32_t base, double tau) {
+  thread_local std::vector<uint32_t> byX;
+  byX.resize(m.V.size() - base);
+  for (uint32_t i = 0; i < byX.size(); i++) byX[i] = base + i;
+  std::sort(byX.begin(), byX.end(), [&](uint32_t a, uint32_t b) { return m.V[a].x < m.V[b].x; });
+  for (size_t i = 0; i < byX.size(); i++)
+    for (size_t j = i + 1; j < byX.size() && m.V[byX[j]].x - m.V[byX[i]].x <= tau; j++)
+      if (norm(m.V[byX[j]] - m.V[byX[i]]) <= tau) return true;
+  return false;
+}
+
 size_t weld(Mesh& m, uint32_t base, size_t f0, double tau, Loops& loops) {
+  if (!anyNear(m, base, tau)) return 0;  // nothing to weld (the common case), without the cells
   const uint32_t nv = uint32_t(m.V.size()) - base;
   UnionFind uf(nv);
   std::unordered_map<int64_t, std::vector<uint32_t>> cells;
