@@ -223,11 +223,21 @@ Ball ballOfCached(Poly& f) {
 }
 
 // (f's plane S, or its flip, among Q: skipped, as planes f lies on.)
+// hint: the index in Q of a plane that set a polygon apart from Q before (-1: none), tried first
+// (a neighbour of f mostly lies beyond the same plane), and updated.
 void subtract(const std::vector<IPlane>& P, const std::vector<PlaneD>& D, Poly&& f, const std::vector<int>& Q,
-              std::vector<Poly>& out) {
-  int* sg = signBuffer(f.E.size());
+              std::vector<Poly>& out, int& hint) {
+  int sgLocal[32];
+  int* sg = f.E.size() <= 32 ? sgLocal : signBuffer(f.E.size());
   Ball b = ballOfCached(f);
   const int S1 = f.S | 1;
+  if (hint >= 0 && (Q[size_t(hint)] | 1) != S1) {
+    const int side = ballSide(D, b, Q[size_t(hint)]);
+    if (side == 2 || (side == 0 && signs(P, f, Q[size_t(hint)], sg) == 2)) {
+      out.push_back(std::move(f));
+      return;
+    }
+  }
   thread_local std::vector<int8_t> fm;  // per plane of Q: f's signs mask (1: wholly inside it)
   fm.resize(Q.size());
   for (size_t k = 0; k < Q.size(); k++) {
@@ -238,6 +248,7 @@ void subtract(const std::vector<IPlane>& P, const std::vector<PlaneD>& D, Poly&&
     const int side = ballSide(D, b, Q[k]);
     fm[k] = int8_t(side == 1 ? 1 : side == 2 ? 2 : signs(P, f, Q[k], sg));
     if (fm[k] == 2) {
+      hint = int(k);
       out.push_back(std::move(f));
       return;
     }
@@ -250,7 +261,7 @@ void subtract(const std::vector<IPlane>& P, const std::vector<PlaneD>& D, Poly&&
   for (size_t k = 0; k < Q.size(); k++) {
     const int q = Q[k];
     if ((q | 1) == S1) continue;
-    sg = signBuffer(r.E.size());
+    if (r.E.size() > 32) sg = signBuffer(r.E.size());
     int m;
     if (!cutYet) {
       if (fm[k] != 3) continue;  // f on q, or wholly inside it
@@ -459,7 +470,9 @@ bool unionOf(const Quantized& qz, const Frame& fr, Mesh& out, ConvexUnionStats& 
   std::vector<Poly> polys, cur, next;
   thread_local std::vector<PlaneD> D;
   planesD(P, D);
+  std::vector<int> hint;  // per other piece: the plane that set the last face apart from it
   for (size_t i = 0; i < Q.size(); i++) {
+    hint.assign(Q.size(), -1);
     if (!faces[i].empty()) st.pieces++;
     for (Poly& f : faces[i]) {
       const int S = f.S;
@@ -472,7 +485,7 @@ bool unionOf(const Quantized& qz, const Frame& fr, Mesh& out, ConvexUnionStats& 
         if (same && j > i) continue;  // the lower piece keeps a shared face
         (void)opposite;               // same or opposite: less j's face on the plane; else less j's interior
         next.clear();
-        for (Poly& g : cur) subtract(P, D, std::move(g), Q[j], next);
+        for (Poly& g : cur) subtract(P, D, std::move(g), Q[j], next, hint[j]);
         std::swap(cur, next);
       }
       const int open = int(std::find(qz.openRefs.begin(), qz.openRefs.end(), S) - qz.openRefs.begin());

@@ -198,16 +198,28 @@ size_t roundingClashes(const Mesh& m, size_t f0, double grid) {
   std::vector<std::array<P3, 3>> P(nf);
   std::vector<Box> box(nf);
   std::vector<size_t> sus;
+  // Each vertex on the grid once (v / grid is an integer where v is on the grid: exact, as
+  // llround gives it; else llround itself).
+  auto onGrid = [&](double x) {
+    const double q = x / grid, r = (q + 0x1.8p52) - 0x1.8p52;
+    return r == q && std::fabs(q) < 0x1p52 ? int64_t(r) : int64_t(std::llround(q));
+  };
+  std::vector<P3> G(m.V.size());
+  std::vector<char> gridded(m.V.size(), 0);
+  for (size_t f = f0; f < m.F.size(); f++)
+    for (uint32_t c : m.F[f])
+      if (!gridded[c]) G[c] = {onGrid(m.V[c].x), onGrid(m.V[c].y), onGrid(m.V[c].z)}, gridded[c] = 1;
   for (size_t f = 0; f < nf; f++) {
     const auto& t = m.F[f0 + f];
+    Box& bx = box[f];
     for (int k = 0; k < 3; k++) {
       const V3& v = m.V[t[size_t(k)]];
-      P[f][size_t(k)] = {std::llround(v.x / grid), std::llround(v.y / grid), std::llround(v.z / grid)};
-      box[f].add(v);
+      P[f][size_t(k)] = G[t[size_t(k)]];
+      for (int d = 0; d < 3; d++) bx.min[d] = std::min(bx.min[d], v[d]), bx.max[d] = std::max(bx.max[d], v[d]);
     }
     const V3 &a = m.V[t[0]], &b = m.V[t[1]], &c = m.V[t[2]];
-    const double l = std::max({norm(b - a), norm(c - b), norm(a - c)}),
-                 s = std::min({norm(b - a), norm(c - b), norm(a - c)});
+    const double ab = norm(b - a), bc = norm(c - b), ca = norm(a - c);
+    const double l = std::max({ab, bc, ca}), s = std::min({ab, bc, ca});
     if (s < thin || norm(cross(b - a, c - a)) < thin * l) sus.push_back(f);
   }
   const double pad = 4 * grid;
