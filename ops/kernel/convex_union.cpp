@@ -77,6 +77,17 @@ int signs(const std::vector<IPlane>& P, const Poly& p, int q, int* sg) {
   return m;
 }
 
+// signs' mask alone, stopping once it is 3 (corners on both sides): what subtract's first pass
+// reads.
+int mask(const std::vector<IPlane>& P, const Poly& p, int q) {
+  int m = 0;
+  for (size_t k = 0; k < p.E.size() && m != 3; k++) {
+    const int s = orient(P, p.C[k], q);
+    m |= s < 0 ? 1 : s > 0 ? 2 : 0;
+  }
+  return m;
+}
+
 // The part of p where plane q <= 0 (flip: where q >= 0, cut by q ^ 1), p's corners having the
 // signs sg against q and some on each side.
 void cut(const std::vector<IPlane>& P, const Poly& p, int q, const int* sg, bool flip, Poly& out) {
@@ -233,7 +244,7 @@ void subtract(const std::vector<IPlane>& P, const std::vector<PlaneD>& D, Poly&&
   const int S1 = f.S | 1;
   if (hint >= 0 && (Q[size_t(hint)] | 1) != S1) {
     const int side = ballSide(D, b, Q[size_t(hint)]);
-    if (side == 2 || (side == 0 && signs(P, f, Q[size_t(hint)], sg) == 2)) {
+    if (side == 2 || (side == 0 && mask(P, f, Q[size_t(hint)]) == 2)) {
       out.push_back(std::move(f));
       return;
     }
@@ -246,7 +257,7 @@ void subtract(const std::vector<IPlane>& P, const std::vector<PlaneD>& D, Poly&&
       continue;
     }
     const int side = ballSide(D, b, Q[k]);
-    fm[k] = int8_t(side == 1 ? 1 : side == 2 ? 2 : signs(P, f, Q[k], sg));
+    fm[k] = int8_t(side == 1 ? 1 : side == 2 ? 2 : mask(P, f, Q[k]));
     if (fm[k] == 2) {
       hint = int(k);
       out.push_back(std::move(f));
@@ -256,16 +267,15 @@ void subtract(const std::vector<IPlane>& P, const std::vector<PlaneD>& D, Poly&&
   thread_local std::vector<Poly> parts;
   thread_local Poly r, t;
   size_t np = 0;
-  r = f;
-  bool cutYet = false;  // r is f until the first cut: its masks are fm
+  const Poly* cur = &f;  // f until the first cut (its masks are fm), then r: what is left of it
   for (size_t k = 0; k < Q.size(); k++) {
     const int q = Q[k];
     if ((q | 1) == S1) continue;
-    if (r.E.size() > 32) sg = signBuffer(r.E.size());
+    if (cur->E.size() > 32) sg = signBuffer(cur->E.size());
     int m;
-    if (!cutYet) {
+    if (cur == &f) {
       if (fm[k] != 3) continue;  // f on q, or wholly inside it
-      m = signs(P, r, q, sg);
+      m = signs(P, f, q, sg);
     } else {
       const int side = ballSide(D, b, q);
       if (side == 1) continue;  // r wholly inside q
@@ -281,10 +291,10 @@ void subtract(const std::vector<IPlane>& P, const std::vector<PlaneD>& D, Poly&&
     }
     if (m != 3) continue;  // r on q, or wholly inside it
     if (parts.size() <= np) parts.resize(np + 1);
-    cutBoth(P, r, q, sg, t, parts[np++]);
+    cutBoth(P, *cur, q, sg, t, parts[np++]);
     std::swap(r, t);
+    cur = &r;
     b = ballOf(r);
-    cutYet = true;
   }
   for (size_t k = 0; k < np; k++) out.push_back(parts[k]);
 }
