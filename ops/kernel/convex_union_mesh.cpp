@@ -226,6 +226,62 @@ size_t fillVoids(Mesh& m, uint32_t base, size_t f0) {
   return voids;
 }
 
+// analyze's counts of edges used once, edges used by more than two triangles, and vertices whose
+// triangles form several fans, alone (the same tests, without its volume, area and components).
+void edgeCounts(const Mesh& m, ConvexUnionStats& st) {
+  const size_t nv = m.V.size(), nf = m.F.size();
+  thread_local std::vector<std::pair<uint64_t, uint32_t>> uses;  // edge (lo << 32 | hi), corner 3 f + k
+  uses.clear();
+  auto degenerate = [&](const std::array<uint32_t, 3>& f) {
+    return f[0] >= nv || f[1] >= nv || f[2] >= nv || f[0] == f[1] || f[1] == f[2] || f[0] == f[2];
+  };
+  for (size_t t = 0; t < nf; t++) {
+    const auto& f = m.F[t];
+    if (degenerate(f)) continue;
+    for (int k = 0; k < 3; k++) {
+      const uint64_t u = f[size_t(k)], v = f[size_t((k + 1) % 3)];
+      uses.push_back({std::min(u, v) << 32 | std::max(u, v), uint32_t(3 * t + size_t(k))});
+    }
+  }
+  std::sort(uses.begin(), uses.end());
+  UnionFind corners(3 * nf);
+  std::vector<char> bad(nv, 0);
+  size_t boundary = 0, nonManifold = 0;
+  for (size_t i = 0; i < uses.size();) {
+    size_t j = i;
+    while (j < uses.size() && uses[j].first == uses[i].first) j++;
+    const uint32_t lo = uint32_t(uses[i].first >> 32), hi = uint32_t(uses[i].first);
+    if (j - i == 1) {
+      boundary++;
+    } else if (j - i >= 3) {
+      nonManifold++;
+      bad[lo] = bad[hi] = 1;
+    } else {  // the corners at lo, and at hi, of the two triangles joined
+      auto cornerAt = [&](uint32_t c, uint32_t vertex) {
+        const uint32_t f = c / 3, k = c % 3;
+        return m.F[f][k] == vertex ? c : 3 * f + (k + 1) % 3;
+      };
+      corners.unite(cornerAt(uses[i].second, lo), cornerAt(uses[i + 1].second, lo));
+      corners.unite(cornerAt(uses[i].second, hi), cornerAt(uses[i + 1].second, hi));
+    }
+    i = j;
+  }
+  std::vector<uint32_t> firstFan(nv, UINT32_MAX);
+  for (size_t t = 0; t < nf; t++) {
+    if (degenerate(m.F[t])) continue;
+    for (int k = 0; k < 3; k++) {
+      const uint32_t v = m.F[t][size_t(k)], r = corners.find(uint32_t(3 * t + size_t(k)));
+      if (firstFan[v] == UINT32_MAX)
+        firstFan[v] = r;
+      else if (firstFan[v] != r)
+        bad[v] = 1;
+    }
+  }
+  st.boundaryEdges = boundary;
+  st.nonManifoldEdges = nonManifold;
+  st.nonManifoldVertices = size_t(std::count(bad.begin(), bad.end(), char(1)));
+}
+
 }  // namespace
 
 bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vector<Poly>& polys, Mesh& out,
@@ -388,10 +444,7 @@ bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vect
   loopEdges = 0;
   for (const auto& l : loops) loopEdges += l.size();
   // Edges and fans (out holds this union alone).
-  const MeshStats ms = analyze(out);
-  st.boundaryEdges = ms.boundary_edges;
-  st.nonManifoldEdges = ms.nonmanifold_edges;
-  st.nonManifoldVertices = ms.nonmanifold_vertices;
+  edgeCounts(out, st);
   if (failed) st.boundaryEdges += failed;  // an untriangulated polygon leaves a hole
   st.boundaryEdges = st.boundaryEdges >= loopEdges ? st.boundaryEdges - loopEdges : st.boundaryEdges;
   st.boundaryEdges += badLoops;
