@@ -22,43 +22,9 @@ using P3 = std::array<int64_t, 3>;
 
 int sgn(i128 v) { return (v > 0) - (v < 0); }
 
-// A signed 256-bit integer (two's complement in two unsigned halves), for orient3d's sums.
-struct W256 {
-  unsigned __int128 hi = 0, lo = 0;
-};
-
-W256 add(W256 a, const W256& b) {
-  const unsigned __int128 lo = a.lo + b.lo;
-  a.hi += b.hi + (lo < a.lo);
-  a.lo = lo;
-  return a;
-}
-
-// a * b for |a| < 2^63, |b| < 2^126.
-W256 mul(int64_t a, i128 b) {
-  const bool neg = (a < 0) != (b < 0);
-  const unsigned __int128 ua = a < 0 ? -(unsigned __int128)a : (unsigned __int128)a;
-  const unsigned __int128 ub = b < 0 ? -(unsigned __int128)b : (unsigned __int128)b;
-  const unsigned __int128 p0 = ua * uint64_t(ub), p1 = ua * uint64_t(ub >> 64);
-  W256 r;
-  r.lo = p0 + (p1 << 64);
-  r.hi = (p1 >> 64) + (r.lo < p0);
-  if (neg) {  // two's complement
-    r.lo = ~r.lo;
-    r.hi = ~r.hi;
-    r = add(r, W256{0, 1});
-  }
-  return r;
-}
-
-int sign(const W256& w) {
-  if (w.hi >> 127) return -1;
-  return (w.hi | w.lo) ? 1 : 0;
-}
-
 // Coordinates within 2^52: differences within 2^53 (exact in doubles), 2x2 minors within
 // 2^107, terms within 2^160. First in doubles where that settles it (Shewchuk's bound: within
-// 7u (1 + 8u) of the permanent, u = 2^-53; the test allows 16u), else in 256 bits.
+// 7u (1 + 8u) of the permanent, u = 2^-53; the test allows 16u), else exactly in 128 bits.
 int orient3(const P3& a, const P3& b, const P3& c, const P3& d) {
   {
     const double b0 = double(b[0] - a[0]), b1 = double(b[1] - a[1]), b2 = double(b[2] - a[2]);
@@ -76,8 +42,15 @@ int orient3(const P3& a, const P3& b, const P3& c, const P3& d) {
   const int64_t b0 = b[0] - a[0], b1 = b[1] - a[1], b2 = b[2] - a[2];
   const i128 c0 = c[0] - a[0], c1 = c[1] - a[1], c2 = c[2] - a[2];
   const i128 d0 = d[0] - a[0], d1 = d[1] - a[1], d2 = d[2] - a[2];
-  const W256 t = add(add(mul(b0, c1 * d2 - c2 * d1), mul(-b1, c0 * d2 - c2 * d0)), mul(b2, c0 * d1 - c1 * d0));
-  return sign(t);
+  const i128 m0 = c1 * d2 - c2 * d1, m1 = c0 * d2 - c2 * d0, m2 = c0 * d1 - c1 * d0;
+  // In 128 bits: the minors (within 2^107) split at 2^54, m = h 2^54 + l with 0 <= l < 2^54,
+  // h within 2^53; the determinant is H 2^54 + L, H and L sums of products within 2^107, and
+  // its sign that of H + floor(L / 2^54), or of L mod 2^54 where that is 0.
+  constexpr i128 kLow = (i128(1) << 54) - 1;
+  const i128 H = i128(b0) * int64_t(m0 >> 54) - i128(b1) * int64_t(m1 >> 54) + i128(b2) * int64_t(m2 >> 54);
+  const i128 L = i128(b0) * int64_t(m0 & kLow) - i128(b1) * int64_t(m1 & kLow) + i128(b2) * int64_t(m2 & kLow);
+  const i128 top = H + (L >> 54);
+  return top != 0 ? sgn(top) : (L & kLow) != 0;
 }
 
 // In doubles where that settles it (Shewchuk's bound: within 3u (1 + 6u) of the sum of the two
