@@ -106,7 +106,26 @@ bool proper(const P3* t) {
 }
 
 // pa, pb: proper(a), proper(b).
-bool clash(const P3* a, const uint32_t* ia, bool pa, const P3* b, const uint32_t* ib, bool pb) {
+// A triangle t's normal (t1 - t0) x (t2 - t0) in doubles, (m0, -m1, m2), and the magnitudes of
+// its terms (p0, p1, p2): for orient3(t, u)'s filter.
+struct TriN {
+  double m0, m1, m2, p0, p1, p2;
+};
+
+TriN triN(const P3* t) {
+  const double b0 = double(t[1][0] - t[0][0]), b1 = double(t[1][1] - t[0][1]), b2 = double(t[1][2] - t[0][2]);
+  const double c0 = double(t[2][0] - t[0][0]), c1 = double(t[2][1] - t[0][1]), c2 = double(t[2][2] - t[0][2]);
+  return {b1 * c2 - b2 * c1,
+          b0 * c2 - b2 * c0,
+          b0 * c1 - b1 * c0,
+          std::fabs(b1 * c2) + std::fabs(b2 * c1),
+          std::fabs(b0 * c2) + std::fabs(b2 * c0),
+          std::fabs(b0 * c1) + std::fabs(b1 * c0)};
+}
+
+// na, nb: triN(a), triN(b).
+bool clash(const P3* a, const uint32_t* ia, bool pa, const TriN& na, const P3* b, const uint32_t* ib, bool pb,
+           const TriN& nb) {
   bool sa[3], sb[3];
   int shared = 0;
   for (int k = 0; k < 3; k++) {
@@ -120,12 +139,8 @@ bool clash(const P3* a, const uint32_t* ia, bool pa, const P3* b, const uint32_t
   // orient3(t, u[k]) = (u[k] - t0) . ((t1 - t0) x (t2 - t0)): the cross product's terms once per
   // triangle, then in doubles under the same bound as orient3's, else orient3 itself; each
   // corner's side of the other triangle found once (0 for the corners they share), for segHits too.
-  auto sides = [](const P3* t, const P3* u, const bool* su, int* o) {
-    const double b0 = double(t[1][0] - t[0][0]), b1 = double(t[1][1] - t[0][1]), b2 = double(t[1][2] - t[0][2]);
-    const double c0 = double(t[2][0] - t[0][0]), c1 = double(t[2][1] - t[0][1]), c2 = double(t[2][2] - t[0][2]);
-    const double m0 = b1 * c2 - b2 * c1, m1 = b0 * c2 - b2 * c0, m2 = b0 * c1 - b1 * c0;
-    const double p0 = std::fabs(b1 * c2) + std::fabs(b2 * c1), p1 = std::fabs(b0 * c2) + std::fabs(b2 * c0),
-                 p2 = std::fabs(b0 * c1) + std::fabs(b1 * c0);
+  auto sides = [](const P3* t, const TriN& n, const P3* u, const bool* su, int* o) {
+    const double m0 = n.m0, m1 = n.m1, m2 = n.m2, p0 = n.p0, p1 = n.p1, p2 = n.p2;
     int seen = 0;
     bool one = true;  // the corners not shared strictly on one side
     for (int k = 0; k < 3; k++) {
@@ -143,9 +158,9 @@ bool clash(const P3* a, const uint32_t* ia, bool pa, const P3* b, const uint32_t
     return one;
   };
   int ob[3], oa[3];  // b's corners against a's plane, a's against b's
-  const bool sepB = sides(a, b, sb, ob);
+  const bool sepB = sides(a, na, b, sb, ob);
   if (pa && pb && sepB) return false;
-  const bool sepA = sides(b, a, sa, oa);
+  const bool sepA = sides(b, nb, a, sa, oa);
   if (pa && pb && sepA) return false;
   for (int k = 0; k < 3; k++) {
     const int l = (k + 1) % 3;
@@ -230,9 +245,10 @@ size_t roundingClashes(const Mesh& m, size_t f0, double grid) {
     }
   }
   std::vector<uint32_t> seen(nf, 0xFFFFFFFFu);
-  std::vector<int8_t> prop(nf, -1);  // proper(P[f]), once needed
+  std::vector<int8_t> prop(nf, -1);  // proper(P[f]) and triN(P[f]), once needed
+  std::vector<TriN> tn(nf);
   auto isProper = [&](size_t f) {
-    if (prop[f] < 0) prop[f] = proper(P[f].data());
+    if (prop[f] < 0) prop[f] = proper(P[f].data()), tn[f] = triN(P[f].data());
     return prop[f] != 0;
   };
   for (size_t f : sus) {
@@ -249,8 +265,8 @@ size_t roundingClashes(const Mesh& m, size_t f0, double grid) {
             bool apart = false;
             for (int k = 0; k < 3; k++)
               apart |= box[f].min[k] > box[g].max[k] + pad || box[g].min[k] > box[f].max[k] + pad;
-            if (apart ||
-                !clash(P[f].data(), m.F[f0 + f].data(), isProper(f), P[g].data(), m.F[f0 + g].data(), isProper(g)))
+            if (apart || !clash(P[f].data(), m.F[f0 + f].data(), isProper(f), tn[f], P[g].data(), m.F[f0 + g].data(),
+                                isProper(g), tn[g]))
               continue;
             hits.push_back({std::min(f, g), std::max(f, g)});
           }
