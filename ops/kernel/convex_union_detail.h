@@ -1,4 +1,4 @@
-// convex_union_detail.h: convex_union's plane-based geometry, shared by its two sources.
+// convex_union_detail.h: convex_union's plane-based geometry, shared by its sources.
 // Planes a x + b y + c z <= d in integer units of a local frame, |a|, |b|, |c| <= 2^23 and
 // |d| <= 3 * 2^23 * (2^26 + 2^10) < 2^52 (points within 2^26 units). A vertex, three planes, is
 // the homogeneous point (X, Y, Z, W) by Cramer's rule: |W| <= 6 * 2^69 < 2^72,
