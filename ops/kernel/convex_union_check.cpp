@@ -172,6 +172,10 @@ bool clash(const P3* a, const uint32_t* ia, bool pa, const TriN& na, const P3* b
 
 }  // namespace
 
+int gridOrient3(const GridPoint& a, const GridPoint& b, const GridPoint& c, const GridPoint& d) {
+  return orient3(a, b, c, d);
+}
+
 size_t roundingClashes(const Mesh& m, size_t f0, double grid) {
   const size_t nf = m.F.size() - f0;
   if (!nf) return 0;

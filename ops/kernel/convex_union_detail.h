@@ -5,6 +5,7 @@
 // |X| <= 6 * 2^46 * 2^52 < 2^101. A vertex against a plane is the sign of a X + b Y + c Z - d W,
 // at most 3 * 2^23 * 2^101 + 2^52 * 2^72 < 2^126: exact in __int128.
 #pragma once
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -145,6 +146,11 @@ bool meshPolygons(const std::vector<IPlane>& P, const Frame& fr, const std::vect
 // of b within 2^52 steps (the doubles' spacing at b's largest coordinate), so the exact check
 // below works on 53-bit integers.
 double outputGrid(const Box& b);
+
+// The rounding check's orientation of d against the plane of a, b, c (points on the grid, each
+// coordinate within 2^52 steps): the sign of (b - a) . ((c - a) x (d - a)), exactly.
+using GridPoint = std::array<int64_t, 3>;
+int gridOrient3(const GridPoint& a, const GridPoint& b, const GridPoint& c, const GridPoint& d);
 
 // Triangle pairs from f0 on that meet beyond the corners they share, exactly on the grid (every
 // vertex a multiple of grid); only triangles near a feature under 1e-6 of the extent are tested.

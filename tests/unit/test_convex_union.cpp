@@ -209,6 +209,84 @@ TEST_CASE("convex union: the rounding check finds a triangle through another by 
   }
 }
 
+namespace {
+
+// A reference for the rounding check's orient3: the determinant in 256 bits (two's complement in
+// two 128-bit halves), each product of a difference and a minor split into 64-bit limbs.
+struct W256 {
+  unsigned __int128 hi = 0, lo = 0;
+};
+
+W256 add256(W256 a, const W256& b) {
+  const unsigned __int128 lo = a.lo + b.lo;
+  a.hi += b.hi + (lo < a.lo);
+  a.lo = lo;
+  return a;
+}
+
+W256 mul256(int64_t a, __int128 b) {  // |a| < 2^63, |b| < 2^126
+  const bool neg = (a < 0) != (b < 0);
+  const unsigned __int128 ua = a < 0 ? -(unsigned __int128)a : (unsigned __int128)a;
+  const unsigned __int128 ub = b < 0 ? -(unsigned __int128)b : (unsigned __int128)b;
+  const unsigned __int128 p0 = ua * uint64_t(ub), p1 = ua * uint64_t(ub >> 64);
+  W256 r;
+  r.lo = p0 + (p1 << 64);
+  r.hi = (p1 >> 64) + (r.lo < p0);
+  if (neg) r = add256(W256{~r.hi, ~r.lo}, W256{0, 1});
+  return r;
+}
+
+int orient3Reference(const gk::cu::GridPoint& a, const gk::cu::GridPoint& b, const gk::cu::GridPoint& c,
+                     const gk::cu::GridPoint& d) {
+  const int64_t b0 = b[0] - a[0], b1 = b[1] - a[1], b2 = b[2] - a[2];
+  const __int128 c0 = c[0] - a[0], c1 = c[1] - a[1], c2 = c[2] - a[2];
+  const __int128 d0 = d[0] - a[0], d1 = d[1] - a[1], d2 = d[2] - a[2];
+  const W256 t =
+      add256(add256(mul256(b0, c1 * d2 - c2 * d1), mul256(-b1, c0 * d2 - c2 * d0)), mul256(b2, c0 * d1 - c1 * d0));
+  if (t.hi >> 127) return -1;
+  return (t.hi | t.lo) ? 1 : 0;
+}
+
+}  // namespace
+
+TEST_CASE("convex union: the rounding check's orient3 is exact on near-coplanar points to 2^52") {
+  // Random points with coordinates to 2^52 (the output grid's range), a third of them exactly
+  // coplanar (integer combinations) and a third a step off a plane: the signs must be the
+  // reference's, every one, and all three signs met often (so the exact part is what decides).
+  using gk::cu::GridPoint;
+  CHECK(gk::cu::gridOrient3({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}) == 1);  // controls
+  CHECK(gk::cu::gridOrient3({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, -1}) == -1);
+  CHECK(gk::cu::gridOrient3({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {5, 7, 0}) == 0);
+  uint64_t x = 0x2545F4914F6CDD1Dull;
+  auto next = [&] {
+    x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+    return x;
+  };
+  size_t agree = 0, n = 0, sign[3] = {0, 0, 0};
+  for (int it = 0; it < 30000; it++) {
+    const int bits = 40 + it % 13;  // coordinates within 2^(bits - 1), to 2^51
+    auto coord = [&] { return int64_t(next() % (uint64_t(1) << bits)) - (int64_t(1) << (bits - 1)); };
+    const GridPoint a{coord(), coord(), coord()}, b{coord(), coord(), coord()}, c{coord(), coord(), coord()};
+    GridPoint d;
+    const int64_t s = int64_t(next() % 5) - 2, t = int64_t(next() % 5) - 2;
+    for (int k = 0; k < 3; k++)
+      d[size_t(k)] = a[size_t(k)] + s * (b[size_t(k)] - a[size_t(k)]) + t * (c[size_t(k)] - a[size_t(k)]);
+    if (it % 3 == 1) d[next() % 3] += 1;  // a step off the plane
+    if (it % 3 == 2) d = {coord(), coord(), coord()};
+    bool inRange = true;
+    for (int64_t v : d) inRange = inRange && std::llabs(v) <= (int64_t(1) << 52);
+    if (!inRange) continue;
+    n++;
+    const int r = orient3Reference(a, b, c, d);
+    agree += gk::cu::gridOrient3(a, b, c, d) == r;
+    sign[r + 1]++;
+  }
+  CHECK(agree == n);
+  CHECK(sign[0] > n / 10);
+  CHECK(sign[1] > n / 10);
+  CHECK(sign[2] > n / 10);
+}
+
 TEST_CASE("convex union: a node's stubs with their ring faces left open as loops") {
   // Three stubs from a node, along x, y and a diagonal, their far caps open: one loop each, on
   // its ring's plane, the strut's octagon there; capping each loop again gives the closed union.
