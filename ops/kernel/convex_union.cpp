@@ -1,13 +1,13 @@
 // convex_union.cpp: the exact union of convex polytopes (see convex_union.h). Each face of each
 // polytope less the open interior of every other is a set of convex polygons, each a support plane
-// and a cycle of edge planes; their vertices are merged and their T-junctions split by exact tests
-// (convex_union_mesh.cpp), then each polygon is triangulated without a degenerate triangle.
+// and a cycle of edge planes (convex_union_clip.cpp); their vertices are merged and their
+// T-junctions split by exact tests (convex_union_mesh.cpp), then each polygon is triangulated
+// without a degenerate triangle. Here: the exact vertices, the planes quantized, the tries.
 #include "convex_union.h"
 
 #include <algorithm>
 #include <cstdint>
 #include <cmath>
-#include <iterator>
 #include <numbers>
 #include <string>
 #include <unordered_map>
@@ -56,160 +56,6 @@ Corner cornerOf(const std::vector<IPlane>& P, int s, int e1, int e2) {
   return c;
 }
 
-namespace {
-
-enum Clip { kEmpty, kWhole, kCut, kFlat };
-
-void fillCorners(const std::vector<IPlane>& P, Poly& p) {
-  const size_t n = p.E.size();
-  p.C.resize(n);
-  for (size_t k = 0; k < n; k++) p.C[k] = cornerOf(P, p.S, p.E[(k + n - 1) % n], p.E[k]);
-}
-
-// The signs of p's corners against plane q (sg[k] for corner k); bit 1: one is negative, bit 2:
-// one is positive.
-int signs(const std::vector<IPlane>& P, const Poly& p, int q, int* sg) {
-  int m = 0;
-  for (size_t k = 0; k < p.E.size(); k++) {
-    sg[k] = orient(P, p.C[k], q);
-    m |= sg[k] < 0 ? 1 : sg[k] > 0 ? 2 : 0;
-  }
-  return m;
-}
-
-// The part of p where plane q <= 0 (flip: where q >= 0, cut by q ^ 1), p's corners having the
-// signs sg against q and some on each side.
-void cut(const std::vector<IPlane>& P, const Poly& p, int q, const int* sg, bool flip, Poly& out) {
-  const size_t n = p.E.size();
-  const int f = flip ? -1 : 1;
-  if (flip) q ^= 1;
-  out.S = p.S;
-  out.piece = p.piece;
-  out.E.clear();
-  out.C.clear();
-  // Corner k is kept where inside; the edges into and out of the outside run get new corners
-  // on q (the same exact vertex whichever order its planes come in).
-  for (size_t k = 0; k < n; k++) {
-    const int s0 = f * sg[k], s1 = f * sg[(k + 1) % n];
-    if (s0 < 0 || s1 < 0) {
-      out.E.push_back(p.E[k]);
-      out.C.push_back(s0 < 0 ? p.C[k] : cornerOf(P, p.S, q, p.E[k]));
-      if (s1 >= 0) {
-        out.E.push_back(q);
-        out.C.push_back(cornerOf(P, p.S, p.E[k], q));
-      }
-    }
-  }
-}
-
-// A buffer of signs for n corners.
-int* signBuffer(size_t n) {
-  thread_local std::vector<int> sgv;
-  if (sgv.size() < n) sgv.resize(n);
-  return sgv.data();
-}
-
-// The part of p where plane q <= 0: kWhole (p itself), kEmpty (no area), kCut (in out), or kFlat
-// (p lies on q).
-Clip clip(const std::vector<IPlane>& P, const Poly& p, int q, Poly& out) {
-  int* sg = signBuffer(p.E.size());
-  const int m = signs(P, p, q, sg);
-  if (!m) return kFlat;
-  if (!(m & 2)) return kWhole;
-  if (!(m & 1)) return kEmpty;
-  cut(P, p, q, sg, false, out);
-  return kCut;
-}
-
-// f less the closed polytope Q (its planes; f's plane is none of them): the parts of f outside
-// Q, appended to out. f itself when they do not meet with positive area: when f lies beyond
-// one of Q's planes (tested first, cheaply), or what is left of f once clipped to Q's planes in
-// turn has no area; else the parts cut off on the way.
-// A ball about a polygon's corners, in units: centre c and a radius that holds the exact corners
-// (the double ones' farthest, grown by 1e-12 of it and of the coordinates: far over their 3 ulps).
-struct Ball {
-  double x, y, z, r;
-};
-
-Ball ballOf(const Poly& p) {
-  Ball b{0, 0, 0, 0};
-  const double n = double(p.C.size());
-  for (const Corner& c : p.C) b.x += c.x, b.y += c.y, b.z += c.z;
-  b.x /= n, b.y /= n, b.z /= n;
-  double r2 = 0, m = 0;
-  for (const Corner& c : p.C) {
-    const double dx = c.x - b.x, dy = c.y - b.y, dz = c.z - b.z;
-    r2 = std::max(r2, dx * dx + dy * dy + dz * dz);
-    m = std::max({m, std::fabs(c.x), std::fabs(c.y), std::fabs(c.z)});
-  }
-  b.r = std::sqrt(r2) * (1 + 1e-12) + 1e-12 * m;
-  return b;
-}
-
-// The signs of a polygon in ball b against plane q as signs() would give them where the ball
-// settles it: 2 (every corner strictly beyond q), 1 (strictly behind), else 0 (not settled). The
-// centre's value within 2^-48 of its terms' magnitudes (4 products, 3 sums), the corners within
-// |n| r of it (|n| exact but for its square root's rounding, grown by 2^-40).
-int ballSide(const std::vector<IPlane>& P, const Ball& b, int q) {
-  const IPlane& p = P[size_t(q)];
-  const double a = double(p.a), bb = double(p.b), c = double(p.c), d = double(p.d);
-  const double ax = a * b.x, by = bb * b.y, cz = c * b.z;
-  const double t = ax + by + cz - d;
-  const double e = (std::fabs(ax) + std::fabs(by) + std::fabs(cz) + std::fabs(d)) * 0x1p-48 +
-                   std::sqrt(a * a + bb * bb + c * c) * (1 + 0x1p-40) * b.r;
-  return t > e ? 2 : t < -e ? 1 : 0;
-}
-
-void subtract(const std::vector<IPlane>& P, Poly&& f, const std::vector<int>& Q, std::vector<Poly>& out) {
-  int* sg = signBuffer(f.E.size());
-  Ball b = ballOf(f);
-  thread_local std::vector<int8_t> fm;  // per plane of Q: f's signs mask (1: wholly inside it)
-  fm.resize(Q.size());
-  for (size_t k = 0; k < Q.size(); k++) {
-    const int side = ballSide(P, b, Q[k]);
-    fm[k] = int8_t(side == 1 ? 1 : side == 2 ? 2 : signs(P, f, Q[k], sg));
-    if (fm[k] == 2) {
-      out.push_back(std::move(f));
-      return;
-    }
-  }
-  thread_local std::vector<Poly> parts;
-  thread_local Poly r, t;
-  size_t np = 0;
-  r = f;
-  bool cutYet = false;  // r is f until the first cut: its masks are fm
-  for (size_t k = 0; k < Q.size(); k++) {
-    const int q = Q[k];
-    sg = signBuffer(r.E.size());
-    int m;
-    if (!cutYet) {
-      if (fm[k] != 3) continue;  // f on q, or wholly inside it
-      m = signs(P, r, q, sg);
-    } else {
-      const int side = ballSide(P, b, q);
-      if (side == 1) continue;  // r wholly inside q
-      if (side == 2) {
-        out.push_back(std::move(f));
-        return;
-      }
-      m = signs(P, r, q, sg);
-    }
-    if (m == 2) {  // nothing of f left inside Q
-      out.push_back(std::move(f));
-      return;
-    }
-    if (m != 3) continue;  // r on q, or wholly inside it
-    if (parts.size() <= np) parts.resize(np + 1);
-    cut(P, r, q, sg, true, parts[np++]);
-    cut(P, r, q, sg, false, t);
-    std::swap(r, t);
-    b = ballOf(r);
-    cutYet = true;
-  }
-  for (size_t k = 0; k < np; k++) out.push_back(parts[k]);
-}
-
-}  // namespace
 }  // namespace cu
 
 UnionPolytope frustumPolytope(V3 a, V3 b, double ra, double rb, int sides) {
@@ -359,62 +205,6 @@ void quantize(const std::vector<UnionPolytope>& pieces, const Frame& fr, Quantiz
     qbox.push_back(u.box);
   }
   st.planes = canon.size();
-}
-
-bool unionOf(const Quantized& qz, const Frame& fr, Mesh& out, ConvexUnionStats& st, Loops& loops) {
-  const std::vector<IPlane>& P = qz.P;
-  const std::vector<std::vector<int>>& Q = qz.Q;
-  const std::vector<Box>& qbox = qz.qbox;
-  const double half = fr.unit * kHalf;
-  // Each piece's faces.
-  std::vector<std::vector<Poly>> faces(Q.size());
-  for (size_t i = 0; i < Q.size(); i++)
-    for (int s : Q[i]) {
-      Poly f = boxQuad(P, s), t;
-      f.piece = int(i);
-      fillCorners(P, f);
-      bool empty = false;
-      for (int q : Q[i]) {
-        if (q == s) continue;
-        const Clip c = clip(P, f, q, t);
-        if (c == kEmpty || c == kFlat) {
-          empty = true;
-          break;
-        }
-        if (c == kCut) std::swap(f, t);
-      }
-      if (!empty) faces[i].push_back(std::move(f));
-    }
-  // Each face less the other pieces.
-  const double margin = 1e-9 * half;
-  std::vector<Poly> polys, cur, next;
-  std::vector<int> Qj;
-  for (size_t i = 0; i < Q.size(); i++) {
-    if (!faces[i].empty()) st.pieces++;
-    for (Poly& f : faces[i]) {
-      const int S = f.S;
-      cur.clear();
-      cur.push_back(std::move(f));  // faces[i] stays as long (faces[j].empty() below)
-      for (size_t j = 0; j < Q.size() && !cur.empty(); j++) {
-        if (j == i || faces[j].empty() || !boxesMeet(qbox[i], qbox[j], margin)) continue;
-        const bool same = std::binary_search(Q[j].begin(), Q[j].end(), S);
-        const bool opposite = std::binary_search(Q[j].begin(), Q[j].end(), S ^ 1);
-        if (same && j > i) continue;  // the lower piece keeps a shared face
-        Qj.clear();
-        for (int q : Q[j])
-          if (q != S && q != (S ^ 1)) Qj.push_back(q);
-        (void)opposite;  // same or opposite: less j's face on the plane; else less j's interior
-        next.clear();
-        for (Poly& g : cur) subtract(P, std::move(g), Qj, next);
-        std::swap(cur, next);
-      }
-      const int open = int(std::find(qz.openRefs.begin(), qz.openRefs.end(), S) - qz.openRefs.begin());
-      for (Poly& g : cur) g.open = open < int(qz.openRefs.size()) ? open : -1;
-      polys.insert(polys.end(), std::make_move_iterator(cur.begin()), std::make_move_iterator(cur.end()));
-    }
-  }
-  st.polygons = polys.size();
-  return meshPolygons(P, fr, polys, out, st, qz.openRefs.size(), loops);
 }
 
 Box piecesBox(const std::vector<UnionPolytope>& pieces) {

@@ -22,43 +22,9 @@ using P3 = std::array<int64_t, 3>;
 
 int sgn(i128 v) { return (v > 0) - (v < 0); }
 
-// A signed 256-bit integer (two's complement in two unsigned halves), for orient3d's sums.
-struct W256 {
-  unsigned __int128 hi = 0, lo = 0;
-};
-
-W256 add(W256 a, const W256& b) {
-  const unsigned __int128 lo = a.lo + b.lo;
-  a.hi += b.hi + (lo < a.lo);
-  a.lo = lo;
-  return a;
-}
-
-// a * b for |a| < 2^63, |b| < 2^126.
-W256 mul(int64_t a, i128 b) {
-  const bool neg = (a < 0) != (b < 0);
-  const unsigned __int128 ua = a < 0 ? -(unsigned __int128)a : (unsigned __int128)a;
-  const unsigned __int128 ub = b < 0 ? -(unsigned __int128)b : (unsigned __int128)b;
-  const unsigned __int128 p0 = ua * uint64_t(ub), p1 = ua * uint64_t(ub >> 64);
-  W256 r;
-  r.lo = p0 + (p1 << 64);
-  r.hi = (p1 >> 64) + (r.lo < p0);
-  if (neg) {  // two's complement
-    r.lo = ~r.lo;
-    r.hi = ~r.hi;
-    r = add(r, W256{0, 1});
-  }
-  return r;
-}
-
-int sign(const W256& w) {
-  if (w.hi >> 127) return -1;
-  return (w.hi | w.lo) ? 1 : 0;
-}
-
 // Coordinates within 2^52: differences within 2^53 (exact in doubles), 2x2 minors within
 // 2^107, terms within 2^160. First in doubles where that settles it (Shewchuk's bound: within
-// 7u (1 + 8u) of the permanent, u = 2^-53; the test allows 16u), else in 256 bits.
+// 7u (1 + 8u) of the permanent, u = 2^-53; the test allows 16u), else exactly in 128 bits.
 int orient3(const P3& a, const P3& b, const P3& c, const P3& d) {
   {
     const double b0 = double(b[0] - a[0]), b1 = double(b[1] - a[1]), b2 = double(b[2] - a[2]);
@@ -76,8 +42,15 @@ int orient3(const P3& a, const P3& b, const P3& c, const P3& d) {
   const int64_t b0 = b[0] - a[0], b1 = b[1] - a[1], b2 = b[2] - a[2];
   const i128 c0 = c[0] - a[0], c1 = c[1] - a[1], c2 = c[2] - a[2];
   const i128 d0 = d[0] - a[0], d1 = d[1] - a[1], d2 = d[2] - a[2];
-  const W256 t = add(add(mul(b0, c1 * d2 - c2 * d1), mul(-b1, c0 * d2 - c2 * d0)), mul(b2, c0 * d1 - c1 * d0));
-  return sign(t);
+  const i128 m0 = c1 * d2 - c2 * d1, m1 = c0 * d2 - c2 * d0, m2 = c0 * d1 - c1 * d0;
+  // In 128 bits: the minors (within 2^107) split at 2^54, m = h 2^54 + l with 0 <= l < 2^54,
+  // h within 2^53; the determinant is H 2^54 + L, H and L sums of products within 2^107, and
+  // its sign that of H + floor(L / 2^54), or of L mod 2^54 where that is 0.
+  constexpr i128 kLow = (i128(1) << 54) - 1;
+  const i128 H = i128(b0) * int64_t(m0 >> 54) - i128(b1) * int64_t(m1 >> 54) + i128(b2) * int64_t(m2 >> 54);
+  const i128 L = i128(b0) * int64_t(m0 & kLow) - i128(b1) * int64_t(m1 & kLow) + i128(b2) * int64_t(m2 & kLow);
+  const i128 top = H + (L >> 54);
+  return top != 0 ? sgn(top) : (L & kLow) != 0;
 }
 
 // In doubles where that settles it (Shewchuk's bound: within 3u (1 + 6u) of the sum of the two
@@ -102,8 +75,8 @@ bool inTri2(const P3& p, const P3& a, const P3& b, const P3& c, int i, int j) {
 
 // Segment pq (ps, qs: its ends are corners of the triangle too) against triangle t: true where
 // they meet anywhere but at those shared ends.
-bool segHits(const P3& p, const P3& q, bool ps, bool qs, const P3* t) {
-  const int s1 = orient3(t[0], t[1], t[2], p), s2 = orient3(t[0], t[1], t[2], q);
+// s1, s2: orient3(t[0], t[1], t[2], p) and (.., q).
+bool segHits(const P3& p, const P3& q, bool ps, bool qs, const P3* t, int s1, int s2) {
   if (s1 * s2 > 0) return false;
   if (s1 == 0 && s2 == 0) {  // coplanar: in the plane the triangle leans on least
     const i128 ux = t[1][0] - t[0][0], uy = t[1][1] - t[0][1], uz = t[1][2] - t[0][2];
@@ -133,7 +106,26 @@ bool proper(const P3* t) {
 }
 
 // pa, pb: proper(a), proper(b).
-bool clash(const P3* a, const uint32_t* ia, bool pa, const P3* b, const uint32_t* ib, bool pb) {
+// A triangle t's normal (t1 - t0) x (t2 - t0) in doubles, (m0, -m1, m2), and the magnitudes of
+// its terms (p0, p1, p2): for orient3(t, u)'s filter.
+struct TriN {
+  double m0, m1, m2, p0, p1, p2;
+};
+
+TriN triN(const P3* t) {
+  const double b0 = double(t[1][0] - t[0][0]), b1 = double(t[1][1] - t[0][1]), b2 = double(t[1][2] - t[0][2]);
+  const double c0 = double(t[2][0] - t[0][0]), c1 = double(t[2][1] - t[0][1]), c2 = double(t[2][2] - t[0][2]);
+  return {b1 * c2 - b2 * c1,
+          b0 * c2 - b2 * c0,
+          b0 * c1 - b1 * c0,
+          std::fabs(b1 * c2) + std::fabs(b2 * c1),
+          std::fabs(b0 * c2) + std::fabs(b2 * c0),
+          std::fabs(b0 * c1) + std::fabs(b1 * c0)};
+}
+
+// na, nb: triN(a), triN(b).
+bool clash(const P3* a, const uint32_t* ia, bool pa, const TriN& na, const P3* b, const uint32_t* ib, bool pb,
+           const TriN& nb) {
   bool sa[3], sb[3];
   int shared = 0;
   for (int k = 0; k < 3; k++) {
@@ -145,35 +137,44 @@ bool clash(const P3* a, const uint32_t* ia, bool pa, const P3* b, const uint32_t
   // Two proper triangles whose other corners lie strictly on one side of the other's plane meet
   // in the corners they share alone: the tests below say so too, only more slowly.
   // orient3(t, u[k]) = (u[k] - t0) . ((t1 - t0) x (t2 - t0)): the cross product's terms once per
-  // triangle, then in doubles under the same bound as orient3's, else orient3 itself.
-  auto oneSide = [](const P3* t, const P3* u, const bool* su) {
-    const double b0 = double(t[1][0] - t[0][0]), b1 = double(t[1][1] - t[0][1]), b2 = double(t[1][2] - t[0][2]);
-    const double c0 = double(t[2][0] - t[0][0]), c1 = double(t[2][1] - t[0][1]), c2 = double(t[2][2] - t[0][2]);
-    const double m0 = b1 * c2 - b2 * c1, m1 = b0 * c2 - b2 * c0, m2 = b0 * c1 - b1 * c0;
-    const double p0 = std::fabs(b1 * c2) + std::fabs(b2 * c1), p1 = std::fabs(b0 * c2) + std::fabs(b2 * c0),
-                 p2 = std::fabs(b0 * c1) + std::fabs(b1 * c0);
+  // triangle, then in doubles under the same bound as orient3's, else orient3 itself; each
+  // corner's side of the other triangle found once (0 for the corners they share), for segHits too.
+  auto sides = [](const P3* t, const TriN& n, const P3* u, const bool* su, int* o) {
+    const double m0 = n.m0, m1 = n.m1, m2 = n.m2, p0 = n.p0, p1 = n.p1, p2 = n.p2;
     int seen = 0;
+    bool one = true;  // the corners not shared strictly on one side
     for (int k = 0; k < 3; k++) {
-      if (su[k]) continue;
+      if (su[k]) {
+        o[k] = 0;
+        continue;
+      }
       const double d0 = double(u[k][0] - t[0][0]), d1 = double(u[k][1] - t[0][1]), d2 = double(u[k][2] - t[0][2]);
       const double det = d0 * m0 - d1 * m1 + d2 * m2;
       const double bound = (std::fabs(d0) * p0 + std::fabs(d1) * p1 + std::fabs(d2) * p2) * 0x1p-49;
-      const int o = det > bound ? 1 : det < -bound ? -1 : orient3(t[0], t[1], t[2], u[k]);
-      if (o == 0 || (seen && o != seen)) return false;
-      seen = o;
+      o[k] = det > bound ? 1 : det < -bound ? -1 : orient3(t[0], t[1], t[2], u[k]);
+      if (o[k] == 0 || (seen && o[k] != seen)) one = false;
+      seen = o[k];
     }
-    return true;
+    return one;
   };
-  if (pa && pb && (oneSide(a, b, sb) || oneSide(b, a, sa))) return false;
+  int ob[3], oa[3];  // b's corners against a's plane, a's against b's
+  const bool sepB = sides(a, na, b, sb, ob);
+  if (pa && pb && sepB) return false;
+  const bool sepA = sides(b, nb, a, sa, oa);
+  if (pa && pb && sepA) return false;
   for (int k = 0; k < 3; k++) {
     const int l = (k + 1) % 3;
-    if (!(sa[k] && sa[l]) && segHits(a[k], a[l], sa[k], sa[l], b)) return true;
-    if (!(sb[k] && sb[l]) && segHits(b[k], b[l], sb[k], sb[l], a)) return true;
+    if (!(sa[k] && sa[l]) && segHits(a[k], a[l], sa[k], sa[l], b, oa[k], oa[l])) return true;
+    if (!(sb[k] && sb[l]) && segHits(b[k], b[l], sb[k], sb[l], a, ob[k], ob[l])) return true;
   }
   return false;
 }
 
 }  // namespace
+
+int gridOrient3(const GridPoint& a, const GridPoint& b, const GridPoint& c, const GridPoint& d) {
+  return orient3(a, b, c, d);
+}
 
 size_t roundingClashes(const Mesh& m, size_t f0, double grid) {
   const size_t nf = m.F.size() - f0;
@@ -189,16 +190,28 @@ size_t roundingClashes(const Mesh& m, size_t f0, double grid) {
   std::vector<std::array<P3, 3>> P(nf);
   std::vector<Box> box(nf);
   std::vector<size_t> sus;
+  // Each vertex on the grid once (v / grid is an integer where v is on the grid: exact, as
+  // llround gives it; else llround itself).
+  auto onGrid = [&](double x) {
+    const double q = x / grid, r = (q + 0x1.8p52) - 0x1.8p52;
+    return r == q && std::fabs(q) < 0x1p52 ? int64_t(r) : int64_t(std::llround(q));
+  };
+  std::vector<P3> G(m.V.size());
+  std::vector<char> gridded(m.V.size(), 0);
+  for (size_t f = f0; f < m.F.size(); f++)
+    for (uint32_t c : m.F[f])
+      if (!gridded[c]) G[c] = {onGrid(m.V[c].x), onGrid(m.V[c].y), onGrid(m.V[c].z)}, gridded[c] = 1;
   for (size_t f = 0; f < nf; f++) {
     const auto& t = m.F[f0 + f];
+    Box& bx = box[f];
     for (int k = 0; k < 3; k++) {
       const V3& v = m.V[t[size_t(k)]];
-      P[f][size_t(k)] = {std::llround(v.x / grid), std::llround(v.y / grid), std::llround(v.z / grid)};
-      box[f].add(v);
+      P[f][size_t(k)] = G[t[size_t(k)]];
+      for (int d = 0; d < 3; d++) bx.min[d] = std::min(bx.min[d], v[d]), bx.max[d] = std::max(bx.max[d], v[d]);
     }
     const V3 &a = m.V[t[0]], &b = m.V[t[1]], &c = m.V[t[2]];
-    const double l = std::max({norm(b - a), norm(c - b), norm(a - c)}),
-                 s = std::min({norm(b - a), norm(c - b), norm(a - c)});
+    const double ab = norm(b - a), bc = norm(c - b), ca = norm(a - c);
+    const double l = std::max({ab, bc, ca}), s = std::min({ab, bc, ca});
     if (s < thin || norm(cross(b - a, c - a)) < thin * l) sus.push_back(f);
   }
   const double pad = 4 * grid;
@@ -236,9 +249,10 @@ size_t roundingClashes(const Mesh& m, size_t f0, double grid) {
     }
   }
   std::vector<uint32_t> seen(nf, 0xFFFFFFFFu);
-  std::vector<int8_t> prop(nf, -1);  // proper(P[f]), once needed
+  std::vector<int8_t> prop(nf, -1);  // proper(P[f]) and triN(P[f]), once needed
+  std::vector<TriN> tn(nf);
   auto isProper = [&](size_t f) {
-    if (prop[f] < 0) prop[f] = proper(P[f].data());
+    if (prop[f] < 0) prop[f] = proper(P[f].data()), tn[f] = triN(P[f].data());
     return prop[f] != 0;
   };
   for (size_t f : sus) {
@@ -255,8 +269,8 @@ size_t roundingClashes(const Mesh& m, size_t f0, double grid) {
             bool apart = false;
             for (int k = 0; k < 3; k++)
               apart |= box[f].min[k] > box[g].max[k] + pad || box[g].min[k] > box[f].max[k] + pad;
-            if (apart ||
-                !clash(P[f].data(), m.F[f0 + f].data(), isProper(f), P[g].data(), m.F[f0 + g].data(), isProper(g)))
+            if (apart || !clash(P[f].data(), m.F[f0 + f].data(), isProper(f), tn[f], P[g].data(), m.F[f0 + g].data(),
+                                isProper(g), tn[g]))
               continue;
             hits.push_back({std::min(f, g), std::max(f, g)});
           }
