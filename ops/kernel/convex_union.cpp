@@ -213,12 +213,19 @@ void subtract(const std::vector<IPlane>& P, Poly&& f, const std::vector<int>& Q,
 }  // namespace cu
 
 UnionPolytope frustumPolytope(V3 a, V3 b, double ra, double rb, int sides) {
+  const V3 d = b - a;
+  const double L = norm(d);
+  if (!(L > 0) || sides < 3) return {};
+  V3 e1, e2;
+  perpendicularFrame(d / L, e1, e2);
+  return frustumPolytope(a, b, ra, rb, sides, e1, e2);
+}
+
+UnionPolytope frustumPolytope(V3 a, V3 b, double ra, double rb, int sides, V3 e1, V3 e2) {
   UnionPolytope u;
   const V3 d = b - a;
   const double L = norm(d);
   if (!(L > 0) || sides < 3) return u;
-  V3 e1, e2;
-  perpendicularFrame(d / L, e1, e2);
   const size_t ns = size_t(sides);
   std::vector<V3> dir(ns), ca(ns), cb(ns);
   for (int k = 0; k < sides; k++) {

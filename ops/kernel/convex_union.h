@@ -59,6 +59,10 @@ struct ConvexUnionStats {
 // moved out by t, a side at slope L / |rb - ra| grows the ring by t |rb - ra| / L, kept under
 // 1e-6 of its radius). Empty (no planes) when a == b.
 UnionPolytope frustumPolytope(V3 a, V3 b, double ra, double rb, int sides);
+// The same with the polygons' frame given (e1, e2: unit, perpendicular to each other and to b - a;
+// corner k at a + (e1 cos + e2 sin)(2 pi k / sides) ra): pieces of one strut that must share
+// their corners (a strut cut into parts) take its frame, not one found again from each part.
+UnionPolytope frustumPolytope(V3 a, V3 b, double ra, double rb, int sides, V3 e1, V3 e2);
 
 // The union of the polytopes. Planes whose unit normals agree within 1e-7 and whose points lie
 // within 1e-7 of the polytopes' extent of each other are taken as one plane (or one plane and its
