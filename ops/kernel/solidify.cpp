@@ -96,6 +96,8 @@ void Solidifier::run(const Lines& segs) {
       }
   }
 
+  if (opt.joints == SolidifyJoints::exact) return runExact(segs);
+
   // --- clusters: start with one per node, join dangling ends that touch other struts, then
   // the offsets of every cluster; merge across too-short struts below.
   parent.resize(NN);

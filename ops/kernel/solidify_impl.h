@@ -9,6 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "convex_union.h"
 #include "hull3.h"
 #include "joint_union.h"
 #include "lattice_graph.h"
@@ -275,6 +276,20 @@ struct Solidifier {
   bool memoRings(uint32_t v, uint32_t& entry);
   void emitCap(uint32_t end);
   uint32_t emitRing(uint32_t end);
+
+  // --- exact joints (solidify_joints.cpp, SolidifyJoints::exact)
+  std::vector<double> ringX;         // per strut end: its ring's distance from its node
+  std::vector<uint32_t> ringPool;    // the rings' loops, vertex indices into out
+  std::vector<uint32_t> ringAt;      // per strut end: its loop's start in ringPool
+  std::vector<uint32_t> ringLen;     // per strut end: its loop's length
+  std::vector<uint16_t> ringCorner;  // per strut end, n each: where corner k is in its loop
+  std::vector<uint32_t> chA, chB;    // scratch: one side's chains
+  std::unordered_multimap<uint32_t, std::pair<double, double>> dupOf;  // kept strut -> dropped radii
+  void runExact(const Lines& segs);
+  void findDuplicates(const Lines& segs, std::vector<uint8_t>& dirty);
+  void strutPairs(std::vector<std::pair<uint32_t, uint32_t>>& pairs);
+  void pairNeeds(uint32_t i, uint32_t j, std::vector<uint8_t>& dirty);
+  bool emitExact(uint32_t root, const std::vector<uint32_t>& members, size_t mb, size_t me, ConvexUnionCache& cache);
 
   // --- clusters joined by the union of their pieces (solidify_union.cpp)
   struct UPiece {  // a piece's capsule (segment a-b, radius R) and the circles it is the hull of

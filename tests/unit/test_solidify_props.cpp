@@ -10,7 +10,8 @@
 //     graph against issue 17; GMLRUN_PROP_N graphs (default 10000) from GMLRUN_PROP_SEED (0);
 //     GMLRUN_PROP_FAMILY=star (tree, pair, chain, offnode) checks that family's graphs only.
 //     GMLRUN_PROP_HULLS=0 solidifies every cluster as a union (SolidifyOptions::hullClusters off);
-//     GMLRUN_PROP_EXACT=1 the whole graph as the exact union of its frustums (exactUnion).
+//     GMLRUN_PROP_EXACT=1 the whole graph as the exact union of its frustums (exactUnion);
+//     GMLRUN_PROP_JOINTS=hull (exact) the joints SolidifyOptions::joints names.
 // A failing graph is named by its seed; GMLRUN_PROP_SEED=S GMLRUN_PROP_N=1 reruns just it.
 #include <doctest/doctest.h>
 
@@ -162,6 +163,8 @@ SweepResult sweep(uint64_t seed0, size_t n, bool clean) {
   gk::SolidifyOptions opt;
   opt.hullClusters = envLong("GMLRUN_PROP_HULLS", 1) != 0;  // 0: every cluster a union
   opt.exactUnion = envLong("GMLRUN_PROP_EXACT", 0) != 0;    // 1: the exact union of the frustums
+  if (const char* j = std::getenv("GMLRUN_PROP_JOINTS"))    // exact or hull: SolidifyOptions::joints
+    opt.joints = std::string(j) == "hull" ? gk::SolidifyJoints::hull : gk::SolidifyJoints::exact;
   for (size_t k = 0; k < n; k++) {
     const uint64_t seed = seed0 + k;
     std::string kind;
