@@ -1,5 +1,6 @@
 // solidify.cpp (bench_solidify): solidify throughput in struts per second on one core, for octet
-// frames of about 100k struts (plain, and carved around a sphere and split), against 1 M/s.
+// frames of about 100k struts (plain, and carved around a sphere and split), against 1 M/s;
+// each with the exact joints and the node hulls (SolidifyOptions::joints) in the same run.
 //
 // To compare two builds, run them in turn: bench/run --solidify-only --solidify-baseline
 // OTHER/build/bench_solidify (medians of both and the ratio of the pairs).
@@ -64,6 +65,8 @@ Lines octetLines(V3 lo, int cells, double a) {
   return clip(rays, lo, lo + V3{L, L, L});
 }
 
+double lastRate = 0;  // M struts/s of the last measure
+
 // Returns solidify's median time (s) per node.
 double measure(const char* name, const Lines& ls, const SolidifyOptions& o, int runs) {
   SolidifyStats st;
@@ -75,7 +78,9 @@ double measure(const char* name, const Lines& ls, const SolidifyOptions& o, int 
   const MeshStats ms = analyze(m);
   std::printf("%-22s segments %7zu  struts %7zu  nodes %6zu  ends %6zu  merged %4zu  fallback %zu  pieces %zu\n", name,
               ls.size(), st.struts, st.nodes, st.ends, st.mergedNodes, st.fallbackNodes, st.pieces);
-  std::printf("%-22s hulls computed %zu, reused %zu\n", "", st.hulls, st.hullsReused);
+  std::printf("%-22s hulls computed %zu, reused %zu; exact unions %zu, from the cache %zu (%.1f%%)\n", "", st.hulls,
+              st.hullsReused, st.jointUnions, st.jointCacheHits,
+              100.0 * double(st.jointCacheHits) / double(std::max<size_t>(st.jointUnions, 1)));
   std::printf("%-22s triangles %8zu  closed %s  manifold %s  oriented %s  shells %zu  volume %.1f mm3\n", "",
               ms.triangles, ms.closed() ? "yes" : "NO", ms.manifold() ? "yes" : "NO", ms.oriented ? "yes" : "NO",
               ms.components, ms.volume);
@@ -83,6 +88,7 @@ double measure(const char* name, const Lines& ls, const SolidifyOptions& o, int 
               "", tg * 1e3, ts * 1e3, double(st.struts) / ts / 1e6, 100 * double(st.struts) / ts / 1e6);
   std::printf("%-22s solidify's thread CPU time %7.1f ms   %6.2f M struts/s (wall time less the waits for a core)\n",
               "", tc * 1e3, double(st.struts) / tc / 1e6);
+  lastRate = double(st.struts) / ts / 1e6;
   return ts / double(std::max<size_t>(st.nodes + st.ends, 1));
 }
 
@@ -166,8 +172,21 @@ int main(int argc, char** argv) {
   std::printf("bench_solidify: octet, %d cells of %.0f mm per axis, radius %.2f, %d sides, one core, median of %d\n",
               cells, a, radius, sides, runs);
   const Lines plain = octetLines(lo, cells, a);
+  // Each row with both joints (SolidifyOptions::joints), exact beside hull, and their ratio.
   SolidifyOptions o{.radius = radius, .sides = sides};
-  const double perNode = measure("plain lattice", plain, o, runs);
+  auto both = [&](const char* name, const Lines& ls, SolidifyOptions op) {
+    char nm[64];
+    op.joints = SolidifyJoints::hull;
+    std::snprintf(nm, sizeof nm, "%s (hull)", name);
+    const double perNode = measure(nm, ls, op, runs);
+    const double hull = lastRate;
+    op.joints = SolidifyJoints::exact;
+    std::snprintf(nm, sizeof nm, "%s (exact)", name);
+    measure(nm, ls, op, runs);
+    std::printf("%-22s exact / hull: %.2f / %.2f M struts/s = %.3f\n", name, lastRate, hull, lastRate / hull);
+    return perNode;
+  };
+  const double perNode = both("plain lattice", plain, o);
   if (exactJoints) measureExactJoints(plain, radius, sides, exactJoints, runs, perNode);
 
   // The frame pipeline around a sphere of 0.35 L: carve, erode, split at z = 0.1 L.
@@ -178,7 +197,7 @@ int main(int argc, char** argv) {
   auto [below, above] = split(carved, pl);
   SolidifyOptions of = o;
   of.flushPlane = &pl;
-  measure("carved, split: base", below, of, runs);
-  measure("carved, split: summit", above, of, runs);
+  both("carved, split: base", below, of);
+  both("carved, split: summit", above, of);
   return 0;
 }

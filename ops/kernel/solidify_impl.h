@@ -284,6 +284,7 @@ struct Solidifier {
   std::vector<uint32_t> ringLen;     // per strut end: its loop's length
   std::vector<uint16_t> ringCorner;  // per strut end, n each: where corner k is in its loop
   std::vector<uint32_t> chA, chB;    // scratch: one side's chains
+  std::vector<uint8_t> endJoined;    // per node: a dangling end joined to a cluster it touches
   std::unordered_multimap<uint32_t, std::pair<double, double>> dupOf;  // kept strut -> dropped radii
   void runExact(const Lines& segs);
   void findDuplicates(const Lines& segs, std::vector<uint8_t>& dirty);

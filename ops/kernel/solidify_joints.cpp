@@ -233,10 +233,9 @@ void Solidifier::pairNeeds(uint32_t i, uint32_t j, std::vector<uint8_t>& dirty) 
   xi = std::max(xi, (ei ? si.L - a0 : a1) + mi);
   xj = std::max(xj, (ej ? sj.L - b0 : b1) + mj);
   const uint32_t A = ei ? gi.b : gi.a, B = ej ? gj.b : gj.a;
-  if (find(A) != find(B)) {
-    if (g.valence(A) == 1) ++st.joinedEnds;
-    join(A, B, dirty);
-  }
+  for (uint32_t v : {A, B})
+    if (g.valence(v) == 1) endJoined[v] = 1;
+  join(A, B, dirty);
 }
 
 }  // namespace gk::solidify_detail

@@ -9,6 +9,37 @@
 
 namespace gk::solidify_detail {
 
+namespace {
+
+// Closed shells of m holding no loop vertex and enclosing negative volume: cavities of the
+// union (the union is cut open at its rings, so it leaves them; filled here: dropped).
+void dropCavities(Mesh& m, const std::vector<std::vector<uint32_t>>& loops) {
+  std::vector<uint32_t> comp(m.V.size());
+  std::iota(comp.begin(), comp.end(), 0u);
+  auto find = [&](uint32_t x) {
+    while (comp[x] != x) x = comp[x] = comp[comp[x]];
+    return x;
+  };
+  for (const auto& f : m.F)
+    for (int k = 1; k < 3; ++k) {
+      const uint32_t a = find(f[0]), b = find(f[k]);
+      if (a != b) comp[std::max(a, b)] = std::min(a, b);
+    }
+  std::vector<double> vol(m.V.size(), 0);
+  size_t roots = 0;
+  for (uint32_t v = 0; v < m.V.size(); ++v) roots += find(v) == v;
+  if (roots <= 1) return;
+  for (const auto& f : m.F) vol[find(f[0])] += dot(m.V[f[0]], cross(m.V[f[1]], m.V[f[2]]));
+  for (const auto& l : loops)
+    for (uint32_t v : l) vol[find(v)] = 1;  // open: kept
+  size_t w = 0;
+  for (const auto& f : m.F)
+    if (!(vol[find(f[0])] < 0)) m.F[w++] = f;
+  m.F.resize(w);
+}
+
+}  // namespace
+
 // The exact union of cluster root's pieces (each strut inside it whole, each strut leaving it
 // from its node to its ring, the ring's face left open; clipped by the flush plane where cut),
 // appended to out; ringAt/ringLen/ringCorner get each ring's loop (from corner 0 of the strut's
@@ -18,6 +49,7 @@ bool Solidifier::emitExact(uint32_t root, const std::vector<uint32_t>& members, 
                            ConvexUnionCache& cache) {
   std::vector<UnionPolytope> pieces;
   std::vector<uint32_t> openEnd;
+  bool anyFlat = false;
   for (size_t q = mb; q < me; ++q) {
     const uint32_t v = members[q];
     for (uint32_t x = g.adjStart[v]; x < g.adjStart[v + 1]; ++x) {
@@ -58,6 +90,7 @@ bool Solidifier::emitExact(uint32_t root, const std::vector<uint32_t>& members, 
         continue;
       }
       if (flat && hasPlane && sigma != 0) {
+        anyFlat = true;
         const V3 o = g.nodes[v];
         U.planes.push_back({pn * -sigma, o - pn * h(o), 0, {}, false});
       }
@@ -71,6 +104,22 @@ bool Solidifier::emitExact(uint32_t root, const std::vector<uint32_t>& members, 
   st.work += 2000.0 * double(pieces.size());
   poll();
   bool ok = convexUnionAt(g.nodes[root], pieces, m, &cs, &cache, &loops);
+  dropCavities(m, loops);
+  if (anyFlat) {
+    bool junction = false;
+    for (size_t q = mb; q < me; ++q) junction = junction || g.valence(members[q]) >= 2;
+    st.flushNodes += junction;
+  }
+  if (anyFlat) {  // vertices on the flush plane exactly on it (the union rounds them ~1e-8 off)
+    double rmin = kHuge;
+    for (uint32_t end : openEnd)
+      if (end != kNone) rmin = std::min(rmin, sg[end >> 1].R);
+    if (rmin == kHuge) rmin = sg[g.adj[g.adjStart[root]] >> 1].R;
+    // The union's rounding (~1e-9 of its extent); vertices farther off are not on the plane.
+    const double snapTol = 1e-9 * (norm(g.nodes[root]) + 16 * rmin);
+    for (V3& p : m.V)
+      if (std::fabs(h(p)) < snapTol) p = p - pn * h(p);
+  }
   st.jointUnions++;
   st.jointCacheHits += cache.hits - hits;
   st.unionTriangles += m.F.size();
@@ -83,7 +132,7 @@ bool Solidifier::emitExact(uint32_t root, const std::vector<uint32_t>& members, 
     if (end == kNone) continue;
     const StrutGeo& s = sg[end >> 1];
     const double xa = (end & 1) ? s.L - ringX[end] : ringX[end];
-    const double tol = 1e-6 * s.R + 1e-9 * (std::fabs(s.a.x) + std::fabs(s.a.y) + std::fabs(s.a.z) + s.L);
+    const double tol = 1e-3 * s.R;  // corners are over 0.09 R apart; the union moves them by ~1e-8 of its extent
     bool found = false;
     for (size_t l = 0; l < loops.size() && !found; ++l) {
       const auto& lp = loops[l];
@@ -167,19 +216,32 @@ void Solidifier::findDuplicates(const Lines& segs, std::vector<uint8_t>& dirty) 
     double t = 0;
     uint32_t prevNode = kNone;
     const Seg& in = segs[seg];
+    // A gap [ta, tb] of segment seg: the nodes on it there, in order, each two a dropped strut.
     auto gap = [&](double ta, double tb, uint32_t na, uint32_t nb) {
       if (na == kNone) na = nodeNear(in.a + (in.b - in.a) * ta);
       if (nb == kNone) nb = nodeNear(in.a + (in.b - in.a) * tb);
       if (na == kNone || nb == kNone || na == nb) return;
-      auto it = byPair.find(uint64_t(std::min(na, nb)) << 32 | std::max(na, nb));
-      if (it == byPair.end()) return;
-      const uint32_t k = it->second;
+      const V3 d = in.b - in.a;
+      const double l2 = dot(d, d);
+      std::vector<std::pair<double, uint32_t>> on{{ta, na}, {tb, nb}};
+      for (uint32_t v = 0; v < g.nodes.size(); ++v) {
+        if (v == na || v == nb) continue;
+        const double t = dot(g.nodes[v] - in.a, d) / l2;
+        if (t > ta && t < tb && norm(in.a + d * t - g.nodes[v]) <= 2 * g.tolerance) on.push_back({t, v});
+      }
+      std::sort(on.begin(), on.end());
       const double ra = in.ra > 0 ? in.ra : opt.radius, rb = in.rb > 0 ? in.rb : opt.radius;
-      double r0 = ra + (rb - ra) * ta, r1 = ra + (rb - ra) * tb;
-      if (g.struts[k].a != na) std::swap(r0, r1);
-      dupOf.emplace(k, std::make_pair(r0, r1));
-      sg[k].R = std::max({sg[k].R, r0, r1});
-      join(g.struts[k].a, g.struts[k].b, dirty);
+      for (size_t w = 0; w + 1 < on.size(); ++w) {
+        const uint32_t x = on[w].second, y = on[w + 1].second;
+        auto it = byPair.find(uint64_t(std::min(x, y)) << 32 | std::max(x, y));
+        if (it == byPair.end()) continue;
+        const uint32_t k = it->second;
+        double r0 = ra + (rb - ra) * on[w].first, r1 = ra + (rb - ra) * on[w + 1].first;
+        if (g.struts[k].a != x) std::swap(r0, r1);
+        dupOf.emplace(k, std::make_pair(r0, r1));
+        sg[k].R = std::max({sg[k].R, r0, r1});
+        join(g.struts[k].a, g.struts[k].b, dirty);
+      }
     };
     for (; q < NS && g.struts[bySeg[q]].seg == seg; ++q) {
       const auto& s = g.struts[bySeg[q]];
@@ -211,6 +273,7 @@ void Solidifier::runExact(const Lines& segs) {
       ringX[end] = std::max(ringX[end], std::min(kHuge, clippedNodePoints(end, scratch) + opt.ringMargin * s.R));
     }
   }
+  endJoined.assign(NN, 0);
   std::vector<std::pair<uint32_t, uint32_t>> pairs;
   strutPairs(pairs);
   for (size_t p = 0; p < pairs.size(); ++p) {
@@ -302,6 +365,7 @@ void Solidifier::runExact(const Lines& segs) {
     if (A != B) parent[std::max(A, B)] = std::min(A, B);
   }
   for (uint32_t v = 0; v < NN; ++v) st.pieces += g.valence(v) > 0 && find(v) == v;
+  for (uint32_t v = 0; v < NN; ++v) st.joinedEnds += endJoined[v];
   st.struts = NS;
   st.crossings = g.crossings;
   st.tolerance = g.tolerance;

@@ -18,6 +18,7 @@
 #include "mesh_io.h"
 #include "mesh_ops.h"
 #include "scene.h"
+#include "solid_check.h"
 #include "solidify.h"
 #include "test_meshes.h"
 #include "octet_lines.h"
@@ -110,7 +111,9 @@ inline void checkSolid(const Mesh& m, size_t components, bool bruteForce = true,
   CHECK(s.nonmanifold_vertices == 0);
   CHECK(s.oriented);
   CHECK(s.components == components);
-  CHECK(s.degenerate == 0);
+  // No triangle with collinear corners: exactly (a union's vertices, rounded to doubles, may
+  // leave a corner within rounding of its opposite edge).
+  CHECK(solidcheck::selfIntersections(m).degenerate == 0);
   CHECK(s.volume > 0);
   CHECK(std::fabs(s.volume - signedVolume(m)) <= 1e-9 * std::fabs(s.volume));
   if (bruteForce) CHECK(intersectingPairs(m) == 0);

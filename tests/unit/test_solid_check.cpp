@@ -209,9 +209,14 @@ TEST_CASE("solid checks: solidify's own output, joined and overlapping off its n
   // axes 1.5 apart (radius 1) and no shared node: two shells, and their sleeves cross.
   const gk::Lines joined = {{{0, 0, 0}, {10, 0, 0}, 1, 1}, {{0, 0, 0}, {0, 10, 0}, 1, 1}};
   gk::SolidifyStats st;
-  const Mesh a = gk::solidify(joined, gk::SolidifyOptions{}, &st);
+  const Mesh a = gk::solidify(joined, gk::SolidifyOptions{.joints = gk::SolidifyJoints::hull}, &st);
   CHECK(topology(a).shells == 1);
   CHECK(selfIntersections(a).pairs == 0);
+  // The exact joint (the default) stays within the radius.
+  const Mesh e = gk::solidify(joined, gk::SolidifyOptions{});
+  CHECK(topology(e).shells == 1);
+  CHECK(selfIntersections(e).pairs == 0);
+  CHECK(surfaceReach(e, joined).sampleWorst <= 1 + 1e-6);
   // Its node hull bulges past the radius (the hull spans the two rings), inside its node bound.
   const std::vector<gk::NodeBound> none;
   CHECK(surfaceReach(a, joined).sampleWorst > 1.02);
@@ -221,7 +226,12 @@ TEST_CASE("solid checks: solidify's own output, joined and overlapping off its n
   for (auto& b : shrunk) b.R *= 0.9;
   CHECK(surfaceReach(a, joined, &shrunk, 1e-4).unbounded > 0);
   const gk::Lines overlapping = {{{0, 0, 0}, {10, 0, 0}, 1, 1}, {{5, 1.5, -5}, {5, 1.5, 5}, 1, 1}};
-  const Mesh b = gk::solidify(overlapping, gk::SolidifyOptions{});
+  // The exact joints join them into one union (their contact is inside it).
+  const Mesh be = gk::solidify(overlapping, gk::SolidifyOptions{});
+  CHECK(topology(be).shells == 1);
+  CHECK(selfIntersections(be).pairs == 0);
+  // The node hulls leave them as two overlapping shells, which the check finds.
+  const Mesh b = gk::solidify(overlapping, gk::SolidifyOptions{.joints = gk::SolidifyJoints::hull});
   const Topology tb = topology(b);
   CHECK(tb.closed());
   CHECK(tb.shells == 2);

@@ -37,8 +37,11 @@ TEST_CASE("solidify: a star node of 12 octet struts") {
     CHECK(st.fallbackNodes == 0);
     CHECK(st.mergedNodes == 0);
     const UnionVolumeInfo uv = unionVolume(ls, 1, sides);
-    CHECK(signedVolume(m) > uv.volume);  // the hull fills between the struts
-    CHECK(relDiff(signedVolume(m), uv.volume) < (sides == 3 ? 0.04 : 0.03));
+    CHECK(relDiff(signedVolume(m), uv.volume) < 0.002);  // the exact union
+    // The node hull fills between the struts.
+    const Mesh hm = solidify(ls, {.radius = 1, .sides = sides, .joints = SolidifyJoints::hull});
+    CHECK(signedVolume(hm) > uv.volume);
+    CHECK(relDiff(signedVolume(hm), uv.volume) < (sides == 3 ? 0.04 : 0.03));
   }
 }
 
@@ -186,12 +189,22 @@ TEST_CASE("solidify: ends eroded just short of a node are hulled together") {
     CHECK(st.joinedEnds == ls.size());
     CHECK(st.clashes == 0);
   }
-  // Ends that only pass near a strut far from its nodes are left (and counted).
+  // An end whose capsule meets a strut far from its nodes (its flat end stops 0.25 short of
+  // the strut's side): the exact joints take both into one union about the contact, which
+  // finds them apart (two shells, no overlap); the node hulls leave them (and count the clash).
   const Lines tee = {{{-20, 0, 0}, {20, 0, 0}}, {{0, 1, 0}, {0, 15, 0}}};
   SolidifyStats st;
   const Mesh m = solidify(tee, {.radius = 0.75, .sides = 8}, &st);
+  checkSolid(m, 2, true, &tee, 0.75);
+  CHECK(st.clashes == 0);
+  CHECK(st.jointUnions == 1);
+  const Lines touching = {{{-20, 0, 0}, {20, 0, 0}}, {{0, 0.5, 0}, {0, 15, 0}}};
+  const Mesh mt = solidify(touching, {.radius = 0.75, .sides = 8}, &st);
+  checkSolid(mt, 1, true, &touching, 0.75);
+  CHECK(st.joinedEnds == 2);  // both dangling ends of the union: the tee's and the x strut's nearer
+  const Mesh mh = solidify(tee, {.radius = 0.75, .sides = 8, .joints = SolidifyJoints::hull}, &st);
   CHECK(st.clashes == 1);
-  CHECK(analyze(m).components == 2);
+  CHECK(analyze(mh).components == 2);
 }
 
 TEST_CASE("solidify: a junction on the flush plane with a short stub stays on its side") {

@@ -8,6 +8,7 @@ using namespace soltest;
 using testmesh::kDirs110;
 using testmesh::relDiff;
 
+// The node hulls (SolidifyJoints::hull) bulge past the struts, inside their node bounds.
 TEST_CASE("solidify: node bounds hold every hull that bulges past the struts") {
   SUBCASE("a star node of 12 octet struts") {
     Lines ls;
@@ -16,7 +17,7 @@ TEST_CASE("solidify: node bounds hold every hull that bulges past the struts") {
       ls.push_back({{0, 0, 0}, normalized(d) * -20});
     }
     SolidifyStats st;
-    const Mesh m = solidify(ls, {.radius = 1, .sides = 8}, &st);
+    const Mesh m = solidify(ls, {.radius = 1, .sides = 8, .joints = SolidifyJoints::hull}, &st);
     REQUIRE(st.nodeBounds.size() == 1);
     const NodeBound b = st.nodeBounds[0];
     CHECK(norm(b.c) == 0);  // about the node
@@ -37,7 +38,7 @@ TEST_CASE("solidify: node bounds hold every hull that bulges past the struts") {
     checkNodeBounds(m, ls, 1, none, outside);
     CHECK(outside > 0);
     // Without stats nothing is collected, and the mesh is the same.
-    const Mesh m2 = solidify(ls, {.radius = 1, .sides = 8});
+    const Mesh m2 = solidify(ls, {.radius = 1, .sides = 8, .joints = SolidifyJoints::hull});
     CHECK(m2.V.size() == m.V.size());
   }
   SUBCASE("merged nodes, joined ends and varying radii") {
@@ -53,7 +54,7 @@ TEST_CASE("solidify: node bounds hold every hull that bulges past the struts") {
         {{0, 0, 0}, {20, 0, 0}, 2, 0.5}, {{0, 0, 0}, {0, 20, 0}, 2, 1}, {{0, 0, 0}, {-14, -14, 3}, 0.7, 0}};
     for (const Lines* ls : {&zig, static_cast<const Lines*>(&eroded), &graded}) {
       SolidifyStats st;
-      const Mesh m = solidify(*ls, {.radius = 1, .sides = 8}, &st);
+      const Mesh m = solidify(*ls, {.radius = 1, .sides = 8, .joints = SolidifyJoints::hull}, &st);
       CHECK(st.nodeBounds.size() >= 1);
       size_t outside = 0;
       CHECK(checkNodeBounds(m, *ls, 1, st, outside) > 0);
@@ -67,7 +68,7 @@ TEST_CASE("solidify: node bounds hold every hull that bulges past the struts") {
     const Plane pl = kSphereFramePlane;
     const Lines below = split(sphereFrame(scene, r), pl).first;
     SolidifyStats st;
-    const Mesh m = solidify(below, {.radius = r, .sides = 6, .flushPlane = &pl}, &st);
+    const Mesh m = solidify(below, {.radius = r, .sides = 6, .flushPlane = &pl, .joints = SolidifyJoints::hull}, &st);
     CHECK(st.nodeBounds.size() >= st.nodes);
     size_t outside = 0;
     CHECK(checkNodeBounds(m, below, r, st, outside) > 0);
@@ -77,9 +78,42 @@ TEST_CASE("solidify: node bounds hold every hull that bulges past the struts") {
     Lines star;
     for (int i = 0; i < 20; ++i) star.push_back({{0, 0, 0}, normalized(V3{gn(rng), gn(rng), gn(rng)}) * 8.0});
     SolidifyStats st2;
-    const Mesh m2 = solidify(star, {.radius = 1, .sides = 6}, &st2);
+    const Mesh m2 = solidify(star, {.radius = 1, .sides = 6, .joints = SolidifyJoints::hull}, &st2);
     checkNodeBounds(m2, star, 1, st2, outside);
     CHECK(outside == 0);
+  }
+}
+
+// The exact joints lie inside the struts' frustums: nothing reaches past the struts, and the
+// node bounds hold every union (the same shapes as the hull case above).
+TEST_CASE("solidify: exact joints stay within the struts") {
+  Lines star;
+  for (V3 d : kDirs110) {
+    star.push_back({{0, 0, 0}, normalized(d) * 20});
+    star.push_back({{0, 0, 0}, normalized(d) * -20});
+  }
+  const V3 A{0, 0, 0}, B{0.5, 0, 0};
+  const Lines zig = {{A, B}, {A, {-10, 8, 0}}, {A, {-10, -8, 1}}, {B, {10, 8, 0}}, {B, {10, -8, -1}}};
+  Lines eroded;
+  for (V3 d0 : kDirs110) {
+    const V3 d = normalized(d0);
+    eroded.push_back({d * 0.1, d * 12});
+    eroded.push_back({d * -0.3, d * -12});
+  }
+  const Lines graded = {
+      {{0, 0, 0}, {20, 0, 0}, 2, 0.5}, {{0, 0, 0}, {0, 20, 0}, 2, 1}, {{0, 0, 0}, {-14, -14, 3}, 0.7, 0}};
+  for (const Lines* ls : std::initializer_list<const Lines*>{&star, &zig, &eroded, &graded}) {
+    SolidifyStats st;
+    const Mesh m = solidify(*ls, {.radius = 1, .sides = 8}, &st);
+    checkSolid(m, 1, true, ls, 1);
+    CHECK(st.nodeBounds.size() >= 1);
+    CHECK(st.jointUnions == st.nodeBounds.size());
+    size_t outside = 0;
+    CHECK(checkNodeBounds(m, *ls, 1, st, outside) == 0);
+    CHECK(outside == 0);
+    // Against the hulls of the same struts: less volume (no crotch filled).
+    const Mesh h = solidify(*ls, {.radius = 1, .sides = 8, .joints = SolidifyJoints::hull});
+    CHECK(signedVolume(m) < signedVolume(h));
   }
 }
 
