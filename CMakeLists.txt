@@ -120,6 +120,9 @@ endif()
 # The same sweep in solidify's exact union mode (SolidifyOptions::exactUnion), which passes it.
 add_test(NAME props/solidify_exact COMMAND unit_tests "--test-case=solidify props: sweep" --no-skip)
 set_tests_properties(props/solidify_exact PROPERTIES LABELS props TIMEOUT 1800 ENVIRONMENT "GMLRUN_PROP_EXACT=1")
+# And with the exact joints (SolidifyOptions::joints = exact), which pass it (~200 s Release).
+add_test(NAME props/solidify_joints COMMAND unit_tests "--test-case=solidify props: sweep" --no-skip)
+set_tests_properties(props/solidify_joints PROPERTIES LABELS props TIMEOUT 1800 ENVIRONMENT "GMLRUN_PROP_JOINTS=exact")
 
 # The script-driven tests need Python 3; building gmlrun does not (tests/run_all.sh installs it).
 # Debian's own python3 first: python3-open3d is installed for it, and a version manager's shim

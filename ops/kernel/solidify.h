@@ -16,23 +16,23 @@ enum class SolidifyJoints {
 };
 
 struct SolidifyOptions {
-  double radius = 0;                              // strut radius (mm) wherever a segment's ra/rb is 0 (unset)
-  int sides = 8;                                  // sides of each strut's polygon, 3..64
-  double nodeTolerance = 0;                       // points closer than this are one node; <= 0: 1e-6 x the diagonal
-  const Plane* flushPlane = nullptr;              // ends on this plane (within nodeTolerance) end flat on it
-  double minFlushAngle = 15;                      // degrees: a strut closer than this to the plane is not cut flat
-  double ringMargin = 0.02;                       // gap kept between neighbouring rings at a node, x the radius
-  bool hullClusters = true;                       // nodes joined across short struts are one hull, as before,
-                                                  // while the cluster holds at most 8 junctions; false: always
-                                                  // the union of the cluster's pieces (see solidify)
-  bool exactUnion = false;                        // the whole graph as the exact union of its segments' frustums
-                                                  // (solidify_exact.h; small graphs, ~2 ms for 5 struts): no nodes,
-                                                  // no bounds needed; flushPlane, nodeTolerance, maxWork unused
-  double maxWork = 0;                             // > 0: stop with WorkLimitError once SolidifyStats::work passes
-                                                  // it (polled while working, for --max-steps)
-  SolidifyJoints joints = SolidifyJoints::exact;  // each node (or cluster) the exact union of
-                                                  // its pieces (solidify_joints.cpp); hullClusters
-                                                  // and the hull counters are the hull path's
+  double radius = 0;                             // strut radius (mm) wherever a segment's ra/rb is 0 (unset)
+  int sides = 8;                                 // sides of each strut's polygon, 3..64
+  double nodeTolerance = 0;                      // points closer than this are one node; <= 0: 1e-6 x the diagonal
+  const Plane* flushPlane = nullptr;             // ends on this plane (within nodeTolerance) end flat on it
+  double minFlushAngle = 15;                     // degrees: a strut closer than this to the plane is not cut flat
+  double ringMargin = 0.02;                      // gap kept between neighbouring rings at a node, x the radius
+  bool hullClusters = true;                      // nodes joined across short struts are one hull, as before,
+                                                 // while the cluster holds at most 8 junctions; false: always
+                                                 // the union of the cluster's pieces (see solidify)
+  bool exactUnion = false;                       // the whole graph as the exact union of its segments' frustums
+                                                 // (solidify_exact.h; small graphs, ~2 ms for 5 struts): no nodes,
+                                                 // no bounds needed; flushPlane, nodeTolerance, maxWork unused
+  double maxWork = 0;                            // > 0: stop with WorkLimitError once SolidifyStats::work passes
+                                                 // it (polled while working, for --max-steps)
+  SolidifyJoints joints = SolidifyJoints::hull;  // exact: each node (or cluster) the exact union of
+                                                 // its pieces (solidify_joints.cpp); hullClusters
+                                                 // and the hull counters are the hull path's
 };
 
 // A ball that holds one piece of the solid that is not a sleeve or a cap: a node hull (of one

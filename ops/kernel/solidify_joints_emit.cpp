@@ -68,6 +68,7 @@ bool Solidifier::emitExact(uint32_t root, const std::vector<uint32_t>& members, 
           pieces.push_back(
               frustumPolytope(g.nodes[gs.a], g.nodes[gs.b], it->second.first, it->second.second, n, s.u, s.v));
           openEnd.push_back(kNone);
+          for (uint32_t e = 0; e < 2 && !pieces.back().planes.empty(); ++e) pieces.back().planes[e].beyond = 0;
           if (pieces.back().planes.empty())
             pieces.pop_back(), openEnd.pop_back();
           else if (flat && hasPlane && sigma != 0)
@@ -77,10 +78,10 @@ bool Solidifier::emitExact(uint32_t root, const std::vector<uint32_t>& members, 
         const double x0 = ringX[end];
         if ((end & 1) == 0) {
           U = frustumPolytope(g.nodes[gs.a], s.a + s.d * x0, s.ra, s.radiusAt(x0), n, s.u, s.v);
-          if (!U.planes.empty()) U.planes[1].open = true;
+          if (!U.planes.empty()) U.planes[1].open = true, U.planes[1].beyond = 0;
         } else {
           U = frustumPolytope(s.a + s.d * (s.L - x0), g.nodes[gs.b], s.radiusAt(s.L - x0), s.rb, n, s.u, s.v);
-          if (!U.planes.empty()) U.planes[0].open = true;
+          if (!U.planes.empty()) U.planes[0].open = true, U.planes[0].beyond = 0;
         }
         flat = cut[end];
         openEnd.push_back(end);
@@ -94,8 +95,44 @@ bool Solidifier::emitExact(uint32_t root, const std::vector<uint32_t>& members, 
         const V3 o = g.nodes[v];
         U.planes.push_back({pn * -sigma, o - pn * h(o), 0, {}, false});
       }
+      // A cap at a node passes through it (frustumPolytope's lie 3e-8 past their ends, which
+      // where struts meet leaves strips that thin on the union, collapsed by an STL's floats);
+      // the node is kept inside by a small cube about it (below).
+      for (uint32_t e = 0; e < 2; ++e) {
+        const bool here = find(otherNode(end)) == root || (end & 1) == e;
+        if (here && !U.planes[e].open) U.planes[e].beyond = 0;
+      }
       pieces.push_back(std::move(U));
     }
+  }
+  // Each node's cube, half a side 1e-3 of its thinnest strut end: inside the union where the
+  // struts leave the node on all sides, else it keeps the node strictly inside (the caps
+  // through it would leave it on the boundary): a bump of 1e-3 r on a dangling end's cap.
+  for (size_t q = mb; q < me; ++q) {
+    const uint32_t v = members[q];
+    if (g.valence(v) < 1) continue;
+    double r = kHuge;
+    for (uint32_t x = g.adjStart[v]; x < g.adjStart[v + 1]; ++x) {
+      const StrutGeo& s = sg[g.adj[x] >> 1];
+      r = std::min(r, (g.adj[x] & 1) ? s.rb : s.ra);
+    }
+    const double hc = 1e-3 * r;
+    UnionPolytope C;
+    const V3 o = g.nodes[v];
+    for (int k = 0; k < 3; ++k)
+      for (double sgn : {-1.0, 1.0}) {
+        V3 nrm{0, 0, 0};
+        nrm[k] = sgn;
+        C.planes.push_back({nrm, o + nrm * hc, 0, {}, false});
+      }
+    if (hasPlane && sigma != 0 && std::fabs(h(o)) < 2 * hc) {  // a node on the flush plane: cut there
+      C.planes.push_back({pn * -sigma, o - pn * h(o), 0, {}, false});
+      anyFlat = true;
+    }
+    C.box.add(o - V3{hc, hc, hc});
+    C.box.add(o + V3{hc, hc, hc});
+    pieces.push_back(std::move(C));
+    openEnd.push_back(kNone);
   }
   Mesh m;
   ConvexUnionStats cs;

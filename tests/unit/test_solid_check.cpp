@@ -212,8 +212,8 @@ TEST_CASE("solid checks: solidify's own output, joined and overlapping off its n
   const Mesh a = gk::solidify(joined, gk::SolidifyOptions{.joints = gk::SolidifyJoints::hull}, &st);
   CHECK(topology(a).shells == 1);
   CHECK(selfIntersections(a).pairs == 0);
-  // The exact joint (the default) stays within the radius.
-  const Mesh e = gk::solidify(joined, gk::SolidifyOptions{});
+  // The exact joint stays within the radius.
+  const Mesh e = gk::solidify(joined, gk::SolidifyOptions{.joints = gk::SolidifyJoints::exact});
   CHECK(topology(e).shells == 1);
   CHECK(selfIntersections(e).pairs == 0);
   CHECK(surfaceReach(e, joined).sampleWorst <= 1 + 1e-6);
@@ -227,7 +227,7 @@ TEST_CASE("solid checks: solidify's own output, joined and overlapping off its n
   CHECK(surfaceReach(a, joined, &shrunk, 1e-4).unbounded > 0);
   const gk::Lines overlapping = {{{0, 0, 0}, {10, 0, 0}, 1, 1}, {{5, 1.5, -5}, {5, 1.5, 5}, 1, 1}};
   // The exact joints join them into one union (their contact is inside it).
-  const Mesh be = gk::solidify(overlapping, gk::SolidifyOptions{});
+  const Mesh be = gk::solidify(overlapping, gk::SolidifyOptions{.joints = gk::SolidifyJoints::exact});
   CHECK(topology(be).shells == 1);
   CHECK(selfIntersections(be).pairs == 0);
   // The node hulls leave them as two overlapping shells, which the check finds.

@@ -29,7 +29,7 @@ TEST_CASE("solidify: a star node of 12 octet struts") {
       ls.push_back({{0, 0, 0}, normalized(d) * -L});
     }
     SolidifyStats st;
-    const Mesh m = solidify(ls, {.radius = 1, .sides = sides}, &st);
+    const Mesh m = solidify(ls, {.radius = 1, .sides = sides, .joints = SolidifyJoints::exact}, &st);
     CAPTURE(sides);
     checkSolid(m, 1, sides <= 16, &ls, 1);
     CHECK(st.nodes == 1);
@@ -194,12 +194,12 @@ TEST_CASE("solidify: ends eroded just short of a node are hulled together") {
   // finds them apart (two shells, no overlap); the node hulls leave them (and count the clash).
   const Lines tee = {{{-20, 0, 0}, {20, 0, 0}}, {{0, 1, 0}, {0, 15, 0}}};
   SolidifyStats st;
-  const Mesh m = solidify(tee, {.radius = 0.75, .sides = 8}, &st);
+  const Mesh m = solidify(tee, {.radius = 0.75, .sides = 8, .joints = SolidifyJoints::exact}, &st);
   checkSolid(m, 2, true, &tee, 0.75);
   CHECK(st.clashes == 0);
   CHECK(st.jointUnions == 1);
   const Lines touching = {{{-20, 0, 0}, {20, 0, 0}}, {{0, 0.5, 0}, {0, 15, 0}}};
-  const Mesh mt = solidify(touching, {.radius = 0.75, .sides = 8}, &st);
+  const Mesh mt = solidify(touching, {.radius = 0.75, .sides = 8, .joints = SolidifyJoints::exact}, &st);
   checkSolid(mt, 1, true, &touching, 0.75);
   CHECK(st.joinedEnds == 2);  // both dangling ends of the union: the tee's and the x strut's nearer
   const Mesh mh = solidify(tee, {.radius = 0.75, .sides = 8, .joints = SolidifyJoints::hull}, &st);

@@ -104,7 +104,7 @@ TEST_CASE("solidify: exact joints stay within the struts") {
       {{0, 0, 0}, {20, 0, 0}, 2, 0.5}, {{0, 0, 0}, {0, 20, 0}, 2, 1}, {{0, 0, 0}, {-14, -14, 3}, 0.7, 0}};
   for (const Lines* ls : std::initializer_list<const Lines*>{&star, &zig, &eroded, &graded}) {
     SolidifyStats st;
-    const Mesh m = solidify(*ls, {.radius = 1, .sides = 8}, &st);
+    const Mesh m = solidify(*ls, {.radius = 1, .sides = 8, .joints = SolidifyJoints::exact}, &st);
     checkSolid(m, 1, true, ls, 1);
     CHECK(st.nodeBounds.size() >= 1);
     CHECK(st.jointUnions == st.nodeBounds.size());
@@ -179,4 +179,25 @@ TEST_CASE("solidify: a block of parallel struts closer than their radii stays li
   const MeshStats sa = analyze(ma);
   CHECK(sa.boundary_edges == 0);
   CHECK(sa.nonmanifold_edges == 0);
+}
+
+// The exact joints on a split frame: both halves closed and within their struts, ending flat on
+// the plane (the base below it; the summit above where no strut lies in it), with a union at
+// every junction.
+TEST_CASE("solidify: exact joints end flat on the flush plane") {
+  const Lines ls = octetLines(2, 10);
+  for (double z : {2.5, 10.0}) {
+    const Plane pl{{0, 0, z}, {0, 0, 1}};
+    auto [below, above] = split(ls, pl);
+    const SolidifyOptions o{.radius = 0.75, .sides = 8, .flushPlane = &pl, .joints = SolidifyJoints::exact};
+    SolidifyStats sb, sa;
+    const Mesh mb = solidify(below, o, &sb), ma = solidify(above, o, &sa);
+    CAPTURE(z);
+    checkSolid(mb, sb.pieces, true, &below, 0.75);
+    checkSolid(ma, sa.pieces, true, &above, 0.75);
+    CHECK(mb.bbox().max.z <= z + 1e-9);
+    if (z == 2.5) CHECK(ma.bbox().min.z >= z - 1e-9);  // through a node layer, struts lie in the plane
+    CHECK(sb.jointUnions >= sb.nodes);
+    CHECK(sb.flushEnds + sb.flushNodes > 0);
+  }
 }
