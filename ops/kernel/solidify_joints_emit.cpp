@@ -97,10 +97,12 @@ bool Solidifier::emitExact(uint32_t root, const std::vector<uint32_t>& members, 
       }
       // A cap at a node passes through it (frustumPolytope's lie 3e-8 past their ends, which
       // where struts meet leaves strips that thin on the union, collapsed by an STL's floats);
-      // the node is kept inside by a small cube about it (below).
+      // the node is kept inside by a small cube about it (below). Not on a strut tapering
+      // faster than 1 in 1 (a side nearly on the cap, which the shift keeps within 1e-6 r).
+      const bool gentle = std::fabs(s.rb - s.ra) <= s.L;
       for (uint32_t e = 0; e < 2; ++e) {
         const bool here = find(otherNode(end)) == root || (end & 1) == e;
-        if (here && !U.planes[e].open) U.planes[e].beyond = 0;
+        if (here && !U.planes[e].open && gentle) U.planes[e].beyond = 0;
       }
       pieces.push_back(std::move(U));
     }

@@ -8,6 +8,23 @@ using namespace soltest;
 using testmesh::kDirs110;
 using testmesh::relDiff;
 
+namespace {
+// Nodes merged across a short strut, ends eroded short of a node, tapered struts.
+std::vector<Lines> mergedCases() {
+  const V3 A{0, 0, 0}, B{0.5, 0, 0};
+  const Lines zig = {{A, B}, {A, {-10, 8, 0}}, {A, {-10, -8, 1}}, {B, {10, 8, 0}}, {B, {10, -8, -1}}};
+  Lines eroded;
+  for (V3 d0 : kDirs110) {
+    const V3 d = normalized(d0);
+    eroded.push_back({d * 0.1, d * 12});
+    eroded.push_back({d * -0.3, d * -12});
+  }
+  const Lines graded = {
+      {{0, 0, 0}, {20, 0, 0}, 2, 0.5}, {{0, 0, 0}, {0, 20, 0}, 2, 1}, {{0, 0, 0}, {-14, -14, 3}, 0.7, 0}};
+  return {zig, eroded, graded};
+}
+}  // namespace
+
 // The node hulls (SolidifyJoints::hull) bulge past the struts, inside their node bounds.
 TEST_CASE("solidify: node bounds hold every hull that bulges past the struts") {
   SUBCASE("a star node of 12 octet struts") {
@@ -42,17 +59,8 @@ TEST_CASE("solidify: node bounds hold every hull that bulges past the struts") {
     CHECK(m2.V.size() == m.V.size());
   }
   SUBCASE("merged nodes, joined ends and varying radii") {
-    const V3 A{0, 0, 0}, B{0.5, 0, 0};
-    const Lines zig = {{A, B}, {A, {-10, 8, 0}}, {A, {-10, -8, 1}}, {B, {10, 8, 0}}, {B, {10, -8, -1}}};
-    Lines eroded;
-    for (V3 d0 : kDirs110) {
-      const V3 d = normalized(d0);
-      eroded.push_back({d * 0.1, d * 12});
-      eroded.push_back({d * -0.3, d * -12});
-    }
-    const Lines graded = {
-        {{0, 0, 0}, {20, 0, 0}, 2, 0.5}, {{0, 0, 0}, {0, 20, 0}, 2, 1}, {{0, 0, 0}, {-14, -14, 3}, 0.7, 0}};
-    for (const Lines* ls : {&zig, static_cast<const Lines*>(&eroded), &graded}) {
+    const std::vector<Lines> cases = mergedCases();
+    for (const Lines* ls : {&cases[0], &cases[1], &cases[2]}) {
       SolidifyStats st;
       const Mesh m = solidify(*ls, {.radius = 1, .sides = 8, .joints = SolidifyJoints::hull}, &st);
       CHECK(st.nodeBounds.size() >= 1);
@@ -92,17 +100,8 @@ TEST_CASE("solidify: exact joints stay within the struts") {
     star.push_back({{0, 0, 0}, normalized(d) * 20});
     star.push_back({{0, 0, 0}, normalized(d) * -20});
   }
-  const V3 A{0, 0, 0}, B{0.5, 0, 0};
-  const Lines zig = {{A, B}, {A, {-10, 8, 0}}, {A, {-10, -8, 1}}, {B, {10, 8, 0}}, {B, {10, -8, -1}}};
-  Lines eroded;
-  for (V3 d0 : kDirs110) {
-    const V3 d = normalized(d0);
-    eroded.push_back({d * 0.1, d * 12});
-    eroded.push_back({d * -0.3, d * -12});
-  }
-  const Lines graded = {
-      {{0, 0, 0}, {20, 0, 0}, 2, 0.5}, {{0, 0, 0}, {0, 20, 0}, 2, 1}, {{0, 0, 0}, {-14, -14, 3}, 0.7, 0}};
-  for (const Lines* ls : std::initializer_list<const Lines*>{&star, &zig, &eroded, &graded}) {
+  const std::vector<Lines> cases = mergedCases();
+  for (const Lines* ls : {static_cast<const Lines*>(&star), &cases[0], &cases[1], &cases[2]}) {
     SolidifyStats st;
     const Mesh m = solidify(*ls, {.radius = 1, .sides = 8, .joints = SolidifyJoints::exact}, &st);
     checkSolid(m, 1, true, ls, 1);
