@@ -8,6 +8,24 @@ using namespace soltest;
 using testmesh::kDirs110;
 using testmesh::relDiff;
 
+namespace {
+// Nodes merged across a short strut, ends eroded short of a node, tapered struts.
+std::vector<Lines> mergedCases() {
+  const V3 A{0, 0, 0}, B{0.5, 0, 0};
+  const Lines zig = {{A, B}, {A, {-10, 8, 0}}, {A, {-10, -8, 1}}, {B, {10, 8, 0}}, {B, {10, -8, -1}}};
+  Lines eroded;
+  for (V3 d0 : kDirs110) {
+    const V3 d = normalized(d0);
+    eroded.push_back({d * 0.1, d * 12});
+    eroded.push_back({d * -0.3, d * -12});
+  }
+  const Lines graded = {
+      {{0, 0, 0}, {20, 0, 0}, 2, 0.5}, {{0, 0, 0}, {0, 20, 0}, 2, 1}, {{0, 0, 0}, {-14, -14, 3}, 0.7, 0}};
+  return {zig, eroded, graded};
+}
+}  // namespace
+
+// The node hulls (SolidifyJoints::hull) bulge past the struts, inside their node bounds.
 TEST_CASE("solidify: node bounds hold every hull that bulges past the struts") {
   SUBCASE("a star node of 12 octet struts") {
     Lines ls;
@@ -16,7 +34,7 @@ TEST_CASE("solidify: node bounds hold every hull that bulges past the struts") {
       ls.push_back({{0, 0, 0}, normalized(d) * -20});
     }
     SolidifyStats st;
-    const Mesh m = solidify(ls, {.radius = 1, .sides = 8}, &st);
+    const Mesh m = solidify(ls, {.radius = 1, .sides = 8, .joints = SolidifyJoints::hull}, &st);
     REQUIRE(st.nodeBounds.size() == 1);
     const NodeBound b = st.nodeBounds[0];
     CHECK(norm(b.c) == 0);  // about the node
@@ -37,23 +55,14 @@ TEST_CASE("solidify: node bounds hold every hull that bulges past the struts") {
     checkNodeBounds(m, ls, 1, none, outside);
     CHECK(outside > 0);
     // Without stats nothing is collected, and the mesh is the same.
-    const Mesh m2 = solidify(ls, {.radius = 1, .sides = 8});
+    const Mesh m2 = solidify(ls, {.radius = 1, .sides = 8, .joints = SolidifyJoints::hull});
     CHECK(m2.V.size() == m.V.size());
   }
   SUBCASE("merged nodes, joined ends and varying radii") {
-    const V3 A{0, 0, 0}, B{0.5, 0, 0};
-    const Lines zig = {{A, B}, {A, {-10, 8, 0}}, {A, {-10, -8, 1}}, {B, {10, 8, 0}}, {B, {10, -8, -1}}};
-    Lines eroded;
-    for (V3 d0 : kDirs110) {
-      const V3 d = normalized(d0);
-      eroded.push_back({d * 0.1, d * 12});
-      eroded.push_back({d * -0.3, d * -12});
-    }
-    const Lines graded = {
-        {{0, 0, 0}, {20, 0, 0}, 2, 0.5}, {{0, 0, 0}, {0, 20, 0}, 2, 1}, {{0, 0, 0}, {-14, -14, 3}, 0.7, 0}};
-    for (const Lines* ls : {&zig, static_cast<const Lines*>(&eroded), &graded}) {
+    const std::vector<Lines> cases = mergedCases();
+    for (const Lines* ls : {&cases[0], &cases[1], &cases[2]}) {
       SolidifyStats st;
-      const Mesh m = solidify(*ls, {.radius = 1, .sides = 8}, &st);
+      const Mesh m = solidify(*ls, {.radius = 1, .sides = 8, .joints = SolidifyJoints::hull}, &st);
       CHECK(st.nodeBounds.size() >= 1);
       size_t outside = 0;
       CHECK(checkNodeBounds(m, *ls, 1, st, outside) > 0);
@@ -67,7 +76,7 @@ TEST_CASE("solidify: node bounds hold every hull that bulges past the struts") {
     const Plane pl = kSphereFramePlane;
     const Lines below = split(sphereFrame(scene, r), pl).first;
     SolidifyStats st;
-    const Mesh m = solidify(below, {.radius = r, .sides = 6, .flushPlane = &pl}, &st);
+    const Mesh m = solidify(below, {.radius = r, .sides = 6, .flushPlane = &pl, .joints = SolidifyJoints::hull}, &st);
     CHECK(st.nodeBounds.size() >= st.nodes);
     size_t outside = 0;
     CHECK(checkNodeBounds(m, below, r, st, outside) > 0);
@@ -77,9 +86,33 @@ TEST_CASE("solidify: node bounds hold every hull that bulges past the struts") {
     Lines star;
     for (int i = 0; i < 20; ++i) star.push_back({{0, 0, 0}, normalized(V3{gn(rng), gn(rng), gn(rng)}) * 8.0});
     SolidifyStats st2;
-    const Mesh m2 = solidify(star, {.radius = 1, .sides = 6}, &st2);
+    const Mesh m2 = solidify(star, {.radius = 1, .sides = 6, .joints = SolidifyJoints::hull}, &st2);
     checkNodeBounds(m2, star, 1, st2, outside);
     CHECK(outside == 0);
+  }
+}
+
+// The exact joints lie inside the struts' frustums: nothing reaches past the struts, and the
+// node bounds hold every union (the same shapes as the hull case above).
+TEST_CASE("solidify: exact joints stay within the struts") {
+  Lines star;
+  for (V3 d : kDirs110) {
+    star.push_back({{0, 0, 0}, normalized(d) * 20});
+    star.push_back({{0, 0, 0}, normalized(d) * -20});
+  }
+  const std::vector<Lines> cases = mergedCases();
+  for (const Lines* ls : {static_cast<const Lines*>(&star), &cases[0], &cases[1], &cases[2]}) {
+    SolidifyStats st;
+    const Mesh m = solidify(*ls, {.radius = 1, .sides = 8, .joints = SolidifyJoints::exact}, &st);
+    checkSolid(m, 1, true, ls, 1);
+    CHECK(st.nodeBounds.size() >= 1);
+    CHECK(st.jointUnions == st.nodeBounds.size());
+    size_t outside = 0;
+    CHECK(checkNodeBounds(m, *ls, 1, st, outside) == 0);
+    CHECK(outside == 0);
+    // Against the hulls of the same struts: less volume (no crotch filled).
+    const Mesh h = solidify(*ls, {.radius = 1, .sides = 8, .joints = SolidifyJoints::hull});
+    CHECK(signedVolume(m) < signedVolume(h));
   }
 }
 
@@ -145,4 +178,25 @@ TEST_CASE("solidify: a block of parallel struts closer than their radii stays li
   const MeshStats sa = analyze(ma);
   CHECK(sa.boundary_edges == 0);
   CHECK(sa.nonmanifold_edges == 0);
+}
+
+// The exact joints on a split frame: both halves closed and within their struts, ending flat on
+// the plane (the base below it; the summit above where no strut lies in it), with a union at
+// every junction.
+TEST_CASE("solidify: exact joints end flat on the flush plane") {
+  const Lines ls = octetLines(2, 10);
+  for (double z : {2.5, 10.0}) {
+    const Plane pl{{0, 0, z}, {0, 0, 1}};
+    auto [below, above] = split(ls, pl);
+    const SolidifyOptions o{.radius = 0.75, .sides = 8, .flushPlane = &pl, .joints = SolidifyJoints::exact};
+    SolidifyStats sb, sa;
+    const Mesh mb = solidify(below, o, &sb), ma = solidify(above, o, &sa);
+    CAPTURE(z);
+    checkSolid(mb, sb.pieces, true, &below, 0.75);
+    checkSolid(ma, sa.pieces, true, &above, 0.75);
+    CHECK(mb.bbox().max.z <= z + 1e-9);
+    if (z == 2.5) CHECK(ma.bbox().min.z >= z - 1e-9);  // through a node layer, struts lie in the plane
+    CHECK(sb.jointUnions >= sb.nodes);
+    CHECK(sb.flushEnds + sb.flushNodes > 0);
+  }
 }
