@@ -114,6 +114,10 @@ void op_defaultor(Interp& I) {
   I.pop(3);
 }
 
+// /name given: whether -D name=... set it on the command line (a script that picks something
+// itself unless told, as frame.gml's parting plane, asks this; the value alone cannot say).
+void op_given(Interp& I) { I.top() = Value::Bool(I.params->findName(I.top().name) != nullptr); }
+
 void op_refuseparam(Interp& I) { refuseParam(I, Err::rangecheck, I.top(1).name, std::string(I.top().sv())); }
 
 // The file `run` reads. An absolute path is taken as it is; a relative one from the running
@@ -228,6 +232,9 @@ GML_TABLE(gmlOps, "GML",
   {"defaultor", "/name value words →",
    "As default, and -D name= may also give one of the strings in words (e.g. 0.5 [\"auto\"] for a fraction or auto).",
    op_defaultor, 3, 0, {tm::NAME, tm::ANY, tm::ARR}},
+  {"given", "/name → bool",
+   "Whether -D name=... set name on the command line (true even when it gave the default's value).", op_given, 1, 1,
+   {tm::NAME}},
   {"refuseparam", "/name message →",
    "Refuses a parameter (exit status 2) with one line: -D name=VALUE as given, the message (what it accepts), and the "
      "declared default.",

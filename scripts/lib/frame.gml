@@ -306,7 +306,9 @@
 % pads that will carry the pins (/pininfo), feelers towards unsupported parts of the artefact
 % (/coverage), the label's strokes (/blabel /alabel) and the cuts that fit a half to the bed
 % (/bcuts /acuts). h is the node grid's step (the cell, for lattices without lattice_step).
-/frame_pack {
+% Then frame_refit may choose the plane again.
+/frame_pack { dup frame_packhalves frame_refit } def
+/frame_packhalves {
   usereg !F
   :F /below get !below  :F /above get !above  :F /solid get !solid  :F /p get !p  :F /n get !n
   :F /lo get !lo  :F /hi get !hi  :F /cell get !c  :F /reach get !reach
@@ -318,6 +320,48 @@
   :below :solid :lo :hi :h :c :p :n true pack_bedcuts !bcuts !below  :above :solid :lo :hi :h :c :p :n false pack_bedcuts !acuts !above
   :F << /below :below /above :above /pininfo :pininfo /coverage :coverage /bacross :bacross /aacross :aacross /blabel :blabel /alabel :alabel
         /bcuts :bcuts /acuts :acuts >> { put :F } forall pop
+} def
+
+% frame frame_refit: when the default plane (split_axis and split_at not given) leaves places of
+% the artefact farther than a cell from every strut after the feelers, the plane is chosen again
+% as -D split_axis=auto -D split_at=auto would (frame_split, then frame_packhalves), and the
+% better of the two frames kept: the smaller largest distance after feelers (the default plane on
+% a tie). stderr and the report's split/refit say so; /tried starts with the default plane, its
+% coverage_mm the largest distance it left.
+/frame_refit {
+  usereg !F
+  :F /coverage get !cov0  :cov0 /after get /both get /max_mm get !m0  :F /best get !b0
+  :m0 :F /cell get gt /split_axis given not and /split_at given not and {
+    realtime !t1
+    :b0 /coverage_mm :m0 put
+    [ /below /above /best /tried /reach /hinfo /p /n /t_split /t_loose /pininfo /coverage /bacross /aacross
+      /blabel /alabel /bcuts /acuts ] !keys
+    << :keys { dup :F exch get } forall >> !old
+    << /split_axis "auto" /split_at "auto" >> begin :F frame_split end
+    :F frame_packhalves
+    :F /coverage get /after get /both get /max_mm get !m1  :F /best get !b1
+    :m1 :m0 lt !better
+    :better {
+      :F /tried [ :b0 :F /tried get { dup /axis get :b0 /axis get eq 1 index /at get :b0 /at get eq and { pop } if } forall ] put
+    } { :old { :F 3 1 roll put } forall } ifelse
+    << /rule "the default plane left places past a cell after feelers: the plane chosen again as split_axis=auto split_at=auto, the smaller largest distance after feelers kept"
+       /from << /axis :b0 /axis get /at :b0 /at get /max_mm :m0 /places_left :cov0 /places_left get /enclosed :cov0 /enclosed get
+                /across :cov0 /across get >>
+       /to << /axis :b1 /axis get /at :b1 /at get /max_mm :m1 /places_left :F /coverage get /places_left get >>
+       /kept :better { "auto" } { "default" } ifelse /seconds realtime :t1 sub 1000 div >> !rf
+    :F /coverage get dup /places_left get !n1 pop
+    :better {
+      "the " :b0 /axis get concat " plane at " concat :b0 /at get 2 fixed concat " left " concat :cov0 /places_left get 0 fixed concat
+      " places farther than a cell from every strut (" concat :m0 2 fixed concat " mm); framed at " concat :b1 /axis get concat " "
+      concat :b1 /at get 2 fixed concat " instead (" concat :m1 2 fixed concat " mm" concat
+      :n1 0 gt { ", " :n1 0 fixed concat " places left)" concat concat } { ", every place within a cell)" concat } ifelse
+    } {
+      "the " :b0 /axis get concat " plane at " concat :b0 /at get 2 fixed concat " leaves " concat :cov0 /places_left get 0 fixed concat
+      " places farther than a cell from every strut (" concat :m0 2 fixed concat " mm), and no other plane does better (the best, "
+      concat :b1 /axis get concat " " concat :b1 /at get 2 fixed concat ", leaves " concat :m1 2 fixed concat " mm): kept" concat
+    } ifelse warn
+    :F /refit :rf put
+  } if
 } def
 
 % frame frame_struts: /base and /summit, the halves' meshes: the struts joined into one solid

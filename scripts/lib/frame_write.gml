@@ -91,7 +91,8 @@
      /clearance_guaranteed :bcert /certified get :acert /certified get and
      /clearance_lower_bound_mm :bcert /lower_bound_mm get :acert /lower_bound_mm get min
      /erosion_mm :d
-     /split << /point :p /normal :n /axis :best /axis get /at :best /at get /chosen split_at "auto" eq split_axis "auto" eq or >>
+     /split << /point :p /normal :n /axis :best /axis get /at :best /at get /chosen split_at "auto" eq split_axis "auto" eq or :F /refit known { :F /refit get /kept get "auto" eq or } if
+                /refit :F /refit known { :F /refit get } { null } ifelse >>
      /support << /rule "strut centre line within reach_mm of the artefact, after demoulding and loose-piece removal"
                  /reach_mm :reach /support_mm :best /support_mm get /reference_plane_mm :midsup
                  /reference_plane << /axis :tried 0 get /axis get /at :at0 >> /planes_built :tried length

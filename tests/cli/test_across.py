@@ -17,7 +17,8 @@
 #   - the artefact lifts out of both halves (the report's rays).
 # The mug: its cup's inner floor lies behind the cup's wall for a split through its axis (no
 # place within a cell lets either half off, and the wall is thicker than a cell less the
-# clearance and radius), so the report must still give it as enclosed, not across.
+# clearance and radius), so the report must still give it as enclosed, not across (with the plane
+# given: by default the frame would choose another, test_coverage).
 # Usage: test_across.py GMLRUN. Exit 77 (skip) when the scans are absent or GMLRUN_SKIP_SCANS is set.
 import json
 import os
@@ -116,7 +117,7 @@ if why:
     print("skip: " + why)
 else:
     with tempfile.TemporaryDirectory() as d:
-        rep = frame("mug", [os.path.join(SHARED, "mug.obj"), "-D", "units=cm"], d)
+        rep = frame("mug", [os.path.join(SHARED, "mug.obj"), "-D", "units=cm", "-D", "split_axis=z"], d)
         if rep is not None:
             cov = rep["coverage"]
             whys = [q["why"] for q in cov["places"]]

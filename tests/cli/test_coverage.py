@@ -11,10 +11,13 @@
 # figures hang together: shares in [0, 1], feelers never make the largest distance larger, and
 # coverage/why is given exactly when the largest distance after them is over a cell (with the
 # places left, and the undercuts, the enclosed places and those across the plane among them).
-# The mug lies on its side: the inner floor of its cup is enclosed (no strut near it would let a
-# half come off), so there the report must say why, place by place (coverage/places: where, how
-# far, the half, the reason; the reasons add up to the counts), and Open3D checks that it does not
-# understate.
+# The mug lies on its side at the default plane (z at 0.5): the inner floor of its cup is enclosed
+# (no strut near it would let a half come off), so the frame, given no split_axis or split_at,
+# chooses the plane again as split_axis=auto split_at=auto would and keeps the better (every place
+# within a cell; stderr and split/refit say so; fails with that step out: 11.46 mm). With the
+# plane given (-D split_axis=z) it is kept, and the report must say why places are left, place by
+# place (coverage/places: where, how far, the half, the reason; the reasons add up to the counts).
+# Open3D checks that neither report understates.
 import json
 import os
 import sys
@@ -35,10 +38,11 @@ MUG = os.path.join(ROOT, "..", "shared", "artefacts", "mug.obj")
 HELMET = os.path.join(ROOT, "..", "shared", "artefacts", "greek_helmet.obj")
 
 
-def frame(name, args, d):
+def frame(name, args, d, stderr=False):
     rc, so, se = run(["scripts/octet_truss.gml"] + args + ["-o", d, "-q"], cwd=ROOT, timeout=1200)
     check(rc == 0, "%s frames" % name, so + se)
-    return json.load(open(os.path.join(d, "%s_report.json" % name))) if rc == 0 else None
+    rep = json.load(open(os.path.join(d, "%s_report.json" % name))) if rc == 0 else None
+    return (rep, se) if stderr else rep
 
 
 def halves_scene(d, name):
@@ -122,10 +126,34 @@ with tempfile.TemporaryDirectory() as d:
         check(near <= cell + 1e-3, "amphora, Open3D: the place farthest before feelers (%.2f mm) now lies %.2f mm from a half's surface, within a cell" % (before, near))
 
 if os.path.exists(MUG):
+    # the default plane (neither split_axis nor split_at given): z at 0.5 left 64 enclosed places
+    # past a cell, so the frame chooses the plane again as split_axis=auto split_at=auto would,
+    # keeps the better and says so (stderr, split/refit); the default plane heads support/tried
     with tempfile.TemporaryDirectory() as d:
-        rep = frame("mug", [MUG, "-D", "units=cm"], d)
+        rep, se = frame("mug", [MUG, "-D", "units=cm"], d, stderr=True)
         if rep is not None:
             cov, cell = figures("mug", rep)
+            sp, rf, tried = rep["split"], rep["split"]["refit"], rep["support"]["tried"]
+            after = cov["after"]["both"]["max_mm"]
+            check(rf is not None and rf["from"]["axis"] == "z" and rf["from"]["at"] == 0.5 and rf["from"]["max_mm"] > cell
+                  and rf["from"]["enclosed"] > 0 and rf["kept"] == "auto" and sp["chosen"] and (sp["axis"], sp["at"]) != ("z", 0.5)
+                  and after <= cell and cov["places_left"] == 0 and abs(rf["to"]["max_mm"] - after) < 1e-9,
+                  "mug: the default plane left %s enclosed places past a cell (%.2f mm), so the frame chose %s at %.2f: every place within a cell (%.2f mm)"
+                  % (rf and rf["from"]["enclosed"], rf["from"]["max_mm"] if rf else -1, sp["axis"], sp["at"], after), json.dumps(rf))
+            check((tried[0]["axis"], tried[0]["at"]) == ("z", 0.5) and rf is not None and abs(tried[0].get("coverage_mm", 0) - rf["from"]["max_mm"]) < 1e-9
+                  and rep["support"]["reference_plane"] == {"axis": "z", "at": 0.5},
+                  "mug: the default plane heads support/tried as the reference, with its largest distance after feelers (%s)" % tried[0])
+            check("framed at %s %.2f instead" % (sp["axis"], sp["at"]) in se and "64 places" in se,
+                  "mug: stderr says the default plane left places past a cell and which plane was used", se)
+            if dist_ok:
+                worst_place("mug", rep, d, halves_scene(d, "mug"))
+    # the plane given (-D split_axis=z): kept, and the report says why places are left
+    with tempfile.TemporaryDirectory() as d:
+        rep = frame("mug", [MUG, "-D", "units=cm", "-D", "split_axis=z"], d)
+        if rep is not None:
+            cov, cell = figures("mug, split_axis=z", rep)
+            check(rep["split"]["refit"] is None and (rep["split"]["axis"], rep["split"]["at"]) == ("z", 0.5) and cov["after"]["both"]["max_mm"] > cell,
+                  "mug, split_axis=z: the plane given is kept (z at %.2f, %.2f mm)" % (rep["split"]["at"], cov["after"]["both"]["max_mm"]))
             if cov["after"]["both"]["max_mm"] > cell:
                 check(cov["enclosed"] + cov["across"] > 0 and "enclosed" in cov["why"],
                       "mug: the places left past a cell are said to be enclosed or across the plane (%d, %d of %d)" % (cov["enclosed"], cov["across"], cov["places_left"]))
@@ -135,7 +163,7 @@ if os.path.exists(MUG):
                 check(far["why"] in ("enclosed", "across") and abs(far["mm"] - cov["after"]["both"]["max_mm"]) < 1e-6,
                       "mug: its farthest place (%.2f mm, the %s's) is listed as %s" % (far["mm"], far["half"], far["why"]))
             if dist_ok:
-                worst_place("mug", rep, d, halves_scene(d, "mug"))
+                worst_place("mug, split_axis=z", rep, d, halves_scene(d, "mug"))
 else:
     print("skip: the mug (../shared/artefacts/mug.obj) is absent")
 
