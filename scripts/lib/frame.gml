@@ -323,15 +323,18 @@
 } def
 
 % frame frame_refit: when the default plane (split_axis and split_at not given) leaves places of
-% the artefact farther than a cell from every strut after the feelers, the plane is chosen again
-% as -D split_axis=auto -D split_at=auto would (frame_split, then frame_packhalves), and the
-% better of the two frames kept: the smaller largest distance after feelers (the default plane on
-% a tie). stderr and the report's split/refit say so; /tried starts with the default plane, its
-% coverage_mm the largest distance it left.
+% the artefact farther than a cell from every strut after the feelers, and some of them for a
+% reason another plane can change (enclosed: no place within a cell lets either half off; across:
+% only from the other side of the plane), the plane is chosen again as -D split_axis=auto
+% -D split_at=auto would (frame_split, then frame_packhalves), and the better of the two frames
+% kept: the smaller largest distance after feelers (the default plane on a tie). stderr and the
+% report's split/refit say so; /tried starts with the default plane, its coverage_mm the largest
+% distance it left. Places left for other reasons (undercuts, no straight feeler: the mug at 4 mm
+% cells) keep the default plane at no cost.
 /frame_refit {
   usereg !F
   :F /coverage get !cov0  :cov0 /after get /both get /max_mm get !m0  :F /best get !b0
-  :m0 :F /cell get gt /split_axis given not and /split_at given not and {
+  :m0 :F /cell get gt /split_axis given not and /split_at given not and :cov0 /enclosed get :cov0 /across get add 0 gt and {
     realtime !t1
     :b0 /coverage_mm :m0 put
     [ /below /above /best /tried /reach /hinfo /p /n /t_split /t_loose /pininfo /coverage /bacross /aacross
@@ -344,7 +347,7 @@
     :better {
       :F /tried [ :b0 :F /tried get { dup /axis get :b0 /axis get eq 1 index /at get :b0 /at get eq and { pop } if } forall ] put
     } { :old { :F 3 1 roll put } forall } ifelse
-    << /rule "the default plane left places past a cell after feelers: the plane chosen again as split_axis=auto split_at=auto, the smaller largest distance after feelers kept"
+    << /rule "the default plane left places past a cell after feelers, enclosed or across: the plane chosen again as split_axis=auto split_at=auto, the smaller largest distance after feelers kept"
        /from << /axis :b0 /axis get /at :b0 /at get /max_mm :m0 /places_left :cov0 /places_left get /enclosed :cov0 /enclosed get
                 /across :cov0 /across get >>
        /to << /axis :b1 /axis get /at :b1 /at get /max_mm :m1 /places_left :F /coverage get /places_left get >>
