@@ -357,7 +357,7 @@
       "the " :b0 /axis get concat " plane at " concat :b0 /at get 2 fixed concat " left " concat :cov0 /places_left get 0 fixed concat
       " places farther than a cell from every strut (" concat :m0 2 fixed concat " mm); framed at " concat :b1 /axis get concat " "
       concat :b1 /at get 2 fixed concat " instead (" concat :m1 2 fixed concat " mm" concat
-      :n1 0 gt { ", " :n1 0 fixed concat " places left)" concat concat } { ", every place within a cell)" concat } ifelse
+      :n1 0 gt { ", " :n1 0 fixed concat :n1 1 eq { " place left)" } { " places left)" } ifelse concat concat } { ", every place within a cell)" concat } ifelse
     } {
       "the " :b0 /axis get concat " plane at " concat :b0 /at get 2 fixed concat " leaves " concat :cov0 /places_left get 0 fixed concat
       " places farther than a cell from every strut (" concat :m0 2 fixed concat " mm), and no other plane does better (the best, "

@@ -140,7 +140,9 @@ with tempfile.TemporaryDirectory() as d:
     pins3 = rep3["pins"]
     b3, s3 = (os.path.join(out3, "amphora_%s.stl" % h) for h in ("base", "summit"))
     v3, _ = oracle.read_stl(b3)
-    h3 = (np.array(v3) - np.array(p)) @ np.array(n)
+    # its own plane: thick struts leave the z plane enclosed places past a cell, and the frame
+    # chooses another (split/refit)
+    h3 = (np.array(v3) - np.array(rep3["split"]["point"])) @ np.array(rep3["split"]["normal"])
     unions3 = sum(q["solid"]["union_clusters"] for q in rep3["parts"][:2])
     check(pins3["count"] == 3 and pins3.get("pins_left_out") == 0 and abs(h3.max() - pins3["pin_height_mm"]) < 1e-3 and unions3 > 0,
           "-D radius=1.5: all 3 pins built, standing %.1f mm past the plane (%d unions in the halves)"
