@@ -248,7 +248,7 @@ set_tests_properties(cli/test_joints PROPERTIES TIMEOUT 1800)  # two 4 mm-cell f
 # ctest -j starts the costliest cases first, but a clean clone has no timings of its own yet: the
 # longest cases' seconds (Release, 2 cores) given here keep the 5-minute one from starting last
 # and running alone at the end.
-foreach(pair "cli/test_joints:290" "cli/test_coverage:100" "cli/test_bed_bust:76" "cli/test_bed:45"
+foreach(pair "cli/test_joints:290" "cli/test_coverage:130" "cli/test_bed_bust:76" "cli/test_bed:45"
              "cli/test_attacks:42" "cli/test_html:36" "cli/test_orient:33" "cli/test_pins:32")
   string(REPLACE ":" ";" pair "${pair}")
   list(GET pair 0 name)
