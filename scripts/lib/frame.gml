@@ -306,8 +306,15 @@
 % pads that will carry the pins (/pininfo), feelers towards unsupported parts of the artefact
 % (/coverage), the label's strokes (/blabel /alabel) and the cuts that fit a half to the bed
 % (/bcuts /acuts). h is the node grid's step (the cell, for lattices without lattice_step).
-% Then frame_refit may choose the plane again.
-/frame_pack { dup frame_packhalves frame_refit } def
+% Then frame_refit may choose the plane again; the warnings said are the kept frame's only.
+/frame_pack {
+  usereg !F
+  { :F frame_packhalves } frame_quiet :F exch frame_refit { warn } forall
+} def
+% proc frame_quiet -> [message ...]: runs proc with the warnings it gives held, not said
+/frame_quiet {
+  << /warn { [ exch ] frame_warned exch concat /frame_warned exch def } /frame_warned [ ] >> begin exec frame_warned end
+} def
 /frame_packhalves {
   usereg !F
   :F /below get !below  :F /above get !above  :F /solid get !solid  :F /p get !p  :F /n get !n
@@ -328,11 +335,13 @@
 % only from the other side of the plane), the plane is chosen again as -D split_axis=auto
 % -D split_at=auto would (frame_split, then frame_packhalves), and the better of the two frames
 % kept: the smaller largest distance after feelers (the default plane on a tie). stderr and the
-% report's split/refit say so; /tried starts with the default plane, its coverage_mm the largest
-% distance it left. Places left for other reasons (undercuts, no straight feeler: the mug at 4 mm
-% cells) keep the default plane at no cost.
+% report's split/refit say so (frame w0 frame_refit -> warnings: w0, the first packing's held
+% warnings, or the kept frame's, and the refit's line), and when the default plane is kept its
+% coverage/why adds what the other planes left; /tried starts with the default plane, its
+% coverage_mm the largest distance it left. Places left for other reasons (undercuts, no
+% straight feeler: the mug at 4 mm cells) keep the default plane at no cost.
 /frame_refit {
-  usereg !F
+  usereg !w0 !F
   :F /coverage get !cov0  :cov0 /after get /both get /max_mm get !m0  :F /best get !b0
   :m0 :F /cell get gt /split_axis given not and /split_at given not and :cov0 /enclosed get :cov0 /across get add 0 gt and {
     realtime !t1
@@ -340,13 +349,23 @@
     [ /below /above /best /tried /reach /hinfo /p /n /t_split /t_loose /pininfo /coverage /bacross /aacross
       /blabel /alabel /bcuts /acuts ] !keys
     << :keys { dup :F exch get } forall >> !old
-    << /split_axis "auto" /split_at "auto" >> begin :F frame_split end
-    :F frame_packhalves
+    { << /split_axis "auto" /split_at "auto" >> begin :F frame_split end :F frame_packhalves } frame_quiet !w1
     :F /coverage get /after get /both get /max_mm get !m1  :F /best get !b1
     :m1 :m0 lt !better
     :better {
       :F /tried [ :b0 :F /tried get { dup /axis get :b0 /axis get eq 1 index /at get :b0 /at get eq and { pop } if } forall ] put
+      :w1 !w0
     } { :old { :F 3 1 roll put } forall } ifelse
+    % the reasons' hints to try other planes: the frame has
+    :F /coverage get dup /why get null eq { pop } {
+      dup /why get :better {
+        " This plane was chosen as -D split_axis=auto -D split_at=auto would: the default, " :b0 /axis get concat " at " concat
+        :b0 /at get 2 fixed concat ", left " concat :m0 2 fixed concat " mm." concat
+      } {
+        " The frame tried the planes -D split_axis=auto -D split_at=auto would build: the best, " :b1 /axis get concat " at " concat
+        :b1 /at get 2 fixed concat ", leaves " concat :m1 2 fixed concat " mm, so the default plane is kept." concat
+      } ifelse concat /why exch put
+    } ifelse
     << /rule "the default plane left places past a cell after feelers, enclosed or across: the plane chosen again as split_axis=auto split_at=auto, the smaller largest distance after feelers kept"
        /from << /axis :b0 /axis get /at :b0 /at get /max_mm :m0 /places_left :cov0 /places_left get /enclosed :cov0 /enclosed get
                 /across :cov0 /across get >>
@@ -362,9 +381,10 @@
       "the " :b0 /axis get concat " plane at " concat :b0 /at get 2 fixed concat " leaves " concat :cov0 /places_left get 0 fixed concat
       " places farther than a cell from every strut (" concat :m0 2 fixed concat " mm), and no other plane does better (the best, "
       concat :b1 /axis get concat " " concat :b1 /at get 2 fixed concat ", leaves " concat :m1 2 fixed concat " mm): kept" concat
-    } ifelse warn
+    } ifelse :w0 exch [ exch ] concat !w0
     :F /refit :rf put
   } if
+  :w0
 } def
 
 % frame frame_struts: /base and /summit, the halves' meshes: the struts joined into one solid
