@@ -31,19 +31,56 @@ MANIFOLD_PAIR_TRIANGLES = 8000000
 
 
 def stl_side_range(path, normal, point):
-    """Least and largest signed distance of a binary STL's vertices from the plane (normal, point)."""
-    n = [float(c) for c in normal]
-    ln = sum(c * c for c in n) ** 0.5
-    n = [c / ln for c in n]
-    w = sum(a * b for a, b in zip(n, point))
-    lo, hi = float("inf"), float("-inf")
-    with open(path, "rb") as f:
-        data = f.read()
-    for rec in struct.iter_unpack("<12x9f2x", memoryview(data)[84:84 + 50 * struct.unpack_from("<I", data, 80)[0]]):
-        for k in (0, 3, 6):
-            h = n[0] * rec[k] + n[1] * rec[k + 1] + n[2] * rec[k + 2] - w
-            lo, hi = min(lo, h), max(hi, h)
-    return lo, hi
+    """Least and largest signed distance of an STL's vertices from the plane (normal, point)."""
+    n = np.asarray(normal, float)
+    h = (oracle.read_stl(path)[0] - np.asarray(point, float)) @ (n / np.linalg.norm(n))
+    return float(h.min()), float(h.max())
+
+
+def check_sides(name, rep, files):
+    """The halves lie on their sides of the split plane: every vertex of the base at or below it,
+    of the summit at or above (read from the STLs, so the halves cannot overlap), but for a half's
+    across struts (issue 21.4), which reach past it as far as the report says, their vertices
+    outside the other half (the ray caster proved on points just inside it) and at least the
+    clearance from it (Open3D). True when every check passed, False when one failed, None when
+    none failed but a control did not hold (the verdict void)."""
+    sp = rep["split"]
+    sides = [stl_side_range(f, sp["normal"], sp["point"]) for f in files]
+    across = [part.get("across") or {"past_plane_mm": 0} for part in rep["parts"][:2]]
+    ok = check(sides[0][1] <= across[0]["past_plane_mm"] + 1e-4 and sides[1][0] >= -across[1]["past_plane_mm"] - 1e-4,
+               "%s: the halves lie on their sides of the split plane (base up to %.2g mm past it, "
+               "summit from %.2g mm; across struts %s mm, %s mm)"
+               % (name, sides[0][1], sides[1][0], across[0]["past_plane_mm"], across[1]["past_plane_mm"]))
+    void = False
+    for k in (0, 1):
+        if across[k]["past_plane_mm"] > 0:
+            pv, _ = oracle.read_stl(files[k])
+            h = (pv - np.asarray(sp["point"])) @ np.asarray(sp["normal"]) * (1 if k == 0 else -1)
+            ov, of = oracle.read_stl(files[1 - k])
+            past, ctl = pv[h > 1e-4], oracle.inward_points(ov, of, 0.05)[:2000]
+            # inside: the winding number both ways along z not 0 (a ray through a vertex or edge
+            # exactly can miscount one way; see test_octet's check_inside)
+            rays = oracle.AxisRays(ov, of, 2)
+            q = np.vstack([past, ctl])
+            inn = (rays.crossings(q, +1, signed=True) != 0) & (rays.crossings(q, -1, signed=True) != 0)
+            other = rep["parts"][1 - k]["name"]
+            if check(inn[len(past):].mean() > 0.99, "%s: oracle control: %.1f%% of points just inside the %s "
+                     "are found inside it" % (name, 100 * inn[len(past):].mean(), other)):
+                ok &= check(len(past) > 0 and not inn[:len(past)].any(),
+                            "%s: the %s's %d vertices past the plane (its across struts) lie outside the %s"
+                            % (name, rep["parts"][k]["name"], len(past), other))
+            else:
+                void = True
+            if o3d is not None and len(past):
+                scene = o3d.t.geometry.RaycastingScene()
+                scene.add_triangles(o3d.core.Tensor(ov.astype(np.float32)), o3d.core.Tensor(of.astype(np.uint32)))
+                near = float(scene.compute_distance(o3d.core.Tensor(past.astype(np.float32))).numpy().min())
+                ok &= check(near >= rep["parameters"]["clearance"],
+                            "%s: Open3D: those vertices lie %.2f mm from the %s at least (the clearance %.1f)"
+                            % (name, near, other, rep["parameters"]["clearance"]))
+            elif len(past):
+                void = True
+    return ok if not ok or not void else None
 
 
 def float32_closed(path):
@@ -136,42 +173,7 @@ def main():
                     check(len(objs) == 1 and objs[0].get("manifold") == "yes" and objs[0].get("number_of_parts") == "1",
                           "%s %s: PrusaSlicer reads one manifold part" % (name, part["name"]), json.dumps(objs)[:800])
             if len(files) == 2:
-                # The halves lie on their sides of the split plane: every vertex of the base at or
-                # below it, of the summit at or above (read from the STLs, so the halves cannot
-                # overlap), but for a half's across struts (issue 21.4), which reach past it as far
-                # as the report says, their vertices outside the other half (the ray caster proved
-                # on points just inside it) and at least the clearance from it (Open3D)
-                sp = rep["split"]
-                sides = [stl_side_range(f, sp["normal"], sp["point"]) for f in files]
-                across = [part.get("across") or {"past_plane_mm": 0} for part in rep["parts"][:2]]
-                check(sides[0][1] <= across[0]["past_plane_mm"] + 1e-4 and sides[1][0] >= -across[1]["past_plane_mm"] - 1e-4,
-                      "%s: the halves lie on their sides of the split plane (base up to %.2g mm past it, "
-                      "summit from %.2g mm; across struts %s mm, %s mm)"
-                      % (name, sides[0][1], sides[1][0], across[0]["past_plane_mm"], across[1]["past_plane_mm"]))
-                for k in (0, 1):
-                    if across[k]["past_plane_mm"] > 0:
-                        pv, _ = oracle.read_stl(files[k])
-                        h = (pv - np.asarray(sp["point"])) @ np.asarray(sp["normal"]) * (1 if k == 0 else -1)
-                        ov, of = oracle.read_stl(files[1 - k])
-                        past, ctl = pv[h > 1e-4], oracle.inward_points(ov, of, 0.05)[:2000]
-                        # inside: the winding number both ways along z not 0 (a ray through a
-                        # vertex or edge exactly can miscount one way; see test_octet's check_inside)
-                        rays = oracle.AxisRays(ov, of, 2)
-                        q = np.vstack([past, ctl])
-                        inn = (rays.crossings(q, +1, signed=True) != 0) & (rays.crossings(q, -1, signed=True) != 0)
-                        other = rep["parts"][1 - k]["name"]
-                        if check(inn[len(past):].mean() > 0.99, "%s: oracle control: %.1f%% of points just inside the %s "
-                                 "are found inside it" % (name, 100 * inn[len(past):].mean(), other)):
-                            check(len(past) > 0 and not inn[:len(past)].any(),
-                                  "%s: the %s's %d vertices past the plane (its across struts) lie outside the %s"
-                                  % (name, rep["parts"][k]["name"], len(past), other))
-                        if o3d is not None and len(past):
-                            scene = o3d.t.geometry.RaycastingScene()
-                            scene.add_triangles(o3d.core.Tensor(ov.astype(np.float32)), o3d.core.Tensor(of.astype(np.uint32)))
-                            near = float(scene.compute_distance(o3d.core.Tensor(past.astype(np.float32))).numpy().min())
-                            check(near >= rep["parameters"]["clearance"],
-                                  "%s: Open3D: those vertices lie %.2f mm from the %s at least (the clearance %.1f)"
-                                  % (name, near, other, rep["parameters"]["clearance"]))
+                check_sides(name, rep, files)
             if mani and len(files) == 2:
                 # One Manifold process a half: both halves of 4 mm cells in one ran past WASM's 4 GB.
                 ans = [oracle.manifold([{"volume": f}])[0] for f in files]
