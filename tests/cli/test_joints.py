@@ -30,56 +30,79 @@ FAR = ("non_manif_hole.ply", "m")  # 32 mm across, 1.6 m from the origin
 MANIFOLD_PAIR_TRIANGLES = 8000000
 
 
-def stl_side_range(path, normal, point):
-    """Least and largest signed distance of an STL's vertices from the plane (normal, point)."""
-    n = np.asarray(normal, float)
-    h = (oracle.read_stl(path)[0] - np.asarray(point, float)) @ (n / np.linalg.norm(n))
-    return float(h.min()), float(h.max())
+def pin_points(rep, pts, h):
+    """Which of the points (h: their heights over the split plane) lie in the base's registration
+    pins: within a pin's height over the plane and its circumradius (a 32-gon prism) of its axis.
+    The pins stand in the summit's sockets, the pins' tolerance from them, not the clearance."""
+    pins = rep.get("pins") or {}
+    inpin = np.zeros(len(pts), bool)
+    if not pins.get("count"):
+        return inpin
+    n = np.asarray(rep["split"]["normal"], float)
+    n = n / np.linalg.norm(n)
+    r = pins["pin_apothem_mm"] / np.cos(np.pi / pins.get("sides", 32)) + 1e-4
+    for q in pins["places"]:
+        d = pts - np.asarray(q, float)
+        radial = np.linalg.norm(d - np.outer(d @ n, n), axis=1)
+        inpin |= (radial <= r) & (h <= pins["pin_height_mm"] + 1e-4)
+    return inpin
 
 
 def check_sides(name, rep, files):
     """The halves lie on their sides of the split plane: every vertex of the base at or below it,
     of the summit at or above (read from the STLs, so the halves cannot overlap), but for a half's
-    across struts (issue 21.4), which reach past it as far as the report says, their vertices
-    outside the other half (the ray caster proved on points just inside it) and at least the
-    clearance from it (Open3D). True when every check passed, False when one failed, None when
-    none failed but a control did not hold (the verdict void)."""
+    across struts (issue 21.4), which reach past it as far as the report says, and the base's
+    registration pins: those vertices lie outside the other half (the ray caster proved on points
+    just inside it) and at least the clearance from it (Open3D; the pins' tolerance for the pins).
+    True when every check passed, False when one failed, None when none failed but a control did
+    not hold (the verdict void)."""
     sp = rep["split"]
-    sides = [stl_side_range(f, sp["normal"], sp["point"]) for f in files]
-    across = [part.get("across") or {"past_plane_mm": 0} for part in rep["parts"][:2]]
-    ok = check(sides[0][1] <= across[0]["past_plane_mm"] + 1e-4 and sides[1][0] >= -across[1]["past_plane_mm"] - 1e-4,
-               "%s: the halves lie on their sides of the split plane (base up to %.2g mm past it, "
-               "summit from %.2g mm; across struts %s mm, %s mm)"
-               % (name, sides[0][1], sides[1][0], across[0]["past_plane_mm"], across[1]["past_plane_mm"]))
+    n = np.asarray(sp["normal"], float)
+    n = n / np.linalg.norm(n)
+    halves = [oracle.read_stl(f) for f in files]
+    # heights past the plane, towards the other half
+    hs = [(halves[k][0] - np.asarray(sp["point"], float)) @ n * (1 if k == 0 else -1) for k in (0, 1)]
+    pins = [pin_points(rep, halves[0][0], hs[0]), np.zeros(len(hs[1]), bool)]
+    across = [(part.get("across") or {}).get("past_plane_mm", 0) for part in rep["parts"][:2]]
+    reach = [float(h[~p].max()) if (~p).any() else 0.0 for h, p in zip(hs, pins)]
+    ok = check(reach[0] <= across[0] + 1e-4 and reach[1] <= across[1] + 1e-4,
+               "%s: the halves lie on their sides of the split plane but for their across struts and the base's "
+               "pins (base up to %.2g mm past it, summit %.2g mm; across struts %s mm, %s mm; %d pin vertices)"
+               % (name, reach[0], reach[1], across[0], across[1], pins[0].sum()))
     void = False
     for k in (0, 1):
-        if across[k]["past_plane_mm"] > 0:
-            pv, _ = oracle.read_stl(files[k])
-            h = (pv - np.asarray(sp["point"])) @ np.asarray(sp["normal"]) * (1 if k == 0 else -1)
-            ov, of = oracle.read_stl(files[1 - k])
-            past, ctl = pv[h > 1e-4], oracle.inward_points(ov, of, 0.05)[:2000]
-            # inside: the winding number both ways along z not 0 (a ray through a vertex or edge
-            # exactly can miscount one way; see test_octet's check_inside)
-            rays = oracle.AxisRays(ov, of, 2)
-            q = np.vstack([past, ctl])
-            inn = (rays.crossings(q, +1, signed=True) != 0) & (rays.crossings(q, -1, signed=True) != 0)
-            other = rep["parts"][1 - k]["name"]
-            if check(inn[len(past):].mean() > 0.99, "%s: oracle control: %.1f%% of points just inside the %s "
-                     "are found inside it" % (name, 100 * inn[len(past):].mean(), other)):
-                ok &= check(len(past) > 0 and not inn[:len(past)].any(),
-                            "%s: the %s's %d vertices past the plane (its across struts) lie outside the %s"
-                            % (name, rep["parts"][k]["name"], len(past), other))
-            else:
-                void = True
-            if o3d is not None and len(past):
-                scene = o3d.t.geometry.RaycastingScene()
-                scene.add_triangles(o3d.core.Tensor(ov.astype(np.float32)), o3d.core.Tensor(of.astype(np.uint32)))
-                near = float(scene.compute_distance(o3d.core.Tensor(past.astype(np.float32))).numpy().min())
-                ok &= check(near >= rep["parameters"]["clearance"],
-                            "%s: Open3D: those vertices lie %.2f mm from the %s at least (the clearance %.1f)"
-                            % (name, near, other, rep["parameters"]["clearance"]))
-            elif len(past):
-                void = True
+        h, pin = hs[k] > 1e-4, pins[k]
+        if not h.any():
+            continue
+        past, pin = halves[k][0][h], pin[h]
+        ov, of = halves[1 - k]
+        ctl = oracle.inward_points(ov, of, 0.05)[:2000]
+        # inside: the winding number both ways along z not 0 (a ray through a vertex or edge
+        # exactly can miscount one way; see test_octet's check_inside)
+        rays = oracle.AxisRays(ov, of, 2)
+        q = np.vstack([past, ctl])
+        inn = (rays.crossings(q, +1, signed=True) != 0) & (rays.crossings(q, -1, signed=True) != 0)
+        other, this = rep["parts"][1 - k]["name"], rep["parts"][k]["name"]
+        if check(inn[len(past):].mean() > 0.99, "%s: oracle control: %.1f%% of points just inside the %s "
+                 "are found inside it" % (name, 100 * inn[len(past):].mean(), other)):
+            ok &= check(not inn[:len(past)].any(), "%s: the %s's %d vertices past the plane (across struts, pins) lie "
+                        "outside the %s" % (name, this, len(past), other))
+        else:
+            void = True
+        if o3d is None:
+            void = True
+            continue
+        scene = o3d.t.geometry.RaycastingScene()
+        scene.add_triangles(o3d.core.Tensor(ov.astype(np.float32)), o3d.core.Tensor(of.astype(np.uint32)))
+        dist = scene.compute_distance(o3d.core.Tensor(past.astype(np.float32))).numpy()
+        if (~pin).any():
+            ok &= check(dist[~pin].min() >= rep["parameters"]["clearance"],
+                        "%s: Open3D: the %s's %d across vertices lie %.2f mm from the %s at least (the clearance %.1f)"
+                        % (name, this, (~pin).sum(), dist[~pin].min(), other, rep["parameters"]["clearance"]))
+        if pin.any():
+            tol = rep["pins"]["tolerance_mm"]
+            ok &= check(dist[pin].min() >= tol - 1e-3, "%s: Open3D: the pins' %d vertices lie %.3f mm from the %s "
+                        "at least (the pins' tolerance %.2f)" % (name, pin.sum(), dist[pin].min(), other, tol))
     return ok if not ok or not void else None
 
 
