@@ -414,11 +414,16 @@
 % needed). The sleeves and caps are within each strut's radius of centre lines that keep it
 % plus clearance; only node hulls can bulge nearer. Where a triangle cannot be certified, the
 % node hulls holding those points (each lies in a ball B(c, R) that solidifyat reports) are cut
-% out - their struts end apart, capped - and the half is rebuilt, at most four times.
+% out - their struts end apart, capped - and the half is rebuilt, at most four times, rid of what
+% the cuts left apart.
 /frame_solid {
   usereg !across !c !hi !lo !solid !out !n !p !segs
   0 !cut 0 !rounds 0 !lpieces 0 !lstruts
   :segs maxradius radius max !rmax
+  % struts cut for clearance may leave a piece that touches the box apart from the rest: a half
+  % that was one piece keeps its largest (Nefertiti at 300 mm, 10 mm cells: a 60-triangle piece
+  % 4 mm off the summit), else the pieces that touch the box
+  :segs :lo :hi keeplargest pop exch pop 0 eq { { frame_keepone } } { { keepconnected } } ifelse !keep
   % What cannot be printed is refused: a strut thinner than min_radius (an unset end has radius).
   radius :segs radii { aload pop dup 0 le { pop radius } if exch dup 0 le { pop radius } if min min } forall !rmin
   :rmin min_radius ge
@@ -435,7 +440,7 @@
     :cut :bad length add !cut
     % 1.5 rmax past each ball (R >= rmax): the new ends of struts 60 degrees apart or more (the octet's
     % least) lie over 2 rmax from each other's axes, so solidify caps them apart, not as one new hull.
-    :segs :bad :rmax 1.5 mul cutballs :lo :hi keepconnected :lstruts add !lstruts :lpieces add !lpieces !segs
+    :segs :bad :rmax 1.5 mul cutballs :lo :hi :keep :lstruts add !lstruts :lpieces add !lpieces !segs
   } loop
   :stats /detached_struts known { :stats /detached_struts get 0 gt {
     :stats /detached_struts get 0 fixed " struts were too short for their node hulls and are separate, overlapping prisms: the half is not one solid part; use a larger cell or a smaller radius (-D cell=..., -D radius=...)" concat warn
