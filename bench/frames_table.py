@@ -58,7 +58,6 @@ def frame(scan, setting, out, timeout, mem_gb):
         (["-D", "size=%g" % size] if size else [])
 
     def cap():
-        os.nice(10)
         lim = int(mem_gb * 2**30)
         resource.setrlimit(resource.RLIMIT_AS, (lim, lim))
 
@@ -183,8 +182,10 @@ def main():
     ap.add_argument("--settings", default="4,10", help="4 (4 mm cells, 0.75 mm struts) and/or 10 (10 mm, 1.5 mm)")
     ap.add_argument("--timeout", type=float, default=1800, help="seconds a frame may take")
     ap.add_argument("--mem-gb", type=float, default=12, help="address-space cap of a frame run, GB")
+    ap.add_argument("--nice", type=int, default=10, help="niceness added to this process and its children")
     ap.add_argument("--keep", help="keep each frame's outputs under this folder")
     args = ap.parse_args()
+    os.nice(args.nice)  # the frames and the oracles (a shared host)
     if not os.path.isdir(SHARED):
         print("frames_table: %s is absent; skipped" % SHARED)
         return 0
