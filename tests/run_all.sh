@@ -5,7 +5,7 @@
 #   2. address + undefined-behaviour sanitizers AND libstdc++ assertions (-D_GLIBCXX_ASSERTIONS,
 #      bounds-checked operator[] and friends) in one build, so a single pass covers both;
 #   3. the libFuzzer targets (clang, tests/fuzz/), each run on its seed corpus for
-#      GMLRUN_FUZZ_SECONDS (default 30) seconds, two at a time; a crash fails the run and its
+#      GMLRUN_FUZZ_SECONDS (default 20) seconds, two at a time; a crash fails the run and its
 #      reproducer is kept in build-fuzz/crashes/TARGET/.
 # Usage: bash tests/run_all.sh            (from the project root; .ci/run calls this)
 #        GMLRUN_FUZZ_SECONDS=0 bash tests/run_all.sh    skips the fuzzing
@@ -69,15 +69,17 @@ echo "== sanitizer tests  [$(date -u +%T)]"
 # The shared scans are framed in the Release pass; under the sanitizers the amphora is enough,
 # and of the catalogue's frames three that take every lattice kernel (rays: octet; a tiled cell:
 # kelvin; seeded points and the Gabriel graph: foam); the goldens run every operator.
+# Five whole-frame feature tests whose kernels have unit cases here (coverage, orient, bed pieces,
+# the HTML report, the label: 270 s of the pass's ~840 s) run in the Release pass only.
 # The solidify property sweeps (ctest -L props: 10,000 graphs each in the Release pass) take their
 # first 1000 graphs here (GMLRUN_ASAN_PROP_N): the sanitizers look for memory errors, not new seeds.
 (cd build-asan && GMLRUN_SKIP_SCANS=1 GMLRUN_PROP_N=${GMLRUN_ASAN_PROP_N:-1000} ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
    ctest -j "$jobs" --output-on-failure --timeout 600 \
-     -E '^cli/test_lattices/(cubic|bcc|bccz|fcc|diamond|rhombic|graded_octet)$') || status=1
+     -E '^cli/test_lattices/(cubic|bcc|bccz|fcc|diamond|rhombic|graded_octet)$|^cli/test_(coverage|orient|bed|html|label)$') || status=1
 
-# 30 s each keeps the whole run under 20 minutes on 2 cores (the fuzz build is ~1 min, the runs
-# 8 x 30 s / 2 = 2 min); longer runs are for tests/fuzz/run.sh by hand.
-fuzz_seconds=${GMLRUN_FUZZ_SECONDS:-30}
+# 20 s each keeps the whole run under 20 minutes on 2 cores (the fuzz build is ~1-3 min, the runs
+# 9 x 20 s / 2 = 1.5 min); longer runs are for tests/fuzz/run.sh by hand.
+fuzz_seconds=${GMLRUN_FUZZ_SECONDS:-20}
 if [ "$fuzz_seconds" -gt 0 ]; then
   echo "== fuzzing: every target ${fuzz_seconds}s on its seed corpus, 2 at a time (tests/fuzz/run.sh)  [$(date -u +%T)]"
   GMLFUZZ_BUILD="$PWD/build-fuzz" GMLFUZZ_SAVE="$PWD/build-fuzz/crashes" \
